@@ -1,0 +1,42 @@
+//! The sub-step schedule and the integrator backends of kinetics2d, written once for every
+//! model.
+//!
+//! - [`Schedule`]: how a step of `interval` ms is cut into sub-steps of `delta_t` ms plus the
+//!   remainder (SEMANTICS §1), with the `delta_t` normalisation of the seed API.
+//! - [`Integrator`] with [`Euler`] and [`Rk4`]: one explicit step of an autonomous ODE over a
+//!   fixed-size state array. Models write their right-hand side once and are generic over the
+//!   integrator; [`Backend`] selects one at run time (`"euler"`, `"rk4"`, `"newton"`).
+//! - [`newton`]: the closed-form solution of constant-acceleration motion.
+//! - [`crossing_time`]: when a linearly changing quantity (a speed under a held acceleration)
+//!   reaches a bound inside a sub-step, so models can stop exactly at a speed limit.
+//!
+//! ```
+//! use kinetics2d_integrate::{Integrator, Rk4, Schedule};
+//!
+//! // 33 ms with delta_t 5: six sub-steps of 5 ms and one of 3 ms.
+//! let schedule = Schedule::new(33, Some(5)).unwrap();
+//! let steps: Vec<f64> = schedule.iter().collect();
+//! assert_eq!(steps, vec![0.005, 0.005, 0.005, 0.005, 0.005, 0.005, 0.003]);
+//!
+//! // Integrate x' = -x over the schedule with RK4.
+//! let mut x = [1.0];
+//! for h in schedule.iter() {
+//!     x = Rk4::step(|s: &[f64; 1]| [-s[0]], &x, h);
+//! }
+//! assert!((x[0] - (-0.033f64).exp()).abs() < 1e-12);
+//! ```
+
+#![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+
+mod backend;
+mod limit;
+pub mod newton;
+mod ode;
+mod schedule;
+
+pub use backend::{Backend, UnknownBackend};
+pub use limit::crossing_time;
+pub use ode::{Euler, Integrator, Rk4};
+pub use schedule::{
+    DEFAULT_DELTA_T_MS, DEFAULT_INTERVAL_MS, MIN_DELTA_T_MS, Schedule, SubSteps, normalize_delta_t,
+};

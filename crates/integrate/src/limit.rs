@@ -1,0 +1,37 @@
+//! Where a linearly changing quantity reaches a bound inside a sub-step.
+
+use kinetics2d_state::Bounds;
+
+/// For `value + rate·s` over `s ∈ [0, h]`, the first `s` at which it reaches an end of
+/// `bounds` on its way out, with that end; `None` if it stays inside for the whole sub-step.
+///
+/// A value that starts outside the bounds returns `(0, clamped value)`. This lets a model with
+/// `v' = a` stop exactly at the bottom of its speed range (or ride its top) within a sub-step,
+/// instead of letting the intermediate RK4 stages go past it and clipping afterwards.
+///
+/// ```
+/// use kinetics2d_integrate::crossing_time;
+/// use kinetics2d_state::Bounds;
+/// let speed = Bounds::new("speed_range", 0.0, 30.0).unwrap();
+/// assert_eq!(crossing_time(0.02, -8.0, 0.005, speed), Some((0.0025, 0.0)));
+/// assert_eq!(crossing_time(10.0, 1.0, 0.005, speed), None);
+/// ```
+#[must_use]
+#[inline]
+pub fn crossing_time(value: f64, rate: f64, h: f64, bounds: Bounds) -> Option<(f64, f64)> {
+    let (lo, hi) = (bounds.min(), bounds.max());
+    if value < lo {
+        return Some((0.0, lo));
+    }
+    if value > hi {
+        return Some((0.0, hi));
+    }
+    let end = value + rate * h;
+    if rate < 0.0 && end < lo {
+        Some((((lo - value) / rate).clamp(0.0, h), lo))
+    } else if rate > 0.0 && end > hi {
+        Some((((hi - value) / rate).clamp(0.0, h), hi))
+    } else {
+        None
+    }
+}

@@ -1,0 +1,174 @@
+//! The sub-step schedule: `interval / delta_t` sub-steps of `delta_t`, then the remainder.
+
+use kinetics2d_state::{Error, Result};
+
+/// Default sub-step, ms (tactics2d's `_DELTA_T`).
+pub const DEFAULT_DELTA_T_MS: u32 = 5;
+/// Smallest sub-step, ms (tactics2d's `_MIN_DELTA_T`).
+pub const MIN_DELTA_T_MS: u32 = 1;
+/// Default step interval, ms.
+pub const DEFAULT_INTERVAL_MS: u32 = 100;
+
+/// Normalises a requested sub-step the way the seed API does: `None` is the default 5 ms;
+/// otherwise `max(delta_t, 1)` then `min(·, interval)`.
+///
+/// A `None` is not clipped to the interval (as the seed), which changes nothing: the schedule
+/// of an interval shorter than `delta_t` is one sub-step of the interval.
+///
+/// ```
+/// use kinetics2d_integrate::normalize_delta_t;
+/// assert_eq!(normalize_delta_t(None, 3), 5);
+/// assert_eq!(normalize_delta_t(Some(0), 100), 1);
+/// assert_eq!(normalize_delta_t(Some(-3), 100), 1);
+/// assert_eq!(normalize_delta_t(Some(200), 100), 100);
+/// ```
+#[must_use]
+pub fn normalize_delta_t(delta_t: Option<i64>, interval: u32) -> u32 {
+    match delta_t {
+        None => DEFAULT_DELTA_T_MS,
+        Some(dt) => {
+            let dt = dt
+                .max(i64::from(MIN_DELTA_T_MS))
+                .min(i64::from(interval.max(MIN_DELTA_T_MS)));
+            // In range 1..=interval, so it fits in u32.
+            u32::try_from(dt).unwrap_or(interval)
+        }
+    }
+}
+
+/// How one step of `interval` ms is cut into sub-steps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Schedule {
+    interval_ms: u32,
+    delta_t_ms: u32,
+}
+
+impl Schedule {
+    /// The schedule of an `interval` ms step with a requested sub-step `delta_t` (normalised
+    /// by [`normalize_delta_t`]).
+    ///
+    /// # Errors
+    /// [`Error::InvalidMilliseconds`] for an interval of 0 ms.
+    pub fn new(interval: u32, delta_t: Option<i64>) -> Result<Self> {
+        if interval == 0 {
+            return Err(Error::InvalidMilliseconds {
+                field: "interval",
+                value: 0,
+            });
+        }
+        Ok(Self {
+            interval_ms: interval,
+            delta_t_ms: normalize_delta_t(delta_t, interval),
+        })
+    }
+
+    /// The schedule of an `interval` ms step with an already normalised sub-step.
+    ///
+    /// # Errors
+    /// [`Error::InvalidMilliseconds`] for an interval or a sub-step of 0 ms.
+    pub fn with_delta_t(interval: u32, delta_t: u32) -> Result<Self> {
+        if interval == 0 {
+            return Err(Error::InvalidMilliseconds {
+                field: "interval",
+                value: 0,
+            });
+        }
+        if delta_t == 0 {
+            return Err(Error::InvalidMilliseconds {
+                field: "delta_t",
+                value: 0,
+            });
+        }
+        Ok(Self {
+            interval_ms: interval,
+            delta_t_ms: delta_t,
+        })
+    }
+
+    /// The step's interval, ms.
+    #[must_use]
+    pub fn interval_ms(self) -> u32 {
+        self.interval_ms
+    }
+
+    /// The full sub-step, ms.
+    #[must_use]
+    pub fn delta_t_ms(self) -> u32 {
+        self.delta_t_ms
+    }
+
+    /// Number of full sub-steps, `interval / delta_t`.
+    #[must_use]
+    pub fn full_steps(self) -> u32 {
+        self.interval_ms / self.delta_t_ms
+    }
+
+    /// The remainder sub-step, ms (0 when `delta_t` divides the interval).
+    #[must_use]
+    pub fn remainder_ms(self) -> u32 {
+        self.interval_ms % self.delta_t_ms
+    }
+
+    /// Number of sub-steps, the remainder included.
+    #[must_use]
+    pub fn len(self) -> u32 {
+        self.full_steps() + u32::from(self.remainder_ms() > 0)
+    }
+
+    /// Whether the schedule has no sub-step (never: the interval is at least 1 ms).
+    #[must_use]
+    pub fn is_empty(self) -> bool {
+        self.len() == 0
+    }
+
+    /// The sub-step lengths in seconds, in order: the full ones, then the remainder.
+    #[must_use]
+    pub fn iter(self) -> SubSteps {
+        SubSteps {
+            full_left: self.full_steps(),
+            h: f64::from(self.delta_t_ms) / 1000.0,
+            remainder: f64::from(self.remainder_ms()) / 1000.0,
+        }
+    }
+}
+
+impl IntoIterator for Schedule {
+    type Item = f64;
+    type IntoIter = SubSteps;
+    fn into_iter(self) -> SubSteps {
+        self.iter()
+    }
+}
+
+/// Iterator over a [`Schedule`]'s sub-step lengths, s.
+#[derive(Debug, Clone)]
+pub struct SubSteps {
+    full_left: u32,
+    h: f64,
+    remainder: f64,
+}
+
+impl Iterator for SubSteps {
+    type Item = f64;
+    #[inline]
+    fn next(&mut self) -> Option<f64> {
+        if self.full_left > 0 {
+            self.full_left -= 1;
+            Some(self.h)
+        } else if self.remainder > 0.0 {
+            let r = self.remainder;
+            self.remainder = 0.0;
+            Some(r)
+        } else {
+            None
+        }
+    }
+
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        let n = self.full_left as usize + usize::from(self.remainder > 0.0);
+        (n, Some(n))
+    }
+}
+
+impl ExactSizeIterator for SubSteps {}

@@ -1,0 +1,144 @@
+//! The typed error of the workspace: every bad input names the field it came from.
+
+/// An input that a model, a range or a trajectory refuses.
+///
+/// Every variant names the offending field (as the seed API and the command line call it), so
+/// that a message alone tells the user what to fix.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// A number that must be finite is NaN or infinite.
+    #[error("{field} must be a finite number, got {value}")]
+    NonFinite {
+        /// The field's name, e.g. `"speed"` or `"lf"`.
+        field: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A quantity that must be strictly positive (a mass, a length, an inertia) is not.
+    #[error("{field} must be greater than zero, got {value}")]
+    NotPositive {
+        /// The field's name.
+        field: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A quantity that must not be negative is negative.
+    #[error("{field} must not be negative, got {value}")]
+    Negative {
+        /// The field's name.
+        field: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A range that the strict constructor refuses (min not below max, or a negative magnitude).
+    #[error("{field} must be a pair (min, max) with min < max{extra}, got ({min}, {max})")]
+    InvalidRange {
+        /// The field's name, e.g. `"speed_range"`.
+        field: &'static str,
+        /// The lower end given.
+        min: f64,
+        /// The upper end given.
+        max: f64,
+        /// Extra condition text, e.g. `" and min >= 0"`.
+        extra: &'static str,
+    },
+    /// A millisecond field (interval, `delta_t`, a frame difference) that is not a whole
+    /// number of at least 1 ms.
+    #[error("{field} must be a whole number of milliseconds >= 1, got {value}")]
+    InvalidMilliseconds {
+        /// The field's name, e.g. `"interval"`.
+        field: &'static str,
+        /// The value given.
+        value: i64,
+    },
+    /// An integrator backend that the model does not offer.
+    #[error("backend `{backend}` is not available for {model}; choose one of: {supported}")]
+    UnsupportedBackend {
+        /// The model's name.
+        model: &'static str,
+        /// The backend asked for.
+        backend: &'static str,
+        /// The backends the model offers, comma separated.
+        supported: &'static str,
+    },
+    /// A state whose frame does not increase over its predecessor's.
+    #[error("frame {frame} (state {index}) does not increase over the previous frame {previous}")]
+    NonIncreasingFrame {
+        /// Index of the refused state in the sequence.
+        index: usize,
+        /// Its frame, ms.
+        frame: i64,
+        /// The previous state's frame, ms.
+        previous: i64,
+    },
+    /// A frame that would leave the range of `i64` milliseconds.
+    #[error("frame {frame} plus interval {interval} ms overflows")]
+    FrameOverflow {
+        /// The frame, ms.
+        frame: i64,
+        /// The interval, ms.
+        interval: u32,
+    },
+}
+
+/// The result type of the workspace.
+pub type Result<T> = core::result::Result<T, Error>;
+
+/// Returns `value` if it is finite, otherwise [`Error::NonFinite`] naming `field`.
+///
+/// # Errors
+/// [`Error::NonFinite`] for NaN and ±∞.
+#[inline]
+pub fn check_finite(field: &'static str, value: f64) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::NonFinite { field, value })
+    }
+}
+
+/// Returns `value` if it is finite and greater than zero.
+///
+/// # Errors
+/// [`Error::NonFinite`] or [`Error::NotPositive`].
+#[inline]
+pub fn check_positive(field: &'static str, value: f64) -> Result<f64> {
+    check_finite(field, value)?;
+    if value > 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::NotPositive { field, value })
+    }
+}
+
+/// Returns `value` if it is finite and not negative.
+///
+/// # Errors
+/// [`Error::NonFinite`] or [`Error::Negative`].
+#[inline]
+pub fn check_non_negative(field: &'static str, value: f64) -> Result<f64> {
+    check_finite(field, value)?;
+    if value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::Negative { field, value })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn messages_name_the_field() {
+        let err = check_positive("mass", -1.0).unwrap_err();
+        assert_eq!(err.to_string(), "mass must be greater than zero, got -1");
+        let err = check_finite("lf", f64::NAN).unwrap_err();
+        assert!(err.to_string().starts_with("lf must be a finite number"));
+        let err = check_non_negative("mass_height", -0.5).unwrap_err();
+        assert!(err.to_string().contains("mass_height"));
+        assert_eq!(check_non_negative("mass_height", 0.0), Ok(0.0));
+        assert!(check_positive("I_z", f64::INFINITY).is_err());
+    }
+}
