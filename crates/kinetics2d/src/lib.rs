@@ -1,1 +1,23 @@
-//! wip
+#![doc = include_str!("../../../README.md")]
+//!
+//! ## This crate
+//!
+//! The facade: one module alias per kinetics2d crate, a [`prelude`], and glam re-exported.
+//! Depend on a single model crate instead when that is all you need.
+
+#![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+
+pub use glam;
+pub use kinetics2d_integrate as integrate;
+pub use kinetics2d_point_mass as point_mass;
+pub use kinetics2d_state as state;
+
+/// The types most programs need: states, trajectories, ranges, the model trait, the backends
+/// and the models.
+pub mod prelude {
+    pub use kinetics2d_integrate::Backend;
+    pub use kinetics2d_point_mass::{PointMass, PointMassParams};
+    pub use kinetics2d_state::{
+        Bounds, DVec2, Error, PhysicsModel, RangeSpec, State, Step, Trajectory, VehicleAction,
+    };
+}

@@ -1,1 +1,342 @@
-//! wip
+//! Point-mass model of a pedestrian (tactics2d's `PointMass`, fixed).
+//!
+//! State: position, velocity vector and heading. Action: an acceleration vector `(ax, ay)` in
+//! m/s², held for the interval. Two backends:
+//! - [`Backend::Newton`] (default): the closed-form constant-acceleration solution over the whole
+//!   interval. When the speed would leave `speed_range` during the interval, the time at which
+//!   it reaches the limit is solved for, and from there the velocity is frozen at that limit.
+//! - [`Backend::Euler`]: forward Euler on the velocity per `delta_t` sub-step, position by the
+//!   trapezoid rule (exact for a constant acceleration); a clipped speed takes the limit speed
+//!   along the previous heading.
+//!
+//! Differences from tactics2d (each tested, listed in `docs/deviations.md`): the acceleration
+//! is clipped to `accel_range` by its norm keeping its direction; the speed limit is checked
+//! during the interval, not only at its end; an initial speed outside the range is first
+//! clamped onto it; a stopped point mass keeps its heading; heading is in `[0, 2π)`.
+//!
+//! ```
+//! use kinetics2d_point_mass::{PointMass, PointMassParams};
+//! use kinetics2d_state::{DVec2, PhysicsModel, State};
+//!
+//! let model = PointMass::new(PointMassParams {
+//!     speed_range: 5.0.into(),  // [0, 5] m/s
+//!     accel_range: 2.0.into(),  // [0, 2] m/s²
+//!     ..PointMassParams::default()
+//! })
+//! .unwrap();
+//! let start = State::new(0, 0.0, 0.0, 0.0, 1.0);
+//! let step = model.step(&start, DVec2::new(3.0, 0.0), None).unwrap();
+//! assert_eq!(step.action, DVec2::new(2.0, 0.0)); // clipped by norm
+//! assert_eq!(step.state.frame, 100);
+//! assert!((step.state.speed - 1.2).abs() < 1e-12);
+//! ```
+
+#![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+
+pub use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::{DEFAULT_INTERVAL_MS, Schedule, newton, normalize_delta_t};
+use kinetics2d_state::{
+    Bounds, DVec2, Error, PhysicsModel, RangeKind, RangeSpec, Result, State, Step, advance_frame,
+    resolve_interval, wrap_to_two_pi,
+};
+
+mod verify;
+
+pub use verify::{Check, VerifyTolerance, Violation};
+
+/// Tolerance of the euler backend's "was the speed clipped" test, m/s (as tactics2d).
+const CLIP_EPS: f64 = 1e-12;
+
+/// Parameters of a [`PointMass`], by the seed's names.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
+pub struct PointMassParams {
+    /// Speed range, m/s: a number `f` means `[0, f]`; a pair is raised to 0 at each end; a
+    /// negative number or an empty pair means no constraint. Default: no constraint.
+    pub speed_range: RangeSpec,
+    /// Range of the acceleration's norm, m/s², read like `speed_range`. Default: no constraint.
+    pub accel_range: RangeSpec,
+    /// Default step interval, ms (whole number ≥ 1). Default: 100.
+    pub interval: u32,
+    /// Requested sub-step of the euler backend, ms: `max(delta_t, 1)` then `min(·, interval)`;
+    /// `None` means 5 ms. The newton backend does not sub-step. Default: `None`.
+    pub delta_t: Option<i64>,
+    /// `Newton` (default) or `Euler`.
+    pub backend: Backend,
+}
+
+impl Default for PointMassParams {
+    fn default() -> Self {
+        Self {
+            speed_range: RangeSpec::Unbounded,
+            accel_range: RangeSpec::Unbounded,
+            interval: DEFAULT_INTERVAL_MS,
+            delta_t: None,
+            backend: Backend::Newton,
+        }
+    }
+}
+
+/// A point mass (pedestrian) model. Build it with [`PointMass::new`] or
+/// [`PointMass::new_strict`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointMass {
+    speed_range: Option<Bounds>,
+    accel_range: Option<Bounds>,
+    interval: u32,
+    delta_t: u32,
+    backend: Backend,
+    tolerance: VerifyTolerance,
+}
+
+impl PointMass {
+    /// The model's name on the command line.
+    pub const NAME: &'static str = "point_mass";
+
+    /// Builds the model with the lenient range rule of the seed API.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a non-finite range end, [`Error::InvalidMilliseconds`] for an
+    /// interval of 0, [`Error::UnsupportedBackend`] for `Rk4`.
+    pub fn new(params: PointMassParams) -> Result<Self> {
+        Self::build(params, RangeSpec::lenient)
+    }
+
+    /// Builds the model, returning [`Error::InvalidRange`] wherever the lenient rule would
+    /// silently drop or change a range (a negative number, a negative end, an empty pair).
+    ///
+    /// # Errors
+    /// As [`PointMass::new`], plus [`Error::InvalidRange`].
+    pub fn new_strict(params: PointMassParams) -> Result<Self> {
+        Self::build(params, RangeSpec::strict)
+    }
+
+    fn build(
+        params: PointMassParams,
+        normalize: fn(RangeSpec, &'static str, RangeKind) -> Result<Option<Bounds>>,
+    ) -> Result<Self> {
+        let speed_range = normalize(params.speed_range, "speed_range", RangeKind::Magnitude)?;
+        let accel_range = normalize(params.accel_range, "accel_range", RangeKind::Magnitude)?;
+        if params.interval == 0 {
+            return Err(Error::InvalidMilliseconds {
+                field: "interval",
+                value: 0,
+            });
+        }
+        if params.backend == Backend::Rk4 {
+            return Err(Error::UnsupportedBackend {
+                model: Self::NAME,
+                backend: params.backend.name(),
+                supported: "newton, euler",
+            });
+        }
+        Ok(Self {
+            speed_range,
+            accel_range,
+            interval: params.interval,
+            delta_t: normalize_delta_t(params.delta_t, params.interval),
+            backend: params.backend,
+            tolerance: VerifyTolerance::default(),
+        })
+    }
+
+    /// The same model with other verification tolerances.
+    #[must_use]
+    pub fn with_tolerance(mut self, tolerance: VerifyTolerance) -> Self {
+        self.tolerance = tolerance;
+        self
+    }
+
+    /// The normalised speed range, m/s (`None`: no constraint).
+    #[must_use]
+    pub fn speed_range(&self) -> Option<Bounds> {
+        self.speed_range
+    }
+
+    /// The normalised range of the acceleration's norm, m/s² (`None`: no constraint).
+    #[must_use]
+    pub fn accel_range(&self) -> Option<Bounds> {
+        self.accel_range
+    }
+
+    /// The normalised sub-step of the euler backend, ms.
+    #[must_use]
+    pub fn delta_t(&self) -> u32 {
+        self.delta_t
+    }
+
+    /// The backend.
+    #[must_use]
+    pub fn backend(&self) -> Backend {
+        self.backend
+    }
+
+    /// The acceleration clipped to `accel_range` by its norm, keeping its direction. A zero
+    /// vector has no direction and stays zero.
+    #[must_use]
+    pub fn clip_accel(&self, accel: DVec2) -> DVec2 {
+        let Some(range) = self.accel_range else {
+            return accel;
+        };
+        let norm = accel.x.hypot(accel.y);
+        if norm == 0.0 || range.contains(norm) {
+            return accel;
+        }
+        accel / norm * range.clamp(norm)
+    }
+
+    /// The velocity with its speed clamped onto `speed_range`, along its own direction (or along
+    /// `heading` when it is zero and the range's minimum is positive).
+    #[must_use]
+    pub fn clamp_velocity(&self, velocity: DVec2, heading: f64) -> DVec2 {
+        let Some(range) = self.speed_range else {
+            return velocity;
+        };
+        let speed = velocity.x.hypot(velocity.y);
+        if range.contains(speed) {
+            return velocity;
+        }
+        let limit = range.clamp(speed);
+        if speed == 0.0 {
+            DVec2::new(limit * heading.cos(), limit * heading.sin())
+        } else {
+            velocity / speed * limit
+        }
+    }
+
+    /// Closed-form motion over `t` seconds: returns (position, velocity).
+    fn newton(&self, position: DVec2, velocity: DVec2, accel: DVec2, t: f64) -> (DVec2, DVec2) {
+        let t1 = self
+            .speed_range
+            .map_or(t, |range| limit_time(velocity, accel, t, range));
+        let (p1, v1) = newton::constant_acceleration(position, velocity, accel, t1);
+        (p1 + v1 * (t - t1), v1)
+    }
+
+    /// Forward Euler sub-steps with trapezoid positions: returns (position, velocity, heading).
+    fn euler(
+        &self,
+        mut position: DVec2,
+        mut velocity: DVec2,
+        mut heading: f64,
+        accel: DVec2,
+        schedule: Schedule,
+    ) -> (DVec2, DVec2, f64) {
+        // A clipped speed is redirected along the previous heading: the direction of motion,
+        // which is the state's heading when it is at rest (or inconsistent input).
+        heading = heading_of(velocity, heading);
+        for h in schedule {
+            let mut next = velocity + accel * h;
+            if let Some(range) = self.speed_range {
+                let speed = next.x.hypot(next.y);
+                let clipped = range.clamp(speed);
+                if (speed - clipped).abs() > CLIP_EPS {
+                    next = DVec2::new(clipped * heading.cos(), clipped * heading.sin());
+                }
+            }
+            position += 0.5 * (velocity + next) * h;
+            heading = heading_of(next, heading);
+            velocity = next;
+        }
+        (position, velocity, heading)
+    }
+}
+
+/// The heading of `velocity`, or `previous` when it is zero (a stopped point mass keeps its
+/// heading).
+fn heading_of(velocity: DVec2, previous: f64) -> f64 {
+    if velocity == DVec2::ZERO {
+        previous
+    } else {
+        velocity.y.atan2(velocity.x)
+    }
+}
+
+/// The first time in `[0, t]` at which `|v + a s|` leaves `range` (or `t` if it never does).
+/// `v` is inside the range.
+fn limit_time(v: DVec2, a: DVec2, t: f64, range: Bounds) -> f64 {
+    let mut first = t;
+    // Above the maximum: |v(s)|² is convex, so it exceeds the maximum inside [0, t] iff it does
+    // at the end.
+    let end = v + a * t;
+    if end.x.hypot(end.y) > range.max() {
+        if let Some(s) = newton::time_to_speed(v, a, range.max(), true) {
+            first = first.min(s);
+        }
+    }
+    // Below a positive minimum: check the speed at its minimum over [0, t].
+    if range.min() > 0.0 {
+        let a2 = a.length_squared();
+        let s_min = if a2 > 0.0 {
+            (-a.dot(v) / a2).clamp(0.0, t)
+        } else {
+            0.0
+        };
+        let lowest = v + a * s_min;
+        if lowest.x.hypot(lowest.y) < range.min() {
+            if let Some(s) = newton::time_to_speed(v, a, range.min(), false) {
+                first = first.min(s);
+            }
+        }
+    }
+    first.clamp(0.0, t)
+}
+
+impl PhysicsModel for PointMass {
+    type Action = DVec2;
+    const NAME: &'static str = PointMass::NAME;
+
+    fn interval(&self) -> u32 {
+        self.interval
+    }
+
+    fn step(&self, state: &State, action: DVec2, interval: Option<u32>) -> Result<Step<DVec2>> {
+        state.validate()?;
+        kinetics2d_state::Action::validate(&action)?;
+        let interval = resolve_interval(interval, self.interval)?;
+        let frame = advance_frame(state.frame, interval)?;
+        let accel = self.clip_accel(action);
+        let v0 = self.clamp_velocity(state.velocity, state.heading);
+        let (position, velocity, heading) = match self.backend {
+            Backend::Euler => {
+                let schedule = Schedule::with_delta_t(interval, self.delta_t)?;
+                self.euler(state.position, v0, state.heading, accel, schedule)
+            }
+            // `build` refuses Rk4, so this arm is the newton backend.
+            Backend::Newton | Backend::Rk4 => {
+                let t = f64::from(interval) / 1000.0;
+                let (p, v) = self.newton(state.position, v0, accel, t);
+                (p, v, heading_of(v, state.heading))
+            }
+        };
+        let out = State {
+            frame,
+            position,
+            heading: wrap_to_two_pi(heading),
+            velocity,
+            speed: velocity.x.hypot(velocity.y),
+            accel: accel.x.hypot(accel.y),
+            acceleration: accel,
+            yaw_rate: None,
+            slip_angle: None,
+            omega_front: None,
+            omega_rear: None,
+        };
+        Ok(Step {
+            state: out.validate_output()?,
+            action: accel,
+        })
+    }
+
+    fn verify_state(
+        &self,
+        state: &State,
+        last_state: &State,
+        interval: Option<u32>,
+    ) -> Result<bool> {
+        Ok(self
+            .check_transition(state, last_state, interval)?
+            .is_empty())
+    }
+}

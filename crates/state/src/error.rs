@@ -72,6 +72,13 @@ pub enum Error {
         /// The previous state's frame, ms.
         previous: i64,
     },
+    /// A step whose result is not finite although its input was: the input magnitudes are too
+    /// large for f64 arithmetic (e.g. speeds near `f64::MAX`).
+    #[error("{field} overflowed: the input magnitudes are too large for f64 arithmetic")]
+    Overflow {
+        /// The output field that is not finite.
+        field: &'static str,
+    },
     /// A frame that would leave the range of `i64` milliseconds.
     #[error("frame {frame} plus interval {interval} ms overflows")]
     FrameOverflow {

@@ -139,6 +139,20 @@ impl State {
     }
 }
 
+impl State {
+    /// Checks a model's output: every number finite, or [`crate::Error::Overflow`] naming the
+    /// first field that is not (a finite input so large that the arithmetic overflowed).
+    ///
+    /// # Errors
+    /// [`crate::Error::Overflow`].
+    pub fn validate_output(self) -> Result<Self> {
+        self.validate().map(|()| self).map_err(|e| match e {
+            crate::Error::NonFinite { field, .. } => crate::Error::Overflow { field },
+            other => other,
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
