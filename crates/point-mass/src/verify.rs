@@ -104,7 +104,7 @@ impl PointMass {
             let slack = tol.accel + tol.position_rel * scale * 2.0 / (dt * dt);
             let norm = implied.x.hypot(implied.y);
             // NaN (from inputs too large for f64) counts as a violation, never as a pass.
-            if !(norm <= range.max() + slack) {
+            if norm.is_nan() || norm > range.max() + slack {
                 violations.push(Violation {
                     check: Check::Accel,
                     value: norm,
@@ -114,7 +114,7 @@ impl PointMass {
             let dv = state.velocity - v0;
             let dv_norm = dv.x.hypot(dv.y);
             let dv_limit = range.max() * dt + tol.speed;
-            if !(dv_norm <= dv_limit) {
+            if dv_norm.is_nan() || dv_norm > dv_limit {
                 violations.push(Violation {
                     check: Check::VelocityChange,
                     value: dv_norm,
