@@ -8,9 +8,9 @@ fn field(err: &Error) -> &'static str {
     match err {
         Error::NonFinite { field, .. }
         | Error::InvalidRange { field, .. }
-        | Error::InvalidMilliseconds { field, .. } => field,
+        | Error::InvalidMilliseconds { field, .. }
+        | Error::Overflow { field } => field,
         Error::UnsupportedBackend { .. } => "backend",
-        Error::Overflow { field } => field,
         other => panic!("unexpected {other}"),
     }
 }
