@@ -215,31 +215,51 @@ impl PointMass {
     }
 
     /// Forward Euler sub-steps with trapezoid positions: returns (position, velocity, heading).
+    ///
+    /// The heading is only needed where a clipped speed is redirected along the direction of
+    /// motion, so it is carried as the unit vector of the velocity and turned into an angle
+    /// once at the end; the speed is compared squared and only computed when it is out of range.
     fn euler(
         &self,
         mut position: DVec2,
         mut velocity: DVec2,
-        mut heading: f64,
+        heading: f64,
         accel: DVec2,
         schedule: Schedule,
     ) -> (DVec2, DVec2, f64) {
-        // A clipped speed is redirected along the previous heading: the direction of motion,
-        // which is the state's heading when it is at rest (or inconsistent input).
-        heading = heading_of(velocity, heading);
+        // Squared thresholds of the "was the speed clipped" test (tactics2d's 1e-12 m/s).
+        let limits = self.speed_range.map(|r| {
+            let hi = r.max() + CLIP_EPS;
+            let lo = (r.min() - CLIP_EPS).max(0.0);
+            // Squares of limits beyond 1.3e154 overflow: cap them so that such speeds take the
+            // exact (hypot) path instead of being waved through.
+            (r, lo * lo, (hi * hi).min(f64::MAX))
+        });
         for h in schedule {
             let mut next = velocity + accel * h;
-            if let Some(range) = self.speed_range {
-                let speed = next.x.hypot(next.y);
-                let clipped = range.clamp(speed);
-                if (speed - clipped).abs() > CLIP_EPS {
-                    next = DVec2::new(clipped * heading.cos(), clipped * heading.sin());
+            if let Some((range, lo2, hi2)) = limits {
+                let s2 = next.length_squared();
+                if s2 > hi2 || s2 < lo2 {
+                    let speed = next.x.hypot(next.y);
+                    // A clipped speed takes the limit along the previous direction of motion
+                    // (the state's heading when starting from rest).
+                    next = direction(velocity, heading) * range.clamp(speed);
                 }
             }
             position += 0.5 * (velocity + next) * h;
-            heading = heading_of(next, heading);
             velocity = next;
         }
-        (position, velocity, heading)
+        (position, velocity, heading_of(velocity, heading))
+    }
+}
+
+/// The unit vector of `velocity`, or of `heading` when the velocity is zero.
+fn direction(velocity: DVec2, heading: f64) -> DVec2 {
+    let speed = velocity.x.hypot(velocity.y);
+    if speed > 0.0 {
+        velocity / speed
+    } else {
+        DVec2::new(heading.cos(), heading.sin())
     }
 }
 
