@@ -1,0 +1,264 @@
+//! The kinematic single-track model: construction, `step` and a simple sound `verify_state`.
+
+use kinetics2d_integrate::{
+    Backend, Euler, Integrator, Rk4, Schedule, crossing_time, normalize_delta_t,
+};
+use kinetics2d_state::{
+    Bounds, DVec2, Error, PhysicsModel, RangeKind, RangeSpec, Result, State, Step, VehicleAction,
+    advance_frame, check_positive, clamp_opt, frame_interval, resolve_interval, wrap_to_two_pi,
+};
+
+use crate::SingleTrackKinematicsParams;
+use crate::rhs::{HEADING, KinematicInput, SPEED, X, Y, rhs};
+
+/// Relative and absolute tolerance of [`SingleTrackKinematics::verify_state`]: every bound is
+/// widened by `VERIFY_TOLERANCE · (1 + |bound|)`.
+pub const VERIFY_TOLERANCE: f64 = 1e-9;
+
+/// The kinematic single-track (bicycle) model of Kong et al. 2015, reference point at the
+/// geometry centre (SEMANTICS §3).
+///
+/// ```
+/// use kinetics2d_single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
+/// use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
+///
+/// let model = SingleTrackKinematics::new(SingleTrackKinematicsParams {
+///     steer_range: RangeSpec::Scalar(0.5),
+///     speed_range: RangeSpec::Pair(0.0, 30.0),
+///     ..SingleTrackKinematicsParams::seed_defaults(1.4, 1.4)
+/// })
+/// .unwrap();
+/// let step = model.step(&State::new(0, 0.0, 0.0, 0.0, 10.0), VehicleAction::new(1.0, 0.8), None).unwrap();
+/// assert_eq!(step.action.steer, 0.5); // clipped
+/// assert_eq!(step.state.frame, 100);
+/// assert!((step.state.speed - 10.1).abs() < 1e-12);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SingleTrackKinematics {
+    params: SingleTrackKinematicsParams,
+    steer_range: Option<Bounds>,
+    speed_range: Option<Bounds>,
+    accel_range: Option<Bounds>,
+    delta_t: u32,
+}
+
+impl SingleTrackKinematics {
+    /// Builds the model with the lenient range rule of SEMANTICS §1.
+    ///
+    /// # Errors
+    /// [`Error::NotPositive`] / [`Error::NonFinite`] for `lf`, `lr`; [`Error::NonFinite`] for a
+    /// range end; [`Error::InvalidMilliseconds`] for an interval of 0;
+    /// [`Error::UnsupportedBackend`] for `newton`.
+    pub fn new(params: SingleTrackKinematicsParams) -> Result<Self> {
+        Self::build(params, RangeSpec::lenient)
+    }
+
+    /// Like [`SingleTrackKinematics::new`], but a range the lenient rule would drop (a negative
+    /// number, a pair with `min >= max`) is an [`Error::InvalidRange`].
+    ///
+    /// # Errors
+    /// As [`SingleTrackKinematics::new`], plus [`Error::InvalidRange`].
+    pub fn new_strict(params: SingleTrackKinematicsParams) -> Result<Self> {
+        Self::build(params, RangeSpec::strict)
+    }
+
+    fn build(
+        params: SingleTrackKinematicsParams,
+        rule: fn(RangeSpec, &'static str, RangeKind) -> Result<Option<Bounds>>,
+    ) -> Result<Self> {
+        check_positive("lf", params.lf)?;
+        check_positive("lr", params.lr)?;
+        if params.interval == 0 {
+            return Err(Error::InvalidMilliseconds {
+                field: "interval",
+                value: 0,
+            });
+        }
+        if params.backend == Backend::Newton {
+            return Err(Error::UnsupportedBackend {
+                model: <Self as PhysicsModel>::NAME,
+                backend: params.backend.name(),
+                supported: "rk4, euler",
+            });
+        }
+        Ok(Self {
+            steer_range: rule(params.steer_range, "steer_range", RangeKind::Symmetric)?,
+            speed_range: rule(params.speed_range, "speed_range", RangeKind::Symmetric)?,
+            accel_range: rule(params.accel_range, "accel_range", RangeKind::Symmetric)?,
+            delta_t: normalize_delta_t(params.delta_t, params.interval),
+            params,
+        })
+    }
+
+    /// The parameters the model was built from.
+    #[must_use]
+    pub fn params(&self) -> &SingleTrackKinematicsParams {
+        &self.params
+    }
+
+    /// The normalised steering range, rad (`None`: unconstrained).
+    #[must_use]
+    pub fn steer_range(&self) -> Option<Bounds> {
+        self.steer_range
+    }
+
+    /// The normalised speed range, m/s.
+    #[must_use]
+    pub fn speed_range(&self) -> Option<Bounds> {
+        self.speed_range
+    }
+
+    /// The normalised acceleration range, m/s².
+    #[must_use]
+    pub fn accel_range(&self) -> Option<Bounds> {
+        self.accel_range
+    }
+
+    /// The normalised sub-step, ms.
+    #[must_use]
+    pub fn delta_t(&self) -> u32 {
+        self.delta_t
+    }
+
+    /// Clips an action to the ranges: the acceleration, then the steering angle.
+    #[must_use]
+    pub fn clip_action(&self, action: VehicleAction) -> VehicleAction {
+        VehicleAction {
+            accel: clamp_opt(self.accel_range, action.accel),
+            steer: clamp_opt(self.steer_range, action.steer),
+        }
+    }
+
+    fn integrate<I: Integrator>(&self, x: &mut [f64; 4], schedule: Schedule, input: KinematicInput) {
+        let hold = input.with_accel(0.0);
+        for h in schedule {
+            match self
+                .speed_range
+                .and_then(|b| crossing_time(x[SPEED], input.accel, h, b))
+            {
+                None => *x = I::step(|s: &[f64; 4]| rhs(s, &input), x, h),
+                Some((t, limit)) => {
+                    // The speed reaches a limit after `t`: integrate to there, then ride it.
+                    if t > 0.0 {
+                        *x = I::step(|s: &[f64; 4]| rhs(s, &input), x, t);
+                    }
+                    x[SPEED] = limit;
+                    let rest = h - t;
+                    if rest > 0.0 {
+                        *x = I::step(|s: &[f64; 4]| rhs(s, &hold), x, rest);
+                    }
+                }
+            }
+            x[SPEED] = clamp_opt(self.speed_range, x[SPEED]);
+        }
+    }
+}
+
+impl PhysicsModel for SingleTrackKinematics {
+    type Action = VehicleAction;
+
+    const NAME: &'static str = "single_track_kinematics";
+
+    fn interval(&self) -> u32 {
+        self.params.interval
+    }
+
+    fn step(
+        &self,
+        state: &State,
+        action: VehicleAction,
+        interval: Option<u32>,
+    ) -> Result<Step<VehicleAction>> {
+        use kinetics2d_state::Action as _;
+        state.validate()?;
+        action.validate()?;
+        let interval = resolve_interval(interval, self.params.interval)?;
+        let frame = advance_frame(state.frame, interval)?;
+        let schedule = Schedule::with_delta_t(interval, self.delta_t)?;
+        let action = self.clip_action(action);
+        let input = KinematicInput::new(self.params.lf, self.params.lr, action.accel, action.steer);
+
+        let mut x = [state.x(), state.y(), state.heading, state.speed];
+        match self.params.backend {
+            Backend::Euler => self.integrate::<Euler>(&mut x, schedule, input),
+            _ => self.integrate::<Rk4>(&mut x, schedule, input),
+        }
+
+        let v = x[SPEED];
+        let (sin_m, cos_m) = (x[HEADING] + input.beta).sin_cos();
+        let (sin_h, cos_h) = x[HEADING].sin_cos();
+        let out = State {
+            frame,
+            position: DVec2::new(x[X], x[Y]),
+            heading: wrap_to_two_pi(x[HEADING]),
+            velocity: DVec2::new(v * cos_m, v * sin_m),
+            speed: v,
+            accel: action.accel,
+            acceleration: DVec2::new(action.accel * cos_h, action.accel * sin_h),
+            yaw_rate: Some(v * input.yaw_per_speed),
+            slip_angle: Some(input.beta),
+            omega_front: None,
+            omega_rear: None,
+        };
+        Ok(Step { state: out, action })
+    }
+
+    /// A simple sound check (a later verify crate replaces it): the speed lies in the speed
+    /// range; the speed change is within what the acceleration range allows over the
+    /// interval; the distance travelled is at most `max(|v0|, |v1|) · dt`; the heading change
+    /// is at most `max(|v0|, |v1|) · dt · max |cos β tan δ| / L` over the steering range. Each
+    /// bound is widened by [`VERIFY_TOLERANCE`]. No state the model produces is rejected: the
+    /// speed is monotone over a step and every integrator stage moves at most at that speed.
+    fn verify_state(
+        &self,
+        state: &State,
+        last_state: &State,
+        interval: Option<u32>,
+    ) -> Result<bool> {
+        state.validate()?;
+        last_state.validate()?;
+        let interval = match interval {
+            Some(i) => resolve_interval(Some(i), self.params.interval)?,
+            None => frame_interval(last_state, state)?,
+        };
+        let dt = f64::from(interval) / 1000.0;
+        let within = |value: f64, bound: f64| value <= bound + VERIFY_TOLERANCE * (1.0 + bound.abs());
+        let (v0, v1) = (last_state.speed, state.speed);
+        if let Some(speed) = self.speed_range {
+            if !within(-v1, -speed.min()) || !within(v1, speed.max()) {
+                return Ok(false);
+            }
+            if let Some(accel) = self.accel_range {
+                if speed.contains(v0)
+                    && (!within(v1 - v0, accel.max() * dt) || !within(v0 - v1, -accel.min() * dt))
+                {
+                    return Ok(false);
+                }
+            }
+        } else if let Some(accel) = self.accel_range {
+            if !within(v1 - v0, accel.max() * dt) || !within(v0 - v1, -accel.min() * dt) {
+                return Ok(false);
+            }
+        }
+        let v_max = v0.abs().max(v1.abs());
+        let travel = (state.position - last_state.position).length();
+        if !within(travel, v_max * dt) {
+            return Ok(false);
+        }
+        if let Some(steer) = self.steer_range {
+            let steer_max = steer.min().abs().max(steer.max().abs());
+            if steer_max < core::f64::consts::FRAC_PI_2 {
+                let gain = KinematicInput::new(self.params.lf, self.params.lr, 0.0, steer_max)
+                    .yaw_per_speed
+                    .abs();
+                let bound = v_max * dt * gain;
+                let turn = wrap_to_two_pi(state.heading - last_state.heading + core::f64::consts::PI)
+                    - core::f64::consts::PI;
+                if bound < core::f64::consts::PI && !within(turn.abs(), bound) {
+                    return Ok(false);
+                }
+            }
+        }
+        Ok(true)
+    }
+}

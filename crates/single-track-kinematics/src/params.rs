@@ -1,0 +1,123 @@
+//! The parameters of the kinematic single-track model, with the seed's names and defaults and
+//! the `CommonRoad` vehicles as presets.
+
+use kinetics2d_integrate::{Backend, DEFAULT_INTERVAL_MS};
+use kinetics2d_state::RangeSpec;
+
+/// Parameters of [`crate::SingleTrackKinematics`], named as the seed's constructor
+/// `SingleTrackKinematics(lf, lr, steer_range=None, speed_range=None, accel_range=None,
+/// interval=100, delta_t=None)`.
+///
+/// Ranges follow the single-track rule of SEMANTICS §1 ([`kinetics2d_state::RangeKind::Symmetric`]):
+/// a number `f` means `[-f, f]`, a pair is kept, a negative number or an empty pair means no
+/// constraint ([`crate::SingleTrackKinematics::new`]) or an error
+/// ([`crate::SingleTrackKinematics::new_strict`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
+pub struct SingleTrackKinematicsParams {
+    /// Distance from the reference point (the geometry centre) to the front axle, m, > 0.
+    /// The seed has no default; [`Default`] uses 1.4 m (the tactics2d reference scenarios).
+    pub lf: f64,
+    /// Distance from the reference point to the rear axle, m, > 0. The seed has no default;
+    /// [`Default`] uses 1.4 m.
+    pub lr: f64,
+    /// Front-wheel steering range δ, rad. Default: none (unconstrained).
+    pub steer_range: RangeSpec,
+    /// Speed range, m/s (signed: a negative lower end allows reversing). Default: none.
+    pub speed_range: RangeSpec,
+    /// Longitudinal acceleration range, m/s². Default: none.
+    pub accel_range: RangeSpec,
+    /// Default step interval, ms, ≥ 1. Default: 100.
+    pub interval: u32,
+    /// Requested integration sub-step, ms: `None` is 5 ms; otherwise `max(delta_t, 1)` then
+    /// `min(·, interval)`. Default: `None`.
+    pub delta_t: Option<i64>,
+    /// Integrator per sub-step: [`Backend::Rk4`] (default, as tactics2d 0.1.9) or
+    /// [`Backend::Euler`] (as tactics2d master). [`Backend::Newton`] is refused.
+    pub backend: Backend,
+}
+
+impl Default for SingleTrackKinematicsParams {
+    fn default() -> Self {
+        Self::seed_defaults(1.4, 1.4)
+    }
+}
+
+impl SingleTrackKinematicsParams {
+    /// The seed's defaults for a vehicle with axle distances `lf` and `lr` (m): no ranges,
+    /// interval 100 ms, `delta_t` 5 ms, RK4.
+    #[must_use]
+    pub const fn seed_defaults(lf: f64, lr: f64) -> Self {
+        Self {
+            lf,
+            lr,
+            steer_range: RangeSpec::Unbounded,
+            speed_range: RangeSpec::Unbounded,
+            accel_range: RangeSpec::Unbounded,
+            interval: DEFAULT_INTERVAL_MS,
+            delta_t: None,
+            backend: Backend::Rk4,
+        }
+    }
+
+    /// `CommonRoad` vehicle 1 (Ford Escort, parameters of `commonroad-vehicle-models` 3.0.2):
+    /// `lf = a`, `lr = b`, steering `[-0.91, 0.91]` rad, speed `[-13.9, 45.8]` m/s,
+    /// acceleration `[-11.5, 11.5]` m/s² (`CommonRoad`'s power limit above `v_switch` is not
+    /// modelled).
+    #[must_use]
+    pub const fn ford_escort() -> Self {
+        Self::commonroad(0.88392, 1.50876, 0.91, -13.9, 45.8, 11.5)
+    }
+
+    /// `CommonRoad` vehicle 2 (BMW 320i): `lf = 1.1561957064`, `lr = 1.4227170936` m,
+    /// steering `[-1.066, 1.066]` rad, speed `[-13.9, 50.8]` m/s, acceleration `[-11.5, 11.5]`.
+    #[must_use]
+    pub const fn bmw_320i() -> Self {
+        Self::commonroad(1.156_195_706_4, 1.422_717_093_6, 1.066, -13.9, 50.8, 11.5)
+    }
+
+    /// `CommonRoad` vehicle 3 (VW Vanagon): `lf = 1.1507916024`, `lr = 1.3211363976` m,
+    /// steering `[-1.023, 1.023]` rad, speed `[-11.2, 41.7]` m/s, acceleration `[-11.5, 11.5]`.
+    #[must_use]
+    pub const fn vw_vanagon() -> Self {
+        Self::commonroad(
+            1.150_791_602_4,
+            1.321_136_397_600_000_1,
+            1.023,
+            -11.2,
+            41.7,
+            11.5,
+        )
+    }
+
+    /// `CommonRoad` vehicle `id` (1, 2 or 3), or `None`.
+    #[must_use]
+    pub const fn commonroad_vehicle(id: u8) -> Option<Self> {
+        match id {
+            1 => Some(Self::ford_escort()),
+            2 => Some(Self::bmw_320i()),
+            3 => Some(Self::vw_vanagon()),
+            _ => None,
+        }
+    }
+
+    const fn commonroad(lf: f64, lr: f64, steer: f64, v_min: f64, v_max: f64, a_max: f64) -> Self {
+        Self {
+            lf,
+            lr,
+            steer_range: RangeSpec::Pair(-steer, steer),
+            speed_range: RangeSpec::Pair(v_min, v_max),
+            accel_range: RangeSpec::Pair(-a_max, a_max),
+            interval: DEFAULT_INTERVAL_MS,
+            delta_t: None,
+            backend: Backend::Rk4,
+        }
+    }
+
+    /// The wheel base `lf + lr`, m.
+    #[must_use]
+    pub fn wheel_base(&self) -> f64 {
+        self.lf + self.lr
+    }
+}
