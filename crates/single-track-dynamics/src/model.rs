@@ -1,0 +1,314 @@
+//! The dynamic single-track model: construction, `step` with stiffness-aware sub-stepping, and a
+//! simple sound `verify_state`.
+
+use kinetics2d_integrate::{
+    Backend, Euler, Integrator, Rk4, Schedule, crossing_time, normalize_delta_t,
+};
+use kinetics2d_state::{
+    Bounds, DVec2, Error, PhysicsModel, RangeKind, RangeSpec, Result, State, Step, VehicleAction,
+    advance_frame, check_non_negative, check_positive, clamp_opt, frame_interval,
+    resolve_interval, wrap_to_two_pi,
+};
+
+use crate::SingleTrackDynamicsParams;
+use crate::rhs::{DynamicInput, HEADING, SLIP, SPEED, X, Y, YAW_RATE, rhs};
+
+/// Relative and absolute tolerance of [`SingleTrackDynamics::verify_state`]: every bound is
+/// widened by `VERIFY_TOLERANCE · (1 + |bound|)`.
+pub const VERIFY_TOLERANCE: f64 = 1e-9;
+
+/// A sub-step is split into `k` equal pieces when the spectral radius ρ of the Jacobian times
+/// the sub-step exceeds this (`k = ⌈ρ h / MAX_RHO_H⌉`). RK4 is stable up to ρ h ≈ 2.8 on the
+/// negative real axis; 1 keeps the low-speed transient accurate as well.
+pub const MAX_RHO_H: f64 = 1.0;
+
+/// The most pieces a sub-step is split into (reached only by unphysical parameters, e.g. a
+/// yaw inertia of a few kg·m²).
+pub const MAX_PIECES: u32 = 1024;
+
+/// The dynamic single-track model (`CommonRoad` ST, chapter 7) with load transfer, blended
+/// continuously into the kinematic model at low speed and when reversing (SEMANTICS §4).
+///
+/// The state carries the yaw rate and the slip angle from step to step; a state without them
+/// starts from the kinematic values `β = atan(lr/L · tan δ)`, `φ̇ = v cos β tan δ / L`.
+///
+/// ```
+/// use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
+/// use kinetics2d_state::{PhysicsModel, State, VehicleAction};
+///
+/// let model = SingleTrackDynamics::new(SingleTrackDynamicsParams::bmw_320i()).unwrap();
+/// let mut state = State::new(0, 0.0, 0.0, 0.0, 15.0);
+/// for _ in 0..20 {
+///     state = model.step(&state, VehicleAction::new(0.0, 0.05), None).unwrap().state;
+/// }
+/// assert!(state.yaw_rate.unwrap() > 0.0 && state.slip_angle.is_some());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SingleTrackDynamics {
+    params: SingleTrackDynamicsParams,
+    steer_range: Option<Bounds>,
+    speed_range: Option<Bounds>,
+    accel_range: Option<Bounds>,
+    delta_t: u32,
+}
+
+impl SingleTrackDynamics {
+    /// Builds the model with the lenient range rule of SEMANTICS §1.
+    ///
+    /// # Errors
+    /// [`Error::NotPositive`] / [`Error::NonFinite`] for `lf`, `lr`, `mass`, `I_z`;
+    /// [`Error::Negative`] for `mass_height`, `mu`, `cf`, `cr`; [`Error::NonFinite`] for a
+    /// range end; [`Error::InvalidMilliseconds`] for an interval of 0;
+    /// [`Error::UnsupportedBackend`] for `newton`.
+    pub fn new(params: SingleTrackDynamicsParams) -> Result<Self> {
+        Self::build(params, RangeSpec::lenient)
+    }
+
+    /// Like [`SingleTrackDynamics::new`], but a range the lenient rule would drop is an
+    /// [`Error::InvalidRange`].
+    ///
+    /// # Errors
+    /// As [`SingleTrackDynamics::new`], plus [`Error::InvalidRange`].
+    pub fn new_strict(params: SingleTrackDynamicsParams) -> Result<Self> {
+        Self::build(params, RangeSpec::strict)
+    }
+
+    fn build(
+        params: SingleTrackDynamicsParams,
+        rule: fn(RangeSpec, &'static str, RangeKind) -> Result<Option<Bounds>>,
+    ) -> Result<Self> {
+        check_positive("lf", params.lf)?;
+        check_positive("lr", params.lr)?;
+        check_positive("mass", params.mass)?;
+        check_non_negative("mass_height", params.mass_height)?;
+        check_non_negative("mu", params.mu)?;
+        check_positive("I_z", params.i_z)?;
+        check_non_negative("cf", params.cf)?;
+        check_non_negative("cr", params.cr)?;
+        if params.interval == 0 {
+            return Err(Error::InvalidMilliseconds {
+                field: "interval",
+                value: 0,
+            });
+        }
+        if params.backend == Backend::Newton {
+            return Err(Error::UnsupportedBackend {
+                model: <Self as PhysicsModel>::NAME,
+                backend: params.backend.name(),
+                supported: "rk4, euler",
+            });
+        }
+        Ok(Self {
+            steer_range: rule(params.steer_range, "steer_range", RangeKind::Symmetric)?,
+            speed_range: rule(params.speed_range, "speed_range", RangeKind::Symmetric)?,
+            accel_range: rule(params.accel_range, "accel_range", RangeKind::Symmetric)?,
+            delta_t: normalize_delta_t(params.delta_t, params.interval),
+            params,
+        })
+    }
+
+    /// The parameters the model was built from.
+    #[must_use]
+    pub fn params(&self) -> &SingleTrackDynamicsParams {
+        &self.params
+    }
+
+    /// The normalised steering range, rad (`None`: unconstrained).
+    #[must_use]
+    pub fn steer_range(&self) -> Option<Bounds> {
+        self.steer_range
+    }
+
+    /// The normalised speed range, m/s.
+    #[must_use]
+    pub fn speed_range(&self) -> Option<Bounds> {
+        self.speed_range
+    }
+
+    /// The normalised acceleration range, m/s².
+    #[must_use]
+    pub fn accel_range(&self) -> Option<Bounds> {
+        self.accel_range
+    }
+
+    /// The normalised sub-step, ms.
+    #[must_use]
+    pub fn delta_t(&self) -> u32 {
+        self.delta_t
+    }
+
+    /// Clips an action to the ranges: the acceleration, then the steering angle.
+    #[must_use]
+    pub fn clip_action(&self, action: VehicleAction) -> VehicleAction {
+        VehicleAction {
+            accel: clamp_opt(self.accel_range, action.accel),
+            steer: clamp_opt(self.steer_range, action.steer),
+        }
+    }
+
+    /// The step constants of `action` (already clipped).
+    #[must_use]
+    pub fn input(&self, action: VehicleAction) -> DynamicInput {
+        DynamicInput::new(&self.params, action.accel, action.steer)
+    }
+
+    /// Into how many equal pieces a sub-step of `h` seconds from speed `v` is split
+    /// (1 wherever the system is not stiff, so that the model is plain RK4 per sub-step there).
+    #[must_use]
+    pub fn pieces(input: &DynamicInput, v: f64, h: f64) -> u32 {
+        let v_end = v + input.accel * h;
+        let rho = input
+            .spectral_radius(v)
+            .max(input.spectral_radius(v_end))
+            .max(input.spectral_radius(0.5 * (v + v_end)));
+        let ratio = rho * h / MAX_RHO_H;
+        if ratio <= 1.0 {
+            1
+        } else if ratio >= f64::from(MAX_PIECES) {
+            MAX_PIECES
+        } else {
+            // 1 < ratio < MAX_PIECES, so the ceiling fits in u32.
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+            let k = ratio.ceil() as u32;
+            k
+        }
+    }
+
+    /// Advances `x` by `h` seconds under `input`, split where the system is stiff.
+    #[inline]
+    fn advance<I: Integrator>(x: &mut [f64; 6], input: &DynamicInput, h: f64) {
+        let k = Self::pieces(input, x[SPEED], h);
+        if k == 1 {
+            *x = I::step(|s: &[f64; 6]| rhs(s, input), x, h);
+        } else {
+            let piece = h / f64::from(k);
+            for _ in 0..k {
+                *x = I::step(|s: &[f64; 6]| rhs(s, input), x, piece);
+            }
+        }
+    }
+
+    fn integrate<I: Integrator>(&self, x: &mut [f64; 6], schedule: Schedule, input: &DynamicInput) {
+        let mut hold: Option<DynamicInput> = None;
+        for h in schedule {
+            match self
+                .speed_range
+                .and_then(|b| crossing_time(x[SPEED], input.accel, h, b))
+            {
+                None => Self::advance::<I>(x, input, h),
+                Some((t, limit)) => {
+                    // The speed reaches a limit after `t`: integrate to there, then ride it
+                    // with no acceleration (and so no load transfer).
+                    if t > 0.0 {
+                        Self::advance::<I>(x, input, t);
+                    }
+                    x[SPEED] = limit;
+                    let rest = h - t;
+                    if rest > 0.0 {
+                        let hold = hold.get_or_insert_with(|| {
+                            DynamicInput::new(&self.params, 0.0, input.steer)
+                        });
+                        Self::advance::<I>(x, hold, rest);
+                    }
+                }
+            }
+            x[SPEED] = clamp_opt(self.speed_range, x[SPEED]);
+        }
+    }
+}
+
+impl PhysicsModel for SingleTrackDynamics {
+    type Action = VehicleAction;
+
+    const NAME: &'static str = "single_track_dynamics";
+
+    fn interval(&self) -> u32 {
+        self.params.interval
+    }
+
+    fn step(
+        &self,
+        state: &State,
+        action: VehicleAction,
+        interval: Option<u32>,
+    ) -> Result<Step<VehicleAction>> {
+        use kinetics2d_state::Action as _;
+        state.validate()?;
+        action.validate()?;
+        let interval = resolve_interval(interval, self.params.interval)?;
+        let frame = advance_frame(state.frame, interval)?;
+        let schedule = Schedule::with_delta_t(interval, self.delta_t)?;
+        let action = self.clip_action(action);
+        let input = self.input(action);
+
+        let v = state.speed;
+        let beta = state.slip_angle.unwrap_or(input.beta_k);
+        let yaw_rate = state
+            .yaw_rate
+            .unwrap_or_else(|| input.kinematic_yaw_rate(v));
+        let mut x = [state.x(), state.y(), state.heading, v, yaw_rate, beta];
+        match self.params.backend {
+            Backend::Euler => self.integrate::<Euler>(&mut x, schedule, &input),
+            _ => self.integrate::<Rk4>(&mut x, schedule, &input),
+        }
+
+        let v = x[SPEED];
+        let (sin_m, cos_m) = (x[HEADING] + x[SLIP]).sin_cos();
+        let (sin_h, cos_h) = x[HEADING].sin_cos();
+        let out = State {
+            frame,
+            position: DVec2::new(x[X], x[Y]),
+            heading: wrap_to_two_pi(x[HEADING]),
+            velocity: DVec2::new(v * cos_m, v * sin_m),
+            speed: v,
+            accel: action.accel,
+            acceleration: DVec2::new(action.accel * cos_h, action.accel * sin_h),
+            yaw_rate: Some(x[YAW_RATE]),
+            slip_angle: Some(x[SLIP]),
+            omega_front: None,
+            omega_rear: None,
+        };
+        Ok(Step { state: out, action })
+    }
+
+    /// A simple sound check (a later verify crate replaces it): the speed lies in the speed
+    /// range; the speed change is within what the acceleration range allows over the interval
+    /// (when the previous speed is in range); the distance travelled is at most
+    /// `max(|v0|, |v1|) · dt`. Each bound is widened by [`VERIFY_TOLERANCE`]. The heading is not
+    /// checked: the dynamic yaw rate is not bounded by the steering range alone (over- and
+    /// understeer, carried yaw rates). No state the model produces is rejected: the speed is
+    /// monotone over a step and every integrator stage moves at that speed.
+    fn verify_state(
+        &self,
+        state: &State,
+        last_state: &State,
+        interval: Option<u32>,
+    ) -> Result<bool> {
+        state.validate()?;
+        last_state.validate()?;
+        let interval = match interval {
+            Some(i) => resolve_interval(Some(i), self.params.interval)?,
+            None => frame_interval(last_state, state)?,
+        };
+        let dt = f64::from(interval) / 1000.0;
+        let within =
+            |value: f64, bound: f64| value <= bound + VERIFY_TOLERANCE * (1.0 + bound.abs());
+        let (v0, v1) = (last_state.speed, state.speed);
+        let mut check_accel = true;
+        if let Some(speed) = self.speed_range {
+            if !within(-v1, -speed.min()) || !within(v1, speed.max()) {
+                return Ok(false);
+            }
+            check_accel = speed.contains(v0);
+        }
+        if let Some(accel) = self.accel_range {
+            if check_accel
+                && (!within(v1 - v0, accel.max() * dt) || !within(v0 - v1, -accel.min() * dt))
+            {
+                return Ok(false);
+            }
+        }
+        let travel = (state.position - last_state.position).length();
+        Ok(within(travel, v0.abs().max(v1.abs()) * dt))
+    }
+}

@@ -1,0 +1,255 @@
+//! The right-hand sides of the dynamic single-track model over `[x, y, φ, v, φ̇, β]`: the
+//! `CommonRoad` ST equations ([`dynamic_rhs`]), the kinematic model they blend into at low
+//! speed, and the blended model kinetics2d integrates ([`rhs`]).
+
+use kinetics2d_state::G;
+
+use crate::SingleTrackDynamicsParams;
+
+/// Index of x (m) in the state array.
+pub const X: usize = 0;
+/// Index of y (m) in the state array.
+pub const Y: usize = 1;
+/// Index of the heading φ (rad).
+pub const HEADING: usize = 2;
+/// Index of the signed speed v of the centre of gravity (m/s).
+pub const SPEED: usize = 3;
+/// Index of the yaw rate φ̇ (rad/s).
+pub const YAW_RATE: usize = 4;
+/// Index of the slip angle β (rad).
+pub const SLIP: usize = 5;
+
+/// Centre of the blend from the kinematic to the dynamic model, m/s (`CommonRoad` STD's `v_s`).
+pub const BLEND_SPEED: f64 = 0.2;
+/// Width of the blend, m/s (`CommonRoad` STD's `v_b`).
+pub const BLEND_WIDTH: f64 = 0.05;
+/// Above this speed (m/s) the blend weight is exactly 1 in `f64` (`tanh(20)` rounds to 1) and
+/// the model is `CommonRoad` ST bit for bit.
+pub const DYNAMIC_SPEED: f64 = BLEND_SPEED + 20.0 * BLEND_WIDTH;
+/// The smallest speed (m/s) the dynamic part is evaluated at inside the blend: below it the
+/// dynamic part (weight < 0.02) uses this speed, which keeps its `1/v` terms bounded.
+pub const DYNAMIC_SPEED_FLOOR: f64 = 0.1;
+/// Time constant (s) with which the kinematic part pulls the carried yaw rate and slip angle
+/// onto their kinematic values (the wheel relaxation time of `CommonRoad` STD).
+pub const RELAXATION_TIME: f64 = 0.02;
+
+/// The weight of the dynamic model at signed speed `v` (m/s):
+/// `w = ½ (tanh((v − 0.2)/0.05) + 1) · clamp(v / 0.05, 0, 1)`.
+///
+/// `CommonRoad` STD's tanh blend, multiplied by a ramp that makes it exactly 0 at standstill
+/// and when reversing (where the dynamic model is unstable in continuous time), so a stopped
+/// vehicle is exactly the kinematic model. Continuous; exactly 1 above [`DYNAMIC_SPEED`].
+///
+/// ```
+/// use kinetics2d_single_track_dynamics::blend_weight;
+/// assert_eq!(blend_weight(0.0), 0.0);
+/// assert_eq!(blend_weight(-3.0), 0.0);
+/// assert_eq!(blend_weight(0.2), 0.5);
+/// assert_eq!(blend_weight(1.2), 1.0);
+/// ```
+#[must_use]
+#[inline]
+pub fn blend_weight(v: f64) -> f64 {
+    if v >= DYNAMIC_SPEED {
+        1.0
+    } else if v <= 0.0 {
+        0.0
+    } else {
+        0.5 * (((v - BLEND_SPEED) / BLEND_WIDTH).tanh() + 1.0) * (v / BLEND_WIDTH).min(1.0)
+    }
+}
+
+/// The quantities of the right-hand side that are constant over a step (the action is held):
+/// the ST coefficients with the load transfer of the step's acceleration, and the kinematic
+/// slip angle and yaw rate per unit speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DynamicInput {
+    /// Longitudinal acceleration `v̇`, m/s² (also drives the load transfer).
+    pub accel: f64,
+    /// Steering angle δ, rad.
+    pub steer: f64,
+    /// μ, dimensionless.
+    pub mu: f64,
+    /// `μ · m / I_z`, 1/m².
+    pub mu_m_iz: f64,
+    /// `lf · cf · F_f`, with `F_f = (g lr − a h) / L` the front load per unit mass (m/s²).
+    pub lf_cf_ff: f64,
+    /// `lr · cr · F_r`, with `F_r = (g lf + a h) / L`.
+    pub lr_cr_fr: f64,
+    /// `lf² · cf · F_f`.
+    pub lf2_cf_ff: f64,
+    /// `lr² · cr · F_r`.
+    pub lr2_cr_fr: f64,
+    /// `cf · F_f`.
+    pub cf_ff: f64,
+    /// `cr · F_r`.
+    pub cr_fr: f64,
+    /// Kinematic slip angle `β_k = atan(lr / L · tan δ)`, rad.
+    pub beta_k: f64,
+    /// Kinematic yaw rate per unit speed, `cos β_k · tan δ / L`, 1/m.
+    pub yaw_per_speed_k: f64,
+}
+
+impl DynamicInput {
+    /// The step constants for `params`, acceleration `accel` (m/s²) and steering `steer` (rad).
+    #[must_use]
+    #[inline]
+    pub fn new(params: &SingleTrackDynamicsParams, accel: f64, steer: f64) -> Self {
+        let (lf, lr, h) = (params.lf, params.lr, params.mass_height);
+        let wheel_base = lf + lr;
+        let ff = (G * lr - accel * h) / wheel_base;
+        let fr = (G * lf + accel * h) / wheel_base;
+        let tan_steer = steer.tan();
+        let beta_k = (lr / wheel_base * tan_steer).atan();
+        Self {
+            accel,
+            steer,
+            mu: params.mu,
+            mu_m_iz: params.mu * params.mass / params.i_z,
+            lf_cf_ff: lf * params.cf * ff,
+            lr_cr_fr: lr * params.cr * fr,
+            lf2_cf_ff: lf * lf * params.cf * ff,
+            lr2_cr_fr: lr * lr * params.cr * fr,
+            cf_ff: params.cf * ff,
+            cr_fr: params.cr * fr,
+            beta_k,
+            yaw_per_speed_k: tan_steer * beta_k.cos() / wheel_base,
+        }
+    }
+
+    /// The kinematic yaw rate at speed `v`, rad/s.
+    #[must_use]
+    #[inline]
+    pub fn kinematic_yaw_rate(&self, v: f64) -> f64 {
+        v * self.yaw_per_speed_k
+    }
+
+    /// ST's yaw acceleration and slip-angle rate at speed `v` (no guard on `v`).
+    #[inline]
+    fn dynamic_rates(&self, v: f64, yaw_rate: f64, beta: f64) -> (f64, f64) {
+        let delta = self.steer;
+        let yaw_acc = self.mu_m_iz
+            * (self.lf_cf_ff * delta + (self.lr_cr_fr - self.lf_cf_ff) * beta
+                - (self.lf2_cf_ff + self.lr2_cr_fr) * yaw_rate / v);
+        let slip_rate = self.mu / v
+            * (self.cf_ff * delta - (self.cr_fr + self.cf_ff) * beta
+                + (self.lr_cr_fr - self.lf_cf_ff) * yaw_rate / v)
+            - yaw_rate;
+        (yaw_acc, slip_rate)
+    }
+
+    /// The kinematic part's yaw acceleration and slip-angle rate: the derivative of the
+    /// kinematic yaw rate under the held action, plus a relaxation of the carried values onto
+    /// the kinematic ones with [`RELAXATION_TIME`].
+    #[inline]
+    fn kinematic_rates(&self, v: f64, yaw_rate: f64, beta: f64) -> (f64, f64) {
+        (
+            self.accel * self.yaw_per_speed_k
+                + (self.kinematic_yaw_rate(v) - yaw_rate) / RELAXATION_TIME,
+            (self.beta_k - beta) / RELAXATION_TIME,
+        )
+    }
+
+    /// An upper bound of the spectral radius (1/s) of the Jacobian of [`rhs`] at speed `v`.
+    ///
+    /// The Jacobian is block triangular: x, y and φ do not feed back and `v̇ = a` is constant,
+    /// so its eigenvalues are 0 and those of the 2×2 block over `(φ̇, β)`,
+    /// `w · A(v_d) − (1 − w)/τ · I`, computed here exactly.
+    #[must_use]
+    #[inline]
+    pub fn spectral_radius(&self, v: f64) -> f64 {
+        let w = blend_weight(v);
+        let relax = (1.0 - w) / RELAXATION_TIME;
+        if w == 0.0 {
+            return relax;
+        }
+        let vd = v.max(DYNAMIC_SPEED_FLOOR);
+        let cross = self.lr_cr_fr - self.lf_cf_ff;
+        let a11 = -self.mu_m_iz * (self.lf2_cf_ff + self.lr2_cr_fr) / vd;
+        let a12 = self.mu_m_iz * cross;
+        let a21 = self.mu * cross / (vd * vd) - 1.0;
+        let a22 = -self.mu * (self.cr_fr + self.cf_ff) / vd;
+        let (m11, m12, m21, m22) = (w * a11 - relax, w * a12, w * a21, w * a22 - relax);
+        let half_trace = 0.5 * (m11 + m22);
+        let det = m11 * m22 - m12 * m21;
+        let disc = half_trace * half_trace - det;
+        if disc >= 0.0 {
+            half_trace.abs() + disc.sqrt()
+        } else {
+            det.abs().sqrt()
+        }
+    }
+}
+
+/// `CommonRoad` ST (vehiclemodels 3.0.2, its `|v| ≥ 0.1` branch) with the steering angle held:
+/// `d/dt [x, y, φ, v, φ̇, β] = [v cos(φ+β), v sin(φ+β), φ̇, a, φ̈, β̇]` with
+///
+/// `φ̈ = μ m / I_z · (lf cf F_f δ + (lr cr F_r − lf cf F_f) β − (lf² cf F_f + lr² cr F_r) φ̇ / v)`,
+/// `β̇ = μ / v · (cf F_f δ − (cr F_r + cf F_f) β + (lr cr F_r − lf cf F_f) φ̇ / v) − φ̇`,
+///
+/// `F_f = (g lr − a h)/L`, `F_r = (g lf + a h)/L`. The signed speed is used as is: singular at
+/// `v = 0` and unstable for `v < 0`, as in `CommonRoad`; [`rhs`] is what the model integrates.
+#[must_use]
+#[inline]
+pub fn dynamic_rhs(state: &[f64; 6], input: &DynamicInput) -> [f64; 6] {
+    let v = state[SPEED];
+    let (sin, cos) = (state[HEADING] + state[SLIP]).sin_cos();
+    let (yaw_acc, slip_rate) = input.dynamic_rates(v, state[YAW_RATE], state[SLIP]);
+    [
+        v * cos,
+        v * sin,
+        state[YAW_RATE],
+        input.accel,
+        yaw_acc,
+        slip_rate,
+    ]
+}
+
+/// The kinematic single-track model (`CommonRoad`'s `KS_cog`) in the dynamic state, with the
+/// carried yaw rate and slip angle relaxing onto their kinematic values:
+/// `[v cos(φ+β), v sin(φ+β), v cos β_k tan δ / L, a, φ̈_k, β̇_k]`.
+#[must_use]
+#[inline]
+pub fn kinematic_rhs(state: &[f64; 6], input: &DynamicInput) -> [f64; 6] {
+    let v = state[SPEED];
+    let (sin, cos) = (state[HEADING] + state[SLIP]).sin_cos();
+    let (yaw_acc, slip_rate) = input.kinematic_rates(v, state[YAW_RATE], state[SLIP]);
+    [
+        v * cos,
+        v * sin,
+        input.kinematic_yaw_rate(v),
+        input.accel,
+        yaw_acc,
+        slip_rate,
+    ]
+}
+
+/// The model kinetics2d integrates: `w · dynamic + (1 − w) · kinematic` with
+/// `w = `[`blend_weight`]`(v)`, the dynamic part evaluated at `max(v, 0.1)`. Positions always
+/// move along the carried `φ + β`. Above [`DYNAMIC_SPEED`] this is [`dynamic_rhs`] bit for bit;
+/// at standstill and when reversing it is [`kinematic_rhs`] bit for bit.
+#[must_use]
+#[inline]
+pub fn rhs(state: &[f64; 6], input: &DynamicInput) -> [f64; 6] {
+    let v = state[SPEED];
+    let w = blend_weight(v);
+    if w == 1.0 {
+        return dynamic_rhs(state, input);
+    }
+    if w == 0.0 {
+        return kinematic_rhs(state, input);
+    }
+    let (yaw_rate, beta) = (state[YAW_RATE], state[SLIP]);
+    let (sin, cos) = (state[HEADING] + beta).sin_cos();
+    let (dyn_acc, dyn_slip) = input.dynamic_rates(v.max(DYNAMIC_SPEED_FLOOR), yaw_rate, beta);
+    let (kin_acc, kin_slip) = input.kinematic_rates(v, yaw_rate, beta);
+    let k = 1.0 - w;
+    [
+        v * cos,
+        v * sin,
+        w * yaw_rate + k * input.kinematic_yaw_rate(v),
+        input.accel,
+        w * dyn_acc + k * kin_acc,
+        w * dyn_slip + k * kin_slip,
+    ]
+}
