@@ -1,0 +1,91 @@
+//! The differences from tactics2d, one test each (listed in `docs/deviations.md`). The low-speed
+//! and stability deviations are in `tests/low_speed.rs` and `tests/stability.rs`.
+
+use std::f64::consts::TAU;
+
+use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
+use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
+
+fn model() -> SingleTrackDynamics {
+    SingleTrackDynamics::new(SingleTrackDynamicsParams {
+        steer_range: RangeSpec::Pair(-0.5, 0.5),
+        speed_range: RangeSpec::Pair(0.0, 30.0),
+        accel_range: RangeSpec::Pair(-8.0, 3.0),
+        ..SingleTrackDynamicsParams::default()
+    })
+    .unwrap()
+}
+
+/// Missing yaw rate and slip angle start from the kinematic values with `lr/L`
+/// (tactics2d: `β = atan(lr/lf · tan δ)`, `φ̇ = v tan δ / L`).
+#[test]
+fn missing_yaw_rate_and_slip_start_kinematic_with_lr_over_l() {
+    let m = model();
+    let (v, delta) = (8.0, 0.2);
+    let beta = (1.4 / 2.8 * f64::tan(delta)).atan();
+    let yaw = v * beta.cos() * delta.tan() / 2.8;
+    let action = VehicleAction::new(0.0, delta);
+    let bare = m.step(&State::new(0, 0.0, 0.0, 0.0, v), action, None).unwrap().state;
+    let explicit = State::new(0, 0.0, 0.0, 0.0, v).with_yaw_rate(yaw).with_slip_angle(beta);
+    assert_eq!(bare, m.step(&explicit, action, None).unwrap().state);
+    let tactics2d = State::new(0, 0.0, 0.0, 0.0, v)
+        .with_yaw_rate(v * delta.tan() / 2.8)
+        .with_slip_angle((1.4 / 1.4 * delta.tan()).atan());
+    assert_ne!(bare, m.step(&tactics2d, action, None).unwrap().state);
+}
+
+/// Yaw rate and slip angle are carried from step to step (tactics2d master resets them every
+/// step): two 100 ms steps are exactly one 200 ms step.
+#[test]
+fn yaw_rate_and_slip_are_carried() {
+    let m = model();
+    let action = VehicleAction::new(1.0, 0.3);
+    let start = State::new(0, 0.0, 0.0, 0.0, 6.0);
+    let one = m.step(&start, action, Some(100)).unwrap().state;
+    let two = m.step(&one, action, Some(100)).unwrap().state;
+    let whole = m.step(&start, action, Some(200)).unwrap().state;
+    assert_eq!(two, whole);
+    assert!(one.yaw_rate.is_some() && one.slip_angle.is_some());
+}
+
+/// The remainder sub-step is integrated (tactics2d master drops it: an interval of 4 ms with the
+/// default 5 ms sub-step did not move at all).
+#[test]
+fn remainder_substep_is_integrated() {
+    let m = model();
+    let out = m.step(&State::new(0, 0.0, 0.0, 0.0, 6.0), VehicleAction::new(0.0, 0.0), Some(4)).unwrap().state;
+    assert!((out.position.x - 0.024).abs() < 1e-12);
+    let out = m.step(&State::new(0, 0.0, 0.0, 0.0, 6.0), VehicleAction::new(0.0, 0.0), Some(33)).unwrap().state;
+    assert!((out.position.x - 0.198).abs() < 1e-12);
+}
+
+/// The output carries velocity along φ + β, the yaw rate and the slip angle, the applied
+/// acceleration with its sign, and a heading in [0, 2π) (tactics2d: no vx, vy, yaw rate or
+/// slip in its output, `accel` as an absolute value).
+#[test]
+fn output_state_is_complete() {
+    let m = model();
+    let out = m.step(&State::new(0, 0.0, 0.0, 0.0, 10.0), VehicleAction::new(-2.0, -0.3), None).unwrap().state;
+    let beta = out.slip_angle.unwrap();
+    let direction = out.velocity.y.atan2(out.velocity.x).rem_euclid(TAU);
+    assert!((direction - (out.heading + beta).rem_euclid(TAU)).abs() < 1e-12);
+    assert!((out.velocity.length() - out.speed).abs() < 1e-12);
+    assert!(out.yaw_rate.unwrap() < 0.0);
+    assert_eq!(out.accel, -2.0);
+    assert!((0.0..TAU).contains(&out.heading));
+}
+
+/// Braking to the bottom of the speed range stops exactly there and stays (no backward creep).
+#[test]
+fn braking_stops_without_creep() {
+    let m = model();
+    let mut state = State::new(0, 0.0, 0.0, 0.0, 2.0);
+    for _ in 0..10 {
+        let next = m.step(&state, VehicleAction::new(-6.0, 0.2), None).unwrap().state;
+        assert!((next.position - state.position).dot(state.velocity) >= 0.0);
+        state = next;
+    }
+    assert_eq!(state.speed, 0.0);
+    let next = m.step(&state, VehicleAction::new(-6.0, 0.2), None).unwrap().state;
+    assert_eq!((next.position, next.heading), (state.position, state.heading));
+}
