@@ -25,5 +25,38 @@ fn point_mass(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, point_mass);
+/// One 100 ms single-track step (20 sub-steps of 5 ms), kinematic and dynamic, per backend.
+fn single_track(c: &mut Criterion) {
+    let mut group = c.benchmark_group("single_track_step");
+    let state = State::new(0, 0.0, 0.0, 0.3, 8.0);
+    let action = VehicleAction::new(0.5, 0.1);
+    for backend in [Backend::Rk4, Backend::Euler] {
+        let kinematics = SingleTrackKinematics::new(SingleTrackKinematicsParams {
+            steer_range: (-0.5, 0.5).into(),
+            speed_range: (0.0, 30.0).into(),
+            accel_range: (-8.0, 3.0).into(),
+            backend,
+            ..SingleTrackKinematicsParams::default()
+        })
+        .expect("valid parameters");
+        group.bench_function(format!("kinematics_{}", backend.name()), |b| {
+            b.iter(|| kinematics.step(black_box(&state), black_box(action), None));
+        });
+        let dynamics = SingleTrackDynamics::new(SingleTrackDynamicsParams {
+            steer_range: (-0.5, 0.5).into(),
+            speed_range: (0.0, 30.0).into(),
+            accel_range: (-8.0, 3.0).into(),
+            backend,
+            ..SingleTrackDynamicsParams::default()
+        })
+        .expect("valid parameters");
+        let carried = state.with_yaw_rate(0.28).with_slip_angle(0.05);
+        group.bench_function(format!("dynamics_{}", backend.name()), |b| {
+            b.iter(|| dynamics.step(black_box(&carried), black_box(action), None));
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, point_mass, single_track);
 criterion_main!(benches);

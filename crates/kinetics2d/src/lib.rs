@@ -10,6 +10,8 @@
 pub use glam;
 pub use kinetics2d_integrate as integrate;
 pub use kinetics2d_point_mass as point_mass;
+pub use kinetics2d_single_track_dynamics as single_track_dynamics;
+pub use kinetics2d_single_track_kinematics as single_track_kinematics;
 pub use kinetics2d_state as state;
 
 /// The types most programs need: states, trajectories, ranges, the model trait, the backends
@@ -17,6 +19,10 @@ pub use kinetics2d_state as state;
 pub mod prelude {
     pub use kinetics2d_integrate::Backend;
     pub use kinetics2d_point_mass::{PointMass, PointMassParams};
+    pub use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
+    pub use kinetics2d_single_track_kinematics::{
+        SingleTrackKinematics, SingleTrackKinematicsParams,
+    };
     pub use kinetics2d_state::{
         Bounds, DVec2, Error, PhysicsModel, RangeSpec, State, Step, Trajectory, VehicleAction,
     };

@@ -162,7 +162,9 @@ impl SingleTrackDynamics {
             .max(input.spectral_radius(v_end))
             .max(input.spectral_radius(0.5 * (v + v_end)));
         let ratio = rho * h / MAX_RHO_H;
-        if ratio <= 1.0 {
+        // A non-finite estimate comes from input magnitudes that overflow anyway (the step then
+        // returns `Error::Overflow`): do not spend MAX_PIECES on it.
+        if ratio <= 1.0 || !ratio.is_finite() {
             1
         } else if ratio >= f64::from(MAX_PIECES) {
             MAX_PIECES
@@ -268,7 +270,10 @@ impl PhysicsModel for SingleTrackDynamics {
             omega_front: None,
             omega_rear: None,
         };
-        Ok(Step { state: out, action })
+        Ok(Step {
+            state: out.validate_output()?,
+            action,
+        })
     }
 
     /// A simple sound check (a later verify crate replaces it): the speed lies in the speed

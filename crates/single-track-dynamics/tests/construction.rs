@@ -65,3 +65,25 @@ fn commonroad_presets_match_params_vehicles(#[case] id: u8) {
     assert!(SingleTrackDynamics::new_strict(p).is_ok());
     assert!(SingleTrackDynamicsParams::commonroad_vehicle(0).is_none());
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+
+    /// Any finite input gives a finite output or a typed error (`Error::Overflow` when the
+    /// magnitudes are too large for f64), never NaN and never a panic.
+    #[test]
+    fn never_panics_never_nan(
+        x in -1e300f64..1e300,
+        heading in -1e300f64..1e300,
+        speed in -1e300f64..1e300,
+        accel in -1e300f64..1e300,
+        steer in -1e3f64..1e3,
+        interval in 1u32..1000,
+    ) {
+        let m = SingleTrackDynamics::new(Default::default()).unwrap();
+        match m.step(&State::new(0, x, -x, heading, speed), VehicleAction::new(accel, steer), Some(interval)) {
+            Ok(step) => proptest::prop_assert!(step.state.validate().is_ok()),
+            Err(e) => proptest::prop_assert!(matches!(e, Error::Overflow { .. }), "{e}"),
+        }
+    }
+}

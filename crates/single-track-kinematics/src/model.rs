@@ -200,7 +200,10 @@ impl PhysicsModel for SingleTrackKinematics {
             omega_front: None,
             omega_rear: None,
         };
-        Ok(Step { state: out, action })
+        Ok(Step {
+            state: out.validate_output()?,
+            action,
+        })
     }
 
     /// A simple sound check (a later verify crate replaces it): the speed lies in the speed
