@@ -6,8 +6,8 @@ use kinetics2d_integrate::{
 };
 use kinetics2d_state::{
     Bounds, DVec2, Error, PhysicsModel, RangeKind, RangeSpec, Result, State, Step, VehicleAction,
-    advance_frame, check_non_negative, check_positive, clamp_opt, frame_interval,
-    resolve_interval, wrap_to_two_pi,
+    advance_frame, check_non_negative, check_positive, clamp_opt, frame_interval, resolve_interval,
+    wrap_to_two_pi,
 };
 
 use crate::SingleTrackDynamicsParams;

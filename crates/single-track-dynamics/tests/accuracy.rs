@@ -23,11 +23,16 @@ fn action(k: usize) -> VehicleAction {
 #[case::seed_v30(SingleTrackDynamicsParams::default(), 30.0)]
 #[case::bmw_320i_v2(SingleTrackDynamicsParams::bmw_320i(), 2.0)]
 #[case::bmw_320i_v15(SingleTrackDynamicsParams::bmw_320i(), 15.0)]
-fn rk4_at_5ms_is_within_1e_4_m_after_10_s(#[case] params: SingleTrackDynamicsParams, #[case] v0: f64) {
+fn rk4_at_5ms_is_within_1e_4_m_after_10_s(
+    #[case] params: SingleTrackDynamicsParams,
+    #[case] v0: f64,
+) {
     let model = SingleTrackDynamics::new(params).unwrap();
     let first = model.input(action(0));
     let (beta0, yaw0) = (first.beta_k, first.kinematic_yaw_rate(v0));
-    let mut state = State::new(0, 0.0, 0.0, 0.0, v0).with_yaw_rate(yaw0).with_slip_angle(beta0);
+    let mut state = State::new(0, 0.0, 0.0, 0.0, v0)
+        .with_yaw_rate(yaw0)
+        .with_slip_angle(beta0);
     let mut fine = [0.0, 0.0, 0.0, v0, yaw0, beta0];
     let h = 0.05e-3;
     for k in 0..100 {
@@ -40,6 +45,9 @@ fn rk4_at_5ms_is_within_1e_4_m_after_10_s(#[case] params: SingleTrackDynamicsPar
         assert!(state.speed >= 2.0);
     }
     let err = ((state.x() - fine[0]).powi(2) + (state.y() - fine[1]).powi(2)).sqrt();
-    eprintln!("dynamics v0 = {v0}: position error after 10 s {err:.3e} m (yaw rate {:.3e} rad/s off)", (state.yaw_rate.unwrap() - fine[4]).abs());
+    eprintln!(
+        "dynamics v0 = {v0}: position error after 10 s {err:.3e} m (yaw rate {:.3e} rad/s off)",
+        (state.yaw_rate.unwrap() - fine[4]).abs()
+    );
     assert!(err <= 1e-4, "{err:e}");
 }

@@ -53,7 +53,13 @@ fn dynamic_branch_matches_commonroad(#[case] vehicle: u8) {
         let want = expected(&case.f);
         for i in 0..6 {
             let e = (ours[i] - want[i]).abs() / want[i].abs().max(1.0);
-            assert!(e <= 1e-12, "vehicle {vehicle}, x {:?}: component {i}: {} vs {} ({e:e})", case.x, ours[i], want[i]);
+            assert!(
+                e <= 1e-12,
+                "vehicle {vehicle}, x {:?}: component {i}: {} vs {} ({e:e})",
+                case.x,
+                ours[i],
+                want[i]
+            );
             worst = worst.max(e);
         }
         // The blended model is the dynamic one, bit for bit, above DYNAMIC_SPEED.

@@ -24,13 +24,38 @@ fn bad_parameters_are_typed_errors(#[case] params: SingleTrackDynamicsParams, #[
 
 #[test]
 fn strict_constructor_and_inputs() {
-    let params = SingleTrackDynamicsParams { speed_range: RangeSpec::Scalar(-1.0), ..Default::default() };
-    assert_eq!(SingleTrackDynamics::new(params).unwrap().speed_range(), None);
-    assert!(matches!(SingleTrackDynamics::new_strict(params), Err(Error::InvalidRange { field: "speed_range", .. })));
+    let params = SingleTrackDynamicsParams {
+        speed_range: RangeSpec::Scalar(-1.0),
+        ..Default::default()
+    };
+    assert_eq!(
+        SingleTrackDynamics::new(params).unwrap().speed_range(),
+        None
+    );
+    assert!(matches!(
+        SingleTrackDynamics::new_strict(params),
+        Err(Error::InvalidRange {
+            field: "speed_range",
+            ..
+        })
+    ));
     let m = SingleTrackDynamics::new(SingleTrackDynamicsParams::default()).unwrap();
     let bad = State::new(0, 0.0, 0.0, 0.0, 1.0).with_slip_angle(f64::NAN);
-    assert!(matches!(m.step(&bad, VehicleAction::default(), None), Err(Error::NonFinite { field: "slip_angle", .. })));
-    assert!(matches!(m.step(&State::new(0, 0.0, 0.0, 0.0, 1.0), VehicleAction::new(0.0, f64::NAN), None), Err(Error::NonFinite { field: "steer", .. })));
+    assert!(matches!(
+        m.step(&bad, VehicleAction::default(), None),
+        Err(Error::NonFinite {
+            field: "slip_angle",
+            ..
+        })
+    ));
+    assert!(matches!(
+        m.step(
+            &State::new(0, 0.0, 0.0, 0.0, 1.0),
+            VehicleAction::new(0.0, f64::NAN),
+            None
+        ),
+        Err(Error::NonFinite { field: "steer", .. })
+    ));
     assert_eq!(m.delta_t(), 5);
     assert_eq!(m.interval(), 100);
 }
@@ -40,7 +65,10 @@ fn seed_defaults() {
     let p = SingleTrackDynamicsParams::seed_defaults(1.2, 1.5, 1200.0, 0.5);
     assert_eq!((p.lf, p.lr, p.mass, p.mass_height), (1.2, 1.5, 1200.0, 0.5));
     assert_eq!((p.mu, p.i_z, p.cf, p.cr), (0.7, 1500.0, 20.89, 20.89));
-    assert_eq!((p.interval, p.delta_t, p.backend), (100, None, Backend::Rk4));
+    assert_eq!(
+        (p.interval, p.delta_t, p.backend),
+        (100, None, Backend::Rk4)
+    );
     assert_eq!(p.steer_range, RangeSpec::Unbounded);
 }
 
@@ -49,17 +77,39 @@ fn seed_defaults() {
 #[case::bmw_320i(2)]
 #[case::vw_vanagon(3)]
 fn commonroad_presets_match_params_vehicles(#[case] id: u8) {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/commonroad_params_vehicles.json");
-    let all: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
-    let (v, d) = (&all[id.to_string()]["params"], &all[id.to_string()]["derived"]);
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/commonroad_params_vehicles.json"
+    );
+    let all: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let (v, d) = (
+        &all[id.to_string()]["params"],
+        &all[id.to_string()]["derived"],
+    );
     let f = |x: &serde_json::Value| x.as_f64().unwrap();
     let p = SingleTrackDynamicsParams::commonroad_vehicle(id).unwrap();
-    assert_eq!((p.lf, p.lr, p.mass, p.i_z), (f(&v["a"]), f(&v["b"]), f(&v["m"]), f(&v["I_z"])));
+    assert_eq!(
+        (p.lf, p.lr, p.mass, p.i_z),
+        (f(&v["a"]), f(&v["b"]), f(&v["m"]), f(&v["I_z"]))
+    );
     assert_eq!(p.mass_height, f(&v["h_s"]));
     assert_eq!(p.mu, f(&d["mu_ST=p_dy1"]));
-    assert_eq!((p.cf, p.cr), (f(&d["C_S_ST=-p_ky1/p_dy1"]), f(&d["C_S_ST=-p_ky1/p_dy1"])));
-    assert_eq!(p.steer_range, RangeSpec::Pair(f(&v["steering"]["min"]), f(&v["steering"]["max"])));
-    assert_eq!(p.speed_range, RangeSpec::Pair(f(&v["longitudinal"]["v_min"]), f(&v["longitudinal"]["v_max"])));
+    assert_eq!(
+        (p.cf, p.cr),
+        (f(&d["C_S_ST=-p_ky1/p_dy1"]), f(&d["C_S_ST=-p_ky1/p_dy1"]))
+    );
+    assert_eq!(
+        p.steer_range,
+        RangeSpec::Pair(f(&v["steering"]["min"]), f(&v["steering"]["max"]))
+    );
+    assert_eq!(
+        p.speed_range,
+        RangeSpec::Pair(
+            f(&v["longitudinal"]["v_min"]),
+            f(&v["longitudinal"]["v_max"])
+        )
+    );
     let a_max = f(&v["longitudinal"]["a_max"]);
     assert_eq!(p.accel_range, RangeSpec::Pair(-a_max, a_max));
     assert!(SingleTrackDynamics::new_strict(p).is_ok());
@@ -80,7 +130,7 @@ proptest::proptest! {
         steer in -1e3f64..1e3,
         interval in 1u32..1000,
     ) {
-        let m = SingleTrackDynamics::new(Default::default()).unwrap();
+        let m = SingleTrackDynamics::new(SingleTrackDynamicsParams::default()).unwrap();
         match m.step(&State::new(0, x, -x, heading, speed), VehicleAction::new(accel, steer), Some(interval)) {
             Ok(step) => proptest::prop_assert!(step.state.validate().is_ok()),
             Err(e) => proptest::prop_assert!(matches!(e, Error::Overflow { .. }), "{e}"),

@@ -25,8 +25,13 @@ fn missing_yaw_rate_and_slip_start_kinematic_with_lr_over_l() {
     let beta = (1.4 / 2.8 * f64::tan(delta)).atan();
     let yaw = v * beta.cos() * delta.tan() / 2.8;
     let action = VehicleAction::new(0.0, delta);
-    let bare = m.step(&State::new(0, 0.0, 0.0, 0.0, v), action, None).unwrap().state;
-    let explicit = State::new(0, 0.0, 0.0, 0.0, v).with_yaw_rate(yaw).with_slip_angle(beta);
+    let bare = m
+        .step(&State::new(0, 0.0, 0.0, 0.0, v), action, None)
+        .unwrap()
+        .state;
+    let explicit = State::new(0, 0.0, 0.0, 0.0, v)
+        .with_yaw_rate(yaw)
+        .with_slip_angle(beta);
     assert_eq!(bare, m.step(&explicit, action, None).unwrap().state);
     let tactics2d = State::new(0, 0.0, 0.0, 0.0, v)
         .with_yaw_rate(v * delta.tan() / 2.8)
@@ -53,9 +58,23 @@ fn yaw_rate_and_slip_are_carried() {
 #[test]
 fn remainder_substep_is_integrated() {
     let m = model();
-    let out = m.step(&State::new(0, 0.0, 0.0, 0.0, 6.0), VehicleAction::new(0.0, 0.0), Some(4)).unwrap().state;
+    let out = m
+        .step(
+            &State::new(0, 0.0, 0.0, 0.0, 6.0),
+            VehicleAction::new(0.0, 0.0),
+            Some(4),
+        )
+        .unwrap()
+        .state;
     assert!((out.position.x - 0.024).abs() < 1e-12);
-    let out = m.step(&State::new(0, 0.0, 0.0, 0.0, 6.0), VehicleAction::new(0.0, 0.0), Some(33)).unwrap().state;
+    let out = m
+        .step(
+            &State::new(0, 0.0, 0.0, 0.0, 6.0),
+            VehicleAction::new(0.0, 0.0),
+            Some(33),
+        )
+        .unwrap()
+        .state;
     assert!((out.position.x - 0.198).abs() < 1e-12);
 }
 
@@ -65,7 +84,14 @@ fn remainder_substep_is_integrated() {
 #[test]
 fn output_state_is_complete() {
     let m = model();
-    let out = m.step(&State::new(0, 0.0, 0.0, 0.0, 10.0), VehicleAction::new(-2.0, -0.3), None).unwrap().state;
+    let out = m
+        .step(
+            &State::new(0, 0.0, 0.0, 0.0, 10.0),
+            VehicleAction::new(-2.0, -0.3),
+            None,
+        )
+        .unwrap()
+        .state;
     let beta = out.slip_angle.unwrap();
     let direction = out.velocity.y.atan2(out.velocity.x).rem_euclid(TAU);
     assert!((direction - (out.heading + beta).rem_euclid(TAU)).abs() < 1e-12);
@@ -81,11 +107,20 @@ fn braking_stops_without_creep() {
     let m = model();
     let mut state = State::new(0, 0.0, 0.0, 0.0, 2.0);
     for _ in 0..10 {
-        let next = m.step(&state, VehicleAction::new(-6.0, 0.2), None).unwrap().state;
+        let next = m
+            .step(&state, VehicleAction::new(-6.0, 0.2), None)
+            .unwrap()
+            .state;
         assert!((next.position - state.position).dot(state.velocity) >= 0.0);
         state = next;
     }
     assert_eq!(state.speed, 0.0);
-    let next = m.step(&state, VehicleAction::new(-6.0, 0.2), None).unwrap().state;
-    assert_eq!((next.position, next.heading), (state.position, state.heading));
+    let next = m
+        .step(&state, VehicleAction::new(-6.0, 0.2), None)
+        .unwrap()
+        .state;
+    assert_eq!(
+        (next.position, next.heading),
+        (state.position, state.heading)
+    );
 }

@@ -18,7 +18,7 @@ use kinetics2d_single_track_dynamics::{
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
 use rstest::rstest;
 
-/// The seed defaults with the reference scenarios' ranges (tactics2d 0.1.9 used I_z 1538.85).
+/// The seed defaults with the reference scenarios' ranges (tactics2d 0.1.9 used `I_z` 1538.85).
 fn params() -> SingleTrackDynamicsParams {
     SingleTrackDynamicsParams {
         i_z: 1538.85,
@@ -41,14 +41,14 @@ fn ref_state(s: &State) -> RefState {
     }
 }
 
-/// The largest jump of the blend weight and of the right-hand side between neighbouring speeds
-/// `dv` apart over [-0.5, 2] m/s.
-fn max_jump(dv: f64) -> (f64, f64) {
+/// The largest jump of the blend weight and of the right-hand side between `n` neighbouring
+/// speeds over [-0.5, 2] m/s.
+fn max_jump(n: u32) -> (f64, f64) {
+    let dv = 2.5 / f64::from(n);
     let input = DynamicInput::new(&params(), -2.0, 0.3);
     let (mut jw, mut jf) = (0.0f64, 0.0f64);
-    let n = (2.5 / dv) as usize;
     for i in 0..n {
-        let v = -0.5 + dv * i as f64;
+        let v = -0.5 + dv * f64::from(i);
         let x = [0.0, 0.0, 0.3, v, 0.05, 0.08];
         let y = [0.0, 0.0, 0.3, v + dv, 0.05, 0.08];
         jw = jw.max((blend_weight(v + dv) - blend_weight(v)).abs());
@@ -63,8 +63,8 @@ fn max_jump(dv: f64) -> (f64, f64) {
 #[test]
 fn blend_is_continuous_no_hard_switch() {
     // A jump would not shrink with the spacing; a continuous function's differences do.
-    let (w4, f4) = max_jump(1e-4);
-    let (w6, f6) = max_jump(1e-6);
+    let (w4, f4) = max_jump(25_000);
+    let (w6, f6) = max_jump(2_500_000);
     eprintln!("max jumps: weight {w4:e} -> {w6:e}, rhs {f4:e} -> {f6:e}");
     assert!(w6 <= w4 / 50.0 && f6 <= f4 / 50.0);
     assert!(w4 < 5e-3, "weight jumps by {w4}");
@@ -85,15 +85,40 @@ fn emulation_reproduces_tactics2d_reference() {
     // One step from each reference state of the flagged scenarios, loose where tactics2d's own
     // blow-up amplifies rounding (the low-speed steps of these scenarios grow by 1e10 a step).
     let mut compared = 0;
-    for name in ["low_speed_threshold", "brake_to_stop", "reverse", "const_steer_turn"] {
+    for name in [
+        "low_speed_threshold",
+        "brake_to_stop",
+        "reverse",
+        "const_steer_turn",
+    ] {
         let s = load_scenario(name);
-        let p = common::params(&s.constructor_kwargs, &s.model_attributes, kinetics2d_integrate::Backend::Rk4);
+        let p = common::params(
+            &s.constructor_kwargs,
+            &s.model_attributes,
+            kinetics2d_integrate::Backend::Rk4,
+        );
         let mut last = s.initial_state.clone();
         for step in s.steps.iter().take(6) {
-            let out = tactics2d_step(&p, s.constructor_kwargs.speed_range, &last, step.applied_accel, step.applied_delta, step.interval, 5);
+            let out = tactics2d_step(
+                &p,
+                s.constructor_kwargs.speed_range,
+                &last,
+                step.applied_accel,
+                step.applied_delta,
+                step.interval,
+                5,
+            );
             let scale = 1.0 + step.state.yaw_rate.unwrap().abs();
-            assert!((out.yaw_rate.unwrap() - step.state.yaw_rate.unwrap()).abs() <= 1e-6 * scale, "{name}: {out:?} vs {:?}", step.state);
-            assert!(heading_err(out.heading, step.state.heading) <= 1e-6, "{name}: {out:?} vs {:?}", step.state);
+            assert!(
+                (out.yaw_rate.unwrap() - step.state.yaw_rate.unwrap()).abs() <= 1e-6 * scale,
+                "{name}: {out:?} vs {:?}",
+                step.state
+            );
+            assert!(
+                heading_err(out.heading, step.state.heading) <= 1e-6,
+                "{name}: {out:?} vs {:?}",
+                step.state
+            );
             last = step.state.clone();
             compared += 1;
         }
@@ -130,7 +155,10 @@ fn walking_pace_follows_the_kinematic_model(#[case] v: f64) {
     assert!(err <= (0.01 * kin).max(1e-3), "error {err}");
     assert!(ours.yaw_rate.unwrap().abs() <= 1.1 * v * max_yaw_per_speed(p.lf, p.lr, 0.2));
     // tactics2d 0.1.9 blows up here.
-    assert!(tactics2d_err > 0.1 || !theirs.heading.is_finite() || theirs_max_yaw > 1e3, "tactics2d error {tactics2d_err}");
+    assert!(
+        tactics2d_err > 0.1 || !theirs.heading.is_finite() || theirs_max_yaw > 1e3,
+        "tactics2d error {tactics2d_err}"
+    );
 }
 
 /// Braking from 10 m/s at −6 m/s² with steer 0.3 to a stop: the heading grows smoothly (each
@@ -150,7 +178,11 @@ fn braking_to_a_stop_has_no_heading_jump() {
     for _ in 0..25 {
         let next = model.step(&ours, action, None).unwrap().state;
         let dh = heading_err(next.heading, ours.heading);
-        assert!(dh <= 1.25 * ours.speed * 0.1 * gain + 1e-9, "jump {dh} from {}", ours.speed);
+        assert!(
+            dh <= 1.25 * ours.speed * 0.1 * gain + 1e-9,
+            "jump {dh} from {}",
+            ours.speed
+        );
         turned += dh;
         max_jump = max_jump.max(dh);
         ours = next;
@@ -159,18 +191,31 @@ fn braking_to_a_stop_has_no_heading_jump() {
         theirs = t_next;
     }
     let kin = 10.0 * 10.0 / 12.0 * gain;
-    let fine = SingleTrackDynamics::new(SingleTrackDynamicsParams { delta_t: Some(1), ..p }).unwrap();
+    let fine = SingleTrackDynamics::new(SingleTrackDynamicsParams {
+        delta_t: Some(1),
+        ..p
+    })
+    .unwrap();
     let mut reference = State::new(0, 0.0, 0.0, 0.0, 10.0);
     for _ in 0..25 {
         reference = fine.step(&reference, action, None).unwrap().state;
     }
     let err = heading_err(ours.heading, reference.heading);
-    eprintln!("brake to stop: kinetics2d turned {turned:.5} rad (1 ms: {:.5}, error {err:.1e}; kinematic {kin:.5}), max step {max_jump:.4}; tactics2d max step {their_max_jump:.3}", reference.heading);
+    eprintln!(
+        "brake to stop: kinetics2d turned {turned:.5} rad (1 ms: {:.5}, error {err:.1e}; kinematic {kin:.5}), max step {max_jump:.4}; tactics2d max step {their_max_jump:.3}",
+        reference.heading
+    );
     assert_eq!(ours.speed, 0.0);
     assert!(err <= 1e-3);
     let still = model.step(&ours, action, None).unwrap().state;
-    assert_eq!((still.position, still.heading, still.speed), (ours.position, ours.heading, 0.0));
-    assert!(their_max_jump > 0.5, "tactics2d's heading jumped by only {their_max_jump}");
+    assert_eq!(
+        (still.position, still.heading, still.speed),
+        (ours.position, ours.heading, 0.0)
+    );
+    assert!(
+        their_max_jump > 0.5,
+        "tactics2d's heading jumped by only {their_max_jump}"
+    );
 }
 
 /// Reversing (speed range (−5, 30), from rest at −1.5 m/s² with steer 0.2, the reference
@@ -185,15 +230,29 @@ fn reversing_does_not_diverge() {
     let mut kin = 0.0;
     let gain = max_yaw_per_speed(p.lf, p.lr, 0.2);
     for step in &s.steps {
-        ours = model.step(&ours, VehicleAction::new(step.action[0], step.action[1]), None).unwrap().state;
+        ours = model
+            .step(
+                &ours,
+                VehicleAction::new(step.action[0], step.action[1]),
+                None,
+            )
+            .unwrap()
+            .state;
         assert!(ours.validate().is_ok());
         assert!(ours.yaw_rate.unwrap().abs() <= 5.0 * gain + 1e-9);
         kin += 0.5 * (v_prev + ours.speed) * 0.1 * gain;
         v_prev = ours.speed;
     }
     let err = heading_err(ours.heading, kin);
-    let theirs = s.steps.iter().map(|st| st.state.yaw_rate.unwrap().abs()).fold(0.0, f64::max);
-    eprintln!("reverse: kinetics2d heading {:.5} vs kinematic {kin:.5} (error {err:.1e}); tactics2d max |yaw rate| {theirs:e}", ours.heading);
+    let theirs = s
+        .steps
+        .iter()
+        .map(|st| st.state.yaw_rate.unwrap().abs())
+        .fold(0.0, f64::max);
+    eprintln!(
+        "reverse: kinetics2d heading {:.5} vs kinematic {kin:.5} (error {err:.1e}); tactics2d max |yaw rate| {theirs:e}",
+        ours.heading
+    );
     assert!(ours.speed == -5.0 && err <= (0.01 * kin.abs()).max(1e-3));
     assert!(theirs > 1e100);
 }
@@ -212,12 +271,23 @@ fn flagged_scenarios_stay_bounded(#[case] name: &str) {
     let s = load_scenario(name);
     let model = common::model(&s);
     let p = *model.params();
-    let v_top = s.steps.iter().map(|st| st.state.speed.abs()).fold(s.initial_state.speed.abs(), f64::max);
+    let v_top = s
+        .steps
+        .iter()
+        .map(|st| st.state.speed.abs())
+        .fold(s.initial_state.speed.abs(), f64::max);
     let bound = 2.0 * v_top * max_yaw_per_speed(p.lf, p.lr, 0.5);
     let mut state = s.initial_state.to_state();
     let (mut max_yaw, mut max_jump) = (0.0f64, 0.0f64);
     for step in &s.steps {
-        let next = model.step(&state, VehicleAction::new(step.action[0], step.action[1]), Some(step.interval)).unwrap().state;
+        let next = model
+            .step(
+                &state,
+                VehicleAction::new(step.action[0], step.action[1]),
+                Some(step.interval),
+            )
+            .unwrap()
+            .state;
         assert!(next.validate().is_ok());
         max_yaw = max_yaw.max(next.yaw_rate.unwrap().abs());
         max_jump = max_jump.max(heading_err(next.heading, state.heading));

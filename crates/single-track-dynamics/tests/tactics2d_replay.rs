@@ -11,7 +11,7 @@
 
 mod common;
 
-use common::{flags, heading_err, load_scenario, model, rel_err, RefState};
+use common::{RefState, flags, heading_err, load_scenario, model, rel_err};
 use kinetics2d_single_track_dynamics::SingleTrackDynamics;
 use kinetics2d_state::{PhysicsModel, State, VehicleAction};
 use rstest::rstest;
@@ -26,7 +26,10 @@ fn err(ours: &State, reference: &RefState) -> f64 {
         .max(heading_err(ours.heading, reference.heading))
         .max(rel_err(ours.speed, reference.speed))
         .max(rel_err(ours.yaw_rate.unwrap(), reference.yaw_rate.unwrap()))
-        .max(rel_err(ours.slip_angle.unwrap(), reference.slip_angle.unwrap()))
+        .max(rel_err(
+            ours.slip_angle.unwrap(),
+            reference.slip_angle.unwrap(),
+        ))
 }
 
 #[rstest]
@@ -53,14 +56,22 @@ fn one_step_matches_tactics2d_0_1_9(#[case] name: &str) {
     let mut worst: f64 = 0.0;
     for pair in scenario.steps.windows(2) {
         let (last, step) = (&pair[0].state, &pair[1]);
-        let inside = speed_range.is_none_or(|[lo, hi]| lo < step.state.speed && step.state.speed < hi);
+        let inside =
+            speed_range.is_none_or(|[lo, hi]| lo < step.state.speed && step.state.speed < hi);
         if last.speed < HIGH_SPEED || step.state.speed < HIGH_SPEED || !inside {
             continue;
         }
         let out = m
-            .step(&last.to_state(), VehicleAction::new(step.action[0], step.action[1]), Some(step.interval))
+            .step(
+                &last.to_state(),
+                VehicleAction::new(step.action[0], step.action[1]),
+                Some(step.interval),
+            )
             .unwrap();
-        assert_eq!(out.action, VehicleAction::new(step.applied_accel, step.applied_delta));
+        assert_eq!(
+            out.action,
+            VehicleAction::new(step.applied_accel, step.applied_delta)
+        );
         let e = err(&out.state, &step.state);
         assert!(e <= TOL, "{name} frame {}: error {e:e}", step.state.frame);
         worst = worst.max(e);
@@ -90,20 +101,38 @@ fn single_substep_grid_from_tactics2d_initial_values() {
     }
     let grid: Grid = common::read("tactics2d-0.1.9/single_substep_grid.json");
     let k = &grid.constructor_kwargs;
-    let m = SingleTrackDynamics::new(common::params(k, &grid.model_attributes, kinetics2d_integrate::Backend::Rk4)).unwrap();
+    let m = SingleTrackDynamics::new(common::params(
+        k,
+        &grid.model_attributes,
+        kinetics2d_integrate::Backend::Rk4,
+    ))
+    .unwrap();
     let mut compared = 0;
     let mut worst: f64 = 0.0;
-    for case in grid.cases.iter().filter(|c| c.initial_state.speed >= HIGH_SPEED && c.state.speed >= HIGH_SPEED) {
+    for case in grid
+        .cases
+        .iter()
+        .filter(|c| c.initial_state.speed >= HIGH_SPEED && c.state.speed >= HIGH_SPEED)
+    {
         let (v, delta) = (case.initial_state.speed, case.action[1]);
         let start = case
             .initial_state
             .to_state()
             .with_yaw_rate(v / (k.lf + k.lr) * delta.tan())
             .with_slip_angle((k.lr / k.lf * delta.tan()).atan());
-        let out = m.step(&start, VehicleAction::new(case.action[0], delta), Some(case.interval)).unwrap();
+        let out = m
+            .step(
+                &start,
+                VehicleAction::new(case.action[0], delta),
+                Some(case.interval),
+            )
+            .unwrap();
         worst = worst.max(err(&out.state, &case.state));
         compared += 1;
     }
     eprintln!("grid: {compared} cases, max error {worst:e}");
-    assert!(compared >= 20 && worst <= TOL, "{compared} cases, error {worst:e}");
+    assert!(
+        compared >= 20 && worst <= TOL,
+        "{compared} cases, error {worst:e}"
+    );
 }

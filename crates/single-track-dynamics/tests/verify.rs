@@ -38,7 +38,10 @@ proptest! {
 fn infeasible_states_are_rejected() {
     let m = model();
     let last = State::new(0, 0.0, 0.0, 0.0, 10.0);
-    let good = m.step(&last, VehicleAction::new(1.0, 0.2), None).unwrap().state;
+    let good = m
+        .step(&last, VehicleAction::new(1.0, 0.2), None)
+        .unwrap()
+        .state;
     assert!(m.verify_state(&good, &last, None).unwrap());
     let mut too_fast = good;
     too_fast.speed = 46.0;

@@ -129,7 +129,12 @@ impl SingleTrackKinematics {
         }
     }
 
-    fn integrate<I: Integrator>(&self, x: &mut [f64; 4], schedule: Schedule, input: KinematicInput) {
+    fn integrate<I: Integrator>(
+        &self,
+        x: &mut [f64; 4],
+        schedule: Schedule,
+        input: KinematicInput,
+    ) {
         let hold = input.with_accel(0.0);
         for h in schedule {
             match self
@@ -225,7 +230,8 @@ impl PhysicsModel for SingleTrackKinematics {
             None => frame_interval(last_state, state)?,
         };
         let dt = f64::from(interval) / 1000.0;
-        let within = |value: f64, bound: f64| value <= bound + VERIFY_TOLERANCE * (1.0 + bound.abs());
+        let within =
+            |value: f64, bound: f64| value <= bound + VERIFY_TOLERANCE * (1.0 + bound.abs());
         let (v0, v1) = (last_state.speed, state.speed);
         if let Some(speed) = self.speed_range {
             if !within(-v1, -speed.min()) || !within(v1, speed.max()) {
@@ -255,8 +261,9 @@ impl PhysicsModel for SingleTrackKinematics {
                     .yaw_per_speed
                     .abs();
                 let bound = v_max * dt * gain;
-                let turn = wrap_to_two_pi(state.heading - last_state.heading + core::f64::consts::PI)
-                    - core::f64::consts::PI;
+                let turn =
+                    wrap_to_two_pi(state.heading - last_state.heading + core::f64::consts::PI)
+                        - core::f64::consts::PI;
                 if bound < core::f64::consts::PI && !within(turn.abs(), bound) {
                     return Ok(false);
                 }

@@ -13,19 +13,40 @@ use rstest::rstest;
 #[case::nan_range(SingleTrackKinematicsParams { speed_range: RangeSpec::Pair(0.0, f64::INFINITY), ..Default::default() }, "speed_range")]
 #[case::zero_interval(SingleTrackKinematicsParams { interval: 0, ..Default::default() }, "interval")]
 #[case::newton(SingleTrackKinematicsParams { backend: Backend::Newton, ..Default::default() }, "newton")]
-fn bad_parameters_are_typed_errors(#[case] params: SingleTrackKinematicsParams, #[case] names: &str) {
+fn bad_parameters_are_typed_errors(
+    #[case] params: SingleTrackKinematicsParams,
+    #[case] names: &str,
+) {
     let err = SingleTrackKinematics::new(params).unwrap_err();
     assert!(err.to_string().contains(names), "{err}");
 }
 
 #[test]
 fn strict_constructor_refuses_what_lenient_drops() {
-    let params = SingleTrackKinematicsParams { steer_range: RangeSpec::Pair(0.5, -0.5), ..Default::default() };
-    assert_eq!(SingleTrackKinematics::new(params).unwrap().steer_range(), None);
-    assert!(matches!(SingleTrackKinematics::new_strict(params), Err(Error::InvalidRange { field: "steer_range", .. })));
-    let scalar = SingleTrackKinematicsParams { accel_range: RangeSpec::Scalar(3.0), ..Default::default() };
+    let params = SingleTrackKinematicsParams {
+        steer_range: RangeSpec::Pair(0.5, -0.5),
+        ..Default::default()
+    };
+    assert_eq!(
+        SingleTrackKinematics::new(params).unwrap().steer_range(),
+        None
+    );
+    assert!(matches!(
+        SingleTrackKinematics::new_strict(params),
+        Err(Error::InvalidRange {
+            field: "steer_range",
+            ..
+        })
+    ));
+    let scalar = SingleTrackKinematicsParams {
+        accel_range: RangeSpec::Scalar(3.0),
+        ..Default::default()
+    };
     let m = SingleTrackKinematics::new_strict(scalar).unwrap();
-    assert_eq!(m.accel_range().map(|b| (b.min(), b.max())), Some((-3.0, 3.0)));
+    assert_eq!(
+        m.accel_range().map(|b| (b.min(), b.max())),
+        Some((-3.0, 3.0))
+    );
 }
 
 #[test]
@@ -34,11 +55,23 @@ fn bad_inputs_are_typed_errors() {
     let ok = State::new(0, 0.0, 0.0, 0.0, 1.0);
     let mut nan = ok;
     nan.speed = f64::NAN;
-    assert!(matches!(m.step(&nan, VehicleAction::default(), None), Err(Error::NonFinite { field: "speed", .. })));
-    assert!(matches!(m.step(&ok, VehicleAction::new(f64::INFINITY, 0.0), None), Err(Error::NonFinite { field: "accel", .. })));
-    assert!(matches!(m.step(&ok, VehicleAction::default(), Some(0)), Err(Error::InvalidMilliseconds { .. })));
+    assert!(matches!(
+        m.step(&nan, VehicleAction::default(), None),
+        Err(Error::NonFinite { field: "speed", .. })
+    ));
+    assert!(matches!(
+        m.step(&ok, VehicleAction::new(f64::INFINITY, 0.0), None),
+        Err(Error::NonFinite { field: "accel", .. })
+    ));
+    assert!(matches!(
+        m.step(&ok, VehicleAction::default(), Some(0)),
+        Err(Error::InvalidMilliseconds { .. })
+    ));
     let late = State::new(i64::MAX, 0.0, 0.0, 0.0, 1.0);
-    assert!(matches!(m.step(&late, VehicleAction::default(), None), Err(Error::FrameOverflow { .. })));
+    assert!(matches!(
+        m.step(&late, VehicleAction::default(), None),
+        Err(Error::FrameOverflow { .. })
+    ));
 }
 
 #[rstest]
@@ -46,8 +79,17 @@ fn bad_inputs_are_typed_errors() {
 #[case::clipped_to_interval(Some(200), 100, 100)]
 #[case::at_least_1(Some(0), 100, 1)]
 #[case::none_not_clipped(None, 4, 5)]
-fn delta_t_is_normalised(#[case] delta_t: Option<i64>, #[case] interval: u32, #[case] expected: u32) {
-    let m = SingleTrackKinematics::new(SingleTrackKinematicsParams { delta_t, interval, ..Default::default() }).unwrap();
+fn delta_t_is_normalised(
+    #[case] delta_t: Option<i64>,
+    #[case] interval: u32,
+    #[case] expected: u32,
+) {
+    let m = SingleTrackKinematics::new(SingleTrackKinematicsParams {
+        delta_t,
+        interval,
+        ..Default::default()
+    })
+    .unwrap();
     assert_eq!(m.delta_t(), expected);
     assert_eq!(m.interval(), interval);
 }
@@ -55,8 +97,18 @@ fn delta_t_is_normalised(#[case] delta_t: Option<i64>, #[case] interval: u32, #[
 #[test]
 fn seed_defaults() {
     let p = SingleTrackKinematicsParams::seed_defaults(1.2, 1.6);
-    assert_eq!((p.lf, p.lr, p.interval, p.delta_t, p.backend), (1.2, 1.6, 100, None, Backend::Rk4));
-    assert_eq!((p.steer_range, p.speed_range, p.accel_range), (RangeSpec::Unbounded, RangeSpec::Unbounded, RangeSpec::Unbounded));
+    assert_eq!(
+        (p.lf, p.lr, p.interval, p.delta_t, p.backend),
+        (1.2, 1.6, 100, None, Backend::Rk4)
+    );
+    assert_eq!(
+        (p.steer_range, p.speed_range, p.accel_range),
+        (
+            RangeSpec::Unbounded,
+            RangeSpec::Unbounded,
+            RangeSpec::Unbounded
+        )
+    );
     assert!((p.wheel_base() - 2.8).abs() < 1e-15);
 }
 
@@ -65,15 +117,28 @@ fn seed_defaults() {
 #[case::bmw_320i(2)]
 #[case::vw_vanagon(3)]
 fn commonroad_presets_match_params_vehicles(#[case] id: u8) {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/commonroad_params_vehicles.json");
-    let all: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/commonroad_params_vehicles.json"
+    );
+    let all: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
     let v = &all[id.to_string()]["params"];
     let p = SingleTrackKinematicsParams::commonroad_vehicle(id).unwrap();
     let f = |x: &serde_json::Value| x.as_f64().unwrap();
     assert_eq!(p.lf, f(&v["a"]));
     assert_eq!(p.lr, f(&v["b"]));
-    assert_eq!(p.steer_range, RangeSpec::Pair(f(&v["steering"]["min"]), f(&v["steering"]["max"])));
-    assert_eq!(p.speed_range, RangeSpec::Pair(f(&v["longitudinal"]["v_min"]), f(&v["longitudinal"]["v_max"])));
+    assert_eq!(
+        p.steer_range,
+        RangeSpec::Pair(f(&v["steering"]["min"]), f(&v["steering"]["max"]))
+    );
+    assert_eq!(
+        p.speed_range,
+        RangeSpec::Pair(
+            f(&v["longitudinal"]["v_min"]),
+            f(&v["longitudinal"]["v_max"])
+        )
+    );
     let a_max = f(&v["longitudinal"]["a_max"]);
     assert_eq!(p.accel_range, RangeSpec::Pair(-a_max, a_max));
     assert!(SingleTrackKinematics::new_strict(p).is_ok());
@@ -94,7 +159,7 @@ proptest::proptest! {
         steer in -1e3f64..1e3,
         interval in 1u32..1000,
     ) {
-        let m = SingleTrackKinematics::new(Default::default()).unwrap();
+        let m = SingleTrackKinematics::new(SingleTrackKinematicsParams::default()).unwrap();
         match m.step(&State::new(0, x, -x, heading, speed), VehicleAction::new(accel, steer), Some(interval)) {
             Ok(step) => proptest::prop_assert!(step.state.validate().is_ok()),
             Err(e) => proptest::prop_assert!(matches!(e, Error::Overflow { .. }), "{e}"),

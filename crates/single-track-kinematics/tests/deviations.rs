@@ -34,14 +34,22 @@ fn braking_stops_exactly_at_zero_without_creep() {
     let mut trajectory = vec![state];
     for step in &scenario.steps {
         state = model
-            .step(&state, VehicleAction::new(step.action[0], step.action[1]), None)
+            .step(
+                &state,
+                VehicleAction::new(step.action[0], step.action[1]),
+                None,
+            )
             .unwrap()
             .state;
         trajectory.push(state);
     }
     let gain = KinematicInput::new(1.4, 1.4, 0.0, 0.05).yaw_per_speed;
     let exact = 10.0 * 10.0 / 12.0 * gain;
-    assert!((state.heading - exact).abs() <= 1e-12, "{} vs {exact}", state.heading);
+    assert!(
+        (state.heading - exact).abs() <= 1e-12,
+        "{} vs {exact}",
+        state.heading
+    );
     // Monotone forward progress, and nothing moves after the stop.
     for pair in trajectory.windows(2) {
         let forward = (pair[1].position - pair[0].position).dot(pair[0].velocity);
@@ -53,9 +61,17 @@ fn braking_stops_exactly_at_zero_without_creep() {
         }
     }
     // tactics2d 0.1.9 keeps creeping backwards while "stopped".
-    let stopped: Vec<_> = scenario.steps.iter().filter(|s| s.state.speed == 0.0).collect();
+    let stopped: Vec<_> = scenario
+        .steps
+        .iter()
+        .filter(|s| s.state.speed == 0.0)
+        .collect();
     assert!(stopped.len() > 5);
-    assert!(stopped.windows(2).all(|w| w[1].state.x < w[0].state.x - 1e-3));
+    assert!(
+        stopped
+            .windows(2)
+            .all(|w| w[1].state.x < w[0].state.x - 1e-3)
+    );
     assert!((scenario.steps.last().unwrap().state.heading - exact).abs() > 3e-4);
 }
 
@@ -65,13 +81,22 @@ fn euler_braking_holds_at_zero() {
     let model = ranged(Backend::Euler);
     let mut state = State::new(0, 0.0, 0.0, 0.0, 1.0);
     for _ in 0..5 {
-        let next = model.step(&state, VehicleAction::new(-6.0, 0.2), None).unwrap().state;
+        let next = model
+            .step(&state, VehicleAction::new(-6.0, 0.2), None)
+            .unwrap()
+            .state;
         assert!(next.position.x >= state.position.x && next.heading >= state.heading);
         state = next;
     }
     assert_eq!(state.speed, 0.0);
-    let next = model.step(&state, VehicleAction::new(-6.0, 0.2), None).unwrap().state;
-    assert_eq!((next.position, next.heading), (state.position, state.heading));
+    let next = model
+        .step(&state, VehicleAction::new(-6.0, 0.2), None)
+        .unwrap()
+        .state;
+    assert_eq!(
+        (next.position, next.heading),
+        (state.position, state.heading)
+    );
 }
 
 /// Reaching the top of the speed range inside a sub-step: ride it from there on.
@@ -79,12 +104,19 @@ fn euler_braking_holds_at_zero() {
 fn top_speed_is_reached_inside_the_substep() {
     let model = ranged(Backend::Rk4);
     let state = State::new(0, 0.0, 0.0, 0.0, 29.99);
-    let out = model.step(&state, VehicleAction::new(3.0, 0.0), None).unwrap().state;
+    let out = model
+        .step(&state, VehicleAction::new(3.0, 0.0), None)
+        .unwrap()
+        .state;
     assert_eq!(out.speed, 30.0);
     // 29.99 → 30 in 1/300 s at 3 m/s², then 30 m/s: x = 29.99 t1 + 1.5 t1² + 30 (0.1 − t1).
     let t1 = 0.01 / 3.0;
     let exact = 29.99 * t1 + 1.5 * t1 * t1 + 30.0 * (0.1 - t1);
-    assert!((out.position.x - exact).abs() <= 1e-12, "{} vs {exact}", out.position.x);
+    assert!(
+        (out.position.x - exact).abs() <= 1e-12,
+        "{} vs {exact}",
+        out.position.x
+    );
 }
 
 /// An initial speed above the range is clamped onto it before integrating (tactics2d moves the
@@ -92,7 +124,14 @@ fn top_speed_is_reached_inside_the_substep() {
 #[test]
 fn initial_speed_outside_the_range_is_clamped_first() {
     let model = ranged(Backend::Rk4);
-    let out = model.step(&State::new(0, 0.0, 0.0, 0.0, 35.0), VehicleAction::new(0.0, 0.0), None).unwrap().state;
+    let out = model
+        .step(
+            &State::new(0, 0.0, 0.0, 0.0, 35.0),
+            VehicleAction::new(0.0, 0.0),
+            None,
+        )
+        .unwrap()
+        .state;
     assert_eq!(out.speed, 30.0);
     assert!((out.position.x - 3.0).abs() <= 1e-12);
 }
@@ -104,7 +143,14 @@ fn initial_speed_outside_the_range_is_clamped_first() {
 #[case::right(-0.4)]
 fn velocity_points_along_heading_plus_beta(#[case] steer: f64) {
     let model = ranged(Backend::Rk4);
-    let out = model.step(&State::new(0, 0.0, 0.0, 1.0, 10.0), VehicleAction::new(0.5, steer), None).unwrap().state;
+    let out = model
+        .step(
+            &State::new(0, 0.0, 0.0, 1.0, 10.0),
+            VehicleAction::new(0.5, steer),
+            None,
+        )
+        .unwrap()
+        .state;
     let beta = slip_angle(1.4, 1.4, steer);
     assert_eq!(out.slip_angle, Some(beta));
     let direction = out.velocity.y.atan2(out.velocity.x).rem_euclid(TAU);
@@ -122,9 +168,19 @@ fn heading_is_in_zero_two_pi() {
     let model = ranged(Backend::Rk4);
     let mut state = State::new(0, 0.0, 0.0, 0.0, 8.0);
     for _ in 0..200 {
-        state = model.step(&state, VehicleAction::new(0.0, -0.5), None).unwrap().state;
+        state = model
+            .step(&state, VehicleAction::new(0.0, -0.5), None)
+            .unwrap()
+            .state;
         assert!((0.0..TAU).contains(&state.heading));
     }
-    let out = model.step(&State::new(0, 0.0, 0.0, -1e-17, 0.0), VehicleAction::default(), None).unwrap().state;
+    let out = model
+        .step(
+            &State::new(0, 0.0, 0.0, -1e-17, 0.0),
+            VehicleAction::default(),
+            None,
+        )
+        .unwrap()
+        .state;
     assert_eq!(out.heading, 0.0);
 }

@@ -15,9 +15,7 @@
 
 mod common;
 
-use common::{
-    clipped, heading_err, is_flagged_unstable, load_scenario, model, rel_err, RefState,
-};
+use common::{RefState, clipped, heading_err, is_flagged_unstable, load_scenario, model, rel_err};
 use kinetics2d_integrate::Backend;
 use kinetics2d_single_track_kinematics::SingleTrackKinematics;
 use kinetics2d_state::{PhysicsModel, State, VehicleAction};
@@ -52,11 +50,21 @@ fn replay(implementation: &str, name: &str, backend: Backend) -> (usize, usize, 
         } else {
             let start = state.unwrap_or_else(|| last.to_state());
             let out = m
-                .step(&start, VehicleAction::new(step.action[0], step.action[1]), Some(step.interval))
+                .step(
+                    &start,
+                    VehicleAction::new(step.action[0], step.action[1]),
+                    Some(step.interval),
+                )
                 .unwrap();
-            assert_eq!(out.action, VehicleAction::new(step.applied_accel, step.applied_delta));
+            assert_eq!(
+                out.action,
+                VehicleAction::new(step.applied_accel, step.applied_delta)
+            );
             let e = err(&out.state, &step.state);
-            assert!(e <= TOL, "{implementation}/{name} step {k} (trajectory): error {e:e}");
+            assert!(
+                e <= TOL,
+                "{implementation}/{name} step {k} (trajectory): error {e:e}"
+            );
             worst = worst.max(e);
             state = Some(out.state);
             along += 1;
@@ -77,13 +85,18 @@ fn replay(implementation: &str, name: &str, backend: Backend) -> (usize, usize, 
                 )
                 .unwrap();
             let e = err(&out.state, &step.state);
-            assert!(e <= TOL, "{implementation}/{name} single step {k}: error {e:e}");
+            assert!(
+                e <= TOL,
+                "{implementation}/{name} single step {k}: error {e:e}"
+            );
             worst = worst.max(e);
             single += 1;
         }
         last = step.state.clone();
     }
-    eprintln!("{implementation}/{name} ({backend}): {along} steps along, {single} single, max error {worst:e}");
+    eprintln!(
+        "{implementation}/{name} ({backend}): {along} steps along, {single} single, max error {worst:e}"
+    );
     (along, single, worst)
 }
 
@@ -108,7 +121,10 @@ fn replay(implementation: &str, name: &str, backend: Backend) -> (usize, usize, 
 #[case::test_suite_vehicle("test_suite_vehicle")]
 fn rk4_matches_tactics2d_0_1_9(#[case] name: &str) {
     let (along, single, _) = replay("tactics2d-0.1.9", name, Backend::Rk4);
-    assert!(along >= 10 && along == single, "{name}: {along} / {single} steps compared");
+    assert!(
+        along >= 10 && along == single,
+        "{name}: {along} / {single} steps compared"
+    );
 }
 
 #[rstest]
@@ -132,7 +148,10 @@ fn rk4_matches_tactics2d_0_1_9(#[case] name: &str) {
 #[case::test_suite_vehicle("test_suite_vehicle")]
 fn euler_matches_tactics2d_master(#[case] name: &str) {
     let (along, single, _) = replay("tactics2d-master", name, Backend::Euler);
-    assert!(along >= 10 && along == single, "{name}: {along} / {single} steps compared");
+    assert!(
+        along >= 10 && along == single,
+        "{name}: {along} / {single} steps compared"
+    );
 }
 
 /// 60 random states, one 5 ms step each (no ranges).
@@ -152,7 +171,9 @@ fn single_substep_grid(#[case] implementation: &str, #[case] backend: Backend) {
         constructor_kwargs: common::Kwargs,
         cases: Vec<Case>,
     }
-    let path = common::data_dir().join(implementation).join("single_substep_grid.json");
+    let path = common::data_dir()
+        .join(implementation)
+        .join("single_substep_grid.json");
     let grid: Grid = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
     let m = model(&grid.constructor_kwargs, backend);
     assert_eq!(grid.cases.len(), 60);

@@ -41,7 +41,10 @@ fn trajectories_of_the_model_verify() {
     let mut t = Trajectory::new();
     t.push(state).unwrap();
     for k in 0..100 {
-        let action = VehicleAction::new(if k < 50 { 3.0 } else { -8.0 }, if k % 20 < 10 { 0.5 } else { -0.5 });
+        let action = VehicleAction::new(
+            if k < 50 { 3.0 } else { -8.0 },
+            if k % 20 < 10 { 0.5 } else { -0.5 },
+        );
         state = m.step(&state, action, None).unwrap().state;
         t.push(state).unwrap();
     }
@@ -52,7 +55,10 @@ fn trajectories_of_the_model_verify() {
 fn infeasible_states_are_rejected() {
     let m = model(Backend::Rk4);
     let last = State::new(0, 0.0, 0.0, 0.0, 10.0);
-    let good = m.step(&last, VehicleAction::new(1.0, 0.2), None).unwrap().state;
+    let good = m
+        .step(&last, VehicleAction::new(1.0, 0.2), None)
+        .unwrap()
+        .state;
     assert!(m.verify_state(&good, &last, None).unwrap());
     let mut too_fast = good;
     too_fast.speed = 31.0;

@@ -69,7 +69,6 @@ pub struct RefStep {
 /// A reference scenario file.
 #[derive(Debug, Deserialize)]
 pub struct Scenario {
-    pub scenario: String,
     pub constructor_kwargs: Kwargs,
     pub model_attributes: Attributes,
     pub initial_state: RefState,
@@ -107,7 +106,11 @@ fn range(r: Option<[f64; 2]>) -> RangeSpec {
     r.map_or(RangeSpec::Unbounded, |[a, b]| RangeSpec::Pair(a, b))
 }
 
-pub fn params(kwargs: &Kwargs, attributes: &Attributes, backend: Backend) -> SingleTrackDynamicsParams {
+pub fn params(
+    kwargs: &Kwargs,
+    attributes: &Attributes,
+    backend: Backend,
+) -> SingleTrackDynamicsParams {
     SingleTrackDynamicsParams {
         lf: kwargs.lf,
         lr: kwargs.lr,
@@ -176,7 +179,13 @@ pub fn tactics2d_step(
     let fr = (g * lf + accel * h) / l;
     let f = |s: &[f64; 6]| -> [f64; 6] {
         let (v, yaw, beta) = (s[3], s[4], s[5]);
-        let vs = if v.abs() > 1e-6 { v } else if v >= 0.0 { 1e-6 } else { -1e-6 };
+        let vs = if v.abs() > 1e-6 {
+            v
+        } else if v >= 0.0 {
+            1e-6
+        } else {
+            -1e-6
+        };
         let (yaw_acc, slip_rate) = if v.abs() >= 0.1 {
             (
                 p.mu * p.mass / p.i_z
@@ -192,10 +201,18 @@ pub fn tactics2d_step(
             let t = delta.tan();
             let slip_rate = lr / (1.0 + t * lr / l).powi(2) / l / c2 * delta;
             let yaw_acc = 1.0 / l
-                * (accel * beta.cos() * t - v * beta.sin() * t * slip_rate + v * beta.cos() / c2 * delta);
+                * (accel * beta.cos() * t - v * beta.sin() * t * slip_rate
+                    + v * beta.cos() / c2 * delta);
             (yaw_acc, slip_rate)
         };
-        [v * (s[2] + beta).cos(), v * (s[2] + beta).sin(), yaw, accel, yaw_acc, slip_rate]
+        [
+            v * (s[2] + beta).cos(),
+            v * (s[2] + beta).sin(),
+            yaw,
+            accel,
+            yaw_acc,
+            slip_rate,
+        ]
     };
     let yaw0 = state.yaw_rate.unwrap_or(state.speed / l * delta.tan());
     let beta0 = state.slip_angle.unwrap_or((lr / lf * delta.tan()).atan());

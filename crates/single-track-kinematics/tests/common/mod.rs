@@ -51,7 +51,6 @@ pub struct RefStep {
 /// A reference scenario file.
 #[derive(Debug, Deserialize)]
 pub struct Scenario {
-    pub scenario: String,
     pub constructor_kwargs: Kwargs,
     pub initial_state: RefState,
     pub steps: Vec<RefStep>,
