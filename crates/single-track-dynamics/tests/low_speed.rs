@@ -302,3 +302,34 @@ fn flagged_scenarios_stay_bounded(#[case] name: &str) {
     assert!(flags.max_abs_yaw_rate > 1e6 && flags.max_heading_jump_per_step > 1.0);
     assert!(flags.max_abs_yaw_rate > 1e5 * max_yaw);
 }
+
+/// Sub-steps are split only where the system is stiff: one plain RK4 step per 5 ms sub-step
+/// above 1.6 m/s (any admissible acceleration), a few pieces at walking pace.
+#[test]
+fn substeps_split_only_where_stiff() {
+    let mut most = (0, 0.0);
+    for accel in [-8.0, -4.0, 0.0, 3.0] {
+        let input = DynamicInput::new(&params(), accel, 0.3);
+        for i in 0..=4000 {
+            let v = 0.001 * f64::from(i);
+            let k = SingleTrackDynamics::pieces(&input, v, 0.005);
+            if k > most.0 {
+                most = (k, v);
+            }
+            if v >= 1.6 {
+                assert_eq!(k, 1, "v = {v}, a = {accel}");
+            }
+        }
+        let split_below = (0..=4000)
+            .rev()
+            .map(|i| 0.001 * f64::from(i))
+            .find(|&v| SingleTrackDynamics::pieces(&input, v, 0.005) > 1);
+        eprintln!("a = {accel}: split below {split_below:?} m/s");
+    }
+    eprintln!("at most {} pieces (at {} m/s)", most.0, most.1);
+    assert!(most.0 > 1 && most.0 <= 8);
+    assert_eq!(
+        SingleTrackDynamics::pieces(&DynamicInput::new(&params(), 0.0, 0.3), 0.0, 0.005),
+        1
+    );
+}
