@@ -34,7 +34,9 @@ pub struct SingleTrackDynamicsParams {
     /// Friction coefficient μ, ≥ 0 (it scales the cornering stiffness; the linear tire does not
     /// saturate). Default: 0.7 (`CommonRoad` uses 1.0489).
     pub mu: f64,
-    /// Yaw moment of inertia, kg·m², > 0. The seed calls it `I_z`. Default: 1500.
+    /// Yaw moment of inertia, kg·m², > 0. The seed calls it `I_z` (and so does serde).
+    /// Default: 1500.
+    #[cfg_attr(feature = "serde", serde(rename = "I_z"))]
     pub i_z: f64,
     /// Front cornering stiffness per unit load, 1/rad, ≥ 0. Default: 20.89.
     pub cf: f64,
