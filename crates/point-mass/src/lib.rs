@@ -42,7 +42,7 @@ use kinetics2d_state::{
 
 mod verify;
 
-pub use verify::{Check, VerifyTolerance, Violation};
+pub use kinetics2d_verify::{Check, Tolerance, Transition, Violation};
 
 /// Tolerance of the euler backend's "was the speed clipped" test, m/s (as tactics2d).
 const CLIP_EPS: f64 = 1e-12;
@@ -87,7 +87,7 @@ pub struct PointMass {
     interval: u32,
     delta_t: u32,
     backend: Backend,
-    tolerance: VerifyTolerance,
+    tolerance: Tolerance,
 }
 
 impl PointMass {
@@ -137,13 +137,13 @@ impl PointMass {
             interval: params.interval,
             delta_t: normalize_delta_t(params.delta_t, params.interval),
             backend: params.backend,
-            tolerance: VerifyTolerance::default(),
+            tolerance: Tolerance::default(),
         })
     }
 
     /// The same model with other verification tolerances.
     #[must_use]
-    pub fn with_tolerance(mut self, tolerance: VerifyTolerance) -> Self {
+    pub fn with_tolerance(mut self, tolerance: Tolerance) -> Self {
         self.tolerance = tolerance;
         self
     }
@@ -355,8 +355,11 @@ impl PhysicsModel for PointMass {
         last_state: &State,
         interval: Option<u32>,
     ) -> Result<bool> {
-        Ok(self
-            .check_transition(state, last_state, interval)?
-            .is_empty())
+        let interval = kinetics2d_verify::transition_interval(state, last_state, interval)?;
+        kinetics2d_verify::Verifier::is_feasible(self, state, last_state, interval)
+    }
+
+    fn verify_states(&self, trajectory: &kinetics2d_state::Trajectory) -> Result<bool> {
+        kinetics2d_verify::verify_all(self, trajectory)
     }
 }

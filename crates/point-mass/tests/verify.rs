@@ -36,8 +36,8 @@ proptest! {
         let s = State::new(0, x, y, heading, 0.0)
             .with_velocity(DVec2::new(speed * dir.cos(), speed * dir.sin()));
         let next = m.step(&s, DVec2::new(ax, ay), Some(interval)).unwrap().state;
-        let violations = m.check_transition(&next, &s, None).unwrap();
-        prop_assert!(violations.is_empty(), "{violations:?}");
+        let t = m.check_transition(&next, &s, None).unwrap();
+        prop_assert!(t.valid, "{t:?}");
     }
 }
 
@@ -46,7 +46,7 @@ fn rejects_speed_outside_range() {
     let m = model(Backend::Newton);
     let last = State::new(0, 0.0, 0.0, 0.0, 4.9);
     let fast = State::new(100, 0.5, 0.0, 0.0, 5.1);
-    let v = m.check_transition(&fast, &last, None).unwrap();
+    let v = m.check_transition(&fast, &last, None).unwrap().violations;
     assert!(v.iter().any(|v| v.check == Check::Speed), "{v:?}");
     assert!(!m.verify_state(&fast, &last, None).unwrap());
 }
@@ -57,14 +57,14 @@ fn rejects_acceleration_beyond_the_maximum() {
     let last = State::new(0, 0.0, 0.0, 0.0, 1.0);
     // Implied acceleration 2 · (0.13 − 0.1) / 0.01 = 6 m/s² > 2.
     let jump = State::new(100, 0.13, 0.0, 0.0, 1.3);
-    let v = m.check_transition(&jump, &last, None).unwrap();
+    let v = m.check_transition(&jump, &last, None).unwrap().violations;
     assert!(
         v.iter().any(|v| v.check == Check::Accel && v.value > 5.9),
         "{v:?}"
     );
     // A velocity that changes direction abruptly.
     let turn = State::new(100, 0.1, 0.0, 0.0, 0.0).with_velocity(DVec2::new(0.0, 1.0));
-    let v = m.check_transition(&turn, &last, None).unwrap();
+    let v = m.check_transition(&turn, &last, None).unwrap().violations;
     assert!(v.iter().any(|v| v.check == Check::VelocityChange), "{v:?}");
 }
 
@@ -108,7 +108,7 @@ fn verify_states_walks_consecutive_pairs_with_gaps() {
     let tactics2d_loop = m
         .check_transition(stable.last().unwrap(), &stable.states()[0], Some(100))
         .unwrap();
-    assert!(!tactics2d_loop.is_empty());
+    assert!(!tactics2d_loop.valid);
     // One impossible jump anywhere makes the trajectory invalid.
     let mut bad = states;
     bad[3].position.x += 1.0;

@@ -1,0 +1,28 @@
+//! Feasibility checks, action inference and reports for recorded or simulated trajectories.
+//!
+//! This crate knows no model. It holds what every model's verification shares:
+//! - [`Check`] and [`Violation`]: which necessary condition failed, by how much;
+//! - [`Tolerance`]: the explicit numerical slack, with documented defaults;
+//! - [`Verifier`]: the trait a model implements — cheap bound checks (necessary conditions
+//!   that no admissible action can break) and a full check that may infer the action;
+//! - [`infer`]: a small box-constrained Gauss–Newton / Levenberg–Marquardt solver over two
+//!   unknowns, to recover the action that takes one state to the next;
+//! - [`Report`] and [`report`]: per transition the frame, the verdict, the violated checks and
+//!   the inferred action; [`verify_all`] and [`bounds_only`] for a plain yes or no.
+//!
+//! Each model crate implements [`Verifier`] with its own physics, and its
+//! `PhysicsModel::verify_state` delegates to it, so the layering stays
+//! `state → verify → models`.
+
+#![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+
+mod check;
+pub mod infer;
+
+mod report;
+
+pub use check::{Check, Tolerance, Violation, bound_violation};
+pub use report::{
+    Decision, Inferred, Report, Transition, Verifier, bounds_only, report, transition_interval,
+    verify_all,
+};

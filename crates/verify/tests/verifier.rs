@@ -1,0 +1,139 @@
+//! The generic verification machinery on a toy model whose feasibility is known exactly.
+
+use kinetics2d_state::{Result, State, Trajectory};
+use kinetics2d_verify::infer::{Options, solve};
+use kinetics2d_verify::{
+    Check, Decision, Inferred, Transition, Verifier, Violation, bound_violation, bounds_only,
+    report, verify_all,
+};
+use proptest::prelude::*;
+
+/// A toy model: moves along x at a speed in [0, 10] m/s; it infers its speed.
+struct Toy;
+
+impl Verifier for Toy {
+    type Action = f64;
+
+    fn check_bounds(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        out: &mut Vec<Violation>,
+    ) -> Result<()> {
+        let dt = f64::from(interval) / 1000.0;
+        out.extend(bound_violation(
+            Check::Displacement,
+            (state.x() - last.x()) / dt,
+            0.0,
+            10.0,
+            1e-9,
+        ));
+        Ok(())
+    }
+
+    fn check_transition(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+    ) -> Result<Transition<f64>> {
+        let mut violations = Vec::new();
+        self.check_bounds(state, last, interval, &mut violations)?;
+        let dt = f64::from(interval) / 1000.0;
+        let speed = (state.x() - last.x()) / dt;
+        let valid = violations.is_empty() && state.y() == last.y();
+        if state.y() != last.y() {
+            violations.push(Violation {
+                check: Check::Reproduction,
+                value: (state.y() - last.y()).abs(),
+                limit: 0.0,
+            });
+        }
+        Ok(Transition {
+            frame: state.frame,
+            interval,
+            valid,
+            violations,
+            inferred: Some(Inferred {
+                action: speed,
+                residual: 0.0,
+            }),
+            decided_by: Decision::Inference,
+        })
+    }
+}
+
+fn at(frame: i64, x: f64, y: f64) -> State {
+    State::new(frame, x, y, 0.0, 0.0)
+}
+
+#[test]
+fn report_lists_each_transition_with_gaps() {
+    let t = Trajectory::from_states(vec![
+        at(0, 0.0, 0.0),
+        at(100, 0.5, 0.0),
+        at(300, 2.0, 0.0),
+        at(350, 3.0, 0.0),
+    ])
+    .unwrap();
+    let r = report(&Toy, &t).unwrap();
+    assert_eq!(r.transitions.len(), 3);
+    assert_eq!(
+        r.transitions.iter().map(|t| t.interval).collect::<Vec<_>>(),
+        [100, 200, 50]
+    );
+    // 1 m in 50 ms is 20 m/s: the last transition alone is infeasible.
+    assert!(!r.valid);
+    let bad = r.first_invalid().unwrap();
+    assert_eq!(bad.frame, 350);
+    assert_eq!(bad.violations[0].check, Check::Displacement);
+    assert!((bad.violations[0].value - 20.0).abs() < 1e-9);
+    assert!(r.transitions[0].valid && r.transitions[1].valid);
+    assert!(!verify_all(&Toy, &t).unwrap());
+    assert!(!bounds_only(&Toy, &t).unwrap());
+}
+
+#[test]
+fn bounds_only_skips_inference() {
+    // Passes the bound, fails the (inference) reproduction check.
+    let t = Trajectory::from_states(vec![at(0, 0.0, 0.0), at(100, 0.5, 1.0)]).unwrap();
+    assert!(bounds_only(&Toy, &t).unwrap());
+    assert!(!verify_all(&Toy, &t).unwrap());
+    let r = report(&Toy, &t).unwrap();
+    assert_eq!(r.transitions[0].violations[0].check, Check::Reproduction);
+}
+
+#[test]
+fn solver_stays_in_the_box() {
+    // The unconstrained optimum (2, −3) lies outside [−1, 1]²: the box corner is returned.
+    let f = |x: [f64; 2]| Some([x[0] - 2.0, x[1] + 3.0]);
+    let s = solve(f, [0.0, 0.0], [-1.0, -1.0], [1.0, 1.0], Options::default());
+    assert_eq!(s.x, [1.0, -1.0]);
+    assert!((s.residual - 2.0).abs() < 1e-9);
+    // A model that cannot be evaluated gives an infinite residual, not a panic.
+    let s = solve(
+        |_: [f64; 2]| None::<[f64; 1]>,
+        [0.0, 0.0],
+        [-1.0, -1.0],
+        [1.0, 1.0],
+        Options::default(),
+    );
+    assert!(s.residual.is_infinite());
+}
+
+proptest! {
+    /// A smooth nonlinear two-parameter map is inverted from a rough start.
+    #[test]
+    fn solver_inverts_a_smooth_map(a in -0.5f64..0.5, b in -0.5f64..0.5) {
+        let target = [a.sin() + b, (a - b).tanh(), a * b];
+        let f = |x: [f64; 2]| Some([
+            (x[0].sin() + x[1] - target[0]) * 1e6,
+            ((x[0] - x[1]).tanh() - target[1]) * 1e6,
+            (x[0] * x[1] - target[2]) * 1e6,
+        ]);
+        let s = solve(f, [0.0, 0.0], [-1.0, -1.0], [1.0, 1.0], Options::default());
+        prop_assert!(s.residual < 1.0, "{s:?}");
+        prop_assert!((s.x[0] - a).abs() < 1e-5 && (s.x[1] - b).abs() < 1e-5);
+    }
+}
