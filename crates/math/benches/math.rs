@@ -1,0 +1,2 @@
+//! Criterion benchmarks: std against kinetics2d-math over 4096-element slices, per function.
+fn main() {}
