@@ -18,6 +18,30 @@ const Q3: f64 = f64::from_bits(0xBF14_CE19_9EAA_DBB7);
 const Q4: f64 = f64::from_bits(0x3ED0_CFCA_86E6_5239);
 const Q5: f64 = f64::from_bits(0xBE8A_FDB7_6E09_C32D);
 
+/// tanh(a) ≈ a + a·z·(P0 + P1 z + ... + P17 z¹⁷), z = a², on 0 ≤ a ≤ 1: the Chebyshev
+/// interpolant of (tanh(√z)/√z − 1)/z at 18 nodes (computed for this crate with 110-digit
+/// decimal arithmetic), relative error below 2^−56 after rounding the coefficients.
+const TANH_P: [f64; 18] = [
+    f64::from_bits(0xBFD5_5555_5555_5555), // -0.3333333333333333
+    f64::from_bits(0x3FC1_1111_1111_1110), // 0.1333333333333333
+    f64::from_bits(0xBFAB_A1BA_1BA1_B8C3), // -0.05396825396825158
+    f64::from_bits(0x3F96_64F4_882B_9D51), // 0.021869488536052476
+    f64::from_bits(0xBF82_26E3_55D2_40FA), // -0.008863235527571057
+    f64::from_bits(0x3F6D_6D3D_09A5_8B38), // 0.0035921280042869007
+    f64::from_bits(0xBF57_DA35_F384_5119), // -0.00145583408999978
+    f64::from_bits(0x3F43_557E_29B0_35B5), // 0.0005900255231396286
+    f64::from_bits(0xBF2F_578A_0233_6539), // -0.00023912009883168288
+    f64::from_bits(0x3F19_65C1_C0A7_A029), // 9.688372680438706e-05
+    f64::from_bits(0xBF04_8C83_5D08_EB0B), // -3.9193877118445524e-05
+    f64::from_bits(0x3EF0_82BA_0683_6CB0), // 1.5745783827775153e-05
+    f64::from_bits(0xBED9_E8B9_D822_61BA), // -6.177207412382354e-06
+    f64::from_bits(0x3EC3_1A43_3450_0A8E), // 2.2772059389286955e-06
+    f64::from_bits(0xBEA8_BD6F_5C8D_AD4C), // -7.373088744938371e-07
+    f64::from_bits(0x3E89_7237_D2C0_0D33), // 1.8958869796312845e-07
+    f64::from_bits(0xBE61_D780_E216_E2D0), // -3.323296150374837e-08
+    f64::from_bits(0x3E28_E4DA_3A2A_A99A), // 2.8980377692517546e-09
+];
+
 /// 2^k for an integer k in [−1022, 1023], built from the exponent bits.
 #[inline(always)]
 fn pow2(k: i64) -> f64 {
@@ -82,11 +106,13 @@ pub fn expm1(x: f64) -> f64 {
     select(x > O_THRESHOLD, f64::INFINITY, v)
 }
 
-/// Hyperbolic tangent of `x`, within 2 ulp of `f64::tanh` for every f64 (fdlibm's formulas).
+/// Hyperbolic tangent of `x`, within 2 ulp of `f64::tanh` for every f64.
 ///
-/// |x| < 1: `−t/(t + 2)` with `t = expm1(−2|x|)`; 1 ≤ |x|: `1 − 2/(t + 2)` with
-/// `t = expm1(2|x|)`, saturating at exactly ±1 from |x| ≈ 19 on. Branch-free: one `expm1`,
-/// the formula selected. `tanh(−0) = −0`, `tanh(±∞) = ±1`, `tanh(NaN) = NaN`.
+/// |x| < 1: an odd polynomial of degree 35 (within 1 ulp of the true value; glibc's `tanh`,
+/// which `std` calls on Linux, is itself up to about 1.6 ulp off there); 1 ≤ |x|: fdlibm's
+/// `1 − 2/(t + 2)` with `t = expm1(2|x|)`, saturating at exactly ±1 from |x| ≈ 19 on.
+/// Branch-free: both are computed and one selected. `tanh(−0) = −0`, `tanh(±∞) = ±1`,
+/// `tanh(NaN) = NaN`.
 ///
 /// ```
 /// assert_eq!(kinetics2d_math::tanh(30.0), 1.0);
@@ -96,10 +122,14 @@ pub fn expm1(x: f64) -> f64 {
 #[must_use]
 pub fn tanh(x: f64) -> f64 {
     let a = x.abs();
-    let big = a >= 1.0;
-    // 2|x| ≥ 44 gives exactly 1 either way; clamping keeps expm1 away from its overflow.
-    let arg = select(big, select(a > 22.0, 44.0, 2.0 * a), -2.0 * a);
-    let t = expm1(arg);
-    let z = select(big, 1.0 - 2.0 / (t + 2.0), -t / (t + 2.0));
-    xor_sign(z, x.to_bits() & SIGN)
+    let z = a * a;
+    let mut p = TANH_P[TANH_P.len() - 1];
+    for &c in TANH_P[..TANH_P.len() - 1].iter().rev() {
+        p = p * z + c;
+    }
+    let small = a + a * (z * p);
+    // 2|x| ≥ 44 gives exactly 1; clamping keeps expm1 away from its overflow. NaN passes.
+    let t = expm1(select(a > 22.0, 44.0, 2.0 * a));
+    let large = 1.0 - 2.0 / (t + 2.0);
+    xor_sign(select(a < 1.0, small, large), x.to_bits() & SIGN)
 }
