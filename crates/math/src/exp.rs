@@ -62,6 +62,12 @@ fn pow2(k: i64) -> f64 {
 #[inline]
 #[must_use]
 pub fn expm1(x: f64) -> f64 {
+    expm1_inline(x)
+}
+
+/// [`expm1`], always inlined: [`tanh`] and the slice loops need it inline to vectorize.
+#[inline(always)]
+fn expm1_inline(x: f64) -> f64 {
     // Below −60 the result is −1 whatever x is; clamping keeps 2^k normal. NaN passes.
     let xc = select(x < LOW_CLAMP, LOW_CLAMP, x);
     let t = xc * INV_LN2 + ROUND;
@@ -129,7 +135,7 @@ pub fn tanh(x: f64) -> f64 {
     }
     let small = a + a * (z * p);
     // 2|x| ≥ 44 gives exactly 1; clamping keeps expm1 away from its overflow. NaN passes.
-    let t = expm1(select(a > 22.0, 44.0, 2.0 * a));
+    let t = expm1_inline(select(a > 22.0, 44.0, 2.0 * a));
     let large = 1.0 - 2.0 / (t + 2.0);
     xor_sign(select(a < 1.0, small, large), x.to_bits() & SIGN)
 }

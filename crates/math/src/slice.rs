@@ -3,6 +3,9 @@
 
 use crate::{atan, atan2, cos, expm1, sin, sin_cos, tan, tanh};
 
+// The scalar functions are `#[inline]`; the loops below rely on LLVM inlining them, which the
+// assembly check in docs/math.md confirms.
+
 /// Applies `f` to every element of `x`, writing `out`; the loop the `*_slice` functions share.
 #[inline(always)]
 fn map(x: &[f64], out: &mut [f64], f: impl Fn(f64) -> f64) {
