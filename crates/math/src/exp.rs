@@ -46,6 +46,7 @@ const TANH_P: [f64; 18] = [
 #[inline(always)]
 fn pow2(k: i64) -> f64 {
     // Out-of-range k (only in lanes whose value is not selected) wraps harmlessly.
+    #[allow(clippy::cast_sign_loss)] // the bits are masked to the exponent field
     f64::from_bits(((k.wrapping_add(1023) as u64) & 0x7FF) << 52)
 }
 

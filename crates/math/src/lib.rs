@@ -47,6 +47,9 @@
 //! ```
 
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+// The private helpers are `#[inline(always)]` on purpose: a loop vectorizes only if every call
+// in its body is inlined, and LLVM left `expm1` as a call inside `tanh_slice` without it.
+#![allow(clippy::inline_always)]
 
 mod atan;
 mod exp;
