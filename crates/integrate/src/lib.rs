@@ -9,6 +9,8 @@
 //! - [`newton`]: the closed-form solution of constant-acceleration motion.
 //! - [`crossing_time`]: when a linearly changing quantity (a speed under a held acceleration)
 //!   reaches a bound inside a sub-step, so models can stop exactly at a speed limit.
+//! - [`Columns`] and (feature `parallel`) `par_for_each_chunk`: how the models' batch steps cut
+//!   a structure-of-arrays batch into chunks of agents and share them across rayon's threads.
 //!
 //! ```
 //! use kinetics2d_integrate::{Integrator, Rk4, Schedule};
@@ -29,13 +31,17 @@
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
 mod backend;
+mod chunks;
 mod limit;
 pub mod newton;
 mod ode;
 mod schedule;
 
 pub use backend::{Backend, UnknownBackend};
-pub use limit::crossing_time;
+#[cfg(feature = "parallel")]
+pub use chunks::par_for_each_chunk;
+pub use chunks::{Columns, PARALLEL_CHUNK};
+pub use limit::{crosses, crossing_time};
 pub use ode::{Euler, Integrator, Rk4};
 pub use schedule::{
     DEFAULT_DELTA_T_MS, DEFAULT_INTERVAL_MS, MIN_DELTA_T_MS, Schedule, SubSteps, normalize_delta_t,

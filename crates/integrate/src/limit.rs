@@ -35,3 +35,22 @@ pub fn crossing_time(value: f64, rate: f64, h: f64, bounds: Bounds) -> Option<(f
         None
     }
 }
+
+/// Whether [`crossing_time`] returns `Some` for these arguments, as straight-line comparisons
+/// (no early return) so that a loop over agents asking it vectorizes.
+///
+/// ```
+/// use kinetics2d_integrate::{crossing_time, crosses};
+/// use kinetics2d_state::Bounds;
+/// let speed = Bounds::new("speed_range", 0.0, 30.0).unwrap();
+/// for (v, a) in [(0.02, -8.0), (10.0, 1.0), (29.99, 3.0), (-1.0, 0.0), (0.0, 0.0)] {
+///     assert_eq!(crosses(v, a, 0.005, speed), crossing_time(v, a, 0.005, speed).is_some());
+/// }
+/// ```
+#[must_use]
+#[inline]
+pub fn crosses(value: f64, rate: f64, h: f64, bounds: Bounds) -> bool {
+    let (lo, hi) = (bounds.min(), bounds.max());
+    let end = value + rate * h;
+    (value < lo) | (value > hi) | ((rate < 0.0) & (end < lo)) | ((rate > 0.0) & (end > hi))
+}

@@ -1,6 +1,6 @@
 //! Crossing a bound inside a sub-step.
 
-use kinetics2d_integrate::crossing_time;
+use kinetics2d_integrate::{crosses, crossing_time};
 use kinetics2d_state::Bounds;
 use proptest::prelude::*;
 
@@ -35,5 +35,10 @@ proptest! {
                 prop_assert!((v + a * t - limit).abs() < 1e-9);
             }
         }
+    }
+
+    #[test]
+    fn crosses_is_crossing_time_is_some(v in -40.0f64..40.0, a in -10.0f64..10.0, h in 0.0f64..0.1) {
+        prop_assert_eq!(crosses(v, a, h, speed()), crossing_time(v, a, h, speed()).is_some());
     }
 }

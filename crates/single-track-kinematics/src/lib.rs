@@ -13,6 +13,9 @@
 //! - The output velocity points along `φ + β`, `slip_angle = β` and `yaw_rate` is the
 //!   kinematic yaw rate.
 //! - [`rhs`] is the pure right-hand side over `[f64; 4]`, reusable by batch and verify code.
+//! - [`SingleTrackKinematics::step_batch`] steps many agents in a structure-of-arrays
+//!   [`KinematicBatch`], bit for bit as the scalar step, vectorized; `step_batch_par` (feature
+//!   `parallel`) splits the batch across rayon's threads.
 //!
 //! ```
 //! use kinetics2d_single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
@@ -29,10 +32,12 @@
 
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
+mod batch;
 mod model;
 mod params;
 mod rhs;
 
+pub use batch::{KinematicBatch, LANES};
 pub use model::{SingleTrackKinematics, VERIFY_TOLERANCE};
 pub use params::SingleTrackKinematicsParams;
 pub use rhs::{HEADING, KinematicInput, SPEED, X, Y, rhs, slip_angle};

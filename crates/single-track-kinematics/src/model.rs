@@ -8,6 +8,8 @@ use kinetics2d_state::{
     advance_frame, check_positive, clamp_opt, frame_interval, resolve_interval, wrap_to_two_pi,
 };
 
+use kinetics2d_math::sin_cos;
+
 use crate::SingleTrackKinematicsParams;
 use crate::rhs::{HEADING, KinematicInput, SPEED, X, Y, rhs};
 
@@ -129,6 +131,13 @@ impl SingleTrackKinematics {
         }
     }
 
+    /// The step's constants of an (already clipped) action.
+    #[must_use]
+    #[inline]
+    pub fn input(&self, action: VehicleAction) -> KinematicInput {
+        KinematicInput::new(self.params.lf, self.params.lr, action.accel, action.steer)
+    }
+
     fn integrate<I: Integrator>(
         &self,
         x: &mut [f64; 4],
@@ -137,24 +146,47 @@ impl SingleTrackKinematics {
     ) {
         let hold = input.with_accel(0.0);
         for h in schedule {
-            match self
-                .speed_range
-                .and_then(|b| crossing_time(x[SPEED], input.accel, h, b))
-            {
-                None => *x = I::step(|s: &[f64; 4]| rhs(s, &input), x, h),
-                Some((t, limit)) => {
-                    // The speed reaches a limit after `t`: integrate to there, then ride it.
-                    if t > 0.0 {
-                        *x = I::step(|s: &[f64; 4]| rhs(s, &input), x, t);
-                    }
-                    x[SPEED] = limit;
-                    let rest = h - t;
-                    if rest > 0.0 {
-                        *x = I::step(|s: &[f64; 4]| rhs(s, &hold), x, rest);
-                    }
-                }
+            substep::<I>(x, &input, &hold, h, self.speed_range);
+        }
+    }
+}
+
+/// One sub-step of `h` seconds without a speed limit inside it: the integrator's step, then the
+/// speed clipped onto the range. The kernel both the scalar step and the batch lanes run.
+#[inline]
+pub(crate) fn plain_substep<I: Integrator>(
+    x: &mut [f64; 4],
+    input: &KinematicInput,
+    h: f64,
+    speed_range: Option<Bounds>,
+) {
+    *x = I::step(|s: &[f64; 4]| rhs(s, input), x, h);
+    x[SPEED] = clamp_opt(speed_range, x[SPEED]);
+}
+
+/// One sub-step of `h` seconds, a speed limit reached inside it included: integrate to the
+/// crossing, set the speed to the limit and ride it with `hold` (the input with `a = 0`).
+#[inline]
+pub(crate) fn substep<I: Integrator>(
+    x: &mut [f64; 4],
+    input: &KinematicInput,
+    hold: &KinematicInput,
+    h: f64,
+    speed_range: Option<Bounds>,
+) {
+    match speed_range.and_then(|b| crossing_time(x[SPEED], input.accel, h, b)) {
+        None => plain_substep::<I>(x, input, h, speed_range),
+        Some((t, limit)) => {
+            // The speed reaches a limit after `t`: integrate to there, then ride it.
+            if t > 0.0 {
+                *x = I::step(|s: &[f64; 4]| rhs(s, input), x, t);
             }
-            x[SPEED] = clamp_opt(self.speed_range, x[SPEED]);
+            x[SPEED] = limit;
+            let rest = h - t;
+            if rest > 0.0 {
+                *x = I::step(|s: &[f64; 4]| rhs(s, hold), x, rest);
+            }
+            x[SPEED] = clamp_opt(speed_range, x[SPEED]);
         }
     }
 }
@@ -181,7 +213,7 @@ impl PhysicsModel for SingleTrackKinematics {
         let frame = advance_frame(state.frame, interval)?;
         let schedule = Schedule::with_delta_t(interval, self.delta_t)?;
         let action = self.clip_action(action);
-        let input = KinematicInput::new(self.params.lf, self.params.lr, action.accel, action.steer);
+        let input = self.input(action);
 
         let mut x = [state.x(), state.y(), state.heading, state.speed];
         match self.params.backend {
@@ -190,8 +222,8 @@ impl PhysicsModel for SingleTrackKinematics {
         }
 
         let v = x[SPEED];
-        let (sin_m, cos_m) = (x[HEADING] + input.beta).sin_cos();
-        let (sin_h, cos_h) = x[HEADING].sin_cos();
+        let (sin_m, cos_m) = sin_cos(x[HEADING] + input.beta);
+        let (sin_h, cos_h) = sin_cos(x[HEADING]);
         let out = State {
             frame,
             position: DVec2::new(x[X], x[Y]),

@@ -1,5 +1,10 @@
 //! The right-hand side of the kinematic single-track model (Kong et al. 2015), as a pure
 //! function over `[x, y, φ, v]`.
+//!
+//! The trigonometry is `kinetics2d-math`'s (within 2 ulp of std, vectorizable), so the same
+//! functions serve the scalar step and the structure-of-arrays batch with identical bits.
+
+use kinetics2d_math::{atan, cos, sin_cos, tan};
 
 /// Index of x (m) in the state array.
 pub const X: usize = 0;
@@ -14,7 +19,7 @@ pub const SPEED: usize = 3;
 #[must_use]
 #[inline]
 pub fn slip_angle(lf: f64, lr: f64, steer: f64) -> f64 {
-    (lr / (lf + lr) * steer.tan()).atan()
+    atan(lr / (lf + lr) * tan(steer))
 }
 
 /// The quantities of the right-hand side that are constant over a step (the action is held):
@@ -36,12 +41,12 @@ impl KinematicInput {
     #[inline]
     pub fn new(lf: f64, lr: f64, accel: f64, steer: f64) -> Self {
         let wheel_base = lf + lr;
-        let tan_steer = steer.tan();
-        let beta = (lr / wheel_base * tan_steer).atan();
+        let tan_steer = tan(steer);
+        let beta = atan(lr / wheel_base * tan_steer);
         Self {
             accel,
             beta,
-            yaw_per_speed: tan_steer * beta.cos() / wheel_base,
+            yaw_per_speed: tan_steer * cos(beta) / wheel_base,
         }
     }
 
@@ -65,6 +70,6 @@ impl KinematicInput {
 #[inline]
 pub fn rhs(state: &[f64; 4], input: &KinematicInput) -> [f64; 4] {
     let v = state[SPEED];
-    let (sin, cos) = (state[HEADING] + input.beta).sin_cos();
+    let (sin, cos) = sin_cos(state[HEADING] + input.beta);
     [v * cos, v * sin, v * input.yaw_per_speed, input.accel]
 }

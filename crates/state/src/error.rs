@@ -79,6 +79,24 @@ pub enum Error {
         /// The output field that is not finite.
         field: &'static str,
     },
+    /// Columns of a batch (structure-of-arrays step) that differ in length.
+    #[error("batch column {field} has {got} entries, expected {expected} (one per agent)")]
+    BatchLength {
+        /// The column's name, e.g. `"speed"` or `"steer"`.
+        field: &'static str,
+        /// The number of agents (the length of the first column).
+        expected: usize,
+        /// The column's length.
+        got: usize,
+    },
+    /// An error of one agent of a batch: `source` names the field, `index` the agent.
+    #[error("agent {index}: {source}")]
+    Agent {
+        /// The agent's index in the batch.
+        index: usize,
+        /// What is wrong with it.
+        source: Box<Error>,
+    },
     /// A frame that would leave the range of `i64` milliseconds.
     #[error("frame {frame} plus interval {interval} ms overflows")]
     FrameOverflow {

@@ -10,7 +10,8 @@
 //!   documented lenient rule and a strict alternative;
 //! - [`PhysicsModel`]: the trait every model implements (`step`, `verify_state`,
 //!   `verify_states`);
-//! - [`Error`]: the typed error every crate of the workspace returns for bad input.
+//! - [`Error`]: the typed error every crate of the workspace returns for bad input;
+//! - [`ActionColumns`] and the column checks the models' structure-of-arrays batch steps share.
 //!
 //! ```
 //! use kinetics2d_state::{State, Trajectory};
@@ -25,6 +26,7 @@
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
 mod angle;
+mod batch;
 mod error;
 mod model;
 mod range;
@@ -32,6 +34,7 @@ mod state;
 mod trajectory;
 
 pub use angle::wrap_to_two_pi;
+pub use batch::{ActionColumns, check_finite_columns, check_lengths, check_output_columns};
 pub use error::{Error, Result, check_finite, check_non_negative, check_positive};
 pub use glam::DVec2;
 pub use model::{
