@@ -12,6 +12,10 @@
 //!   [`MAX_RHO_H`]), which is what makes the default 5 ms stable at every speed.
 //! - Yaw rate and slip angle are carried in the [`kinetics2d_state::State`]; missing ones start
 //!   from the kinematic values `β = atan(lr/L · tan δ)`, `φ̇ = v cos β tan δ / L`.
+//! - [`SingleTrackDynamics::step_batch`] steps many agents in a structure-of-arrays
+//!   [`DynamicBatch`], bit for bit as the scalar step, vectorized where the sub-step is
+//!   provably neither blended nor stiff ([`DynamicInput::fast_speed`]); `step_batch_par`
+//!   (feature `parallel`) splits the batch across rayon's threads.
 //!
 //! ```
 //! use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
@@ -34,13 +38,15 @@
 
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
+mod batch;
 mod model;
 mod params;
 mod rhs;
 
+pub use batch::{DynamicBatch, LANES};
 pub use model::{MAX_PIECES, MAX_RHO_H, SingleTrackDynamics, VERIFY_TOLERANCE};
 pub use params::{COMMONROAD_CORNERING_STIFFNESS, COMMONROAD_MU, SingleTrackDynamicsParams};
 pub use rhs::{
-    BLEND_SPEED, BLEND_WIDTH, DYNAMIC_SPEED, DYNAMIC_SPEED_FLOOR, DynamicInput, HEADING,
+    BLEND_SPEED, BLEND_WIDTH, DYNAMIC_SPEED, DYNAMIC_SPEED_FLOOR, DynamicInput, FAST_RHO_H, HEADING,
     RELAXATION_TIME, SLIP, SPEED, X, Y, YAW_RATE, blend_weight, dynamic_rhs, kinematic_rhs, rhs,
 };

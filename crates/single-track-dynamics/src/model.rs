@@ -11,7 +11,9 @@ use kinetics2d_state::{
 };
 
 use crate::SingleTrackDynamicsParams;
-use crate::rhs::{DynamicInput, HEADING, SLIP, SPEED, X, Y, YAW_RATE, rhs};
+use kinetics2d_math::sin_cos;
+
+use crate::rhs::{DynamicInput, HEADING, SLIP, SPEED, X, Y, YAW_RATE, dynamic_rhs, rhs};
 
 /// Relative and absolute tolerance of [`SingleTrackDynamics::verify_state`]: every bound is
 /// widened by `VERIFY_TOLERANCE · (1 + |bound|)`.
@@ -176,47 +178,91 @@ impl SingleTrackDynamics {
         }
     }
 
-    /// Advances `x` by `h` seconds under `input`, split where the system is stiff.
-    #[inline]
-    fn advance<I: Integrator>(x: &mut [f64; 6], input: &DynamicInput, h: f64) {
-        let k = Self::pieces(input, x[SPEED], h);
-        if k == 1 {
-            *x = I::step(|s: &[f64; 6]| rhs(s, input), x, h);
-        } else {
-            let piece = h / f64::from(k);
-            for _ in 0..k {
-                *x = I::step(|s: &[f64; 6]| rhs(s, input), x, piece);
-            }
-        }
-    }
-
     fn integrate<I: Integrator>(&self, x: &mut [f64; 6], schedule: Schedule, input: &DynamicInput) {
         let mut hold: Option<DynamicInput> = None;
+        let v_fast = input.fast_speed(max_substep(schedule));
         for h in schedule {
-            match self
-                .speed_range
-                .and_then(|b| crossing_time(x[SPEED], input.accel, h, b))
-            {
-                None => Self::advance::<I>(x, input, h),
-                Some((t, limit)) => {
-                    // The speed reaches a limit after `t`: integrate to there, then ride it
-                    // with no acceleration (and so no load transfer).
-                    if t > 0.0 {
-                        Self::advance::<I>(x, input, t);
-                    }
-                    x[SPEED] = limit;
-                    let rest = h - t;
-                    if rest > 0.0 {
-                        let hold = hold.get_or_insert_with(|| {
-                            DynamicInput::new(&self.params, 0.0, input.steer)
-                        });
-                        Self::advance::<I>(x, hold, rest);
-                    }
-                }
-            }
-            x[SPEED] = clamp_opt(self.speed_range, x[SPEED]);
+            substep::<I>(&self.params, self.speed_range, x, input, &mut hold, v_fast, h);
         }
     }
+}
+
+/// The longest sub-step of a schedule, s (the first: full sub-steps come before the remainder).
+#[inline]
+pub(crate) fn max_substep(schedule: Schedule) -> f64 {
+    schedule.iter().next().unwrap_or(0.0)
+}
+
+/// Whether a sub-step of `h` from speed `v` under acceleration `accel` stays at or above
+/// `v_fast` ([`DynamicInput::fast_speed`]) at every stage: then it is one plain step of
+/// [`dynamic_rhs`]. Every RK4 stage speed (`v`, `v + a h/2`, `v + a h`) and every speed
+/// `pieces` looks at lies between `v` and `v + a h` (rounding is monotone).
+#[inline]
+pub(crate) fn is_fast(v: f64, accel: f64, h: f64, v_fast: f64) -> bool {
+    v.min(v + accel * h) >= v_fast
+}
+
+/// One sub-step in the fast regime: one integrator step of [`dynamic_rhs`], then the speed
+/// clipped. The kernel the batch lanes run; bit for bit what [`substep`] does there.
+#[inline]
+pub(crate) fn fast_substep<I: Integrator>(
+    x: &mut [f64; 6],
+    input: &DynamicInput,
+    h: f64,
+    speed_range: Option<Bounds>,
+) {
+    *x = I::step(|s: &[f64; 6]| dynamic_rhs(s, input), x, h);
+    x[SPEED] = clamp_opt(speed_range, x[SPEED]);
+}
+
+/// Advances `x` by `h` seconds under `input`, split where the system is stiff (the spectral
+/// radius is skipped where `is_fast` proves it would give one piece).
+#[inline]
+fn advance<I: Integrator>(x: &mut [f64; 6], input: &DynamicInput, h: f64, v_fast: f64) {
+    if is_fast(x[SPEED], input.accel, h, v_fast) {
+        *x = I::step(|s: &[f64; 6]| dynamic_rhs(s, input), x, h);
+        return;
+    }
+    let k = SingleTrackDynamics::pieces(input, x[SPEED], h);
+    if k == 1 {
+        *x = I::step(|s: &[f64; 6]| rhs(s, input), x, h);
+    } else {
+        let piece = h / f64::from(k);
+        for _ in 0..k {
+            *x = I::step(|s: &[f64; 6]| rhs(s, input), x, piece);
+        }
+    }
+}
+
+/// One sub-step of `h` seconds, with a speed limit reached inside it: integrate to the
+/// crossing, then ride the limit with no acceleration (and so no load transfer) under `hold`,
+/// built on first use. The function the scalar step calls for every sub-step and the batch for
+/// the lanes that are not fast.
+#[inline]
+pub(crate) fn substep<I: Integrator>(
+    params: &SingleTrackDynamicsParams,
+    speed_range: Option<Bounds>,
+    x: &mut [f64; 6],
+    input: &DynamicInput,
+    hold: &mut Option<DynamicInput>,
+    v_fast: f64,
+    h: f64,
+) {
+    match speed_range.and_then(|b| crossing_time(x[SPEED], input.accel, h, b)) {
+        None => advance::<I>(x, input, h, v_fast),
+        Some((t, limit)) => {
+            if t > 0.0 {
+                advance::<I>(x, input, t, v_fast);
+            }
+            x[SPEED] = limit;
+            let rest = h - t;
+            if rest > 0.0 {
+                let hold = hold.get_or_insert_with(|| DynamicInput::new(params, 0.0, input.steer));
+                advance::<I>(x, hold, rest, f64::INFINITY);
+            }
+        }
+    }
+    x[SPEED] = clamp_opt(speed_range, x[SPEED]);
 }
 
 impl PhysicsModel for SingleTrackDynamics {
@@ -255,8 +301,8 @@ impl PhysicsModel for SingleTrackDynamics {
         }
 
         let v = x[SPEED];
-        let (sin_m, cos_m) = (x[HEADING] + x[SLIP]).sin_cos();
-        let (sin_h, cos_h) = x[HEADING].sin_cos();
+        let (sin_m, cos_m) = sin_cos(x[HEADING] + x[SLIP]);
+        let (sin_h, cos_h) = sin_cos(x[HEADING]);
         let out = State {
             frame,
             position: DVec2::new(x[X], x[Y]),

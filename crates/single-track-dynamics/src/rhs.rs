@@ -1,7 +1,11 @@
 //! The right-hand sides of the dynamic single-track model over `[x, y, φ, v, φ̇, β]`: the
 //! `CommonRoad` ST equations ([`dynamic_rhs`]), the kinematic model they blend into at low
 //! speed, and the blended model kinetics2d integrates ([`rhs`]).
+//!
+//! The trigonometry and the blend's tanh are `kinetics2d-math`'s (within 2 ulp of std,
+//! vectorizable), so the scalar step and the structure-of-arrays batch run the same kernels.
 
+use kinetics2d_math::{atan, cos, sin_cos, tan, tanh};
 use kinetics2d_state::G;
 
 use crate::SingleTrackDynamicsParams;
@@ -29,6 +33,13 @@ pub const DYNAMIC_SPEED: f64 = BLEND_SPEED + 20.0 * BLEND_WIDTH;
 /// The smallest speed (m/s) the dynamic part is evaluated at inside the blend: below it the
 /// dynamic part (weight < 0.02) uses this speed, which keeps its `1/v` terms bounded.
 pub const DYNAMIC_SPEED_FLOOR: f64 = 0.1;
+/// The bound on `ρ h` that [`DynamicInput::fast_speed`] guarantees (below
+/// [`crate::MAX_RHO_H`] = 1, with room for rounding).
+pub const FAST_RHO_H: f64 = 0.999;
+
+/// The number of fields of [`DynamicInput`].
+pub(crate) const INPUT_FIELDS: usize = 12;
+
 /// Time constant (s) with which the kinematic part pulls the carried yaw rate and slip angle
 /// onto their kinematic values (the wheel relaxation time of `CommonRoad` STD).
 pub const RELAXATION_TIME: f64 = 0.02;
@@ -55,7 +66,7 @@ pub fn blend_weight(v: f64) -> f64 {
     } else if v <= 0.0 {
         0.0
     } else {
-        0.5 * (((v - BLEND_SPEED) / BLEND_WIDTH).tanh() + 1.0) * (v / BLEND_WIDTH).min(1.0)
+        0.5 * (tanh((v - BLEND_SPEED) / BLEND_WIDTH) + 1.0) * (v / BLEND_WIDTH).min(1.0)
     }
 }
 
@@ -99,8 +110,8 @@ impl DynamicInput {
         let wheel_base = lf + lr;
         let ff = (G * lr - accel * h) / wheel_base;
         let fr = (G * lf + accel * h) / wheel_base;
-        let tan_steer = steer.tan();
-        let beta_k = (lr / wheel_base * tan_steer).atan();
+        let tan_steer = tan(steer);
+        let beta_k = atan(lr / wheel_base * tan_steer);
         Self {
             accel,
             steer,
@@ -113,8 +124,86 @@ impl DynamicInput {
             cf_ff: params.cf * ff,
             cr_fr: params.cr * fr,
             beta_k,
-            yaw_per_speed_k: tan_steer * beta_k.cos() / wheel_base,
+            yaw_per_speed_k: tan_steer * cos(beta_k) / wheel_base,
         }
+    }
+
+    /// The fields as an array, in declaration order (the batch keeps one column per field).
+    #[must_use]
+    #[inline]
+    pub(crate) fn to_array(self) -> [f64; INPUT_FIELDS] {
+        [
+            self.accel,
+            self.steer,
+            self.mu,
+            self.mu_m_iz,
+            self.lf_cf_ff,
+            self.lr_cr_fr,
+            self.lf2_cf_ff,
+            self.lr2_cr_fr,
+            self.cf_ff,
+            self.cr_fr,
+            self.beta_k,
+            self.yaw_per_speed_k,
+        ]
+    }
+
+    /// The inverse of `to_array`.
+    #[must_use]
+    #[inline]
+    pub(crate) fn from_array(a: [f64; INPUT_FIELDS]) -> Self {
+        Self {
+            accel: a[0],
+            steer: a[1],
+            mu: a[2],
+            mu_m_iz: a[3],
+            lf_cf_ff: a[4],
+            lr_cr_fr: a[5],
+            lf2_cf_ff: a[6],
+            lr2_cr_fr: a[7],
+            cf_ff: a[8],
+            cr_fr: a[9],
+            beta_k: a[10],
+            yaw_per_speed_k: a[11],
+        }
+    }
+
+    /// The speed (m/s) from which on a sub-step of at most `h` seconds is provably neither
+    /// blended nor stiff: for every speed `v ≥ fast_speed(h)`, [`blend_weight`] is 1 (so
+    /// [`rhs`] is [`dynamic_rhs`]) and `spectral_radius(v) · h ≤ 0.999`, so
+    /// [`crate::SingleTrackDynamics::pieces`] is 1. `+∞` when no such speed exists.
+    ///
+    /// The spectral radius is bounded by the ∞-norm of the 2×2 block `A(v)` after a diagonal
+    /// similarity `diag(1, s)` (which leaves ρ unchanged); its entries are bounded by
+    /// `|a11| = c1/v`, `s |a12| = s c12`, `|a21| / s ≤ (c3/v² + 1) / s`, `|a22| = c2/v`, so
+    /// `ρ(v) ≤ B(v) = max(c1/v + s c12, (c3/v² + 1)/s + c2/v)`, which falls with `v`. This solves
+    /// `B(v) = 0.999/h` (numerically stable roots) and adds a relative margin of 1e-6, three
+    /// orders of magnitude more than the rounding of the scalar path's exact `ρ` (at worst
+    /// about 1e-8 relative, where the discriminant cancels). It needs no monotonicity of ρ
+    /// itself. Computed once per step; the batch and the scalar step use it to skip the
+    /// spectral radius, which never changes a result (`tests/fast_path.rs` checks it).
+    #[must_use]
+    pub fn fast_speed(&self, h: f64) -> f64 {
+        let target = FAST_RHO_H / h;
+        let cross = self.lr_cr_fr - self.lf_cf_ff;
+        let c1 = (self.mu_m_iz * (self.lf2_cf_ff + self.lr2_cr_fr)).abs();
+        let c2 = (self.mu * (self.cr_fr + self.cf_ff)).abs();
+        // The diagonal similarity diag(1, s) leaves ρ unchanged and scales a12 by s and a21 by
+        // 1/s; s = 1/√max(c12, 1) balances a large coupling a12 against |a21| ≈ 1.
+        let c12 = (self.mu_m_iz * cross).abs();
+        let s = 1.0 / c12.max(1.0).sqrt();
+        let (c12, c3, one) = (c12 * s, (self.mu * cross).abs() / s, 1.0 / s);
+        let rest = target - one;
+        if !(target > c12 && rest > 0.0) {
+            return f64::INFINITY;
+        }
+        // Row 1: c1/v + c12 <= target.
+        let v1 = c1 / (target - c12);
+        // Row 2: c3 u² + c2 u <= rest with u = 1/v, i.e. u <= 2 rest / (c2 + sqrt(c2² + 4 c3 rest)).
+        let v2 = (c2 + (c2 * c2 + 4.0 * c3 * rest).sqrt()) / (2.0 * rest);
+        let v = v1.max(v2) * (1.0 + 1e-6);
+        // NaN (from non-finite inputs) becomes +∞: never fast.
+        if v.is_nan() { f64::INFINITY } else { v.max(DYNAMIC_SPEED) }
     }
 
     /// The kinematic yaw rate at speed `v`, rad/s.
@@ -193,7 +282,7 @@ impl DynamicInput {
 #[inline]
 pub fn dynamic_rhs(state: &[f64; 6], input: &DynamicInput) -> [f64; 6] {
     let v = state[SPEED];
-    let (sin, cos) = (state[HEADING] + state[SLIP]).sin_cos();
+    let (sin, cos) = sin_cos(state[HEADING] + state[SLIP]);
     let (yaw_acc, slip_rate) = input.dynamic_rates(v, state[YAW_RATE], state[SLIP]);
     [
         v * cos,
@@ -212,7 +301,7 @@ pub fn dynamic_rhs(state: &[f64; 6], input: &DynamicInput) -> [f64; 6] {
 #[inline]
 pub fn kinematic_rhs(state: &[f64; 6], input: &DynamicInput) -> [f64; 6] {
     let v = state[SPEED];
-    let (sin, cos) = (state[HEADING] + state[SLIP]).sin_cos();
+    let (sin, cos) = sin_cos(state[HEADING] + state[SLIP]);
     let (yaw_acc, slip_rate) = input.kinematic_rates(v, state[YAW_RATE], state[SLIP]);
     [
         v * cos,
@@ -240,7 +329,7 @@ pub fn rhs(state: &[f64; 6], input: &DynamicInput) -> [f64; 6] {
         return kinematic_rhs(state, input);
     }
     let (yaw_rate, beta) = (state[YAW_RATE], state[SLIP]);
-    let (sin, cos) = (state[HEADING] + beta).sin_cos();
+    let (sin, cos) = sin_cos(state[HEADING] + beta);
     let (dyn_acc, dyn_slip) = input.dynamic_rates(v.max(DYNAMIC_SPEED_FLOOR), yaw_rate, beta);
     let (kin_acc, kin_slip) = input.kinematic_rates(v, yaw_rate, beta);
     let k = 1.0 - w;

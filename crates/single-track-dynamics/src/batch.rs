@@ -1,0 +1,370 @@
+//! The structure-of-arrays batch step of the dynamic single-track model: many agents of one
+//! model, one interval, states updated in place.
+//!
+//! Agents are processed in blocks of [`LANES`] held in local arrays, the sub-step loop outside
+//! and the lanes inside. A sub-step of a lane is *fast* when its speed stays at or above the
+//! lane's [`DynamicInput::fast_speed`] and no speed limit is reached inside it: then the scalar
+//! step would run exactly one plain integrator step of [`crate::dynamic_rhs`] (no blend, no
+//! split), and the lane loop runs that same kernel (`fast_substep`), vectorized. Lanes that
+//! are not fast in a sub-step (low speed, stiff, reaching a limit) are recomputed for that
+//! sub-step by the scalar sub-step (`substep`, the function the scalar step calls). Every
+//! agent's result is therefore bit for bit that of stepping it alone.
+
+use kinetics2d_integrate::{Backend, Columns, Euler, Integrator, Rk4, Schedule, crosses};
+use kinetics2d_state::{
+    ActionColumns, Result, VehicleAction, check_finite_columns, check_lengths,
+    check_output_columns, resolve_interval, wrap_to_two_pi,
+};
+
+use crate::model::{fast_substep, is_fast, max_substep, substep};
+use crate::rhs::INPUT_FIELDS;
+use crate::{DynamicInput, SingleTrackDynamics};
+
+/// Agents per block of the batch step (the width of the lane loop).
+pub const LANES: usize = 64;
+
+/// The states of a batch of dynamic single-track agents, one column per field (agent `i` is
+/// `(x[i], y[i], heading[i], speed[i], yaw_rate[i], slip_angle[i])`), updated in place by
+/// [`SingleTrackDynamics::step_batch`].
+///
+/// The columns are plain `f64` slices a caller hands over from its own buffers (numpy arrays,
+/// `Vec`s) without copying. The yaw rate and slip angle are always carried: where a scalar
+/// [`State`](kinetics2d_state::State) would have none, fill in the kinematic values
+/// ([`DynamicInput::beta_k`], [`DynamicInput::kinematic_yaw_rate`]), as the scalar step does.
+/// After a step the heading is wrapped to `[0, 2π)`.
+#[derive(Debug)]
+pub struct DynamicBatch<'a> {
+    /// Centre-of-gravity x, m.
+    pub x: &'a mut [f64],
+    /// Centre-of-gravity y, m.
+    pub y: &'a mut [f64],
+    /// Heading φ, rad.
+    pub heading: &'a mut [f64],
+    /// Signed speed v, m/s.
+    pub speed: &'a mut [f64],
+    /// Yaw rate φ̇, rad/s.
+    pub yaw_rate: &'a mut [f64],
+    /// Slip angle β, rad.
+    pub slip_angle: &'a mut [f64],
+}
+
+impl<'a> DynamicBatch<'a> {
+    /// The batch of the six columns (of equal length, checked when stepping).
+    #[must_use]
+    pub fn new(
+        x: &'a mut [f64],
+        y: &'a mut [f64],
+        heading: &'a mut [f64],
+        speed: &'a mut [f64],
+        yaw_rate: &'a mut [f64],
+        slip_angle: &'a mut [f64],
+    ) -> Self {
+        Self {
+            x,
+            y,
+            heading,
+            speed,
+            yaw_rate,
+            slip_angle,
+        }
+    }
+
+    /// The number of agents (the length of `x`).
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.x.len()
+    }
+
+    /// Whether the batch has no agent.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.x.is_empty()
+    }
+
+    /// The columns in the order [`State::validate`](kinetics2d_state::State::validate) checks
+    /// them.
+    fn columns(&self) -> [(&'static str, &[f64]); 6] {
+        [
+            ("x", &*self.x),
+            ("y", &*self.y),
+            ("heading", &*self.heading),
+            ("speed", &*self.speed),
+            ("yaw_rate", &*self.yaw_rate),
+            ("slip_angle", &*self.slip_angle),
+        ]
+    }
+
+    fn reborrow(&mut self) -> DynamicBatch<'_> {
+        DynamicBatch {
+            x: &mut *self.x,
+            y: &mut *self.y,
+            heading: &mut *self.heading,
+            speed: &mut *self.speed,
+            yaw_rate: &mut *self.yaw_rate,
+            slip_angle: &mut *self.slip_angle,
+        }
+    }
+
+    fn split(self, mid: usize) -> (Self, Self) {
+        let (x0, x1) = self.x.split_at_mut(mid);
+        let (y0, y1) = self.y.split_at_mut(mid);
+        let (h0, h1) = self.heading.split_at_mut(mid);
+        let (v0, v1) = self.speed.split_at_mut(mid);
+        let (r0, r1) = self.yaw_rate.split_at_mut(mid);
+        let (b0, b1) = self.slip_angle.split_at_mut(mid);
+        (
+            DynamicBatch::new(x0, y0, h0, v0, r0, b0),
+            DynamicBatch::new(x1, y1, h1, v1, r1, b1),
+        )
+    }
+}
+
+/// A chunk of agents: their states and their actions.
+struct Work<'a> {
+    states: DynamicBatch<'a>,
+    actions: ActionColumns<'a>,
+}
+
+impl Columns for Work<'_> {
+    fn len(&self) -> usize {
+        self.states.len()
+    }
+
+    fn split_at(self, mid: usize) -> (Self, Self) {
+        let (s0, s1) = self.states.split(mid);
+        let (a0, a1) = self.actions.accel.split_at(mid);
+        let (d0, d1) = self.actions.steer.split_at(mid);
+        (
+            Work {
+                states: s0,
+                actions: ActionColumns::new(a0, d0),
+            },
+            Work {
+                states: s1,
+                actions: ActionColumns::new(a1, d1),
+            },
+        )
+    }
+}
+
+impl SingleTrackDynamics {
+    /// Steps every agent of `batch` by one interval (`None`: the model's) under its action
+    /// `(actions.accel[i], actions.steer[i])`, in place.
+    ///
+    /// Each agent's new state is bit for bit what [`PhysicsModel::step`] returns for it alone
+    /// (with its yaw rate and slip angle set), on one thread or many
+    /// ([`SingleTrackDynamics::step_batch_par`] with the `parallel` feature).
+    ///
+    /// ```
+    /// use kinetics2d_single_track_dynamics::{DynamicBatch, SingleTrackDynamics, SingleTrackDynamicsParams};
+    /// use kinetics2d_state::{ActionColumns, PhysicsModel, State, VehicleAction};
+    ///
+    /// let model = SingleTrackDynamics::new(SingleTrackDynamicsParams::bmw_320i()).unwrap();
+    /// let mut cols = [vec![0.0; 2], vec![0.0; 2], vec![0.0; 2], vec![15.0, 0.5], vec![0.0; 2], vec![0.0; 2]];
+    /// let [x, y, heading, speed, yaw_rate, slip] = &mut cols;
+    /// let mut batch = DynamicBatch::new(x, y, heading, speed, yaw_rate, slip);
+    /// model.step_batch(&mut batch, ActionColumns::new(&[0.0, 1.0], &[0.05, 0.3]), None).unwrap();
+    ///
+    /// let start = State::new(0, 0.0, 0.0, 0.0, 15.0).with_yaw_rate(0.0).with_slip_angle(0.0);
+    /// let alone = model.step(&start, VehicleAction::new(0.0, 0.05), None).unwrap().state;
+    /// assert_eq!((cols[0][0], cols[4][0]), (alone.position.x, alone.yaw_rate.unwrap()));
+    /// ```
+    ///
+    /// # Errors
+    /// Before stepping, with every state unchanged: [`Error::BatchLength`] when a column's
+    /// length differs from `x`'s; [`Error::Agent`] naming the lowest agent index with a
+    /// non-finite number and the field (as [`PhysicsModel::step`] names it);
+    /// [`Error::InvalidMilliseconds`] for an interval of 0. After stepping: [`Error::Agent`]
+    /// with [`Error::Overflow`] when an agent's finite input overflowed; the columns then hold
+    /// every agent's stepped state, the overflowing agent's non-finite.
+    ///
+    /// [`PhysicsModel::step`]: kinetics2d_state::PhysicsModel::step
+    /// [`Error::BatchLength`]: kinetics2d_state::Error::BatchLength
+    /// [`Error::Agent`]: kinetics2d_state::Error::Agent
+    /// [`Error::InvalidMilliseconds`]: kinetics2d_state::Error::InvalidMilliseconds
+    /// [`Error::Overflow`]: kinetics2d_state::Error::Overflow
+    pub fn step_batch(
+        &self,
+        batch: &mut DynamicBatch<'_>,
+        actions: ActionColumns<'_>,
+        interval: Option<u32>,
+    ) -> Result<()> {
+        let schedule = self.prepare(batch, actions, interval)?;
+        self.step_chunk(
+            Work {
+                states: batch.reborrow(),
+                actions,
+            },
+            schedule,
+        );
+        check_output_columns(&batch.columns())
+    }
+
+    /// [`SingleTrackDynamics::step_batch`] with the agents split into chunks of
+    /// [`PARALLEL_CHUNK`](kinetics2d_integrate::PARALLEL_CHUNK) across the threads of the
+    /// current rayon pool; bit for bit the results of `step_batch` on any number of threads.
+    ///
+    /// # Errors
+    /// As [`SingleTrackDynamics::step_batch`].
+    #[cfg(feature = "parallel")]
+    pub fn step_batch_par(
+        &self,
+        batch: &mut DynamicBatch<'_>,
+        actions: ActionColumns<'_>,
+        interval: Option<u32>,
+    ) -> Result<()> {
+        let schedule = self.prepare(batch, actions, interval)?;
+        kinetics2d_integrate::par_for_each_chunk(
+            Work {
+                states: batch.reborrow(),
+                actions,
+            },
+            kinetics2d_integrate::PARALLEL_CHUNK,
+            &|work: Work<'_>| self.step_chunk(work, schedule),
+        );
+        check_output_columns(&batch.columns())
+    }
+
+    fn prepare(
+        &self,
+        batch: &DynamicBatch<'_>,
+        actions: ActionColumns<'_>,
+        interval: Option<u32>,
+    ) -> Result<Schedule> {
+        let n = batch.len();
+        check_lengths(
+            n,
+            &[
+                ("y", batch.y.len()),
+                ("heading", batch.heading.len()),
+                ("speed", batch.speed.len()),
+                ("yaw_rate", batch.yaw_rate.len()),
+                ("slip_angle", batch.slip_angle.len()),
+                ("accel", actions.accel.len()),
+                ("steer", actions.steer.len()),
+            ],
+        )?;
+        let [x, y, heading, speed, yaw_rate, slip] = batch.columns();
+        let [accel, steer] = actions.columns();
+        check_finite_columns(&[x, y, heading, speed, yaw_rate, slip, accel, steer])?;
+        let interval = resolve_interval(interval, self.params().interval)?;
+        Schedule::with_delta_t(interval, self.delta_t())
+    }
+
+    fn step_chunk(&self, work: Work<'_>, schedule: Schedule) {
+        match self.params().backend {
+            Backend::Euler => self.step_blocks::<Euler>(work, schedule),
+            _ => self.step_blocks::<Rk4>(work, schedule),
+        }
+    }
+
+    fn step_blocks<I: Integrator>(&self, work: Work<'_>, schedule: Schedule) {
+        let Work {
+            mut states,
+            mut actions,
+        } = work;
+        while !states.is_empty() {
+            let n = states.len().min(LANES);
+            let (block, rest) = states.split(n);
+            let (accel, accel_rest) = actions.accel.split_at(n);
+            let (steer, steer_rest) = actions.steer.split_at(n);
+            self.step_block::<I>(block, ActionColumns::new(accel, steer), schedule);
+            states = rest;
+            actions = ActionColumns::new(accel_rest, steer_rest);
+        }
+    }
+
+    /// One block of at most [`LANES`] agents.
+    #[inline(never)]
+    fn step_block<I: Integrator>(
+        &self,
+        states: DynamicBatch<'_>,
+        actions: ActionColumns<'_>,
+        schedule: Schedule,
+    ) {
+        let n = states.len();
+        debug_assert!(n <= LANES);
+        let range = self.speed_range();
+        let mut s = [[0.0; LANES]; 6];
+        for (lane, col) in s.iter_mut().zip([
+            &*states.x,
+            &*states.y,
+            &*states.heading,
+            &*states.speed,
+            &*states.yaw_rate,
+            &*states.slip_angle,
+        ]) {
+            lane[..n].copy_from_slice(col);
+        }
+        // The step constants of each lane, one column per field, as the scalar step computes
+        // them, and the lane's fast speed.
+        let h_max = max_substep(schedule);
+        let mut inputs = [[0.0; LANES]; INPUT_FIELDS];
+        let mut v_fast = [0.0; LANES];
+        for i in 0..n {
+            let input = self.input(self.clip_action(VehicleAction::new(
+                actions.accel[i],
+                actions.steer[i],
+            )));
+            for (col, v) in inputs.iter_mut().zip(input.to_array()) {
+                col[i] = v;
+            }
+            v_fast[i] = input.fast_speed(h_max);
+        }
+        let lane_input =
+            |i: usize| DynamicInput::from_array(core::array::from_fn(|k| inputs[k][i]));
+        let lane_state = |s: &[[f64; LANES]; 6], i: usize| -> [f64; 6] {
+            core::array::from_fn(|k| s[k][i])
+        };
+        let accel = inputs[0];
+        let mut fixed = [[0.0; 6]; LANES];
+        let mut flagged = [0usize; LANES];
+        for h in schedule {
+            let slow = |i: usize| {
+                !is_fast(s[3][i], accel[i], h, v_fast[i])
+                    | range.is_some_and(|b| crosses(s[3][i], accel[i], h, b))
+            };
+            // Lanes that are not fast take the scalar sub-step, from their state before it.
+            let mut count = 0;
+            if (0..n).fold(false, |any, i| any | slow(i)) {
+                for i in 0..n {
+                    if slow(i) {
+                        let mut x = lane_state(&s, i);
+                        substep::<I>(
+                            self.params(),
+                            range,
+                            &mut x,
+                            &lane_input(i),
+                            &mut None,
+                            v_fast[i],
+                            h,
+                        );
+                        fixed[count] = x;
+                        flagged[count] = i;
+                        count += 1;
+                    }
+                }
+            }
+            for i in 0..n {
+                let mut x = lane_state(&s, i);
+                fast_substep::<I>(&mut x, &lane_input(i), h, range);
+                for (col, v) in s.iter_mut().zip(x) {
+                    col[i] = v;
+                }
+            }
+            for (&i, x) in flagged[..count].iter().zip(&fixed) {
+                for (col, &v) in s.iter_mut().zip(x) {
+                    col[i] = v;
+                }
+            }
+        }
+        states.x.copy_from_slice(&s[0][..n]);
+        states.y.copy_from_slice(&s[1][..n]);
+        for (out, &p) in states.heading.iter_mut().zip(&s[2][..n]) {
+            *out = wrap_to_two_pi(p);
+        }
+        states.speed.copy_from_slice(&s[3][..n]);
+        states.yaw_rate.copy_from_slice(&s[4][..n]);
+        states.slip_angle.copy_from_slice(&s[5][..n]);
+    }
+}
