@@ -14,6 +14,10 @@
 //! during the interval, not only at its end; an initial speed outside the range is first
 //! clamped onto it; a stopped point mass keeps its heading; heading is in `[0, 2π)`.
 //!
+//! [`PointMass::step_batch`] steps many agents held in a structure-of-arrays [`PointMassBatch`],
+//! bit for bit as the scalar step (`step_batch_par` with the `parallel` feature splits the batch
+//! across rayon's threads).
+//!
 //! ```
 //! use kinetics2d_point_mass::{PointMass, PointMassParams};
 //! use kinetics2d_state::{DVec2, PhysicsModel, State};
@@ -40,7 +44,10 @@ use kinetics2d_state::{
     resolve_interval, wrap_to_two_pi,
 };
 
+mod batch;
 mod verify;
+
+pub use batch::PointMassBatch;
 
 pub use kinetics2d_verify::{Check, Tolerance, Transition, Violation};
 
@@ -205,6 +212,30 @@ impl PointMass {
         }
     }
 
+    /// The motion of one step from `(position, velocity, heading)` under the clipped `accel`
+    /// over `schedule`: (position, velocity, heading before wrapping). The kernel the scalar
+    /// step and every agent of the batch step run.
+    #[inline]
+    pub(crate) fn motion(
+        &self,
+        position: DVec2,
+        velocity: DVec2,
+        heading: f64,
+        accel: DVec2,
+        schedule: Schedule,
+    ) -> (DVec2, DVec2, f64) {
+        let v0 = self.clamp_velocity(velocity, heading);
+        match self.backend {
+            Backend::Euler => self.euler(position, v0, heading, accel, schedule),
+            // `build` refuses Rk4, so this arm is the newton backend.
+            Backend::Newton | Backend::Rk4 => {
+                let t = f64::from(schedule.interval_ms()) / 1000.0;
+                let (p, v) = self.newton(position, v0, accel, t);
+                (p, v, heading_of(v, heading))
+            }
+        }
+    }
+
     /// Closed-form motion over `t` seconds: returns (position, velocity).
     fn newton(&self, position: DVec2, velocity: DVec2, accel: DVec2, t: f64) -> (DVec2, DVec2) {
         let t1 = self
@@ -317,19 +348,9 @@ impl PhysicsModel for PointMass {
         let interval = resolve_interval(interval, self.interval)?;
         let frame = advance_frame(state.frame, interval)?;
         let accel = self.clip_accel(action);
-        let v0 = self.clamp_velocity(state.velocity, state.heading);
-        let (position, velocity, heading) = match self.backend {
-            Backend::Euler => {
-                let schedule = Schedule::with_delta_t(interval, self.delta_t)?;
-                self.euler(state.position, v0, state.heading, accel, schedule)
-            }
-            // `build` refuses Rk4, so this arm is the newton backend.
-            Backend::Newton | Backend::Rk4 => {
-                let t = f64::from(interval) / 1000.0;
-                let (p, v) = self.newton(state.position, v0, accel, t);
-                (p, v, heading_of(v, state.heading))
-            }
-        };
+        let schedule = Schedule::with_delta_t(interval, self.delta_t)?;
+        let (position, velocity, heading) =
+            self.motion(state.position, state.velocity, state.heading, accel, schedule);
         let out = State {
             frame,
             position,
