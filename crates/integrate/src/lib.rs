@@ -29,6 +29,9 @@
 //! ```
 
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+// The integrators' `step` is `#[inline(always)]` on purpose: the models' batch lane loops
+// vectorize only if the whole sub-step is inlined into them, and LLVM kept it as a call.
+#![allow(clippy::inline_always)]
 
 mod backend;
 mod chunks;

@@ -27,7 +27,7 @@ impl Integrator for Euler {
     const BACKEND: Backend = Backend::Euler;
     const ORDER: u32 = 1;
 
-    #[inline]
+    #[inline(always)]
     fn step<const N: usize, F>(mut f: F, x: &[f64; N], h: f64) -> [f64; N]
     where
         F: FnMut(&[f64; N]) -> [f64; N],
@@ -49,7 +49,7 @@ impl Integrator for Rk4 {
     const BACKEND: Backend = Backend::Rk4;
     const ORDER: u32 = 4;
 
-    #[inline]
+    #[inline(always)]
     fn step<const N: usize, F>(mut f: F, x: &[f64; N], h: f64) -> [f64; N]
     where
         F: FnMut(&[f64; N]) -> [f64; N],

@@ -99,7 +99,7 @@ fn atan_parts(a: f64, extra: f64) -> (f64, f64) {
 /// assert_eq!(kinetics2d_math::atan(f64::INFINITY), FRAC_PI_2);
 /// assert!((kinetics2d_math::atan(0.3) - 0.3_f64.atan()).abs() <= f64::EPSILON);
 /// ```
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn atan(x: f64) -> f64 {
     let (h, l) = atan_parts(x.abs(), 0.0);
@@ -120,7 +120,7 @@ pub fn atan(x: f64) -> f64 {
 /// assert_eq!(kinetics2d_math::atan2(0.0, -0.0), PI);
 /// assert!((kinetics2d_math::atan2(-1.0, -2.0) - (-1.0_f64).atan2(-2.0)).abs() <= 4.0 * f64::EPSILON);
 /// ```
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn atan2(y: f64, x: f64) -> f64 {
     let ax = x.abs();

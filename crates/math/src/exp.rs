@@ -125,7 +125,7 @@ fn expm1_inline(x: f64) -> f64 {
 /// assert_eq!(kinetics2d_math::tanh(30.0), 1.0);
 /// assert!((kinetics2d_math::tanh(0.4) - 0.4_f64.tanh()).abs() <= 2.0 * f64::EPSILON);
 /// ```
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn tanh(x: f64) -> f64 {
     let a = x.abs();

@@ -98,7 +98,7 @@ fn cos_kernel(x: f64, y: f64) -> (f64, f64) {
 /// assert!((kinetics2d_math::sin(x) - x.sin()).abs() <= f64::EPSILON);
 /// assert!(kinetics2d_math::sin(-0.0).is_sign_negative());
 /// ```
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn sin(x: f64) -> f64 {
     sin_cos(x).0
@@ -112,7 +112,7 @@ pub fn sin(x: f64) -> f64 {
 /// assert_eq!(kinetics2d_math::cos(0.0), 1.0);
 /// assert!((kinetics2d_math::cos(2.0) - 2.0_f64.cos()).abs() <= f64::EPSILON);
 /// ```
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn cos(x: f64) -> f64 {
     sin_cos(x).1
@@ -125,7 +125,7 @@ pub fn cos(x: f64) -> f64 {
 /// let (s, c) = kinetics2d_math::sin_cos(1.0);
 /// assert!((s - 1.0_f64.sin()).abs() <= f64::EPSILON && (c - 1.0_f64.cos()).abs() <= f64::EPSILON);
 /// ```
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     let sign = x.to_bits() & SIGN;
@@ -153,7 +153,7 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 /// let x = 1.2; // a large steering angle
 /// assert!((kinetics2d_math::tan(x) - x.tan()).abs() <= 2.0 * 2.0 * f64::EPSILON);
 /// ```
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn tan(x: f64) -> f64 {
     let sign = x.to_bits() & SIGN;

@@ -37,6 +37,9 @@
 //! ```
 
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+// The per-sub-step kernels are `#[inline(always)]` on purpose: the batch's lane loop vectorizes
+// only if the whole sub-step is inlined into it.
+#![allow(clippy::inline_always)]
 
 mod batch;
 mod model;

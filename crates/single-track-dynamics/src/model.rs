@@ -204,7 +204,7 @@ pub(crate) fn is_fast(v: f64, accel: f64, h: f64, v_fast: f64) -> bool {
 
 /// One sub-step in the fast regime: one integrator step of [`dynamic_rhs`], then the speed
 /// clipped. The kernel the batch lanes run; bit for bit what [`substep`] does there.
-#[inline]
+#[inline(always)]
 pub(crate) fn fast_substep<I: Integrator>(
     x: &mut [f64; 6],
     input: &DynamicInput,

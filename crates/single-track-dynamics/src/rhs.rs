@@ -104,7 +104,7 @@ pub struct DynamicInput {
 impl DynamicInput {
     /// The step constants for `params`, acceleration `accel` (m/s²) and steering `steer` (rad).
     #[must_use]
-    #[inline]
+    #[inline(always)]
     pub fn new(params: &SingleTrackDynamicsParams, accel: f64, steer: f64) -> Self {
         let (lf, lr, h) = (params.lf, params.lr, params.mass_height);
         let wheel_base = lf + lr;
@@ -214,7 +214,7 @@ impl DynamicInput {
     }
 
     /// ST's yaw acceleration and slip-angle rate at speed `v` (no guard on `v`).
-    #[inline]
+    #[inline(always)]
     fn dynamic_rates(&self, v: f64, yaw_rate: f64, beta: f64) -> (f64, f64) {
         let delta = self.steer;
         let yaw_acc = self.mu_m_iz
@@ -279,7 +279,7 @@ impl DynamicInput {
 /// `F_f = (g lr − a h)/L`, `F_r = (g lf + a h)/L`. The signed speed is used as is: singular at
 /// `v = 0` and unstable for `v < 0`, as in `CommonRoad`; [`rhs`] is what the model integrates.
 #[must_use]
-#[inline]
+#[inline(always)]
 pub fn dynamic_rhs(state: &[f64; 6], input: &DynamicInput) -> [f64; 6] {
     let v = state[SPEED];
     let (sin, cos) = sin_cos(state[HEADING] + state[SLIP]);

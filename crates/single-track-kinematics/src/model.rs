@@ -153,7 +153,7 @@ impl SingleTrackKinematics {
 
 /// One sub-step of `h` seconds without a speed limit inside it: the integrator's step, then the
 /// speed clipped onto the range. The kernel both the scalar step and the batch lanes run.
-#[inline]
+#[inline(always)]
 pub(crate) fn plain_substep<I: Integrator>(
     x: &mut [f64; 4],
     input: &KinematicInput,

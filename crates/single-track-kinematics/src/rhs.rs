@@ -38,7 +38,7 @@ impl KinematicInput {
     /// The step constants for axle distances `lf`, `lr` (m), acceleration `accel` (m/s²) and
     /// steering angle `steer` (rad). β and the trigonometry of δ are computed here, once.
     #[must_use]
-    #[inline]
+    #[inline(always)]
     pub fn new(lf: f64, lr: f64, accel: f64, steer: f64) -> Self {
         let wheel_base = lf + lr;
         let tan_steer = tan(steer);
@@ -67,7 +67,7 @@ impl KinematicInput {
 /// assert_eq!(rhs(&[0.0, 0.0, 0.0, 2.0], &input), [2.0, 0.0, 0.0, 1.0]);
 /// ```
 #[must_use]
-#[inline]
+#[inline(always)]
 pub fn rhs(state: &[f64; 4], input: &KinematicInput) -> [f64; 4] {
     let v = state[SPEED];
     let (sin, cos) = sin_cos(state[HEADING] + input.beta);

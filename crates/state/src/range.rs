@@ -60,7 +60,10 @@ impl Bounds {
     #[must_use]
     #[inline]
     pub fn clamp(self, value: f64) -> f64 {
-        value.clamp(self.min, self.max)
+        // `f64::clamp` without its `min <= max` assertion (the constructor guarantees it): the
+        // same result, and no panic path inside the models' vectorized lane loops.
+        let v = if value < self.min { self.min } else { value };
+        if v > self.max { self.max } else { v }
     }
 
     /// Whether `value` lies in `[min, max]`.
