@@ -1,0 +1,401 @@
+//! The Pacejka Magic Formula as `CommonRoad` implements it (`vehiclemodels/utils/tire_model.py`,
+//! 3.0.2; document "CommonRoad: Vehicle Models 2020a" §9.3).
+//!
+//! Turn slip is neglected and all scaling factors λ are 1, as in `CommonRoad`. The four formulas
+//! are written in `CommonRoad`'s order of operations, so that they agree with it to rounding
+//! (the tests check 1800 evaluations to 1e-12 relative). Two of `CommonRoad`'s quirks are kept on
+//! purpose, because the reference data has them: the vertical shift `S_vx` of the pure
+//! longitudinal force is added inside the sine, and the combined-slip functions receive the slip
+//! `s` (not `κ = −s`).
+
+use kinetics2d_state::{Result, check_finite};
+
+use crate::{TireForces, TireModel};
+
+/// Coefficients of the Magic Formula (`CommonRoad`'s names). `Default` is `CommonRoad`'s
+/// `parameters_tire.yaml`, the one set all its vehicles share. Coefficients are dimensionless
+/// unless a unit is given.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
+pub struct PacejkaParams {
+    /// `p_cx1`: shape factor `C_x` of the pure longitudinal force; default 1.6411 (`CommonRoad`).
+    pub p_cx1: f64,
+    /// `p_dx1`: peak friction `μ_x` at zero camber (longitudinal); default 1.1739 (`CommonRoad`).
+    pub p_dx1: f64,
+    /// `p_dx3`: camber dependence of `μ_x`, 1/rad²; default 0.0 (`CommonRoad`).
+    pub p_dx3: f64,
+    /// `p_ex1`: curvature factor `E_x`; default 0.46403 (`CommonRoad`).
+    pub p_ex1: f64,
+    /// `p_kx1`: longitudinal slip stiffness per unit load `K_x/F_z`; default 22.303 (`CommonRoad`).
+    pub p_kx1: f64,
+    /// `p_hx1`: horizontal shift `S_hx` of the slip; default 0.0012297 (`CommonRoad`).
+    pub p_hx1: f64,
+    /// `p_vx1`: vertical shift per unit load, `S_vx = F_z p_vx1` (added inside the sine, as `CommonRoad` does), 1/N; default -8.8098e-06 (`CommonRoad`).
+    pub p_vx1: f64,
+    /// `r_bx1`: combined slip: stiffness factor of `B_xα`; default 13.276 (`CommonRoad`).
+    pub r_bx1: f64,
+    /// `r_bx2`: combined slip: slip dependence of `B_xα`; default -13.778 (`CommonRoad`).
+    pub r_bx2: f64,
+    /// `r_cx1`: combined slip: shape factor `C_xα` (tactics2d master swaps it with `r_ex1`); default 1.2568 (`CommonRoad`).
+    pub r_cx1: f64,
+    /// `r_ex1`: combined slip: curvature factor `E_xα` (tactics2d master swaps it with `r_cx1`); default 0.65225 (`CommonRoad`).
+    pub r_ex1: f64,
+    /// `r_hx1`: combined slip: horizontal shift `S_hxα` of the slip angle, rad; default 0.0050722 (`CommonRoad`).
+    pub r_hx1: f64,
+    /// `p_cy1`: shape factor `C_y` of the pure lateral force; default 1.3507 (`CommonRoad`).
+    pub p_cy1: f64,
+    /// `p_dy1`: peak friction `μ_y` at zero camber (lateral); default 1.0489 (`CommonRoad`).
+    pub p_dy1: f64,
+    /// `p_dy3`: camber dependence of `μ_y`, 1/rad²; default -2.8821 (`CommonRoad`).
+    pub p_dy3: f64,
+    /// `p_ey1`: curvature factor `E_y`; default -0.0074722 (`CommonRoad`).
+    pub p_ey1: f64,
+    /// `p_ky1`: cornering stiffness per unit load `K_y/F_z`, 1/rad (negative: `F_y` opposes α); default -21.92 (`CommonRoad`).
+    pub p_ky1: f64,
+    /// `p_hy1`: horizontal shift `S_hy` at non-zero camber, rad; default 0.0026747 (`CommonRoad`).
+    pub p_hy1: f64,
+    /// `p_hy3`: camber dependence of `S_hy`; default 0.031415 (`CommonRoad`).
+    pub p_hy3: f64,
+    /// `p_vy1`: vertical shift per unit load at non-zero camber; default 0.037318 (`CommonRoad`).
+    pub p_vy1: f64,
+    /// `p_vy3`: camber dependence of the vertical shift, 1/rad; default -0.32931 (`CommonRoad`).
+    pub p_vy3: f64,
+    /// `r_by1`: combined slip: stiffness factor of `B_yκ`; default 7.1433 (`CommonRoad`).
+    pub r_by1: f64,
+    /// `r_by2`: combined slip: slip-angle dependence of `B_yκ`; default 9.1916 (`CommonRoad`).
+    pub r_by2: f64,
+    /// `r_by3`: combined slip: slip-angle shift of `B_yκ`, rad; default -0.027856 (`CommonRoad`).
+    pub r_by3: f64,
+    /// `r_cy1`: combined slip: shape factor `C_yκ`; default 1.0719 (`CommonRoad`).
+    pub r_cy1: f64,
+    /// `r_ey1`: combined slip: curvature factor `E_yκ`; default -0.27572 (`CommonRoad`).
+    pub r_ey1: f64,
+    /// `r_hy1`: combined slip: horizontal shift `S_hyκ` of the slip; default 5.7448e-06 (`CommonRoad`).
+    pub r_hy1: f64,
+    /// `r_vy1`: combined slip: slip-induced lateral force per unit load, `D_vyκ`; default -0.027825 (`CommonRoad`).
+    pub r_vy1: f64,
+    /// `r_vy3`: combined slip: camber dependence of `D_vyκ`, 1/rad; default -0.27568 (`CommonRoad`).
+    pub r_vy3: f64,
+    /// `r_vy4`: combined slip: slip-angle dependence of `D_vyκ`, 1/rad; default 12.12 (`CommonRoad`).
+    pub r_vy4: f64,
+    /// `r_vy5`: combined slip: shape factor of `S_vyκ`; default 1.9 (`CommonRoad`).
+    pub r_vy5: f64,
+    /// `r_vy6`: combined slip: slip dependence of `S_vyκ`; default -10.704 (`CommonRoad`).
+    pub r_vy6: f64,
+}
+
+impl Default for PacejkaParams {
+    #[allow(clippy::unreadable_literal)]
+    fn default() -> Self {
+        Self {
+            p_cx1: 1.6411,
+            p_dx1: 1.1739,
+            p_dx3: 0.0,
+            p_ex1: 0.46403,
+            p_kx1: 22.303,
+            p_hx1: 0.0012297,
+            p_vx1: -8.8098e-06,
+            r_bx1: 13.276,
+            r_bx2: -13.778,
+            r_cx1: 1.2568,
+            r_ex1: 0.65225,
+            r_hx1: 0.0050722,
+            p_cy1: 1.3507,
+            p_dy1: 1.0489,
+            p_dy3: -2.8821,
+            p_ey1: -0.0074722,
+            p_ky1: -21.92,
+            p_hy1: 0.0026747,
+            p_hy3: 0.031415,
+            p_vy1: 0.037318,
+            p_vy3: -0.32931,
+            r_by1: 7.1433,
+            r_by2: 9.1916,
+            r_by3: -0.027856,
+            r_cy1: 1.0719,
+            r_ey1: -0.27572,
+            r_hy1: 5.7448e-06,
+            r_vy1: -0.027825,
+            r_vy3: -0.27568,
+            r_vy4: 12.12,
+            r_vy5: 1.9,
+            r_vy6: -10.704,
+        }
+    }
+}
+
+impl PacejkaParams {
+    /// Checks that every coefficient is finite and that the peak factors and shape factors
+    /// that divide (`p_cx1`, `p_dx1`, `p_cy1`, `p_dy1`) are not zero.
+    ///
+    /// # Errors
+    /// [`kinetics2d_state::Error::NonFinite`] or [`kinetics2d_state::Error::NotPositive`]
+    /// naming the field (as `tire.<name>`).
+    pub fn validate(&self) -> Result<()> {
+        check_finite("tire.p_cx1", self.p_cx1)?;
+        check_finite("tire.p_dx1", self.p_dx1)?;
+        check_finite("tire.p_dx3", self.p_dx3)?;
+        check_finite("tire.p_ex1", self.p_ex1)?;
+        check_finite("tire.p_kx1", self.p_kx1)?;
+        check_finite("tire.p_hx1", self.p_hx1)?;
+        check_finite("tire.p_vx1", self.p_vx1)?;
+        check_finite("tire.r_bx1", self.r_bx1)?;
+        check_finite("tire.r_bx2", self.r_bx2)?;
+        check_finite("tire.r_cx1", self.r_cx1)?;
+        check_finite("tire.r_ex1", self.r_ex1)?;
+        check_finite("tire.r_hx1", self.r_hx1)?;
+        check_finite("tire.p_cy1", self.p_cy1)?;
+        check_finite("tire.p_dy1", self.p_dy1)?;
+        check_finite("tire.p_dy3", self.p_dy3)?;
+        check_finite("tire.p_ey1", self.p_ey1)?;
+        check_finite("tire.p_ky1", self.p_ky1)?;
+        check_finite("tire.p_hy1", self.p_hy1)?;
+        check_finite("tire.p_hy3", self.p_hy3)?;
+        check_finite("tire.p_vy1", self.p_vy1)?;
+        check_finite("tire.p_vy3", self.p_vy3)?;
+        check_finite("tire.r_by1", self.r_by1)?;
+        check_finite("tire.r_by2", self.r_by2)?;
+        check_finite("tire.r_by3", self.r_by3)?;
+        check_finite("tire.r_cy1", self.r_cy1)?;
+        check_finite("tire.r_ey1", self.r_ey1)?;
+        check_finite("tire.r_hy1", self.r_hy1)?;
+        check_finite("tire.r_vy1", self.r_vy1)?;
+        check_finite("tire.r_vy3", self.r_vy3)?;
+        check_finite("tire.r_vy4", self.r_vy4)?;
+        check_finite("tire.r_vy5", self.r_vy5)?;
+        check_finite("tire.r_vy6", self.r_vy6)?;
+        for (field, value) in [
+            ("tire.p_cx1", self.p_cx1),
+            ("tire.p_dx1", self.p_dx1),
+            ("tire.p_cy1", self.p_cy1),
+            ("tire.p_dy1", self.p_dy1),
+        ] {
+            if value == 0.0 {
+                return Err(kinetics2d_state::Error::NotPositive { field, value });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// `CommonRoad`'s sign function: `sign(0) = 0`.
+#[inline]
+fn sign(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+/// The Magic Formula shape `C atan(B x − E (B x − atan(B x)))`.
+#[inline]
+fn shape(b: f64, c: f64, e: f64, x: f64) -> f64 {
+    let bx = b * x;
+    c * (bx - e * (bx - bx.atan())).atan()
+}
+
+/// The Pacejka Magic Formula tire of `CommonRoad` (pure and combined slip).
+///
+/// The four formulas are public methods named after `CommonRoad`'s functions, for users who need
+/// the pure-slip forces; [`TireModel::forces`] composes them as `CommonRoad`'s STD does.
+///
+/// ```
+/// use kinetics2d_tire::{MagicFormula, PacejkaParams};
+/// let tire = MagicFormula::new(PacejkaParams::default()).unwrap();
+/// let (fy, mu_y) = tire.formula_lateral(0.0, 0.0, 4000.0);
+/// assert_eq!((fy, mu_y), (0.0, 1.0489));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(transparent))]
+pub struct MagicFormula {
+    /// The coefficients.
+    pub params: PacejkaParams,
+}
+
+impl MagicFormula {
+    /// A Magic Formula tire with `params`, validated.
+    ///
+    /// # Errors
+    /// As [`PacejkaParams::validate`].
+    pub fn new(params: PacejkaParams) -> Result<Self> {
+        params.validate()?;
+        Ok(Self { params })
+    }
+
+    /// Pure longitudinal force, N, for the slip `kappa` (`s = 1 − R ω / u`, negated inside as
+    /// `CommonRoad` does), camber `gamma` (rad) and load `f_z` (N). `formula_longitudinal`.
+    #[must_use]
+    #[inline]
+    pub fn formula_longitudinal(&self, kappa: f64, gamma: f64, f_z: f64) -> f64 {
+        let p = &self.params;
+        let kappa = -kappa;
+        let s_hx = p.p_hx1;
+        let s_vx = f_z * p.p_vx1;
+        let kappa_x = kappa + s_hx;
+        let mu_x = p.p_dx1 * (1.0 - p.p_dx3 * (gamma * gamma));
+        let c_x = p.p_cx1;
+        let d_x = mu_x * f_z;
+        let e_x = p.p_ex1;
+        let k_x = f_z * p.p_kx1;
+        let b_x = k_x / (c_x * d_x);
+        d_x * (shape(b_x, c_x, e_x, kappa_x) + s_vx).sin()
+    }
+
+    /// Pure lateral force, N, and the lateral friction coefficient μ_y, for the slip angle
+    /// `alpha` (rad), camber `gamma` (rad) and load `f_z` (N). `formula_lateral`.
+    #[must_use]
+    #[inline]
+    pub fn formula_lateral(&self, alpha: f64, gamma: f64, f_z: f64) -> (f64, f64) {
+        let p = &self.params;
+        let sg = sign(gamma);
+        let s_hy = sg * (p.p_hy1 + p.p_hy3 * gamma.abs());
+        let s_vy = sg * f_z * (p.p_vy1 + p.p_vy3 * gamma.abs());
+        let alpha_y = alpha + s_hy;
+        let mu_y = p.p_dy1 * (1.0 - p.p_dy3 * (gamma * gamma));
+        let c_y = p.p_cy1;
+        let d_y = mu_y * f_z;
+        let e_y = p.p_ey1;
+        let k_y = f_z * p.p_ky1;
+        let b_y = k_y / (c_y * d_y);
+        let f_y = d_y * shape(b_y, c_y, e_y, alpha_y).sin() + s_vy;
+        (f_y, mu_y)
+    }
+
+    /// Longitudinal force under combined slip, N, from the slip `kappa` (`s`, not negated), the
+    /// slip angle `alpha` (rad) and the pure-slip force `f0_x` (N).
+    /// `formula_longitudinal_comb`.
+    #[must_use]
+    #[inline]
+    pub fn formula_longitudinal_comb(&self, kappa: f64, alpha: f64, f0_x: f64) -> f64 {
+        let p = &self.params;
+        let s_hxalpha = p.r_hx1;
+        let alpha_s = alpha + s_hxalpha;
+        let b_xalpha = p.r_bx1 * (p.r_bx2 * kappa).atan().cos();
+        let c_xalpha = p.r_cx1;
+        let e_xalpha = p.r_ex1;
+        let d_xalpha = f0_x / shape(b_xalpha, c_xalpha, e_xalpha, s_hxalpha).cos();
+        d_xalpha * shape(b_xalpha, c_xalpha, e_xalpha, alpha_s).cos()
+    }
+
+    /// Lateral force under combined slip, N, from the slip `kappa` (`s`), the slip angle
+    /// `alpha` (rad), camber `gamma` (rad), the lateral friction `mu_y`, the load `f_z` (N) and
+    /// the pure-slip force `f0_y` (N). `formula_lateral_comb`.
+    #[must_use]
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    pub fn formula_lateral_comb(
+        &self,
+        kappa: f64,
+        alpha: f64,
+        gamma: f64,
+        mu_y: f64,
+        f_z: f64,
+        f0_y: f64,
+    ) -> f64 {
+        let p = &self.params;
+        let s_hykappa = p.r_hy1;
+        let kappa_s = kappa + s_hykappa;
+        let b_ykappa = p.r_by1 * (p.r_by2 * (alpha - p.r_by3)).atan().cos();
+        let c_ykappa = p.r_cy1;
+        let e_ykappa = p.r_ey1;
+        let d_ykappa = f0_y / shape(b_ykappa, c_ykappa, e_ykappa, s_hykappa).cos();
+        let d_vykappa = mu_y * f_z * (p.r_vy1 + p.r_vy3 * gamma) * (p.r_vy4 * alpha).atan().cos();
+        let s_vykappa = d_vykappa * (p.r_vy5 * (p.r_vy6 * kappa).atan()).sin();
+        d_ykappa * shape(b_ykappa, c_ykappa, e_ykappa, kappa_s).cos() + s_vykappa
+    }
+}
+
+impl TireModel for MagicFormula {
+    /// `CommonRoad`'s STD composition: the pure-slip forces, then the combined-slip ones.
+    /// Zero for a load that is not positive (the formulas divide by it).
+    #[inline]
+    fn forces(&self, slip: f64, slip_angle: f64, camber: f64, load: f64) -> TireForces {
+        if load <= 0.0 {
+            return TireForces::default();
+        }
+        let f0_x = self.formula_longitudinal(slip, camber, load);
+        let (f0_y, mu_y) = self.formula_lateral(slip_angle, camber, load);
+        TireForces {
+            fx: self.formula_longitudinal_comb(slip, slip_angle, f0_x),
+            fy: self.formula_lateral_comb(slip, slip_angle, camber, mu_y, load, f0_y),
+        }
+    }
+
+    #[inline]
+    fn longitudinal_force(&self, slip: f64, slip_angle: f64, camber: f64, load: f64) -> f64 {
+        if load <= 0.0 {
+            return 0.0;
+        }
+        let f0_x = self.formula_longitudinal(slip, camber, load);
+        self.formula_longitudinal_comb(slip, slip_angle, f0_x)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_commonroad_yaml() {
+        let p = PacejkaParams::default();
+        // tactics2d master swaps these two; CommonRoad's values are r_cx1 1.2568, r_ex1 0.65225.
+        assert_eq!((p.r_cx1, p.r_ex1), (1.2568, 0.65225));
+        assert!(p.validate().is_ok());
+    }
+
+    #[test]
+    fn validation_names_the_field() {
+        let p = PacejkaParams {
+            r_by2: f64::NAN,
+            ..PacejkaParams::default()
+        };
+        let err = MagicFormula::new(p).unwrap_err();
+        assert!(err.to_string().contains("tire.r_by2"));
+        let p = PacejkaParams {
+            p_dx1: 0.0,
+            ..PacejkaParams::default()
+        };
+        assert!(MagicFormula::new(p).is_err());
+    }
+
+    #[test]
+    fn no_load_no_force() {
+        let tire = MagicFormula::default();
+        assert_eq!(tire.forces(-0.1, 0.1, 0.0, 0.0), TireForces::default());
+        assert_eq!(tire.longitudinal_force(-0.1, 0.1, 0.0, -5.0), 0.0);
+    }
+
+    #[test]
+    fn signs_follow_commonroad() {
+        let tire = MagicFormula::default();
+        // Driving slip gives traction, braking slip a braking force.
+        assert!(tire.forces(-0.1, 0.0, 0.0, 4000.0).fx > 0.0);
+        assert!(tire.forces(0.1, 0.0, 0.0, 4000.0).fx < 0.0);
+        // Lateral force opposes the slip angle.
+        assert!(tire.forces(0.0, 0.1, 0.0, 4000.0).fy < 0.0);
+        assert!(tire.forces(0.0, -0.1, 0.0, 4000.0).fy > 0.0);
+    }
+
+    #[test]
+    fn slope_is_the_derivative() {
+        let tire = MagicFormula::default();
+        for &(s, a) in &[(0.0, 0.0), (-0.05, 0.02), (0.1, -0.1), (-0.5, 0.3)] {
+            let (f, slope) = tire.longitudinal_force_and_slope(s, a, 0.0, 5000.0);
+            assert_eq!(f, tire.longitudinal_force(s, a, 0.0, 5000.0));
+            let h = 1e-5;
+            let central = (tire.longitudinal_force(s + h, a, 0.0, 5000.0)
+                - tire.longitudinal_force(s - h, a, 0.0, 5000.0))
+                / (2.0 * h);
+            assert!((slope - central).abs() <= 1e-3 * central.abs().max(1.0), "{s} {a}");
+        }
+        // Near zero slip the slope is the slip stiffness -p_kx1 F_z (within the combined-slip
+        // reduction and the shifts).
+        let (_, slope) = tire.longitudinal_force_and_slope(0.0, 0.0, 0.0, 5000.0);
+        assert!((slope / (-22.303 * 5000.0) - 1.0).abs() < 0.05, "{slope}");
+    }
+}
