@@ -55,6 +55,14 @@ pub struct TireForces {
 /// (semi-)implicit wheel-speed update. Their defaults are built on [`TireModel::forces`]
 /// (the slope by a forward difference); override them when something cheaper or exact exists.
 pub trait TireModel {
+    /// Checks the tire's parameters (a vehicle model calls this at construction).
+    ///
+    /// # Errors
+    /// [`kinetics2d_state::Error`] naming the offending field. The default accepts everything.
+    fn validate(&self) -> kinetics2d_state::Result<()> {
+        Ok(())
+    }
+
     /// Longitudinal and lateral forces under combined slip, N.
     fn forces(&self, slip: f64, slip_angle: f64, camber: f64, load: f64) -> TireForces;
 
@@ -83,6 +91,10 @@ pub trait TireModel {
 }
 
 impl<T: TireModel + ?Sized> TireModel for &T {
+    fn validate(&self) -> kinetics2d_state::Result<()> {
+        (**self).validate()
+    }
+
     #[inline]
     fn forces(&self, slip: f64, slip_angle: f64, camber: f64, load: f64) -> TireForces {
         (**self).forces(slip, slip_angle, camber, load)

@@ -64,6 +64,10 @@ impl LinearTire {
 }
 
 impl TireModel for LinearTire {
+    fn validate(&self) -> Result<()> {
+        LinearTire::validate(self)
+    }
+
     #[inline]
     fn forces(&self, slip: f64, slip_angle: f64, _camber: f64, load: f64) -> TireForces {
         if load <= 0.0 {

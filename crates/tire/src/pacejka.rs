@@ -311,6 +311,10 @@ impl MagicFormula {
 }
 
 impl TireModel for MagicFormula {
+    fn validate(&self) -> Result<()> {
+        self.params.validate()
+    }
+
     /// `CommonRoad`'s STD composition: the pure-slip forces, then the combined-slip ones.
     /// Zero for a load that is not positive (the formulas divide by it).
     #[inline]

@@ -1,0 +1,454 @@
+//! The drift model: construction, the stiff-aware sub-step loop, the State and seed step forms
+//! and a simple sound `verify_state`.
+
+use kinetics2d_integrate::{Backend, Euler, Integrator, Rk4, Schedule, crossing_time};
+use kinetics2d_state::{
+    Bounds, DVec2, Error, G, PhysicsModel, RangeKind, RangeSpec, Result, State, Step,
+    VehicleAction, advance_frame, check_finite, check_non_negative, check_positive, clamp_opt,
+    resolve_interval, wrap_to_two_pi,
+};
+use kinetics2d_tire::{MagicFormula, TireModel};
+
+use crate::SingleTrackDriftParams;
+use crate::rhs::{Consts, Held, V_MIN, body, kinematics, rolling_wheel_speeds, w_std, wheel};
+
+/// Largest number of pieces a sub-step is cut into where the body states are stiff.
+const MAX_SPLIT: u32 = 64;
+/// Absolute tolerance of `verify_state`: m for travel, rad for heading, m/s for speed.
+pub const VERIFY_TOLERANCE: f64 = 1e-6;
+
+/// What one step of the seed form returns (the seed's 5-tuple
+/// `(state, omega_wf, omega_wr, accel, delta)`, named).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DriftStep {
+    /// The state at `frame + interval`; it carries the wheel speeds as well.
+    pub state: State,
+    /// Front wheel speed at the end of the step, rad/s (never negative).
+    pub omega_wf: f64,
+    /// Rear wheel speed at the end of the step, rad/s (never negative).
+    pub omega_wr: f64,
+    /// The acceleration applied (clipped to `accel_range`), m/s².
+    pub accel: f64,
+    /// The steering angle applied (clipped to `steer_range`), rad.
+    pub delta: f64,
+}
+
+impl DriftStep {
+    /// The seed's tuple `(state, omega_wf, omega_wr, accel, delta)`.
+    #[must_use]
+    pub fn into_tuple(self) -> (State, f64, f64, f64, f64) {
+        (self.state, self.omega_wf, self.omega_wr, self.accel, self.delta)
+    }
+}
+
+/// `CommonRoad`'s single-track drift model (STD), with the steering angle held per interval.
+///
+/// See the crate documentation for the equations and for how the stiff wheel dynamics are
+/// integrated.
+#[derive(Debug, Clone, Copy)]
+pub struct SingleTrackDrift<T = MagicFormula> {
+    params: SingleTrackDriftParams<T>,
+    consts: Consts,
+    steer_range: Option<Bounds>,
+    speed_range: Option<Bounds>,
+    accel_range: Option<Bounds>,
+    /// `g · max(c_x, c_y · max(1, m lf lr / I_z))`, m/s²: the body's stiffness times the speed.
+    body_stiffness: f64,
+    /// The largest force per unit load the tire gave over a grid of slips (for `verify_state`).
+    force_ratio: f64,
+}
+
+impl<T: TireModel + Copy> SingleTrackDrift<T> {
+    /// Builds the model, applying the lenient range rule (a negative number or an empty pair
+    /// means no constraint) and validating every number.
+    ///
+    /// # Errors
+    /// [`Error::NotPositive`] for `lf`, `lr`, `mass`, `radius`, `I_z`, `I_yw`;
+    /// [`Error::Negative`] for `mass_height`, `T_sb`, `T_se`; [`Error::NonFinite`] for any
+    /// non-finite number (the tire's included); [`Error::InvalidMilliseconds`] for an interval
+    /// of 0; [`Error::UnsupportedBackend`] for `Newton`.
+    pub fn new(params: SingleTrackDriftParams<T>) -> Result<Self> {
+        Self::build(params, RangeSpec::lenient)
+    }
+
+    /// Like [`SingleTrackDrift::new`], but a range the lenient rule would drop is an error.
+    ///
+    /// # Errors
+    /// As [`SingleTrackDrift::new`], and [`Error::InvalidRange`].
+    pub fn new_strict(params: SingleTrackDriftParams<T>) -> Result<Self> {
+        Self::build(params, RangeSpec::strict)
+    }
+
+    fn build(
+        params: SingleTrackDriftParams<T>,
+        rule: fn(RangeSpec, &'static str, RangeKind) -> Result<Option<Bounds>>,
+    ) -> Result<Self> {
+        let p = &params;
+        check_positive("lf", p.lf)?;
+        check_positive("lr", p.lr)?;
+        check_positive("mass", p.mass)?;
+        check_non_negative("mass_height", p.mass_height)?;
+        check_positive("radius", p.radius)?;
+        check_non_negative("T_sb", p.t_sb)?;
+        check_non_negative("T_se", p.t_se)?;
+        check_positive("I_z", p.i_z)?;
+        check_positive("I_yw", p.i_yw)?;
+        p.tire.validate()?;
+        if p.interval == 0 {
+            return Err(Error::InvalidMilliseconds {
+                field: "interval",
+                value: 0,
+            });
+        }
+        if !matches!(p.backend, Backend::Rk4 | Backend::Euler) {
+            return Err(Error::UnsupportedBackend {
+                model: "single_track_drift",
+                backend: p.backend.name(),
+                supported: "rk4, euler",
+            });
+        }
+        let steer_range = rule(p.steer_range, "steer_range", RangeKind::Symmetric)?;
+        let speed_range = rule(p.speed_range, "speed_range", RangeKind::Symmetric)?;
+        let accel_range = rule(p.accel_range, "accel_range", RangeKind::Symmetric)?;
+        let consts = Consts::new(p);
+        let (body_stiffness, force_ratio) = tire_figures(&consts, &p.tire);
+        Ok(Self {
+            params,
+            consts,
+            steer_range,
+            speed_range,
+            accel_range,
+            body_stiffness,
+            force_ratio,
+        })
+    }
+}
+
+/// The tire's slip stiffnesses per unit load at the static loads (for the stiffness estimate)
+/// and its largest force per unit load over a grid (for `verify_state`).
+fn tire_figures<T: TireModel>(c: &Consts, tire: &T) -> (f64, f64) {
+    let loads = [c.m * G * c.lr / c.l, c.m * G * c.lf / c.l];
+    let eps = 1e-4;
+    let (mut c_x, mut c_y, mut ratio) = (0.0f64, 0.0f64, 0.0f64);
+    for f_z in loads {
+        let dx = tire.forces(eps, 0.0, 0.0, f_z).fx - tire.forces(-eps, 0.0, 0.0, f_z).fx;
+        let dy = tire.forces(0.0, eps, 0.0, f_z).fy - tire.forces(0.0, -eps, 0.0, f_z).fy;
+        c_x = c_x.max((dx / (2.0 * eps * f_z)).abs());
+        c_y = c_y.max((dy / (2.0 * eps * f_z)).abs());
+        for s in [
+            -1e4, -1e3, -100.0, -10.0, -3.0, -1.0, -0.5, -0.3, -0.15, -0.1, -0.05, 0.0, 0.05, 0.1,
+            0.15, 0.3, 0.5, 1.0,
+        ] {
+            for a in [
+                0.0, 0.05, -0.05, 0.15, -0.15, 0.3, -0.3, 0.6, -0.6, 1.0, -1.0, 1.5, -1.5,
+            ] {
+                for scale in [0.5, 1.0, 2.0] {
+                    let f = tire.forces(s, a, 0.0, f_z * scale);
+                    let r = f.fx.hypot(f.fy) / (f_z * scale);
+                    if r.is_finite() {
+                        ratio = ratio.max(r);
+                    }
+                }
+            }
+        }
+    }
+    let k_yaw = (c.m * c.lf * c.lr / c.i_z).max(1.0);
+    (G * c_x.max(c_y * k_yaw), ratio)
+}
+
+impl<T: TireModel + Copy> SingleTrackDrift<T> {
+    /// The parameters the model was built from.
+    #[must_use]
+    pub fn params(&self) -> &SingleTrackDriftParams<T> {
+        &self.params
+    }
+
+    /// The steering range in force (after the range rule), rad.
+    #[must_use]
+    pub fn steer_range(&self) -> Option<Bounds> {
+        self.steer_range
+    }
+
+    /// The speed range in force, m/s.
+    #[must_use]
+    pub fn speed_range(&self) -> Option<Bounds> {
+        self.speed_range
+    }
+
+    /// The acceleration range in force, m/s².
+    #[must_use]
+    pub fn accel_range(&self) -> Option<Bounds> {
+        self.accel_range
+    }
+
+    /// The seed form `step(state, omega_wf, omega_wr, accel, delta, interval)`: the wheel
+    /// speeds given here (rad/s) are used instead of the state's; a negative one is read as 0
+    /// (as `CommonRoad` does). The returned state carries the new wheel speeds as well.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] naming the field, [`Error::InvalidMilliseconds`] for a zero
+    /// interval, [`Error::FrameOverflow`].
+    pub fn step_with_wheels(
+        &self,
+        state: &State,
+        omega_wf: f64,
+        omega_wr: f64,
+        accel: f64,
+        delta: f64,
+        interval: Option<u32>,
+    ) -> Result<DriftStep> {
+        check_finite("omega_wf", omega_wf)?;
+        check_finite("omega_wr", omega_wr)?;
+        self.step_impl(state, Some((omega_wf, omega_wr)), accel, delta, interval)
+    }
+
+    fn step_impl(
+        &self,
+        state: &State,
+        wheels: Option<(f64, f64)>,
+        accel: f64,
+        delta: f64,
+        interval: Option<u32>,
+    ) -> Result<DriftStep> {
+        state.validate()?;
+        check_finite("accel", accel)?;
+        check_finite("steer", delta)?;
+        let interval = resolve_interval(interval, self.params.interval)?;
+        let frame = advance_frame(state.frame, interval)?;
+        let schedule = Schedule::new(interval, self.params.delta_t)?;
+        let accel = clamp_opt(self.accel_range, accel);
+        let delta = clamp_opt(self.steer_range, delta);
+        let c = &self.consts;
+        let held = Held::new(c, delta, accel, 0.0);
+
+        let v = clamp_opt(self.speed_range, state.speed);
+        let beta = state.slip_angle.unwrap_or(held.beta_k);
+        let psi_dot = state
+            .yaw_rate
+            .unwrap_or_else(|| v * held.beta_k.cos() * held.tan_d / c.l);
+        let (roll_f, roll_r) = rolling_wheel_speeds(v, beta, delta, c.r);
+        let (omega_f, omega_r) = match wheels {
+            Some(w) => w,
+            None => (
+                state.omega_front.unwrap_or(roll_f),
+                state.omega_rear.unwrap_or(roll_r),
+            ),
+        };
+        let x = [
+            state.position.x,
+            state.position.y,
+            state.heading,
+            v,
+            psi_dot,
+            beta,
+            omega_f.max(0.0),
+            omega_r.max(0.0),
+        ];
+        let x = match self.params.backend {
+            Backend::Euler => self.advance::<Euler>(x, &held, schedule),
+            _ => self.advance::<Rk4>(x, &held, schedule),
+        };
+        let [px, py, psi, v, psi_dot, beta, omega_f, omega_r] = x;
+        let (sin_m, cos_m) = (psi + beta).sin_cos();
+        let (sin_h, cos_h) = psi.sin_cos();
+        let out = State {
+            frame,
+            position: DVec2::new(px, py),
+            heading: wrap_to_two_pi(psi),
+            velocity: DVec2::new(v * cos_m, v * sin_m),
+            speed: v,
+            accel,
+            acceleration: DVec2::new(accel * cos_h, accel * sin_h),
+            yaw_rate: Some(psi_dot),
+            slip_angle: Some(beta),
+            omega_front: Some(omega_f),
+            omega_rear: Some(omega_r),
+        };
+        Ok(DriftStep {
+            state: out,
+            omega_wf: omega_f,
+            omega_wr: omega_r,
+            accel,
+            delta,
+        })
+    }
+
+    /// Integrates the full state over one step's schedule.
+    fn advance<I: Integrator>(&self, x: [f64; 8], held: &Held, schedule: Schedule) -> [f64; 8] {
+        // RK4 is monotone and stable on the negative real axis up to |λ h| ≈ 2.78, Euler up
+        // to 1 (monotone) and 2 (stable).
+        let limit = if I::ORDER >= 4 { 2.0 } else { 1.0 };
+        let mut b = [x[0], x[1], x[2], x[3], x[4], x[5]];
+        let (mut wf, mut wr) = (x[6], x[7]);
+        for h in schedule.iter() {
+            let rho = w_std(b[3]) * self.body_stiffness / b[3].abs().max(V_MIN);
+            let pieces = split_count(rho * h / limit);
+            let hh = h / f64::from(pieces);
+            for _ in 0..pieces {
+                b = self.body_step::<I>(held, &b, wf, wr, hh);
+                (wf, wr) = self.wheel_step(held, &b, wf, wr, hh);
+            }
+        }
+        [b[0], b[1], b[2], b[3], b[4], b[5], wf, wr]
+    }
+
+    /// One explicit step of the body states with the wheel speeds held, stopping the speed at
+    /// the end of its range inside the step.
+    #[inline]
+    fn body_step<I: Integrator>(
+        &self,
+        held: &Held,
+        b: &[f64; 6],
+        wf: f64,
+        wr: f64,
+        h: f64,
+    ) -> [f64; 6] {
+        let c = &self.consts;
+        let tire = &self.params.tire;
+        let f = |s: &[f64; 6]| body(c, held, tire, s, wf, wr);
+        let next = I::step(f, b, h);
+        let Some(range) = self.speed_range else {
+            return next;
+        };
+        if range.contains(next[3]) && range.contains(b[3]) {
+            return next;
+        }
+        // The speed leaves its range within this sub-step: integrate up to the crossing (the
+        // speed taken as linear over the sub-step), then hold the speed at the limit.
+        let v0 = range.clamp(b[3]);
+        let rate = (next[3] - v0) / h;
+        let Some((t_cross, limit)) = crossing_time(v0, rate, h, range) else {
+            let mut next = next;
+            next[3] = range.clamp(next[3]);
+            return next;
+        };
+        let mut s = *b;
+        s[3] = v0;
+        if t_cross > 0.0 {
+            s = I::step(f, &s, t_cross);
+        }
+        s[3] = limit;
+        let rest = h - t_cross;
+        if rest > 0.0 {
+            let pinned = |s: &[f64; 6]| {
+                let mut d = body(c, held, tire, s, wf, wr);
+                d[3] = 0.0;
+                d
+            };
+            s = I::step(pinned, &s, rest);
+        }
+        s[3] = limit;
+        s
+    }
+
+    /// The linearly implicit (Rosenbrock–Euler) update of both wheel speeds at the new body
+    /// state: `ω + h ω̇ / (1 − h min(∂ω̇/∂ω, 0))`, then `max(·, 0)`.
+    #[inline]
+    fn wheel_step(&self, held: &Held, b: &[f64; 6], wf: f64, wr: f64, h: f64) -> (f64, f64) {
+        let c = &self.consts;
+        let tire = &self.params.tire;
+        let k = kinematics(c, held, b[3], b[4], b[5]);
+        let w = w_std(b[3]);
+        let (df, jf) = wheel(c, tire, w, wf, k.alpha_f, k.u_wf, held.f_zf, held.torque_f);
+        let (dr, jr) = wheel(c, tire, w, wr, k.alpha_r, k.u_wr, held.f_zr, held.torque_r);
+        (
+            (wf + h * df / (1.0 - h * jf.min(0.0))).max(0.0),
+            (wr + h * dr / (1.0 - h * jr.min(0.0))).max(0.0),
+        )
+    }
+}
+
+/// `ceil(x)` pieces, at least 1 and at most [`MAX_SPLIT`].
+#[inline]
+fn split_count(x: f64) -> u32 {
+    if x <= 1.0 {
+        1
+    } else if x >= f64::from(MAX_SPLIT) || x.is_nan() {
+        MAX_SPLIT
+    } else {
+        // 1 < x < MAX_SPLIT: the cast is exact.
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let n = x.ceil() as u32;
+        n
+    }
+}
+
+impl<T: TireModel + Copy + core::fmt::Debug> PhysicsModel for SingleTrackDrift<T> {
+    type Action = VehicleAction;
+    const NAME: &'static str = "single_track_drift";
+
+    fn interval(&self) -> u32 {
+        self.params.interval
+    }
+
+    /// The State form: wheel speeds are read from `state.omega_front/omega_rear` (rolling
+    /// without slip when absent) and written to the output state.
+    fn step(
+        &self,
+        state: &State,
+        action: VehicleAction,
+        interval: Option<u32>,
+    ) -> Result<Step<VehicleAction>> {
+        let out = self.step_impl(state, None, action.accel, action.steer, interval)?;
+        Ok(Step {
+            state: out.state,
+            action: VehicleAction::new(out.accel, out.delta),
+        })
+    }
+
+    /// A simple sound check (a fuller one comes with the verify crate): the speed lies in
+    /// `speed_range`; the distance travelled is at most the largest reachable speed times the
+    /// interval; the heading change is at most the largest reachable yaw rate times the
+    /// interval (checked only with a steering range). The bounds use the tire's largest force
+    /// per unit load (sampled at construction) with a factor 1.5, and
+    /// [`VERIFY_TOLERANCE`]; no state the model produces is rejected.
+    fn verify_state(
+        &self,
+        state: &State,
+        last_state: &State,
+        interval: Option<u32>,
+    ) -> Result<bool> {
+        state.validate()?;
+        last_state.validate()?;
+        let interval = match interval {
+            Some(i) => resolve_interval(Some(i), self.params.interval)?,
+            None => kinetics2d_state::frame_interval(last_state, state)?,
+        };
+        let t = f64::from(interval) / 1000.0;
+        let tol = VERIFY_TOLERANCE;
+        let c = &self.consts;
+        if let Some(r) = self.speed_range {
+            if state.speed < r.min() - tol || state.speed > r.max() + tol {
+                return Ok(false);
+            }
+        }
+        // Largest acceleration of the speed: the tire forces (total load m g) and the
+        // kinematic part (the command).
+        let mu = 1.5 * self.force_ratio + 0.1;
+        let a_cmd = self
+            .accel_range
+            .map_or(state.accel.abs(), |r| r.min().abs().max(r.max().abs()));
+        let a_max = a_cmd + mu * G;
+        let v_max = match self.speed_range {
+            Some(r) => r.min().abs().max(r.max().abs()),
+            None => last_state.speed.abs().max(state.speed.abs()) + a_max * t,
+        };
+        let travel = (state.position - last_state.position).length();
+        if travel > v_max * t * (1.0 + 1e-9) + tol {
+            return Ok(false);
+        }
+        if let Some(steer) = self.steer_range {
+            let tan_max = steer.min().abs().max(steer.max().abs()).tan().abs();
+            let yaw_kin = v_max * tan_max / c.l;
+            let yaw0 = last_state.yaw_rate.map_or(yaw_kin, f64::abs);
+            let yaw_acc = mu * c.m * G * (2.0 * c.lf + c.lr) / c.i_z + a_cmd * tan_max / c.l;
+            let yaw_max = (yaw0 + yaw_acc * t).max(yaw_kin);
+            let turn = wrap_to_two_pi(state.heading - last_state.heading + core::f64::consts::PI)
+                - core::f64::consts::PI;
+            if turn.abs() > yaw_max * t * (1.0 + 1e-9) + tol {
+                return Ok(false);
+            }
+        }
+        Ok(true)
+    }
+}

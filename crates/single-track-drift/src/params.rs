@@ -1,0 +1,204 @@
+//! The drift model's parameters, by the seed's names, with `CommonRoad`'s vehicles as presets.
+
+use kinetics2d_integrate::Backend;
+use kinetics2d_state::RangeSpec;
+use kinetics2d_tire::MagicFormula;
+
+/// Parameters of [`crate::SingleTrackDrift`], named after the seed constructor
+/// `SingleTrackDrift(lf, lr, mass, mass_height, radius=0.344, T_sb=0.76, T_se=1, tire=Tire(),
+/// I_z=1500, I_yw=1.7, steer_range=None, speed_range=None, accel_range=None, interval=100,
+/// delta_t=None)`.
+///
+/// The seed has no default for `lf`, `lr`, `mass` and `mass_height`; `Default` takes them from
+/// `CommonRoad`'s vehicle 2 (BMW 320i: `a`, `b`, `m`, `h_s`) and everything else from the seed.
+/// [`SingleTrackDriftParams::bmw_320i`] and its siblings are `CommonRoad`'s full vehicles.
+///
+/// The tire is a type parameter (any [`kinetics2d_tire::TireModel`]), `MagicFormula` with
+/// `CommonRoad`'s coefficients by default.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
+pub struct SingleTrackDriftParams<T = MagicFormula> {
+    /// Distance from the centre of gravity to the front axle, m. Seed `lf` (required);
+    /// default 1.1561957064 (`CommonRoad` vehicle 2).
+    pub lf: f64,
+    /// Distance from the centre of gravity to the rear axle, m. Seed `lr` (required);
+    /// default 1.4227170936 (`CommonRoad` vehicle 2).
+    pub lr: f64,
+    /// Vehicle mass, kg. Seed `mass` (required); default 1093.2952334674046 (`CommonRoad`
+    /// vehicle 2).
+    pub mass: f64,
+    /// Height of the centre of gravity used for the load transfer, m (`CommonRoad`'s `h_s`).
+    /// Seed `mass_height` (required, and unused by tactics2d); default 0.61373004
+    /// (`CommonRoad` vehicle 2).
+    pub mass_height: f64,
+    /// Wheel radius, m. Seed `radius`; default 0.344.
+    pub radius: f64,
+    /// Front share of the brake torque, 0 to 1. Seed `T_sb`; default 0.76.
+    pub t_sb: f64,
+    /// Front share of the engine torque, 0 to 1 (1 front-wheel drive, 0 rear-wheel drive).
+    /// Seed `T_se`; default 1.
+    pub t_se: f64,
+    /// Tire model of both axles. Seed `tire`; default `MagicFormula::default()`
+    /// (`CommonRoad`'s `parameters_tire.yaml`).
+    pub tire: T,
+    /// Yaw moment of inertia, kg·m². Seed `I_z`; default 1500.
+    pub i_z: f64,
+    /// Moment of inertia of one axle's wheels about their axis, kg·m². Seed `I_yw`;
+    /// default 1.7.
+    pub i_yw: f64,
+    /// Steering angle range, rad (a number `f` means `[-f, f]`). Seed `steer_range`; default
+    /// none.
+    pub steer_range: RangeSpec,
+    /// Speed range, m/s (a number `f` means `[-f, f]`). Seed `speed_range`; default none.
+    pub speed_range: RangeSpec,
+    /// Acceleration range, m/s² (a number `f` means `[-f, f]`). Seed `accel_range`; default
+    /// none.
+    pub accel_range: RangeSpec,
+    /// Default step interval, ms (whole number ≥ 1). Seed `interval`; default 100.
+    pub interval: u32,
+    /// Requested sub-step, ms: `None` is 5 ms, otherwise `max(delta_t, 1)` then
+    /// `min(·, interval)`. Seed `delta_t`; default `None`.
+    pub delta_t: Option<i64>,
+    /// Integrator of the body states per sub-step: `Rk4` (default) or `Euler`; `Newton` is
+    /// refused. The wheel speeds are always updated linearly implicitly (see the crate docs).
+    pub backend: Backend,
+}
+
+impl Default for SingleTrackDriftParams<MagicFormula> {
+    fn default() -> Self {
+        Self::with_tire(MagicFormula::default())
+    }
+}
+
+impl<T> SingleTrackDriftParams<T> {
+    /// The default parameters with another tire.
+    #[allow(clippy::unreadable_literal)]
+    pub fn with_tire(tire: T) -> Self {
+        Self {
+            lf: 1.1561957064,
+            lr: 1.4227170936,
+            mass: 1093.2952334674046,
+            mass_height: 0.61373004,
+            radius: 0.344,
+            t_sb: 0.76,
+            t_se: 1.0,
+            tire,
+            i_z: 1500.0,
+            i_yw: 1.7,
+            steer_range: RangeSpec::Unbounded,
+            speed_range: RangeSpec::Unbounded,
+            accel_range: RangeSpec::Unbounded,
+            interval: 100,
+            delta_t: None,
+            backend: Backend::Rk4,
+        }
+    }
+
+    /// The same parameters with the tire replaced.
+    pub fn map_tire<U>(self, tire: U) -> SingleTrackDriftParams<U> {
+        SingleTrackDriftParams {
+            lf: self.lf,
+            lr: self.lr,
+            mass: self.mass,
+            mass_height: self.mass_height,
+            radius: self.radius,
+            t_sb: self.t_sb,
+            t_se: self.t_se,
+            tire,
+            i_z: self.i_z,
+            i_yw: self.i_yw,
+            steer_range: self.steer_range,
+            speed_range: self.speed_range,
+            accel_range: self.accel_range,
+            interval: self.interval,
+            delta_t: self.delta_t,
+            backend: self.backend,
+        }
+    }
+}
+
+impl SingleTrackDriftParams<MagicFormula> {
+    /// A `CommonRoad` vehicle: geometry, mass, `h_s`, `I_z`, `R_w`, `I_y_w`, `T_sb`, `T_se`,
+    /// steering limits, speed limits `[v_min, v_max]` and `±a_max` (`CommonRoad`'s power limit
+    /// above `v_switch` has no counterpart in a range).
+    #[allow(clippy::too_many_arguments)]
+    fn commonroad(
+        lf: f64,
+        lr: f64,
+        mass: f64,
+        h_s: f64,
+        i_z: f64,
+        t_sb: f64,
+        t_se: f64,
+        steer_max: f64,
+        speed: (f64, f64),
+    ) -> Self {
+        Self {
+            lf,
+            lr,
+            mass,
+            mass_height: h_s,
+            i_z,
+            t_sb,
+            t_se,
+            radius: 0.344,
+            i_yw: 1.7,
+            steer_range: RangeSpec::Scalar(steer_max),
+            speed_range: RangeSpec::Pair(speed.0, speed.1),
+            accel_range: RangeSpec::Scalar(11.5),
+            ..Self::default()
+        }
+    }
+
+    /// `CommonRoad` vehicle 1, Ford Escort (front-wheel drive).
+    #[must_use]
+    #[allow(clippy::unreadable_literal)]
+    pub fn ford_escort() -> Self {
+        Self::commonroad(
+            0.88392,
+            1.50876,
+            1225.8878467253344,
+            0.59436,
+            1538.8533713561394,
+            0.76,
+            1.0,
+            0.91,
+            (-13.9, 45.8),
+        )
+    }
+
+    /// `CommonRoad` vehicle 2, BMW 320i (rear-wheel drive).
+    #[must_use]
+    #[allow(clippy::unreadable_literal)]
+    pub fn bmw_320i() -> Self {
+        Self::commonroad(
+            1.1561957064,
+            1.4227170936,
+            1093.2952334674046,
+            0.61373004,
+            1791.5995300122856,
+            0.66,
+            0.0,
+            1.066,
+            (-13.9, 50.8),
+        )
+    }
+
+    /// `CommonRoad` vehicle 3, VW Vanagon (rear-wheel drive).
+    #[must_use]
+    #[allow(clippy::unreadable_literal)]
+    pub fn vw_vanagon() -> Self {
+        Self::commonroad(
+            1.1507916024,
+            1.3211363976000001,
+            1478.8979637767998,
+            0.804490644,
+            2473.1176915564442,
+            0.64,
+            0.0,
+            1.023,
+            (-11.2, 41.7),
+        )
+    }
+}
