@@ -10,7 +10,9 @@ use kinetics2d_state::{
 use kinetics2d_tire::{MagicFormula, TireModel};
 
 use crate::SingleTrackDriftParams;
-use crate::rhs::{Consts, Held, V_MIN, body, kinematics, rolling_wheel_speeds, w_std, wheel};
+use crate::rhs::{
+    Consts, Held, V_MIN, body, kinematics, rolling_wheel_speeds, slip, w_std, wheel,
+};
 
 /// Largest number of pieces a sub-step is cut into where the body states are stiff.
 const MAX_SPLIT: u32 = 64;
@@ -52,7 +54,9 @@ pub struct SingleTrackDrift<T = MagicFormula> {
     steer_range: Option<Bounds>,
     speed_range: Option<Bounds>,
     accel_range: Option<Bounds>,
-    /// `g · max(c_x, c_y · max(1, m lf lr / I_z))`, m/s²: the body's stiffness times the speed.
+    /// `g · c_y · max(1, m lf lr / I_z)`, m/s²: the body's lateral stiffness times the speed
+    /// (the longitudinal slips are held within a body step, so the slip stiffness does not
+    /// enter).
     body_stiffness: f64,
     /// The largest force per unit load the tire gave over a grid of slips (for `verify_state`).
     force_ratio: f64,
@@ -124,16 +128,14 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
     }
 }
 
-/// The tire's slip stiffnesses per unit load at the static loads (for the stiffness estimate)
-/// and its largest force per unit load over a grid (for `verify_state`).
+/// The tire's cornering stiffness per unit load at the static loads (for the stiffness
+/// estimate) and its largest force per unit load over a grid (for `verify_state`).
 fn tire_figures<T: TireModel>(c: &Consts, tire: &T) -> (f64, f64) {
     let loads = [c.m * G * c.lr / c.l, c.m * G * c.lf / c.l];
     let eps = 1e-4;
-    let (mut c_x, mut c_y, mut ratio) = (0.0f64, 0.0f64, 0.0f64);
+    let (mut c_y, mut ratio) = (0.0f64, 0.0f64);
     for f_z in loads {
-        let dx = tire.forces(eps, 0.0, 0.0, f_z).fx - tire.forces(-eps, 0.0, 0.0, f_z).fx;
         let dy = tire.forces(0.0, eps, 0.0, f_z).fy - tire.forces(0.0, -eps, 0.0, f_z).fy;
-        c_x = c_x.max((dx / (2.0 * eps * f_z)).abs());
         c_y = c_y.max((dy / (2.0 * eps * f_z)).abs());
         for s in [
             -1e4, -1e3, -100.0, -10.0, -3.0, -1.0, -0.5, -0.3, -0.15, -0.1, -0.05, 0.0, 0.05, 0.1,
@@ -153,7 +155,7 @@ fn tire_figures<T: TireModel>(c: &Consts, tire: &T) -> (f64, f64) {
         }
     }
     let k_yaw = (c.m * c.lf * c.lr / c.i_z).max(1.0);
-    (G * c_x.max(c_y * k_yaw), ratio)
+    (G * c_y * k_yaw, ratio)
 }
 
 impl<T: TireModel + Copy> SingleTrackDrift<T> {
@@ -278,34 +280,37 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         // RK4 is monotone and stable on the negative real axis up to |λ h| ≈ 2.78, Euler up
         // to 1 (monotone) and 2 (stable).
         let limit = if I::ORDER >= 4 { 2.0 } else { 1.0 };
+        let c = &self.consts;
         let mut b = [x[0], x[1], x[2], x[3], x[4], x[5]];
         let (mut wf, mut wr) = (x[6], x[7]);
+        let k = kinematics(c, held, b[3], b[4], b[5]);
+        let mut slips = (slip(c, wf, k.u_wf), slip(c, wr, k.u_wr));
         for h in schedule.iter() {
             let rho = w_std(b[3]) * self.body_stiffness / b[3].abs().max(V_MIN);
             let pieces = split_count(rho * h / limit);
             let hh = h / f64::from(pieces);
             for _ in 0..pieces {
-                b = self.body_step::<I>(held, &b, wf, wr, hh);
-                (wf, wr) = self.wheel_step(held, &b, wf, wr, hh);
+                b = self.body_step::<I>(held, &b, slips, hh);
+                (wf, wr, slips) = self.wheel_step(held, &b, wf, wr, hh);
             }
         }
         [b[0], b[1], b[2], b[3], b[4], b[5], wf, wr]
     }
 
-    /// One explicit step of the body states with the wheel speeds held, stopping the speed at
-    /// the end of its range inside the step.
+    /// One explicit step of the body states with the longitudinal slips held (the wheels
+    /// settle on their slip much faster than the body moves), stopping the speed at the end of
+    /// its range inside the step.
     #[inline]
     fn body_step<I: Integrator>(
         &self,
         held: &Held,
         b: &[f64; 6],
-        wf: f64,
-        wr: f64,
+        (s_f, s_r): (f64, f64),
         h: f64,
     ) -> [f64; 6] {
         let c = &self.consts;
         let tire = &self.params.tire;
-        let f = |s: &[f64; 6]| body(c, held, tire, s, wf, wr);
+        let f = |s: &[f64; 6]| body(c, held, tire, s, s_f, s_r);
         let next = I::step(f, b, h);
         let Some(range) = self.speed_range else {
             return next;
@@ -331,7 +336,7 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         let rest = h - t_cross;
         if rest > 0.0 {
             let pinned = |s: &[f64; 6]| {
-                let mut d = body(c, held, tire, s, wf, wr);
+                let mut d = body(c, held, tire, s, s_f, s_r);
                 d[3] = 0.0;
                 d
             };
@@ -341,21 +346,92 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         s
     }
 
-    /// The linearly implicit (Rosenbrock–Euler) update of both wheel speeds at the new body
-    /// state: `ω + h ω̇ / (1 − h min(∂ω̇/∂ω, 0))`, then `max(·, 0)`.
+    /// The backward-Euler update of both wheel speeds at the new body state (see
+    /// [`backward_euler_wheel`]), with the new slips.
     #[inline]
-    fn wheel_step(&self, held: &Held, b: &[f64; 6], wf: f64, wr: f64, h: f64) -> (f64, f64) {
+    fn wheel_step(
+        &self,
+        held: &Held,
+        b: &[f64; 6],
+        wf: f64,
+        wr: f64,
+        h: f64,
+    ) -> (f64, f64, (f64, f64)) {
         let c = &self.consts;
         let tire = &self.params.tire;
         let k = kinematics(c, held, b[3], b[4], b[5]);
         let w = w_std(b[3]);
-        let (df, jf) = wheel(c, tire, w, wf, k.alpha_f, k.u_wf, held.f_zf, held.torque_f);
-        let (dr, jr) = wheel(c, tire, w, wr, k.alpha_r, k.u_wr, held.f_zr, held.torque_r);
-        (
-            (wf + h * df / (1.0 - h * jf.min(0.0))).max(0.0),
-            (wr + h * dr / (1.0 - h * jr.min(0.0))).max(0.0),
-        )
+        let wf = backward_euler_wheel(wf, h, k.u_wf / c.r, |om| {
+            wheel(c, tire, w, om, k.alpha_f, k.u_wf, held.f_zf, held.torque_f)
+        });
+        let wr = backward_euler_wheel(wr, h, k.u_wr / c.r, |om| {
+            wheel(c, tire, w, om, k.alpha_r, k.u_wr, held.f_zr, held.torque_r)
+        });
+        (wf, wr, (slip(c, wf, k.u_wf), slip(c, wr, k.u_wr)))
     }
+}
+
+/// Largest number of iterations of the wheel-speed solve.
+const WHEEL_ITERATIONS: u32 = 40;
+
+/// Solves the backward-Euler equation `ω = ω_n + h ω̇(ω)` of one wheel on `ω ≥ 0`, with the
+/// body state held; `rate(ω)` returns `(ω̇, ∂ω̇/∂ω)`, `rolling` is the rolling speed (rad/s,
+/// the scale of the tolerance).
+///
+/// Newton's method from `ω_n`, kept inside a bracket of the root and falling back to
+/// bisection (or doubling, while no upper end is known) where a Newton step would leave it:
+/// the tire curve is not monotone beyond its peak, so a plain (or one-step, linearly implicit)
+/// Newton update can jump past the peak and lock the wheel. When the residual is already
+/// positive at `ω = 0` (a brake torque stronger than the road can turn back), the wheel is
+/// held at 0: wheel speeds never go negative.
+#[inline]
+fn backward_euler_wheel(
+    omega_n: f64,
+    h: f64,
+    rolling: f64,
+    rate: impl Fn(f64) -> (f64, f64),
+) -> f64 {
+    let tol = 1e-10 * omega_n.max(rolling).max(1.0);
+    let mut lo = 0.0f64; // the residual is negative at lo once lo_checked
+    let mut lo_checked = false;
+    let mut hi = f64::INFINITY; // the residual is positive at hi
+    let mut w = omega_n.max(0.0);
+    for _ in 0..WHEEL_ITERATIONS {
+        let (f, j) = rate(w);
+        let g = w - omega_n - h * f;
+        if g > 0.0 {
+            hi = hi.min(w);
+        } else {
+            lo = lo.max(w);
+            lo_checked = true;
+        }
+        let gp = 1.0 - h * j;
+        let newton = w - g / gp;
+        let mut next = if gp > 0.0 && newton > lo && newton < hi {
+            newton
+        } else if hi.is_finite() {
+            0.5 * (lo + hi)
+        } else {
+            2.0 * w.max(rolling).max(1.0)
+        };
+        if next <= 0.0 || (g > 0.0 && !lo_checked && newton <= 0.0) {
+            // The root may be at ω = 0: hold the wheel there if the residual is not negative.
+            let (f0, _) = rate(0.0);
+            if -omega_n - h * f0 >= 0.0 {
+                return 0.0;
+            }
+            lo = 0.0;
+            lo_checked = true;
+            if next <= 0.0 {
+                next = 0.5 * hi.min(2.0 * w.max(rolling).max(1.0));
+            }
+        }
+        if (next - w).abs() <= tol {
+            return next.max(0.0);
+        }
+        w = next;
+    }
+    w.max(0.0)
 }
 
 /// `ceil(x)` pieces, at least 1 and at most [`MAX_SPLIT`].

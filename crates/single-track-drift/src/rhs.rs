@@ -157,20 +157,20 @@ pub(crate) fn slip(c: &Consts, omega: f64, u_w: f64) -> f64 {
 }
 
 /// The derivatives of the six body states `[x, y, φ, v, φ̇, β]` at the body state `b` and the
-/// wheel speeds `omega_f`, `omega_r`.
+/// longitudinal slips `s_f`, `s_r`.
 #[inline]
 pub(crate) fn body<T: TireModel>(
     c: &Consts,
     h: &Held,
     tire: &T,
     b: &[f64; 6],
-    omega_f: f64,
-    omega_r: f64,
+    s_f: f64,
+    s_r: f64,
 ) -> [f64; 6] {
     let [_, _, psi, v, psi_dot, beta] = *b;
     let k = kinematics(c, h, v, psi_dot, beta);
-    let ff = tire.forces(slip(c, omega_f, k.u_wf), k.alpha_f, 0.0, h.f_zf);
-    let fr = tire.forces(slip(c, omega_r, k.u_wr), k.alpha_r, 0.0, h.f_zr);
+    let ff = tire.forces(s_f, k.alpha_f, 0.0, h.f_zf);
+    let fr = tire.forces(s_r, k.alpha_r, 0.0, h.f_zr);
     let (f_xf, f_yf, f_xr, f_yr) = (ff.fx, ff.fy, fr.fx, fr.fy);
     let (sin_db, cos_db) = (h.delta - beta).sin_cos();
     let d_v = 1.0 / c.m * (-f_yf * sin_db + f_yr * k.sin_b + f_xr * k.cos_b + f_xf * cos_db);
@@ -265,8 +265,9 @@ pub fn derivatives<T: TireModel>(
     let c = Consts::new(params);
     let h = Held::new(&c, steer, accel, steer_rate);
     let b = [x[0], x[1], x[2], x[3], x[4], x[5]];
-    let fb = body(&c, &h, &params.tire, &b, x[6], x[7]);
     let k = kinematics(&c, &h, x[3], x[4], x[5]);
+    let (s_f, s_r) = (slip(&c, x[6], k.u_wf), slip(&c, x[7], k.u_wr));
+    let fb = body(&c, &h, &params.tire, &b, s_f, s_r);
     let w = w_std(x[3]);
     let (d_wf, _) = wheel(
         &c,
