@@ -280,18 +280,16 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         // RK4 is monotone and stable on the negative real axis up to |λ h| ≈ 2.78, Euler up
         // to 1 (monotone) and 2 (stable).
         let limit = if I::ORDER >= 4 { 2.0 } else { 1.0 };
-        let c = &self.consts;
         let mut b = [x[0], x[1], x[2], x[3], x[4], x[5]];
         let (mut wf, mut wr) = (x[6], x[7]);
-        let k = kinematics(c, held, b[3], b[4], b[5]);
-        let mut slips = (slip(c, wf, k.u_wf), slip(c, wr, k.u_wr));
         for h in schedule.iter() {
             let rho = w_std(b[3]) * self.body_stiffness / b[3].abs().max(V_MIN);
             let pieces = split_count(rho * h / limit);
             let hh = h / f64::from(pieces);
             for _ in 0..pieces {
-                b = self.body_step::<I>(held, &b, slips, hh);
+                let slips;
                 (wf, wr, slips) = self.wheel_step(held, &b, wf, wr, hh);
+                b = self.body_step::<I>(held, &b, slips, hh);
             }
         }
         [b[0], b[1], b[2], b[3], b[4], b[5], wf, wr]
@@ -346,8 +344,8 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         s
     }
 
-    /// The backward-Euler update of both wheel speeds at the new body state (see
-    /// [`backward_euler_wheel`]), with the new slips.
+    /// The backward-Euler update of both wheel speeds over `h` with the body state `b` held
+    /// (see [`backward_euler_wheel`]), and the slips at the new wheel speeds.
     #[inline]
     fn wheel_step(
         &self,
