@@ -189,7 +189,7 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
     ///
     /// # Errors
     /// [`Error::NonFinite`] naming the field, [`Error::InvalidMilliseconds`] for a zero
-    /// interval, [`Error::FrameOverflow`].
+    /// interval, [`Error::FrameOverflow`], [`Error::Overflow`] for inputs too large for f64.
     pub fn step_with_wheels(
         &self,
         state: &State,
@@ -265,7 +265,8 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
             slip_angle: Some(beta),
             omega_front: Some(omega_f),
             omega_rear: Some(omega_r),
-        };
+        }
+        .validate_output()?;
         Ok(DriftStep {
             state: out,
             omega_wf: omega_f,
@@ -503,9 +504,10 @@ impl<T: TireModel + Copy + core::fmt::Debug> PhysicsModel for SingleTrackDrift<T
             .accel_range
             .map_or(state.accel.abs(), |r| r.min().abs().max(r.max().abs()));
         let a_max = a_cmd + mu * G;
+        let reach = last_state.speed.abs().max(state.speed.abs()) + a_max * t;
         let v_max = match self.speed_range {
-            Some(r) => r.min().abs().max(r.max().abs()),
-            None => last_state.speed.abs().max(state.speed.abs()) + a_max * t,
+            Some(r) => reach.min(r.min().abs().max(r.max().abs())),
+            None => reach,
         };
         let travel = (state.position - last_state.position).length();
         if travel > v_max * t * (1.0 + 1e-9) + tol {
