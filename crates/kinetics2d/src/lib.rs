@@ -10,14 +10,18 @@
 pub use glam;
 pub use kinetics2d_integrate as integrate;
 pub use kinetics2d_point_mass as point_mass;
+pub use kinetics2d_single_track_drift as single_track_drift;
 pub use kinetics2d_state as state;
+pub use kinetics2d_tire as tire;
 
 /// The types most programs need: states, trajectories, ranges, the model trait, the backends
 /// and the models.
 pub mod prelude {
     pub use kinetics2d_integrate::Backend;
     pub use kinetics2d_point_mass::{PointMass, PointMassParams};
+    pub use kinetics2d_single_track_drift::{SingleTrackDrift, SingleTrackDriftParams};
     pub use kinetics2d_state::{
         Bounds, DVec2, Error, PhysicsModel, RangeSpec, State, Step, Trajectory, VehicleAction,
     };
+    pub use kinetics2d_tire::{LinearTire, MagicFormula, TireModel};
 }
