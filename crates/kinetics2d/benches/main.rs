@@ -40,7 +40,11 @@ fn single_track_drift(c: &mut Criterion) {
         })
         .expect("valid parameters");
         let state = model
-            .step(&State::new(0, 0.0, 0.0, 0.3, 12.0), VehicleAction::new(1.0, 0.05), None)
+            .step(
+                &State::new(0, 0.0, 0.0, 0.3, 12.0),
+                VehicleAction::new(1.0, 0.05),
+                None,
+            )
             .expect("warm-up step")
             .state;
         let action = VehicleAction::new(1.5, 0.08);
@@ -52,7 +56,13 @@ fn single_track_drift(c: &mut Criterion) {
     let model = SingleTrackDrift::new(SingleTrackDriftParams::bmw_320i()).expect("valid");
     let rest = State::new(0, 0.0, 0.0, 0.0, 0.0);
     group.bench_function("rk4_from_rest", |b| {
-        b.iter(|| model.step(black_box(&rest), black_box(VehicleAction::new(2.5, 0.0)), None));
+        b.iter(|| {
+            model.step(
+                black_box(&rest),
+                black_box(VehicleAction::new(2.5, 0.0)),
+                None,
+            )
+        });
     });
     group.bench_function("kinematic_stand_in_rk4", |b| {
         b.iter(|| kinematic_stand_in(black_box([0.0, 0.0, 0.3, 12.0]), black_box((1.5, 0.08))));

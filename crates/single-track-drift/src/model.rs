@@ -10,9 +10,7 @@ use kinetics2d_state::{
 use kinetics2d_tire::{MagicFormula, TireModel};
 
 use crate::SingleTrackDriftParams;
-use crate::rhs::{
-    Consts, Held, V_MIN, body, kinematics, rolling_wheel_speeds, slip, w_std, wheel,
-};
+use crate::rhs::{Consts, Held, V_MIN, body, kinematics, rolling_wheel_speeds, slip, w_std, wheel};
 
 /// Largest number of pieces a sub-step is cut into where the body states are stiff.
 const MAX_SPLIT: u32 = 64;
@@ -39,7 +37,13 @@ impl DriftStep {
     /// The seed's tuple `(state, omega_wf, omega_wr, accel, delta)`.
     #[must_use]
     pub fn into_tuple(self) -> (State, f64, f64, f64, f64) {
-        (self.state, self.omega_wf, self.omega_wr, self.accel, self.delta)
+        (
+            self.state,
+            self.omega_wf,
+            self.omega_wr,
+            self.accel,
+            self.delta,
+        )
     }
 }
 
@@ -283,7 +287,7 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         let limit = if I::ORDER >= 4 { 2.0 } else { 1.0 };
         let mut b = [x[0], x[1], x[2], x[3], x[4], x[5]];
         let (mut wf, mut wr) = (x[6], x[7]);
-        for h in schedule.iter() {
+        for h in schedule {
             let rho = w_std(b[3]) * self.body_stiffness / b[3].abs().max(V_MIN);
             let pieces = split_count(rho * h / limit);
             let hh = h / f64::from(pieces);

@@ -177,8 +177,7 @@ pub(crate) fn body<T: TireModel>(
     let dd_psi = 1.0 / c.i_z * (f_yf * h.cos_d * c.lf - f_yr * c.lr + f_xf * h.sin_d * c.lf);
     let d_beta = if v > V_MIN {
         -psi_dot
-            + 1.0 / (c.m * v)
-                * (f_yf * cos_db + f_yr * k.cos_b - f_xr * k.sin_b + f_xf * sin_db)
+            + 1.0 / (c.m * v) * (f_yf * cos_db + f_yr * k.cos_b - f_xr * k.sin_b + f_xf * sin_db)
     } else {
         0.0
     };

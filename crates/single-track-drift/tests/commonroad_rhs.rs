@@ -59,7 +59,12 @@ fn vehicle(v: &Value) -> Vehicle {
     Vehicle {
         params,
         steering: [f(s, "min"), f(s, "max"), f(s, "v_min"), f(s, "v_max")],
-        longitudinal: [f(l, "v_min"), f(l, "v_max"), f(l, "v_switch"), f(l, "a_max")],
+        longitudinal: [
+            f(l, "v_min"),
+            f(l, "v_max"),
+            f(l, "v_switch"),
+            f(l, "a_max"),
+        ],
     }
 }
 
@@ -101,15 +106,27 @@ fn close(got: f64, want: f64) -> bool {
 }
 
 /// Compares one case; returns the largest relative error.
-fn check_case(p: &SingleTrackDriftParams, x: &[f64], u0: f64, u1: f64, want: &[f64], tag: &str) -> f64 {
+fn check_case(
+    p: &SingleTrackDriftParams,
+    x: &[f64],
+    u0: f64,
+    u1: f64,
+    want: &[f64],
+    tag: &str,
+) -> f64 {
     assert_eq!((x.len(), want.len()), (9, 9));
     // CommonRoad [sx, sy, δ, v, ψ, ψ̇, β, ω_f, ω_r] -> kinetics2d [x, y, φ, v, φ̇, β, ω_f, ω_r].
     let state = [x[0], x[1], x[4], x[3], x[5], x[6], x[7], x[8]];
     let got = derivatives(p, &state, x[2], u1, u0);
-    let want = [want[0], want[1], want[4], want[3], want[5], want[6], want[7], want[8]];
+    let want = [
+        want[0], want[1], want[4], want[3], want[5], want[6], want[7], want[8],
+    ];
     let mut worst = 0.0f64;
     for (i, (g, w)) in got.iter().zip(want).enumerate() {
-        assert!(close(*g, w), "{tag} component {i}: got {g}, want {w} (x = {x:?}, u = {u0}, {u1})");
+        assert!(
+            close(*g, w),
+            "{tag} component {i}: got {g}, want {w} (x = {x:?}, u = {u0}, {u1})"
+        );
         if w != 0.0 {
             worst = worst.max((g - w).abs() / w.abs());
         }
@@ -120,7 +137,10 @@ fn check_case(p: &SingleTrackDriftParams, x: &[f64], u0: f64, u1: f64, want: &[f
 #[test]
 fn constraint_copies_match_commonroad() {
     let data: Value = serde_json::from_str(DATA).expect("JSON");
-    let vehicles: Vec<Vehicle> = ["1", "2", "3"].iter().map(|k| vehicle(&data["vehicles"][k])).collect();
+    let vehicles: Vec<Vehicle> = ["1", "2", "3"]
+        .iter()
+        .map(|k| vehicle(&data["vehicles"][k]))
+        .collect();
     let mut n = 0;
     for c in data["constraints"].as_array().expect("constraints") {
         let id = usize::try_from(c["vehicle"].as_u64().expect("id")).expect("id") - 1;
@@ -135,9 +155,11 @@ fn constraint_copies_match_commonroad() {
                 f(a, "steering_velocity"),
                 vehicles[id].steering,
             ),
-            "acceleration_constraints" => {
-                acceleration_constraints(f(a, "velocity"), f(a, "acceleration"), vehicles[id].longitudinal)
-            }
+            "acceleration_constraints" => acceleration_constraints(
+                f(a, "velocity"),
+                f(a, "acceleration"),
+                vehicles[id].longitudinal,
+            ),
             other => panic!("unknown {other}"),
         };
         assert_eq!(got, want, "{c}");
@@ -163,11 +185,20 @@ fn inactive_constraints() {
                 skipped[k] += 1;
                 continue;
             }
-            worst = worst.max(check_case(&veh.params, &x, u[0], u[1], &want, &format!("veh {id} case {i}")));
+            worst = worst.max(check_case(
+                &veh.params,
+                &x,
+                u[0],
+                u[1],
+                &want,
+                &format!("veh {id} case {i}"),
+            ));
             checked[k] += 1;
         }
     }
-    println!("checked {checked:?}, skipped (active constraint) {skipped:?}, worst relative {worst:e}");
+    println!(
+        "checked {checked:?}, skipped (active constraint) {skipped:?}, worst relative {worst:e}"
+    );
     // 335 cases per vehicle; these many have inactive constraints.
     assert_eq!(checked, [159, 168, 152]);
     assert_eq!(skipped, [176, 167, 183]);
@@ -188,7 +219,14 @@ fn all_cases_with_commonroad_constraints() {
             let u1 = acceleration_constraints(x[3], u[1], veh.longitudinal);
             // CommonRoad's f[2] and f[3] (kinematic part) are the constrained inputs.
             assert_eq!(want[2], u0);
-            check_case(&veh.params, &x, u0, u1, &want, &format!("veh {id} case {i}"));
+            check_case(
+                &veh.params,
+                &x,
+                u0,
+                u1,
+                &want,
+                &format!("veh {id} case {i}"),
+            );
             checked += 1;
             negative_omega += usize::from(x[7] < 0.0 || x[8] < 0.0);
             low_speed += usize::from(x[3] < 0.3);
@@ -196,5 +234,8 @@ fn all_cases_with_commonroad_constraints() {
     }
     assert_eq!(checked, 3 * 335);
     // The edge cases are in the set: negative wheel speeds and the blend zone.
-    assert!(negative_omega > 200 && low_speed > 100, "{negative_omega} {low_speed}");
+    assert!(
+        negative_omega > 200 && low_speed > 100,
+        "{negative_omega} {low_speed}"
+    );
 }

@@ -17,13 +17,21 @@ use kinetics2d_tire::{MagicFormula, PacejkaParams, TireModel};
 #[test]
 fn d1_load_transfer_uses_mass_height() {
     let p = SingleTrackDriftParams::bmw_320i();
-    let flat = SingleTrackDriftParams { mass_height: 0.0, ..p };
+    let flat = SingleTrackDriftParams {
+        mass_height: 0.0,
+        ..p
+    };
     // Braking hard in a turn: the front gains load, so it generates more cornering force.
     let roll = 15.0 / p.radius;
     let x = [0.0, 0.0, 0.0, 15.0, 0.2, -0.01, roll * 0.98, roll * 0.98];
     let with = derivatives(&p, &x, 0.05, -6.0, 0.0);
     let without = derivatives(&flat, &x, 0.05, -6.0, 0.0);
-    assert!((with[4] - without[4]).abs() > 0.05, "yaw acceleration {} vs {}", with[4], without[4]);
+    assert!(
+        (with[4] - without[4]).abs() > 0.05,
+        "yaw acceleration {} vs {}",
+        with[4],
+        without[4]
+    );
     // The loads are CommonRoad's: F_zf = m (-a h + g lr) / l, and they sum to m g.
     let l = p.lf + p.lr;
     let f_zf = p.mass * (6.0 * p.mass_height + 9.81 * p.lr) / l;
@@ -34,20 +42,35 @@ fn d1_load_transfer_uses_mass_height() {
     let m = SingleTrackDrift::new(p).expect("model");
     let mflat = SingleTrackDrift::new(flat).expect("model");
     let s = State::new(0, 0.0, 0.0, 0.0, 15.0);
-    let a = m.step(&s, VehicleAction::new(-6.0, 0.05), None).expect("step").state;
-    let b = mflat.step(&s, VehicleAction::new(-6.0, 0.05), None).expect("step").state;
+    let a = m
+        .step(&s, VehicleAction::new(-6.0, 0.05), None)
+        .expect("step")
+        .state;
+    let b = mflat
+        .step(&s, VehicleAction::new(-6.0, 0.05), None)
+        .expect("step")
+        .state;
     assert!((a.yaw_rate.expect("yaw") - b.yaw_rate.expect("yaw")).abs() > 1e-3);
 }
 
 #[test]
 fn d2_commonroad_tire_values_matter() {
     let cr = MagicFormula::default();
-    let swapped = MagicFormula::new(PacejkaParams { r_cx1: 0.6522, r_ex1: 1.2568, ..PacejkaParams::default() })
-        .expect("tactics2d master's values");
+    let swapped = MagicFormula::new(PacejkaParams {
+        r_cx1: 0.6522,
+        r_ex1: 1.2568,
+        ..PacejkaParams::default()
+    })
+    .expect("tactics2d master's values");
     // Combined slip (braking while cornering): the two sets give clearly different forces.
     let a = cr.forces(0.1, 0.1, 0.0, 5000.0);
     let b = swapped.forces(0.1, 0.1, 0.0, 5000.0);
-    assert!((a.fx - b.fx).abs() > 0.02 * a.fx.abs(), "{} vs {}", a.fx, b.fx);
+    assert!(
+        (a.fx - b.fx).abs() > 0.02 * a.fx.abs(),
+        "{} vs {}",
+        a.fx,
+        b.fx
+    );
     assert_eq!((cr.params.r_cx1, cr.params.r_ex1), (1.2568, 0.65225));
 }
 
@@ -71,7 +94,10 @@ fn d3_blend_instead_of_hard_switch() {
     let mut s = State::new(0, 0.0, 0.0, 0.0, 0.0);
     let mut max_rate = 0.0f64;
     for _ in 0..100 {
-        let next = m.step(&s, VehicleAction::new(0.5, 0.3), Some(10)).expect("step").state;
+        let next = m
+            .step(&s, VehicleAction::new(0.5, 0.3), Some(10))
+            .expect("step")
+            .state;
         let mut dh = next.heading - s.heading;
         if dh < -1.0 {
             dh += core::f64::consts::TAU;
@@ -94,14 +120,24 @@ fn d4_no_negative_wheel_spin_when_braking_at_standstill() {
     .expect("model");
     let mut s = State::new(0, 0.0, 0.0, 0.0, 0.0).with_wheel_speeds(0.0, 0.0);
     for _ in 0..30 {
-        s = m.step(&s, VehicleAction::new(-5.0, 0.2), None).expect("step").state;
+        s = m
+            .step(&s, VehicleAction::new(-5.0, 0.2), None)
+            .expect("step")
+            .state;
         assert!(s.omega_front.expect("wf") >= 0.0 && s.omega_rear.expect("wr") >= 0.0);
         assert_eq!(s.speed, 0.0);
         assert!(s.position.length() < 1e-9);
     }
     // A negative wheel speed given by the user (e.g. replayed from tactics2d) is read as 0.
     let out = m
-        .step_with_wheels(&State::new(0, 0.0, 0.0, 0.0, 3.0), -583.0, -10.0, 0.0, 0.0, None)
+        .step_with_wheels(
+            &State::new(0, 0.0, 0.0, 0.0, 3.0),
+            -583.0,
+            -10.0,
+            0.0,
+            0.0,
+            None,
+        )
         .expect("step");
     assert!(out.omega_wf >= 0.0 && out.omega_wr >= 0.0);
 }
@@ -115,17 +151,29 @@ fn d5_dynamic_states_carried_and_kinematic_start_uses_l() {
     // Two steps of 100 ms equal one call chain where the state carries yaw rate and slip:
     // re-initialising them (as tactics2d master does) gives a different answer.
     let s0 = State::new(0, 0.0, 0.0, 0.0, 12.0);
-    let s1 = m.step(&s0, VehicleAction::new(0.0, delta), None).expect("1").state;
-    let s2 = m.step(&s1, VehicleAction::new(0.0, delta), None).expect("2").state;
+    let s1 = m
+        .step(&s0, VehicleAction::new(0.0, delta), None)
+        .expect("1")
+        .state;
+    let s2 = m
+        .step(&s1, VehicleAction::new(0.0, delta), None)
+        .expect("2")
+        .state;
     let mut reset = s1;
     reset.yaw_rate = None;
     reset.slip_angle = None;
-    let r2 = m.step(&reset, VehicleAction::new(0.0, delta), None).expect("reset").state;
+    let r2 = m
+        .step(&reset, VehicleAction::new(0.0, delta), None)
+        .expect("reset")
+        .state;
     assert!((s2.yaw_rate.expect("yaw") - r2.yaw_rate.expect("yaw")).abs() > 1e-4);
     // The kinematic start: β = atan(lr/L tan δ), not atan(lr/lf tan δ).
     let beta_l = (p.lr / l * delta.tan()).atan();
     let beta_lf = (p.lr / p.lf * delta.tan()).atan();
-    let bare = m.step(&s0, VehicleAction::new(0.0, delta), Some(1)).expect("1 ms").state;
+    let bare = m
+        .step(&s0, VehicleAction::new(0.0, delta), Some(1))
+        .expect("1 ms")
+        .state;
     let beta = bare.slip_angle.expect("beta");
     assert!((beta - beta_l).abs() < (beta - beta_lf).abs());
     assert!((beta - beta_l).abs() < 0.01, "{beta} vs {beta_l}");

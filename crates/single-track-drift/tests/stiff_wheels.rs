@@ -38,34 +38,77 @@ fn launch_from_rest_matches_the_tight_reference() {
     let data: Value = serde_json::from_str(LAUNCH).expect("JSON");
     assert_eq!(data["vehicle_id"].as_u64(), Some(2));
     let accel = data["accel"].as_f64().expect("accel");
-    let t: Vec<f64> = data["t"].as_array().expect("t").iter().map(|x| x.as_f64().expect("t")).collect();
+    let t: Vec<f64> = data["t"]
+        .as_array()
+        .expect("t")
+        .iter()
+        .map(|x| x.as_f64().expect("t"))
+        .collect();
     let reference: Vec<Vec<f64>> = data["states"]
         .as_array()
         .expect("states")
         .iter()
-        .map(|r| r.as_array().expect("row").iter().map(|x| x.as_f64().expect("x")).collect())
+        .map(|r| {
+            r.as_array()
+                .expect("row")
+                .iter()
+                .map(|x| x.as_f64().expect("x"))
+                .collect()
+        })
         .collect();
     assert_eq!(t.len(), 61);
     let v_end = reference[60][3];
-    assert!(v_end > 14.0 && v_end < 15.0, "reference final speed {v_end}");
+    assert!(
+        v_end > 14.0 && v_end < 15.0,
+        "reference final speed {v_end}"
+    );
     for backend in [Backend::Rk4, Backend::Euler] {
-        let states = run(&model(backend), State::new(0, 0.0, 0.0, 0.0, 0.0), VehicleAction::new(accel, 0.0), 60);
+        let states = run(
+            &model(backend),
+            State::new(0, 0.0, 0.0, 0.0, 0.0),
+            VehicleAction::new(accel, 0.0),
+            60,
+        );
         for (k, (s, r)) in states.iter().zip(&reference).enumerate() {
             assert!((s.frame as f64 / 1000.0 - t[k]).abs() < 1e-12);
             // Speed within 1 % of the final speed all along; positions within 1 % of the distance.
-            assert!((s.speed - r[3]).abs() <= 0.01 * v_end, "{backend} t = {}: v {} vs {}", t[k], s.speed, r[3]);
-            assert!((s.x() - r[0]).abs() <= 0.01 * r[0].max(0.1), "{backend} t = {}: x {} vs {}", t[k], s.x(), r[0]);
+            assert!(
+                (s.speed - r[3]).abs() <= 0.01 * v_end,
+                "{backend} t = {}: v {} vs {}",
+                t[k],
+                s.speed,
+                r[3]
+            );
+            assert!(
+                (s.x() - r[0]).abs() <= 0.01 * r[0].max(0.1),
+                "{backend} t = {}: x {} vs {}",
+                t[k],
+                s.x(),
+                r[0]
+            );
             if k == 0 {
                 continue; // the initial state carries no wheel speeds (rolling is implied)
             }
             // Wheel speeds within 1 % of the reference's (plus 0.05 rad/s near rest).
             let (wf, wr) = (s.omega_front.expect("wf"), s.omega_rear.expect("wr"));
-            assert!((wf - r[7]).abs() <= 0.01 * r[7] + 0.05, "{backend} t = {}: wf {wf} vs {}", t[k], r[7]);
-            assert!((wr - r[8]).abs() <= 0.01 * r[8] + 0.05, "{backend} t = {}: wr {wr} vs {}", t[k], r[8]);
+            assert!(
+                (wf - r[7]).abs() <= 0.01 * r[7] + 0.05,
+                "{backend} t = {}: wf {wf} vs {}",
+                t[k],
+                r[7]
+            );
+            assert!(
+                (wr - r[8]).abs() <= 0.01 * r[8] + 0.05,
+                "{backend} t = {}: wr {wr} vs {}",
+                t[k],
+                r[8]
+            );
         }
         let v = states[60].speed;
         let rel = (v - v_end).abs() / v_end;
-        println!("{backend}: launch speed after 6 s {v} vs reference {v_end} (relative error {rel:e})");
+        println!(
+            "{backend}: launch speed after 6 s {v} vs reference {v_end} (relative error {rel:e})"
+        );
         assert!(rel < 0.01, "{backend}: {v} vs {v_end}");
     }
 }
@@ -90,7 +133,10 @@ fn cruising_keeps_wheels_rolling_without_oscillation() {
             let mut s = State::new(0, 0.0, 0.0, 0.0, v0);
             let mut devs = Vec::new();
             for _ in 0..400 {
-                s = m.step(&s, VehicleAction::new(0.0, 0.0), Some(5)).expect("step").state;
+                s = m
+                    .step(&s, VehicleAction::new(0.0, 0.0), Some(5))
+                    .expect("step")
+                    .state;
                 devs.push(wheel_deviation(&s, radius));
             }
             let mut worst = 0.0f64;
@@ -100,7 +146,10 @@ fn cruising_keeps_wheels_rolling_without_oscillation() {
             assert!(worst < 0.01, "{backend} {v0} m/s: wheel deviation {worst}");
             // No oscillation: the deviation never changes direction by more than rounding.
             for wheel in 0..2 {
-                let series: Vec<f64> = devs.iter().map(|d| if wheel == 0 { d.0 } else { d.1 }).collect();
+                let series: Vec<f64> = devs
+                    .iter()
+                    .map(|d| if wheel == 0 { d.0 } else { d.1 })
+                    .collect();
                 let mut reversals = 0;
                 for w in series.windows(3) {
                     let (d1, d2) = (w[1] - w[0], w[2] - w[1]);
@@ -156,9 +205,15 @@ fn braking_to_a_stop_never_spins_a_wheel_backwards() {
             let mut s = State::new(0, 0.0, 0.0, 0.0, 20.0);
             let mut stopped_at = None;
             for k in 0..2000 {
-                s = m.step(&s, VehicleAction::new(accel, 0.0), Some(5)).expect("step").state;
+                s = m
+                    .step(&s, VehicleAction::new(accel, 0.0), Some(5))
+                    .expect("step")
+                    .state;
                 let (wf, wr) = (s.omega_front.expect("wf"), s.omega_rear.expect("wr"));
-                assert!(wf >= 0.0 && wr >= 0.0, "{backend} a = {accel}, step {k}: {wf} {wr}");
+                assert!(
+                    wf >= 0.0 && wr >= 0.0,
+                    "{backend} a = {accel}, step {k}: {wf} {wr}"
+                );
                 assert!(s.speed >= 0.0);
                 if s.speed == 0.0 && stopped_at.is_none() {
                     stopped_at = Some(s);
@@ -175,7 +230,11 @@ fn braking_to_a_stop_never_spins_a_wheel_backwards() {
             assert!(s.omega_front.expect("wf") < 0.01 && s.omega_rear.expect("wr") < 0.01);
             // Stopping distance close to v²/(2|a|) (load transfer and the blend change it a little).
             let ideal = 20.0 * 20.0 / (2.0 * -accel);
-            assert!((stop.x() / ideal - 1.0).abs() < 0.1, "{backend} a = {accel}: {} vs {ideal}", stop.x());
+            assert!(
+                (stop.x() / ideal - 1.0).abs() < 0.1,
+                "{backend} a = {accel}: {} vs {ideal}",
+                stop.x()
+            );
         }
     }
 }
@@ -189,8 +248,17 @@ fn five_ms_agrees_with_one_ms_from_0_to_45_m_s() {
     .expect("model");
     let coarse = model(Backend::Rk4);
     let radius = SingleTrackDriftParams::bmw_320i().radius;
-    for v0 in [0.0, 0.05, 0.1, 0.15, 0.2, 0.3, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 30.0, 45.0] {
-        for (accel, steer) in [(0.0, 0.0), (2.5, 0.0), (-4.0, 0.0), (0.0, 0.05), (1.0, -0.1), (-2.0, 0.3)] {
+    for v0 in [
+        0.0, 0.05, 0.1, 0.15, 0.2, 0.3, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 30.0, 45.0,
+    ] {
+        for (accel, steer) in [
+            (0.0, 0.0),
+            (2.5, 0.0),
+            (-4.0, 0.0),
+            (0.0, 0.05),
+            (1.0, -0.1),
+            (-2.0, 0.3),
+        ] {
             let a = VehicleAction::new(accel, steer);
             let start = State::new(0, 0.0, 0.0, 0.0, v0);
             let c = run(&coarse, start, a, 10).pop().expect("state");
@@ -199,10 +267,21 @@ fn five_ms_agrees_with_one_ms_from_0_to_45_m_s() {
             for s in [&c, &f] {
                 s.validate().expect("finite");
             }
-            assert!((c.speed - f.speed).abs() <= 0.005 * f.speed.abs() + 0.01, "{tag}: v {} vs {}", c.speed, f.speed);
-            assert!((c.position - f.position).length() <= 0.005 * f.x().abs() + 0.01, "{tag}");
+            assert!(
+                (c.speed - f.speed).abs() <= 0.005 * f.speed.abs() + 0.01,
+                "{tag}: v {} vs {}",
+                c.speed,
+                f.speed
+            );
+            assert!(
+                (c.position - f.position).length() <= 0.005 * f.x().abs() + 0.01,
+                "{tag}"
+            );
             let dyaw = (c.yaw_rate.expect("yaw") - f.yaw_rate.expect("yaw")).abs();
-            assert!(dyaw <= 0.02 * f.yaw_rate.expect("yaw").abs() + 0.005, "{tag}: yaw {dyaw}");
+            assert!(
+                dyaw <= 0.02 * f.yaw_rate.expect("yaw").abs() + 0.005,
+                "{tag}: yaw {dyaw}"
+            );
             let dw = radius * (c.omega_rear.expect("wr") - f.omega_rear.expect("wr")).abs();
             assert!(dw <= 0.01 * f.speed.abs() + 0.02, "{tag}: rear wheel {dw}");
         }

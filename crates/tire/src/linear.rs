@@ -81,7 +81,11 @@ impl TireModel for LinearTire {
 
     #[inline]
     fn longitudinal_force(&self, slip: f64, _slip_angle: f64, _camber: f64, load: f64) -> f64 {
-        if load <= 0.0 { 0.0 } else { -self.c_x * load * slip }
+        if load <= 0.0 {
+            0.0
+        } else {
+            -self.c_x * load * slip
+        }
     }
 
     #[inline]
@@ -93,7 +97,10 @@ impl TireModel for LinearTire {
         load: f64,
     ) -> (f64, f64) {
         let slope = if load <= 0.0 { 0.0 } else { -self.c_x * load };
-        (self.longitudinal_force(slip, slip_angle, camber, load), slope)
+        (
+            self.longitudinal_force(slip, slip_angle, camber, load),
+            slope,
+        )
     }
 }
 
@@ -125,6 +132,9 @@ mod tests {
         assert!(LinearTire::new(1.0, f64::NAN).is_err());
         let t = LinearTire::new(10.0, 5.0).unwrap();
         assert_eq!(t.forces(0.1, 0.1, 0.0, 0.0), TireForces::default());
-        assert_eq!(t.longitudinal_force_and_slope(0.1, 0.0, 0.0, 100.0), (-100.0, -1000.0));
+        assert_eq!(
+            t.longitudinal_force_and_slope(0.1, 0.0, 0.0, 100.0),
+            (-100.0, -1000.0)
+        );
     }
 }

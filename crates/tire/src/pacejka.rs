@@ -246,7 +246,7 @@ impl MagicFormula {
         d_x * (shape(b_x, c_x, e_x, kappa_x) + s_vx).sin()
     }
 
-    /// Pure lateral force, N, and the lateral friction coefficient μ_y, for the slip angle
+    /// Pure lateral force, N, and the lateral friction coefficient `μ_y`, for the slip angle
     /// `alpha` (rad), camber `gamma` (rad) and load `f_z` (N). `formula_lateral`.
     #[must_use]
     #[inline]
@@ -395,7 +395,10 @@ mod tests {
             let central = (tire.longitudinal_force(s + h, a, 0.0, 5000.0)
                 - tire.longitudinal_force(s - h, a, 0.0, 5000.0))
                 / (2.0 * h);
-            assert!((slope - central).abs() <= 1e-3 * central.abs().max(1.0), "{s} {a}");
+            assert!(
+                (slope - central).abs() <= 1e-3 * central.abs().max(1.0),
+                "{s} {a}"
+            );
         }
         // Near zero slip the slope is the slip stiffness -p_kx1 F_z (within the combined-slip
         // reduction and the shifts).

@@ -75,19 +75,27 @@ fn all_tire_evaluations_match_commonroad() {
         let (got, want): (Vec<f64>, Vec<f64>) = match case["fn"].as_str().expect("fn") {
             "formula_longitudinal" => {
                 counts[0] += 1;
-                let got = tire.formula_longitudinal(num(a, "kappa"), num(a, "gamma"), num(a, "F_z"));
+                let got =
+                    tire.formula_longitudinal(num(a, "kappa"), num(a, "gamma"), num(a, "F_z"));
                 (vec![got], vec![case["result"].as_f64().expect("result")])
             }
             "formula_lateral" => {
                 counts[1] += 1;
-                let (fy, mu) = tire.formula_lateral(num(a, "alpha"), num(a, "gamma"), num(a, "F_z"));
+                let (fy, mu) =
+                    tire.formula_lateral(num(a, "alpha"), num(a, "gamma"), num(a, "F_z"));
                 let r = case["result"].as_array().expect("pair");
-                (vec![fy, mu], r.iter().map(|x| x.as_f64().expect("f64")).collect())
+                (
+                    vec![fy, mu],
+                    r.iter().map(|x| x.as_f64().expect("f64")).collect(),
+                )
             }
             "formula_longitudinal_comb" => {
                 counts[2] += 1;
-                let got =
-                    tire.formula_longitudinal_comb(num(a, "kappa"), num(a, "alpha"), num(a, "F0_x"));
+                let got = tire.formula_longitudinal_comb(
+                    num(a, "kappa"),
+                    num(a, "alpha"),
+                    num(a, "F0_x"),
+                );
                 (vec![got], vec![case["result"].as_f64().expect("result")])
             }
             "formula_lateral_comb" => {
