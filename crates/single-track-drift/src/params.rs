@@ -13,6 +13,9 @@ use kinetics2d_tire::MagicFormula;
 /// `CommonRoad`'s vehicle 2 (BMW 320i: `a`, `b`, `m`, `h_s`) and everything else from the seed.
 /// [`SingleTrackDriftParams::bmw_320i`] and its siblings are `CommonRoad`'s full vehicles.
 ///
+/// With the `serde` feature, fields are (de)serialized by the seed's names (`I_z`, `I_yw`,
+/// `T_sb`, `T_se`, the others as spelled here) and omitted ones take the defaults.
+///
 /// The tire is a type parameter (any [`kinetics2d_tire::TireModel`]), `MagicFormula` with
 /// `CommonRoad`'s coefficients by default.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,17 +38,21 @@ pub struct SingleTrackDriftParams<T = MagicFormula> {
     /// Wheel radius, m. Seed `radius`; default 0.344.
     pub radius: f64,
     /// Front share of the brake torque, 0 to 1. Seed `T_sb`; default 0.76.
+    #[cfg_attr(feature = "serde", serde(rename = "T_sb"))]
     pub t_sb: f64,
     /// Front share of the engine torque, 0 to 1 (1 front-wheel drive, 0 rear-wheel drive).
     /// Seed `T_se`; default 1.
+    #[cfg_attr(feature = "serde", serde(rename = "T_se"))]
     pub t_se: f64,
     /// Tire model of both axles. Seed `tire`; default `MagicFormula::default()`
     /// (`CommonRoad`'s `parameters_tire.yaml`).
     pub tire: T,
     /// Yaw moment of inertia, kg·m². Seed `I_z`; default 1500.
+    #[cfg_attr(feature = "serde", serde(rename = "I_z"))]
     pub i_z: f64,
     /// Moment of inertia of one axle's wheels about their axis, kg·m². Seed `I_yw`;
     /// default 1.7.
+    #[cfg_attr(feature = "serde", serde(rename = "I_yw"))]
     pub i_yw: f64,
     /// Steering angle range, rad (a number `f` means `[-f, f]`). Seed `steer_range`; default
     /// none.
