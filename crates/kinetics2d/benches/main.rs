@@ -81,7 +81,7 @@ fn kinematic_stand_in(x0: [f64; 4], (accel, steer): (f64, f64)) -> [f64; 4] {
     let beta = (lr / l * steer.tan()).atan();
     let yaw_per_v = beta.cos() * steer.tan() / l;
     let mut x = x0;
-    for h in Schedule::new(100, None).expect("schedule").iter() {
+    for h in Schedule::new(100, None).expect("schedule") {
         x = Rk4::step(
             |s: &[f64; 4]| {
                 let (sin, cos) = (s[2] + beta).sin_cos();

@@ -7,7 +7,7 @@ use kinetics2d_state::{
     VehicleAction, advance_frame, check_finite, check_non_negative, check_positive, clamp_opt,
     resolve_interval, wrap_to_two_pi,
 };
-use kinetics2d_tire::{MagicFormula, TireModel};
+use kinetics2d_tire::{MagicFormula, PreparedSlip, TireModel};
 
 use crate::SingleTrackDriftParams;
 use crate::rhs::{Consts, Held, V_MIN, body, kinematics, rolling_wheel_speeds, slip, w_std, wheel};
@@ -292,9 +292,14 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
             let pieces = split_count(rho * h / limit);
             let hh = h / f64::from(pieces);
             for _ in 0..pieces {
-                let slips;
-                (wf, wr, slips) = self.wheel_step(held, &b, wf, wr, hh);
-                b = self.body_step::<I>(held, &b, slips, hh);
+                let (s_f, s_r);
+                (wf, wr, (s_f, s_r)) = self.wheel_step(held, &b, wf, wr, hh);
+                let tire = &self.params.tire;
+                let slips = (
+                    tire.prepare(s_f, 0.0, held.f_zf),
+                    tire.prepare(s_r, 0.0, held.f_zr),
+                );
+                b = self.body_step::<I>(held, &b, &slips, hh);
             }
         }
         [b[0], b[1], b[2], b[3], b[4], b[5], wf, wr]
@@ -308,12 +313,12 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         &self,
         held: &Held,
         b: &[f64; 6],
-        (s_f, s_r): (f64, f64),
+        (front, rear): &(PreparedSlip, PreparedSlip),
         h: f64,
     ) -> [f64; 6] {
         let c = &self.consts;
         let tire = &self.params.tire;
-        let f = |s: &[f64; 6]| body(c, held, tire, s, s_f, s_r);
+        let f = |s: &[f64; 6]| body(c, held, tire, s, front, rear);
         let next = I::step(f, b, h);
         let Some(range) = self.speed_range else {
             return next;
@@ -339,7 +344,7 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         let rest = h - t_cross;
         if rest > 0.0 {
             let pinned = |s: &[f64; 6]| {
-                let mut d = body(c, held, tire, s, s_f, s_r);
+                let mut d = body(c, held, tire, s, front, rear);
                 d[3] = 0.0;
                 d
             };
@@ -376,6 +381,9 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
 
 /// Largest number of iterations of the wheel-speed solve.
 const WHEEL_ITERATIONS: u32 = 40;
+/// A Newton step of the wheel solve smaller than this times the wheel-speed scale is accepted
+/// without another evaluation.
+const WHEEL_ACCEPT: f64 = 1e-3;
 
 /// Solves the backward-Euler equation `ω = ω_n + h ω̇(ω)` of one wheel on `ω ≥ 0`, with the
 /// body state held; `rate(ω)` returns `(ω̇, ∂ω̇/∂ω)`, `rolling` is the rolling speed (rad/s,
@@ -394,7 +402,9 @@ fn backward_euler_wheel(
     rolling: f64,
     rate: impl Fn(f64) -> (f64, f64),
 ) -> f64 {
-    let tol = 1e-10 * omega_n.max(rolling).max(1.0);
+    let scale = omega_n.max(rolling).max(1.0);
+    let tol = 1e-10 * scale;
+    let accept = WHEEL_ACCEPT * scale;
     let mut lo = 0.0f64; // the residual is negative at lo once lo_checked
     let mut lo_checked = false;
     let mut hi = f64::INFINITY; // the residual is positive at hi
@@ -429,7 +439,9 @@ fn backward_euler_wheel(
                 next = 0.5 * hi.min(2.0 * w.max(rolling).max(1.0));
             }
         }
-        if (next - w).abs() <= tol {
+        // A Newton step this small from a point in the bracket is as good as the root for a
+        // first-order method (its error is second order in the step): accept it.
+        if (next - w).abs() <= tol || (next == newton && (next - w).abs() <= accept) {
             return next.max(0.0);
         }
         w = next;

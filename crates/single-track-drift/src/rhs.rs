@@ -7,7 +7,7 @@
 //! (0 in the model; `CommonRoad`'s low-speed kinematic branch uses it).
 
 use kinetics2d_state::G;
-use kinetics2d_tire::TireModel;
+use kinetics2d_tire::{PreparedSlip, TireForces, TireModel};
 
 use crate::SingleTrackDriftParams;
 
@@ -34,6 +34,11 @@ pub(crate) struct Consts {
     pub i_yw: f64,
     pub t_sb: f64,
     pub t_se: f64,
+    /// `1/m`, `1/I_z`, `1/L`, `1/I_yw` (the same bits as `CommonRoad`'s `1 / m * (…)`).
+    pub inv_m: f64,
+    pub inv_i_z: f64,
+    pub inv_l: f64,
+    pub inv_i_yw: f64,
 }
 
 impl Consts {
@@ -49,6 +54,10 @@ impl Consts {
             i_yw: p.i_yw,
             t_sb: p.t_sb,
             t_se: p.t_se,
+            inv_m: 1.0 / p.mass,
+            inv_i_z: 1.0 / p.i_z,
+            inv_l: 1.0 / (p.lf + p.lr),
+            inv_i_yw: 1.0 / p.i_yw,
         }
     }
 }
@@ -115,7 +124,13 @@ impl Held {
 /// The blend weight of the dynamic model, `0.5 (tanh((v − v_s)/v_b) + 1)`.
 #[inline]
 pub(crate) fn w_std(v: f64) -> f64 {
-    0.5 * (((v - V_S) / V_B).tanh() + 1.0)
+    let z = (v - V_S) / V_B;
+    // tanh(z) rounds to exactly 1 for z > 19.1: skip the call there (same bits).
+    if z > 20.0 {
+        1.0
+    } else {
+        0.5 * (z.tanh() + 1.0)
+    }
 }
 
 /// Per-axle kinematic quantities of a body state: slip angles and wheel-centre speeds.
@@ -157,24 +172,41 @@ pub(crate) fn slip(c: &Consts, omega: f64, u_w: f64) -> f64 {
 }
 
 /// The derivatives of the six body states `[x, y, φ, v, φ̇, β]` at the body state `b` and the
-/// longitudinal slips `s_f`, `s_r`.
+/// longitudinal slips prepared with the axle loads (`tire.prepare(s, 0, F_z)`).
 #[inline]
 pub(crate) fn body<T: TireModel>(
     c: &Consts,
     h: &Held,
     tire: &T,
     b: &[f64; 6],
-    s_f: f64,
-    s_r: f64,
+    front: &PreparedSlip,
+    rear: &PreparedSlip,
+) -> [f64; 6] {
+    body_with(c, h, b, |alpha_f, alpha_r| {
+        (
+            tire.forces_prepared(front, alpha_f),
+            tire.forces_prepared(rear, alpha_r),
+        )
+    })
+}
+
+/// [`body`] with the tire forces `(front, rear)` from the slip angles `(α_f, α_r)`.
+#[inline]
+fn body_with(
+    c: &Consts,
+    h: &Held,
+    b: &[f64; 6],
+    forces: impl FnOnce(f64, f64) -> (TireForces, TireForces),
 ) -> [f64; 6] {
     let [_, _, psi, v, psi_dot, beta] = *b;
     let k = kinematics(c, h, v, psi_dot, beta);
-    let ff = tire.forces(s_f, k.alpha_f, 0.0, h.f_zf);
-    let fr = tire.forces(s_r, k.alpha_r, 0.0, h.f_zr);
+    let (ff, fr) = forces(k.alpha_f, k.alpha_r);
     let (f_xf, f_yf, f_xr, f_yr) = (ff.fx, ff.fy, fr.fx, fr.fy);
-    let (sin_db, cos_db) = (h.delta - beta).sin_cos();
-    let d_v = 1.0 / c.m * (-f_yf * sin_db + f_yr * k.sin_b + f_xr * k.cos_b + f_xf * cos_db);
-    let dd_psi = 1.0 / c.i_z * (f_yf * h.cos_d * c.lf - f_yr * c.lr + f_xf * h.sin_d * c.lf);
+    // sin(δ − β), cos(δ − β) from the held sin δ, cos δ (equal to rounding, two calls fewer).
+    let sin_db = h.sin_d * k.cos_b - h.cos_d * k.sin_b;
+    let cos_db = h.cos_d * k.cos_b + h.sin_d * k.sin_b;
+    let d_v = c.inv_m * (-f_yf * sin_db + f_yr * k.sin_b + f_xr * k.cos_b + f_xf * cos_db);
+    let dd_psi = c.inv_i_z * (f_yf * h.cos_d * c.lf - f_yr * c.lr + f_xf * h.sin_d * c.lf);
     let d_beta = if v > V_MIN {
         -psi_dot
             + 1.0 / (c.m * v) * (f_yf * cos_db + f_yr * k.cos_b - f_xr * k.sin_b + f_xf * sin_db)
@@ -183,7 +215,7 @@ pub(crate) fn body<T: TireModel>(
     };
     // Kinematic model (CommonRoad's KS_cog and its low-speed β̇, ψ̈).
     let yaw_ks = v * h.cos_bk * h.tan_d / c.l;
-    let dd_psi_ks = 1.0 / c.l
+    let dd_psi_ks = c.inv_l
         * (h.accel * k.cos_b * h.tan_d - v * k.sin_b * h.d_beta_ks * h.tan_d
             + v * k.cos_b * h.steer_rate / h.cos2_d);
     let w = w_std(v);
@@ -222,7 +254,7 @@ pub(crate) fn wheel<T: TireModel>(
     let (f_x, slope) = tire.longitudinal_force_and_slope(s, alpha, 0.0, f_z);
     let (dyn_rate, dyn_jac) = if omega >= 0.0 {
         (
-            1.0 / c.i_yw * (-c.r * f_x + torque),
+            c.inv_i_yw * (-c.r * f_x + torque),
             c.r * c.r * slope / (c.i_yw * denom),
         )
     } else {
@@ -265,8 +297,15 @@ pub fn derivatives<T: TireModel>(
     let h = Held::new(&c, steer, accel, steer_rate);
     let b = [x[0], x[1], x[2], x[3], x[4], x[5]];
     let k = kinematics(&c, &h, x[3], x[4], x[5]);
+    let tire = &params.tire;
     let (s_f, s_r) = (slip(&c, x[6], k.u_wf), slip(&c, x[7], k.u_wr));
-    let fb = body(&c, &h, &params.tire, &b, s_f, s_r);
+    // TireModel::forces, exactly as CommonRoad composes the four formulas.
+    let fb = body_with(&c, &h, &b, |alpha_f, alpha_r| {
+        (
+            tire.forces(s_f, alpha_f, 0.0, h.f_zf),
+            tire.forces(s_r, alpha_r, 0.0, h.f_zr),
+        )
+    });
     let w = w_std(x[3]);
     let (d_wf, _) = wheel(
         &c,

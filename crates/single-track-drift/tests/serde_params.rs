@@ -14,14 +14,20 @@ fn seed_names_round_trip_and_defaults() {
             "tire": {"r_cx1": 1.3}}"#,
     )
     .expect("parse");
-    assert_eq!((p.lf, p.i_z, p.t_sb, p.t_se, p.i_yw), (1.2, 1600.0, 0.6, 0.0, 1.5));
+    assert_eq!(
+        (p.lf, p.i_z, p.t_sb, p.t_se, p.i_yw),
+        (1.2, 1600.0, 0.6, 0.0, 1.5)
+    );
     assert_eq!(p.steer_range, RangeSpec::Scalar(0.5));
     assert_eq!(p.speed_range, RangeSpec::Pair(0.0, 30.0));
     assert_eq!(p.backend, Backend::Euler);
     assert_eq!(p.tire.params.r_cx1, 1.3);
     assert_eq!(p.tire.params.r_ex1, 0.65225);
     let d = SingleTrackDriftParams::default();
-    assert_eq!((p.lr, p.mass, p.radius, p.interval), (d.lr, d.mass, d.radius, d.interval));
+    assert_eq!(
+        (p.lr, p.mass, p.radius, p.interval),
+        (d.lr, d.mass, d.radius, d.interval)
+    );
     let json = serde_json::to_string(&p).expect("write");
     assert!(json.contains("\"I_z\"") && json.contains("\"T_sb\""));
     let back: SingleTrackDriftParams = serde_json::from_str(&json).expect("read back");

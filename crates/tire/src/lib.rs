@@ -34,6 +34,24 @@ mod pacejka;
 pub use linear::LinearTire;
 pub use pacejka::{MagicFormula, PacejkaParams};
 
+/// A longitudinal slip, camber and load prepared for several force evaluations at different
+/// slip angles ([`TireModel::prepare`], [`TireModel::forces_prepared`]).
+///
+/// Integrators that hold the slip over a step (the drift model holds it over one body
+/// sub-step) let a tire compute what depends only on these once. `cache` is the tire's own
+/// scratch space: a tire that does not override `prepare` leaves it zero.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PreparedSlip {
+    /// Longitudinal slip `s = 1 − R ω / u`.
+    pub slip: f64,
+    /// Camber γ, rad.
+    pub camber: f64,
+    /// Vertical load `F_z`, N.
+    pub load: f64,
+    /// Values the tire precomputed (meaning private to the tire model).
+    pub cache: [f64; 8],
+}
+
 /// The forces a tire transmits in its own frame, N.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -65,6 +83,26 @@ pub trait TireModel {
 
     /// Longitudinal and lateral forces under combined slip, N.
     fn forces(&self, slip: f64, slip_angle: f64, camber: f64, load: f64) -> TireForces;
+
+    /// Prepares `slip`, `camber` and `load` for [`TireModel::forces_prepared`]. The default
+    /// stores them and precomputes nothing.
+    #[inline]
+    fn prepare(&self, slip: f64, camber: f64, load: f64) -> PreparedSlip {
+        PreparedSlip {
+            slip,
+            camber,
+            load,
+            cache: [0.0; 8],
+        }
+    }
+
+    /// The forces at a prepared slip, camber and load and the slip angle `slip_angle` (rad);
+    /// equal to [`TireModel::forces`] with the prepared values (to rounding: an implementation
+    /// may evaluate the same formulas differently). The default calls `forces`.
+    #[inline]
+    fn forces_prepared(&self, prepared: &PreparedSlip, slip_angle: f64) -> TireForces {
+        self.forces(prepared.slip, slip_angle, prepared.camber, prepared.load)
+    }
 
     /// The longitudinal force alone, N.
     #[inline]
@@ -98,6 +136,16 @@ impl<T: TireModel + ?Sized> TireModel for &T {
     #[inline]
     fn forces(&self, slip: f64, slip_angle: f64, camber: f64, load: f64) -> TireForces {
         (**self).forces(slip, slip_angle, camber, load)
+    }
+
+    #[inline]
+    fn prepare(&self, slip: f64, camber: f64, load: f64) -> PreparedSlip {
+        (**self).prepare(slip, camber, load)
+    }
+
+    #[inline]
+    fn forces_prepared(&self, prepared: &PreparedSlip, slip_angle: f64) -> TireForces {
+        (**self).forces_prepared(prepared, slip_angle)
     }
 
     #[inline]

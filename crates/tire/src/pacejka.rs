@@ -10,7 +10,7 @@
 
 use kinetics2d_state::{Result, check_finite};
 
-use crate::{TireForces, TireModel};
+use crate::{PreparedSlip, TireForces, TireModel};
 
 /// Coefficients of the Magic Formula (`CommonRoad`'s names). `Default` is `CommonRoad`'s
 /// `parameters_tire.yaml`, the one set all its vehicles share. Coefficients are dimensionless
@@ -191,6 +191,35 @@ fn sign(x: f64) -> f64 {
     }
 }
 
+/// `cos(atan(x)) = 1/√(1 + x²)`, without the two libm calls.
+#[inline]
+fn cos_atan(x: f64) -> f64 {
+    1.0 / (1.0 + x * x).sqrt()
+}
+
+/// `cos(shape(b, c, e, x))` for the combined-slip denominators, whose `x` is a tiny shift
+/// (`r_hx1` 0.005, `r_hy1` 5.7e-6): where `|b x| < 1e-3` the two arctangents and the cosine are
+/// their Taylor series (truncation below 1e-18 relative, i.e. exact to rounding), otherwise libm.
+#[inline]
+fn cos_shape_small(b: f64, c: f64, e: f64, x: f64) -> f64 {
+    let bx = b * x;
+    if bx.abs() >= 1e-3 {
+        return shape(b, c, e, x).cos();
+    }
+    let atan_small = |u: f64| {
+        let u2 = u * u;
+        u * (1.0 - u2 * (1.0 / 3.0 - u2 * (1.0 / 5.0)))
+    };
+    let chi = bx - e * (bx - atan_small(bx));
+    // |chi| <= |bx| (1 + |e|): still small enough for the series unless e is huge.
+    if chi.abs() >= 1e-3 {
+        return shape(b, c, e, x).cos();
+    }
+    let y = c * atan_small(chi);
+    let y2 = y * y;
+    1.0 - y2 * (0.5 - y2 * (1.0 / 24.0))
+}
+
 /// The Magic Formula shape `C atan(B x − E (B x − atan(B x)))`.
 #[inline]
 fn shape(b: f64, c: f64, e: f64, x: f64) -> f64 {
@@ -338,6 +367,105 @@ impl TireModel for MagicFormula {
         let f0_x = self.formula_longitudinal(slip, camber, load);
         self.formula_longitudinal_comb(slip, slip_angle, f0_x)
     }
+
+    /// The exact derivative of the combined-slip longitudinal force with respect to the slip
+    /// (chain rule through the pure force and through `B_xα(s)`); the force equals
+    /// [`TireModel::longitudinal_force`] to rounding.
+    #[inline]
+    fn longitudinal_force_and_slope(
+        &self,
+        slip: f64,
+        slip_angle: f64,
+        camber: f64,
+        load: f64,
+    ) -> (f64, f64) {
+        if load <= 0.0 {
+            return (0.0, 0.0);
+        }
+        let p = &self.params;
+        // Pure slip, as formula_longitudinal.
+        let kappa_x = -slip + p.p_hx1;
+        let s_vx = load * p.p_vx1;
+        let mu_x = p.p_dx1 * (1.0 - p.p_dx3 * (camber * camber));
+        let (c_x, e_x) = (p.p_cx1, p.p_ex1);
+        let d_x = mu_x * load;
+        let b_x = load * p.p_kx1 / (c_x * d_x);
+        let bk = b_x * kappa_x;
+        let phi = bk - e_x * (bk - bk.atan());
+        let theta = c_x * phi.atan() + s_vx;
+        let f0_x = d_x * theta.sin();
+        let dphi_dk = b_x * (1.0 - e_x) + e_x * b_x / (1.0 + bk * bk);
+        let df0_ds = -(d_x * theta.cos() * c_x / (1.0 + phi * phi) * dphi_dk);
+        // Combined slip, as formula_longitudinal_comb.
+        let (c_a, e_a, s_h) = (p.r_cx1, p.r_ex1, p.r_hx1);
+        let z = p.r_bx2 * slip;
+        let cos_atan_z = cos_atan(z);
+        let b_a = p.r_bx1 * cos_atan_z;
+        let db_ds = -(p.r_bx1 * z * cos_atan_z * p.r_bx2 / (1.0 + z * z));
+        let psi_and_slope = |x: f64| {
+            let bx = b_a * x;
+            let chi = bx - e_a * (bx - bx.atan());
+            let psi = c_a * chi.atan();
+            let dpsi_db = c_a / (1.0 + chi * chi) * (x - e_a * (x - x / (1.0 + bx * bx)));
+            (psi, dpsi_db)
+        };
+        let (psi_s, dpsi_s) = psi_and_slope(s_h);
+        let (psi_a, dpsi_a) = psi_and_slope(slip_angle + s_h);
+        let d_a = f0_x / psi_s.cos();
+        let f_x = d_a * psi_a.cos();
+        let dlog_g_db = -psi_a.tan() * dpsi_a + psi_s.tan() * dpsi_s;
+        let g = psi_a.cos() / psi_s.cos();
+        (f_x, df0_ds * g + f_x * dlog_g_db * db_ds)
+    }
+
+    /// Precomputes the slip-only parts: the combined longitudinal stiffness factor `B_xα` and
+    /// the peak `D_xα`, and the slip factor `sin(r_vy5 atan(r_vy6 s))` of `S_vyκ`.
+    #[inline]
+    fn prepare(&self, slip: f64, camber: f64, load: f64) -> PreparedSlip {
+        let mut prepared = PreparedSlip {
+            slip,
+            camber,
+            load,
+            cache: [0.0; 8],
+        };
+        if load > 0.0 {
+            let p = &self.params;
+            let f0_x = self.formula_longitudinal(slip, camber, load);
+            let b_xalpha = p.r_bx1 * cos_atan(p.r_bx2 * slip);
+            let d_xalpha = f0_x / cos_shape_small(b_xalpha, p.r_cx1, p.r_ex1, p.r_hx1);
+            let s_vy_factor = (p.r_vy5 * (p.r_vy6 * slip).atan()).sin();
+            // The slip-angle-free parts of formula_lateral.
+            let sg = sign(camber);
+            let s_hy = sg * (p.p_hy1 + p.p_hy3 * camber.abs());
+            let s_vy = sg * load * (p.p_vy1 + p.p_vy3 * camber.abs());
+            let mu_y = p.p_dy1 * (1.0 - p.p_dy3 * (camber * camber));
+            let d_y = mu_y * load;
+            let b_y = load * p.p_ky1 / (p.p_cy1 * d_y);
+            prepared.cache = [b_xalpha, d_xalpha, s_vy_factor, s_hy, s_vy, mu_y, d_y, b_y];
+        }
+        prepared
+    }
+
+    /// The same formulas as [`TireModel::forces`], with `cos(atan(x))` evaluated as
+    /// `1/√(1 + x²)` and the combined-slip denominators by their series where the argument is
+    /// tiny (equal to rounding, and several libm calls cheaper).
+    #[inline]
+    fn forces_prepared(&self, prepared: &PreparedSlip, slip_angle: f64) -> TireForces {
+        let (kappa, gamma, f_z) = (prepared.slip, prepared.camber, prepared.load);
+        if f_z <= 0.0 {
+            return TireForces::default();
+        }
+        let p = &self.params;
+        let [b_xalpha, d_xalpha, s_vy_factor, s_hy, s_vy, mu_y, d_y, b_y] = prepared.cache;
+        let fx = d_xalpha * shape(b_xalpha, p.r_cx1, p.r_ex1, slip_angle + p.r_hx1).cos();
+        let f0_y = d_y * shape(b_y, p.p_cy1, p.p_ey1, slip_angle + s_hy).sin() + s_vy;
+        let b_ykappa = p.r_by1 * cos_atan(p.r_by2 * (slip_angle - p.r_by3));
+        let d_ykappa = f0_y / cos_shape_small(b_ykappa, p.r_cy1, p.r_ey1, p.r_hy1);
+        let d_vykappa = mu_y * f_z * (p.r_vy1 + p.r_vy3 * gamma) * cos_atan(p.r_vy4 * slip_angle);
+        let s_vykappa = d_vykappa * s_vy_factor;
+        let fy = d_ykappa * shape(b_ykappa, p.r_cy1, p.r_ey1, kappa + p.r_hy1).cos() + s_vykappa;
+        TireForces { fx, fy }
+    }
 }
 
 #[cfg(test)]
@@ -386,11 +514,64 @@ mod tests {
     }
 
     #[test]
+    fn small_shape_series_is_exact_to_rounding() {
+        let p = PacejkaParams::default();
+        for b in [0.0, 0.5, 7.1433, 13.276, 150.0] {
+            for x in [p.r_hy1, p.r_hx1, -p.r_hx1, 1e-9] {
+                let series = cos_shape_small(b, p.r_cy1, p.r_ey1, x);
+                let libm = shape(b, p.r_cy1, p.r_ey1, x).cos();
+                assert!((series - libm).abs() <= 2.0 * f64::EPSILON, "{b} {x}");
+            }
+        }
+    }
+
+    #[test]
+    fn prepared_forces_equal_forces_to_rounding() {
+        let tire = MagicFormula::default();
+        for s in [-3.0, -0.2, -0.01, 0.0, 0.03, 0.5, 1.0] {
+            for load in [0.0, 800.0, 6000.0] {
+                let prepared = tire.prepare(s, 0.01, load);
+                for a in [-1.2, -0.1, 0.0, 0.02, 0.4] {
+                    let (f, g) = (
+                        tire.forces_prepared(&prepared, a),
+                        tire.forces(s, a, 0.01, load),
+                    );
+                    // Rounding, amplified where a combined-slip cosine is near zero.
+                    let tol = 1e-12 * load;
+                    assert!(
+                        (f.fx - g.fx).abs() <= tol,
+                        "{s} {a} {load}: {} {}",
+                        f.fx,
+                        g.fx
+                    );
+                    assert!(
+                        (f.fy - g.fy).abs() <= tol,
+                        "{s} {a} {load}: {} {}",
+                        f.fy,
+                        g.fy
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
     fn slope_is_the_derivative() {
         let tire = MagicFormula::default();
-        for &(s, a) in &[(0.0, 0.0), (-0.05, 0.02), (0.1, -0.1), (-0.5, 0.3)] {
+        for &(s, a) in &[
+            (0.0, 0.0),
+            (-0.05, 0.02),
+            (0.1, -0.1),
+            (-0.5, 0.3),
+            (0.9, 1.1),
+            (-40.0, 0.0),
+        ] {
             let (f, slope) = tire.longitudinal_force_and_slope(s, a, 0.0, 5000.0);
-            assert_eq!(f, tire.longitudinal_force(s, a, 0.0, 5000.0));
+            let exact = tire.longitudinal_force(s, a, 0.0, 5000.0);
+            assert!(
+                (f - exact).abs() <= 1e-14 * exact.abs().max(1.0),
+                "{f} vs {exact}"
+            );
             let h = 1e-5;
             let central = (tire.longitudinal_force(s + h, a, 0.0, 5000.0)
                 - tire.longitudinal_force(s - h, a, 0.0, 5000.0))
