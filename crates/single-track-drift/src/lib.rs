@@ -12,16 +12,17 @@
 //!
 //! The wheel-spin mode has `|λ| ≈ R² K_x / (I_yw u) ≈ 9000/u` 1/s, far beyond what an explicit
 //! 5 ms step can take. Each sub-step therefore
-//! 1. advances the six body states `(x, y, φ, v, φ̇, β)` with the selected explicit backend
-//!    (RK4 by default, Euler), the wheel speeds held; where the body itself is stiff (only
+//! 1. solves each wheel's backward-Euler equation `ω = ω_n + h ω̇(ω)` with the body state held
+//!    (Newton's method with the tire's `∂F_x/∂s`, kept inside a bracket of the root, with a
+//!    bisection fallback: the tire curve is not monotone past its peak). Backward Euler is
+//!    stable and free of oscillation for any `h`, and it settles the wheel on its quasi-static
+//!    slip as the true solution does;
+//! 2. advances the six body states `(x, y, φ, v, φ̇, β)` with the selected explicit backend
+//!    (RK4 by default, Euler) with the longitudinal slips of step 1 held (the wheels keep their
+//!    slip, not their speed, while the body moves). Where the body itself is stiff (only
 //!    between about 0.15 and 0.6 m/s, where the tanh blend has switched the tire forces on and
-//!    `1/v` is large) the sub-step is cut into `ceil(ρ h / 2)` equal pieces (`ρ h / 1` for
-//!    Euler), `ρ` being an estimate of the body's spectral radius from the tire's slip
-//!    stiffness;
-//! 2. updates each wheel speed linearly implicitly (Rosenbrock–Euler):
-//!    `ω ← max(0, ω + h ω̇ / (1 − h min(∂ω̇/∂ω, 0)))`, with `∂ω̇/∂ω` from the tire's
-//!    `∂F_x/∂s`. This is stable and free of oscillation for any `h`, and it settles the wheel
-//!    on its quasi-static slip as the true solution does.
+//!    `1/v` is large) the sub-step is cut into `ceil(ρ h / 2)` equal pieces (`ρ h` for Euler),
+//!    `ρ` being an estimate of the body's spectral radius from the tire's cornering stiffness.
 //!
 //! The speed is stopped at the end of its range inside a sub-step, and the wheel speeds never
 //! go negative.
