@@ -1,13 +1,13 @@
 //! Where the drift model deliberately differs from tactics2d's `SingleTrackDrift` (listed in
-//! `docs/deviations.md`, section "SingleTrackDrift"):
-//! - D1: load transfer from the commanded acceleration with `mass_height` (tactics2d ignores it);
-//! - D2: `CommonRoad`'s tire values (`r_cx1` 1.2568, `r_ex1` 0.65225; tactics2d master swaps
+//! `docs/deviations.md`, section "SingleTrackDrift", rows R1–R4 and R6):
+//! - R1: load transfer from the commanded acceleration with `mass_height` (tactics2d ignores it);
+//! - R2: `CommonRoad`'s tire values (`r_cx1` 1.2568, `r_ex1` 0.65225; tactics2d master swaps
 //!   them) — `crates/tire/src/pacejka.rs` checks the values, this file their effect;
-//! - D3: a tanh blend into the kinematic model around 0.2 m/s instead of a hard switch at
+//! - R3: a tanh blend into the kinematic model around 0.2 m/s instead of a hard switch at
 //!   0.1 m/s: the right-hand side is nearly continuous and the heading has no jump;
-//! - D4: wheel speeds never negative (tactics2d: braking at standstill drives them to
+//! - R4: wheel speeds never negative (tactics2d: braking at standstill drives them to
 //!   −583 rad/s, 0.1.9: −2282 rad/s);
-//! - D5: yaw rate, slip angle and wheel speeds carried in the State, and the kinematic start
+//! - R6: yaw rate, slip angle and wheel speeds carried in the State, and the kinematic start
 //!   uses lr/L (tactics2d master re-initialises every step, with lr/lf).
 
 use kinetics2d_single_track_drift::{SingleTrackDrift, SingleTrackDriftParams, V_MIN, derivatives};
@@ -15,7 +15,7 @@ use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
 use kinetics2d_tire::{MagicFormula, PacejkaParams, TireModel};
 
 #[test]
-fn d1_load_transfer_uses_mass_height() {
+fn r1_load_transfer_uses_mass_height() {
     let p = SingleTrackDriftParams::bmw_320i();
     let flat = SingleTrackDriftParams {
         mass_height: 0.0,
@@ -54,7 +54,7 @@ fn d1_load_transfer_uses_mass_height() {
 }
 
 #[test]
-fn d2_commonroad_tire_values_matter() {
+fn r2_commonroad_tire_values_matter() {
     let cr = MagicFormula::default();
     let swapped = MagicFormula::new(PacejkaParams {
         r_cx1: 0.6522,
@@ -75,7 +75,7 @@ fn d2_commonroad_tire_values_matter() {
 }
 
 #[test]
-fn d3_blend_instead_of_hard_switch() {
+fn r3_blend_instead_of_hard_switch() {
     let p = SingleTrackDriftParams::bmw_320i();
     // Across tactics2d's switch speed 0.1 m/s, the RHS changes only by the blend weight's
     // share of the dynamic part (w_std(0.1) = 0.018), not from one model to the other.
@@ -112,7 +112,7 @@ fn d3_blend_instead_of_hard_switch() {
 }
 
 #[test]
-fn d4_no_negative_wheel_spin_when_braking_at_standstill() {
+fn r4_no_negative_wheel_spin_when_braking_at_standstill() {
     let m = SingleTrackDrift::new(SingleTrackDriftParams {
         speed_range: RangeSpec::Pair(0.0, 50.0),
         ..SingleTrackDriftParams::bmw_320i()
@@ -143,7 +143,7 @@ fn d4_no_negative_wheel_spin_when_braking_at_standstill() {
 }
 
 #[test]
-fn d5_dynamic_states_carried_and_kinematic_start_uses_l() {
+fn r6_dynamic_states_carried_and_kinematic_start_uses_l() {
     let p = SingleTrackDriftParams::bmw_320i();
     let m = SingleTrackDrift::new(p).expect("model");
     let delta = 0.2f64;
