@@ -1,5 +1,5 @@
 //! Where the drift model deliberately differs from tactics2d's `SingleTrackDrift` (listed in
-//! `docs/deviations.md`, section "SingleTrackDrift", rows R1–R4 and R6):
+//! `docs/deviations.md`, section `SingleTrackDrift`, rows R1–R4 and R6):
 //! - R1: load transfer from the commanded acceleration with `mass_height` (tactics2d ignores it);
 //! - R2: `CommonRoad`'s tire values (`r_cx1` 1.2568, `r_ex1` 0.65225; tactics2d master swaps
 //!   them) — `crates/tire/src/pacejka.rs` checks the values, this file their effect;
