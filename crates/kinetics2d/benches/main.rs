@@ -58,5 +58,50 @@ fn single_track(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, point_mass, single_track);
+/// One 100 ms drift step (`CommonRoad` BMW 320i, 20 sub-steps of 5 ms, rk4 and euler), with the
+/// kinematic model's rk4 step measured in the same group as the baseline of the ratio
+/// (issue 4: a drift step should cost no more than about 30 kinematic steps).
+fn single_track_drift(c: &mut Criterion) {
+    let mut group = c.benchmark_group("single_track_drift_step");
+    let start = State::new(0, 0.0, 0.0, 0.3, 12.0);
+    let action = VehicleAction::new(1.5, 0.08);
+    for backend in [Backend::Rk4, Backend::Euler] {
+        let model = SingleTrackDrift::new(SingleTrackDriftParams {
+            backend,
+            ..SingleTrackDriftParams::bmw_320i()
+        })
+        .expect("valid parameters");
+        // A state that carries yaw rate, slip angle and wheel speeds, as in a running simulation.
+        let state = model
+            .step(&start, VehicleAction::new(1.0, 0.05), None)
+            .expect("warm-up step")
+            .state;
+        group.bench_function(backend.name(), |b| {
+            b.iter(|| model.step(black_box(&state), black_box(action), None));
+        });
+    }
+    // Launch from rest: the low-speed blend zone, where the body sub-step is split.
+    let model = SingleTrackDrift::new(SingleTrackDriftParams::bmw_320i()).expect("valid");
+    let rest = State::new(0, 0.0, 0.0, 0.0, 0.0);
+    let launch = VehicleAction::new(2.5, 0.0);
+    group.bench_function("rk4_from_rest", |b| {
+        b.iter(|| model.step(black_box(&rest), black_box(launch), None));
+    });
+    let p = SingleTrackDriftParams::bmw_320i();
+    let kinematics = SingleTrackKinematics::new(SingleTrackKinematicsParams {
+        lf: p.lf,
+        lr: p.lr,
+        steer_range: p.steer_range,
+        speed_range: p.speed_range,
+        accel_range: p.accel_range,
+        ..SingleTrackKinematicsParams::default()
+    })
+    .expect("valid parameters");
+    group.bench_function("kinematics_rk4_baseline", |b| {
+        b.iter(|| kinematics.step(black_box(&start), black_box(action), None));
+    });
+    group.finish();
+}
+
+criterion_group!(benches, point_mass, single_track, single_track_drift);
 criterion_main!(benches);
