@@ -1,0 +1,290 @@
+//! The models the command line runs: one enum over the built models, dispatching `step` and
+//! `verify` once per run (the loops inside are generic over the model).
+//!
+//! The mapping from each model's detailed checks to the JSON violations of `verify` is kept
+//! here, in [`Model::check`], in one place (a verification crate with richer reports will
+//! replace it).
+
+use kinetics2d::integrate::Backend;
+use kinetics2d::point_mass::{Check, PointMass, PointMassParams};
+use kinetics2d::state::{
+    DVec2, Error, PhysicsModel, RangeKind, RangeSpec, State, VehicleAction, frame_interval,
+};
+
+use crate::CliError;
+use crate::scenario::{ActionInput, ModelSpec, RangeInput};
+
+/// Which optional state fields a model reports (the JSON shape of its states).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Extras {
+    /// `yaw_rate` and `slip_angle`.
+    pub yaw_and_slip: bool,
+    /// `omega_front` and `omega_rear`.
+    pub wheels: bool,
+}
+
+/// A built model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Model {
+    /// `point_mass`.
+    PointMass(PointMass),
+}
+
+/// One failed check of a transition.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Violation {
+    /// The check's name (`speed`, `accel`, `velocity_change`, `feasibility`).
+    pub check: &'static str,
+    /// The value found (`None` when the model does not say, or it is not a number).
+    pub value: Option<f64>,
+    /// The limit it broke (`None` when the model does not say).
+    pub limit: Option<f64>,
+}
+
+/// The verdict on one transition.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Transition {
+    /// The frame of the later state, ms.
+    pub frame: i64,
+    /// Whether the model accepts the transition.
+    pub valid: bool,
+    /// The checks that failed (empty when valid).
+    pub violations: Vec<Violation>,
+}
+
+/// What a simulation produced: `N + 1` states and `N` applied (clipped) actions.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Run {
+    /// The states, the initial one first.
+    pub states: Vec<State>,
+    /// The actions after clipping, as pairs.
+    pub applied_actions: Vec<[f64; 2]>,
+}
+
+/// An action type read from and written as a pair of numbers.
+pub trait PairAction: Copy {
+    /// From `[a, b]`.
+    fn from_pair(pair: [f64; 2]) -> Self;
+    /// To `[a, b]`.
+    fn to_pair(self) -> [f64; 2];
+}
+
+impl PairAction for DVec2 {
+    fn from_pair([x, y]: [f64; 2]) -> Self {
+        DVec2::new(x, y)
+    }
+    fn to_pair(self) -> [f64; 2] {
+        [self.x, self.y]
+    }
+}
+
+impl PairAction for VehicleAction {
+    fn from_pair([accel, steer]: [f64; 2]) -> Self {
+        VehicleAction::new(accel, steer)
+    }
+    fn to_pair(self) -> [f64; 2] {
+        [self.accel, self.steer]
+    }
+}
+
+/// The model's error as a [`CliError`] under `prefix` (`model`, `actions[3]`, ...).
+pub fn model_error(prefix: &str, err: &Error) -> CliError {
+    let field = match err {
+        Error::NonFinite { field, .. }
+        | Error::NotPositive { field, .. }
+        | Error::Negative { field, .. }
+        | Error::InvalidRange { field, .. }
+        | Error::InvalidMilliseconds { field, .. }
+        | Error::Overflow { field } => Some(*field),
+        Error::UnsupportedBackend { .. } => Some("backend"),
+        _ => None,
+    };
+    let field = match field {
+        Some(name) if prefix == "model" => format!("model.{name}"),
+        _ => prefix.to_owned(),
+    };
+    CliError::new(field, err.to_string())
+}
+
+fn warn_dropped(field: &str, range: RangeInput, kind: RangeKind, warnings: &mut Vec<String>) {
+    let spec = range.0;
+    if !spec.is_dropped_by_lenient_rule(kind) {
+        return;
+    }
+    let text = match spec {
+        RangeSpec::Scalar(f) => format!("{field} {f} means no constraint (negative number)"),
+        RangeSpec::Pair(lo, hi) if kind == RangeKind::Magnitude && (lo < 0.0 || hi < 0.0) => {
+            format!(
+                "{field} [{lo}, {hi}] means no constraint (min not below max once negative ends \
+                 are raised to 0)"
+            )
+        }
+        RangeSpec::Pair(lo, hi) => {
+            format!("{field} [{lo}, {hi}] means no constraint (min not below max)")
+        }
+        RangeSpec::Unbounded => return,
+    };
+    warnings.push(format!("warning: {text}"));
+}
+
+impl Model {
+    /// Builds the model of a parsed `model` object with the lenient range rule, pushing one
+    /// warning line per range that the rule drops.
+    ///
+    /// # Errors
+    /// A [`CliError`] naming the parameter the model refuses.
+    pub fn build(spec: &ModelSpec, warnings: &mut Vec<String>) -> Result<Self, CliError> {
+        match spec {
+            ModelSpec::PointMass(p) => {
+                warn_dropped("speed_range", p.speed_range, RangeKind::Magnitude, warnings);
+                warn_dropped("accel_range", p.accel_range, RangeKind::Magnitude, warnings);
+                let defaults = PointMassParams::default();
+                let params = PointMassParams {
+                    speed_range: p.speed_range.0,
+                    accel_range: p.accel_range.0,
+                    interval: p.interval.map_or(defaults.interval, |i| i.0),
+                    delta_t: p.delta_t.map(|d| d.0),
+                    backend: p.backend.map_or(Backend::Newton, |b| b.0),
+                };
+                PointMass::new(params)
+                    .map(Model::PointMass)
+                    .map_err(|e| model_error("model", &e))
+            }
+            ModelSpec::Kinematics(_) | ModelSpec::Dynamics(_) | ModelSpec::Drift(_) => {
+                Err(CliError::new(
+                    "model.type",
+                    "this model is not built into this kinetics2d yet",
+                ))
+            }
+        }
+    }
+
+    /// The model's name, as `type` spells it.
+    #[must_use]
+    pub fn name(&self) -> &'static str {
+        match self {
+            Model::PointMass(_) => PointMass::NAME,
+        }
+    }
+
+    /// The optional fields the model's states carry.
+    #[must_use]
+    pub fn extras(&self) -> Extras {
+        match self {
+            Model::PointMass(_) => Extras {
+                yaw_and_slip: false,
+                wheels: false,
+            },
+        }
+    }
+
+    /// Steps `initial` through every action.
+    ///
+    /// # Errors
+    /// A [`CliError`] at `actions[i]` for the first step the model refuses (e.g. an overflow).
+    pub fn simulate(&self, initial: &State, actions: &[ActionInput]) -> Result<Run, CliError> {
+        match self {
+            Model::PointMass(m) => simulate(m, initial, actions),
+        }
+    }
+
+    /// One step of `state` under `action` (`[a, b]`), for callers that decide each action from
+    /// the last state (the demo's point-mass driver).
+    ///
+    /// # Errors
+    /// A [`CliError`] at `field` when the model refuses the step.
+    pub fn step(
+        &self,
+        state: &State,
+        action: [f64; 2],
+        interval: Option<u32>,
+        field: &str,
+    ) -> Result<(State, [f64; 2]), CliError> {
+        match self {
+            Model::PointMass(m) => step(m, state, action, interval, field),
+        }
+    }
+
+    /// Checks one transition `last → state` over its frame difference.
+    ///
+    /// # Errors
+    /// A [`CliError`] at `field` when the model refuses the states.
+    pub fn check(&self, last: &State, state: &State, field: &str) -> Result<Transition, CliError> {
+        let interval = frame_interval(last, state).map_err(|e| model_error(field, &e))?;
+        let violations: Vec<Violation> = match self {
+            Model::PointMass(m) => m
+                .check_transition(state, last, Some(interval))
+                .map_err(|e| model_error(field, &e))?
+                .into_iter()
+                .map(|v| Violation {
+                    check: match v.check {
+                        Check::Speed => "speed",
+                        Check::Accel => "accel",
+                        Check::VelocityChange => "velocity_change",
+                    },
+                    value: Some(v.value).filter(|x| x.is_finite()),
+                    limit: Some(v.limit).filter(|x| x.is_finite()),
+                })
+                .collect(),
+        };
+        Ok(Transition {
+            frame: state.frame,
+            valid: violations.is_empty(),
+            violations,
+        })
+    }
+
+    /// Whether the model accepts every transition of `states` (as [`PhysicsModel::verify_states`]
+    /// over consecutive pairs).
+    ///
+    /// # Errors
+    /// As [`Model::check`].
+    pub fn verify_all(&self, states: &[State]) -> Result<Vec<Transition>, CliError> {
+        states
+            .windows(2)
+            .enumerate()
+            .map(|(i, pair)| self.check(&pair[0], &pair[1], &format!("states[{}]", i + 1)))
+            .collect()
+    }
+}
+
+fn step<M>(
+    model: &M,
+    state: &State,
+    action: [f64; 2],
+    interval: Option<u32>,
+    field: &str,
+) -> Result<(State, [f64; 2]), CliError>
+where
+    M: PhysicsModel,
+    M::Action: PairAction,
+{
+    let step = model
+        .step(state, M::Action::from_pair(action), interval)
+        .map_err(|e| model_error(field, &e))?;
+    Ok((step.state, step.action.to_pair()))
+}
+
+/// The simulation loop, generic over the model so that the dispatch happens once.
+fn simulate<M>(model: &M, initial: &State, actions: &[ActionInput]) -> Result<Run, CliError>
+where
+    M: PhysicsModel,
+    M::Action: PairAction,
+{
+    let mut states = Vec::with_capacity(actions.len() + 1);
+    let mut applied = Vec::with_capacity(actions.len());
+    states.push(*initial);
+    let mut state = *initial;
+    for (i, input) in actions.iter().enumerate() {
+        let step = model
+            .step(&state, M::Action::from_pair(input.action), input.interval)
+            .map_err(|e| model_error(&format!("actions[{i}]"), &e))?;
+        state = step.state;
+        states.push(state);
+        applied.push(step.action.to_pair());
+    }
+    Ok(Run {
+        states,
+        applied_actions: applied,
+    })
+}

@@ -1,0 +1,709 @@
+//! The scenario files of `simulate` and `verify` (SEMANTICS §7), parsed with serde.
+//!
+//! Every object refuses unknown fields. The `model` object is first read as a small JSON value
+//! and then parsed by its `type`, so that each model refuses the fields it does not have.
+//! Errors are [`CliError`]s naming the field by its JSON path (`model.lf`, `actions[3][1]`,
+//! `states[2].frame`), tracked by `serde_path_to_error` through serde_json's own parser, so
+//! syntax errors and out-of-range literals (`1e999`) name the field too.
+//!
+//! Numbers: serde_json refuses `NaN` and `Infinity` literals and numbers out of the f64 range;
+//! a string where a number is expected (`"NaN"`) is a type error. Millisecond fields
+//! (`interval`, `delta_t`, `frame`) are whole numbers: `33` and `33.0` are both 33 ms, `33.5` is
+//! an error. `interval` must be at least 1; `delta_t` may be anything whole (the models apply the
+//! seed's `max(delta_t, 1)` then `min(·, interval)`).
+
+use core::fmt;
+
+use kinetics2d::integrate::Backend;
+use kinetics2d::state::{DVec2, RangeSpec, State};
+use serde::Deserialize;
+use serde::de::{self, DeserializeOwned, Deserializer, IgnoredAny, MapAccess, SeqAccess, Visitor};
+use serde_json::Value;
+
+use crate::CliError;
+
+/// The model types, as the `type` field spells them.
+pub const MODEL_TYPES: [&str; 4] = [
+    "point_mass",
+    "single_track_kinematics",
+    "single_track_dynamics",
+    "single_track_drift",
+];
+
+/// A whole number of milliseconds (`33` or `33.0`; not `33.5`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Millis(pub i64);
+
+struct MillisVisitor;
+
+impl Visitor<'_> for MillisVisitor {
+    type Value = Millis;
+
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a whole number of milliseconds")
+    }
+
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<Millis, E> {
+        Ok(Millis(v))
+    }
+
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<Millis, E> {
+        i64::try_from(v)
+            .map(Millis)
+            .map_err(|_| E::custom(format!("{v} ms is out of range")))
+    }
+
+    #[allow(clippy::cast_possible_truncation)]
+    fn visit_f64<E: de::Error>(self, v: f64) -> Result<Millis, E> {
+        // 2^63 as f64; every whole f64 below it in magnitude converts exactly.
+        const LIMIT: f64 = 9_223_372_036_854_775_808.0;
+        if v.fract() != 0.0 {
+            return Err(E::custom(format!(
+                "must be a whole number of milliseconds, got {v}"
+            )));
+        }
+        if !(-LIMIT..LIMIT).contains(&v) {
+            return Err(E::custom(format!("{v} ms is out of range")));
+        }
+        Ok(Millis(v as i64))
+    }
+}
+
+impl<'de> Deserialize<'de> for Millis {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        deserializer.deserialize_any(MillisVisitor)
+    }
+}
+
+/// A step interval: a whole number of milliseconds ≥ 1 that fits in `u32`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Interval(pub u32);
+
+impl<'de> Deserialize<'de> for Interval {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let Millis(ms) = Millis::deserialize(deserializer)?;
+        u32::try_from(ms)
+            .ok()
+            .filter(|&ms| ms >= 1)
+            .map(Interval)
+            .ok_or_else(|| {
+                de::Error::custom(format!(
+                    "must be a whole number of milliseconds >= 1, got {ms}"
+                ))
+            })
+    }
+}
+
+/// A range as written: `null` (or absent), a number, or a pair `[min, max]`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RangeInput(pub RangeSpec);
+
+struct RangeVisitor;
+
+impl<'de> Visitor<'de> for RangeVisitor {
+    type Value = RangeInput;
+
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a number, a pair [min, max] or null")
+    }
+
+    fn visit_unit<E: de::Error>(self) -> Result<RangeInput, E> {
+        Ok(RangeInput(RangeSpec::Unbounded))
+    }
+
+    fn visit_none<E: de::Error>(self) -> Result<RangeInput, E> {
+        Ok(RangeInput(RangeSpec::Unbounded))
+    }
+
+    fn visit_f64<E: de::Error>(self, v: f64) -> Result<RangeInput, E> {
+        Ok(RangeInput(RangeSpec::Scalar(v)))
+    }
+
+    #[allow(clippy::cast_precision_loss)]
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<RangeInput, E> {
+        Ok(RangeInput(RangeSpec::Scalar(v as f64)))
+    }
+
+    #[allow(clippy::cast_precision_loss)]
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<RangeInput, E> {
+        Ok(RangeInput(RangeSpec::Scalar(v as f64)))
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<RangeInput, A::Error> {
+        let [min, max] = read_pair(seq, "a range pair [min, max]")?;
+        Ok(RangeInput(RangeSpec::Pair(min, max)))
+    }
+}
+
+impl<'de> Deserialize<'de> for RangeInput {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        deserializer.deserialize_any(RangeVisitor)
+    }
+}
+
+/// Reads exactly two numbers from a sequence.
+fn read_pair<'de, A: SeqAccess<'de>>(mut seq: A, what: &'static str) -> Result<[f64; 2], A::Error> {
+    let first = seq
+        .next_element::<f64>()?
+        .ok_or_else(|| de::Error::invalid_length(0, &what))?;
+    let second = seq
+        .next_element::<f64>()?
+        .ok_or_else(|| de::Error::invalid_length(1, &what))?;
+    let mut extra = 0usize;
+    while seq.next_element::<IgnoredAny>()?.is_some() {
+        extra += 1;
+    }
+    if extra > 0 {
+        return Err(de::Error::invalid_length(2 + extra, &what));
+    }
+    Ok([first, second])
+}
+
+/// Two numbers `[a, b]`: an action, `[ax, ay]` for the point mass and `[accel, steer]` for the
+/// single-track models.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pair(pub [f64; 2]);
+
+struct PairVisitor;
+
+impl<'de> Visitor<'de> for PairVisitor {
+    type Value = Pair;
+
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("an action of two numbers [a, b]")
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<Pair, A::Error> {
+        read_pair(seq, "an action of two numbers [a, b]").map(Pair)
+    }
+}
+
+impl<'de> Deserialize<'de> for Pair {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        deserializer.deserialize_seq(PairVisitor)
+    }
+}
+
+/// One action: `[a, b]`, or `{"action": [a, b], "interval": 33}` with its own interval.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ActionInput {
+    /// The two numbers.
+    pub action: [f64; 2],
+    /// The step's interval, ms (`None`: the model's).
+    pub interval: Option<u32>,
+}
+
+struct ActionVisitor;
+
+impl<'de> Visitor<'de> for ActionVisitor {
+    type Value = ActionInput;
+
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("an action [a, b] or {\"action\": [a, b], \"interval\": ms}")
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<ActionInput, A::Error> {
+        Ok(ActionInput {
+            action: read_pair(seq, "an action of two numbers [a, b]")?,
+            interval: None,
+        })
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<ActionInput, A::Error> {
+        let mut action = None;
+        let mut interval = None;
+        while let Some(key) = map.next_key::<String>()? {
+            match key.as_str() {
+                "action" if action.is_none() => action = Some(map.next_value::<Pair>()?.0),
+                "interval" if interval.is_none() => {
+                    interval = Some(map.next_value::<Interval>()?.0);
+                }
+                "action" | "interval" => {
+                    return Err(de::Error::custom(format!("duplicate field `{key}`")));
+                }
+                other => return Err(de::Error::unknown_field(other, &["action", "interval"])),
+            }
+        }
+        Ok(ActionInput {
+            action: action.ok_or_else(|| de::Error::missing_field("action"))?,
+            interval,
+        })
+    }
+}
+
+impl<'de> Deserialize<'de> for ActionInput {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        deserializer.deserialize_any(ActionVisitor)
+    }
+}
+
+/// A backend by name: `newton`, `euler` or `rk4`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct BackendInput(pub Backend);
+
+impl<'de> Deserialize<'de> for BackendInput {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let name = String::deserialize(deserializer)?;
+        name.parse::<Backend>()
+            .map(BackendInput)
+            .map_err(de::Error::custom)
+    }
+}
+
+/// A state as written in `initial_state` and `states` (the shape `simulate` prints).
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StateInput {
+    /// ms, a whole number.
+    pub frame: Millis,
+    /// m.
+    pub x: f64,
+    /// m.
+    pub y: f64,
+    /// rad.
+    pub heading: f64,
+    /// m/s (signed for the single-track models).
+    pub speed: f64,
+    /// m/s; with `vy`, the velocity vector (default: `speed` along `heading`).
+    #[serde(default)]
+    pub vx: Option<f64>,
+    /// m/s; see `vx`.
+    #[serde(default)]
+    pub vy: Option<f64>,
+    /// m/s² (what the step that produced the state applied; default 0).
+    #[serde(default)]
+    pub accel: Option<f64>,
+    /// rad/s.
+    #[serde(default)]
+    pub yaw_rate: Option<f64>,
+    /// rad.
+    #[serde(default)]
+    pub slip_angle: Option<f64>,
+    /// rad/s (drift model).
+    #[serde(default)]
+    pub omega_front: Option<f64>,
+    /// rad/s (drift model).
+    #[serde(default)]
+    pub omega_rear: Option<f64>,
+}
+
+impl StateInput {
+    /// The state, or an error naming `vx`/`vy` when only one of them is given.
+    ///
+    /// # Errors
+    /// A [`CliError`] at `{path}.vx` or `{path}.vy`.
+    pub fn to_state(&self, path: &str) -> Result<State, CliError> {
+        let mut state = State::new(self.frame.0, self.x, self.y, self.heading, self.speed);
+        match (self.vx, self.vy) {
+            (Some(vx), Some(vy)) => state.velocity = DVec2::new(vx, vy),
+            (None, None) => {}
+            (Some(_), None) => {
+                return Err(CliError::new(
+                    format!("{path}.vy"),
+                    "missing: vx and vy go together",
+                ));
+            }
+            (None, Some(_)) => {
+                return Err(CliError::new(
+                    format!("{path}.vx"),
+                    "missing: vx and vy go together",
+                ));
+            }
+        }
+        state.accel = self.accel.unwrap_or(0.0);
+        state.acceleration = DVec2::new(
+            state.accel * state.heading.cos(),
+            state.accel * state.heading.sin(),
+        );
+        state.yaw_rate = self.yaw_rate;
+        state.slip_angle = self.slip_angle;
+        state.omega_front = self.omega_front;
+        state.omega_rear = self.omega_rear;
+        Ok(state)
+    }
+}
+
+/// `point_mass` parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointMassInput {
+    /// m/s.
+    #[serde(default)]
+    pub speed_range: RangeInput,
+    /// m/s².
+    #[serde(default)]
+    pub accel_range: RangeInput,
+    /// ms.
+    #[serde(default)]
+    pub interval: Option<Interval>,
+    /// ms.
+    #[serde(default)]
+    pub delta_t: Option<Millis>,
+    /// `newton` (default) or `euler`.
+    #[serde(default)]
+    pub backend: Option<BackendInput>,
+}
+
+/// `single_track_kinematics` parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct KinematicsInput {
+    /// m, required.
+    pub lf: f64,
+    /// m, required.
+    pub lr: f64,
+    /// rad.
+    #[serde(default)]
+    pub steer_range: RangeInput,
+    /// m/s.
+    #[serde(default)]
+    pub speed_range: RangeInput,
+    /// m/s².
+    #[serde(default)]
+    pub accel_range: RangeInput,
+    /// ms.
+    #[serde(default)]
+    pub interval: Option<Interval>,
+    /// ms.
+    #[serde(default)]
+    pub delta_t: Option<Millis>,
+    /// `rk4` (default) or `euler`.
+    #[serde(default)]
+    pub backend: Option<BackendInput>,
+}
+
+fn default_mu() -> f64 {
+    0.7
+}
+fn default_i_z() -> f64 {
+    1500.0
+}
+fn default_cornering() -> f64 {
+    20.89
+}
+fn default_radius() -> f64 {
+    0.344
+}
+fn default_t_sb() -> f64 {
+    0.76
+}
+fn default_t_se() -> f64 {
+    1.0
+}
+fn default_i_yw() -> f64 {
+    1.7
+}
+
+/// `single_track_dynamics` parameters (seed defaults: `mu` 0.7, `I_z` 1500, `cf` = `cr` = 20.89).
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DynamicsInput {
+    /// m, required.
+    pub lf: f64,
+    /// m, required.
+    pub lr: f64,
+    /// kg, required.
+    pub mass: f64,
+    /// m, required.
+    pub mass_height: f64,
+    /// Friction coefficient.
+    #[serde(default = "default_mu")]
+    pub mu: f64,
+    /// kg·m².
+    #[serde(default = "default_i_z", rename = "I_z")]
+    pub i_z: f64,
+    /// 1/rad.
+    #[serde(default = "default_cornering")]
+    pub cf: f64,
+    /// 1/rad.
+    #[serde(default = "default_cornering")]
+    pub cr: f64,
+    /// rad.
+    #[serde(default)]
+    pub steer_range: RangeInput,
+    /// m/s.
+    #[serde(default)]
+    pub speed_range: RangeInput,
+    /// m/s².
+    #[serde(default)]
+    pub accel_range: RangeInput,
+    /// ms.
+    #[serde(default)]
+    pub interval: Option<Interval>,
+    /// ms.
+    #[serde(default)]
+    pub delta_t: Option<Millis>,
+    /// `rk4` (default) or `euler`.
+    #[serde(default)]
+    pub backend: Option<BackendInput>,
+}
+
+/// `single_track_drift` parameters (seed defaults: `radius` 0.344, `T_sb` 0.76, `T_se` 1,
+/// `I_z` 1500, `I_yw` 1.7, `tire` `CommonRoad`'s Pacejka coefficients).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DriftInput {
+    /// m, required.
+    pub lf: f64,
+    /// m, required.
+    pub lr: f64,
+    /// kg, required.
+    pub mass: f64,
+    /// m, required.
+    pub mass_height: f64,
+    /// Wheel radius, m.
+    #[serde(default = "default_radius")]
+    pub radius: f64,
+    /// Front share of the brake torque.
+    #[serde(default = "default_t_sb", rename = "T_sb")]
+    pub t_sb: f64,
+    /// Front share of the engine torque.
+    #[serde(default = "default_t_se", rename = "T_se")]
+    pub t_se: f64,
+    /// kg·m².
+    #[serde(default = "default_i_z", rename = "I_z")]
+    pub i_z: f64,
+    /// kg·m².
+    #[serde(default = "default_i_yw", rename = "I_yw")]
+    pub i_yw: f64,
+    /// Pacejka coefficients by `CommonRoad`'s names (`p_cx1`, ...); omitted ones take
+    /// `CommonRoad`'s values. Kept as JSON until the drift model parses it.
+    #[serde(default)]
+    pub tire: Option<serde_json::Map<String, Value>>,
+    /// rad.
+    #[serde(default)]
+    pub steer_range: RangeInput,
+    /// m/s.
+    #[serde(default)]
+    pub speed_range: RangeInput,
+    /// m/s².
+    #[serde(default)]
+    pub accel_range: RangeInput,
+    /// ms.
+    #[serde(default)]
+    pub interval: Option<Interval>,
+    /// ms.
+    #[serde(default)]
+    pub delta_t: Option<Millis>,
+    /// `rk4` (default) or `euler`.
+    #[serde(default)]
+    pub backend: Option<BackendInput>,
+}
+
+/// A `model` object parsed by its `type`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ModelSpec {
+    /// `point_mass`.
+    PointMass(PointMassInput),
+    /// `single_track_kinematics`.
+    Kinematics(KinematicsInput),
+    /// `single_track_dynamics`.
+    Dynamics(DynamicsInput),
+    /// `single_track_drift`.
+    Drift(DriftInput),
+}
+
+/// The file of `simulate`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimulateFile {
+    /// The model object, parsed by [`parse_model`].
+    pub model: Value,
+    /// The first state.
+    pub initial_state: StateInput,
+    /// One action per step.
+    pub actions: Vec<ActionInput>,
+}
+
+/// The file of `verify`: `states`, optionally preceded by `initial_state`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VerifyFile {
+    /// The model object, parsed by [`parse_model`].
+    pub model: Value,
+    /// A first state placed before `states` (optional, so that a simulate file with its
+    /// `actions` replaced by `states` verifies).
+    #[serde(default)]
+    pub initial_state: Option<StateInput>,
+    /// The states, in frame order.
+    pub states: Vec<StateInput>,
+}
+
+/// Turns a `serde_path_to_error` error into a [`CliError`] whose field is the JSON path under
+/// `prefix` (and, for a missing field, the field itself).
+fn path_error(prefix: &str, err: &serde_path_to_error::Error<serde_json::Error>) -> CliError {
+    let path = err.path().to_string();
+    let mut field = match (prefix.is_empty(), path == ".") {
+        (true, true) => "input".to_owned(),
+        (true, false) => path,
+        (false, true) => prefix.to_owned(),
+        (false, false) => format!("{prefix}.{path}"),
+    };
+    let message = err.inner().to_string();
+    if let Some(rest) = message.strip_prefix("missing field `") {
+        if let Some(name) = rest.split('`').next() {
+            if field == "input" {
+                field = name.to_owned();
+            } else {
+                field = format!("{field}.{name}");
+            }
+        }
+    }
+    CliError::new(field, message)
+}
+
+/// Parses a whole document from bytes, naming the field of any error.
+///
+/// # Errors
+/// A [`CliError`] naming the JSON path of the first problem.
+pub fn parse_document<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, CliError> {
+    let mut de = serde_json::Deserializer::from_slice(bytes);
+    let value: T = serde_path_to_error::deserialize(&mut de).map_err(|e| path_error("", &e))?;
+    de.end().map_err(|e| CliError::new("input", e.to_string()))?;
+    Ok(value)
+}
+
+fn from_model_value<T: DeserializeOwned>(value: Value) -> Result<T, CliError> {
+    serde_path_to_error::deserialize(value).map_err(|e| path_error("model", &e))
+}
+
+/// Parses the `model` object by its `type`.
+///
+/// # Errors
+/// A [`CliError`] at `model`, `model.type` or the offending parameter.
+pub fn parse_model(value: Value) -> Result<ModelSpec, CliError> {
+    let Value::Object(mut map) = value else {
+        return Err(CliError::new(
+            "model",
+            format!(
+                "must be an object with a `type`, got {}",
+                kind_of_value(&value)
+            ),
+        ));
+    };
+    let expected = MODEL_TYPES.join(", ");
+    let name = match map.remove("type") {
+        Some(Value::String(name)) => name,
+        Some(other) => {
+            return Err(CliError::new(
+                "model.type",
+                format!(
+                    "must be a string, one of {expected}; got {}",
+                    kind_of_value(&other)
+                ),
+            ));
+        }
+        None => {
+            return Err(CliError::new(
+                "model.type",
+                format!("missing; expected one of {expected}"),
+            ));
+        }
+    };
+    let rest = Value::Object(map);
+    match name.as_str() {
+        "point_mass" => from_model_value(rest).map(ModelSpec::PointMass),
+        "single_track_kinematics" => from_model_value(rest).map(ModelSpec::Kinematics),
+        "single_track_dynamics" => from_model_value(rest).map(ModelSpec::Dynamics),
+        "single_track_drift" => from_model_value(rest).map(ModelSpec::Drift),
+        other => Err(CliError::new(
+            "model.type",
+            format!("unknown model type `{other}`; expected one of {expected}"),
+        )),
+    }
+}
+
+fn kind_of_value(value: &Value) -> &'static str {
+    match value {
+        Value::Null => "null",
+        Value::Bool(_) => "a boolean",
+        Value::Number(_) => "a number",
+        Value::String(_) => "a string",
+        Value::Array(_) => "an array",
+        Value::Object(_) => "an object",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn err<T: DeserializeOwned + fmt::Debug>(json: &str) -> CliError {
+        parse_document::<T>(json.as_bytes()).unwrap_err()
+    }
+
+    #[test]
+    fn millis_accepts_whole_floats_only() {
+        assert_eq!(parse_document::<Millis>(b"33").unwrap(), Millis(33));
+        assert_eq!(parse_document::<Millis>(b"33.0").unwrap(), Millis(33));
+        assert_eq!(parse_document::<Millis>(b"-4").unwrap(), Millis(-4));
+        assert!(err::<Millis>("33.5").message.contains("whole number"));
+        assert!(err::<Millis>("1e30").message.contains("out of range"));
+        assert!(err::<Interval>("0").message.contains(">= 1"));
+        assert!(err::<Interval>("-3").message.contains(">= 1"));
+        assert_eq!(parse_document::<Interval>(b"1").unwrap(), Interval(1));
+    }
+
+    #[test]
+    fn ranges() {
+        let r = |s: &str| parse_document::<RangeInput>(s.as_bytes()).map(|r| r.0);
+        assert_eq!(r("null").unwrap(), RangeSpec::Unbounded);
+        assert_eq!(r("3").unwrap(), RangeSpec::Scalar(3.0));
+        assert_eq!(r("[1, 2.5]").unwrap(), RangeSpec::Pair(1.0, 2.5));
+        assert!(r("[1, 2, 3]").is_err());
+        assert!(r("[1]").is_err());
+        assert!(r("\"wide\"").is_err());
+    }
+
+    #[test]
+    fn actions_both_forms() {
+        let a: Vec<ActionInput> =
+            parse_document(br#"[[1, 0.5], {"action": [2, 0], "interval": 33}]"#).unwrap();
+        assert_eq!(a[0].action, [1.0, 0.5]);
+        assert_eq!(a[0].interval, None);
+        assert_eq!(a[1].interval, Some(33));
+        let e = err::<Vec<ActionInput>>("[[1, 2], [1, 2, 3]]");
+        assert_eq!(e.field, "[1]");
+        let e = err::<Vec<ActionInput>>(r#"[{"action": [1, 2], "dt": 3}]"#);
+        assert!(e.message.contains("unknown field"), "{e}");
+        let e = err::<Vec<ActionInput>>(r#"[{"interval": 3}]"#);
+        assert!(e.field.ends_with("action"), "{e}");
+    }
+
+    #[test]
+    fn model_by_type() {
+        let m = parse_model(serde_json::json!({"type": "point_mass", "backend": "euler"})).unwrap();
+        assert!(matches!(m, ModelSpec::PointMass(p) if p.backend == Some(BackendInput(Backend::Euler))));
+        let e = parse_model(serde_json::json!({"type": "point_mass", "lf": 1})).unwrap_err();
+        assert!(e.field.starts_with("model"), "{e}");
+        assert!(e.message.contains("unknown field `lf`"), "{e}");
+        let e = parse_model(serde_json::json!({"type": "single_track_kinematics", "lf": 1}))
+            .unwrap_err();
+        assert_eq!(e.field, "model.lr");
+        let e = parse_model(serde_json::json!({"type": "car"})).unwrap_err();
+        assert_eq!(e.field, "model.type");
+        let e = parse_model(serde_json::json!({"lf": 1})).unwrap_err();
+        assert_eq!(e.field, "model.type");
+        let e = parse_model(serde_json::json!([1])).unwrap_err();
+        assert_eq!(e.field, "model");
+        let d = parse_model(serde_json::json!({"type": "single_track_dynamics", "lf": 1,
+            "lr": 1, "mass": 1000, "mass_height": 0.5, "I_z": 2000}))
+        .unwrap();
+        assert!(matches!(d, ModelSpec::Dynamics(p) if p.i_z == 2000.0 && p.mu == 0.7));
+    }
+
+    #[test]
+    fn state_velocity_pairs() {
+        let s: StateInput =
+            parse_document(br#"{"frame": 0, "x": 0, "y": 0, "heading": 0, "speed": 1, "vx": 1}"#)
+                .unwrap();
+        assert_eq!(s.to_state("initial_state").unwrap_err().field, "initial_state.vy");
+        let s: StateInput = parse_document(
+            br#"{"frame": 5, "x": 1, "y": 2, "heading": 0, "speed": 1, "vx": 0.5, "vy": 0.5}"#,
+        )
+        .unwrap();
+        let state = s.to_state("initial_state").unwrap();
+        assert_eq!(state.velocity, DVec2::new(0.5, 0.5));
+        assert_eq!(state.frame, 5);
+    }
+}
