@@ -32,15 +32,15 @@ pub const LR: f64 = 1.422_717_093_6;
 
 /// The manoeuvre: (number of 100 ms steps, acceleration m/s², steering angle rad).
 pub const SEGMENTS: [(usize, f64, f64); 9] = [
-    (50, 2.0, 0.0),    // pull away: 0 → 10 m/s in 5 s
-    (10, 0.0, 0.0),    // cruise
-    (20, -2.0, 0.0),   // brake to 6 m/s for the junction
-    (33, 0.0, 0.2),    // turn left, about 90°
-    (20, 2.0, 0.0),    // back to 10 m/s
-    (15, 0.0, 0.04),   // lane change to the left...
-    (15, 0.0, -0.04),  // ...and straighten
-    (34, -3.0, 0.0),   // brake to a stop
-    (10, -3.0, 0.0),   // stay stopped
+    (50, 2.0, 0.0),   // pull away: 0 → 10 m/s in 5 s
+    (10, 0.0, 0.0),   // cruise
+    (20, -2.0, 0.0),  // brake to 6 m/s for the junction
+    (33, 0.0, 0.2),   // turn left, about 90°
+    (20, 2.0, 0.0),   // back to 10 m/s
+    (15, 0.0, 0.04),  // lane change to the left...
+    (15, 0.0, -0.04), // ...and straighten
+    (34, -3.0, 0.0),  // brake to a stop
+    (10, -3.0, 0.0),  // stay stopped
 ];
 
 /// The four model objects of the demo (the same car, by the scenario file's names).
@@ -97,7 +97,9 @@ pub fn run_model(model: &Model) -> Result<ModelRun, CliError> {
     for (i, [accel, steer]) in actions().into_iter().enumerate() {
         let action = if matches!(model, Model::PointMass(_)) {
             let speed = state.velocity.length();
-            let along = accel.max(-speed / dt);
+            // Brake to just above zero, never through it: the direction of motion (and so the
+            // heading) survives the stop instead of being rounding noise.
+            let along = accel.max(-speed / dt * (1.0 - 1e-9));
             let lateral = speed * speed * steer.tan() / wheel_base;
             let (s, c) = state.heading.sin_cos();
             [along * c - lateral * s, along * s + lateral * c]
@@ -130,7 +132,10 @@ pub fn max_lateral_accel(states: &[State]) -> f64 {
             continue;
         }
         let dt = (b.frame - a.frame) as f64 / 1000.0;
-        let turn = a.velocity.perp_dot(b.velocity).atan2(a.velocity.dot(b.velocity));
+        let turn = a
+            .velocity
+            .perp_dot(b.velocity)
+            .atan2(a.velocity.dot(b.velocity));
         max = max.max((0.5 * (va + vb) * turn / dt).abs());
     }
     max
@@ -171,7 +176,11 @@ pub fn run_demo<W: Write>(mut out: W, svg_path: &Path) -> Result<Vec<ModelRun>, 
         "model", "x [m]", "y [m]", "heading [rad]", "speed [m/s]", "max a_lat [m/s²]", "verify"
     );
     for run in &runs {
-        let last = run.states.last().copied().unwrap_or(State::new(0, 0.0, 0.0, 0.0, 0.0));
+        let last = run
+            .states
+            .last()
+            .copied()
+            .unwrap_or(State::new(0, 0.0, 0.0, 0.0, 0.0));
         let _ = writeln!(
             text,
             "{:<24} {:>9.3} {:>9.3} {:>13.4} {:>11.3} {:>16.3} {:>7}",
@@ -248,7 +257,11 @@ pub fn plot(runs: &[ModelRun]) -> String {
         .iter()
         .map(|r| Series {
             name: r.name,
-            points: r.states.iter().map(|s| (s.position.x, s.position.y)).collect(),
+            points: r
+                .states
+                .iter()
+                .map(|s| (s.position.x, s.position.y))
+                .collect(),
         })
         .collect();
     let speeds: Vec<Series> = runs
@@ -361,7 +374,11 @@ fn tick_label(value: f64, step: f64) -> String {
         (-step.log10().floor()).clamp(0.0, 6.0) as usize
     };
     let text = format!("{value:.decimals$}");
-    if text.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+    if text
+        .trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
         "0".to_owned()
     } else {
         text
@@ -434,10 +451,10 @@ impl Svg {
 
     fn panel(&mut self, panel: &Panel, series: &[Series]) {
         let all = series.iter().flat_map(|s| s.points.iter());
-        let (mut x_min, mut x_max, mut y_min, mut y_max) =
-            all.fold((f64::MAX, f64::MIN, f64::MAX, f64::MIN), |(a, b, c, d), &(x, y)| {
-                (a.min(x), b.max(x), c.min(y), d.max(y))
-            });
+        let (mut x_min, mut x_max, mut y_min, mut y_max) = all.fold(
+            (f64::MAX, f64::MIN, f64::MAX, f64::MIN),
+            |(a, b, c, d), &(x, y)| (a.min(x), b.max(x), c.min(y), d.max(y)),
+        );
         if x_min > x_max {
             (x_min, x_max, y_min, y_max) = (0.0, 1.0, 0.0, 1.0);
         }
@@ -482,7 +499,14 @@ impl Svg {
             }
             self.line((x, top), (x, bottom), "#e4e4e4", 1.0);
             self.line((x, bottom), (x, bottom + 5.0), "#333", 1.0);
-            self.text(x, bottom + 19.0, &tick_label(t, x_step), "middle", 12.0, 0.0);
+            self.text(
+                x,
+                bottom + 19.0,
+                &tick_label(t, x_step),
+                "middle",
+                12.0,
+                0.0,
+            );
         }
         let y_step = y_ticks.get(1).map_or(1.0, |t| t - y_ticks[0]);
         for &t in &y_ticks {
@@ -492,7 +516,14 @@ impl Svg {
             }
             self.line((left, y), (right, y), "#e4e4e4", 1.0);
             self.line((left - 5.0, y), (left, y), "#333", 1.0);
-            self.text(left - 8.0, y + 4.0, &tick_label(t, y_step), "end", 12.0, 0.0);
+            self.text(
+                left - 8.0,
+                y + 4.0,
+                &tick_label(t, y_step),
+                "end",
+                12.0,
+                0.0,
+            );
         }
         // Data, clipped to the panel.
         let _ = write!(

@@ -163,14 +163,7 @@ pub fn run_simulate<W: Write, E: Write>(
     let run = model.simulate(&initial, &file.actions)?;
     drop(file.actions);
     let simulated = Instant::now();
-    output::write_document(
-        out,
-        &output::SimulateDoc {
-            run: &run,
-            extras: model.extras(),
-        },
-    )
-    .map_err(|e| CliError::output(&e))?;
+    output::write_simulate(out, &run, model.extras()).map_err(|e| CliError::output(&e))?;
     let written = Instant::now();
     let t = Timings {
         parse: parsed - start,
@@ -224,11 +217,7 @@ pub fn run_verify<W: Write, E: Write>(input: &[u8], out: W, mut diag: E) -> Resu
     }
     let transitions = model.verify_all(&states).map_err(|e| {
         // Re-index errors onto `states` when an initial state came first.
-        if offset == 1 {
-            renumber(e)
-        } else {
-            e
-        }
+        if offset == 1 { renumber(e) } else { e }
     })?;
     write_warnings(&mut diag, &warnings);
     let valid = transitions.iter().all(|t| t.valid);

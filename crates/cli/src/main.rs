@@ -70,7 +70,12 @@ enum Command {
     #[command(after_help = "Example:\n  kinetics2d demo --output /tmp/demo.svg")]
     Demo {
         /// Where to write the SVG plot.
-        #[arg(long, short, value_name = "PATH", default_value = "kinetics2d-demo.svg")]
+        #[arg(
+            long,
+            short,
+            value_name = "PATH",
+            default_value = "kinetics2d-demo.svg"
+        )]
         output: PathBuf,
     },
 }
@@ -81,10 +86,12 @@ fn main() -> ExitCode {
     let stdout = std::io::stdout();
     let stderr = std::io::stderr();
     let result = match cli.command {
-        Command::Simulate { file, timings } => kinetics2d_cli::read_input(&file).and_then(|bytes| {
-            kinetics2d_cli::run_simulate(&bytes, stdout.lock(), stderr.lock(), timings)
-                .map(|_| ExitCode::SUCCESS)
-        }),
+        Command::Simulate { file, timings } => {
+            kinetics2d_cli::read_input(&file).and_then(|bytes| {
+                kinetics2d_cli::run_simulate(&bytes, stdout.lock(), stderr.lock(), timings)
+                    .map(|_| ExitCode::SUCCESS)
+            })
+        }
         Command::Verify { file } => kinetics2d_cli::read_input(&file).and_then(|bytes| {
             kinetics2d_cli::run_verify(&bytes, stdout.lock(), stderr.lock()).map(|valid| {
                 if valid {

@@ -1,9 +1,11 @@
 //! The JSON documents `simulate` and `verify` print, streamed with serde_json's serializer.
 //!
-//! Nothing is built as a JSON value tree: the states are serialized straight from the `Vec`
-//! the simulation filled, through a `BufWriter`, so the output costs one pass. Floats use
-//! serde_json's shortest round-trip representation (ryu): parsing the output gives back the
-//! same bits.
+//! Nothing is built as a JSON value tree: the states are written straight from the `Vec` the
+//! simulation filled, through a `BufWriter`, so the output costs one pass. Floats use
+//! serde_json's shortest round-trip representation: parsing the output gives back the same
+//! bits. [`write_simulate`] writes the simulate document with serde_json's number formatter and
+//! constant keys; [`SimulateDoc`] is the same document through serde (the tests check that the
+//! two agree byte for byte).
 //!
 //! Shapes (SEMANTICS §7):
 //! - `simulate`: `{"states": [state, ...], "applied_actions": [[a, b], ...]}`, each state
@@ -18,6 +20,7 @@ use std::io::Write;
 use kinetics2d::state::State;
 use serde::Serialize;
 use serde::ser::{SerializeSeq, SerializeStruct, Serializer};
+use serde_json::ser::{CompactFormatter, Formatter};
 
 use crate::models::{Extras, Run, Transition, Violation};
 
@@ -30,7 +33,8 @@ struct StateRow<'a> {
 impl Serialize for StateRow<'_> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         let s = self.state;
-        let len = 8 + 2 * usize::from(self.extras.yaw_and_slip) + 2 * usize::from(self.extras.wheels);
+        let len =
+            8 + 2 * usize::from(self.extras.yaw_and_slip) + 2 * usize::from(self.extras.wheels);
         let mut row = serializer.serialize_struct("State", len)?;
         row.serialize_field("frame", &s.frame)?;
         row.serialize_field("x", &s.position.x)?;
@@ -130,6 +134,81 @@ impl Serialize for VerifyDoc<'_> {
     }
 }
 
+/// Writes the `simulate` document for `run` as one line, then a newline, and flushes.
+///
+/// The document is the one [`SimulateDoc`] serializes, byte for byte; it is written here with
+/// serde_json's own number formatter (`CompactFormatter`: shortest round-trip floats) and the
+/// keys as constant bytes, which skips serde_json's per-key escaping and halves the writing
+/// time of a large run.
+///
+/// # Errors
+/// The writer's I/O error.
+pub fn write_simulate<W: Write>(out: W, run: &Run, extras: Extras) -> std::io::Result<()> {
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, out);
+    let mut f = CompactFormatter;
+    out.write_all(b"{\"states\":[")?;
+    for (i, s) in run.states.iter().enumerate() {
+        out.write_all(if i == 0 {
+            b"{\"frame\":"
+        } else {
+            b",{\"frame\":"
+        })?;
+        f.write_i64(&mut out, s.frame)?;
+        for (key, value) in [
+            (&b",\"x\":"[..], s.position.x),
+            (b",\"y\":", s.position.y),
+            (b",\"heading\":", s.heading),
+            (b",\"speed\":", s.speed),
+            (b",\"vx\":", s.velocity.x),
+            (b",\"vy\":", s.velocity.y),
+            (b",\"accel\":", s.accel),
+        ] {
+            out.write_all(key)?;
+            write_number(&mut out, &mut f, value)?;
+        }
+        let mut optional = |out: &mut std::io::BufWriter<W>, key: &[u8], value: Option<f64>| {
+            out.write_all(key)?;
+            match value {
+                Some(v) => write_number(out, &mut f, v),
+                None => out.write_all(b"null"),
+            }
+        };
+        if extras.yaw_and_slip {
+            optional(&mut out, b",\"yaw_rate\":", s.yaw_rate)?;
+            optional(&mut out, b",\"slip_angle\":", s.slip_angle)?;
+        }
+        if extras.wheels {
+            optional(&mut out, b",\"omega_front\":", s.omega_front)?;
+            optional(&mut out, b",\"omega_rear\":", s.omega_rear)?;
+        }
+        out.write_all(b"}")?;
+    }
+    out.write_all(b"],\"applied_actions\":[")?;
+    for (i, [a, b]) in run.applied_actions.iter().enumerate() {
+        out.write_all(if i == 0 { b"[" } else { b",[" })?;
+        write_number(&mut out, &mut f, *a)?;
+        out.write_all(b",")?;
+        write_number(&mut out, &mut f, *b)?;
+        out.write_all(b"]")?;
+    }
+    out.write_all(b"]}\n")?;
+    out.flush()
+}
+
+/// A number as serde_json writes it: shortest round-trip, `null` if not finite (the models
+/// never return one).
+fn write_number<W: Write>(
+    out: &mut W,
+    f: &mut CompactFormatter,
+    value: f64,
+) -> std::io::Result<()> {
+    if value.is_finite() {
+        f.write_f64(out, value)
+    } else {
+        out.write_all(b"null")
+    }
+}
+
 /// Writes `doc` as one line of compact JSON, then a newline, and flushes.
 ///
 /// # Errors
@@ -139,4 +218,47 @@ pub fn write_document<W: Write, T: Serialize>(out: W, doc: &T) -> std::io::Resul
     serde_json::to_writer(&mut out, doc).map_err(std::io::Error::from)?;
     out.write_all(b"\n")?;
     out.flush()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fast_writer_matches_serde() {
+        let mut a = State::new(0, 0.1, -2.5e-300, 6.2, 1.0 / 3.0);
+        a.yaw_rate = Some(0.25);
+        let mut b = State::new(100, 1e300, 7.0, 0.0, -0.0);
+        b.omega_front = Some(3.5);
+        b.accel = f64::from(u32::MAX);
+        let run = Run {
+            states: vec![a, b],
+            applied_actions: vec![[1.5, -0.1]],
+        };
+        for (yaw_and_slip, wheels) in [(false, false), (true, false), (true, true)] {
+            let extras = Extras {
+                yaw_and_slip,
+                wheels,
+            };
+            let mut fast = Vec::new();
+            write_simulate(&mut fast, &run, extras).unwrap();
+            let mut slow = Vec::new();
+            write_document(&mut slow, &SimulateDoc { run: &run, extras }).unwrap();
+            assert_eq!(
+                String::from_utf8(fast).unwrap(),
+                String::from_utf8(slow).unwrap()
+            );
+        }
+        let mut empty = Vec::new();
+        write_simulate(
+            &mut empty,
+            &Run::default(),
+            Extras {
+                yaw_and_slip: false,
+                wheels: false,
+            },
+        )
+        .unwrap();
+        assert_eq!(empty, b"{\"states\":[],\"applied_actions\":[]}\n");
+    }
 }

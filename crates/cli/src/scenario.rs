@@ -221,7 +221,8 @@ impl<'de> Visitor<'de> for ActionVisitor {
                 "action" | "interval" => {
                     return Err(de::Error::custom(format!("duplicate field `{key}`")));
                 }
-                other => return Err(de::Error::unknown_field(other, &["action", "interval"])),
+                // Fail inside the value, so that the error's path names the unknown key.
+                _ => match map.next_value_seed(UnknownField(key))? {},
             }
         }
         Ok(ActionInput {
@@ -230,6 +231,20 @@ impl<'de> Visitor<'de> for ActionVisitor {
         })
     }
 }
+
+/// A seed that refuses the value of an unknown key, naming the key.
+struct UnknownField(String);
+
+impl<'de> de::DeserializeSeed<'de> for UnknownField {
+    type Value = Never;
+
+    fn deserialize<D: Deserializer<'de>>(self, _deserializer: D) -> Result<Never, D::Error> {
+        Err(de::Error::unknown_field(&self.0, &["action", "interval"]))
+    }
+}
+
+/// The error type of [`UnknownField`]'s seed: it never produces a value.
+enum Never {}
 
 impl<'de> Deserialize<'de> for ActionInput {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
@@ -529,6 +544,30 @@ pub struct VerifyFile {
     pub states: Vec<StateInput>,
 }
 
+/// A document whose top level must be a JSON object (serde's derived structs would also take
+/// an array of their fields in order).
+struct Root<T>(T);
+
+struct RootVisitor<T>(core::marker::PhantomData<T>);
+
+impl<'de, T: Deserialize<'de>> Visitor<'de> for RootVisitor<T> {
+    type Value = Root<T>;
+
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a JSON object")
+    }
+
+    fn visit_map<M: MapAccess<'de>>(self, map: M) -> Result<Root<T>, M::Error> {
+        T::deserialize(de::value::MapAccessDeserializer::new(map)).map(Root)
+    }
+}
+
+impl<'de, T: Deserialize<'de>> Deserialize<'de> for Root<T> {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        deserializer.deserialize_map(RootVisitor(core::marker::PhantomData))
+    }
+}
+
 /// Turns a `serde_path_to_error` error into a [`CliError`] whose field is the JSON path under
 /// `prefix` (and, for a missing field, the field itself).
 fn path_error(prefix: &str, err: &serde_path_to_error::Error<serde_json::Error>) -> CliError {
@@ -558,8 +597,9 @@ fn path_error(prefix: &str, err: &serde_path_to_error::Error<serde_json::Error>)
 /// A [`CliError`] naming the JSON path of the first problem.
 pub fn parse_document<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, CliError> {
     let mut de = serde_json::Deserializer::from_slice(bytes);
-    let value: T = serde_path_to_error::deserialize(&mut de).map_err(|e| path_error("", &e))?;
-    de.end().map_err(|e| CliError::new("input", e.to_string()))?;
+    let Root(value) = serde_path_to_error::deserialize(&mut de).map_err(|e| path_error("", &e))?;
+    de.end()
+        .map_err(|e| CliError::new("input", e.to_string()))?;
     Ok(value)
 }
 
@@ -628,25 +668,30 @@ fn kind_of_value(value: &Value) -> &'static str {
 mod tests {
     use super::*;
 
+    fn parse_any<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, CliError> {
+        serde_path_to_error::deserialize(&mut serde_json::Deserializer::from_slice(bytes))
+            .map_err(|e| path_error("", &e))
+    }
+
     fn err<T: DeserializeOwned + fmt::Debug>(json: &str) -> CliError {
-        parse_document::<T>(json.as_bytes()).unwrap_err()
+        parse_any::<T>(json.as_bytes()).unwrap_err()
     }
 
     #[test]
     fn millis_accepts_whole_floats_only() {
-        assert_eq!(parse_document::<Millis>(b"33").unwrap(), Millis(33));
-        assert_eq!(parse_document::<Millis>(b"33.0").unwrap(), Millis(33));
-        assert_eq!(parse_document::<Millis>(b"-4").unwrap(), Millis(-4));
+        assert_eq!(parse_any::<Millis>(b"33").unwrap(), Millis(33));
+        assert_eq!(parse_any::<Millis>(b"33.0").unwrap(), Millis(33));
+        assert_eq!(parse_any::<Millis>(b"-4").unwrap(), Millis(-4));
         assert!(err::<Millis>("33.5").message.contains("whole number"));
         assert!(err::<Millis>("1e30").message.contains("out of range"));
         assert!(err::<Interval>("0").message.contains(">= 1"));
         assert!(err::<Interval>("-3").message.contains(">= 1"));
-        assert_eq!(parse_document::<Interval>(b"1").unwrap(), Interval(1));
+        assert_eq!(parse_any::<Interval>(b"1").unwrap(), Interval(1));
     }
 
     #[test]
     fn ranges() {
-        let r = |s: &str| parse_document::<RangeInput>(s.as_bytes()).map(|r| r.0);
+        let r = |s: &str| parse_any::<RangeInput>(s.as_bytes()).map(|r| r.0);
         assert_eq!(r("null").unwrap(), RangeSpec::Unbounded);
         assert_eq!(r("3").unwrap(), RangeSpec::Scalar(3.0));
         assert_eq!(r("[1, 2.5]").unwrap(), RangeSpec::Pair(1.0, 2.5));
@@ -658,7 +703,7 @@ mod tests {
     #[test]
     fn actions_both_forms() {
         let a: Vec<ActionInput> =
-            parse_document(br#"[[1, 0.5], {"action": [2, 0], "interval": 33}]"#).unwrap();
+            parse_any(br#"[[1, 0.5], {"action": [2, 0], "interval": 33}]"#).unwrap();
         assert_eq!(a[0].action, [1.0, 0.5]);
         assert_eq!(a[0].interval, None);
         assert_eq!(a[1].interval, Some(33));
@@ -673,7 +718,9 @@ mod tests {
     #[test]
     fn model_by_type() {
         let m = parse_model(serde_json::json!({"type": "point_mass", "backend": "euler"})).unwrap();
-        assert!(matches!(m, ModelSpec::PointMass(p) if p.backend == Some(BackendInput(Backend::Euler))));
+        assert!(
+            matches!(m, ModelSpec::PointMass(p) if p.backend == Some(BackendInput(Backend::Euler)))
+        );
         let e = parse_model(serde_json::json!({"type": "point_mass", "lf": 1})).unwrap_err();
         assert!(e.field.starts_with("model"), "{e}");
         assert!(e.message.contains("unknown field `lf`"), "{e}");
@@ -697,7 +744,10 @@ mod tests {
         let s: StateInput =
             parse_document(br#"{"frame": 0, "x": 0, "y": 0, "heading": 0, "speed": 1, "vx": 1}"#)
                 .unwrap();
-        assert_eq!(s.to_state("initial_state").unwrap_err().field, "initial_state.vy");
+        assert_eq!(
+            s.to_state("initial_state").unwrap_err().field,
+            "initial_state.vy"
+        );
         let s: StateInput = parse_document(
             br#"{"frame": 5, "x": 1, "y": 2, "heading": 0, "speed": 1, "vx": 0.5, "vy": 0.5}"#,
         )
@@ -705,5 +755,12 @@ mod tests {
         let state = s.to_state("initial_state").unwrap();
         assert_eq!(state.velocity, DVec2::new(0.5, 0.5));
         assert_eq!(state.frame, 5);
+    }
+
+    #[test]
+    fn documents_are_objects() {
+        let e = parse_document::<StateInput>(b"[0, 0, 0, 0, 1]").unwrap_err();
+        assert_eq!(e.field, "input");
+        assert!(e.message.contains("a JSON object"), "{e}");
     }
 }
