@@ -56,10 +56,10 @@ pub fn model_objects() -> Vec<Value> {
         json!({"type": "point_mass", "speed_range": 15, "accel_range": 8}),
         ranges(json!({"type": "single_track_kinematics", "lf": LF, "lr": LR})),
         ranges(json!({"type": "single_track_dynamics", "lf": LF, "lr": LR,
-            "mass": 1093.295_233_467_404_6, "mass_height": 0.613_730_04, "mu": 1.0489,
+            "mass": 1_093.295_233_467_404_6, "mass_height": 0.613_730_04, "mu": 1.0489,
             "I_z": 1791.6})),
         ranges(json!({"type": "single_track_drift", "lf": LF, "lr": LR,
-            "mass": 1093.295_233_467_404_6, "mass_height": 0.613_730_04, "I_z": 1791.6})),
+            "mass": 1_093.295_233_467_404_6, "mass_height": 0.613_730_04, "I_z": 1791.6})),
     ]
 }
 
@@ -370,8 +370,12 @@ fn tick_label(value: f64, step: f64) -> String {
     let decimals = if step >= 1.0 {
         0
     } else {
-        // Enough decimals to tell the ticks apart.
-        (-step.log10().floor()).clamp(0.0, 6.0) as usize
+        // Enough decimals to tell the ticks apart (steps below 1: 1 to 6 decimals).
+        let mut decimals = 1;
+        while decimals < 6 && step * 10f64.powi(i32::try_from(decimals).unwrap_or(6)) < 0.999 {
+            decimals += 1;
+        }
+        decimals
     };
     let text = format!("{value:.decimals$}");
     if text
@@ -449,6 +453,7 @@ impl Svg {
         );
     }
 
+    #[allow(clippy::too_many_lines)]
     fn panel(&mut self, panel: &Panel, series: &[Series]) {
         let all = series.iter().flat_map(|s| s.points.iter());
         let (mut x_min, mut x_max, mut y_min, mut y_max) = all.fold(

@@ -23,13 +23,40 @@ A scenario file:
    \"initial_state\": {\"frame\": 0, \"x\": 0, \"y\": 0, \"heading\": 0, \"speed\": 10},
    \"actions\": [[1.0, 0.1], {\"action\": [0.5, 0.05], \"interval\": 50}]}";
 
-/// Physics models for traffic participants: simulate and verify JSON scenarios.
-///
-/// Models: point_mass, single_track_kinematics, single_track_dynamics, single_track_drift.
-/// Exit codes: 0 ok, 1 verify found an invalid transition, 2 bad input (one line on stderr
-/// naming the field, nothing on stdout).
+const ABOUT: &str = "Physics models for traffic participants: simulate and verify JSON scenarios";
+
+const LONG_ABOUT: &str = "\
+Physics models for traffic participants: simulate and verify JSON scenarios.
+
+Models: point_mass, single_track_kinematics, single_track_dynamics, single_track_drift.
+Exit codes: 0 ok, 1 verify found an invalid transition, 2 bad input (one line on stderr naming
+the field, nothing on stdout).";
+
+const SIMULATE_ABOUT: &str = "\
+Step a model through a scenario's actions and print every state as JSON.
+
+Reads {\"model\": {...}, \"initial_state\": {...}, \"actions\": [[a, b], ...]} and prints
+{\"states\": [N+1 states], \"applied_actions\": [[a, b], ...]} on one line. Actions are [ax, ay]
+for the point mass and [accel, steer] for the single-track models; an action may carry its own
+interval: {\"action\": [a, b], \"interval\": 33}.";
+
+const VERIFY_ABOUT: &str = "\
+Check that each state of a trajectory can follow its predecessor under the model.
+
+Reads {\"model\": {...}, \"states\": [...]} (an optional \"initial_state\" comes first) and prints
+{\"valid\": bool, \"transitions\": [{\"frame\", \"valid\", \"violations\"}]}. Exit code 0 when
+every transition is valid, 1 otherwise.";
+
+const DEMO_ABOUT: &str = "\
+Run an embedded city manoeuvre through all four models, print a table and write an SVG plot.
+
+The manoeuvre pulls away from rest, turns left at a junction, changes lane and brakes to a stop.
+The table gives each model's final position, heading and speed, its largest lateral acceleration
+and whether its own verify accepts the trajectory; the SVG shows the paths (m), the speed (m/s)
+and the heading (rad) over time (s), with a legend.";
+
 #[derive(Debug, Parser)]
-#[command(name = "kinetics2d", version, after_help = EXAMPLES)]
+#[command(name = "kinetics2d", version, about = ABOUT, long_about = LONG_ABOUT, after_help = EXAMPLES)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -37,13 +64,11 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// Step a model through a scenario's actions and print every state as JSON.
-    ///
-    /// Reads {"model": {...}, "initial_state": {...}, "actions": [[a, b], ...]} and prints
-    /// {"states": [N+1 states], "applied_actions": [[a, b], ...]} on one line. Actions are
-    /// [ax, ay] for the point mass and [accel, steer] for the single-track models; an action
-    /// may carry its own interval: {"action": [a, b], "interval": 33}.
-    #[command(after_help = "Example:\n  kinetics2d simulate scenario.json | python3 -m json.tool")]
+    #[command(
+        about = SIMULATE_ABOUT.lines().next(),
+        long_about = SIMULATE_ABOUT,
+        after_help = "Example:\n  kinetics2d simulate scenario.json | python3 -m json.tool"
+    )]
     Simulate {
         /// The scenario file (JSON); `-` reads standard input.
         #[arg(value_name = "FILE")]
@@ -52,12 +77,9 @@ enum Command {
         #[arg(long)]
         timings: bool,
     },
-    /// Check that each state of a trajectory can follow its predecessor under the model.
-    ///
-    /// Reads {"model": {...}, "states": [...]} (an optional "initial_state" comes first) and
-    /// prints {"valid": bool, "transitions": [{"frame", "valid", "violations"}]}. Exit code 0
-    /// when every transition is valid, 1 otherwise.
     #[command(
+        about = VERIFY_ABOUT.lines().next(),
+        long_about = VERIFY_ABOUT,
         after_help = "Example:\n  kinetics2d simulate s.json | jq '{model: {type: \"point_mass\"}, states: .states}' | kinetics2d verify -"
     )]
     Verify {
@@ -65,9 +87,11 @@ enum Command {
         #[arg(value_name = "FILE")]
         file: String,
     },
-    /// Run an embedded city manoeuvre through all four models, print a table and write an SVG
-    /// plot of the paths, speed and heading.
-    #[command(after_help = "Example:\n  kinetics2d demo --output /tmp/demo.svg")]
+    #[command(
+        about = DEMO_ABOUT.lines().next(),
+        long_about = DEMO_ABOUT,
+        after_help = "Example:\n  kinetics2d demo --output /tmp/demo.svg"
+    )]
     Demo {
         /// Where to write the SVG plot.
         #[arg(

@@ -1,15 +1,16 @@
 //! The models the command line runs: one enum over the built models, dispatching `step` and
 //! `verify` once per run (the loops inside are generic over the model).
 //!
-//! The mapping from each model's detailed checks to the JSON violations of `verify` is kept
-//! here, in [`Model::check`], in one place (a verification crate with richer reports will
-//! replace it).
+//! Verification goes through each model's `kinetics2d_verify::Verifier`; the mapping of its
+//! violations to the JSON of `verify` is kept here, in one place (`check_with`).
 
 use kinetics2d::integrate::Backend;
-use kinetics2d::point_mass::{Check, PointMass, PointMassParams};
+use kinetics2d::point_mass::{PointMass, PointMassParams};
 use kinetics2d::state::{
     DVec2, Error, PhysicsModel, RangeKind, RangeSpec, State, VehicleAction, frame_interval,
 };
+
+use kinetics2d_verify::Verifier;
 
 use crate::CliError;
 use crate::scenario::{ActionInput, ModelSpec, RangeInput};
@@ -33,7 +34,8 @@ pub enum Model {
 /// One failed check of a transition.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Violation {
-    /// The check's name (`speed`, `accel`, `velocity_change`, `feasibility`).
+    /// The check's name, as the verify crate spells it (`speed`, `accel`, `velocity_change`,
+    /// `heading`, `displacement`, `reproduction`, ...).
     pub check: &'static str,
     /// The value found (`None` when the model does not say, or it is not a number).
     pub value: Option<f64>,
@@ -88,6 +90,7 @@ impl PairAction for VehicleAction {
 }
 
 /// The model's error as a [`CliError`] under `prefix` (`model`, `actions[3]`, ...).
+#[must_use]
 pub fn model_error(prefix: &str, err: &Error) -> CliError {
     let field = match err {
         Error::NonFinite { field, .. }
@@ -211,27 +214,9 @@ impl Model {
     /// A [`CliError`] at `field` when the model refuses the states.
     pub fn check(&self, last: &State, state: &State, field: &str) -> Result<Transition, CliError> {
         let interval = frame_interval(last, state).map_err(|e| model_error(field, &e))?;
-        let violations: Vec<Violation> = match self {
-            Model::PointMass(m) => m
-                .check_transition(state, last, Some(interval))
-                .map_err(|e| model_error(field, &e))?
-                .into_iter()
-                .map(|v| Violation {
-                    check: match v.check {
-                        Check::Speed => "speed",
-                        Check::Accel => "accel",
-                        Check::VelocityChange => "velocity_change",
-                    },
-                    value: Some(v.value).filter(|x| x.is_finite()),
-                    limit: Some(v.limit).filter(|x| x.is_finite()),
-                })
-                .collect(),
-        };
-        Ok(Transition {
-            frame: state.frame,
-            valid: violations.is_empty(),
-            violations,
-        })
+        match self {
+            Model::PointMass(m) => check_with(m, last, state, interval, field),
+        }
     }
 
     /// Whether the model accepts every transition of `states` (as [`PhysicsModel::verify_states`]
@@ -263,6 +248,33 @@ where
         .step(state, M::Action::from_pair(action), interval)
         .map_err(|e| model_error(field, &e))?;
     Ok((step.state, step.action.to_pair()))
+}
+
+/// The verdict of a model's [`Verifier`], mapped to the JSON violations (the one place where
+/// the verify crate's checks meet the command line's shape).
+fn check_with<V: Verifier>(
+    verifier: &V,
+    last: &State,
+    state: &State,
+    interval: u32,
+    field: &str,
+) -> Result<Transition, CliError> {
+    let t = verifier
+        .check_transition(state, last, interval)
+        .map_err(|e| model_error(field, &e))?;
+    Ok(Transition {
+        frame: t.frame,
+        valid: t.valid,
+        violations: t
+            .violations
+            .iter()
+            .map(|v| Violation {
+                check: v.check.name(),
+                value: Some(v.value).filter(|x| x.is_finite()),
+                limit: Some(v.limit).filter(|x| x.is_finite()),
+            })
+            .collect(),
+    })
 }
 
 /// The simulation loop, generic over the model so that the dispatch happens once.

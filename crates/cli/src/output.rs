@@ -1,9 +1,9 @@
-//! The JSON documents `simulate` and `verify` print, streamed with serde_json's serializer.
+//! The JSON documents `simulate` and `verify` print, streamed with `serde_json`'s serializer.
 //!
 //! Nothing is built as a JSON value tree: the states are written straight from the `Vec` the
 //! simulation filled, through a `BufWriter`, so the output costs one pass. Floats use
-//! serde_json's shortest round-trip representation: parsing the output gives back the same
-//! bits. [`write_simulate`] writes the simulate document with serde_json's number formatter and
+//! `serde_json`'s shortest round-trip representation: parsing the output gives back the same
+//! bits. [`write_simulate`] writes the simulate document with `serde_json`'s number formatter and
 //! constant keys; [`SimulateDoc`] is the same document through serde (the tests check that the
 //! two agree byte for byte).
 //!
@@ -137,8 +137,8 @@ impl Serialize for VerifyDoc<'_> {
 /// Writes the `simulate` document for `run` as one line, then a newline, and flushes.
 ///
 /// The document is the one [`SimulateDoc`] serializes, byte for byte; it is written here with
-/// serde_json's own number formatter (`CompactFormatter`: shortest round-trip floats) and the
-/// keys as constant bytes, which skips serde_json's per-key escaping and halves the writing
+/// `serde_json`'s own number formatter (`CompactFormatter`: shortest round-trip floats) and the
+/// keys as constant bytes, which skips `serde_json`'s per-key escaping and halves the writing
 /// time of a large run.
 ///
 /// # Errors
@@ -195,7 +195,7 @@ pub fn write_simulate<W: Write>(out: W, run: &Run, extras: Extras) -> std::io::R
     out.flush()
 }
 
-/// A number as serde_json writes it: shortest round-trip, `null` if not finite (the models
+/// A number as `serde_json` writes it: shortest round-trip, `null` if not finite (the models
 /// never return one).
 fn write_number<W: Write>(
     out: &mut W,

@@ -3,10 +3,10 @@
 //! Every object refuses unknown fields. The `model` object is first read as a small JSON value
 //! and then parsed by its `type`, so that each model refuses the fields it does not have.
 //! Errors are [`CliError`]s naming the field by its JSON path (`model.lf`, `actions[3][1]`,
-//! `states[2].frame`), tracked by `serde_path_to_error` through serde_json's own parser, so
+//! `states[2].frame`), tracked by `serde_path_to_error` through `serde_json`'s own parser, so
 //! syntax errors and out-of-range literals (`1e999`) name the field too.
 //!
-//! Numbers: serde_json refuses `NaN` and `Infinity` literals and numbers out of the f64 range;
+//! Numbers: `serde_json` refuses `NaN` and `Infinity` literals and numbers out of the f64 range;
 //! a string where a number is expected (`"NaN"`) is a type error. Millisecond fields
 //! (`interval`, `delta_t`, `frame`) are whole numbers: `33` and `33.0` are both 33 ms, `33.5` is
 //! an error. `interval` must be at least 1; `delta_t` may be anything whole (the models apply the
@@ -582,7 +582,7 @@ fn path_error(prefix: &str, err: &serde_path_to_error::Error<serde_json::Error>)
     if let Some(rest) = message.strip_prefix("missing field `") {
         if let Some(name) = rest.split('`').next() {
             if field == "input" {
-                field = name.to_owned();
+                name.clone_into(&mut field);
             } else {
                 field = format!("{field}.{name}");
             }
