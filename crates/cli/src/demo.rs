@@ -30,17 +30,22 @@ pub const LF: f64 = 1.156_195_706_4;
 /// Rear axle distance of the demo car, m (`CommonRoad` vehicle 2).
 pub const LR: f64 = 1.422_717_093_6;
 
-/// The manoeuvre: (number of 100 ms steps, acceleration m/s², steering angle rad).
-pub const SEGMENTS: [(usize, f64, f64); 9] = [
-    (50, 2.0, 0.0),   // pull away: 0 → 10 m/s in 5 s
-    (10, 0.0, 0.0),   // cruise
-    (20, -2.0, 0.0),  // brake to 6 m/s for the junction
-    (33, 0.0, 0.2),   // turn left, about 90°
-    (20, 2.0, 0.0),   // back to 10 m/s
-    (15, 0.0, 0.04),  // lane change to the left...
-    (15, 0.0, -0.04), // ...and straighten
-    (34, -3.0, 0.0),  // brake to a stop
-    (10, -3.0, 0.0),  // stay stopped
+/// The manoeuvre, segment by segment: (number of 100 ms steps, acceleration m/s², steering
+/// angle at the segment's start and end, rad; the steering moves linearly in between, as a
+/// driver turns the wheel).
+pub const SEGMENTS: [(usize, f64, f64, f64); 12] = [
+    (50, 2.0, 0.0, 0.0),      // pull away: 0 → 10 m/s in 5 s
+    (10, 0.0, 0.0, 0.0),      // cruise
+    (20, -2.0, 0.0, 0.0),     // brake to 6 m/s for the junction
+    (8, 0.0, 0.0, 0.2),       // turn left: steer in...
+    (25, 0.0, 0.2, 0.2),      // ...hold, about 90° in all...
+    (8, 0.0, 0.2, 0.0),       // ...and straighten
+    (20, 2.0, 0.0, 0.0),      // back to 10 m/s
+    (10, 0.0, 0.0, 0.035),    // lane change to the left: about 3.5 m
+    (20, 0.0, 0.035, -0.035), //
+    (10, 0.0, -0.035, 0.0),   //
+    (34, -3.0, 0.0, 0.0),     // brake to a stop
+    (10, -3.0, 0.0, 0.0),     // stay stopped
 ];
 
 /// The four model objects of the demo (the same car, by the scenario file's names).
@@ -66,10 +71,14 @@ pub fn model_objects() -> Vec<Value> {
 /// The manoeuvre's actions `[accel, steer]`, one per step.
 #[must_use]
 pub fn actions() -> Vec<[f64; 2]> {
-    SEGMENTS
-        .iter()
-        .flat_map(|&(n, accel, steer)| std::iter::repeat_n([accel, steer], n))
-        .collect()
+    let mut actions = Vec::new();
+    for &(n, accel, from, to) in &SEGMENTS {
+        for i in 1..=n {
+            let share = i as f64 / n as f64;
+            actions.push([accel, from + (to - from) * share]);
+        }
+    }
+    actions
 }
 
 /// One model's run of the manoeuvre.
@@ -120,23 +129,22 @@ pub fn run_model(model: &Model) -> Result<ModelRun, CliError> {
     })
 }
 
-/// The largest lateral acceleration `v · dχ/dt` along the path (χ the direction of the
-/// velocity), estimated from consecutive states moving faster than 0.5 m/s.
+/// The largest lateral acceleration `v · dχ/dt` along the path, with χ the direction of the
+/// displacement between consecutive states and `v` the speed over the two displacements around
+/// each state (where it is above 0.5 m/s). Read from the positions, so it is the same measure
+/// for every model (the kinematic model's velocity direction jumps with the steering angle).
 #[must_use]
 pub fn max_lateral_accel(states: &[State]) -> f64 {
     let mut max = 0.0_f64;
-    for pair in states.windows(2) {
-        let (a, b) = (&pair[0], &pair[1]);
-        let (va, vb) = (a.velocity.length(), b.velocity.length());
-        if va < 0.5 || vb < 0.5 {
+    for w in states.windows(3) {
+        let (d1, d2) = (w[1].position - w[0].position, w[2].position - w[1].position);
+        let dt = (w[2].frame - w[0].frame) as f64 / 1000.0;
+        let speed = (d1.length() + d2.length()) / dt;
+        if speed < 0.5 || d1.length() == 0.0 || d2.length() == 0.0 {
             continue;
         }
-        let dt = (b.frame - a.frame) as f64 / 1000.0;
-        let turn = a
-            .velocity
-            .perp_dot(b.velocity)
-            .atan2(a.velocity.dot(b.velocity));
-        max = max.max((0.5 * (va + vb) * turn / dt).abs());
+        let turn = d1.perp_dot(d2).atan2(d1.dot(d2));
+        max = max.max((speed * turn / (0.5 * dt)).abs());
     }
     max
 }
@@ -243,7 +251,7 @@ fn unwrapped_headings(states: &[State]) -> Vec<f64> {
 /// The demo's SVG: the paths (x, y in m), speed (m/s) and heading (rad) over time (s).
 #[must_use]
 pub fn plot(runs: &[ModelRun]) -> String {
-    let mut svg = Svg::new(1100.0, 640.0);
+    let mut svg = Svg::new(1100.0, 680.0);
     svg.text(
         550.0,
         28.0,
@@ -318,7 +326,7 @@ pub fn plot(runs: &[ModelRun]) -> String {
     svg.panel(&heading_panel, &headings);
     // Legend under the panels.
     let names: Vec<&str> = runs.iter().map(|r| r.name).collect();
-    svg.legend(80.0, 605.0, &names);
+    svg.legend(80.0, 655.0, &names);
     svg.finish()
 }
 
@@ -615,12 +623,13 @@ mod tests {
             .map(|k| {
                 let t = f64::from(k) * 0.1;
                 let phi = 0.5 * t;
-                let mut s = State::new(i64::from(k) * 100, 20.0 * phi.sin(), 0.0, phi, 10.0);
-                s.velocity = kinetics2d::state::DVec2::new(10.0 * phi.cos(), 10.0 * phi.sin());
-                s
+                let (x, y) = (20.0 * phi.sin(), 20.0 * (1.0 - phi.cos()));
+                State::new(i64::from(k) * 100, x, y, phi, 10.0)
             })
             .collect();
-        assert!((max_lateral_accel(&states) - 5.0).abs() < 1e-9);
+        // The chords of 0.05 rad arcs: 5 m/s² to 1e-4 relative.
+        let a = max_lateral_accel(&states);
+        assert!((a - 5.0).abs() < 1e-3, "{a}");
     }
 
     #[test]
