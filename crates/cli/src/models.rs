@@ -4,8 +4,10 @@
 //! Verification goes through each model's `kinetics2d_verify::Verifier`; the mapping of its
 //! violations to the JSON of `verify` is kept here, in one place (`check_with`).
 
-use kinetics2d::integrate::Backend;
+use kinetics2d::integrate::{Backend, DEFAULT_INTERVAL_MS};
 use kinetics2d::point_mass::{PointMass, PointMassParams};
+use kinetics2d::single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
+use kinetics2d::single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
 use kinetics2d::state::{
     DVec2, Error, PhysicsModel, RangeKind, RangeSpec, State, VehicleAction, frame_interval,
 };
@@ -25,10 +27,14 @@ pub struct Extras {
 }
 
 /// A built model.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy)]
 pub enum Model {
     /// `point_mass`.
     PointMass(PointMass),
+    /// `single_track_kinematics`.
+    Kinematics(SingleTrackKinematics),
+    /// `single_track_dynamics`.
+    Dynamics(SingleTrackDynamics),
 }
 
 /// One failed check of a transition.
@@ -153,12 +159,50 @@ impl Model {
                     .map(Model::PointMass)
                     .map_err(|e| model_error("model", &e))
             }
-            ModelSpec::Kinematics(_) | ModelSpec::Dynamics(_) | ModelSpec::Drift(_) => {
-                Err(CliError::new(
-                    "model.type",
-                    "this model is not built into this kinetics2d yet",
-                ))
+            ModelSpec::Kinematics(p) => {
+                let (steer_range, speed_range, accel_range) =
+                    vehicle_ranges(p.steer_range, p.speed_range, p.accel_range, warnings);
+                let params = SingleTrackKinematicsParams {
+                    lf: p.lf,
+                    lr: p.lr,
+                    steer_range,
+                    speed_range,
+                    accel_range,
+                    interval: p.interval.map_or(DEFAULT_INTERVAL_MS, |i| i.0),
+                    delta_t: p.delta_t.map(|d| d.0),
+                    backend: p.backend.map_or(Backend::Rk4, |b| b.0),
+                };
+                SingleTrackKinematics::new(params)
+                    .map(Model::Kinematics)
+                    .map_err(|e| model_error("model", &e))
             }
+            ModelSpec::Dynamics(p) => {
+                let (steer_range, speed_range, accel_range) =
+                    vehicle_ranges(p.steer_range, p.speed_range, p.accel_range, warnings);
+                let params = SingleTrackDynamicsParams {
+                    lf: p.lf,
+                    lr: p.lr,
+                    mass: p.mass,
+                    mass_height: p.mass_height,
+                    mu: p.mu,
+                    i_z: p.i_z,
+                    cf: p.cf,
+                    cr: p.cr,
+                    steer_range,
+                    speed_range,
+                    accel_range,
+                    interval: p.interval.map_or(DEFAULT_INTERVAL_MS, |i| i.0),
+                    delta_t: p.delta_t.map(|d| d.0),
+                    backend: p.backend.map_or(Backend::Rk4, |b| b.0),
+                };
+                SingleTrackDynamics::new(params)
+                    .map(Model::Dynamics)
+                    .map_err(|e| model_error("model", &e))
+            }
+            ModelSpec::Drift(_) => Err(CliError::new(
+                "model.type",
+                "single_track_drift is not built into this kinetics2d yet",
+            )),
         }
     }
 
@@ -167,6 +211,8 @@ impl Model {
     pub fn name(&self) -> &'static str {
         match self {
             Model::PointMass(_) => PointMass::NAME,
+            Model::Kinematics(_) => <SingleTrackKinematics as PhysicsModel>::NAME,
+            Model::Dynamics(_) => <SingleTrackDynamics as PhysicsModel>::NAME,
         }
     }
 
@@ -176,6 +222,10 @@ impl Model {
         match self {
             Model::PointMass(_) => Extras {
                 yaw_and_slip: false,
+                wheels: false,
+            },
+            Model::Kinematics(_) | Model::Dynamics(_) => Extras {
+                yaw_and_slip: true,
                 wheels: false,
             },
         }
@@ -188,6 +238,8 @@ impl Model {
     pub fn simulate(&self, initial: &State, actions: &[ActionInput]) -> Result<Run, CliError> {
         match self {
             Model::PointMass(m) => simulate(m, initial, actions),
+            Model::Kinematics(m) => simulate(m, initial, actions),
+            Model::Dynamics(m) => simulate(m, initial, actions),
         }
     }
 
@@ -205,6 +257,8 @@ impl Model {
     ) -> Result<(State, [f64; 2]), CliError> {
         match self {
             Model::PointMass(m) => step(m, state, action, interval, field),
+            Model::Kinematics(m) => step(m, state, action, interval, field),
+            Model::Dynamics(m) => step(m, state, action, interval, field),
         }
     }
 
@@ -216,6 +270,8 @@ impl Model {
         let interval = frame_interval(last, state).map_err(|e| model_error(field, &e))?;
         match self {
             Model::PointMass(m) => check_with(m, last, state, interval, field),
+            Model::Kinematics(m) => check_verdict(m, last, state, interval, field),
+            Model::Dynamics(m) => check_verdict(m, last, state, interval, field),
         }
     }
 
@@ -275,6 +331,47 @@ fn check_with<V: Verifier>(
             })
             .collect(),
     })
+}
+
+/// The verdict of a model that only answers yes or no (`PhysicsModel::verify_state`): a refused
+/// transition has one violation `{"check": "feasibility", "value": null, "limit": null}`.
+fn check_verdict<M: PhysicsModel>(
+    model: &M,
+    last: &State,
+    state: &State,
+    interval: u32,
+    field: &str,
+) -> Result<Transition, CliError> {
+    let valid = model
+        .verify_state(state, last, Some(interval))
+        .map_err(|e| model_error(field, &e))?;
+    Ok(Transition {
+        frame: state.frame,
+        valid,
+        violations: if valid {
+            Vec::new()
+        } else {
+            vec![Violation {
+                check: "feasibility",
+                value: None,
+                limit: None,
+            }]
+        },
+    })
+}
+
+/// The three ranges of a single-track model (a number `f` is `[-f, f]`), with a warning for
+/// each that the lenient rule drops.
+fn vehicle_ranges(
+    steer: RangeInput,
+    speed: RangeInput,
+    accel: RangeInput,
+    warnings: &mut Vec<String>,
+) -> (RangeSpec, RangeSpec, RangeSpec) {
+    warn_dropped("steer_range", steer, RangeKind::Symmetric, warnings);
+    warn_dropped("speed_range", speed, RangeKind::Symmetric, warnings);
+    warn_dropped("accel_range", accel, RangeKind::Symmetric, warnings);
+    (steer.0, speed.0, accel.0)
 }
 
 /// The simulation loop, generic over the model so that the dispatch happens once.

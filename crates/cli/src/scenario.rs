@@ -570,7 +570,10 @@ impl<'de, T: Deserialize<'de>> Deserialize<'de> for Root<T> {
 
 /// Turns a `serde_path_to_error` error into a [`CliError`] whose field is the JSON path under
 /// `prefix` (and, for a missing field, the field itself).
-fn path_error(prefix: &str, err: &serde_path_to_error::Error<serde_json::Error>) -> CliError {
+pub(crate) fn path_error(
+    prefix: &str,
+    err: &serde_path_to_error::Error<serde_json::Error>,
+) -> CliError {
     let path = err.path().to_string();
     let mut field = match (prefix.is_empty(), path == ".") {
         (true, true) => "input".to_owned(),
