@@ -27,10 +27,11 @@ fn model_json(kind: &str, backend: &str) -> String {
     )
 }
 
-fn library_model(
-    kind: &str,
-    backend: Backend,
-) -> Box<dyn Fn(&State, VehicleAction, Option<u32>) -> Step<VehicleAction>> {
+/// One library step: state, action, interval.
+type Stepper = Box<dyn Fn(&State, VehicleAction, Option<u32>) -> Step<VehicleAction>>;
+
+#[allow(clippy::single_match_else)]
+fn library_model(kind: &str, backend: Backend) -> Stepper {
     let ranges = (
         RangeSpec::Scalar(0.5),
         RangeSpec::Pair(-5.0, 30.0),
