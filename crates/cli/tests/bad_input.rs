@@ -127,7 +127,7 @@ fn unreadable_files(#[case] args: &[&str], #[case] field: &str) {
 }
 
 #[test]
-fn unreadable_permissions() {
+fn unreadable_path_through_a_file() {
     // As root every file is readable, so make one that cannot be: a path through a file.
     let path = common::temp_path("not-a-dir");
     std::fs::write(&path, "{}").unwrap();
