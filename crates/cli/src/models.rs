@@ -6,16 +6,18 @@
 
 use kinetics2d::integrate::{Backend, DEFAULT_INTERVAL_MS};
 use kinetics2d::point_mass::{PointMass, PointMassParams};
+use kinetics2d::single_track_drift::{SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d::single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
 use kinetics2d::single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
 use kinetics2d::state::{
     DVec2, Error, PhysicsModel, RangeKind, RangeSpec, State, VehicleAction, frame_interval,
 };
+use kinetics2d::tire::{MagicFormula, PacejkaParams};
 
 use kinetics2d_verify::Verifier;
 
-use crate::CliError;
 use crate::scenario::{ActionInput, ModelSpec, RangeInput};
+use crate::{CliError, scenario};
 
 /// Which optional state fields a model reports (the JSON shape of its states).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -35,6 +37,8 @@ pub enum Model {
     Kinematics(SingleTrackKinematics),
     /// `single_track_dynamics`.
     Dynamics(SingleTrackDynamics),
+    /// `single_track_drift`, with the Pacejka Magic Formula tire.
+    Drift(SingleTrackDrift<MagicFormula>),
 }
 
 /// One failed check of a transition.
@@ -199,10 +203,39 @@ impl Model {
                     .map(Model::Dynamics)
                     .map_err(|e| model_error("model", &e))
             }
-            ModelSpec::Drift(_) => Err(CliError::new(
-                "model.type",
-                "single_track_drift is not built into this kinetics2d yet",
-            )),
+            ModelSpec::Drift(p) => {
+                let (steer_range, speed_range, accel_range) =
+                    vehicle_ranges(p.steer_range, p.speed_range, p.accel_range, warnings);
+                let tire = match &p.tire {
+                    None => PacejkaParams::default(),
+                    Some(map) => serde_path_to_error::deserialize::<_, PacejkaParams>(
+                        serde_json::Value::Object(map.clone()),
+                    )
+                    .map_err(|e| scenario::path_error("model.tire", &e))?,
+                };
+                let tire = MagicFormula::new(tire).map_err(|e| model_error("model", &e))?;
+                let params = SingleTrackDriftParams {
+                    lf: p.lf,
+                    lr: p.lr,
+                    mass: p.mass,
+                    mass_height: p.mass_height,
+                    radius: p.radius,
+                    t_sb: p.t_sb,
+                    t_se: p.t_se,
+                    tire,
+                    i_z: p.i_z,
+                    i_yw: p.i_yw,
+                    steer_range,
+                    speed_range,
+                    accel_range,
+                    interval: p.interval.map_or(DEFAULT_INTERVAL_MS, |i| i.0),
+                    delta_t: p.delta_t.map(|d| d.0),
+                    backend: p.backend.map_or(Backend::Rk4, |b| b.0),
+                };
+                SingleTrackDrift::new(params)
+                    .map(Model::Drift)
+                    .map_err(|e| model_error("model", &e))
+            }
         }
     }
 
@@ -213,6 +246,7 @@ impl Model {
             Model::PointMass(_) => PointMass::NAME,
             Model::Kinematics(_) => <SingleTrackKinematics as PhysicsModel>::NAME,
             Model::Dynamics(_) => <SingleTrackDynamics as PhysicsModel>::NAME,
+            Model::Drift(_) => <SingleTrackDrift as PhysicsModel>::NAME,
         }
     }
 
@@ -228,6 +262,10 @@ impl Model {
                 yaw_and_slip: true,
                 wheels: false,
             },
+            Model::Drift(_) => Extras {
+                yaw_and_slip: true,
+                wheels: true,
+            },
         }
     }
 
@@ -240,6 +278,7 @@ impl Model {
             Model::PointMass(m) => simulate(m, initial, actions),
             Model::Kinematics(m) => simulate(m, initial, actions),
             Model::Dynamics(m) => simulate(m, initial, actions),
+            Model::Drift(m) => simulate(m, initial, actions),
         }
     }
 
@@ -259,6 +298,7 @@ impl Model {
             Model::PointMass(m) => step(m, state, action, interval, field),
             Model::Kinematics(m) => step(m, state, action, interval, field),
             Model::Dynamics(m) => step(m, state, action, interval, field),
+            Model::Drift(m) => step(m, state, action, interval, field),
         }
     }
 
@@ -272,6 +312,7 @@ impl Model {
             Model::PointMass(m) => check_with(m, last, state, interval, field),
             Model::Kinematics(m) => check_verdict(m, last, state, interval, field),
             Model::Dynamics(m) => check_verdict(m, last, state, interval, field),
+            Model::Drift(m) => check_verdict(m, last, state, interval, field),
         }
     }
 

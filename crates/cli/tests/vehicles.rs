@@ -1,10 +1,12 @@
 //! The single-track models through the built binary: bit-exact round trips against the
-//! library for every backend, the state shapes, simulate/verify agreement, and their parameter
-//! errors.
+//! library for every backend, the state shapes, simulate/verify agreement, the drift model's
+//! wheel speeds and tire parameters, and their parameter errors.
 
 mod common;
 
 use kinetics2d::prelude::*;
+use kinetics2d::single_track_drift::{SingleTrackDrift, SingleTrackDriftParams};
+use kinetics2d::tire::{MagicFormula, PacejkaParams};
 use rstest::rstest;
 use serde_json::Value;
 
@@ -30,7 +32,6 @@ fn model_json(kind: &str, backend: &str) -> String {
 /// One library step: state, action, interval.
 type Stepper = Box<dyn Fn(&State, VehicleAction, Option<u32>) -> Step<VehicleAction>>;
 
-#[allow(clippy::single_match_else)]
 fn library_model(kind: &str, backend: Backend) -> Stepper {
     let ranges = (
         RangeSpec::Scalar(0.5),
@@ -52,7 +53,7 @@ fn library_model(kind: &str, backend: Backend) -> Stepper {
             .unwrap();
             Box::new(move |s, a, i| m.step(s, a, i).unwrap())
         }
-        _ => {
+        "single_track_dynamics" => {
             let m = SingleTrackDynamics::new(SingleTrackDynamicsParams {
                 lf: LF,
                 lr: LR,
@@ -62,6 +63,28 @@ fn library_model(kind: &str, backend: Backend) -> Stepper {
                 i_z: 1791.6,
                 cf: 20.89,
                 cr: 20.89,
+                steer_range: ranges.0,
+                speed_range: ranges.1,
+                accel_range: ranges.2,
+                interval: 100,
+                delta_t: Some(4),
+                backend,
+            })
+            .unwrap();
+            Box::new(move |s, a, i| m.step(s, a, i).unwrap())
+        }
+        _ => {
+            let m = SingleTrackDrift::new(SingleTrackDriftParams {
+                lf: LF,
+                lr: LR,
+                mass: 1093.3,
+                mass_height: 0.614,
+                radius: 0.344,
+                t_sb: 0.76,
+                t_se: 0.0,
+                tire: MagicFormula::default(),
+                i_z: 1791.6,
+                i_yw: 1.7,
                 steer_range: ranges.0,
                 speed_range: ranges.1,
                 accel_range: ranges.2,
@@ -109,7 +132,12 @@ fn optional(v: &Value, key: &str) -> Option<f64> {
 
 #[rstest]
 fn round_trips_bit_for_bit(
-    #[values("single_track_kinematics", "single_track_dynamics")] kind: &str,
+    #[values(
+        "single_track_kinematics",
+        "single_track_dynamics",
+        "single_track_drift"
+    )]
+    kind: &str,
     #[values("rk4", "euler")] backend: &str,
 ) {
     let scenario = format!(
@@ -186,7 +214,12 @@ fn round_trips_bit_for_bit(
 
 #[rstest]
 fn simulate_and_verify_agree(
-    #[values("single_track_kinematics", "single_track_dynamics")] kind: &str,
+    #[values(
+        "single_track_kinematics",
+        "single_track_dynamics",
+        "single_track_drift"
+    )]
+    kind: &str,
 ) {
     let model = model_json(kind, "rk4");
     let scenario = format!(
@@ -223,6 +256,60 @@ fn simulate_and_verify_agree(
     assert_eq!(report["transitions"][10]["valid"], true);
 }
 
+#[test]
+fn drift_takes_wheel_speeds_and_tire_coefficients() {
+    let scenario = |tire: &str, wheels: &str| {
+        format!(
+            r#"{{"model": {{"type": "single_track_drift", "lf": {LF}, "lr": {LR}, "mass": 1093.3,
+                "mass_height": 0.614{tire}}},
+                "initial_state": {{"frame": 0, "x": 0, "y": 0, "heading": 0, "speed": 10{wheels}}},
+                "actions": [[2, 0.1], [2, 0.1], [0, 0.2]]}}"#
+        )
+    };
+    let plain = common::json(&common::simulate(&scenario("", "")).stdout);
+    let low_grip = common::simulate(&scenario(r#", "tire": {"p_dy1": 0.5, "p_dx1": 0.6}"#, ""));
+    assert_eq!(low_grip.code, Some(0), "{low_grip:?}");
+    let low_grip = common::json(&low_grip.stdout);
+    assert_ne!(plain["states"][3]["y"], low_grip["states"][3]["y"]);
+
+    // The library with the same tire gives the same bits.
+    let tire = MagicFormula::new(PacejkaParams {
+        p_dy1: 0.5,
+        p_dx1: 0.6,
+        ..PacejkaParams::default()
+    })
+    .unwrap();
+    let model = SingleTrackDrift::new(SingleTrackDriftParams {
+        lf: LF,
+        lr: LR,
+        mass: 1093.3,
+        mass_height: 0.614,
+        ..SingleTrackDriftParams::with_tire(tire)
+    })
+    .unwrap();
+    let first = model
+        .step(
+            &State::new(0, 0.0, 0.0, 0.0, 10.0),
+            VehicleAction::new(2.0, 0.1),
+            None,
+        )
+        .unwrap()
+        .state;
+    assert_eq!(
+        low_grip["states"][1]["y"].as_f64().unwrap().to_bits(),
+        first.position.y.to_bits()
+    );
+
+    // Wheel speeds given in the initial state are used (spinning wheels change the result).
+    let spinning = common::json(
+        &common::simulate(&scenario("", r#", "omega_front": 40, "omega_rear": 40"#)).stdout,
+    );
+    assert_eq!(spinning["states"][0]["omega_front"], 40.0);
+    assert_ne!(plain["states"][1]["x"], spinning["states"][1]["x"]);
+    assert_eq!(plain["states"][0]["omega_front"], Value::Null);
+    assert!(plain["states"][1]["omega_front"].as_f64().unwrap() > 0.0);
+}
+
 #[rstest]
 #[case::negative_mass(
     r#""type": "single_track_dynamics", "lf": 1, "lr": 1, "mass": -1000, "mass_height": 0.5"#,
@@ -230,6 +317,10 @@ fn simulate_and_verify_agree(
 )]
 #[case::zero_mass(
     r#""type": "single_track_dynamics", "lf": 1, "lr": 1, "mass": 0, "mass_height": 0.5"#,
+    "model.mass"
+)]
+#[case::zero_mass_drift(
+    r#""type": "single_track_drift", "lf": 1, "lr": 1, "mass": 0, "mass_height": 0.5"#,
     "model.mass"
 )]
 #[case::negative_lf(
@@ -252,6 +343,9 @@ fn simulate_and_verify_agree(
 )]
 #[case::drift_field_on_dynamics(r#""type": "single_track_dynamics", "lf": 1, "lr": 1, "mass": 1000, "mass_height": 0.5, "T_sb": 0.5"#, "model.T_sb")]
 #[case::lowercase_i_z(r#""type": "single_track_dynamics", "lf": 1, "lr": 1, "mass": 1000, "mass_height": 0.5, "i_z": 1500"#, "model.i_z")]
+#[case::unknown_tire_field(r#""type": "single_track_drift", "lf": 1, "lr": 1, "mass": 1000, "mass_height": 0.5, "tire": {"p_zz1": 1}"#, "model.tire.p_zz1")]
+#[case::tire_not_an_object(r#""type": "single_track_drift", "lf": 1, "lr": 1, "mass": 1000, "mass_height": 0.5, "tire": 3"#, "model.tire")]
+#[case::tire_nan_string(r#""type": "single_track_drift", "lf": 1, "lr": 1, "mass": 1000, "mass_height": 0.5, "tire": {"p_dx1": "NaN"}"#, "model.tire.p_dx1")]
 fn vehicle_parameters_refused(#[case] fields: &str, #[case] field: &str) {
     let out = common::simulate(&format!(
         r#"{{"model": {{{fields}}}, "initial_state": {{"frame": 0, "x": 0, "y": 0, "heading": 0, "speed": 1}}, "actions": [[1, 0]]}}"#
