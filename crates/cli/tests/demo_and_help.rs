@@ -15,7 +15,15 @@ fn demo_writes_the_svg_and_prints_the_table() {
         "{}",
         out.stdout
     );
-    assert!(out.stdout.contains("point_mass"), "{}", out.stdout);
+    for name in [
+        "point_mass",
+        "single_track_kinematics",
+        "single_track_dynamics",
+        "single_track_drift",
+    ] {
+        assert!(out.stdout.contains(name), "{name} not in {}", out.stdout);
+    }
+    assert!(!out.stdout.contains("not run"), "{}", out.stdout);
     assert!(out.stdout.contains("verify"));
     assert!(!out.stdout.contains("REFUSED"), "{}", out.stdout);
     assert!(svg.starts_with("<?xml"));
@@ -60,7 +68,7 @@ fn the_demo_ends_at_rest_and_verifies() {
     let path = common::temp_path("demo-rest.svg");
     let runs = kinetics2d_cli::demo::run_demo(Vec::new(), &path).unwrap();
     std::fs::remove_file(&path).unwrap();
-    assert!(!runs.is_empty());
+    assert_eq!(runs.len(), 4);
     for run in &runs {
         let last = run.states.last().unwrap();
         assert!(

@@ -1,4 +1,4 @@
-//! The README's `simulate` example prints exactly the output the README shows.
+//! The README shows what the binary prints: the `simulate` example and the demo table.
 
 mod common;
 
@@ -18,4 +18,23 @@ fn readme_simulate_example_is_current() {
     let out = common::simulate(scenario);
     assert_eq!(out.code, Some(0), "{out:?}");
     assert_eq!(out.stdout.trim_end(), shown.replace("\n ", ""));
+}
+
+#[test]
+fn readme_demo_table_is_current() {
+    let readme = include_str!("../../../README.md");
+    let path = common::temp_path("readme-demo.svg");
+    let mut table = Vec::new();
+    kinetics2d_cli::demo::run_demo(&mut table, &path).unwrap();
+    std::fs::remove_file(&path).unwrap();
+    let table = String::from_utf8(table).unwrap();
+    let mut lines = 0;
+    for line in table.lines().filter(|l| !l.starts_with("plot written to")) {
+        assert!(
+            readme.contains(line),
+            "the README lacks the demo line `{line}`"
+        );
+        lines += 1;
+    }
+    assert_eq!(lines, 6);
 }
