@@ -29,7 +29,7 @@ pub struct Extras {
 }
 
 /// A built model.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub enum Model {
     /// `point_mass`.
     PointMass(PointMass),
@@ -37,8 +37,9 @@ pub enum Model {
     Kinematics(SingleTrackKinematics),
     /// `single_track_dynamics`.
     Dynamics(SingleTrackDynamics),
-    /// `single_track_drift`, with the Pacejka Magic Formula tire.
-    Drift(SingleTrackDrift<MagicFormula>),
+    /// `single_track_drift`, with the Pacejka Magic Formula tire (boxed: its coefficients make
+    /// it several times larger than the other models).
+    Drift(Box<SingleTrackDrift<MagicFormula>>),
 }
 
 /// One failed check of a transition.
@@ -233,7 +234,7 @@ impl Model {
                     backend: p.backend.map_or(Backend::Rk4, |b| b.0),
                 };
                 SingleTrackDrift::new(params)
-                    .map(Model::Drift)
+                    .map(|m| Model::Drift(Box::new(m)))
                     .map_err(|e| model_error("model", &e))
             }
         }
@@ -278,7 +279,7 @@ impl Model {
             Model::PointMass(m) => simulate(m, initial, actions),
             Model::Kinematics(m) => simulate(m, initial, actions),
             Model::Dynamics(m) => simulate(m, initial, actions),
-            Model::Drift(m) => simulate(m, initial, actions),
+            Model::Drift(m) => simulate(m.as_ref(), initial, actions),
         }
     }
 
@@ -298,7 +299,7 @@ impl Model {
             Model::PointMass(m) => step(m, state, action, interval, field),
             Model::Kinematics(m) => step(m, state, action, interval, field),
             Model::Dynamics(m) => step(m, state, action, interval, field),
-            Model::Drift(m) => step(m, state, action, interval, field),
+            Model::Drift(m) => step(m.as_ref(), state, action, interval, field),
         }
     }
 
@@ -312,7 +313,7 @@ impl Model {
             Model::PointMass(m) => check_with(m, last, state, interval, field),
             Model::Kinematics(m) => check_verdict(m, last, state, interval, field),
             Model::Dynamics(m) => check_verdict(m, last, state, interval, field),
-            Model::Drift(m) => check_verdict(m, last, state, interval, field),
+            Model::Drift(m) => check_verdict(m.as_ref(), last, state, interval, field),
         }
     }
 
