@@ -106,6 +106,12 @@ fn simulate_refuses(#[case] input: String, #[case] field: &str) {
     "states": [{"frame": 100, "x": 0, "y": 0, "heading": 0, "speed": 1}]}"#,
     "states[0].frame"
 )]
+#[case::frame_gap_too_long(
+    r#"{"model": {"type": "single_track_kinematics", "lf": 1.4, "lr": 1.4}, "states": [
+    {"frame": 0, "x": 0, "y": 0, "heading": 0, "speed": 1},
+    {"frame": 5000000000, "x": 0, "y": 0, "heading": 0, "speed": 1}]}"#,
+    "states[1]"
+)]
 #[case::empty_states(r#"{"model": {"type": "point_mass"}, "states": []}"#, "states")]
 #[case::actions_in_verify(
     r#"{"model": {"type": "point_mass"}, "actions": [[1, 0]], "states": []}"#,
