@@ -10,7 +10,7 @@ use kinetics2d::single_track_drift::{SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d::single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
 use kinetics2d::single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
 use kinetics2d::state::{
-    DVec2, Error, PhysicsModel, RangeKind, RangeSpec, State, VehicleAction, frame_interval,
+    Bounds, DVec2, Error, PhysicsModel, RangeKind, RangeSpec, State, VehicleAction, frame_interval,
 };
 use kinetics2d::tire::{MagicFormula, PacejkaParams};
 
@@ -308,12 +308,25 @@ impl Model {
     /// # Errors
     /// A [`CliError`] at `field` when the model refuses the states.
     pub fn check(&self, last: &State, state: &State, field: &str) -> Result<Transition, CliError> {
+        let gap = state.frame.saturating_sub(last.frame);
+        if gap > i64::from(u32::MAX) {
+            return Err(CliError::new(
+                format!("{field}.frame"),
+                format!(
+                    "frame {} is {gap} ms after the previous state's; the longest interval is {} ms",
+                    state.frame,
+                    u32::MAX
+                ),
+            ));
+        }
         let interval = frame_interval(last, state).map_err(|e| model_error(field, &e))?;
         match self {
             Model::PointMass(m) => check_with(m, last, state, interval, field),
-            Model::Kinematics(m) => check_verdict(m, last, state, interval, field),
-            Model::Dynamics(m) => check_verdict(m, last, state, interval, field),
-            Model::Drift(m) => check_verdict(m.as_ref(), last, state, interval, field),
+            Model::Kinematics(m) => check_verdict(m, m.speed_range(), last, state, interval, field),
+            Model::Dynamics(m) => check_verdict(m, m.speed_range(), last, state, interval, field),
+            Model::Drift(m) => {
+                check_verdict(m.as_ref(), m.speed_range(), last, state, interval, field)
+            }
         }
     }
 
@@ -375,10 +388,13 @@ fn check_with<V: Verifier>(
     })
 }
 
-/// The verdict of a model that only answers yes or no (`PhysicsModel::verify_state`): a refused
-/// transition has one violation `{"check": "feasibility", "value": null, "limit": null}`.
+/// The verdict of a model that only answers yes or no (`PhysicsModel::verify_state`). A refused
+/// transition has one violation: `{"check": "speed", "value": v, "limit": l}` when the new speed
+/// is outside the speed range, otherwise `{"check": "feasibility", "value": null, "limit":
+/// null}` (the model does not say which bound failed).
 fn check_verdict<M: PhysicsModel>(
     model: &M,
+    speed_range: Option<Bounds>,
     last: &State,
     state: &State,
     interval: u32,
@@ -393,10 +409,21 @@ fn check_verdict<M: PhysicsModel>(
         violations: if valid {
             Vec::new()
         } else {
-            vec![Violation {
-                check: "feasibility",
-                value: None,
-                limit: None,
+            let speed = state.speed;
+            let limit = speed_range
+                .filter(|r| !r.contains(speed))
+                .map(|r| if speed > r.max() { r.max() } else { r.min() });
+            vec![match limit {
+                Some(limit) => Violation {
+                    check: "speed",
+                    value: Some(speed),
+                    limit: Some(limit),
+                },
+                None => Violation {
+                    check: "feasibility",
+                    value: None,
+                    limit: None,
+                },
             }]
         },
     })

@@ -110,7 +110,7 @@ fn simulate_refuses(#[case] input: String, #[case] field: &str) {
     r#"{"model": {"type": "single_track_kinematics", "lf": 1.4, "lr": 1.4}, "states": [
     {"frame": 0, "x": 0, "y": 0, "heading": 0, "speed": 1},
     {"frame": 5000000000, "x": 0, "y": 0, "heading": 0, "speed": 1}]}"#,
-    "states[1]"
+    "states[1].frame"
 )]
 #[case::empty_states(r#"{"model": {"type": "point_mass"}, "states": []}"#, "states")]
 #[case::actions_in_verify(

@@ -380,3 +380,27 @@ fn symmetric_ranges_warn() {
     // The steering of 2 rad is not clipped.
     assert_eq!(common::json(&out.stdout)["applied_actions"][0][1], 2.0);
 }
+
+#[rstest]
+fn a_speed_outside_the_range_is_named(
+    #[values(
+        "single_track_kinematics",
+        "single_track_dynamics",
+        "single_track_drift"
+    )]
+    kind: &str,
+) {
+    let file = format!(
+        r#"{{"model": {}, "states": [
+            {{"frame": 0, "x": 0, "y": 0, "heading": 0, "speed": 29}},
+            {{"frame": 100, "x": 2.9, "y": 0, "heading": 0, "speed": 31}}]}}"#,
+        model_json(kind, "rk4")
+    );
+    let out = common::verify(&file);
+    assert_eq!(out.code, Some(1), "{out:?}");
+    let report = common::json(&out.stdout);
+    let violation = &report["transitions"][0]["violations"][0];
+    assert_eq!(violation["check"], "speed");
+    assert_eq!(violation["value"], 31.0);
+    assert_eq!(violation["limit"], 30.0);
+}
