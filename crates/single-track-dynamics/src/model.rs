@@ -192,6 +192,9 @@ impl SingleTrackDynamics {
 
     fn integrate<I: Integrator>(&self, x: &mut [f64; 6], schedule: Schedule, input: &DynamicInput) {
         let mut hold: Option<DynamicInput> = None;
+        // An initial speed outside the range is clamped onto it first (not held there for the
+        // first sub-step, as a crossing at t = 0 would).
+        x[SPEED] = clamp_opt(self.speed_range, x[SPEED]);
         for h in schedule {
             match self
                 .speed_range

@@ -13,6 +13,10 @@
 //! - The output velocity points along `φ + β`, `slip_angle = β` and `yaw_rate` is the
 //!   kinematic yaw rate.
 //! - [`rhs`] is the pure right-hand side over `[f64; 4]`, reusable by batch and verify code.
+//! - Verification ([`kinetics2d_verify::Verifier`]): sound bounds on speed, acceleration,
+//!   displacement and heading, then the action `(a, δ)` inferred by a closed-form start and a
+//!   least-squares refinement over the model's own step
+//!   ([`SingleTrackKinematics::check_transition`]); `verify_state` and `verify_states` use it.
 //!
 //! ```
 //! use kinetics2d_single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
@@ -32,7 +36,9 @@
 mod model;
 mod params;
 mod rhs;
+mod verify;
 
-pub use model::{SingleTrackKinematics, VERIFY_TOLERANCE};
+pub use kinetics2d_verify::{Check, Decision, Inferred, Tolerance, Transition, Violation};
+pub use model::SingleTrackKinematics;
 pub use params::SingleTrackKinematicsParams;
 pub use rhs::{HEADING, KinematicInput, SPEED, X, Y, rhs, slip_angle};

@@ -1,19 +1,16 @@
-//! The kinematic single-track model: construction, `step` and a simple sound `verify_state`.
+//! The kinematic single-track model: construction and `step` (verification: `verify.rs`).
 
 use kinetics2d_integrate::{
     Backend, Euler, Integrator, Rk4, Schedule, crossing_time, normalize_delta_t,
 };
 use kinetics2d_state::{
     Bounds, DVec2, Error, PhysicsModel, RangeKind, RangeSpec, Result, State, Step, VehicleAction,
-    advance_frame, check_positive, clamp_opt, frame_interval, resolve_interval, wrap_to_two_pi,
+    advance_frame, check_positive, clamp_opt, resolve_interval, wrap_to_two_pi,
 };
+use kinetics2d_verify::Tolerance;
 
 use crate::SingleTrackKinematicsParams;
 use crate::rhs::{HEADING, KinematicInput, SPEED, X, Y, rhs};
-
-/// Relative and absolute tolerance of [`SingleTrackKinematics::verify_state`]: every bound is
-/// widened by `VERIFY_TOLERANCE · (1 + |bound|)`.
-pub const VERIFY_TOLERANCE: f64 = 1e-9;
 
 /// The kinematic single-track (bicycle) model of Kong et al. 2015, reference point at the
 /// geometry centre (SEMANTICS §3).
@@ -40,6 +37,7 @@ pub struct SingleTrackKinematics {
     speed_range: Option<Bounds>,
     accel_range: Option<Bounds>,
     delta_t: u32,
+    tolerance: Tolerance,
 }
 
 impl SingleTrackKinematics {
@@ -86,8 +84,22 @@ impl SingleTrackKinematics {
             speed_range: rule(params.speed_range, "speed_range", RangeKind::Symmetric)?,
             accel_range: rule(params.accel_range, "accel_range", RangeKind::Symmetric)?,
             delta_t: normalize_delta_t(params.delta_t, params.interval),
+            tolerance: Tolerance::default(),
             params,
         })
+    }
+
+    /// The same model with other verification tolerances (default: [`Tolerance::default`]).
+    #[must_use]
+    pub fn with_tolerance(mut self, tolerance: Tolerance) -> Self {
+        self.tolerance = tolerance;
+        self
+    }
+
+    /// The verification tolerances.
+    #[must_use]
+    pub fn tolerance(&self) -> Tolerance {
+        self.tolerance
     }
 
     /// The parameters the model was built from.
@@ -136,6 +148,9 @@ impl SingleTrackKinematics {
         input: KinematicInput,
     ) {
         let hold = input.with_accel(0.0);
+        // An initial speed outside the range is clamped onto it first (not held there for the
+        // first sub-step, as a crossing at t = 0 would).
+        x[SPEED] = clamp_opt(self.speed_range, x[SPEED]);
         for h in schedule {
             match self
                 .speed_range
@@ -211,64 +226,19 @@ impl PhysicsModel for SingleTrackKinematics {
         })
     }
 
-    /// A simple sound check (a later verify crate replaces it): the speed lies in the speed
-    /// range; the speed change is within what the acceleration range allows over the
-    /// interval; the distance travelled is at most `max(|v0|, |v1|) · dt`; the heading change
-    /// is at most `max(|v0|, |v1|) · dt · max |cos β tan δ| / L` over the steering range. Each
-    /// bound is widened by [`VERIFY_TOLERANCE`]. No state the model produces is rejected: the
-    /// speed is monotone over a step and every integrator stage moves at most at that speed.
+    /// Whether `state` can follow `last_state`: the verdict of
+    /// [`SingleTrackKinematics::check_transition`] (sound bounds, then action inference).
     fn verify_state(
         &self,
         state: &State,
         last_state: &State,
         interval: Option<u32>,
     ) -> Result<bool> {
-        state.validate()?;
-        last_state.validate()?;
-        let interval = match interval {
-            Some(i) => resolve_interval(Some(i), self.params.interval)?,
-            None => frame_interval(last_state, state)?,
-        };
-        let dt = f64::from(interval) / 1000.0;
-        let within =
-            |value: f64, bound: f64| value <= bound + VERIFY_TOLERANCE * (1.0 + bound.abs());
-        let (v0, v1) = (last_state.speed, state.speed);
-        if let Some(speed) = self.speed_range {
-            if !within(-v1, -speed.min()) || !within(v1, speed.max()) {
-                return Ok(false);
-            }
-            if let Some(accel) = self.accel_range {
-                if speed.contains(v0)
-                    && (!within(v1 - v0, accel.max() * dt) || !within(v0 - v1, -accel.min() * dt))
-                {
-                    return Ok(false);
-                }
-            }
-        } else if let Some(accel) = self.accel_range {
-            if !within(v1 - v0, accel.max() * dt) || !within(v0 - v1, -accel.min() * dt) {
-                return Ok(false);
-            }
-        }
-        let v_max = v0.abs().max(v1.abs());
-        let travel = (state.position - last_state.position).length();
-        if !within(travel, v_max * dt) {
-            return Ok(false);
-        }
-        if let Some(steer) = self.steer_range {
-            let steer_max = steer.min().abs().max(steer.max().abs());
-            if steer_max < core::f64::consts::FRAC_PI_2 {
-                let gain = KinematicInput::new(self.params.lf, self.params.lr, 0.0, steer_max)
-                    .yaw_per_speed
-                    .abs();
-                let bound = v_max * dt * gain;
-                let turn =
-                    wrap_to_two_pi(state.heading - last_state.heading + core::f64::consts::PI)
-                        - core::f64::consts::PI;
-                if bound < core::f64::consts::PI && !within(turn.abs(), bound) {
-                    return Ok(false);
-                }
-            }
-        }
-        Ok(true)
+        let interval = kinetics2d_verify::transition_interval(state, last_state, interval)?;
+        kinetics2d_verify::Verifier::is_feasible(self, state, last_state, interval)
+    }
+
+    fn verify_states(&self, trajectory: &kinetics2d_state::Trajectory) -> Result<bool> {
+        kinetics2d_verify::verify_all(self, trajectory)
     }
 }

@@ -134,6 +134,17 @@ fn initial_speed_outside_the_range_is_clamped_first() {
         .state;
     assert_eq!(out.speed, 30.0);
     assert!((out.position.x - 3.0).abs() <= 1e-12);
+    // The acceleration acts from the first instant (found by the verify crate's
+    // no-false-rejection test: the first sub-step used to be held at the limit).
+    let braking = model
+        .step(
+            &State::new(0, 0.0, 0.0, 0.0, 35.0),
+            VehicleAction::new(-5.0, 0.0),
+            None,
+        )
+        .unwrap()
+        .state;
+    assert!((braking.speed - 29.5).abs() <= 1e-12, "{}", braking.speed);
 }
 
 /// Output velocity along φ + β, `slip_angle = β`, `yaw_rate` the kinematic yaw rate

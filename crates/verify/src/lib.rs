@@ -8,7 +8,9 @@
 //! - [`infer`]: a small box-constrained Gauss–Newton / Levenberg–Marquardt solver over two
 //!   unknowns, to recover the action that takes one state to the next;
 //! - [`Report`] and [`report`]: per transition the frame, the verdict, the violated checks and
-//!   the inferred action; [`verify_all`] and [`bounds_only`] for a plain yes or no.
+//!   the inferred action; [`verify_all`] and [`bounds_only`] for a plain yes or no;
+//! - [`held_accel`] and [`SpeedEnvelope`]: the longitudinal bounds (speed, acceleration, travel)
+//!   shared by the models whose speed follows a held acceleration clipped to a range.
 //!
 //! Each model crate implements [`Verifier`] with its own physics, and its
 //! `PhysicsModel::verify_state` delegates to it, so the layering stays
@@ -17,11 +19,13 @@
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
 mod check;
+mod envelope;
 pub mod infer;
 
 mod report;
 
 pub use check::{Check, Tolerance, Violation, bound_violation};
+pub use envelope::{ROUNDING, SpeedEnvelope, heading_change, held_accel};
 pub use report::{
     Decision, Inferred, Report, Transition, Verifier, bounds_only, report, transition_interval,
     verify_all,
