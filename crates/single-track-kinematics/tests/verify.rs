@@ -1,9 +1,14 @@
-//! `verify_state`: never rejects the model's own output, rejects clearly infeasible states.
+//! Verification of the kinematic model: each clearly infeasible transition is rejected by its
+//! own check, the action is inferred with its residual, and trajectories get per-transition
+//! reports.
 
 use kinetics2d_integrate::Backend;
-use kinetics2d_single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
+use kinetics2d_single_track_kinematics::{
+    Check, Decision, SingleTrackKinematics, SingleTrackKinematicsParams, Tolerance,
+};
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, Trajectory, VehicleAction};
-use proptest::prelude::*;
+use kinetics2d_verify::{Verifier, bounds_only, report};
+use rstest::rstest;
 
 fn model(backend: Backend) -> SingleTrackKinematics {
     SingleTrackKinematics::new(SingleTrackKinematicsParams {
@@ -16,61 +21,219 @@ fn model(backend: Backend) -> SingleTrackKinematics {
     .unwrap()
 }
 
-proptest! {
-    #[test]
-    fn own_output_is_accepted(
-        v0 in -5.0f64..30.0,
-        heading in -10.0f64..10.0,
-        accel in -20.0f64..20.0,
-        steer in -1.0f64..1.0,
-        interval in 1u32..400,
-        euler in any::<bool>(),
-    ) {
-        let m = model(if euler { Backend::Euler } else { Backend::Rk4 });
-        let start = State::new(0, 3.0, -2.0, heading, v0);
-        let out = m.step(&start, VehicleAction::new(accel, steer), Some(interval)).unwrap().state;
-        prop_assert!(m.verify_state(&out, &start, None).unwrap());
-        prop_assert!(m.verify_state(&out, &start, Some(interval)).unwrap());
-    }
-}
-
-#[test]
-fn trajectories_of_the_model_verify() {
-    let m = model(Backend::Rk4);
-    let mut state = State::new(0, 0.0, 0.0, 3.1, 0.0);
-    let mut t = Trajectory::new();
-    t.push(state).unwrap();
-    for k in 0..100 {
-        let action = VehicleAction::new(
-            if k < 50 { 3.0 } else { -8.0 },
-            if k % 20 < 10 { 0.5 } else { -0.5 },
-        );
-        state = m.step(&state, action, None).unwrap().state;
-        t.push(state).unwrap();
-    }
-    assert!(m.verify_states(&t).unwrap());
-}
-
-#[test]
-fn infeasible_states_are_rejected() {
+/// A legal transition at 10 m/s with a = 1, δ = 0.2 over 100 ms, and the model.
+fn legal() -> (SingleTrackKinematics, State, State) {
     let m = model(Backend::Rk4);
     let last = State::new(0, 0.0, 0.0, 0.0, 10.0);
-    let good = m
+    let next = m
         .step(&last, VehicleAction::new(1.0, 0.2), None)
         .unwrap()
         .state;
-    assert!(m.verify_state(&good, &last, None).unwrap());
-    let mut too_fast = good;
-    too_fast.speed = 31.0;
-    assert!(!m.verify_state(&too_fast, &last, None).unwrap());
-    let mut jumped = good;
-    jumped.speed = 12.0; // +2 m/s in 0.1 s, the range allows +0.3
-    assert!(!m.verify_state(&jumped, &last, None).unwrap());
-    let mut teleported = good;
-    teleported.position.x += 1.0;
-    assert!(!m.verify_state(&teleported, &last, None).unwrap());
-    let mut spun = good;
-    spun.heading = 1.0;
-    assert!(!m.verify_state(&spun, &last, None).unwrap());
-    assert!(m.verify_state(&good, &last, Some(0)).is_err());
+    (m, last, next)
+}
+
+fn checks(m: &SingleTrackKinematics, state: &State, last: &State) -> Vec<Check> {
+    let t = m.check_transition(state, last, None).unwrap();
+    assert!(!t.valid, "{t:?}");
+    assert!(!m.verify_state(state, last, None).unwrap());
+    t.violations.iter().map(|v| v.check).collect()
+}
+
+#[test]
+fn legal_transition_is_accepted_by_inference() {
+    let (m, last, next) = legal();
+    let t = m.check_transition(&next, &last, None).unwrap();
+    assert!(t.valid && t.violations.is_empty(), "{t:?}");
+    assert_eq!(t.decided_by, Decision::Inference);
+    assert!(m.verify_state(&next, &last, Some(100)).unwrap());
+}
+
+#[test]
+fn rejects_speed_outside_speed_range() {
+    let (m, last, mut next) = legal();
+    next.speed = 30.5;
+    assert!(checks(&m, &next, &last).contains(&Check::Speed));
+}
+
+#[test]
+fn rejects_acceleration_outside_accel_range() {
+    let (m, last, mut next) = legal();
+    // +2 m/s in 0.1 s is 20 m/s²; the range allows 3. Braking: −1 m/s is −10 < −8.
+    next.speed = 12.0;
+    let v = m.check_transition(&next, &last, None).unwrap().violations;
+    assert_eq!(v[0].check, Check::Accel);
+    assert!((v[0].value - 20.0).abs() < 1e-9 && v[0].limit < 3.1, "{v:?}");
+    next.speed = 9.0;
+    assert!(checks(&m, &next, &last).contains(&Check::Accel));
+}
+
+#[test]
+fn rejects_heading_change_beyond_maximum_steer() {
+    let (m, last, mut next) = legal();
+    // At most 10.05 m · cos β tan 0.5 / 2.8 = 0.189 rad in 100 ms at full steer.
+    next.heading = 0.25;
+    let v = m.check_transition(&next, &last, None).unwrap().violations;
+    let h = v.iter().find(|v| v.check == Check::Heading).unwrap();
+    assert!(h.limit > 0.18 && h.limit < 0.2, "{h:?}");
+    // The same, turning right across 0 (heading wraps to 2π − 0.25).
+    next.heading = std::f64::consts::TAU - 0.25;
+    assert!(checks(&m, &next, &last).contains(&Check::Heading));
+}
+
+#[test]
+fn rejects_displacement_beyond_maximum_travel() {
+    let (m, last, mut next) = legal();
+    // The end speed 10.1 m/s pins a = 1 m/s²: at most (10 + 10.1)/2 · 0.1 = 1.005 m in 100 ms.
+    next.position.x = 1.1;
+    next.position.y = 0.0;
+    let v = m.check_transition(&next, &last, None).unwrap().violations;
+    let d = v.iter().find(|v| v.check == Check::Displacement).unwrap();
+    assert!((d.limit - 1.005).abs() < 1e-5, "{d:?}");
+    // An end speed on the top of the range leaves a ≥ 2 m/s² open: the bound is the fastest
+    // admissible profile, 29.8 → 30 m/s at 3 m/s² and then 30 m/s: 2.99333 m.
+    let last = State::new(0, 0.0, 0.0, 0.0, 29.8);
+    let mut fast = State::new(100, 2.99, 0.0, 0.0, 30.0);
+    assert!(m.check_transition(&fast, &last, None).unwrap().valid);
+    fast.position.x = 2.993;
+    assert!(m.check_transition(&fast, &last, None).unwrap().valid);
+    fast.position.x = 2.994;
+    assert!(checks(&m, &fast, &last).contains(&Check::Displacement));
+}
+
+#[test]
+fn rejects_frame_that_does_not_increase() {
+    let (m, last, mut next) = legal();
+    next.frame = last.frame;
+    assert!(m.check_transition(&next, &last, None).is_err());
+    assert!(m.verify_state(&next, &last, None).is_err());
+    next.frame = last.frame - 100;
+    assert!(m.verify_state(&next, &last, None).is_err());
+    assert!(Trajectory::from_states(vec![last, next]).is_err());
+}
+
+#[test]
+fn rejects_what_no_action_reproduces() {
+    let m = model(Backend::Rk4);
+    let last = State::new(0, 0.0, 0.0, 0.0, 10.0);
+    let mut next = m
+        .step(&last, VehicleAction::new(0.0, 0.0), None)
+        .unwrap()
+        .state;
+    // 5 cm sideways and 5 cm short: within every bound, but no (a, δ) produces it with this
+    // heading and speed.
+    next.position.x -= 0.05;
+    next.position.y += 0.05;
+    let t = m.check_transition(&next, &last, None).unwrap();
+    assert!(!t.valid, "{t:?}");
+    assert_eq!(t.decided_by, Decision::Inference);
+    assert_eq!(t.violations.len(), 1);
+    assert_eq!(t.violations[0].check, Check::Reproduction);
+    assert!(t.violations[0].value > 1.0);
+    // The bounds alone pass it: it is the inference that decides.
+    let mut out = Vec::new();
+    m.check_bounds(&next, &last, 100, &mut out).unwrap();
+    assert!(out.is_empty());
+}
+
+#[rstest]
+#[case::rk4_straight(Backend::Rk4, 10.0, 1.0, 0.0, 100)]
+#[case::rk4_left(Backend::Rk4, 10.0, -2.0, 0.3, 100)]
+#[case::rk4_right_odd_interval(Backend::Rk4, 6.0, 0.5, -0.45, 33)]
+#[case::rk4_reversing(Backend::Rk4, -3.0, -1.0, 0.4, 100)]
+#[case::euler_left(Backend::Euler, 8.0, 2.5, 0.35, 100)]
+#[case::euler_long(Backend::Euler, 20.0, -7.0, -0.1, 400)]
+fn infers_the_applied_action(
+    #[case] backend: Backend,
+    #[case] v0: f64,
+    #[case] accel: f64,
+    #[case] steer: f64,
+    #[case] interval: u32,
+) {
+    let m = model(backend);
+    let last = State::new(1000, 5.0, -3.0, 2.0, v0);
+    let next = m
+        .step(&last, VehicleAction::new(accel, steer), Some(interval))
+        .unwrap()
+        .state;
+    let t = m.check_transition(&next, &last, None).unwrap();
+    assert!(t.valid && t.decided_by == Decision::Inference, "{t:?}");
+    let inferred = t.inferred.unwrap();
+    assert!(inferred.residual <= 1.0);
+    assert!((inferred.action.accel - accel).abs() < 1e-6, "{inferred:?}");
+    assert!((inferred.action.steer - steer).abs() < 1e-6, "{inferred:?}");
+}
+
+#[test]
+fn inference_at_a_speed_limit_is_an_outer_bound_when_it_cannot_reproduce() {
+    // Braking to a stop inside the interval: a is not (v1 − v0)/T. The inference still finds
+    // an action that reproduces it (the edge of the consistent range).
+    let m = model(Backend::Rk4);
+    let m = SingleTrackKinematics::new(SingleTrackKinematicsParams {
+        speed_range: RangeSpec::Pair(0.0, 30.0),
+        ..*m.params()
+    })
+    .unwrap();
+    let last = State::new(0, 0.0, 0.0, 0.0, 0.4);
+    let next = m
+        .step(&last, VehicleAction::new(-8.0, 0.3), None)
+        .unwrap()
+        .state;
+    assert_eq!(next.speed, 0.0);
+    let t = m.check_transition(&next, &last, None).unwrap();
+    assert!(t.valid, "{t:?}");
+    let inferred = t.inferred.unwrap();
+    assert!(inferred.residual <= 1.0, "{inferred:?}");
+    assert!((inferred.action.accel + 8.0).abs() < 1e-6, "{inferred:?}");
+    // Recorded with a small error (1 cm): no reproduction, but a limit was touched, so the
+    // (passed) bounds decide.
+    let mut noisy = next;
+    noisy.position.x += 0.01;
+    let t = m.check_transition(&noisy, &last, None).unwrap();
+    assert!(t.valid && t.decided_by == Decision::OuterBound, "{t:?}");
+}
+
+#[test]
+fn tolerance_is_a_parameter() {
+    let (m, last, mut next) = legal();
+    next.position.y += 1e-4;
+    assert!(!m.verify_state(&next, &last, None).unwrap());
+    // Measured data at the millimetre level: scale every tolerance by 1e3.
+    let loose = m.with_tolerance(Tolerance::default().scaled(1e3));
+    assert_eq!(loose.tolerance().position, 1e-3);
+    let t = loose.check_transition(&next, &last, None).unwrap();
+    assert!(t.valid && t.decided_by == Decision::Inference, "{t:?}");
+}
+
+/// `verify_states` compares each state with its predecessor over its own frame difference:
+/// no fps needed, gaps are fine; the report lists every transition.
+#[test]
+fn report_over_a_trajectory_with_gaps() {
+    let m = model(Backend::Rk4);
+    let mut s = State::new(0, 0.0, 0.0, 3.0, 2.0);
+    let mut states = vec![s];
+    for (k, interval) in [100u32, 100, 250, 40, 100, 200, 33, 100].into_iter().enumerate() {
+        let action = VehicleAction::new(if k < 4 { 3.0 } else { -2.0 }, 0.5 - 0.12 * k as f64);
+        s = m.step(&s, action, Some(interval)).unwrap().state;
+        states.push(s);
+    }
+    let t = Trajectory::from_states(states.clone()).unwrap();
+    assert!(!t.is_stable_frequency());
+    assert!(m.verify_states(&t).unwrap());
+    assert!(bounds_only(&m, &t).unwrap());
+    let r = report(&m, &t).unwrap();
+    assert!(r.valid);
+    assert_eq!(r.transitions.len(), 8);
+    assert_eq!(r.transitions[2].interval, 250);
+    assert_eq!(r.transitions[2].frame, 450);
+    assert!(r.transitions.iter().all(|t| t.inferred.is_some()));
+    // One impossible jump anywhere: the report names the frame and the check.
+    let mut bad = states;
+    bad[5].position.x += 3.0;
+    let t = Trajectory::from_states(bad).unwrap();
+    assert!(!m.verify_states(&t).unwrap());
+    let r = report(&m, &t).unwrap();
+    let first = r.first_invalid().unwrap();
+    assert_eq!(first.frame, 590);
+    assert!(first.violations.iter().any(|v| v.check == Check::Displacement));
+    assert_eq!(r.transitions.iter().filter(|t| !t.valid).count(), 2);
 }
