@@ -12,6 +12,9 @@
 //!   [`MAX_RHO_H`]), which is what makes the default 5 ms stable at every speed.
 //! - Yaw rate and slip angle are carried in the [`kinetics2d_state::State`]; missing ones start
 //!   from the kinematic values `β = atan(lr/L · tan δ)`, `φ̇ = v cos β tan δ / L`.
+//! - Verification ([`kinetics2d_verify::Verifier`]): sound outer bounds on speed, acceleration
+//!   and displacement ([`SingleTrackDynamics::check_transition`]); `verify_state` and
+//!   `verify_states` use it.
 //!
 //! ```
 //! use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
@@ -37,8 +40,10 @@
 mod model;
 mod params;
 mod rhs;
+mod verify;
 
-pub use model::{MAX_PIECES, MAX_RHO_H, SingleTrackDynamics, VERIFY_TOLERANCE};
+pub use kinetics2d_verify::{Check, Decision, Tolerance, Transition, Violation};
+pub use model::{MAX_PIECES, MAX_RHO_H, SingleTrackDynamics};
 pub use params::{COMMONROAD_CORNERING_STIFFNESS, COMMONROAD_MU, SingleTrackDynamicsParams};
 pub use rhs::{
     BLEND_SPEED, BLEND_WIDTH, DYNAMIC_SPEED, DYNAMIC_SPEED_FLOOR, DynamicInput, HEADING,

@@ -1,21 +1,19 @@
-//! The dynamic single-track model: construction, `step` with stiffness-aware sub-stepping, and a
-//! simple sound `verify_state`.
+//! The dynamic single-track model: construction and `step` with stiffness-aware sub-stepping
+//! (verification: `verify.rs`).
 
 use kinetics2d_integrate::{
     Backend, Euler, Integrator, Rk4, Schedule, crossing_time, normalize_delta_t,
 };
 use kinetics2d_state::{
     Bounds, DVec2, Error, PhysicsModel, RangeKind, RangeSpec, Result, State, Step, VehicleAction,
-    advance_frame, check_non_negative, check_positive, clamp_opt, frame_interval, resolve_interval,
+    advance_frame, check_non_negative, check_positive, clamp_opt, resolve_interval,
     wrap_to_two_pi,
 };
 
+use kinetics2d_verify::Tolerance;
+
 use crate::SingleTrackDynamicsParams;
 use crate::rhs::{DynamicInput, HEADING, SLIP, SPEED, X, Y, YAW_RATE, rhs};
-
-/// Relative and absolute tolerance of [`SingleTrackDynamics::verify_state`]: every bound is
-/// widened by `VERIFY_TOLERANCE · (1 + |bound|)`.
-pub const VERIFY_TOLERANCE: f64 = 1e-9;
 
 /// A sub-step is split into `k` equal pieces when the spectral radius ρ of the Jacobian times
 /// the sub-step exceeds this (`k = ⌈ρ h / MAX_RHO_H⌉`). RK4 is stable up to ρ h ≈ 2.8 on the
@@ -50,6 +48,7 @@ pub struct SingleTrackDynamics {
     speed_range: Option<Bounds>,
     accel_range: Option<Bounds>,
     delta_t: u32,
+    tolerance: Tolerance,
 }
 
 impl SingleTrackDynamics {
@@ -103,8 +102,22 @@ impl SingleTrackDynamics {
             speed_range: rule(params.speed_range, "speed_range", RangeKind::Symmetric)?,
             accel_range: rule(params.accel_range, "accel_range", RangeKind::Symmetric)?,
             delta_t: normalize_delta_t(params.delta_t, params.interval),
+            tolerance: Tolerance::default(),
             params,
         })
+    }
+
+    /// The same model with other verification tolerances (default: [`Tolerance::default`]).
+    #[must_use]
+    pub fn with_tolerance(mut self, tolerance: Tolerance) -> Self {
+        self.tolerance = tolerance;
+        self
+    }
+
+    /// The verification tolerances.
+    #[must_use]
+    pub fn tolerance(&self) -> Tolerance {
+        self.tolerance
     }
 
     /// The parameters the model was built from.
@@ -279,44 +292,20 @@ impl PhysicsModel for SingleTrackDynamics {
         })
     }
 
-    /// A simple sound check (a later verify crate replaces it): the speed lies in the speed
-    /// range; the speed change is within what the acceleration range allows over the interval
-    /// (when the previous speed is in range); the distance travelled is at most
-    /// `max(|v0|, |v1|) · dt`. Each bound is widened by [`VERIFY_TOLERANCE`]. The heading is not
-    /// checked: the dynamic yaw rate is not bounded by the steering range alone (over- and
-    /// understeer, carried yaw rates). No state the model produces is rejected: the speed is
-    /// monotone over a step and every integrator stage moves at that speed.
+    /// Whether `state` can follow `last_state`: the verdict of
+    /// [`SingleTrackDynamics::check_transition`] (sound outer bounds on speed, acceleration and
+    /// displacement).
     fn verify_state(
         &self,
         state: &State,
         last_state: &State,
         interval: Option<u32>,
     ) -> Result<bool> {
-        state.validate()?;
-        last_state.validate()?;
-        let interval = match interval {
-            Some(i) => resolve_interval(Some(i), self.params.interval)?,
-            None => frame_interval(last_state, state)?,
-        };
-        let dt = f64::from(interval) / 1000.0;
-        let within =
-            |value: f64, bound: f64| value <= bound + VERIFY_TOLERANCE * (1.0 + bound.abs());
-        let (v0, v1) = (last_state.speed, state.speed);
-        let mut check_accel = true;
-        if let Some(speed) = self.speed_range {
-            if !within(-v1, -speed.min()) || !within(v1, speed.max()) {
-                return Ok(false);
-            }
-            check_accel = speed.contains(v0);
-        }
-        if let Some(accel) = self.accel_range {
-            if check_accel
-                && (!within(v1 - v0, accel.max() * dt) || !within(v0 - v1, -accel.min() * dt))
-            {
-                return Ok(false);
-            }
-        }
-        let travel = (state.position - last_state.position).length();
-        Ok(within(travel, v0.abs().max(v1.abs()) * dt))
+        let interval = kinetics2d_verify::transition_interval(state, last_state, interval)?;
+        kinetics2d_verify::Verifier::is_feasible(self, state, last_state, interval)
+    }
+
+    fn verify_states(&self, trajectory: &kinetics2d_state::Trajectory) -> Result<bool> {
+        kinetics2d_verify::verify_all(self, trajectory)
     }
 }

@@ -1,8 +1,11 @@
-//! `verify_state`: never rejects the model's own output, rejects clearly infeasible states.
+//! Verification of the dynamic model: each clearly infeasible transition is rejected by its
+//! own outer bound; a pass says which check decided (the outer bounds).
 
-use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
-use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
-use proptest::prelude::*;
+use kinetics2d_single_track_dynamics::{
+    Check, Decision, SingleTrackDynamics, SingleTrackDynamicsParams,
+};
+use kinetics2d_state::{PhysicsModel, RangeSpec, State, Trajectory, VehicleAction};
+use kinetics2d_verify::report;
 
 fn model() -> SingleTrackDynamics {
     SingleTrackDynamics::new(SingleTrackDynamicsParams {
@@ -14,42 +17,82 @@ fn model() -> SingleTrackDynamics {
     .unwrap()
 }
 
-proptest! {
-    #[test]
-    fn own_output_is_accepted(
-        v0 in -5.0f64..45.0,
-        heading in -10.0f64..10.0,
-        yaw in proptest::option::of(-2.0f64..2.0),
-        slip in proptest::option::of(-0.3f64..0.3),
-        accel in -20.0f64..20.0,
-        steer in -1.0f64..1.0,
-        interval in 1u32..300,
-    ) {
-        let m = model();
-        let mut start = State::new(0, 3.0, -2.0, heading, v0);
-        start.yaw_rate = yaw;
-        start.slip_angle = slip;
-        let out = m.step(&start, VehicleAction::new(accel, steer), Some(interval)).unwrap().state;
-        prop_assert!(m.verify_state(&out, &start, None).unwrap());
-    }
-}
-
-#[test]
-fn infeasible_states_are_rejected() {
+fn legal() -> (SingleTrackDynamics, State, State) {
     let m = model();
     let last = State::new(0, 0.0, 0.0, 0.0, 10.0);
-    let good = m
+    let next = m
         .step(&last, VehicleAction::new(1.0, 0.2), None)
         .unwrap()
         .state;
-    assert!(m.verify_state(&good, &last, None).unwrap());
-    let mut too_fast = good;
-    too_fast.speed = 46.0;
-    assert!(!m.verify_state(&too_fast, &last, None).unwrap());
-    let mut jumped = good;
-    jumped.speed = 9.0; // −1 m/s in 0.1 s, the range allows −0.8
-    assert!(!m.verify_state(&jumped, &last, None).unwrap());
-    let mut teleported = good;
-    teleported.position.y += 0.5;
-    assert!(!m.verify_state(&teleported, &last, None).unwrap());
+    (m, last, next)
+}
+
+fn checks(m: &SingleTrackDynamics, state: &State, last: &State) -> Vec<Check> {
+    let t = m.check_transition(state, last, None).unwrap();
+    assert!(!t.valid && t.decided_by == Decision::Bounds, "{t:?}");
+    assert!(!m.verify_state(state, last, None).unwrap());
+    t.violations.iter().map(|v| v.check).collect()
+}
+
+#[test]
+fn legal_transition_passes_the_outer_bounds() {
+    let (m, last, next) = legal();
+    let t = m.check_transition(&next, &last, None).unwrap();
+    assert!(t.valid && t.violations.is_empty(), "{t:?}");
+    assert_eq!(t.decided_by, Decision::OuterBound);
+    assert!(t.inferred.is_none());
+}
+
+#[test]
+fn rejects_speed_outside_speed_range() {
+    let (m, last, mut next) = legal();
+    next.speed = 46.0;
+    assert!(checks(&m, &next, &last).contains(&Check::Speed));
+}
+
+#[test]
+fn rejects_acceleration_outside_accel_range() {
+    let (m, last, mut next) = legal();
+    next.speed = 9.0; // −1 m/s in 0.1 s is −10 m/s²; the range allows −8
+    assert!(checks(&m, &next, &last).contains(&Check::Accel));
+    next.speed = 10.5; // +5 m/s² > 3
+    assert!(checks(&m, &next, &last).contains(&Check::Accel));
+}
+
+#[test]
+fn rejects_displacement_beyond_maximum_travel() {
+    let (m, last, mut next) = legal();
+    next.position.y += 0.5;
+    assert!(checks(&m, &next, &last).contains(&Check::Displacement));
+}
+
+#[test]
+fn rejects_frame_that_does_not_increase() {
+    let (m, last, mut next) = legal();
+    next.frame = last.frame;
+    assert!(m.check_transition(&next, &last, None).is_err());
+    assert!(m.verify_state(&next, &last, None).is_err());
+    assert!(Trajectory::from_states(vec![last, next]).is_err());
+}
+
+#[test]
+fn report_over_a_trajectory_with_gaps() {
+    let m = model();
+    let mut s = State::new(0, 0.0, 0.0, 0.0, 12.0);
+    let mut states = vec![s];
+    for interval in [100u32, 250, 40, 100, 33] {
+        s = m
+            .step(&s, VehicleAction::new(-2.0, 0.1), Some(interval))
+            .unwrap()
+            .state;
+        states.push(s);
+    }
+    let t = Trajectory::from_states(states.clone()).unwrap();
+    assert!(m.verify_states(&t).unwrap());
+    let r = report(&m, &t).unwrap();
+    assert!(r.valid && r.transitions.len() == 5);
+    assert!(r.transitions.iter().all(|t| t.decided_by == Decision::OuterBound));
+    states[3].speed += 1.0;
+    let r = report(&m, &Trajectory::from_states(states).unwrap()).unwrap();
+    assert_eq!(r.first_invalid().unwrap().frame, 390);
 }

@@ -22,8 +22,8 @@ use kinetics2d_integrate::Backend;
 use kinetics2d_state::{PhysicsModel, Result, State, VehicleAction};
 use kinetics2d_verify::infer::{Options, Solution, solve};
 use kinetics2d_verify::{
-    Check, Decision, Inferred, SpeedEnvelope, Transition, Verifier, Violation, bound_violation,
-    heading_change, held_accel,
+    Check, Decision, Inferred, SpeedEnvelope, Transition, Verifier, Violation,
+    displacement_violation, heading_change, heading_violation, held_accel,
 };
 
 use crate::SingleTrackKinematics;
@@ -31,10 +31,6 @@ use crate::rhs::KinematicInput;
 
 /// The largest `|δ|` (rad) the inference searches: just inside ±π/2, where `tan δ` is finite.
 const STEER_LIMIT: f64 = FRAC_PI_2 - 1e-9;
-
-/// Relative rounding slack of positions and headings per sub-step (`f64::EPSILON` times a
-/// safety factor of 4), times the magnitudes involved and the number of sub-steps.
-const ROUND_PER_SUBSTEP: f64 = 4.0 * f64::EPSILON;
 
 /// What [`SingleTrackKinematics::bounds`] found: the envelope and the heading bound.
 struct Envelope {
@@ -103,39 +99,29 @@ impl SingleTrackKinematics {
             out,
         )?;
         let (h, n) = self.substeps(interval);
-        let dv = (speed.speed(speed.a_lo, dt) - speed.v0)
-            .abs()
-            .max((speed.speed(speed.a_hi, dt) - speed.v0).abs());
-        // Discretisation slack of ∫|v|: Euler's left sums, RK4's sub-step through v = 0.
         let euler = self.params().backend == Backend::Euler;
-        let slack = if euler {
-            2.0 * h * dv
-        } else if speed.crosses_zero() {
-            h * dv
-        } else {
-            0.0
-        };
-        let integral = speed.abs_speed_integral();
-        let rounds = f64::from(n + 2) * ROUND_PER_SUBSTEP;
-        let scale = last.position.abs().max_element()
-            + state.position.abs().max_element()
-            + speed.max_abs_speed() * dt;
-        out.extend(bound_violation(
-            Check::Displacement,
-            (state.position - last.position).length(),
-            f64::NEG_INFINITY,
-            integral + slack,
-            tol.position + rounds * scale,
+        let travel = speed.abs_speed_sum_bound(h, euler);
+        out.extend(displacement_violation(
+            last.position,
+            state.position,
+            travel,
+            n,
+            &tol,
         ));
-        // RK4 integrates the signed ∫v exactly (Simpson on linear v): no slack for the heading.
-        let heading_limit = self.max_yaw_per_speed() * (integral + if euler { slack } else { 0.0 });
-        let turn = heading_change(last.heading, state.heading);
-        out.extend(bound_violation(
-            Check::Heading,
-            turn.abs(),
-            f64::NEG_INFINITY,
+        // Δφ = g ∫v dt; RK4 integrates the signed ∫v exactly (Simpson on linear v), so only
+        // Euler's left sums need the slack.
+        let heading_limit = self.max_yaw_per_speed()
+            * if euler {
+                travel
+            } else {
+                speed.abs_speed_integral()
+            };
+        out.extend(heading_violation(
+            last.heading,
+            state.heading,
             heading_limit,
-            tol.heading + rounds * (last.heading.abs() + state.heading.abs() + TAU + heading_limit),
+            n,
+            &tol,
         ));
         Some(Envelope {
             speed,

@@ -13,7 +13,7 @@
 //!   and the integral of `|v|` are bounded by `∫₀ᵀ w` ([`SpeedEnvelope::abs_speed_integral`]),
 //!   computed exactly on the pieces where both ends are linear.
 
-use kinetics2d_state::Bounds;
+use kinetics2d_state::{Bounds, DVec2};
 
 use crate::check::{Check, Tolerance, Violation};
 
@@ -127,6 +127,78 @@ impl SpeedEnvelope {
         }
         total
     }
+}
+
+impl SpeedEnvelope {
+    /// The largest change of speed over the interval, m/s.
+    #[must_use]
+    pub fn max_speed_change(&self) -> f64 {
+        (self.speed(self.a_lo, self.dt) - self.v0)
+            .abs()
+            .max((self.speed(self.a_hi, self.dt) - self.v0).abs())
+    }
+
+    /// An upper bound, m, of `Σ h_k |v|` as a backend integrates `∫|v| dt` over sub-steps of at
+    /// most `h` s (limits reached exactly inside a sub-step): [`Self::abs_speed_integral`] plus
+    /// the discretisation slack. Euler (`left_sums`) overshoots a decreasing `|v|` by at most
+    /// `h · max |Δv|` over each of its (at most two) monotone pieces; RK4 is exact on linear `v`
+    /// (Simpson's rule) except in the one sub-step where `v` changes sign, where it is at most
+    /// the trapezoid, `h · max |Δv|` above the integral.
+    #[must_use]
+    pub fn abs_speed_sum_bound(&self, h: f64, left_sums: bool) -> f64 {
+        let slack = if left_sums {
+            2.0 * h * self.max_speed_change()
+        } else if self.crosses_zero() {
+            h * self.max_speed_change()
+        } else {
+            0.0
+        };
+        self.abs_speed_integral() + slack
+    }
+}
+
+/// Relative rounding slack of positions and headings per sub-step (`f64::EPSILON` times a
+/// safety factor of 4), times the magnitudes involved and the number of sub-steps.
+pub const ROUND_PER_SUBSTEP: f64 = 4.0 * f64::EPSILON;
+
+/// [`Check::Displacement`]: `|p₁ − p₀| ≤ limit`, widened by `tol.position` and the rounding
+/// of `substeps` position updates of magnitude `|p|`.
+#[must_use]
+pub fn displacement_violation(
+    from: DVec2,
+    to: DVec2,
+    limit: f64,
+    substeps: u32,
+    tol: &Tolerance,
+) -> Option<Violation> {
+    let scale = from.abs().max_element() + to.abs().max_element() + limit;
+    crate::bound_violation(
+        Check::Displacement,
+        (to - from).length(),
+        f64::NEG_INFINITY,
+        limit,
+        tol.position + f64::from(substeps + 2) * ROUND_PER_SUBSTEP * scale,
+    )
+}
+
+/// [`Check::Heading`]: the folded heading change from `from` to `to` at most `limit` rad,
+/// widened by `tol.heading` and the rounding of `substeps` heading updates.
+#[must_use]
+pub fn heading_violation(
+    from: f64,
+    to: f64,
+    limit: f64,
+    substeps: u32,
+    tol: &Tolerance,
+) -> Option<Violation> {
+    let scale = from.abs() + to.abs() + core::f64::consts::TAU + limit;
+    crate::bound_violation(
+        Check::Heading,
+        heading_change(from, to).abs(),
+        f64::NEG_INFINITY,
+        limit,
+        tol.heading + f64::from(substeps + 2) * ROUND_PER_SUBSTEP * scale,
+    )
 }
 
 /// Checks the longitudinal part of a transition of a held-acceleration model: the end speed

@@ -25,7 +25,10 @@ pub mod infer;
 mod report;
 
 pub use check::{Check, Tolerance, Violation, bound_violation};
-pub use envelope::{ROUNDING, SpeedEnvelope, heading_change, held_accel};
+pub use envelope::{
+    ROUND_PER_SUBSTEP, ROUNDING, SpeedEnvelope, displacement_violation, heading_change,
+    heading_violation, held_accel,
+};
 pub use report::{
     Decision, Inferred, Report, Transition, Verifier, bounds_only, report, transition_interval,
     verify_all,
