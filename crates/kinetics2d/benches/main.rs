@@ -2,7 +2,7 @@
 
 use std::hint::black_box;
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use kinetics2d::prelude::*;
 
 /// One 100 ms point-mass step (newton: closed form; euler: 20 sub-steps of 5 ms).
@@ -58,5 +58,57 @@ fn single_track(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, point_mass, single_track);
+/// Verification of a one-million-state kinematic trajectory (RK4, 100 ms steps of 20 sub-steps,
+/// built once outside the timing loop): `verify_states` (bounds, then action inference per
+/// transition), the bound checks alone, and stepping the model over the same trajectory's
+/// actions, for the ratio.
+fn verify(c: &mut Criterion) {
+    const STATES: usize = 1_000_000;
+    let model = SingleTrackKinematics::new(SingleTrackKinematicsParams {
+        steer_range: (-0.5, 0.5).into(),
+        speed_range: (0.0, 30.0).into(),
+        accel_range: (-8.0, 3.0).into(),
+        ..SingleTrackKinematicsParams::default()
+    })
+    .expect("valid parameters");
+    let mut actions = Vec::with_capacity(STATES - 1);
+    let mut states = Vec::with_capacity(STATES);
+    let mut state = State::new(0, 0.0, 0.0, 0.3, 10.0);
+    states.push(state);
+    for k in 0..STATES - 1 {
+        let t = k as f64;
+        let action = VehicleAction::new(2.0 * (t / 53.0).sin(), 0.4 * (t / 37.0).sin());
+        state = model.step(&state, action, None).expect("finite").state;
+        actions.push(action);
+        states.push(state);
+    }
+    let trajectory = Trajectory::from_states(states).expect("increasing frames");
+    // Every transition is the model's own: both checks walk the whole trajectory.
+    assert_eq!(model.verify_states(&trajectory).ok(), Some(true));
+    assert_eq!(
+        kinetics2d::verify::bounds_only(&model, &trajectory).ok(),
+        Some(true)
+    );
+    let mut group = c.benchmark_group("verify");
+    group.sample_size(10);
+    group.throughput(Throughput::Elements((STATES - 1) as u64));
+    group.bench_function("verify_states_1m", |b| {
+        b.iter(|| model.verify_states(black_box(&trajectory)));
+    });
+    group.bench_function("bounds_only_1m", |b| {
+        b.iter(|| kinetics2d::verify::bounds_only(&model, black_box(&trajectory)));
+    });
+    group.bench_function("step_1m", |b| {
+        b.iter(|| {
+            let mut last = 0.0;
+            for (s, a) in trajectory.states().iter().zip(&actions) {
+                last = model.step(black_box(s), *a, None).expect("finite").state.x();
+            }
+            last
+        });
+    });
+    group.finish();
+}
+
+criterion_group!(benches, point_mass, single_track, verify);
 criterion_main!(benches);

@@ -13,9 +13,10 @@ pub use kinetics2d_point_mass as point_mass;
 pub use kinetics2d_single_track_dynamics as single_track_dynamics;
 pub use kinetics2d_single_track_kinematics as single_track_kinematics;
 pub use kinetics2d_state as state;
+pub use kinetics2d_verify as verify;
 
 /// The types most programs need: states, trajectories, ranges, the model trait, the backends
-/// and the models.
+/// and the models, and verification.
 pub mod prelude {
     pub use kinetics2d_integrate::Backend;
     pub use kinetics2d_point_mass::{PointMass, PointMassParams};
@@ -26,4 +27,5 @@ pub mod prelude {
     pub use kinetics2d_state::{
         Bounds, DVec2, Error, PhysicsModel, RangeSpec, State, Step, Trajectory, VehicleAction,
     };
+    pub use kinetics2d_verify::{Check, Decision, Report, Tolerance, Verifier, Violation};
 }

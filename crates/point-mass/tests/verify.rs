@@ -15,7 +15,7 @@ fn model(backend: Backend) -> PointMass {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(3000))]
+    #![proptest_config(ProptestConfig::with_cases(10_000))]
 
     /// No false rejection: every transition the model itself produces is accepted, for both
     /// backends, any interval and sub-step, with the limits touched.
