@@ -102,7 +102,11 @@ fn verify(c: &mut Criterion) {
         b.iter(|| {
             let mut last = 0.0;
             for (s, a) in trajectory.states().iter().zip(&actions) {
-                last = model.step(black_box(s), *a, None).expect("finite").state.x();
+                last = model
+                    .step(black_box(s), *a, None)
+                    .expect("finite")
+                    .state
+                    .x();
             }
             last
         });

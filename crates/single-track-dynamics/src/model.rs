@@ -6,8 +6,7 @@ use kinetics2d_integrate::{
 };
 use kinetics2d_state::{
     Bounds, DVec2, Error, PhysicsModel, RangeKind, RangeSpec, Result, State, Step, VehicleAction,
-    advance_frame, check_non_negative, check_positive, clamp_opt, resolve_interval,
-    wrap_to_two_pi,
+    advance_frame, check_non_negative, check_positive, clamp_opt, resolve_interval, wrap_to_two_pi,
 };
 
 use kinetics2d_verify::Tolerance;

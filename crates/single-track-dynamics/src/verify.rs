@@ -15,9 +15,7 @@
 
 use kinetics2d_integrate::Backend;
 use kinetics2d_state::{Result, State, VehicleAction};
-use kinetics2d_verify::{
-    Transition, Verifier, Violation, displacement_violation, held_accel,
-};
+use kinetics2d_verify::{Transition, Verifier, Violation, displacement_violation, held_accel};
 
 use crate::SingleTrackDynamics;
 

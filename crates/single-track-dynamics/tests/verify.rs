@@ -91,7 +91,11 @@ fn report_over_a_trajectory_with_gaps() {
     assert!(m.verify_states(&t).unwrap());
     let r = report(&m, &t).unwrap();
     assert!(r.valid && r.transitions.len() == 5);
-    assert!(r.transitions.iter().all(|t| t.decided_by == Decision::OuterBound));
+    assert!(
+        r.transitions
+            .iter()
+            .all(|t| t.decided_by == Decision::OuterBound)
+    );
     states[3].speed += 1.0;
     let r = report(&m, &Trajectory::from_states(states).unwrap()).unwrap();
     assert_eq!(r.first_invalid().unwrap().frame, 390);

@@ -38,6 +38,8 @@ pub struct SingleTrackKinematics {
     accel_range: Option<Bounds>,
     delta_t: u32,
     tolerance: Tolerance,
+    /// The largest `|cos β tan δ| / L` over the steering range, 1/m (for the heading bound).
+    max_yaw_per_speed: f64,
 }
 
 impl SingleTrackKinematics {
@@ -79,8 +81,10 @@ impl SingleTrackKinematics {
                 supported: "rk4, euler",
             });
         }
+        let steer_range = rule(params.steer_range, "steer_range", RangeKind::Symmetric)?;
         Ok(Self {
-            steer_range: rule(params.steer_range, "steer_range", RangeKind::Symmetric)?,
+            max_yaw_per_speed: crate::verify::max_yaw_per_speed(params.lf, params.lr, steer_range),
+            steer_range,
             speed_range: rule(params.speed_range, "speed_range", RangeKind::Symmetric)?,
             accel_range: rule(params.accel_range, "accel_range", RangeKind::Symmetric)?,
             delta_t: normalize_delta_t(params.delta_t, params.interval),
@@ -100,6 +104,14 @@ impl SingleTrackKinematics {
     #[must_use]
     pub fn tolerance(&self) -> Tolerance {
         self.tolerance
+    }
+
+    /// The largest yaw rate per unit speed `|cos β tan δ| / L` over the steering range, 1/m:
+    /// at the largest `|δ|` (it increases with `|tan δ|`), `1/lr` without a range or with one
+    /// reaching ±π/2.
+    #[must_use]
+    pub fn max_yaw_per_speed(&self) -> f64 {
+        self.max_yaw_per_speed
     }
 
     /// The parameters the model was built from.

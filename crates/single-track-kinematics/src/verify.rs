@@ -19,7 +19,7 @@
 use core::f64::consts::{FRAC_PI_2, TAU};
 
 use kinetics2d_integrate::Backend;
-use kinetics2d_state::{PhysicsModel, Result, State, VehicleAction};
+use kinetics2d_state::{Bounds, PhysicsModel, Result, State, VehicleAction};
 use kinetics2d_verify::infer::{Options, Solution, solve};
 use kinetics2d_verify::{
     Check, Decision, Inferred, SpeedEnvelope, Transition, Verifier, Violation,
@@ -31,6 +31,17 @@ use crate::rhs::KinematicInput;
 
 /// The largest `|δ|` (rad) the inference searches: just inside ±π/2, where `tan δ` is finite.
 const STEER_LIMIT: f64 = FRAC_PI_2 - 1e-9;
+
+/// The largest `|cos β tan δ| / L` over `steer_range` for axle distances `lf`, `lr`, 1/m.
+pub(crate) fn max_yaw_per_speed(lf: f64, lr: f64, steer_range: Option<Bounds>) -> f64 {
+    match steer_range {
+        Some(r) if r.min().abs().max(r.max().abs()) < FRAC_PI_2 => {
+            let steer = r.min().abs().max(r.max().abs());
+            KinematicInput::new(lf, lr, 0.0, steer).yaw_per_speed.abs()
+        }
+        _ => 1.0 / lr,
+    }
+}
 
 /// What [`SingleTrackKinematics::bounds`] found: the envelope and the heading bound.
 struct Envelope {
@@ -56,19 +67,6 @@ impl SingleTrackKinematics {
     ) -> Result<Transition<VehicleAction>> {
         let interval = kinetics2d_verify::transition_interval(state, last_state, interval)?;
         Verifier::check_transition(self, state, last_state, interval)
-    }
-
-    /// The largest yaw rate per unit speed `|cos β tan δ| / L` over the steering range, 1/m.
-    #[must_use]
-    pub fn max_yaw_per_speed(&self) -> f64 {
-        let (lf, lr) = (self.params().lf, self.params().lr);
-        match self.steer_range() {
-            Some(r) if r.min().abs().max(r.max().abs()) < FRAC_PI_2 => {
-                let steer = r.min().abs().max(r.max().abs());
-                KinematicInput::new(lf, lr, 0.0, steer).yaw_per_speed.abs()
-            }
-            _ => 1.0 / lr,
-        }
     }
 
     /// The sub-step `h` (s) and the number of sub-steps of an interval.
@@ -138,7 +136,11 @@ impl SingleTrackKinematics {
         let free = env.v0 + a * dt;
         if v1 != free {
             // A limit was reached at tc: linear until there, then ridden.
-            let tc = if a == 0.0 { dt } else { ((v1 - env.v0) / a).clamp(0.0, dt) };
+            let tc = if a == 0.0 {
+                dt
+            } else {
+                ((v1 - env.v0) / a).clamp(0.0, dt)
+            };
             return env.v0 * tc + 0.5 * a * tc * tc + v1 * (dt - tc);
         }
         if self.params().backend == Backend::Euler {
@@ -211,7 +213,11 @@ impl SingleTrackKinematics {
         // δ from each heading change Δφ + 2πk the bounds allow.
         let mut accels = [a0, f64::NAN];
         if speed.limit_touched {
-            let edge = if state.speed >= speed.v0 { a_max } else { a_min };
+            let edge = if state.speed >= speed.v0 {
+                a_max
+            } else {
+                a_min
+            };
             accels[1] = edge;
         }
         let turn = heading_change(last.heading, state.heading);
@@ -232,7 +238,13 @@ impl SingleTrackKinematics {
                     continue;
                 }
                 let d = self.steer_for(target, s).clamp(d_min, d_max);
-                let sol = solve(residual, [a, d], [a_min, d_min], [a_max, d_max], Options::default());
+                let sol = solve(
+                    residual,
+                    [a, d],
+                    [a_min, d_min],
+                    [a_max, d_max],
+                    Options::default(),
+                );
                 if best.is_none_or(|b| sol.residual < b.residual) {
                     best = Some(sol);
                 }
@@ -243,7 +255,13 @@ impl SingleTrackKinematics {
         }
         let sol = best.unwrap_or_else(|| {
             proof = false;
-            solve(residual, [a0.clamp(a_min, a_max), 0.0], [a_min, d_min], [a_max, d_max], Options::default())
+            solve(
+                residual,
+                [a0.clamp(a_min, a_max), 0.0],
+                [a_min, d_min],
+                [a_max, d_max],
+                Options::default(),
+            )
         });
         (
             Inferred {

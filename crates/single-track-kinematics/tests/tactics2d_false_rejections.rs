@@ -64,7 +64,10 @@ fn straight_at_constant_speed(#[values(Backend::Rk4, Backend::Euler)] backend: B
     let t = m.check_transition(&next, &last, None).unwrap();
     assert!(t.valid && t.decided_by == Decision::Inference, "{t:?}");
     let action = t.inferred.unwrap().action;
-    assert!(action.accel.abs() < 1e-9 && action.steer.abs() < 1e-9, "{action:?}");
+    assert!(
+        action.accel.abs() < 1e-9 && action.steer.abs() < 1e-9,
+        "{action:?}"
+    );
 }
 
 #[rstest]

@@ -62,7 +62,10 @@ fn rejects_acceleration_outside_accel_range() {
     next.speed = 12.0;
     let v = m.check_transition(&next, &last, None).unwrap().violations;
     assert_eq!(v[0].check, Check::Accel);
-    assert!((v[0].value - 20.0).abs() < 1e-9 && v[0].limit < 3.1, "{v:?}");
+    assert!(
+        (v[0].value - 20.0).abs() < 1e-9 && v[0].limit < 3.1,
+        "{v:?}"
+    );
     next.speed = 9.0;
     assert!(checks(&m, &next, &last).contains(&Check::Accel));
 }
@@ -211,7 +214,10 @@ fn report_over_a_trajectory_with_gaps() {
     let m = model(Backend::Rk4);
     let mut s = State::new(0, 0.0, 0.0, 3.0, 2.0);
     let mut states = vec![s];
-    for (k, interval) in [100u32, 100, 250, 40, 100, 200, 33, 100].into_iter().enumerate() {
+    for (k, interval) in [100u32, 100, 250, 40, 100, 200, 33, 100]
+        .into_iter()
+        .enumerate()
+    {
         let action = VehicleAction::new(if k < 4 { 3.0 } else { -2.0 }, 0.5 - 0.12 * k as f64);
         s = m.step(&s, action, Some(interval)).unwrap().state;
         states.push(s);
@@ -234,6 +240,11 @@ fn report_over_a_trajectory_with_gaps() {
     let r = report(&m, &t).unwrap();
     let first = r.first_invalid().unwrap();
     assert_eq!(first.frame, 590);
-    assert!(first.violations.iter().any(|v| v.check == Check::Displacement));
+    assert!(
+        first
+            .violations
+            .iter()
+            .any(|v| v.check == Check::Displacement)
+    );
     assert_eq!(r.transitions.iter().filter(|t| !t.valid).count(), 2);
 }

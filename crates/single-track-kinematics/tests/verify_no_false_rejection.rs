@@ -8,7 +8,7 @@ use kinetics2d_single_track_kinematics::{
 };
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
 
-/// SplitMix64: a tiny seeded generator, so that the 10 000 cases are the same on every run.
+/// `SplitMix64`: a tiny seeded generator, so that the 10 000 cases are the same on every run.
 struct Rng(u64);
 
 impl Rng {
@@ -82,14 +82,18 @@ fn ten_thousand_own_transitions_are_accepted() {
             ..SingleTrackKinematicsParams::bmw_320i()
         })
         .unwrap();
-        let (v_lo, v_hi) = m.speed_range().map_or((-20.0, 50.0), |r| (r.min(), r.max()));
+        let (v_lo, v_hi) = m
+            .speed_range()
+            .map_or((-20.0, 50.0), |r| (r.min(), r.max()));
         let v0 = match rng.below(8) {
             0 => 0.0,
             1 => v_hi,
             2 => v_lo,
             _ => rng.uniform(v_lo - 2.0, v_hi + 2.0),
         };
-        let (a_lo, a_hi) = m.accel_range().map_or((-15.0, 15.0), |r| (r.min(), r.max()));
+        let (a_lo, a_hi) = m
+            .accel_range()
+            .map_or((-15.0, 15.0), |r| (r.min(), r.max()));
         let a = match rng.below(8) {
             0 => 0.0,
             _ => rng.uniform(a_lo * 1.5 - 1.0, a_hi * 1.5 + 1.0),

@@ -102,7 +102,12 @@ impl SpeedEnvelope {
         }
         let inner = &mut points[..n];
         inner.sort_by(f64::total_cmp);
-        let w = |t: f64| (self.speed(self.a_lo, t).abs(), self.speed(self.a_hi, t).abs());
+        let w = |t: f64| {
+            (
+                self.speed(self.a_lo, t).abs(),
+                self.speed(self.a_hi, t).abs(),
+            )
+        };
         let mut total = 0.0;
         let mut t0 = 0.0;
         let (mut lo0, mut hi0) = (self.v0.abs(), self.v0.abs());
@@ -294,8 +299,8 @@ pub fn heading_change(from: f64, to: f64) -> f64 {
 mod tests {
     use super::*;
 
-    fn bounds(a: f64, b: f64) -> Option<Bounds> {
-        Some(Bounds::new("r", a, b).unwrap())
+    fn bounds(a: f64, b: f64) -> Bounds {
+        Bounds::new("r", a, b).unwrap()
     }
 
     #[test]
@@ -320,7 +325,7 @@ mod tests {
             a_lo: -4.0,
             a_hi: 4.0,
             dt: 0.5,
-            range: bounds(-5.0, 2.0),
+            range: Some(bounds(-5.0, 2.0)),
             limit_touched: false,
         };
         assert!((e.abs_speed_integral() - 0.875).abs() < 1e-12);
@@ -352,8 +357,16 @@ mod tests {
     fn infinite_acceleration_rides_the_limit() {
         let mut out = Vec::new();
         // Speed at the top of [0, 30], no acceleration range: any a ≥ (30 − 20)/0.1.
-        let e = held_accel(20.0, 30.0, 0.1, bounds(0.0, 30.0), None, &Tolerance::default(), &mut out)
-            .unwrap();
+        let e = held_accel(
+            20.0,
+            30.0,
+            0.1,
+            Some(bounds(0.0, 30.0)),
+            None,
+            &Tolerance::default(),
+            &mut out,
+        )
+        .unwrap();
         assert!(out.is_empty() && e.limit_touched && e.a_hi.is_infinite());
         assert!(e.abs_speed_integral() <= 3.0 + 1e-9);
         assert!(e.abs_speed_integral() >= 2.5 - 1e-6);
@@ -366,8 +379,8 @@ mod tests {
             10.0,
             12.0,
             0.1,
-            bounds(0.0, 30.0),
-            bounds(-8.0, 3.0),
+            Some(bounds(0.0, 30.0)),
+            Some(bounds(-8.0, 3.0)),
             &Tolerance::default(),
             &mut out,
         );
