@@ -27,6 +27,12 @@
 //! The speed is stopped at the end of its range inside a sub-step, and the wheel speeds never
 //! go negative.
 //!
+//! # Verification
+//!
+//! [`SingleTrackDrift::check_transition`] (and `verify_state` / `verify_states`): sound outer
+//! bounds on speed, acceleration, displacement and heading from the tire's friction limit
+//! (`docs/verification.md`).
+//!
 //! ```
 //! use kinetics2d_single_track_drift::{SingleTrackDrift, SingleTrackDriftParams};
 //! use kinetics2d_state::{PhysicsModel, State, VehicleAction};
@@ -46,7 +52,9 @@
 mod model;
 mod params;
 mod rhs;
+mod verify;
 
-pub use model::{DriftStep, SingleTrackDrift, VERIFY_TOLERANCE};
+pub use kinetics2d_verify::{Check, Decision, Tolerance, Transition, Violation};
+pub use model::{DriftStep, SingleTrackDrift};
 pub use params::SingleTrackDriftParams;
 pub use rhs::{V_B, V_MIN, V_S, WHEEL_RELAXATION, derivatives, rolling_wheel_speeds};

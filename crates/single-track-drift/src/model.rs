@@ -1,5 +1,5 @@
 //! The drift model: construction, the stiff-aware sub-step loop, the State and seed step forms
-//! and a simple sound `verify_state`.
+//! (verification: `verify.rs`).
 
 use kinetics2d_integrate::{Backend, Euler, Integrator, Rk4, Schedule, crossing_time};
 use kinetics2d_state::{
@@ -8,14 +8,13 @@ use kinetics2d_state::{
     resolve_interval, wrap_to_two_pi,
 };
 use kinetics2d_tire::{MagicFormula, PreparedSlip, TireModel};
+use kinetics2d_verify::Tolerance;
 
 use crate::SingleTrackDriftParams;
 use crate::rhs::{Consts, Held, V_MIN, body, kinematics, rolling_wheel_speeds, slip, w_std, wheel};
 
 /// Largest number of pieces a sub-step is cut into where the body states are stiff.
 const MAX_SPLIT: u32 = 64;
-/// Absolute tolerance of `verify_state`: m for travel, rad for heading, m/s for speed.
-pub const VERIFY_TOLERANCE: f64 = 1e-6;
 
 /// What one step of the seed form returns (the seed's 5-tuple
 /// `(state, omega_wf, omega_wr, accel, delta)`, named).
@@ -54,7 +53,7 @@ impl DriftStep {
 #[derive(Debug, Clone, Copy)]
 pub struct SingleTrackDrift<T = MagicFormula> {
     params: SingleTrackDriftParams<T>,
-    consts: Consts,
+    pub(crate) consts: Consts,
     steer_range: Option<Bounds>,
     speed_range: Option<Bounds>,
     accel_range: Option<Bounds>,
@@ -62,8 +61,9 @@ pub struct SingleTrackDrift<T = MagicFormula> {
     /// (the longitudinal slips are held within a body step, so the slip stiffness does not
     /// enter).
     body_stiffness: f64,
-    /// The largest force per unit load the tire gave over a grid of slips (for `verify_state`).
-    force_ratio: f64,
+    /// The largest force per unit load the tire gave over a grid of slips (for verification).
+    pub(crate) force_ratio: f64,
+    tolerance: Tolerance,
 }
 
 impl<T: TireModel + Copy> SingleTrackDrift<T> {
@@ -128,6 +128,7 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
             accel_range,
             body_stiffness,
             force_ratio,
+            tolerance: Tolerance::default(),
         })
     }
 }
@@ -167,6 +168,19 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
     #[must_use]
     pub fn params(&self) -> &SingleTrackDriftParams<T> {
         &self.params
+    }
+
+    /// The same model with other verification tolerances (default: [`Tolerance::default`]).
+    #[must_use]
+    pub fn with_tolerance(mut self, tolerance: Tolerance) -> Self {
+        self.tolerance = tolerance;
+        self
+    }
+
+    /// The verification tolerances.
+    #[must_use]
+    pub fn tolerance(&self) -> Tolerance {
+        self.tolerance
     }
 
     /// The steering range in force (after the range rule), rad.
@@ -487,60 +501,19 @@ impl<T: TireModel + Copy + core::fmt::Debug> PhysicsModel for SingleTrackDrift<T
         })
     }
 
-    /// A simple sound check (a fuller one comes with the verify crate): the speed lies in
-    /// `speed_range`; the distance travelled is at most the largest reachable speed times the
-    /// interval; the heading change is at most the largest reachable yaw rate times the
-    /// interval (checked only with a steering range). The bounds use the tire's largest force
-    /// per unit load (sampled at construction) with a factor 1.5, and
-    /// [`VERIFY_TOLERANCE`]; no state the model produces is rejected.
+    /// Whether `state` can follow `last_state`: the verdict of
+    /// [`SingleTrackDrift::check_transition`] (sound outer bounds from the friction limit).
     fn verify_state(
         &self,
         state: &State,
         last_state: &State,
         interval: Option<u32>,
     ) -> Result<bool> {
-        state.validate()?;
-        last_state.validate()?;
-        let interval = match interval {
-            Some(i) => resolve_interval(Some(i), self.params.interval)?,
-            None => kinetics2d_state::frame_interval(last_state, state)?,
-        };
-        let t = f64::from(interval) / 1000.0;
-        let tol = VERIFY_TOLERANCE;
-        let c = &self.consts;
-        if let Some(r) = self.speed_range {
-            if state.speed < r.min() - tol || state.speed > r.max() + tol {
-                return Ok(false);
-            }
-        }
-        // Largest acceleration of the speed: the tire forces (total load m g) and the
-        // kinematic part (the command).
-        let mu = 1.5 * self.force_ratio + 0.1;
-        let a_cmd = self
-            .accel_range
-            .map_or(state.accel.abs(), |r| r.min().abs().max(r.max().abs()));
-        let a_max = a_cmd + mu * G;
-        let reach = last_state.speed.abs().max(state.speed.abs()) + a_max * t;
-        let v_max = match self.speed_range {
-            Some(r) => reach.min(r.min().abs().max(r.max().abs())),
-            None => reach,
-        };
-        let travel = (state.position - last_state.position).length();
-        if travel > v_max * t * (1.0 + 1e-9) + tol {
-            return Ok(false);
-        }
-        if let Some(steer) = self.steer_range {
-            let tan_max = steer.min().abs().max(steer.max().abs()).tan().abs();
-            let yaw_kin = v_max * tan_max / c.l;
-            let yaw0 = last_state.yaw_rate.map_or(yaw_kin, f64::abs);
-            let yaw_acc = mu * c.m * G * (2.0 * c.lf + c.lr) / c.i_z + a_cmd * tan_max / c.l;
-            let yaw_max = (yaw0 + yaw_acc * t).max(yaw_kin);
-            let turn = wrap_to_two_pi(state.heading - last_state.heading + core::f64::consts::PI)
-                - core::f64::consts::PI;
-            if turn.abs() > yaw_max * t * (1.0 + 1e-9) + tol {
-                return Ok(false);
-            }
-        }
-        Ok(true)
+        let interval = kinetics2d_verify::transition_interval(state, last_state, interval)?;
+        kinetics2d_verify::Verifier::is_feasible(self, state, last_state, interval)
+    }
+
+    fn verify_states(&self, trajectory: &kinetics2d_state::Trajectory) -> Result<bool> {
+        kinetics2d_verify::verify_all(self, trajectory)
     }
 }
