@@ -159,5 +159,11 @@ fn single_track_drift(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, point_mass, single_track, single_track_drift, verify);
+criterion_group!(
+    benches,
+    point_mass,
+    single_track,
+    single_track_drift,
+    verify
+);
 criterion_main!(benches);

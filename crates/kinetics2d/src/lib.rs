@@ -14,8 +14,8 @@ pub use kinetics2d_single_track_drift as single_track_drift;
 pub use kinetics2d_single_track_dynamics as single_track_dynamics;
 pub use kinetics2d_single_track_kinematics as single_track_kinematics;
 pub use kinetics2d_state as state;
-pub use kinetics2d_verify as verify;
 pub use kinetics2d_tire as tire;
+pub use kinetics2d_verify as verify;
 
 /// The types most programs need: states, trajectories, ranges, the model trait, the backends
 /// and the models, and verification.
@@ -30,6 +30,6 @@ pub mod prelude {
     pub use kinetics2d_state::{
         Bounds, DVec2, Error, PhysicsModel, RangeSpec, State, Step, Trajectory, VehicleAction,
     };
-    pub use kinetics2d_verify::{Check, Decision, Report, Tolerance, Verifier, Violation};
     pub use kinetics2d_tire::{LinearTire, MagicFormula, TireModel};
+    pub use kinetics2d_verify::{Check, Decision, Report, Tolerance, Verifier, Violation};
 }

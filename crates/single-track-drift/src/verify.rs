@@ -83,7 +83,9 @@ impl<T: TireModel + Copy> Verifier for SingleTrackDrift<T> {
             .accel_range()
             .map_or(state.accel.abs(), |r| r.min().abs().max(r.max().abs()));
         let a_max = a_cmd + mu * G;
-        let v0 = self.speed_range().map_or(last.speed, |r| r.clamp(last.speed));
+        let v0 = self
+            .speed_range()
+            .map_or(last.speed, |r| r.clamp(last.speed));
         out.extend(bound_violation(
             Check::Accel,
             (state.speed - v0) / t,

@@ -64,14 +64,16 @@ fn ten_thousand_own_transitions_are_accepted() {
             ..SingleTrackDriftParams::bmw_320i()
         })
         .unwrap();
-        let v_hi = m.speed_range().map_or(45.0, |r| r.max());
+        let v_hi = m.speed_range().map_or(45.0, kinetics2d_state::Bounds::max);
         let v0 = match rng.below(6) {
             0 => 0.0,
             1 => rng.uniform(0.0, 1.0),
             2 => v_hi,
             _ => rng.uniform(0.0, v_hi + 2.0),
         };
-        let (a_lo, a_hi) = m.accel_range().map_or((-11.5, 11.5), |r| (r.min(), r.max()));
+        let (a_lo, a_hi) = m
+            .accel_range()
+            .map_or((-11.5, 11.5), |r| (r.min(), r.max()));
         let a = rng.uniform(a_lo * 1.5, a_hi * 1.5);
         let d = rng.uniform(-1.3, 1.3);
         let mut start = State::new(
