@@ -9,7 +9,8 @@
 //!   combination. So `|v̇| ≤ A = a_max + μ̂ g` with `a_max` the largest `|a|` of `accel_range`
 //!   (without a range, the applied `|accel|` the model records in the new state), and
 //!   `|v₁ − clamp(v₀)| ≤ A T` (clipping onto the range is a contraction);
-//! - **displacement**: `|Δp| ≤ V T`, `V = max(|v₀|, |v₁|) + A T` capped by the speed range;
+//! - **displacement**: `|Δp| ≤ V T`, `V = max(|v₀|, |v₁|) + A T`, capped by the speed range's
+//!   largest `|v|` plus `A h` (an RK4 stage inside a sub-step `h` may exceed the range by that);
 //! - **heading** (with a steering range): `|Δφ| ≤ (max(|φ̇₀|, V tan δ_max / L) + B T) T`,
 //!   `B = μ̂ m g (2 lf + lr)/I_z + a_max tan δ_max / L`: the yaw acceleration of the dynamic
 //!   part is at most the largest tire moment over `I_z`, the kinematic part's yaw rate is
@@ -18,6 +19,7 @@
 //! A pass is [`kinetics2d_verify::Decision::OuterBound`]: not proven feasible, only not proven
 //! impossible.
 
+use kinetics2d_integrate::normalize_delta_t;
 use kinetics2d_state::{G, Result, State, VehicleAction};
 use kinetics2d_tire::TireModel;
 use kinetics2d_verify::{
@@ -94,8 +96,12 @@ impl<T: TireModel + Copy> Verifier for SingleTrackDrift<T> {
             (tol.speed + kinetics2d_verify::ROUNDING * (1.0 + v0.abs())) / t + tol.accel,
         ));
         let reach = last.speed.abs().max(state.speed.abs()) + a_max * t;
+        // The speed range caps the speed after every sub-step, but an RK4 stage inside a
+        // sub-step of h may run up to A h beyond it (found by the no-false-rejection test).
+        let h =
+            f64::from(normalize_delta_t(self.params().delta_t, interval).min(interval)) / 1000.0;
         let v_max = match self.speed_range() {
-            Some(r) => reach.min(r.min().abs().max(r.max().abs())),
+            Some(r) => reach.min(r.min().abs().max(r.max().abs()) + a_max * h),
             None => reach,
         };
         let substeps = interval.saturating_mul(64);

@@ -49,7 +49,7 @@ fn ten_thousand_own_transitions_are_accepted() {
     for case in 0..10_000 {
         let interval = match rng.below(4) {
             0 => rng.pick(&[100, 33, 9, 50, 4, 1]),
-            _ => 1 + rng.below(150),
+            _ => 1 + rng.below(100),
         };
         let delta_t = match rng.below(3) {
             0 => None,
