@@ -10,7 +10,7 @@ use kinetics2d::single_track_drift::{SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d::single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
 use kinetics2d::single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
 use kinetics2d::state::{
-    Bounds, DVec2, Error, PhysicsModel, RangeKind, RangeSpec, State, VehicleAction, frame_interval,
+    DVec2, Error, PhysicsModel, RangeKind, RangeSpec, State, VehicleAction, frame_interval,
 };
 use kinetics2d::tire::{MagicFormula, PacejkaParams};
 
@@ -322,11 +322,9 @@ impl Model {
         let interval = frame_interval(last, state).map_err(|e| model_error(field, &e))?;
         match self {
             Model::PointMass(m) => check_with(m, last, state, interval, field),
-            Model::Kinematics(m) => check_verdict(m, m.speed_range(), last, state, interval, field),
-            Model::Dynamics(m) => check_verdict(m, m.speed_range(), last, state, interval, field),
-            Model::Drift(m) => {
-                check_verdict(m.as_ref(), m.speed_range(), last, state, interval, field)
-            }
+            Model::Kinematics(m) => check_with(m, last, state, interval, field),
+            Model::Dynamics(m) => check_with(m, last, state, interval, field),
+            Model::Drift(m) => check_with(m.as_ref(), last, state, interval, field),
         }
     }
 
@@ -385,47 +383,6 @@ fn check_with<V: Verifier>(
                 limit: Some(v.limit).filter(|x| x.is_finite()),
             })
             .collect(),
-    })
-}
-
-/// The verdict of a model that only answers yes or no (`PhysicsModel::verify_state`). A refused
-/// transition has one violation: `{"check": "speed", "value": v, "limit": l}` when the new speed
-/// is outside the speed range, otherwise `{"check": "feasibility", "value": null, "limit":
-/// null}` (the model does not say which bound failed).
-fn check_verdict<M: PhysicsModel>(
-    model: &M,
-    speed_range: Option<Bounds>,
-    last: &State,
-    state: &State,
-    interval: u32,
-    field: &str,
-) -> Result<Transition, CliError> {
-    let valid = model
-        .verify_state(state, last, Some(interval))
-        .map_err(|e| model_error(field, &e))?;
-    Ok(Transition {
-        frame: state.frame,
-        valid,
-        violations: if valid {
-            Vec::new()
-        } else {
-            let speed = state.speed;
-            let limit = speed_range
-                .filter(|r| !r.contains(speed))
-                .map(|r| if speed > r.max() { r.max() } else { r.min() });
-            vec![match limit {
-                Some(limit) => Violation {
-                    check: "speed",
-                    value: Some(speed),
-                    limit: Some(limit),
-                },
-                None => Violation {
-                    check: "feasibility",
-                    value: None,
-                    limit: None,
-                },
-            }]
-        },
     })
 }
 
