@@ -12,7 +12,7 @@
 
 use kinetics2d_integrate::{Backend, Columns, Euler, Integrator, Rk4, Schedule, crosses};
 use kinetics2d_state::{
-    ActionColumns, Result, VehicleAction, check_finite_columns, check_lengths,
+    ActionColumns, Result, VehicleAction, check_finite_columns, clamp_opt, check_lengths,
     check_output_columns, resolve_interval, wrap_to_two_pi,
 };
 
@@ -295,6 +295,10 @@ impl SingleTrackDynamics {
             &*states.slip_angle,
         ]) {
             lane[..n].copy_from_slice(col);
+        }
+        // An initial speed outside the range is clamped onto it first, as in the scalar step.
+        for v in &mut s[3][..n] {
+            *v = clamp_opt(range, *v);
         }
         // The step constants of each lane, one column per field, as the scalar step computes
         // them, and the lane's fast speed.

@@ -16,6 +16,9 @@
 //!   [`DynamicBatch`], bit for bit as the scalar step, vectorized where the sub-step is
 //!   provably neither blended nor stiff ([`DynamicInput::fast_speed`]); `step_batch_par`
 //!   (feature `parallel`) splits the batch across rayon's threads.
+//! - Verification ([`kinetics2d_verify::Verifier`]): sound outer bounds on speed, acceleration
+//!   and displacement ([`SingleTrackDynamics::check_transition`]); `verify_state` and
+//!   `verify_states` use it.
 //!
 //! ```
 //! use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
@@ -45,9 +48,11 @@ mod batch;
 mod model;
 mod params;
 mod rhs;
+mod verify;
 
 pub use batch::{DynamicBatch, LANES};
-pub use model::{MAX_PIECES, MAX_RHO_H, SingleTrackDynamics, VERIFY_TOLERANCE};
+pub use kinetics2d_verify::{Check, Decision, Tolerance, Transition, Violation};
+pub use model::{MAX_PIECES, MAX_RHO_H, SingleTrackDynamics};
 pub use params::{COMMONROAD_CORNERING_STIFFNESS, COMMONROAD_MU, SingleTrackDynamicsParams};
 pub use rhs::{
     BLEND_SPEED, BLEND_WIDTH, DYNAMIC_SPEED, DYNAMIC_SPEED_FLOOR, DynamicInput, FAST_RHO_H, HEADING,

@@ -11,7 +11,7 @@
 
 use kinetics2d_integrate::{Backend, Columns, Euler, Integrator, Rk4, Schedule, crosses};
 use kinetics2d_state::{
-    ActionColumns, Result, VehicleAction, check_finite_columns, check_lengths,
+    ActionColumns, Result, VehicleAction, check_finite_columns, clamp_opt, check_lengths,
     check_output_columns, resolve_interval, wrap_to_two_pi,
 };
 
@@ -271,6 +271,10 @@ impl SingleTrackKinematics {
         y[..n].copy_from_slice(states.y);
         phi[..n].copy_from_slice(states.heading);
         v[..n].copy_from_slice(states.speed);
+        // An initial speed outside the range is clamped onto it first, as in the scalar step.
+        for v in &mut v[..n] {
+            *v = clamp_opt(range, *v);
+        }
         // The step constants of each lane, as the scalar step computes them.
         let (mut accel, mut beta, mut yps) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
         for i in 0..n {

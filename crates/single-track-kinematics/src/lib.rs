@@ -16,6 +16,10 @@
 //! - [`SingleTrackKinematics::step_batch`] steps many agents in a structure-of-arrays
 //!   [`KinematicBatch`], bit for bit as the scalar step, vectorized; `step_batch_par` (feature
 //!   `parallel`) splits the batch across rayon's threads.
+//! - Verification ([`kinetics2d_verify::Verifier`]): sound bounds on speed, acceleration,
+//!   displacement and heading, then the action `(a, δ)` inferred by a closed-form start and a
+//!   least-squares refinement over the model's own step
+//!   ([`SingleTrackKinematics::check_transition`]); `verify_state` and `verify_states` use it.
 //!
 //! ```
 //! use kinetics2d_single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
@@ -39,8 +43,10 @@ mod batch;
 mod model;
 mod params;
 mod rhs;
+mod verify;
 
 pub use batch::{KinematicBatch, LANES};
-pub use model::{SingleTrackKinematics, VERIFY_TOLERANCE};
+pub use kinetics2d_verify::{Check, Decision, Inferred, Tolerance, Transition, Violation};
+pub use model::SingleTrackKinematics;
 pub use params::SingleTrackKinematicsParams;
 pub use rhs::{HEADING, KinematicInput, SPEED, X, Y, rhs, slip_angle};

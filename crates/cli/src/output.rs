@@ -1,0 +1,264 @@
+//! The JSON documents `simulate` and `verify` print, streamed with `serde_json`'s serializer.
+//!
+//! Nothing is built as a JSON value tree: the states are written straight from the `Vec` the
+//! simulation filled, through a `BufWriter`, so the output costs one pass. Floats use
+//! `serde_json`'s shortest round-trip representation: parsing the output gives back the same
+//! bits. [`write_simulate`] writes the simulate document with `serde_json`'s number formatter and
+//! constant keys; [`SimulateDoc`] is the same document through serde (the tests check that the
+//! two agree byte for byte).
+//!
+//! Shapes (SEMANTICS §7):
+//! - `simulate`: `{"states": [state, ...], "applied_actions": [[a, b], ...]}`, each state
+//!   `{"frame", "x", "y", "heading", "speed", "vx", "vy", "accel"}` plus, by model,
+//!   `"yaw_rate", "slip_angle"` (single-track models) and `"omega_front", "omega_rear"` (drift);
+//!   an optional value the state does not have (an initial state without a yaw rate) is `null`.
+//! - `verify`: `{"valid": bool, "transitions": [{"frame", "valid", "violations":
+//!   [{"check", "value", "limit"}]}]}`.
+
+use std::io::Write;
+
+use kinetics2d::state::State;
+use serde::Serialize;
+use serde::ser::{SerializeSeq, SerializeStruct, Serializer};
+use serde_json::ser::{CompactFormatter, Formatter};
+
+use crate::models::{Extras, Run, Transition, Violation};
+
+/// One state with the model's field set.
+struct StateRow<'a> {
+    state: &'a State,
+    extras: Extras,
+}
+
+impl Serialize for StateRow<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let s = self.state;
+        let len =
+            8 + 2 * usize::from(self.extras.yaw_and_slip) + 2 * usize::from(self.extras.wheels);
+        let mut row = serializer.serialize_struct("State", len)?;
+        row.serialize_field("frame", &s.frame)?;
+        row.serialize_field("x", &s.position.x)?;
+        row.serialize_field("y", &s.position.y)?;
+        row.serialize_field("heading", &s.heading)?;
+        row.serialize_field("speed", &s.speed)?;
+        row.serialize_field("vx", &s.velocity.x)?;
+        row.serialize_field("vy", &s.velocity.y)?;
+        row.serialize_field("accel", &s.accel)?;
+        if self.extras.yaw_and_slip {
+            row.serialize_field("yaw_rate", &s.yaw_rate)?;
+            row.serialize_field("slip_angle", &s.slip_angle)?;
+        }
+        if self.extras.wheels {
+            row.serialize_field("omega_front", &s.omega_front)?;
+            row.serialize_field("omega_rear", &s.omega_rear)?;
+        }
+        row.end()
+    }
+}
+
+struct States<'a> {
+    states: &'a [State],
+    extras: Extras,
+}
+
+impl Serialize for States<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut seq = serializer.serialize_seq(Some(self.states.len()))?;
+        for state in self.states {
+            seq.serialize_element(&StateRow {
+                state,
+                extras: self.extras,
+            })?;
+        }
+        seq.end()
+    }
+}
+
+/// The `simulate` document.
+pub struct SimulateDoc<'a> {
+    /// The run to print.
+    pub run: &'a Run,
+    /// The model's field set.
+    pub extras: Extras,
+}
+
+impl Serialize for SimulateDoc<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut doc = serializer.serialize_struct("Simulation", 2)?;
+        doc.serialize_field(
+            "states",
+            &States {
+                states: &self.run.states,
+                extras: self.extras,
+            },
+        )?;
+        doc.serialize_field("applied_actions", &self.run.applied_actions)?;
+        doc.end()
+    }
+}
+
+impl Serialize for Violation {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut v = serializer.serialize_struct("Violation", 3)?;
+        v.serialize_field("check", self.check)?;
+        v.serialize_field("value", &self.value)?;
+        v.serialize_field("limit", &self.limit)?;
+        v.end()
+    }
+}
+
+impl Serialize for Transition {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut t = serializer.serialize_struct("Transition", 3)?;
+        t.serialize_field("frame", &self.frame)?;
+        t.serialize_field("valid", &self.valid)?;
+        t.serialize_field("violations", &self.violations)?;
+        t.end()
+    }
+}
+
+/// The `verify` document.
+pub struct VerifyDoc<'a> {
+    /// Whether every transition is valid.
+    pub valid: bool,
+    /// Each transition's verdict.
+    pub transitions: &'a [Transition],
+}
+
+impl Serialize for VerifyDoc<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut doc = serializer.serialize_struct("Verification", 2)?;
+        doc.serialize_field("valid", &self.valid)?;
+        doc.serialize_field("transitions", self.transitions)?;
+        doc.end()
+    }
+}
+
+/// Writes the `simulate` document for `run` as one line, then a newline, and flushes.
+///
+/// The document is the one [`SimulateDoc`] serializes, byte for byte; it is written here with
+/// `serde_json`'s own number formatter (`CompactFormatter`: shortest round-trip floats) and the
+/// keys as constant bytes, which skips `serde_json`'s per-key escaping and halves the writing
+/// time of a large run.
+///
+/// # Errors
+/// The writer's I/O error.
+pub fn write_simulate<W: Write>(out: W, run: &Run, extras: Extras) -> std::io::Result<()> {
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, out);
+    let mut f = CompactFormatter;
+    out.write_all(b"{\"states\":[")?;
+    for (i, s) in run.states.iter().enumerate() {
+        out.write_all(if i == 0 {
+            b"{\"frame\":"
+        } else {
+            b",{\"frame\":"
+        })?;
+        f.write_i64(&mut out, s.frame)?;
+        for (key, value) in [
+            (&b",\"x\":"[..], s.position.x),
+            (b",\"y\":", s.position.y),
+            (b",\"heading\":", s.heading),
+            (b",\"speed\":", s.speed),
+            (b",\"vx\":", s.velocity.x),
+            (b",\"vy\":", s.velocity.y),
+            (b",\"accel\":", s.accel),
+        ] {
+            out.write_all(key)?;
+            write_number(&mut out, &mut f, value)?;
+        }
+        let mut optional = |out: &mut std::io::BufWriter<W>, key: &[u8], value: Option<f64>| {
+            out.write_all(key)?;
+            match value {
+                Some(v) => write_number(out, &mut f, v),
+                None => out.write_all(b"null"),
+            }
+        };
+        if extras.yaw_and_slip {
+            optional(&mut out, b",\"yaw_rate\":", s.yaw_rate)?;
+            optional(&mut out, b",\"slip_angle\":", s.slip_angle)?;
+        }
+        if extras.wheels {
+            optional(&mut out, b",\"omega_front\":", s.omega_front)?;
+            optional(&mut out, b",\"omega_rear\":", s.omega_rear)?;
+        }
+        out.write_all(b"}")?;
+    }
+    out.write_all(b"],\"applied_actions\":[")?;
+    for (i, [a, b]) in run.applied_actions.iter().enumerate() {
+        out.write_all(if i == 0 { b"[" } else { b",[" })?;
+        write_number(&mut out, &mut f, *a)?;
+        out.write_all(b",")?;
+        write_number(&mut out, &mut f, *b)?;
+        out.write_all(b"]")?;
+    }
+    out.write_all(b"]}\n")?;
+    out.flush()
+}
+
+/// A number as `serde_json` writes it: shortest round-trip, `null` if not finite (the models
+/// never return one).
+fn write_number<W: Write>(
+    out: &mut W,
+    f: &mut CompactFormatter,
+    value: f64,
+) -> std::io::Result<()> {
+    if value.is_finite() {
+        f.write_f64(out, value)
+    } else {
+        out.write_all(b"null")
+    }
+}
+
+/// Writes `doc` as one line of compact JSON, then a newline, and flushes.
+///
+/// # Errors
+/// The writer's I/O error.
+pub fn write_document<W: Write, T: Serialize>(out: W, doc: &T) -> std::io::Result<()> {
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, out);
+    serde_json::to_writer(&mut out, doc).map_err(std::io::Error::from)?;
+    out.write_all(b"\n")?;
+    out.flush()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fast_writer_matches_serde() {
+        let mut a = State::new(0, 0.1, -2.5e-300, 6.2, 1.0 / 3.0);
+        a.yaw_rate = Some(0.25);
+        let mut b = State::new(100, 1e300, 7.0, 0.0, -0.0);
+        b.omega_front = Some(3.5);
+        b.accel = f64::from(u32::MAX);
+        let run = Run {
+            states: vec![a, b],
+            applied_actions: vec![[1.5, -0.1]],
+        };
+        for (yaw_and_slip, wheels) in [(false, false), (true, false), (true, true)] {
+            let extras = Extras {
+                yaw_and_slip,
+                wheels,
+            };
+            let mut fast = Vec::new();
+            write_simulate(&mut fast, &run, extras).unwrap();
+            let mut slow = Vec::new();
+            write_document(&mut slow, &SimulateDoc { run: &run, extras }).unwrap();
+            assert_eq!(
+                String::from_utf8(fast).unwrap(),
+                String::from_utf8(slow).unwrap()
+            );
+        }
+        let mut empty = Vec::new();
+        write_simulate(
+            &mut empty,
+            &Run::default(),
+            Extras {
+                yaw_and_slip: false,
+                wheels: false,
+            },
+        )
+        .unwrap();
+        assert_eq!(empty, b"{\"states\":[],\"applied_actions\":[]}\n");
+    }
+}
