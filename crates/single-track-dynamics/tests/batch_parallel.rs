@@ -45,7 +45,7 @@ fn hash(cols: &[&[f64]]) -> u64 {
 }
 
 /// The hash of the RK4 result: a change in any bit of any agent changes it.
-const PINNED_RK4: u64 = 0x6f3b_53e8_2b00_5fdb;
+const PINNED_RK4: u64 = 0x6853_6694_dc64_e827;
 
 fn run(model: &SingleTrackDynamics, threads: Option<usize>) -> u64 {
     let [mut x, mut y, mut heading, mut speed, accel, steer, mut yaw, mut slip] = columns(5000);

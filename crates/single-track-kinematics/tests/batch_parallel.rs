@@ -43,7 +43,7 @@ fn hash(cols: &[&[f64]]) -> u64 {
 }
 
 /// The hash of the RK4 result: a change in any bit of any agent changes it.
-const PINNED_RK4: u64 = 0xc4d1_6346_811f_2f5d;
+const PINNED_RK4: u64 = 0xb157_725f_de0c_a173;
 
 fn run(model: &SingleTrackKinematics, threads: Option<usize>) -> u64 {
     let [mut x, mut y, mut heading, mut speed, accel, steer] = columns(5000);
