@@ -45,7 +45,7 @@ pub use kinetics2d_verify as verify;
 pub mod prelude {
     pub use kinetics2d_integrate::Backend;
     pub use kinetics2d_point_mass::{PointMass, PointMassBatch, PointMassParams};
-    pub use kinetics2d_single_track_drift::{SingleTrackDrift, SingleTrackDriftParams};
+    pub use kinetics2d_single_track_drift::{DriftBatch, SingleTrackDrift, SingleTrackDriftParams};
     pub use kinetics2d_single_track_dynamics::{
         DynamicBatch, SingleTrackDynamics, SingleTrackDynamicsParams,
     };

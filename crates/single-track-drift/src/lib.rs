@@ -49,12 +49,14 @@
 
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
+mod batch;
 mod model;
 mod params;
 mod rhs;
 mod verify;
 
 pub use kinetics2d_verify::{Check, Decision, Tolerance, Transition, Violation};
+pub use batch::DriftBatch;
 pub use model::{DriftStep, SingleTrackDrift};
 pub use params::SingleTrackDriftParams;
 pub use rhs::{V_B, V_MIN, V_S, WHEEL_RELAXATION, derivatives, rolling_wheel_speeds};

@@ -239,7 +239,7 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         let accel = clamp_opt(self.accel_range, accel);
         let delta = clamp_opt(self.steer_range, delta);
         let c = &self.consts;
-        let held = Held::new(c, delta, accel, 0.0);
+        let held = self.held(accel, delta);
 
         let v = clamp_opt(self.speed_range, state.speed);
         let beta = state.slip_angle.unwrap_or(held.beta_k);
@@ -264,11 +264,7 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
             omega_f.max(0.0),
             omega_r.max(0.0),
         ];
-        let x = match self.params.backend {
-            Backend::Euler => self.advance::<Euler>(x, &held, schedule),
-            _ => self.advance::<Rk4>(x, &held, schedule),
-        };
-        let [px, py, psi, v, psi_dot, beta, omega_f, omega_r] = x;
+        let [px, py, psi, v, psi_dot, beta, omega_f, omega_r] = self.motion(x, &held, schedule);
         let (sin_m, cos_m) = (psi + beta).sin_cos();
         let (sin_h, cos_h) = psi.sin_cos();
         let out = State {
@@ -295,6 +291,23 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
     }
 
     /// Integrates the full state over one step's schedule.
+    /// The motion of one step from `x` (speed already clamped, wheel speeds non-negative) under
+    /// the held action, per the backend: the kernel the scalar step and every agent of the batch
+    /// step run.
+    #[inline]
+    pub(crate) fn motion(&self, x: [f64; 8], held: &Held, schedule: Schedule) -> [f64; 8] {
+        match self.params.backend {
+            Backend::Euler => self.advance::<Euler>(x, held, schedule),
+            _ => self.advance::<Rk4>(x, held, schedule),
+        }
+    }
+
+    /// The held quantities of a clipped action `(accel, delta)`.
+    #[inline]
+    pub(crate) fn held(&self, accel: f64, delta: f64) -> Held {
+        Held::new(&self.consts, delta, accel, 0.0)
+    }
+
     fn advance<I: Integrator>(&self, x: [f64; 8], held: &Held, schedule: Schedule) -> [f64; 8] {
         // RK4 is monotone and stable on the negative real axis up to |λ h| ≈ 2.78, Euler up
         // to 1 (monotone) and 2 (stable).
