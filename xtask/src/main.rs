@@ -5,8 +5,13 @@
 //!   tests with all features (the README's test command) and with default features, and
 //!   `cargo doc` with `-D warnings`. `--skip-readme-tests` leaves out the README's test command
 //!   (`.ci/run` runs it itself first, so its output opens the log).
-//! - `cargo xtask bench [criterion args]`: the criterion benches of the facade crate, then a
-//!   summary table read from `target/criterion`.
+//! - `cargo xtask bench [--native] [--quick] [--compare-tactics2d] [--install-tactics2d]
+//!   [criterion args]`: the criterion benches of the facade crate (with `parallel`), then a
+//!   summary table read from criterion's output (ns per iteration, per agent step, per
+//!   agent-sub-step, and agent-sub-steps per second). `--native` builds with
+//!   `RUSTFLAGS=-C target-cpu=native` into `target/native`; `--compare-tactics2d` runs
+//!   tactics2d 0.1.9's step loop on the same scenarios (`xtask/tactics2d_step.py`, in
+//!   `.venv-tactics2d`, created by `--install-tactics2d` or when missing) and prints the ratios.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -18,7 +23,8 @@ fn main() -> ExitCode {
         Some("bench") => bench(&args[1..]),
         _ => {
             eprintln!(
-                "usage: cargo xtask ci [--skip-readme-tests] | cargo xtask bench [criterion args]"
+                "usage: cargo xtask ci [--skip-readme-tests] | cargo xtask bench [--native] [--quick] \
+                 [--compare-tactics2d] [--install-tactics2d] [criterion args]"
             );
             return ExitCode::from(2);
         }
@@ -122,34 +128,130 @@ fn tidy() -> Result<(), String> {
     }
 }
 
-fn bench(args: &[String]) -> Result<(), String> {
-    let mut cmd = cargo();
-    cmd.args(["bench", "-p", "kinetics2d", "--bench", "main", "--"])
-        .args(args);
-    run("cargo bench", cmd)?;
-    summary()
+/// The options of `cargo xtask bench`; everything it does not know goes to criterion.
+#[derive(Debug, Default)]
+struct BenchOptions {
+    native: bool,
+    compare: bool,
+    install: bool,
+    quick: bool,
+    criterion: Vec<String>,
 }
 
-/// Prints the point estimates of every benchmark under `target/criterion`.
-fn summary() -> Result<(), String> {
-    let dir = std::env::var_os("CARGO_TARGET_DIR")
-        .map_or_else(|| root().join("target"), PathBuf::from)
-        .join("criterion");
-    let mut rows = Vec::new();
-    collect_estimates(&dir, &dir, &mut rows);
-    rows.sort_by(|a, b| a.0.cmp(&b.0));
-    println!();
-    println!("{:<60} {:>14}", "benchmark", "mean [ns]");
-    for (name, ns) in &rows {
-        println!("{name:<60} {ns:>14.1}");
+fn bench_options(args: &[String]) -> BenchOptions {
+    let mut o = BenchOptions::default();
+    for a in args {
+        match a.as_str() {
+            "--native" => o.native = true,
+            "--compare-tactics2d" => o.compare = true,
+            "--install-tactics2d" => {
+                o.install = true;
+                o.compare = true;
+            }
+            "--quick" => o.quick = true,
+            _ => o.criterion.push(a.clone()),
+        }
     }
-    if rows.is_empty() {
-        return Err(format!("no criterion estimates under {}", dir.display()));
+    if o.quick {
+        o.criterion.extend(
+            ["--warm-up-time", "1", "--measurement-time", "2"]
+                .iter()
+                .map(|s| (*s).to_owned()),
+        );
+    }
+    o
+}
+
+/// `cargo xtask bench [--native] [--quick] [--compare-tactics2d] [--install-tactics2d]
+/// [criterion args]`: the facade's criterion benches with the `parallel` feature, a summary
+/// table, and optionally tactics2d's step loop on the same scenarios in the same run.
+///
+/// `--native` builds with `RUSTFLAGS=-C target-cpu=native` into `target/native` (a separate
+/// target directory, so the two builds do not invalidate each other; criterion's results then
+/// live in `target/native/criterion`). `--quick` shortens criterion's warm-up and measurement.
+fn bench(args: &[String]) -> Result<(), String> {
+    let o = bench_options(args);
+    let base =
+        std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root().join("target"), PathBuf::from);
+    let target = if o.native { base.join("native") } else { base };
+    let mut cmd = cargo();
+    cmd.args([
+        "bench",
+        "-p",
+        "kinetics2d",
+        "--features",
+        "parallel",
+        "--bench",
+        "main",
+        "--",
+    ])
+    .args(&o.criterion)
+    .env("CARGO_TARGET_DIR", &target);
+    if o.native {
+        cmd.env("RUSTFLAGS", "-C target-cpu=native");
+    }
+    run("cargo bench", cmd)?;
+    let rows = summary(&target.join("criterion"))?;
+    if o.compare {
+        compare_tactics2d(&rows, o.install, o.quick)?;
     }
     Ok(())
 }
 
-fn collect_estimates(base: &Path, dir: &Path, rows: &mut Vec<(String, f64)>) {
+/// One benchmark's result: its name, mean time per iteration (ns) and criterion throughput
+/// (elements per iteration: agent-sub-steps for the step and batch groups).
+struct Row {
+    name: String,
+    ns: f64,
+    elements: Option<f64>,
+}
+
+impl Row {
+    /// The number of agents of a batch benchmark (`.../serial/4096`), 1 otherwise.
+    fn agents(&self) -> f64 {
+        if self.name.contains("/serial/") || self.name.contains("/parallel/") {
+            self.name
+                .rsplit('/')
+                .next()
+                .and_then(|n| n.parse().ok())
+                .unwrap_or(1.0)
+        } else {
+            1.0
+        }
+    }
+}
+
+/// Prints every benchmark under `dir` (criterion's output) with ns per iteration, ns per agent
+/// step, ns per element (agent-sub-step) and elements per second.
+fn summary(dir: &Path) -> Result<Vec<Row>, String> {
+    let mut rows = Vec::new();
+    collect_estimates(dir, dir, &mut rows);
+    rows.sort_by(|a, b| a.name.cmp(&b.name));
+    println!();
+    println!(
+        "{:<48} {:>14} {:>14} {:>16} {:>14}",
+        "benchmark", "mean [ns]", "ns/agent-step", "ns/agent-substep", "agent-substeps/s"
+    );
+    for r in &rows {
+        let per_agent = r.ns / r.agents();
+        let (per_element, rate) = r.elements.map_or((String::new(), String::new()), |e| {
+            (
+                format!("{:.2}", r.ns / e),
+                format!("{:.3e}", e / r.ns * 1e9),
+            )
+        });
+        println!(
+            "{:<48} {:>14.1} {:>14.1} {:>16} {:>14}",
+            r.name, r.ns, per_agent, per_element, rate
+        );
+    }
+    if rows.is_empty() {
+        return Err(format!("no criterion estimates under {}", dir.display()));
+    }
+    Ok(rows)
+}
+
+fn collect_estimates(base: &Path, dir: &Path, rows: &mut Vec<Row>) {
     let Ok(entries) = std::fs::read_dir(dir) else {
         return;
     };
@@ -168,7 +270,10 @@ fn collect_estimates(base: &Path, dir: &Path, rows: &mut Vec<(String, f64)>) {
                 .unwrap_or(&path)
                 .display()
                 .to_string();
-            rows.push((name, ns));
+            let elements = std::fs::read_to_string(path.join("new").join("benchmark.json"))
+                .ok()
+                .and_then(|t| number_after(&t, "\"Elements\""));
+            rows.push(Row { name, ns, elements });
         } else if path
             .file_name()
             .is_some_and(|n| n != "report" && n != "new" && n != "base")
@@ -176,6 +281,117 @@ fn collect_estimates(base: &Path, dir: &Path, rows: &mut Vec<(String, f64)>) {
             collect_estimates(base, &path, rows);
         }
     }
+}
+
+/// The number after `key` and a colon in a JSON text, without a JSON crate.
+fn number_after(text: &str, key: &str) -> Option<f64> {
+    let rest = &text[text.find(key)? + key.len()..];
+    let rest = rest.trim_start().strip_prefix(':')?.trim_start();
+    let end = rest
+        .find(|c: char| !(c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e' | 'E')))
+        .unwrap_or(rest.len());
+    rest[..end].parse().ok()
+}
+
+/// The Python of the local tactics2d venv (`.venv-tactics2d`), created with tactics2d 0.1.9 when
+/// `install` is set or it is missing.
+fn tactics2d_python(install: bool) -> Result<PathBuf, String> {
+    let venv = root().join(".venv-tactics2d");
+    let python = venv.join("bin").join("python");
+    if python.exists() && !install {
+        return Ok(python);
+    }
+    if !python.exists() {
+        let mut cmd = Command::new("python3");
+        cmd.args(["-m", "venv"]).arg(&venv);
+        run("python3 -m venv .venv-tactics2d", cmd)?;
+    }
+    let mut pip = Command::new(&python);
+    pip.args(["-m", "pip", "install", "--quiet", "tactics2d==0.1.9"]);
+    run("pip install tactics2d==0.1.9", pip)?;
+    Ok(python)
+}
+
+/// Runs `xtask/tactics2d_step.py` (tactics2d's `step()` on the single-agent scenarios of the
+/// benches, 5 repeats) and prints its times next to ours with the speed ratio. The batch rows
+/// set tactics2d's single-agent step against our cost per agent in a 4096-agent batch.
+fn compare_tactics2d(rows: &[Row], install: bool, quick: bool) -> Result<(), String> {
+    let python = tactics2d_python(install)?;
+    eprintln!("==> tactics2d step loop");
+    let mut cmd = Command::new(&python);
+    cmd.arg(root().join("xtask").join("tactics2d_step.py"));
+    if quick {
+        cmd.arg("--quick");
+    }
+    let out = cmd
+        .output()
+        .map_err(|e| format!("running {}: {e}", python.display()))?;
+    if !out.status.success() {
+        return Err(format!(
+            "tactics2d_step.py failed:\n{}",
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    let text = String::from_utf8_lossy(&out.stdout);
+    let ours = |name: &str| rows.iter().find(|r| r.name == name);
+    // tactics2d scenario, our single-agent benchmark, our batch benchmark.
+    let pairs = [
+        (
+            "point_mass_newton",
+            "point_mass_step/newton",
+            "batch_point_mass_newton/parallel/4096",
+        ),
+        (
+            "point_mass_euler",
+            "point_mass_step/euler",
+            "batch_point_mass_euler/parallel/4096",
+        ),
+        (
+            "kinematics_rk4",
+            "single_track_step/kinematics_rk4",
+            "batch_kinematics_rk4/parallel/4096",
+        ),
+        (
+            "dynamics_rk4",
+            "single_track_step/dynamics_rk4",
+            "batch_dynamics_rk4/parallel/4096",
+        ),
+        (
+            "drift_rk4",
+            "single_track_drift_step/rk4",
+            "batch_drift_rk4/parallel/4096",
+        ),
+    ];
+    println!();
+    for line in text.lines().filter(|l| l.starts_with('#')) {
+        println!("{line}");
+    }
+    println!(
+        "{:<20} {:>16} {:>16} {:>10} {:>18} {:>10}",
+        "scenario", "tactics2d [ns]", "ours [ns]", "ratio", "ours batch [ns/ag]", "ratio"
+    );
+    for line in text.lines().filter(|l| !l.starts_with('#')) {
+        let mut parts = line.split('\t');
+        let (Some(name), Some(ns)) = (
+            parts.next(),
+            parts.next().and_then(|v| v.parse::<f64>().ok()),
+        ) else {
+            continue;
+        };
+        let Some(&(_, single, batch)) = pairs.iter().find(|p| p.0 == name) else {
+            continue;
+        };
+        let fmt = |r: Option<&Row>| {
+            r.map_or(("-".to_owned(), "-".to_owned()), |r| {
+                let per = r.ns / r.agents();
+                (format!("{per:.1}"), format!("{:.0}x", ns / per))
+            })
+        };
+        let (s, sr) = fmt(ours(single));
+        let (b, br) = fmt(ours(batch));
+        println!("{name:<20} {ns:>16.1} {s:>16} {sr:>10} {b:>18} {br:>10}");
+    }
+    Ok(())
 }
 
 /// `"mean":{..."point_estimate":X` from criterion's estimates.json, without a JSON crate.

@@ -6,7 +6,10 @@
 //!   `step_batch_par` on the current rayon pool, for 1, 64, 4096 and 65536 agents of a
 //!   traffic-like mix (speeds 5 to 25 m/s, accelerations ±1 m/s², steering ±0.3 rad). Each
 //!   iteration first copies the initial columns back (a memcpy, under 1 % of the time) so every
-//!   iteration steps the same states. Throughput is counted in agent-sub-steps.
+//!   iteration steps the same states. Throughput is counted in agent-sub-steps (also in the
+//!   single-agent groups: 20 per step, 1 for the point mass's closed form).
+//! - `single_track_drift_step`, `batch_drift_rk4`: the drift model alone and in batches.
+//! - `verify`: trajectory verification (transitions per second).
 
 use std::hint::black_box;
 
@@ -17,6 +20,11 @@ use kinetics2d::prelude::*;
 fn point_mass(c: &mut Criterion) {
     let mut group = c.benchmark_group("point_mass_step");
     for backend in [Backend::Newton, Backend::Euler] {
+        group.throughput(Throughput::Elements(if backend == Backend::Newton {
+            1
+        } else {
+            SUB_STEPS
+        }));
         let model = PointMass::new(PointMassParams {
             speed_range: (0.0, 10.0).into(),
             accel_range: (0.0, 2.0).into(),
@@ -59,6 +67,7 @@ fn dynamics(backend: Backend) -> SingleTrackDynamics {
 /// the dynamic one also at 0.3 m/s, where the blend and the stiff split work.
 fn single_track(c: &mut Criterion) {
     let mut group = c.benchmark_group("single_track_step");
+    group.throughput(Throughput::Elements(SUB_STEPS));
     let state = State::new(0, 0.0, 0.0, 0.3, 8.0);
     let action = VehicleAction::new(0.5, 0.1);
     for backend in [Backend::Rk4, Backend::Euler] {
@@ -121,11 +130,17 @@ fn traffic(n: usize) -> [Vec<f64>; 8] {
 fn bench_sizes<const K: usize>(
     c: &mut Criterion,
     name: &str,
-    sub_steps: u64,
+    (sizes, sub_steps): (&[usize], u64),
     step: &dyn Fn(bool, &mut [Vec<f64>; K], &[Vec<f64>; 8]),
 ) {
     let mut group = c.benchmark_group(name);
-    for n in SIZES {
+    if sizes
+        .last()
+        .is_some_and(|&n| n * sub_steps as usize > 1_000_000)
+    {
+        group.sample_size(10);
+    }
+    for &n in sizes {
         let init = traffic(n);
         let mut work: [Vec<f64>; K] = core::array::from_fn(|k| init[k].clone());
         group.throughput(Throughput::Elements(n as u64 * sub_steps));
@@ -159,12 +174,21 @@ fn batch_kinematics(c: &mut Criterion) {
             let actions = ActionColumns::new(&init[6], &init[7]);
             if parallel {
                 #[cfg(feature = "parallel")]
-                model.step_batch_par(&mut batch, actions, None).expect("valid batch");
+                model
+                    .step_batch_par(&mut batch, actions, None)
+                    .expect("valid batch");
             } else {
-                model.step_batch(&mut batch, actions, None).expect("valid batch");
+                model
+                    .step_batch(&mut batch, actions, None)
+                    .expect("valid batch");
             }
         };
-        bench_sizes(c, &format!("batch_kinematics_{}", backend.name()), SUB_STEPS, &step);
+        bench_sizes(
+            c,
+            &format!("batch_kinematics_{}", backend.name()),
+            (&SIZES, SUB_STEPS),
+            &step,
+        );
     }
 }
 
@@ -177,12 +201,21 @@ fn batch_dynamics(c: &mut Criterion) {
             let actions = ActionColumns::new(&init[6], &init[7]);
             if parallel {
                 #[cfg(feature = "parallel")]
-                model.step_batch_par(&mut batch, actions, None).expect("valid batch");
+                model
+                    .step_batch_par(&mut batch, actions, None)
+                    .expect("valid batch");
             } else {
-                model.step_batch(&mut batch, actions, None).expect("valid batch");
+                model
+                    .step_batch(&mut batch, actions, None)
+                    .expect("valid batch");
             }
         };
-        bench_sizes(c, &format!("batch_dynamics_{}", backend.name()), SUB_STEPS, &step);
+        bench_sizes(
+            c,
+            &format!("batch_dynamics_{}", backend.name()),
+            (&SIZES, SUB_STEPS),
+            &step,
+        );
     }
 }
 
@@ -203,13 +236,26 @@ fn batch_point_mass(c: &mut Criterion) {
             let (ax, ay) = (&init[6], &init[7]);
             if parallel {
                 #[cfg(feature = "parallel")]
-                model.step_batch_par(&mut batch, ax, ay, None).expect("valid batch");
+                model
+                    .step_batch_par(&mut batch, ax, ay, None)
+                    .expect("valid batch");
             } else {
-                model.step_batch(&mut batch, ax, ay, None).expect("valid batch");
+                model
+                    .step_batch(&mut batch, ax, ay, None)
+                    .expect("valid batch");
             }
         };
-        let sub_steps = if backend == Backend::Newton { 1 } else { SUB_STEPS };
-        bench_sizes(c, &format!("batch_point_mass_{}", backend.name()), sub_steps, &step);
+        let sub_steps = if backend == Backend::Newton {
+            1
+        } else {
+            SUB_STEPS
+        };
+        bench_sizes(
+            c,
+            &format!("batch_point_mass_{}", backend.name()),
+            (&SIZES, sub_steps),
+            &step,
+        );
     }
 }
 
@@ -274,6 +320,7 @@ fn verify(c: &mut Criterion) {
 /// (issue 4: a drift step should cost no more than about 30 kinematic steps).
 fn single_track_drift(c: &mut Criterion) {
     let mut group = c.benchmark_group("single_track_drift_step");
+    group.throughput(Throughput::Elements(SUB_STEPS));
     let start = State::new(0, 0.0, 0.0, 0.3, 12.0);
     let action = VehicleAction::new(1.5, 0.08);
     for backend in [Backend::Rk4, Backend::Euler] {
@@ -314,6 +361,31 @@ fn single_track_drift(c: &mut Criterion) {
     group.finish();
 }
 
+fn batch_drift(c: &mut Criterion) {
+    let model = SingleTrackDrift::new(SingleTrackDriftParams::bmw_320i()).expect("valid");
+    // Columns x, y, heading, speed, yaw rate, slip, and the rolling wheel speeds.
+    let step = |parallel: bool, w: &mut [Vec<f64>; 8], init: &[Vec<f64>; 8]| {
+        let [.., speed, _, _, front, rear] = w;
+        for ((f, r), v) in front.iter_mut().zip(rear.iter_mut()).zip(speed.iter()) {
+            (*f, *r) = (v / 0.344, v / 0.344);
+        }
+        let mut batch = DriftBatch::new(w.each_mut().map(|c| &mut c[..]));
+        let actions = ActionColumns::new(&init[6], &init[7]);
+        if parallel {
+            #[cfg(feature = "parallel")]
+            model
+                .step_batch_par(&mut batch, actions, None)
+                .expect("valid batch");
+        } else {
+            model
+                .step_batch(&mut batch, actions, None)
+                .expect("valid batch");
+        }
+    };
+    // 65536 drift agents take seconds per iteration: up to 4096 here.
+    bench_sizes(c, "batch_drift_rk4", (&SIZES[..3], SUB_STEPS), &step);
+}
+
 criterion_group!(
     benches,
     point_mass,
@@ -322,6 +394,7 @@ criterion_group!(
     verify,
     batch_kinematics,
     batch_dynamics,
-    batch_point_mass
+    batch_point_mass,
+    batch_drift
 );
 criterion_main!(benches);

@@ -16,7 +16,9 @@ fn main() -> Result<(), Error> {
     let mut heading = vec![0.0; n];
     let mut speed: Vec<f64> = (0..n).map(|i| 5.0 + 0.2 * lane(i)).collect();
     let (mut yaw_rate, mut slip_angle) = (vec![0.0; n], vec![0.0; n]);
-    let accel: Vec<f64> = (0..n).map(|i| if i % 3 == 0 { 1.0 } else { -0.5 }).collect();
+    let accel: Vec<f64> = (0..n)
+        .map(|i| if i % 3 == 0 { 1.0 } else { -0.5 })
+        .collect();
     let steer: Vec<f64> = (0..n).map(|i| 0.002 * (lane(i) - 50.0)).collect();
 
     let start = Instant::now();

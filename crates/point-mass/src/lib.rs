@@ -349,8 +349,13 @@ impl PhysicsModel for PointMass {
         let frame = advance_frame(state.frame, interval)?;
         let accel = self.clip_accel(action);
         let schedule = Schedule::with_delta_t(interval, self.delta_t)?;
-        let (position, velocity, heading) =
-            self.motion(state.position, state.velocity, state.heading, accel, schedule);
+        let (position, velocity, heading) = self.motion(
+            state.position,
+            state.velocity,
+            state.heading,
+            accel,
+            schedule,
+        );
         let out = State {
             frame,
             position,

@@ -70,8 +70,8 @@ fn batch_equals_scalar_bit_for_bit(
     let [mut x, mut y, mut vx, mut vy, mut heading, ax, ay] = agents(n, 17);
     let before: Vec<State> = (0..n)
         .map(|i| {
-            let mut s = State::new(0, x[i], y[i], heading[i], 0.0)
-                .with_velocity(DVec2::new(vx[i], vy[i]));
+            let mut s =
+                State::new(0, x[i], y[i], heading[i], 0.0).with_velocity(DVec2::new(vx[i], vy[i]));
             s.heading = heading[i];
             s
         })
@@ -83,11 +83,20 @@ fn batch_equals_scalar_bit_for_bit(
     for (i, start) in before.iter().enumerate() {
         let mut s = *start;
         for _ in 0..3 {
-            s = model.step(&s, DVec2::new(ax[i], ay[i]), Some(90)).unwrap().state;
+            s = model
+                .step(&s, DVec2::new(ax[i], ay[i]), Some(90))
+                .unwrap()
+                .state;
         }
         let got = [x[i], y[i], vx[i], vy[i], heading[i]].map(f64::to_bits);
-        let want = [s.position.x, s.position.y, s.velocity.x, s.velocity.y, s.heading]
-            .map(f64::to_bits);
+        let want = [
+            s.position.x,
+            s.position.y,
+            s.velocity.x,
+            s.velocity.y,
+            s.heading,
+        ]
+        .map(f64::to_bits);
         assert_eq!(got, want, "agent {i}");
     }
 }
@@ -100,7 +109,10 @@ fn bad_agent_is_named_and_nothing_moves() {
     let copy = (x.clone(), vx.clone());
     let mut batch = PointMassBatch::new(&mut x, &mut y, &mut vx, &mut vy, &mut heading);
     let err = model.step_batch(&mut batch, &ax, &ay, None).unwrap_err();
-    assert_eq!(err.to_string(), "agent 12: ax must be a finite number, got inf");
+    assert_eq!(
+        err.to_string(),
+        "agent 12: ax must be a finite number, got inf"
+    );
     assert_eq!(
         model.step_batch(&mut batch, &ax, &ay[..3], None),
         Err(Error::BatchLength {

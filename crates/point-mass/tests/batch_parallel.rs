@@ -43,7 +43,10 @@ fn parallel_equals_serial_on_any_thread_count() {
         .unwrap();
         let serial = run(&model, None);
         for threads in [1, 2, 4] {
-            assert!(run(&model, Some(threads)) == serial, "{backend} on {threads} threads");
+            assert!(
+                run(&model, Some(threads)) == serial,
+                "{backend} on {threads} threads"
+            );
         }
     }
 }

@@ -49,7 +49,16 @@ impl<'a> DriftBatch<'a> {
     /// when stepping).
     #[must_use]
     pub fn new(columns: [&'a mut [f64]; 8]) -> Self {
-        let [x, y, heading, speed, yaw_rate, slip_angle, omega_front, omega_rear] = columns;
+        let [
+            x,
+            y,
+            heading,
+            speed,
+            yaw_rate,
+            slip_angle,
+            omega_front,
+            omega_rear,
+        ] = columns;
         Self {
             x,
             y,
@@ -244,8 +253,7 @@ impl<T: TireModel + Copy + Sync> SingleTrackDrift<T> {
                 s.omega_front[i].max(0.0),
                 s.omega_rear[i].max(0.0),
             ];
-            let [px, py, psi, v, psi_dot, beta, omega_f, omega_r] =
-                self.motion(x, &held, schedule);
+            let [px, py, psi, v, psi_dot, beta, omega_f, omega_r] = self.motion(x, &held, schedule);
             (s.x[i], s.y[i], s.heading[i]) = (px, py, wrap_to_two_pi(psi));
             (s.speed[i], s.yaw_rate[i], s.slip_angle[i]) = (v, psi_dot, beta);
             (s.omega_front[i], s.omega_rear[i]) = (omega_f, omega_r);

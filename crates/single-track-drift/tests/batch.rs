@@ -66,7 +66,11 @@ fn batch_equals_scalar_bit_for_bit(
     for _ in 0..3 {
         let mut batch = DriftBatch::new(cols.each_mut().map(|c| &mut c[..]));
         model
-            .step_batch(&mut batch, ActionColumns::new(&accel, &steer), Some(interval))
+            .step_batch(
+                &mut batch,
+                ActionColumns::new(&accel, &steer),
+                Some(interval),
+            )
             .unwrap();
     }
     for (i, start) in before.iter().enumerate() {

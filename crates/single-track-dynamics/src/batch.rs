@@ -12,8 +12,8 @@
 
 use kinetics2d_integrate::{Backend, Columns, Euler, Integrator, Rk4, Schedule, crosses};
 use kinetics2d_state::{
-    ActionColumns, Result, VehicleAction, check_finite_columns, clamp_opt, check_lengths,
-    check_output_columns, resolve_interval, wrap_to_two_pi,
+    ActionColumns, Result, VehicleAction, check_finite_columns, check_lengths,
+    check_output_columns, clamp_opt, resolve_interval, wrap_to_two_pi,
 };
 
 use crate::model::{fast_substep, is_fast, max_substep, substep};
@@ -306,10 +306,8 @@ impl SingleTrackDynamics {
         let mut inputs = [[0.0; LANES]; INPUT_FIELDS];
         let mut v_fast = [0.0; LANES];
         for i in 0..n {
-            let input = self.input(self.clip_action(VehicleAction::new(
-                actions.accel[i],
-                actions.steer[i],
-            )));
+            let input = self
+                .input(self.clip_action(VehicleAction::new(actions.accel[i], actions.steer[i])));
             for (col, v) in inputs.iter_mut().zip(input.to_array()) {
                 col[i] = v;
             }
@@ -317,9 +315,8 @@ impl SingleTrackDynamics {
         }
         let lane_input =
             |i: usize| DynamicInput::from_array(core::array::from_fn(|k| inputs[k][i]));
-        let lane_state = |s: &[[f64; LANES]; 6], i: usize| -> [f64; 6] {
-            core::array::from_fn(|k| s[k][i])
-        };
+        let lane_state =
+            |s: &[[f64; LANES]; 6], i: usize| -> [f64; 6] { core::array::from_fn(|k| s[k][i]) };
         let accel = inputs[0];
         let mut fixed = [[0.0; 6]; LANES];
         let mut flagged = [0usize; LANES];

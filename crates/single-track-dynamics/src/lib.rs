@@ -55,6 +55,7 @@ pub use kinetics2d_verify::{Check, Decision, Tolerance, Transition, Violation};
 pub use model::{MAX_PIECES, MAX_RHO_H, SingleTrackDynamics};
 pub use params::{COMMONROAD_CORNERING_STIFFNESS, COMMONROAD_MU, SingleTrackDynamicsParams};
 pub use rhs::{
-    BLEND_SPEED, BLEND_WIDTH, DYNAMIC_SPEED, DYNAMIC_SPEED_FLOOR, DynamicInput, FAST_RHO_H, HEADING,
-    RELAXATION_TIME, SLIP, SPEED, X, Y, YAW_RATE, blend_weight, dynamic_rhs, kinematic_rhs, rhs,
+    BLEND_SPEED, BLEND_WIDTH, DYNAMIC_SPEED, DYNAMIC_SPEED_FLOOR, DynamicInput, FAST_RHO_H,
+    HEADING, RELAXATION_TIME, SLIP, SPEED, X, Y, YAW_RATE, blend_weight, dynamic_rhs,
+    kinematic_rhs, rhs,
 };

@@ -197,7 +197,15 @@ impl SingleTrackDynamics {
         // first sub-step, as a crossing at t = 0 would).
         x[SPEED] = clamp_opt(self.speed_range, x[SPEED]);
         for h in schedule {
-            substep::<I>(&self.params, self.speed_range, x, input, &mut hold, v_fast, h);
+            substep::<I>(
+                &self.params,
+                self.speed_range,
+                x,
+                input,
+                &mut hold,
+                v_fast,
+                h,
+            );
         }
     }
 }

@@ -203,7 +203,11 @@ impl DynamicInput {
         let v2 = (c2 + (c2 * c2 + 4.0 * c3 * rest).sqrt()) / (2.0 * rest);
         let v = v1.max(v2) * (1.0 + 1e-6);
         // NaN (from non-finite inputs) becomes +∞: never fast.
-        if v.is_nan() { f64::INFINITY } else { v.max(DYNAMIC_SPEED) }
+        if v.is_nan() {
+            f64::INFINITY
+        } else {
+            v.max(DYNAMIC_SPEED)
+        }
     }
 
     /// The kinematic yaw rate at speed `v`, rad/s.

@@ -83,8 +83,16 @@ fn batch_equals_scalar_bit_for_bit(
 ) {
     let model = model(speed_range, backend, delta_t);
     for n in [1, 63, 64, 200] {
-        let [mut x, mut y, mut heading, mut speed, mut yaw, mut slip, accel, steer] =
-            agents(n, 11 + n as u64);
+        let [
+            mut x,
+            mut y,
+            mut heading,
+            mut speed,
+            mut yaw,
+            mut slip,
+            accel,
+            steer,
+        ] = agents(n, 11 + n as u64);
         let before: Vec<State> = (0..n)
             .map(|i| {
                 State::new(0, x[i], y[i], heading[i], speed[i])
@@ -102,7 +110,11 @@ fn batch_equals_scalar_bit_for_bit(
                 &mut slip,
             );
             model
-                .step_batch(&mut batch, ActionColumns::new(&accel, &steer), Some(interval))
+                .step_batch(
+                    &mut batch,
+                    ActionColumns::new(&accel, &steer),
+                    Some(interval),
+                )
                 .unwrap();
         }
         for (i, start) in before.iter().enumerate() {
@@ -131,10 +143,20 @@ fn batch_equals_scalar_bit_for_bit(
 #[test]
 fn bad_agent_is_named_and_nothing_moves() {
     let model = model(RangeSpec::Pair(0.0, 30.0), Backend::Rk4, None);
-    let [mut x, mut y, mut heading, mut speed, mut yaw, mut slip, accel, steer] = agents(100, 3);
+    let [
+        mut x,
+        mut y,
+        mut heading,
+        mut speed,
+        mut yaw,
+        mut slip,
+        accel,
+        steer,
+    ] = agents(100, 3);
     slip[40] = f64::NEG_INFINITY;
     yaw[40] = f64::NAN;
-    let bits = |cols: [&Vec<f64>; 6]| cols.map(|c| c.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
+    let bits =
+        |cols: [&Vec<f64>; 6]| cols.map(|c| c.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
     let copy = bits([&x, &y, &heading, &speed, &yaw, &slip]);
     let mut batch = DynamicBatch::new(
         &mut x,

@@ -48,7 +48,16 @@ fn hash(cols: &[&[f64]]) -> u64 {
 const PINNED_RK4: u64 = 0x6853_6694_dc64_e827;
 
 fn run(model: &SingleTrackDynamics, threads: Option<usize>) -> u64 {
-    let [mut x, mut y, mut heading, mut speed, accel, steer, mut yaw, mut slip] = columns(5000);
+    let [
+        mut x,
+        mut y,
+        mut heading,
+        mut speed,
+        accel,
+        steer,
+        mut yaw,
+        mut slip,
+    ] = columns(5000);
     for _ in 0..5 {
         let mut batch = DynamicBatch::new(
             &mut x,
@@ -84,7 +93,11 @@ fn parallel_equals_serial_on_any_thread_count() {
         .unwrap();
         let serial = run(&model, None);
         for threads in [1, 2, 4] {
-            assert_eq!(run(&model, Some(threads)), serial, "{backend} on {threads} threads");
+            assert_eq!(
+                run(&model, Some(threads)),
+                serial,
+                "{backend} on {threads} threads"
+            );
         }
         if backend == Backend::Rk4 {
             assert_eq!(serial, PINNED_RK4, "pinned hash: got {serial:#x}");

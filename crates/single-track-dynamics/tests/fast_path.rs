@@ -6,7 +6,15 @@ use kinetics2d_single_track_dynamics::{
 };
 use proptest::prelude::*;
 
-fn params(lf: f64, lr: f64, mass: f64, h: f64, mu: f64, i_z: f64, c: f64) -> SingleTrackDynamicsParams {
+fn params(
+    lf: f64,
+    lr: f64,
+    mass: f64,
+    h: f64,
+    mu: f64,
+    i_z: f64,
+    c: f64,
+) -> SingleTrackDynamicsParams {
     SingleTrackDynamicsParams {
         mu,
         i_z,

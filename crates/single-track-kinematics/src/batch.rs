@@ -11,8 +11,8 @@
 
 use kinetics2d_integrate::{Backend, Columns, Euler, Integrator, Rk4, Schedule, crosses};
 use kinetics2d_state::{
-    ActionColumns, Result, VehicleAction, check_finite_columns, clamp_opt, check_lengths,
-    check_output_columns, resolve_interval, wrap_to_two_pi,
+    ActionColumns, Result, VehicleAction, check_finite_columns, check_lengths,
+    check_output_columns, clamp_opt, resolve_interval, wrap_to_two_pi,
 };
 
 use crate::model::{plain_substep, substep};
@@ -266,7 +266,8 @@ impl SingleTrackKinematics {
         let n = states.len();
         debug_assert!(n <= LANES);
         let range = self.speed_range();
-        let (mut x, mut y, mut phi, mut v) = ([0.0; LANES], [0.0; LANES], [0.0; LANES], [0.0; LANES]);
+        let (mut x, mut y, mut phi, mut v) =
+            ([0.0; LANES], [0.0; LANES], [0.0; LANES], [0.0; LANES]);
         x[..n].copy_from_slice(states.x);
         y[..n].copy_from_slice(states.y);
         phi[..n].copy_from_slice(states.heading);
@@ -278,10 +279,8 @@ impl SingleTrackKinematics {
         // The step constants of each lane, as the scalar step computes them.
         let (mut accel, mut beta, mut yps) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
         for i in 0..n {
-            let input = self.input(self.clip_action(VehicleAction::new(
-                actions.accel[i],
-                actions.steer[i],
-            )));
+            let input = self
+                .input(self.clip_action(VehicleAction::new(actions.accel[i], actions.steer[i])));
             (accel[i], beta[i], yps[i]) = (input.accel, input.beta, input.yaw_per_speed);
         }
         let lane_input = |i: usize| KinematicInput {

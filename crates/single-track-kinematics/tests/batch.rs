@@ -87,7 +87,11 @@ fn batch_equals_scalar_bit_for_bit(
         for _ in 0..3 {
             let mut batch = KinematicBatch::new(&mut x, &mut y, &mut heading, &mut speed);
             model
-                .step_batch(&mut batch, ActionColumns::new(&accel, &steer), Some(interval))
+                .step_batch(
+                    &mut batch,
+                    ActionColumns::new(&accel, &steer),
+                    Some(interval),
+                )
                 .unwrap();
         }
         for (i, start) in before.iter().enumerate() {
@@ -120,7 +124,10 @@ fn bad_agent_is_named_and_nothing_moves() {
         matches!(&err, Error::Agent { index: 71, source } if matches!(**source, Error::NonFinite { field: "steer", .. })),
         "{err}"
     );
-    assert_eq!(err.to_string(), "agent 71: steer must be a finite number, got NaN");
+    assert_eq!(
+        err.to_string(),
+        "agent 71: steer must be a finite number, got NaN"
+    );
     assert_eq!((x, y, heading, speed), copy);
 }
 
@@ -156,15 +163,23 @@ fn mismatched_columns_and_zero_interval_are_refused() {
 #[test]
 fn overflow_names_the_agent() {
     let model = model(RangeSpec::Unbounded, Backend::Rk4, None);
-    let (mut x, mut y, mut heading, mut speed) =
-        (vec![0.0, 0.0], vec![0.0, 0.0], vec![0.0, 0.0], vec![1.0, 1e308]);
+    let (mut x, mut y, mut heading, mut speed) = (
+        vec![0.0, 0.0],
+        vec![0.0, 0.0],
+        vec![0.0, 0.0],
+        vec![1.0, 1e308],
+    );
     let (accel, steer) = ([0.0, 1e308], [0.0, 0.0]);
     let mut batch = KinematicBatch::new(&mut x, &mut y, &mut heading, &mut speed);
     let err = model
         .step_batch(&mut batch, ActionColumns::new(&accel, &steer), None)
         .unwrap_err();
     let scalar = model
-        .step(&State::new(0, 0.0, 0.0, 0.0, 1e308), VehicleAction::new(1e308, 0.0), None)
+        .step(
+            &State::new(0, 0.0, 0.0, 0.0, 1e308),
+            VehicleAction::new(1e308, 0.0),
+            None,
+        )
         .unwrap_err();
     assert!(matches!(err, Error::Agent { index: 1, source } if *source == scalar));
 }

@@ -75,7 +75,11 @@ fn parallel_equals_serial_on_any_thread_count() {
         .unwrap();
         let serial = run(&model, None);
         for threads in [1, 2, 4] {
-            assert_eq!(run(&model, Some(threads)), serial, "{backend} on {threads} threads");
+            assert_eq!(
+                run(&model, Some(threads)),
+                serial,
+                "{backend} on {threads} threads"
+            );
         }
         if backend == Backend::Rk4 {
             assert_eq!(serial, PINNED_RK4, "pinned hash: got {serial:#x}");

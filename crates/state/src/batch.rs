@@ -117,7 +117,10 @@ mod tests {
         let x = [0.0, 1.0, f64::NAN, 3.0];
         let y = [0.0, f64::INFINITY, 2.0, 3.0];
         let err = check_finite_columns(&[("x", &x), ("y", &y)]).unwrap_err();
-        assert_eq!(err.to_string(), "agent 1: y must be a finite number, got inf");
+        assert_eq!(
+            err.to_string(),
+            "agent 1: y must be a finite number, got inf"
+        );
         let err = check_output_columns(&[("x", &x), ("y", &[0.0; 4])]).unwrap_err();
         assert!(matches!(
             err,
