@@ -112,7 +112,7 @@ fn traffic(n: usize) -> [Vec<f64>; 8] {
         let row = [
             uniform() * 1000.0,
             uniform() * 1000.0,
-            uniform() * 6.28,
+            uniform() * core::f64::consts::TAU,
             5.0 + 20.0 * uniform(),
             0.2 * (uniform() - 0.5),
             0.02 * (uniform() - 0.5),
@@ -134,10 +134,7 @@ fn bench_sizes<const K: usize>(
     step: &dyn Fn(bool, &mut [Vec<f64>; K], &[Vec<f64>; 8]),
 ) {
     let mut group = c.benchmark_group(name);
-    if sizes
-        .last()
-        .is_some_and(|&n| n * sub_steps as usize > 1_000_000)
-    {
+    if sizes.last().is_some_and(|&n| n as u64 * sub_steps > 1_000_000) {
         group.sample_size(10);
     }
     for &n in sizes {
@@ -228,7 +225,7 @@ fn batch_point_mass(c: &mut Criterion) {
             ..PointMassParams::default()
         })
         .expect("valid parameters");
-        // Columns x, y, vx (the heading column, up to 6.3 m/s), vy (the speed column, 5 to
+        // Columns x, y, vx (the heading column, up to 2π m/s), vy (the speed column, 5 to
         // 25 m/s), heading (the yaw-rate column).
         let step = |parallel: bool, w: &mut [Vec<f64>; 5], init: &[Vec<f64>; 8]| {
             let [x, y, vx, vy, heading] = w;
