@@ -1,0 +1,34 @@
+"""kinetics2d: fast physics models of traffic participants, shaped like ``tactics2d.physics``.
+
+Switching from tactics2d is a change of import::
+
+    # from tactics2d.physics import SingleTrackKinematics
+    from kinetics2d import SingleTrackKinematics
+
+The models take tactics2d 0.1.9's constructor keywords and return what its ``step`` returns
+(a ``State`` for ``PointMass``; ``(state, accel, delta)`` for the kinematic and dynamic
+single-track models; ``(state, omega_wf, omega_wr, accel, delta)`` for ``SingleTrackDrift``).
+They accept ``kinetics2d.State`` or tactics2d ``State`` objects, and every model has
+``step_batch`` over float64 numpy arrays, updated in place with the GIL released.
+Bad arguments raise ``TypeError`` or ``ValueError`` naming the parameter.
+"""
+
+from ._kinetics2d import (
+    PARALLEL,
+    PointMass,
+    SingleTrackDrift,
+    SingleTrackDynamics,
+    SingleTrackKinematics,
+    State,
+    __version__,
+)
+
+__all__ = [
+    "PARALLEL",
+    "PointMass",
+    "SingleTrackDrift",
+    "SingleTrackDynamics",
+    "SingleTrackKinematics",
+    "State",
+    "__version__",
+]

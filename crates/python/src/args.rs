@@ -1,0 +1,118 @@
+//! Conversions of Python arguments: ranges, milliseconds, pairs, backends, errors.
+//!
+//! A wrong Python type is a `TypeError` naming the parameter; a value the models refuse is a
+//! `ValueError` carrying [`kinetics2d_state::Error`]'s message, which names the field.
+
+use kinetics2d_integrate::Backend;
+use kinetics2d_state::{Bounds, Error, RangeSpec};
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyBytes, PyString};
+
+/// A model error as a Python `ValueError` (the message names the field).
+pub fn value_error(error: &Error) -> PyErr {
+    PyValueError::new_err(error.to_string())
+}
+
+/// The Python type name of `obj`, for messages.
+pub fn type_name(obj: &Bound<'_, PyAny>) -> String {
+    obj.get_type()
+        .name()
+        .map_or_else(|_| "?".to_owned(), |n| n.to_string())
+}
+
+/// A float from any Python number (int, float, numpy scalar); `TypeError` naming `name`.
+pub fn number(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
+    if obj.is_instance_of::<PyBool>() || obj.is_instance_of::<PyString>() {
+        return Err(PyTypeError::new_err(format!(
+            "{name} must be a number, got {}",
+            type_name(obj)
+        )));
+    }
+    obj.extract::<f64>().map_err(|_| {
+        PyTypeError::new_err(format!("{name} must be a number, got {}", type_name(obj)))
+    })
+}
+
+/// A range as the seed writes it: `None`, a number, or a pair `(min, max)` (any sequence of
+/// two numbers). Python ints count as numbers (tactics2d ignores them: a documented
+/// deviation).
+pub fn range(obj: Option<&Bound<'_, PyAny>>, name: &str) -> PyResult<RangeSpec> {
+    let Some(obj) = obj.filter(|o| !o.is_none()) else {
+        return Ok(RangeSpec::Unbounded);
+    };
+    let bad = || {
+        PyTypeError::new_err(format!(
+            "{name} must be None, a number or a pair (min, max), got {}",
+            type_name(obj)
+        ))
+    };
+    if obj.is_instance_of::<PyString>() || obj.is_instance_of::<PyBytes>() {
+        return Err(bad());
+    }
+    if obj.hasattr("__len__")? && obj.hasattr("__getitem__")? {
+        if obj.len().map_err(|_| bad())? != 2 {
+            return Err(PyTypeError::new_err(format!(
+                "{name} must be a pair (min, max) of two numbers, got {} items",
+                obj.len()?
+            )));
+        }
+        let lo = number(&obj.get_item(0)?, name)?;
+        let hi = number(&obj.get_item(1)?, name)?;
+        return Ok(RangeSpec::Pair(lo, hi));
+    }
+    number(obj, name).map(RangeSpec::Scalar).map_err(|_| bad())
+}
+
+/// A built range back as Python sees it: `None` or `(min, max)`.
+pub fn bounds_tuple(bounds: Option<Bounds>) -> Option<(f64, f64)> {
+    bounds.map(|b| (b.min(), b.max()))
+}
+
+/// A whole number of milliseconds of at least 1, for `interval`.
+pub fn millis(value: i64, name: &'static str) -> PyResult<u32> {
+    u32::try_from(value)
+        .ok()
+        .filter(|&v| v >= 1)
+        .ok_or_else(|| value_error(&Error::InvalidMilliseconds { field: name, value }))
+}
+
+/// An optional step interval.
+pub fn interval(value: Option<i64>) -> PyResult<Option<u32>> {
+    value.map(|v| millis(v, "interval")).transpose()
+}
+
+/// A backend by name, among those `allowed`.
+pub fn backend(name: &str, allowed: &[Backend]) -> PyResult<Backend> {
+    allowed
+        .iter()
+        .copied()
+        .find(|b| b.name() == name)
+        .ok_or_else(|| {
+            let names: Vec<_> = allowed.iter().map(|b| format!("\"{}\"", b.name())).collect();
+            PyValueError::new_err(format!(
+                "backend must be one of {}, got \"{name}\"",
+                names.join(", ")
+            ))
+        })
+}
+
+/// A pair of numbers from any sequence of two (tuple, list, numpy array).
+pub fn pair(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(f64, f64)> {
+    let bad = || {
+        PyTypeError::new_err(format!(
+            "{name} must be a pair (x, y) of two numbers, got {}",
+            type_name(obj)
+        ))
+    };
+    if obj.is_instance_of::<PyString>() || obj.is_instance_of::<PyBytes>() {
+        return Err(bad());
+    }
+    match obj.len() {
+        Ok(2) => Ok((
+            number(&obj.get_item(0).map_err(|_| bad())?, name)?,
+            number(&obj.get_item(1).map_err(|_| bad())?, name)?,
+        )),
+        _ => Err(bad()),
+    }
+}

@@ -1,0 +1,31 @@
+//! The `kinetics2d._kinetics2d` extension module: kinetics2d's models behind the API of
+//! tactics2d 0.1.9's `tactics2d.physics`, plus numpy batch steps.
+//!
+//! - [`state`]: `State`, with the fields tactics2d users read, convertible to and from a
+//!   tactics2d `State` (duck-typed: tactics2d is imported only by `State.to_tactics2d`).
+//! - [`models`]: `PointMass`, `SingleTrackKinematics`, `SingleTrackDynamics`,
+//!   `SingleTrackDrift` with the seed's constructor keywords, `step`, `verify_state`,
+//!   `verify_states`, and `step_batch` over float64 numpy arrays (GIL released).
+//! - [`args`]: the argument conversions; a bad argument is a `TypeError` or a `ValueError`
+//!   naming the parameter, never a crash.
+//! - [`batch`]: the in-place column steps.
+
+mod args;
+mod batch;
+mod models;
+mod state;
+
+use pyo3::prelude::*;
+
+/// The extension module.
+#[pymodule]
+fn _kinetics2d(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<state::PyState>()?;
+    m.add_class::<models::PyPointMass>()?;
+    m.add_class::<models::PySingleTrackKinematics>()?;
+    m.add_class::<models::PySingleTrackDynamics>()?;
+    m.add_class::<models::PySingleTrackDrift>()?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("PARALLEL", cfg!(feature = "parallel"))?;
+    Ok(())
+}

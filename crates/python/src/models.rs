@@ -1,0 +1,879 @@
+//! The four models as Python classes with tactics2d 0.1.9's constructor keywords, `step`
+//! return shapes and `verify_state` / `verify_states`, plus `step_batch` over numpy columns.
+
+use kinetics2d_integrate::Backend;
+use kinetics2d_point_mass::{PointMass, PointMassParams};
+use kinetics2d_single_track_drift::{SingleTrackDrift, SingleTrackDriftParams};
+use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
+use kinetics2d_single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
+use kinetics2d_state::{DVec2, PhysicsModel, State, Trajectory, VehicleAction};
+use kinetics2d_tire::{MagicFormula, PacejkaParams};
+use pyo3::exceptions::PyTypeError;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyString};
+
+use crate::args::{self, value_error};
+use crate::batch::{check_lengths, column, column_mut, run};
+use crate::state::{self, PyState};
+
+const POINT_MASS_BACKENDS: [Backend; 2] = [Backend::Newton, Backend::Euler];
+const SINGLE_TRACK_BACKENDS: [Backend; 2] = [Backend::Rk4, Backend::Euler];
+
+/// The states of `trajectory`: a list (or any iterable) of states, or a tactics2d
+/// `Trajectory` (its `frames` and `history_states`).
+fn states_of(trajectory: &Bound<'_, PyAny>) -> PyResult<Trajectory> {
+    let mut states = Vec::new();
+    if trajectory.hasattr("history_states")? && trajectory.hasattr("frames")? {
+        let history = trajectory.getattr("history_states")?;
+        for frame in trajectory.getattr("frames")?.try_iter()? {
+            states.push(state::extract(&history.get_item(frame?)?, "trajectory state")?);
+        }
+    } else {
+        let iter = trajectory.try_iter().map_err(|_| {
+            PyTypeError::new_err(format!(
+                "trajectory must be a list of states or a tactics2d Trajectory, got {}",
+                args::type_name(trajectory)
+            ))
+        })?;
+        for item in iter {
+            states.push(state::extract(&item?, "trajectory state")?);
+        }
+    }
+    Trajectory::from_states(states).map_err(|e| value_error(&e))
+}
+
+fn verify_state<M: PhysicsModel>(
+    model: &M,
+    state: &Bound<'_, PyAny>,
+    last_state: &Bound<'_, PyAny>,
+    interval: Option<i64>,
+) -> PyResult<bool> {
+    let s = state::extract(state, "state")?;
+    let last = state::extract(last_state, "last_state")?;
+    model
+        .verify_state(&s, &last, args::interval(interval)?)
+        .map_err(|e| value_error(&e))
+}
+
+fn verify_states<M: PhysicsModel>(model: &M, trajectory: &Bound<'_, PyAny>) -> PyResult<bool> {
+    let t = states_of(trajectory)?;
+    model.verify_states(&t).map_err(|e| value_error(&e))
+}
+
+fn vehicle_step<M: PhysicsModel<Action = VehicleAction>>(
+    model: &M,
+    state: &Bound<'_, PyAny>,
+    accel: f64,
+    delta: f64,
+    interval: Option<i64>,
+) -> PyResult<(PyState, f64, f64)> {
+    let s = state::extract(state, "state")?;
+    let step = model
+        .step(&s, VehicleAction::new(accel, delta), args::interval(interval)?)
+        .map_err(|e| value_error(&e))?;
+    Ok((PyState::new(step.state), step.action.accel, step.action.steer))
+}
+
+/// A point mass (pedestrians): `PointMass(speed_range=None, accel_range=None, interval=100,
+/// delta_t=None, backend="newton")`; backends `"newton"` (closed form) and `"euler"`.
+/// Ranges are a number `f` (`[0, f]`), a pair `(min, max)` or None.
+#[pyclass(name = "PointMass", module = "kinetics2d", frozen)]
+pub struct PyPointMass {
+    model: PointMass,
+}
+
+#[pymethods]
+impl PyPointMass {
+    #[new]
+    #[pyo3(signature = (speed_range=None, accel_range=None, interval=100, delta_t=None, backend="newton"))]
+    fn py_new(
+        speed_range: Option<&Bound<'_, PyAny>>,
+        accel_range: Option<&Bound<'_, PyAny>>,
+        interval: i64,
+        delta_t: Option<i64>,
+        backend: &str,
+    ) -> PyResult<Self> {
+        let params = PointMassParams {
+            speed_range: args::range(speed_range, "speed_range")?,
+            accel_range: args::range(accel_range, "accel_range")?,
+            interval: args::millis(interval, "interval")?,
+            delta_t,
+            backend: args::backend(backend, &POINT_MASS_BACKENDS)?,
+        };
+        PointMass::new(params)
+            .map(|model| Self { model })
+            .map_err(|e| value_error(&e))
+    }
+
+    /// `step(state, accel, interval=None) -> State`: `accel` is the pair `(ax, ay)`, m/s²,
+    /// clipped by its norm to `accel_range`.
+    #[pyo3(signature = (state, accel, interval=None))]
+    fn step(
+        &self,
+        state: &Bound<'_, PyAny>,
+        accel: &Bound<'_, PyAny>,
+        interval: Option<i64>,
+    ) -> PyResult<PyState> {
+        let s = state::extract(state, "state")?;
+        let (ax, ay) = args::pair(accel, "accel")?;
+        self.model
+            .step(&s, DVec2::new(ax, ay), args::interval(interval)?)
+            .map(|step| PyState::new(step.state))
+            .map_err(|e| value_error(&e))
+    }
+
+    /// `verify_state(state, last_state, interval=None) -> bool`.
+    #[pyo3(signature = (state, last_state, interval=None))]
+    fn verify_state(
+        &self,
+        state: &Bound<'_, PyAny>,
+        last_state: &Bound<'_, PyAny>,
+        interval: Option<i64>,
+    ) -> PyResult<bool> {
+        verify_state(&self.model, state, last_state, interval)
+    }
+
+    /// `verify_states(trajectory) -> bool`: each state against its predecessor.
+    fn verify_states(&self, trajectory: &Bound<'_, PyAny>) -> PyResult<bool> {
+        verify_states(&self.model, trajectory)
+    }
+
+    /// `step_batch(x, y, heading, vx, vy, ax, ay, interval=None)`: steps every agent in place
+    /// (float64 numpy arrays of one length; `ax`, `ay` are read, the others updated).
+    #[pyo3(signature = (x, y, heading, vx, vy, ax, ay, interval=None))]
+    fn step_batch(
+        &self,
+        py: Python<'_>,
+        x: &Bound<'_, PyAny>,
+        y: &Bound<'_, PyAny>,
+        heading: &Bound<'_, PyAny>,
+        vx: &Bound<'_, PyAny>,
+        vy: &Bound<'_, PyAny>,
+        ax: &Bound<'_, PyAny>,
+        ay: &Bound<'_, PyAny>,
+        interval: Option<i64>,
+    ) -> PyResult<()> {
+        let interval = args::interval(interval)?;
+        let (mut x, mut y, mut h) = (column_mut(x, "x")?, column_mut(y, "y")?, column_mut(heading, "heading")?);
+        let (mut vx, mut vy) = (column_mut(vx, "vx")?, column_mut(vy, "vy")?);
+        let (ax, ay) = (column(ax, "ax")?, column(ay, "ay")?);
+        let (xs, ys, hs) = (x.as_slice_mut()?, y.as_slice_mut()?, h.as_slice_mut()?);
+        let (vxs, vys) = (vx.as_slice_mut()?, vy.as_slice_mut()?);
+        let (axs, ays) = (ax.as_slice()?, ay.as_slice()?);
+        let n = check_lengths(&[
+            ("x", xs.len()),
+            ("y", ys.len()),
+            ("heading", hs.len()),
+            ("vx", vxs.len()),
+            ("vy", vys.len()),
+            ("ax", axs.len()),
+            ("ay", ays.len()),
+        ])?;
+        let model = &self.model;
+        let out = {
+            let (xs, ys, hs, vxs, vys) = (&*xs, &*ys, &*hs, &*vxs, &*vys);
+            run(py, n, |i| {
+                let s = State::new(0, xs[i], ys[i], hs[i], 0.0)
+                    .with_velocity(DVec2::new(vxs[i], vys[i]));
+                model
+                    .step(&s, DVec2::new(axs[i], ays[i]), interval)
+                    .map(|step| step.state)
+            })?
+        };
+        for (i, s) in out.iter().enumerate() {
+            xs[i] = s.position.x;
+            ys[i] = s.position.y;
+            hs[i] = s.heading;
+            vxs[i] = s.velocity.x;
+            vys[i] = s.velocity.y;
+        }
+        Ok(())
+    }
+
+    /// The speed range `(min, max)` in m/s, or None.
+    #[getter]
+    fn speed_range(&self) -> Option<(f64, f64)> {
+        args::bounds_tuple(self.model.speed_range())
+    }
+    /// The acceleration-norm range `(min, max)` in m/s², or None.
+    #[getter]
+    fn accel_range(&self) -> Option<(f64, f64)> {
+        args::bounds_tuple(self.model.accel_range())
+    }
+    /// The default step interval, ms.
+    #[getter]
+    fn interval(&self) -> u32 {
+        self.model.interval()
+    }
+    /// The integration sub-step, ms.
+    #[getter]
+    fn delta_t(&self) -> u32 {
+        self.model.delta_t()
+    }
+    /// The backend's name.
+    #[getter]
+    fn backend(&self) -> &'static str {
+        self.model.backend().name()
+    }
+}
+
+/// The kinematic single-track bicycle (Kong et al.): `SingleTrackKinematics(lf, lr,
+/// steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None,
+/// backend="rk4")`. Ranges are a number `f` (`[-f, f]`), a pair `(min, max)` or None.
+#[pyclass(name = "SingleTrackKinematics", module = "kinetics2d", frozen)]
+pub struct PySingleTrackKinematics {
+    model: SingleTrackKinematics,
+}
+
+#[pymethods]
+impl PySingleTrackKinematics {
+    #[new]
+    #[pyo3(signature = (lf, lr, steer_range=None, speed_range=None, accel_range=None,
+                        interval=100, delta_t=None, backend="rk4"))]
+    fn py_new(
+        lf: f64,
+        lr: f64,
+        steer_range: Option<&Bound<'_, PyAny>>,
+        speed_range: Option<&Bound<'_, PyAny>>,
+        accel_range: Option<&Bound<'_, PyAny>>,
+        interval: i64,
+        delta_t: Option<i64>,
+        backend: &str,
+    ) -> PyResult<Self> {
+        let params = SingleTrackKinematicsParams {
+            lf,
+            lr,
+            steer_range: args::range(steer_range, "steer_range")?,
+            speed_range: args::range(speed_range, "speed_range")?,
+            accel_range: args::range(accel_range, "accel_range")?,
+            interval: args::millis(interval, "interval")?,
+            delta_t,
+            backend: args::backend(backend, &SINGLE_TRACK_BACKENDS)?,
+        };
+        SingleTrackKinematics::new(params)
+            .map(|model| Self { model })
+            .map_err(|e| value_error(&e))
+    }
+
+    /// `step(state, accel, delta, interval=None) -> (State, accel, delta)`: the new state and
+    /// the action applied after clipping.
+    #[pyo3(signature = (state, accel, delta, interval=None))]
+    fn step(
+        &self,
+        state: &Bound<'_, PyAny>,
+        accel: f64,
+        delta: f64,
+        interval: Option<i64>,
+    ) -> PyResult<(PyState, f64, f64)> {
+        vehicle_step(&self.model, state, accel, delta, interval)
+    }
+
+    /// `verify_state(state, last_state, interval=None) -> bool`.
+    #[pyo3(signature = (state, last_state, interval=None))]
+    fn verify_state(
+        &self,
+        state: &Bound<'_, PyAny>,
+        last_state: &Bound<'_, PyAny>,
+        interval: Option<i64>,
+    ) -> PyResult<bool> {
+        verify_state(&self.model, state, last_state, interval)
+    }
+
+    /// `verify_states(trajectory) -> bool`: each state against its predecessor.
+    fn verify_states(&self, trajectory: &Bound<'_, PyAny>) -> PyResult<bool> {
+        verify_states(&self.model, trajectory)
+    }
+
+    /// `step_batch(x, y, heading, speed, accel, steer, interval=None)`: steps every agent in
+    /// place (float64 numpy arrays of one length; `accel`, `steer` are read). Each agent's
+    /// result is the one `step` gives it.
+    #[pyo3(signature = (x, y, heading, speed, accel, steer, interval=None))]
+    fn step_batch(
+        &self,
+        py: Python<'_>,
+        x: &Bound<'_, PyAny>,
+        y: &Bound<'_, PyAny>,
+        heading: &Bound<'_, PyAny>,
+        speed: &Bound<'_, PyAny>,
+        accel: &Bound<'_, PyAny>,
+        steer: &Bound<'_, PyAny>,
+        interval: Option<i64>,
+    ) -> PyResult<()> {
+        let interval = args::interval(interval)?;
+        let (mut x, mut y) = (column_mut(x, "x")?, column_mut(y, "y")?);
+        let (mut h, mut v) = (column_mut(heading, "heading")?, column_mut(speed, "speed")?);
+        let (a, d) = (column(accel, "accel")?, column(steer, "steer")?);
+        let (xs, ys, hs, vs) = (x.as_slice_mut()?, y.as_slice_mut()?, h.as_slice_mut()?, v.as_slice_mut()?);
+        let (acc, st) = (a.as_slice()?, d.as_slice()?);
+        let n = check_lengths(&[
+            ("x", xs.len()),
+            ("y", ys.len()),
+            ("heading", hs.len()),
+            ("speed", vs.len()),
+            ("accel", acc.len()),
+            ("steer", st.len()),
+        ])?;
+        let model = &self.model;
+        let out = {
+            let (xs, ys, hs, vs) = (&*xs, &*ys, &*hs, &*vs);
+            run(py, n, |i| {
+                let s = State::new(0, xs[i], ys[i], hs[i], vs[i]);
+                model
+                    .step(&s, VehicleAction::new(acc[i], st[i]), interval)
+                    .map(|step| step.state)
+            })?
+        };
+        for (i, s) in out.iter().enumerate() {
+            xs[i] = s.position.x;
+            ys[i] = s.position.y;
+            hs[i] = s.heading;
+            vs[i] = s.speed;
+        }
+        Ok(())
+    }
+
+    /// Distance from the reference point to the front axle, m.
+    #[getter]
+    fn lf(&self) -> f64 {
+        self.model.params().lf
+    }
+    /// Distance from the reference point to the rear axle, m.
+    #[getter]
+    fn lr(&self) -> f64 {
+        self.model.params().lr
+    }
+    /// `lf + lr`, m.
+    #[getter]
+    fn wheel_base(&self) -> f64 {
+        self.model.params().wheel_base()
+    }
+    /// The steering range `(min, max)`, rad, or None.
+    #[getter]
+    fn steer_range(&self) -> Option<(f64, f64)> {
+        args::bounds_tuple(self.model.steer_range())
+    }
+    /// The speed range `(min, max)`, m/s, or None.
+    #[getter]
+    fn speed_range(&self) -> Option<(f64, f64)> {
+        args::bounds_tuple(self.model.speed_range())
+    }
+    /// The acceleration range `(min, max)`, m/s², or None.
+    #[getter]
+    fn accel_range(&self) -> Option<(f64, f64)> {
+        args::bounds_tuple(self.model.accel_range())
+    }
+    /// The default step interval, ms.
+    #[getter]
+    fn interval(&self) -> u32 {
+        self.model.interval()
+    }
+    /// The integration sub-step, ms.
+    #[getter]
+    fn delta_t(&self) -> u32 {
+        self.model.delta_t()
+    }
+    /// The backend's name.
+    #[getter]
+    fn backend(&self) -> &'static str {
+        self.model.params().backend.name()
+    }
+}
+
+/// The dynamic single-track model (CommonRoad ST with load transfer, blended into the
+/// kinematic model at low speed): `SingleTrackDynamics(lf, lr, mass, mass_height, mu=0.7,
+/// I_z=1500, cf=20.89, cr=20.89, steer_range=None, speed_range=None, accel_range=None,
+/// interval=100, delta_t=None, backend="rk4")`. Yaw rate and slip angle are carried in the
+/// states.
+#[pyclass(name = "SingleTrackDynamics", module = "kinetics2d", frozen)]
+pub struct PySingleTrackDynamics {
+    model: SingleTrackDynamics,
+}
+
+#[pymethods]
+impl PySingleTrackDynamics {
+    #[new]
+    #[pyo3(signature = (lf, lr, mass, mass_height, mu=0.7, I_z=1500.0, cf=20.89, cr=20.89,
+                        steer_range=None, speed_range=None, accel_range=None, interval=100,
+                        delta_t=None, backend="rk4"))]
+    #[allow(non_snake_case)]
+    fn py_new(
+        lf: f64,
+        lr: f64,
+        mass: f64,
+        mass_height: f64,
+        mu: f64,
+        I_z: f64,
+        cf: f64,
+        cr: f64,
+        steer_range: Option<&Bound<'_, PyAny>>,
+        speed_range: Option<&Bound<'_, PyAny>>,
+        accel_range: Option<&Bound<'_, PyAny>>,
+        interval: i64,
+        delta_t: Option<i64>,
+        backend: &str,
+    ) -> PyResult<Self> {
+        let params = SingleTrackDynamicsParams {
+            lf,
+            lr,
+            mass,
+            mass_height,
+            mu,
+            i_z: I_z,
+            cf,
+            cr,
+            steer_range: args::range(steer_range, "steer_range")?,
+            speed_range: args::range(speed_range, "speed_range")?,
+            accel_range: args::range(accel_range, "accel_range")?,
+            interval: args::millis(interval, "interval")?,
+            delta_t,
+            backend: args::backend(backend, &SINGLE_TRACK_BACKENDS)?,
+        };
+        SingleTrackDynamics::new(params)
+            .map(|model| Self { model })
+            .map_err(|e| value_error(&e))
+    }
+
+    /// `step(state, accel, delta, interval=None) -> (State, accel, delta)`.
+    #[pyo3(signature = (state, accel, delta, interval=None))]
+    fn step(
+        &self,
+        state: &Bound<'_, PyAny>,
+        accel: f64,
+        delta: f64,
+        interval: Option<i64>,
+    ) -> PyResult<(PyState, f64, f64)> {
+        vehicle_step(&self.model, state, accel, delta, interval)
+    }
+
+    /// `verify_state(state, last_state, interval=None) -> bool`.
+    #[pyo3(signature = (state, last_state, interval=None))]
+    fn verify_state(
+        &self,
+        state: &Bound<'_, PyAny>,
+        last_state: &Bound<'_, PyAny>,
+        interval: Option<i64>,
+    ) -> PyResult<bool> {
+        verify_state(&self.model, state, last_state, interval)
+    }
+
+    /// `verify_states(trajectory) -> bool`: each state against its predecessor.
+    fn verify_states(&self, trajectory: &Bound<'_, PyAny>) -> PyResult<bool> {
+        verify_states(&self.model, trajectory)
+    }
+
+    /// `step_batch(x, y, heading, speed, yaw_rate, slip_angle, accel, steer, interval=None)`:
+    /// steps every agent in place (float64 numpy arrays; `accel`, `steer` are read). The yaw
+    /// rate and slip angle are always carried (a scalar `State` may leave them None).
+    #[pyo3(signature = (x, y, heading, speed, yaw_rate, slip_angle, accel, steer, interval=None))]
+    fn step_batch(
+        &self,
+        py: Python<'_>,
+        x: &Bound<'_, PyAny>,
+        y: &Bound<'_, PyAny>,
+        heading: &Bound<'_, PyAny>,
+        speed: &Bound<'_, PyAny>,
+        yaw_rate: &Bound<'_, PyAny>,
+        slip_angle: &Bound<'_, PyAny>,
+        accel: &Bound<'_, PyAny>,
+        steer: &Bound<'_, PyAny>,
+        interval: Option<i64>,
+    ) -> PyResult<()> {
+        let interval = args::interval(interval)?;
+        let (mut x, mut y) = (column_mut(x, "x")?, column_mut(y, "y")?);
+        let (mut h, mut v) = (column_mut(heading, "heading")?, column_mut(speed, "speed")?);
+        let (mut r, mut b) = (column_mut(yaw_rate, "yaw_rate")?, column_mut(slip_angle, "slip_angle")?);
+        let (a, d) = (column(accel, "accel")?, column(steer, "steer")?);
+        let (xs, ys, hs, vs) = (x.as_slice_mut()?, y.as_slice_mut()?, h.as_slice_mut()?, v.as_slice_mut()?);
+        let (rs, bs) = (r.as_slice_mut()?, b.as_slice_mut()?);
+        let (acc, st) = (a.as_slice()?, d.as_slice()?);
+        let n = check_lengths(&[
+            ("x", xs.len()),
+            ("y", ys.len()),
+            ("heading", hs.len()),
+            ("speed", vs.len()),
+            ("yaw_rate", rs.len()),
+            ("slip_angle", bs.len()),
+            ("accel", acc.len()),
+            ("steer", st.len()),
+        ])?;
+        let model = &self.model;
+        let out = {
+            let (xs, ys, hs, vs, rs, bs) = (&*xs, &*ys, &*hs, &*vs, &*rs, &*bs);
+            run(py, n, |i| {
+                let s = State::new(0, xs[i], ys[i], hs[i], vs[i])
+                    .with_yaw_rate(rs[i])
+                    .with_slip_angle(bs[i]);
+                model
+                    .step(&s, VehicleAction::new(acc[i], st[i]), interval)
+                    .map(|step| step.state)
+            })?
+        };
+        for (i, s) in out.iter().enumerate() {
+            xs[i] = s.position.x;
+            ys[i] = s.position.y;
+            hs[i] = s.heading;
+            vs[i] = s.speed;
+            rs[i] = s.yaw_rate.unwrap_or(0.0);
+            bs[i] = s.slip_angle.unwrap_or(0.0);
+        }
+        Ok(())
+    }
+
+    /// Distance from the centre of gravity to the front axle, m.
+    #[getter]
+    fn lf(&self) -> f64 {
+        self.model.params().lf
+    }
+    /// Distance from the centre of gravity to the rear axle, m.
+    #[getter]
+    fn lr(&self) -> f64 {
+        self.model.params().lr
+    }
+    /// Mass, kg.
+    #[getter]
+    fn mass(&self) -> f64 {
+        self.model.params().mass
+    }
+    /// Height of the centre of gravity, m.
+    #[getter]
+    fn mass_height(&self) -> f64 {
+        self.model.params().mass_height
+    }
+    /// Friction coefficient.
+    #[getter]
+    fn mu(&self) -> f64 {
+        self.model.params().mu
+    }
+    /// Yaw moment of inertia, kg·m².
+    #[getter]
+    #[allow(non_snake_case)]
+    fn I_z(&self) -> f64 {
+        self.model.params().i_z
+    }
+    /// Front cornering stiffness per unit load, 1/rad.
+    #[getter]
+    fn cf(&self) -> f64 {
+        self.model.params().cf
+    }
+    /// Rear cornering stiffness per unit load, 1/rad.
+    #[getter]
+    fn cr(&self) -> f64 {
+        self.model.params().cr
+    }
+    /// The steering range `(min, max)`, rad, or None.
+    #[getter]
+    fn steer_range(&self) -> Option<(f64, f64)> {
+        args::bounds_tuple(self.model.steer_range())
+    }
+    /// The speed range `(min, max)`, m/s, or None.
+    #[getter]
+    fn speed_range(&self) -> Option<(f64, f64)> {
+        args::bounds_tuple(self.model.speed_range())
+    }
+    /// The acceleration range `(min, max)`, m/s², or None.
+    #[getter]
+    fn accel_range(&self) -> Option<(f64, f64)> {
+        args::bounds_tuple(self.model.accel_range())
+    }
+    /// The default step interval, ms.
+    #[getter]
+    fn interval(&self) -> u32 {
+        self.model.interval()
+    }
+    /// The integration sub-step, ms.
+    #[getter]
+    fn delta_t(&self) -> u32 {
+        self.model.delta_t()
+    }
+    /// The backend's name.
+    #[getter]
+    fn backend(&self) -> &'static str {
+        self.model.params().backend.name()
+    }
+}
+
+/// The Magic Formula tire from `tire`: None (CommonRoad's coefficients), a dict, or an object
+/// with the coefficients as attributes (such as tactics2d's `Tire`); missing ones default.
+fn tire(obj: Option<&Bound<'_, PyAny>>) -> PyResult<MagicFormula> {
+    let mut p = PacejkaParams::default();
+    let Some(obj) = obj.filter(|o| !o.is_none()) else {
+        return Ok(MagicFormula::new(p).map_err(|e| value_error(&e))?);
+    };
+    if obj.is_instance_of::<PyString>() {
+        return Err(PyTypeError::new_err(
+            "tire must be None, a dict of Magic Formula coefficients or an object with them",
+        ));
+    }
+    let dict = obj.cast::<PyDict>().ok();
+    let set = |name: &str, field: &mut f64| -> PyResult<()> {
+        let value = match dict {
+            Some(d) => d.get_item(name)?,
+            None => obj.getattr(name).ok(),
+        };
+        if let Some(v) = value {
+            *field = args::number(&v, &format!("tire.{name}"))?;
+        }
+        Ok(())
+    };
+    macro_rules! fields {
+        ($($f:ident)*) => { $( set(stringify!($f), &mut p.$f)?; )* };
+    }
+    fields!(p_cx1 p_dx1 p_dx3 p_ex1 p_kx1 p_hx1 p_vx1 r_bx1 r_bx2 r_cx1 r_ex1 r_hx1 p_cy1 p_dy1
+            p_dy3 p_ey1 p_ky1 p_hy1 p_hy3 p_vy1 p_vy3 r_by1 r_by2 r_by3 r_cy1 r_ey1 r_hy1 r_vy1
+            r_vy3 r_vy4 r_vy5 r_vy6);
+    MagicFormula::new(p).map_err(|e| value_error(&e))
+}
+
+/// The single-track drift model (CommonRoad STD, Pacejka tires, wheel dynamics):
+/// `SingleTrackDrift(lf, lr, mass, mass_height, radius=0.344, T_sb=0.76, T_se=1, tire=None,
+/// I_z=1500, I_yw=1.7, steer_range=None, speed_range=None, accel_range=None, interval=100,
+/// delta_t=None, backend="rk4")`.
+#[pyclass(name = "SingleTrackDrift", module = "kinetics2d", frozen)]
+pub struct PySingleTrackDrift {
+    model: SingleTrackDrift,
+}
+
+#[pymethods]
+impl PySingleTrackDrift {
+    #[new]
+    #[pyo3(signature = (lf, lr, mass, mass_height, radius=0.344, T_sb=0.76, T_se=1.0, tire=None,
+                        I_z=1500.0, I_yw=1.7, steer_range=None, speed_range=None,
+                        accel_range=None, interval=100, delta_t=None, backend="rk4"))]
+    #[allow(non_snake_case)]
+    fn py_new(
+        lf: f64,
+        lr: f64,
+        mass: f64,
+        mass_height: f64,
+        radius: f64,
+        T_sb: f64,
+        T_se: f64,
+        tire: Option<&Bound<'_, PyAny>>,
+        I_z: f64,
+        I_yw: f64,
+        steer_range: Option<&Bound<'_, PyAny>>,
+        speed_range: Option<&Bound<'_, PyAny>>,
+        accel_range: Option<&Bound<'_, PyAny>>,
+        interval: i64,
+        delta_t: Option<i64>,
+        backend: &str,
+    ) -> PyResult<Self> {
+        let params = SingleTrackDriftParams {
+            lf,
+            lr,
+            mass,
+            mass_height,
+            radius,
+            t_sb: T_sb,
+            t_se: T_se,
+            tire: self::tire(tire)?,
+            i_z: I_z,
+            i_yw: I_yw,
+            steer_range: args::range(steer_range, "steer_range")?,
+            speed_range: args::range(speed_range, "speed_range")?,
+            accel_range: args::range(accel_range, "accel_range")?,
+            interval: args::millis(interval, "interval")?,
+            delta_t,
+            backend: args::backend(backend, &SINGLE_TRACK_BACKENDS)?,
+        };
+        SingleTrackDrift::new(params)
+            .map(|model| Self { model })
+            .map_err(|e| value_error(&e))
+    }
+
+    /// `step(state, omega_wf, omega_wr, accel, delta, interval=None) -> (State, omega_wf,
+    /// omega_wr, accel, delta)`: the wheel speeds (rad/s) are given and returned as in the
+    /// seed; pass None for both to use the state's (or rolling without slip).
+    #[pyo3(signature = (state, omega_wf, omega_wr, accel, delta, interval=None))]
+    fn step(
+        &self,
+        state: &Bound<'_, PyAny>,
+        omega_wf: Option<f64>,
+        omega_wr: Option<f64>,
+        accel: f64,
+        delta: f64,
+        interval: Option<i64>,
+    ) -> PyResult<(PyState, f64, f64, f64, f64)> {
+        let s = state::extract(state, "state")?;
+        let interval = args::interval(interval)?;
+        let step = match (omega_wf, omega_wr) {
+            (Some(f), Some(r)) => self.model.step_with_wheels(&s, f, r, accel, delta, interval),
+            (None, None) => self
+                .model
+                .step(&s, VehicleAction::new(accel, delta), interval)
+                .map(|st| kinetics2d_single_track_drift::DriftStep {
+                    state: st.state,
+                    omega_wf: st.state.omega_front.unwrap_or(0.0),
+                    omega_wr: st.state.omega_rear.unwrap_or(0.0),
+                    accel: st.action.accel,
+                    delta: st.action.steer,
+                }),
+            _ => {
+                return Err(PyTypeError::new_err(
+                    "omega_wf and omega_wr must both be numbers or both be None",
+                ));
+            }
+        }
+        .map_err(|e| value_error(&e))?;
+        let (state, wf, wr, a, d) = step.into_tuple();
+        Ok((PyState::new(state), wf, wr, a, d))
+    }
+
+    /// `verify_state(state, last_state, interval=None) -> bool`.
+    #[pyo3(signature = (state, last_state, interval=None))]
+    fn verify_state(
+        &self,
+        state: &Bound<'_, PyAny>,
+        last_state: &Bound<'_, PyAny>,
+        interval: Option<i64>,
+    ) -> PyResult<bool> {
+        verify_state(&self.model, state, last_state, interval)
+    }
+
+    /// `verify_states(trajectory) -> bool`: each state against its predecessor.
+    fn verify_states(&self, trajectory: &Bound<'_, PyAny>) -> PyResult<bool> {
+        verify_states(&self.model, trajectory)
+    }
+
+    /// `step_batch(x, y, heading, speed, yaw_rate, slip_angle, omega_wf, omega_wr, accel,
+    /// steer, interval=None)`: steps every agent in place (float64 numpy arrays; `accel`,
+    /// `steer` are read).
+    #[pyo3(signature = (x, y, heading, speed, yaw_rate, slip_angle, omega_wf, omega_wr, accel,
+                        steer, interval=None))]
+    fn step_batch(
+        &self,
+        py: Python<'_>,
+        x: &Bound<'_, PyAny>,
+        y: &Bound<'_, PyAny>,
+        heading: &Bound<'_, PyAny>,
+        speed: &Bound<'_, PyAny>,
+        yaw_rate: &Bound<'_, PyAny>,
+        slip_angle: &Bound<'_, PyAny>,
+        omega_wf: &Bound<'_, PyAny>,
+        omega_wr: &Bound<'_, PyAny>,
+        accel: &Bound<'_, PyAny>,
+        steer: &Bound<'_, PyAny>,
+        interval: Option<i64>,
+    ) -> PyResult<()> {
+        let interval = args::interval(interval)?;
+        let (mut x, mut y) = (column_mut(x, "x")?, column_mut(y, "y")?);
+        let (mut h, mut v) = (column_mut(heading, "heading")?, column_mut(speed, "speed")?);
+        let (mut r, mut b) = (column_mut(yaw_rate, "yaw_rate")?, column_mut(slip_angle, "slip_angle")?);
+        let (mut wf, mut wr) = (column_mut(omega_wf, "omega_wf")?, column_mut(omega_wr, "omega_wr")?);
+        let (a, d) = (column(accel, "accel")?, column(steer, "steer")?);
+        let (xs, ys, hs, vs) = (x.as_slice_mut()?, y.as_slice_mut()?, h.as_slice_mut()?, v.as_slice_mut()?);
+        let (rs, bs) = (r.as_slice_mut()?, b.as_slice_mut()?);
+        let (fs, qs) = (wf.as_slice_mut()?, wr.as_slice_mut()?);
+        let (acc, st) = (a.as_slice()?, d.as_slice()?);
+        let n = check_lengths(&[
+            ("x", xs.len()),
+            ("y", ys.len()),
+            ("heading", hs.len()),
+            ("speed", vs.len()),
+            ("yaw_rate", rs.len()),
+            ("slip_angle", bs.len()),
+            ("omega_wf", fs.len()),
+            ("omega_wr", qs.len()),
+            ("accel", acc.len()),
+            ("steer", st.len()),
+        ])?;
+        let model = &self.model;
+        let out = {
+            let (xs, ys, hs, vs, rs, bs, fs, qs) = (&*xs, &*ys, &*hs, &*vs, &*rs, &*bs, &*fs, &*qs);
+            run(py, n, |i| {
+                let s = State::new(0, xs[i], ys[i], hs[i], vs[i])
+                    .with_yaw_rate(rs[i])
+                    .with_slip_angle(bs[i]);
+                model
+                    .step_with_wheels(&s, fs[i], qs[i], acc[i], st[i], interval)
+                    .map(|step| step.state)
+            })?
+        };
+        for (i, s) in out.iter().enumerate() {
+            xs[i] = s.position.x;
+            ys[i] = s.position.y;
+            hs[i] = s.heading;
+            vs[i] = s.speed;
+            rs[i] = s.yaw_rate.unwrap_or(0.0);
+            bs[i] = s.slip_angle.unwrap_or(0.0);
+            fs[i] = s.omega_front.unwrap_or(0.0);
+            qs[i] = s.omega_rear.unwrap_or(0.0);
+        }
+        Ok(())
+    }
+
+    /// Distance from the centre of gravity to the front axle, m.
+    #[getter]
+    fn lf(&self) -> f64 {
+        self.model.params().lf
+    }
+    /// Distance from the centre of gravity to the rear axle, m.
+    #[getter]
+    fn lr(&self) -> f64 {
+        self.model.params().lr
+    }
+    /// Mass, kg.
+    #[getter]
+    fn mass(&self) -> f64 {
+        self.model.params().mass
+    }
+    /// Height of the centre of gravity, m.
+    #[getter]
+    fn mass_height(&self) -> f64 {
+        self.model.params().mass_height
+    }
+    /// Wheel radius, m.
+    #[getter]
+    fn radius(&self) -> f64 {
+        self.model.params().radius
+    }
+    /// Front share of the brake torque.
+    #[getter]
+    #[allow(non_snake_case)]
+    fn T_sb(&self) -> f64 {
+        self.model.params().t_sb
+    }
+    /// Front share of the engine torque.
+    #[getter]
+    #[allow(non_snake_case)]
+    fn T_se(&self) -> f64 {
+        self.model.params().t_se
+    }
+    /// Yaw moment of inertia, kg·m².
+    #[getter]
+    #[allow(non_snake_case)]
+    fn I_z(&self) -> f64 {
+        self.model.params().i_z
+    }
+    /// Wheel moment of inertia, kg·m².
+    #[getter]
+    #[allow(non_snake_case)]
+    fn I_yw(&self) -> f64 {
+        self.model.params().i_yw
+    }
+    /// The steering range `(min, max)`, rad, or None.
+    #[getter]
+    fn steer_range(&self) -> Option<(f64, f64)> {
+        args::bounds_tuple(self.model.steer_range())
+    }
+    /// The speed range `(min, max)`, m/s, or None.
+    #[getter]
+    fn speed_range(&self) -> Option<(f64, f64)> {
+        args::bounds_tuple(self.model.speed_range())
+    }
+    /// The acceleration range `(min, max)`, m/s², or None.
+    #[getter]
+    fn accel_range(&self) -> Option<(f64, f64)> {
+        args::bounds_tuple(self.model.accel_range())
+    }
+    /// The default step interval, ms.
+    #[getter]
+    fn interval(&self) -> u32 {
+        self.model.interval()
+    }
+    /// The backend's name.
+    #[getter]
+    fn backend(&self) -> &'static str {
+        self.model.params().backend.name()
+    }
+}
