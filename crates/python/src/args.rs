@@ -7,7 +7,7 @@ use kinetics2d_integrate::Backend;
 use kinetics2d_state::{Bounds, Error, RangeSpec};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyBytes, PyString};
+use pyo3::types::{PyBool, PyBytes, PyFloat, PyString};
 
 /// A model error as a Python `ValueError` (the message names the field).
 pub fn value_error(error: &Error) -> PyErr {
@@ -77,9 +77,16 @@ pub fn millis(value: i64, name: &'static str) -> PyResult<u32> {
         .ok_or_else(|| value_error(&Error::InvalidMilliseconds { field: name, value }))
 }
 
-/// An optional step interval.
-pub fn interval(value: Option<i64>) -> PyResult<Option<u32>> {
-    value.map(|v| millis(v, "interval")).transpose()
+/// An optional step interval (omitted or None: the model's).
+pub fn interval(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Option<u32>> {
+    opt_integer(obj, "interval")?
+        .map(|v| millis(v, "interval"))
+        .transpose()
+}
+
+/// A model's default interval (omitted or None: 100 ms).
+pub fn default_interval(obj: Option<&Bound<'_, PyAny>>) -> PyResult<u32> {
+    millis(opt_integer(obj, "interval")?.unwrap_or(100), "interval")
 }
 
 /// A backend by name, among those `allowed`.
@@ -115,4 +122,36 @@ pub fn pair(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(f64, f64)> {
         )),
         _ => Err(bad()),
     }
+}
+
+/// A float argument with a default when omitted or None.
+pub fn number_or(obj: Option<&Bound<'_, PyAny>>, name: &str, default: f64) -> PyResult<f64> {
+    match obj.filter(|o| !o.is_none()) {
+        Some(o) => number(o, name),
+        None => Ok(default),
+    }
+}
+
+/// An optional float argument (omitted or None: `None`).
+pub fn opt_number(obj: Option<&Bound<'_, PyAny>>, name: &str) -> PyResult<Option<f64>> {
+    obj.filter(|o| !o.is_none()).map(|o| number(o, name)).transpose()
+}
+
+/// An integer argument (a Python int or numpy integer; a float is a `TypeError`).
+pub fn integer(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<i64> {
+    let bad = || {
+        PyTypeError::new_err(format!(
+            "{name} must be an integer (milliseconds), got {}",
+            type_name(obj)
+        ))
+    };
+    if obj.is_instance_of::<PyFloat>() || obj.is_instance_of::<PyString>() {
+        return Err(bad());
+    }
+    obj.extract::<i64>().map_err(|_| bad())
+}
+
+/// An optional integer argument (omitted or None: `None`).
+pub fn opt_integer(obj: Option<&Bound<'_, PyAny>>, name: &str) -> PyResult<Option<i64>> {
+    obj.filter(|o| !o.is_none()).map(|o| integer(o, name)).transpose()
 }

@@ -46,7 +46,7 @@ fn verify_state<M: PhysicsModel>(
     model: &M,
     state: &Bound<'_, PyAny>,
     last_state: &Bound<'_, PyAny>,
-    interval: Option<i64>,
+    interval: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<bool> {
     let s = state::extract(state, "state")?;
     let last = state::extract(last_state, "last_state")?;
@@ -63,18 +63,20 @@ fn verify_states<M: PhysicsModel>(model: &M, trajectory: &Bound<'_, PyAny>) -> P
 fn vehicle_step<M: PhysicsModel<Action = VehicleAction>>(
     model: &M,
     state: &Bound<'_, PyAny>,
-    accel: f64,
-    delta: f64,
-    interval: Option<i64>,
+    accel: &Bound<'_, PyAny>,
+    delta: &Bound<'_, PyAny>,
+    interval: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<(PyState, f64, f64)> {
     let s = state::extract(state, "state")?;
     let step = model
-        .step(&s, VehicleAction::new(accel, delta), args::interval(interval)?)
+        .step(&s, VehicleAction::new(args::number(accel, "accel")?, args::number(delta, "delta")?),
+            args::interval(interval)?,
+        )
         .map_err(|e| value_error(&e))?;
     Ok((PyState::new(step.state), step.action.accel, step.action.steer))
 }
 
-/// A point mass (pedestrians): `PointMass(speed_range=None, accel_range=None, interval=100,
+/// A point mass (pedestrians): `PointMass(speed_range=None, accel_range=None, interval=None,
 /// delta_t=None, backend="newton")`; backends `"newton"` (closed form) and `"euler"`.
 /// Ranges are a number `f` (`[0, f]`), a pair `(min, max)` or None.
 #[pyclass(name = "PointMass", module = "kinetics2d", frozen)]
@@ -85,19 +87,20 @@ pub struct PyPointMass {
 #[pymethods]
 impl PyPointMass {
     #[new]
-    #[pyo3(signature = (speed_range=None, accel_range=None, interval=100, delta_t=None, backend="newton"))]
+    #[pyo3(signature = (speed_range=None, accel_range=None, interval=None, delta_t=None, backend="newton"),
+           text_signature = "(speed_range=None, accel_range=None, interval=100, delta_t=None, backend=\"newton\")")]
     fn py_new(
         speed_range: Option<&Bound<'_, PyAny>>,
         accel_range: Option<&Bound<'_, PyAny>>,
-        interval: i64,
-        delta_t: Option<i64>,
+        interval: Option<&Bound<'_, PyAny>>,
+        delta_t: Option<&Bound<'_, PyAny>>,
         backend: &str,
     ) -> PyResult<Self> {
         let params = PointMassParams {
             speed_range: args::range(speed_range, "speed_range")?,
             accel_range: args::range(accel_range, "accel_range")?,
-            interval: args::millis(interval, "interval")?,
-            delta_t,
+            interval: args::default_interval(interval)?,
+            delta_t: args::opt_integer(delta_t, "delta_t")?,
             backend: args::backend(backend, &POINT_MASS_BACKENDS)?,
         };
         PointMass::new(params)
@@ -112,7 +115,7 @@ impl PyPointMass {
         &self,
         state: &Bound<'_, PyAny>,
         accel: &Bound<'_, PyAny>,
-        interval: Option<i64>,
+        interval: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyState> {
         let s = state::extract(state, "state")?;
         let (ax, ay) = args::pair(accel, "accel")?;
@@ -128,7 +131,7 @@ impl PyPointMass {
         &self,
         state: &Bound<'_, PyAny>,
         last_state: &Bound<'_, PyAny>,
-        interval: Option<i64>,
+        interval: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<bool> {
         verify_state(&self.model, state, last_state, interval)
     }
@@ -151,7 +154,7 @@ impl PyPointMass {
         vy: &Bound<'_, PyAny>,
         ax: &Bound<'_, PyAny>,
         ay: &Bound<'_, PyAny>,
-        interval: Option<i64>,
+        interval: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<()> {
         let interval = args::interval(interval)?;
         let (mut x, mut y, mut h) = (column_mut(x, "x")?, column_mut(y, "y")?, column_mut(heading, "heading")?);
@@ -218,7 +221,7 @@ impl PyPointMass {
 }
 
 /// The kinematic single-track bicycle (Kong et al.): `SingleTrackKinematics(lf, lr,
-/// steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None,
+/// steer_range=None, speed_range=None, accel_range=None, interval=None, delta_t=None,
 /// backend="rk4")`. Ranges are a number `f` (`[-f, f]`), a pair `(min, max)` or None.
 #[pyclass(name = "SingleTrackKinematics", module = "kinetics2d", frozen)]
 pub struct PySingleTrackKinematics {
@@ -229,25 +232,26 @@ pub struct PySingleTrackKinematics {
 impl PySingleTrackKinematics {
     #[new]
     #[pyo3(signature = (lf, lr, steer_range=None, speed_range=None, accel_range=None,
-                        interval=100, delta_t=None, backend="rk4"))]
+                        interval=None, delta_t=None, backend="rk4"),
+           text_signature = "(lf, lr, steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None, backend=\"rk4\")")]
     fn py_new(
-        lf: f64,
-        lr: f64,
+        lf: &Bound<'_, PyAny>,
+        lr: &Bound<'_, PyAny>,
         steer_range: Option<&Bound<'_, PyAny>>,
         speed_range: Option<&Bound<'_, PyAny>>,
         accel_range: Option<&Bound<'_, PyAny>>,
-        interval: i64,
-        delta_t: Option<i64>,
+        interval: Option<&Bound<'_, PyAny>>,
+        delta_t: Option<&Bound<'_, PyAny>>,
         backend: &str,
     ) -> PyResult<Self> {
         let params = SingleTrackKinematicsParams {
-            lf,
-            lr,
+            lf: args::number(lf, "lf")?,
+            lr: args::number(lr, "lr")?,
             steer_range: args::range(steer_range, "steer_range")?,
             speed_range: args::range(speed_range, "speed_range")?,
             accel_range: args::range(accel_range, "accel_range")?,
-            interval: args::millis(interval, "interval")?,
-            delta_t,
+            interval: args::default_interval(interval)?,
+            delta_t: args::opt_integer(delta_t, "delta_t")?,
             backend: args::backend(backend, &SINGLE_TRACK_BACKENDS)?,
         };
         SingleTrackKinematics::new(params)
@@ -261,9 +265,9 @@ impl PySingleTrackKinematics {
     fn step(
         &self,
         state: &Bound<'_, PyAny>,
-        accel: f64,
-        delta: f64,
-        interval: Option<i64>,
+        accel: &Bound<'_, PyAny>,
+        delta: &Bound<'_, PyAny>,
+        interval: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<(PyState, f64, f64)> {
         vehicle_step(&self.model, state, accel, delta, interval)
     }
@@ -274,7 +278,7 @@ impl PySingleTrackKinematics {
         &self,
         state: &Bound<'_, PyAny>,
         last_state: &Bound<'_, PyAny>,
-        interval: Option<i64>,
+        interval: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<bool> {
         verify_state(&self.model, state, last_state, interval)
     }
@@ -297,7 +301,7 @@ impl PySingleTrackKinematics {
         speed: &Bound<'_, PyAny>,
         accel: &Bound<'_, PyAny>,
         steer: &Bound<'_, PyAny>,
-        interval: Option<i64>,
+        interval: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<()> {
         let interval = args::interval(interval)?;
         let (mut x, mut y) = (column_mut(x, "x")?, column_mut(y, "y")?);
@@ -380,9 +384,9 @@ impl PySingleTrackKinematics {
 }
 
 /// The dynamic single-track model (CommonRoad ST with load transfer, blended into the
-/// kinematic model at low speed): `SingleTrackDynamics(lf, lr, mass, mass_height, mu=0.7,
-/// I_z=1500, cf=20.89, cr=20.89, steer_range=None, speed_range=None, accel_range=None,
-/// interval=100, delta_t=None, backend="rk4")`. Yaw rate and slip angle are carried in the
+/// kinematic model at low speed): `SingleTrackDynamics(lf, lr, mass, mass_height, mu=None,
+/// I_z=1500, cf=None, cr=None, steer_range=None, speed_range=None, accel_range=None,
+/// interval=None, delta_t=None, backend="rk4")`. Yaw rate and slip angle are carried in the
 /// states.
 #[pyclass(name = "SingleTrackDynamics", module = "kinetics2d", frozen)]
 pub struct PySingleTrackDynamics {
@@ -392,40 +396,41 @@ pub struct PySingleTrackDynamics {
 #[pymethods]
 impl PySingleTrackDynamics {
     #[new]
-    #[pyo3(signature = (lf, lr, mass, mass_height, mu=0.7, I_z=1500.0, cf=20.89, cr=20.89,
-                        steer_range=None, speed_range=None, accel_range=None, interval=100,
-                        delta_t=None, backend="rk4"))]
+    #[pyo3(signature = (lf, lr, mass, mass_height, mu=None, I_z=None, cf=None, cr=None,
+                        steer_range=None, speed_range=None, accel_range=None, interval=None,
+                        delta_t=None, backend="rk4"),
+           text_signature = "(lf, lr, mass, mass_height, mu=0.7, I_z=1500, cf=20.89, cr=20.89, steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None, backend=\"rk4\")")]
     #[allow(non_snake_case)]
     fn py_new(
-        lf: f64,
-        lr: f64,
-        mass: f64,
-        mass_height: f64,
-        mu: f64,
-        I_z: f64,
-        cf: f64,
-        cr: f64,
+        lf: &Bound<'_, PyAny>,
+        lr: &Bound<'_, PyAny>,
+        mass: &Bound<'_, PyAny>,
+        mass_height: &Bound<'_, PyAny>,
+        mu: Option<&Bound<'_, PyAny>>,
+        I_z: Option<&Bound<'_, PyAny>>,
+        cf: Option<&Bound<'_, PyAny>>,
+        cr: Option<&Bound<'_, PyAny>>,
         steer_range: Option<&Bound<'_, PyAny>>,
         speed_range: Option<&Bound<'_, PyAny>>,
         accel_range: Option<&Bound<'_, PyAny>>,
-        interval: i64,
-        delta_t: Option<i64>,
+        interval: Option<&Bound<'_, PyAny>>,
+        delta_t: Option<&Bound<'_, PyAny>>,
         backend: &str,
     ) -> PyResult<Self> {
         let params = SingleTrackDynamicsParams {
-            lf,
-            lr,
-            mass,
-            mass_height,
-            mu,
-            i_z: I_z,
-            cf,
-            cr,
+            lf: args::number(lf, "lf")?,
+            lr: args::number(lr, "lr")?,
+            mass: args::number(mass, "mass")?,
+            mass_height: args::number(mass_height, "mass_height")?,
+            mu: args::number_or(mu, "mu", 0.7)?,
+            i_z: args::number_or(I_z, "I_z", 1500.0)?,
+            cf: args::number_or(cf, "cf", 20.89)?,
+            cr: args::number_or(cr, "cr", 20.89)?,
             steer_range: args::range(steer_range, "steer_range")?,
             speed_range: args::range(speed_range, "speed_range")?,
             accel_range: args::range(accel_range, "accel_range")?,
-            interval: args::millis(interval, "interval")?,
-            delta_t,
+            interval: args::default_interval(interval)?,
+            delta_t: args::opt_integer(delta_t, "delta_t")?,
             backend: args::backend(backend, &SINGLE_TRACK_BACKENDS)?,
         };
         SingleTrackDynamics::new(params)
@@ -438,9 +443,9 @@ impl PySingleTrackDynamics {
     fn step(
         &self,
         state: &Bound<'_, PyAny>,
-        accel: f64,
-        delta: f64,
-        interval: Option<i64>,
+        accel: &Bound<'_, PyAny>,
+        delta: &Bound<'_, PyAny>,
+        interval: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<(PyState, f64, f64)> {
         vehicle_step(&self.model, state, accel, delta, interval)
     }
@@ -451,7 +456,7 @@ impl PySingleTrackDynamics {
         &self,
         state: &Bound<'_, PyAny>,
         last_state: &Bound<'_, PyAny>,
-        interval: Option<i64>,
+        interval: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<bool> {
         verify_state(&self.model, state, last_state, interval)
     }
@@ -476,7 +481,7 @@ impl PySingleTrackDynamics {
         slip_angle: &Bound<'_, PyAny>,
         accel: &Bound<'_, PyAny>,
         steer: &Bound<'_, PyAny>,
-        interval: Option<i64>,
+        interval: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<()> {
         let interval = args::interval(interval)?;
         let (mut x, mut y) = (column_mut(x, "x")?, column_mut(y, "y")?);
@@ -625,8 +630,8 @@ fn tire(obj: Option<&Bound<'_, PyAny>>) -> PyResult<MagicFormula> {
 }
 
 /// The single-track drift model (CommonRoad STD, Pacejka tires, wheel dynamics):
-/// `SingleTrackDrift(lf, lr, mass, mass_height, radius=0.344, T_sb=0.76, T_se=1, tire=None,
-/// I_z=1500, I_yw=1.7, steer_range=None, speed_range=None, accel_range=None, interval=100,
+/// `SingleTrackDrift(lf, lr, mass, mass_height, radius=None, T_sb=None, T_se=1, tire=None,
+/// I_z=1500, I_yw=None, steer_range=None, speed_range=None, accel_range=None, interval=None,
 /// delta_t=None, backend="rk4")`.
 #[pyclass(name = "SingleTrackDrift", module = "kinetics2d", frozen)]
 pub struct PySingleTrackDrift {
@@ -636,44 +641,45 @@ pub struct PySingleTrackDrift {
 #[pymethods]
 impl PySingleTrackDrift {
     #[new]
-    #[pyo3(signature = (lf, lr, mass, mass_height, radius=0.344, T_sb=0.76, T_se=1.0, tire=None,
-                        I_z=1500.0, I_yw=1.7, steer_range=None, speed_range=None,
-                        accel_range=None, interval=100, delta_t=None, backend="rk4"))]
+    #[pyo3(signature = (lf, lr, mass, mass_height, radius=None, T_sb=None, T_se=None, tire=None,
+                        I_z=None, I_yw=None, steer_range=None, speed_range=None,
+                        accel_range=None, interval=None, delta_t=None, backend="rk4"),
+           text_signature = "(lf, lr, mass, mass_height, radius=0.344, T_sb=0.76, T_se=1, tire=None, I_z=1500, I_yw=1.7, steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None, backend=\"rk4\")")]
     #[allow(non_snake_case)]
     fn py_new(
-        lf: f64,
-        lr: f64,
-        mass: f64,
-        mass_height: f64,
-        radius: f64,
-        T_sb: f64,
-        T_se: f64,
+        lf: &Bound<'_, PyAny>,
+        lr: &Bound<'_, PyAny>,
+        mass: &Bound<'_, PyAny>,
+        mass_height: &Bound<'_, PyAny>,
+        radius: Option<&Bound<'_, PyAny>>,
+        T_sb: Option<&Bound<'_, PyAny>>,
+        T_se: Option<&Bound<'_, PyAny>>,
         tire: Option<&Bound<'_, PyAny>>,
-        I_z: f64,
-        I_yw: f64,
+        I_z: Option<&Bound<'_, PyAny>>,
+        I_yw: Option<&Bound<'_, PyAny>>,
         steer_range: Option<&Bound<'_, PyAny>>,
         speed_range: Option<&Bound<'_, PyAny>>,
         accel_range: Option<&Bound<'_, PyAny>>,
-        interval: i64,
-        delta_t: Option<i64>,
+        interval: Option<&Bound<'_, PyAny>>,
+        delta_t: Option<&Bound<'_, PyAny>>,
         backend: &str,
     ) -> PyResult<Self> {
         let params = SingleTrackDriftParams {
-            lf,
-            lr,
-            mass,
-            mass_height,
-            radius,
-            t_sb: T_sb,
-            t_se: T_se,
+            lf: args::number(lf, "lf")?,
+            lr: args::number(lr, "lr")?,
+            mass: args::number(mass, "mass")?,
+            mass_height: args::number(mass_height, "mass_height")?,
+            radius: args::number_or(radius, "radius", 0.344)?,
+            t_sb: args::number_or(T_sb, "T_sb", 0.76)?,
+            t_se: args::number_or(T_se, "T_se", 1.0)?,
             tire: self::tire(tire)?,
-            i_z: I_z,
-            i_yw: I_yw,
+            i_z: args::number_or(I_z, "I_z", 1500.0)?,
+            i_yw: args::number_or(I_yw, "I_yw", 1.7)?,
             steer_range: args::range(steer_range, "steer_range")?,
             speed_range: args::range(speed_range, "speed_range")?,
             accel_range: args::range(accel_range, "accel_range")?,
-            interval: args::millis(interval, "interval")?,
-            delta_t,
+            interval: args::default_interval(interval)?,
+            delta_t: args::opt_integer(delta_t, "delta_t")?,
             backend: args::backend(backend, &SINGLE_TRACK_BACKENDS)?,
         };
         SingleTrackDrift::new(params)
@@ -688,15 +694,17 @@ impl PySingleTrackDrift {
     fn step(
         &self,
         state: &Bound<'_, PyAny>,
-        omega_wf: Option<f64>,
-        omega_wr: Option<f64>,
-        accel: f64,
-        delta: f64,
-        interval: Option<i64>,
+        omega_wf: Option<&Bound<'_, PyAny>>,
+        omega_wr: Option<&Bound<'_, PyAny>>,
+        accel: &Bound<'_, PyAny>,
+        delta: &Bound<'_, PyAny>,
+        interval: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<(PyState, f64, f64, f64, f64)> {
         let s = state::extract(state, "state")?;
         let interval = args::interval(interval)?;
-        let step = match (omega_wf, omega_wr) {
+        let (accel, delta) = (args::number(accel, "accel")?, args::number(delta, "delta")?);
+        let wheels = (args::opt_number(omega_wf, "omega_wf")?, args::opt_number(omega_wr, "omega_wr")?);
+        let step = match wheels {
             (Some(f), Some(r)) => self.model.step_with_wheels(&s, f, r, accel, delta, interval),
             (None, None) => self
                 .model
@@ -725,7 +733,7 @@ impl PySingleTrackDrift {
         &self,
         state: &Bound<'_, PyAny>,
         last_state: &Bound<'_, PyAny>,
-        interval: Option<i64>,
+        interval: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<bool> {
         verify_state(&self.model, state, last_state, interval)
     }
@@ -753,7 +761,7 @@ impl PySingleTrackDrift {
         omega_wr: &Bound<'_, PyAny>,
         accel: &Bound<'_, PyAny>,
         steer: &Bound<'_, PyAny>,
-        interval: Option<i64>,
+        interval: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<()> {
         let interval = args::interval(interval)?;
         let (mut x, mut y) = (column_mut(x, "x")?, column_mut(y, "y")?);

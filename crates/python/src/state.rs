@@ -12,7 +12,7 @@ use pyo3::exceptions::{PyImportError, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::args::type_name;
+use crate::args::{self, type_name};
 
 /// A state: frame (ms), position (m), heading (rad), velocity (m/s), speed (m/s, signed for the
 /// single-track models), acceleration (m/s²), and the optional yaw rate (rad/s), slip angle
@@ -137,31 +137,47 @@ impl PyState {
     /// tactics2d's `State` (plus the drift model's wheel speeds). Without `vx`/`vy` the velocity
     /// is `speed` along the heading; without `speed` it is the norm of `(vx, vy)`.
     #[new]
-    #[pyo3(signature = (frame=0, x=0.0, y=0.0, heading=0.0, vx=None, vy=None, speed=None,
+    #[pyo3(signature = (frame=None, x=None, y=None, heading=None, vx=None, vy=None, speed=None,
                         ax=None, ay=None, accel=None, yaw_rate=None, slip_angle=None,
-                        omega_front=None, omega_rear=None))]
+                        omega_front=None, omega_rear=None),
+           text_signature = "(frame=0, x=0, y=0, heading=0, vx=None, vy=None, speed=None, ax=None, ay=None, accel=None, yaw_rate=None, slip_angle=None, omega_front=None, omega_rear=None)")]
     fn py_new(
-        frame: i64,
-        x: f64,
-        y: f64,
-        heading: f64,
-        vx: Option<f64>,
-        vy: Option<f64>,
-        speed: Option<f64>,
-        ax: Option<f64>,
-        ay: Option<f64>,
-        accel: Option<f64>,
-        yaw_rate: Option<f64>,
-        slip_angle: Option<f64>,
-        omega_front: Option<f64>,
-        omega_rear: Option<f64>,
-    ) -> Self {
-        let mut s = build(frame, x, y, heading, vx, vy, speed, ax, ay, accel);
-        s.yaw_rate = yaw_rate;
-        s.slip_angle = slip_angle;
-        s.omega_front = omega_front;
-        s.omega_rear = omega_rear;
-        Self::new(s)
+        frame: Option<&Bound<'_, PyAny>>,
+        x: Option<&Bound<'_, PyAny>>,
+        y: Option<&Bound<'_, PyAny>>,
+        heading: Option<&Bound<'_, PyAny>>,
+        vx: Option<&Bound<'_, PyAny>>,
+        vy: Option<&Bound<'_, PyAny>>,
+        speed: Option<&Bound<'_, PyAny>>,
+        ax: Option<&Bound<'_, PyAny>>,
+        ay: Option<&Bound<'_, PyAny>>,
+        accel: Option<&Bound<'_, PyAny>>,
+        yaw_rate: Option<&Bound<'_, PyAny>>,
+        slip_angle: Option<&Bound<'_, PyAny>>,
+        omega_front: Option<&Bound<'_, PyAny>>,
+        omega_rear: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let frame = match frame.filter(|f| !f.is_none()) {
+            Some(f) => args::integer(f, "frame")?,
+            None => 0,
+        };
+        let mut s = build(
+            frame,
+            args::number_or(x, "x", 0.0)?,
+            args::number_or(y, "y", 0.0)?,
+            args::number_or(heading, "heading", 0.0)?,
+            args::opt_number(vx, "vx")?,
+            args::opt_number(vy, "vy")?,
+            args::opt_number(speed, "speed")?,
+            args::opt_number(ax, "ax")?,
+            args::opt_number(ay, "ay")?,
+            args::opt_number(accel, "accel")?,
+        );
+        s.yaw_rate = args::opt_number(yaw_rate, "yaw_rate")?;
+        s.slip_angle = args::opt_number(slip_angle, "slip_angle")?;
+        s.omega_front = args::opt_number(omega_front, "omega_front")?;
+        s.omega_rear = args::opt_number(omega_rear, "omega_rear")?;
+        Ok(Self::new(s))
     }
 
     /// A kinetics2d `State` from a tactics2d `State` (or any object with its attributes).

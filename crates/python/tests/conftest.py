@@ -1,0 +1,39 @@
+"""Shared helpers of the kinetics2d Python tests: the repository's reference vectors and errors."""
+
+import json
+import math
+import pathlib
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[3]
+CRATES = ROOT / "crates"
+
+
+def load(path):
+    """The JSON file at ``path`` (relative to ``crates/``)."""
+    with open(CRATES / path) as f:
+        return json.load(f)
+
+
+def files(folder):
+    """The JSON scenario files of ``folder`` (relative to ``crates/``), manifest excluded."""
+    return sorted(p.name for p in (CRATES / folder).glob("*.json") if p.name != "manifest.json")
+
+
+def rel_err(a, b):
+    """``|a - b| / max(1, |b|)``, the Rust tests' error."""
+    return abs(a - b) / max(1.0, abs(b))
+
+
+def heading_err(a, b):
+    """The difference of two headings folded onto ``[0, π]``."""
+    d = (a - b) % math.tau
+    return min(d, math.tau - d)
+
+
+@pytest.fixture
+def tactics2d_state():
+    """tactics2d's ``State`` class, or a skip when tactics2d is not installed."""
+    module = pytest.importorskip("tactics2d.participant.trajectory")
+    return module.State

@@ -1,0 +1,121 @@
+"""Bad arguments raise TypeError or ValueError naming the parameter; nothing crashes."""
+
+import math
+
+import numpy as np
+import pytest
+
+import kinetics2d as k
+
+NAN = float("nan")
+
+
+def kin(**kw):
+    return k.SingleTrackKinematics(lf=1.4, lr=1.4, **kw)
+
+
+@pytest.mark.parametrize(
+    "make,error,field",
+    [
+        (lambda: kin(steer_range="wide"), TypeError, "steer_range"),
+        (lambda: kin(speed_range=(1, 2, 3)), TypeError, "speed_range"),
+        (lambda: kin(accel_range=(0, "x")), TypeError, "accel_range"),
+        (lambda: kin(speed_range=(0, NAN)), ValueError, "speed_range"),
+        (lambda: kin(interval=0), ValueError, "interval"),
+        (lambda: kin(interval=-5), ValueError, "interval"),
+        (lambda: kin(interval=2.5), TypeError, "interval"),
+        (lambda: kin(delta_t=1.5), TypeError, "delta_t"),
+        (lambda: kin(backend="newton"), ValueError, "backend"),
+        (lambda: k.SingleTrackKinematics(lf="a", lr=1.4), TypeError, "lf"),
+        (lambda: k.SingleTrackKinematics(lf=1.4, lr=-1.0), ValueError, "lr"),
+        (lambda: k.SingleTrackKinematics(lf=math.inf, lr=1.0), ValueError, "lf"),
+        (lambda: k.PointMass(backend="rk4"), ValueError, "backend"),
+        (lambda: k.PointMass(speed_range=[1.0]), TypeError, "speed_range"),
+        (lambda: k.SingleTrackDynamics(1.4, 1.4, mass=-1500, mass_height=0.6), ValueError, "mass"),
+        (lambda: k.SingleTrackDynamics(1.4, 1.4, 1500, 0.6, I_z="big"), TypeError, "I_z"),
+        (lambda: k.SingleTrackDrift(1.2, 1.4, 1100, 0.6, radius=0.0), ValueError, "radius"),
+        (lambda: k.SingleTrackDrift(1.2, 1.4, 1100, 0.6, tire="pacejka"), TypeError, "tire"),
+        (lambda: k.SingleTrackDrift(1.2, 1.4, 1100, 0.6, tire={"p_cx1": "x"}), TypeError, "p_cx1"),
+        (lambda: k.State(frame=1.5), TypeError, "frame"),
+        (lambda: k.State(x="a"), TypeError, "x"),
+    ],
+)
+def test_constructor_errors_name_the_field(make, error, field):
+    with pytest.raises(error, match=field):
+        make()
+
+
+def test_missing_required_argument_is_a_type_error():
+    with pytest.raises(TypeError, match="lr"):
+        k.SingleTrackKinematics(lf=1.4)
+
+
+@pytest.mark.parametrize(
+    "call,error,field",
+    [
+        (lambda m: m.step(k.State(speed=1.0), "fast", 0.1), TypeError, "accel"),
+        (lambda m: m.step(k.State(speed=1.0), 1.0, None), TypeError, "delta"),
+        (lambda m: m.step(k.State(speed=1.0), 1.0, NAN), ValueError, "steer"),
+        (lambda m: m.step(k.State(x=NAN), 1.0, 0.1), ValueError, "x"),
+        (lambda m: m.step(k.State(speed=1.0, yaw_rate=math.inf), 1.0, 0.1), ValueError, "yaw_rate"),
+        (lambda m: m.step(k.State(), 1.0, 0.1, interval=0), ValueError, "interval"),
+        (lambda m: m.step(k.State(), 1.0, 0.1, interval=3.0), TypeError, "interval"),
+        (lambda m: m.step(42, 1.0, 0.1), TypeError, "state"),
+        (lambda m: m.verify_state(k.State(0), k.State(0)), ValueError, "interval"),
+        (lambda m: m.verify_state(k.State(100), "last"), TypeError, "last_state"),
+        (lambda m: m.verify_states([k.State(100), k.State(0)]), ValueError, "frame"),
+        (lambda m: m.verify_states(7), TypeError, "trajectory"),
+    ],
+)
+def test_step_errors_name_the_field(call, error, field):
+    with pytest.raises(error, match=field):
+        call(kin())
+
+
+def test_point_mass_action_errors():
+    m = k.PointMass()
+    with pytest.raises(TypeError, match="accel"):
+        m.step(k.State(), 1.0)
+    with pytest.raises(TypeError, match="accel"):
+        m.step(k.State(), (1.0, 2.0, 3.0))
+    with pytest.raises(ValueError, match="ay"):
+        m.step(k.State(), (1.0, NAN))
+
+
+def test_drift_wheel_speeds_both_or_neither():
+    m = k.SingleTrackDrift(1.2, 1.4, 1100, 0.6)
+    with pytest.raises(TypeError, match="omega_wf and omega_wr"):
+        m.step(k.State(speed=5.0), 10.0, None, 0.0, 0.0)
+    with pytest.raises(ValueError, match="omega_wr"):
+        m.step(k.State(speed=5.0), 10.0, NAN, 0.0, 0.0)
+
+
+def test_huge_inputs_are_errors_not_crashes():
+    with pytest.raises(ValueError, match="overflow"):
+        kin().step(k.State(speed=1e308), 1e308, 0.1)
+
+
+def test_batch_errors():
+    m = kin()
+    cols = [np.zeros(4) for _ in range(4)]
+    acc, steer = np.zeros(4), np.zeros(4)
+    with pytest.raises(TypeError, match="speed"):
+        m.step_batch(cols[0], cols[1], cols[2], [0.0] * 4, acc, steer)
+    with pytest.raises(TypeError, match="heading"):
+        m.step_batch(cols[0], cols[1], np.zeros(4, dtype=np.float32), cols[3], acc, steer)
+    with pytest.raises(ValueError, match="steer has length 3"):
+        m.step_batch(*cols, acc, np.zeros(3))
+    with pytest.raises(ValueError, match="y"):
+        m.step_batch(cols[0], cols[0], cols[2], cols[3], acc, steer)
+    frozen = np.zeros(4)
+    frozen.flags.writeable = False
+    with pytest.raises(ValueError, match="x"):
+        m.step_batch(frozen, cols[1], cols[2], cols[3], acc, steer)
+    with pytest.raises(ValueError, match="contiguous"):
+        m.step_batch(np.zeros(8)[::2], cols[1], cols[2], cols[3], acc, steer)
+    bad = np.array([0.0, 0.0, NAN, 0.0])
+    before = [c.copy() for c in cols]
+    with pytest.raises(ValueError, match="agent 2: accel"):
+        m.step_batch(*cols, bad, steer)
+    for c, b in zip(cols, before):
+        assert np.array_equal(c, b)
