@@ -7,7 +7,7 @@ use kinetics2d_integrate::Backend;
 use kinetics2d_state::{Bounds, Error, RangeSpec};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyBytes, PyFloat, PyString};
+use pyo3::types::{PyBool, PyBytes, PyFloat, PyString, PyTuple};
 
 /// A model error as a Python `ValueError` (the message names the field).
 pub fn value_error(error: &Error) -> PyErr {
@@ -23,6 +23,10 @@ pub fn type_name(obj: &Bound<'_, PyAny>) -> String {
 
 /// A float from any Python number (int, float, numpy scalar); `TypeError` naming `name`.
 pub fn number(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
+    // The common case first: a Python float.
+    if let Ok(f) = obj.cast::<PyFloat>() {
+        return Ok(f.value());
+    }
     if obj.is_instance_of::<PyBool>() || obj.is_instance_of::<PyString>() {
         return Err(PyTypeError::new_err(format!(
             "{name} must be a number, got {}",
@@ -96,7 +100,10 @@ pub fn backend(name: &str, allowed: &[Backend]) -> PyResult<Backend> {
         .copied()
         .find(|b| b.name() == name)
         .ok_or_else(|| {
-            let names: Vec<_> = allowed.iter().map(|b| format!("\"{}\"", b.name())).collect();
+            let names: Vec<_> = allowed
+                .iter()
+                .map(|b| format!("\"{}\"", b.name()))
+                .collect();
             PyValueError::new_err(format!(
                 "backend must be one of {}, got \"{name}\"",
                 names.join(", ")
@@ -112,6 +119,15 @@ pub fn pair(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(f64, f64)> {
             type_name(obj)
         ))
     };
+    if let Ok(t) = obj.cast::<PyTuple>() {
+        if t.len() == 2 {
+            return Ok((
+                number(&t.get_item(0)?, name)?,
+                number(&t.get_item(1)?, name)?,
+            ));
+        }
+        return Err(bad());
+    }
     if obj.is_instance_of::<PyString>() || obj.is_instance_of::<PyBytes>() {
         return Err(bad());
     }
@@ -134,7 +150,9 @@ pub fn number_or(obj: Option<&Bound<'_, PyAny>>, name: &str, default: f64) -> Py
 
 /// An optional float argument (omitted or None: `None`).
 pub fn opt_number(obj: Option<&Bound<'_, PyAny>>, name: &str) -> PyResult<Option<f64>> {
-    obj.filter(|o| !o.is_none()).map(|o| number(o, name)).transpose()
+    obj.filter(|o| !o.is_none())
+        .map(|o| number(o, name))
+        .transpose()
 }
 
 /// An integer argument (a Python int or numpy integer; a float is a `TypeError`).
@@ -153,5 +171,7 @@ pub fn integer(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<i64> {
 
 /// An optional integer argument (omitted or None: `None`).
 pub fn opt_integer(obj: Option<&Bound<'_, PyAny>>, name: &str) -> PyResult<Option<i64>> {
-    obj.filter(|o| !o.is_none()).map(|o| integer(o, name)).transpose()
+    obj.filter(|o| !o.is_none())
+        .map(|o| integer(o, name))
+        .transpose()
 }

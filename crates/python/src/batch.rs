@@ -18,7 +18,10 @@ use crate::args::type_name;
 #[cfg(feature = "parallel")]
 const MIN_PARALLEL: usize = 512;
 
-fn array<'a, 'py>(obj: &'a Bound<'py, PyAny>, name: &str) -> PyResult<&'a Bound<'py, PyArray1<f64>>> {
+fn array<'a, 'py>(
+    obj: &'a Bound<'py, PyAny>,
+    name: &str,
+) -> PyResult<&'a Bound<'py, PyArray1<f64>>> {
     obj.cast::<PyArray1<f64>>().map_err(|_| {
         let dtype = obj
             .getattr("dtype")
@@ -31,7 +34,10 @@ fn array<'a, 'py>(obj: &'a Bound<'py, PyAny>, name: &str) -> PyResult<&'a Bound<
 }
 
 /// A state column, borrowed for writing.
-pub fn column_mut<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<PyReadwriteArray1<'py, f64>> {
+pub fn column_mut<'py>(
+    obj: &Bound<'py, PyAny>,
+    name: &str,
+) -> PyResult<PyReadwriteArray1<'py, f64>> {
     let a = array(obj, name)?;
     let rw = a.try_readwrite().map_err(|e| {
         PyValueError::new_err(format!(
@@ -51,7 +57,9 @@ pub fn column_mut<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<PyReadwr
 pub fn column<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<PyReadonlyArray1<'py, f64>> {
     let a = array(obj, name)?;
     let ro = a.try_readonly().map_err(|e| {
-        PyValueError::new_err(format!("{name} cannot be read ({e}): it is written elsewhere"))
+        PyValueError::new_err(format!(
+            "{name} cannot be read ({e}): it is written elsewhere"
+        ))
     })?;
     if ro.as_slice().is_err() {
         return Err(PyValueError::new_err(format!(

@@ -26,7 +26,10 @@ fn states_of(trajectory: &Bound<'_, PyAny>) -> PyResult<Trajectory> {
     if trajectory.hasattr("history_states")? && trajectory.hasattr("frames")? {
         let history = trajectory.getattr("history_states")?;
         for frame in trajectory.getattr("frames")?.try_iter()? {
-            states.push(state::extract(&history.get_item(frame?)?, "trajectory state")?);
+            states.push(state::extract(
+                &history.get_item(frame?)?,
+                "trajectory state",
+            )?);
         }
     } else {
         let iter = trajectory.try_iter().map_err(|_| {
@@ -69,11 +72,17 @@ fn vehicle_step<M: PhysicsModel<Action = VehicleAction>>(
 ) -> PyResult<(PyState, f64, f64)> {
     let s = state::extract(state, "state")?;
     let step = model
-        .step(&s, VehicleAction::new(args::number(accel, "accel")?, args::number(delta, "delta")?),
+        .step(
+            &s,
+            VehicleAction::new(args::number(accel, "accel")?, args::number(delta, "delta")?),
             args::interval(interval)?,
         )
         .map_err(|e| value_error(&e))?;
-    Ok((PyState::new(step.state), step.action.accel, step.action.steer))
+    Ok((
+        PyState::new(step.state),
+        step.action.accel,
+        step.action.steer,
+    ))
 }
 
 /// A point mass (pedestrians): `PointMass(speed_range=None, accel_range=None, interval=None,
@@ -157,7 +166,11 @@ impl PyPointMass {
         interval: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<()> {
         let interval = args::interval(interval)?;
-        let (mut x, mut y, mut h) = (column_mut(x, "x")?, column_mut(y, "y")?, column_mut(heading, "heading")?);
+        let (mut x, mut y, mut h) = (
+            column_mut(x, "x")?,
+            column_mut(y, "y")?,
+            column_mut(heading, "heading")?,
+        );
         let (mut vx, mut vy) = (column_mut(vx, "vx")?, column_mut(vy, "vy")?);
         let (ax, ay) = (column(ax, "ax")?, column(ay, "ay")?);
         let (xs, ys, hs) = (x.as_slice_mut()?, y.as_slice_mut()?, h.as_slice_mut()?);
@@ -307,7 +320,12 @@ impl PySingleTrackKinematics {
         let (mut x, mut y) = (column_mut(x, "x")?, column_mut(y, "y")?);
         let (mut h, mut v) = (column_mut(heading, "heading")?, column_mut(speed, "speed")?);
         let (a, d) = (column(accel, "accel")?, column(steer, "steer")?);
-        let (xs, ys, hs, vs) = (x.as_slice_mut()?, y.as_slice_mut()?, h.as_slice_mut()?, v.as_slice_mut()?);
+        let (xs, ys, hs, vs) = (
+            x.as_slice_mut()?,
+            y.as_slice_mut()?,
+            h.as_slice_mut()?,
+            v.as_slice_mut()?,
+        );
         let (acc, st) = (a.as_slice()?, d.as_slice()?);
         let n = check_lengths(&[
             ("x", xs.len()),
@@ -486,9 +504,17 @@ impl PySingleTrackDynamics {
         let interval = args::interval(interval)?;
         let (mut x, mut y) = (column_mut(x, "x")?, column_mut(y, "y")?);
         let (mut h, mut v) = (column_mut(heading, "heading")?, column_mut(speed, "speed")?);
-        let (mut r, mut b) = (column_mut(yaw_rate, "yaw_rate")?, column_mut(slip_angle, "slip_angle")?);
+        let (mut r, mut b) = (
+            column_mut(yaw_rate, "yaw_rate")?,
+            column_mut(slip_angle, "slip_angle")?,
+        );
         let (a, d) = (column(accel, "accel")?, column(steer, "steer")?);
-        let (xs, ys, hs, vs) = (x.as_slice_mut()?, y.as_slice_mut()?, h.as_slice_mut()?, v.as_slice_mut()?);
+        let (xs, ys, hs, vs) = (
+            x.as_slice_mut()?,
+            y.as_slice_mut()?,
+            h.as_slice_mut()?,
+            v.as_slice_mut()?,
+        );
         let (rs, bs) = (r.as_slice_mut()?, b.as_slice_mut()?);
         let (acc, st) = (a.as_slice()?, d.as_slice()?);
         let n = check_lengths(&[
@@ -703,9 +729,14 @@ impl PySingleTrackDrift {
         let s = state::extract(state, "state")?;
         let interval = args::interval(interval)?;
         let (accel, delta) = (args::number(accel, "accel")?, args::number(delta, "delta")?);
-        let wheels = (args::opt_number(omega_wf, "omega_wf")?, args::opt_number(omega_wr, "omega_wr")?);
+        let wheels = (
+            args::opt_number(omega_wf, "omega_wf")?,
+            args::opt_number(omega_wr, "omega_wr")?,
+        );
         let step = match wheels {
-            (Some(f), Some(r)) => self.model.step_with_wheels(&s, f, r, accel, delta, interval),
+            (Some(f), Some(r)) => self
+                .model
+                .step_with_wheels(&s, f, r, accel, delta, interval),
             (None, None) => self
                 .model
                 .step(&s, VehicleAction::new(accel, delta), interval)
@@ -766,10 +797,21 @@ impl PySingleTrackDrift {
         let interval = args::interval(interval)?;
         let (mut x, mut y) = (column_mut(x, "x")?, column_mut(y, "y")?);
         let (mut h, mut v) = (column_mut(heading, "heading")?, column_mut(speed, "speed")?);
-        let (mut r, mut b) = (column_mut(yaw_rate, "yaw_rate")?, column_mut(slip_angle, "slip_angle")?);
-        let (mut wf, mut wr) = (column_mut(omega_wf, "omega_wf")?, column_mut(omega_wr, "omega_wr")?);
+        let (mut r, mut b) = (
+            column_mut(yaw_rate, "yaw_rate")?,
+            column_mut(slip_angle, "slip_angle")?,
+        );
+        let (mut wf, mut wr) = (
+            column_mut(omega_wf, "omega_wf")?,
+            column_mut(omega_wr, "omega_wr")?,
+        );
         let (a, d) = (column(accel, "accel")?, column(steer, "steer")?);
-        let (xs, ys, hs, vs) = (x.as_slice_mut()?, y.as_slice_mut()?, h.as_slice_mut()?, v.as_slice_mut()?);
+        let (xs, ys, hs, vs) = (
+            x.as_slice_mut()?,
+            y.as_slice_mut()?,
+            h.as_slice_mut()?,
+            v.as_slice_mut()?,
+        );
         let (rs, bs) = (r.as_slice_mut()?, b.as_slice_mut()?);
         let (fs, qs) = (wf.as_slice_mut()?, wr.as_slice_mut()?);
         let (acc, st) = (a.as_slice()?, d.as_slice()?);

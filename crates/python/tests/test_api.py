@@ -122,3 +122,13 @@ def test_tactics2d_is_not_imported_by_kinetics2d():
     code = "import sys, kinetics2d; kinetics2d.State(0); print('tactics2d' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+def test_bench_runs_and_times_every_model(capsys):
+    from kinetics2d import bench
+
+    results = bench.main(["--quick"])
+    assert set(results) == {"PointMass", "SingleTrackKinematics", "SingleTrackDynamics", "SingleTrackDrift"}
+    for ours, batch, _ in results.values():
+        assert 0 < ours < 1e-3 and 0 < batch < 1.0
+    assert "SingleTrackDrift" in capsys.readouterr().out
