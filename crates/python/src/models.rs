@@ -628,7 +628,7 @@ impl PySingleTrackDynamics {
 fn tire(obj: Option<&Bound<'_, PyAny>>) -> PyResult<MagicFormula> {
     let mut p = PacejkaParams::default();
     let Some(obj) = obj.filter(|o| !o.is_none()) else {
-        return Ok(MagicFormula::new(p).map_err(|e| value_error(&e))?);
+        return MagicFormula::new(p).map_err(|e| value_error(&e));
     };
     if obj.is_instance_of::<PyString>() {
         return Err(PyTypeError::new_err(
