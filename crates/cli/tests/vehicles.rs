@@ -402,5 +402,8 @@ fn a_speed_outside_the_range_is_named(
     let violation = &report["transitions"][0]["violations"][0];
     assert_eq!(violation["check"], "speed");
     assert_eq!(violation["value"], 31.0);
-    assert_eq!(violation["limit"], 30.0);
+    // The limit is the range's end widened by the verification tolerance (1e-6 m/s plus
+    // rounding slack), as the verify crate reports it.
+    let limit = violation["limit"].as_f64().unwrap();
+    assert!((30.0..30.0 + 1e-5).contains(&limit), "limit {limit}");
 }

@@ -15,9 +15,10 @@ pub use kinetics2d_single_track_dynamics as single_track_dynamics;
 pub use kinetics2d_single_track_kinematics as single_track_kinematics;
 pub use kinetics2d_state as state;
 pub use kinetics2d_tire as tire;
+pub use kinetics2d_verify as verify;
 
 /// The types most programs need: states, trajectories, ranges, the model trait, the backends
-/// and the models.
+/// and the models, and verification.
 pub mod prelude {
     pub use kinetics2d_integrate::Backend;
     pub use kinetics2d_point_mass::{PointMass, PointMassParams};
@@ -30,4 +31,5 @@ pub mod prelude {
         Bounds, DVec2, Error, PhysicsModel, RangeSpec, State, Step, Trajectory, VehicleAction,
     };
     pub use kinetics2d_tire::{LinearTire, MagicFormula, TireModel};
+    pub use kinetics2d_verify::{Check, Decision, Report, Tolerance, Verifier, Violation};
 }
