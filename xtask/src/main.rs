@@ -4,7 +4,9 @@
 //!   `//!`), `cargo fmt --check`, clippy with `-D warnings` on all targets and features, the
 //!   tests with all features (the README's test command) and with default features, and
 //!   `cargo doc` with `-D warnings`. `--skip-readme-tests` leaves out the README's test command
-//!   (`.ci/run` runs it itself first, so its output opens the log).
+//!   (`.ci/run` runs it itself first, so its output opens the log). Last come the Python
+//!   bindings' checks, `crates/python/ci.sh` (a fresh venv, maturin, pytest); `--skip-python`
+//!   leaves them out for a quick local run.
 //! - `cargo xtask bench [criterion args]`: the criterion benches of the facade crate, then a
 //!   summary table read from `target/criterion`.
 
@@ -18,7 +20,7 @@ fn main() -> ExitCode {
         Some("bench") => bench(&args[1..]),
         _ => {
             eprintln!(
-                "usage: cargo xtask ci [--skip-readme-tests] | cargo xtask bench [criterion args]"
+                "usage: cargo xtask ci [--skip-readme-tests] [--skip-python] | cargo xtask bench [criterion args]"
             );
             return ExitCode::from(2);
         }
@@ -87,6 +89,16 @@ fn ci(args: &[String]) -> Result<(), String> {
     doc.args(["doc", "--workspace", "--no-deps", "--all-features"])
         .env("RUSTDOCFLAGS", "-D warnings");
     run("cargo doc -D warnings", doc)?;
+    if !args.iter().any(|a| a == "--skip-python") {
+        let mut python = Command::new("bash");
+        python
+            .arg(root().join("crates/python/ci.sh"))
+            .current_dir(root());
+        run(
+            "python bindings: maturin + pytest (crates/python/ci.sh)",
+            python,
+        )?;
+    }
     Ok(())
 }
 
