@@ -4,7 +4,9 @@
 //!   `//!`), `cargo fmt --check`, clippy with `-D warnings` on all targets and features, the
 //!   tests with all features (the README's test command) and with default features, and
 //!   `cargo doc` with `-D warnings`. `--skip-readme-tests` leaves out the README's test command
-//!   (`.ci/run` runs it itself first, so its output opens the log).
+//!   (`.ci/run` runs it itself first, so its output opens the log). Last come the Python
+//!   bindings' checks, `crates/python/ci.sh` (a fresh venv, maturin, pytest); `--skip-python`
+//!   leaves them out for a quick local run.
 //! - `cargo xtask bench [--native] [--quick] [--compare-tactics2d] [--install-tactics2d]
 //!   [criterion args]`: the criterion benches of the facade crate (with `parallel`), then a
 //!   summary table read from criterion's output (ns per iteration, per agent step, per
@@ -23,8 +25,8 @@ fn main() -> ExitCode {
         Some("bench") => bench(&args[1..]),
         _ => {
             eprintln!(
-                "usage: cargo xtask ci [--skip-readme-tests] | cargo xtask bench [--native] [--quick] \
-                 [--compare-tactics2d] [--install-tactics2d] [criterion args]"
+                "usage: cargo xtask ci [--skip-readme-tests] [--skip-python] | cargo xtask bench \
+                 [--native] [--quick] [--compare-tactics2d] [--install-tactics2d] [criterion args]"
             );
             return ExitCode::from(2);
         }
@@ -93,6 +95,16 @@ fn ci(args: &[String]) -> Result<(), String> {
     doc.args(["doc", "--workspace", "--no-deps", "--all-features"])
         .env("RUSTDOCFLAGS", "-D warnings");
     run("cargo doc -D warnings", doc)?;
+    if !args.iter().any(|a| a == "--skip-python") {
+        let mut python = Command::new("bash");
+        python
+            .arg(root().join("crates/python/ci.sh"))
+            .current_dir(root());
+        run(
+            "python bindings: maturin + pytest (crates/python/ci.sh)",
+            python,
+        )?;
+    }
     Ok(())
 }
 
@@ -129,6 +141,8 @@ fn tidy() -> Result<(), String> {
 }
 
 /// The options of `cargo xtask bench`; everything it does not know goes to criterion.
+// Four independent command-line switches: flags, not a state machine.
+#[allow(clippy::struct_excessive_bools)]
 #[derive(Debug, Default)]
 struct BenchOptions {
     native: bool,

@@ -49,6 +49,8 @@ pub fn crossing_time(value: f64, rate: f64, h: f64, bounds: Bounds) -> Option<(f
 /// ```
 #[must_use]
 #[inline]
+// Bitwise on purpose: no short-circuit branch, so a loop over agents asking it vectorizes.
+#[allow(clippy::needless_bitwise_bool)]
 pub fn crosses(value: f64, rate: f64, h: f64, bounds: Bounds) -> bool {
     let (lo, hi) = (bounds.min(), bounds.max());
     let end = value + rate * h;

@@ -126,15 +126,21 @@ fn traffic(n: usize) -> [Vec<f64>; 8] {
     cols
 }
 
+/// A batch step: `(parallel, the state columns, the traffic columns)`.
+type BatchStep<'a, const K: usize> = dyn Fn(bool, &mut [Vec<f64>; K], &[Vec<f64>; 8]) + 'a;
+
 /// Runs `step` (serial or parallel) on a copy of `init`'s first `k` columns per iteration.
 fn bench_sizes<const K: usize>(
     c: &mut Criterion,
     name: &str,
     (sizes, sub_steps): (&[usize], u64),
-    step: &dyn Fn(bool, &mut [Vec<f64>; K], &[Vec<f64>; 8]),
+    step: &BatchStep<'_, K>,
 ) {
     let mut group = c.benchmark_group(name);
-    if sizes.last().is_some_and(|&n| n as u64 * sub_steps > 1_000_000) {
+    if sizes
+        .last()
+        .is_some_and(|&n| n as u64 * sub_steps > 1_000_000)
+    {
         group.sample_size(10);
     }
     for &n in sizes {

@@ -6,7 +6,7 @@ use kinetics2d_point_mass::{Backend, PointMass, PointMassBatch, PointMassParams}
 use kinetics2d_state::RangeSpec;
 
 fn run(model: &PointMass, threads: Option<usize>) -> Vec<u64> {
-    let n = 5000;
+    let n: usize = 5000;
     let col = |f: &dyn Fn(f64) -> f64| (0..n).map(|i| f(i as f64)).collect::<Vec<f64>>();
     let (mut x, mut y) = (col(&|t| sin(t * 0.3) * 20.0), col(&|t| cos(t * 0.2) * 20.0));
     let (mut vx, mut vy) = (col(&|t| sin(t * 0.7) * 2.0), col(&|t| cos(t * 0.5)));

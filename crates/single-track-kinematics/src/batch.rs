@@ -256,6 +256,9 @@ impl SingleTrackKinematics {
     }
 
     /// One block of at most [`LANES`] agents.
+    // The lane loops index several lane arrays by the lane on purpose (that is what LLVM
+    // vectorizes), and the block's columns are borrowed slices taken by value.
+    #[allow(clippy::needless_range_loop, clippy::needless_pass_by_value)]
     #[inline(never)]
     fn step_block<I: Integrator>(
         &self,
