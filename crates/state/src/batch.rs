@@ -20,7 +20,7 @@ impl<'a> ActionColumns<'a> {
         Self { accel, steer }
     }
 
-    /// The columns in the order [`crate::VehicleAction::validate`] checks them.
+    /// The columns in the order [`crate::Action::validate`] of [`crate::VehicleAction`] checks them.
     #[must_use]
     pub fn columns(&self) -> [(&'static str, &'a [f64]); 2] {
         [("accel", self.accel), ("steer", self.steer)]
