@@ -49,11 +49,13 @@
 
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
+mod batch;
 mod model;
 mod params;
 mod rhs;
 mod verify;
 
+pub use batch::DriftBatch;
 pub use kinetics2d_verify::{Check, Decision, Tolerance, Transition, Violation};
 pub use model::{DriftStep, SingleTrackDrift};
 pub use params::SingleTrackDriftParams;

@@ -12,6 +12,10 @@
 //!   [`MAX_RHO_H`]), which is what makes the default 5 ms stable at every speed.
 //! - Yaw rate and slip angle are carried in the [`kinetics2d_state::State`]; missing ones start
 //!   from the kinematic values `β = atan(lr/L · tan δ)`, `φ̇ = v cos β tan δ / L`.
+//! - [`SingleTrackDynamics::step_batch`] steps many agents in a structure-of-arrays
+//!   [`DynamicBatch`], bit for bit as the scalar step, vectorized where the sub-step is
+//!   provably neither blended nor stiff ([`DynamicInput::fast_speed`]); `step_batch_par`
+//!   (feature `parallel`) splits the batch across rayon's threads.
 //! - Verification ([`kinetics2d_verify::Verifier`]): sound outer bounds on speed, acceleration
 //!   and displacement ([`SingleTrackDynamics::check_transition`]); `verify_state` and
 //!   `verify_states` use it.
@@ -36,16 +40,22 @@
 //! ```
 
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+// The per-sub-step kernels are `#[inline(always)]` on purpose: the batch's lane loop vectorizes
+// only if the whole sub-step is inlined into it.
+#![allow(clippy::inline_always)]
 
+mod batch;
 mod model;
 mod params;
 mod rhs;
 mod verify;
 
+pub use batch::{DynamicBatch, LANES};
 pub use kinetics2d_verify::{Check, Decision, Tolerance, Transition, Violation};
 pub use model::{MAX_PIECES, MAX_RHO_H, SingleTrackDynamics};
 pub use params::{COMMONROAD_CORNERING_STIFFNESS, COMMONROAD_MU, SingleTrackDynamicsParams};
 pub use rhs::{
-    BLEND_SPEED, BLEND_WIDTH, DYNAMIC_SPEED, DYNAMIC_SPEED_FLOOR, DynamicInput, HEADING,
-    RELAXATION_TIME, SLIP, SPEED, X, Y, YAW_RATE, blend_weight, dynamic_rhs, kinematic_rhs, rhs,
+    BLEND_SPEED, BLEND_WIDTH, DYNAMIC_SPEED, DYNAMIC_SPEED_FLOOR, DynamicInput, FAST_RHO_H,
+    HEADING, RELAXATION_TIME, SLIP, SPEED, X, Y, YAW_RATE, blend_weight, dynamic_rhs,
+    kinematic_rhs, rhs,
 };

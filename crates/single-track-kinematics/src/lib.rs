@@ -13,6 +13,9 @@
 //! - The output velocity points along `φ + β`, `slip_angle = β` and `yaw_rate` is the
 //!   kinematic yaw rate.
 //! - [`rhs`] is the pure right-hand side over `[f64; 4]`, reusable by batch and verify code.
+//! - [`SingleTrackKinematics::step_batch`] steps many agents in a structure-of-arrays
+//!   [`KinematicBatch`], bit for bit as the scalar step, vectorized; `step_batch_par` (feature
+//!   `parallel`) splits the batch across rayon's threads.
 //! - Verification ([`kinetics2d_verify::Verifier`]): sound bounds on speed, acceleration,
 //!   displacement and heading, then the action `(a, δ)` inferred by a closed-form start and a
 //!   least-squares refinement over the model's own step
@@ -32,12 +35,17 @@
 //! ```
 
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+// The per-sub-step kernels are `#[inline(always)]` on purpose: the batch's lane loop vectorizes
+// only if the whole sub-step is inlined into it.
+#![allow(clippy::inline_always)]
 
+mod batch;
 mod model;
 mod params;
 mod rhs;
 mod verify;
 
+pub use batch::{KinematicBatch, LANES};
 pub use kinetics2d_verify::{Check, Decision, Inferred, Tolerance, Transition, Violation};
 pub use model::SingleTrackKinematics;
 pub use params::SingleTrackKinematicsParams;
