@@ -3,9 +3,12 @@
 //! Each column is borrowed as a contiguous `&mut [f64]` (a `TypeError` names a column that is
 //! not a one-dimensional float64 numpy array, a `ValueError` one that is not writable,
 //! not contiguous, aliased to another column, or of the wrong length). The agents are then
-//! stepped with the GIL released: every agent is the model's scalar step, in parallel over
-//! rayon's threads with the `parallel` feature. Either every agent is stepped or, on an error
-//! (which names the lowest agent index and the field), no column is changed.
+//! stepped with the GIL released, in parallel over rayon's threads with the `parallel` feature:
+//! the kinematic and dynamic models through their vectorized structure-of-arrays
+//! `step_batch_par` (which validates every agent before stepping), the point mass and the drift
+//! model with [`run`] over the scalar step. On an error (which names the lowest agent index and
+//! the field) no column is changed, except for an overflow found while stepping a Rust batch,
+//! which leaves the columns stepped (as the model crates document).
 
 use kinetics2d_state::{Error, State};
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadwriteArray1};

@@ -4,17 +4,32 @@
 use kinetics2d_integrate::Backend;
 use kinetics2d_point_mass::{PointMass, PointMassParams};
 use kinetics2d_single_track_drift::{SingleTrackDrift, SingleTrackDriftParams};
+use kinetics2d_single_track_dynamics::DynamicBatch;
 use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
+use kinetics2d_single_track_kinematics::KinematicBatch;
 use kinetics2d_single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
+use kinetics2d_state::ActionColumns;
 use kinetics2d_state::{DVec2, PhysicsModel, State, Trajectory, VehicleAction};
 use kinetics2d_tire::{MagicFormula, PacejkaParams};
 use pyo3::exceptions::PyTypeError;
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 
 use crate::args::{self, value_error};
 use crate::batch::{check_lengths, column, column_mut, run};
 use crate::state::{self, PyState};
+
+/// Steps a Rust batch: in parallel over rayon's threads with the `parallel` feature.
+macro_rules! batch_step {
+    ($model:expr, $batch:expr, $actions:expr, $interval:expr) => {{
+        #[cfg(feature = "parallel")]
+        let result = $model.step_batch_par($batch, $actions, $interval);
+        #[cfg(not(feature = "parallel"))]
+        let result = $model.step_batch($batch, $actions, $interval);
+        result
+    }};
+}
 
 const POINT_MASS_BACKENDS: [Backend; 2] = [Backend::Newton, Backend::Euler];
 const SINGLE_TRACK_BACKENDS: [Backend; 2] = [Backend::Rk4, Backend::Euler];
@@ -327,7 +342,7 @@ impl PySingleTrackKinematics {
             v.as_slice_mut()?,
         );
         let (acc, st) = (a.as_slice()?, d.as_slice()?);
-        let n = check_lengths(&[
+        check_lengths(&[
             ("x", xs.len()),
             ("y", ys.len()),
             ("heading", hs.len()),
@@ -336,22 +351,11 @@ impl PySingleTrackKinematics {
             ("steer", st.len()),
         ])?;
         let model = &self.model;
-        let out = {
-            let (xs, ys, hs, vs) = (&*xs, &*ys, &*hs, &*vs);
-            run(py, n, |i| {
-                let s = State::new(0, xs[i], ys[i], hs[i], vs[i]);
-                model
-                    .step(&s, VehicleAction::new(acc[i], st[i]), interval)
-                    .map(|step| step.state)
-            })?
-        };
-        for (i, s) in out.iter().enumerate() {
-            xs[i] = s.position.x;
-            ys[i] = s.position.y;
-            hs[i] = s.heading;
-            vs[i] = s.speed;
-        }
-        Ok(())
+        // The Rust structure-of-arrays batch (vectorized, bit-identical to `step`), in place.
+        let mut batch = KinematicBatch::new(xs, ys, hs, vs);
+        let actions = ActionColumns::new(acc, st);
+        py.detach(|| batch_step!(model, &mut batch, actions, interval))
+            .map_err(|e| PyValueError::new_err(e.to_string()))
     }
 
     /// Distance from the reference point to the front axle, m.
@@ -517,7 +521,7 @@ impl PySingleTrackDynamics {
         );
         let (rs, bs) = (r.as_slice_mut()?, b.as_slice_mut()?);
         let (acc, st) = (a.as_slice()?, d.as_slice()?);
-        let n = check_lengths(&[
+        check_lengths(&[
             ("x", xs.len()),
             ("y", ys.len()),
             ("heading", hs.len()),
@@ -528,26 +532,11 @@ impl PySingleTrackDynamics {
             ("steer", st.len()),
         ])?;
         let model = &self.model;
-        let out = {
-            let (xs, ys, hs, vs, rs, bs) = (&*xs, &*ys, &*hs, &*vs, &*rs, &*bs);
-            run(py, n, |i| {
-                let s = State::new(0, xs[i], ys[i], hs[i], vs[i])
-                    .with_yaw_rate(rs[i])
-                    .with_slip_angle(bs[i]);
-                model
-                    .step(&s, VehicleAction::new(acc[i], st[i]), interval)
-                    .map(|step| step.state)
-            })?
-        };
-        for (i, s) in out.iter().enumerate() {
-            xs[i] = s.position.x;
-            ys[i] = s.position.y;
-            hs[i] = s.heading;
-            vs[i] = s.speed;
-            rs[i] = s.yaw_rate.unwrap_or(0.0);
-            bs[i] = s.slip_angle.unwrap_or(0.0);
-        }
-        Ok(())
+        // The Rust structure-of-arrays batch (vectorized, bit-identical to `step`), in place.
+        let mut batch = DynamicBatch::new(xs, ys, hs, vs, rs, bs);
+        let actions = ActionColumns::new(acc, st);
+        py.detach(|| batch_step!(model, &mut batch, actions, interval))
+            .map_err(|e| PyValueError::new_err(e.to_string()))
     }
 
     /// Distance from the centre of gravity to the front axle, m.
