@@ -205,6 +205,15 @@ fn bench(args: &[String]) -> Result<(), String> {
         cmd.env("RUSTFLAGS", "-C target-cpu=native");
     }
     run("cargo bench", cmd)?;
+    // The command line on a one-million-action scenario (parse, simulate, write).
+    let mut cli = cargo();
+    cli.args(["bench", "-p", "kinetics2d-cli", "--bench", "cli", "--"])
+        .args(&o.criterion)
+        .env("CARGO_TARGET_DIR", &target);
+    if o.native {
+        cli.env("RUSTFLAGS", "-C target-cpu=native");
+    }
+    run("cargo bench (command line)", cli)?;
     let rows = summary(&target.join("criterion"))?;
     if o.compare {
         compare_tactics2d(&rows, o.install, o.quick)?;
