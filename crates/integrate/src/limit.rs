@@ -2,6 +2,8 @@
 
 use kinetics2d_state::Bounds;
 
+use crate::Schedule;
+
 /// For `value + rate·s` over `s ∈ [0, h]`, the first `s` at which it reaches an end of
 /// `bounds` on its way out, with that end; `None` if it stays inside for the whole sub-step.
 ///
@@ -55,4 +57,51 @@ pub fn crosses(value: f64, rate: f64, h: f64, bounds: Bounds) -> bool {
     let (lo, hi) = (bounds.min(), bounds.max());
     let end = value + rate * h;
     (value < lo) | (value > hi) | ((rate < 0.0) & (end < lo)) | ((rate > 0.0) & (end > hi))
+}
+
+/// An interval holding every value a quantity with a constant rate takes over the sub-steps of
+/// `schedule` when it starts at `value` and no bound stops it: the start, the end
+/// `value + rate·T`, every stage and sub-step end in between (`v + rate·h/2`, `v + rate·h`), with a
+/// margin for the rounding of the sub-step updates (an Euler or RK4 update of `v̇ = rate` is off
+/// the exact line by at most about `4 ε |rate h| + ε |v|` per sub-step; the margin is twice that
+/// times the number of sub-steps plus one). NaN in, NaN out.
+///
+/// It lets a model decide once per step that no sub-step reaches a speed limit (see
+/// [`never_crosses`]) and run its sub-steps without a check.
+///
+/// ```
+/// use kinetics2d_integrate::{Schedule, linear_hull};
+/// let (lo, hi) = linear_hull(10.0, -2.0, Schedule::new(100, None).unwrap());
+/// assert!(lo < 9.8 && lo > 9.8 - 1e-12 && hi > 10.0 && hi < 10.0 + 1e-12);
+/// ```
+#[must_use]
+#[inline]
+pub fn linear_hull(value: f64, rate: f64, schedule: Schedule) -> (f64, f64) {
+    let end = value + rate * schedule.seconds();
+    let reach = value.abs().max(end.abs()) + (rate * schedule.max_h()).abs();
+    let margin = 8.0 * f64::EPSILON * (f64::from(schedule.len()) + 1.0) * reach;
+    (value.min(end) - margin, value.max(end) + margin)
+}
+
+/// Whether a value that stays within `[lo, hi]` (from [`linear_hull`]) never makes
+/// [`crossing_time`] return `Some` and is never moved by clamping to `bounds`: `[lo, hi]` lies
+/// within the bounds (always for `None`). False for NaN.
+///
+/// ```
+/// use kinetics2d_integrate::{Schedule, linear_hull, never_crosses};
+/// use kinetics2d_state::Bounds;
+/// let speed = Some(Bounds::new("speed_range", 0.0, 30.0).unwrap());
+/// let schedule = Schedule::new(100, None).unwrap();
+/// let (lo, hi) = linear_hull(10.0, 1.0, schedule);
+/// assert!(never_crosses(lo, hi, speed));
+/// let (lo, hi) = linear_hull(0.05, -1.0, schedule); // stops inside the step
+/// assert!(!never_crosses(lo, hi, speed));
+/// ```
+#[must_use]
+#[inline]
+pub fn never_crosses(lo: f64, hi: f64, bounds: Option<Bounds>) -> bool {
+    match bounds {
+        None => lo <= hi,
+        Some(b) => lo >= b.min() && hi <= b.max(),
+    }
 }

@@ -122,6 +122,18 @@ impl Schedule {
         self.len() == 0
     }
 
+    /// The step's interval, s.
+    #[must_use]
+    pub fn seconds(self) -> f64 {
+        f64::from(self.interval_ms) / 1000.0
+    }
+
+    /// The longest sub-step, s: the full sub-step (`delta_t ≤ interval`, so there is one).
+    #[must_use]
+    pub fn max_h(self) -> f64 {
+        f64::from(self.delta_t_ms) / 1000.0
+    }
+
     /// The sub-step lengths in seconds, in order: the full ones, then the remainder.
     #[must_use]
     pub fn iter(self) -> SubSteps {

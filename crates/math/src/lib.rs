@@ -53,16 +53,18 @@
 
 mod atan;
 mod exp;
+mod rotor;
 mod slice;
 mod trig;
 
 pub use atan::{atan, atan2};
 pub use exp::{expm1, tanh};
+pub use rotor::Rotor;
 pub use slice::{
     atan_slice, atan2_slice, cos_slice, expm1_slice, sin_cos_slice, sin_slice, tan_slice,
     tanh_slice,
 };
-pub use trig::{TRIG_EXACT_MAX, cos, sin, sin_cos, tan};
+pub use trig::{SMALL_ANGLE_MAX, TRIG_EXACT_MAX, cos, sin, sin_cos, sin_cos_small, tan};
 
 /// The sign bit of an f64.
 const SIGN: u64 = 1 << 63;

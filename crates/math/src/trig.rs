@@ -142,6 +142,35 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     (xor_sign(sv, sin_sign), xor_sign(cv, cos_sign))
 }
 
+/// The largest |x| for which [`sin_cos_small`] is [`sin_cos`] bit for bit: 0.78 rad, just
+/// below π/4 (where the reduction's quadrant index is still 0 for every input).
+pub const SMALL_ANGLE_MAX: f64 = 0.78;
+
+/// `(sin x, cos x)` for a small angle, without the argument reduction: for
+/// |x| ≤ [`SMALL_ANGLE_MAX`] (and NaN) it returns exactly the bits of [`sin_cos`], in about a
+/// third of the instructions. Beyond that bound the result is meaningless (it may be
+/// non-finite): the caller checks the bound (branch-free, so it vectorizes like [`sin_cos`]).
+///
+/// It serves angle increments within an integration step (see [`Rotor`](crate::Rotor)).
+///
+/// ```
+/// use kinetics2d_math::{sin_cos, sin_cos_small};
+/// for x in [0.0, -0.0, 1e-300, 0.004, -0.3, 0.78] {
+///     let (a, b) = (sin_cos_small(x), sin_cos(x));
+///     assert_eq!((a.0.to_bits(), a.1.to_bits()), (b.0.to_bits(), b.1.to_bits()));
+/// }
+/// ```
+#[inline(always)]
+#[must_use]
+pub fn sin_cos_small(x: f64) -> (f64, f64) {
+    // `sin_cos` with the quadrant 0 and the reduction's exact result (|x|, +0) written out.
+    let sign = x.to_bits() & SIGN;
+    let a = x.abs();
+    let s = a - sin_kernel(a, 0.0);
+    let (cw, ct) = cos_kernel(a, 0.0);
+    (xor_sign(s, sign), cw + ct)
+}
+
 /// Tangent of `x` (radians), within 2 ulp of `f64::tan` for |x| ≤ [`TRIG_EXACT_MAX`], also next
 /// to the poles.
 ///

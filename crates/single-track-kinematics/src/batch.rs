@@ -9,13 +9,14 @@
 //! that sub-step by the scalar sub-step (`substep`, the same function the scalar step calls),
 //! so every agent's result is bit-for-bit that of stepping it alone.
 
-use kinetics2d_integrate::{Backend, Columns, Euler, Integrator, Rk4, Schedule, crosses};
+use kinetics2d_integrate::{Backend, Columns, Euler, Rk4, Schedule, crosses};
+use kinetics2d_math::Rotor;
 use kinetics2d_state::{
     ActionColumns, Result, VehicleAction, check_finite_columns, check_lengths,
     check_output_columns, clamp_opt, resolve_interval, wrap_to_two_pi,
 };
 
-use crate::model::{plain_substep, substep};
+use crate::model::{Kernel, is_plain, resyncs, substep};
 use crate::{KinematicInput, SingleTrackKinematics};
 
 /// Agents per block of the batch step (the width of the lane loop).
@@ -236,7 +237,7 @@ impl SingleTrackKinematics {
         }
     }
 
-    fn step_blocks<I: Integrator>(&self, work: Work<'_>, schedule: Schedule) {
+    fn step_blocks<I: Kernel>(&self, work: Work<'_>, schedule: Schedule) {
         let Work { states, actions } = work;
         let blocks = states
             .x
@@ -260,7 +261,7 @@ impl SingleTrackKinematics {
     // vectorizes), and the block's columns are borrowed slices taken by value.
     #[allow(clippy::needless_range_loop, clippy::needless_pass_by_value)]
     #[inline(never)]
-    fn step_block<I: Integrator>(
+    fn step_block<I: Kernel>(
         &self,
         states: KinematicBatch<'_>,
         actions: ActionColumns<'_>,
@@ -291,33 +292,63 @@ impl SingleTrackKinematics {
             beta: beta[i],
             yaw_per_speed: yps[i],
         };
-        let mut fixed = [[0.0; 4]; LANES];
+        let (mut rs, mut rc) = ([0.0; LANES], [0.0; LANES]);
+        let mut fixed = [([0.0; 4], Rotor { sin: 0.0, cos: 1.0 }); LANES];
         let mut flagged = [0usize; LANES];
-        for h in schedule {
-            // Lanes whose speed reaches a limit inside this sub-step take the scalar sub-step,
-            // computed from their state before the sub-step.
+        // Whether every lane runs the rotor kernel at every sub-step (decided for the step, as
+        // the scalar step decides it): then the sub-steps need no per-lane checks.
+        let plain = (0..n).fold(true, |all, i| {
+            all & is_plain::<I>(v[i], &lane_input(i), schedule, range)
+        });
+        for (step, h) in schedule.into_iter().enumerate() {
+            if step == 0 || resyncs(step) {
+                for i in 0..n {
+                    let r = Rotor::new(phi[i] + beta[i]);
+                    (rs[i], rc[i]) = (r.sin, r.cos);
+                }
+            }
+            // Lanes off the rotor path (their speed reaches a limit inside this sub-step, or
+            // their increments are large) take the scalar sub-step, computed from their state
+            // before the sub-step.
+            let off_path = |i: usize| {
+                range.is_some_and(|b| crosses(v[i], accel[i], h, b))
+                    | !I::rotor_fits(v[i], &lane_input(i), h)
+            };
             let mut count = 0;
-            if let Some(b) = range {
-                if (0..n).fold(false, |any, i| any | crosses(v[i], accel[i], h, b)) {
-                    for i in 0..n {
-                        if crosses(v[i], accel[i], h, b) {
-                            let input = lane_input(i);
-                            let mut s = [x[i], y[i], phi[i], v[i]];
-                            substep::<I>(&mut s, &input, &input.with_accel(0.0), h, range);
-                            fixed[count] = s;
-                            flagged[count] = i;
-                            count += 1;
-                        }
+            if !plain && (0..n).fold(false, |any, i| any | off_path(i)) {
+                for i in 0..n {
+                    if off_path(i) {
+                        let input = lane_input(i);
+                        let mut s = [x[i], y[i], phi[i], v[i]];
+                        let mut r = Rotor {
+                            sin: rs[i],
+                            cos: rc[i],
+                        };
+                        substep::<I>(&mut s, &mut r, &input, &input.with_accel(0.0), h, range);
+                        fixed[count] = (s, r);
+                        flagged[count] = i;
+                        count += 1;
                     }
                 }
             }
             for i in 0..n {
                 let mut s = [x[i], y[i], phi[i], v[i]];
-                plain_substep::<I>(&mut s, &lane_input(i), h, range);
+                let mut r = Rotor {
+                    sin: rs[i],
+                    cos: rc[i],
+                };
+                I::rotor_substep(&mut s, &mut r, &lane_input(i), h);
                 [x[i], y[i], phi[i], v[i]] = s;
+                (rs[i], rc[i]) = (r.sin, r.cos);
             }
-            for (&i, s) in flagged[..count].iter().zip(&fixed) {
+            if !plain {
+                for i in 0..n {
+                    v[i] = clamp_opt(range, v[i]);
+                }
+            }
+            for (&i, (s, r)) in flagged[..count].iter().zip(&fixed) {
                 [x[i], y[i], phi[i], v[i]] = *s;
+                (rs[i], rc[i]) = (r.sin, r.cos);
             }
         }
         states.x.copy_from_slice(&x[..n]);

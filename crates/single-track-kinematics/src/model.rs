@@ -1,7 +1,8 @@
 //! The kinematic single-track model: construction and `step` (verification: `verify.rs`).
 
 use kinetics2d_integrate::{
-    Backend, Euler, Integrator, Rk4, Schedule, crossing_time, normalize_delta_t,
+    Backend, Euler, Integrator, Rk4, Schedule, crossing_time, linear_hull, never_crosses,
+    normalize_delta_t,
 };
 use kinetics2d_state::{
     Bounds, DVec2, Error, PhysicsModel, RangeKind, RangeSpec, Result, State, Step, VehicleAction,
@@ -9,7 +10,7 @@ use kinetics2d_state::{
 };
 use kinetics2d_verify::Tolerance;
 
-use kinetics2d_math::sin_cos;
+use kinetics2d_math::{Rotor, sin_cos, sin_cos_small};
 
 use crate::SingleTrackKinematicsParams;
 use crate::rhs::{HEADING, KinematicInput, SPEED, X, Y, rhs};
@@ -162,47 +163,321 @@ impl SingleTrackKinematics {
         KinematicInput::new(self.params.lf, self.params.lr, action.accel, action.steer)
     }
 
-    fn integrate<I: Integrator>(
-        &self,
-        x: &mut [f64; 4],
-        schedule: Schedule,
-        input: KinematicInput,
-    ) {
+    fn integrate<I: Kernel>(&self, x: &mut [f64; 4], schedule: Schedule, input: KinematicInput) {
         let hold = input.with_accel(0.0);
         // An initial speed outside the range is clamped onto it first (not held there for the
         // first sub-step, as a crossing at t = 0 would).
         x[SPEED] = clamp_opt(self.speed_range, x[SPEED]);
-        for h in schedule {
-            substep::<I>(x, &input, &hold, h, self.speed_range);
+        let mut rotor = Rotor::new(x[HEADING] + input.beta);
+        if is_plain::<I>(x[SPEED], &input, schedule, self.speed_range) {
+            plain_substeps::<I>(x, &mut rotor, &input, schedule);
+        } else {
+            for (i, h) in schedule.into_iter().enumerate() {
+                if resyncs(i) && i > 0 {
+                    rotor = Rotor::new(x[HEADING] + input.beta);
+                }
+                substep::<I>(x, &mut rotor, &input, &hold, h, self.speed_range);
+            }
         }
     }
 }
 
-/// One sub-step of `h` seconds without a speed limit inside it: the integrator's step, then the
-/// speed clipped onto the range. The kernel both the scalar step and the batch lanes run.
-#[inline(always)]
-pub(crate) fn plain_substep<I: Integrator>(
+/// The sub-steps of a plain step ([`is_plain`]) for one agent, in chunks of at most [`RESYNC`]
+/// sub-steps of one length (the rotor re-evaluated before sub-steps 16, 32, ... as
+/// [`resyncs`] says): see [`plain_chunk`].
+#[inline]
+fn plain_substeps<I: Kernel>(
     x: &mut [f64; 4],
+    rotor: &mut Rotor,
     input: &KinematicInput,
-    h: f64,
-    speed_range: Option<Bounds>,
+    schedule: Schedule,
 ) {
-    *x = I::step(|s: &[f64; 4]| rhs(s, input), x, h);
-    x[SPEED] = clamp_opt(speed_range, x[SPEED]);
+    let (full, h) = (schedule.full_steps() as usize, schedule.max_h());
+    let mut done = 0;
+    while done < full {
+        if done > 0 {
+            *rotor = Rotor::new(x[HEADING] + input.beta);
+        }
+        let m = RESYNC.min(full - done);
+        plain_chunk::<I>(x, rotor, input, h, m);
+        done += m;
+    }
+    let rest = f64::from(schedule.remainder_ms()) / 1000.0;
+    if rest > 0.0 {
+        if resyncs(done) {
+            *rotor = Rotor::new(x[HEADING] + input.beta);
+        }
+        plain_chunk::<I>(x, rotor, input, rest, 1);
+    }
 }
 
-/// One sub-step of `h` seconds, a speed limit reached inside it included: integrate to the
-/// crossing, set the speed to the limit and ride it with `hold` (the input with `a = 0`).
-#[inline]
-pub(crate) fn substep<I: Integrator>(
+/// `m ≤ RESYNC` sub-steps of `h` seconds of a plain step: first the speeds at the sub-steps'
+/// starts, then all the stage increments' sines and cosines (independent of each other, so that
+/// loop vectorizes and they leave the rotor's dependency chain), then the rotor and the
+/// positions. The same operations as [`Kernel::rotor_substep`] per sub-step, so the same bits.
+// The chunk loops index several chunk arrays by the sub-step on purpose.
+#[inline(always)]
+fn plain_chunk<I: Kernel>(
     x: &mut [f64; 4],
+    rotor: &mut Rotor,
+    input: &KinematicInput,
+    h: f64,
+    m: usize,
+) {
+    if m == RESYNC {
+        // A full chunk: constant trip counts, no zero-initialised arrays.
+        let mut v = x[SPEED];
+        let vs: [f64; RESYNC] = core::array::from_fn(|_| {
+            let start = v;
+            v = I::next_speed(v, input, h);
+            start
+        });
+        let incs: [Increments; RESYNC] = core::array::from_fn(|j| I::increments(vs[j], input, h));
+        for inc in &incs {
+            I::apply(x, rotor, input, h, inc);
+        }
+        return;
+    }
+    let m = m.min(RESYNC);
+    let mut vs = [0.0; RESYNC];
+    let mut v = x[SPEED];
+    for slot in &mut vs[..m] {
+        *slot = v;
+        v = I::next_speed(v, input, h);
+    }
+    let mut incs = [Increments::default(); RESYNC];
+    for (inc, &v) in incs[..m].iter_mut().zip(&vs[..m]) {
+        *inc = I::increments(v, input, h);
+    }
+    for inc in &incs[..m] {
+        I::apply(x, rotor, input, h, inc);
+    }
+}
+
+/// Whether every sub-step of a step from speed `v` (already clamped onto the range) takes the
+/// rotor path and leaves the speed inside the range, proven once for the step from the hull of
+/// the linear speed ([`linear_hull`]): then [`substep`] would run [`Kernel::rotor_substep`] at
+/// every sub-step and its clamp would change nothing, so the step runs the kernel without the
+/// checks and gets the same bits.
+#[inline]
+pub(crate) fn is_plain<I: Kernel>(
+    v: f64,
+    input: &KinematicInput,
+    schedule: Schedule,
+    speed_range: Option<Bounds>,
+) -> bool {
+    let (lo, hi) = linear_hull(v, input.accel, schedule);
+    never_crosses(lo, hi, speed_range) && I::rotor_fits_all(lo.abs().max(hi.abs()), input, schedule)
+}
+
+/// Sub-steps between two exact evaluations of the rotor of `φ + β` (see [`Kernel`]): it is
+/// re-evaluated with the full `sin_cos` at sub-steps 0, 16, 32, ... of every step, which bounds
+/// its drift from the stored heading to a few ulp.
+pub(crate) const RESYNC: usize = 16;
+
+/// Whether the rotor is re-evaluated before sub-step `i` of a step (before sub-step 0 it is
+/// evaluated anyway).
+#[inline(always)]
+pub(crate) fn resyncs(i: usize) -> bool {
+    i % RESYNC == 0
+}
+
+/// The largest stage increment of `φ + β` (rad) the RK4 rotor sub-step takes: below it the
+/// double-angle formula of its last stage is accurate to about an ulp.
+pub(crate) const ROTOR_MAX: f64 = 0.1;
+
+/// The integrators with a rotor sub-step: the positions move along `(cos(φ+β), sin(φ+β))`, and
+/// the stages of a sub-step differ from its start by `φ` increments of `v · (cos β tan δ / L) · c h`.
+/// Instead of a full `sin_cos` per stage, the sub-step carries the sine and cosine of `φ + β` as a
+/// [`Rotor`] and advances it by angle addition with `sin_cos_small` of the increments (no
+/// argument reduction), which is a third of the work and vectorizes. The results differ from
+/// `sin_cos` of the rounded stage angle by about an ulp.
+pub(crate) trait Kernel: Integrator {
+    /// Whether [`Kernel::rotor_substep`] applies to a sub-step of `h` seconds from speed `v`
+    /// (the increments are small; the caller also checks that no speed limit is reached).
+    fn rotor_fits(v: f64, input: &KinematicInput, h: f64) -> bool;
+
+    /// Whether [`Kernel::rotor_fits`] holds at every sub-step of `schedule` for speeds of at
+    /// most `v_max` in magnitude (a bound with room for the rounding of the increments).
+    fn rotor_fits_all(v_max: f64, input: &KinematicInput, schedule: Schedule) -> bool;
+
+    /// One sub-step of `h` seconds without a speed limit inside it, advancing `rotor` from
+    /// `φ + β` at the start to its value at the end (no clamp of the speed: [`substep`] clamps).
+    /// The kernel both the scalar step and the batch lanes run.
+    #[inline(always)]
+    fn rotor_substep(x: &mut [f64; 4], rotor: &mut Rotor, input: &KinematicInput, h: f64) {
+        let increments = Self::increments(x[SPEED], input, h);
+        Self::apply(x, rotor, input, h, &increments);
+    }
+
+    /// The first half of [`Kernel::rotor_substep`]: the sines and cosines of the stage
+    /// increments, which depend on the speed at the start of the sub-step only.
+    fn increments(v: f64, input: &KinematicInput, h: f64) -> Increments;
+
+    /// The second half of [`Kernel::rotor_substep`], given [`Kernel::increments`] of `x`'s speed.
+    fn apply(
+        x: &mut [f64; 4],
+        rotor: &mut Rotor,
+        input: &KinematicInput,
+        h: f64,
+        increments: &Increments,
+    );
+
+    /// The speed after a sub-step of `h` from `v`: bit for bit the speed
+    /// [`Kernel::rotor_substep`] leaves (the same operations).
+    fn next_speed(v: f64, input: &KinematicInput, h: f64) -> f64;
+}
+
+/// What a rotor sub-step needs besides the rotor, all functions of the speed at its start:
+/// the rotor's advance over the sub-step `(sin, cos)`, the heading advance, and the position
+/// advance in the frame of the rotor at the start, `Δx = c·along − s·across`,
+/// `Δy = s·along + c·across` for the rotor `(s, c)`.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Increments {
+    sin: f64,
+    cos: f64,
+    heading: f64,
+    along: f64,
+    across: f64,
+}
+
+impl Kernel for Rk4 {
+    #[inline(always)]
+    fn rotor_fits(v: f64, input: &KinematicInput, h: f64) -> bool {
+        let half = 0.5 * h;
+        let d2 = half * (v * input.yaw_per_speed);
+        let d3 = half * ((v + half * input.accel) * input.yaw_per_speed);
+        (d2.abs() <= ROTOR_MAX) & (d3.abs() <= ROTOR_MAX)
+    }
+
+    #[inline]
+    fn rotor_fits_all(v_max: f64, input: &KinematicInput, schedule: Schedule) -> bool {
+        0.5 * schedule.max_h() * v_max * input.yaw_per_speed.abs() * (1.0 + 1e-12) <= ROTOR_MAX
+    }
+
+    /// RK4 of `[x, y, φ, v]`. The speed is linear (`v̇ = a`), so the second and third stage
+    /// share the speed `v₂ = v + a h/2` and the yaw rate `w₂ = v₂ κ` (κ the yaw rate per unit
+    /// speed); their angle increments are `(h/2) w₁` and `(h/2) w₂`, and the fourth stage's,
+    /// `h w₂`, is exactly twice the third's, so its sine and cosine are the double angle
+    /// (`2 s c`, `1 − 2 s²`). In exact arithmetic `h w₂` is also the sub-step's heading advance,
+    /// so the fourth stage's rotor is the next sub-step's. With stage `i`'s rotor the start's
+    /// turned by `(sᵢ, cᵢ)`, RK4's position advance `h/6 Σ bᵢ vᵢ (cos, sin)ᵢ` is the start's
+    /// rotor applied to `h/6 (Σ bᵢ vᵢ cᵢ, Σ bᵢ vᵢ sᵢ)` (weights 1, 2, 2, 1). The heading and the
+    /// speed are updated in the order of operations of [`Rk4::step`].
+    #[inline(always)]
+    fn increments(v: f64, input: &KinematicInput, h: f64) -> Increments {
+        let (a, yps) = (input.accel, input.yaw_per_speed);
+        let half = 0.5 * h;
+        let sixth = h / 6.0;
+        let w1 = v * yps;
+        let v2 = v + half * a;
+        let w2 = v2 * yps;
+        let v4 = v + h * a;
+        let (s2, c2) = sin_cos_small(half * w1);
+        let (s3, c3) = sin_cos_small(half * w2);
+        let (s4, c4) = (2.0 * s3 * c3, 1.0 - 2.0 * s3 * s3);
+        Increments {
+            sin: s4,
+            cos: c4,
+            heading: sixth * (w1 + 2.0 * w2 + 2.0 * w2 + v4 * yps),
+            along: sixth * (v + 2.0 * (v2 * c2) + 2.0 * (v2 * c3) + v4 * c4),
+            across: sixth * (2.0 * (v2 * s2) + 2.0 * (v2 * s3) + v4 * s4),
+        }
+    }
+
+    #[inline(always)]
+    fn apply(
+        x: &mut [f64; 4],
+        rotor: &mut Rotor,
+        input: &KinematicInput,
+        h: f64,
+        inc: &Increments,
+    ) {
+        let r = *rotor;
+        x[X] += r.cos * inc.along - r.sin * inc.across;
+        x[Y] += r.sin * inc.along + r.cos * inc.across;
+        x[HEADING] += inc.heading;
+        x[SPEED] = Self::next_speed(x[SPEED], input, h);
+        *rotor = r.rotated(inc.sin, inc.cos);
+    }
+
+    #[inline(always)]
+    fn next_speed(v: f64, input: &KinematicInput, h: f64) -> f64 {
+        let a = input.accel;
+        v + h / 6.0 * (a + 2.0 * a + 2.0 * a + a)
+    }
+}
+
+impl Kernel for Euler {
+    #[inline(always)]
+    fn rotor_fits(v: f64, input: &KinematicInput, h: f64) -> bool {
+        Rotor::fits(h * (v * input.yaw_per_speed))
+    }
+
+    #[inline]
+    fn rotor_fits_all(v_max: f64, input: &KinematicInput, schedule: Schedule) -> bool {
+        Rotor::fits(schedule.max_h() * v_max * input.yaw_per_speed.abs() * (1.0 + 1e-12))
+    }
+
+    /// Forward Euler: the heading advance `h w` is the rotor's increment, the position advance
+    /// `h v` along the start's rotor.
+    #[inline(always)]
+    fn increments(v: f64, input: &KinematicInput, h: f64) -> Increments {
+        let heading = h * (v * input.yaw_per_speed);
+        let (sin, cos) = sin_cos_small(heading);
+        Increments {
+            sin,
+            cos,
+            heading,
+            along: v,
+            across: 0.0,
+        }
+    }
+
+    #[inline(always)]
+    fn apply(
+        x: &mut [f64; 4],
+        rotor: &mut Rotor,
+        input: &KinematicInput,
+        h: f64,
+        inc: &Increments,
+    ) {
+        let r = *rotor;
+        x[X] += h * (inc.along * r.cos);
+        x[Y] += h * (inc.along * r.sin);
+        x[HEADING] += inc.heading;
+        x[SPEED] = Self::next_speed(x[SPEED], input, h);
+        *rotor = r.rotated(inc.sin, inc.cos);
+    }
+
+    #[inline(always)]
+    fn next_speed(v: f64, input: &KinematicInput, h: f64) -> f64 {
+        v + h * input.accel
+    }
+}
+
+/// One sub-step of `h` seconds: the rotor sub-step where it applies, otherwise the integrator's
+/// step with a full `sin_cos` per stage, a speed limit reached inside the sub-step included
+/// (integrate to the crossing, set the speed to the limit and ride it with `hold`, the input
+/// with `a = 0`), after which the rotor is re-evaluated. The function the scalar step calls for
+/// every sub-step and the batch for its lanes that are not on the rotor path.
+#[inline]
+pub(crate) fn substep<I: Kernel>(
+    x: &mut [f64; 4],
+    rotor: &mut Rotor,
     input: &KinematicInput,
     hold: &KinematicInput,
     h: f64,
     speed_range: Option<Bounds>,
 ) {
-    match speed_range.and_then(|b| crossing_time(x[SPEED], input.accel, h, b)) {
-        None => plain_substep::<I>(x, input, h, speed_range),
+    let crossing = speed_range.and_then(|b| crossing_time(x[SPEED], input.accel, h, b));
+    match crossing {
+        None if I::rotor_fits(x[SPEED], input, h) => {
+            I::rotor_substep(x, rotor, input, h);
+            x[SPEED] = clamp_opt(speed_range, x[SPEED]);
+            return;
+        }
+        None => *x = I::step(|s: &[f64; 4]| rhs(s, input), x, h),
         Some((t, limit)) => {
             // The speed reaches a limit after `t`: integrate to there, then ride it.
             if t > 0.0 {
@@ -213,9 +488,10 @@ pub(crate) fn substep<I: Integrator>(
             if rest > 0.0 {
                 *x = I::step(|s: &[f64; 4]| rhs(s, hold), x, rest);
             }
-            x[SPEED] = clamp_opt(speed_range, x[SPEED]);
         }
     }
+    x[SPEED] = clamp_opt(speed_range, x[SPEED]);
+    *rotor = Rotor::new(x[HEADING] + input.beta);
 }
 
 impl PhysicsModel for SingleTrackKinematics {

@@ -69,7 +69,10 @@ fn model(speed_range: RangeSpec, backend: Backend, delta_t: Option<i64>) -> Sing
 #[case::rk4_reversing(RangeSpec::Pair(-13.9, 30.0), Backend::Rk4, None, 100)]
 #[case::rk4_unbounded(RangeSpec::Unbounded, Backend::Rk4, None, 100)]
 #[case::rk4_remainder(RangeSpec::Pair(0.0, 30.0), Backend::Rk4, Some(7), 33)]
+#[case::rk4_large_substeps(RangeSpec::Pair(0.0, 30.0), Backend::Rk4, Some(50), 100)]
+#[case::rk4_long_interval(RangeSpec::Pair(-13.9, 30.0), Backend::Rk4, None, 1000)]
 #[case::euler_bounded(RangeSpec::Pair(0.0, 30.0), Backend::Euler, None, 100)]
+#[case::euler_large_substep(RangeSpec::Unbounded, Backend::Euler, Some(100), 100)]
 #[case::euler_reversing(RangeSpec::Pair(-13.9, 30.0), Backend::Euler, Some(3), 50)]
 fn batch_equals_scalar_bit_for_bit(
     #[case] speed_range: RangeSpec,
