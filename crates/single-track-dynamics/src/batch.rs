@@ -10,13 +10,15 @@
 //! sub-step by the scalar sub-step (`substep`, the function the scalar step calls). Every
 //! agent's result is therefore bit for bit that of stepping it alone.
 
-use kinetics2d_integrate::{Backend, Columns, Euler, Integrator, Rk4, Schedule, crosses};
+use kinetics2d_integrate::{Backend, Columns, Euler, Rk4, Schedule, crosses};
+use kinetics2d_math::Rotor;
 use kinetics2d_state::{
     ActionColumns, Result, VehicleAction, check_finite_columns, check_lengths,
     check_output_columns, clamp_opt, resolve_interval, wrap_to_two_pi,
 };
 
-use crate::model::{fast_substep, is_fast, max_substep, substep};
+use crate::fast::{Kernel, Path};
+use crate::model::{is_fast, is_plain, resyncs, substep};
 use crate::rhs::INPUT_FIELDS;
 use crate::{DynamicInput, SingleTrackDynamics};
 
@@ -258,7 +260,7 @@ impl SingleTrackDynamics {
         }
     }
 
-    fn step_blocks<I: Integrator>(&self, work: Work<'_>, schedule: Schedule) {
+    fn step_blocks<I: Kernel>(&self, work: Work<'_>, schedule: Schedule) {
         let Work {
             mut states,
             mut actions,
@@ -279,7 +281,7 @@ impl SingleTrackDynamics {
     // vectorizes), and the block's columns are borrowed slices taken by value.
     #[allow(clippy::needless_range_loop, clippy::needless_pass_by_value)]
     #[inline(never)]
-    fn step_block<I: Integrator>(
+    fn step_block<I: Kernel>(
         &self,
         states: DynamicBatch<'_>,
         actions: ActionColumns<'_>,
@@ -305,7 +307,7 @@ impl SingleTrackDynamics {
         }
         // The step constants of each lane, one column per field, as the scalar step computes
         // them, and the lane's fast speed.
-        let h_max = max_substep(schedule);
+        let h_max = schedule.max_h();
         let mut inputs = [[0.0; LANES]; INPUT_FIELDS];
         let mut v_fast = [0.0; LANES];
         for i in 0..n {
@@ -321,45 +323,62 @@ impl SingleTrackDynamics {
         let lane_state =
             |s: &[[f64; LANES]; 6], i: usize| -> [f64; 6] { core::array::from_fn(|k| s[k][i]) };
         let accel = inputs[0];
-        let mut fixed = [[0.0; 6]; LANES];
+        // Whether every lane is fast at every sub-step and reaches no speed limit (decided for
+        // the step, as the scalar step decides it): then the sub-steps need no per-lane checks.
+        let plain = (0..n).fold(true, |all, i| {
+            all & is_plain(s[3][i], accel[i], schedule, v_fast[i], range)
+        });
+        let (mut rs, mut rc) = ([0.0; LANES], [0.0; LANES]);
+        let mut fixed = [([0.0; 6], Rotor { sin: 0.0, cos: 1.0 }); LANES];
         let mut flagged = [0usize; LANES];
-        for h in schedule {
+        for (step, h) in schedule.into_iter().enumerate() {
+            if step == 0 || resyncs(step) {
+                for i in 0..n {
+                    let r = Rotor::new(s[2][i] + s[5][i]);
+                    (rs[i], rc[i]) = (r.sin, r.cos);
+                }
+            }
+            // Lanes that are not fast take the scalar sub-step, from their state before it.
             let slow = |i: usize| {
                 !is_fast(s[3][i], accel[i], h, v_fast[i])
                     | range.is_some_and(|b| crosses(s[3][i], accel[i], h, b))
             };
-            // Lanes that are not fast take the scalar sub-step, from their state before it.
             let mut count = 0;
-            if (0..n).fold(false, |any, i| any | slow(i)) {
+            if !plain && (0..n).fold(false, |any, i| any | slow(i)) {
                 for i in 0..n {
                     if slow(i) {
                         let mut x = lane_state(&s, i);
+                        let mut r = Rotor {
+                            sin: rs[i],
+                            cos: rc[i],
+                        };
                         substep::<I>(
                             self.params(),
                             range,
                             &mut x,
+                            &mut r,
                             &lane_input(i),
                             &mut None,
                             v_fast[i],
                             h,
                         );
-                        fixed[count] = x;
+                        fixed[count] = (x, r);
                         flagged[count] = i;
                         count += 1;
                     }
                 }
             }
-            for i in 0..n {
-                let mut x = lane_state(&s, i);
-                fast_substep::<I>(&mut x, &lane_input(i), h, range);
-                for (col, v) in s.iter_mut().zip(x) {
-                    col[i] = v;
+            fast_lanes::<I>(n, &mut s, &mut rs, &mut rc, &inputs, h);
+            if !plain {
+                for v in &mut s[3][..n] {
+                    *v = clamp_opt(range, *v);
                 }
             }
-            for (&i, x) in flagged[..count].iter().zip(&fixed) {
+            for (&i, (x, r)) in flagged[..count].iter().zip(&fixed) {
                 for (col, &v) in s.iter_mut().zip(x) {
                     col[i] = v;
                 }
+                (rs[i], rc[i]) = (r.sin, r.cos);
             }
         }
         states.x.copy_from_slice(&s[0][..n]);
@@ -370,5 +389,58 @@ impl SingleTrackDynamics {
         states.speed.copy_from_slice(&s[3][..n]);
         states.yaw_rate.copy_from_slice(&s[4][..n]);
         states.slip_angle.copy_from_slice(&s[5][..n]);
+    }
+}
+
+/// The fast kernel on the first `n` lanes of a block (states `s`, rotors `rs`, `rc`, step
+/// constants `inputs`, one column per field): `Kernel::substep` split at its branch, so that the
+/// lane loop vectorizes; the lanes whose increments do not fit keep their positions in the loop
+/// and take the full sines and cosines after it.
+// The lane loops index several lane arrays by the lane on purpose (that is what LLVM
+// vectorizes).
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn fast_lanes<I: Kernel>(
+    n: usize,
+    s: &mut [[f64; LANES]; 6],
+    rs: &mut [f64; LANES],
+    rc: &mut [f64; LANES],
+    inputs: &[[f64; LANES]; INPUT_FIELDS],
+    h: f64,
+) {
+    let mut paths = [Path::default(); LANES];
+    let mut fits = [false; LANES];
+    for i in 0..n {
+        let input = DynamicInput::from_array(core::array::from_fn(|k| inputs[k][i]));
+        let mut core = [s[2][i], s[3][i], s[4][i], s[5][i]];
+        let path = I::core(&mut core, &input, h);
+        [s[2][i], s[3][i], s[4][i], s[5][i]] = core;
+        let ok = I::fits(&path);
+        let mut xy = [s[0][i], s[1][i]];
+        let mut r = Rotor {
+            sin: rs[i],
+            cos: rc[i],
+        };
+        I::positions_small(&mut xy, &mut r, &path);
+        s[0][i] = if ok { xy[0] } else { s[0][i] };
+        s[1][i] = if ok { xy[1] } else { s[1][i] };
+        rs[i] = if ok { r.sin } else { rs[i] };
+        rc[i] = if ok { r.cos } else { rc[i] };
+        paths[i] = path;
+        fits[i] = ok;
+    }
+    if !fits[..n].iter().all(|&ok| ok) {
+        for i in 0..n {
+            if !fits[i] {
+                let mut xy = [s[0][i], s[1][i]];
+                let mut r = Rotor {
+                    sin: rs[i],
+                    cos: rc[i],
+                };
+                I::positions_full(&mut xy, &mut r, &paths[i], s[2][i] + s[5][i]);
+                [s[0][i], s[1][i]] = xy;
+                (rs[i], rc[i]) = (r.sin, r.cos);
+            }
+        }
     }
 }

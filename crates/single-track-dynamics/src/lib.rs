@@ -45,6 +45,7 @@
 #![allow(clippy::inline_always)]
 
 mod batch;
+mod fast;
 mod model;
 mod params;
 mod rhs;

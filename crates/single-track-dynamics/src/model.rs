@@ -2,7 +2,8 @@
 //! (verification: `verify.rs`).
 
 use kinetics2d_integrate::{
-    Backend, Euler, Integrator, Rk4, Schedule, crossing_time, normalize_delta_t,
+    Backend, Euler, Integrator, Rk4, Schedule, crossing_time, linear_hull, never_crosses,
+    normalize_delta_t,
 };
 use kinetics2d_state::{
     Bounds, DVec2, Error, PhysicsModel, RangeKind, RangeSpec, Result, State, Step, VehicleAction,
@@ -12,7 +13,9 @@ use kinetics2d_state::{
 use kinetics2d_verify::Tolerance;
 
 use crate::SingleTrackDynamicsParams;
-use kinetics2d_math::sin_cos;
+use kinetics2d_math::{Rotor, sin_cos};
+
+use crate::fast::{Increments, Kernel, Path, advance_positions};
 
 use crate::rhs::{DynamicInput, HEADING, SLIP, SPEED, X, Y, YAW_RATE, dynamic_rhs, rhs};
 
@@ -190,52 +193,183 @@ impl SingleTrackDynamics {
         }
     }
 
-    fn integrate<I: Integrator>(&self, x: &mut [f64; 6], schedule: Schedule, input: &DynamicInput) {
+    fn integrate<I: Kernel>(&self, x: &mut [f64; 6], schedule: Schedule, input: &DynamicInput) {
         let mut hold: Option<DynamicInput> = None;
-        let v_fast = input.fast_speed(max_substep(schedule));
+        let v_fast = input.fast_speed(schedule.max_h());
         // An initial speed outside the range is clamped onto it first (not held there for the
         // first sub-step, as a crossing at t = 0 would).
         x[SPEED] = clamp_opt(self.speed_range, x[SPEED]);
-        for h in schedule {
-            substep::<I>(
-                &self.params,
-                self.speed_range,
-                x,
-                input,
-                &mut hold,
-                v_fast,
-                h,
-            );
+        let mut rotor = Rotor::new(x[HEADING] + x[SLIP]);
+        if is_plain(x[SPEED], input.accel, schedule, v_fast, self.speed_range) {
+            plain_substeps::<I>(x, &mut rotor, input, schedule);
+            return;
+        }
+        for (i, h) in schedule.into_iter().enumerate() {
+            if resyncs(i) && i > 0 {
+                rotor = Rotor::new(x[HEADING] + x[SLIP]);
+            }
+            {
+                substep::<I>(
+                    &self.params,
+                    self.speed_range,
+                    x,
+                    &mut rotor,
+                    input,
+                    &mut hold,
+                    v_fast,
+                    h,
+                );
+            }
         }
     }
 }
 
-/// The longest sub-step of a schedule, s (the first: full sub-steps come before the remainder).
+/// Sub-steps between two exact evaluations of the rotor of `φ + β` (`crate::fast`): it is
+/// re-evaluated with the full `sin_cos` before sub-steps 16, 32, ... of every step (and after
+/// every sub-step off the fast path), which bounds its drift from the stored angles to a few ulp.
+pub(crate) const RESYNC: usize = 16;
+
+/// Whether the rotor is re-evaluated before sub-step `i` of a step (before sub-step 0 it is
+/// evaluated anyway).
+#[inline(always)]
+pub(crate) fn resyncs(i: usize) -> bool {
+    i % RESYNC == 0
+}
+
+/// The sub-steps of a plain step ([`is_plain`]) for one agent, in chunks of at most [`RESYNC`]
+/// sub-steps of one length (the rotor re-evaluated before sub-steps 16, 32, ... as
+/// [`resyncs`] says): see [`plain_chunk`].
 #[inline]
-pub(crate) fn max_substep(schedule: Schedule) -> f64 {
-    schedule.iter().next().unwrap_or(0.0)
+fn plain_substeps<I: Kernel>(
+    x: &mut [f64; 6],
+    rotor: &mut Rotor,
+    input: &DynamicInput,
+    schedule: Schedule,
+) {
+    let (full, h) = (schedule.full_steps() as usize, schedule.max_h());
+    let mut done = 0;
+    while done < full {
+        if done > 0 {
+            *rotor = Rotor::new(x[HEADING] + x[SLIP]);
+        }
+        let m = RESYNC.min(full - done);
+        plain_chunk::<I>(x, rotor, input, h, m);
+        done += m;
+    }
+    let rest = f64::from(schedule.remainder_ms()) / 1000.0;
+    if rest > 0.0 {
+        if resyncs(done) {
+            *rotor = Rotor::new(x[HEADING] + x[SLIP]);
+        }
+        plain_chunk::<I>(x, rotor, input, rest, 1);
+    }
+}
+
+/// `m ≤ RESYNC` fast sub-steps of `h` seconds: first the cores one after the other (the dynamics, no
+/// trigonometry), then the increments' sines and cosines of every sub-step (independent of each
+/// other, so that loop vectorizes and leaves the dependency chains), then the rotor and the
+/// positions. The same operations as [`fast_substep`] per sub-step, so the same bits.
+// The chunk loops index several chunk arrays by the sub-step on purpose (one array per field,
+// so that the increments loop vectorizes).
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn plain_chunk<I: Kernel>(
+    x: &mut [f64; 6],
+    rotor: &mut Rotor,
+    input: &DynamicInput,
+    h: f64,
+    m: usize,
+) {
+    const M: usize = RESYNC;
+    let m = m.min(M);
+    let mut core = [x[HEADING], x[SPEED], x[YAW_RATE], x[SLIP]];
+    // The paths, one array per field.
+    let mut theta = [0.0; M];
+    let mut speeds = [[0.0; M]; 3];
+    let mut d = [[0.0; M]; 4];
+    let mut theta_end = [0.0; M];
+    for j in 0..m {
+        let path = I::core(&mut core, input, h);
+        theta[j] = path.theta;
+        for k in 0..3 {
+            speeds[k][j] = path.speeds[k];
+        }
+        for k in 0..4 {
+            d[k][j] = path.d[k];
+        }
+        theta_end[j] = core[0] + core[3];
+    }
+    let path = |j: usize| Path {
+        theta: theta[j],
+        speeds: [speeds[0][j], speeds[1][j], speeds[2][j]],
+        d: [d[0][j], d[1][j], d[2][j], d[3][j]],
+        h,
+    };
+    let (mut along, mut across, mut sin, mut cos) = ([0.0; M], [0.0; M], [0.0; M], [0.0; M]);
+    let mut all_fit = true;
+    for j in 0..m {
+        let p = path(j);
+        let inc = I::increments(&p);
+        (along[j], across[j], sin[j], cos[j]) = (inc.along, inc.across, inc.sin, inc.cos);
+        all_fit &= I::fits(&p);
+    }
+    let mut xy = [x[X], x[Y]];
+    for j in 0..m {
+        if all_fit || I::fits(&path(j)) {
+            let inc = Increments {
+                along: along[j],
+                across: across[j],
+                sin: sin[j],
+                cos: cos[j],
+            };
+            advance_positions(&mut xy, rotor, &inc);
+        } else {
+            I::positions_full(&mut xy, rotor, &path(j), theta_end[j]);
+        }
+    }
+    *x = [xy[0], xy[1], core[0], core[1], core[2], core[3]];
+}
+
+/// Whether every sub-step of a step from speed `v` (already clamped onto the range) under
+/// `accel` is fast ([`is_fast`]) and reaches no speed limit, proven once for the step from the
+/// hull of the linear speed ([`linear_hull`]): then [`substep`] would take [`fast_substep`] at
+/// every sub-step and its clamp would change nothing, so the step runs it without the checks
+/// and gets the same bits.
+#[inline]
+pub(crate) fn is_plain(
+    v: f64,
+    accel: f64,
+    schedule: Schedule,
+    v_fast: f64,
+    speed_range: Option<Bounds>,
+) -> bool {
+    let (lo, hi) = linear_hull(v, accel, schedule);
+    lo >= v_fast && never_crosses(lo, hi, speed_range)
 }
 
 /// Whether a sub-step of `h` from speed `v` under acceleration `accel` stays at or above
 /// `v_fast` ([`DynamicInput::fast_speed`]) at every stage: then it is one plain step of
-/// [`dynamic_rhs`]. Every RK4 stage speed (`v`, `v + a h/2`, `v + a h`) and every speed
-/// `pieces` looks at lies between `v` and `v + a h` (rounding is monotone).
+/// `CommonRoad` ST ([`dynamic_rhs`], computed by [`fast_substep`]). Every RK4 stage speed (`v`,
+/// `v + a h/2`, `v + a h`) and every speed `pieces` looks at lies between `v` and `v + a h`
+/// (rounding is monotone).
 #[inline]
 pub(crate) fn is_fast(v: f64, accel: f64, h: f64, v_fast: f64) -> bool {
     v.min(v + accel * h) >= v_fast
 }
 
-/// One sub-step in the fast regime: one integrator step of [`dynamic_rhs`], then the speed
-/// clipped. The kernel the batch lanes run; bit for bit what [`substep`] does there.
+/// One sub-step in the fast regime (`Kernel::substep` on the state array): the kernel the
+/// batch lanes run; bit for bit what [`substep`] does there before its clamp.
 #[inline(always)]
-pub(crate) fn fast_substep<I: Integrator>(
+pub(crate) fn fast_substep<I: Kernel>(
     x: &mut [f64; 6],
+    rotor: &mut Rotor,
     input: &DynamicInput,
     h: f64,
-    speed_range: Option<Bounds>,
 ) {
-    *x = I::step(|s: &[f64; 6]| dynamic_rhs(s, input), x, h);
-    x[SPEED] = clamp_opt(speed_range, x[SPEED]);
+    let mut core = [x[HEADING], x[SPEED], x[YAW_RATE], x[SLIP]];
+    let mut xy = [x[X], x[Y]];
+    I::substep(&mut core, &mut xy, rotor, input, h);
+    *x = [xy[0], xy[1], core[0], core[1], core[2], core[3]];
 }
 
 /// Advances `x` by `h` seconds under `input`, split where the system is stiff (the spectral
@@ -257,21 +391,30 @@ fn advance<I: Integrator>(x: &mut [f64; 6], input: &DynamicInput, h: f64, v_fast
     }
 }
 
-/// One sub-step of `h` seconds, with a speed limit reached inside it: integrate to the
-/// crossing, then ride the limit with no acceleration (and so no load transfer) under `hold`,
-/// built on first use. The function the scalar step calls for every sub-step and the batch for
-/// the lanes that are not fast.
+/// One sub-step of `h` seconds: [`fast_substep`] where it is fast and reaches no speed limit;
+/// otherwise the blended right-hand side split where stiff, a speed limit reached inside the
+/// sub-step included (integrate to the crossing, then ride the limit with no acceleration, and so
+/// no load transfer, under `hold`, built on first use), after which the rotor is re-evaluated.
+/// The function the scalar step calls for every sub-step and the batch for its lanes that are
+/// not fast.
 #[inline]
-pub(crate) fn substep<I: Integrator>(
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn substep<I: Kernel>(
     params: &SingleTrackDynamicsParams,
     speed_range: Option<Bounds>,
     x: &mut [f64; 6],
+    rotor: &mut Rotor,
     input: &DynamicInput,
     hold: &mut Option<DynamicInput>,
     v_fast: f64,
     h: f64,
 ) {
     match speed_range.and_then(|b| crossing_time(x[SPEED], input.accel, h, b)) {
+        None if is_fast(x[SPEED], input.accel, h, v_fast) => {
+            fast_substep::<I>(x, rotor, input, h);
+            x[SPEED] = clamp_opt(speed_range, x[SPEED]);
+            return;
+        }
         None => advance::<I>(x, input, h, v_fast),
         Some((t, limit)) => {
             if t > 0.0 {
@@ -286,6 +429,7 @@ pub(crate) fn substep<I: Integrator>(
         }
     }
     x[SPEED] = clamp_opt(speed_range, x[SPEED]);
+    *rotor = Rotor::new(x[HEADING] + x[SLIP]);
 }
 
 impl PhysicsModel for SingleTrackDynamics {

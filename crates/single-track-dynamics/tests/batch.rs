@@ -1,6 +1,7 @@
 //! The batch step against the scalar step: bit-for-bit equal for every agent, on random
 //! batches with limit-touching, stopped, low-speed (blended, stiff), reversing and fast
-//! agents, for both backends.
+//! agents, and spinning ones whose angle increments are too large for the rotor, for both
+//! backends.
 
 use kinetics2d_integrate::Backend;
 use kinetics2d_single_track_dynamics::{
@@ -38,12 +39,19 @@ fn agents(n: usize, seed: u64) -> [Vec<f64>; 8] {
             5 => (0.0, if rng.next() < 0.5 { 0.0 } else { -4.0 }),
             _ => (rng.range(-40.0, 60.0), rng.range(-20.0, 20.0)),
         };
+        // Every ninth agent spins (a yaw rate of hundreds of rad/s): its angle increments are
+        // too large for the rotor, and the fast kernel takes the full sines and cosines.
+        let yaw = if i % 9 == 8 {
+            rng.range(150.0, 400.0).copysign(rng.range(-1.0, 1.0))
+        } else {
+            rng.range(-1.0, 1.0)
+        };
         let row = [
             rng.range(-100.0, 100.0),
             rng.range(-100.0, 100.0),
             rng.range(-20.0, 20.0),
             speed,
-            rng.range(-1.0, 1.0),
+            yaw,
             rng.range(-0.2, 0.2),
             accel,
             rng.range(-1.2, 1.2),

@@ -45,7 +45,7 @@ fn hash(cols: &[&[f64]]) -> u64 {
 }
 
 /// The hash of the RK4 result: a change in any bit of any agent changes it.
-const PINNED_RK4: u64 = 0x6853_6694_dc64_e827;
+const PINNED_RK4: u64 = 0x12d3_22e6_3788_b617;
 
 fn run(model: &SingleTrackDynamics, threads: Option<usize>) -> u64 {
     let [

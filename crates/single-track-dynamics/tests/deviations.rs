@@ -40,7 +40,9 @@ fn missing_yaw_rate_and_slip_start_kinematic_with_lr_over_l() {
 }
 
 /// Yaw rate and slip angle are carried from step to step (tactics2d master resets them every
-/// step): two 100 ms steps are exactly one 200 ms step.
+/// step): two 100 ms steps are one 200 ms step, to rounding (1e-12 relative: the rotor of
+/// `φ + β` is re-evaluated at every step's start, so the bits may differ; resetting the yaw rate
+/// and slip angle would differ by orders of magnitude more).
 #[test]
 fn yaw_rate_and_slip_are_carried() {
     let m = model();
@@ -49,7 +51,31 @@ fn yaw_rate_and_slip_are_carried() {
     let one = m.step(&start, action, Some(100)).unwrap().state;
     let two = m.step(&one, action, Some(100)).unwrap().state;
     let whole = m.step(&start, action, Some(200)).unwrap().state;
-    assert_eq!(two, whole);
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(1.0);
+    assert_eq!(two.frame, whole.frame);
+    for (a, b) in [
+        (two.x(), whole.x()),
+        (two.y(), whole.y()),
+        (two.heading, whole.heading),
+        (two.speed, whole.speed),
+        (two.yaw_rate.unwrap(), whole.yaw_rate.unwrap()),
+        (two.slip_angle.unwrap(), whole.slip_angle.unwrap()),
+    ] {
+        assert!(close(a, b), "{a} against {b}");
+    }
+    let reset = m
+        .step(
+            &State {
+                yaw_rate: None,
+                slip_angle: None,
+                ..one
+            },
+            action,
+            Some(100),
+        )
+        .unwrap()
+        .state;
+    assert!((reset.yaw_rate.unwrap() - whole.yaw_rate.unwrap()).abs() > 1e-6);
     assert!(one.yaw_rate.is_some() && one.slip_angle.is_some());
 }
 

@@ -1,0 +1,238 @@
+//! The kernel of the fast regime (every stage speed at or above
+//! [`DynamicInput::fast_speed`], so the right-hand side is `CommonRoad` ST and one piece per
+//! sub-step): the sub-step split into its core `(φ, v, φ̇, β)`, which does not depend on the
+//! position, and the position advance along `φ + β`, which uses a [`Rotor`] instead of a full
+//! `sin_cos` per stage.
+//!
+//! - **Core**: the ST rates with the reciprocal speeds of the stages (`1/v`, `1/(v + a h/2)`,
+//!   `1/(v + a h)`: three divisions per RK4 sub-step instead of twelve), the same equations as
+//!   [`dynamic_rhs`](crate::dynamic_rhs) to rounding. It also returns the stage increments of
+//!   the angle `θ = φ + β` and its advance over the sub-step ([`Path`]).
+//! - **Positions**: stage `i` moves along the rotor of the start turned by the increment
+//!   `dᵢ`, so RK4's position advance `h/6 Σ bᵢ vᵢ (cos, sin)(θ + dᵢ)` is the start's rotor
+//!   applied to `h/6 (Σ bᵢ vᵢ cos dᵢ, Σ bᵢ vᵢ sin dᵢ)`; the increments' sines and cosines are
+//!   [`sin_cos_small`] (no reduction) where every |dᵢ| ≤ [`SMALL_ANGLE_MAX`]
+//!   ([`Kernel::fits`]), and a full `sin_cos` of each stage angle otherwise
+//!   ([`Kernel::positions_full`], which also re-evaluates the rotor).
+//!
+//! The scalar step and the batch lanes call these same functions, so both give the same bits.
+
+use kinetics2d_integrate::{Euler, Integrator, Rk4};
+use kinetics2d_math::{Rotor, SMALL_ANGLE_MAX, sin_cos, sin_cos_small};
+
+use crate::DynamicInput;
+
+/// The core of the state in the fast kernel: `[φ, v, φ̇, β]` (heading, speed, yaw rate, slip
+/// angle).
+pub(crate) type Core = [f64; 4];
+
+/// What the position advance of a sub-step needs from its core: the angle `θ = φ + β` at the
+/// start, the stage speeds, the stage increments of `θ` and its advance over the sub-step.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(crate) struct Path {
+    /// `φ + β` at the start of the sub-step, rad.
+    pub theta: f64,
+    /// The stage speeds `v`, `v + a h/2`, `v + a h` (Euler: `v` only), m/s.
+    pub speeds: [f64; 3],
+    /// The increments of `θ` at the second, third and fourth stage, and its advance over the
+    /// sub-step (Euler: the advance only, in the last slot), rad.
+    pub d: [f64; 4],
+    /// The sub-step, s.
+    pub h: f64,
+}
+
+/// A sub-step's position advance in the frame of the rotor `(s, c)` at its start,
+/// `Δx = c·along − s·across`, `Δy = s·along + c·across`, and the rotor's advance `(sin, cos)`.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(crate) struct Increments {
+    /// Position advance along the start's rotor, m.
+    pub along: f64,
+    /// Position advance across the start's rotor (to its left), m.
+    pub across: f64,
+    /// sin of the rotor's advance.
+    pub sin: f64,
+    /// cos of the rotor's advance.
+    pub cos: f64,
+}
+
+/// The second half of [`Kernel::positions_small`]: the position and rotor advance.
+#[inline(always)]
+pub(crate) fn advance_positions(xy: &mut [f64; 2], rotor: &mut Rotor, inc: &Increments) {
+    let r = *rotor;
+    xy[0] += r.cos * inc.along - r.sin * inc.across;
+    xy[1] += r.sin * inc.along + r.cos * inc.across;
+    *rotor = r.rotated(inc.sin, inc.cos);
+}
+
+/// ST's yaw acceleration and slip-angle rate at the reciprocal speed `inv = 1/v`:
+/// `μ m/I_z (lf cf F_f δ + (lr cr F_r − lf cf F_f) β − (lf² cf F_f + lr² cr F_r) φ̇ / v)` and
+/// `μ/v (cf F_f δ − (cr F_r + cf F_f) β + (lr cr F_r − lf cf F_f) φ̇ / v) − φ̇`.
+#[inline(always)]
+fn rates(input: &DynamicInput, inv: f64, yaw_rate: f64, beta: f64) -> (f64, f64) {
+    let delta = input.steer;
+    let cross = input.lr_cr_fr - input.lf_cf_ff;
+    let yaw_acc = input.mu_m_iz
+        * (input.lf_cf_ff * delta + cross * beta
+            - (input.lf2_cf_ff + input.lr2_cr_fr) * yaw_rate * inv);
+    let slip_rate = input.mu
+        * inv
+        * (input.cf_ff * delta - (input.cr_fr + input.cf_ff) * beta + cross * yaw_rate * inv)
+        - yaw_rate;
+    (yaw_acc, slip_rate)
+}
+
+/// The integrators' fast-regime kernels.
+pub(crate) trait Kernel: Integrator {
+    /// Advances the core by one sub-step of `h` seconds and returns its [`Path`].
+    fn core(c: &mut Core, input: &DynamicInput, h: f64) -> Path;
+
+    /// Whether every increment of `path` is small enough for [`Kernel::positions_small`].
+    fn fits(path: &Path) -> bool;
+
+    /// The position advance and the rotor's with [`sin_cos_small`] of the increments (valid
+    /// where [`Kernel::fits`]; branch-free): [`advance_positions`] of [`Kernel::increments`].
+    #[inline(always)]
+    fn positions_small(xy: &mut [f64; 2], rotor: &mut Rotor, path: &Path) {
+        advance_positions(xy, rotor, &Self::increments(path));
+    }
+
+    /// The first half of [`Kernel::positions_small`]: the increments' sines and cosines
+    /// combined into the position advance in the start's rotor frame and the rotor's advance,
+    /// which depend on the path only.
+    fn increments(path: &Path) -> Increments;
+
+    /// The position advance with a full `sin_cos` of every stage angle, for any increments;
+    /// the rotor is then re-evaluated at the advanced core's `φ + β` (`theta_end`).
+    fn positions_full(xy: &mut [f64; 2], rotor: &mut Rotor, path: &Path, theta_end: f64);
+
+    /// One fast sub-step: the core, then the positions ([`Kernel::positions_small`] where the
+    /// increments fit, else [`Kernel::positions_full`]).
+    #[inline(always)]
+    fn substep(c: &mut Core, xy: &mut [f64; 2], rotor: &mut Rotor, input: &DynamicInput, h: f64) {
+        let path = Self::core(c, input, h);
+        if Self::fits(&path) {
+            Self::positions_small(xy, rotor, &path);
+        } else {
+            Self::positions_full(xy, rotor, &path, c[0] + c[3]);
+        }
+    }
+}
+
+impl Kernel for Rk4 {
+    /// RK4 of the core in the order of operations of [`Rk4::step`]; the speed is linear, so the
+    /// second and third stage share `v + a h/2`.
+    #[inline(always)]
+    fn core(c: &mut Core, input: &DynamicInput, h: f64) -> Path {
+        let a = input.accel;
+        let (half, sixth) = (0.5 * h, h / 6.0);
+        let [phi, v, r, b] = *c;
+        let v2 = v + half * a;
+        let v4 = v + h * a;
+        let (i1, i2, i4) = (1.0 / v, 1.0 / v2, 1.0 / v4);
+        let (ra1, sr1) = rates(input, i1, r, b);
+        let (r2, b2) = (r + half * ra1, b + half * sr1);
+        let (ra2, sr2) = rates(input, i2, r2, b2);
+        let (r3, b3) = (r + half * ra2, b + half * sr2);
+        let (ra3, sr3) = rates(input, i2, r3, b3);
+        let (r4, b4) = (r + h * ra3, b + h * sr3);
+        let (ra4, sr4) = rates(input, i4, r4, b4);
+        *c = [
+            phi + sixth * (r + 2.0 * r2 + 2.0 * r3 + r4),
+            v + sixth * (a + 2.0 * a + 2.0 * a + a),
+            r + sixth * (ra1 + 2.0 * ra2 + 2.0 * ra3 + ra4),
+            b + sixth * (sr1 + 2.0 * sr2 + 2.0 * sr3 + sr4),
+        ];
+        let (w1, w2, w3, w4) = (r + sr1, r2 + sr2, r3 + sr3, r4 + sr4);
+        Path {
+            theta: phi + b,
+            speeds: [v, v2, v4],
+            d: [
+                half * w1,
+                half * w2,
+                h * w3,
+                sixth * (w1 + 2.0 * w2 + 2.0 * w3 + w4),
+            ],
+            h,
+        }
+    }
+
+    #[inline(always)]
+    fn fits(path: &Path) -> bool {
+        let [d2, d3, d4, dt] = path.d;
+        (d2.abs() <= SMALL_ANGLE_MAX)
+            & (d3.abs() <= SMALL_ANGLE_MAX)
+            & (d4.abs() <= SMALL_ANGLE_MAX)
+            & (dt.abs() <= SMALL_ANGLE_MAX)
+    }
+
+    #[inline(always)]
+    fn increments(path: &Path) -> Increments {
+        let [v, v2, v4] = path.speeds;
+        let (s2, c2) = sin_cos_small(path.d[0]);
+        let (s3, c3) = sin_cos_small(path.d[1]);
+        let (s4, c4) = sin_cos_small(path.d[2]);
+        let (sin, cos) = sin_cos_small(path.d[3]);
+        let sixth = path.h / 6.0;
+        Increments {
+            along: sixth * (v + 2.0 * (v2 * c2) + 2.0 * (v2 * c3) + v4 * c4),
+            across: sixth * (2.0 * (v2 * s2) + 2.0 * (v2 * s3) + v4 * s4),
+            sin,
+            cos,
+        }
+    }
+
+    #[inline]
+    fn positions_full(xy: &mut [f64; 2], rotor: &mut Rotor, path: &Path, theta_end: f64) {
+        let [v, v2, v4] = path.speeds;
+        let (s1, c1) = sin_cos(path.theta);
+        let (s2, c2) = sin_cos(path.theta + path.d[0]);
+        let (s3, c3) = sin_cos(path.theta + path.d[1]);
+        let (s4, c4) = sin_cos(path.theta + path.d[2]);
+        let sixth = path.h / 6.0;
+        xy[0] += sixth * (v * c1 + 2.0 * (v2 * c2) + 2.0 * (v2 * c3) + v4 * c4);
+        xy[1] += sixth * (v * s1 + 2.0 * (v2 * s2) + 2.0 * (v2 * s3) + v4 * s4);
+        *rotor = Rotor::new(theta_end);
+    }
+}
+
+impl Kernel for Euler {
+    /// Forward Euler of the core.
+    #[inline(always)]
+    fn core(c: &mut Core, input: &DynamicInput, h: f64) -> Path {
+        let [phi, v, r, b] = *c;
+        let (ra, sr) = rates(input, 1.0 / v, r, b);
+        *c = [phi + h * r, v + h * input.accel, r + h * ra, b + h * sr];
+        Path {
+            theta: phi + b,
+            speeds: [v, v, v],
+            d: [0.0, 0.0, 0.0, h * (r + sr)],
+            h,
+        }
+    }
+
+    #[inline(always)]
+    fn fits(path: &Path) -> bool {
+        path.d[3].abs() <= SMALL_ANGLE_MAX
+    }
+
+    /// The position advance `h v` along the start's rotor.
+    #[inline(always)]
+    fn increments(path: &Path) -> Increments {
+        let (sin, cos) = sin_cos_small(path.d[3]);
+        Increments {
+            along: path.h * path.speeds[0],
+            across: 0.0,
+            sin,
+            cos,
+        }
+    }
+
+    #[inline]
+    fn positions_full(xy: &mut [f64; 2], rotor: &mut Rotor, path: &Path, theta_end: f64) {
+        let (v, h) = (path.speeds[0], path.h);
+        let (s, c) = sin_cos(path.theta);
+        xy[0] += h * (v * c);
+        xy[1] += h * (v * s);
+        *rotor = Rotor::new(theta_end);
+    }
+}
