@@ -7,7 +7,7 @@ use kinetics2d_integrate::Backend;
 use kinetics2d_state::{Bounds, Error, RangeSpec};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyBytes, PyFloat, PyString, PyTuple};
+use pyo3::types::{PyBool, PyBytes, PyFloat, PyInt, PyString, PyTuple};
 
 /// A model error as a Python `ValueError` (the message names the field).
 pub fn value_error(error: &Error) -> PyErr {
@@ -22,8 +22,18 @@ pub fn type_name(obj: &Bound<'_, PyAny>) -> String {
 }
 
 /// A float from any Python number (int, float, numpy scalar); `TypeError` naming `name`.
+#[inline]
 pub fn number(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
-    // The common case first: a Python float.
+    // The common case first: a Python float (an exact one is one pointer comparison).
+    if let Ok(f) = obj.cast_exact::<PyFloat>() {
+        return Ok(f.value());
+    }
+    number_slow(obj, name)
+}
+
+/// [`number`] for anything but an exact `float`: subclasses, ints, numpy scalars.
+#[inline(never)]
+fn number_slow(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
     if let Ok(f) = obj.cast::<PyFloat>() {
         return Ok(f.value());
     }
@@ -112,7 +122,23 @@ pub fn backend(name: &str, allowed: &[Backend]) -> PyResult<Backend> {
 }
 
 /// A pair of numbers from any sequence of two (tuple, list, numpy array).
+#[inline]
 pub fn pair(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(f64, f64)> {
+    // The common case first: a tuple of two floats, read without new references.
+    if let Ok(t) = obj.cast_exact::<PyTuple>() {
+        if t.len() == 2 {
+            let (a, b) = (t.get_borrowed_item(0)?, t.get_borrowed_item(1)?);
+            if let (Ok(a), Ok(b)) = (a.cast_exact::<PyFloat>(), b.cast_exact::<PyFloat>()) {
+                return Ok((a.value(), b.value()));
+            }
+        }
+    }
+    pair_slow(obj, name)
+}
+
+/// [`pair`] for anything but an exact tuple of two exact floats.
+#[inline(never)]
+fn pair_slow(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(f64, f64)> {
     let bad = || {
         PyTypeError::new_err(format!(
             "{name} must be a pair (x, y) of two numbers, got {}",
@@ -163,6 +189,9 @@ pub fn integer(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<i64> {
             type_name(obj)
         ))
     };
+    if let Ok(i) = obj.cast_exact::<PyInt>() {
+        return i.extract::<i64>().map_err(|_| bad());
+    }
     if obj.is_instance_of::<PyFloat>() || obj.is_instance_of::<PyString>() {
         return Err(bad());
     }

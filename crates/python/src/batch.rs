@@ -3,23 +3,17 @@
 //! Each column is borrowed as a contiguous `&mut [f64]` (a `TypeError` names a column that is
 //! not a one-dimensional float64 numpy array, a `ValueError` one that is not writable,
 //! not contiguous, aliased to another column, or of the wrong length). The agents are then
-//! stepped with the GIL released, in parallel over rayon's threads with the `parallel` feature:
-//! the kinematic and dynamic models through their vectorized structure-of-arrays
-//! `step_batch_par` (which validates every agent before stepping), the point mass and the drift
-//! model with [`run`] over the scalar step. On an error (which names the lowest agent index and
-//! the field) no column is changed, except for an overflow found while stepping a Rust batch,
-//! which leaves the columns stepped (as the model crates document).
+//! stepped with the GIL released, in parallel over rayon's threads with the `parallel` feature,
+//! through every model's structure-of-arrays `step_batch_par` (vectorized for the kinematic and
+//! dynamic models; it validates every agent before stepping). On an error (which names the
+//! lowest agent index and the field) no column is changed, except for an overflow found while
+//! stepping, which leaves the columns stepped (as the model crates document).
 
-use kinetics2d_state::{Error, State};
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadwriteArray1};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
 use crate::args::type_name;
-
-/// Agents below this count are stepped on the calling thread (a rayon task costs more).
-#[cfg(feature = "parallel")]
-const MIN_PARALLEL: usize = 512;
 
 fn array<'a, 'py>(
     obj: &'a Bound<'py, PyAny>,
@@ -83,34 +77,4 @@ pub fn check_lengths(columns: &[(&str, usize)]) -> PyResult<usize> {
         }
     }
     Ok(n)
-}
-
-/// Steps agents `0..n` with `step` (reading its inputs by index), returning the new states in
-/// order or the lowest agent's error as a `ValueError` naming the agent and the field.
-pub fn run<F>(py: Python<'_>, n: usize, step: F) -> PyResult<Vec<State>>
-where
-    F: Fn(usize) -> Result<State, Error> + Sync + Send,
-{
-    let results: Vec<Result<State, Error>> = py.detach(|| {
-        #[cfg(feature = "parallel")]
-        {
-            use rayon::prelude::*;
-            if n >= MIN_PARALLEL {
-                return (0..n)
-                    .into_par_iter()
-                    .with_min_len(MIN_PARALLEL / 2)
-                    .map(&step)
-                    .collect();
-            }
-        }
-        (0..n).map(&step).collect()
-    });
-    let mut states = Vec::with_capacity(n);
-    for (i, r) in results.into_iter().enumerate() {
-        match r {
-            Ok(s) => states.push(s),
-            Err(e) => return Err(PyValueError::new_err(format!("agent {i}: {e}"))),
-        }
-    }
-    Ok(states)
 }

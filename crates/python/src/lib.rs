@@ -9,9 +9,11 @@
 //! - [`args`]: the argument conversions; a bad argument is a `TypeError` or a `ValueError`
 //!   naming the parameter, never a crash.
 //! - [`batch`]: the in-place column steps.
+//! - [`call`]: argument binding for the per-call fast path of `step`.
 
 mod args;
 mod batch;
+mod call;
 mod models;
 mod state;
 

@@ -1,34 +1,86 @@
 //! The four models as Python classes with tactics2d 0.1.9's constructor keywords, `step`
 //! return shapes and `verify_state` / `verify_states`, plus `step_batch` over numpy columns.
+//!
+//! `step` is the per-call fast path: it takes `(*args, **kwargs)` and binds them itself
+//! ([`crate::call`]), reads our own `State` and a tuple of floats without generic conversions,
+//! and returns a `State` object from a free list. The methods every model shares are written
+//! once, by [`model_class!`].
 
 use kinetics2d_integrate::Backend;
-use kinetics2d_point_mass::{PointMass, PointMassParams};
-use kinetics2d_single_track_drift::{SingleTrackDrift, SingleTrackDriftParams};
+use kinetics2d_point_mass::{PointMass, PointMassBatch, PointMassParams};
+use kinetics2d_single_track_drift::{DriftBatch, SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d_single_track_dynamics::DynamicBatch;
 use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
 use kinetics2d_single_track_kinematics::KinematicBatch;
 use kinetics2d_single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
-use kinetics2d_state::ActionColumns;
-use kinetics2d_state::{DVec2, PhysicsModel, State, Trajectory, VehicleAction};
+use kinetics2d_state::{ActionColumns, Error};
+use kinetics2d_state::{DVec2, PhysicsModel, Trajectory, VehicleAction};
 use kinetics2d_tire::{MagicFormula, PacejkaParams};
 use pyo3::exceptions::PyTypeError;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyString};
+use pyo3::types::{PyDict, PyString, PyTuple};
 
 use crate::args::{self, value_error};
-use crate::batch::{check_lengths, column, column_mut, run};
+use crate::batch::{check_lengths, column, column_mut};
+use crate::call::Signature;
 use crate::state::{self, PyState};
 
-/// Steps a Rust batch: in parallel over rayon's threads with the `parallel` feature.
+/// Steps a Rust batch (`$model.step_batch(args...)`): in parallel over rayon's threads with the
+/// `parallel` feature.
 macro_rules! batch_step {
-    ($model:expr, $batch:expr, $actions:expr, $interval:expr) => {{
+    ($model:expr, $($arg:expr),* $(,)?) => {{
         #[cfg(feature = "parallel")]
-        let result = $model.step_batch_par($batch, $actions, $interval);
+        let result = $model.step_batch_par($($arg),*);
         #[cfg(not(feature = "parallel"))]
-        let result = $model.step_batch($batch, $actions, $interval);
+        let result = $model.step_batch($($arg),*);
         result
     }};
+}
+
+/// The `#[pymethods]` of a model class: the methods given, plus those every model has
+/// (`verify_state`, `verify_states`, and the `speed_range`, `accel_range` and `interval`
+/// getters), each a call into the Rust model `self.model`.
+macro_rules! model_class {
+    ($class:ty { $($methods:tt)* }) => {
+        #[pymethods]
+        impl $class {
+            $($methods)*
+
+            /// `verify_state(state, last_state, interval=None) -> bool`.
+            #[pyo3(signature = (state, last_state, interval=None))]
+            fn verify_state(
+                &self,
+                state: &Bound<'_, PyAny>,
+                last_state: &Bound<'_, PyAny>,
+                interval: Option<&Bound<'_, PyAny>>,
+            ) -> PyResult<bool> {
+                verify_state(&self.model, state, last_state, interval)
+            }
+
+            /// `verify_states(trajectory) -> bool`: each state against its predecessor.
+            fn verify_states(&self, trajectory: &Bound<'_, PyAny>) -> PyResult<bool> {
+                verify_states(&self.model, trajectory)
+            }
+
+            /// The speed range `(min, max)`, m/s, or None.
+            #[getter]
+            fn speed_range(&self) -> Option<(f64, f64)> {
+                args::bounds_tuple(self.model.speed_range())
+            }
+            /// The acceleration range `(min, max)`, m/s² (the norm's for the point mass), or
+            /// None.
+            #[getter]
+            fn accel_range(&self) -> Option<(f64, f64)> {
+                args::bounds_tuple(self.model.accel_range())
+            }
+            /// The default step interval, ms.
+            #[getter]
+            fn interval(&self) -> u32 {
+                self.model.interval()
+            }
+        }
+    };
 }
 
 const POINT_MASS_BACKENDS: [Backend; 2] = [Backend::Newton, Backend::Euler];
@@ -78,20 +130,25 @@ fn verify_states<M: PhysicsModel>(model: &M, trajectory: &Bound<'_, PyAny>) -> P
     model.verify_states(&t).map_err(|e| value_error(&e))
 }
 
+/// The parameters of the kinematic and dynamic models' `step`.
+const VEHICLE_STEP: [&str; 3] = ["state", "accel", "delta"];
+
+/// `step(state, accel, delta, interval=None)` of a single-track model with a vehicle action.
+#[inline]
 fn vehicle_step<M: PhysicsModel<Action = VehicleAction>>(
     model: &M,
-    state: &Bound<'_, PyAny>,
-    accel: &Bound<'_, PyAny>,
-    delta: &Bound<'_, PyAny>,
-    interval: Option<&Bound<'_, PyAny>>,
+    signature: &Signature<3, 1>,
+    args: &Bound<'_, PyTuple>,
+    kwargs: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<(PyState, f64, f64)> {
-    let s = state::extract(state, "state")?;
+    let ([state, accel, delta], [interval]) = signature.bind(args, kwargs)?;
+    let s = state::extract(&state, "state")?;
+    let action = VehicleAction::new(
+        args::number(&accel, "accel")?,
+        args::number(&delta, "delta")?,
+    );
     let step = model
-        .step(
-            &s,
-            VehicleAction::new(args::number(accel, "accel")?, args::number(delta, "delta")?),
-            args::interval(interval)?,
-        )
+        .step(&s, action, args::interval(interval.as_ref())?)
         .map_err(|e| value_error(&e))?;
     Ok((
         PyState::new(step.state),
@@ -108,8 +165,10 @@ pub struct PyPointMass {
     model: PointMass,
 }
 
-#[pymethods]
-impl PyPointMass {
+static POINT_MASS_STEP: Signature<2, 1> =
+    Signature::new("PointMass.step()", ["state", "accel"], ["interval"]);
+
+model_class!(PyPointMass {
     #[new]
     #[pyo3(signature = (speed_range=None, accel_range=None, interval=None, delta_t=None, backend="newton"),
            text_signature = "(speed_range=None, accel_range=None, interval=100, delta_t=None, backend=\"newton\")")]
@@ -132,41 +191,27 @@ impl PyPointMass {
             .map_err(|e| value_error(&e))
     }
 
+
     /// `step(state, accel, interval=None) -> State`: `accel` is the pair `(ax, ay)`, m/s²,
     /// clipped by its norm to `accel_range`.
-    #[pyo3(signature = (state, accel, interval=None))]
+    #[pyo3(signature = (*args, **kwargs), text_signature = "($self, state, accel, interval=None)")]
     fn step(
         &self,
-        state: &Bound<'_, PyAny>,
-        accel: &Bound<'_, PyAny>,
-        interval: Option<&Bound<'_, PyAny>>,
+        args: &Bound<'_, PyTuple>,
+        kwargs: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<PyState> {
-        let s = state::extract(state, "state")?;
-        let (ax, ay) = args::pair(accel, "accel")?;
+        let ([state, accel], [interval]) = POINT_MASS_STEP.bind(args, kwargs)?;
+        let s = state::extract(&state, "state")?;
+        let (ax, ay) = args::pair(&accel, "accel")?;
         self.model
-            .step(&s, DVec2::new(ax, ay), args::interval(interval)?)
+            .step(&s, DVec2::new(ax, ay), args::interval(interval.as_ref())?)
             .map(|step| PyState::new(step.state))
             .map_err(|e| value_error(&e))
     }
 
-    /// `verify_state(state, last_state, interval=None) -> bool`.
-    #[pyo3(signature = (state, last_state, interval=None))]
-    fn verify_state(
-        &self,
-        state: &Bound<'_, PyAny>,
-        last_state: &Bound<'_, PyAny>,
-        interval: Option<&Bound<'_, PyAny>>,
-    ) -> PyResult<bool> {
-        verify_state(&self.model, state, last_state, interval)
-    }
-
-    /// `verify_states(trajectory) -> bool`: each state against its predecessor.
-    fn verify_states(&self, trajectory: &Bound<'_, PyAny>) -> PyResult<bool> {
-        verify_states(&self.model, trajectory)
-    }
-
     /// `step_batch(x, y, heading, vx, vy, ax, ay, interval=None)`: steps every agent in place
-    /// (float64 numpy arrays of one length; `ax`, `ay` are read, the others updated).
+    /// (float64 numpy arrays of one length; `ax`, `ay` are read, the others updated). Each
+    /// agent's result is the one `step` gives it.
     #[pyo3(signature = (x, y, heading, vx, vy, ax, ay, interval=None))]
     fn step_batch(
         &self,
@@ -191,7 +236,7 @@ impl PyPointMass {
         let (xs, ys, hs) = (x.as_slice_mut()?, y.as_slice_mut()?, h.as_slice_mut()?);
         let (vxs, vys) = (vx.as_slice_mut()?, vy.as_slice_mut()?);
         let (axs, ays) = (ax.as_slice()?, ay.as_slice()?);
-        let n = check_lengths(&[
+        check_lengths(&[
             ("x", xs.len()),
             ("y", ys.len()),
             ("heading", hs.len()),
@@ -201,41 +246,12 @@ impl PyPointMass {
             ("ay", ays.len()),
         ])?;
         let model = &self.model;
-        let out = {
-            let (xs, ys, hs, vxs, vys) = (&*xs, &*ys, &*hs, &*vxs, &*vys);
-            run(py, n, |i| {
-                let s = State::new(0, xs[i], ys[i], hs[i], 0.0)
-                    .with_velocity(DVec2::new(vxs[i], vys[i]));
-                model
-                    .step(&s, DVec2::new(axs[i], ays[i]), interval)
-                    .map(|step| step.state)
-            })?
-        };
-        for (i, s) in out.iter().enumerate() {
-            xs[i] = s.position.x;
-            ys[i] = s.position.y;
-            hs[i] = s.heading;
-            vxs[i] = s.velocity.x;
-            vys[i] = s.velocity.y;
-        }
-        Ok(())
+        // The Rust structure-of-arrays batch (bit-identical to `step`), in place.
+        let mut batch = PointMassBatch::new(xs, ys, vxs, vys, hs);
+        py.detach(|| batch_step!(model, &mut batch, axs, ays, interval))
+            .map_err(|e| PyValueError::new_err(e.to_string()))
     }
 
-    /// The speed range `(min, max)` in m/s, or None.
-    #[getter]
-    fn speed_range(&self) -> Option<(f64, f64)> {
-        args::bounds_tuple(self.model.speed_range())
-    }
-    /// The acceleration-norm range `(min, max)` in m/s², or None.
-    #[getter]
-    fn accel_range(&self) -> Option<(f64, f64)> {
-        args::bounds_tuple(self.model.accel_range())
-    }
-    /// The default step interval, ms.
-    #[getter]
-    fn interval(&self) -> u32 {
-        self.model.interval()
-    }
     /// The integration sub-step, ms.
     #[getter]
     fn delta_t(&self) -> u32 {
@@ -246,7 +262,7 @@ impl PyPointMass {
     fn backend(&self) -> &'static str {
         self.model.backend().name()
     }
-}
+});
 
 /// The kinematic single-track bicycle (Kong et al.): `SingleTrackKinematics(lf, lr,
 /// steer_range=None, speed_range=None, accel_range=None, interval=None, delta_t=None,
@@ -256,8 +272,10 @@ pub struct PySingleTrackKinematics {
     model: SingleTrackKinematics,
 }
 
-#[pymethods]
-impl PySingleTrackKinematics {
+static KINEMATICS_STEP: Signature<3, 1> =
+    Signature::new("SingleTrackKinematics.step()", VEHICLE_STEP, ["interval"]);
+
+model_class!(PySingleTrackKinematics {
     #[new]
     #[pyo3(signature = (lf, lr, steer_range=None, speed_range=None, accel_range=None,
                         interval=None, delta_t=None, backend="rk4"),
@@ -287,33 +305,16 @@ impl PySingleTrackKinematics {
             .map_err(|e| value_error(&e))
     }
 
+
     /// `step(state, accel, delta, interval=None) -> (State, accel, delta)`: the new state and
     /// the action applied after clipping.
-    #[pyo3(signature = (state, accel, delta, interval=None))]
+    #[pyo3(signature = (*args, **kwargs), text_signature = "($self, state, accel, delta, interval=None)")]
     fn step(
         &self,
-        state: &Bound<'_, PyAny>,
-        accel: &Bound<'_, PyAny>,
-        delta: &Bound<'_, PyAny>,
-        interval: Option<&Bound<'_, PyAny>>,
+        args: &Bound<'_, PyTuple>,
+        kwargs: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<(PyState, f64, f64)> {
-        vehicle_step(&self.model, state, accel, delta, interval)
-    }
-
-    /// `verify_state(state, last_state, interval=None) -> bool`.
-    #[pyo3(signature = (state, last_state, interval=None))]
-    fn verify_state(
-        &self,
-        state: &Bound<'_, PyAny>,
-        last_state: &Bound<'_, PyAny>,
-        interval: Option<&Bound<'_, PyAny>>,
-    ) -> PyResult<bool> {
-        verify_state(&self.model, state, last_state, interval)
-    }
-
-    /// `verify_states(trajectory) -> bool`: each state against its predecessor.
-    fn verify_states(&self, trajectory: &Bound<'_, PyAny>) -> PyResult<bool> {
-        verify_states(&self.model, trajectory)
+        vehicle_step(&self.model, &KINEMATICS_STEP, args, kwargs)
     }
 
     /// `step_batch(x, y, heading, speed, accel, steer, interval=None)`: steps every agent in
@@ -378,21 +379,6 @@ impl PySingleTrackKinematics {
     fn steer_range(&self) -> Option<(f64, f64)> {
         args::bounds_tuple(self.model.steer_range())
     }
-    /// The speed range `(min, max)`, m/s, or None.
-    #[getter]
-    fn speed_range(&self) -> Option<(f64, f64)> {
-        args::bounds_tuple(self.model.speed_range())
-    }
-    /// The acceleration range `(min, max)`, m/s², or None.
-    #[getter]
-    fn accel_range(&self) -> Option<(f64, f64)> {
-        args::bounds_tuple(self.model.accel_range())
-    }
-    /// The default step interval, ms.
-    #[getter]
-    fn interval(&self) -> u32 {
-        self.model.interval()
-    }
     /// The integration sub-step, ms.
     #[getter]
     fn delta_t(&self) -> u32 {
@@ -403,7 +389,7 @@ impl PySingleTrackKinematics {
     fn backend(&self) -> &'static str {
         self.model.params().backend.name()
     }
-}
+});
 
 /// The dynamic single-track model (CommonRoad ST with load transfer, blended into the
 /// kinematic model at low speed): `SingleTrackDynamics(lf, lr, mass, mass_height, mu=None,
@@ -415,8 +401,10 @@ pub struct PySingleTrackDynamics {
     model: SingleTrackDynamics,
 }
 
-#[pymethods]
-impl PySingleTrackDynamics {
+static DYNAMICS_STEP: Signature<3, 1> =
+    Signature::new("SingleTrackDynamics.step()", VEHICLE_STEP, ["interval"]);
+
+model_class!(PySingleTrackDynamics {
     #[new]
     #[pyo3(signature = (lf, lr, mass, mass_height, mu=None, I_z=None, cf=None, cr=None,
                         steer_range=None, speed_range=None, accel_range=None, interval=None,
@@ -460,32 +448,15 @@ impl PySingleTrackDynamics {
             .map_err(|e| value_error(&e))
     }
 
+
     /// `step(state, accel, delta, interval=None) -> (State, accel, delta)`.
-    #[pyo3(signature = (state, accel, delta, interval=None))]
+    #[pyo3(signature = (*args, **kwargs), text_signature = "($self, state, accel, delta, interval=None)")]
     fn step(
         &self,
-        state: &Bound<'_, PyAny>,
-        accel: &Bound<'_, PyAny>,
-        delta: &Bound<'_, PyAny>,
-        interval: Option<&Bound<'_, PyAny>>,
+        args: &Bound<'_, PyTuple>,
+        kwargs: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<(PyState, f64, f64)> {
-        vehicle_step(&self.model, state, accel, delta, interval)
-    }
-
-    /// `verify_state(state, last_state, interval=None) -> bool`.
-    #[pyo3(signature = (state, last_state, interval=None))]
-    fn verify_state(
-        &self,
-        state: &Bound<'_, PyAny>,
-        last_state: &Bound<'_, PyAny>,
-        interval: Option<&Bound<'_, PyAny>>,
-    ) -> PyResult<bool> {
-        verify_state(&self.model, state, last_state, interval)
-    }
-
-    /// `verify_states(trajectory) -> bool`: each state against its predecessor.
-    fn verify_states(&self, trajectory: &Bound<'_, PyAny>) -> PyResult<bool> {
-        verify_states(&self.model, trajectory)
+        vehicle_step(&self.model, &DYNAMICS_STEP, args, kwargs)
     }
 
     /// `step_batch(x, y, heading, speed, yaw_rate, slip_angle, accel, steer, interval=None)`:
@@ -585,21 +556,6 @@ impl PySingleTrackDynamics {
     fn steer_range(&self) -> Option<(f64, f64)> {
         args::bounds_tuple(self.model.steer_range())
     }
-    /// The speed range `(min, max)`, m/s, or None.
-    #[getter]
-    fn speed_range(&self) -> Option<(f64, f64)> {
-        args::bounds_tuple(self.model.speed_range())
-    }
-    /// The acceleration range `(min, max)`, m/s², or None.
-    #[getter]
-    fn accel_range(&self) -> Option<(f64, f64)> {
-        args::bounds_tuple(self.model.accel_range())
-    }
-    /// The default step interval, ms.
-    #[getter]
-    fn interval(&self) -> u32 {
-        self.model.interval()
-    }
     /// The integration sub-step, ms.
     #[getter]
     fn delta_t(&self) -> u32 {
@@ -610,7 +566,7 @@ impl PySingleTrackDynamics {
     fn backend(&self) -> &'static str {
         self.model.params().backend.name()
     }
-}
+});
 
 /// The Magic Formula tire from `tire`: None (CommonRoad's coefficients), a dict, or an object
 /// with the coefficients as attributes (such as tactics2d's `Tire`); missing ones default.
@@ -643,7 +599,6 @@ fn tire(obj: Option<&Bound<'_, PyAny>>) -> PyResult<MagicFormula> {
             r_vy3 r_vy4 r_vy5 r_vy6);
     MagicFormula::new(p).map_err(|e| value_error(&e))
 }
-
 /// The single-track drift model (CommonRoad STD, Pacejka tires, wheel dynamics):
 /// `SingleTrackDrift(lf, lr, mass, mass_height, radius=None, T_sb=None, T_se=1, tire=None,
 /// I_z=1500, I_yw=None, steer_range=None, speed_range=None, accel_range=None, interval=None,
@@ -653,8 +608,39 @@ pub struct PySingleTrackDrift {
     model: SingleTrackDrift,
 }
 
-#[pymethods]
-impl PySingleTrackDrift {
+static DRIFT_STEP: Signature<5, 1> = Signature::new(
+    "SingleTrackDrift.step()",
+    ["state", "omega_wf", "omega_wr", "accel", "delta"],
+    ["interval"],
+);
+
+/// A drift batch's error as `ValueError`, a non-finite wheel speed named as the `step_batch`
+/// argument (`omega_wf`, `omega_wr`), as the scalar `step` names it.
+fn drift_batch_error(error: Error) -> PyErr {
+    let error = match error {
+        Error::Agent { index, source } => {
+            let source = match *source {
+                Error::NonFinite { field, value } => Error::NonFinite {
+                    field: match field {
+                        "omega_front" => "omega_wf",
+                        "omega_rear" => "omega_wr",
+                        other => other,
+                    },
+                    value,
+                },
+                other => other,
+            };
+            Error::Agent {
+                index,
+                source: Box::new(source),
+            }
+        }
+        other => other,
+    };
+    value_error(&error)
+}
+
+model_class!(PySingleTrackDrift {
     #[new]
     #[pyo3(signature = (lf, lr, mass, mass_height, radius=None, T_sb=None, T_se=None, tire=None,
                         I_z=None, I_yw=None, steer_range=None, speed_range=None,
@@ -702,25 +688,27 @@ impl PySingleTrackDrift {
             .map_err(|e| value_error(&e))
     }
 
+
     /// `step(state, omega_wf, omega_wr, accel, delta, interval=None) -> (State, omega_wf,
     /// omega_wr, accel, delta)`: the wheel speeds (rad/s) are given and returned as in the
     /// seed; pass None for both to use the state's (or rolling without slip).
-    #[pyo3(signature = (state, omega_wf, omega_wr, accel, delta, interval=None))]
+    #[pyo3(signature = (*args, **kwargs), text_signature = "($self, state, omega_wf, omega_wr, accel, delta, interval=None)")]
     fn step(
         &self,
-        state: &Bound<'_, PyAny>,
-        omega_wf: Option<&Bound<'_, PyAny>>,
-        omega_wr: Option<&Bound<'_, PyAny>>,
-        accel: &Bound<'_, PyAny>,
-        delta: &Bound<'_, PyAny>,
-        interval: Option<&Bound<'_, PyAny>>,
+        args: &Bound<'_, PyTuple>,
+        kwargs: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<(PyState, f64, f64, f64, f64)> {
-        let s = state::extract(state, "state")?;
-        let interval = args::interval(interval)?;
-        let (accel, delta) = (args::number(accel, "accel")?, args::number(delta, "delta")?);
+        let ([state, omega_wf, omega_wr, accel, delta], [interval]) =
+            DRIFT_STEP.bind(args, kwargs)?;
+        let s = state::extract(&state, "state")?;
+        let interval = args::interval(interval.as_ref())?;
+        let (accel, delta) = (
+            args::number(&accel, "accel")?,
+            args::number(&delta, "delta")?,
+        );
         let wheels = (
-            args::opt_number(omega_wf, "omega_wf")?,
-            args::opt_number(omega_wr, "omega_wr")?,
+            args::opt_number(Some(&omega_wf), "omega_wf")?,
+            args::opt_number(Some(&omega_wr), "omega_wr")?,
         );
         let step = match wheels {
             (Some(f), Some(r)) => self
@@ -747,25 +735,10 @@ impl PySingleTrackDrift {
         Ok((PyState::new(state), wf, wr, a, d))
     }
 
-    /// `verify_state(state, last_state, interval=None) -> bool`.
-    #[pyo3(signature = (state, last_state, interval=None))]
-    fn verify_state(
-        &self,
-        state: &Bound<'_, PyAny>,
-        last_state: &Bound<'_, PyAny>,
-        interval: Option<&Bound<'_, PyAny>>,
-    ) -> PyResult<bool> {
-        verify_state(&self.model, state, last_state, interval)
-    }
-
-    /// `verify_states(trajectory) -> bool`: each state against its predecessor.
-    fn verify_states(&self, trajectory: &Bound<'_, PyAny>) -> PyResult<bool> {
-        verify_states(&self.model, trajectory)
-    }
-
     /// `step_batch(x, y, heading, speed, yaw_rate, slip_angle, omega_wf, omega_wr, accel,
     /// steer, interval=None)`: steps every agent in place (float64 numpy arrays; `accel`,
-    /// `steer` are read).
+    /// `steer` are read). Each agent's result is the one `step` gives it with these wheel
+    /// speeds.
     #[pyo3(signature = (x, y, heading, speed, yaw_rate, slip_angle, omega_wf, omega_wr, accel,
                         steer, interval=None))]
     fn step_batch(
@@ -804,7 +777,7 @@ impl PySingleTrackDrift {
         let (rs, bs) = (r.as_slice_mut()?, b.as_slice_mut()?);
         let (fs, qs) = (wf.as_slice_mut()?, wr.as_slice_mut()?);
         let (acc, st) = (a.as_slice()?, d.as_slice()?);
-        let n = check_lengths(&[
+        check_lengths(&[
             ("x", xs.len()),
             ("y", ys.len()),
             ("heading", hs.len()),
@@ -817,28 +790,11 @@ impl PySingleTrackDrift {
             ("steer", st.len()),
         ])?;
         let model = &self.model;
-        let out = {
-            let (xs, ys, hs, vs, rs, bs, fs, qs) = (&*xs, &*ys, &*hs, &*vs, &*rs, &*bs, &*fs, &*qs);
-            run(py, n, |i| {
-                let s = State::new(0, xs[i], ys[i], hs[i], vs[i])
-                    .with_yaw_rate(rs[i])
-                    .with_slip_angle(bs[i]);
-                model
-                    .step_with_wheels(&s, fs[i], qs[i], acc[i], st[i], interval)
-                    .map(|step| step.state)
-            })?
-        };
-        for (i, s) in out.iter().enumerate() {
-            xs[i] = s.position.x;
-            ys[i] = s.position.y;
-            hs[i] = s.heading;
-            vs[i] = s.speed;
-            rs[i] = s.yaw_rate.unwrap_or(0.0);
-            bs[i] = s.slip_angle.unwrap_or(0.0);
-            fs[i] = s.omega_front.unwrap_or(0.0);
-            qs[i] = s.omega_rear.unwrap_or(0.0);
-        }
-        Ok(())
+        // The Rust structure-of-arrays batch (bit-identical to `step`), in place.
+        let mut batch = DriftBatch::new([xs, ys, hs, vs, rs, bs, fs, qs]);
+        let actions = ActionColumns::new(acc, st);
+        py.detach(|| batch_step!(model, &mut batch, actions, interval))
+            .map_err(drift_batch_error)
     }
 
     /// Distance from the centre of gravity to the front axle, m.
@@ -895,24 +851,9 @@ impl PySingleTrackDrift {
     fn steer_range(&self) -> Option<(f64, f64)> {
         args::bounds_tuple(self.model.steer_range())
     }
-    /// The speed range `(min, max)`, m/s, or None.
-    #[getter]
-    fn speed_range(&self) -> Option<(f64, f64)> {
-        args::bounds_tuple(self.model.speed_range())
-    }
-    /// The acceleration range `(min, max)`, m/s², or None.
-    #[getter]
-    fn accel_range(&self) -> Option<(f64, f64)> {
-        args::bounds_tuple(self.model.accel_range())
-    }
-    /// The default step interval, ms.
-    #[getter]
-    fn interval(&self) -> u32 {
-        self.model.interval()
-    }
     /// The backend's name.
     #[getter]
     fn backend(&self) -> &'static str {
         self.model.params().backend.name()
     }
-}
+});

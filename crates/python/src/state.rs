@@ -10,14 +10,18 @@
 use kinetics2d_state::{DVec2, State};
 use pyo3::exceptions::{PyImportError, PyTypeError};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::pyclass::CompareOp;
+use pyo3::types::{PyBool, PyDict};
 
 use crate::args::{self, type_name};
 
 /// A state: frame (ms), position (m), heading (rad), velocity (m/s), speed (m/s, signed for the
 /// single-track models), acceleration (m/s²), and the optional yaw rate (rad/s), slip angle
 /// (rad) and wheel speeds (rad/s) of the dynamic models.
-#[pyclass(name = "State", module = "kinetics2d", eq, from_py_object)]
+// A free list keeps the objects of states dropped in a step loop for the next results: no
+// allocator round trip per `step()`. (`==` is `__richcmp__` below: PyO3 0.30 cannot combine the
+// `eq` option with `freelist`.)
+#[pyclass(name = "State", module = "kinetics2d", from_py_object, freelist = 64)]
 #[derive(Clone, PartialEq)]
 pub struct PyState {
     /// The Rust state.
@@ -81,7 +85,18 @@ fn opt_attr(obj: &Bound<'_, PyAny>, name: &str, what: &str) -> PyResult<Option<f
 /// The state passed as argument `what`: a `kinetics2d.State`, or any object with tactics2d's
 /// `State` attributes (`frame`, `x`, `y`, `heading` and `speed` or `vx`/`vy`; optionally
 /// `ax`, `ay`, `accel`, `yaw_rate`, `slip_angle`, `omega_front`, `omega_rear`).
+#[inline]
 pub fn extract(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<State> {
+    // The common case first: our own `State` (one pointer comparison, a shared borrow).
+    if let Ok(s) = obj.cast_exact::<PyState>() {
+        return Ok(s.borrow().inner);
+    }
+    extract_foreign(obj, what)
+}
+
+/// [`extract`] for anything but a `kinetics2d.State`: a tactics2d `State` or a look-alike.
+#[inline(never)]
+fn extract_foreign(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<State> {
     if let Ok(s) = obj.cast::<PyState>() {
         return Ok(s.borrow().inner);
     }
@@ -374,6 +389,22 @@ impl PyState {
             opt(s.omega_front),
             opt(s.omega_rear)
         )
+    }
+
+    /// `==` and `!=` between states compare every field; other comparisons and other types
+    /// are `NotImplemented`.
+    fn __richcmp__<'py>(&self, other: &Bound<'py, PyAny>, op: CompareOp) -> Bound<'py, PyAny> {
+        let py = other.py();
+        let Ok(other) = other.cast::<Self>() else {
+            return py.NotImplemented().into_bound(py);
+        };
+        let equal = self.inner == other.borrow().inner;
+        let result = match op {
+            CompareOp::Eq => equal,
+            CompareOp::Ne => !equal,
+            _ => return py.NotImplemented().into_bound(py),
+        };
+        PyBool::new(py, result).to_owned().into_any()
     }
 
     fn __copy__(&self) -> Self {

@@ -56,6 +56,48 @@ def test_drift_batch_equals_scalar(rng):
             x[i], y[i], h[i], v[i], r[i], b[i], wf[i], wr[i])
 
 
+@pytest.mark.parametrize("backend,interval", [("rk4", None), ("euler", 33), ("rk4", 7)])
+@pytest.mark.parametrize("n", [1, 63, 1500])
+def test_drift_batch_equals_scalar_everywhere(rng, backend, interval, n):
+    """Random starts (turning, sliding, wheels spinning or locked, out-of-range speeds) on both
+    backends, serial and parallel sizes: every agent bit for bit as its scalar step."""
+    m = k.SingleTrackDrift(1.16, 1.42, 1093, 0.61, steer_range=0.5, speed_range=(-5, 40),
+                           accel_range=(-8, 4), backend=backend)
+    x, y, h = rng.normal(0, 30, n), rng.normal(0, 30, n), rng.uniform(-7, 7, n)
+    v = rng.uniform(-8, 45, n)
+    r, b = rng.uniform(-0.5, 0.5, n), rng.uniform(-0.2, 0.2, n)
+    wf, wr = v / 0.344 * rng.uniform(0.8, 1.2, n), v / 0.344 * rng.uniform(0.0, 1.5, n)
+    a, d = rng.uniform(-10, 6, n), rng.uniform(-0.7, 0.7, n)
+    start = [(k.State(0, x=x[i], y=y[i], heading=h[i], speed=v[i], yaw_rate=r[i], slip_angle=b[i]), wf[i], wr[i])
+             for i in range(n)]
+    m.step_batch(x, y, h, v, r, b, wf, wr, a, d, interval=interval)
+    step = max(1, n // 150)
+    for i in range(0, n, step):
+        s0, f0, r0 = start[i]
+        s, f, q, _, _ = m.step(s0, f0, r0, a[i], d[i], interval)
+        assert (s.x, s.y, s.heading, s.speed, s.yaw_rate, s.slip_angle, f, q) == (
+            x[i], y[i], h[i], v[i], r[i], b[i], wf[i], wr[i]), i
+
+
+@pytest.mark.parametrize("backend,interval", [("newton", None), ("euler", None), ("newton", 33), ("euler", 250)])
+@pytest.mark.parametrize("n", [1, 63, 1500, 5000])
+def test_point_mass_batch_equals_scalar_everywhere(rng, backend, interval, n):
+    """Random starts inside and outside the speed range, accelerations inside and beyond the
+    norm limit, both backends, serial and parallel sizes: every agent bit for bit."""
+    m = k.PointMass(speed_range=(0.5, 2.5), accel_range=(0.2, 1.5), backend=backend)
+    x, y, h = rng.normal(0, 30, n), rng.normal(0, 30, n), rng.uniform(-7, 7, n)
+    vx, vy = rng.uniform(-3, 3, n), rng.uniform(-3, 3, n)
+    vx[::17] = 0.0
+    vy[::17] = 0.0
+    ax, ay = rng.uniform(-3, 3, n), rng.uniform(-3, 3, n)
+    start = [k.State(0, x=x[i], y=y[i], heading=h[i], vx=vx[i], vy=vy[i]) for i in range(n)]
+    m.step_batch(x, y, h, vx, vy, ax, ay, interval=interval)
+    step = max(1, n // 300)
+    for i in range(0, n, step):
+        s = m.step(start[i], (ax[i], ay[i]), interval)
+        assert (s.x, s.y, s.heading, s.vx, s.vy) == (x[i], y[i], h[i], vx[i], vy[i]), i
+
+
 def test_point_mass_batch_equals_scalar(rng):
     m = k.PointMass(speed_range=2.5, accel_range=1.5, backend="euler")
     x, y, h = np.zeros(N), np.zeros(N), rng.uniform(0, 6.28, N)

@@ -119,3 +119,87 @@ def test_batch_errors():
         m.step_batch(*cols, bad, steer)
     for c, b in zip(cols, before):
         assert np.array_equal(c, b)
+
+
+STEP_CALLS = [
+    (lambda: k.PointMass().step(k.State()), "missing 1 required positional argument: 'accel'"),
+    (lambda: k.PointMass().step(), "missing 2 required positional arguments: 'state' and 'accel'"),
+    (lambda: k.PointMass().step(k.State(), (0.0, 0.0), 100, 5), "takes from 2 to 3 positional arguments but 4 were given"),
+    (lambda: k.PointMass().step(k.State(), (0.0, 0.0), speed=1), "unexpected keyword argument 'speed'"),
+    (lambda: k.PointMass().step(k.State(), (0.0, 0.0), 100, interval=100), "multiple values for argument 'interval'"),
+    (lambda: k.PointMass().step(k.State(), (0.0, 0.0), state=k.State()), "multiple values for argument 'state'"),
+    (lambda: kin().step(k.State(), 1.0), "missing 1 required positional argument: 'delta'"),
+    (lambda: kin().step(k.State(), 1.0, 0.1, **{"interval": 10, "bad": 1}), "unexpected keyword argument 'bad'"),
+    (lambda: k.SingleTrackDynamics(1.4, 1.4, 1500, 0.6).step(), "missing 3 required positional arguments: 'state', 'accel', and 'delta'"),
+    (lambda: k.SingleTrackDrift(1.2, 1.4, 1100, 0.6).step(k.State(), None, None, 1.0), "missing 1 required positional argument: 'delta'"),
+]
+
+
+@pytest.mark.parametrize("call,message", STEP_CALLS)
+def test_step_argument_errors_are_cpythons(call, message):
+    with pytest.raises(TypeError, match=message):
+        call()
+
+
+def test_step_takes_every_argument_by_keyword():
+    s = k.State(0, speed=5.0)
+    m = kin()
+    assert m.step(s, 1.0, 0.1, 50) == m.step(state=s, accel=1.0, delta=0.1, interval=50)
+    assert m.step(s, 1.0, 0.1) == m.step(s, delta=0.1, accel=1.0, interval=None)
+    name = "".join(["inter", "val"])  # a keyword that is not an interned string
+    assert m.step(s, 1.0, 0.1, **{name: 50}) == m.step(s, 1.0, 0.1, 50)
+    pm = k.PointMass()
+    assert pm.step(s, [1.0, 2.0]) == pm.step(accel=(1.0, 2.0), state=s)
+    assert pm.step(s, (1, 2), interval=100) == pm.step(s, (1.0, 2.0))
+    drift = k.SingleTrackDrift(1.2, 1.4, 1100, 0.6)
+    assert drift.step(s, None, None, 1.0, 0.0, 40)[0] == drift.step(
+        s, omega_wf=None, omega_wr=None, delta=0.0, accel=1.0, interval=40)[0]
+    import inspect
+    assert str(inspect.signature(k.PointMass.step)) == "(self, /, state, accel, interval=None)"
+    assert str(inspect.signature(k.SingleTrackDrift.step)) == (
+        "(self, /, state, omega_wf, omega_wr, accel, delta, interval=None)")  # as before
+
+
+def test_point_mass_batch_errors():
+    m = k.PointMass()
+    cols = [np.zeros(5) for _ in range(5)]
+    ax, ay = np.zeros(5), np.zeros(5)
+    with pytest.raises(ValueError, match="ay has length 4"):
+        m.step_batch(*cols, ax, np.zeros(4))
+    with pytest.raises(TypeError, match="vx"):
+        m.step_batch(cols[0], cols[1], cols[2], [0.0] * 5, cols[4], ax, ay)
+    cols[3][3] = NAN
+    ay[1] = math.inf
+    before = [c.copy() for c in cols]
+    with pytest.raises(ValueError, match="agent 1: ay"):
+        m.step_batch(*cols, ax, ay)
+    ay[1] = 0.0
+    with pytest.raises(ValueError, match="agent 3: vx"):
+        m.step_batch(*cols, ax, ay)
+    with pytest.raises(ValueError, match="interval"):
+        m.step_batch(*cols, ax, ay, interval=0)
+    for c, b in zip(cols, before):
+        assert np.array_equal(c, b, equal_nan=True)
+
+
+def test_drift_batch_errors():
+    m = k.SingleTrackDrift(1.2, 1.4, 1100, 0.6)
+    cols = [np.zeros(3) for _ in range(8)]
+    a, d = np.zeros(3), np.zeros(3)
+    with pytest.raises(ValueError, match="omega_wr has length 2"):
+        m.step_batch(*cols[:7], np.zeros(2), a, d)
+    cols[6][2] = NAN
+    before = [c.copy() for c in cols]
+    with pytest.raises(ValueError, match="agent 2: omega_wf"):
+        m.step_batch(*cols, a, d)
+    cols[6][2] = 0.0
+    cols[7][0] = math.inf
+    with pytest.raises(ValueError, match="agent 0: omega_wr"):
+        m.step_batch(*cols, a, d)
+    cols[7][0] = 0.0
+    d[1] = NAN
+    with pytest.raises(ValueError, match="agent 1: steer"):
+        m.step_batch(*cols, a, d)
+    before[6][2] = before[7][0] = 0.0
+    for c, b in zip(cols, before):
+        assert np.array_equal(c, b)
