@@ -10,18 +10,14 @@
 use kinetics2d_state::{DVec2, State};
 use pyo3::exceptions::{PyImportError, PyTypeError};
 use pyo3::prelude::*;
-use pyo3::pyclass::CompareOp;
-use pyo3::types::{PyBool, PyDict};
+use pyo3::types::PyDict;
 
 use crate::args::{self, type_name};
 
 /// A state: frame (ms), position (m), heading (rad), velocity (m/s), speed (m/s, signed for the
 /// single-track models), acceleration (m/s²), and the optional yaw rate (rad/s), slip angle
 /// (rad) and wheel speeds (rad/s) of the dynamic models.
-// A free list keeps the objects of states dropped in a step loop for the next results: no
-// allocator round trip per `step()`. (`==` is `__richcmp__` below: PyO3 0.30 cannot combine the
-// `eq` option with `freelist`.)
-#[pyclass(name = "State", module = "kinetics2d", from_py_object, freelist = 64)]
+#[pyclass(name = "State", module = "kinetics2d", eq, from_py_object)]
 #[derive(Clone, PartialEq)]
 pub struct PyState {
     /// The Rust state.
@@ -389,22 +385,6 @@ impl PyState {
             opt(s.omega_front),
             opt(s.omega_rear)
         )
-    }
-
-    /// `==` and `!=` between states compare every field; other comparisons and other types
-    /// are `NotImplemented`.
-    fn __richcmp__<'py>(&self, other: &Bound<'py, PyAny>, op: CompareOp) -> Bound<'py, PyAny> {
-        let py = other.py();
-        let Ok(other) = other.cast::<Self>() else {
-            return py.NotImplemented().into_bound(py);
-        };
-        let equal = self.inner == other.borrow().inner;
-        let result = match op {
-            CompareOp::Eq => equal,
-            CompareOp::Ne => !equal,
-            _ => return py.NotImplemented().into_bound(py),
-        };
-        PyBool::new(py, result).to_owned().into_any()
     }
 
     fn __copy__(&self) -> Self {
