@@ -1,14 +1,18 @@
 """Times kinetics2d against tactics2d 0.1.9 on the same scenario, in the same process.
 
 Run ``python -m kinetics2d.bench`` (``--quick`` for a short run). For each model it times one
-``step()`` call (100 ms interval, 5 ms sub-steps, from Python, the State object included) and a
-``step_batch`` of 4096 agents, and, if ``import tactics2d`` works, tactics2d's ``step()`` on the
-same scenario and the ratio. The figures are medians of several repetitions.
+``step()`` call (100 ms interval, 5 ms sub-steps, from Python, the State object included; also
+with ``interval=100`` as a keyword) and a ``step_batch`` of 4096 agents, and, if ``import
+tactics2d`` works, tactics2d's ``step()`` on the same scenario and the ratio. A ``step()`` call
+is timed as the statement ``model.step(state, a0, a1, ...)`` with every name a local of the
+timing loop (``timeit``), for both libraries: the figure is the call itself, not a lambda or
+argument unpacking around it. The figures are medians of several repetitions.
 """
 
 import argparse
 import statistics
 import time
+import timeit
 
 import numpy as np
 
@@ -44,6 +48,21 @@ def per_call(fn, calls, repeats):
     return statistics.median(times)
 
 
+def step_call(model, state, action, keyword=False):
+    """Median seconds per call of ``model.step(state, *action)`` written out, timed by ``timeit``
+    with the model, state and action as locals of its loop (``keyword``: plus ``interval=100``)."""
+    names = [f"a{i}" for i in range(len(action))]
+    setup = "; ".join([f"{n} = _action[{i}]" for i, n in enumerate(names)] + ["m = _model", "s = _state"])
+    stmt = f"m.step(s, {', '.join(names)}{', interval=100' if keyword else ''})"
+    return timeit.Timer(stmt, setup, globals={"_model": model, "_state": state, "_action": action})
+
+
+def timed(timer, calls, repeats):
+    """Median seconds per call of a ``timeit.Timer`` over ``repeats`` runs of ``calls`` calls."""
+    timer.timeit(max(1, calls // 10))  # warm-up
+    return statistics.median(t / calls for t in timer.repeat(repeats, calls))
+
+
 def batch_call(name, model):
     """A closure stepping a batch of ``BATCH`` agents of ``model`` in place."""
     n = BATCH
@@ -65,7 +84,7 @@ def batch_call(name, model):
 
 
 def tactics2d_call(name, kwargs, state_kwargs, action):
-    """tactics2d's ``step`` on the same scenario, or None when tactics2d is not installed."""
+    """A timer of tactics2d's ``step`` on the same scenario, or None without tactics2d."""
     try:
         import tactics2d.physics as physics
         from tactics2d.participant.trajectory import State
@@ -73,32 +92,36 @@ def tactics2d_call(name, kwargs, state_kwargs, action):
         return None
     model = getattr(physics, name)(**kwargs)
     state = State(0, x=0.0, y=0.0, heading=0.0, **state_kwargs)
-    return lambda: model.step(state, *action)
+    return step_call(model, state, action)
 
 
 def main(argv=None):
-    """Prints the table; returns ``{model: (kinetics2d s, batch s, tactics2d s or None)}``."""
+    """Prints the table; returns ``{model: (kinetics2d s, batch s, tactics2d s or None)}``
+    (``step()`` seconds per call, ``step_batch`` seconds per batch of 4096)."""
     parser = argparse.ArgumentParser(prog="python -m kinetics2d.bench", description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer repetitions (a smoke run)")
     args = parser.parse_args(argv)
     calls, repeats, t2d_calls = (200, 3, 3) if args.quick else (20000, 7, 200)
     results = {}
     print(f"kinetics2d {k.__version__} (parallel: {k.PARALLEL}); one step = 100 ms in 5 ms sub-steps")
-    print(f"{'model':<22} {'step() µs':>10} {'tactics2d µs':>13} {'ratio':>8} {'batch 4096 µs':>14} {'µs/agent':>9} {'batch ratio':>12}")
+    print(f"{'model':<22} {'step() µs':>10} {'interval= µs':>13} {'tactics2d µs':>13} {'ratio':>8} {'batch 4096 µs':>14} {'µs/agent':>9} {'batch ratio':>12}")
     for name, (kwargs, state_kwargs, action) in SCENARIOS.items():
         model = getattr(k, name)(**kwargs)
         state = k.State(0, x=0.0, y=0.0, heading=0.0, **state_kwargs)
-        ours = per_call(lambda: model.step(state, *action), calls, repeats)
+        n = calls if name == "PointMass" else max(1, calls // 10)
+        ours = timed(step_call(model, state, action), n, repeats)
+        keyword = timed(step_call(model, state, action, keyword=True), n, repeats)
         batch = per_call(batch_call(name, model), max(3, calls // 1000), repeats)
-        theirs_fn = tactics2d_call(name, kwargs, state_kwargs, action)
-        theirs = per_call(theirs_fn, t2d_calls, repeats) if theirs_fn else None
+        theirs_timer = tactics2d_call(name, kwargs, state_kwargs, action)
+        t2d_n = t2d_calls * 5 if name == "PointMass" else max(1, t2d_calls // (10 if name == "SingleTrackDrift" else 1))
+        theirs = timed(theirs_timer, t2d_n, repeats) if theirs_timer else None
         results[name] = (ours, batch, theirs)
         if theirs:
             ratio, bratio = f"{theirs / ours:.0f}x", f"{theirs * BATCH / batch:.0f}x"
             t2d = f"{theirs * 1e6:.1f}"
         else:
             ratio = bratio = t2d = "-"
-        print(f"{name:<22} {ours * 1e6:>10.2f} {t2d:>13} {ratio:>8} {batch * 1e6:>14.0f} {batch / BATCH * 1e6:>9.3f} {bratio:>12}")
+        print(f"{name:<22} {ours * 1e6:>10.3f} {keyword * 1e6:>13.3f} {t2d:>13} {ratio:>8} {batch * 1e6:>14.0f} {batch / BATCH * 1e6:>9.3f} {bratio:>12}")
     if all(r[2] is None for r in results.values()):
         print("tactics2d is not installed: pip install tactics2d==0.1.9 to compare")
     return results
