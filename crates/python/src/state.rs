@@ -81,7 +81,18 @@ fn opt_attr(obj: &Bound<'_, PyAny>, name: &str, what: &str) -> PyResult<Option<f
 /// The state passed as argument `what`: a `kinetics2d.State`, or any object with tactics2d's
 /// `State` attributes (`frame`, `x`, `y`, `heading` and `speed` or `vx`/`vy`; optionally
 /// `ax`, `ay`, `accel`, `yaw_rate`, `slip_angle`, `omega_front`, `omega_rear`).
+#[inline]
 pub fn extract(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<State> {
+    // The common case first: our own `State` (one pointer comparison, a shared borrow).
+    if let Ok(s) = obj.cast_exact::<PyState>() {
+        return Ok(s.borrow().inner);
+    }
+    extract_foreign(obj, what)
+}
+
+/// [`extract`] for anything but a `kinetics2d.State`: a tactics2d `State` or a look-alike.
+#[inline(never)]
+fn extract_foreign(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<State> {
     if let Ok(s) = obj.cast::<PyState>() {
         return Ok(s.borrow().inner);
     }
