@@ -17,7 +17,9 @@ use kinetics2d_state::{
     check_output_columns, clamp_opt, resolve_interval, wrap_to_two_pi,
 };
 
-use crate::fast::{Kernel, Path};
+use crate::fast::{
+    FAST_FIELDS, FastInput, Kernel, Path, rates, rk4_finish, rk4_speeds, stage_point,
+};
 use crate::model::{is_fast, is_plain, resyncs, substep};
 use crate::rhs::INPUT_FIELDS;
 use crate::{DynamicInput, SingleTrackDynamics};
@@ -260,7 +262,7 @@ impl SingleTrackDynamics {
         }
     }
 
-    fn step_blocks<I: Kernel>(&self, work: Work<'_>, schedule: Schedule) {
+    fn step_blocks<I: Lanes>(&self, work: Work<'_>, schedule: Schedule) {
         let Work {
             mut states,
             mut actions,
@@ -279,9 +281,13 @@ impl SingleTrackDynamics {
     /// One block of at most [`LANES`] agents.
     // The lane loops index several lane arrays by the lane on purpose (that is what LLVM
     // vectorizes), and the block's columns are borrowed slices taken by value.
-    #[allow(clippy::needless_range_loop, clippy::needless_pass_by_value)]
+    #[allow(
+        clippy::needless_range_loop,
+        clippy::needless_pass_by_value,
+        clippy::too_many_lines
+    )]
     #[inline(never)]
-    fn step_block<I: Kernel>(
+    fn step_block<I: Lanes>(
         &self,
         states: DynamicBatch<'_>,
         actions: ActionColumns<'_>,
@@ -309,11 +315,15 @@ impl SingleTrackDynamics {
         // them, and the lane's fast speed.
         let h_max = schedule.max_h();
         let mut inputs = [[0.0; LANES]; INPUT_FIELDS];
+        let mut fast = [[0.0; LANES]; FAST_FIELDS];
         let mut v_fast = [0.0; LANES];
         for i in 0..n {
             let input = self
                 .input(self.clip_action(VehicleAction::new(actions.accel[i], actions.steer[i])));
             for (col, v) in inputs.iter_mut().zip(input.to_array()) {
+                col[i] = v;
+            }
+            for (col, v) in fast.iter_mut().zip(FastInput::new(&input).to_array()) {
                 col[i] = v;
             }
             v_fast[i] = input.fast_speed(h_max);
@@ -329,6 +339,7 @@ impl SingleTrackDynamics {
             all & is_plain(s[3][i], accel[i], schedule, v_fast[i], range)
         });
         let (mut rs, mut rc) = ([0.0; LANES], [0.0; LANES]);
+        let mut scratch = Scratch::default();
         let mut fixed = [([0.0; 6], Rotor { sin: 0.0, cos: 1.0 }); LANES];
         let mut flagged = [0usize; LANES];
         for (step, h) in schedule.into_iter().enumerate() {
@@ -368,7 +379,7 @@ impl SingleTrackDynamics {
                     }
                 }
             }
-            fast_lanes::<I>(n, &mut s, &mut rs, &mut rc, &inputs, h);
+            I::fast_lanes(n, &mut s, &mut rs, &mut rc, &fast, h, &mut scratch);
             if !plain {
                 for v in &mut s[3][..n] {
                     *v = clamp_opt(range, *v);
@@ -393,25 +404,32 @@ impl SingleTrackDynamics {
 }
 
 /// The fast kernel on the first `n` lanes of a block (states `s`, rotors `rs`, `rc`, step
-/// constants `inputs`, one column per field): `Kernel::substep` split at its branch, so that the
-/// lane loop vectorizes; the lanes whose increments do not fit keep their positions in the loop
-/// and take the full sines and cosines after it.
+/// constants `inputs`, one column per field), one lane after the other: `Kernel::substep` split
+/// at its branch, so that the lane loop vectorizes; the lanes whose increments do not fit keep
+/// their positions in the loop and take the full sines and cosines after it.
 // The lane loops index several lane arrays by the lane on purpose (that is what LLVM
 // vectorizes).
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn fast_lanes<I: Kernel>(
+fn per_lane<I: Kernel>(
     n: usize,
     s: &mut [[f64; LANES]; 6],
     rs: &mut [f64; LANES],
     rc: &mut [f64; LANES],
-    inputs: &[[f64; LANES]; INPUT_FIELDS],
+    inputs: &[[f64; LANES]; FAST_FIELDS],
     h: f64,
+    scratch: &mut Scratch,
 ) {
-    let mut paths = [Path::default(); LANES];
-    let mut fits = [false; LANES];
+    // The paths, one array per field (an array of structs would keep the loop scalar).
+    let Scratch {
+        theta,
+        speeds,
+        d,
+        fits,
+        ..
+    } = scratch;
     for i in 0..n {
-        let input = DynamicInput::from_array(core::array::from_fn(|k| inputs[k][i]));
+        let input = FastInput::from_array(core::array::from_fn(|k| inputs[k][i]));
         let mut core = [s[2][i], s[3][i], s[4][i], s[5][i]];
         let path = I::core(&mut core, &input, h);
         [s[2][i], s[3][i], s[4][i], s[5][i]] = core;
@@ -426,7 +444,13 @@ fn fast_lanes<I: Kernel>(
         s[1][i] = if ok { xy[1] } else { s[1][i] };
         rs[i] = if ok { r.sin } else { rs[i] };
         rc[i] = if ok { r.cos } else { rc[i] };
-        paths[i] = path;
+        theta[i] = path.theta;
+        for k in 0..3 {
+            speeds[k][i] = path.speeds[k];
+        }
+        for k in 0..4 {
+            d[k][i] = path.d[k];
+        }
         fits[i] = ok;
     }
     if !fits[..n].iter().all(|&ok| ok) {
@@ -437,10 +461,187 @@ fn fast_lanes<I: Kernel>(
                     sin: rs[i],
                     cos: rc[i],
                 };
-                I::positions_full(&mut xy, &mut r, &paths[i], s[2][i] + s[5][i]);
+                let path = Path {
+                    theta: theta[i],
+                    speeds: [speeds[0][i], speeds[1][i], speeds[2][i]],
+                    d: [d[0][i], d[1][i], d[2][i], d[3][i]],
+                    h,
+                };
+                I::positions_full(&mut xy, &mut r, &path, s[2][i] + s[5][i]);
                 [s[0][i], s[1][i]] = xy;
                 (rs[i], rc[i]) = (r.sin, r.cos);
             }
+        }
+    }
+}
+
+/// How the batch runs the fast kernel across the lanes of a block.
+pub(crate) trait Lanes: Kernel {
+    /// The fast sub-step of `h` seconds on the first `n` lanes (see [`per_lane`]), bit for bit
+    /// `Kernel::substep` on each.
+    fn fast_lanes(
+        n: usize,
+        s: &mut [[f64; LANES]; 6],
+        rs: &mut [f64; LANES],
+        rc: &mut [f64; LANES],
+        inputs: &[[f64; LANES]; FAST_FIELDS],
+        h: f64,
+        scratch: &mut Scratch,
+    );
+}
+
+impl Lanes for Euler {
+    #[inline(always)]
+    fn fast_lanes(
+        n: usize,
+        s: &mut [[f64; LANES]; 6],
+        rs: &mut [f64; LANES],
+        rc: &mut [f64; LANES],
+        inputs: &[[f64; LANES]; FAST_FIELDS],
+        h: f64,
+        scratch: &mut Scratch,
+    ) {
+        per_lane::<Self>(n, s, rs, rc, inputs, h, scratch);
+    }
+}
+
+impl Lanes for Rk4 {
+    /// Stage by stage across the lanes: each RK4 stage of the core is one loop over the lanes
+    /// (short dependency chains, independent iterations, so the vector loop pipelines), with the
+    /// very helpers `Rk4::core` is written with ([`rk4_speeds`], [`rates`], [`stage_point`],
+    /// [`rk4_finish`]), then the positions as in [`per_lane`].
+    // The lane loops index several lane arrays by the lane on purpose.
+    #[allow(clippy::needless_range_loop, clippy::too_many_lines)]
+    #[inline(always)]
+    fn fast_lanes(
+        n: usize,
+        s: &mut [[f64; LANES]; 6],
+        rs: &mut [f64; LANES],
+        rc: &mut [f64; LANES],
+        inputs: &[[f64; LANES]; FAST_FIELDS],
+        h: f64,
+        scratch: &mut Scratch,
+    ) {
+        let input = |i: usize| FastInput::from_array(core::array::from_fn(|k| inputs[k][i]));
+        let half = 0.5 * h;
+        let Scratch {
+            theta,
+            speeds,
+            d,
+            fits,
+            i2,
+            i4,
+            yaw,
+            slip,
+            acc,
+            rate,
+        } = scratch;
+        let [v1, v2, v4] = speeds;
+        for i in 0..n {
+            let inp = input(i);
+            let (a2, a4, j1, j2, j4) = rk4_speeds(s[3][i], inp.accel, h);
+            (v2[i], v4[i], i2[i], i4[i]) = (a2, a4, j2, j4);
+            let (ra, sr) = rates(&inp, j1, s[4][i], s[5][i]);
+            (acc[0][i], rate[0][i]) = (ra, sr);
+            (yaw[0][i], slip[0][i]) = stage_point(s[4][i], s[5][i], half, ra, sr);
+        }
+        for i in 0..n {
+            let (ra, sr) = rates(&input(i), i2[i], yaw[0][i], slip[0][i]);
+            (acc[1][i], rate[1][i]) = (ra, sr);
+            (yaw[1][i], slip[1][i]) = stage_point(s[4][i], s[5][i], half, ra, sr);
+        }
+        for i in 0..n {
+            let (ra, sr) = rates(&input(i), i2[i], yaw[1][i], slip[1][i]);
+            (acc[2][i], rate[2][i]) = (ra, sr);
+            (yaw[2][i], slip[2][i]) = stage_point(s[4][i], s[5][i], h, ra, sr);
+        }
+        for i in 0..n {
+            let inp = input(i);
+            let (ra, sr) = rates(&inp, i4[i], yaw[2][i], slip[2][i]);
+            let mut c = [s[2][i], s[3][i], s[4][i], s[5][i]];
+            v1[i] = s[3][i];
+            let path = rk4_finish(
+                &mut c,
+                inp.accel,
+                h,
+                [s[3][i], v2[i], v4[i]],
+                [s[4][i], yaw[0][i], yaw[1][i], yaw[2][i]],
+                [acc[0][i], acc[1][i], acc[2][i], ra],
+                [rate[0][i], rate[1][i], rate[2][i], sr],
+            );
+            [s[2][i], s[3][i], s[4][i], s[5][i]] = c;
+            theta[i] = path.theta;
+            for k in 0..4 {
+                d[k][i] = path.d[k];
+            }
+        }
+        let path = |i: usize| Path {
+            theta: theta[i],
+            speeds: [v1[i], v2[i], v4[i]],
+            d: [d[0][i], d[1][i], d[2][i], d[3][i]],
+            h,
+        };
+        for i in 0..n {
+            let p = path(i);
+            let ok = Self::fits(&p);
+            let mut xy = [s[0][i], s[1][i]];
+            let mut r = Rotor {
+                sin: rs[i],
+                cos: rc[i],
+            };
+            Self::positions_small(&mut xy, &mut r, &p);
+            s[0][i] = if ok { xy[0] } else { s[0][i] };
+            s[1][i] = if ok { xy[1] } else { s[1][i] };
+            rs[i] = if ok { r.sin } else { rs[i] };
+            rc[i] = if ok { r.cos } else { rc[i] };
+            fits[i] = ok;
+        }
+        if !fits[..n].iter().all(|&ok| ok) {
+            for i in 0..n {
+                if !fits[i] {
+                    let mut xy = [s[0][i], s[1][i]];
+                    let mut r = Rotor {
+                        sin: rs[i],
+                        cos: rc[i],
+                    };
+                    Self::positions_full(&mut xy, &mut r, &path(i), s[2][i] + s[5][i]);
+                    [s[0][i], s[1][i]] = xy;
+                    (rs[i], rc[i]) = (r.sin, r.cos);
+                }
+            }
+        }
+    }
+}
+
+/// The work arrays of the fast kernel in a block, one per field and lane, made once per block
+/// (zeroing them at every sub-step cost more than some of the arithmetic).
+#[derive(Debug)]
+pub(crate) struct Scratch {
+    theta: [f64; LANES],
+    speeds: [[f64; LANES]; 3],
+    d: [[f64; LANES]; 4],
+    fits: [bool; LANES],
+    i2: [f64; LANES],
+    i4: [f64; LANES],
+    yaw: [[f64; LANES]; 3],
+    slip: [[f64; LANES]; 3],
+    acc: [[f64; LANES]; 4],
+    rate: [[f64; LANES]; 4],
+}
+
+impl Default for Scratch {
+    fn default() -> Self {
+        Self {
+            theta: [0.0; LANES],
+            speeds: [[0.0; LANES]; 3],
+            d: [[0.0; LANES]; 4],
+            fits: [false; LANES],
+            i2: [0.0; LANES],
+            i4: [0.0; LANES],
+            yaw: [[0.0; LANES]; 3],
+            slip: [[0.0; LANES]; 3],
+            acc: [[0.0; LANES]; 4],
+            rate: [[0.0; LANES]; 4],
         }
     }
 }

@@ -64,27 +64,148 @@ pub(crate) fn advance_positions(xy: &mut [f64; 2], rotor: &mut Rotor, inc: &Incr
     *rotor = r.rotated(inc.sin, inc.cos);
 }
 
+/// The ST coefficients of a step's [`DynamicInput`] in the form the fast kernel uses them,
+/// derived once per step (the same products and sums [`dynamic_rhs`](crate::dynamic_rhs) forms).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(crate) struct FastInput {
+    /// Longitudinal acceleration, m/s².
+    pub accel: f64,
+    /// `μ m / I_z`, 1/m².
+    pub mu_m_iz: f64,
+    /// `lf cf F_f δ`.
+    pub front_steer: f64,
+    /// `lr cr F_r − lf cf F_f`.
+    pub cross: f64,
+    /// `lf² cf F_f + lr² cr F_r`.
+    pub yaw_damping: f64,
+    /// μ.
+    pub mu: f64,
+    /// `cf F_f δ`.
+    pub front_force: f64,
+    /// `cr F_r + cf F_f`.
+    pub slip_damping: f64,
+}
+
+/// The number of fields of [`FastInput`].
+pub(crate) const FAST_FIELDS: usize = 8;
+
+impl FastInput {
+    /// The coefficients of `input`.
+    #[inline(always)]
+    pub(crate) fn new(input: &DynamicInput) -> Self {
+        Self {
+            accel: input.accel,
+            mu_m_iz: input.mu_m_iz,
+            front_steer: input.lf_cf_ff * input.steer,
+            cross: input.lr_cr_fr - input.lf_cf_ff,
+            yaw_damping: input.lf2_cf_ff + input.lr2_cr_fr,
+            mu: input.mu,
+            front_force: input.cf_ff * input.steer,
+            slip_damping: input.cr_fr + input.cf_ff,
+        }
+    }
+
+    /// The fields as an array, in declaration order (the batch keeps one column per field).
+    #[inline(always)]
+    pub(crate) fn to_array(self) -> [f64; FAST_FIELDS] {
+        [
+            self.accel,
+            self.mu_m_iz,
+            self.front_steer,
+            self.cross,
+            self.yaw_damping,
+            self.mu,
+            self.front_force,
+            self.slip_damping,
+        ]
+    }
+
+    /// The inverse of `to_array`.
+    #[inline(always)]
+    pub(crate) fn from_array(a: [f64; FAST_FIELDS]) -> Self {
+        Self {
+            accel: a[0],
+            mu_m_iz: a[1],
+            front_steer: a[2],
+            cross: a[3],
+            yaw_damping: a[4],
+            mu: a[5],
+            front_force: a[6],
+            slip_damping: a[7],
+        }
+    }
+}
+
 /// ST's yaw acceleration and slip-angle rate at the reciprocal speed `inv = 1/v`:
 /// `μ m/I_z (lf cf F_f δ + (lr cr F_r − lf cf F_f) β − (lf² cf F_f + lr² cr F_r) φ̇ / v)` and
 /// `μ/v (cf F_f δ − (cr F_r + cf F_f) β + (lr cr F_r − lf cf F_f) φ̇ / v) − φ̇`.
 #[inline(always)]
-fn rates(input: &DynamicInput, inv: f64, yaw_rate: f64, beta: f64) -> (f64, f64) {
-    let delta = input.steer;
-    let cross = input.lr_cr_fr - input.lf_cf_ff;
+pub(crate) fn rates(input: &FastInput, inv: f64, yaw_rate: f64, beta: f64) -> (f64, f64) {
     let yaw_acc = input.mu_m_iz
-        * (input.lf_cf_ff * delta + cross * beta
-            - (input.lf2_cf_ff + input.lr2_cr_fr) * yaw_rate * inv);
+        * (input.front_steer + input.cross * beta - input.yaw_damping * yaw_rate * inv);
     let slip_rate = input.mu
         * inv
-        * (input.cf_ff * delta - (input.cr_fr + input.cf_ff) * beta + cross * yaw_rate * inv)
+        * (input.front_force - input.slip_damping * beta + input.cross * yaw_rate * inv)
         - yaw_rate;
     (yaw_acc, slip_rate)
+}
+
+/// The stage speeds of an RK4 sub-step of `h` from `v` under `accel` and their reciprocals:
+/// `(v + a h/2, v + a h, 1/v, 1/(v + a h/2), 1/(v + a h))`.
+#[inline(always)]
+pub(crate) fn rk4_speeds(v: f64, accel: f64, h: f64) -> (f64, f64, f64, f64, f64) {
+    let v2 = v + 0.5 * h * accel;
+    let v4 = v + h * accel;
+    (v2, v4, 1.0 / v, 1.0 / v2, 1.0 / v4)
+}
+
+/// An RK4 stage point of the yaw rate and slip angle: `(r + c ṙ, β + c β̇)`.
+#[inline(always)]
+pub(crate) fn stage_point(r: f64, b: f64, c: f64, yaw_acc: f64, slip_rate: f64) -> (f64, f64) {
+    (r + c * yaw_acc, b + c * slip_rate)
+}
+
+/// The end of an RK4 sub-step of the core: the weighted sum of the stages (yaw rates `rs`, yaw
+/// accelerations `ra`, slip rates `sr`; speeds `v, v + a h/2, v + a h`) in the order of
+/// operations of [`Rk4::step`], and the sub-step's [`Path`].
+#[inline(always)]
+pub(crate) fn rk4_finish(
+    c: &mut Core,
+    accel: f64,
+    h: f64,
+    speeds: [f64; 3],
+    rs: [f64; 4],
+    ra: [f64; 4],
+    sr: [f64; 4],
+) -> Path {
+    let (half, sixth) = (0.5 * h, h / 6.0);
+    let a = accel;
+    let [phi, v, r, b] = *c;
+    let [_, r2, r3, r4] = rs;
+    *c = [
+        phi + sixth * (r + 2.0 * r2 + 2.0 * r3 + r4),
+        v + sixth * (a + 2.0 * a + 2.0 * a + a),
+        r + sixth * (ra[0] + 2.0 * ra[1] + 2.0 * ra[2] + ra[3]),
+        b + sixth * (sr[0] + 2.0 * sr[1] + 2.0 * sr[2] + sr[3]),
+    ];
+    let (w1, w2, w3, w4) = (r + sr[0], r2 + sr[1], r3 + sr[2], r4 + sr[3]);
+    Path {
+        theta: phi + b,
+        speeds,
+        d: [
+            half * w1,
+            half * w2,
+            h * w3,
+            sixth * (w1 + 2.0 * w2 + 2.0 * w3 + w4),
+        ],
+        h,
+    }
 }
 
 /// The integrators' fast-regime kernels.
 pub(crate) trait Kernel: Integrator {
     /// Advances the core by one sub-step of `h` seconds and returns its [`Path`].
-    fn core(c: &mut Core, input: &DynamicInput, h: f64) -> Path;
+    fn core(c: &mut Core, input: &FastInput, h: f64) -> Path;
 
     /// Whether every increment of `path` is small enough for [`Kernel::positions_small`].
     fn fits(path: &Path) -> bool;
@@ -108,7 +229,7 @@ pub(crate) trait Kernel: Integrator {
     /// One fast sub-step: the core, then the positions ([`Kernel::positions_small`] where the
     /// increments fit, else [`Kernel::positions_full`]).
     #[inline(always)]
-    fn substep(c: &mut Core, xy: &mut [f64; 2], rotor: &mut Rotor, input: &DynamicInput, h: f64) {
+    fn substep(c: &mut Core, xy: &mut [f64; 2], rotor: &mut Rotor, input: &FastInput, h: f64) {
         let path = Self::core(c, input, h);
         if Self::fits(&path) {
             Self::positions_small(xy, rotor, &path);
@@ -120,40 +241,29 @@ pub(crate) trait Kernel: Integrator {
 
 impl Kernel for Rk4 {
     /// RK4 of the core in the order of operations of [`Rk4::step`]; the speed is linear, so the
-    /// second and third stage share `v + a h/2`.
+    /// second and third stage share `v + a h/2`. Written with [`rk4_speeds`], [`rates`],
+    /// [`stage_point`] and [`rk4_finish`], which the batch calls stage by stage across its lanes.
     #[inline(always)]
-    fn core(c: &mut Core, input: &DynamicInput, h: f64) -> Path {
-        let a = input.accel;
-        let (half, sixth) = (0.5 * h, h / 6.0);
-        let [phi, v, r, b] = *c;
-        let v2 = v + half * a;
-        let v4 = v + h * a;
-        let (i1, i2, i4) = (1.0 / v, 1.0 / v2, 1.0 / v4);
+    fn core(c: &mut Core, input: &FastInput, h: f64) -> Path {
+        let half = 0.5 * h;
+        let [_, v, r, b] = *c;
+        let (v2, v4, i1, i2, i4) = rk4_speeds(v, input.accel, h);
         let (ra1, sr1) = rates(input, i1, r, b);
-        let (r2, b2) = (r + half * ra1, b + half * sr1);
+        let (r2, b2) = stage_point(r, b, half, ra1, sr1);
         let (ra2, sr2) = rates(input, i2, r2, b2);
-        let (r3, b3) = (r + half * ra2, b + half * sr2);
+        let (r3, b3) = stage_point(r, b, half, ra2, sr2);
         let (ra3, sr3) = rates(input, i2, r3, b3);
-        let (r4, b4) = (r + h * ra3, b + h * sr3);
+        let (r4, b4) = stage_point(r, b, h, ra3, sr3);
         let (ra4, sr4) = rates(input, i4, r4, b4);
-        *c = [
-            phi + sixth * (r + 2.0 * r2 + 2.0 * r3 + r4),
-            v + sixth * (a + 2.0 * a + 2.0 * a + a),
-            r + sixth * (ra1 + 2.0 * ra2 + 2.0 * ra3 + ra4),
-            b + sixth * (sr1 + 2.0 * sr2 + 2.0 * sr3 + sr4),
-        ];
-        let (w1, w2, w3, w4) = (r + sr1, r2 + sr2, r3 + sr3, r4 + sr4);
-        Path {
-            theta: phi + b,
-            speeds: [v, v2, v4],
-            d: [
-                half * w1,
-                half * w2,
-                h * w3,
-                sixth * (w1 + 2.0 * w2 + 2.0 * w3 + w4),
-            ],
+        rk4_finish(
+            c,
+            input.accel,
             h,
-        }
+            [v, v2, v4],
+            [r, r2, r3, r4],
+            [ra1, ra2, ra3, ra4],
+            [sr1, sr2, sr3, sr4],
+        )
     }
 
     #[inline(always)]
@@ -198,7 +308,7 @@ impl Kernel for Rk4 {
 impl Kernel for Euler {
     /// Forward Euler of the core.
     #[inline(always)]
-    fn core(c: &mut Core, input: &DynamicInput, h: f64) -> Path {
+    fn core(c: &mut Core, input: &FastInput, h: f64) -> Path {
         let [phi, v, r, b] = *c;
         let (ra, sr) = rates(input, 1.0 / v, r, b);
         *c = [phi + h * r, v + h * input.accel, r + h * ra, b + h * sr];

@@ -15,7 +15,7 @@ use kinetics2d_verify::Tolerance;
 use crate::SingleTrackDynamicsParams;
 use kinetics2d_math::{Rotor, sin_cos};
 
-use crate::fast::{Increments, Kernel, Path, advance_positions};
+use crate::fast::{FastInput, Increments, Kernel, Path, advance_positions};
 
 use crate::rhs::{DynamicInput, HEADING, SLIP, SPEED, X, Y, YAW_RATE, dynamic_rhs, rhs};
 
@@ -201,7 +201,7 @@ impl SingleTrackDynamics {
         x[SPEED] = clamp_opt(self.speed_range, x[SPEED]);
         let mut rotor = Rotor::new(x[HEADING] + x[SLIP]);
         if is_plain(x[SPEED], input.accel, schedule, v_fast, self.speed_range) {
-            plain_substeps::<I>(x, &mut rotor, input, schedule);
+            plain_substeps::<I>(x, &mut rotor, &FastInput::new(input), schedule);
             return;
         }
         for (i, h) in schedule.into_iter().enumerate() {
@@ -243,7 +243,7 @@ pub(crate) fn resyncs(i: usize) -> bool {
 fn plain_substeps<I: Kernel>(
     x: &mut [f64; 6],
     rotor: &mut Rotor,
-    input: &DynamicInput,
+    input: &FastInput,
     schedule: Schedule,
 ) {
     let (full, h) = (schedule.full_steps() as usize, schedule.max_h());
@@ -276,7 +276,7 @@ fn plain_substeps<I: Kernel>(
 fn plain_chunk<I: Kernel>(
     x: &mut [f64; 6],
     rotor: &mut Rotor,
-    input: &DynamicInput,
+    input: &FastInput,
     h: f64,
     m: usize,
 ) {
@@ -363,7 +363,7 @@ pub(crate) fn is_fast(v: f64, accel: f64, h: f64, v_fast: f64) -> bool {
 pub(crate) fn fast_substep<I: Kernel>(
     x: &mut [f64; 6],
     rotor: &mut Rotor,
-    input: &DynamicInput,
+    input: &FastInput,
     h: f64,
 ) {
     let mut core = [x[HEADING], x[SPEED], x[YAW_RATE], x[SLIP]];
@@ -411,7 +411,7 @@ pub(crate) fn substep<I: Kernel>(
 ) {
     match speed_range.and_then(|b| crossing_time(x[SPEED], input.accel, h, b)) {
         None if is_fast(x[SPEED], input.accel, h, v_fast) => {
-            fast_substep::<I>(x, rotor, input, h);
+            fast_substep::<I>(x, rotor, &FastInput::new(input), h);
             x[SPEED] = clamp_opt(speed_range, x[SPEED]);
             return;
         }
