@@ -116,6 +116,25 @@ impl State {
     /// `vx`, `vy`, `speed`, `accel`, `ax`, `ay`, `yaw_rate`, `slip_angle`, `omega_front`,
     /// `omega_rear`).
     pub fn validate(&self) -> Result<()> {
+        // `v · 0` is ±0 for every finite `v` and NaN for ±∞ and NaN, so the sum is zero exactly
+        // when every number is finite: one branch on the common path, the field named below.
+        let opt = |v: Option<f64>| v.unwrap_or(0.0) * 0.0;
+        let probe = self.position.x * 0.0
+            + self.position.y * 0.0
+            + self.heading * 0.0
+            + self.velocity.x * 0.0
+            + self.velocity.y * 0.0
+            + self.speed * 0.0
+            + self.accel * 0.0
+            + self.acceleration.x * 0.0
+            + self.acceleration.y * 0.0
+            + opt(self.yaw_rate)
+            + opt(self.slip_angle)
+            + opt(self.omega_front)
+            + opt(self.omega_rear);
+        if probe == 0.0 {
+            return Ok(());
+        }
         check_finite("x", self.position.x)?;
         check_finite("y", self.position.y)?;
         check_finite("heading", self.heading)?;
