@@ -404,9 +404,8 @@ impl SingleTrackDynamics {
 }
 
 /// The fast kernel on the first `n` lanes of a block (states `s`, rotors `rs`, `rc`, step
-/// constants `inputs`, one column per field), one lane after the other: `Kernel::substep` split
-/// at its branch, so that the lane loop vectorizes; the lanes whose increments do not fit keep
-/// their positions in the loop and take the full sines and cosines after it.
+/// constants `inputs`, one column per field), one lane after the other: the cores and paths,
+/// then [`positions`].
 // The lane loops index several lane arrays by the lane on purpose (that is what LLVM
 // vectorizes).
 #[allow(clippy::needless_range_loop)]
@@ -420,7 +419,36 @@ fn per_lane<I: Kernel>(
     h: f64,
     scratch: &mut Scratch,
 ) {
-    // The paths, one array per field (an array of structs would keep the loop scalar).
+    for i in 0..n {
+        let input = FastInput::from_array(core::array::from_fn(|k| inputs[k][i]));
+        let mut core = [s[2][i], s[3][i], s[4][i], s[5][i]];
+        let path = I::core(&mut core, &input, h);
+        [s[2][i], s[3][i], s[4][i], s[5][i]] = core;
+        scratch.theta[i] = path.theta;
+        for k in 0..3 {
+            scratch.speeds[k][i] = path.speeds[k];
+        }
+        for k in 0..4 {
+            scratch.d[k][i] = path.d[k];
+        }
+    }
+    positions::<I>(n, s, rs, rc, h, scratch);
+}
+
+/// The positions and rotors of the first `n` lanes after their cores advanced, from the paths
+/// in `scratch`: `positions_small` with the result kept where the increments fit (a select, so
+/// the loop vectorizes), then `positions_full` on the lanes where they do not; bit for bit the
+/// branch of `Kernel::substep`.
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn positions<I: Kernel>(
+    n: usize,
+    s: &mut [[f64; LANES]; 6],
+    rs: &mut [f64; LANES],
+    rc: &mut [f64; LANES],
+    h: f64,
+    scratch: &mut Scratch,
+) {
     let Scratch {
         theta,
         speeds,
@@ -428,29 +456,25 @@ fn per_lane<I: Kernel>(
         fits,
         ..
     } = scratch;
+    let path = |i: usize| Path {
+        theta: theta[i],
+        speeds: [speeds[0][i], speeds[1][i], speeds[2][i]],
+        d: [d[0][i], d[1][i], d[2][i], d[3][i]],
+        h,
+    };
     for i in 0..n {
-        let input = FastInput::from_array(core::array::from_fn(|k| inputs[k][i]));
-        let mut core = [s[2][i], s[3][i], s[4][i], s[5][i]];
-        let path = I::core(&mut core, &input, h);
-        [s[2][i], s[3][i], s[4][i], s[5][i]] = core;
-        let ok = I::fits(&path);
+        let p = path(i);
+        let ok = I::fits(&p);
         let mut xy = [s[0][i], s[1][i]];
         let mut r = Rotor {
             sin: rs[i],
             cos: rc[i],
         };
-        I::positions_small(&mut xy, &mut r, &path);
+        I::positions_small(&mut xy, &mut r, &p);
         s[0][i] = if ok { xy[0] } else { s[0][i] };
         s[1][i] = if ok { xy[1] } else { s[1][i] };
         rs[i] = if ok { r.sin } else { rs[i] };
         rc[i] = if ok { r.cos } else { rc[i] };
-        theta[i] = path.theta;
-        for k in 0..3 {
-            speeds[k][i] = path.speeds[k];
-        }
-        for k in 0..4 {
-            d[k][i] = path.d[k];
-        }
         fits[i] = ok;
     }
     if !fits[..n].iter().all(|&ok| ok) {
@@ -461,13 +485,7 @@ fn per_lane<I: Kernel>(
                     sin: rs[i],
                     cos: rc[i],
                 };
-                let path = Path {
-                    theta: theta[i],
-                    speeds: [speeds[0][i], speeds[1][i], speeds[2][i]],
-                    d: [d[0][i], d[1][i], d[2][i], d[3][i]],
-                    h,
-                };
-                I::positions_full(&mut xy, &mut r, &path, s[2][i] + s[5][i]);
+                I::positions_full(&mut xy, &mut r, &path(i), s[2][i] + s[5][i]);
                 [s[0][i], s[1][i]] = xy;
                 (rs[i], rc[i]) = (r.sin, r.cos);
             }
@@ -509,7 +527,7 @@ impl Lanes for Rk4 {
     /// Stage by stage across the lanes: each RK4 stage of the core is one loop over the lanes
     /// (short dependency chains, independent iterations, so the vector loop pipelines), with the
     /// very helpers `Rk4::core` is written with ([`rk4_speeds`], [`rates`], [`stage_point`],
-    /// [`rk4_finish`]), then the positions as in [`per_lane`].
+    /// [`rk4_finish`]), then [`positions`].
     // The lane loops index several lane arrays by the lane on purpose.
     #[allow(clippy::needless_range_loop, clippy::too_many_lines)]
     #[inline(always)]
@@ -528,13 +546,13 @@ impl Lanes for Rk4 {
             theta,
             speeds,
             d,
-            fits,
             i2,
             i4,
             yaw,
             slip,
             acc,
             rate,
+            ..
         } = scratch;
         let [v1, v2, v4] = speeds;
         for i in 0..n {
@@ -575,41 +593,7 @@ impl Lanes for Rk4 {
                 d[k][i] = path.d[k];
             }
         }
-        let path = |i: usize| Path {
-            theta: theta[i],
-            speeds: [v1[i], v2[i], v4[i]],
-            d: [d[0][i], d[1][i], d[2][i], d[3][i]],
-            h,
-        };
-        for i in 0..n {
-            let p = path(i);
-            let ok = Self::fits(&p);
-            let mut xy = [s[0][i], s[1][i]];
-            let mut r = Rotor {
-                sin: rs[i],
-                cos: rc[i],
-            };
-            Self::positions_small(&mut xy, &mut r, &p);
-            s[0][i] = if ok { xy[0] } else { s[0][i] };
-            s[1][i] = if ok { xy[1] } else { s[1][i] };
-            rs[i] = if ok { r.sin } else { rs[i] };
-            rc[i] = if ok { r.cos } else { rc[i] };
-            fits[i] = ok;
-        }
-        if !fits[..n].iter().all(|&ok| ok) {
-            for i in 0..n {
-                if !fits[i] {
-                    let mut xy = [s[0][i], s[1][i]];
-                    let mut r = Rotor {
-                        sin: rs[i],
-                        cos: rc[i],
-                    };
-                    Self::positions_full(&mut xy, &mut r, &path(i), s[2][i] + s[5][i]);
-                    [s[0][i], s[1][i]] = xy;
-                    (rs[i], rc[i]) = (r.sin, r.cos);
-                }
-            }
-        }
+        positions::<Self>(n, s, rs, rc, h, scratch);
     }
 }
 
