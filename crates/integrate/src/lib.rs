@@ -47,5 +47,6 @@ pub use chunks::{Columns, PARALLEL_CHUNK};
 pub use limit::{crosses, crossing_time, linear_hull, never_crosses};
 pub use ode::{Euler, Integrator, Rk4};
 pub use schedule::{
-    DEFAULT_DELTA_T_MS, DEFAULT_INTERVAL_MS, MIN_DELTA_T_MS, Schedule, SubSteps, normalize_delta_t,
+    Chunks, DEFAULT_DELTA_T_MS, DEFAULT_INTERVAL_MS, MIN_DELTA_T_MS, Schedule, SubSteps,
+    normalize_delta_t,
 };

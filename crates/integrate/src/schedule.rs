@@ -134,6 +134,27 @@ impl Schedule {
         f64::from(self.delta_t_ms) / 1000.0
     }
 
+    /// The sub-steps in runs of at most `size` of equal length: `(first, h, count)` with the
+    /// index of the run's first sub-step, the length in seconds and the number of sub-steps.
+    /// The full sub-steps come in runs starting at 0, `size`, `2 size`, ..., then the remainder
+    /// as a run of one. A `size` of 0 is taken as 1.
+    ///
+    /// ```
+    /// use kinetics2d_integrate::Schedule;
+    /// let runs: Vec<_> = Schedule::new(103, None).unwrap().chunks(16).collect();
+    /// assert_eq!(runs, [(0, 0.005, 16), (16, 0.005, 4), (20, 0.003, 1)]);
+    /// ```
+    #[must_use]
+    pub fn chunks(self, size: usize) -> Chunks {
+        Chunks {
+            size: size.max(1),
+            next: 0,
+            full: self.full_steps() as usize,
+            h: self.max_h(),
+            remainder: f64::from(self.remainder_ms()) / 1000.0,
+        }
+    }
+
     /// The sub-step lengths in seconds, in order: the full ones, then the remainder.
     #[must_use]
     pub fn iter(self) -> SubSteps {
@@ -184,3 +205,33 @@ impl Iterator for SubSteps {
 }
 
 impl ExactSizeIterator for SubSteps {}
+
+/// Iterator over a [`Schedule`]'s runs of equal sub-steps ([`Schedule::chunks`]).
+#[derive(Debug, Clone)]
+pub struct Chunks {
+    size: usize,
+    next: usize,
+    full: usize,
+    h: f64,
+    remainder: f64,
+}
+
+impl Iterator for Chunks {
+    type Item = (usize, f64, usize);
+    #[inline]
+    fn next(&mut self) -> Option<(usize, f64, usize)> {
+        let first = self.next;
+        if first < self.full {
+            let count = self.size.min(self.full - first);
+            self.next += count;
+            Some((first, self.h, count))
+        } else if self.remainder > 0.0 {
+            let r = self.remainder;
+            self.remainder = 0.0;
+            self.next += 1;
+            Some((first, r, 1))
+        } else {
+            None
+        }
+    }
+}

@@ -262,7 +262,7 @@ impl SingleTrackDynamics {
         }
     }
 
-    fn step_blocks<I: Lanes>(&self, work: Work<'_>, schedule: Schedule) {
+    fn step_blocks<I: Kernel>(&self, work: Work<'_>, schedule: Schedule) {
         let Work {
             mut states,
             mut actions,
@@ -287,7 +287,7 @@ impl SingleTrackDynamics {
         clippy::too_many_lines
     )]
     #[inline(never)]
-    fn step_block<I: Lanes>(
+    fn step_block<I: Kernel>(
         &self,
         states: DynamicBatch<'_>,
         actions: ActionColumns<'_>,
@@ -379,7 +379,7 @@ impl SingleTrackDynamics {
                     }
                 }
             }
-            I::fast_lanes(n, &mut s, &mut rs, &mut rc, &fast, h, &mut scratch);
+            fast_lanes::<I>(n, &mut s, &mut rs, &mut rc, &fast, h, &mut scratch);
             if !plain {
                 for v in &mut s[3][..n] {
                     *v = clamp_opt(range, *v);
@@ -493,108 +493,96 @@ fn positions<I: Kernel>(
     }
 }
 
-/// How the batch runs the fast kernel across the lanes of a block.
-pub(crate) trait Lanes: Kernel {
-    /// The fast sub-step of `h` seconds on the first `n` lanes (see [`per_lane`]), bit for bit
-    /// `Kernel::substep` on each.
-    fn fast_lanes(
-        n: usize,
-        s: &mut [[f64; LANES]; 6],
-        rs: &mut [f64; LANES],
-        rc: &mut [f64; LANES],
-        inputs: &[[f64; LANES]; FAST_FIELDS],
-        h: f64,
-        scratch: &mut Scratch,
-    );
-}
-
-impl Lanes for Euler {
-    #[inline(always)]
-    fn fast_lanes(
-        n: usize,
-        s: &mut [[f64; LANES]; 6],
-        rs: &mut [f64; LANES],
-        rc: &mut [f64; LANES],
-        inputs: &[[f64; LANES]; FAST_FIELDS],
-        h: f64,
-        scratch: &mut Scratch,
-    ) {
-        per_lane::<Self>(n, s, rs, rc, inputs, h, scratch);
+/// The fast sub-step of `h` seconds on the first `n` lanes, bit for bit `Kernel::substep` on
+/// each: RK4 stage by stage across the lanes ([`rk4_lanes`]), other integrators one lane after
+/// the other ([`per_lane`]).
+#[inline(always)]
+fn fast_lanes<I: Kernel>(
+    n: usize,
+    s: &mut [[f64; LANES]; 6],
+    rs: &mut [f64; LANES],
+    rc: &mut [f64; LANES],
+    inputs: &[[f64; LANES]; FAST_FIELDS],
+    h: f64,
+    scratch: &mut Scratch,
+) {
+    if I::BACKEND == Backend::Rk4 {
+        rk4_lanes::<I>(n, s, rs, rc, inputs, h, scratch);
+    } else {
+        per_lane::<I>(n, s, rs, rc, inputs, h, scratch);
     }
 }
 
-impl Lanes for Rk4 {
-    /// Stage by stage across the lanes: each RK4 stage of the core is one loop over the lanes
-    /// (short dependency chains, independent iterations, so the vector loop pipelines), with the
-    /// very helpers `Rk4::core` is written with ([`rk4_speeds`], [`rates`], [`stage_point`],
-    /// [`rk4_finish`]), then [`positions`].
-    // The lane loops index several lane arrays by the lane on purpose.
-    #[allow(clippy::needless_range_loop, clippy::too_many_lines)]
-    #[inline(always)]
-    fn fast_lanes(
-        n: usize,
-        s: &mut [[f64; LANES]; 6],
-        rs: &mut [f64; LANES],
-        rc: &mut [f64; LANES],
-        inputs: &[[f64; LANES]; FAST_FIELDS],
-        h: f64,
-        scratch: &mut Scratch,
-    ) {
-        let input = |i: usize| FastInput::from_array(core::array::from_fn(|k| inputs[k][i]));
-        let half = 0.5 * h;
-        let Scratch {
-            theta,
-            speeds,
-            d,
-            i2,
-            i4,
-            yaw,
-            slip,
-            acc,
-            rate,
-            ..
-        } = scratch;
-        let [v1, v2, v4] = speeds;
-        for i in 0..n {
-            let inp = input(i);
-            let (a2, a4, j1, j2, j4) = rk4_speeds(s[3][i], inp.accel, h);
-            (v2[i], v4[i], i2[i], i4[i]) = (a2, a4, j2, j4);
-            let (ra, sr) = rates(&inp, j1, s[4][i], s[5][i]);
-            (acc[0][i], rate[0][i]) = (ra, sr);
-            (yaw[0][i], slip[0][i]) = stage_point(s[4][i], s[5][i], half, ra, sr);
-        }
-        for i in 0..n {
-            let (ra, sr) = rates(&input(i), i2[i], yaw[0][i], slip[0][i]);
-            (acc[1][i], rate[1][i]) = (ra, sr);
-            (yaw[1][i], slip[1][i]) = stage_point(s[4][i], s[5][i], half, ra, sr);
-        }
-        for i in 0..n {
-            let (ra, sr) = rates(&input(i), i2[i], yaw[1][i], slip[1][i]);
-            (acc[2][i], rate[2][i]) = (ra, sr);
-            (yaw[2][i], slip[2][i]) = stage_point(s[4][i], s[5][i], h, ra, sr);
-        }
-        for i in 0..n {
-            let inp = input(i);
-            let (ra, sr) = rates(&inp, i4[i], yaw[2][i], slip[2][i]);
-            let mut c = [s[2][i], s[3][i], s[4][i], s[5][i]];
-            v1[i] = s[3][i];
-            let path = rk4_finish(
-                &mut c,
-                inp.accel,
-                h,
-                [s[3][i], v2[i], v4[i]],
-                [s[4][i], yaw[0][i], yaw[1][i], yaw[2][i]],
-                [acc[0][i], acc[1][i], acc[2][i], ra],
-                [rate[0][i], rate[1][i], rate[2][i], sr],
-            );
-            [s[2][i], s[3][i], s[4][i], s[5][i]] = c;
-            theta[i] = path.theta;
-            for k in 0..4 {
-                d[k][i] = path.d[k];
-            }
-        }
-        positions::<Self>(n, s, rs, rc, h, scratch);
+/// RK4 (only: `I` is `Rk4`) stage by stage across the lanes: each RK4 stage of the core is one
+/// loop over the lanes (short dependency chains, independent iterations, so the vector loop
+/// pipelines), with the very helpers `Rk4::core` is written with ([`rk4_speeds`], [`rates`],
+/// [`stage_point`], [`rk4_finish`]), then [`positions`].
+// The lane loops index several lane arrays by the lane on purpose.
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn rk4_lanes<I: Kernel>(
+    n: usize,
+    s: &mut [[f64; LANES]; 6],
+    rs: &mut [f64; LANES],
+    rc: &mut [f64; LANES],
+    inputs: &[[f64; LANES]; FAST_FIELDS],
+    h: f64,
+    scratch: &mut Scratch,
+) {
+    let input = |i: usize| FastInput::from_array(core::array::from_fn(|k| inputs[k][i]));
+    let half = 0.5 * h;
+    let Scratch {
+        theta,
+        speeds,
+        d,
+        i2,
+        i4,
+        yaw,
+        slip,
+        acc,
+        rate,
+        ..
+    } = scratch;
+    let [v1, v2, v4] = speeds;
+    for i in 0..n {
+        let inp = input(i);
+        let (a2, a4, j1, j2, j4) = rk4_speeds(s[3][i], inp.accel, h);
+        (v2[i], v4[i], i2[i], i4[i]) = (a2, a4, j2, j4);
+        let (ra, sr) = rates(&inp, j1, s[4][i], s[5][i]);
+        (acc[0][i], rate[0][i]) = (ra, sr);
+        (yaw[0][i], slip[0][i]) = stage_point(s[4][i], s[5][i], half, ra, sr);
     }
+    for i in 0..n {
+        let (ra, sr) = rates(&input(i), i2[i], yaw[0][i], slip[0][i]);
+        (acc[1][i], rate[1][i]) = (ra, sr);
+        (yaw[1][i], slip[1][i]) = stage_point(s[4][i], s[5][i], half, ra, sr);
+    }
+    for i in 0..n {
+        let (ra, sr) = rates(&input(i), i2[i], yaw[1][i], slip[1][i]);
+        (acc[2][i], rate[2][i]) = (ra, sr);
+        (yaw[2][i], slip[2][i]) = stage_point(s[4][i], s[5][i], h, ra, sr);
+    }
+    for i in 0..n {
+        let inp = input(i);
+        let (ra, sr) = rates(&inp, i4[i], yaw[2][i], slip[2][i]);
+        let mut c = [s[2][i], s[3][i], s[4][i], s[5][i]];
+        v1[i] = s[3][i];
+        let path = rk4_finish(
+            &mut c,
+            inp.accel,
+            h,
+            [s[3][i], v2[i], v4[i]],
+            [s[4][i], yaw[0][i], yaw[1][i], yaw[2][i]],
+            [acc[0][i], acc[1][i], acc[2][i], ra],
+            [rate[0][i], rate[1][i], rate[2][i], sr],
+        );
+        [s[2][i], s[3][i], s[4][i], s[5][i]] = c;
+        theta[i] = path.theta;
+        for k in 0..4 {
+            d[k][i] = path.d[k];
+        }
+    }
+    positions::<I>(n, s, rs, rc, h, scratch);
 }
 
 /// The work arrays of the fast kernel in a block, one per field and lane, made once per block

@@ -236,9 +236,9 @@ pub(crate) fn resyncs(i: usize) -> bool {
     i % RESYNC == 0
 }
 
-/// The sub-steps of a plain step ([`is_plain`]) for one agent, in chunks of at most [`RESYNC`]
-/// sub-steps of one length (the rotor re-evaluated before sub-steps 16, 32, ... as
-/// [`resyncs`] says): see [`plain_chunk`].
+/// The sub-steps of a plain step ([`is_plain`]) for one agent, in runs of at most [`RESYNC`]
+/// sub-steps of one length ([`Schedule::chunks`]; the rotor re-evaluated before sub-steps 16,
+/// 32, ... as [`resyncs`] says): see [`plain_chunk`].
 #[inline]
 fn plain_substeps<I: Kernel>(
     x: &mut [f64; 6],
@@ -246,22 +246,11 @@ fn plain_substeps<I: Kernel>(
     input: &FastInput,
     schedule: Schedule,
 ) {
-    let (full, h) = (schedule.full_steps() as usize, schedule.max_h());
-    let mut done = 0;
-    while done < full {
-        if done > 0 {
+    for (first, h, m) in schedule.chunks(RESYNC) {
+        if first > 0 && resyncs(first) {
             *rotor = Rotor::new(x[HEADING] + x[SLIP]);
         }
-        let m = RESYNC.min(full - done);
         plain_chunk::<I>(x, rotor, input, h, m);
-        done += m;
-    }
-    let rest = f64::from(schedule.remainder_ms()) / 1000.0;
-    if rest > 0.0 {
-        if resyncs(done) {
-            *rotor = Rotor::new(x[HEADING] + x[SLIP]);
-        }
-        plain_chunk::<I>(x, rotor, input, rest, 1);
     }
 }
 

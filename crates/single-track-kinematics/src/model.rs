@@ -182,9 +182,9 @@ impl SingleTrackKinematics {
     }
 }
 
-/// The sub-steps of a plain step ([`is_plain`]) for one agent, in chunks of at most [`RESYNC`]
-/// sub-steps of one length (the rotor re-evaluated before sub-steps 16, 32, ... as
-/// [`resyncs`] says): see [`plain_chunk`].
+/// The sub-steps of a plain step ([`is_plain`]) for one agent, in runs of at most [`RESYNC`]
+/// sub-steps of one length ([`Schedule::chunks`]; the rotor re-evaluated before sub-steps 16,
+/// 32, ... as [`resyncs`] says): see [`plain_chunk`].
 #[inline]
 fn plain_substeps<I: Kernel>(
     x: &mut [f64; 4],
@@ -192,22 +192,11 @@ fn plain_substeps<I: Kernel>(
     input: &KinematicInput,
     schedule: Schedule,
 ) {
-    let (full, h) = (schedule.full_steps() as usize, schedule.max_h());
-    let mut done = 0;
-    while done < full {
-        if done > 0 {
+    for (first, h, m) in schedule.chunks(RESYNC) {
+        if first > 0 && resyncs(first) {
             *rotor = Rotor::new(x[HEADING] + input.beta);
         }
-        let m = RESYNC.min(full - done);
         plain_chunk::<I>(x, rotor, input, h, m);
-        done += m;
-    }
-    let rest = f64::from(schedule.remainder_ms()) / 1000.0;
-    if rest > 0.0 {
-        if resyncs(done) {
-            *rotor = Rotor::new(x[HEADING] + input.beta);
-        }
-        plain_chunk::<I>(x, rotor, input, rest, 1);
     }
 }
 
@@ -314,14 +303,24 @@ pub(crate) trait Kernel: Integrator {
     /// increments, which depend on the speed at the start of the sub-step only.
     fn increments(v: f64, input: &KinematicInput, h: f64) -> Increments;
 
-    /// The second half of [`Kernel::rotor_substep`], given [`Kernel::increments`] of `x`'s speed.
+    /// The second half of [`Kernel::rotor_substep`], given [`Kernel::increments`] of `x`'s
+    /// speed: the position advance in the start's rotor frame, the heading advance, the speed
+    /// ([`Kernel::next_speed`]) and the rotor's advance.
+    #[inline(always)]
     fn apply(
         x: &mut [f64; 4],
         rotor: &mut Rotor,
         input: &KinematicInput,
         h: f64,
-        increments: &Increments,
-    );
+        inc: &Increments,
+    ) {
+        let r = *rotor;
+        x[X] += r.cos * inc.along - r.sin * inc.across;
+        x[Y] += r.sin * inc.along + r.cos * inc.across;
+        x[HEADING] += inc.heading;
+        x[SPEED] = Self::next_speed(x[SPEED], input, h);
+        *rotor = r.rotated(inc.sin, inc.cos);
+    }
 
     /// The speed after a sub-step of `h` from `v`: bit for bit the speed
     /// [`Kernel::rotor_substep`] leaves (the same operations).
@@ -386,22 +385,6 @@ impl Kernel for Rk4 {
     }
 
     #[inline(always)]
-    fn apply(
-        x: &mut [f64; 4],
-        rotor: &mut Rotor,
-        input: &KinematicInput,
-        h: f64,
-        inc: &Increments,
-    ) {
-        let r = *rotor;
-        x[X] += r.cos * inc.along - r.sin * inc.across;
-        x[Y] += r.sin * inc.along + r.cos * inc.across;
-        x[HEADING] += inc.heading;
-        x[SPEED] = Self::next_speed(x[SPEED], input, h);
-        *rotor = r.rotated(inc.sin, inc.cos);
-    }
-
-    #[inline(always)]
     fn next_speed(v: f64, input: &KinematicInput, h: f64) -> f64 {
         let a = input.accel;
         v + h / 6.0 * (a + 2.0 * a + 2.0 * a + a)
@@ -429,25 +412,9 @@ impl Kernel for Euler {
             sin,
             cos,
             heading,
-            along: v,
+            along: h * v,
             across: 0.0,
         }
-    }
-
-    #[inline(always)]
-    fn apply(
-        x: &mut [f64; 4],
-        rotor: &mut Rotor,
-        input: &KinematicInput,
-        h: f64,
-        inc: &Increments,
-    ) {
-        let r = *rotor;
-        x[X] += h * (inc.along * r.cos);
-        x[Y] += h * (inc.along * r.sin);
-        x[HEADING] += inc.heading;
-        x[SPEED] = Self::next_speed(x[SPEED], input, h);
-        *rotor = r.rotated(inc.sin, inc.cos);
     }
 
     #[inline(always)]
