@@ -205,6 +205,9 @@ fn plain_substeps<I: Kernel>(
 /// loop vectorizes and they leave the rotor's dependency chain), then the rotor and the
 /// positions. The same operations as [`Kernel::rotor_substep`] per sub-step, so the same bits.
 // The chunk loops index several chunk arrays by the sub-step on purpose.
+// The chunk loops index several chunk arrays by the sub-step on purpose (one array per field,
+// so that the increments loop vectorizes).
+#[allow(clippy::needless_range_loop)]
 #[inline(always)]
 fn plain_chunk<I: Kernel>(
     x: &mut [f64; 4],
@@ -213,20 +216,6 @@ fn plain_chunk<I: Kernel>(
     h: f64,
     m: usize,
 ) {
-    if m == RESYNC {
-        // A full chunk: constant trip counts, no zero-initialised arrays.
-        let mut v = x[SPEED];
-        let vs: [f64; RESYNC] = core::array::from_fn(|_| {
-            let start = v;
-            v = I::next_speed(v, input, h);
-            start
-        });
-        let incs: [Increments; RESYNC] = core::array::from_fn(|j| I::increments(vs[j], input, h));
-        for inc in &incs {
-            I::apply(x, rotor, input, h, inc);
-        }
-        return;
-    }
     let m = m.min(RESYNC);
     let mut vs = [0.0; RESYNC];
     let mut v = x[SPEED];
@@ -234,12 +223,22 @@ fn plain_chunk<I: Kernel>(
         *slot = v;
         v = I::next_speed(v, input, h);
     }
-    let mut incs = [Increments::default(); RESYNC];
-    for (inc, &v) in incs[..m].iter_mut().zip(&vs[..m]) {
-        *inc = I::increments(v, input, h);
+    // The increments, one array per field.
+    let mut f = [[0.0; RESYNC]; 5];
+    for j in 0..m {
+        let inc = I::increments(vs[j], input, h);
+        [f[0][j], f[1][j], f[2][j], f[3][j], f[4][j]] =
+            [inc.sin, inc.cos, inc.heading, inc.along, inc.across];
     }
-    for inc in &incs[..m] {
-        I::apply(x, rotor, input, h, inc);
+    for j in 0..m {
+        let inc = Increments {
+            sin: f[0][j],
+            cos: f[1][j],
+            heading: f[2][j],
+            along: f[3][j],
+            across: f[4][j],
+        };
+        I::apply(x, rotor, input, h, &inc);
     }
 }
 
