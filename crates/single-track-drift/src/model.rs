@@ -11,7 +11,9 @@ use kinetics2d_tire::{MagicFormula, PreparedSlip, TireModel};
 use kinetics2d_verify::Tolerance;
 
 use crate::SingleTrackDriftParams;
-use crate::rhs::{Consts, Held, V_MIN, body, kinematics, rolling_wheel_speeds, slip, w_std, wheel};
+use crate::rhs::{
+    Consts, Held, Kinematics, V_MIN, body, kinematics, rolling_wheel_speeds, slip, w_std, wheel,
+};
 
 /// Largest number of pieces a sub-step is cut into where the body states are stiff.
 const MAX_SPLIT: u32 = 64;
@@ -319,14 +321,14 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
             let pieces = split_count(rho * h / limit);
             let hh = h / f64::from(pieces);
             for _ in 0..pieces {
-                let (s_f, s_r);
-                (wf, wr, (s_f, s_r)) = self.wheel_step(held, &b, wf, wr, hh);
+                let (s_f, s_r, k);
+                (wf, wr, (s_f, s_r), k) = self.wheel_step(held, &b, wf, wr, hh);
                 let tire = &self.params.tire;
                 let slips = (
                     tire.prepare(s_f, 0.0, held.f_zf),
                     tire.prepare(s_r, 0.0, held.f_zr),
                 );
-                b = self.body_step::<I>(held, &b, &slips, hh);
+                b = self.body_step::<I>(held, &b, &k, &slips, hh);
             }
         }
         [b[0], b[1], b[2], b[3], b[4], b[5], wf, wr]
@@ -334,19 +336,27 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
 
     /// One explicit step of the body states with the longitudinal slips held (the wheels
     /// settle on their slip much faster than the body moves), stopping the speed at the end of
-    /// its range inside the step.
+    /// its range inside the step. `k0` are the [`kinematics`] of `b` (the wheel step computed
+    /// them): the first stage reuses them.
     #[inline]
     fn body_step<I: Integrator>(
         &self,
         held: &Held,
         b: &[f64; 6],
+        k0: &Kinematics,
         (front, rear): &(PreparedSlip, PreparedSlip),
         h: f64,
     ) -> [f64; 6] {
         let c = &self.consts;
         let tire = &self.params.tire;
-        let f = |s: &[f64; 6]| body(c, held, tire, s, front, rear);
-        let next = I::step(f, b, h);
+        let at = |s: &[f64; 6]| kinematics(c, held, s[3], s[4], s[5]);
+        // The first evaluation is at `b`, whose kinematics are known.
+        let mut first = Some(*k0);
+        let mut f = |s: &[f64; 6]| {
+            let k = first.take().unwrap_or_else(|| at(s));
+            body(c, held, tire, s, &k, front, rear)
+        };
+        let next = I::step(&mut f, b, h);
         let Some(range) = self.speed_range else {
             return next;
         };
@@ -365,13 +375,13 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         let mut s = *b;
         s[3] = v0;
         if t_cross > 0.0 {
-            s = I::step(f, &s, t_cross);
+            s = I::step(&mut f, &s, t_cross);
         }
         s[3] = limit;
         let rest = h - t_cross;
         if rest > 0.0 {
             let pinned = |s: &[f64; 6]| {
-                let mut d = body(c, held, tire, s, front, rear);
+                let mut d = body(c, held, tire, s, &at(s), front, rear);
                 d[3] = 0.0;
                 d
             };
@@ -382,7 +392,8 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
     }
 
     /// The backward-Euler update of both wheel speeds over `h` with the body state `b` held
-    /// (see [`backward_euler_wheel`]), and the slips at the new wheel speeds.
+    /// (see [`backward_euler_wheel`]), the slips at the new wheel speeds, and the kinematics of
+    /// `b`.
     #[inline]
     fn wheel_step(
         &self,
@@ -391,7 +402,7 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         wf: f64,
         wr: f64,
         h: f64,
-    ) -> (f64, f64, (f64, f64)) {
+    ) -> (f64, f64, (f64, f64), Kinematics) {
         let c = &self.consts;
         let tire = &self.params.tire;
         let k = kinematics(c, held, b[3], b[4], b[5]);
@@ -402,7 +413,7 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         let wr = backward_euler_wheel(wr, h, k.u_wr / c.r, |om| {
             wheel(c, tire, w, om, k.alpha_r, k.u_wr, held.f_zr, held.torque_r)
         });
-        (wf, wr, (slip(c, wf, k.u_wf), slip(c, wr, k.u_wr)))
+        (wf, wr, (slip(c, wf, k.u_wf), slip(c, wr, k.u_wr)), k)
     }
 }
 

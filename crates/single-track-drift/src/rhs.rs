@@ -6,6 +6,7 @@
 //! here δ is held over an interval (the action) and is an argument, as is the steering rate
 //! (0 in the model; `CommonRoad`'s low-speed kinematic branch uses it).
 
+use kinetics2d_math::{atan_table as atan, sin_cos, tanh};
 use kinetics2d_state::G;
 use kinetics2d_tire::{PreparedSlip, TireForces, TireModel};
 
@@ -125,11 +126,11 @@ impl Held {
 #[inline]
 pub(crate) fn w_std(v: f64) -> f64 {
     let z = (v - V_S) / V_B;
-    // tanh(z) rounds to exactly 1 for z > 19.1: skip the call there (same bits).
+    // tanh(z) rounds to exactly 1 for z > 19.1: skip the kernel there (same bits).
     if z > 20.0 {
         1.0
     } else {
-        0.5 * (z.tanh() + 1.0)
+        0.5 * (tanh(z) + 1.0)
     }
 }
 
@@ -146,11 +147,11 @@ pub(crate) struct Kinematics {
 
 #[inline]
 pub(crate) fn kinematics(c: &Consts, h: &Held, v: f64, psi_dot: f64, beta: f64) -> Kinematics {
-    let (sin_b, cos_b) = beta.sin_cos();
+    let (sin_b, cos_b) = sin_cos(beta);
     let (alpha_f, alpha_r) = if v > V_MIN {
         (
-            ((v * sin_b + psi_dot * c.lf) / (v * cos_b)).atan() - h.delta,
-            ((v * sin_b - psi_dot * c.lr) / (v * cos_b)).atan(),
+            atan((v * sin_b + psi_dot * c.lf) / (v * cos_b)) - h.delta,
+            atan((v * sin_b - psi_dot * c.lr) / (v * cos_b)),
         )
     } else {
         (0.0, 0.0)
@@ -171,18 +172,20 @@ pub(crate) fn slip(c: &Consts, omega: f64, u_w: f64) -> f64 {
     1.0 - c.r * omega / u_w.max(V_MIN)
 }
 
-/// The derivatives of the six body states `[x, y, φ, v, φ̇, β]` at the body state `b` and the
-/// longitudinal slips prepared with the axle loads (`tire.prepare(s, 0, F_z)`).
+/// The derivatives of the six body states `[x, y, φ, v, φ̇, β]` at the body state `b`, whose
+/// [`kinematics`] are `k`, and the longitudinal slips prepared with the axle loads
+/// (`tire.prepare(s, 0, F_z)`).
 #[inline]
 pub(crate) fn body<T: TireModel>(
     c: &Consts,
     h: &Held,
     tire: &T,
     b: &[f64; 6],
+    k: &Kinematics,
     front: &PreparedSlip,
     rear: &PreparedSlip,
 ) -> [f64; 6] {
-    body_with(c, h, b, |alpha_f, alpha_r| {
+    body_with(c, h, b, k, |alpha_f, alpha_r| {
         (
             tire.forces_prepared(front, alpha_f),
             tire.forces_prepared(rear, alpha_r),
@@ -196,10 +199,10 @@ fn body_with(
     c: &Consts,
     h: &Held,
     b: &[f64; 6],
+    k: &Kinematics,
     forces: impl FnOnce(f64, f64) -> (TireForces, TireForces),
 ) -> [f64; 6] {
     let [_, _, psi, v, psi_dot, beta] = *b;
-    let k = kinematics(c, h, v, psi_dot, beta);
     let (ff, fr) = forces(k.alpha_f, k.alpha_r);
     let (f_xf, f_yf, f_xr, f_yr) = (ff.fx, ff.fy, fr.fx, fr.fy);
     // sin(δ − β), cos(δ − β) from the held sin δ, cos δ (equal to rounding, two calls fewer).
@@ -220,7 +223,7 @@ fn body_with(
             + v * k.cos_b * h.steer_rate / h.cos2_d);
     let w = w_std(v);
     let w_ks = 1.0 - w;
-    let (sin_m, cos_m) = (beta + psi).sin_cos();
+    let (sin_m, cos_m) = sin_cos(beta + psi);
     [
         v * cos_m,
         v * sin_m,
@@ -300,7 +303,7 @@ pub fn derivatives<T: TireModel>(
     let tire = &params.tire;
     let (s_f, s_r) = (slip(&c, x[6], k.u_wf), slip(&c, x[7], k.u_wr));
     // TireModel::forces, exactly as CommonRoad composes the four formulas.
-    let fb = body_with(&c, &h, &b, |alpha_f, alpha_r| {
+    let fb = body_with(&c, &h, &b, &k, |alpha_f, alpha_r| {
         (
             tire.forces(s_f, alpha_f, 0.0, h.f_zf),
             tire.forces(s_r, alpha_r, 0.0, h.f_zr),

@@ -7,7 +7,16 @@
 //! purpose, because the reference data has them: the vertical shift `S_vx` of the pure
 //! longitudinal force is added inside the sine, and the combined-slip functions receive the slip
 //! `s` (not `κ = −s`).
+//!
+//! Two paths evaluate the same formulas. The public `formula_*` methods, [`TireModel::forces`]
+//! and [`TireModel::longitudinal_force`] call `std`'s libm in `CommonRoad`'s order of
+//! operations (the reference path). The paths a vehicle model integrates with
+//! ([`TireModel::prepare`], [`TireModel::forces_prepared`],
+//! [`TireModel::longitudinal_force_and_slope`]) use `kinetics2d-math`'s branch-free kernels
+//! (within 2 ulp of `std`): they are several times cheaper, they vectorize, and a batch of agents
+//! gets the same bits as one agent.
 
+use kinetics2d_math as km;
 use kinetics2d_state::{Result, check_finite};
 
 use crate::{PreparedSlip, TireForces, TireModel};
@@ -199,12 +208,13 @@ fn cos_atan(x: f64) -> f64 {
 
 /// `cos(shape(b, c, e, x))` for the combined-slip denominators, whose `x` is a tiny shift
 /// (`r_hx1` 0.005, `r_hy1` 5.7e-6): where `|b x| < 1e-3` the two arctangents and the cosine are
-/// their Taylor series (truncation below 1e-18 relative, i.e. exact to rounding), otherwise libm.
+/// their Taylor series (truncation below 1e-18 relative, i.e. exact to rounding), otherwise the
+/// kernels.
 #[inline]
 fn cos_shape_small(b: f64, c: f64, e: f64, x: f64) -> f64 {
     let bx = b * x;
     if bx.abs() >= 1e-3 {
-        return shape(b, c, e, x).cos();
+        return km::cos(shape_k(b, c, e, x));
     }
     let atan_small = |u: f64| {
         let u2 = u * u;
@@ -213,18 +223,37 @@ fn cos_shape_small(b: f64, c: f64, e: f64, x: f64) -> f64 {
     let chi = bx - e * (bx - atan_small(bx));
     // |chi| <= |bx| (1 + |e|): still small enough for the series unless e is huge.
     if chi.abs() >= 1e-3 {
-        return shape(b, c, e, x).cos();
+        return km::cos(shape_k(b, c, e, x));
     }
     let y = c * atan_small(chi);
     let y2 = y * y;
     1.0 - y2 * (0.5 - y2 * (1.0 / 24.0))
 }
 
-/// The Magic Formula shape `C atan(B x − E (B x − atan(B x)))`.
+/// The Magic Formula shape `C atan(B x − E (B x − atan(B x)))` (`std`'s atan: the reference
+/// path).
 #[inline]
 fn shape(b: f64, c: f64, e: f64, x: f64) -> f64 {
     let bx = b * x;
     c * (bx - e * (bx - bx.atan())).atan()
+}
+
+/// [`shape`] with `kinetics2d-math`'s atan (the integration path).
+#[inline]
+fn shape_k(b: f64, c: f64, e: f64, x: f64) -> f64 {
+    let bx = b * x;
+    c * km::atan_table(bx - e * (bx - km::atan_table(bx)))
+}
+
+/// [`MagicFormula::formula_longitudinal`] with the kernels (the integration path).
+#[inline]
+fn longitudinal_k(p: &PacejkaParams, kappa: f64, gamma: f64, f_z: f64) -> f64 {
+    let kappa_x = -kappa + p.p_hx1;
+    let s_vx = f_z * p.p_vx1;
+    let mu_x = p.p_dx1 * (1.0 - p.p_dx3 * (gamma * gamma));
+    let d_x = mu_x * f_z;
+    let b_x = f_z * p.p_kx1 / (p.p_cx1 * d_x);
+    d_x * km::sin(shape_k(b_x, p.p_cx1, p.p_ex1, kappa_x) + s_vx)
 }
 
 /// The Pacejka Magic Formula tire of `CommonRoad` (pure and combined slip).
@@ -370,7 +399,7 @@ impl TireModel for MagicFormula {
 
     /// The exact derivative of the combined-slip longitudinal force with respect to the slip
     /// (chain rule through the pure force and through `B_xα(s)`); the force equals
-    /// [`TireModel::longitudinal_force`] to rounding.
+    /// [`TireModel::longitudinal_force`] to rounding (this path uses the kernels).
     #[inline]
     fn longitudinal_force_and_slope(
         &self,
@@ -391,12 +420,13 @@ impl TireModel for MagicFormula {
         let d_x = mu_x * load;
         let b_x = load * p.p_kx1 / (c_x * d_x);
         let bk = b_x * kappa_x;
-        let phi = bk - e_x * (bk - bk.atan());
-        let theta = c_x * phi.atan() + s_vx;
-        let f0_x = d_x * theta.sin();
+        let phi = bk - e_x * (bk - km::atan_table(bk));
+        let theta = c_x * km::atan_table(phi) + s_vx;
+        let (sin_t, cos_t) = km::sin_cos(theta);
+        let f0_x = d_x * sin_t;
         let dphi_dk = b_x * (1.0 - e_x) + e_x * b_x / (1.0 + bk * bk);
-        let df0_ds = -(d_x * theta.cos() * c_x / (1.0 + phi * phi) * dphi_dk);
-        // Combined slip, as formula_longitudinal_comb.
+        let df0_ds = -(d_x * cos_t * c_x / (1.0 + phi * phi) * dphi_dk);
+        // Combined slip, as formula_longitudinal_comb: F_x = F0_x g, g = cos ψ_a / cos ψ_s.
         let (c_a, e_a, s_h) = (p.r_cx1, p.r_ex1, p.r_hx1);
         let z = p.r_bx2 * slip;
         let cos_atan_z = cos_atan(z);
@@ -404,18 +434,20 @@ impl TireModel for MagicFormula {
         let db_ds = -(p.r_bx1 * z * cos_atan_z * p.r_bx2 / (1.0 + z * z));
         let psi_and_slope = |x: f64| {
             let bx = b_a * x;
-            let chi = bx - e_a * (bx - bx.atan());
-            let psi = c_a * chi.atan();
+            let chi = bx - e_a * (bx - km::atan_table(bx));
+            let psi = c_a * km::atan_table(chi);
             let dpsi_db = c_a / (1.0 + chi * chi) * (x - e_a * (x - x / (1.0 + bx * bx)));
             (psi, dpsi_db)
         };
         let (psi_s, dpsi_s) = psi_and_slope(s_h);
         let (psi_a, dpsi_a) = psi_and_slope(slip_angle + s_h);
-        let d_a = f0_x / psi_s.cos();
-        let f_x = d_a * psi_a.cos();
-        let dlog_g_db = -psi_a.tan() * dpsi_a + psi_s.tan() * dpsi_s;
-        let g = psi_a.cos() / psi_s.cos();
-        (f_x, df0_ds * g + f_x * dlog_g_db * db_ds)
+        let (sin_s, cos_s) = km::sin_cos(psi_s);
+        let (sin_a, cos_a) = km::sin_cos(psi_a);
+        let inv_cos_s = 1.0 / cos_s;
+        let g = cos_a * inv_cos_s;
+        // ∂g/∂B = (−sin ψ_a ψ_a' + cos ψ_a tan ψ_s ψ_s') / cos ψ_s (no division by cos ψ_a).
+        let dg_db = (-sin_a * dpsi_a + cos_a * (sin_s * inv_cos_s) * dpsi_s) * inv_cos_s;
+        (f0_x * g, df0_ds * g + f0_x * dg_db * db_ds)
     }
 
     /// Precomputes the slip-only parts: the combined longitudinal stiffness factor `B_xα` and
@@ -430,10 +462,10 @@ impl TireModel for MagicFormula {
         };
         if load > 0.0 {
             let p = &self.params;
-            let f0_x = self.formula_longitudinal(slip, camber, load);
+            let f0_x = longitudinal_k(p, slip, camber, load);
             let b_xalpha = p.r_bx1 * cos_atan(p.r_bx2 * slip);
             let d_xalpha = f0_x / cos_shape_small(b_xalpha, p.r_cx1, p.r_ex1, p.r_hx1);
-            let s_vy_factor = (p.r_vy5 * (p.r_vy6 * slip).atan()).sin();
+            let s_vy_factor = km::sin(p.r_vy5 * km::atan_table(p.r_vy6 * slip));
             // The slip-angle-free parts of formula_lateral.
             let sg = sign(camber);
             let s_hy = sg * (p.p_hy1 + p.p_hy3 * camber.abs());
@@ -446,9 +478,9 @@ impl TireModel for MagicFormula {
         prepared
     }
 
-    /// The same formulas as [`TireModel::forces`], with `cos(atan(x))` evaluated as
-    /// `1/√(1 + x²)` and the combined-slip denominators by their series where the argument is
-    /// tiny (equal to rounding, and several libm calls cheaper).
+    /// The same formulas as [`TireModel::forces`], with `kinetics2d-math`'s kernels,
+    /// `cos(atan(x))` evaluated as `1/√(1 + x²)` and the combined-slip denominators by their
+    /// series where the argument is tiny (equal to rounding, and much cheaper).
     #[inline]
     fn forces_prepared(&self, prepared: &PreparedSlip, slip_angle: f64) -> TireForces {
         let (kappa, gamma, f_z) = (prepared.slip, prepared.camber, prepared.load);
@@ -457,13 +489,14 @@ impl TireModel for MagicFormula {
         }
         let p = &self.params;
         let [b_xalpha, d_xalpha, s_vy_factor, s_hy, s_vy, mu_y, d_y, b_y] = prepared.cache;
-        let fx = d_xalpha * shape(b_xalpha, p.r_cx1, p.r_ex1, slip_angle + p.r_hx1).cos();
-        let f0_y = d_y * shape(b_y, p.p_cy1, p.p_ey1, slip_angle + s_hy).sin() + s_vy;
+        let fx = d_xalpha * km::cos(shape_k(b_xalpha, p.r_cx1, p.r_ex1, slip_angle + p.r_hx1));
+        let f0_y = d_y * km::sin(shape_k(b_y, p.p_cy1, p.p_ey1, slip_angle + s_hy)) + s_vy;
         let b_ykappa = p.r_by1 * cos_atan(p.r_by2 * (slip_angle - p.r_by3));
         let d_ykappa = f0_y / cos_shape_small(b_ykappa, p.r_cy1, p.r_ey1, p.r_hy1);
         let d_vykappa = mu_y * f_z * (p.r_vy1 + p.r_vy3 * gamma) * cos_atan(p.r_vy4 * slip_angle);
         let s_vykappa = d_vykappa * s_vy_factor;
-        let fy = d_ykappa * shape(b_ykappa, p.r_cy1, p.r_ey1, kappa + p.r_hy1).cos() + s_vykappa;
+        let fy = d_ykappa * km::cos(shape_k(b_ykappa, p.r_cy1, p.r_ey1, kappa + p.r_hy1))
+            + s_vykappa;
         TireForces { fx, fy }
     }
 }

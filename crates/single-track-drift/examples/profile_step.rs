@@ -1,0 +1,76 @@
+//! A driver for instruction-count profiles (`valgrind --tool=callgrind`): steps the BMW 320i
+//! drift model N times from the benchmark's state (12 m/s, rk4 unless `euler` is given, or
+//! `rest` for the launch from rest, or `batch` for a batch of 4096 agents).
+//!
+//! `cargo run --release -p kinetics2d-single-track-drift --example profile_step -- rk4 1000`
+
+use std::hint::black_box;
+
+use kinetics2d_integrate::Backend;
+use kinetics2d_single_track_drift::{DriftBatch, SingleTrackDrift, SingleTrackDriftParams};
+use kinetics2d_state::{ActionColumns, PhysicsModel, State, VehicleAction};
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let mode = args.get(1).map_or("rk4", String::as_str);
+    let n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1000);
+    let backend = if mode == "euler" {
+        Backend::Euler
+    } else {
+        Backend::Rk4
+    };
+    let Ok(model) = SingleTrackDrift::new(SingleTrackDriftParams {
+        backend,
+        ..SingleTrackDriftParams::bmw_320i()
+    }) else {
+        return;
+    };
+    let start = State::new(0, 0.0, 0.0, 0.3, 12.0);
+    let action = VehicleAction::new(1.5, 0.08);
+    let Ok(warm) = model.step(&start, VehicleAction::new(1.0, 0.05), None) else {
+        return;
+    };
+    let state = if mode == "rest" {
+        State::new(0, 0.0, 0.0, 0.0, 0.0)
+    } else {
+        warm.state
+    };
+    let action = if mode == "rest" {
+        VehicleAction::new(2.5, 0.0)
+    } else {
+        action
+    };
+    if mode == "batch" {
+        let m = 4096;
+        let mut cols: [Vec<f64>; 8] = Default::default();
+        let (mut accel, mut steer) = (Vec::new(), Vec::new());
+        for i in 0..m {
+            let t = i as f64;
+            let v = 12.0 + (t * 0.7).sin() * 4.0;
+            let row = [0.0, 0.0, 0.3, v, 0.0, 0.0, v / 0.344, v / 0.344];
+            for (c, x) in cols.iter_mut().zip(row) {
+                c.push(x);
+            }
+            accel.push((t * 1.3).cos() * 1.5);
+            steer.push((t * 0.37).sin() * 0.08);
+        }
+        for _ in 0..n {
+            let mut batch = DriftBatch::new(cols.each_mut().map(|c| &mut c[..]));
+            if model
+                .step_batch(&mut batch, ActionColumns::new(&accel, &steer), None)
+                .is_err()
+            {
+                return;
+            }
+        }
+        println!("{}", cols[0].iter().sum::<f64>());
+        return;
+    }
+    let mut acc = 0.0;
+    for _ in 0..n {
+        if let Ok(out) = model.step(black_box(&state), black_box(action), None) {
+            acc += out.state.position.x;
+        }
+    }
+    println!("{acc}");
+}
