@@ -3,6 +3,7 @@
 //! `rest` for the launch from rest, or `batch` for a batch of 4096 agents).
 //!
 //! `cargo run --release -p kinetics2d-single-track-drift --example profile_step -- rk4 1000`
+//! (a third argument `time` prints the best time per step of five rounds).
 
 use std::hint::black_box;
 
@@ -67,10 +68,24 @@ fn main() {
         return;
     }
     let mut acc = 0.0;
-    for _ in 0..n {
-        if let Ok(out) = model.step(black_box(&state), black_box(action), None) {
-            acc += out.state.position.x;
+    // With a third argument `time`: five rounds of n steps, the best time per step.
+    let rounds = if args.get(3).is_some_and(|a| a == "time") {
+        5
+    } else {
+        1
+    };
+    let mut best = f64::INFINITY;
+    for _ in 0..rounds {
+        let t = std::time::Instant::now();
+        for _ in 0..n {
+            if let Ok(out) = model.step(black_box(&state), black_box(action), None) {
+                acc += out.state.position.x;
+            }
         }
+        best = best.min(t.elapsed().as_secs_f64() / n as f64);
+    }
+    if rounds > 1 {
+        println!("{mode}: {:.2} µs per step (best of {rounds} rounds of {n})", best * 1e6);
     }
     println!("{acc}");
 }

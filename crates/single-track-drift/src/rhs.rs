@@ -186,10 +186,8 @@ pub(crate) fn body<T: TireModel>(
     rear: &PreparedSlip,
 ) -> [f64; 6] {
     body_with(c, h, b, k, |alpha_f, alpha_r| {
-        (
-            tire.forces_prepared(front, alpha_f),
-            tire.forces_prepared(rear, alpha_r),
-        )
+        let [f, r] = tire.forces_prepared_pair(&[*front, *rear], [alpha_f, alpha_r]);
+        (f, r)
     })
 }
 

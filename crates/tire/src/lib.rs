@@ -104,6 +104,22 @@ pub trait TireModel {
         self.forces(prepared.slip, slip_angle, prepared.camber, prepared.load)
     }
 
+    /// [`TireModel::forces_prepared`] of two tires at once (a vehicle's front and rear axle):
+    /// `[forces_prepared(&prepared[0], slip_angles[0]), forces_prepared(&prepared[1],
+    /// slip_angles[1])]`, bit for bit. The default makes the two calls; a tire may interleave
+    /// the two evaluations (independent chains of transcendental functions) for speed.
+    #[inline]
+    fn forces_prepared_pair(
+        &self,
+        prepared: &[PreparedSlip; 2],
+        slip_angles: [f64; 2],
+    ) -> [TireForces; 2] {
+        [
+            self.forces_prepared(&prepared[0], slip_angles[0]),
+            self.forces_prepared(&prepared[1], slip_angles[1]),
+        ]
+    }
+
     /// The longitudinal force alone, N.
     #[inline]
     fn longitudinal_force(&self, slip: f64, slip_angle: f64, camber: f64, load: f64) -> f64 {
@@ -146,6 +162,15 @@ impl<T: TireModel + ?Sized> TireModel for &T {
     #[inline]
     fn forces_prepared(&self, prepared: &PreparedSlip, slip_angle: f64) -> TireForces {
         (**self).forces_prepared(prepared, slip_angle)
+    }
+
+    #[inline]
+    fn forces_prepared_pair(
+        &self,
+        prepared: &[PreparedSlip; 2],
+        slip_angles: [f64; 2],
+    ) -> [TireForces; 2] {
+        (**self).forces_prepared_pair(prepared, slip_angles)
     }
 
     #[inline]

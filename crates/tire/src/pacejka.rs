@@ -245,6 +245,23 @@ fn shape_k(b: f64, c: f64, e: f64, x: f64) -> f64 {
     c * km::atan_table(bx - e * (bx - km::atan_table(bx)))
 }
 
+/// `sin_cos` of [`shape_k`] for `M` independent lanes `(b, c, e, x)`, stage by stage over the
+/// lanes so that the chains (atan, atan, sin/cos) of different lanes overlap; every lane is
+/// bit for bit `km::sin_cos(shape_k(b, c, e, x))`.
+#[inline]
+fn shapes_sin_cos<const M: usize>(
+    b: [f64; M],
+    c: [f64; M],
+    e: [f64; M],
+    x: [f64; M],
+) -> [(f64, f64); M] {
+    let bx: [f64; M] = core::array::from_fn(|i| b[i] * x[i]);
+    let inner: [f64; M] = core::array::from_fn(|i| km::atan_table(bx[i]));
+    let chi: [f64; M] = core::array::from_fn(|i| bx[i] - e[i] * (bx[i] - inner[i]));
+    let outer: [f64; M] = core::array::from_fn(|i| km::atan_table(chi[i]));
+    core::array::from_fn(|i| km::sin_cos(c[i] * outer[i]))
+}
+
 /// [`MagicFormula::formula_longitudinal`] with the kernels (the integration path).
 #[inline]
 fn longitudinal_k(p: &PacejkaParams, kappa: f64, gamma: f64, f_z: f64) -> f64 {
@@ -483,21 +500,80 @@ impl TireModel for MagicFormula {
     /// series where the argument is tiny (equal to rounding, and much cheaper).
     #[inline]
     fn forces_prepared(&self, prepared: &PreparedSlip, slip_angle: f64) -> TireForces {
-        let (kappa, gamma, f_z) = (prepared.slip, prepared.camber, prepared.load);
-        if f_z <= 0.0 {
-            return TireForces::default();
-        }
+        let [f] = self.forces_lanes(&[*prepared], [slip_angle]);
+        f
+    }
+
+    /// Both tires with their six Magic Formula shapes interleaved; each is bit for bit
+    /// [`TireModel::forces_prepared`].
+    #[inline]
+    fn forces_prepared_pair(
+        &self,
+        prepared: &[PreparedSlip; 2],
+        slip_angles: [f64; 2],
+    ) -> [TireForces; 2] {
+        self.forces_lanes(prepared, slip_angles)
+    }
+}
+
+impl MagicFormula {
+    /// [`TireModel::forces_prepared`] of one or two tires (`N` ≤ 2), the shapes of all of
+    /// them (`F_x`, `F0_y`, `F_y` per tire) evaluated together.
+    #[inline]
+    fn forces_lanes<const N: usize>(
+        &self,
+        prepared: &[PreparedSlip; N],
+        slip_angle: [f64; N],
+    ) -> [TireForces; N] {
         let p = &self.params;
-        let [b_xalpha, d_xalpha, s_vy_factor, s_hy, s_vy, mu_y, d_y, b_y] = prepared.cache;
-        let fx = d_xalpha * km::cos(shape_k(b_xalpha, p.r_cx1, p.r_ex1, slip_angle + p.r_hx1));
-        let f0_y = d_y * km::sin(shape_k(b_y, p.p_cy1, p.p_ey1, slip_angle + s_hy)) + s_vy;
-        let b_ykappa = p.r_by1 * cos_atan(p.r_by2 * (slip_angle - p.r_by3));
-        let d_ykappa = f0_y / cos_shape_small(b_ykappa, p.r_cy1, p.r_ey1, p.r_hy1);
-        let d_vykappa = mu_y * f_z * (p.r_vy1 + p.r_vy3 * gamma) * cos_atan(p.r_vy4 * slip_angle);
-        let s_vykappa = d_vykappa * s_vy_factor;
-        let fy = d_ykappa * km::cos(shape_k(b_ykappa, p.r_cy1, p.r_ey1, kappa + p.r_hy1))
-            + s_vykappa;
-        TireForces { fx, fy }
+        let q = |i: usize| prepared[i].cache;
+        let b_ykappa: [f64; N] =
+            core::array::from_fn(|i| p.r_by1 * cos_atan(p.r_by2 * (slip_angle[i] - p.r_by3)));
+        // Lanes 0..N: F_x (b_xα, α + r_hx1); N..2N: F0_y (b_y, α + s_hy); 2N..3N: F_y (b_yκ,
+        // κ + r_hy1). Six lanes at most (N ≤ 2); unused lanes are zero.
+        let lane = |j: usize| (j / N.max(1), j % N.max(1));
+        let pick = |j: usize, fx: f64, fy0: f64, fy: f64| match lane(j).0 {
+            0 => fx,
+            1 => fy0,
+            _ => fy,
+        };
+        let b: [f64; 6] = core::array::from_fn(|j| {
+            let i = lane(j).1;
+            if j >= 3 * N {
+                return 0.0;
+            }
+            pick(j, q(i)[0], q(i)[7], b_ykappa[i])
+        });
+        let c: [f64; 6] = core::array::from_fn(|j| pick(j, p.r_cx1, p.p_cy1, p.r_cy1));
+        let e: [f64; 6] = core::array::from_fn(|j| pick(j, p.r_ex1, p.p_ey1, p.r_ey1));
+        let x: [f64; 6] = core::array::from_fn(|j| {
+            let i = lane(j).1;
+            if j >= 3 * N {
+                return 0.0;
+            }
+            pick(
+                j,
+                slip_angle[i] + p.r_hx1,
+                slip_angle[i] + q(i)[3],
+                prepared[i].slip + p.r_hy1,
+            )
+        });
+        let sc = shapes_sin_cos(b, c, e, x);
+        core::array::from_fn(|i| {
+            let (gamma, f_z) = (prepared[i].camber, prepared[i].load);
+            if f_z <= 0.0 {
+                return TireForces::default();
+            }
+            let [_, d_xalpha, s_vy_factor, _, s_vy, mu_y, d_y, _] = q(i);
+            let fx = d_xalpha * sc[i].1;
+            let f0_y = d_y * sc[N + i].0 + s_vy;
+            let d_ykappa = f0_y / cos_shape_small(b_ykappa[i], p.r_cy1, p.r_ey1, p.r_hy1);
+            let d_vykappa =
+                mu_y * f_z * (p.r_vy1 + p.r_vy3 * gamma) * cos_atan(p.r_vy4 * slip_angle[i]);
+            let s_vykappa = d_vykappa * s_vy_factor;
+            let fy = d_ykappa * sc[2 * N + i].1 + s_vykappa;
+            TireForces { fx, fy }
+        })
     }
 }
 
