@@ -65,5 +65,10 @@ fn same_bits_at_breakpoints_and_special_values() {
 fn within_2_ulp_of_std() {
     let mut rng = XorShift::new(99);
     let x: Vec<f64> = (0..1_000_000).map(|_| rng.uniform(-30.0, 30.0)).collect();
-    measure("atan_table |x|<=30", x.iter().copied(), km::atan_table, f64::atan);
+    measure(
+        "atan_table |x|<=30",
+        x.iter().copied(),
+        km::atan_table,
+        f64::atan,
+    );
 }

@@ -85,7 +85,10 @@ fn main() {
         best = best.min(t.elapsed().as_secs_f64() / n as f64);
     }
     if rounds > 1 {
-        println!("{mode}: {:.2} µs per step (best of {rounds} rounds of {n})", best * 1e6);
+        println!(
+            "{mode}: {:.2} µs per step (best of {rounds} rounds of {n})",
+            best * 1e6
+        );
     }
     println!("{acc}");
 }

@@ -13,6 +13,7 @@ use kinetics2d_verify::Tolerance;
 use crate::SingleTrackDriftParams;
 use crate::rhs::{
     Consts, Held, Kinematics, V_MIN, body, kinematics, rolling_wheel_speeds, slip, w_std, wheel,
+    wheel_rate,
 };
 
 /// Largest number of pieces a sub-step is cut into where the body states are stiff.
@@ -324,10 +325,9 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
                 let (s_f, s_r, k);
                 (wf, wr, (s_f, s_r), k) = self.wheel_step(held, &b, wf, wr, hh);
                 let tire = &self.params.tire;
-                let slips = (
-                    tire.prepare(s_f, 0.0, held.f_zf),
-                    tire.prepare(s_r, 0.0, held.f_zr),
-                );
+                let [front, rear] =
+                    tire.prepare_pair([s_f, s_r], [0.0, 0.0], [held.f_zf, held.f_zr]);
+                let slips = (front, rear);
                 b = self.body_step::<I>(held, &b, &k, &slips, hh);
             }
         }
@@ -392,7 +392,7 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
     }
 
     /// The backward-Euler update of both wheel speeds over `h` with the body state `b` held
-    /// (see [`backward_euler_wheel`]), the slips at the new wheel speeds, and the kinematics of
+    /// (see [`backward_euler_wheels`]), the slips at the new wheel speeds, and the kinematics of
     /// `b`.
     #[inline]
     fn wheel_step(
@@ -407,12 +407,18 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         let tire = &self.params.tire;
         let k = kinematics(c, held, b[3], b[4], b[5]);
         let w = w_std(b[3]);
-        let wf = backward_euler_wheel(wf, h, k.u_wf / c.r, |om| {
-            wheel(c, tire, w, om, k.alpha_f, k.u_wf, held.f_zf, held.torque_f)
-        });
-        let wr = backward_euler_wheel(wr, h, k.u_wr / c.r, |om| {
-            wheel(c, tire, w, om, k.alpha_r, k.u_wr, held.f_zr, held.torque_r)
-        });
+        let u = [k.u_wf, k.u_wr];
+        let alpha = [k.alpha_f, k.alpha_r];
+        let load = [held.f_zf, held.f_zr];
+        let torque = [held.torque_f, held.torque_r];
+        // Both wheels' tire evaluations side by side (each lane is the single evaluation).
+        let rates = |om: [f64; 2]| {
+            let s = [slip(c, om[0], u[0]), slip(c, om[1], u[1])];
+            let fs = tire.longitudinal_force_and_slope_pair(s, alpha, [0.0, 0.0], load);
+            [0, 1].map(|i| wheel_rate(c, w, om[i], u[i], torque[i], fs[i].0, fs[i].1))
+        };
+        let at_zero = |i: usize| wheel(c, tire, w, 0.0, alpha[i], u[i], load[i], torque[i]).0;
+        let [wf, wr] = backward_euler_wheels([wf, wr], h, [u[0] / c.r, u[1] / c.r], rates, at_zero);
         (wf, wr, (slip(c, wf, k.u_wf), slip(c, wr, k.u_wr)), k)
     }
 }
@@ -423,39 +429,92 @@ const WHEEL_ITERATIONS: u32 = 40;
 /// without another evaluation.
 const WHEEL_ACCEPT: f64 = 1e-3;
 
-/// Solves the backward-Euler equation `ω = ω_n + h ω̇(ω)` of one wheel on `ω ≥ 0`, with the
-/// body state held; `rate(ω)` returns `(ω̇, ∂ω̇/∂ω)`, `rolling` is the rolling speed (rad/s,
-/// the scale of the tolerance).
+/// Solves the backward-Euler equations `ω = ω_n + h ω̇(ω)` of both wheels on `ω ≥ 0`, with the
+/// body state held; `rates(ω)` returns `(ω̇, ∂ω̇/∂ω)` of both wheels, `rate_at_zero(i)` wheel
+/// `i`'s `ω̇(0)` (the same bits as its lane of `rates`), `rolling` the rolling speeds (rad/s,
+/// the scales of the tolerances).
 ///
-/// Newton's method from `ω_n`, kept inside a bracket of the root and falling back to
-/// bisection (or doubling, while no upper end is known) where a Newton step would leave it:
-/// the tire curve is not monotone beyond its peak, so a plain (or one-step, linearly implicit)
-/// Newton update can jump past the peak and lock the wheel. When the residual is already
-/// positive at `ω = 0` (a brake torque stronger than the road can turn back), the wheel is
-/// held at 0: wheel speeds never go negative.
+/// Each wheel runs its own Newton iteration (see [`WheelSolve`]); the two run in lockstep only
+/// so that their tire evaluations can be made side by side, and a wheel that has converged
+/// keeps its result: each result is that of solving the wheel alone.
 #[inline]
-fn backward_euler_wheel(
-    omega_n: f64,
+fn backward_euler_wheels(
+    omega_n: [f64; 2],
     h: f64,
-    rolling: f64,
-    rate: impl Fn(f64) -> (f64, f64),
-) -> f64 {
-    let scale = omega_n.max(rolling).max(1.0);
-    let tol = 1e-10 * scale;
-    let accept = WHEEL_ACCEPT * scale;
-    let mut lo = 0.0f64; // the residual is negative at lo once lo_checked
-    let mut lo_checked = false;
-    let mut hi = f64::INFINITY; // the residual is positive at hi
-    let mut w = omega_n.max(0.0);
+    rolling: [f64; 2],
+    rates: impl Fn([f64; 2]) -> [(f64, f64); 2],
+    rate_at_zero: impl Fn(usize) -> f64,
+) -> [f64; 2] {
+    let mut solve = [0, 1].map(|i| WheelSolve::new(omega_n[i], rolling[i]));
+    let mut done = [None, None];
     for _ in 0..WHEEL_ITERATIONS {
-        let (f, j) = rate(w);
+        if done[0].is_some() && done[1].is_some() {
+            break;
+        }
+        let r = rates([solve[0].w, solve[1].w]);
+        for i in 0..2 {
+            if done[i].is_none() {
+                done[i] = solve[i].iterate(h, r[i], || rate_at_zero(i));
+            }
+        }
+    }
+    [0, 1].map(|i| done[i].unwrap_or(solve[i].w.max(0.0)))
+}
+
+/// One wheel's backward-Euler solve: Newton's method from `ω_n`, kept inside a bracket of the
+/// root and falling back to bisection (or doubling, while no upper end is known) where a
+/// Newton step would leave it: the tire curve is not monotone beyond its peak, so a plain (or
+/// one-step, linearly implicit) Newton update can jump past the peak and lock the wheel. When
+/// the residual is already positive at `ω = 0` (a brake torque stronger than the road can turn
+/// back), the wheel is held at 0: wheel speeds never go negative.
+#[derive(Debug, Clone, Copy)]
+struct WheelSolve {
+    omega_n: f64,
+    rolling: f64,
+    tol: f64,
+    accept: f64,
+    /// The residual is negative at `lo` once `lo_checked`.
+    lo: f64,
+    lo_checked: bool,
+    /// The residual is positive at `hi`.
+    hi: f64,
+    /// The current iterate.
+    w: f64,
+}
+
+impl WheelSolve {
+    fn new(omega_n: f64, rolling: f64) -> Self {
+        let scale = omega_n.max(rolling).max(1.0);
+        Self {
+            omega_n,
+            rolling,
+            tol: 1e-10 * scale,
+            accept: WHEEL_ACCEPT * scale,
+            lo: 0.0,
+            lo_checked: false,
+            hi: f64::INFINITY,
+            w: omega_n.max(0.0),
+        }
+    }
+
+    /// One iteration from the rate `(f, j)` at the current iterate: the solution if it has
+    /// converged, else `None` with the next iterate set.
+    #[inline]
+    fn iterate(
+        &mut self,
+        h: f64,
+        (f, j): (f64, f64),
+        rate_at_zero: impl FnOnce() -> f64,
+    ) -> Option<f64> {
+        let (w, omega_n, rolling) = (self.w, self.omega_n, self.rolling);
         let g = w - omega_n - h * f;
         if g > 0.0 {
-            hi = hi.min(w);
+            self.hi = self.hi.min(w);
         } else {
-            lo = lo.max(w);
-            lo_checked = true;
+            self.lo = self.lo.max(w);
+            self.lo_checked = true;
         }
+        let (lo, hi) = (self.lo, self.hi);
         let gp = 1.0 - h * j;
         let newton = w - g / gp;
         let mut next = if gp > 0.0 && newton > lo && newton < hi {
@@ -465,26 +524,26 @@ fn backward_euler_wheel(
         } else {
             2.0 * w.max(rolling).max(1.0)
         };
-        if next <= 0.0 || (g > 0.0 && !lo_checked && newton <= 0.0) {
+        if next <= 0.0 || (g > 0.0 && !self.lo_checked && newton <= 0.0) {
             // The root may be at ω = 0: hold the wheel there if the residual is not negative.
-            let (f0, _) = rate(0.0);
+            let f0 = rate_at_zero();
             if -omega_n - h * f0 >= 0.0 {
-                return 0.0;
+                return Some(0.0);
             }
-            lo = 0.0;
-            lo_checked = true;
+            self.lo = 0.0;
+            self.lo_checked = true;
             if next <= 0.0 {
                 next = 0.5 * hi.min(2.0 * w.max(rolling).max(1.0));
             }
         }
         // A Newton step this small from a point in the bracket is as good as the root for a
         // first-order method (its error is second order in the step): accept it.
-        if (next - w).abs() <= tol || (next == newton && (next - w).abs() <= accept) {
-            return next.max(0.0);
+        if (next - w).abs() <= self.tol || (next == newton && (next - w).abs() <= self.accept) {
+            return Some(next.max(0.0));
         }
-        w = next;
+        self.w = next;
+        None
     }
-    w.max(0.0)
 }
 
 /// `ceil(x)` pieces, at least 1 and at most [`MAX_SPLIT`].

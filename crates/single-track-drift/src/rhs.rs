@@ -127,11 +127,7 @@ impl Held {
 pub(crate) fn w_std(v: f64) -> f64 {
     let z = (v - V_S) / V_B;
     // tanh(z) rounds to exactly 1 for z > 19.1: skip the kernel there (same bits).
-    if z > 20.0 {
-        1.0
-    } else {
-        0.5 * (tanh(z) + 1.0)
-    }
+    if z > 20.0 { 1.0 } else { 0.5 * (tanh(z) + 1.0) }
 }
 
 /// Per-axle kinematic quantities of a body state: slip angles and wheel-centre speeds.
@@ -250,9 +246,24 @@ pub(crate) fn wheel<T: TireModel>(
     f_z: f64,
     torque: f64,
 ) -> (f64, f64) {
-    let denom = u_w.max(V_MIN);
-    let s = 1.0 - c.r * omega / denom;
+    let s = slip(c, omega, u_w);
     let (f_x, slope) = tire.longitudinal_force_and_slope(s, alpha, 0.0, f_z);
+    wheel_rate(c, w, omega, u_w, torque, f_x, slope)
+}
+
+/// [`wheel`] from the tire's longitudinal force `f_x` (N) and slope `∂F_x/∂s` (N) at the slip
+/// [`slip`]`(c, omega, u_w)`.
+#[inline]
+pub(crate) fn wheel_rate(
+    c: &Consts,
+    w: f64,
+    omega: f64,
+    u_w: f64,
+    torque: f64,
+    f_x: f64,
+    slope: f64,
+) -> (f64, f64) {
+    let denom = u_w.max(V_MIN);
     let (dyn_rate, dyn_jac) = if omega >= 0.0 {
         (
             c.inv_i_yw * (-c.r * f_x + torque),

@@ -96,6 +96,16 @@ pub trait TireModel {
         }
     }
 
+    /// [`TireModel::prepare`] of two slips at once (a vehicle's front and rear axle), bit for
+    /// bit the two calls (the default makes them; a tire may interleave them for speed).
+    #[inline]
+    fn prepare_pair(&self, slip: [f64; 2], camber: [f64; 2], load: [f64; 2]) -> [PreparedSlip; 2] {
+        [
+            self.prepare(slip[0], camber[0], load[0]),
+            self.prepare(slip[1], camber[1], load[1]),
+        ]
+    }
+
     /// The forces at a prepared slip, camber and load and the slip angle `slip_angle` (rad);
     /// equal to [`TireModel::forces`] with the prepared values (to rounding: an implementation
     /// may evaluate the same formulas differently). The default calls `forces`.
@@ -124,6 +134,22 @@ pub trait TireModel {
     #[inline]
     fn longitudinal_force(&self, slip: f64, slip_angle: f64, camber: f64, load: f64) -> f64 {
         self.forces(slip, slip_angle, camber, load).fx
+    }
+
+    /// [`TireModel::longitudinal_force_and_slope`] of two tires at once, bit for bit the two
+    /// calls (the default makes them; a tire may interleave them for speed).
+    #[inline]
+    fn longitudinal_force_and_slope_pair(
+        &self,
+        slip: [f64; 2],
+        slip_angle: [f64; 2],
+        camber: [f64; 2],
+        load: [f64; 2],
+    ) -> [(f64, f64); 2] {
+        [
+            self.longitudinal_force_and_slope(slip[0], slip_angle[0], camber[0], load[0]),
+            self.longitudinal_force_and_slope(slip[1], slip_angle[1], camber[1], load[1]),
+        ]
     }
 
     /// The longitudinal force, N, and its derivative with respect to the slip, N per unit slip.
@@ -160,6 +186,11 @@ impl<T: TireModel + ?Sized> TireModel for &T {
     }
 
     #[inline]
+    fn prepare_pair(&self, slip: [f64; 2], camber: [f64; 2], load: [f64; 2]) -> [PreparedSlip; 2] {
+        (**self).prepare_pair(slip, camber, load)
+    }
+
+    #[inline]
     fn forces_prepared(&self, prepared: &PreparedSlip, slip_angle: f64) -> TireForces {
         (**self).forces_prepared(prepared, slip_angle)
     }
@@ -187,5 +218,16 @@ impl<T: TireModel + ?Sized> TireModel for &T {
         load: f64,
     ) -> (f64, f64) {
         (**self).longitudinal_force_and_slope(slip, slip_angle, camber, load)
+    }
+
+    #[inline]
+    fn longitudinal_force_and_slope_pair(
+        &self,
+        slip: [f64; 2],
+        slip_angle: [f64; 2],
+        camber: [f64; 2],
+        load: [f64; 2],
+    ) -> [(f64, f64); 2] {
+        (**self).longitudinal_force_and_slope_pair(slip, slip_angle, camber, load)
     }
 }

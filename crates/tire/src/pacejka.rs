@@ -245,9 +245,26 @@ fn shape_k(b: f64, c: f64, e: f64, x: f64) -> f64 {
     c * km::atan_table(bx - e * (bx - km::atan_table(bx)))
 }
 
-/// `sin_cos` of [`shape_k`] for `M` independent lanes `(b, c, e, x)`, stage by stage over the
-/// lanes so that the chains (atan, atan, sin/cos) of different lanes overlap; every lane is
-/// bit for bit `km::sin_cos(shape_k(b, c, e, x))`.
+/// The Magic Formula shapes of `M` independent lanes `(b, c, e, x)`, step by step over the
+/// lanes so that the chains (atan, then atan) of different lanes overlap in the processor:
+/// returns `(b x, χ, ψ)` per lane with `χ = b x − e (b x − atan(b x))` and `ψ = c atan χ`,
+/// every `ψ` bit for bit [`shape_k`].
+#[inline]
+fn shape_lanes<const M: usize>(
+    b: [f64; M],
+    c: [f64; M],
+    e: [f64; M],
+    x: [f64; M],
+) -> ([f64; M], [f64; M], [f64; M]) {
+    let bx: [f64; M] = core::array::from_fn(|i| b[i] * x[i]);
+    let inner: [f64; M] = core::array::from_fn(|i| km::atan_table(bx[i]));
+    let chi: [f64; M] = core::array::from_fn(|i| bx[i] - e[i] * (bx[i] - inner[i]));
+    let outer: [f64; M] = core::array::from_fn(|i| km::atan_table(chi[i]));
+    let psi: [f64; M] = core::array::from_fn(|i| c[i] * outer[i]);
+    (bx, chi, psi)
+}
+
+/// `sin_cos` of [`shape_k`] for `M` independent lanes (see [`shape_lanes`]).
 #[inline]
 fn shapes_sin_cos<const M: usize>(
     b: [f64; M],
@@ -255,22 +272,26 @@ fn shapes_sin_cos<const M: usize>(
     e: [f64; M],
     x: [f64; M],
 ) -> [(f64, f64); M] {
-    let bx: [f64; M] = core::array::from_fn(|i| b[i] * x[i]);
-    let inner: [f64; M] = core::array::from_fn(|i| km::atan_table(bx[i]));
-    let chi: [f64; M] = core::array::from_fn(|i| bx[i] - e[i] * (bx[i] - inner[i]));
-    let outer: [f64; M] = core::array::from_fn(|i| km::atan_table(chi[i]));
-    core::array::from_fn(|i| km::sin_cos(c[i] * outer[i]))
+    let (_, _, psi) = shape_lanes(b, c, e, x);
+    core::array::from_fn(|i| km::sin_cos(psi[i]))
 }
 
-/// [`MagicFormula::formula_longitudinal`] with the kernels (the integration path).
+/// The series of [`cos_shape_small`] and whether it applies (both of its conditions), for a
+/// lane that has the full value computed anyway.
 #[inline]
-fn longitudinal_k(p: &PacejkaParams, kappa: f64, gamma: f64, f_z: f64) -> f64 {
-    let kappa_x = -kappa + p.p_hx1;
-    let s_vx = f_z * p.p_vx1;
-    let mu_x = p.p_dx1 * (1.0 - p.p_dx3 * (gamma * gamma));
-    let d_x = mu_x * f_z;
-    let b_x = f_z * p.p_kx1 / (p.p_cx1 * d_x);
-    d_x * km::sin(shape_k(b_x, p.p_cx1, p.p_ex1, kappa_x) + s_vx)
+fn cos_shape_series(b: f64, c: f64, e: f64, x: f64) -> (bool, f64) {
+    let bx = b * x;
+    let atan_small = |u: f64| {
+        let u2 = u * u;
+        u * (1.0 - u2 * (1.0 / 3.0 - u2 * (1.0 / 5.0)))
+    };
+    let chi = bx - e * (bx - atan_small(bx));
+    let y = c * atan_small(chi);
+    let y2 = y * y;
+    (
+        bx.abs() < 1e-3 && chi.abs() < 1e-3,
+        1.0 - y2 * (0.5 - y2 * (1.0 / 24.0)),
+    )
 }
 
 /// The Pacejka Magic Formula tire of `CommonRoad` (pure and combined slip).
@@ -425,74 +446,35 @@ impl TireModel for MagicFormula {
         camber: f64,
         load: f64,
     ) -> (f64, f64) {
-        if load <= 0.0 {
-            return (0.0, 0.0);
-        }
-        let p = &self.params;
-        // Pure slip, as formula_longitudinal.
-        let kappa_x = -slip + p.p_hx1;
-        let s_vx = load * p.p_vx1;
-        let mu_x = p.p_dx1 * (1.0 - p.p_dx3 * (camber * camber));
-        let (c_x, e_x) = (p.p_cx1, p.p_ex1);
-        let d_x = mu_x * load;
-        let b_x = load * p.p_kx1 / (c_x * d_x);
-        let bk = b_x * kappa_x;
-        let phi = bk - e_x * (bk - km::atan_table(bk));
-        let theta = c_x * km::atan_table(phi) + s_vx;
-        let (sin_t, cos_t) = km::sin_cos(theta);
-        let f0_x = d_x * sin_t;
-        let dphi_dk = b_x * (1.0 - e_x) + e_x * b_x / (1.0 + bk * bk);
-        let df0_ds = -(d_x * cos_t * c_x / (1.0 + phi * phi) * dphi_dk);
-        // Combined slip, as formula_longitudinal_comb: F_x = F0_x g, g = cos ψ_a / cos ψ_s.
-        let (c_a, e_a, s_h) = (p.r_cx1, p.r_ex1, p.r_hx1);
-        let z = p.r_bx2 * slip;
-        let cos_atan_z = cos_atan(z);
-        let b_a = p.r_bx1 * cos_atan_z;
-        let db_ds = -(p.r_bx1 * z * cos_atan_z * p.r_bx2 / (1.0 + z * z));
-        let psi_and_slope = |x: f64| {
-            let bx = b_a * x;
-            let chi = bx - e_a * (bx - km::atan_table(bx));
-            let psi = c_a * km::atan_table(chi);
-            let dpsi_db = c_a / (1.0 + chi * chi) * (x - e_a * (x - x / (1.0 + bx * bx)));
-            (psi, dpsi_db)
-        };
-        let (psi_s, dpsi_s) = psi_and_slope(s_h);
-        let (psi_a, dpsi_a) = psi_and_slope(slip_angle + s_h);
-        let (sin_s, cos_s) = km::sin_cos(psi_s);
-        let (sin_a, cos_a) = km::sin_cos(psi_a);
-        let inv_cos_s = 1.0 / cos_s;
-        let g = cos_a * inv_cos_s;
-        // ∂g/∂B = (−sin ψ_a ψ_a' + cos ψ_a tan ψ_s ψ_s') / cos ψ_s (no division by cos ψ_a).
-        let dg_db = (-sin_a * dpsi_a + cos_a * (sin_s * inv_cos_s) * dpsi_s) * inv_cos_s;
-        (f0_x * g, df0_ds * g + f0_x * dg_db * db_ds)
+        let [r] = self.slope_lanes([slip], [slip_angle], [camber], [load]);
+        r
+    }
+
+    /// Both tires with their six shapes interleaved; each is bit for bit
+    /// [`TireModel::longitudinal_force_and_slope`].
+    #[inline]
+    fn longitudinal_force_and_slope_pair(
+        &self,
+        slip: [f64; 2],
+        slip_angle: [f64; 2],
+        camber: [f64; 2],
+        load: [f64; 2],
+    ) -> [(f64, f64); 2] {
+        self.slope_lanes(slip, slip_angle, camber, load)
     }
 
     /// Precomputes the slip-only parts: the combined longitudinal stiffness factor `B_xα` and
     /// the peak `D_xα`, and the slip factor `sin(r_vy5 atan(r_vy6 s))` of `S_vyκ`.
     #[inline]
     fn prepare(&self, slip: f64, camber: f64, load: f64) -> PreparedSlip {
-        let mut prepared = PreparedSlip {
-            slip,
-            camber,
-            load,
-            cache: [0.0; 8],
-        };
-        if load > 0.0 {
-            let p = &self.params;
-            let f0_x = longitudinal_k(p, slip, camber, load);
-            let b_xalpha = p.r_bx1 * cos_atan(p.r_bx2 * slip);
-            let d_xalpha = f0_x / cos_shape_small(b_xalpha, p.r_cx1, p.r_ex1, p.r_hx1);
-            let s_vy_factor = km::sin(p.r_vy5 * km::atan_table(p.r_vy6 * slip));
-            // The slip-angle-free parts of formula_lateral.
-            let sg = sign(camber);
-            let s_hy = sg * (p.p_hy1 + p.p_hy3 * camber.abs());
-            let s_vy = sg * load * (p.p_vy1 + p.p_vy3 * camber.abs());
-            let mu_y = p.p_dy1 * (1.0 - p.p_dy3 * (camber * camber));
-            let d_y = mu_y * load;
-            let b_y = load * p.p_ky1 / (p.p_cy1 * d_y);
-            prepared.cache = [b_xalpha, d_xalpha, s_vy_factor, s_hy, s_vy, mu_y, d_y, b_y];
-        }
-        prepared
+        let [q] = self.prepare_lanes([slip], [camber], [load]);
+        q
+    }
+
+    /// Both slips with their shapes interleaved; each is bit for bit [`TireModel::prepare`].
+    #[inline]
+    fn prepare_pair(&self, slip: [f64; 2], camber: [f64; 2], load: [f64; 2]) -> [PreparedSlip; 2] {
+        self.prepare_lanes(slip, camber, load)
     }
 
     /// The same formulas as [`TireModel::forces`], with `kinetics2d-math`'s kernels,
@@ -517,6 +499,180 @@ impl TireModel for MagicFormula {
 }
 
 impl MagicFormula {
+    /// [`TireModel::longitudinal_force_and_slope`] of one or two tires (`N` ≤ 2), the three
+    /// shapes of each (pure `F0_x`, `ψ_s` at the shift, `ψ_a` at the angle) evaluated together.
+    #[inline]
+    fn slope_lanes<const N: usize>(
+        &self,
+        slip: [f64; N],
+        slip_angle: [f64; N],
+        camber: [f64; N],
+        load: [f64; N],
+    ) -> [(f64, f64); N] {
+        let p = &self.params;
+        let (c_x, e_x) = (p.p_cx1, p.p_ex1);
+        let (c_a, e_a, s_h) = (p.r_cx1, p.r_ex1, p.r_hx1);
+        // Pure slip, as formula_longitudinal.
+        let kappa_x: [f64; N] = core::array::from_fn(|i| -slip[i] + p.p_hx1);
+        let d_x: [f64; N] = core::array::from_fn(|i| {
+            let mu_x = p.p_dx1 * (1.0 - p.p_dx3 * (camber[i] * camber[i]));
+            mu_x * load[i]
+        });
+        let b_x: [f64; N] = core::array::from_fn(|i| load[i] * p.p_kx1 / (c_x * d_x[i]));
+        // Combined slip, as formula_longitudinal_comb: F_x = F0_x g, g = cos ψ_a / cos ψ_s.
+        let z: [f64; N] = core::array::from_fn(|i| p.r_bx2 * slip[i]);
+        let cos_atan_z: [f64; N] = core::array::from_fn(|i| cos_atan(z[i]));
+        let b_a: [f64; N] = core::array::from_fn(|i| p.r_bx1 * cos_atan_z[i]);
+        // Lanes 0..N: F0_x; N..2N: ψ_s; 2N..3N: ψ_a. Unused lanes are zero.
+        let n = N.max(1);
+        let lane = |j: usize, a: f64, b: f64, c: f64| match j / n {
+            0 => a,
+            1 => b,
+            _ => c,
+        };
+        let valid = |j: usize| j < 3 * N;
+        let bb: [f64; 6] = core::array::from_fn(|j| {
+            let i = j % n;
+            if valid(j) {
+                lane(j, b_x[i], b_a[i], b_a[i])
+            } else {
+                0.0
+            }
+        });
+        let cc: [f64; 6] = core::array::from_fn(|j| lane(j, c_x, c_a, c_a));
+        let ee: [f64; 6] = core::array::from_fn(|j| lane(j, e_x, e_a, e_a));
+        let xx: [f64; 6] = core::array::from_fn(|j| {
+            let i = j % n;
+            if valid(j) {
+                lane(j, kappa_x[i], s_h, slip_angle[i] + s_h)
+            } else {
+                0.0
+            }
+        });
+        let (bx, chi, psi) = shape_lanes(bb, cc, ee, xx);
+        let sc: [(f64, f64); 6] = core::array::from_fn(|j| {
+            let i = j % n;
+            // The pure force adds S_vx inside the sine, as CommonRoad does.
+            if j < n && valid(j) {
+                km::sin_cos(psi[j] + load[i] * p.p_vx1)
+            } else {
+                km::sin_cos(psi[j])
+            }
+        });
+        core::array::from_fn(|i| {
+            if load[i] <= 0.0 {
+                return (0.0, 0.0);
+            }
+            let (bk, phi) = (bx[i], chi[i]);
+            let [(sin_t, cos_t), (sin_s, cos_s), (sin_a, cos_a)] =
+                [sc[i], sc[n + i], sc[2 * n + i]];
+            let f0_x = d_x[i] * sin_t;
+            let dphi_dk = b_x[i] * (1.0 - e_x) + e_x * b_x[i] / (1.0 + bk * bk);
+            let df0_ds = -(d_x[i] * cos_t * c_x / (1.0 + phi * phi) * dphi_dk);
+            let db_ds = -(p.r_bx1 * z[i] * cos_atan_z[i] * p.r_bx2 / (1.0 + z[i] * z[i]));
+            let dpsi_db = |x: f64, bx: f64, chi: f64| {
+                c_a / (1.0 + chi * chi) * (x - e_a * (x - x / (1.0 + bx * bx)))
+            };
+            let dpsi_s = dpsi_db(s_h, bx[n + i], chi[n + i]);
+            let dpsi_a = dpsi_db(slip_angle[i] + s_h, bx[2 * n + i], chi[2 * n + i]);
+            let inv_cos_s = 1.0 / cos_s;
+            let g = cos_a * inv_cos_s;
+            // ∂g/∂B = (−sin ψ_a ψ_a' + cos ψ_a tan ψ_s ψ_s') / cos ψ_s (no division by
+            // cos ψ_a).
+            let dg_db = (-sin_a * dpsi_a + cos_a * (sin_s * inv_cos_s) * dpsi_s) * inv_cos_s;
+            (f0_x * g, df0_ds * g + f0_x * dg_db * db_ds)
+        })
+    }
+
+    /// [`TireModel::prepare`] of one or two slips (`N` ≤ 2) with the shapes of all of them
+    /// (pure `F0_x`, the `D_xα` denominator, and `r_vy5 atan(r_vy6 s)` as a shape with `E = 0`)
+    /// evaluated together.
+    #[inline]
+    fn prepare_lanes<const N: usize>(
+        &self,
+        slip: [f64; N],
+        camber: [f64; N],
+        load: [f64; N],
+    ) -> [PreparedSlip; N] {
+        let p = &self.params;
+        let b_xalpha: [f64; N] = core::array::from_fn(|i| p.r_bx1 * cos_atan(p.r_bx2 * slip[i]));
+        let mu_x: [f64; N] =
+            core::array::from_fn(|i| p.p_dx1 * (1.0 - p.p_dx3 * (camber[i] * camber[i])));
+        let d_x: [f64; N] = core::array::from_fn(|i| mu_x[i] * load[i]);
+        let b_x: [f64; N] = core::array::from_fn(|i| load[i] * p.p_kx1 / (p.p_cx1 * d_x[i]));
+        // Lanes 0..N: F0_x (b_x, −s + p_hx1); N..2N: D_xα's denominator (b_xα, r_hx1);
+        // 2N..3N: r_vy5 atan(r_vy6 s) (E = 0: χ = b x exactly). Unused lanes are zero.
+        let n = N.max(1);
+        let lane = |j: usize, a: f64, b: f64, c: f64| match j / n {
+            0 => a,
+            1 => b,
+            _ => c,
+        };
+        let valid = |j: usize| j < 3 * N;
+        let bb: [f64; 6] = core::array::from_fn(|j| {
+            let i = j % n;
+            if valid(j) {
+                lane(j, b_x[i], b_xalpha[i], p.r_vy6)
+            } else {
+                0.0
+            }
+        });
+        let cc: [f64; 6] = core::array::from_fn(|j| lane(j, p.p_cx1, p.r_cx1, p.r_vy5));
+        let ee: [f64; 6] = core::array::from_fn(|j| lane(j, p.p_ex1, p.r_ex1, 0.0));
+        let xx: [f64; 6] = core::array::from_fn(|j| {
+            let i = j % n;
+            if valid(j) {
+                lane(j, -slip[i] + p.p_hx1, p.r_hx1, slip[i])
+            } else {
+                0.0
+            }
+        });
+        let (_, _, psi) = shape_lanes(bb, cc, ee, xx);
+        let sc: [(f64, f64); 6] = core::array::from_fn(|j| {
+            let i = j % n;
+            // F0_x adds the vertical shift S_vx inside the sine, as CommonRoad does.
+            let shift = if j < n && valid(j) {
+                load[i] * p.p_vx1
+            } else {
+                0.0
+            };
+            km::sin_cos(if j < n { psi[j] + shift } else { psi[j] })
+        });
+        core::array::from_fn(|i| {
+            let mut prepared = PreparedSlip {
+                slip: slip[i],
+                camber: camber[i],
+                load: load[i],
+                cache: [0.0; 8],
+            };
+            if load[i] > 0.0 {
+                let (gamma, f_z) = (camber[i], load[i]);
+                let f0_x = d_x[i] * sc[i].0;
+                let (small, series) = cos_shape_series(b_xalpha[i], p.r_cx1, p.r_ex1, p.r_hx1);
+                let d_xalpha = f0_x / if small { series } else { sc[n + i].1 };
+                let s_vy_factor = sc[2 * n + i].0;
+                // The slip-angle-free parts of formula_lateral.
+                let sg = sign(gamma);
+                let s_hy = sg * (p.p_hy1 + p.p_hy3 * gamma.abs());
+                let s_vy = sg * f_z * (p.p_vy1 + p.p_vy3 * gamma.abs());
+                let mu_y = p.p_dy1 * (1.0 - p.p_dy3 * (gamma * gamma));
+                let d_y = mu_y * f_z;
+                let b_y = f_z * p.p_ky1 / (p.p_cy1 * d_y);
+                prepared.cache = [
+                    b_xalpha[i],
+                    d_xalpha,
+                    s_vy_factor,
+                    s_hy,
+                    s_vy,
+                    mu_y,
+                    d_y,
+                    b_y,
+                ];
+            }
+            prepared
+        })
+    }
+
     /// [`TireModel::forces_prepared`] of one or two tires (`N` ≤ 2), the shapes of all of
     /// them (`F_x`, `F0_y`, `F_y` per tire) evaluated together.
     #[inline]
