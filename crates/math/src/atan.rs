@@ -4,21 +4,21 @@
 use crate::{SIGN, select, two_prod, two_sum, xor_sign};
 
 /// atan(½), atan(1), atan(3/2), atan(∞) = π/2: high parts.
-pub(crate) const ATAN_HI: [f64; 4] = [
+const ATAN_HI: [f64; 4] = [
     f64::from_bits(0x3FDD_AC67_0561_BB4F),
     f64::from_bits(0x3FE9_21FB_5444_2D18),
     f64::from_bits(0x3FEF_730B_D281_F69B),
     f64::from_bits(0x3FF9_21FB_5444_2D18),
 ];
 /// The low parts (the value minus the high part, rounded).
-pub(crate) const ATAN_LO: [f64; 4] = [
+const ATAN_LO: [f64; 4] = [
     f64::from_bits(0x3C7A_2B7F_222F_65E2),
     f64::from_bits(0x3C81_A626_3314_5C07),
     f64::from_bits(0x3C70_0788_7AF0_CBBD),
     f64::from_bits(0x3C91_A626_3314_5C07),
 ];
 /// atan(t) ≈ t − t·(T0 t² + T1 t⁴ + ... + T10 t²²) on |t| ≤ 7/16 (fdlibm).
-pub(crate) const T: [f64; 11] = [
+const T: [f64; 11] = [
     f64::from_bits(0x3FD5_5555_5555_550D),
     f64::from_bits(0xBFC9_9999_9998_EBC4),
     f64::from_bits(0x3FC2_4924_9200_83FF),

@@ -52,13 +52,11 @@
 #![allow(clippy::inline_always)]
 
 mod atan;
-mod atan_table;
 mod exp;
 mod slice;
 mod trig;
 
 pub use atan::{atan, atan2};
-pub use atan_table::atan_table;
 pub use exp::{expm1, tanh};
 pub use slice::{
     atan_slice, atan2_slice, cos_slice, expm1_slice, sin_cos_slice, sin_slice, tan_slice,

@@ -42,11 +42,11 @@ fn main() {
         action
     };
     if mode == "batch" {
-        let m = 4096;
+        let m: u32 = 4096;
         let mut cols: [Vec<f64>; 8] = Default::default();
         let (mut accel, mut steer) = (Vec::new(), Vec::new());
         for i in 0..m {
-            let t = i as f64;
+            let t = f64::from(i);
             let v = 12.0 + (t * 0.7).sin() * 4.0;
             let row = [0.0, 0.0, 0.3, v, 0.0, 0.0, v / 0.344, v / 0.344];
             for (c, x) in cols.iter_mut().zip(row) {

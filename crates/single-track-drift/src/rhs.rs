@@ -6,7 +6,6 @@
 //! here δ is held over an interval (the action) and is an argument, as is the steering rate
 //! (0 in the model; `CommonRoad`'s low-speed kinematic branch uses it).
 
-use kinetics2d_math::{atan_table as atan, sin_cos, tanh};
 use kinetics2d_state::G;
 use kinetics2d_tire::{PreparedSlip, TireForces, TireModel};
 
@@ -126,8 +125,12 @@ impl Held {
 #[inline]
 pub(crate) fn w_std(v: f64) -> f64 {
     let z = (v - V_S) / V_B;
-    // tanh(z) rounds to exactly 1 for z > 19.1: skip the kernel there (same bits).
-    if z > 20.0 { 1.0 } else { 0.5 * (tanh(z) + 1.0) }
+    // tanh(z) rounds to exactly 1 for z > 19.1: skip the call there (same bits).
+    if z > 20.0 {
+        1.0
+    } else {
+        0.5 * (z.tanh() + 1.0)
+    }
 }
 
 /// Per-axle kinematic quantities of a body state: slip angles and wheel-centre speeds.
@@ -143,11 +146,11 @@ pub(crate) struct Kinematics {
 
 #[inline]
 pub(crate) fn kinematics(c: &Consts, h: &Held, v: f64, psi_dot: f64, beta: f64) -> Kinematics {
-    let (sin_b, cos_b) = sin_cos(beta);
+    let (sin_b, cos_b) = beta.sin_cos();
     let (alpha_f, alpha_r) = if v > V_MIN {
         (
-            atan((v * sin_b + psi_dot * c.lf) / (v * cos_b)) - h.delta,
-            atan((v * sin_b - psi_dot * c.lr) / (v * cos_b)),
+            ((v * sin_b + psi_dot * c.lf) / (v * cos_b)).atan() - h.delta,
+            ((v * sin_b - psi_dot * c.lr) / (v * cos_b)).atan(),
         )
     } else {
         (0.0, 0.0)
@@ -217,7 +220,7 @@ fn body_with(
             + v * k.cos_b * h.steer_rate / h.cos2_d);
     let w = w_std(v);
     let w_ks = 1.0 - w;
-    let (sin_m, cos_m) = sin_cos(beta + psi);
+    let (sin_m, cos_m) = (beta + psi).sin_cos();
     [
         v * cos_m,
         v * sin_m,

@@ -8,15 +8,18 @@
 //! longitudinal force is added inside the sine, and the combined-slip functions receive the slip
 //! `s` (not `κ = −s`).
 //!
-//! Two paths evaluate the same formulas. The public `formula_*` methods, [`TireModel::forces`]
-//! and [`TireModel::longitudinal_force`] call `std`'s libm in `CommonRoad`'s order of
-//! operations (the reference path). The paths a vehicle model integrates with
-//! ([`TireModel::prepare`], [`TireModel::forces_prepared`],
-//! [`TireModel::longitudinal_force_and_slope`]) use `kinetics2d-math`'s branch-free kernels
-//! (within 2 ulp of `std`): they are several times cheaper, they vectorize, and a batch of agents
-//! gets the same bits as one agent.
-
-use kinetics2d_math as km;
+//! The public `formula_*` methods, [`TireModel::forces`] and [`TireModel::longitudinal_force`]
+//! are `CommonRoad`'s formulas in its order of operations (the reference path). The methods a
+//! vehicle model integrates with ([`TireModel::prepare`], [`TireModel::forces_prepared`],
+//! [`TireModel::longitudinal_force_and_slope`] and their `_pair` forms for both axles) evaluate
+//! the same formulas, equal to rounding, for speed: slip-only parts computed once, `cos(atan x)`
+//! as a square root, and the Magic Formula shapes of both tires (independent chains of `atan`,
+//! `atan`, `sin`/`cos`) written side by side so that the processor overlaps them.
+//!
+//! They call `std`'s libm. `kinetics2d-math`'s branch-free kernels were measured in this path
+//! (December 2026): the drift step was 1.3–1.7x slower with them than with glibc's libm, whose
+//! short table-driven paths have about half the latency, and the step is a chain of dependent
+//! `atan → atan → sin` evaluations (see `docs/performance.md`).
 use kinetics2d_state::{Result, check_finite};
 
 use crate::{PreparedSlip, TireForces, TireModel};
@@ -208,13 +211,12 @@ fn cos_atan(x: f64) -> f64 {
 
 /// `cos(shape(b, c, e, x))` for the combined-slip denominators, whose `x` is a tiny shift
 /// (`r_hx1` 0.005, `r_hy1` 5.7e-6): where `|b x| < 1e-3` the two arctangents and the cosine are
-/// their Taylor series (truncation below 1e-18 relative, i.e. exact to rounding), otherwise the
-/// kernels.
+/// their Taylor series (truncation below 1e-18 relative, i.e. exact to rounding), otherwise libm.
 #[inline]
 fn cos_shape_small(b: f64, c: f64, e: f64, x: f64) -> f64 {
     let bx = b * x;
     if bx.abs() >= 1e-3 {
-        return km::cos(shape_k(b, c, e, x));
+        return shape(b, c, e, x).cos();
     }
     let atan_small = |u: f64| {
         let u2 = u * u;
@@ -223,32 +225,24 @@ fn cos_shape_small(b: f64, c: f64, e: f64, x: f64) -> f64 {
     let chi = bx - e * (bx - atan_small(bx));
     // |chi| <= |bx| (1 + |e|): still small enough for the series unless e is huge.
     if chi.abs() >= 1e-3 {
-        return km::cos(shape_k(b, c, e, x));
+        return shape(b, c, e, x).cos();
     }
     let y = c * atan_small(chi);
     let y2 = y * y;
     1.0 - y2 * (0.5 - y2 * (1.0 / 24.0))
 }
 
-/// The Magic Formula shape `C atan(B x − E (B x − atan(B x)))` (`std`'s atan: the reference
-/// path).
+/// The Magic Formula shape `C atan(B x − E (B x − atan(B x)))`.
 #[inline]
 fn shape(b: f64, c: f64, e: f64, x: f64) -> f64 {
     let bx = b * x;
     c * (bx - e * (bx - bx.atan())).atan()
 }
 
-/// [`shape`] with `kinetics2d-math`'s atan (the integration path).
-#[inline]
-fn shape_k(b: f64, c: f64, e: f64, x: f64) -> f64 {
-    let bx = b * x;
-    c * km::atan_table(bx - e * (bx - km::atan_table(bx)))
-}
-
 /// The Magic Formula shapes of `M` independent lanes `(b, c, e, x)`, step by step over the
 /// lanes so that the chains (atan, then atan) of different lanes overlap in the processor:
 /// returns `(b x, χ, ψ)` per lane with `χ = b x − e (b x − atan(b x))` and `ψ = c atan χ`,
-/// every `ψ` bit for bit [`shape_k`].
+/// every `ψ` bit for bit [`shape`].
 #[inline]
 fn shape_lanes<const M: usize>(
     b: [f64; M],
@@ -257,14 +251,14 @@ fn shape_lanes<const M: usize>(
     x: [f64; M],
 ) -> ([f64; M], [f64; M], [f64; M]) {
     let bx: [f64; M] = core::array::from_fn(|i| b[i] * x[i]);
-    let inner: [f64; M] = core::array::from_fn(|i| km::atan_table(bx[i]));
+    let inner: [f64; M] = core::array::from_fn(|i| bx[i].atan());
     let chi: [f64; M] = core::array::from_fn(|i| bx[i] - e[i] * (bx[i] - inner[i]));
-    let outer: [f64; M] = core::array::from_fn(|i| km::atan_table(chi[i]));
+    let outer: [f64; M] = core::array::from_fn(|i| chi[i].atan());
     let psi: [f64; M] = core::array::from_fn(|i| c[i] * outer[i]);
     (bx, chi, psi)
 }
 
-/// `sin_cos` of [`shape_k`] for `M` independent lanes (see [`shape_lanes`]).
+/// `sin_cos` of [`shape`] for `M` independent lanes (see [`shape_lanes`]).
 #[inline]
 fn shapes_sin_cos<const M: usize>(
     b: [f64; M],
@@ -273,7 +267,7 @@ fn shapes_sin_cos<const M: usize>(
     x: [f64; M],
 ) -> [(f64, f64); M] {
     let (_, _, psi) = shape_lanes(b, c, e, x);
-    core::array::from_fn(|i| km::sin_cos(psi[i]))
+    core::array::from_fn(|i| psi[i].sin_cos())
 }
 
 /// The series of [`cos_shape_small`] and whether it applies (both of its conditions), for a
@@ -554,9 +548,9 @@ impl MagicFormula {
             let i = j % n;
             // The pure force adds S_vx inside the sine, as CommonRoad does.
             if j < n && valid(j) {
-                km::sin_cos(psi[j] + load[i] * p.p_vx1)
+                (psi[j] + load[i] * p.p_vx1).sin_cos()
             } else {
-                km::sin_cos(psi[j])
+                psi[j].sin_cos()
             }
         });
         core::array::from_fn(|i| {
@@ -636,7 +630,7 @@ impl MagicFormula {
             } else {
                 0.0
             };
-            km::sin_cos(if j < n { psi[j] + shift } else { psi[j] })
+            (if j < n { psi[j] + shift } else { psi[j] }).sin_cos()
         });
         core::array::from_fn(|i| {
             let mut prepared = PreparedSlip {
