@@ -200,6 +200,8 @@ fn body_with(
     forces: impl FnOnce(f64, f64) -> (TireForces, TireForces),
 ) -> [f64; 6] {
     let [_, _, psi, v, psi_dot, beta] = *b;
+    // Independent of the tire forces: first, so that the processor overlaps it with them.
+    let (sin_m, cos_m) = (beta + psi).sin_cos();
     let (ff, fr) = forces(k.alpha_f, k.alpha_r);
     let (f_xf, f_yf, f_xr, f_yr) = (ff.fx, ff.fy, fr.fx, fr.fy);
     // sin(δ − β), cos(δ − β) from the held sin δ, cos δ (equal to rounding, two calls fewer).
@@ -220,7 +222,6 @@ fn body_with(
             + v * k.cos_b * h.steer_rate / h.cos2_d);
     let w = w_std(v);
     let w_ks = 1.0 - w;
-    let (sin_m, cos_m) = (beta + psi).sin_cos();
     [
         v * cos_m,
         v * sin_m,
