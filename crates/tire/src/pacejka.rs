@@ -258,16 +258,18 @@ fn shape_lanes<const M: usize>(
     (bx, chi, psi)
 }
 
-/// `sin_cos` of [`shape`] for `M` independent lanes (see [`shape_lanes`]).
+/// `sin` (where `sine[i]`) or `cos` of [`shape`] for `M` independent lanes (see
+/// [`shape_lanes`]); `sine` is a constant pattern, so the choice folds away.
 #[inline]
-fn shapes_sin_cos<const M: usize>(
+fn shapes_sin_or_cos<const M: usize>(
     b: [f64; M],
     c: [f64; M],
     e: [f64; M],
     x: [f64; M],
-) -> [(f64, f64); M] {
+    sine: [bool; M],
+) -> [f64; M] {
     let (_, _, psi) = shape_lanes(b, c, e, x);
-    core::array::from_fn(|i| psi[i].sin_cos())
+    core::array::from_fn(|i| if sine[i] { psi[i].sin() } else { psi[i].cos() })
 }
 
 /// The series of [`cos_shape_small`] and whether it applies (both of its conditions), for a
@@ -622,7 +624,7 @@ impl MagicFormula {
             }
         });
         let (_, _, psi) = shape_lanes(bb, cc, ee, xx);
-        let sc: [(f64, f64); 6] = core::array::from_fn(|j| {
+        let sc: [f64; 6] = core::array::from_fn(|j| {
             let i = j % n;
             // F0_x adds the vertical shift S_vx inside the sine, as CommonRoad does.
             let shift = if j < n && valid(j) {
@@ -630,7 +632,14 @@ impl MagicFormula {
             } else {
                 0.0
             };
-            (if j < n { psi[j] + shift } else { psi[j] }).sin_cos()
+            // F0_x and the S_vyκ factor need the sine, D_xα's denominator the cosine.
+            if j < n {
+                (psi[j] + shift).sin()
+            } else if j < 2 * n {
+                psi[j].cos()
+            } else {
+                psi[j].sin()
+            }
         });
         core::array::from_fn(|i| {
             let mut prepared = PreparedSlip {
@@ -641,10 +650,10 @@ impl MagicFormula {
             };
             if load[i] > 0.0 {
                 let (gamma, f_z) = (camber[i], load[i]);
-                let f0_x = d_x[i] * sc[i].0;
+                let f0_x = d_x[i] * sc[i];
                 let (small, series) = cos_shape_series(b_xalpha[i], p.r_cx1, p.r_ex1, p.r_hx1);
-                let d_xalpha = f0_x / if small { series } else { sc[n + i].1 };
-                let s_vy_factor = sc[2 * n + i].0;
+                let d_xalpha = f0_x / if small { series } else { sc[n + i] };
+                let s_vy_factor = sc[2 * n + i];
                 // The slip-angle-free parts of formula_lateral.
                 let sg = sign(gamma);
                 let s_hy = sg * (p.p_hy1 + p.p_hy3 * gamma.abs());
@@ -708,20 +717,21 @@ impl MagicFormula {
                 prepared[i].slip + p.r_hy1,
             )
         });
-        let sc = shapes_sin_cos(b, c, e, x);
+        let sine: [bool; 6] = core::array::from_fn(|j| j / N.max(1) == 1);
+        let sc = shapes_sin_or_cos(b, c, e, x, sine);
         core::array::from_fn(|i| {
             let (gamma, f_z) = (prepared[i].camber, prepared[i].load);
             if f_z <= 0.0 {
                 return TireForces::default();
             }
             let [_, d_xalpha, s_vy_factor, _, s_vy, mu_y, d_y, _] = q(i);
-            let fx = d_xalpha * sc[i].1;
-            let f0_y = d_y * sc[N + i].0 + s_vy;
+            let fx = d_xalpha * sc[i];
+            let f0_y = d_y * sc[N + i] + s_vy;
             let d_ykappa = f0_y / cos_shape_small(b_ykappa[i], p.r_cy1, p.r_ey1, p.r_hy1);
             let d_vykappa =
                 mu_y * f_z * (p.r_vy1 + p.r_vy3 * gamma) * cos_atan(p.r_vy4 * slip_angle[i]);
             let s_vykappa = d_vykappa * s_vy_factor;
-            let fy = d_ykappa * sc[2 * N + i].1 + s_vykappa;
+            let fy = d_ykappa * sc[2 * N + i] + s_vykappa;
             TireForces { fx, fy }
         })
     }
