@@ -442,7 +442,7 @@ impl TireModel for MagicFormula {
         camber: f64,
         load: f64,
     ) -> (f64, f64) {
-        let [r] = self.slope_lanes([slip], [slip_angle], [camber], [load]);
+        let [r] = self.slope_lanes::<1, 3>([slip], [slip_angle], [camber], [load]);
         r
     }
 
@@ -456,21 +456,21 @@ impl TireModel for MagicFormula {
         camber: [f64; 2],
         load: [f64; 2],
     ) -> [(f64, f64); 2] {
-        self.slope_lanes(slip, slip_angle, camber, load)
+        self.slope_lanes::<2, 6>(slip, slip_angle, camber, load)
     }
 
     /// Precomputes the slip-only parts: the combined longitudinal stiffness factor `B_xα` and
     /// the peak `D_xα`, and the slip factor `sin(r_vy5 atan(r_vy6 s))` of `S_vyκ`.
     #[inline]
     fn prepare(&self, slip: f64, camber: f64, load: f64) -> PreparedSlip {
-        let [q] = self.prepare_lanes([slip], [camber], [load]);
+        let [q] = self.prepare_lanes::<1, 3>([slip], [camber], [load]);
         q
     }
 
     /// Both slips with their shapes interleaved; each is bit for bit [`TireModel::prepare`].
     #[inline]
     fn prepare_pair(&self, slip: [f64; 2], camber: [f64; 2], load: [f64; 2]) -> [PreparedSlip; 2] {
-        self.prepare_lanes(slip, camber, load)
+        self.prepare_lanes::<2, 6>(slip, camber, load)
     }
 
     /// The same formulas as [`TireModel::forces`], with `kinetics2d-math`'s kernels,
@@ -478,7 +478,7 @@ impl TireModel for MagicFormula {
     /// series where the argument is tiny (equal to rounding, and much cheaper).
     #[inline]
     fn forces_prepared(&self, prepared: &PreparedSlip, slip_angle: f64) -> TireForces {
-        let [f] = self.forces_lanes(&[*prepared], [slip_angle]);
+        let [f] = self.forces_lanes::<1, 3>(&[*prepared], [slip_angle]);
         f
     }
 
@@ -490,21 +490,22 @@ impl TireModel for MagicFormula {
         prepared: &[PreparedSlip; 2],
         slip_angles: [f64; 2],
     ) -> [TireForces; 2] {
-        self.forces_lanes(prepared, slip_angles)
+        self.forces_lanes::<2, 6>(prepared, slip_angles)
     }
 }
 
 impl MagicFormula {
-    /// [`TireModel::longitudinal_force_and_slope`] of one or two tires (`N` ≤ 2), the three
+    /// [`TireModel::longitudinal_force_and_slope`] of `N` tires (`M = 3N` lanes), the three
     /// shapes of each (pure `F0_x`, `ψ_s` at the shift, `ψ_a` at the angle) evaluated together.
     #[inline]
-    fn slope_lanes<const N: usize>(
+    fn slope_lanes<const N: usize, const M: usize>(
         &self,
         slip: [f64; N],
         slip_angle: [f64; N],
         camber: [f64; N],
         load: [f64; N],
     ) -> [(f64, f64); N] {
+        debug_assert_eq!(M, 3 * N, "three shape lanes per tire");
         let p = &self.params;
         let (c_x, e_x) = (p.p_cx1, p.p_ex1);
         let (c_a, e_a, s_h) = (p.r_cx1, p.r_ex1, p.r_hx1);
@@ -519,7 +520,7 @@ impl MagicFormula {
         let z: [f64; N] = core::array::from_fn(|i| p.r_bx2 * slip[i]);
         let cos_atan_z: [f64; N] = core::array::from_fn(|i| cos_atan(z[i]));
         let b_a: [f64; N] = core::array::from_fn(|i| p.r_bx1 * cos_atan_z[i]);
-        // Lanes 0..N: F0_x; N..2N: ψ_s; 2N..3N: ψ_a. Unused lanes are zero.
+        // Lanes 0..N: F0_x; N..2N: ψ_s; 2N..3N: ψ_a. `M = 3N` lanes.
         let n = N.max(1);
         let lane = |j: usize, a: f64, b: f64, c: f64| match j / n {
             0 => a,
@@ -527,7 +528,7 @@ impl MagicFormula {
             _ => c,
         };
         let valid = |j: usize| j < 3 * N;
-        let bb: [f64; 6] = core::array::from_fn(|j| {
+        let bb: [f64; M] = core::array::from_fn(|j| {
             let i = j % n;
             if valid(j) {
                 lane(j, b_x[i], b_a[i], b_a[i])
@@ -535,9 +536,9 @@ impl MagicFormula {
                 0.0
             }
         });
-        let cc: [f64; 6] = core::array::from_fn(|j| lane(j, c_x, c_a, c_a));
-        let ee: [f64; 6] = core::array::from_fn(|j| lane(j, e_x, e_a, e_a));
-        let xx: [f64; 6] = core::array::from_fn(|j| {
+        let cc: [f64; M] = core::array::from_fn(|j| lane(j, c_x, c_a, c_a));
+        let ee: [f64; M] = core::array::from_fn(|j| lane(j, e_x, e_a, e_a));
+        let xx: [f64; M] = core::array::from_fn(|j| {
             let i = j % n;
             if valid(j) {
                 lane(j, kappa_x[i], s_h, slip_angle[i] + s_h)
@@ -546,7 +547,7 @@ impl MagicFormula {
             }
         });
         let (bx, chi, psi) = shape_lanes(bb, cc, ee, xx);
-        let sc: [(f64, f64); 6] = core::array::from_fn(|j| {
+        let sc: [(f64, f64); M] = core::array::from_fn(|j| {
             let i = j % n;
             // The pure force adds S_vx inside the sine, as CommonRoad does.
             if j < n && valid(j) {
@@ -580,16 +581,17 @@ impl MagicFormula {
         })
     }
 
-    /// [`TireModel::prepare`] of one or two slips (`N` ≤ 2) with the shapes of all of them
+    /// [`TireModel::prepare`] of `N` slips (`M = 3N` lanes) with the shapes of all of them
     /// (pure `F0_x`, the `D_xα` denominator, and `r_vy5 atan(r_vy6 s)` as a shape with `E = 0`)
     /// evaluated together.
     #[inline]
-    fn prepare_lanes<const N: usize>(
+    fn prepare_lanes<const N: usize, const M: usize>(
         &self,
         slip: [f64; N],
         camber: [f64; N],
         load: [f64; N],
     ) -> [PreparedSlip; N] {
+        debug_assert_eq!(M, 3 * N, "three shape lanes per tire");
         let p = &self.params;
         let b_xalpha: [f64; N] = core::array::from_fn(|i| p.r_bx1 * cos_atan(p.r_bx2 * slip[i]));
         let mu_x: [f64; N] =
@@ -597,7 +599,7 @@ impl MagicFormula {
         let d_x: [f64; N] = core::array::from_fn(|i| mu_x[i] * load[i]);
         let b_x: [f64; N] = core::array::from_fn(|i| load[i] * p.p_kx1 / (p.p_cx1 * d_x[i]));
         // Lanes 0..N: F0_x (b_x, −s + p_hx1); N..2N: D_xα's denominator (b_xα, r_hx1);
-        // 2N..3N: r_vy5 atan(r_vy6 s) (E = 0: χ = b x exactly). Unused lanes are zero.
+        // 2N..3N: r_vy5 atan(r_vy6 s) (E = 0: χ = b x exactly). `M = 3N` lanes.
         let n = N.max(1);
         let lane = |j: usize, a: f64, b: f64, c: f64| match j / n {
             0 => a,
@@ -605,7 +607,7 @@ impl MagicFormula {
             _ => c,
         };
         let valid = |j: usize| j < 3 * N;
-        let bb: [f64; 6] = core::array::from_fn(|j| {
+        let bb: [f64; M] = core::array::from_fn(|j| {
             let i = j % n;
             if valid(j) {
                 lane(j, b_x[i], b_xalpha[i], p.r_vy6)
@@ -613,9 +615,9 @@ impl MagicFormula {
                 0.0
             }
         });
-        let cc: [f64; 6] = core::array::from_fn(|j| lane(j, p.p_cx1, p.r_cx1, p.r_vy5));
-        let ee: [f64; 6] = core::array::from_fn(|j| lane(j, p.p_ex1, p.r_ex1, 0.0));
-        let xx: [f64; 6] = core::array::from_fn(|j| {
+        let cc: [f64; M] = core::array::from_fn(|j| lane(j, p.p_cx1, p.r_cx1, p.r_vy5));
+        let ee: [f64; M] = core::array::from_fn(|j| lane(j, p.p_ex1, p.r_ex1, 0.0));
+        let xx: [f64; M] = core::array::from_fn(|j| {
             let i = j % n;
             if valid(j) {
                 lane(j, -slip[i] + p.p_hx1, p.r_hx1, slip[i])
@@ -624,7 +626,7 @@ impl MagicFormula {
             }
         });
         let (_, _, psi) = shape_lanes(bb, cc, ee, xx);
-        let sc: [f64; 6] = core::array::from_fn(|j| {
+        let sc: [f64; M] = core::array::from_fn(|j| {
             let i = j % n;
             // F0_x adds the vertical shift S_vx inside the sine, as CommonRoad does.
             let shift = if j < n && valid(j) {
@@ -676,36 +678,37 @@ impl MagicFormula {
         })
     }
 
-    /// [`TireModel::forces_prepared`] of one or two tires (`N` ≤ 2), the shapes of all of
+    /// [`TireModel::forces_prepared`] of `N` tires (`M = 3N` lanes), the shapes of all of
     /// them (`F_x`, `F0_y`, `F_y` per tire) evaluated together.
     #[inline]
-    fn forces_lanes<const N: usize>(
+    fn forces_lanes<const N: usize, const M: usize>(
         &self,
         prepared: &[PreparedSlip; N],
         slip_angle: [f64; N],
     ) -> [TireForces; N] {
+        debug_assert_eq!(M, 3 * N, "three shape lanes per tire");
         let p = &self.params;
         let q = |i: usize| prepared[i].cache;
         let b_ykappa: [f64; N] =
             core::array::from_fn(|i| p.r_by1 * cos_atan(p.r_by2 * (slip_angle[i] - p.r_by3)));
         // Lanes 0..N: F_x (b_xα, α + r_hx1); N..2N: F0_y (b_y, α + s_hy); 2N..3N: F_y (b_yκ,
-        // κ + r_hy1). Six lanes at most (N ≤ 2); unused lanes are zero.
+        // κ + r_hy1). `M = 3N` lanes.
         let lane = |j: usize| (j / N.max(1), j % N.max(1));
         let pick = |j: usize, fx: f64, fy0: f64, fy: f64| match lane(j).0 {
             0 => fx,
             1 => fy0,
             _ => fy,
         };
-        let b: [f64; 6] = core::array::from_fn(|j| {
+        let b: [f64; M] = core::array::from_fn(|j| {
             let i = lane(j).1;
             if j >= 3 * N {
                 return 0.0;
             }
             pick(j, q(i)[0], q(i)[7], b_ykappa[i])
         });
-        let c: [f64; 6] = core::array::from_fn(|j| pick(j, p.r_cx1, p.p_cy1, p.r_cy1));
-        let e: [f64; 6] = core::array::from_fn(|j| pick(j, p.r_ex1, p.p_ey1, p.r_ey1));
-        let x: [f64; 6] = core::array::from_fn(|j| {
+        let c: [f64; M] = core::array::from_fn(|j| pick(j, p.r_cx1, p.p_cy1, p.r_cy1));
+        let e: [f64; M] = core::array::from_fn(|j| pick(j, p.r_ex1, p.p_ey1, p.r_ey1));
+        let x: [f64; M] = core::array::from_fn(|j| {
             let i = lane(j).1;
             if j >= 3 * N {
                 return 0.0;
@@ -717,7 +720,7 @@ impl MagicFormula {
                 prepared[i].slip + p.r_hy1,
             )
         });
-        let sine: [bool; 6] = core::array::from_fn(|j| j / N.max(1) == 1);
+        let sine: [bool; M] = core::array::from_fn(|j| j / N.max(1) == 1);
         let sc = shapes_sin_or_cos(b, c, e, x, sine);
         core::array::from_fn(|i| {
             let (gamma, f_z) = (prepared[i].camber, prepared[i].load);
