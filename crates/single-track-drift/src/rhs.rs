@@ -171,22 +171,22 @@ pub(crate) fn slip(c: &Consts, omega: f64, u_w: f64) -> f64 {
     1.0 - c.r * omega / u_w.max(V_MIN)
 }
 
-/// The derivatives of the six body states `[x, y, φ, v, φ̇, β]` at the body state `b` and the
-/// longitudinal slips prepared with the axle loads (`tire.prepare(s, 0, F_z)`).
+/// The derivatives of the six body states `[x, y, φ, v, φ̇, β]` at the body state `b`, whose
+/// [`kinematics`] are `k`, and the longitudinal slips prepared with the axle loads
+/// (`tire.prepare(s, 0, F_z)`).
 #[inline]
 pub(crate) fn body<T: TireModel>(
     c: &Consts,
     h: &Held,
     tire: &T,
     b: &[f64; 6],
+    k: &Kinematics,
     front: &PreparedSlip,
     rear: &PreparedSlip,
 ) -> [f64; 6] {
-    body_with(c, h, b, |alpha_f, alpha_r| {
-        (
-            tire.forces_prepared(front, alpha_f),
-            tire.forces_prepared(rear, alpha_r),
-        )
+    body_with(c, h, b, k, |alpha_f, alpha_r| {
+        let [f, r] = tire.forces_prepared_pair(&[*front, *rear], [alpha_f, alpha_r]);
+        (f, r)
     })
 }
 
@@ -196,10 +196,12 @@ fn body_with(
     c: &Consts,
     h: &Held,
     b: &[f64; 6],
+    k: &Kinematics,
     forces: impl FnOnce(f64, f64) -> (TireForces, TireForces),
 ) -> [f64; 6] {
     let [_, _, psi, v, psi_dot, beta] = *b;
-    let k = kinematics(c, h, v, psi_dot, beta);
+    // Independent of the tire forces: first, so that the processor overlaps it with them.
+    let (sin_m, cos_m) = (beta + psi).sin_cos();
     let (ff, fr) = forces(k.alpha_f, k.alpha_r);
     let (f_xf, f_yf, f_xr, f_yr) = (ff.fx, ff.fy, fr.fx, fr.fy);
     // sin(δ − β), cos(δ − β) from the held sin δ, cos δ (equal to rounding, two calls fewer).
@@ -220,7 +222,6 @@ fn body_with(
             + v * k.cos_b * h.steer_rate / h.cos2_d);
     let w = w_std(v);
     let w_ks = 1.0 - w;
-    let (sin_m, cos_m) = (beta + psi).sin_cos();
     [
         v * cos_m,
         v * sin_m,
@@ -249,9 +250,24 @@ pub(crate) fn wheel<T: TireModel>(
     f_z: f64,
     torque: f64,
 ) -> (f64, f64) {
-    let denom = u_w.max(V_MIN);
-    let s = 1.0 - c.r * omega / denom;
+    let s = slip(c, omega, u_w);
     let (f_x, slope) = tire.longitudinal_force_and_slope(s, alpha, 0.0, f_z);
+    wheel_rate(c, w, omega, u_w, torque, f_x, slope)
+}
+
+/// [`wheel`] from the tire's longitudinal force `f_x` (N) and slope `∂F_x/∂s` (N) at the slip
+/// [`slip`]`(c, omega, u_w)`.
+#[inline]
+pub(crate) fn wheel_rate(
+    c: &Consts,
+    w: f64,
+    omega: f64,
+    u_w: f64,
+    torque: f64,
+    f_x: f64,
+    slope: f64,
+) -> (f64, f64) {
+    let denom = u_w.max(V_MIN);
     let (dyn_rate, dyn_jac) = if omega >= 0.0 {
         (
             c.inv_i_yw * (-c.r * f_x + torque),
@@ -300,7 +316,7 @@ pub fn derivatives<T: TireModel>(
     let tire = &params.tire;
     let (s_f, s_r) = (slip(&c, x[6], k.u_wf), slip(&c, x[7], k.u_wr));
     // TireModel::forces, exactly as CommonRoad composes the four formulas.
-    let fb = body_with(&c, &h, &b, |alpha_f, alpha_r| {
+    let fb = body_with(&c, &h, &b, &k, |alpha_f, alpha_r| {
         (
             tire.forces(s_f, alpha_f, 0.0, h.f_zf),
             tire.forces(s_r, alpha_r, 0.0, h.f_zr),

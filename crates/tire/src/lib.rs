@@ -96,6 +96,16 @@ pub trait TireModel {
         }
     }
 
+    /// [`TireModel::prepare`] of two slips at once (a vehicle's front and rear axle), bit for
+    /// bit the two calls (the default makes them; a tire may interleave them for speed).
+    #[inline]
+    fn prepare_pair(&self, slip: [f64; 2], camber: [f64; 2], load: [f64; 2]) -> [PreparedSlip; 2] {
+        [
+            self.prepare(slip[0], camber[0], load[0]),
+            self.prepare(slip[1], camber[1], load[1]),
+        ]
+    }
+
     /// The forces at a prepared slip, camber and load and the slip angle `slip_angle` (rad);
     /// equal to [`TireModel::forces`] with the prepared values (to rounding: an implementation
     /// may evaluate the same formulas differently). The default calls `forces`.
@@ -104,10 +114,42 @@ pub trait TireModel {
         self.forces(prepared.slip, slip_angle, prepared.camber, prepared.load)
     }
 
+    /// [`TireModel::forces_prepared`] of two tires at once (a vehicle's front and rear axle):
+    /// `[forces_prepared(&prepared[0], slip_angles[0]), forces_prepared(&prepared[1],
+    /// slip_angles[1])]`, bit for bit. The default makes the two calls; a tire may interleave
+    /// the two evaluations (independent chains of transcendental functions) for speed.
+    #[inline]
+    fn forces_prepared_pair(
+        &self,
+        prepared: &[PreparedSlip; 2],
+        slip_angles: [f64; 2],
+    ) -> [TireForces; 2] {
+        [
+            self.forces_prepared(&prepared[0], slip_angles[0]),
+            self.forces_prepared(&prepared[1], slip_angles[1]),
+        ]
+    }
+
     /// The longitudinal force alone, N.
     #[inline]
     fn longitudinal_force(&self, slip: f64, slip_angle: f64, camber: f64, load: f64) -> f64 {
         self.forces(slip, slip_angle, camber, load).fx
+    }
+
+    /// [`TireModel::longitudinal_force_and_slope`] of two tires at once, bit for bit the two
+    /// calls (the default makes them; a tire may interleave them for speed).
+    #[inline]
+    fn longitudinal_force_and_slope_pair(
+        &self,
+        slip: [f64; 2],
+        slip_angle: [f64; 2],
+        camber: [f64; 2],
+        load: [f64; 2],
+    ) -> [(f64, f64); 2] {
+        [
+            self.longitudinal_force_and_slope(slip[0], slip_angle[0], camber[0], load[0]),
+            self.longitudinal_force_and_slope(slip[1], slip_angle[1], camber[1], load[1]),
+        ]
     }
 
     /// The longitudinal force, N, and its derivative with respect to the slip, N per unit slip.
@@ -144,8 +186,22 @@ impl<T: TireModel + ?Sized> TireModel for &T {
     }
 
     #[inline]
+    fn prepare_pair(&self, slip: [f64; 2], camber: [f64; 2], load: [f64; 2]) -> [PreparedSlip; 2] {
+        (**self).prepare_pair(slip, camber, load)
+    }
+
+    #[inline]
     fn forces_prepared(&self, prepared: &PreparedSlip, slip_angle: f64) -> TireForces {
         (**self).forces_prepared(prepared, slip_angle)
+    }
+
+    #[inline]
+    fn forces_prepared_pair(
+        &self,
+        prepared: &[PreparedSlip; 2],
+        slip_angles: [f64; 2],
+    ) -> [TireForces; 2] {
+        (**self).forces_prepared_pair(prepared, slip_angles)
     }
 
     #[inline]
@@ -162,5 +218,16 @@ impl<T: TireModel + ?Sized> TireModel for &T {
         load: f64,
     ) -> (f64, f64) {
         (**self).longitudinal_force_and_slope(slip, slip_angle, camber, load)
+    }
+
+    #[inline]
+    fn longitudinal_force_and_slope_pair(
+        &self,
+        slip: [f64; 2],
+        slip_angle: [f64; 2],
+        camber: [f64; 2],
+        load: [f64; 2],
+    ) -> [(f64, f64); 2] {
+        (**self).longitudinal_force_and_slope_pair(slip, slip_angle, camber, load)
     }
 }
