@@ -64,7 +64,8 @@ pub fn crosses(value: f64, rate: f64, h: f64, bounds: Bounds) -> bool {
 /// `value + rate·T`, every stage and sub-step end in between (`v + rate·h/2`, `v + rate·h`), with a
 /// margin for the rounding of the sub-step updates (an Euler or RK4 update of `v̇ = rate` is off
 /// the exact line by at most about `4 ε |rate h| + ε |v|` per sub-step; the margin is twice that
-/// times the number of sub-steps plus one). NaN in, NaN out.
+/// times the number of sub-steps plus one, and 0 for a zero rate, which adds exactly 0). NaN in,
+/// NaN out.
 ///
 /// It lets a model decide once per step that no sub-step reaches a speed limit (see
 /// [`never_crosses`]) and run its sub-steps without a check.
@@ -79,7 +80,12 @@ pub fn crosses(value: f64, rate: f64, h: f64, bounds: Bounds) -> bool {
 pub fn linear_hull(value: f64, rate: f64, schedule: Schedule) -> (f64, f64) {
     let end = value + rate * schedule.seconds();
     let reach = value.abs().max(end.abs()) + (rate * schedule.max_h()).abs();
-    let margin = 8.0 * f64::EPSILON * (f64::from(schedule.len()) + 1.0) * reach;
+    // A zero rate adds exactly zero at every update: the value is exact, no margin.
+    let margin = if rate == 0.0 {
+        0.0
+    } else {
+        8.0 * f64::EPSILON * (f64::from(schedule.len()) + 1.0) * reach
+    };
     (value.min(end) - margin, value.max(end) + margin)
 }
 

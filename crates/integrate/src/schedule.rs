@@ -134,6 +134,15 @@ impl Schedule {
         f64::from(self.delta_t_ms) / 1000.0
     }
 
+    /// The shortest sub-step, s: the remainder when there is one, else the full sub-step.
+    #[must_use]
+    pub fn min_h(self) -> f64 {
+        match self.remainder_ms() {
+            0 => self.max_h(),
+            r => f64::from(r) / 1000.0,
+        }
+    }
+
     /// The sub-steps in runs of at most `size` of equal length: `(first, h, count)` with the
     /// index of the run's first sub-step, the length in seconds and the number of sub-steps.
     /// The full sub-steps come in runs starting at 0, `size`, `2 size`, ..., then the remainder

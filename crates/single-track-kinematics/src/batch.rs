@@ -16,7 +16,7 @@ use kinetics2d_state::{
     check_output_columns, clamp_opt, resolve_interval, wrap_to_two_pi,
 };
 
-use crate::model::{Kernel, is_plain, resyncs, substep};
+use crate::model::{Kernel, plain_input, resyncs, substep};
 use crate::{KinematicInput, SingleTrackKinematics};
 
 /// Agents per block of the batch step (the width of the lane loop).
@@ -287,6 +287,26 @@ impl SingleTrackKinematics {
                 .input(self.clip_action(VehicleAction::new(actions.accel[i], actions.steer[i])));
             (accel[i], beta[i], yps[i]) = (input.accel, input.beta, input.yaw_per_speed);
         }
+        // Whether every lane runs the rotor kernel at every sub-step (decided for the step, as
+        // the scalar step decides it): then the sub-steps need no per-lane checks.
+        // A plain lane riding a limit runs the held input (a = 0): `plain_accel` is the lane's
+        // acceleration on the plain path.
+        let mut plain = true;
+        let mut plain_accel = accel;
+        for i in 0..n {
+            let input = KinematicInput {
+                accel: accel[i],
+                beta: beta[i],
+                yaw_per_speed: yps[i],
+            };
+            match plain_input::<I>(v[i], &input, schedule, range) {
+                Some(input) => plain_accel[i] = input.accel,
+                None => plain = false,
+            }
+        }
+        if plain {
+            accel = plain_accel;
+        }
         let lane_input = |i: usize| KinematicInput {
             accel: accel[i],
             beta: beta[i],
@@ -295,11 +315,6 @@ impl SingleTrackKinematics {
         let (mut rs, mut rc) = ([0.0; LANES], [0.0; LANES]);
         let mut fixed = [([0.0; 4], Rotor { sin: 0.0, cos: 1.0 }); LANES];
         let mut flagged = [0usize; LANES];
-        // Whether every lane runs the rotor kernel at every sub-step (decided for the step, as
-        // the scalar step decides it): then the sub-steps need no per-lane checks.
-        let plain = (0..n).fold(true, |all, i| {
-            all & is_plain::<I>(v[i], &lane_input(i), schedule, range)
-        });
         for (step, h) in schedule.into_iter().enumerate() {
             if step == 0 || resyncs(step) {
                 for i in 0..n {

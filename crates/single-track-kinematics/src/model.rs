@@ -169,8 +169,8 @@ impl SingleTrackKinematics {
         // first sub-step, as a crossing at t = 0 would).
         x[SPEED] = clamp_opt(self.speed_range, x[SPEED]);
         let mut rotor = Rotor::new(x[HEADING] + input.beta);
-        if is_plain::<I>(x[SPEED], &input, schedule, self.speed_range) {
-            plain_substeps::<I>(x, &mut rotor, &input, schedule);
+        if let Some(plain) = plain_input::<I>(x[SPEED], &input, schedule, self.speed_range) {
+            plain_substeps::<I>(x, &mut rotor, &plain, schedule);
         } else {
             for (i, h) in schedule.into_iter().enumerate() {
                 if resyncs(i) && i > 0 {
@@ -243,19 +243,33 @@ fn plain_chunk<I: Kernel>(
 }
 
 /// Whether every sub-step of a step from speed `v` (already clamped onto the range) takes the
-/// rotor path and leaves the speed inside the range, proven once for the step from the hull of
-/// the linear speed ([`linear_hull`]): then [`substep`] would run [`Kernel::rotor_substep`] at
-/// every sub-step and its clamp would change nothing, so the step runs the kernel without the
-/// checks and gets the same bits.
+/// rotor path of [`substep`] with one input, proven once for the step, and that input:
+/// - `input` itself when the hull of the linear speed ([`linear_hull`]) stays inside the range:
+///   no sub-step reaches a limit and the clamp changes nothing;
+/// - the held input (`a = 0`) when the speed sits exactly at an end of the range and the
+///   acceleration pushes it out already within the shortest sub-step (a stopped vehicle that
+///   brakes, one riding its top speed): every sub-step is then `substep`'s ride of the limit,
+///   and the speed stays exactly at the limit.
+///
+/// The rotor must fit at every sub-step ([`Kernel::rotor_fits_all`]). Then the step runs the
+/// kernel without the per-sub-step checks and gets the same bits.
 #[inline]
-pub(crate) fn is_plain<I: Kernel>(
+pub(crate) fn plain_input<I: Kernel>(
     v: f64,
     input: &KinematicInput,
     schedule: Schedule,
     speed_range: Option<Bounds>,
-) -> bool {
+) -> Option<KinematicInput> {
     let (lo, hi) = linear_hull(v, input.accel, schedule);
-    never_crosses(lo, hi, speed_range) && I::rotor_fits_all(lo.abs().max(hi.abs()), input, schedule)
+    if never_crosses(lo, hi, speed_range)
+        && I::rotor_fits_all(lo.abs().max(hi.abs()), input, schedule)
+    {
+        return Some(*input);
+    }
+    let hold = input.with_accel(0.0);
+    let rides = crossing_time(v, input.accel, schedule.min_h(), speed_range?)
+        .is_some_and(|(t, limit)| t == 0.0 && limit == v);
+    (rides && I::rotor_fits_all(v.abs(), &hold, schedule)).then_some(hold)
 }
 
 /// Sub-steps between two exact evaluations of the rotor of `φ + β` (see [`Kernel`]): it is
@@ -422,8 +436,9 @@ impl Kernel for Euler {
     }
 }
 
-/// One sub-step of `h` seconds: the rotor sub-step where it applies, otherwise the integrator's
-/// step with a full `sin_cos` per stage, a speed limit reached inside the sub-step included
+/// One sub-step of `h` seconds: the rotor sub-step where it applies (also when the speed rides a
+/// limit for the whole sub-step, with `hold`), otherwise the integrator's step with a full
+/// `sin_cos` per stage, a speed limit reached inside the sub-step included
 /// (integrate to the crossing, set the speed to the limit and ride it with `hold`, the input
 /// with `a = 0`), after which the rotor is re-evaluated. The function the scalar step calls for
 /// every sub-step and the batch for its lanes that are not on the rotor path.
@@ -440,6 +455,13 @@ pub(crate) fn substep<I: Kernel>(
     match crossing {
         None if I::rotor_fits(x[SPEED], input, h) => {
             I::rotor_substep(x, rotor, input, h);
+            x[SPEED] = clamp_opt(speed_range, x[SPEED]);
+            return;
+        }
+        // Riding the limit for the whole sub-step.
+        Some((t, limit)) if t == 0.0 && I::rotor_fits(limit, hold, h) => {
+            x[SPEED] = limit;
+            I::rotor_substep(x, rotor, hold, h);
             x[SPEED] = clamp_opt(speed_range, x[SPEED]);
             return;
         }

@@ -43,7 +43,7 @@ fn hash(cols: &[&[f64]]) -> u64 {
 }
 
 /// The hash of the RK4 result: a change in any bit of any agent changes it.
-const PINNED_RK4: u64 = 0x8b1c_f5ef_975e_7232;
+const PINNED_RK4: u64 = 0x29b4_3f14_b232_843a;
 
 fn run(model: &SingleTrackKinematics, threads: Option<usize>) -> u64 {
     let [mut x, mut y, mut heading, mut speed, accel, steer] = columns(5000);
