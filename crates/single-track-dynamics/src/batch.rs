@@ -20,7 +20,7 @@ use kinetics2d_state::{
 use crate::fast::{
     FAST_FIELDS, FastInput, Kernel, Path, rates, rk4_finish, rk4_speeds, stage_point,
 };
-use crate::model::{is_fast, is_plain, resyncs, substep};
+use crate::model::{is_fast, plain_input, resyncs, substep};
 use crate::rhs::INPUT_FIELDS;
 use crate::{DynamicInput, SingleTrackDynamics};
 
@@ -335,9 +335,32 @@ impl SingleTrackDynamics {
         let accel = inputs[0];
         // Whether every lane is fast at every sub-step and reaches no speed limit (decided for
         // the step, as the scalar step decides it): then the sub-steps need no per-lane checks.
-        let plain = (0..n).fold(true, |all, i| {
-            all & is_plain(s[3][i], accel[i], schedule, v_fast[i], range)
-        });
+        // A plain lane riding a limit runs the held input: its fast columns become the held
+        // input's.
+        let mut plain = true;
+        let mut plain_fast = fast;
+        for i in 0..n {
+            let plain_lane = plain_input(
+                self.params(),
+                s[3][i],
+                &lane_input(i),
+                schedule,
+                v_fast[i],
+                range,
+                &mut None,
+            );
+            match plain_lane {
+                Some(input) => {
+                    for (col, v) in plain_fast.iter_mut().zip(FastInput::new(&input).to_array()) {
+                        col[i] = v;
+                    }
+                }
+                None => plain = false,
+            }
+        }
+        if plain {
+            fast = plain_fast;
+        }
         let (mut rs, mut rc) = ([0.0; LANES], [0.0; LANES]);
         let mut scratch = Scratch::default();
         let mut fixed = [([0.0; 6], Rotor { sin: 0.0, cos: 1.0 }); LANES];
@@ -371,6 +394,7 @@ impl SingleTrackDynamics {
                             &lane_input(i),
                             &mut None,
                             v_fast[i],
+                            h_max,
                             h,
                         );
                         fixed[count] = (x, r);

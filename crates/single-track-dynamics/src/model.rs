@@ -194,14 +194,22 @@ impl SingleTrackDynamics {
     }
 
     fn integrate<I: Kernel>(&self, x: &mut [f64; 6], schedule: Schedule, input: &DynamicInput) {
-        let mut hold: Option<DynamicInput> = None;
+        let mut hold: Option<Held> = None;
         let v_fast = input.fast_speed(schedule.max_h());
         // An initial speed outside the range is clamped onto it first (not held there for the
         // first sub-step, as a crossing at t = 0 would).
         x[SPEED] = clamp_opt(self.speed_range, x[SPEED]);
         let mut rotor = Rotor::new(x[HEADING] + x[SLIP]);
-        if is_plain(x[SPEED], input.accel, schedule, v_fast, self.speed_range) {
-            plain_substeps::<I>(x, &mut rotor, &FastInput::new(input), schedule);
+        if let Some(plain) = plain_input(
+            &self.params,
+            x[SPEED],
+            input,
+            schedule,
+            v_fast,
+            self.speed_range,
+            &mut hold,
+        ) {
+            plain_substeps::<I>(x, &mut rotor, &FastInput::new(&plain), schedule);
             return;
         }
         for (i, h) in schedule.into_iter().enumerate() {
@@ -217,6 +225,7 @@ impl SingleTrackDynamics {
                     input,
                     &mut hold,
                     v_fast,
+                    schedule.max_h(),
                     h,
                 );
             }
@@ -236,7 +245,7 @@ pub(crate) fn resyncs(i: usize) -> bool {
     i % RESYNC == 0
 }
 
-/// The sub-steps of a plain step ([`is_plain`]) for one agent, in runs of at most [`RESYNC`]
+/// The sub-steps of a plain step ([`plain_input`]) for one agent, in runs of at most [`RESYNC`]
 /// sub-steps of one length ([`Schedule::chunks`]; the rotor re-evaluated before sub-steps 16,
 /// 32, ... as [`resyncs`] says): see [`plain_chunk`].
 #[inline]
@@ -319,21 +328,53 @@ fn plain_chunk<I: Kernel>(
     *x = [xy[0], xy[1], core[0], core[1], core[2], core[3]];
 }
 
-/// Whether every sub-step of a step from speed `v` (already clamped onto the range) under
-/// `accel` is fast ([`is_fast`]) and reaches no speed limit, proven once for the step from the
-/// hull of the linear speed ([`linear_hull`]): then [`substep`] would take [`fast_substep`] at
-/// every sub-step and its clamp would change nothing, so the step runs it without the checks
-/// and gets the same bits.
+/// The held input of a step (`a = 0`, hence no load transfer: what the step rides a speed limit
+/// with) and the speed from which its sub-steps of at most `h_max` are fast
+/// ([`DynamicInput::fast_speed`]).
+pub(crate) type Held = (DynamicInput, f64);
+
+/// The [`Held`] input of `input`'s step with sub-steps of at most `h_max` seconds.
 #[inline]
-pub(crate) fn is_plain(
+pub(crate) fn held(params: &SingleTrackDynamicsParams, input: &DynamicInput, h_max: f64) -> Held {
+    let hold = DynamicInput::new(params, 0.0, input.steer);
+    let v_fast = hold.fast_speed(h_max);
+    (hold, v_fast)
+}
+
+/// Whether every sub-step of a step from speed `v` (already clamped onto the range) is a fast
+/// sub-step of [`substep`] with one input, proven once for the step, and that input:
+/// - `input` itself when the hull of the linear speed ([`linear_hull`]) stays at or above
+///   `v_fast` and inside the range: every sub-step is fast, reaches no limit, and the clamp
+///   changes nothing;
+/// - the held input when the speed sits exactly at an end of the range, the acceleration pushes
+///   it out already within the shortest sub-step, and the held input is fast at that speed (a
+///   vehicle riding its top speed): every sub-step is then `substep`'s fast ride of the limit,
+///   and the speed stays exactly at the limit.
+///
+/// Then the step runs [`fast_substep`] without the per-sub-step checks and gets the same bits.
+/// `hold` caches the [`Held`] input for the step.
+#[inline]
+pub(crate) fn plain_input(
+    params: &SingleTrackDynamicsParams,
     v: f64,
-    accel: f64,
+    input: &DynamicInput,
     schedule: Schedule,
     v_fast: f64,
     speed_range: Option<Bounds>,
-) -> bool {
-    let (lo, hi) = linear_hull(v, accel, schedule);
-    lo >= v_fast && never_crosses(lo, hi, speed_range)
+    hold: &mut Option<Held>,
+) -> Option<DynamicInput> {
+    let (lo, hi) = linear_hull(v, input.accel, schedule);
+    if lo >= v_fast && never_crosses(lo, hi, speed_range) {
+        return Some(*input);
+    }
+    let rides = crossing_time(v, input.accel, schedule.min_h(), speed_range?)
+        .is_some_and(|(t, limit)| t == 0.0 && limit == v);
+    if !rides {
+        return None;
+    }
+    let (held_input, held_fast) =
+        *hold.get_or_insert_with(|| held(params, input, schedule.max_h()));
+    (v >= held_fast).then_some(held_input)
 }
 
 /// Whether a sub-step of `h` from speed `v` under acceleration `accel` stays at or above
@@ -380,12 +421,13 @@ fn advance<I: Integrator>(x: &mut [f64; 6], input: &DynamicInput, h: f64, v_fast
     }
 }
 
-/// One sub-step of `h` seconds: [`fast_substep`] where it is fast and reaches no speed limit;
-/// otherwise the blended right-hand side split where stiff, a speed limit reached inside the
-/// sub-step included (integrate to the crossing, then ride the limit with no acceleration, and so
-/// no load transfer, under `hold`, built on first use), after which the rotor is re-evaluated.
-/// The function the scalar step calls for every sub-step and the batch for its lanes that are
-/// not fast.
+/// One sub-step of `h` seconds: [`fast_substep`] where it is fast and reaches no speed limit, or
+/// where it rides a limit for the whole sub-step and the held input is fast there; otherwise the
+/// blended right-hand side split where stiff, a speed limit reached inside the sub-step included
+/// (integrate to the crossing, then ride the limit with no acceleration, and so no load
+/// transfer, under the [`Held`] input of sub-steps of at most `h_max`, built on first use), after
+/// which the rotor is re-evaluated. The function the scalar step calls for every sub-step and the
+/// batch for its lanes that are not fast.
 #[inline]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn substep<I: Kernel>(
@@ -394,8 +436,9 @@ pub(crate) fn substep<I: Kernel>(
     x: &mut [f64; 6],
     rotor: &mut Rotor,
     input: &DynamicInput,
-    hold: &mut Option<DynamicInput>,
+    hold: &mut Option<Held>,
     v_fast: f64,
+    h_max: f64,
     h: f64,
 ) {
     match speed_range.and_then(|b| crossing_time(x[SPEED], input.accel, h, b)) {
@@ -412,8 +455,15 @@ pub(crate) fn substep<I: Kernel>(
             x[SPEED] = limit;
             let rest = h - t;
             if rest > 0.0 {
-                let hold = hold.get_or_insert_with(|| DynamicInput::new(params, 0.0, input.steer));
-                advance::<I>(x, hold, rest, f64::INFINITY);
+                let (held_input, held_fast) =
+                    *hold.get_or_insert_with(|| held(params, input, h_max));
+                if t == 0.0 && limit >= held_fast {
+                    // Riding the limit for the whole sub-step, in the fast regime.
+                    fast_substep::<I>(x, rotor, &FastInput::new(&held_input), h);
+                    x[SPEED] = clamp_opt(speed_range, x[SPEED]);
+                    return;
+                }
+                advance::<I>(x, &held_input, rest, f64::INFINITY);
             }
         }
     }

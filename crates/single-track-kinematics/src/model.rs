@@ -182,7 +182,7 @@ impl SingleTrackKinematics {
     }
 }
 
-/// The sub-steps of a plain step ([`is_plain`]) for one agent, in runs of at most [`RESYNC`]
+/// The sub-steps of a plain step ([`plain_input`]) for one agent, in runs of at most [`RESYNC`]
 /// sub-steps of one length ([`Schedule::chunks`]; the rotor re-evaluated before sub-steps 16,
 /// 32, ... as [`resyncs`] says): see [`plain_chunk`].
 #[inline]
