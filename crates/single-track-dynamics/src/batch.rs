@@ -3,12 +3,13 @@
 //!
 //! Agents are processed in blocks of [`LANES`] held in local arrays, the sub-step loop outside
 //! and the lanes inside. A sub-step of a lane is *fast* when its speed stays at or above the
-//! lane's [`DynamicInput::fast_speed`] and no speed limit is reached inside it: then the scalar
-//! step would run exactly one plain integrator step of [`crate::dynamic_rhs`] (no blend, no
-//! split), and the lane loop runs that same kernel (`fast_substep`), vectorized. Lanes that
-//! are not fast in a sub-step (low speed, stiff, reaching a limit) are recomputed for that
-//! sub-step by the scalar sub-step (`substep`, the function the scalar step calls). Every
-//! agent's result is therefore bit for bit that of stepping it alone.
+//! lane's [`DynamicInput::fast_speed`] and no speed limit is reached inside it (or it rides one
+//! with a fast held input): then the scalar step runs the fast kernel (`crate::fast`: the core
+//! with stage reciprocals, the positions along a rotor of `φ + β`), and the lane loops run that
+//! same kernel, the RK4 stages of the core one loop across the lanes each. Lanes that are not fast
+//! in a sub-step (low speed, stiff, reaching a limit) are recomputed for that sub-step by the
+//! scalar sub-step (`substep`, the function the scalar step calls). Every agent's result is
+//! therefore bit for bit that of stepping it alone.
 
 use kinetics2d_integrate::{Backend, Columns, Euler, Rk4, Schedule, crosses};
 use kinetics2d_math::Rotor;
@@ -157,7 +158,7 @@ impl SingleTrackDynamics {
     ///
     /// Each agent's new state is bit for bit what [`PhysicsModel::step`] returns for it alone
     /// (with its yaw rate and slip angle set), on one thread or many
-    /// ([`SingleTrackDynamics::step_batch_par`] with the `parallel` feature).
+    /// (`SingleTrackDynamics::step_batch_par` with the `parallel` feature).
     ///
     /// ```
     /// use kinetics2d_single_track_dynamics::{DynamicBatch, SingleTrackDynamics, SingleTrackDynamicsParams};

@@ -216,19 +216,17 @@ impl SingleTrackDynamics {
             if resyncs(i) && i > 0 {
                 rotor = Rotor::new(x[HEADING] + x[SLIP]);
             }
-            {
-                substep::<I>(
-                    &self.params,
-                    self.speed_range,
-                    x,
-                    &mut rotor,
-                    input,
-                    &mut hold,
-                    v_fast,
-                    schedule.max_h(),
-                    h,
-                );
-            }
+            substep::<I>(
+                &self.params,
+                self.speed_range,
+                x,
+                &mut rotor,
+                input,
+                &mut hold,
+                v_fast,
+                schedule.max_h(),
+                h,
+            );
         }
     }
 }

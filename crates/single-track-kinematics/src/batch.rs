@@ -4,10 +4,13 @@
 //! Agents are processed in blocks of [`LANES`] held in local arrays; the sub-step loop runs
 //! outside and the lanes inside, so LLVM vectorizes the lane loop (the trigonometry is
 //! `kinetics2d-math`'s, which has no calls and no branches). Every lane runs the very kernel the
-//! scalar [`PhysicsModel::step`](kinetics2d_state::PhysicsModel::step) runs
-//! (`plain_substep`); a lane whose speed reaches a limit inside a sub-step is recomputed for
-//! that sub-step by the scalar sub-step (`substep`, the same function the scalar step calls),
-//! so every agent's result is bit-for-bit that of stepping it alone.
+//! scalar [`PhysicsModel::step`](kinetics2d_state::PhysicsModel::step) runs (the rotor sub-step,
+//! `Kernel::rotor_substep`, with each lane's rotor of `φ + β` re-evaluated at the same sub-steps);
+//! when every lane of a block is plain for the step (`plain_input`) the sub-steps run without
+//! checks, otherwise a lane whose speed reaches a limit inside a sub-step, or whose increments are
+//! too large for the rotor, is recomputed for that sub-step by the scalar sub-step (`substep`, the
+//! same function the scalar step calls), so every agent's result is bit-for-bit that of stepping
+//! it alone.
 
 use kinetics2d_integrate::{Backend, Columns, Euler, Rk4, Schedule, crosses};
 use kinetics2d_math::Rotor;
@@ -132,7 +135,7 @@ impl SingleTrackKinematics {
     ///
     /// Each agent's new state is bit for bit the state [`PhysicsModel::step`] returns for it
     /// alone (`x`, `y`, `heading`, `speed`), on one thread or many
-    /// ([`SingleTrackKinematics::step_batch_par`] with the `parallel` feature).
+    /// (`SingleTrackKinematics::step_batch_par` with the `parallel` feature).
     ///
     /// ```
     /// use kinetics2d_single_track_kinematics::{KinematicBatch, SingleTrackKinematics, SingleTrackKinematicsParams};
