@@ -19,9 +19,10 @@ pub trait Columns: Sized + Send {
 }
 
 /// Agents per chunk of a parallel batch: big enough that a chunk's work (about 40 µs for a
-/// kinematic RK4 step) dwarfs rayon's cost of a task, small enough that 4096 agents make four
-/// chunks for two threads to share.
-pub const PARALLEL_CHUNK: usize = 1024;
+/// kinematic RK4 step of 256 agents) dwarfs rayon's cost of a task, small enough that 4096 agents
+/// make sixteen chunks, which two threads share evenly (with four chunks of 1024, two threads
+/// gave 1.15x to 1.4x on a batch of 4096, with sixteen 1.8x).
+pub const PARALLEL_CHUNK: usize = 256;
 
 /// Runs `f` on chunks of `batch` that together cover it, in parallel on the current rayon pool.
 ///
