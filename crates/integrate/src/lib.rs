@@ -44,7 +44,7 @@ pub use backend::{Backend, UnknownBackend};
 #[cfg(feature = "parallel")]
 pub use chunks::par_for_each_chunk;
 pub use chunks::{Columns, PARALLEL_CHUNK};
-pub use limit::{crosses, crossing_time, linear_hull, never_crosses};
+pub use limit::{crosses, crossing_time, linear_hull, never_crosses, rides_limit};
 pub use ode::{Euler, Integrator, Rk4};
 pub use schedule::{
     Chunks, DEFAULT_DELTA_T_MS, DEFAULT_INTERVAL_MS, MIN_DELTA_T_MS, Schedule, SubSteps,

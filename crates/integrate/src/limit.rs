@@ -111,3 +111,28 @@ pub fn never_crosses(lo: f64, hi: f64, bounds: Option<Bounds>) -> bool {
         Some(b) => lo >= b.min() && hi <= b.max(),
     }
 }
+
+/// Whether a value at `value`, changing at `rate`, rides an end of `bounds` for every sub-step of
+/// `schedule`: it sits exactly at that end and the rate pushes it out already within the shortest
+/// sub-step, so [`crossing_time`] returns `(0, value)` at every sub-step (a longer sub-step only
+/// pushes further out) and a model holds the value at the limit throughout. False for `None`
+/// bounds.
+///
+/// ```
+/// use kinetics2d_integrate::{Schedule, rides_limit};
+/// use kinetics2d_state::Bounds;
+/// let speed = Some(Bounds::new("speed_range", 0.0, 30.0).unwrap());
+/// let schedule = Schedule::new(100, None).unwrap();
+/// assert!(rides_limit(0.0, -3.0, schedule, speed)); // stopped and braking
+/// assert!(rides_limit(30.0, 1.0, schedule, speed)); // at top speed, accelerating
+/// assert!(!rides_limit(30.0, -1.0, schedule, speed));
+/// assert!(!rides_limit(29.0, 1.0, schedule, speed));
+/// ```
+#[must_use]
+#[inline]
+pub fn rides_limit(value: f64, rate: f64, schedule: Schedule, bounds: Option<Bounds>) -> bool {
+    bounds.is_some_and(|b| {
+        crossing_time(value, rate, schedule.min_h(), b)
+            .is_some_and(|(t, limit)| t == 0.0 && limit == value)
+    })
+}

@@ -33,6 +33,24 @@ pub struct Rotor {
 }
 
 impl Rotor {
+    /// Advances between two exact evaluations ([`Rotor::new`]) of a carried rotor, as the
+    /// single-track models use it: they re-evaluate it before sub-steps 16, 32, ... of every step
+    /// ([`Rotor::resyncs`]), which bounds its drift from the stored angle to a few ulp.
+    pub const RESYNC: usize = 16;
+
+    /// Whether a rotor carried through the sub-steps of a step is re-evaluated before sub-step
+    /// `i` (a multiple of [`Rotor::RESYNC`]; before sub-step 0 it is evaluated anyway).
+    ///
+    /// ```
+    /// use kinetics2d_math::Rotor;
+    /// assert!(Rotor::resyncs(16) && Rotor::resyncs(0) && !Rotor::resyncs(15));
+    /// ```
+    #[inline(always)]
+    #[must_use]
+    pub fn resyncs(i: usize) -> bool {
+        i % Self::RESYNC == 0
+    }
+
     /// The rotor of `angle` (rad): [`sin_cos`], with its full argument reduction.
     #[inline(always)]
     #[must_use]

@@ -21,7 +21,7 @@ use kinetics2d_state::{
 use crate::fast::{
     FAST_FIELDS, FastInput, Kernel, Path, rates, rk4_finish, rk4_speeds, stage_point,
 };
-use crate::model::{is_fast, plain_input, resyncs, substep};
+use crate::model::{is_fast, plain_input, substep};
 use crate::rhs::INPUT_FIELDS;
 use crate::{DynamicInput, SingleTrackDynamics};
 
@@ -367,7 +367,7 @@ impl SingleTrackDynamics {
         let mut fixed = [([0.0; 6], Rotor { sin: 0.0, cos: 1.0 }); LANES];
         let mut flagged = [0usize; LANES];
         for (step, h) in schedule.into_iter().enumerate() {
-            if step == 0 || resyncs(step) {
+            if step == 0 || Rotor::resyncs(step) {
                 for i in 0..n {
                     let r = Rotor::new(s[2][i] + s[5][i]);
                     (rs[i], rc[i]) = (r.sin, r.cos);

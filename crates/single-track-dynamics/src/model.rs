@@ -3,7 +3,7 @@
 
 use kinetics2d_integrate::{
     Backend, Euler, Integrator, Rk4, Schedule, crossing_time, linear_hull, never_crosses,
-    normalize_delta_t,
+    normalize_delta_t, rides_limit,
 };
 use kinetics2d_state::{
     Bounds, DVec2, Error, PhysicsModel, RangeKind, RangeSpec, Result, State, Step, VehicleAction,
@@ -213,7 +213,7 @@ impl SingleTrackDynamics {
             return;
         }
         for (i, h) in schedule.into_iter().enumerate() {
-            if resyncs(i) && i > 0 {
+            if Rotor::resyncs(i) && i > 0 {
                 rotor = Rotor::new(x[HEADING] + x[SLIP]);
             }
             substep::<I>(
@@ -231,21 +231,9 @@ impl SingleTrackDynamics {
     }
 }
 
-/// Sub-steps between two exact evaluations of the rotor of `φ + β` (`crate::fast`): it is
-/// re-evaluated with the full `sin_cos` before sub-steps 16, 32, ... of every step (and after
-/// every sub-step off the fast path), which bounds its drift from the stored angles to a few ulp.
-pub(crate) const RESYNC: usize = 16;
-
-/// Whether the rotor is re-evaluated before sub-step `i` of a step (before sub-step 0 it is
-/// evaluated anyway).
-#[inline(always)]
-pub(crate) fn resyncs(i: usize) -> bool {
-    i % RESYNC == 0
-}
-
-/// The sub-steps of a plain step ([`plain_input`]) for one agent, in runs of at most [`RESYNC`]
-/// sub-steps of one length ([`Schedule::chunks`]; the rotor re-evaluated before sub-steps 16,
-/// 32, ... as [`resyncs`] says): see [`plain_chunk`].
+/// The sub-steps of a plain step ([`plain_input`]) for one agent, in runs of at most
+/// [`Rotor::RESYNC`] sub-steps of one length ([`Schedule::chunks`]; the rotor re-evaluated
+/// before sub-steps 16, 32, ... as [`Rotor::resyncs`] says): see [`plain_chunk`].
 #[inline]
 fn plain_substeps<I: Kernel>(
     x: &mut [f64; 6],
@@ -253,15 +241,16 @@ fn plain_substeps<I: Kernel>(
     input: &FastInput,
     schedule: Schedule,
 ) {
-    for (first, h, m) in schedule.chunks(RESYNC) {
-        if first > 0 && resyncs(first) {
+    for (first, h, m) in schedule.chunks(Rotor::RESYNC) {
+        if first > 0 && Rotor::resyncs(first) {
             *rotor = Rotor::new(x[HEADING] + x[SLIP]);
         }
         plain_chunk::<I>(x, rotor, input, h, m);
     }
 }
 
-/// `m ≤ RESYNC` fast sub-steps of `h` seconds: first the cores one after the other (the dynamics, no
+/// `m ≤ Rotor::RESYNC` fast sub-steps of `h` seconds: first the cores one after the other (the
+/// dynamics, no
 /// trigonometry), then the increments' sines and cosines of every sub-step (independent of each
 /// other, so that loop vectorizes and leaves the dependency chains), then the rotor and the
 /// positions. The same operations as [`fast_substep`] per sub-step, so the same bits.
@@ -276,7 +265,7 @@ fn plain_chunk<I: Kernel>(
     h: f64,
     m: usize,
 ) {
-    const M: usize = RESYNC;
+    const M: usize = Rotor::RESYNC;
     let m = m.min(M);
     let mut core = [x[HEADING], x[SPEED], x[YAW_RATE], x[SLIP]];
     // The paths, one array per field.
@@ -365,9 +354,7 @@ pub(crate) fn plain_input(
     if lo >= v_fast && never_crosses(lo, hi, speed_range) {
         return Some(*input);
     }
-    let rides = crossing_time(v, input.accel, schedule.min_h(), speed_range?)
-        .is_some_and(|(t, limit)| t == 0.0 && limit == v);
-    if !rides {
+    if !rides_limit(v, input.accel, schedule, speed_range) {
         return None;
     }
     let (held_input, held_fast) =

@@ -19,7 +19,7 @@ use kinetics2d_state::{
     check_output_columns, clamp_opt, resolve_interval, wrap_to_two_pi,
 };
 
-use crate::model::{Kernel, plain_input, resyncs, substep};
+use crate::model::{Kernel, plain_input, substep};
 use crate::{KinematicInput, SingleTrackKinematics};
 
 /// Agents per block of the batch step (the width of the lane loop).
@@ -319,7 +319,7 @@ impl SingleTrackKinematics {
         let mut fixed = [([0.0; 4], Rotor { sin: 0.0, cos: 1.0 }); LANES];
         let mut flagged = [0usize; LANES];
         for (step, h) in schedule.into_iter().enumerate() {
-            if step == 0 || resyncs(step) {
+            if step == 0 || Rotor::resyncs(step) {
                 for i in 0..n {
                     let r = Rotor::new(phi[i] + beta[i]);
                     (rs[i], rc[i]) = (r.sin, r.cos);

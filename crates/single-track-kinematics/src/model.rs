@@ -2,7 +2,7 @@
 
 use kinetics2d_integrate::{
     Backend, Euler, Integrator, Rk4, Schedule, crossing_time, linear_hull, never_crosses,
-    normalize_delta_t,
+    normalize_delta_t, rides_limit,
 };
 use kinetics2d_state::{
     Bounds, DVec2, Error, PhysicsModel, RangeKind, RangeSpec, Result, State, Step, VehicleAction,
@@ -173,7 +173,7 @@ impl SingleTrackKinematics {
             plain_substeps::<I>(x, &mut rotor, &plain, schedule);
         } else {
             for (i, h) in schedule.into_iter().enumerate() {
-                if resyncs(i) && i > 0 {
+                if Rotor::resyncs(i) && i > 0 {
                     rotor = Rotor::new(x[HEADING] + input.beta);
                 }
                 substep::<I>(x, &mut rotor, &input, &hold, h, self.speed_range);
@@ -182,9 +182,9 @@ impl SingleTrackKinematics {
     }
 }
 
-/// The sub-steps of a plain step ([`plain_input`]) for one agent, in runs of at most [`RESYNC`]
-/// sub-steps of one length ([`Schedule::chunks`]; the rotor re-evaluated before sub-steps 16,
-/// 32, ... as [`resyncs`] says): see [`plain_chunk`].
+/// The sub-steps of a plain step ([`plain_input`]) for one agent, in runs of at most
+/// [`Rotor::RESYNC`] sub-steps of one length ([`Schedule::chunks`]; the rotor re-evaluated
+/// before sub-steps 16, 32, ... as [`Rotor::resyncs`] says): see [`plain_chunk`].
 #[inline]
 fn plain_substeps<I: Kernel>(
     x: &mut [f64; 4],
@@ -192,15 +192,16 @@ fn plain_substeps<I: Kernel>(
     input: &KinematicInput,
     schedule: Schedule,
 ) {
-    for (first, h, m) in schedule.chunks(RESYNC) {
-        if first > 0 && resyncs(first) {
+    for (first, h, m) in schedule.chunks(Rotor::RESYNC) {
+        if first > 0 && Rotor::resyncs(first) {
             *rotor = Rotor::new(x[HEADING] + input.beta);
         }
         plain_chunk::<I>(x, rotor, input, h, m);
     }
 }
 
-/// `m ≤ RESYNC` sub-steps of `h` seconds of a plain step: first the speeds at the sub-steps'
+/// `m ≤ Rotor::RESYNC` sub-steps of `h` seconds of a plain step: first the speeds at the
+/// sub-steps'
 /// starts, then all the stage increments' sines and cosines (independent of each other, so that
 /// loop vectorizes and they leave the rotor's dependency chain), then the rotor and the
 /// positions. The same operations as [`Kernel::rotor_substep`] per sub-step, so the same bits.
@@ -215,15 +216,15 @@ fn plain_chunk<I: Kernel>(
     h: f64,
     m: usize,
 ) {
-    let m = m.min(RESYNC);
-    let mut vs = [0.0; RESYNC];
+    let m = m.min(Rotor::RESYNC);
+    let mut vs = [0.0; Rotor::RESYNC];
     let mut v = x[SPEED];
     for slot in &mut vs[..m] {
         *slot = v;
         v = I::next_speed(v, input, h);
     }
     // The increments, one array per field.
-    let mut f = [[0.0; RESYNC]; 5];
+    let mut f = [[0.0; Rotor::RESYNC]; 5];
     for j in 0..m {
         let inc = I::increments(vs[j], input, h);
         [f[0][j], f[1][j], f[2][j], f[3][j], f[4][j]] =
@@ -266,21 +267,9 @@ pub(crate) fn plain_input<I: Kernel>(
         return Some(*input);
     }
     let hold = input.with_accel(0.0);
-    let rides = crossing_time(v, input.accel, schedule.min_h(), speed_range?)
-        .is_some_and(|(t, limit)| t == 0.0 && limit == v);
-    (rides && I::rotor_fits_all(v.abs(), &hold, schedule)).then_some(hold)
-}
-
-/// Sub-steps between two exact evaluations of the rotor of `φ + β` (see [`Kernel`]): it is
-/// re-evaluated with the full `sin_cos` at sub-steps 0, 16, 32, ... of every step, which bounds
-/// its drift from the stored heading to a few ulp.
-pub(crate) const RESYNC: usize = 16;
-
-/// Whether the rotor is re-evaluated before sub-step `i` of a step (before sub-step 0 it is
-/// evaluated anyway).
-#[inline(always)]
-pub(crate) fn resyncs(i: usize) -> bool {
-    i % RESYNC == 0
+    (rides_limit(v, input.accel, schedule, speed_range)
+        && I::rotor_fits_all(v.abs(), &hold, schedule))
+    .then_some(hold)
 }
 
 /// The largest stage increment of `φ + β` (rad) the RK4 rotor sub-step takes: below it the
