@@ -250,10 +250,9 @@ fn plain_substeps<I: Kernel>(
 }
 
 /// `m ≤ Rotor::RESYNC` fast sub-steps of `h` seconds: first the cores one after the other (the
-/// dynamics, no
-/// trigonometry), then the increments' sines and cosines of every sub-step (independent of each
-/// other, so that loop vectorizes and leaves the dependency chains), then the rotor and the
-/// positions. The same operations as [`fast_substep`] per sub-step, so the same bits.
+/// dynamics, no trigonometry), then the increments' sines and cosines of every sub-step
+/// (independent of each other, so that loop vectorizes and leaves the dependency chains), then
+/// the rotor and the positions. The same operations as [`fast_substep`] per sub-step, so the same bits.
 // The chunk loops index several chunk arrays by the sub-step on purpose (one array per field,
 // so that the increments loop vectorizes).
 #[allow(clippy::needless_range_loop)]

@@ -201,10 +201,9 @@ fn plain_substeps<I: Kernel>(
 }
 
 /// `m ≤ Rotor::RESYNC` sub-steps of `h` seconds of a plain step: first the speeds at the
-/// sub-steps'
-/// starts, then all the stage increments' sines and cosines (independent of each other, so that
-/// loop vectorizes and they leave the rotor's dependency chain), then the rotor and the
-/// positions. The same operations as [`Kernel::rotor_substep`] per sub-step, so the same bits.
+/// sub-steps' starts, then all the stage increments' sines and cosines (independent of each
+/// other, so that loop vectorizes and they leave the rotor's dependency chain), then the rotor
+/// and the positions. The same operations as [`Kernel::rotor_substep`] per sub-step, so the same bits.
 // The chunk loops index several chunk arrays by the sub-step on purpose (one array per field,
 // so that the increments loop vectorizes).
 #[allow(clippy::needless_range_loop)]
