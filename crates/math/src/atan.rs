@@ -35,10 +35,10 @@ const T: [f64; 11] = [
 const PI_HI: f64 = f64::from_bits(0x4009_21FB_5444_2D18);
 const PI_LO: f64 = f64::from_bits(0x3CA1_A626_3314_5C07);
 
-/// atan(a + extra) = h − l for `a ≥ 0` (or NaN) and a tiny correction `extra` already divided by
-/// 1 + a²; returns `(h, l)` with `h` one of the table's high parts (or 0).
+/// fdlibm's reduction of `a ≥ 0` (or NaN) for the arctangent: `(num, den, hi, lo)` with
+/// atan(a) = atan(num/den) + hi + lo, |num/den| ≤ 7/16, selected branch-free.
 #[inline(always)]
-fn atan_parts(a: f64, extra: f64) -> (f64, f64) {
+fn reduce_atan(a: f64) -> (f64, f64, f64, f64) {
     let b0 = a >= 0.4375;
     let b1 = a >= 0.6875;
     let b2 = a >= 1.1875;
@@ -81,12 +81,44 @@ fn atan_parts(a: f64, extra: f64) -> (f64, f64) {
             select(b1, ATAN_LO[1], select(b0, ATAN_LO[0], 0.0)),
         ),
     );
-    let t = num / den;
+    (num, den, hi, lo)
+}
+
+/// [`reduce_atan`] with branches, and its quotient: `(num/den, hi, lo)` for every input (NaN
+/// takes the last arm, as it fails every comparison there); on that arm, |a| < 7/16, the
+/// branch-free form divides by 1, which is exact and is skipped here.
+#[inline(always)]
+pub(crate) fn reduce_atan_branching(a: f64) -> (f64, f64, f64) {
+    if a >= 2.4375 {
+        (-1.0 / a, ATAN_HI[3], ATAN_LO[3])
+    } else if a >= 1.1875 {
+        ((a - 1.5) / (1.0 + 1.5 * a), ATAN_HI[2], ATAN_LO[2])
+    } else if a >= 0.6875 {
+        ((a - 1.0) / (a + 1.0), ATAN_HI[1], ATAN_LO[1])
+    } else if a >= 0.4375 {
+        ((2.0 * a - 1.0) / (2.0 + a), ATAN_HI[0], ATAN_LO[0])
+    } else {
+        (a, 0.0, 0.0)
+    }
+}
+
+/// The arctangent's polynomial on the reduced argument `t`: atan(t) + hi + lo + extra = h − l,
+/// returns `(h, l)` with `h = hi`.
+#[inline(always)]
+pub(crate) fn atan_poly(t: f64, hi: f64, lo: f64, extra: f64) -> (f64, f64) {
     let z = t * t;
     let w = z * z;
     let s1 = z * (T[0] + w * (T[2] + w * (T[4] + w * (T[6] + w * (T[8] + w * T[10])))));
     let s2 = w * (T[1] + w * (T[3] + w * (T[5] + w * (T[7] + w * T[9]))));
     (hi, (t * (s1 + s2) - (lo + extra)) - t)
+}
+
+/// atan(a + extra) = h − l for `a ≥ 0` (or NaN) and a tiny correction `extra` already divided by
+/// 1 + a²; returns `(h, l)` with `h` one of the table's high parts (or 0).
+#[inline(always)]
+fn atan_parts(a: f64, extra: f64) -> (f64, f64) {
+    let (num, den, hi, lo) = reduce_atan(a);
+    atan_poly(num / den, hi, lo, extra)
 }
 
 /// Arctangent of `x` in radians, in [−π/2, π/2], within 2 ulp of `f64::atan` for every f64.
@@ -123,6 +155,13 @@ pub fn atan(x: f64) -> f64 {
 #[inline(always)]
 #[must_use]
 pub fn atan2(y: f64, x: f64) -> f64 {
+    atan2_with(y, x, atan_parts)
+}
+
+/// [`atan2`] with the arctangent of its reduced quotient computed by `parts` ([`atan_parts`], or
+/// the same values with branches for [`crate::scalar::atan2`]).
+#[inline(always)]
+pub(crate) fn atan2_with(y: f64, x: f64, parts: impl Fn(f64, f64) -> (f64, f64)) -> f64 {
     let ax = x.abs();
     let ay = y.abs();
     let t = ay / ax;
@@ -134,7 +173,7 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     let (p, pe) = two_prod(t, ax);
     let delta = ((ay - p) - pe) / ax / (1.0 + t * t);
     let delta = select(delta.is_finite(), delta, 0.0);
-    let (h, l) = atan_parts(t, delta);
+    let (h, l) = parts(t, delta);
     let (z, ze) = two_sum(h, -l);
     // x < 0 (sign bit, so −0 counts): π − z, with z's error and π's low part added once.
     let (d, de) = two_sum(PI_HI, -z);

@@ -54,6 +54,7 @@
 mod atan;
 mod exp;
 mod rotor;
+pub mod scalar;
 mod slice;
 mod trig;
 

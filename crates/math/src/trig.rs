@@ -46,7 +46,7 @@ const C6: f64 = f64::from_bits(0xBDA8_FAE9_BE88_38D4);
 /// `a = |x|` (or NaN) reduced to `hi + lo ≈ a − n·π/2` with |hi| ≤ π/4 (slightly more at the
 /// rounding boundary), and the quadrant `n mod 4` in the low two bits of the returned integer.
 #[inline(always)]
-fn reduce(a: f64) -> (f64, f64, u64) {
+pub(crate) fn reduce(a: f64) -> (f64, f64, u64) {
     let t = a * INV_PIO2 + ROUND;
     let quadrant = t.to_bits();
     let n = t - ROUND;
@@ -68,7 +68,7 @@ fn reduce(a: f64) -> (f64, f64, u64) {
 
 /// sin(x + y) = x − p for |x| ≤ π/4 and a tail |y| ≤ ulp(x); returns `p` (fdlibm's kernel).
 #[inline(always)]
-fn sin_kernel(x: f64, y: f64) -> f64 {
+pub(crate) fn sin_kernel(x: f64, y: f64) -> f64 {
     let z = x * x;
     let w = z * z;
     let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
@@ -79,7 +79,7 @@ fn sin_kernel(x: f64, y: f64) -> f64 {
 /// cos(x + y) = w + t for |x| ≤ π/4 and a tail |y| ≤ ulp(x); returns `(w, t)` (fdlibm's
 /// kernel; `w + t` is the rounded cosine, `t` a correction far below ulp(w) + (1 − w)).
 #[inline(always)]
-fn cos_kernel(x: f64, y: f64) -> (f64, f64) {
+pub(crate) fn cos_kernel(x: f64, y: f64) -> (f64, f64) {
     let z = x * x;
     let w = z * z;
     let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
