@@ -2,6 +2,7 @@
 //! (verification: `verify.rs`).
 
 use kinetics2d_integrate::{Backend, Euler, Integrator, Rk4, Schedule, crossing_time};
+use kinetics2d_math::scalar::Branching as _;
 use kinetics2d_state::{
     Bounds, DVec2, Error, G, PhysicsModel, RangeKind, RangeSpec, Result, State, Step,
     VehicleAction, advance_frame, check_finite, check_non_negative, check_positive, clamp_opt,
@@ -248,7 +249,7 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         let beta = state.slip_angle.unwrap_or(held.beta_k);
         let psi_dot = state
             .yaw_rate
-            .unwrap_or_else(|| v * held.beta_k.cos() * held.tan_d / c.l);
+            .unwrap_or_else(|| v * held.cos_bk * held.tan_d / c.l);
         let (roll_f, roll_r) = rolling_wheel_speeds(v, beta, delta, c.r);
         let (omega_f, omega_r) = match wheels {
             Some(w) => w,
@@ -268,8 +269,8 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
             omega_r.max(0.0),
         ];
         let [px, py, psi, v, psi_dot, beta, omega_f, omega_r] = self.motion(x, &held, schedule);
-        let (sin_m, cos_m) = (psi + beta).sin_cos();
-        let (sin_h, cos_h) = psi.sin_cos();
+        let (sin_m, cos_m) = (psi + beta).bsin_cos();
+        let (sin_h, cos_h) = psi.bsin_cos();
         let out = State {
             frame,
             position: DVec2::new(px, py),

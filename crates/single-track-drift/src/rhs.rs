@@ -6,6 +6,7 @@
 //! here δ is held over an interval (the action) and is an argument, as is the steering rate
 //! (0 in the model; `CommonRoad`'s low-speed kinematic branch uses it).
 
+use kinetics2d_math::scalar::Branching as _;
 use kinetics2d_state::G;
 use kinetics2d_tire::{PreparedSlip, TireForces, TireModel};
 
@@ -92,14 +93,14 @@ pub(crate) struct Held {
 
 impl Held {
     pub(crate) fn new(c: &Consts, delta: f64, accel: f64, steer_rate: f64) -> Self {
-        let (sin_d, cos_d) = delta.sin_cos();
+        let (sin_d, cos_d) = delta.bsin_cos();
         let tan_d = delta.tan();
         let (t_b, t_e) = if accel > 0.0 {
             (0.0, c.m * c.r * accel)
         } else {
             (c.m * c.r * accel, 0.0)
         };
-        let beta_k = (tan_d * c.lr / c.l).atan();
+        let beta_k = (tan_d * c.lr / c.l).batan();
         let cos2_d = cos_d * cos_d;
         let t = tan_d * tan_d * c.lr / c.l;
         Self {
@@ -114,7 +115,7 @@ impl Held {
             torque_f: c.t_sb * t_b + c.t_se * t_e,
             torque_r: (1.0 - c.t_sb) * t_b + (1.0 - c.t_se) * t_e,
             beta_k,
-            cos_bk: beta_k.cos(),
+            cos_bk: beta_k.bcos(),
             cos2_d,
             d_beta_ks: (c.lr * steer_rate) / (c.l * cos2_d * (1.0 + t * t)),
         }
@@ -146,11 +147,11 @@ pub(crate) struct Kinematics {
 
 #[inline]
 pub(crate) fn kinematics(c: &Consts, h: &Held, v: f64, psi_dot: f64, beta: f64) -> Kinematics {
-    let (sin_b, cos_b) = beta.sin_cos();
+    let (sin_b, cos_b) = beta.bsin_cos();
     let (alpha_f, alpha_r) = if v > V_MIN {
         (
-            ((v * sin_b + psi_dot * c.lf) / (v * cos_b)).atan() - h.delta,
-            ((v * sin_b - psi_dot * c.lr) / (v * cos_b)).atan(),
+            ((v * sin_b + psi_dot * c.lf) / (v * cos_b)).batan() - h.delta,
+            ((v * sin_b - psi_dot * c.lr) / (v * cos_b)).batan(),
         )
     } else {
         (0.0, 0.0)
@@ -201,7 +202,7 @@ fn body_with(
 ) -> [f64; 6] {
     let [_, _, psi, v, psi_dot, beta] = *b;
     // Independent of the tire forces: first, so that the processor overlaps it with them.
-    let (sin_m, cos_m) = (beta + psi).sin_cos();
+    let (sin_m, cos_m) = (beta + psi).bsin_cos();
     let (ff, fr) = forces(k.alpha_f, k.alpha_r);
     let (f_xf, f_yf, f_xr, f_yr) = (ff.fx, ff.fy, fr.fx, fr.fy);
     // sin(δ − β), cos(δ − β) from the held sin δ, cos δ (equal to rounding, two calls fewer).
@@ -351,6 +352,9 @@ pub fn derivatives<T: TireModel>(
 /// in this model).
 #[must_use]
 pub fn rolling_wheel_speeds(speed: f64, slip_angle: f64, steer: f64, radius: f64) -> (f64, f64) {
-    let vc = speed * slip_angle.cos();
-    ((vc * steer.cos() / radius).max(0.0), (vc / radius).max(0.0))
+    let vc = speed * slip_angle.bcos();
+    (
+        (vc * steer.bcos() / radius).max(0.0),
+        (vc / radius).max(0.0),
+    )
 }

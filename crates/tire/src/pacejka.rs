@@ -16,10 +16,14 @@
 //! as a square root, and the Magic Formula shapes of both tires (independent chains of `atan`,
 //! `atan`, `sin`/`cos`) written side by side so that the processor overlaps them.
 //!
-//! They call `std`'s libm. `kinetics2d-math`'s branch-free kernels were measured in this path
-//! (December 2026): the drift step was 1.3–1.7x slower with them than with glibc's libm, whose
-//! short table-driven paths have about half the latency, and the step is a chain of dependent
-//! `atan → atan → sin` evaluations (see `docs/performance.md`).
+//! Their `atan`, `sin` and `cos` are `kinetics2d-math`'s branching scalar forms
+//! ([`kinetics2d_math::scalar`], bit-identical to its branch-free kernels and within 2 ulp of
+//! `std`), not `std`'s libm calls: they take about 15 % fewer instructions per drift step than
+//! glibc's (which also save and restore the floating-point environment on every call), and make
+//! the results independent of the platform's libm. The branch-free kernels themselves were
+//! measured slower here (December 2026: 1.3–1.7x the drift step with libm); the branching forms
+//! skip the selects and the unused polynomial (see `docs/performance.md`).
+use kinetics2d_math::scalar::Branching as _;
 use kinetics2d_state::{Result, check_finite};
 
 use crate::{PreparedSlip, TireForces, TireModel};
@@ -203,7 +207,7 @@ fn sign(x: f64) -> f64 {
     }
 }
 
-/// `cos(atan(x)) = 1/√(1 + x²)`, without the two libm calls.
+/// `cos(atan(x)) = 1/√(1 + x²)`, without the two calls.
 #[inline]
 fn cos_atan(x: f64) -> f64 {
     1.0 / (1.0 + x * x).sqrt()
@@ -211,12 +215,13 @@ fn cos_atan(x: f64) -> f64 {
 
 /// `cos(shape(b, c, e, x))` for the combined-slip denominators, whose `x` is a tiny shift
 /// (`r_hx1` 0.005, `r_hy1` 5.7e-6): where `|b x| < 1e-3` the two arctangents and the cosine are
-/// their Taylor series (truncation below 1e-18 relative, i.e. exact to rounding), otherwise libm.
+/// their Taylor series (truncation below 1e-18 relative, i.e. exact to rounding), otherwise the
+/// full shape.
 #[inline]
 fn cos_shape_small(b: f64, c: f64, e: f64, x: f64) -> f64 {
     let bx = b * x;
     if bx.abs() >= 1e-3 {
-        return shape(b, c, e, x).cos();
+        return shape(b, c, e, x).bcos();
     }
     let atan_small = |u: f64| {
         let u2 = u * u;
@@ -225,7 +230,7 @@ fn cos_shape_small(b: f64, c: f64, e: f64, x: f64) -> f64 {
     let chi = bx - e * (bx - atan_small(bx));
     // |chi| <= |bx| (1 + |e|): still small enough for the series unless e is huge.
     if chi.abs() >= 1e-3 {
-        return shape(b, c, e, x).cos();
+        return shape(b, c, e, x).bcos();
     }
     let y = c * atan_small(chi);
     let y2 = y * y;
@@ -236,7 +241,7 @@ fn cos_shape_small(b: f64, c: f64, e: f64, x: f64) -> f64 {
 #[inline]
 fn shape(b: f64, c: f64, e: f64, x: f64) -> f64 {
     let bx = b * x;
-    c * (bx - e * (bx - bx.atan())).atan()
+    c * (bx - e * (bx - bx.batan())).batan()
 }
 
 /// The Magic Formula shapes of `M` independent lanes `(b, c, e, x)`, step by step over the
@@ -251,9 +256,9 @@ fn shape_lanes<const M: usize>(
     x: [f64; M],
 ) -> ([f64; M], [f64; M], [f64; M]) {
     let bx: [f64; M] = core::array::from_fn(|i| b[i] * x[i]);
-    let inner: [f64; M] = core::array::from_fn(|i| bx[i].atan());
+    let inner: [f64; M] = core::array::from_fn(|i| bx[i].batan());
     let chi: [f64; M] = core::array::from_fn(|i| bx[i] - e[i] * (bx[i] - inner[i]));
-    let outer: [f64; M] = core::array::from_fn(|i| chi[i].atan());
+    let outer: [f64; M] = core::array::from_fn(|i| chi[i].batan());
     let psi: [f64; M] = core::array::from_fn(|i| c[i] * outer[i]);
     (bx, chi, psi)
 }
@@ -269,7 +274,13 @@ fn shapes_sin_or_cos<const M: usize>(
     sine: [bool; M],
 ) -> [f64; M] {
     let (_, _, psi) = shape_lanes(b, c, e, x);
-    core::array::from_fn(|i| if sine[i] { psi[i].sin() } else { psi[i].cos() })
+    core::array::from_fn(|i| {
+        if sine[i] {
+            psi[i].bsin()
+        } else {
+            psi[i].bcos()
+        }
+    })
 }
 
 /// The series of [`cos_shape_small`] and whether it applies (both of its conditions), for a
@@ -335,7 +346,7 @@ impl MagicFormula {
         let e_x = p.p_ex1;
         let k_x = f_z * p.p_kx1;
         let b_x = k_x / (c_x * d_x);
-        d_x * (shape(b_x, c_x, e_x, kappa_x) + s_vx).sin()
+        d_x * (shape(b_x, c_x, e_x, kappa_x) + s_vx).bsin()
     }
 
     /// Pure lateral force, N, and the lateral friction coefficient `μ_y`, for the slip angle
@@ -354,7 +365,7 @@ impl MagicFormula {
         let e_y = p.p_ey1;
         let k_y = f_z * p.p_ky1;
         let b_y = k_y / (c_y * d_y);
-        let f_y = d_y * shape(b_y, c_y, e_y, alpha_y).sin() + s_vy;
+        let f_y = d_y * shape(b_y, c_y, e_y, alpha_y).bsin() + s_vy;
         (f_y, mu_y)
     }
 
@@ -367,11 +378,11 @@ impl MagicFormula {
         let p = &self.params;
         let s_hxalpha = p.r_hx1;
         let alpha_s = alpha + s_hxalpha;
-        let b_xalpha = p.r_bx1 * (p.r_bx2 * kappa).atan().cos();
+        let b_xalpha = p.r_bx1 * (p.r_bx2 * kappa).batan().bcos();
         let c_xalpha = p.r_cx1;
         let e_xalpha = p.r_ex1;
-        let d_xalpha = f0_x / shape(b_xalpha, c_xalpha, e_xalpha, s_hxalpha).cos();
-        d_xalpha * shape(b_xalpha, c_xalpha, e_xalpha, alpha_s).cos()
+        let d_xalpha = f0_x / shape(b_xalpha, c_xalpha, e_xalpha, s_hxalpha).bcos();
+        d_xalpha * shape(b_xalpha, c_xalpha, e_xalpha, alpha_s).bcos()
     }
 
     /// Lateral force under combined slip, N, from the slip `kappa` (`s`), the slip angle
@@ -392,13 +403,13 @@ impl MagicFormula {
         let p = &self.params;
         let s_hykappa = p.r_hy1;
         let kappa_s = kappa + s_hykappa;
-        let b_ykappa = p.r_by1 * (p.r_by2 * (alpha - p.r_by3)).atan().cos();
+        let b_ykappa = p.r_by1 * (p.r_by2 * (alpha - p.r_by3)).batan().bcos();
         let c_ykappa = p.r_cy1;
         let e_ykappa = p.r_ey1;
-        let d_ykappa = f0_y / shape(b_ykappa, c_ykappa, e_ykappa, s_hykappa).cos();
-        let d_vykappa = mu_y * f_z * (p.r_vy1 + p.r_vy3 * gamma) * (p.r_vy4 * alpha).atan().cos();
-        let s_vykappa = d_vykappa * (p.r_vy5 * (p.r_vy6 * kappa).atan()).sin();
-        d_ykappa * shape(b_ykappa, c_ykappa, e_ykappa, kappa_s).cos() + s_vykappa
+        let d_ykappa = f0_y / shape(b_ykappa, c_ykappa, e_ykappa, s_hykappa).bcos();
+        let d_vykappa = mu_y * f_z * (p.r_vy1 + p.r_vy3 * gamma) * (p.r_vy4 * alpha).batan().bcos();
+        let s_vykappa = d_vykappa * (p.r_vy5 * (p.r_vy6 * kappa).batan()).bsin();
+        d_ykappa * shape(b_ykappa, c_ykappa, e_ykappa, kappa_s).bcos() + s_vykappa
     }
 }
 
@@ -551,9 +562,9 @@ impl MagicFormula {
             let i = j % n;
             // The pure force adds S_vx inside the sine, as CommonRoad does.
             if j < n && valid(j) {
-                (psi[j] + load[i] * p.p_vx1).sin_cos()
+                (psi[j] + load[i] * p.p_vx1).bsin_cos()
             } else {
-                psi[j].sin_cos()
+                psi[j].bsin_cos()
             }
         });
         core::array::from_fn(|i| {
@@ -636,11 +647,11 @@ impl MagicFormula {
             };
             // F0_x and the S_vyκ factor need the sine, D_xα's denominator the cosine.
             if j < n {
-                (psi[j] + shift).sin()
+                (psi[j] + shift).bsin()
             } else if j < 2 * n {
-                psi[j].cos()
+                psi[j].bcos()
             } else {
-                psi[j].sin()
+                psi[j].bsin()
             }
         });
         core::array::from_fn(|i| {
@@ -791,8 +802,8 @@ mod tests {
         for b in [0.0, 0.5, 7.1433, 13.276, 150.0] {
             for x in [p.r_hy1, p.r_hx1, -p.r_hx1, 1e-9] {
                 let series = cos_shape_small(b, p.r_cy1, p.r_ey1, x);
-                let libm = shape(b, p.r_cy1, p.r_ey1, x).cos();
-                assert!((series - libm).abs() <= 2.0 * f64::EPSILON, "{b} {x}");
+                let full = shape(b, p.r_cy1, p.r_ey1, x).bcos();
+                assert!((series - full).abs() <= 2.0 * f64::EPSILON, "{b} {x}");
             }
         }
     }
