@@ -3,7 +3,7 @@
 //!
 //! Each agent runs the kernel the scalar step runs (`PointMass::motion`), so its result is bit
 //! for bit that of stepping it alone. The point mass's step is a handful of operations with
-//! data-dependent branches (the speed-limit root finding) and `hypot`/`atan2`, so the agents are
+//! data-dependent branches (the speed-limit root finding, the norm, `atan2`), so the agents are
 //! stepped one after the other (about 10 ns each) rather than in vector lanes; the batch still
 //! saves the per-call validation and `State` traffic, and `step_batch_par` splits it across
 //! threads.
@@ -19,7 +19,7 @@ use crate::PointMass;
 /// The states of a batch of point masses, one column per field (agent `i` is position
 /// `(x[i], y[i])`, velocity `(vx[i], vy[i])`, `heading[i]`), updated in place by
 /// [`PointMass::step_batch`]; plain `f64` slices a caller hands over from its own buffers. After
-/// a step the heading is wrapped to `[0, 2π)`; the speed is `hypot(vx, vy)`.
+/// a step the heading is wrapped to `[0, 2π)`; the speed is the norm of `(vx, vy)`.
 #[derive(Debug)]
 pub struct PointMassBatch<'a> {
     /// Position x, m.

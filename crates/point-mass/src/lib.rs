@@ -186,7 +186,7 @@ impl PointMass {
         let Some(range) = self.accel_range else {
             return accel;
         };
-        let norm = accel.x.hypot(accel.y);
+        let norm = norm(accel);
         if norm == 0.0 || range.contains(norm) {
             return accel;
         }
@@ -200,7 +200,7 @@ impl PointMass {
         let Some(range) = self.speed_range else {
             return velocity;
         };
-        let speed = velocity.x.hypot(velocity.y);
+        let speed = norm(velocity);
         if range.contains(speed) {
             return velocity;
         }
@@ -263,7 +263,7 @@ impl PointMass {
             let hi = r.max() + CLIP_EPS;
             let lo = (r.min() - CLIP_EPS).max(0.0);
             // Squares of limits beyond 1.3e154 overflow: cap them so that such speeds take the
-            // exact (hypot) path instead of being waved through.
+            // exact (norm) path instead of being waved through.
             (r, lo * lo, (hi * hi).min(f64::MAX))
         });
         for h in schedule {
@@ -271,7 +271,7 @@ impl PointMass {
             if let Some((range, lo2, hi2)) = limits {
                 let s2 = next.length_squared();
                 if s2 > hi2 || s2 < lo2 {
-                    let speed = next.x.hypot(next.y);
+                    let speed = norm(next);
                     // A clipped speed takes the limit along the previous direction of motion
                     // (the state's heading when starting from rest).
                     next = direction(velocity, heading) * range.clamp(speed);
@@ -284,9 +284,23 @@ impl PointMass {
     }
 }
 
+/// The Euclidean norm `√(x² + y²)` of `v` (a speed or an acceleration's magnitude): the square
+/// root of the sum of squares where that can neither overflow nor lose precision to underflow
+/// (within about 1 ulp, as `hypot`), else `f64::hypot`, which scales. About a fifth of the
+/// instructions of glibc's `hypot` on the common path; NaN and ±∞ take the `hypot` path.
+#[inline]
+pub(crate) fn norm(v: DVec2) -> f64 {
+    let s = v.x * v.x + v.y * v.y;
+    if s > 1e-290 && s < 1e290 {
+        s.sqrt()
+    } else {
+        v.x.hypot(v.y)
+    }
+}
+
 /// The unit vector of `velocity`, or of `heading` when the velocity is zero.
 fn direction(velocity: DVec2, heading: f64) -> DVec2 {
-    let speed = velocity.x.hypot(velocity.y);
+    let speed = norm(velocity);
     if speed > 0.0 {
         velocity / speed
     } else {
@@ -300,7 +314,7 @@ fn heading_of(velocity: DVec2, previous: f64) -> f64 {
     if velocity == DVec2::ZERO {
         previous
     } else {
-        velocity.y.atan2(velocity.x)
+        kinetics2d_math::scalar::atan2(velocity.y, velocity.x)
     }
 }
 
@@ -311,7 +325,7 @@ fn limit_time(v: DVec2, a: DVec2, t: f64, range: Bounds) -> f64 {
     // Above the maximum: |v(s)|² is convex, so it exceeds the maximum inside [0, t] iff it does
     // at the end.
     let end = v + a * t;
-    if end.x.hypot(end.y) > range.max() {
+    if norm(end) > range.max() {
         if let Some(s) = newton::time_to_speed(v, a, range.max(), true) {
             first = first.min(s);
         }
@@ -325,7 +339,7 @@ fn limit_time(v: DVec2, a: DVec2, t: f64, range: Bounds) -> f64 {
             0.0
         };
         let lowest = v + a * s_min;
-        if lowest.x.hypot(lowest.y) < range.min() {
+        if norm(lowest) < range.min() {
             if let Some(s) = newton::time_to_speed(v, a, range.min(), false) {
                 first = first.min(s);
             }
@@ -361,8 +375,8 @@ impl PhysicsModel for PointMass {
             position,
             heading: wrap_to_two_pi(heading),
             velocity,
-            speed: velocity.x.hypot(velocity.y),
-            accel: accel.x.hypot(accel.y),
+            speed: norm(velocity),
+            accel: norm(accel),
             acceleration: accel,
             yaw_rate: None,
             slip_angle: None,
@@ -387,5 +401,62 @@ impl PhysicsModel for PointMass {
 
     fn verify_states(&self, trajectory: &kinetics2d_state::Trajectory) -> Result<bool> {
         kinetics2d_verify::verify_all(self, trajectory)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `norm` against `hypot`: within 1 ulp where the sum of squares is safe, `hypot` itself
+    /// (bit for bit) beyond, and ±∞ / NaN as `hypot` gives them.
+    #[test]
+    fn norm_is_hypot_to_an_ulp() {
+        let mut seed = 0x9E37_79B9_7F4A_7C15_u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        let mut values: Vec<f64> = (0..200_000)
+            .map(|_| {
+                let bits = next();
+                // Sign, and an exponent over most of the f64 range.
+                let e = i32::try_from(bits % 1200).unwrap_or(0) - 600;
+                let m = 1.0 + f64::from(u32::try_from(bits >> 40).unwrap_or(0)) / 16_777_216.0;
+                if bits & 1 == 0 {
+                    m * 2f64.powi(e)
+                } else {
+                    -m * 2f64.powi(e)
+                }
+            })
+            .collect();
+        values.extend([
+            0.0,
+            -0.0,
+            1e-300,
+            1e300,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+            5e-324,
+        ]);
+        for w in values.windows(2) {
+            let (x, y) = (w[0], w[1]);
+            let (fast, exact) = (norm(DVec2::new(x, y)), x.hypot(y));
+            let ulps = (fast.to_bits()).abs_diff(exact.to_bits());
+            assert!(ulps <= 1, "norm({x:e}, {y:e}) = {fast:e}, hypot {exact:e}");
+        }
+        for (x, y) in [
+            (f64::INFINITY, f64::NAN),
+            (f64::NAN, 1.0),
+            (f64::NEG_INFINITY, 0.0),
+        ] {
+            let (fast, exact) = (norm(DVec2::new(x, y)), x.hypot(y));
+            assert_eq!(fast.is_nan(), exact.is_nan());
+            if !exact.is_nan() {
+                assert_eq!(fast, exact);
+            }
+        }
     }
 }

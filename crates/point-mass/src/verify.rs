@@ -16,7 +16,7 @@ use kinetics2d_verify::{
     Check, Decision, Inferred, Transition, Verifier, Violation, bound_violation,
 };
 
-use crate::PointMass;
+use crate::{PointMass, norm};
 
 /// Relative floating-point slack of positions, used to widen the acceleration bound by the
 /// rounding of `Δp` (`rel · (|p0| + |p1| + |v0| T) · 2 / T²`).
@@ -53,7 +53,7 @@ impl Verifier for PointMass {
         let tol = self.tolerance;
         let dt = f64::from(interval) / 1000.0;
         if let Some(range) = self.speed_range {
-            let speed = state.velocity.x.hypot(state.velocity.y);
+            let speed = norm(state.velocity);
             out.extend(bound_violation(
                 Check::Speed,
                 speed,
@@ -69,10 +69,10 @@ impl Verifier for PointMass {
                 + state.position.abs().max_element()
                 + v0.abs().max_element() * dt;
             let slack = tol.accel + POSITION_REL * scale * 2.0 / (dt * dt);
-            let norm = implied.x.hypot(implied.y);
+            let magnitude = norm(implied);
             out.extend(bound_violation(
                 Check::Accel,
-                norm,
+                magnitude,
                 f64::NEG_INFINITY,
                 range.max(),
                 slack,
@@ -80,7 +80,7 @@ impl Verifier for PointMass {
             let dv = state.velocity - v0;
             out.extend(bound_violation(
                 Check::VelocityChange,
-                dv.x.hypot(dv.y),
+                norm(dv),
                 f64::NEG_INFINITY,
                 range.max() * dt,
                 tol.speed,
@@ -162,7 +162,7 @@ impl PointMass {
         let dt = f64::from(interval) / 1000.0;
         let tol = self.tolerance.speed;
         let v0 = self.clamp_velocity(last.velocity, last.heading);
-        let speed = v0.x.hypot(v0.y);
+        let speed = norm(v0);
         let reach = accel.max() * dt;
         speed + reach >= range.max() - tol
             || (range.min() > 0.0 && speed - reach <= range.min() + tol)
