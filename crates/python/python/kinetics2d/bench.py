@@ -6,7 +6,10 @@ with ``interval=100`` as a keyword) and a ``step_batch`` of 4096 agents, and, if
 tactics2d`` works, tactics2d's ``step()`` on the same scenario and the ratio. A ``step()`` call
 is timed as the statement ``model.step(state, a0, a1, ...)`` with every name a local of the
 timing loop (``timeit``), for both libraries: the figure is the call itself, not a lambda or
-argument unpacking around it. The figures are medians of several repetitions.
+argument unpacking around it. The figures are medians of several repetitions, and the two
+libraries' repetitions alternate (ours, theirs, ours, ...) so that a change of the machine's speed
+during the run affects both alike; the ratio is that of the medians, and the range after it is
+the lowest and highest ratio of one round.
 """
 
 import argparse
@@ -63,6 +66,18 @@ def timed(timer, calls, repeats):
     return statistics.median(t / calls for t in timer.repeat(repeats, calls))
 
 
+def alternated(ours, theirs, calls, their_calls, repeats):
+    """Seconds per call of two ``timeit.Timer`` s, their rounds alternating: ``(median ours,
+    median theirs, [per-round ratio theirs / ours])``."""
+    ours.timeit(max(1, calls // 10))
+    theirs.timeit(max(1, their_calls // 10))
+    a, b = [], []
+    for _ in range(repeats):
+        a.append(ours.timeit(calls) / calls)
+        b.append(theirs.timeit(their_calls) / their_calls)
+    return statistics.median(a), statistics.median(b), [y / x for x, y in zip(a, b)]
+
+
 def batch_call(name, model):
     """A closure stepping a batch of ``BATCH`` agents of ``model`` in place."""
     n = BATCH
@@ -104,24 +119,26 @@ def main(argv=None):
     calls, repeats, t2d_calls = (200, 3, 3) if args.quick else (20000, 7, 200)
     results = {}
     print(f"kinetics2d {k.__version__} (parallel: {k.PARALLEL}); one step = 100 ms in 5 ms sub-steps")
-    print(f"{'model':<22} {'step() µs':>10} {'interval= µs':>13} {'tactics2d µs':>13} {'ratio':>8} {'batch 4096 µs':>14} {'µs/agent':>9} {'batch ratio':>12}")
+    print(f"{'model':<22} {'step() µs':>10} {'interval= µs':>13} {'tactics2d µs':>13} {'ratio':>14} {'batch 4096 µs':>14} {'µs/agent':>9} {'batch ratio':>12}")
     for name, (kwargs, state_kwargs, action) in SCENARIOS.items():
         model = getattr(k, name)(**kwargs)
         state = k.State(0, x=0.0, y=0.0, heading=0.0, **state_kwargs)
         n = calls if name == "PointMass" else max(1, calls // 10)
-        ours = timed(step_call(model, state, action), n, repeats)
-        keyword = timed(step_call(model, state, action, keyword=True), n, repeats)
-        batch = per_call(batch_call(name, model), max(3, calls // 1000), repeats)
         theirs_timer = tactics2d_call(name, kwargs, state_kwargs, action)
         t2d_n = t2d_calls * 5 if name == "PointMass" else max(1, t2d_calls // (10 if name == "SingleTrackDrift" else 1))
-        theirs = timed(theirs_timer, t2d_n, repeats) if theirs_timer else None
+        if theirs_timer:
+            ours, theirs, rounds = alternated(step_call(model, state, action), theirs_timer, n, t2d_n, repeats)
+        else:
+            ours, theirs, rounds = timed(step_call(model, state, action), n, repeats), None, []
+        keyword = timed(step_call(model, state, action, keyword=True), n, repeats)
+        batch = per_call(batch_call(name, model), max(3, calls // 1000), repeats)
         results[name] = (ours, batch, theirs)
         if theirs:
-            ratio, bratio = f"{theirs / ours:.0f}x", f"{theirs * BATCH / batch:.0f}x"
-            t2d = f"{theirs * 1e6:.1f}"
+            ratio = f"{theirs / ours:.0f}x ({min(rounds):.0f}-{max(rounds):.0f})"
+            bratio, t2d = f"{theirs * BATCH / batch:.0f}x", f"{theirs * 1e6:.1f}"
         else:
             ratio = bratio = t2d = "-"
-        print(f"{name:<22} {ours * 1e6:>10.3f} {keyword * 1e6:>13.3f} {t2d:>13} {ratio:>8} {batch * 1e6:>14.0f} {batch / BATCH * 1e6:>9.3f} {bratio:>12}")
+        print(f"{name:<22} {ours * 1e6:>10.3f} {keyword * 1e6:>13.3f} {t2d:>13} {ratio:>14} {batch * 1e6:>14.0f} {batch / BATCH * 1e6:>9.3f} {bratio:>12}")
     if all(r[2] is None for r in results.values()):
         print("tactics2d is not installed: pip install tactics2d==0.1.9 to compare")
     return results
