@@ -190,6 +190,10 @@ impl SingleTrackKinematics {
             |r| (r.min(), r.max()),
         );
         let (d_min, d_max, steer_proof) = match self.steer_range() {
+            // A range that lies wholly beyond ±π/2 has no point in (−π/2, π/2): the search
+            // runs over the range as given (tan δ of such angles is what the model steps
+            // with), and a failure is no proof.
+            Some(r) if r.min() > STEER_LIMIT || r.max() < -STEER_LIMIT => (r.min(), r.max(), false),
             Some(r) => (
                 r.min().max(-STEER_LIMIT),
                 r.max().min(STEER_LIMIT),

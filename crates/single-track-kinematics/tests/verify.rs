@@ -248,3 +248,28 @@ fn report_over_a_trajectory_with_gaps() {
     );
     assert_eq!(r.transitions.iter().filter(|t| !t.valid).count(), 2);
 }
+
+/// A steering range that lies wholly beyond ±π/2 (found by fuzzing the command line, where it
+/// made the action search clamp onto an empty interval and panic): verification still answers,
+/// and accepts the model's own step under such a range.
+#[rstest]
+#[case(-3.49, -3.42)]
+#[case(1.6, 2.0)]
+#[case(-1e6, -2.0)]
+fn steer_range_beyond_a_right_angle_is_searched_as_given(#[case] lo: f64, #[case] hi: f64) {
+    let m = SingleTrackKinematics::new(SingleTrackKinematicsParams {
+        steer_range: RangeSpec::Pair(lo, hi),
+        ..SingleTrackKinematicsParams::default()
+    })
+    .unwrap();
+    let last = State::new(0, 1.0, 2.0, 0.3, 8.0);
+    let next = m
+        .step(&last, VehicleAction::new(0.5, 0.5 * (lo + hi)), None)
+        .unwrap()
+        .state;
+    assert!(m.verify_state(&next, &last, None).unwrap());
+    // A transition far out of reach: answered (infeasible), not a panic.
+    let mut far = next;
+    far.position.x += 50.0;
+    assert!(!m.verify_state(&far, &last, None).unwrap());
+}
