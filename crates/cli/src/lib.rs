@@ -158,9 +158,10 @@ pub fn run_simulate<W: Write, E: Write>(
             "must hold at least one action ([a, b] per step)",
         ));
     }
-    write_warnings(&mut diag, &warnings);
     let parsed = Instant::now();
     let run = model.simulate(&initial, &file.actions)?;
+    // Only a run that succeeds warns: bad input gets its one error line alone.
+    write_warnings(&mut diag, &warnings);
     drop(file.actions);
     let simulated = Instant::now();
     output::write_simulate(out, &run, model.extras()).map_err(|e| CliError::output(&e))?;

@@ -10,7 +10,7 @@ use kinetics2d::single_track_drift::{SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d::single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
 use kinetics2d::single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
 use kinetics2d::state::{
-    DVec2, Error, PhysicsModel, RangeKind, RangeSpec, State, VehicleAction, frame_interval,
+    Compact, DVec2, Error, PhysicsModel, RangeKind, RangeSpec, State, VehicleAction, frame_interval,
 };
 use kinetics2d::tire::{MagicFormula, PacejkaParams};
 
@@ -126,15 +126,24 @@ fn warn_dropped(field: &str, range: RangeInput, kind: RangeKind, warnings: &mut 
         return;
     }
     let text = match spec {
-        RangeSpec::Scalar(f) => format!("{field} {f} means no constraint (negative number)"),
+        RangeSpec::Scalar(f) => format!(
+            "{field} {} means no constraint (negative number)",
+            Compact(f)
+        ),
         RangeSpec::Pair(lo, hi) if kind == RangeKind::Magnitude && (lo < 0.0 || hi < 0.0) => {
             format!(
-                "{field} [{lo}, {hi}] means no constraint (min not below max once negative ends \
-                 are raised to 0)"
+                "{field} [{}, {}] means no constraint (min not below max once negative ends \
+                 are raised to 0)",
+                Compact(lo),
+                Compact(hi)
             )
         }
         RangeSpec::Pair(lo, hi) => {
-            format!("{field} [{lo}, {hi}] means no constraint (min not below max)")
+            format!(
+                "{field} [{}, {}] means no constraint (min not below max)",
+                Compact(lo),
+                Compact(hi)
+            )
         }
         RangeSpec::Unbounded => return,
     };

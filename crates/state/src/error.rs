@@ -8,7 +8,7 @@
 #[non_exhaustive]
 pub enum Error {
     /// A number that must be finite is NaN or infinite.
-    #[error("{field} must be a finite number, got {value}")]
+    #[error("{field} must be a finite number, got {}", Compact(*.value))]
     NonFinite {
         /// The field's name, e.g. `"speed"` or `"lf"`.
         field: &'static str,
@@ -16,7 +16,7 @@ pub enum Error {
         value: f64,
     },
     /// A quantity that must be strictly positive (a mass, a length, an inertia) is not.
-    #[error("{field} must be greater than zero, got {value}")]
+    #[error("{field} must be greater than zero, got {}", Compact(*.value))]
     NotPositive {
         /// The field's name.
         field: &'static str,
@@ -24,7 +24,7 @@ pub enum Error {
         value: f64,
     },
     /// A quantity that must not be negative is negative.
-    #[error("{field} must not be negative, got {value}")]
+    #[error("{field} must not be negative, got {}", Compact(*.value))]
     Negative {
         /// The field's name.
         field: &'static str,
@@ -32,7 +32,11 @@ pub enum Error {
         value: f64,
     },
     /// A range that the strict constructor refuses (min not below max, or a negative magnitude).
-    #[error("{field} must be a pair (min, max) with min < max{extra}, got ({min}, {max})")]
+    #[error(
+        "{field} must be a pair (min, max) with min < max{extra}, got ({}, {})",
+        Compact(*.min),
+        Compact(*.max)
+    )]
     InvalidRange {
         /// The field's name, e.g. `"speed_range"`.
         field: &'static str,
@@ -110,6 +114,24 @@ pub enum Error {
 /// The result type of the workspace.
 pub type Result<T> = core::result::Result<T, Error>;
 
+/// An f64 shown for a message: as `Display` writes it (`-3`, `0.25`), but in exponent form
+/// (`-1e308`, `5e-324`) where `Display` would write more than 17 digits, so that an absurd input
+/// still gives a one-line message of reasonable length.
+#[derive(Debug, Clone, Copy)]
+pub struct Compact(pub f64);
+
+impl core::fmt::Display for Compact {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let v = self.0;
+        let a = v.abs();
+        if a.is_finite() && a != 0.0 && !(1e-5..1e16).contains(&a) {
+            write!(f, "{v:e}")
+        } else {
+            write!(f, "{v}")
+        }
+    }
+}
+
 /// Returns `value` if it is finite, otherwise [`Error::NonFinite`] naming `field`.
 ///
 /// # Errors
@@ -159,6 +181,17 @@ mod tests {
     fn messages_name_the_field() {
         let err = check_positive("mass", -1.0).unwrap_err();
         assert_eq!(err.to_string(), "mass must be greater than zero, got -1");
+        assert_eq!(
+            check_positive("mass", -1e308).unwrap_err().to_string(),
+            "mass must be greater than zero, got -1e308"
+        );
+        assert_eq!(
+            check_non_negative("T_sb", -0.25).unwrap_err().to_string(),
+            "T_sb must not be negative, got -0.25"
+        );
+        assert_eq!(Compact(5e-324).to_string(), "5e-324");
+        assert_eq!(Compact(-3.0).to_string(), "-3");
+        assert_eq!(Compact(f64::INFINITY).to_string(), "inf");
         let err = check_finite("lf", f64::NAN).unwrap_err();
         assert!(err.to_string().starts_with("lf must be a finite number"));
         let err = check_non_negative("mass_height", -0.5).unwrap_err();

@@ -35,7 +35,7 @@ mod trajectory;
 
 pub use angle::wrap_to_two_pi;
 pub use batch::{ActionColumns, check_finite_columns, check_lengths, check_output_columns};
-pub use error::{Error, Result, check_finite, check_non_negative, check_positive};
+pub use error::{Compact, Error, Result, check_finite, check_non_negative, check_positive};
 pub use glam::DVec2;
 pub use model::{
     Action, PhysicsModel, Step, VehicleAction, advance_frame, frame_interval, resolve_interval,

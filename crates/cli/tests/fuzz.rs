@@ -1,0 +1,306 @@
+//! Seeded random scenarios through `run_simulate` and `run_verify`, in-process: valid ones
+//! across every model, backend, range shape and action form, and ones with a single absurd or
+//! malformed value mixed in. Whatever the input: no panic, either a complete JSON document
+//! with every state number finite (exit 0/1) or one error line naming a field (exit 2).
+//!
+//! A fuzz run of this kind found that a steering range wholly beyond ±π/2 made the kinematic
+//! model's verification panic (`single-track-kinematics/tests/verify.rs` pins that case).
+
+use serde_json::{Value, json};
+
+/// Marsaglia's xorshift64: deterministic and dependency-free.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+    /// Uniform in [0, 1).
+    fn unit(&mut self) -> f64 {
+        // 53 random bits: exact in f64.
+        #[allow(clippy::cast_precision_loss)]
+        let bits = (self.next() >> 11) as f64;
+        bits / 9_007_199_254_740_992.0
+    }
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+    fn chance(&mut self, p: f64) -> bool {
+        self.unit() < p
+    }
+    fn pick<T: Clone>(&mut self, items: &[T]) -> T {
+        let i = usize::try_from(self.next() % items.len() as u64).unwrap_or(0);
+        items[i].clone()
+    }
+}
+
+/// Values that stand where a number is expected in the malformed cases.
+fn absurd(rng: &mut Rng) -> Value {
+    rng.pick(&[
+        json!(-1.0),
+        json!(0.0),
+        json!(-0.0),
+        json!(1e308),
+        json!(-1e308),
+        json!(5e-324),
+        json!(1e20),
+        json!(2.5),
+        json!(u64::MAX),
+        json!(i64::MIN),
+        json!("x"),
+        json!(null),
+        json!(true),
+        json!([]),
+        json!({}),
+        json!([1.0]),
+        json!([1.0, 2.0, 3.0]),
+        json!([2.0, 1.0]),
+        json!([-1.0, -2.0]),
+    ])
+}
+
+/// A range as a number, a pair, or (rarely) absent-in-effect shapes the lenient rule drops.
+fn range(rng: &mut Rng) -> Value {
+    if rng.chance(0.3) {
+        json!(rng.uniform(-2.0, 40.0))
+    } else {
+        let (a, b) = (rng.uniform(-40.0, 40.0), rng.uniform(-40.0, 40.0));
+        json!([a.min(b), a.max(b)])
+    }
+}
+
+fn model(rng: &mut Rng) -> Value {
+    let kind = rng.pick(&[
+        "point_mass",
+        "single_track_kinematics",
+        "single_track_dynamics",
+        "single_track_drift",
+    ]);
+    let mut m = serde_json::Map::new();
+    m.insert("type".into(), json!(kind));
+    let vehicle = kind != "point_mass";
+    for key in ["speed_range", "accel_range"] {
+        if rng.chance(0.6) {
+            m.insert(key.into(), range(rng));
+        }
+    }
+    if vehicle {
+        m.insert("lf".into(), json!(rng.uniform(0.2, 3.0)));
+        m.insert("lr".into(), json!(rng.uniform(0.2, 3.0)));
+        if rng.chance(0.6) {
+            m.insert("steer_range".into(), range(rng));
+        }
+    }
+    if kind == "single_track_dynamics" || kind == "single_track_drift" {
+        m.insert("mass".into(), json!(rng.uniform(50.0, 4000.0)));
+        m.insert("mass_height".into(), json!(rng.uniform(0.0, 1.5)));
+        if rng.chance(0.4) {
+            m.insert("I_z".into(), json!(rng.uniform(100.0, 5000.0)));
+        }
+    }
+    if kind == "single_track_dynamics" {
+        for key in ["mu", "cf", "cr"] {
+            if rng.chance(0.3) {
+                m.insert(key.into(), json!(rng.uniform(0.1, 30.0)));
+            }
+        }
+    }
+    if kind == "single_track_drift" {
+        for key in ["T_sb", "T_se"] {
+            if rng.chance(0.3) {
+                m.insert(key.into(), json!(rng.unit()));
+            }
+        }
+        if rng.chance(0.3) {
+            m.insert("radius".into(), json!(rng.uniform(0.2, 0.5)));
+        }
+    }
+    if rng.chance(0.5) {
+        m.insert("interval".into(), json!(rng.pick(&[1, 7, 33, 100, 250])));
+    }
+    if rng.chance(0.5) {
+        m.insert("delta_t".into(), json!(rng.pick(&[1, 5, 10, 40])));
+    }
+    if rng.chance(0.5) {
+        let backends: &[&str] = if vehicle {
+            &["rk4", "euler"]
+        } else {
+            &["newton", "euler"]
+        };
+        m.insert("backend".into(), json!(rng.pick(backends)));
+    }
+    Value::Object(m)
+}
+
+fn state(rng: &mut Rng, frame: u64) -> Value {
+    let mut s = serde_json::Map::new();
+    s.insert("frame".into(), json!(frame));
+    for key in ["x", "y"] {
+        s.insert(key.into(), json!(rng.uniform(-100.0, 100.0)));
+    }
+    s.insert("heading".into(), json!(rng.uniform(-20.0, 20.0)));
+    s.insert("speed".into(), json!(rng.uniform(-5.0, 40.0)));
+    if rng.chance(0.2) {
+        s.insert("vx".into(), json!(rng.uniform(-30.0, 30.0)));
+        s.insert("vy".into(), json!(rng.uniform(-30.0, 30.0)));
+    }
+    for key in ["yaw_rate", "slip_angle", "omega_front", "omega_rear"] {
+        if rng.chance(0.25) {
+            s.insert(key.into(), json!(rng.uniform(-30.0, 30.0)));
+        }
+    }
+    Value::Object(s)
+}
+
+fn action(rng: &mut Rng) -> Value {
+    let a = json!([rng.uniform(-20.0, 20.0), rng.uniform(-1.5, 1.5)]);
+    if rng.chance(0.15) {
+        json!({"action": a, "interval": rng.pick(&[1, 33, 100, 250])})
+    } else {
+        a
+    }
+}
+
+/// Replaces one number somewhere in `doc` (model, a state or an action) by an absurd value.
+fn spoil(rng: &mut Rng, doc: &mut Value) {
+    let target = rng.pick(&["model", "initial_state", "actions", "states"]);
+    let Some(slot) = doc.get_mut(target) else {
+        return;
+    };
+    let bad = absurd(rng);
+    match slot {
+        Value::Object(map) => {
+            let keys: Vec<String> = map.keys().cloned().collect();
+            let key = rng.pick(&keys);
+            if key != "type" || rng.chance(0.2) {
+                map.insert(key, bad);
+            }
+        }
+        Value::Array(items) if !items.is_empty() => {
+            let i = usize::try_from(rng.next() % items.len() as u64).unwrap_or(0);
+            items[i] = bad;
+        }
+        _ => *slot = bad,
+    }
+}
+
+fn scenario(rng: &mut Rng) -> (bool, String) {
+    let simulate = rng.chance(0.6);
+    let mut doc = json!({"model": model(rng), "initial_state": state(rng, 0)});
+    let n = usize::try_from(rng.next() % 12).unwrap_or(0) + 1;
+    doc["actions"] = Value::Array((0..n).map(|_| action(rng)).collect());
+    if !simulate && rng.chance(0.6) {
+        // A trajectory the model itself produced (so that verification gets as far as its
+        // action search), each state nudged a little now and then.
+        let mut out = Vec::new();
+        let text = doc.to_string();
+        if kinetics2d_cli::run_simulate(text.as_bytes(), &mut out, Vec::new(), false).is_ok() {
+            if let Ok(Value::Object(mut run)) = serde_json::from_slice::<Value>(&out) {
+                let mut states = run.remove("states").unwrap_or(Value::Null);
+                if let Value::Array(items) = &mut states {
+                    items.remove(0);
+                    for s in items.iter_mut() {
+                        if rng.chance(0.2) {
+                            s["x"] = json!(s["x"].as_f64().unwrap_or(0.0) + rng.uniform(-1.0, 1.0));
+                        }
+                        // The output's null fields (absent for the model) are left out.
+                        if let Value::Object(m) = s {
+                            m.retain(|_, v| !v.is_null());
+                        }
+                    }
+                }
+                doc["states"] = states;
+            }
+        }
+    }
+    if !simulate && doc.get("states").is_none() {
+        let mut frame = 0;
+        let n = rng.next() % 6 + 1;
+        doc["states"] = Value::Array(
+            (0..n)
+                .map(|_| {
+                    frame += rng.pick(&[100, 100, 200, 33]);
+                    state(rng, frame)
+                })
+                .collect(),
+        );
+    }
+    if !simulate {
+        doc.as_object_mut().map(|m| m.remove("actions"));
+    }
+    if rng.chance(0.25) {
+        spoil(rng, &mut doc);
+    }
+    (simulate, doc.to_string())
+}
+
+/// Every number of every state in a simulate document is finite (`serde_json` writes NaN as
+/// `null`, so a null where the model has the field is a failure too).
+fn states_are_finite(doc: &Value) -> bool {
+    doc["states"].as_array().is_some_and(|states| {
+        states.iter().all(|s| {
+            ["frame", "x", "y", "heading", "speed", "vx", "vy", "accel"]
+                .iter()
+                .all(|k| s[*k].as_f64().is_some_and(f64::is_finite))
+        })
+    })
+}
+
+/// `FUZZ_CASES` and `FUZZ_SEED` (environment) widen a local run, e.g.
+/// `FUZZ_CASES=50000 FUZZ_SEED=7 cargo test --release -p kinetics2d-cli --test fuzz`.
+fn setting(name: &str, default: u64) -> u64 {
+    std::env::var(name)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
+#[test]
+fn random_scenarios_never_panic_and_answer_in_the_contract() {
+    let cases = setting("FUZZ_CASES", 600);
+    let mut rng = Rng(0x9E37_79B9_7F4A_7C15 ^ setting("FUZZ_SEED", 0).wrapping_mul(0x2545_F491));
+    let (mut simulated, mut verified, mut rejected) = (0, 0, 0);
+    for case in 0..cases {
+        let (simulate, text) = scenario(&mut rng);
+        let (mut out, mut diag) = (Vec::new(), Vec::new());
+        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            if simulate {
+                kinetics2d_cli::run_simulate(text.as_bytes(), &mut out, &mut diag, false)
+                    .map(|_| true)
+            } else {
+                kinetics2d_cli::run_verify(text.as_bytes(), &mut out, &mut diag)
+            }
+        }));
+        let Ok(result) = result else {
+            panic!("case {case} panicked on {text}");
+        };
+        match result {
+            Ok(_) => {
+                let doc: Value = serde_json::from_slice(&out)
+                    .unwrap_or_else(|e| panic!("case {case}: stdout is not JSON ({e}): {text}"));
+                if simulate {
+                    assert!(states_are_finite(&doc), "case {case}: {doc} from {text}");
+                    simulated += 1;
+                } else {
+                    assert!(doc["valid"].is_boolean(), "case {case}: {doc}");
+                    verified += 1;
+                }
+            }
+            Err(e) => {
+                assert!(out.is_empty(), "case {case}: partial stdout for {text}");
+                assert!(!e.field.is_empty(), "case {case}: no field in {e:?}");
+                assert!(!e.message.contains('\n'), "case {case}: {e:?}");
+                rejected += 1;
+            }
+        }
+    }
+    // The generator reaches every outcome often enough to mean something.
+    let share = |n: u64| n * 600 / cases.max(1);
+    assert!(
+        share(simulated) > 150 && share(verified) > 30 && share(rejected) > 60,
+        "{simulated} {verified} {rejected} of {cases}"
+    );
+}
