@@ -2,8 +2,9 @@
 //! `atan2`, `tanh` and `expm1` in pure f64 arithmetic.
 //!
 //! `f64::sin` and friends are calls into the platform's libm, and a loop that calls them cannot be
-//! vectorized. The functions here are written with plain `+ - * /`, bit masks and value selects:
-//! no data-dependent branch, no call, no table, no `unsafe`, no FMA and no fast-math. A loop over
+//! vectorized. The functions at the crate root are written with plain `+ - * /`, bit masks and
+//! value selects: no data-dependent branch, no call, no table, no `unsafe`, no FMA and no
+//! fast-math (the [`scalar`] forms branch, with the same results). A loop over
 //! slices that calls them is vectorized by LLVM (four lanes per `ymm` register with
 //! `-C target-cpu=native` on AVX2, two per `xmm` register on baseline x86-64), and the result of a
 //! lane is bit-identical to the scalar call on the same input: the operations and their order are
@@ -26,6 +27,12 @@
 //!
 //! NaN gives NaN, ±∞ gives what `std` gives (`sin(∞) = NaN`, `atan(±∞) = ±π/2`,
 //! `tanh(±∞) = ±1`, `expm1(−∞) = −1`), and −0.0 is preserved wherever `std` preserves it.
+//!
+//! # Scalar code
+//!
+//! [`scalar`] has branching forms of [`atan`], [`atan2`], [`sin`], [`cos`] and [`sin_cos`] with
+//! exactly the same results: they take only the path an input needs, which a lone scalar
+//! evaluation prefers, and do not vectorize.
 //!
 //! # Batches
 //!
