@@ -1,7 +1,8 @@
 //! Seeded random scenarios through `run_simulate` and `run_verify`, in-process: valid ones
 //! across every model, backend, range shape and action form, and ones with a single absurd or
 //! malformed value mixed in. Whatever the input: no panic, either a complete JSON document
-//! with every state number finite (exit 0/1) or one error line naming a field (exit 2).
+//! with every state number finite (exit 0/1) or one error line naming a field (exit 2); and a
+//! trajectory the model produced itself, left untouched, verifies as valid.
 //!
 //! A fuzz run of this kind found that a steering range wholly beyond ±π/2 made the kinematic
 //! model's verification panic (`single-track-kinematics/tests/verify.rs` pins that case).
@@ -187,7 +188,16 @@ fn spoil(rng: &mut Rng, doc: &mut Value) {
     }
 }
 
-fn scenario(rng: &mut Rng) -> (bool, String) {
+/// What a case is: a simulation, or a verification, and then whether its states are the
+/// model's own trajectory left untouched (which verification must accept).
+#[derive(Clone, Copy, PartialEq)]
+enum Kind {
+    Simulate,
+    Verify { own: bool },
+}
+
+fn scenario(rng: &mut Rng) -> (Kind, String) {
+    let mut own = false;
     let simulate = rng.chance(0.6);
     let mut doc = json!({"model": model(rng), "initial_state": state(rng, 0)});
     let n = usize::try_from(rng.next() % 12).unwrap_or(0) + 1;
@@ -202,9 +212,11 @@ fn scenario(rng: &mut Rng) -> (bool, String) {
                 let mut states = run.remove("states").unwrap_or(Value::Null);
                 if let Value::Array(items) = &mut states {
                     items.remove(0);
+                    own = true;
                     for s in items.iter_mut() {
                         if rng.chance(0.2) {
                             s["x"] = json!(s["x"].as_f64().unwrap_or(0.0) + rng.uniform(-1.0, 1.0));
+                            own = false;
                         }
                         // The output's null fields (absent for the model) are left out.
                         if let Value::Object(m) = s {
@@ -233,8 +245,14 @@ fn scenario(rng: &mut Rng) -> (bool, String) {
     }
     if rng.chance(0.25) {
         spoil(rng, &mut doc);
+        own = false;
     }
-    (simulate, doc.to_string())
+    let kind = if simulate {
+        Kind::Simulate
+    } else {
+        Kind::Verify { own }
+    };
+    (kind, doc.to_string())
 }
 
 /// Every number of every state in a simulate document is finite (`serde_json` writes NaN as
@@ -262,9 +280,10 @@ fn setting(name: &str, default: u64) -> u64 {
 fn random_scenarios_never_panic_and_answer_in_the_contract() {
     let cases = setting("FUZZ_CASES", 600);
     let mut rng = Rng(0x9E37_79B9_7F4A_7C15 ^ setting("FUZZ_SEED", 0).wrapping_mul(0x2545_F491));
-    let (mut simulated, mut verified, mut rejected) = (0, 0, 0);
+    let (mut simulated, mut verified, mut rejected, mut own_accepted) = (0, 0, 0, 0);
     for case in 0..cases {
-        let (simulate, text) = scenario(&mut rng);
+        let (kind, text) = scenario(&mut rng);
+        let simulate = kind == Kind::Simulate;
         let (mut out, mut diag) = (Vec::new(), Vec::new());
         let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             if simulate {
@@ -286,6 +305,11 @@ fn random_scenarios_never_panic_and_answer_in_the_contract() {
                     simulated += 1;
                 } else {
                     assert!(doc["valid"].is_boolean(), "case {case}: {doc}");
+                    if kind == (Kind::Verify { own: true }) {
+                        // No false rejection: the model's own trajectory is feasible.
+                        assert_eq!(doc["valid"], json!(true), "case {case}: {doc} for {text}");
+                        own_accepted += 1;
+                    }
                     verified += 1;
                 }
             }
@@ -300,7 +324,10 @@ fn random_scenarios_never_panic_and_answer_in_the_contract() {
     // The generator reaches every outcome often enough to mean something.
     let share = |n: u64| n * 600 / cases.max(1);
     assert!(
-        share(simulated) > 150 && share(verified) > 30 && share(rejected) > 60,
-        "{simulated} {verified} {rejected} of {cases}"
+        share(simulated) > 150
+            && share(verified) > 30
+            && share(rejected) > 60
+            && share(own_accepted) > 20,
+        "{simulated} {verified} {rejected} {own_accepted} of {cases}"
     );
 }

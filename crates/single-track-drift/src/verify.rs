@@ -11,13 +11,16 @@
 //!   `|v₁ − clamp(v₀)| ≤ A T` (clipping onto the range is a contraction);
 //! - **displacement**: `|Δp| ≤ V T`, `V = max(|v₀|, |v₁|) + A T`, capped by the speed range's
 //!   largest `|v|` plus `A h` (an RK4 stage inside a sub-step `h` may exceed the range by that);
-//! - **heading** (with a steering range): `|Δφ| ≤ (max(|φ̇₀|, V tan δ_max / L) + B T) T`,
+//! - **heading** (with a steering range inside ±π/2; beyond, `tan δ` is unbounded and no
+//!   heading bound is checked): `|Δφ| ≤ (max(|φ̇₀|, V tan δ_max / L) + B T) T`,
 //!   `B = μ̂ m g (2 lf + lr)/I_z + a_max tan δ_max / L`: the yaw acceleration of the dynamic
 //!   part is at most the largest tire moment over `I_z`, the kinematic part's yaw rate is
 //!   `v tan δ / L`-bounded (`φ̇₀` the recorded yaw rate, the kinematic value when missing).
 //!
 //! A pass is [`kinetics2d_verify::Decision::OuterBound`]: not proven feasible, only not proven
 //! impossible.
+
+use core::f64::consts::FRAC_PI_2;
 
 use kinetics2d_integrate::normalize_delta_t;
 use kinetics2d_state::{G, Result, State, VehicleAction};
@@ -112,7 +115,12 @@ impl<T: TireModel + Copy> Verifier for SingleTrackDrift<T> {
             substeps,
             &tol,
         ));
-        if let Some(steer) = self.steer_range() {
+        // Beyond ±π/2 a steering range holds angles of any |tan δ| (the kinematic part's ψ̈
+        // grows with it): no heading bound then.
+        let steer = self
+            .steer_range()
+            .filter(|r| r.min().abs().max(r.max().abs()) < FRAC_PI_2);
+        if let Some(steer) = steer {
             let tan_max = steer.min().abs().max(steer.max().abs()).tan().abs();
             let yaw_kin = v_max * tan_max / c.l;
             let yaw0 = last.yaw_rate.map_or(yaw_kin, f64::abs);

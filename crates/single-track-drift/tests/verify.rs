@@ -106,3 +106,33 @@ fn report_over_a_trajectory_with_gaps() {
             .any(|v| v.check == Check::Displacement)
     );
 }
+
+/// A steering range reaching beyond ±π/2 (found by the CLI fuzz test): `tan` of its largest
+/// end is no bound on `|tan δ|` inside it (`tan 9.4 ≈ 0.025`), so the heading bound made the
+/// model's own transitions infeasible. Such ranges now get no heading bound; the steps the
+/// model takes under them verify (the first from a state without a yaw rate, the kinematic
+/// default, the others with the yaw rate the model wrote).
+#[test]
+fn steering_range_beyond_a_right_angle_has_no_heading_bound() {
+    let m = SingleTrackDrift::new(SingleTrackDriftParams {
+        steer_range: RangeSpec::Scalar(9.4),
+        interval: 7,
+        ..SingleTrackDriftParams::bmw_320i()
+    })
+    .unwrap();
+    for steer in [1.2, 1.5, 1.57, 3.0, -9.0] {
+        let mut last = State::new(0, -19.3, 54.2, 11.1, 3.9);
+        let mut trajectory = vec![last];
+        for _ in 0..6 {
+            last = m
+                .step(&last, VehicleAction::new(-5.0, steer), None)
+                .unwrap()
+                .state;
+            trajectory.push(last);
+        }
+        for pair in trajectory.windows(2) {
+            let t = m.check_transition(&pair[1], &pair[0], None).unwrap();
+            assert!(t.valid, "steer {steer}: {t:?}");
+        }
+    }
+}
