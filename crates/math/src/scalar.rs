@@ -1,5 +1,5 @@
-//! Branching forms of `atan`, `atan2`, `sin`, `cos` and `sin_cos` for scalar code: the same bits as the
-//! branch-free functions of the crate root, in fewer instructions.
+//! Branching forms of `atan`, `atan2`, `sin`, `cos` and `sin_cos` for scalar code: the same
+//! bits as the branch-free functions of the crate root, in fewer instructions.
 //!
 //! The branch-free kernels compute every path and select one, which a vector lane needs and a
 //! lone scalar evaluation pays for: the arctangent divides and runs its selects for every input,
@@ -100,10 +100,13 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     }
 }
 
-/// The functions of this module as methods of `f64`, for formulas written with method calls.
+/// The functions of this module as methods of `f64`, for formulas written with method calls
+/// (`x.batan()` for `x.atan()`: the `b` for branching keeps them apart from `std`'s methods).
 pub trait Branching {
     /// [`atan`].
     fn batan(self) -> f64;
+    /// [`atan2`]`(self, x)`.
+    fn batan2(self, x: f64) -> f64;
     /// [`sin`].
     fn bsin(self) -> f64;
     /// [`cos`].
@@ -116,6 +119,10 @@ impl Branching for f64 {
     #[inline]
     fn batan(self) -> f64 {
         atan(self)
+    }
+    #[inline]
+    fn batan2(self, x: f64) -> f64 {
+        atan2(self, x)
     }
     #[inline]
     fn bsin(self) -> f64 {
