@@ -1,7 +1,7 @@
 //! Seeded random scenarios through `run_simulate` and `run_verify`, in-process: valid ones
 //! across every model, backend, range shape and action form, and ones with a single absurd or
 //! malformed value mixed in. Whatever the input: no panic, either a complete JSON document
-//! with every state number finite (exit 0/1) or one error line naming a field (exit 2); and a
+//! with every state number finite and every heading in [0, 2π) (exit 0/1) or one error line naming a field (exit 2); and a
 //! trajectory the model produced itself, left untouched, verifies as valid.
 //!
 //! A fuzz run of this kind found that a steering range wholly beyond ±π/2 made the kinematic
@@ -256,13 +256,16 @@ fn scenario(rng: &mut Rng) -> (Kind, String) {
 }
 
 /// Every number of every state in a simulate document is finite (`serde_json` writes NaN as
-/// `null`, so a null where the model has the field is a failure too).
+/// `null`, so a null where the model has the field is a failure too), and every heading after
+/// the initial state lies in `[0, 2π)`.
 fn states_are_finite(doc: &Value) -> bool {
     doc["states"].as_array().is_some_and(|states| {
-        states.iter().all(|s| {
+        states.iter().enumerate().all(|(i, s)| {
+            let heading = s["heading"].as_f64().unwrap_or(f64::NAN);
             ["frame", "x", "y", "heading", "speed", "vx", "vy", "accel"]
                 .iter()
                 .all(|k| s[*k].as_f64().is_some_and(f64::is_finite))
+                && (i == 0 || (0.0..core::f64::consts::TAU).contains(&heading))
         })
     })
 }
