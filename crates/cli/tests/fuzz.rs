@@ -1,8 +1,9 @@
 //! Seeded random scenarios through `run_simulate` and `run_verify`, in-process: valid ones
 //! across every model, backend, range shape and action form, and ones with a single absurd or
-//! malformed value mixed in. Whatever the input: no panic, either a complete JSON document
-//! with every state number finite and every heading in [0, 2π) (exit 0/1) or one error line naming a field (exit 2); and a
-//! trajectory the model produced itself, left untouched, verifies as valid.
+//! malformed value mixed in. Whatever the input: no panic; either a complete JSON document
+//! with every state number finite and every heading in [0, 2π) (exit 0/1) or one error line
+//! naming a field (exit 2); and a trajectory the model produced itself, left untouched,
+//! verifies as valid.
 //!
 //! A fuzz run of this kind found that a steering range wholly beyond ±π/2 made the kinematic
 //! model's verification panic (`single-track-kinematics/tests/verify.rs` pins that case).
