@@ -461,9 +461,10 @@ fn per_lane<I: Kernel>(
 }
 
 /// The positions and rotors of the first `n` lanes after their cores advanced, from the paths
-/// in `scratch`: `positions_small` with the result kept where the increments fit (a select, so
-/// the loop vectorizes), then `positions_full` on the lanes where they do not; bit for bit the
-/// branch of `Kernel::substep`.
+/// in `scratch`: `positions_small` on every lane (a loop without selects, which vectorizes
+/// well also on SSE2, where a select costs three instructions), then, on the rare lanes whose
+/// increments do not fit, `positions_full` from the start kept before; bit for bit the branch
+/// of `Kernel::substep`.
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
 fn positions<I: Kernel>(
@@ -479,6 +480,7 @@ fn positions<I: Kernel>(
         speeds,
         d,
         fits,
+        keep,
         ..
     } = scratch;
     let path = |i: usize| Path {
@@ -488,27 +490,36 @@ fn positions<I: Kernel>(
         h,
     };
     for i in 0..n {
-        let p = path(i);
-        let ok = I::fits(&p);
+        fits[i] = I::fits(&path(i));
+    }
+    let all_fit = fits[..n].iter().all(|&ok| ok);
+    if !all_fit {
+        // Rare (a vehicle spinning at hundreds of rad/s): keep the start of every lane, for
+        // the lanes that take the full path after the small kernel overwrote it.
+        for i in 0..n {
+            keep[0][i] = s[0][i];
+            keep[1][i] = s[1][i];
+            keep[2][i] = rs[i];
+            keep[3][i] = rc[i];
+        }
+    }
+    for i in 0..n {
         let mut xy = [s[0][i], s[1][i]];
         let mut r = Rotor {
             sin: rs[i],
             cos: rc[i],
         };
-        I::positions_small(&mut xy, &mut r, &p);
-        s[0][i] = if ok { xy[0] } else { s[0][i] };
-        s[1][i] = if ok { xy[1] } else { s[1][i] };
-        rs[i] = if ok { r.sin } else { rs[i] };
-        rc[i] = if ok { r.cos } else { rc[i] };
-        fits[i] = ok;
+        I::positions_small(&mut xy, &mut r, &path(i));
+        [s[0][i], s[1][i]] = xy;
+        (rs[i], rc[i]) = (r.sin, r.cos);
     }
-    if !fits[..n].iter().all(|&ok| ok) {
+    if !all_fit {
         for i in 0..n {
             if !fits[i] {
-                let mut xy = [s[0][i], s[1][i]];
+                let mut xy = [keep[0][i], keep[1][i]];
                 let mut r = Rotor {
-                    sin: rs[i],
-                    cos: rc[i],
+                    sin: keep[2][i],
+                    cos: keep[3][i],
                 };
                 I::positions_full(&mut xy, &mut r, &path(i), s[2][i] + s[5][i]);
                 [s[0][i], s[1][i]] = xy;
@@ -618,6 +629,9 @@ pub(crate) struct Scratch {
     speeds: [[f64; LANES]; 3],
     d: [[f64; LANES]; 4],
     fits: [bool; LANES],
+    /// The positions and rotor `(x, y, sin, cos)` at the sub-step's start, kept for the lanes
+    /// whose increments are too large for the small kernel.
+    keep: [[f64; LANES]; 4],
     i2: [f64; LANES],
     i4: [f64; LANES],
     yaw: [[f64; LANES]; 3],
@@ -633,6 +647,7 @@ impl Default for Scratch {
             speeds: [[0.0; LANES]; 3],
             d: [[0.0; LANES]; 4],
             fits: [false; LANES],
+            keep: [[0.0; LANES]; 4],
             i2: [0.0; LANES],
             i4: [0.0; LANES],
             yaw: [[0.0; LANES]; 3],
