@@ -117,11 +117,12 @@ impl<T: TireModel + Copy> Verifier for SingleTrackDrift<T> {
         ));
         // Beyond ±π/2 a steering range holds angles of any |tan δ| (the kinematic part's ψ̈
         // grows with it): no heading bound then.
-        let steer = self
+        let steer_max = self
             .steer_range()
-            .filter(|r| r.min().abs().max(r.max().abs()) < FRAC_PI_2);
-        if let Some(steer) = steer {
-            let tan_max = steer.min().abs().max(steer.max().abs()).tan().abs();
+            .map(|r| r.min().abs().max(r.max().abs()))
+            .filter(|&d| d < FRAC_PI_2);
+        if let Some(steer_max) = steer_max {
+            let tan_max = steer_max.tan();
             let yaw_kin = v_max * tan_max / c.l;
             let yaw0 = last.yaw_rate.map_or(yaw_kin, f64::abs);
             let yaw_acc = mu * c.m * G * (2.0 * c.lf + c.lr) / c.i_z + a_cmd * tan_max / c.l;
