@@ -1,4 +1,4 @@
-//! The library behind the `kinetics2d` command line (SEMANTICS §7): `simulate` and `verify` of
+//! The library behind the `kinetics2d` command line (docs/semantics.md §7): `simulate` and `verify` of
 //! JSON scenario files, and a demo that plots the four models.
 //!
 //! The binary is a thin layer over [`run_simulate`], [`run_verify`] and [`demo::run_demo`];

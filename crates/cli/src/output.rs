@@ -7,7 +7,7 @@
 //! constant keys; [`SimulateDoc`] is the same document through serde (the tests check that the
 //! two agree byte for byte).
 //!
-//! Shapes (SEMANTICS §7):
+//! Shapes (docs/semantics.md §7):
 //! - `simulate`: `{"states": [state, ...], "applied_actions": [[a, b], ...]}`, each state
 //!   `{"frame", "x", "y", "heading", "speed", "vx", "vy", "accel"}` plus, by model,
 //!   `"yaw_rate", "slip_angle"` (single-track models) and `"omega_front", "omega_rear"` (drift);

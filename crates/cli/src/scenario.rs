@@ -1,4 +1,4 @@
-//! The scenario files of `simulate` and `verify` (SEMANTICS §7), parsed with serde.
+//! The scenario files of `simulate` and `verify` (docs/semantics.md §7), parsed with serde.
 //!
 //! Every object refuses unknown fields. The `model` object is first read as a small JSON value
 //! and then parsed by its `type`, so that each model refuses the fields it does not have.

@@ -2,7 +2,7 @@
 //! model.
 //!
 //! - [`Schedule`]: how a step of `interval` ms is cut into sub-steps of `delta_t` ms plus the
-//!   remainder (SEMANTICS §1), with the `delta_t` normalisation of the seed API.
+//!   remainder (docs/semantics.md §1), with the `delta_t` normalisation of the seed API.
 //! - [`Integrator`] with [`Euler`] and [`Rk4`]: one explicit step of an autonomous ODE over a
 //!   fixed-size state array. Models write their right-hand side once and are generic over the
 //!   integrator; [`Backend`] selects one at run time (`"euler"`, `"rk4"`, `"newton"`).

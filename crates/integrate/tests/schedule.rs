@@ -1,4 +1,4 @@
-//! The sub-step schedule of SEMANTICS §1, as tables.
+//! The sub-step schedule of docs/semantics.md §1, as tables.
 
 use kinetics2d_integrate::{Schedule, normalize_delta_t};
 use rstest::rstest;

@@ -1,4 +1,4 @@
-//! The dynamic single-track model for kinetics2d (SEMANTICS §4): `CommonRoad` ST (vehicle
+//! The dynamic single-track model for kinetics2d (docs/semantics.md §4): `CommonRoad` ST (vehicle
 //! models 2020a, chapter 7) with load transfer, a fixed and stable rebuild of tactics2d's
 //! `SingleTrackDynamics`.
 //!

@@ -29,7 +29,7 @@ pub const MAX_RHO_H: f64 = 1.0;
 pub const MAX_PIECES: u32 = 1024;
 
 /// The dynamic single-track model (`CommonRoad` ST, chapter 7) with load transfer, blended
-/// continuously into the kinematic model at low speed and when reversing (SEMANTICS §4).
+/// continuously into the kinematic model at low speed and when reversing (docs/semantics.md §4).
 ///
 /// The state carries the yaw rate and the slip angle from step to step; a state without them
 /// starts from the kinematic values `β = atan(lr/L · tan δ)`, `φ̇ = v cos β tan δ / L`.
@@ -56,7 +56,7 @@ pub struct SingleTrackDynamics {
 }
 
 impl SingleTrackDynamics {
-    /// Builds the model with the lenient range rule of SEMANTICS §1.
+    /// Builds the model with the lenient range rule of docs/semantics.md §1.
     ///
     /// # Errors
     /// [`Error::NotPositive`] / [`Error::NonFinite`] for `lf`, `lr`, `mass`, `I_z`;

@@ -13,7 +13,7 @@ pub const COMMONROAD_CORNERING_STIFFNESS: f64 = 20.898_083_706_740_398;
 /// `SingleTrackDynamics(lf, lr, mass, mass_height, mu=0.7, I_z=1500, cf=20.89, cr=20.89,
 /// steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None)`.
 ///
-/// Ranges follow the single-track rule of SEMANTICS §1 ([`kinetics2d_state::RangeKind::Symmetric`]).
+/// Ranges follow the single-track rule of docs/semantics.md §1 ([`kinetics2d_state::RangeKind::Symmetric`]).
 /// `cf` and `cr` are `CommonRoad`'s `C_Sf`, `C_Sr`: cornering stiffness per unit vertical load
 /// and per unit friction coefficient, so that an axle's cornering stiffness is
 /// `mu · c · F_z` (N/rad) with the axle load `F_z` including the load transfer by `mass_height`.

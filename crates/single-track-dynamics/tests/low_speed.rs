@@ -1,4 +1,4 @@
-//! Low speed and stability at the default 5 ms sub-step (SEMANTICS §4): the dynamic model turns
+//! Low speed and stability at the default 5 ms sub-step (docs/semantics.md §4): the dynamic model turns
 //! into the kinematic one continuously as the speed falls, follows it at walking pace, stops
 //! without a heading jump and reverses without diverging, where tactics2d 0.1.9 blows up.
 //!

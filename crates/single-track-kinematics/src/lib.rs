@@ -1,5 +1,5 @@
 //! The kinematic single-track (bicycle) model of Kong et al. 2015 for kinetics2d
-//! (SEMANTICS §3), a fixed rebuild of tactics2d's `SingleTrackKinematics`.
+//! (docs/semantics.md §3), a fixed rebuild of tactics2d's `SingleTrackKinematics`.
 //!
 //! State `(x, y, φ, v)` of the geometry centre, action `(a, δ)` held for the step,
 //! `β = atan(lr/(lf+lr) · tan δ)` and

@@ -16,7 +16,7 @@ use crate::SingleTrackKinematicsParams;
 use crate::rhs::{HEADING, KinematicInput, SPEED, X, Y, rhs};
 
 /// The kinematic single-track (bicycle) model of Kong et al. 2015, reference point at the
-/// geometry centre (SEMANTICS §3).
+/// geometry centre (docs/semantics.md §3).
 ///
 /// ```
 /// use kinetics2d_single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
@@ -46,7 +46,7 @@ pub struct SingleTrackKinematics {
 }
 
 impl SingleTrackKinematics {
-    /// Builds the model with the lenient range rule of SEMANTICS §1.
+    /// Builds the model with the lenient range rule of docs/semantics.md §1.
     ///
     /// # Errors
     /// [`Error::NotPositive`] / [`Error::NonFinite`] for `lf`, `lr`; [`Error::NonFinite`] for a

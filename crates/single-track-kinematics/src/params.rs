@@ -8,7 +8,7 @@ use kinetics2d_state::RangeSpec;
 /// `SingleTrackKinematics(lf, lr, steer_range=None, speed_range=None, accel_range=None,
 /// interval=100, delta_t=None)`.
 ///
-/// Ranges follow the single-track rule of SEMANTICS §1 ([`kinetics2d_state::RangeKind::Symmetric`]):
+/// Ranges follow the single-track rule of docs/semantics.md §1 ([`kinetics2d_state::RangeKind::Symmetric`]):
 /// a number `f` means `[-f, f]`, a pair is kept, a negative number or an empty pair means no
 /// constraint ([`crate::SingleTrackKinematics::new`]) or an error
 /// ([`crate::SingleTrackKinematics::new_strict`]).

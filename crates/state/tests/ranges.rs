@@ -1,4 +1,4 @@
-//! The range rule of SEMANTICS §1 against every applicable row of tactics2d 0.1.9's
+//! The range rule of docs/semantics.md §1 against every applicable row of tactics2d 0.1.9's
 //! `constructor_normalization.json` (copied into `tests/data`).
 //!
 //! Rows that Rust cannot express are mapped as docs/deviations.md says: the Python `int` row
