@@ -53,6 +53,8 @@ mod batch;
 mod model;
 mod params;
 mod rhs;
+#[doc(hidden)]
+pub mod scheme_lab;
 mod verify;
 
 pub use batch::DriftBatch;
