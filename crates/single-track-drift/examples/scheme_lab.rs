@@ -6,7 +6,7 @@
 //! `cargo run --release -p kinetics2d-single-track-drift --example scheme_lab` prints the best
 //! time per step of each scheme (`-- N` steps per round, default 2000); `-- N SCHEME` steps only
 //! that scheme N times (for `valgrind --tool=callgrind`): `step` (the model's
-//! `PhysicsModel::step`), `current`, `ros2`, `ros34pw2`, `ark324`, `ark1newton`, `ars222`, `rk4split`.
+//! `PhysicsModel::step`), `current`, `ros2`, `ros34pw2`, `ark324`, `ark1newton`, `ark436`, `ars222`, `rk4split`.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -23,6 +23,7 @@ fn scheme_of(name: &str) -> Option<Scheme> {
         "ark324" => Scheme::Ark324 { accept_log10: -6 },
         "ars222" => Scheme::Ars222,
         "ark1newton" => Scheme::Ark324OneNewton { fallback_log10: -3 },
+        "ark436" => Scheme::Ark436,
         "rk4split" => Scheme::Rk4Split { max_pieces: 16 },
         _ => return None,
     })
@@ -78,10 +79,11 @@ fn main() {
         "ros34pw2",
         "ark324",
         "ark1newton",
+        "ark436",
         "ars222",
         "rk4split",
     ];
-    let mut best = [f64::INFINITY; 8];
+    let mut best = [f64::INFINITY; 9];
     for _ in 0..7 {
         let t = Instant::now();
         for _ in 0..n {

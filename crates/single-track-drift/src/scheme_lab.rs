@@ -69,6 +69,10 @@ pub enum Scheme {
         /// log10 of the Newton acceptance threshold.
         accept_log10: i8,
     },
+    /// `ARK4(3)6L[2]SA` (Kennedy & Carpenter 2003): as [`Scheme::Ark324`] with six stages, order
+    /// 4, and an implicit stability function positive on the whole negative axis (no
+    /// overshoot of the wheel transient); Newton steps accepted below 1e-6 of the scale.
+    Ark436,
     /// [`Scheme::Ark324`] with one tire evaluation per stage: forces and `∂F/∂s` at a
     /// predictor of the stage's wheel speeds (the previous stage's wheel rate held), one Newton
     /// step of the stage equation from there, and the forces at the result by a first-order
@@ -107,6 +111,7 @@ impl Scheme {
                 format!("ARK3(2)4L[2]SA (IMEX, accept 1e{accept_log10})")
             }
             Self::Ars222 => "ARS(2,2,2) (IMEX, FSAL)".into(),
+            Self::Ark436 => "ARK4(3)6L[2]SA (IMEX)".into(),
             Self::Ark324OneNewton { fallback_log10 } => {
                 format!("ARK3(2)4L[2]SA, one Newton step + Taylor (fallback 1e{fallback_log10})")
             }
@@ -287,9 +292,14 @@ impl<T: TireModel + Copy> Lab<T> {
                                 hh,
                                 10f64.powi(i32::from(fallback_log10)),
                             ),
-                            Scheme::Ark324 { accept_log10 } => {
-                                self.ark324(&held, x, hh, 10f64.powi(i32::from(accept_log10)))
-                            }
+                            Scheme::Ark324 { accept_log10 } => self.ark(
+                                &ARK324,
+                                &held,
+                                x,
+                                hh,
+                                10f64.powi(i32::from(accept_log10)),
+                            ),
+                            Scheme::Ark436 => self.ark(&ARK436, &held, x, hh, 1e-6),
                             _ => x,
                         };
                     }
@@ -662,17 +672,23 @@ impl<T: TireModel + Copy> Lab<T> {
         out
     }
 
-    fn ark324(&self, held: &Held, y: [f64; 8], h: f64, accept: f64) -> [f64; 8] {
-        let t = &ARK324;
+    fn ark<const S: usize>(
+        &self,
+        t: &ArkTableau<S>,
+        held: &Held,
+        y: [f64; 8],
+        h: f64,
+        accept: f64,
+    ) -> [f64; 8] {
         let c = &self.model.consts;
         let tire = &self.model.params().tire;
         let b0 = body_of(&y);
         let w0 = [y[6], y[7]];
-        let mut fe = [[0.0f64; 6]; 4];
-        let mut fi = [[0.0f64; 2]; 4];
+        let mut fe = [[0.0f64; 6]; S];
+        let mut fi = [[0.0f64; 2]; S];
         (fe[0], fi[0]) = self.eval(held, &b0, w0);
         let mut w_stage = w0;
-        for i in 1..4 {
+        for i in 1..S {
             let mut bi = b0;
             for (jx, fj) in fe.iter().enumerate().take(i) {
                 for (v, d) in bi.iter_mut().zip(fj) {
@@ -1048,16 +1064,16 @@ const ROS34PW2: RosTableau = RosTableau {
 
 /// An additive Runge–Kutta pair: explicit `ae`, implicit (ESDIRK) `ai` with diagonal `gamma`,
 /// common weights `b`.
-struct ArkTableau {
+struct ArkTableau<const S: usize> {
     gamma: f64,
-    ae: [[f64; 4]; 4],
-    ai: [[f64; 4]; 4],
-    b: [f64; 4],
+    ae: [[f64; S]; S],
+    ai: [[f64; S]; S],
+    b: [f64; S],
 }
 
 /// `ARK3(2)4L[2]SA` (Kennedy & Carpenter 2003).
 #[allow(clippy::unreadable_literal)]
-const ARK324: ArkTableau = {
+const ARK324: ArkTableau<4> = {
     let g = 1767732205903.0 / 4055673282236.0;
     let b = [
         1471266399579.0 / 7840856788654.0,
@@ -1090,6 +1106,75 @@ const ARK324: ArkTableau = {
                 2746238789719.0 / 10658868560708.0,
                 -640167445237.0 / 6845629431997.0,
                 g,
+                0.0,
+            ],
+            b,
+        ],
+        b,
+    }
+};
+
+/// `ARK4(3)6L[2]SA` (Kennedy & Carpenter 2003), as SUNDIALS ships it: order 4, the implicit part
+/// L-stable with a stability function that stays positive on the whole negative axis.
+#[allow(clippy::unreadable_literal)]
+const ARK436: ArkTableau<6> = {
+    let b = [
+        82889.0 / 524892.0,
+        0.0,
+        15625.0 / 83664.0,
+        69875.0 / 102672.0,
+        -2260.0 / 8211.0,
+        0.25,
+    ];
+    ArkTableau {
+        gamma: 0.25,
+        ae: [
+            [0.0; 6],
+            [0.5, 0.0, 0.0, 0.0, 0.0, 0.0],
+            [13861.0 / 62500.0, 6889.0 / 62500.0, 0.0, 0.0, 0.0, 0.0],
+            [
+                -116923316275.0 / 2393684061468.0,
+                -2731218467317.0 / 15368042101831.0,
+                9408046702089.0 / 11113171139209.0,
+                0.0,
+                0.0,
+                0.0,
+            ],
+            [
+                -451086348788.0 / 2902428689909.0,
+                -2682348792572.0 / 7519795681897.0,
+                12662868775082.0 / 11960479115383.0,
+                3355817975965.0 / 11060851509271.0,
+                0.0,
+                0.0,
+            ],
+            [
+                647845179188.0 / 3216320057751.0,
+                73281519250.0 / 8382639484533.0,
+                552539513391.0 / 3454668386233.0,
+                3354512671639.0 / 8306763924573.0,
+                4040.0 / 17871.0,
+                0.0,
+            ],
+        ],
+        ai: [
+            [0.0; 6],
+            [0.25, 0.25, 0.0, 0.0, 0.0, 0.0],
+            [8611.0 / 62500.0, -1743.0 / 31250.0, 0.25, 0.0, 0.0, 0.0],
+            [
+                5012029.0 / 34652500.0,
+                -654441.0 / 2922500.0,
+                174375.0 / 388108.0,
+                0.25,
+                0.0,
+                0.0,
+            ],
+            [
+                15267082809.0 / 155376265600.0,
+                -71443401.0 / 120774400.0,
+                730878875.0 / 902184768.0,
+                2285395.0 / 8070912.0,
+                0.25,
                 0.0,
             ],
             b,
@@ -1163,16 +1248,21 @@ mod tests {
             y
         };
         // ARK with u explicit and v implicit (solved by fixed-point iteration, tight).
-        let ark = |y0: [f64; 2], h: f64, n: usize| {
-            let t = &ARK324;
+        fn ark<const S: usize>(
+            t: &ArkTableau<S>,
+            f: impl Fn([f64; 2]) -> [f64; 2],
+            y0: [f64; 2],
+            h: f64,
+            n: usize,
+        ) -> [f64; 2] {
             let mut y = y0;
             for _ in 0..n {
-                let mut fe = [0.0f64; 4];
-                let mut fi = [0.0f64; 4];
+                let mut fe = [0.0f64; S];
+                let mut fi = [0.0f64; S];
                 let f0 = f(y);
                 (fe[0], fi[0]) = (f0[0], f0[1]);
                 let mut st = y;
-                for i in 1..4 {
+                for i in 1..S {
                     let mut u = y[0];
                     let mut r = y[1];
                     for jx in 0..i {
@@ -1187,13 +1277,13 @@ mod tests {
                     let fs = f(st);
                     (fe[i], fi[i]) = (fs[0], fs[1]);
                 }
-                for i in 0..4 {
+                for i in 0..S {
                     y[0] += h * t.b[i] * fe[i];
                     y[1] += h * t.b[i] * fi[i];
                 }
             }
             y
-        };
+        }
         let exact = {
             // RK4 with a tiny step.
             let mut y = [1.0, 0.5];
@@ -1212,9 +1302,13 @@ mod tests {
         let err = |y: [f64; 2]| (y[0] - exact[0]).hypot(y[1] - exact[1]);
         let r_ros =
             err(ros(&ROS34PW2, [1.0, 0.5], 0.02, 50)) / err(ros(&ROS34PW2, [1.0, 0.5], 0.01, 100));
-        let r_ark = err(ark([1.0, 0.5], 0.02, 50)) / err(ark([1.0, 0.5], 0.01, 100));
+        let r_ark = err(ark(&ARK324, f, [1.0, 0.5], 0.02, 50))
+            / err(ark(&ARK324, f, [1.0, 0.5], 0.01, 100));
+        let r_ark4 = err(ark(&ARK436, f, [1.0, 0.5], 0.04, 25))
+            / err(ark(&ARK436, f, [1.0, 0.5], 0.02, 50));
         assert!((6.5..10.0).contains(&r_ros), "ROS34PW2 ratio {r_ros}");
         assert!((6.5..10.0).contains(&r_ark), "ARK324 ratio {r_ark}");
+        assert!((13.0..20.0).contains(&r_ark4), "ARK436 ratio {r_ark4}");
     }
 }
 

@@ -14,7 +14,7 @@ use kinetics2d_single_track_drift::SingleTrackDrift;
 use kinetics2d_single_track_drift::scheme_lab::{Counting, Lab, Scheme, counts, reset_counts};
 use kinetics2d_tire::MagicFormula;
 
-const SCHEMES: [Scheme; 15] = [
+const SCHEMES: [Scheme; 16] = [
     Scheme::Current,
     Scheme::Ros2,
     Scheme::Ros34pw2,
@@ -28,6 +28,7 @@ const SCHEMES: [Scheme; 15] = [
     Scheme::Ark324OneNewton { fallback_log10: -3 },
     Scheme::Ark324OneNewton { fallback_log10: -4 },
     Scheme::Ars222,
+    Scheme::Ark436,
     Scheme::Rk4Split { max_pieces: 4 },
     Scheme::Rk4Split { max_pieces: 16 },
 ];
@@ -155,7 +156,10 @@ fn ark_per_scenario() {
     let labs = [lab(1), lab(2)];
     for scheme in [
         Scheme::Ark324 { accept_log10: -6 },
-        Scheme::Ark324OneNewton { fallback_log10: -2 },
+        Scheme::Ark324OneNewton { fallback_log10: -3 },
+        Scheme::Ark436,
+        Scheme::Ros34pw2,
+        Scheme::Ros34pw2Full,
     ] {
         for s in &scenarios() {
             let l = &labs[usize::try_from(s.vehicle).expect("id") - 1];
@@ -200,6 +204,8 @@ fn ark_stability() {
     for scheme in [
         Scheme::Ark324 { accept_log10: -6 },
         Scheme::Ark324OneNewton { fallback_log10: -3 },
+        Scheme::Ark436,
+        Scheme::Current,
     ] {
         // Cruise at 5, 10, 20 m/s in 5 ms intervals, from rolling without slip: the wheel
         // deviation settles on the tire's zero-force slip. The ARK pair's implicit stability
@@ -295,5 +301,33 @@ fn ark_stability() {
             "{}: worst 5 ms vs 1 ms position difference over 1 s {worst:e} m",
             scheme.name()
         );
+    }
+}
+
+#[test]
+#[ignore = "research probe"]
+fn ringing_probe() {
+    let l = lab(2);
+    let r = preset(2).radius;
+    for scheme in [Scheme::Ark436, Scheme::Ark324 { accept_log10: -6 }, Scheme::Current] {
+        for v0 in [5.0, 10.0] {
+            let mut x = [0.0, 0.0, 0.0, v0, 0.0, 0.0, v0 / r, v0 / r];
+            let mut dev = Vec::new();
+            for _ in 0..12 {
+                x = l.step(scheme, x, 0.0, 0.0, 5, 5).expect("step");
+                dev.push(r * x[7] / (x[3] * x[5].cos()) - 1.0);
+            }
+            let d: Vec<String> = dev.iter().map(|d| format!("{:.9e}", d)).collect();
+            println!("{} {v0}: {}", scheme.name(), d.join(" "));
+            // The same at 0.25 ms resolution (ARK436 at 1 ms sub-steps, sampled... every 1 ms).
+            let mut x = [0.0, 0.0, 0.0, v0, 0.0, 0.0, v0 / r, v0 / r];
+            let mut fine = Vec::new();
+            for _ in 0..60 {
+                x = l.step(Scheme::Ark436, x, 0.0, 0.0, 1, 1).expect("step");
+                fine.push(r * x[7] / (x[3] * x[5].cos()) - 1.0);
+            }
+            let d: Vec<String> = fine.iter().skip(4).step_by(5).map(|d| format!("{:.9e}", d)).collect();
+            println!("  fine (ARK436, 1 ms) at 5 ms points {v0}: {}", d.join(" "));
+        }
     }
 }
