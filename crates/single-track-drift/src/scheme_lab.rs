@@ -292,13 +292,9 @@ impl<T: TireModel + Copy> Lab<T> {
                                 hh,
                                 10f64.powi(i32::from(fallback_log10)),
                             ),
-                            Scheme::Ark324 { accept_log10 } => self.ark(
-                                &ARK324,
-                                &held,
-                                x,
-                                hh,
-                                10f64.powi(i32::from(accept_log10)),
-                            ),
+                            Scheme::Ark324 { accept_log10 } => {
+                                self.ark(&ARK324, &held, x, hh, 10f64.powi(i32::from(accept_log10)))
+                            }
                             Scheme::Ark436 => self.ark(&ARK436, &held, x, hh, 1e-6),
                             _ => x,
                         };
@@ -1215,6 +1211,7 @@ mod tests {
     /// non-stiff nonlinear test problem with an arbitrary (wrong) matrix in place of the
     /// Jacobian, halving the step divides the error by 2^order.
     #[test]
+    #[allow(clippy::items_after_statements)]
     fn tableaus_have_their_orders() {
         // y' = f(y), y = (u, v): u' = -v + 0.3 u v, v' = u - 0.2 v².
         let f = |y: [f64; 2]| [-y[1] + 0.3 * y[0] * y[1], y[0] - 0.2 * y[1] * y[1]];
@@ -1304,8 +1301,8 @@ mod tests {
             err(ros(&ROS34PW2, [1.0, 0.5], 0.02, 50)) / err(ros(&ROS34PW2, [1.0, 0.5], 0.01, 100));
         let r_ark = err(ark(&ARK324, f, [1.0, 0.5], 0.02, 50))
             / err(ark(&ARK324, f, [1.0, 0.5], 0.01, 100));
-        let r_ark4 = err(ark(&ARK436, f, [1.0, 0.5], 0.04, 25))
-            / err(ark(&ARK436, f, [1.0, 0.5], 0.02, 50));
+        let r_ark4 =
+            err(ark(&ARK436, f, [1.0, 0.5], 0.04, 25)) / err(ark(&ARK436, f, [1.0, 0.5], 0.02, 50));
         assert!((6.5..10.0).contains(&r_ros), "ROS34PW2 ratio {r_ros}");
         assert!((6.5..10.0).contains(&r_ark), "ARK324 ratio {r_ark}");
         assert!((13.0..20.0).contains(&r_ark4), "ARK436 ratio {r_ark4}");

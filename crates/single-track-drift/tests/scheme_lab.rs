@@ -147,9 +147,17 @@ fn scheme_table() {
             m.order_ratio.2,
             if ok { "yes" } else { "no" }
         );
+        match scheme {
+            Scheme::Ark324 { accept_log10 } if *accept_log10 <= -6 => assert!(ok),
+            Scheme::Ark324OneNewton { .. } | Scheme::Ark436 => assert!(ok),
+            Scheme::Current => assert!(!ok),
+            _ => {}
+        }
     }
 }
 
+/// Each run's errors at 1, 2, 4, 5 ms for the ARK prototypes (which meet the targets at 5 ms
+/// in every run) and ROS34PW2.
 #[test]
 #[ignore = "research: cargo test --release -p kinetics2d-single-track-drift --test scheme_lab -- --ignored --nocapture"]
 fn ark_per_scenario() {
@@ -189,6 +197,23 @@ fn ark_per_scenario() {
                 e[2].wheels,
                 e[3].wheels
             );
+            if matches!(
+                scheme,
+                Scheme::Ark324 { .. } | Scheme::Ark324OneNewton { .. } | Scheme::Ark436
+            ) {
+                let t = if s.is_cruise() {
+                    TARGET_CRUISE
+                } else {
+                    TARGET_LAUNCH_BRAKING
+                };
+                let e5 = e[3];
+                assert!(
+                    e5.position <= t.0 && e5.speed <= t.1 && e5.wheels <= t.2,
+                    "{} {}",
+                    scheme.name(),
+                    s.tag()
+                );
+            }
         }
     }
 }
@@ -304,12 +329,18 @@ fn ark_stability() {
     }
 }
 
+/// The wheel transient from rolling without slip at 5 and 10 m/s, sub-step by sub-step
+/// (`docs/drift-integrators.md`, Stability).
 #[test]
-#[ignore = "research probe"]
+#[ignore = "research: cargo test --release -p kinetics2d-single-track-drift --test scheme_lab -- --ignored --nocapture"]
 fn ringing_probe() {
     let l = lab(2);
     let r = preset(2).radius;
-    for scheme in [Scheme::Ark436, Scheme::Ark324 { accept_log10: -6 }, Scheme::Current] {
+    for scheme in [
+        Scheme::Ark436,
+        Scheme::Ark324 { accept_log10: -6 },
+        Scheme::Current,
+    ] {
         for v0 in [5.0, 10.0] {
             let mut x = [0.0, 0.0, 0.0, v0, 0.0, 0.0, v0 / r, v0 / r];
             let mut dev = Vec::new();
@@ -317,7 +348,7 @@ fn ringing_probe() {
                 x = l.step(scheme, x, 0.0, 0.0, 5, 5).expect("step");
                 dev.push(r * x[7] / (x[3] * x[5].cos()) - 1.0);
             }
-            let d: Vec<String> = dev.iter().map(|d| format!("{:.9e}", d)).collect();
+            let d: Vec<String> = dev.iter().map(|d| format!("{d:.9e}")).collect();
             println!("{} {v0}: {}", scheme.name(), d.join(" "));
             // The same at 0.25 ms resolution (ARK436 at 1 ms sub-steps, sampled... every 1 ms).
             let mut x = [0.0, 0.0, 0.0, v0, 0.0, 0.0, v0 / r, v0 / r];
@@ -326,8 +357,21 @@ fn ringing_probe() {
                 x = l.step(Scheme::Ark436, x, 0.0, 0.0, 1, 1).expect("step");
                 fine.push(r * x[7] / (x[3] * x[5].cos()) - 1.0);
             }
-            let d: Vec<String> = fine.iter().skip(4).step_by(5).map(|d| format!("{:.9e}", d)).collect();
+            let d: Vec<String> = fine
+                .iter()
+                .skip(4)
+                .step_by(5)
+                .map(|d| format!("{d:.9e}"))
+                .collect();
             println!("  fine (ARK436, 1 ms) at 5 ms points {v0}: {}", d.join(" "));
+            // From rolling, the deviation rises to the settled slip: ARK3 overshoots it on the
+            // first sub-step, ARK4 and the current scheme (and the fine solution) do not.
+            let settled = fine[59];
+            assert!(fine.iter().all(|d| *d <= settled + 1e-12));
+            match scheme {
+                Scheme::Ark324 { .. } => assert!(dev[0] > settled * 1.05),
+                _ => assert!(dev.iter().all(|d| *d <= settled + 1e-8)),
+            }
         }
     }
 }
