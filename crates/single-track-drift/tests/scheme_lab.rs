@@ -375,3 +375,47 @@ fn ringing_probe() {
         }
     }
 }
+
+/// Beyond the friction limit (both vehicles): a power-oversteer drift, a locked-wheel brake
+/// with steer, and a step steer at 20 m/s, 3 s each: every scheme finite with non-negative
+/// wheel speeds, and each scheme's 5 ms run against its own 1 ms run (printed).
+#[test]
+#[ignore = "research: cargo test --release -p kinetics2d-single-track-drift --test scheme_lab -- --ignored --nocapture"]
+fn beyond_the_limit() {
+    for vehicle in [1, 2] {
+        let l = lab(vehicle);
+        let r = preset(vehicle).radius;
+        for (name, v0, accel, steer) in [
+            ("power oversteer", 10.0, 6.0, 0.2),
+            ("locked brake + steer", 20.0, -11.5, 0.1),
+            ("step steer", 20.0, 0.0, 0.15),
+        ] {
+            for scheme in [
+                Scheme::Current,
+                Scheme::Ark324 { accept_log10: -6 },
+                Scheme::Ark436,
+            ] {
+                let x0 = [0.0, 0.0, 0.0, v0, 0.0, 0.0, v0 / r, v0 / r];
+                let (mut c, mut f) = (x0, x0);
+                let mut max_beta = 0.0f64;
+                for _ in 0..30 {
+                    c = l.step(scheme, c, accel, steer, 100, 5).expect("step");
+                    f = l.step(scheme, f, accel, steer, 100, 1).expect("step");
+                    for x in [&c, &f] {
+                        assert!(x.iter().all(|v| v.is_finite()), "{} {name}", scheme.name());
+                        assert!(x[6] >= 0.0 && x[7] >= 0.0, "{} {name}", scheme.name());
+                    }
+                    max_beta = max_beta.max(f[5].abs());
+                }
+                println!(
+                    "veh{vehicle} {name:22} {:32}: 5 vs 1 ms after 3 s: pos {:.2e} m, v {:.2e} m/s, \
+                     heading {:.2e} rad; max |beta| {max_beta:.2}",
+                    scheme.name(),
+                    (c[0] - f[0]).hypot(c[1] - f[1]),
+                    (c[3] - f[3]).abs(),
+                    (c[2] - f[2]).abs()
+                );
+            }
+        }
+    }
+}
