@@ -4,7 +4,7 @@
 //! Verification goes through each model's `kinetics2d_verify::Verifier`; the mapping of its
 //! violations to the JSON of `verify` is kept here, in one place (`check_with`).
 
-use kinetics2d::integrate::{Backend, DEFAULT_INTERVAL_MS};
+use kinetics2d::integrate::DEFAULT_INTERVAL_MS;
 use kinetics2d::point_mass::{PointMass, PointMassParams};
 use kinetics2d::single_track_drift::{SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d::single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
@@ -110,7 +110,6 @@ pub fn model_error(prefix: &str, err: &Error) -> CliError {
         | Error::InvalidRange { field, .. }
         | Error::InvalidMilliseconds { field, .. }
         | Error::Overflow { field } => Some(*field),
-        Error::UnsupportedBackend { .. } => Some("backend"),
         _ => None,
     };
     let field = match field {
@@ -167,7 +166,7 @@ impl Model {
                     accel_range: p.accel_range.0,
                     interval: p.interval.map_or(defaults.interval, |i| i.0),
                     delta_t: p.delta_t.map(|d| d.0),
-                    backend: p.backend.map_or(Backend::Newton, |b| b.0),
+                    backend: p.backend,
                 };
                 PointMass::new(params)
                     .map(Model::PointMass)
@@ -184,7 +183,7 @@ impl Model {
                     accel_range,
                     interval: p.interval.map_or(DEFAULT_INTERVAL_MS, |i| i.0),
                     delta_t: p.delta_t.map(|d| d.0),
-                    backend: p.backend.map_or(Backend::Rk4, |b| b.0),
+                    backend: p.backend,
                 };
                 SingleTrackKinematics::new(params)
                     .map(Model::Kinematics)
@@ -207,7 +206,7 @@ impl Model {
                     accel_range,
                     interval: p.interval.map_or(DEFAULT_INTERVAL_MS, |i| i.0),
                     delta_t: p.delta_t.map(|d| d.0),
-                    backend: p.backend.map_or(Backend::Rk4, |b| b.0),
+                    backend: p.backend,
                 };
                 SingleTrackDynamics::new(params)
                     .map(Model::Dynamics)
@@ -240,7 +239,7 @@ impl Model {
                     accel_range,
                     interval: p.interval.map_or(DEFAULT_INTERVAL_MS, |i| i.0),
                     delta_t: p.delta_t.map(|d| d.0),
-                    backend: p.backend.map_or(Backend::Rk4, |b| b.0),
+                    backend: p.backend,
                 };
                 SingleTrackDrift::new(params)
                     .map(|m| Model::Drift(Box::new(m)))
@@ -253,7 +252,7 @@ impl Model {
     #[must_use]
     pub fn name(&self) -> &'static str {
         match self {
-            Model::PointMass(_) => PointMass::NAME,
+            Model::PointMass(_) => <PointMass as PhysicsModel>::NAME,
             Model::Kinematics(_) => <SingleTrackKinematics as PhysicsModel>::NAME,
             Model::Dynamics(_) => <SingleTrackDynamics as PhysicsModel>::NAME,
             Model::Drift(_) => <SingleTrackDrift as PhysicsModel>::NAME,
@@ -337,7 +336,7 @@ impl Model {
         }
     }
 
-    /// Whether the model accepts every transition of `states` (as [`PhysicsModel::verify_states`]
+    /// Whether the model accepts every transition of `states` (as [`Verifier::verify_states`]
     /// over consecutive pairs).
     ///
     /// # Errors

@@ -14,7 +14,7 @@
 
 use core::fmt;
 
-use kinetics2d::integrate::Backend;
+use kinetics2d::integrate::{PointMassBackend, SingleTrackBackend};
 use kinetics2d::state::{DVec2, RangeSpec, State};
 use serde::Deserialize;
 use serde::de::{self, DeserializeOwned, Deserializer, IgnoredAny, MapAccess, SeqAccess, Visitor};
@@ -252,19 +252,6 @@ impl<'de> Deserialize<'de> for ActionInput {
     }
 }
 
-/// A backend by name: `newton`, `euler` or `rk4`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct BackendInput(pub Backend);
-
-impl<'de> Deserialize<'de> for BackendInput {
-    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        let name = String::deserialize(deserializer)?;
-        name.parse::<Backend>()
-            .map(BackendInput)
-            .map_err(de::Error::custom)
-    }
-}
-
 /// A state as written in `initial_state` and `states` (the shape `simulate` prints).
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -356,7 +343,7 @@ pub struct PointMassInput {
     pub delta_t: Option<Millis>,
     /// `newton` (default) or `euler`.
     #[serde(default)]
-    pub backend: Option<BackendInput>,
+    pub backend: PointMassBackend,
 }
 
 /// `single_track_kinematics` parameters.
@@ -384,7 +371,7 @@ pub struct KinematicsInput {
     pub delta_t: Option<Millis>,
     /// `rk4` (default) or `euler`.
     #[serde(default)]
-    pub backend: Option<BackendInput>,
+    pub backend: SingleTrackBackend,
 }
 
 fn default_mu() -> f64 {
@@ -450,7 +437,7 @@ pub struct DynamicsInput {
     pub delta_t: Option<Millis>,
     /// `rk4` (default) or `euler`.
     #[serde(default)]
-    pub backend: Option<BackendInput>,
+    pub backend: SingleTrackBackend,
 }
 
 /// `single_track_drift` parameters (seed defaults: `radius` 0.344, `T_sb` 0.76, `T_se` 1,
@@ -502,7 +489,7 @@ pub struct DriftInput {
     pub delta_t: Option<Millis>,
     /// `rk4` (default) or `euler`.
     #[serde(default)]
-    pub backend: Option<BackendInput>,
+    pub backend: SingleTrackBackend,
 }
 
 /// A `model` object parsed by its `type`.
@@ -721,9 +708,7 @@ mod tests {
     #[test]
     fn model_by_type() {
         let m = parse_model(serde_json::json!({"type": "point_mass", "backend": "euler"})).unwrap();
-        assert!(
-            matches!(m, ModelSpec::PointMass(p) if p.backend == Some(BackendInput(Backend::Euler)))
-        );
+        assert!(matches!(m, ModelSpec::PointMass(p) if p.backend == PointMassBackend::Euler));
         let e = parse_model(serde_json::json!({"type": "point_mass", "lf": 1})).unwrap_err();
         assert!(e.field.starts_with("model"), "{e}");
         assert!(e.message.contains("unknown field `lf`"), "{e}");

@@ -59,9 +59,9 @@ const PM_ACTIONS: [[f64; 2]; 5] = [
 ];
 
 #[rstest]
-#[case::newton("newton", Backend::Newton)]
-#[case::euler("euler", Backend::Euler)]
-fn point_mass_round_trips_bit_for_bit(#[case] name: &str, #[case] backend: Backend) {
+#[case::newton("newton", PointMassBackend::Newton)]
+#[case::euler("euler", PointMassBackend::Euler)]
+fn point_mass_round_trips_bit_for_bit(#[case] name: &str, #[case] backend: PointMassBackend) {
     let actions: Vec<String> = PM_ACTIONS
         .iter()
         .enumerate()

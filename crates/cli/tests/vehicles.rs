@@ -32,7 +32,7 @@ fn model_json(kind: &str, backend: &str) -> String {
 /// One library step: state, action, interval.
 type Stepper = Box<dyn Fn(&State, VehicleAction, Option<u32>) -> Step<VehicleAction>>;
 
-fn library_model(kind: &str, backend: Backend) -> Stepper {
+fn library_model(kind: &str, backend: SingleTrackBackend) -> Stepper {
     let ranges = (
         RangeSpec::Scalar(0.5),
         RangeSpec::Pair(-5.0, 30.0),

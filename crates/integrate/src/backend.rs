@@ -1,71 +1,112 @@
-//! Run-time choice of integrator backend.
+//! The integrator backends each model offers, one enum per family of models, so that a
+//! backend a model does not have cannot be written.
 
 use core::fmt;
 use core::str::FromStr;
 
-/// An integrator backend, chosen at model construction.
-///
-/// Not every model offers every backend: the point mass takes `Newton` (default) and `Euler`,
-/// the single-track models `Rk4` (default) and `Euler`; a model refuses the others with
-/// [`kinetics2d_state::Error::UnsupportedBackend`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
-pub enum Backend {
-    /// Closed-form solution of constant-acceleration motion over the whole interval.
-    Newton,
-    /// Forward Euler per sub-step (first order).
-    Euler,
-    /// Classic fourth-order Runge–Kutta per sub-step.
-    Rk4,
-}
-
-impl Backend {
-    /// The backend's name as the command line spells it.
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::Newton => "newton",
-            Self::Euler => "euler",
-            Self::Rk4 => "rk4",
-        }
-    }
-
-    /// Every backend.
-    pub const ALL: [Self; 3] = [Self::Newton, Self::Euler, Self::Rk4];
-}
-
-impl fmt::Display for Backend {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-/// The error of parsing an unknown backend name.
+/// The error of parsing a backend name a model does not offer.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct UnknownBackend(pub String);
+pub struct UnknownBackend {
+    /// The name given.
+    pub name: String,
+    /// The names the model offers, comma separated.
+    pub expected: &'static str,
+}
 
 impl fmt::Display for UnknownBackend {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "unknown backend `{}`; expected newton, euler or rk4",
-            self.0
+            "unknown backend `{}`; expected {}",
+            self.name, self.expected
         )
     }
 }
 
 impl std::error::Error for UnknownBackend {}
 
-impl FromStr for Backend {
-    type Err = UnknownBackend;
-    fn from_str(s: &str) -> Result<Self, UnknownBackend> {
-        Self::ALL
-            .into_iter()
-            .find(|b| b.name() == s)
-            .ok_or_else(|| UnknownBackend(s.to_owned()))
-    }
+/// What every backend enum answers: its names, for the command line, Python and messages.
+pub trait Backend: Copy + Eq + Default + fmt::Debug + fmt::Display + FromStr + 'static {
+    /// Every backend of the enum, the default first.
+    const ALL: &'static [Self];
+
+    /// The backend's name as the command line spells it.
+    fn name(self) -> &'static str;
 }
+
+/// Names, parsing, `Display` and serde (by the lowercase name) of a backend enum.
+macro_rules! backend_names {
+    ($backend:ident, $expected:literal, $($variant:ident => $name:literal),+) => {
+        impl Backend for $backend {
+            const ALL: &'static [Self] = &[$(Self::$variant),+];
+
+            fn name(self) -> &'static str {
+                match self {
+                    $(Self::$variant => $name),+
+                }
+            }
+        }
+
+        impl fmt::Display for $backend {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str(self.name())
+            }
+        }
+
+        impl FromStr for $backend {
+            type Err = UnknownBackend;
+            fn from_str(s: &str) -> Result<Self, UnknownBackend> {
+                Self::ALL
+                    .iter()
+                    .copied()
+                    .find(|b| b.name() == s)
+                    .ok_or_else(|| UnknownBackend {
+                        name: s.to_owned(),
+                        expected: $expected,
+                    })
+            }
+        }
+
+        #[cfg(feature = "serde")]
+        impl serde::Serialize for $backend {
+            fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+                serializer.serialize_str(self.name())
+            }
+        }
+
+        #[cfg(feature = "serde")]
+        impl<'de> serde::Deserialize<'de> for $backend {
+            fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+                let name = <std::borrow::Cow<'de, str>>::deserialize(deserializer)?;
+                name.parse().map_err(serde::de::Error::custom)
+            }
+        }
+    };
+}
+
+/// The point mass's backends.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum PointMassBackend {
+    /// Closed-form solution of constant-acceleration motion over the whole interval (default).
+    #[default]
+    Newton,
+    /// Forward Euler on the velocity per sub-step, the position by the trapezoid rule.
+    Euler,
+}
+
+backend_names!(PointMassBackend, "newton or euler", Newton => "newton", Euler => "euler");
+
+/// The single-track models' backends: one explicit step per sub-step of their right-hand side.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum SingleTrackBackend {
+    /// Classic fourth-order Runge–Kutta per sub-step (default, as tactics2d 0.1.9).
+    #[default]
+    Rk4,
+    /// Forward Euler per sub-step (first order, as tactics2d master).
+    Euler,
+}
+
+backend_names!(SingleTrackBackend, "rk4 or euler", Rk4 => "rk4", Euler => "euler");
 
 #[cfg(test)]
 mod tests {
@@ -73,11 +114,20 @@ mod tests {
 
     #[test]
     fn names_round_trip() {
-        for b in Backend::ALL {
-            assert_eq!(b.name().parse::<Backend>(), Ok(b));
+        for &b in PointMassBackend::ALL {
+            assert_eq!(b.name().parse::<PointMassBackend>(), Ok(b));
             assert_eq!(b.to_string(), b.name());
         }
-        let err = "RK4".parse::<Backend>().unwrap_err();
-        assert!(err.to_string().contains("RK4"));
+        for &b in SingleTrackBackend::ALL {
+            assert_eq!(b.name().parse::<SingleTrackBackend>(), Ok(b));
+        }
+        let err = "rk4".parse::<PointMassBackend>().unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "unknown backend `rk4`; expected newton or euler"
+        );
+        assert!("newton".parse::<SingleTrackBackend>().is_err());
+        assert_eq!(PointMassBackend::default(), PointMassBackend::Newton);
+        assert_eq!(SingleTrackBackend::default(), SingleTrackBackend::Rk4);
     }
 }

@@ -5,7 +5,8 @@
 //!   remainder (docs/semantics.md §1), with the `delta_t` normalisation of the seed API.
 //! - [`Integrator`] with [`Euler`] and [`Rk4`]: one explicit step of an autonomous ODE over a
 //!   fixed-size state array. Models write their right-hand side once and are generic over the
-//!   integrator; [`Backend`] selects one at run time (`"euler"`, `"rk4"`, `"newton"`).
+//!   integrator; [`SingleTrackBackend`] and [`PointMassBackend`] select one at run time
+//!   (`"rk4"`, `"euler"`; `"newton"`, `"euler"`), so a model cannot be given one it lacks.
 //! - [`newton`]: the closed-form solution of constant-acceleration motion.
 //! - [`crossing_time`]: when a linearly changing quantity (a speed under a held acceleration)
 //!   reaches a bound inside a sub-step, so models can stop exactly at a speed limit.
@@ -34,19 +35,23 @@
 #![allow(clippy::inline_always)]
 
 mod backend;
+mod batch;
 mod chunks;
 mod limit;
 pub mod newton;
 mod ode;
 mod schedule;
 
-pub use backend::{Backend, UnknownBackend};
+pub use backend::{Backend, PointMassBackend, SingleTrackBackend, UnknownBackend};
+pub use batch::{
+    ActionColumns, Batch, BatchStep, LANES, check_finite_columns, check_output_columns,
+};
 #[cfg(feature = "parallel")]
 pub use chunks::par_for_each_chunk;
 pub use chunks::{Columns, PARALLEL_CHUNK};
+pub use kinetics2d_state::{
+    DEFAULT_DELTA_T_MS, DEFAULT_INTERVAL_MS, MIN_DELTA_T_MS, normalize_delta_t,
+};
 pub use limit::{crosses, crossing_time, linear_hull, never_crosses, rides_limit};
 pub use ode::{Euler, Integrator, Rk4};
-pub use schedule::{
-    Chunks, DEFAULT_DELTA_T_MS, DEFAULT_INTERVAL_MS, MIN_DELTA_T_MS, Schedule, SubSteps,
-    normalize_delta_t,
-};
+pub use schedule::{Chunks, Schedule, SubSteps};

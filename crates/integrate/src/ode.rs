@@ -1,15 +1,13 @@
 //! Explicit one-step integrators of an autonomous ODE `x' = f(x)` over a fixed-size array.
 
-use crate::Backend;
-
 /// One explicit step of length `h` of `x' = f(x)`.
 ///
 /// Models write their right-hand side once as a closure over `[f64; N]` and are generic over
-/// the integrator, so swapping the backend is a type parameter (or the [`Backend`] enum,
-/// matched once per step, at run time).
+/// the integrator, so swapping the backend is a type parameter (or a backend enum such as
+/// [`crate::SingleTrackBackend`], matched once per step, at run time).
 pub trait Integrator: Copy + Default + core::fmt::Debug + Send + Sync + 'static {
-    /// The run-time name of this integrator.
-    const BACKEND: Backend;
+    /// The integrator's name, as the backend enums spell it (`"euler"`, `"rk4"`).
+    const NAME: &'static str;
     /// The order of accuracy: the global error falls as `h^ORDER`.
     const ORDER: u32;
 
@@ -24,7 +22,7 @@ pub trait Integrator: Copy + Default + core::fmt::Debug + Send + Sync + 'static 
 pub struct Euler;
 
 impl Integrator for Euler {
-    const BACKEND: Backend = Backend::Euler;
+    const NAME: &'static str = "euler";
     const ORDER: u32 = 1;
 
     #[inline(always)]
@@ -46,7 +44,7 @@ impl Integrator for Euler {
 pub struct Rk4;
 
 impl Integrator for Rk4 {
-    const BACKEND: Backend = Backend::Rk4;
+    const NAME: &'static str = "rk4";
     const ORDER: u32 = 4;
 
     #[inline(always)]

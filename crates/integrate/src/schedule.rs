@@ -1,40 +1,6 @@
 //! The sub-step schedule: `interval / delta_t` sub-steps of `delta_t`, then the remainder.
 
-use kinetics2d_state::{Error, Result};
-
-/// Default sub-step, ms (tactics2d's `_DELTA_T`).
-pub const DEFAULT_DELTA_T_MS: u32 = 5;
-/// Smallest sub-step, ms (tactics2d's `_MIN_DELTA_T`).
-pub const MIN_DELTA_T_MS: u32 = 1;
-/// Default step interval, ms.
-pub const DEFAULT_INTERVAL_MS: u32 = 100;
-
-/// Normalises a requested sub-step the way the seed API does: `None` is the default 5 ms;
-/// otherwise `max(delta_t, 1)` then `min(·, interval)`.
-///
-/// A `None` is not clipped to the interval (as the seed), which changes nothing: the schedule
-/// of an interval shorter than `delta_t` is one sub-step of the interval.
-///
-/// ```
-/// use kinetics2d_integrate::normalize_delta_t;
-/// assert_eq!(normalize_delta_t(None, 3), 5);
-/// assert_eq!(normalize_delta_t(Some(0), 100), 1);
-/// assert_eq!(normalize_delta_t(Some(-3), 100), 1);
-/// assert_eq!(normalize_delta_t(Some(200), 100), 100);
-/// ```
-#[must_use]
-pub fn normalize_delta_t(delta_t: Option<i64>, interval: u32) -> u32 {
-    match delta_t {
-        None => DEFAULT_DELTA_T_MS,
-        Some(dt) => {
-            let dt = dt
-                .max(i64::from(MIN_DELTA_T_MS))
-                .min(i64::from(interval.max(MIN_DELTA_T_MS)));
-            // In range 1..=interval, so it fits in u32.
-            u32::try_from(dt).unwrap_or(interval)
-        }
-    }
-}
+use kinetics2d_state::{Error, Result, normalize_delta_t};
 
 /// How one step of `interval` ms is cut into sub-steps.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -19,12 +19,14 @@ use kinetics2d::prelude::*;
 /// One 100 ms point-mass step (newton: closed form; euler: 20 sub-steps of 5 ms).
 fn point_mass(c: &mut Criterion) {
     let mut group = c.benchmark_group("point_mass_step");
-    for backend in [Backend::Newton, Backend::Euler] {
-        group.throughput(Throughput::Elements(if backend == Backend::Newton {
-            1
-        } else {
-            SUB_STEPS
-        }));
+    for backend in [PointMassBackend::Newton, PointMassBackend::Euler] {
+        group.throughput(Throughput::Elements(
+            if backend == PointMassBackend::Newton {
+                1
+            } else {
+                SUB_STEPS
+            },
+        ));
         let model = PointMass::new(PointMassParams {
             speed_range: (0.0, 10.0).into(),
             accel_range: (0.0, 2.0).into(),
@@ -41,7 +43,7 @@ fn point_mass(c: &mut Criterion) {
     group.finish();
 }
 
-fn kinematics(backend: Backend) -> SingleTrackKinematics {
+fn kinematics(backend: SingleTrackBackend) -> SingleTrackKinematics {
     SingleTrackKinematics::new(SingleTrackKinematicsParams {
         steer_range: (-0.5, 0.5).into(),
         speed_range: (0.0, 30.0).into(),
@@ -52,7 +54,7 @@ fn kinematics(backend: Backend) -> SingleTrackKinematics {
     .expect("valid parameters")
 }
 
-fn dynamics(backend: Backend) -> SingleTrackDynamics {
+fn dynamics(backend: SingleTrackBackend) -> SingleTrackDynamics {
     SingleTrackDynamics::new(SingleTrackDynamicsParams {
         steer_range: (-0.5, 0.5).into(),
         speed_range: (0.0, 30.0).into(),
@@ -70,7 +72,7 @@ fn single_track(c: &mut Criterion) {
     group.throughput(Throughput::Elements(SUB_STEPS));
     let state = State::new(0, 0.0, 0.0, 0.3, 8.0);
     let action = VehicleAction::new(0.5, 0.1);
-    for backend in [Backend::Rk4, Backend::Euler] {
+    for backend in [SingleTrackBackend::Rk4, SingleTrackBackend::Euler] {
         let kinematics = kinematics(backend);
         group.bench_function(format!("kinematics_{}", backend.name()), |b| {
             b.iter(|| kinematics.step(black_box(&state), black_box(action), None));
@@ -80,7 +82,7 @@ fn single_track(c: &mut Criterion) {
         group.bench_function(format!("dynamics_{}", backend.name()), |b| {
             b.iter(|| dynamics.step(black_box(&carried), black_box(action), None));
         });
-        if backend == Backend::Rk4 {
+        if backend == SingleTrackBackend::Rk4 {
             let slow = State::new(0, 0.0, 0.0, 0.3, 0.3)
                 .with_yaw_rate(0.01)
                 .with_slip_angle(0.05);
@@ -127,14 +129,14 @@ fn traffic(n: usize) -> [Vec<f64>; 8] {
 }
 
 /// A batch step: `(parallel, the state columns, the traffic columns)`.
-type BatchStep<'a, const K: usize> = dyn Fn(bool, &mut [Vec<f64>; K], &[Vec<f64>; 8]) + 'a;
+type StepFn<'a, const K: usize> = dyn Fn(bool, &mut [Vec<f64>; K], &[Vec<f64>; 8]) + 'a;
 
 /// Runs `step` (serial or parallel) on a copy of `init`'s first `k` columns per iteration.
 fn bench_sizes<const K: usize>(
     c: &mut Criterion,
     name: &str,
     (sizes, sub_steps): (&[usize], u64),
-    step: &BatchStep<'_, K>,
+    step: &StepFn<'_, K>,
 ) {
     let mut group = c.benchmark_group(name);
     if sizes
@@ -169,11 +171,11 @@ fn bench_sizes<const K: usize>(
 }
 
 fn batch_kinematics(c: &mut Criterion) {
-    for backend in [Backend::Rk4, Backend::Euler] {
+    for backend in [SingleTrackBackend::Rk4, SingleTrackBackend::Euler] {
         let model = kinematics(backend);
         let step = |parallel: bool, w: &mut [Vec<f64>; 4], init: &[Vec<f64>; 8]| {
             let [x, y, heading, speed] = w;
-            let mut batch = KinematicBatch::new(x, y, heading, speed);
+            let mut batch = KinematicBatch::new([x, y, heading, speed]);
             let actions = ActionColumns::new(&init[6], &init[7]);
             if parallel {
                 #[cfg(feature = "parallel")]
@@ -196,11 +198,11 @@ fn batch_kinematics(c: &mut Criterion) {
 }
 
 fn batch_dynamics(c: &mut Criterion) {
-    for backend in [Backend::Rk4, Backend::Euler] {
+    for backend in [SingleTrackBackend::Rk4, SingleTrackBackend::Euler] {
         let model = dynamics(backend);
         let step = |parallel: bool, w: &mut [Vec<f64>; 6], init: &[Vec<f64>; 8]| {
             let [x, y, heading, speed, yaw_rate, slip] = w;
-            let mut batch = DynamicBatch::new(x, y, heading, speed, yaw_rate, slip);
+            let mut batch = DynamicBatch::new([x, y, heading, speed, yaw_rate, slip]);
             let actions = ActionColumns::new(&init[6], &init[7]);
             if parallel {
                 #[cfg(feature = "parallel")]
@@ -223,7 +225,7 @@ fn batch_dynamics(c: &mut Criterion) {
 }
 
 fn batch_point_mass(c: &mut Criterion) {
-    for backend in [Backend::Newton, Backend::Euler] {
+    for backend in [PointMassBackend::Newton, PointMassBackend::Euler] {
         let model = PointMass::new(PointMassParams {
             speed_range: (0.0, 30.0).into(),
             accel_range: (0.0, 2.0).into(),
@@ -235,20 +237,20 @@ fn batch_point_mass(c: &mut Criterion) {
         // 25 m/s), heading (the yaw-rate column).
         let step = |parallel: bool, w: &mut [Vec<f64>; 5], init: &[Vec<f64>; 8]| {
             let [x, y, vx, vy, heading] = w;
-            let mut batch = PointMassBatch::new(x, y, vx, vy, heading);
+            let mut batch = PointMassBatch::new([x, y, vx, vy, heading]);
             let (ax, ay) = (&init[6], &init[7]);
             if parallel {
                 #[cfg(feature = "parallel")]
                 model
-                    .step_batch_par(&mut batch, ax, ay, None)
+                    .step_batch_par(&mut batch, ActionColumns::new(ax, ay), None)
                     .expect("valid batch");
             } else {
                 model
-                    .step_batch(&mut batch, ax, ay, None)
+                    .step_batch(&mut batch, ActionColumns::new(ax, ay), None)
                     .expect("valid batch");
             }
         };
-        let sub_steps = if backend == Backend::Newton {
+        let sub_steps = if backend == PointMassBackend::Newton {
             1
         } else {
             SUB_STEPS
@@ -326,7 +328,7 @@ fn single_track_drift(c: &mut Criterion) {
     group.throughput(Throughput::Elements(SUB_STEPS));
     let start = State::new(0, 0.0, 0.0, 0.3, 12.0);
     let action = VehicleAction::new(1.5, 0.08);
-    for backend in [Backend::Rk4, Backend::Euler] {
+    for backend in [SingleTrackBackend::Rk4, SingleTrackBackend::Euler] {
         let model = SingleTrackDrift::new(SingleTrackDriftParams {
             backend,
             ..SingleTrackDriftParams::bmw_320i()

@@ -24,14 +24,14 @@ fn main() -> Result<(), Error> {
     let start = Instant::now();
     let steps = 100; // 10 s of 100 ms steps
     for _ in 0..steps {
-        let mut batch = DynamicBatch::new(
+        let mut batch = DynamicBatch::new([
             &mut x,
             &mut y,
             &mut heading,
             &mut speed,
             &mut yaw_rate,
             &mut slip_angle,
-        );
+        ]);
         model.step_batch_par(&mut batch, ActionColumns::new(&accel, &steer), None)?;
     }
     let elapsed = start.elapsed().as_secs_f64();

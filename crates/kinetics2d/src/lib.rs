@@ -20,7 +20,7 @@
 //! let (mut x, mut y, mut heading) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
 //! let mut speed: Vec<f64> = (0..n).map(|i| (i % 30) as f64).collect();
 //! let (accel, steer) = (vec![0.5; n], vec![0.05; n]);
-//! let mut batch = KinematicBatch::new(&mut x, &mut y, &mut heading, &mut speed);
+//! let mut batch = KinematicBatch::new([&mut x, &mut y, &mut heading, &mut speed]);
 //! # #[cfg(feature = "parallel")]
 //! model.step_batch_par(&mut batch, ActionColumns::new(&accel, &steer), None).unwrap();
 //! # #[cfg(not(feature = "parallel"))]
@@ -43,7 +43,9 @@ pub use kinetics2d_verify as verify;
 /// The types most programs need: states, trajectories, ranges, the model trait, the backends
 /// and the models, and verification.
 pub mod prelude {
-    pub use kinetics2d_integrate::Backend;
+    pub use kinetics2d_integrate::{
+        ActionColumns, Backend, BatchStep, PointMassBackend, SingleTrackBackend,
+    };
     pub use kinetics2d_point_mass::{PointMass, PointMassBatch, PointMassParams};
     pub use kinetics2d_single_track_drift::{DriftBatch, SingleTrackDrift, SingleTrackDriftParams};
     pub use kinetics2d_single_track_dynamics::{
@@ -53,8 +55,8 @@ pub mod prelude {
         KinematicBatch, SingleTrackKinematics, SingleTrackKinematicsParams,
     };
     pub use kinetics2d_state::{
-        ActionColumns, Bounds, DVec2, Error, PhysicsModel, RangeSpec, State, Step, Trajectory,
-        VehicleAction,
+        Bounds, DVec2, Error, PhysicsModel, RangeRule, RangeSpec, State, Step, Trajectory,
+        VehicleAction, VehicleLimits,
     };
     pub use kinetics2d_tire::{LinearTire, MagicFormula, TireModel};
     pub use kinetics2d_verify::{Check, Decision, Report, Tolerance, Verifier, Violation};

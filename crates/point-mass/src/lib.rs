@@ -2,10 +2,10 @@
 //!
 //! State: position, velocity vector and heading. Action: an acceleration vector `(ax, ay)` in
 //! m/s², held for the interval. Two backends:
-//! - [`Backend::Newton`] (default): the closed-form constant-acceleration solution over the whole
+//! - [`PointMassBackend::Newton`] (default): the closed-form constant-acceleration solution over the whole
 //!   interval. When the speed would leave `speed_range` during the interval, the time at which
 //!   it reaches the limit is solved for, and from there the velocity is frozen at that limit.
-//! - [`Backend::Euler`]: forward Euler on the velocity per `delta_t` sub-step, position by the
+//! - [`PointMassBackend::Euler`]: forward Euler on the velocity per `delta_t` sub-step, position by the
 //!   trapezoid rule (exact for a constant acceleration); a clipped speed takes the limit speed
 //!   along the previous heading.
 //!
@@ -14,13 +14,12 @@
 //! during the interval, not only at its end; an initial speed outside the range is first
 //! clamped onto it; a stopped point mass keeps its heading; heading is in `[0, 2π)`.
 //!
-//! [`PointMass::step_batch`] steps many agents held in a structure-of-arrays [`PointMassBatch`],
+//! [`BatchStep::step_batch`] steps many agents held in a structure-of-arrays [`PointMassBatch`],
 //! bit for bit as the scalar step (`step_batch_par` with the `parallel` feature splits the batch
-//! across rayon's threads).
+//! across rayon's threads). Everything a user of this crate alone needs is re-exported here.
 //!
 //! ```
-//! use kinetics2d_point_mass::{PointMass, PointMassParams};
-//! use kinetics2d_state::{DVec2, PhysicsModel, State};
+//! use kinetics2d_point_mass::{DVec2, PhysicsModel, PointMass, PointMassParams, State};
 //!
 //! let model = PointMass::new(PointMassParams {
 //!     speed_range: 5.0.into(),  // [0, 5] m/s
@@ -37,19 +36,21 @@
 
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
-pub use kinetics2d_integrate::Backend;
-use kinetics2d_integrate::{DEFAULT_INTERVAL_MS, Schedule, newton, normalize_delta_t};
-use kinetics2d_state::{
-    Bounds, DVec2, Error, PhysicsModel, RangeKind, RangeSpec, Result, State, Step, advance_frame,
-    resolve_interval, wrap_to_two_pi,
-};
+use kinetics2d_integrate::{DEFAULT_INTERVAL_MS, Schedule, newton};
+use kinetics2d_state::{ModelCore, RangeKind, advance_frame, resolve_interval, wrap_to_two_pi};
 
 mod batch;
 mod verify;
 
 pub use batch::PointMassBatch;
-
-pub use kinetics2d_verify::{Check, Tolerance, Transition, Violation};
+pub use kinetics2d_integrate::{ActionColumns, BatchStep, PointMassBackend};
+pub use kinetics2d_state::{
+    Bounds, DVec2, Error, PhysicsModel, RangeRule, RangeSpec, Result, State, Step, Trajectory,
+    VehicleLimits,
+};
+pub use kinetics2d_verify::{
+    Check, Decision, Inferred, Report, Tolerance, Transition, Verifier, Violation,
+};
 
 /// Tolerance of the euler backend's "was the speed clipped" test, m/s (as tactics2d).
 const CLIP_EPS: f64 = 1e-12;
@@ -69,8 +70,8 @@ pub struct PointMassParams {
     /// Requested sub-step of the euler backend, ms: `max(delta_t, 1)` then `min(·, interval)`;
     /// `None` means 5 ms. The newton backend does not sub-step. Default: `None`.
     pub delta_t: Option<i64>,
-    /// `Newton` (default) or `Euler`.
-    pub backend: Backend,
+    /// [`PointMassBackend::Newton`] (default) or [`PointMassBackend::Euler`].
+    pub backend: PointMassBackend,
 }
 
 impl Default for PointMassParams {
@@ -80,74 +81,21 @@ impl Default for PointMassParams {
             accel_range: RangeSpec::Unbounded,
             interval: DEFAULT_INTERVAL_MS,
             delta_t: None,
-            backend: Backend::Newton,
+            backend: PointMassBackend::Newton,
         }
     }
 }
 
-/// A point mass (pedestrian) model. Build it with [`PointMass::new`] or
-/// [`PointMass::new_strict`].
+/// A point mass (pedestrian) model. Build it with [`PhysicsModel::new`] or
+/// [`PhysicsModel::new_strict`]; its speed and acceleration ranges bound magnitudes
+/// ([`VehicleLimits::speed`], [`VehicleLimits::accel`]; it has no steering range).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PointMass {
-    speed_range: Option<Bounds>,
-    accel_range: Option<Bounds>,
-    interval: u32,
-    delta_t: u32,
-    backend: Backend,
+    core: ModelCore<PointMassParams>,
     tolerance: Tolerance,
 }
 
 impl PointMass {
-    /// The model's name on the command line.
-    pub const NAME: &'static str = "point_mass";
-
-    /// Builds the model with the lenient range rule of the seed API.
-    ///
-    /// # Errors
-    /// [`Error::NonFinite`] for a non-finite range end, [`Error::InvalidMilliseconds`] for an
-    /// interval of 0, [`Error::UnsupportedBackend`] for `Rk4`.
-    pub fn new(params: PointMassParams) -> Result<Self> {
-        Self::build(params, RangeSpec::lenient)
-    }
-
-    /// Builds the model, returning [`Error::InvalidRange`] wherever the lenient rule would
-    /// silently drop or change a range (a negative number, a negative end, an empty pair).
-    ///
-    /// # Errors
-    /// As [`PointMass::new`], plus [`Error::InvalidRange`].
-    pub fn new_strict(params: PointMassParams) -> Result<Self> {
-        Self::build(params, RangeSpec::strict)
-    }
-
-    fn build(
-        params: PointMassParams,
-        normalize: fn(RangeSpec, &'static str, RangeKind) -> Result<Option<Bounds>>,
-    ) -> Result<Self> {
-        let speed_range = normalize(params.speed_range, "speed_range", RangeKind::Magnitude)?;
-        let accel_range = normalize(params.accel_range, "accel_range", RangeKind::Magnitude)?;
-        if params.interval == 0 {
-            return Err(Error::InvalidMilliseconds {
-                field: "interval",
-                value: 0,
-            });
-        }
-        if params.backend == Backend::Rk4 {
-            return Err(Error::UnsupportedBackend {
-                model: Self::NAME,
-                backend: params.backend.name(),
-                supported: "newton, euler",
-            });
-        }
-        Ok(Self {
-            speed_range,
-            accel_range,
-            interval: params.interval,
-            delta_t: normalize_delta_t(params.delta_t, params.interval),
-            backend: params.backend,
-            tolerance: Tolerance::default(),
-        })
-    }
-
     /// The same model with other verification tolerances.
     #[must_use]
     pub fn with_tolerance(mut self, tolerance: Tolerance) -> Self {
@@ -155,35 +103,11 @@ impl PointMass {
         self
     }
 
-    /// The normalised speed range, m/s (`None`: no constraint).
-    #[must_use]
-    pub fn speed_range(&self) -> Option<Bounds> {
-        self.speed_range
-    }
-
-    /// The normalised range of the acceleration's norm, m/s² (`None`: no constraint).
-    #[must_use]
-    pub fn accel_range(&self) -> Option<Bounds> {
-        self.accel_range
-    }
-
-    /// The normalised sub-step of the euler backend, ms.
-    #[must_use]
-    pub fn delta_t(&self) -> u32 {
-        self.delta_t
-    }
-
-    /// The backend.
-    #[must_use]
-    pub fn backend(&self) -> Backend {
-        self.backend
-    }
-
     /// The acceleration clipped to `accel_range` by its norm, keeping its direction. A zero
     /// vector has no direction and stays zero.
     #[must_use]
     pub fn clip_accel(&self, accel: DVec2) -> DVec2 {
-        let Some(range) = self.accel_range else {
+        let Some(range) = self.limits().accel else {
             return accel;
         };
         let norm = norm(accel);
@@ -197,7 +121,7 @@ impl PointMass {
     /// `heading` when it is zero and the range's minimum is positive).
     #[must_use]
     pub fn clamp_velocity(&self, velocity: DVec2, heading: f64) -> DVec2 {
-        let Some(range) = self.speed_range else {
+        let Some(range) = self.limits().speed else {
             return velocity;
         };
         let speed = norm(velocity);
@@ -225,10 +149,9 @@ impl PointMass {
         schedule: Schedule,
     ) -> (DVec2, DVec2, f64) {
         let v0 = self.clamp_velocity(velocity, heading);
-        match self.backend {
-            Backend::Euler => self.euler(position, v0, heading, accel, schedule),
-            // `build` refuses Rk4, so this arm is the newton backend.
-            Backend::Newton | Backend::Rk4 => {
+        match self.params().backend {
+            PointMassBackend::Euler => self.euler(position, v0, heading, accel, schedule),
+            PointMassBackend::Newton => {
                 let t = f64::from(schedule.interval_ms()) / 1000.0;
                 let (p, v) = self.newton(position, v0, accel, t);
                 (p, v, heading_of(v, heading))
@@ -239,7 +162,8 @@ impl PointMass {
     /// Closed-form motion over `t` seconds: returns (position, velocity).
     fn newton(&self, position: DVec2, velocity: DVec2, accel: DVec2, t: f64) -> (DVec2, DVec2) {
         let t1 = self
-            .speed_range
+            .limits()
+            .speed
             .map_or(t, |range| limit_time(velocity, accel, t, range));
         let (p1, v1) = newton::constant_acceleration(position, velocity, accel, t1);
         (p1 + v1 * (t - t1), v1)
@@ -259,7 +183,7 @@ impl PointMass {
         schedule: Schedule,
     ) -> (DVec2, DVec2, f64) {
         // Squared thresholds of the "was the speed clipped" test (tactics2d's 1e-12 m/s).
-        let limits = self.speed_range.map(|r| {
+        let limits = self.limits().speed.map(|r| {
             let hi = r.max() + CLIP_EPS;
             let lo = (r.min() - CLIP_EPS).max(0.0);
             // Squares of limits beyond 1.3e154 overflow: cap them so that such speeds take the
@@ -350,19 +274,34 @@ fn limit_time(v: DVec2, a: DVec2, t: f64, range: Bounds) -> f64 {
 
 impl PhysicsModel for PointMass {
     type Action = DVec2;
-    const NAME: &'static str = PointMass::NAME;
+    type Params = PointMassParams;
 
-    fn interval(&self) -> u32 {
-        self.interval
+    const NAME: &'static str = "point_mass";
+
+    /// # Errors
+    /// [`Error::NonFinite`] for a non-finite range end, [`Error::InvalidMilliseconds`] for an
+    /// interval of 0, and with [`RangeRule::Strict`] [`Error::InvalidRange`] wherever the lenient
+    /// rule would drop or change a range (a negative number, a negative end, an empty pair).
+    fn build(params: PointMassParams, rule: RangeRule) -> Result<Self> {
+        let ranges = [RangeSpec::Unbounded, params.speed_range, params.accel_range];
+        let limits = VehicleLimits::new(RangeKind::Magnitude, rule, ranges)?;
+        Ok(Self {
+            core: ModelCore::new(params, limits, params.interval, params.delta_t)?,
+            tolerance: Tolerance::default(),
+        })
+    }
+
+    fn core(&self) -> &ModelCore<PointMassParams> {
+        &self.core
     }
 
     fn step(&self, state: &State, action: DVec2, interval: Option<u32>) -> Result<Step<DVec2>> {
         state.validate()?;
         kinetics2d_state::Action::validate(&action)?;
-        let interval = resolve_interval(interval, self.interval)?;
+        let interval = resolve_interval(interval, self.interval())?;
         let frame = advance_frame(state.frame, interval)?;
         let accel = self.clip_accel(action);
-        let schedule = Schedule::with_delta_t(interval, self.delta_t)?;
+        let schedule = Schedule::with_delta_t(interval, self.delta_t())?;
         let (position, velocity, heading) = self.motion(
             state.position,
             state.velocity,
@@ -387,20 +326,6 @@ impl PhysicsModel for PointMass {
             state: out.validate_output()?,
             action: accel,
         })
-    }
-
-    fn verify_state(
-        &self,
-        state: &State,
-        last_state: &State,
-        interval: Option<u32>,
-    ) -> Result<bool> {
-        let interval = kinetics2d_verify::transition_interval(state, last_state, interval)?;
-        kinetics2d_verify::Verifier::is_feasible(self, state, last_state, interval)
-    }
-
-    fn verify_states(&self, trajectory: &kinetics2d_state::Trajectory) -> Result<bool> {
-        kinetics2d_verify::verify_all(self, trajectory)
     }
 }
 

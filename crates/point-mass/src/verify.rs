@@ -52,7 +52,7 @@ impl Verifier for PointMass {
     ) -> Result<()> {
         let tol = self.tolerance;
         let dt = f64::from(interval) / 1000.0;
-        if let Some(range) = self.speed_range {
+        if let Some(range) = self.limits().speed {
             let speed = norm(state.velocity);
             out.extend(bound_violation(
                 Check::Speed,
@@ -62,7 +62,7 @@ impl Verifier for PointMass {
                 tol.speed,
             ));
         }
-        if let Some(range) = self.accel_range {
+        if let Some(range) = self.limits().accel {
             let v0 = self.clamp_velocity(last.velocity, last.heading);
             let implied = (state.position - last.position - v0 * dt) * (2.0 / (dt * dt));
             let scale = last.position.abs().max_element()
@@ -153,10 +153,10 @@ impl PointMass {
     /// Whether some admissible acceleration can bring the speed of `last` onto an end of the
     /// speed range within `interval` ms.
     fn limit_reachable(&self, last: &State, interval: u32) -> bool {
-        let Some(range) = self.speed_range else {
+        let Some(range) = self.limits().speed else {
             return false;
         };
-        let Some(accel) = self.accel_range else {
+        let Some(accel) = self.limits().accel else {
             return true;
         };
         let dt = f64::from(interval) / 1000.0;
@@ -177,7 +177,7 @@ impl PointMass {
         // when no limit is touched); a limit hit inside the interval lies between them.
         let from_velocity = (state.velocity - v0) / dt;
         let from_position = (state.position - last.position - v0 * dt) * (2.0 / (dt * dt));
-        let max = self.accel_range.map_or_else(
+        let max = self.limits().accel.map_or_else(
             || {
                 from_velocity
                     .abs()

@@ -1,7 +1,9 @@
 //! The batch step against the scalar step: bit-for-bit equal for every agent, on random
 //! batches with limit-touching, stopped and out-of-range agents, for both backends.
 
-use kinetics2d_point_mass::{Backend, PointMass, PointMassBatch, PointMassParams};
+use kinetics2d_integrate::ActionColumns;
+use kinetics2d_point_mass::BatchStep as _;
+use kinetics2d_point_mass::{PointMass, PointMassBackend, PointMassBatch, PointMassParams};
 use kinetics2d_state::{DVec2, Error, PhysicsModel, RangeSpec, State};
 use rstest::rstest;
 
@@ -49,12 +51,12 @@ fn agents(n: usize, seed: u64) -> [Vec<f64>; 7] {
 }
 
 #[rstest]
-#[case::newton_bounded(Backend::Newton, RangeSpec::Pair(0.5, 3.0), None)]
-#[case::newton_unbounded(Backend::Newton, RangeSpec::Unbounded, None)]
-#[case::euler_bounded(Backend::Euler, RangeSpec::Pair(0.5, 3.0), None)]
-#[case::euler_capped(Backend::Euler, RangeSpec::Scalar(2.0), Some(7))]
+#[case::newton_bounded(PointMassBackend::Newton, RangeSpec::Pair(0.5, 3.0), None)]
+#[case::newton_unbounded(PointMassBackend::Newton, RangeSpec::Unbounded, None)]
+#[case::euler_bounded(PointMassBackend::Euler, RangeSpec::Pair(0.5, 3.0), None)]
+#[case::euler_capped(PointMassBackend::Euler, RangeSpec::Scalar(2.0), Some(7))]
 fn batch_equals_scalar_bit_for_bit(
-    #[case] backend: Backend,
+    #[case] backend: PointMassBackend,
     #[case] speed_range: RangeSpec,
     #[case] delta_t: Option<i64>,
 ) {
@@ -77,8 +79,10 @@ fn batch_equals_scalar_bit_for_bit(
         })
         .collect();
     for _ in 0..3 {
-        let mut batch = PointMassBatch::new(&mut x, &mut y, &mut vx, &mut vy, &mut heading);
-        model.step_batch(&mut batch, &ax, &ay, Some(90)).unwrap();
+        let mut batch = PointMassBatch::new([&mut x, &mut y, &mut vx, &mut vy, &mut heading]);
+        model
+            .step_batch(&mut batch, ActionColumns::new(&ax, &ay), Some(90))
+            .unwrap();
     }
     for (i, start) in before.iter().enumerate() {
         let mut s = *start;
@@ -107,14 +111,16 @@ fn bad_agent_is_named_and_nothing_moves() {
     let [mut x, mut y, mut vx, mut vy, mut heading, mut ax, ay] = agents(20, 1);
     ax[12] = f64::INFINITY;
     let copy = (x.clone(), vx.clone());
-    let mut batch = PointMassBatch::new(&mut x, &mut y, &mut vx, &mut vy, &mut heading);
-    let err = model.step_batch(&mut batch, &ax, &ay, None).unwrap_err();
+    let mut batch = PointMassBatch::new([&mut x, &mut y, &mut vx, &mut vy, &mut heading]);
+    let err = model
+        .step_batch(&mut batch, ActionColumns::new(&ax, &ay), None)
+        .unwrap_err();
     assert_eq!(
         err.to_string(),
         "agent 12: ax must be a finite number, got inf"
     );
     assert_eq!(
-        model.step_batch(&mut batch, &ax, &ay[..3], None),
+        model.step_batch(&mut batch, ActionColumns::new(&ax, &ay[..3]), None),
         Err(Error::BatchLength {
             field: "ay",
             expected: 20,

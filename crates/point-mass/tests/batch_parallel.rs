@@ -1,8 +1,10 @@
 //! Determinism across thread counts: `step_batch_par` on rayon pools of 1, 2 and 4 threads
 //! equals the serial `step_batch` bit for bit.
 
+use kinetics2d_integrate::ActionColumns;
 use kinetics2d_math::{cos, sin};
-use kinetics2d_point_mass::{Backend, PointMass, PointMassBatch, PointMassParams};
+use kinetics2d_point_mass::{BatchStep as _, PhysicsModel as _};
+use kinetics2d_point_mass::{PointMass, PointMassBackend, PointMassBatch, PointMassParams};
 use kinetics2d_state::RangeSpec;
 
 fn run(model: &PointMass, threads: Option<usize>) -> Vec<u64> {
@@ -13,14 +15,16 @@ fn run(model: &PointMass, threads: Option<usize>) -> Vec<u64> {
     let mut heading = col(&|t| t * 0.01);
     let (ax, ay) = (col(&|t| sin(t * 1.1) * 3.0), col(&|t| cos(t * 1.7) * 3.0));
     for _ in 0..5 {
-        let mut batch = PointMassBatch::new(&mut x, &mut y, &mut vx, &mut vy, &mut heading);
+        let mut batch = PointMassBatch::new([&mut x, &mut y, &mut vx, &mut vy, &mut heading]);
         match threads {
-            None => model.step_batch(&mut batch, &ax, &ay, None).unwrap(),
+            None => model
+                .step_batch(&mut batch, ActionColumns::new(&ax, &ay), None)
+                .unwrap(),
             Some(t) => rayon::ThreadPoolBuilder::new()
                 .num_threads(t)
                 .build()
                 .unwrap()
-                .install(|| model.step_batch_par(&mut batch, &ax, &ay, None))
+                .install(|| model.step_batch_par(&mut batch, ActionColumns::new(&ax, &ay), None))
                 .unwrap(),
         }
     }
@@ -33,7 +37,7 @@ fn run(model: &PointMass, threads: Option<usize>) -> Vec<u64> {
 
 #[test]
 fn parallel_equals_serial_on_any_thread_count() {
-    for backend in [Backend::Newton, Backend::Euler] {
+    for backend in [PointMassBackend::Newton, PointMassBackend::Euler] {
         let model = PointMass::new(PointMassParams {
             speed_range: RangeSpec::Pair(0.3, 2.5),
             accel_range: RangeSpec::Scalar(2.0),

@@ -5,11 +5,11 @@ mod common;
 
 use std::f64::consts::{PI, TAU};
 
-use kinetics2d_point_mass::{Backend, PointMass, PointMassParams};
+use kinetics2d_point_mass::{PointMass, PointMassBackend, PointMassParams};
 use kinetics2d_state::{DVec2, PhysicsModel, State};
 use rstest::rstest;
 
-fn model(backend: Backend, speed: (f64, f64), accel: (f64, f64)) -> PointMass {
+fn model(backend: PointMassBackend, speed: (f64, f64), accel: (f64, f64)) -> PointMass {
     PointMass::new(PointMassParams {
         speed_range: speed.into(),
         accel_range: accel.into(),
@@ -23,9 +23,9 @@ fn model(backend: Backend, speed: (f64, f64), accel: (f64, f64)) -> PointMass {
 /// by its norm, keeping its direction. Reference: `limits_accel_and_max_speed` (a = 3 with max
 /// 2) shows tactics2d's speed growing by 0.3 m/s per step; kinetics2d's grows by 0.2.
 #[rstest]
-#[case::newton(Backend::Newton, "newton")]
-#[case::euler(Backend::Euler, "euler")]
-fn acceleration_clipped_by_norm(#[case] backend: Backend, #[case] folder: &str) {
+#[case::newton(PointMassBackend::Newton, "newton")]
+#[case::euler(PointMassBackend::Euler, "euler")]
+fn acceleration_clipped_by_norm(#[case] backend: PointMassBackend, #[case] folder: &str) {
     let m = model(backend, (0.0, 5.0), (0.0, 2.0));
     let step = m
         .step(
@@ -76,7 +76,7 @@ fn acceleration_clipped_by_norm(#[case] backend: Backend, #[case] folder: &str) 
 /// speed dips below 0.5 mid-interval and is back above it at the end.
 #[test]
 fn speed_limit_hit_mid_interval() {
-    let m = model(Backend::Newton, (0.5, 10.0), (0.0, 20.0));
+    let m = model(PointMassBackend::Newton, (0.5, 10.0), (0.0, 20.0));
     // v0 = 1 m/s along x, a = -20 m/s² along x: in 100 ms the velocity goes 1 → -1; the speed
     // falls to 0.5 at t = 25 ms.
     let step = m
@@ -98,15 +98,15 @@ fn speed_limit_hit_mid_interval() {
     // tactics2d's end-of-interval check: speed |1 − 2| = 1 is inside the range, so it would
     // have reversed to -1 m/s with x = 0.1 − 0.1 = 0.
     let end = 1.0 - 20.0 * 0.1;
-    assert!(m.speed_range().unwrap().contains(f64::abs(end)));
+    assert!(m.limits().speed.unwrap().contains(f64::abs(end)));
 }
 
 /// P3: tactics2d's newton keeps an initial speed above the maximum (8 with max 5 stays 8);
 /// kinetics2d clamps it onto the range first, in both backends.
 #[rstest]
-#[case::newton(Backend::Newton, "newton")]
-#[case::euler(Backend::Euler, "euler")]
-fn initial_over_range_speed_clamped(#[case] backend: Backend, #[case] folder: &str) {
+#[case::newton(PointMassBackend::Newton, "newton")]
+#[case::euler(PointMassBackend::Euler, "euler")]
+fn initial_over_range_speed_clamped(#[case] backend: PointMassBackend, #[case] folder: &str) {
     let m = model(backend, (0.0, 5.0), (0.0, 2.0));
     let step = m
         .step(&State::new(0, 0.0, 0.0, 0.0, 8.0), DVec2::ZERO, None)
@@ -126,9 +126,9 @@ fn initial_over_range_speed_clamped(#[case] backend: Backend, #[case] folder: &s
 /// P4: tactics2d resets the heading of a stopped point mass to `atan2(0, 0) = 0`; kinetics2d
 /// keeps it.
 #[rstest]
-#[case::newton(Backend::Newton)]
-#[case::euler(Backend::Euler)]
-fn heading_kept_at_standstill(#[case] backend: Backend) {
+#[case::newton(PointMassBackend::Newton)]
+#[case::euler(PointMassBackend::Euler)]
+fn heading_kept_at_standstill(#[case] backend: PointMassBackend) {
     let m = model(backend, (0.0, 10.0), (0.0, 2.0));
     let start = State::new(0, 0.0, 0.0, 1.0, 0.0);
     let step = m.step(&start, DVec2::ZERO, None).unwrap();
@@ -155,9 +155,9 @@ fn heading_kept_at_standstill(#[case] backend: Backend) {
 
 /// P5: tactics2d's point mass reports `atan2` in [−π, π]; kinetics2d reports `[0, 2π)`.
 #[rstest]
-#[case::newton(Backend::Newton)]
-#[case::euler(Backend::Euler)]
-fn heading_in_zero_two_pi(#[case] backend: Backend) {
+#[case::newton(PointMassBackend::Newton)]
+#[case::euler(PointMassBackend::Euler)]
+fn heading_in_zero_two_pi(#[case] backend: PointMassBackend) {
     let m = model(backend, (0.0, 10.0), (0.0, 2.0));
     let moving_down = State::new(0, 0.0, 0.0, 0.0, 0.0).with_velocity(DVec2::new(1.0, -1.0));
     let s = m.step(&moving_down, DVec2::ZERO, None).unwrap().state;

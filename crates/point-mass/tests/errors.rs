@@ -1,6 +1,7 @@
 //! Bad input gives a typed error naming the field; nothing panics, nothing yields NaN.
 
-use kinetics2d_point_mass::{Backend, PointMass, PointMassParams};
+use kinetics2d_point_mass::Verifier as _;
+use kinetics2d_point_mass::{PointMass, PointMassBackend, PointMassParams};
 use kinetics2d_state::{DVec2, Error, PhysicsModel, RangeSpec, State};
 use proptest::prelude::*;
 
@@ -10,7 +11,6 @@ fn field(err: &Error) -> &'static str {
         | Error::InvalidRange { field, .. }
         | Error::InvalidMilliseconds { field, .. }
         | Error::Overflow { field } => field,
-        Error::UnsupportedBackend { .. } => "backend",
         other => panic!("unexpected {other}"),
     }
 }
@@ -32,15 +32,6 @@ fn invalid_parameters_name_the_field() {
         ..PointMassParams::default()
     };
     assert_eq!(field(&PointMass::new(p).unwrap_err()), "interval");
-    let p = PointMassParams {
-        backend: Backend::Rk4,
-        ..PointMassParams::default()
-    };
-    let err = PointMass::new(p).unwrap_err();
-    assert!(
-        err.to_string().contains("rk4") && err.to_string().contains("newton, euler"),
-        "{err}"
-    );
 }
 
 #[test]
@@ -134,7 +125,7 @@ proptest! {
             accel_range: RangeSpec::Pair(alo, ahi),
             interval: interval.max(1),
             delta_t: Some(delta_t),
-            backend: if euler { Backend::Euler } else { Backend::Newton },
+            backend: if euler { PointMassBackend::Euler } else { PointMassBackend::Newton },
         };
         let Ok(m) = PointMass::new(params) else { return Ok(()) };
         let s = State::new(0, x, y, heading, 0.0).with_velocity(DVec2::new(vx, vy));
@@ -148,7 +139,7 @@ proptest! {
             // Overflow error, never NaN or infinity.
             prop_assert!(o.validate().is_ok(), "{o:?}");
             prop_assert!((0.0..std::f64::consts::TAU).contains(&o.heading));
-            if let Some(r) = m.speed_range() {
+            if let Some(r) = m.limits().speed {
                 prop_assert!(o.speed <= r.max() * (1.0 + 1e-12) + 1e-12, "speed {} > {}", o.speed, r.max());
                 prop_assert!(o.speed >= r.min() * (1.0 - 1e-12) - 1e-12, "speed {} < {}", o.speed, r.min());
             }

@@ -36,7 +36,7 @@ fn deviation_applies(
     if model.clamp_velocity(input.velocity, input.heading) != input.velocity {
         return true;
     }
-    if let Some(range) = model.speed_range() {
+    if let Some(range) = model.limits().speed {
         // Newton: does the speed leave the range strictly inside the interval? Sample finely;
         // a crossing that returns by the end is where tactics2d (end check only) differs.
         let t = f64::from(interval) / 1000.0;

@@ -1,10 +1,11 @@
 //! The point mass's `verify_state` / `verify_states`: sound in both directions.
 
-use kinetics2d_point_mass::{Backend, Check, PointMass, PointMassParams};
+use kinetics2d_point_mass::Verifier as _;
+use kinetics2d_point_mass::{Check, PointMass, PointMassBackend, PointMassParams};
 use kinetics2d_state::{DVec2, PhysicsModel, State, Trajectory};
 use proptest::prelude::*;
 
-fn model(backend: Backend) -> PointMass {
+fn model(backend: PointMassBackend) -> PointMass {
     PointMass::new(PointMassParams {
         speed_range: (0.0, 5.0).into(),
         accel_range: (0.0, 2.0).into(),
@@ -30,7 +31,7 @@ proptest! {
             speed_range: (0.0, 5.0).into(),
             accel_range: (0.0, 2.0).into(),
             delta_t: Some(delta_t),
-            backend: if euler { Backend::Euler } else { Backend::Newton },
+            backend: if euler { PointMassBackend::Euler } else { PointMassBackend::Newton },
             ..PointMassParams::default()
         }).unwrap();
         let s = State::new(0, x, y, heading, 0.0)
@@ -43,7 +44,7 @@ proptest! {
 
 #[test]
 fn rejects_speed_outside_range() {
-    let m = model(Backend::Newton);
+    let m = model(PointMassBackend::Newton);
     let last = State::new(0, 0.0, 0.0, 0.0, 4.9);
     let fast = State::new(100, 0.5, 0.0, 0.0, 5.1);
     let v = m.check_transition(&fast, &last, None).unwrap().violations;
@@ -53,7 +54,7 @@ fn rejects_speed_outside_range() {
 
 #[test]
 fn rejects_acceleration_beyond_the_maximum() {
-    let m = model(Backend::Euler);
+    let m = model(PointMassBackend::Euler);
     let last = State::new(0, 0.0, 0.0, 0.0, 1.0);
     // Implied acceleration 2 · (0.13 − 0.1) / 0.01 = 6 m/s² > 2.
     let jump = State::new(100, 0.13, 0.0, 0.0, 1.3);
@@ -70,7 +71,7 @@ fn rejects_acceleration_beyond_the_maximum() {
 
 #[test]
 fn frames_must_increase() {
-    let m = model(Backend::Newton);
+    let m = model(PointMassBackend::Newton);
     let a = State::new(100, 0.0, 0.0, 0.0, 1.0);
     let b = State::new(100, 0.0, 0.0, 0.0, 1.0);
     assert!(m.verify_state(&b, &a, None).is_err());
@@ -81,7 +82,7 @@ fn frames_must_increase() {
 /// each state with its predecessor over its own frame difference, gaps included.
 #[test]
 fn verify_states_walks_consecutive_pairs_with_gaps() {
-    let m = model(Backend::Newton);
+    let m = model(PointMassBackend::Newton);
     // Circle at 1 m/s with a 2 m/s² centripetal acceleration (radius 0.5 m), uneven frames.
     let mut s = State::new(0, 0.0, 0.0, 0.0, 1.0);
     let mut states = vec![s];

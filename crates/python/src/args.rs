@@ -103,8 +103,9 @@ pub fn default_interval(obj: Option<&Bound<'_, PyAny>>) -> PyResult<u32> {
     millis(opt_integer(obj, "interval")?.unwrap_or(100), "interval")
 }
 
-/// A backend by name, among those `allowed`.
-pub fn backend(name: &str, allowed: &[Backend]) -> PyResult<Backend> {
+/// A backend of the model's enum by name.
+pub fn backend<B: Backend>(name: &str) -> PyResult<B> {
+    let allowed = B::ALL;
     allowed
         .iter()
         .copied()

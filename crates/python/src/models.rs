@@ -6,16 +6,17 @@
 //! and returns a `State` object from a free list. The methods every model shares are written
 //! once, by [`model_class!`].
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::{ActionColumns, Backend, BatchStep, PointMassBackend, SingleTrackBackend};
 use kinetics2d_point_mass::{PointMass, PointMassBatch, PointMassParams};
 use kinetics2d_single_track_drift::{DriftBatch, SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d_single_track_dynamics::DynamicBatch;
 use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
 use kinetics2d_single_track_kinematics::KinematicBatch;
 use kinetics2d_single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
-use kinetics2d_state::{ActionColumns, Error};
+use kinetics2d_state::Error;
 use kinetics2d_state::{DVec2, PhysicsModel, Trajectory, VehicleAction};
 use kinetics2d_tire::{MagicFormula, PacejkaParams};
+use kinetics2d_verify::Verifier;
 use pyo3::exceptions::PyTypeError;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -66,13 +67,13 @@ macro_rules! model_class {
             /// The speed range `(min, max)`, m/s, or None.
             #[getter]
             fn speed_range(&self) -> Option<(f64, f64)> {
-                args::bounds_tuple(self.model.speed_range())
+                args::bounds_tuple(self.model.limits().speed)
             }
             /// The acceleration range `(min, max)`, m/s² (the norm's for the point mass), or
             /// None.
             #[getter]
             fn accel_range(&self) -> Option<(f64, f64)> {
-                args::bounds_tuple(self.model.accel_range())
+                args::bounds_tuple(self.model.limits().accel)
             }
             /// The default step interval, ms.
             #[getter]
@@ -83,8 +84,6 @@ macro_rules! model_class {
     };
 }
 
-const POINT_MASS_BACKENDS: [Backend; 2] = [Backend::Newton, Backend::Euler];
-const SINGLE_TRACK_BACKENDS: [Backend; 2] = [Backend::Rk4, Backend::Euler];
 
 /// The states of `trajectory`: a list (or any iterable) of states, or a tactics2d
 /// `Trajectory` (its `frames` and `history_states`).
@@ -112,7 +111,7 @@ fn states_of(trajectory: &Bound<'_, PyAny>) -> PyResult<Trajectory> {
     Trajectory::from_states(states).map_err(|e| value_error(&e))
 }
 
-fn verify_state<M: PhysicsModel>(
+fn verify_state<M: Verifier>(
     model: &M,
     state: &Bound<'_, PyAny>,
     last_state: &Bound<'_, PyAny>,
@@ -125,7 +124,7 @@ fn verify_state<M: PhysicsModel>(
         .map_err(|e| value_error(&e))
 }
 
-fn verify_states<M: PhysicsModel>(model: &M, trajectory: &Bound<'_, PyAny>) -> PyResult<bool> {
+fn verify_states<M: Verifier>(model: &M, trajectory: &Bound<'_, PyAny>) -> PyResult<bool> {
     let t = states_of(trajectory)?;
     model.verify_states(&t).map_err(|e| value_error(&e))
 }
@@ -184,7 +183,7 @@ model_class!(PyPointMass {
             accel_range: args::range(accel_range, "accel_range")?,
             interval: args::default_interval(interval)?,
             delta_t: args::opt_integer(delta_t, "delta_t")?,
-            backend: args::backend(backend, &POINT_MASS_BACKENDS)?,
+            backend: args::backend::<PointMassBackend>(backend)?,
         };
         PointMass::new(params)
             .map(|model| Self { model })
@@ -247,8 +246,9 @@ model_class!(PyPointMass {
         ])?;
         let model = &self.model;
         // The Rust structure-of-arrays batch (bit-identical to `step`), in place.
-        let mut batch = PointMassBatch::new(xs, ys, vxs, vys, hs);
-        py.detach(|| batch_step!(model, &mut batch, axs, ays, interval))
+        let mut batch = PointMassBatch::new([xs, ys, vxs, vys, hs]);
+        let actions = ActionColumns::new(axs, ays);
+        py.detach(|| batch_step!(model, &mut batch, actions, interval))
             .map_err(|e| PyValueError::new_err(e.to_string()))
     }
 
@@ -260,7 +260,7 @@ model_class!(PyPointMass {
     /// The backend's name.
     #[getter]
     fn backend(&self) -> &'static str {
-        self.model.backend().name()
+        self.model.params().backend.name()
     }
 });
 
@@ -298,7 +298,7 @@ model_class!(PySingleTrackKinematics {
             accel_range: args::range(accel_range, "accel_range")?,
             interval: args::default_interval(interval)?,
             delta_t: args::opt_integer(delta_t, "delta_t")?,
-            backend: args::backend(backend, &SINGLE_TRACK_BACKENDS)?,
+            backend: args::backend::<SingleTrackBackend>(backend)?,
         };
         SingleTrackKinematics::new(params)
             .map(|model| Self { model })
@@ -353,7 +353,7 @@ model_class!(PySingleTrackKinematics {
         ])?;
         let model = &self.model;
         // The Rust structure-of-arrays batch (vectorized, bit-identical to `step`), in place.
-        let mut batch = KinematicBatch::new(xs, ys, hs, vs);
+        let mut batch = KinematicBatch::new([xs, ys, hs, vs]);
         let actions = ActionColumns::new(acc, st);
         py.detach(|| batch_step!(model, &mut batch, actions, interval))
             .map_err(|e| PyValueError::new_err(e.to_string()))
@@ -377,7 +377,7 @@ model_class!(PySingleTrackKinematics {
     /// The steering range `(min, max)`, rad, or None.
     #[getter]
     fn steer_range(&self) -> Option<(f64, f64)> {
-        args::bounds_tuple(self.model.steer_range())
+        args::bounds_tuple(self.model.limits().steer)
     }
     /// The integration sub-step, ms.
     #[getter]
@@ -441,7 +441,7 @@ model_class!(PySingleTrackDynamics {
             accel_range: args::range(accel_range, "accel_range")?,
             interval: args::default_interval(interval)?,
             delta_t: args::opt_integer(delta_t, "delta_t")?,
-            backend: args::backend(backend, &SINGLE_TRACK_BACKENDS)?,
+            backend: args::backend::<SingleTrackBackend>(backend)?,
         };
         SingleTrackDynamics::new(params)
             .map(|model| Self { model })
@@ -504,7 +504,7 @@ model_class!(PySingleTrackDynamics {
         ])?;
         let model = &self.model;
         // The Rust structure-of-arrays batch (vectorized, bit-identical to `step`), in place.
-        let mut batch = DynamicBatch::new(xs, ys, hs, vs, rs, bs);
+        let mut batch = DynamicBatch::new([xs, ys, hs, vs, rs, bs]);
         let actions = ActionColumns::new(acc, st);
         py.detach(|| batch_step!(model, &mut batch, actions, interval))
             .map_err(|e| PyValueError::new_err(e.to_string()))
@@ -554,7 +554,7 @@ model_class!(PySingleTrackDynamics {
     /// The steering range `(min, max)`, rad, or None.
     #[getter]
     fn steer_range(&self) -> Option<(f64, f64)> {
-        args::bounds_tuple(self.model.steer_range())
+        args::bounds_tuple(self.model.limits().steer)
     }
     /// The integration sub-step, ms.
     #[getter]
@@ -681,7 +681,7 @@ model_class!(PySingleTrackDrift {
             accel_range: args::range(accel_range, "accel_range")?,
             interval: args::default_interval(interval)?,
             delta_t: args::opt_integer(delta_t, "delta_t")?,
-            backend: args::backend(backend, &SINGLE_TRACK_BACKENDS)?,
+            backend: args::backend::<SingleTrackBackend>(backend)?,
         };
         SingleTrackDrift::new(params)
             .map(|model| Self { model })
@@ -719,10 +719,9 @@ model_class!(PySingleTrackDrift {
                 .step(&s, VehicleAction::new(accel, delta), interval)
                 .map(|st| kinetics2d_single_track_drift::DriftStep {
                     state: st.state,
-                    omega_wf: st.state.omega_front.unwrap_or(0.0),
-                    omega_wr: st.state.omega_rear.unwrap_or(0.0),
-                    accel: st.action.accel,
-                    delta: st.action.steer,
+                    omega_front: st.state.omega_front.unwrap_or(0.0),
+                    omega_rear: st.state.omega_rear.unwrap_or(0.0),
+                    action: st.action,
                 }),
             _ => {
                 return Err(PyTypeError::new_err(
@@ -849,7 +848,7 @@ model_class!(PySingleTrackDrift {
     /// The steering range `(min, max)`, rad, or None.
     #[getter]
     fn steer_range(&self) -> Option<(f64, f64)> {
-        args::bounds_tuple(self.model.steer_range())
+        args::bounds_tuple(self.model.limits().steer)
     }
     /// The backend's name.
     #[getter]

@@ -7,18 +7,20 @@
 
 use std::hint::black_box;
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::ActionColumns;
+use kinetics2d_integrate::SingleTrackBackend;
+use kinetics2d_single_track_drift::BatchStep as _;
 use kinetics2d_single_track_drift::{DriftBatch, SingleTrackDrift, SingleTrackDriftParams};
-use kinetics2d_state::{ActionColumns, PhysicsModel, State, VehicleAction};
+use kinetics2d_state::{PhysicsModel, State, VehicleAction};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let mode = args.get(1).map_or("rk4", String::as_str);
     let n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1000);
     let backend = if mode == "euler" {
-        Backend::Euler
+        SingleTrackBackend::Euler
     } else {
-        Backend::Rk4
+        SingleTrackBackend::Rk4
     };
     let Ok(model) = SingleTrackDrift::new(SingleTrackDriftParams {
         backend,

@@ -56,7 +56,15 @@ mod rhs;
 mod verify;
 
 pub use batch::DriftBatch;
-pub use kinetics2d_verify::{Check, Decision, Tolerance, Transition, Violation};
+pub use kinetics2d_integrate::{ActionColumns, BatchStep, SingleTrackBackend};
+pub use kinetics2d_state::{
+    Bounds, DVec2, Error, PhysicsModel, RangeRule, RangeSpec, Result, State, Step, Trajectory,
+    VehicleAction, VehicleLimits,
+};
+pub use kinetics2d_tire::{MagicFormula, PacejkaParams, TireModel};
+pub use kinetics2d_verify::{
+    Check, Decision, Inferred, Report, Tolerance, Transition, Verifier, Violation,
+};
 pub use model::{DriftStep, SingleTrackDrift};
 pub use params::SingleTrackDriftParams;
 pub use rhs::{V_B, V_MIN, V_S, WHEEL_RELAXATION, derivatives, rolling_wheel_speeds};

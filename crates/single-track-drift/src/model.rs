@@ -1,11 +1,11 @@
 //! The drift model: construction, the stiff-aware sub-step loop, the State and seed step forms
 //! (verification: `verify.rs`).
 
-use kinetics2d_integrate::{Backend, Euler, Integrator, Rk4, Schedule, crossing_time};
+use kinetics2d_integrate::{Euler, Integrator, Rk4, Schedule, SingleTrackBackend, crossing_time};
 use kinetics2d_math::scalar::Branching as _;
 use kinetics2d_state::{
-    Bounds, DVec2, Error, G, PhysicsModel, RangeKind, RangeSpec, Result, State, Step,
-    VehicleAction, advance_frame, check_finite, check_non_negative, check_positive, clamp_opt,
+    DVec2, G, ModelCore, PhysicsModel, RangeKind, RangeRule, Result, State, Step, VehicleAction,
+    VehicleLimits, advance_frame, check_finite, check_non_negative, check_positive, clamp_opt,
     resolve_interval, wrap_to_two_pi,
 };
 use kinetics2d_tire::{MagicFormula, PreparedSlip, TireModel};
@@ -27,13 +27,11 @@ pub struct DriftStep {
     /// The state at `frame + interval`; it carries the wheel speeds as well.
     pub state: State,
     /// Front wheel speed at the end of the step, rad/s (never negative).
-    pub omega_wf: f64,
+    pub omega_front: f64,
     /// Rear wheel speed at the end of the step, rad/s (never negative).
-    pub omega_wr: f64,
-    /// The acceleration applied (clipped to `accel_range`), m/s².
-    pub accel: f64,
-    /// The steering angle applied (clipped to `steer_range`), rad.
-    pub delta: f64,
+    pub omega_rear: f64,
+    /// The action applied (clipped to `accel_range` and `steer_range`).
+    pub action: VehicleAction,
 }
 
 impl DriftStep {
@@ -42,10 +40,10 @@ impl DriftStep {
     pub fn into_tuple(self) -> (State, f64, f64, f64, f64) {
         (
             self.state,
-            self.omega_wf,
-            self.omega_wr,
-            self.accel,
-            self.delta,
+            self.omega_front,
+            self.omega_rear,
+            self.action.accel,
+            self.action.steer,
         )
     }
 }
@@ -56,11 +54,8 @@ impl DriftStep {
 /// integrated.
 #[derive(Debug, Clone, Copy)]
 pub struct SingleTrackDrift<T = MagicFormula> {
-    params: SingleTrackDriftParams<T>,
+    core: ModelCore<SingleTrackDriftParams<T>>,
     pub(crate) consts: Consts,
-    steer_range: Option<Bounds>,
-    speed_range: Option<Bounds>,
-    accel_range: Option<Bounds>,
     /// `g · c_y · max(1, m lf lr / I_z)`, m/s²: the body's lateral stiffness times the speed
     /// (the longitudinal slips are held within a body step, so the slip stiffness does not
     /// enter).
@@ -68,73 +63,6 @@ pub struct SingleTrackDrift<T = MagicFormula> {
     /// The largest force per unit load the tire gave over a grid of slips (for verification).
     pub(crate) force_ratio: f64,
     tolerance: Tolerance,
-}
-
-impl<T: TireModel + Copy> SingleTrackDrift<T> {
-    /// Builds the model, applying the lenient range rule (a negative number or an empty pair
-    /// means no constraint) and validating every number.
-    ///
-    /// # Errors
-    /// [`Error::NotPositive`] for `lf`, `lr`, `mass`, `radius`, `I_z`, `I_yw`;
-    /// [`Error::Negative`] for `mass_height`, `T_sb`, `T_se`; [`Error::NonFinite`] for any
-    /// non-finite number (the tire's included); [`Error::InvalidMilliseconds`] for an interval
-    /// of 0; [`Error::UnsupportedBackend`] for `Newton`.
-    pub fn new(params: SingleTrackDriftParams<T>) -> Result<Self> {
-        Self::build(params, RangeSpec::lenient)
-    }
-
-    /// Like [`SingleTrackDrift::new`], but a range the lenient rule would drop is an error.
-    ///
-    /// # Errors
-    /// As [`SingleTrackDrift::new`], and [`Error::InvalidRange`].
-    pub fn new_strict(params: SingleTrackDriftParams<T>) -> Result<Self> {
-        Self::build(params, RangeSpec::strict)
-    }
-
-    fn build(
-        params: SingleTrackDriftParams<T>,
-        rule: fn(RangeSpec, &'static str, RangeKind) -> Result<Option<Bounds>>,
-    ) -> Result<Self> {
-        let p = &params;
-        check_positive("lf", p.lf)?;
-        check_positive("lr", p.lr)?;
-        check_positive("mass", p.mass)?;
-        check_non_negative("mass_height", p.mass_height)?;
-        check_positive("radius", p.radius)?;
-        check_non_negative("T_sb", p.t_sb)?;
-        check_non_negative("T_se", p.t_se)?;
-        check_positive("I_z", p.i_z)?;
-        check_positive("I_yw", p.i_yw)?;
-        p.tire.validate()?;
-        if p.interval == 0 {
-            return Err(Error::InvalidMilliseconds {
-                field: "interval",
-                value: 0,
-            });
-        }
-        if !matches!(p.backend, Backend::Rk4 | Backend::Euler) {
-            return Err(Error::UnsupportedBackend {
-                model: "single_track_drift",
-                backend: p.backend.name(),
-                supported: "rk4, euler",
-            });
-        }
-        let steer_range = rule(p.steer_range, "steer_range", RangeKind::Symmetric)?;
-        let speed_range = rule(p.speed_range, "speed_range", RangeKind::Symmetric)?;
-        let accel_range = rule(p.accel_range, "accel_range", RangeKind::Symmetric)?;
-        let consts = Consts::new(p);
-        let (body_stiffness, force_ratio) = tire_figures(&consts, &p.tire);
-        Ok(Self {
-            params,
-            consts,
-            steer_range,
-            speed_range,
-            accel_range,
-            body_stiffness,
-            force_ratio,
-            tolerance: Tolerance::default(),
-        })
-    }
 }
 
 /// The tire's cornering stiffness per unit load at the static loads (for the stiffness
@@ -168,12 +96,6 @@ fn tire_figures<T: TireModel>(c: &Consts, tire: &T) -> (f64, f64) {
 }
 
 impl<T: TireModel + Copy> SingleTrackDrift<T> {
-    /// The parameters the model was built from.
-    #[must_use]
-    pub fn params(&self) -> &SingleTrackDriftParams<T> {
-        &self.params
-    }
-
     /// The same model with other verification tolerances (default: [`Tolerance::default`]).
     #[must_use]
     pub fn with_tolerance(mut self, tolerance: Tolerance) -> Self {
@@ -187,31 +109,13 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         self.tolerance
     }
 
-    /// The steering range in force (after the range rule), rad.
-    #[must_use]
-    pub fn steer_range(&self) -> Option<Bounds> {
-        self.steer_range
-    }
-
-    /// The speed range in force, m/s.
-    #[must_use]
-    pub fn speed_range(&self) -> Option<Bounds> {
-        self.speed_range
-    }
-
-    /// The acceleration range in force, m/s².
-    #[must_use]
-    pub fn accel_range(&self) -> Option<Bounds> {
-        self.accel_range
-    }
-
     /// The seed form `step(state, omega_wf, omega_wr, accel, delta, interval)`: the wheel
     /// speeds given here (rad/s) are used instead of the state's; a negative one is read as 0
     /// (as `CommonRoad` does). The returned state carries the new wheel speeds as well.
     ///
     /// # Errors
-    /// [`Error::NonFinite`] naming the field, [`Error::InvalidMilliseconds`] for a zero
-    /// interval, [`Error::FrameOverflow`], [`Error::Overflow`] for inputs too large for f64.
+    /// [`Error::NonFinite`](kinetics2d_state::Error::NonFinite) naming the field, [`Error::InvalidMilliseconds`](kinetics2d_state::Error::InvalidMilliseconds) for a zero
+    /// interval, [`Error::FrameOverflow`](kinetics2d_state::Error::FrameOverflow), [`Error::Overflow`](kinetics2d_state::Error::Overflow) for inputs too large for f64.
     pub fn step_with_wheels(
         &self,
         state: &State,
@@ -237,15 +141,17 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         state.validate()?;
         check_finite("accel", accel)?;
         check_finite("steer", delta)?;
-        let interval = resolve_interval(interval, self.params.interval)?;
+        let interval = resolve_interval(interval, self.interval())?;
         let frame = advance_frame(state.frame, interval)?;
-        let schedule = Schedule::new(interval, self.params.delta_t)?;
-        let accel = clamp_opt(self.accel_range, accel);
-        let delta = clamp_opt(self.steer_range, delta);
+        let schedule = Schedule::with_delta_t(interval, self.delta_t())?;
+        let VehicleAction {
+            accel,
+            steer: delta,
+        } = self.limits().clip(VehicleAction::new(accel, delta));
         let c = &self.consts;
         let held = self.held(accel, delta);
 
-        let v = clamp_opt(self.speed_range, state.speed);
+        let v = clamp_opt(self.limits().speed, state.speed);
         let beta = state.slip_angle.unwrap_or(held.beta_k);
         let psi_dot = state
             .yaw_rate
@@ -287,10 +193,9 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         .validate_output()?;
         Ok(DriftStep {
             state: out,
-            omega_wf: omega_f,
-            omega_wr: omega_r,
-            accel,
-            delta,
+            omega_front: omega_f,
+            omega_rear: omega_r,
+            action: VehicleAction::new(accel, delta),
         })
     }
 
@@ -300,9 +205,9 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
     /// step run.
     #[inline]
     pub(crate) fn motion(&self, x: [f64; 8], held: &Held, schedule: Schedule) -> [f64; 8] {
-        match self.params.backend {
-            Backend::Euler => self.advance::<Euler>(x, held, schedule),
-            _ => self.advance::<Rk4>(x, held, schedule),
+        match self.params().backend {
+            SingleTrackBackend::Euler => self.advance::<Euler>(x, held, schedule),
+            SingleTrackBackend::Rk4 => self.advance::<Rk4>(x, held, schedule),
         }
     }
 
@@ -325,7 +230,7 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
             for _ in 0..pieces {
                 let (s_f, s_r, k);
                 (wf, wr, (s_f, s_r), k) = self.wheel_step(held, &b, wf, wr, hh);
-                let tire = &self.params.tire;
+                let tire = &self.params().tire;
                 let [front, rear] =
                     tire.prepare_pair([s_f, s_r], [0.0, 0.0], [held.f_zf, held.f_zr]);
                 let slips = (front, rear);
@@ -349,7 +254,7 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         h: f64,
     ) -> [f64; 6] {
         let c = &self.consts;
-        let tire = &self.params.tire;
+        let tire = &self.params().tire;
         let at = |s: &[f64; 6]| kinematics(c, held, s[3], s[4], s[5]);
         // The first evaluation is at `b`, whose kinematics are known.
         let mut first = Some(*k0);
@@ -358,7 +263,7 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
             body(c, held, tire, s, &k, front, rear)
         };
         let next = I::step(&mut f, b, h);
-        let Some(range) = self.speed_range else {
+        let Some(range) = self.limits().speed else {
             return next;
         };
         if range.contains(next[3]) && range.contains(b[3]) {
@@ -405,7 +310,7 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         h: f64,
     ) -> (f64, f64, (f64, f64), Kinematics) {
         let c = &self.consts;
-        let tire = &self.params.tire;
+        let tire = &self.params().tire;
         let k = kinematics(c, held, b[3], b[4], b[5]);
         let w = w_std(b[3]);
         let u = [k.u_wf, k.u_wr];
@@ -562,12 +467,45 @@ fn split_count(x: f64) -> u32 {
     }
 }
 
-impl<T: TireModel + Copy + core::fmt::Debug> PhysicsModel for SingleTrackDrift<T> {
+impl<T: TireModel + Copy> PhysicsModel for SingleTrackDrift<T> {
     type Action = VehicleAction;
+    type Params = SingleTrackDriftParams<T>;
+
     const NAME: &'static str = "single_track_drift";
 
-    fn interval(&self) -> u32 {
-        self.params.interval
+    /// # Errors
+    /// [`Error::NotPositive`](kinetics2d_state::Error::NotPositive) for `lf`, `lr`, `mass`, `radius`, `I_z`, `I_yw`;
+    /// [`Error::Negative`](kinetics2d_state::Error::Negative) for `mass_height`, `T_sb`, `T_se`; [`Error::NonFinite`](kinetics2d_state::Error::NonFinite) for any
+    /// non-finite number (the tire's included); [`Error::InvalidMilliseconds`](kinetics2d_state::Error::InvalidMilliseconds) for an interval
+    /// of 0; with [`RangeRule::Strict`] [`Error::InvalidRange`](kinetics2d_state::Error::InvalidRange).
+    fn build(params: SingleTrackDriftParams<T>, rule: RangeRule) -> Result<Self> {
+        let p = &params;
+        check_positive("lf", p.lf)?;
+        check_positive("lr", p.lr)?;
+        check_positive("mass", p.mass)?;
+        check_non_negative("mass_height", p.mass_height)?;
+        check_positive("radius", p.radius)?;
+        check_non_negative("T_sb", p.t_sb)?;
+        check_non_negative("T_se", p.t_se)?;
+        check_positive("I_z", p.i_z)?;
+        check_positive("I_yw", p.i_yw)?;
+        p.tire.validate()?;
+        let ranges = [p.steer_range, p.speed_range, p.accel_range];
+        let limits = VehicleLimits::new(RangeKind::Symmetric, rule, ranges)?;
+        let consts = Consts::new(p);
+        let (body_stiffness, force_ratio) = tire_figures(&consts, &p.tire);
+        let (interval, delta_t) = (p.interval, p.delta_t);
+        Ok(Self {
+            core: ModelCore::new(params, limits, interval, delta_t)?,
+            consts,
+            body_stiffness,
+            force_ratio,
+            tolerance: Tolerance::default(),
+        })
+    }
+
+    fn core(&self) -> &ModelCore<SingleTrackDriftParams<T>> {
+        &self.core
     }
 
     /// The State form: wheel speeds are read from `state.omega_front/omega_rear` (rolling
@@ -581,23 +519,7 @@ impl<T: TireModel + Copy + core::fmt::Debug> PhysicsModel for SingleTrackDrift<T
         let out = self.step_impl(state, None, action.accel, action.steer, interval)?;
         Ok(Step {
             state: out.state,
-            action: VehicleAction::new(out.accel, out.delta),
+            action: out.action,
         })
-    }
-
-    /// Whether `state` can follow `last_state`: the verdict of
-    /// [`SingleTrackDrift::check_transition`] (sound outer bounds from the friction limit).
-    fn verify_state(
-        &self,
-        state: &State,
-        last_state: &State,
-        interval: Option<u32>,
-    ) -> Result<bool> {
-        let interval = kinetics2d_verify::transition_interval(state, last_state, interval)?;
-        kinetics2d_verify::Verifier::is_feasible(self, state, last_state, interval)
-    }
-
-    fn verify_states(&self, trajectory: &kinetics2d_state::Trajectory) -> Result<bool> {
-        kinetics2d_verify::verify_all(self, trajectory)
     }
 }

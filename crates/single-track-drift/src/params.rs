@@ -1,6 +1,6 @@
 //! The drift model's parameters, by the seed's names, with `CommonRoad`'s vehicles as presets.
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_state::RangeSpec;
 use kinetics2d_tire::MagicFormula;
 
@@ -69,7 +69,7 @@ pub struct SingleTrackDriftParams<T = MagicFormula> {
     pub delta_t: Option<i64>,
     /// Integrator of the body states per sub-step: `Rk4` (default) or `Euler`; `Newton` is
     /// refused. The wheel speeds are always updated linearly implicitly (see the crate docs).
-    pub backend: Backend,
+    pub backend: SingleTrackBackend,
 }
 
 impl Default for SingleTrackDriftParams<MagicFormula> {
@@ -98,7 +98,7 @@ impl<T> SingleTrackDriftParams<T> {
             accel_range: RangeSpec::Unbounded,
             interval: 100,
             delta_t: None,
-            backend: Backend::Rk4,
+            backend: SingleTrackBackend::Rk4,
         }
     }
 

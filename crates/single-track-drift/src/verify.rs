@@ -22,8 +22,7 @@
 
 use core::f64::consts::FRAC_PI_2;
 
-use kinetics2d_integrate::normalize_delta_t;
-use kinetics2d_state::{G, Result, State, VehicleAction};
+use kinetics2d_state::{G, PhysicsModel, Result, State, VehicleAction};
 use kinetics2d_tire::TireModel;
 use kinetics2d_verify::{
     Check, Transition, Verifier, Violation, bound_violation, displacement_violation,
@@ -74,7 +73,7 @@ impl<T: TireModel + Copy> Verifier for SingleTrackDrift<T> {
         let tol = self.tolerance();
         let t = f64::from(interval) / 1000.0;
         let c = &self.consts;
-        if let Some(r) = self.speed_range() {
+        if let Some(r) = self.limits().speed {
             out.extend(bound_violation(
                 Check::Speed,
                 state.speed,
@@ -85,11 +84,13 @@ impl<T: TireModel + Copy> Verifier for SingleTrackDrift<T> {
         }
         let mu = self.friction_bound();
         let a_cmd = self
-            .accel_range()
+            .limits()
+            .accel
             .map_or(state.accel.abs(), |r| r.min().abs().max(r.max().abs()));
         let a_max = a_cmd + mu * G;
         let v0 = self
-            .speed_range()
+            .limits()
+            .speed
             .map_or(last.speed, |r| r.clamp(last.speed));
         out.extend(bound_violation(
             Check::Accel,
@@ -101,9 +102,8 @@ impl<T: TireModel + Copy> Verifier for SingleTrackDrift<T> {
         let reach = last.speed.abs().max(state.speed.abs()) + a_max * t;
         // The speed range caps the speed after every sub-step, but an RK4 stage inside a
         // sub-step of h may run up to A h beyond it (found by the no-false-rejection test).
-        let h =
-            f64::from(normalize_delta_t(self.params().delta_t, interval).min(interval)) / 1000.0;
-        let v_max = match self.speed_range() {
+        let h = f64::from(self.delta_t().min(interval)) / 1000.0;
+        let v_max = match self.limits().speed {
             Some(r) => reach.min(r.min().abs().max(r.max().abs()) + a_max * h),
             None => reach,
         };
@@ -118,7 +118,8 @@ impl<T: TireModel + Copy> Verifier for SingleTrackDrift<T> {
         // Beyond ±π/2 a steering range holds angles of any |tan δ| (the kinematic part's ψ̈
         // grows with it): no heading bound then.
         let steer_max = self
-            .steer_range()
+            .limits()
+            .steer
             .map(|r| r.min().abs().max(r.max().abs()))
             .filter(|&d| d < FRAC_PI_2);
         if let Some(steer_max) = steer_max {

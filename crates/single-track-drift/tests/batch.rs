@@ -1,9 +1,11 @@
 //! The batch step against the scalar step: bit-for-bit equal for every agent (cruising,
 //! launching from rest, braking to a stop, spinning wheels, out-of-range speeds), both backends.
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::ActionColumns;
+use kinetics2d_integrate::SingleTrackBackend;
+use kinetics2d_single_track_drift::BatchStep as _;
 use kinetics2d_single_track_drift::{DriftBatch, SingleTrackDrift, SingleTrackDriftParams};
-use kinetics2d_state::{ActionColumns, PhysicsModel, State, VehicleAction};
+use kinetics2d_state::{PhysicsModel, State, VehicleAction};
 use rstest::rstest;
 
 /// Columns `x, y, heading, speed, yaw, slip, omega_f, omega_r` and `accel, steer`.
@@ -39,11 +41,11 @@ fn agents(n: usize) -> ([Vec<f64>; 8], [Vec<f64>; 2]) {
 }
 
 #[rstest]
-#[case::rk4(Backend::Rk4, None, 100)]
-#[case::euler(Backend::Euler, None, 100)]
-#[case::rk4_remainder(Backend::Rk4, Some(7), 33)]
+#[case::rk4(SingleTrackBackend::Rk4, None, 100)]
+#[case::euler(SingleTrackBackend::Euler, None, 100)]
+#[case::rk4_remainder(SingleTrackBackend::Rk4, Some(7), 33)]
 fn batch_equals_scalar_bit_for_bit(
-    #[case] backend: Backend,
+    #[case] backend: SingleTrackBackend,
     #[case] delta_t: Option<i64>,
     #[case] interval: u32,
 ) {

@@ -1,8 +1,9 @@
 //! Determinism across thread counts: `step_batch_par` on rayon pools of 1, 2 and 4 threads
 //! equals the serial `step_batch` bit for bit.
 
+use kinetics2d_integrate::ActionColumns;
+use kinetics2d_single_track_drift::{BatchStep as _, PhysicsModel as _};
 use kinetics2d_single_track_drift::{DriftBatch, SingleTrackDrift, SingleTrackDriftParams};
-use kinetics2d_state::ActionColumns;
 
 fn run(model: &SingleTrackDrift, threads: Option<usize>) -> Vec<u64> {
     let n = 300;

@@ -139,7 +139,7 @@ fn r4_no_negative_wheel_spin_when_braking_at_standstill() {
             None,
         )
         .expect("step");
-    assert!(out.omega_wf >= 0.0 && out.omega_wr >= 0.0);
+    assert!(out.omega_front >= 0.0 && out.omega_rear >= 0.0);
 }
 
 #[test]

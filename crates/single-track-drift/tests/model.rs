@@ -3,7 +3,7 @@
 //! returned action, the sub-step remainder, output conventions, a plugged-in tire, and
 //! `verify_state` (never rejects the model's own output, rejects clearly infeasible states).
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_single_track_drift::Verifier as _;
 use kinetics2d_single_track_drift::{
     SingleTrackDrift, SingleTrackDriftParams, rolling_wheel_speeds,
 };
@@ -74,18 +74,6 @@ fn construction_errors_name_the_field() {
     tire.params.p_ky1 = f64::NAN;
     let err = SingleTrackDrift::new(SingleTrackDriftParams { tire, ..base }).expect_err("tire");
     assert!(err.to_string().contains("tire.p_ky1"));
-    let err = SingleTrackDrift::new(SingleTrackDriftParams {
-        backend: Backend::Newton,
-        ..base
-    })
-    .expect_err("newton");
-    assert!(matches!(
-        err,
-        Error::UnsupportedBackend {
-            backend: "newton",
-            ..
-        }
-    ));
 }
 
 #[test]
@@ -97,10 +85,10 @@ fn lenient_and_strict_ranges() {
         ..SingleTrackDriftParams::default()
     };
     let m = SingleTrackDrift::new(p).expect("lenient");
-    assert_eq!(m.speed_range(), None);
-    assert_eq!(m.steer_range(), None);
+    assert_eq!(m.limits().speed, None);
+    assert_eq!(m.limits().steer, None);
     assert_eq!(
-        m.accel_range().map(|b| (b.min(), b.max())),
+        m.limits().accel.map(|b| (b.min(), b.max())),
         Some((-3.0, 3.0))
     );
     assert!(matches!(
@@ -161,15 +149,15 @@ fn state_form_equals_seed_form() {
         .expect("state form");
     assert_eq!(seed.state, state_form.state);
     assert_eq!(
-        (seed.accel, seed.delta),
+        (seed.action.accel, seed.action.steer),
         (state_form.action.accel, state_form.action.steer)
     );
-    assert_eq!(Some(seed.omega_wf), seed.state.omega_front);
-    assert_eq!(Some(seed.omega_wr), seed.state.omega_rear);
+    assert_eq!(Some(seed.omega_front), seed.state.omega_front);
+    assert_eq!(Some(seed.omega_rear), seed.state.omega_rear);
     let (st, wf, wr, a, d) = seed.into_tuple();
     assert_eq!(
         (st.frame, wf, wr, a, d),
-        (140, seed.omega_wf, seed.omega_wr, 1.5, 0.05)
+        (140, seed.omega_front, seed.omega_rear, 1.5, 0.05)
     );
 }
 

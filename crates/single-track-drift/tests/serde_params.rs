@@ -2,7 +2,7 @@
 //! omitted.
 #![cfg(feature = "serde")]
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_drift::SingleTrackDriftParams;
 use kinetics2d_state::RangeSpec;
 
@@ -20,7 +20,7 @@ fn seed_names_round_trip_and_defaults() {
     );
     assert_eq!(p.steer_range, RangeSpec::Scalar(0.5));
     assert_eq!(p.speed_range, RangeSpec::Pair(0.0, 30.0));
-    assert_eq!(p.backend, Backend::Euler);
+    assert_eq!(p.backend, SingleTrackBackend::Euler);
     assert_eq!(p.tire.params.r_cx1, 1.3);
     assert_eq!(p.tire.params.r_ex1, 0.65225);
     let d = SingleTrackDriftParams::default();

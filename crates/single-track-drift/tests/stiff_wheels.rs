@@ -9,14 +9,14 @@
 //! - braking from 20 m/s to a stop: no wheel speed ever negative, the car stops and stays;
 //! - a sweep over 0 to 45 m/s: 5 ms agrees with 1 ms sub-steps.
 
-use kinetics2d_integrate::{Backend, Euler, Integrator};
+use kinetics2d_integrate::{Euler, Integrator, SingleTrackBackend};
 use kinetics2d_single_track_drift::{SingleTrackDrift, SingleTrackDriftParams, derivatives};
 use kinetics2d_state::{PhysicsModel, State, VehicleAction};
 use serde_json::Value;
 
 const LAUNCH: &str = include_str!("data/launch_reference.json");
 
-fn model(backend: Backend) -> SingleTrackDrift {
+fn model(backend: SingleTrackBackend) -> SingleTrackDrift {
     SingleTrackDrift::new(SingleTrackDriftParams {
         backend,
         ..SingleTrackDriftParams::bmw_320i()
@@ -62,7 +62,7 @@ fn launch_from_rest_matches_the_tight_reference() {
         v_end > 14.0 && v_end < 15.0,
         "reference final speed {v_end}"
     );
-    for backend in [Backend::Rk4, Backend::Euler] {
+    for backend in [SingleTrackBackend::Rk4, SingleTrackBackend::Euler] {
         let states = run(
             &model(backend),
             State::new(0, 0.0, 0.0, 0.0, 0.0),
@@ -126,7 +126,7 @@ fn wheel_deviation(s: &State, radius: f64) -> (f64, f64) {
 #[test]
 fn cruising_keeps_wheels_rolling_without_oscillation() {
     let radius = SingleTrackDriftParams::bmw_320i().radius;
-    for backend in [Backend::Rk4, Backend::Euler] {
+    for backend in [SingleTrackBackend::Rk4, SingleTrackBackend::Euler] {
         let m = model(backend);
         for v0 in [5.0, 10.0, 20.0] {
             // One-step intervals of 5 ms, so every sub-step is seen.
@@ -191,7 +191,7 @@ fn plain_explicit_euler_at_5_ms_oscillates() {
 
 #[test]
 fn braking_to_a_stop_never_spins_a_wheel_backwards() {
-    for backend in [Backend::Rk4, Backend::Euler] {
+    for backend in [SingleTrackBackend::Rk4, SingleTrackBackend::Euler] {
         let m = SingleTrackDrift::new(SingleTrackDriftParams {
             backend,
             speed_range: (0.0, 50.8).into(),
@@ -246,7 +246,7 @@ fn five_ms_agrees_with_one_ms_from_0_to_45_m_s() {
         ..SingleTrackDriftParams::bmw_320i()
     })
     .expect("model");
-    let coarse = model(Backend::Rk4);
+    let coarse = model(SingleTrackBackend::Rk4);
     let radius = SingleTrackDriftParams::bmw_320i().radius;
     for v0 in [
         0.0, 0.05, 0.1, 0.15, 0.2, 0.3, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 30.0, 45.0,

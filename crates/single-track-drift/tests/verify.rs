@@ -1,6 +1,7 @@
 //! Verification of the drift model: each clearly infeasible transition is rejected by its own
 //! outer bound (from the tire's friction limit); a pass is an outer bound.
 
+use kinetics2d_single_track_drift::Verifier as _;
 use kinetics2d_single_track_drift::{Check, Decision, SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, Trajectory, VehicleAction};
 use kinetics2d_verify::report;

@@ -3,7 +3,8 @@
 //! high speeds) with random actions (clipped, so every limit is touched), over random
 //! intervals, sub-steps and backends, all pass the outer bounds.
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::SingleTrackBackend;
+use kinetics2d_single_track_drift::Verifier as _;
 use kinetics2d_single_track_drift::{Decision, SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
 
@@ -60,11 +61,11 @@ fn ten_thousand_own_transitions_are_accepted() {
             speed_range: rng.pick(&SPEED),
             accel_range: rng.pick(&ACCEL),
             delta_t,
-            backend: rng.pick(&[Backend::Rk4, Backend::Euler]),
+            backend: rng.pick(&[SingleTrackBackend::Rk4, SingleTrackBackend::Euler]),
             ..SingleTrackDriftParams::bmw_320i()
         })
         .unwrap();
-        let v_hi = m.speed_range().map_or(45.0, kinetics2d_state::Bounds::max);
+        let v_hi = m.limits().speed.map_or(45.0, kinetics2d_state::Bounds::max);
         let v0 = match rng.below(6) {
             0 => 0.0,
             1 => rng.uniform(0.0, 1.0),
@@ -72,7 +73,8 @@ fn ten_thousand_own_transitions_are_accepted() {
             _ => rng.uniform(0.0, v_hi + 2.0),
         };
         let (a_lo, a_hi) = m
-            .accel_range()
+            .limits()
+            .accel
             .map_or((-11.5, 11.5), |r| (r.min(), r.max()));
         let a = rng.uniform(a_lo * 1.5, a_hi * 1.5);
         let d = rng.uniform(-1.3, 1.3);

@@ -11,274 +11,59 @@
 //! scalar sub-step (`substep`, the function the scalar step calls). Every agent's result is
 //! therefore bit for bit that of stepping it alone.
 
-use kinetics2d_integrate::{Backend, Columns, Euler, Rk4, Schedule, crosses};
-use kinetics2d_math::Rotor;
-use kinetics2d_state::{
-    ActionColumns, Result, VehicleAction, check_finite_columns, check_lengths,
-    check_output_columns, clamp_opt, resolve_interval, wrap_to_two_pi,
+use kinetics2d_integrate::{
+    Batch, BatchStep, Euler, LANES, Rk4, Schedule, SingleTrackBackend, crosses,
 };
+use kinetics2d_math::Rotor;
+use kinetics2d_state::{PhysicsModel, VehicleAction, clamp_opt, wrap_to_two_pi};
 
 use crate::fast::{
     FAST_FIELDS, FastInput, Kernel, Path, rates, rk4_finish, rk4_speeds, stage_point,
 };
 use crate::model::{is_fast, plain_input, substep};
-use crate::rhs::INPUT_FIELDS;
+use crate::rhs::{HEADING, INPUT_FIELDS, SPEED};
 use crate::{DynamicInput, SingleTrackDynamics};
 
-/// Agents per block of the batch step (the width of the lane loop).
-pub const LANES: usize = 64;
-
-/// The states of a batch of dynamic single-track agents, one column per field (agent `i` is
-/// `(x[i], y[i], heading[i], speed[i], yaw_rate[i], slip_angle[i])`), updated in place by
-/// [`SingleTrackDynamics::step_batch`].
+/// The states of a batch of dynamic single-track agents, one column per field, in the order
+/// `[x, y, heading, speed, yaw_rate, slip_angle]` (m, m, rad, signed m/s, rad/s, rad; the
+/// indices of [`crate::rhs`]), updated in place by [`BatchStep::step_batch`].
 ///
-/// The columns are plain `f64` slices a caller hands over from its own buffers (numpy arrays,
-/// `Vec`s) without copying. The yaw rate and slip angle are always carried: where a scalar
+/// The yaw rate and slip angle are always carried: where a scalar
 /// [`State`](kinetics2d_state::State) would have none, fill in the kinematic values
 /// ([`DynamicInput::beta_k`], [`DynamicInput::kinematic_yaw_rate`]), as the scalar step does.
 /// After a step the heading is wrapped to `[0, 2π)`.
-#[derive(Debug)]
-pub struct DynamicBatch<'a> {
-    /// Centre-of-gravity x, m.
-    pub x: &'a mut [f64],
-    /// Centre-of-gravity y, m.
-    pub y: &'a mut [f64],
-    /// Heading φ, rad.
-    pub heading: &'a mut [f64],
-    /// Signed speed v, m/s.
-    pub speed: &'a mut [f64],
-    /// Yaw rate φ̇, rad/s.
-    pub yaw_rate: &'a mut [f64],
-    /// Slip angle β, rad.
-    pub slip_angle: &'a mut [f64],
-}
+///
+/// ```
+/// use kinetics2d_single_track_dynamics::{
+///     ActionColumns, BatchStep, DynamicBatch, PhysicsModel, SingleTrackDynamics,
+///     SingleTrackDynamicsParams, State, VehicleAction,
+/// };
+///
+/// let model = SingleTrackDynamics::new(SingleTrackDynamicsParams::bmw_320i()).unwrap();
+/// let mut cols = [vec![0.0; 2], vec![0.0; 2], vec![0.0; 2], vec![15.0, 0.5], vec![0.0; 2], vec![0.0; 2]];
+/// let mut batch = DynamicBatch::new(cols.each_mut().map(|c| c.as_mut_slice()));
+/// model.step_batch(&mut batch, ActionColumns::new(&[0.0, 1.0], &[0.05, 0.3]), None).unwrap();
+///
+/// let start = State::new(0, 0.0, 0.0, 0.0, 15.0).with_yaw_rate(0.0).with_slip_angle(0.0);
+/// let alone = model.step(&start, VehicleAction::new(0.0, 0.05), None).unwrap().state;
+/// assert_eq!((cols[0][0], cols[4][0]), (alone.position.x, alone.yaw_rate.unwrap()));
+/// ```
+pub type DynamicBatch<'a> = Batch<'a, 6>;
 
-impl<'a> DynamicBatch<'a> {
-    /// The batch of the six columns (of equal length, checked when stepping).
-    #[must_use]
-    pub fn new(
-        x: &'a mut [f64],
-        y: &'a mut [f64],
-        heading: &'a mut [f64],
-        speed: &'a mut [f64],
-        yaw_rate: &'a mut [f64],
-        slip_angle: &'a mut [f64],
-    ) -> Self {
-        Self {
-            x,
-            y,
-            heading,
-            speed,
-            yaw_rate,
-            slip_angle,
+impl BatchStep<6> for SingleTrackDynamics {
+    const STATE_COLUMNS: [&'static str; 6] =
+        ["x", "y", "heading", "speed", "yaw_rate", "slip_angle"];
+    const ACTION_COLUMNS: [&'static str; 2] = ["accel", "steer"];
+
+    fn step_block(&self, states: [&mut [f64]; 6], actions: [&[f64]; 2], schedule: Schedule) {
+        match self.params().backend {
+            SingleTrackBackend::Euler => self.step_lanes::<Euler>(states, actions, schedule),
+            SingleTrackBackend::Rk4 => self.step_lanes::<Rk4>(states, actions, schedule),
         }
-    }
-
-    /// The number of agents (the length of `x`).
-    #[must_use]
-    pub fn len(&self) -> usize {
-        self.x.len()
-    }
-
-    /// Whether the batch has no agent.
-    #[must_use]
-    pub fn is_empty(&self) -> bool {
-        self.x.is_empty()
-    }
-
-    /// The columns in the order [`State::validate`](kinetics2d_state::State::validate) checks
-    /// them.
-    fn columns(&self) -> [(&'static str, &[f64]); 6] {
-        [
-            ("x", &*self.x),
-            ("y", &*self.y),
-            ("heading", &*self.heading),
-            ("speed", &*self.speed),
-            ("yaw_rate", &*self.yaw_rate),
-            ("slip_angle", &*self.slip_angle),
-        ]
-    }
-
-    fn reborrow(&mut self) -> DynamicBatch<'_> {
-        DynamicBatch {
-            x: &mut *self.x,
-            y: &mut *self.y,
-            heading: &mut *self.heading,
-            speed: &mut *self.speed,
-            yaw_rate: &mut *self.yaw_rate,
-            slip_angle: &mut *self.slip_angle,
-        }
-    }
-
-    fn split(self, mid: usize) -> (Self, Self) {
-        let (x0, x1) = self.x.split_at_mut(mid);
-        let (y0, y1) = self.y.split_at_mut(mid);
-        let (h0, h1) = self.heading.split_at_mut(mid);
-        let (v0, v1) = self.speed.split_at_mut(mid);
-        let (r0, r1) = self.yaw_rate.split_at_mut(mid);
-        let (b0, b1) = self.slip_angle.split_at_mut(mid);
-        (
-            DynamicBatch::new(x0, y0, h0, v0, r0, b0),
-            DynamicBatch::new(x1, y1, h1, v1, r1, b1),
-        )
-    }
-}
-
-/// A chunk of agents: their states and their actions.
-struct Work<'a> {
-    states: DynamicBatch<'a>,
-    actions: ActionColumns<'a>,
-}
-
-impl Columns for Work<'_> {
-    fn len(&self) -> usize {
-        self.states.len()
-    }
-
-    fn split_at(self, mid: usize) -> (Self, Self) {
-        let (s0, s1) = self.states.split(mid);
-        let (a0, a1) = self.actions.accel.split_at(mid);
-        let (d0, d1) = self.actions.steer.split_at(mid);
-        (
-            Work {
-                states: s0,
-                actions: ActionColumns::new(a0, d0),
-            },
-            Work {
-                states: s1,
-                actions: ActionColumns::new(a1, d1),
-            },
-        )
     }
 }
 
 impl SingleTrackDynamics {
-    /// Steps every agent of `batch` by one interval (`None`: the model's) under its action
-    /// `(actions.accel[i], actions.steer[i])`, in place.
-    ///
-    /// Each agent's new state is bit for bit what [`PhysicsModel::step`] returns for it alone
-    /// (with its yaw rate and slip angle set), on one thread or many
-    /// (`SingleTrackDynamics::step_batch_par` with the `parallel` feature).
-    ///
-    /// ```
-    /// use kinetics2d_single_track_dynamics::{DynamicBatch, SingleTrackDynamics, SingleTrackDynamicsParams};
-    /// use kinetics2d_state::{ActionColumns, PhysicsModel, State, VehicleAction};
-    ///
-    /// let model = SingleTrackDynamics::new(SingleTrackDynamicsParams::bmw_320i()).unwrap();
-    /// let mut cols = [vec![0.0; 2], vec![0.0; 2], vec![0.0; 2], vec![15.0, 0.5], vec![0.0; 2], vec![0.0; 2]];
-    /// let [x, y, heading, speed, yaw_rate, slip] = &mut cols;
-    /// let mut batch = DynamicBatch::new(x, y, heading, speed, yaw_rate, slip);
-    /// model.step_batch(&mut batch, ActionColumns::new(&[0.0, 1.0], &[0.05, 0.3]), None).unwrap();
-    ///
-    /// let start = State::new(0, 0.0, 0.0, 0.0, 15.0).with_yaw_rate(0.0).with_slip_angle(0.0);
-    /// let alone = model.step(&start, VehicleAction::new(0.0, 0.05), None).unwrap().state;
-    /// assert_eq!((cols[0][0], cols[4][0]), (alone.position.x, alone.yaw_rate.unwrap()));
-    /// ```
-    ///
-    /// # Errors
-    /// Before stepping, with every state unchanged: [`Error::BatchLength`] when a column's
-    /// length differs from `x`'s; [`Error::Agent`] naming the lowest agent index with a
-    /// non-finite number and the field (as [`PhysicsModel::step`] names it);
-    /// [`Error::InvalidMilliseconds`] for an interval of 0. After stepping: [`Error::Agent`]
-    /// with [`Error::Overflow`] when an agent's finite input overflowed; the columns then hold
-    /// every agent's stepped state, the overflowing agent's non-finite.
-    ///
-    /// [`PhysicsModel::step`]: kinetics2d_state::PhysicsModel::step
-    /// [`Error::BatchLength`]: kinetics2d_state::Error::BatchLength
-    /// [`Error::Agent`]: kinetics2d_state::Error::Agent
-    /// [`Error::InvalidMilliseconds`]: kinetics2d_state::Error::InvalidMilliseconds
-    /// [`Error::Overflow`]: kinetics2d_state::Error::Overflow
-    pub fn step_batch(
-        &self,
-        batch: &mut DynamicBatch<'_>,
-        actions: ActionColumns<'_>,
-        interval: Option<u32>,
-    ) -> Result<()> {
-        let schedule = self.prepare(batch, actions, interval)?;
-        self.step_chunk(
-            Work {
-                states: batch.reborrow(),
-                actions,
-            },
-            schedule,
-        );
-        check_output_columns(&batch.columns())
-    }
-
-    /// [`SingleTrackDynamics::step_batch`] with the agents split into chunks of
-    /// [`PARALLEL_CHUNK`](kinetics2d_integrate::PARALLEL_CHUNK) across the threads of the
-    /// current rayon pool; bit for bit the results of `step_batch` on any number of threads.
-    ///
-    /// # Errors
-    /// As [`SingleTrackDynamics::step_batch`].
-    #[cfg(feature = "parallel")]
-    pub fn step_batch_par(
-        &self,
-        batch: &mut DynamicBatch<'_>,
-        actions: ActionColumns<'_>,
-        interval: Option<u32>,
-    ) -> Result<()> {
-        let schedule = self.prepare(batch, actions, interval)?;
-        kinetics2d_integrate::par_for_each_chunk(
-            Work {
-                states: batch.reborrow(),
-                actions,
-            },
-            kinetics2d_integrate::PARALLEL_CHUNK,
-            &|work: Work<'_>| self.step_chunk(work, schedule),
-        );
-        check_output_columns(&batch.columns())
-    }
-
-    fn prepare(
-        &self,
-        batch: &DynamicBatch<'_>,
-        actions: ActionColumns<'_>,
-        interval: Option<u32>,
-    ) -> Result<Schedule> {
-        let n = batch.len();
-        check_lengths(
-            n,
-            &[
-                ("y", batch.y.len()),
-                ("heading", batch.heading.len()),
-                ("speed", batch.speed.len()),
-                ("yaw_rate", batch.yaw_rate.len()),
-                ("slip_angle", batch.slip_angle.len()),
-                ("accel", actions.accel.len()),
-                ("steer", actions.steer.len()),
-            ],
-        )?;
-        let [x, y, heading, speed, yaw_rate, slip] = batch.columns();
-        let [accel, steer] = actions.columns();
-        check_finite_columns(&[x, y, heading, speed, yaw_rate, slip, accel, steer])?;
-        let interval = resolve_interval(interval, self.params().interval)?;
-        Schedule::with_delta_t(interval, self.delta_t())
-    }
-
-    fn step_chunk(&self, work: Work<'_>, schedule: Schedule) {
-        match self.params().backend {
-            Backend::Euler => self.step_blocks::<Euler>(work, schedule),
-            _ => self.step_blocks::<Rk4>(work, schedule),
-        }
-    }
-
-    fn step_blocks<I: Kernel>(&self, work: Work<'_>, schedule: Schedule) {
-        let Work {
-            mut states,
-            mut actions,
-        } = work;
-        while !states.is_empty() {
-            let n = states.len().min(LANES);
-            let (block, rest) = states.split(n);
-            let (accel, accel_rest) = actions.accel.split_at(n);
-            let (steer, steer_rest) = actions.steer.split_at(n);
-            self.step_block::<I>(block, ActionColumns::new(accel, steer), schedule);
-            states = rest;
-            actions = ActionColumns::new(accel_rest, steer_rest);
-        }
-    }
-
     /// One block of at most [`LANES`] agents.
     // The lane loops index several lane arrays by the lane on purpose (that is what LLVM
     // vectorizes), and the block's columns are borrowed slices taken by value.
@@ -288,28 +73,21 @@ impl SingleTrackDynamics {
         clippy::too_many_lines
     )]
     #[inline(never)]
-    fn step_block<I: Kernel>(
+    fn step_lanes<I: Kernel>(
         &self,
-        states: DynamicBatch<'_>,
-        actions: ActionColumns<'_>,
+        mut states: [&mut [f64]; 6],
+        [accels, steers]: [&[f64]; 2],
         schedule: Schedule,
     ) {
-        let n = states.len();
+        let n = states[SPEED].len();
         debug_assert!(n <= LANES);
-        let range = self.speed_range();
+        let range = self.limits().speed;
         let mut s = [[0.0; LANES]; 6];
-        for (lane, col) in s.iter_mut().zip([
-            &*states.x,
-            &*states.y,
-            &*states.heading,
-            &*states.speed,
-            &*states.yaw_rate,
-            &*states.slip_angle,
-        ]) {
+        for (lane, col) in s.iter_mut().zip(&states) {
             lane[..n].copy_from_slice(col);
         }
         // An initial speed outside the range is clamped onto it first, as in the scalar step.
-        for v in &mut s[3][..n] {
+        for v in &mut s[SPEED][..n] {
             *v = clamp_opt(range, *v);
         }
         // The step constants of each lane, one column per field, as the scalar step computes
@@ -319,8 +97,7 @@ impl SingleTrackDynamics {
         let mut fast = [[0.0; LANES]; FAST_FIELDS];
         let mut v_fast = [0.0; LANES];
         for i in 0..n {
-            let input = self
-                .input(self.clip_action(VehicleAction::new(actions.accel[i], actions.steer[i])));
+            let input = self.input(self.limits().clip(VehicleAction::new(accels[i], steers[i])));
             for (col, v) in inputs.iter_mut().zip(input.to_array()) {
                 col[i] = v;
             }
@@ -417,14 +194,12 @@ impl SingleTrackDynamics {
                 (rs[i], rc[i]) = (r.sin, r.cos);
             }
         }
-        states.x.copy_from_slice(&s[0][..n]);
-        states.y.copy_from_slice(&s[1][..n]);
-        for (out, &p) in states.heading.iter_mut().zip(&s[2][..n]) {
-            *out = wrap_to_two_pi(p);
+        for lane in &mut s[HEADING][..n] {
+            *lane = wrap_to_two_pi(*lane);
         }
-        states.speed.copy_from_slice(&s[3][..n]);
-        states.yaw_rate.copy_from_slice(&s[4][..n]);
-        states.slip_angle.copy_from_slice(&s[5][..n]);
+        for (col, lane) in states.iter_mut().zip(&s) {
+            col.copy_from_slice(&lane[..n]);
+        }
     }
 }
 
@@ -542,7 +317,7 @@ fn fast_lanes<I: Kernel>(
     h: f64,
     scratch: &mut Scratch,
 ) {
-    if I::BACKEND == Backend::Rk4 {
+    if I::STAGE_LANES {
         rk4_lanes::<I>(n, s, rs, rc, inputs, h, scratch);
     } else {
         per_lane::<I>(n, s, rs, rc, inputs, h, scratch);

@@ -204,6 +204,10 @@ pub(crate) fn rk4_finish(
 
 /// The integrators' fast-regime kernels.
 pub(crate) trait Kernel: Integrator {
+    /// Whether the batch runs this integrator's fast sub-step stage by stage across the lanes
+    /// (RK4) rather than one lane after the other.
+    const STAGE_LANES: bool;
+
     /// Advances the core by one sub-step of `h` seconds and returns its [`Path`].
     fn core(c: &mut Core, input: &FastInput, h: f64) -> Path;
 
@@ -240,6 +244,8 @@ pub(crate) trait Kernel: Integrator {
 }
 
 impl Kernel for Rk4 {
+    const STAGE_LANES: bool = true;
+
     /// RK4 of the core in the order of operations of [`Rk4::step`]; the speed is linear, so the
     /// second and third stage share `v + a h/2`. Written with [`rk4_speeds`], [`rates`],
     /// [`stage_point`] and [`rk4_finish`], which the batch calls stage by stage across its lanes.
@@ -306,6 +312,8 @@ impl Kernel for Rk4 {
 }
 
 impl Kernel for Euler {
+    const STAGE_LANES: bool = false;
+
     /// Forward Euler of the core.
     #[inline(always)]
     fn core(c: &mut Core, input: &FastInput, h: f64) -> Path {

@@ -12,17 +12,21 @@
 //!   [`MAX_RHO_H`]), which is what makes the default 5 ms stable at every speed.
 //! - Yaw rate and slip angle are carried in the [`kinetics2d_state::State`]; missing ones start
 //!   from the kinematic values `β = atan(lr/L · tan δ)`, `φ̇ = v cos β tan δ / L`.
-//! - [`SingleTrackDynamics::step_batch`] steps many agents in a structure-of-arrays
-//!   [`DynamicBatch`], bit for bit as the scalar step, vectorized where the sub-step is
-//!   provably neither blended nor stiff ([`DynamicInput::fast_speed`]); `step_batch_par`
-//!   (feature `parallel`) splits the batch across rayon's threads.
-//! - Verification ([`kinetics2d_verify::Verifier`]): sound outer bounds on speed, acceleration
-//!   and displacement ([`SingleTrackDynamics::check_transition`]); `verify_state` and
-//!   `verify_states` use it.
+//! - [`BatchStep::step_batch`] steps many agents in a structure-of-arrays [`DynamicBatch`],
+//!   bit for bit as the scalar step, vectorized where the sub-step is provably neither
+//!   blended nor stiff ([`DynamicInput::fast_speed`]); `step_batch_par` (feature `parallel`)
+//!   splits the batch across rayon's threads.
+//! - Verification ([`Verifier`]): sound outer bounds on speed, acceleration and displacement
+//!   ([`SingleTrackDynamics::check_transition`]); `verify_state` and `verify_states` use it.
+//! - Everything a user of this crate alone needs is re-exported here: [`State`],
+//!   [`PhysicsModel`], [`VehicleAction`], [`SingleTrackBackend`], [`RangeSpec`], [`Error`], the
+//!   batch types and the verification types.
 //!
 //! ```
-//! use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
-//! use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
+//! use kinetics2d_single_track_dynamics::{
+//!     PhysicsModel, RangeSpec, SingleTrackDynamics, SingleTrackDynamicsParams, State,
+//!     VehicleAction,
+//! };
 //!
 //! let model = SingleTrackDynamics::new(SingleTrackDynamicsParams {
 //!     speed_range: RangeSpec::Pair(0.0, 30.0),
@@ -51,8 +55,15 @@ mod params;
 mod rhs;
 mod verify;
 
-pub use batch::{DynamicBatch, LANES};
-pub use kinetics2d_verify::{Check, Decision, Tolerance, Transition, Violation};
+pub use batch::DynamicBatch;
+pub use kinetics2d_integrate::{ActionColumns, BatchStep, SingleTrackBackend};
+pub use kinetics2d_state::{
+    Bounds, DVec2, Error, PhysicsModel, RangeRule, RangeSpec, Result, State, Step, Trajectory,
+    VehicleAction, VehicleLimits,
+};
+pub use kinetics2d_verify::{
+    Check, Decision, Inferred, Report, Tolerance, Transition, Verifier, Violation,
+};
 pub use model::{MAX_PIECES, MAX_RHO_H, SingleTrackDynamics};
 pub use params::{COMMONROAD_CORNERING_STIFFNESS, COMMONROAD_MU, SingleTrackDynamicsParams};
 pub use rhs::{

@@ -2,12 +2,13 @@
 //! (verification: `verify.rs`).
 
 use kinetics2d_integrate::{
-    Backend, Euler, Integrator, Rk4, Schedule, crossing_time, linear_hull, never_crosses,
-    normalize_delta_t, rides_limit,
+    Euler, Integrator, Rk4, Schedule, SingleTrackBackend, crossing_time, linear_hull,
+    never_crosses, rides_limit,
 };
 use kinetics2d_state::{
-    Bounds, DVec2, Error, PhysicsModel, RangeKind, RangeSpec, Result, State, Step, VehicleAction,
-    advance_frame, check_non_negative, check_positive, clamp_opt, resolve_interval, wrap_to_two_pi,
+    Bounds, DVec2, ModelCore, PhysicsModel, RangeKind, RangeRule, Result, State, Step,
+    VehicleAction, VehicleLimits, advance_frame, check_non_negative, check_positive, clamp_opt,
+    resolve_interval, wrap_to_two_pi,
 };
 
 use kinetics2d_verify::Tolerance;
@@ -47,70 +48,11 @@ pub const MAX_PIECES: u32 = 1024;
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SingleTrackDynamics {
-    params: SingleTrackDynamicsParams,
-    steer_range: Option<Bounds>,
-    speed_range: Option<Bounds>,
-    accel_range: Option<Bounds>,
-    delta_t: u32,
+    core: ModelCore<SingleTrackDynamicsParams>,
     tolerance: Tolerance,
 }
 
 impl SingleTrackDynamics {
-    /// Builds the model with the lenient range rule of docs/semantics.md §1.
-    ///
-    /// # Errors
-    /// [`Error::NotPositive`] / [`Error::NonFinite`] for `lf`, `lr`, `mass`, `I_z`;
-    /// [`Error::Negative`] for `mass_height`, `mu`, `cf`, `cr`; [`Error::NonFinite`] for a
-    /// range end; [`Error::InvalidMilliseconds`] for an interval of 0;
-    /// [`Error::UnsupportedBackend`] for `newton`.
-    pub fn new(params: SingleTrackDynamicsParams) -> Result<Self> {
-        Self::build(params, RangeSpec::lenient)
-    }
-
-    /// Like [`SingleTrackDynamics::new`], but a range the lenient rule would drop is an
-    /// [`Error::InvalidRange`].
-    ///
-    /// # Errors
-    /// As [`SingleTrackDynamics::new`], plus [`Error::InvalidRange`].
-    pub fn new_strict(params: SingleTrackDynamicsParams) -> Result<Self> {
-        Self::build(params, RangeSpec::strict)
-    }
-
-    fn build(
-        params: SingleTrackDynamicsParams,
-        rule: fn(RangeSpec, &'static str, RangeKind) -> Result<Option<Bounds>>,
-    ) -> Result<Self> {
-        check_positive("lf", params.lf)?;
-        check_positive("lr", params.lr)?;
-        check_positive("mass", params.mass)?;
-        check_non_negative("mass_height", params.mass_height)?;
-        check_non_negative("mu", params.mu)?;
-        check_positive("I_z", params.i_z)?;
-        check_non_negative("cf", params.cf)?;
-        check_non_negative("cr", params.cr)?;
-        if params.interval == 0 {
-            return Err(Error::InvalidMilliseconds {
-                field: "interval",
-                value: 0,
-            });
-        }
-        if params.backend == Backend::Newton {
-            return Err(Error::UnsupportedBackend {
-                model: <Self as PhysicsModel>::NAME,
-                backend: params.backend.name(),
-                supported: "rk4, euler",
-            });
-        }
-        Ok(Self {
-            steer_range: rule(params.steer_range, "steer_range", RangeKind::Symmetric)?,
-            speed_range: rule(params.speed_range, "speed_range", RangeKind::Symmetric)?,
-            accel_range: rule(params.accel_range, "accel_range", RangeKind::Symmetric)?,
-            delta_t: normalize_delta_t(params.delta_t, params.interval),
-            tolerance: Tolerance::default(),
-            params,
-        })
-    }
-
     /// The same model with other verification tolerances (default: [`Tolerance::default`]).
     #[must_use]
     pub fn with_tolerance(mut self, tolerance: Tolerance) -> Self {
@@ -124,49 +66,10 @@ impl SingleTrackDynamics {
         self.tolerance
     }
 
-    /// The parameters the model was built from.
-    #[must_use]
-    pub fn params(&self) -> &SingleTrackDynamicsParams {
-        &self.params
-    }
-
-    /// The normalised steering range, rad (`None`: unconstrained).
-    #[must_use]
-    pub fn steer_range(&self) -> Option<Bounds> {
-        self.steer_range
-    }
-
-    /// The normalised speed range, m/s.
-    #[must_use]
-    pub fn speed_range(&self) -> Option<Bounds> {
-        self.speed_range
-    }
-
-    /// The normalised acceleration range, m/s².
-    #[must_use]
-    pub fn accel_range(&self) -> Option<Bounds> {
-        self.accel_range
-    }
-
-    /// The normalised sub-step, ms.
-    #[must_use]
-    pub fn delta_t(&self) -> u32 {
-        self.delta_t
-    }
-
-    /// Clips an action to the ranges: the acceleration, then the steering angle.
-    #[must_use]
-    pub fn clip_action(&self, action: VehicleAction) -> VehicleAction {
-        VehicleAction {
-            accel: clamp_opt(self.accel_range, action.accel),
-            steer: clamp_opt(self.steer_range, action.steer),
-        }
-    }
-
     /// The step constants of `action` (already clipped).
     #[must_use]
     pub fn input(&self, action: VehicleAction) -> DynamicInput {
-        DynamicInput::new(&self.params, action.accel, action.steer)
+        DynamicInput::new(self.params(), action.accel, action.steer)
     }
 
     /// Into how many equal pieces a sub-step of `h` seconds from speed `v` is split
@@ -198,15 +101,16 @@ impl SingleTrackDynamics {
         let v_fast = input.fast_speed(schedule.max_h());
         // An initial speed outside the range is clamped onto it first (not held there for the
         // first sub-step, as a crossing at t = 0 would).
-        x[SPEED] = clamp_opt(self.speed_range, x[SPEED]);
+        let speed_range = self.limits().speed;
+        x[SPEED] = clamp_opt(speed_range, x[SPEED]);
         let mut rotor = Rotor::new(x[HEADING] + x[SLIP]);
         if let Some(plain) = plain_input(
-            &self.params,
+            self.params(),
             x[SPEED],
             input,
             schedule,
             v_fast,
-            self.speed_range,
+            speed_range,
             &mut hold,
         ) {
             plain_substeps::<I>(x, &mut rotor, &FastInput::new(&plain), schedule);
@@ -217,8 +121,8 @@ impl SingleTrackDynamics {
                 rotor = Rotor::new(x[HEADING] + x[SLIP]);
             }
             substep::<I>(
-                &self.params,
-                self.speed_range,
+                self.params(),
+                speed_range,
                 x,
                 &mut rotor,
                 input,
@@ -457,11 +361,34 @@ pub(crate) fn substep<I: Kernel>(
 
 impl PhysicsModel for SingleTrackDynamics {
     type Action = VehicleAction;
+    type Params = SingleTrackDynamicsParams;
 
     const NAME: &'static str = "single_track_dynamics";
 
-    fn interval(&self) -> u32 {
-        self.params.interval
+    /// # Errors
+    /// [`Error::NotPositive`](kinetics2d_state::Error::NotPositive) / [`Error::NonFinite`](kinetics2d_state::Error::NonFinite) for `lf`, `lr`, `mass`, `I_z`;
+    /// [`Error::Negative`](kinetics2d_state::Error::Negative) for `mass_height`, `mu`, `cf`, `cr`; [`Error::NonFinite`](kinetics2d_state::Error::NonFinite) for a
+    /// range end; [`Error::InvalidMilliseconds`](kinetics2d_state::Error::InvalidMilliseconds) for an interval of 0; with
+    /// [`RangeRule::Strict`] [`Error::InvalidRange`](kinetics2d_state::Error::InvalidRange).
+    fn build(params: SingleTrackDynamicsParams, rule: RangeRule) -> Result<Self> {
+        check_positive("lf", params.lf)?;
+        check_positive("lr", params.lr)?;
+        check_positive("mass", params.mass)?;
+        check_non_negative("mass_height", params.mass_height)?;
+        check_non_negative("mu", params.mu)?;
+        check_positive("I_z", params.i_z)?;
+        check_non_negative("cf", params.cf)?;
+        check_non_negative("cr", params.cr)?;
+        let ranges = [params.steer_range, params.speed_range, params.accel_range];
+        let limits = VehicleLimits::new(RangeKind::Symmetric, rule, ranges)?;
+        Ok(Self {
+            core: ModelCore::new(params, limits, params.interval, params.delta_t)?,
+            tolerance: Tolerance::default(),
+        })
+    }
+
+    fn core(&self) -> &ModelCore<SingleTrackDynamicsParams> {
+        &self.core
     }
 
     fn step(
@@ -473,10 +400,10 @@ impl PhysicsModel for SingleTrackDynamics {
         use kinetics2d_state::Action as _;
         state.validate()?;
         action.validate()?;
-        let interval = resolve_interval(interval, self.params.interval)?;
+        let interval = resolve_interval(interval, self.interval())?;
         let frame = advance_frame(state.frame, interval)?;
-        let schedule = Schedule::with_delta_t(interval, self.delta_t)?;
-        let action = self.clip_action(action);
+        let schedule = Schedule::with_delta_t(interval, self.delta_t())?;
+        let action = self.limits().clip(action);
         let input = self.input(action);
 
         let v = state.speed;
@@ -485,9 +412,9 @@ impl PhysicsModel for SingleTrackDynamics {
             .yaw_rate
             .unwrap_or_else(|| input.kinematic_yaw_rate(v));
         let mut x = [state.x(), state.y(), state.heading, v, yaw_rate, beta];
-        match self.params.backend {
-            Backend::Euler => self.integrate::<Euler>(&mut x, schedule, &input),
-            _ => self.integrate::<Rk4>(&mut x, schedule, &input),
+        match self.params().backend {
+            SingleTrackBackend::Euler => self.integrate::<Euler>(&mut x, schedule, &input),
+            SingleTrackBackend::Rk4 => self.integrate::<Rk4>(&mut x, schedule, &input),
         }
 
         let v = x[SPEED];
@@ -510,22 +437,5 @@ impl PhysicsModel for SingleTrackDynamics {
             state: out.validate_output()?,
             action,
         })
-    }
-
-    /// Whether `state` can follow `last_state`: the verdict of
-    /// [`SingleTrackDynamics::check_transition`] (sound outer bounds on speed, acceleration and
-    /// displacement).
-    fn verify_state(
-        &self,
-        state: &State,
-        last_state: &State,
-        interval: Option<u32>,
-    ) -> Result<bool> {
-        let interval = kinetics2d_verify::transition_interval(state, last_state, interval)?;
-        kinetics2d_verify::Verifier::is_feasible(self, state, last_state, interval)
-    }
-
-    fn verify_states(&self, trajectory: &kinetics2d_state::Trajectory) -> Result<bool> {
-        kinetics2d_verify::verify_all(self, trajectory)
     }
 }

@@ -1,7 +1,7 @@
 //! The parameters of the dynamic single-track model, with the seed's names and defaults and the
 //! `CommonRoad` vehicles as presets.
 
-use kinetics2d_integrate::{Backend, DEFAULT_INTERVAL_MS};
+use kinetics2d_integrate::{DEFAULT_INTERVAL_MS, SingleTrackBackend};
 use kinetics2d_state::RangeSpec;
 
 /// `CommonRoad`'s friction coefficient in ST: `p_dy1` of its tire set, 1.0489.
@@ -53,9 +53,9 @@ pub struct SingleTrackDynamicsParams {
     /// Requested integration sub-step, ms: `None` is 5 ms; otherwise `max(delta_t, 1)` then
     /// `min(·, interval)`. Default: `None`.
     pub delta_t: Option<i64>,
-    /// Integrator per sub-step: [`Backend::Rk4`] (default, as tactics2d 0.1.9) or
-    /// [`Backend::Euler`]. [`Backend::Newton`] is refused.
-    pub backend: Backend,
+    /// Integrator per sub-step: [`SingleTrackBackend::Rk4`] (default, as tactics2d 0.1.9) or
+    /// [`SingleTrackBackend::Euler`].
+    pub backend: SingleTrackBackend,
 }
 
 impl Default for SingleTrackDynamicsParams {
@@ -84,7 +84,7 @@ impl SingleTrackDynamicsParams {
             accel_range: RangeSpec::Unbounded,
             interval: DEFAULT_INTERVAL_MS,
             delta_t: None,
-            backend: Backend::Rk4,
+            backend: SingleTrackBackend::Rk4,
         }
     }
 
@@ -162,7 +162,7 @@ impl SingleTrackDynamicsParams {
             accel_range: RangeSpec::Pair(-11.5, 11.5),
             interval: DEFAULT_INTERVAL_MS,
             delta_t: None,
-            backend: Backend::Rk4,
+            backend: SingleTrackBackend::Rk4,
         }
     }
 

@@ -13,7 +13,8 @@
 //! exponential in `1/v` and so uninformative exactly where it is needed. A pass is
 //! [`kinetics2d_verify::Decision::OuterBound`]: not proven feasible, only not proven impossible.
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::SingleTrackBackend;
+use kinetics2d_state::PhysicsModel;
 use kinetics2d_state::{Result, State, VehicleAction};
 use kinetics2d_verify::{Transition, Verifier, Violation, displacement_violation, held_accel};
 
@@ -54,8 +55,8 @@ impl Verifier for SingleTrackDynamics {
             last.speed,
             state.speed,
             dt,
-            self.speed_range(),
-            self.accel_range(),
+            self.limits().speed,
+            self.limits().accel,
             &tol,
             out,
         ) else {
@@ -65,7 +66,8 @@ impl Verifier for SingleTrackDynamics {
         let h = f64::from(delta_t) / 1000.0;
         // Sub-steps, each split into at most MAX_PIECES pieces (rounding only).
         let n = (interval / delta_t + 1).saturating_mul(crate::MAX_PIECES);
-        let travel = speed.abs_speed_sum_bound(h, self.params().backend == Backend::Euler);
+        let travel =
+            speed.abs_speed_sum_bound(h, self.params().backend == SingleTrackBackend::Euler);
         out.extend(displacement_violation(
             last.position,
             state.position,

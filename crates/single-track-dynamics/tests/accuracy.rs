@@ -38,7 +38,7 @@ fn rk4_at_5ms_is_within_1e_4_m_after_10_s(
     for k in 0..100 {
         let a = action(k);
         state = model.step(&state, a, None).unwrap().state;
-        let input = model.input(model.clip_action(a));
+        let input = model.input(model.limits().clip(a));
         for _ in 0..2000 {
             fine = Rk4::step(|s: &[f64; 6]| rhs(s, &input), &fine, h);
         }

@@ -3,11 +3,13 @@
 //! agents, and spinning ones whose angle increments are too large for the rotor, for both
 //! backends.
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::ActionColumns;
+use kinetics2d_integrate::SingleTrackBackend;
+use kinetics2d_single_track_dynamics::BatchStep as _;
 use kinetics2d_single_track_dynamics::{
     DynamicBatch, SingleTrackDynamics, SingleTrackDynamicsParams,
 };
-use kinetics2d_state::{ActionColumns, Error, PhysicsModel, RangeSpec, State, VehicleAction};
+use kinetics2d_state::{Error, PhysicsModel, RangeSpec, State, VehicleAction};
 use rstest::rstest;
 
 /// A deterministic xorshift64* stream of uniform numbers in `[0, 1)`.
@@ -63,7 +65,11 @@ fn agents(n: usize, seed: u64) -> [Vec<f64>; 8] {
     cols
 }
 
-fn model(speed_range: RangeSpec, backend: Backend, delta_t: Option<i64>) -> SingleTrackDynamics {
+fn model(
+    speed_range: RangeSpec,
+    backend: SingleTrackBackend,
+    delta_t: Option<i64>,
+) -> SingleTrackDynamics {
     SingleTrackDynamics::new(SingleTrackDynamicsParams {
         steer_range: RangeSpec::Pair(-0.5, 0.5),
         speed_range,
@@ -76,16 +82,16 @@ fn model(speed_range: RangeSpec, backend: Backend, delta_t: Option<i64>) -> Sing
 }
 
 #[rstest]
-#[case::rk4_bounded(RangeSpec::Pair(0.0, 30.0), Backend::Rk4, None, 100)]
-#[case::rk4_reversing(RangeSpec::Pair(-13.9, 30.0), Backend::Rk4, None, 100)]
-#[case::rk4_unbounded(RangeSpec::Unbounded, Backend::Rk4, None, 100)]
-#[case::rk4_remainder(RangeSpec::Pair(0.0, 30.0), Backend::Rk4, Some(7), 33)]
-#[case::rk4_coarse(RangeSpec::Pair(0.0, 30.0), Backend::Rk4, Some(20), 100)]
-#[case::euler_bounded(RangeSpec::Pair(0.0, 30.0), Backend::Euler, Some(1), 100)]
-#[case::euler_reversing(RangeSpec::Pair(-13.9, 30.0), Backend::Euler, Some(3), 50)]
+#[case::rk4_bounded(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, None, 100)]
+#[case::rk4_reversing(RangeSpec::Pair(-13.9, 30.0), SingleTrackBackend::Rk4, None, 100)]
+#[case::rk4_unbounded(RangeSpec::Unbounded, SingleTrackBackend::Rk4, None, 100)]
+#[case::rk4_remainder(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, Some(7), 33)]
+#[case::rk4_coarse(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, Some(20), 100)]
+#[case::euler_bounded(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Euler, Some(1), 100)]
+#[case::euler_reversing(RangeSpec::Pair(-13.9, 30.0), SingleTrackBackend::Euler, Some(3), 50)]
 fn batch_equals_scalar_bit_for_bit(
     #[case] speed_range: RangeSpec,
-    #[case] backend: Backend,
+    #[case] backend: SingleTrackBackend,
     #[case] delta_t: Option<i64>,
     #[case] interval: u32,
 ) {
@@ -109,14 +115,14 @@ fn batch_equals_scalar_bit_for_bit(
             })
             .collect();
         for _ in 0..3 {
-            let mut batch = DynamicBatch::new(
+            let mut batch = DynamicBatch::new([
                 &mut x,
                 &mut y,
                 &mut heading,
                 &mut speed,
                 &mut yaw,
                 &mut slip,
-            );
+            ]);
             model
                 .step_batch(
                     &mut batch,
@@ -150,7 +156,7 @@ fn batch_equals_scalar_bit_for_bit(
 
 #[test]
 fn bad_agent_is_named_and_nothing_moves() {
-    let model = model(RangeSpec::Pair(0.0, 30.0), Backend::Rk4, None);
+    let model = model(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, None);
     let [
         mut x,
         mut y,
@@ -166,14 +172,14 @@ fn bad_agent_is_named_and_nothing_moves() {
     let bits =
         |cols: [&Vec<f64>; 6]| cols.map(|c| c.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
     let copy = bits([&x, &y, &heading, &speed, &yaw, &slip]);
-    let mut batch = DynamicBatch::new(
+    let mut batch = DynamicBatch::new([
         &mut x,
         &mut y,
         &mut heading,
         &mut speed,
         &mut yaw,
         &mut slip,
-    );
+    ]);
     let err = model
         .step_batch(&mut batch, ActionColumns::new(&accel, &steer), None)
         .unwrap_err();
@@ -184,7 +190,7 @@ fn bad_agent_is_named_and_nothing_moves() {
     assert_eq!(bits([&x, &y, &heading, &speed, &yaw, &slip]), copy);
     let (mut e, mut one) = ([[0.0; 0]; 5], [0.0]);
     let [e0, e1, e2, e3, e4] = &mut e;
-    let mut batch = DynamicBatch::new(e0, e1, e2, &mut one, e3, e4);
+    let mut batch = DynamicBatch::new([e0, e1, e2, &mut one, e3, e4]);
     assert_eq!(
         model.step_batch(&mut batch, ActionColumns::new(&[], &[]), None),
         Err(Error::BatchLength {

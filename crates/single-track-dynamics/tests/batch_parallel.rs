@@ -1,13 +1,15 @@
 //! Determinism across thread counts: `step_batch_par` on rayon pools of 1, 2 and 4 threads
 //! equals the serial `step_batch` bit for bit, and a hash of the result is pinned.
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::SingleTrackBackend;
 // The inputs use kinetics2d-math's sin and cos (not libm's) so the pinned hash is portable.
+use kinetics2d_integrate::ActionColumns;
 use kinetics2d_math::{cos, sin};
+use kinetics2d_single_track_dynamics::{BatchStep as _, PhysicsModel as _};
 use kinetics2d_single_track_dynamics::{
     DynamicBatch, SingleTrackDynamics, SingleTrackDynamicsParams,
 };
-use kinetics2d_state::{ActionColumns, RangeSpec};
+use kinetics2d_state::RangeSpec;
 
 fn columns(n: usize) -> [Vec<f64>; 8] {
     let mut cols: [Vec<f64>; 8] = Default::default();
@@ -59,14 +61,14 @@ fn run(model: &SingleTrackDynamics, threads: Option<usize>) -> u64 {
         mut slip,
     ] = columns(5000);
     for _ in 0..5 {
-        let mut batch = DynamicBatch::new(
+        let mut batch = DynamicBatch::new([
             &mut x,
             &mut y,
             &mut heading,
             &mut speed,
             &mut yaw,
             &mut slip,
-        );
+        ]);
         let actions = ActionColumns::new(&accel, &steer);
         match threads {
             None => model.step_batch(&mut batch, actions, None).unwrap(),
@@ -83,7 +85,7 @@ fn run(model: &SingleTrackDynamics, threads: Option<usize>) -> u64 {
 
 #[test]
 fn parallel_equals_serial_on_any_thread_count() {
-    for backend in [Backend::Rk4, Backend::Euler] {
+    for backend in [SingleTrackBackend::Rk4, SingleTrackBackend::Euler] {
         let model = SingleTrackDynamics::new(SingleTrackDynamicsParams {
             steer_range: RangeSpec::Pair(-0.5, 0.5),
             speed_range: RangeSpec::Pair(-5.0, 30.0),
@@ -99,7 +101,7 @@ fn parallel_equals_serial_on_any_thread_count() {
                 "{backend} on {threads} threads"
             );
         }
-        if backend == Backend::Rk4 {
+        if backend == SingleTrackBackend::Rk4 {
             assert_eq!(serial, PINNED_RK4, "pinned hash: got {serial:#x}");
         }
     }

@@ -1,7 +1,7 @@
 //! Construction: typed errors, the strict constructor, seed defaults, and the `CommonRoad`
 //! presets against `params_vehicles.json`.
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
 use kinetics2d_state::{Error, PhysicsModel, RangeSpec, State, VehicleAction};
 use rstest::rstest;
@@ -16,7 +16,6 @@ use rstest::rstest;
 #[case::nan_cf(SingleTrackDynamicsParams { cf: f64::NAN, ..Default::default() }, "cf")]
 #[case::negative_cr(SingleTrackDynamicsParams { cr: -1.0, ..Default::default() }, "cr")]
 #[case::zero_interval(SingleTrackDynamicsParams { interval: 0, ..Default::default() }, "interval")]
-#[case::newton(SingleTrackDynamicsParams { backend: Backend::Newton, ..Default::default() }, "newton")]
 fn bad_parameters_are_typed_errors(#[case] params: SingleTrackDynamicsParams, #[case] names: &str) {
     let err = SingleTrackDynamics::new(params).unwrap_err();
     assert!(err.to_string().contains(names), "{err}");
@@ -29,7 +28,7 @@ fn strict_constructor_and_inputs() {
         ..Default::default()
     };
     assert_eq!(
-        SingleTrackDynamics::new(params).unwrap().speed_range(),
+        SingleTrackDynamics::new(params).unwrap().limits().speed,
         None
     );
     assert!(matches!(
@@ -67,7 +66,7 @@ fn seed_defaults() {
     assert_eq!((p.mu, p.i_z, p.cf, p.cr), (0.7, 1500.0, 20.89, 20.89));
     assert_eq!(
         (p.interval, p.delta_t, p.backend),
-        (100, None, Backend::Rk4)
+        (100, None, SingleTrackBackend::Rk4)
     );
     assert_eq!(p.steer_range, RangeSpec::Unbounded);
 }

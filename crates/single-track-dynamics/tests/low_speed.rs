@@ -95,7 +95,7 @@ fn emulation_reproduces_tactics2d_reference() {
         let p = common::params(
             &s.constructor_kwargs,
             &s.model_attributes,
-            kinetics2d_integrate::Backend::Rk4,
+            kinetics2d_integrate::SingleTrackBackend::Rk4,
         );
         let mut last = s.initial_state.clone();
         for step in s.steps.iter().take(6) {

@@ -5,12 +5,13 @@
 
 use std::f64::consts::PI;
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::SingleTrackBackend;
+use kinetics2d_single_track_dynamics::Verifier as _;
 use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
 use rstest::rstest;
 
-fn model(backend: Backend) -> SingleTrackDynamics {
+fn model(backend: SingleTrackBackend) -> SingleTrackDynamics {
     SingleTrackDynamics::new(SingleTrackDynamicsParams {
         steer_range: RangeSpec::Pair(-0.5, 0.5),
         speed_range: RangeSpec::Pair(0.0, 30.0),
@@ -28,7 +29,9 @@ fn accepted(m: &SingleTrackDynamics, state: &State, last: &State) {
 }
 
 #[rstest]
-fn rest_to_rest(#[values(Backend::Rk4, Backend::Euler)] backend: Backend) {
+fn rest_to_rest(
+    #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
+) {
     let m = model(backend);
     let rest = State::new(0, 12.0, -3.0, 1.0, 0.0);
     for action in [VehicleAction::new(0.0, 0.3), VehicleAction::new(-8.0, -0.5)] {
@@ -39,7 +42,9 @@ fn rest_to_rest(#[values(Backend::Rk4, Backend::Euler)] backend: Backend) {
 }
 
 #[rstest]
-fn straight_at_constant_speed(#[values(Backend::Rk4, Backend::Euler)] backend: Backend) {
+fn straight_at_constant_speed(
+    #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
+) {
     let m = model(backend);
     let last = State::new(0, 0.0, 0.0, 0.0, 10.0);
     let next = m
@@ -56,7 +61,7 @@ fn heading_near_pi(
     #[values(PI - 0.01, PI, PI + 0.01)] heading: f64,
     #[values(-0.2, 0.0, 0.2)] steer: f64,
 ) {
-    let m = model(Backend::Rk4);
+    let m = model(SingleTrackBackend::Rk4);
     let last = State::new(0, 50.0, 20.0, heading, 8.0);
     let next = m
         .step(&last, VehicleAction::new(0.5, steer), None)
@@ -70,7 +75,7 @@ fn turn_above_half_steer(
     #[values(0.6, 0.75, 0.9, 1.0, 1.4)] fraction: f64,
     #[values(2.0, 8.0, 25.0)] speed: f64,
 ) {
-    let m = model(Backend::Rk4);
+    let m = model(SingleTrackBackend::Rk4);
     for steer in [0.5 * fraction, -0.5 * fraction] {
         let mut last = State::new(0, 0.0, 0.0, 1.0, speed);
         // Ten steps, so that the carried yaw rate builds up.

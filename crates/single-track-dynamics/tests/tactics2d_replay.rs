@@ -104,7 +104,7 @@ fn single_substep_grid_from_tactics2d_initial_values() {
     let m = SingleTrackDynamics::new(common::params(
         k,
         &grid.model_attributes,
-        kinetics2d_integrate::Backend::Rk4,
+        kinetics2d_integrate::SingleTrackBackend::Rk4,
     ))
     .unwrap();
     let mut compared = 0;

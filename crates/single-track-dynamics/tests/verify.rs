@@ -1,6 +1,7 @@
 //! Verification of the dynamic model: each clearly infeasible transition is rejected by its
 //! own outer bound; a pass says which check decided (the outer bounds).
 
+use kinetics2d_single_track_dynamics::Verifier as _;
 use kinetics2d_single_track_dynamics::{
     Check, Decision, SingleTrackDynamics, SingleTrackDynamicsParams,
 };

@@ -3,7 +3,8 @@
 //! actions (clipped, so every limit is touched), over random intervals, sub-steps and
 //! backends, all pass the outer bounds.
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::SingleTrackBackend;
+use kinetics2d_single_track_dynamics::Verifier as _;
 use kinetics2d_single_track_dynamics::{Decision, SingleTrackDynamics, SingleTrackDynamicsParams};
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
 
@@ -62,7 +63,7 @@ fn ten_thousand_own_transitions_are_accepted() {
             1 => Some(i64::from(rng.pick(&[1, 3, 5, 10]))),
             _ => Some(i64::from(1 + rng.below(40))),
         };
-        let backend = rng.pick(&[Backend::Rk4, Backend::Euler]);
+        let backend = rng.pick(&[SingleTrackBackend::Rk4, SingleTrackBackend::Euler]);
         let m = SingleTrackDynamics::new(SingleTrackDynamicsParams {
             steer_range: RangeSpec::Pair(-0.6, 0.6),
             speed_range: speed,
@@ -72,7 +73,10 @@ fn ten_thousand_own_transitions_are_accepted() {
             ..SingleTrackDynamicsParams::bmw_320i()
         })
         .unwrap();
-        let (v_lo, v_hi) = m.speed_range().map_or((-5.0, 45.0), |r| (r.min(), r.max()));
+        let (v_lo, v_hi) = m
+            .limits()
+            .speed
+            .map_or((-5.0, 45.0), |r| (r.min(), r.max()));
         let v0 = match rng.below(8) {
             0 => 0.0,
             1 => v_hi,
@@ -80,7 +84,8 @@ fn ten_thousand_own_transitions_are_accepted() {
             _ => rng.uniform(v_lo - 2.0, v_hi + 2.0),
         };
         let (a_lo, a_hi) = m
-            .accel_range()
+            .limits()
+            .accel
             .map_or((-15.0, 15.0), |r| (r.min(), r.max()));
         let a = match rng.below(8) {
             0 => 0.0,

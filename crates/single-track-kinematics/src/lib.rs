@@ -13,17 +13,21 @@
 //! - The output velocity points along `φ + β`, `slip_angle = β` and `yaw_rate` is the
 //!   kinematic yaw rate.
 //! - [`rhs`] is the pure right-hand side over `[f64; 4]`, reusable by batch and verify code.
-//! - [`SingleTrackKinematics::step_batch`] steps many agents in a structure-of-arrays
-//!   [`KinematicBatch`], bit for bit as the scalar step, vectorized; `step_batch_par` (feature
-//!   `parallel`) splits the batch across rayon's threads.
-//! - Verification ([`kinetics2d_verify::Verifier`]): sound bounds on speed, acceleration,
-//!   displacement and heading, then the action `(a, δ)` inferred by a closed-form start and a
-//!   least-squares refinement over the model's own step
-//!   ([`SingleTrackKinematics::check_transition`]); `verify_state` and `verify_states` use it.
+//! - [`BatchStep::step_batch`] steps many agents in a structure-of-arrays [`KinematicBatch`],
+//!   bit for bit as the scalar step, vectorized; `step_batch_par` (feature `parallel`) splits
+//!   the batch across rayon's threads.
+//! - Verification ([`Verifier`]): sound bounds on speed, acceleration, displacement and
+//!   heading, then the action `(a, δ)` inferred by a closed-form start and a least-squares
+//!   refinement over the model's own step ([`SingleTrackKinematics::check_transition`]);
+//!   `verify_state` and `verify_states` use it.
+//! - Everything a user of this crate alone needs is re-exported here: [`State`],
+//!   [`PhysicsModel`], [`VehicleAction`], [`SingleTrackBackend`], [`RangeSpec`], [`Error`], the
+//!   batch types and the verification types.
 //!
 //! ```
-//! use kinetics2d_single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
-//! use kinetics2d_state::{PhysicsModel, State, VehicleAction};
+//! use kinetics2d_single_track_kinematics::{
+//!     PhysicsModel, SingleTrackKinematics, SingleTrackKinematicsParams, State, VehicleAction,
+//! };
 //!
 //! let model = SingleTrackKinematics::new(SingleTrackKinematicsParams::bmw_320i()).unwrap();
 //! let mut state = State::new(0, 0.0, 0.0, 0.0, 5.0);
@@ -45,8 +49,15 @@ mod params;
 mod rhs;
 mod verify;
 
-pub use batch::{KinematicBatch, LANES};
-pub use kinetics2d_verify::{Check, Decision, Inferred, Tolerance, Transition, Violation};
+pub use batch::KinematicBatch;
+pub use kinetics2d_integrate::{ActionColumns, BatchStep, SingleTrackBackend};
+pub use kinetics2d_state::{
+    Bounds, DVec2, Error, PhysicsModel, RangeRule, RangeSpec, Result, State, Step, Trajectory,
+    VehicleAction, VehicleLimits,
+};
+pub use kinetics2d_verify::{
+    Check, Decision, Inferred, Report, Tolerance, Transition, Verifier, Violation,
+};
 pub use model::SingleTrackKinematics;
 pub use params::SingleTrackKinematicsParams;
 pub use rhs::{HEADING, KinematicInput, SPEED, X, Y, rhs, slip_angle};

@@ -1,12 +1,13 @@
 //! The kinematic single-track model: construction and `step` (verification: `verify.rs`).
 
 use kinetics2d_integrate::{
-    Backend, Euler, Integrator, Rk4, Schedule, crossing_time, linear_hull, never_crosses,
-    normalize_delta_t, rides_limit,
+    Euler, Integrator, Rk4, Schedule, SingleTrackBackend, crossing_time, linear_hull,
+    never_crosses, rides_limit,
 };
 use kinetics2d_state::{
-    Bounds, DVec2, Error, PhysicsModel, RangeKind, RangeSpec, Result, State, Step, VehicleAction,
-    advance_frame, check_positive, clamp_opt, resolve_interval, wrap_to_two_pi,
+    Bounds, DVec2, ModelCore, PhysicsModel, RangeKind, RangeRule, Result, State, Step,
+    VehicleAction, VehicleLimits, advance_frame, check_positive, clamp_opt, resolve_interval,
+    wrap_to_two_pi,
 };
 use kinetics2d_verify::Tolerance;
 
@@ -35,67 +36,13 @@ use crate::rhs::{HEADING, KinematicInput, SPEED, X, Y, rhs};
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SingleTrackKinematics {
-    params: SingleTrackKinematicsParams,
-    steer_range: Option<Bounds>,
-    speed_range: Option<Bounds>,
-    accel_range: Option<Bounds>,
-    delta_t: u32,
+    core: ModelCore<SingleTrackKinematicsParams>,
     tolerance: Tolerance,
     /// The largest `|cos β tan δ| / L` over the steering range, 1/m (for the heading bound).
     max_yaw_per_speed: f64,
 }
 
 impl SingleTrackKinematics {
-    /// Builds the model with the lenient range rule of docs/semantics.md §1.
-    ///
-    /// # Errors
-    /// [`Error::NotPositive`] / [`Error::NonFinite`] for `lf`, `lr`; [`Error::NonFinite`] for a
-    /// range end; [`Error::InvalidMilliseconds`] for an interval of 0;
-    /// [`Error::UnsupportedBackend`] for `newton`.
-    pub fn new(params: SingleTrackKinematicsParams) -> Result<Self> {
-        Self::build(params, RangeSpec::lenient)
-    }
-
-    /// Like [`SingleTrackKinematics::new`], but a range the lenient rule would drop (a negative
-    /// number, a pair with `min >= max`) is an [`Error::InvalidRange`].
-    ///
-    /// # Errors
-    /// As [`SingleTrackKinematics::new`], plus [`Error::InvalidRange`].
-    pub fn new_strict(params: SingleTrackKinematicsParams) -> Result<Self> {
-        Self::build(params, RangeSpec::strict)
-    }
-
-    fn build(
-        params: SingleTrackKinematicsParams,
-        rule: fn(RangeSpec, &'static str, RangeKind) -> Result<Option<Bounds>>,
-    ) -> Result<Self> {
-        check_positive("lf", params.lf)?;
-        check_positive("lr", params.lr)?;
-        if params.interval == 0 {
-            return Err(Error::InvalidMilliseconds {
-                field: "interval",
-                value: 0,
-            });
-        }
-        if params.backend == Backend::Newton {
-            return Err(Error::UnsupportedBackend {
-                model: <Self as PhysicsModel>::NAME,
-                backend: params.backend.name(),
-                supported: "rk4, euler",
-            });
-        }
-        let steer_range = rule(params.steer_range, "steer_range", RangeKind::Symmetric)?;
-        Ok(Self {
-            max_yaw_per_speed: crate::verify::max_yaw_per_speed(params.lf, params.lr, steer_range),
-            steer_range,
-            speed_range: rule(params.speed_range, "speed_range", RangeKind::Symmetric)?,
-            accel_range: rule(params.accel_range, "accel_range", RangeKind::Symmetric)?,
-            delta_t: normalize_delta_t(params.delta_t, params.interval),
-            tolerance: Tolerance::default(),
-            params,
-        })
-    }
-
     /// The same model with other verification tolerances (default: [`Tolerance::default`]).
     #[must_use]
     pub fn with_tolerance(mut self, tolerance: Tolerance) -> Self {
@@ -117,66 +64,33 @@ impl SingleTrackKinematics {
         self.max_yaw_per_speed
     }
 
-    /// The parameters the model was built from.
-    #[must_use]
-    pub fn params(&self) -> &SingleTrackKinematicsParams {
-        &self.params
-    }
-
-    /// The normalised steering range, rad (`None`: unconstrained).
-    #[must_use]
-    pub fn steer_range(&self) -> Option<Bounds> {
-        self.steer_range
-    }
-
-    /// The normalised speed range, m/s.
-    #[must_use]
-    pub fn speed_range(&self) -> Option<Bounds> {
-        self.speed_range
-    }
-
-    /// The normalised acceleration range, m/s².
-    #[must_use]
-    pub fn accel_range(&self) -> Option<Bounds> {
-        self.accel_range
-    }
-
-    /// The normalised sub-step, ms.
-    #[must_use]
-    pub fn delta_t(&self) -> u32 {
-        self.delta_t
-    }
-
-    /// Clips an action to the ranges: the acceleration, then the steering angle.
-    #[must_use]
-    pub fn clip_action(&self, action: VehicleAction) -> VehicleAction {
-        VehicleAction {
-            accel: clamp_opt(self.accel_range, action.accel),
-            steer: clamp_opt(self.steer_range, action.steer),
-        }
-    }
-
     /// The step's constants of an (already clipped) action.
     #[must_use]
     #[inline]
     pub fn input(&self, action: VehicleAction) -> KinematicInput {
-        KinematicInput::new(self.params.lf, self.params.lr, action.accel, action.steer)
+        KinematicInput::new(
+            self.params().lf,
+            self.params().lr,
+            action.accel,
+            action.steer,
+        )
     }
 
     fn integrate<I: Kernel>(&self, x: &mut [f64; 4], schedule: Schedule, input: KinematicInput) {
         let hold = input.with_accel(0.0);
         // An initial speed outside the range is clamped onto it first (not held there for the
         // first sub-step, as a crossing at t = 0 would).
-        x[SPEED] = clamp_opt(self.speed_range, x[SPEED]);
+        let speed_range = self.limits().speed;
+        x[SPEED] = clamp_opt(speed_range, x[SPEED]);
         let mut rotor = Rotor::new(x[HEADING] + input.beta);
-        if let Some(plain) = plain_input::<I>(x[SPEED], &input, schedule, self.speed_range) {
+        if let Some(plain) = plain_input::<I>(x[SPEED], &input, schedule, speed_range) {
             plain_substeps::<I>(x, &mut rotor, &plain, schedule);
         } else {
             for (i, h) in schedule.into_iter().enumerate() {
                 if Rotor::resyncs(i) && i > 0 {
                     rotor = Rotor::new(x[HEADING] + input.beta);
                 }
-                substep::<I>(x, &mut rotor, &input, &hold, h, self.speed_range);
+                substep::<I>(x, &mut rotor, &input, &hold, h, speed_range);
             }
         }
     }
@@ -471,11 +385,28 @@ pub(crate) fn substep<I: Kernel>(
 
 impl PhysicsModel for SingleTrackKinematics {
     type Action = VehicleAction;
+    type Params = SingleTrackKinematicsParams;
 
     const NAME: &'static str = "single_track_kinematics";
 
-    fn interval(&self) -> u32 {
-        self.params.interval
+    /// # Errors
+    /// [`Error::NotPositive`](kinetics2d_state::Error::NotPositive) / [`Error::NonFinite`](kinetics2d_state::Error::NonFinite) for `lf`, `lr`; [`Error::NonFinite`](kinetics2d_state::Error::NonFinite) for a
+    /// range end; [`Error::InvalidMilliseconds`](kinetics2d_state::Error::InvalidMilliseconds) for an interval of 0; with
+    /// [`RangeRule::Strict`] [`Error::InvalidRange`](kinetics2d_state::Error::InvalidRange).
+    fn build(params: SingleTrackKinematicsParams, rule: RangeRule) -> Result<Self> {
+        check_positive("lf", params.lf)?;
+        check_positive("lr", params.lr)?;
+        let ranges = [params.steer_range, params.speed_range, params.accel_range];
+        let limits = VehicleLimits::new(RangeKind::Symmetric, rule, ranges)?;
+        Ok(Self {
+            max_yaw_per_speed: crate::verify::max_yaw_per_speed(params.lf, params.lr, limits.steer),
+            core: ModelCore::new(params, limits, params.interval, params.delta_t)?,
+            tolerance: Tolerance::default(),
+        })
+    }
+
+    fn core(&self) -> &ModelCore<SingleTrackKinematicsParams> {
+        &self.core
     }
 
     fn step(
@@ -487,16 +418,16 @@ impl PhysicsModel for SingleTrackKinematics {
         use kinetics2d_state::Action as _;
         state.validate()?;
         action.validate()?;
-        let interval = resolve_interval(interval, self.params.interval)?;
+        let interval = resolve_interval(interval, self.interval())?;
         let frame = advance_frame(state.frame, interval)?;
-        let schedule = Schedule::with_delta_t(interval, self.delta_t)?;
-        let action = self.clip_action(action);
+        let schedule = Schedule::with_delta_t(interval, self.delta_t())?;
+        let action = self.limits().clip(action);
         let input = self.input(action);
 
         let mut x = [state.x(), state.y(), state.heading, state.speed];
-        match self.params.backend {
-            Backend::Euler => self.integrate::<Euler>(&mut x, schedule, input),
-            _ => self.integrate::<Rk4>(&mut x, schedule, input),
+        match self.params().backend {
+            SingleTrackBackend::Euler => self.integrate::<Euler>(&mut x, schedule, input),
+            SingleTrackBackend::Rk4 => self.integrate::<Rk4>(&mut x, schedule, input),
         }
 
         let v = x[SPEED];
@@ -519,21 +450,5 @@ impl PhysicsModel for SingleTrackKinematics {
             state: out.validate_output()?,
             action,
         })
-    }
-
-    /// Whether `state` can follow `last_state`: the verdict of
-    /// [`SingleTrackKinematics::check_transition`] (sound bounds, then action inference).
-    fn verify_state(
-        &self,
-        state: &State,
-        last_state: &State,
-        interval: Option<u32>,
-    ) -> Result<bool> {
-        let interval = kinetics2d_verify::transition_interval(state, last_state, interval)?;
-        kinetics2d_verify::Verifier::is_feasible(self, state, last_state, interval)
-    }
-
-    fn verify_states(&self, trajectory: &kinetics2d_state::Trajectory) -> Result<bool> {
-        kinetics2d_verify::verify_all(self, trajectory)
     }
 }

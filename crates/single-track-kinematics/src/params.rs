@@ -1,7 +1,7 @@
 //! The parameters of the kinematic single-track model, with the seed's names and defaults and
 //! the `CommonRoad` vehicles as presets.
 
-use kinetics2d_integrate::{Backend, DEFAULT_INTERVAL_MS};
+use kinetics2d_integrate::{DEFAULT_INTERVAL_MS, SingleTrackBackend};
 use kinetics2d_state::RangeSpec;
 
 /// Parameters of [`crate::SingleTrackKinematics`], named as the seed's constructor
@@ -10,8 +10,8 @@ use kinetics2d_state::RangeSpec;
 ///
 /// Ranges follow the single-track rule of docs/semantics.md §1 ([`kinetics2d_state::RangeKind::Symmetric`]):
 /// a number `f` means `[-f, f]`, a pair is kept, a negative number or an empty pair means no
-/// constraint ([`crate::SingleTrackKinematics::new`]) or an error
-/// ([`crate::SingleTrackKinematics::new_strict`]).
+/// constraint ([`kinetics2d_state::PhysicsModel::new`]) or an error
+/// ([`kinetics2d_state::PhysicsModel::new_strict`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
@@ -33,9 +33,9 @@ pub struct SingleTrackKinematicsParams {
     /// Requested integration sub-step, ms: `None` is 5 ms; otherwise `max(delta_t, 1)` then
     /// `min(·, interval)`. Default: `None`.
     pub delta_t: Option<i64>,
-    /// Integrator per sub-step: [`Backend::Rk4`] (default, as tactics2d 0.1.9) or
-    /// [`Backend::Euler`] (as tactics2d master). [`Backend::Newton`] is refused.
-    pub backend: Backend,
+    /// Integrator per sub-step: [`SingleTrackBackend::Rk4`] (default, as tactics2d 0.1.9) or
+    /// [`SingleTrackBackend::Euler`] (as tactics2d master).
+    pub backend: SingleTrackBackend,
 }
 
 impl Default for SingleTrackKinematicsParams {
@@ -57,7 +57,7 @@ impl SingleTrackKinematicsParams {
             accel_range: RangeSpec::Unbounded,
             interval: DEFAULT_INTERVAL_MS,
             delta_t: None,
-            backend: Backend::Rk4,
+            backend: SingleTrackBackend::Rk4,
         }
     }
 
@@ -111,7 +111,7 @@ impl SingleTrackKinematicsParams {
             accel_range: RangeSpec::Pair(-a_max, a_max),
             interval: DEFAULT_INTERVAL_MS,
             delta_t: None,
-            backend: Backend::Rk4,
+            backend: SingleTrackBackend::Rk4,
         }
     }
 

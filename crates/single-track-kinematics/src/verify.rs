@@ -18,7 +18,7 @@
 
 use core::f64::consts::{FRAC_PI_2, TAU};
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_state::{Bounds, PhysicsModel, Result, State, VehicleAction};
 use kinetics2d_verify::infer::{Options, Solution, solve};
 use kinetics2d_verify::{
@@ -91,13 +91,13 @@ impl SingleTrackKinematics {
             last.speed,
             state.speed,
             dt,
-            self.speed_range(),
-            self.accel_range(),
+            self.limits().speed,
+            self.limits().accel,
             &tol,
             out,
         )?;
         let (h, n) = self.substeps(interval);
-        let euler = self.params().backend == Backend::Euler;
+        let euler = self.params().backend == SingleTrackBackend::Euler;
         let travel = speed.abs_speed_sum_bound(h, euler);
         out.extend(displacement_violation(
             last.position,
@@ -143,7 +143,7 @@ impl SingleTrackKinematics {
             };
             return env.v0 * tc + 0.5 * a * tc * tc + v1 * (dt - tc);
         }
-        if self.params().backend == Backend::Euler {
+        if self.params().backend == SingleTrackBackend::Euler {
             // Σ h_k t_k over the schedule: n sub-steps of h, then the remainder r.
             let (h, _) = self.substeps(interval);
             let delta_t = self.delta_t().min(interval);
@@ -185,11 +185,11 @@ impl SingleTrackKinematics {
         let dt = speed.dt;
         let a0 = (state.speed - speed.v0) / dt;
         let cap = 10.0 * a0.abs() + 1e3;
-        let (a_min, a_max) = self.accel_range().map_or_else(
+        let (a_min, a_max) = self.limits().accel.map_or_else(
             || (speed.a_lo.max(a0 - cap), speed.a_hi.min(a0 + cap)),
             |r| (r.min(), r.max()),
         );
-        let (d_min, d_max, steer_proof) = match self.steer_range() {
+        let (d_min, d_max, steer_proof) = match self.limits().steer {
             // A range that lies wholly beyond ±π/2 has no point in (−π/2, π/2): the search
             // runs over the range as given (tan δ of such angles is what the model steps
             // with), and a failure is no proof.
@@ -269,7 +269,7 @@ impl SingleTrackKinematics {
         });
         (
             Inferred {
-                action: self.clip_action(VehicleAction::new(sol.x[0], sol.x[1])),
+                action: self.limits().clip(VehicleAction::new(sol.x[0], sol.x[1])),
                 residual: sol.residual,
             },
             proof,

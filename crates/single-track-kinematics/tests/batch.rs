@@ -1,11 +1,13 @@
 //! The batch step against the scalar step: bit-for-bit equal for every agent, on random
 //! batches with limit-touching, stopped, low-speed and reversing agents, for both backends.
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::ActionColumns;
+use kinetics2d_integrate::SingleTrackBackend;
+use kinetics2d_single_track_kinematics::BatchStep as _;
 use kinetics2d_single_track_kinematics::{
     KinematicBatch, SingleTrackKinematics, SingleTrackKinematicsParams,
 };
-use kinetics2d_state::{ActionColumns, Error, PhysicsModel, RangeSpec, State, VehicleAction};
+use kinetics2d_state::{Error, PhysicsModel, RangeSpec, State, VehicleAction};
 use rstest::rstest;
 
 /// A deterministic xorshift64* stream of uniform numbers in `[0, 1)`.
@@ -52,7 +54,11 @@ fn agents(n: usize, seed: u64) -> [Vec<f64>; 6] {
     cols
 }
 
-fn model(speed_range: RangeSpec, backend: Backend, delta_t: Option<i64>) -> SingleTrackKinematics {
+fn model(
+    speed_range: RangeSpec,
+    backend: SingleTrackBackend,
+    delta_t: Option<i64>,
+) -> SingleTrackKinematics {
     SingleTrackKinematics::new(SingleTrackKinematicsParams {
         steer_range: RangeSpec::Pair(-0.9, 0.9),
         speed_range,
@@ -65,18 +71,18 @@ fn model(speed_range: RangeSpec, backend: Backend, delta_t: Option<i64>) -> Sing
 }
 
 #[rstest]
-#[case::rk4_bounded(RangeSpec::Pair(0.0, 30.0), Backend::Rk4, None, 100)]
-#[case::rk4_reversing(RangeSpec::Pair(-13.9, 30.0), Backend::Rk4, None, 100)]
-#[case::rk4_unbounded(RangeSpec::Unbounded, Backend::Rk4, None, 100)]
-#[case::rk4_remainder(RangeSpec::Pair(0.0, 30.0), Backend::Rk4, Some(7), 33)]
-#[case::rk4_large_substeps(RangeSpec::Pair(0.0, 30.0), Backend::Rk4, Some(50), 100)]
-#[case::rk4_long_interval(RangeSpec::Pair(-13.9, 30.0), Backend::Rk4, None, 1000)]
-#[case::euler_bounded(RangeSpec::Pair(0.0, 30.0), Backend::Euler, None, 100)]
-#[case::euler_large_substep(RangeSpec::Unbounded, Backend::Euler, Some(100), 100)]
-#[case::euler_reversing(RangeSpec::Pair(-13.9, 30.0), Backend::Euler, Some(3), 50)]
+#[case::rk4_bounded(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, None, 100)]
+#[case::rk4_reversing(RangeSpec::Pair(-13.9, 30.0), SingleTrackBackend::Rk4, None, 100)]
+#[case::rk4_unbounded(RangeSpec::Unbounded, SingleTrackBackend::Rk4, None, 100)]
+#[case::rk4_remainder(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, Some(7), 33)]
+#[case::rk4_large_substeps(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, Some(50), 100)]
+#[case::rk4_long_interval(RangeSpec::Pair(-13.9, 30.0), SingleTrackBackend::Rk4, None, 1000)]
+#[case::euler_bounded(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Euler, None, 100)]
+#[case::euler_large_substep(RangeSpec::Unbounded, SingleTrackBackend::Euler, Some(100), 100)]
+#[case::euler_reversing(RangeSpec::Pair(-13.9, 30.0), SingleTrackBackend::Euler, Some(3), 50)]
 fn batch_equals_scalar_bit_for_bit(
     #[case] speed_range: RangeSpec,
-    #[case] backend: Backend,
+    #[case] backend: SingleTrackBackend,
     #[case] delta_t: Option<i64>,
     #[case] interval: u32,
 ) {
@@ -88,7 +94,7 @@ fn batch_equals_scalar_bit_for_bit(
             .map(|i| State::new(0, x[i], y[i], heading[i], speed[i]))
             .collect();
         for _ in 0..3 {
-            let mut batch = KinematicBatch::new(&mut x, &mut y, &mut heading, &mut speed);
+            let mut batch = KinematicBatch::new([&mut x, &mut y, &mut heading, &mut speed]);
             model
                 .step_batch(
                     &mut batch,
@@ -114,12 +120,12 @@ fn batch_equals_scalar_bit_for_bit(
 
 #[test]
 fn bad_agent_is_named_and_nothing_moves() {
-    let model = model(RangeSpec::Pair(0.0, 30.0), Backend::Rk4, None);
+    let model = model(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, None);
     let [mut x, mut y, mut heading, mut speed, accel, mut steer] = agents(100, 3);
     steer[71] = f64::NAN;
     speed[80] = f64::INFINITY;
     let copy = (x.clone(), y.clone(), heading.clone(), speed.clone());
-    let mut batch = KinematicBatch::new(&mut x, &mut y, &mut heading, &mut speed);
+    let mut batch = KinematicBatch::new([&mut x, &mut y, &mut heading, &mut speed]);
     let err = model
         .step_batch(&mut batch, ActionColumns::new(&accel, &steer), None)
         .unwrap_err();
@@ -136,9 +142,9 @@ fn bad_agent_is_named_and_nothing_moves() {
 
 #[test]
 fn mismatched_columns_and_zero_interval_are_refused() {
-    let model = model(RangeSpec::Unbounded, Backend::Rk4, None);
+    let model = model(RangeSpec::Unbounded, SingleTrackBackend::Rk4, None);
     let [mut x, mut y, mut heading, mut speed, accel, steer] = agents(10, 5);
-    let mut batch = KinematicBatch::new(&mut x, &mut y, &mut heading, &mut speed);
+    let mut batch = KinematicBatch::new([&mut x, &mut y, &mut heading, &mut speed]);
     let err = model
         .step_batch(&mut batch, ActionColumns::new(&accel[..9], &steer), None)
         .unwrap_err();
@@ -155,7 +161,7 @@ fn mismatched_columns_and_zero_interval_are_refused() {
         .unwrap_err();
     assert!(matches!(err, Error::InvalidMilliseconds { .. }));
     // An empty batch is a no-op.
-    let mut empty = KinematicBatch::new(&mut [], &mut [], &mut [], &mut []);
+    let mut empty = KinematicBatch::new([&mut [], &mut [], &mut [], &mut []]);
     assert!(empty.is_empty());
     assert_eq!(
         model.step_batch(&mut empty, ActionColumns::new(&[], &[]), None),
@@ -165,7 +171,7 @@ fn mismatched_columns_and_zero_interval_are_refused() {
 
 #[test]
 fn overflow_names_the_agent() {
-    let model = model(RangeSpec::Unbounded, Backend::Rk4, None);
+    let model = model(RangeSpec::Unbounded, SingleTrackBackend::Rk4, None);
     let (mut x, mut y, mut heading, mut speed) = (
         vec![0.0, 0.0],
         vec![0.0, 0.0],
@@ -173,7 +179,7 @@ fn overflow_names_the_agent() {
         vec![1.0, 1e308],
     );
     let (accel, steer) = ([0.0, 1e308], [0.0, 0.0]);
-    let mut batch = KinematicBatch::new(&mut x, &mut y, &mut heading, &mut speed);
+    let mut batch = KinematicBatch::new([&mut x, &mut y, &mut heading, &mut speed]);
     let err = model
         .step_batch(&mut batch, ActionColumns::new(&accel, &steer), None)
         .unwrap_err();

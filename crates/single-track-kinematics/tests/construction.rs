@@ -1,7 +1,7 @@
 //! Construction: typed errors for bad parameters and inputs, the strict constructor, the
 //! `delta_t` normalisation, and the `CommonRoad` presets against `params_vehicles.json`.
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
 use kinetics2d_state::{Error, PhysicsModel, RangeSpec, State, VehicleAction};
 use rstest::rstest;
@@ -12,7 +12,6 @@ use rstest::rstest;
 #[case::nan_lf(SingleTrackKinematicsParams { lf: f64::NAN, ..Default::default() }, "lf")]
 #[case::nan_range(SingleTrackKinematicsParams { speed_range: RangeSpec::Pair(0.0, f64::INFINITY), ..Default::default() }, "speed_range")]
 #[case::zero_interval(SingleTrackKinematicsParams { interval: 0, ..Default::default() }, "interval")]
-#[case::newton(SingleTrackKinematicsParams { backend: Backend::Newton, ..Default::default() }, "newton")]
 fn bad_parameters_are_typed_errors(
     #[case] params: SingleTrackKinematicsParams,
     #[case] names: &str,
@@ -28,7 +27,7 @@ fn strict_constructor_refuses_what_lenient_drops() {
         ..Default::default()
     };
     assert_eq!(
-        SingleTrackKinematics::new(params).unwrap().steer_range(),
+        SingleTrackKinematics::new(params).unwrap().limits().steer,
         None
     );
     assert!(matches!(
@@ -44,7 +43,7 @@ fn strict_constructor_refuses_what_lenient_drops() {
     };
     let m = SingleTrackKinematics::new_strict(scalar).unwrap();
     assert_eq!(
-        m.accel_range().map(|b| (b.min(), b.max())),
+        m.limits().accel.map(|b| (b.min(), b.max())),
         Some((-3.0, 3.0))
     );
 }
@@ -99,7 +98,7 @@ fn seed_defaults() {
     let p = SingleTrackKinematicsParams::seed_defaults(1.2, 1.6);
     assert_eq!(
         (p.lf, p.lr, p.interval, p.delta_t, p.backend),
-        (1.2, 1.6, 100, None, Backend::Rk4)
+        (1.2, 1.6, 100, None, SingleTrackBackend::Rk4)
     );
     assert_eq!(
         (p.steer_range, p.speed_range, p.accel_range),

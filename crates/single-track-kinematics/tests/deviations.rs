@@ -4,14 +4,14 @@ mod common;
 
 use std::f64::consts::TAU;
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_kinematics::{
     KinematicInput, SingleTrackKinematics, SingleTrackKinematicsParams, slip_angle,
 };
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
 use rstest::rstest;
 
-fn ranged(backend: Backend) -> SingleTrackKinematics {
+fn ranged(backend: SingleTrackBackend) -> SingleTrackKinematics {
     SingleTrackKinematics::new(SingleTrackKinematicsParams {
         steer_range: RangeSpec::Pair(-0.5, 0.5),
         speed_range: RangeSpec::Pair(0.0, 30.0),
@@ -29,7 +29,7 @@ fn ranged(backend: Backend) -> SingleTrackKinematics {
 #[test]
 fn braking_stops_exactly_at_zero_without_creep() {
     let scenario = common::load_scenario("tactics2d-0.1.9", "brake_to_stop");
-    let model = common::model(&scenario.constructor_kwargs, Backend::Rk4);
+    let model = common::model(&scenario.constructor_kwargs, SingleTrackBackend::Rk4);
     let mut state = scenario.initial_state.to_state();
     let mut trajectory = vec![state];
     for step in &scenario.steps {
@@ -78,7 +78,7 @@ fn braking_stops_exactly_at_zero_without_creep() {
 /// The same with Euler: no creep either, and the stop is reached inside the sub-step.
 #[test]
 fn euler_braking_holds_at_zero() {
-    let model = ranged(Backend::Euler);
+    let model = ranged(SingleTrackBackend::Euler);
     let mut state = State::new(0, 0.0, 0.0, 0.0, 1.0);
     for _ in 0..5 {
         let next = model
@@ -102,7 +102,7 @@ fn euler_braking_holds_at_zero() {
 /// Reaching the top of the speed range inside a sub-step: ride it from there on.
 #[test]
 fn top_speed_is_reached_inside_the_substep() {
-    let model = ranged(Backend::Rk4);
+    let model = ranged(SingleTrackBackend::Rk4);
     let state = State::new(0, 0.0, 0.0, 0.0, 29.99);
     let out = model
         .step(&state, VehicleAction::new(3.0, 0.0), None)
@@ -123,7 +123,7 @@ fn top_speed_is_reached_inside_the_substep() {
 /// first sub-step at the out-of-range speed).
 #[test]
 fn initial_speed_outside_the_range_is_clamped_first() {
-    let model = ranged(Backend::Rk4);
+    let model = ranged(SingleTrackBackend::Rk4);
     let out = model
         .step(
             &State::new(0, 0.0, 0.0, 0.0, 35.0),
@@ -153,7 +153,7 @@ fn initial_speed_outside_the_range_is_clamped_first() {
 #[case::left(0.3)]
 #[case::right(-0.4)]
 fn velocity_points_along_heading_plus_beta(#[case] steer: f64) {
-    let model = ranged(Backend::Rk4);
+    let model = ranged(SingleTrackBackend::Rk4);
     let out = model
         .step(
             &State::new(0, 0.0, 0.0, 1.0, 10.0),
@@ -176,7 +176,7 @@ fn velocity_points_along_heading_plus_beta(#[case] steer: f64) {
 /// Heading in [0, 2π) (tactics2d's `np.mod` can return exactly 2π).
 #[test]
 fn heading_is_in_zero_two_pi() {
-    let model = ranged(Backend::Rk4);
+    let model = ranged(SingleTrackBackend::Rk4);
     let mut state = State::new(0, 0.0, 0.0, 0.0, 8.0);
     for _ in 0..200 {
         state = model

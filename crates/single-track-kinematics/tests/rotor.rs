@@ -5,7 +5,7 @@
 //! agree to 1e-12 relative on position, heading and speed (the difference is rounding, about
 //! an ulp per sub-step, not truncation). Measured: see `--nocapture`.
 
-use kinetics2d_integrate::{Backend, Euler, Integrator, Rk4, Schedule};
+use kinetics2d_integrate::{Euler, Integrator, Rk4, Schedule, SingleTrackBackend};
 use kinetics2d_single_track_kinematics::{
     KinematicInput, SingleTrackKinematics, SingleTrackKinematicsParams, rhs,
 };
@@ -33,12 +33,12 @@ fn full_trig<I: Integrator>(x: [f64; 4], input: &KinematicInput, schedule: Sched
 }
 
 #[rstest]
-#[case::rk4_step(Backend::Rk4, 100, None)]
-#[case::rk4_20_s(Backend::Rk4, 20_000, Some(1))]
-#[case::euler_step(Backend::Euler, 100, None)]
-#[case::euler_20_s(Backend::Euler, 20_000, Some(1))]
+#[case::rk4_step(SingleTrackBackend::Rk4, 100, None)]
+#[case::rk4_20_s(SingleTrackBackend::Rk4, 20_000, Some(1))]
+#[case::euler_step(SingleTrackBackend::Euler, 100, None)]
+#[case::euler_20_s(SingleTrackBackend::Euler, 20_000, Some(1))]
 fn rotor_agrees_with_a_full_sin_cos_per_stage(
-    #[case] backend: Backend,
+    #[case] backend: SingleTrackBackend,
     #[case] interval: u32,
     #[case] delta_t: Option<i64>,
 ) {
@@ -67,8 +67,8 @@ fn rotor_agrees_with_a_full_sin_cos_per_stage(
         let input = model.input(action);
         let start = [s.x(), s.y(), s.heading, s.speed];
         let theirs = match backend {
-            Backend::Euler => full_trig::<Euler>(start, &input, schedule),
-            _ => full_trig::<Rk4>(start, &input, schedule),
+            SingleTrackBackend::Euler => full_trig::<Euler>(start, &input, schedule),
+            SingleTrackBackend::Rk4 => full_trig::<Rk4>(start, &input, schedule),
         };
         let scale = theirs[0].abs().max(theirs[1].abs()).max(1.0);
         let errs = [

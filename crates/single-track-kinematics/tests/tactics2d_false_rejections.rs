@@ -6,7 +6,8 @@
 
 use std::f64::consts::PI;
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::SingleTrackBackend;
+use kinetics2d_single_track_kinematics::Verifier as _;
 use kinetics2d_single_track_kinematics::{
     Decision, SingleTrackKinematics, SingleTrackKinematicsParams,
 };
@@ -15,7 +16,7 @@ use rstest::rstest;
 use serde::Deserialize;
 
 /// The reference scenarios' model: lf = lr = 1.4, steer ±0.5, speed [0, 30], accel [−8, 3].
-fn model(backend: Backend) -> SingleTrackKinematics {
+fn model(backend: SingleTrackBackend) -> SingleTrackKinematics {
     SingleTrackKinematics::new(SingleTrackKinematicsParams {
         steer_range: RangeSpec::Pair(-0.5, 0.5),
         speed_range: RangeSpec::Pair(0.0, 30.0),
@@ -34,7 +35,9 @@ fn accepted(m: &SingleTrackKinematics, state: &State, last: &State) {
 }
 
 #[rstest]
-fn rest_to_rest(#[values(Backend::Rk4, Backend::Euler)] backend: Backend) {
+fn rest_to_rest(
+    #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
+) {
     let m = model(backend);
     let rest = State::new(0, 12.0, -3.0, 1.0, 0.0);
     let next = m
@@ -56,7 +59,9 @@ fn rest_to_rest(#[values(Backend::Rk4, Backend::Euler)] backend: Backend) {
 }
 
 #[rstest]
-fn straight_at_constant_speed(#[values(Backend::Rk4, Backend::Euler)] backend: Backend) {
+fn straight_at_constant_speed(
+    #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
+) {
     let m = model(backend);
     // master: x = 1.0 > X1 = 0.9995 because it multiplies by cos β_max < 1.
     let last = State::new(0, 0.0, 0.0, 0.0, 10.0);
@@ -72,7 +77,7 @@ fn straight_at_constant_speed(#[values(Backend::Rk4, Backend::Euler)] backend: B
 
 #[rstest]
 fn heading_near_pi(
-    #[values(Backend::Rk4, Backend::Euler)] backend: Backend,
+    #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
     #[values(PI - 0.01, PI, PI + 0.01)] heading: f64,
     #[values(-0.2, 0.0, 0.2)] steer: f64,
 ) {
@@ -88,7 +93,7 @@ fn heading_near_pi(
 
 #[rstest]
 fn turn_above_half_steer(
-    #[values(Backend::Rk4, Backend::Euler)] backend: Backend,
+    #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
     #[values(0.6, 0.75, 0.9, 1.0, 1.4)] fraction: f64,
     #[values(2.0, 8.0, 25.0)] speed: f64,
 ) {
@@ -170,7 +175,7 @@ fn master_rejected_steps_are_accepted(#[case] name: &str, #[case] rejected_by_ma
         speed_range: k.speed_range.into(),
         accel_range: k.accel_range.into(),
         delta_t: Some(k.delta_t),
-        backend: Backend::Euler,
+        backend: SingleTrackBackend::Euler,
         ..SingleTrackKinematicsParams::default()
     })
     .unwrap();

@@ -16,7 +16,7 @@
 mod common;
 
 use common::{RefState, clipped, heading_err, is_flagged_unstable, load_scenario, model, rel_err};
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_kinematics::SingleTrackKinematics;
 use kinetics2d_state::{PhysicsModel, State, VehicleAction};
 use rstest::rstest;
@@ -32,7 +32,7 @@ fn err(ours: &State, reference: &RefState) -> f64 {
 }
 
 /// Returns (steps compared along trajectories, steps compared one at a time, max error).
-fn replay(implementation: &str, name: &str, backend: Backend) -> (usize, usize, f64) {
+fn replay(implementation: &str, name: &str, backend: SingleTrackBackend) -> (usize, usize, f64) {
     assert!(!is_flagged_unstable(implementation, name));
     let scenario = load_scenario(implementation, name);
     let kwargs = &scenario.constructor_kwargs;
@@ -120,7 +120,7 @@ fn replay(implementation: &str, name: &str, backend: Backend) -> (usize, usize, 
 #[case::reverse("reverse")]
 #[case::test_suite_vehicle("test_suite_vehicle")]
 fn rk4_matches_tactics2d_0_1_9(#[case] name: &str) {
-    let (along, single, _) = replay("tactics2d-0.1.9", name, Backend::Rk4);
+    let (along, single, _) = replay("tactics2d-0.1.9", name, SingleTrackBackend::Rk4);
     assert!(
         along >= 10 && along == single,
         "{name}: {along} / {single} steps compared"
@@ -147,7 +147,7 @@ fn rk4_matches_tactics2d_0_1_9(#[case] name: &str) {
 #[case::reverse("reverse")]
 #[case::test_suite_vehicle("test_suite_vehicle")]
 fn euler_matches_tactics2d_master(#[case] name: &str) {
-    let (along, single, _) = replay("tactics2d-master", name, Backend::Euler);
+    let (along, single, _) = replay("tactics2d-master", name, SingleTrackBackend::Euler);
     assert!(
         along >= 10 && along == single,
         "{name}: {along} / {single} steps compared"
@@ -156,9 +156,9 @@ fn euler_matches_tactics2d_master(#[case] name: &str) {
 
 /// 60 random states, one 5 ms step each (no ranges).
 #[rstest]
-#[case::rk4("tactics2d-0.1.9", Backend::Rk4)]
-#[case::euler("tactics2d-master", Backend::Euler)]
-fn single_substep_grid(#[case] implementation: &str, #[case] backend: Backend) {
+#[case::rk4("tactics2d-0.1.9", SingleTrackBackend::Rk4)]
+#[case::euler("tactics2d-master", SingleTrackBackend::Euler)]
+fn single_substep_grid(#[case] implementation: &str, #[case] backend: SingleTrackBackend) {
     #[derive(serde::Deserialize)]
     struct Case {
         interval: u32,

@@ -2,7 +2,7 @@
 //! own check, the action is inferred with its residual, and trajectories get per-transition
 //! reports.
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_kinematics::{
     Check, Decision, SingleTrackKinematics, SingleTrackKinematicsParams, Tolerance,
 };
@@ -10,7 +10,7 @@ use kinetics2d_state::{PhysicsModel, RangeSpec, State, Trajectory, VehicleAction
 use kinetics2d_verify::{Verifier, bounds_only, report};
 use rstest::rstest;
 
-fn model(backend: Backend) -> SingleTrackKinematics {
+fn model(backend: SingleTrackBackend) -> SingleTrackKinematics {
     SingleTrackKinematics::new(SingleTrackKinematicsParams {
         steer_range: RangeSpec::Pair(-0.5, 0.5),
         speed_range: RangeSpec::Pair(-5.0, 30.0),
@@ -23,7 +23,7 @@ fn model(backend: Backend) -> SingleTrackKinematics {
 
 /// A legal transition at 10 m/s with a = 1, δ = 0.2 over 100 ms, and the model.
 fn legal() -> (SingleTrackKinematics, State, State) {
-    let m = model(Backend::Rk4);
+    let m = model(SingleTrackBackend::Rk4);
     let last = State::new(0, 0.0, 0.0, 0.0, 10.0);
     let next = m
         .step(&last, VehicleAction::new(1.0, 0.2), None)
@@ -116,7 +116,7 @@ fn rejects_frame_that_does_not_increase() {
 
 #[test]
 fn rejects_what_no_action_reproduces() {
-    let m = model(Backend::Rk4);
+    let m = model(SingleTrackBackend::Rk4);
     let last = State::new(0, 0.0, 0.0, 0.0, 10.0);
     let mut next = m
         .step(&last, VehicleAction::new(0.0, 0.0), None)
@@ -139,14 +139,14 @@ fn rejects_what_no_action_reproduces() {
 }
 
 #[rstest]
-#[case::rk4_straight(Backend::Rk4, 10.0, 1.0, 0.0, 100)]
-#[case::rk4_left(Backend::Rk4, 10.0, -2.0, 0.3, 100)]
-#[case::rk4_right_odd_interval(Backend::Rk4, 6.0, 0.5, -0.45, 33)]
-#[case::rk4_reversing(Backend::Rk4, -3.0, -1.0, 0.4, 100)]
-#[case::euler_left(Backend::Euler, 8.0, 2.5, 0.35, 100)]
-#[case::euler_long(Backend::Euler, 20.0, -7.0, -0.1, 400)]
+#[case::rk4_straight(SingleTrackBackend::Rk4, 10.0, 1.0, 0.0, 100)]
+#[case::rk4_left(SingleTrackBackend::Rk4, 10.0, -2.0, 0.3, 100)]
+#[case::rk4_right_odd_interval(SingleTrackBackend::Rk4, 6.0, 0.5, -0.45, 33)]
+#[case::rk4_reversing(SingleTrackBackend::Rk4, -3.0, -1.0, 0.4, 100)]
+#[case::euler_left(SingleTrackBackend::Euler, 8.0, 2.5, 0.35, 100)]
+#[case::euler_long(SingleTrackBackend::Euler, 20.0, -7.0, -0.1, 400)]
 fn infers_the_applied_action(
-    #[case] backend: Backend,
+    #[case] backend: SingleTrackBackend,
     #[case] v0: f64,
     #[case] accel: f64,
     #[case] steer: f64,
@@ -170,7 +170,7 @@ fn infers_the_applied_action(
 fn inference_at_a_speed_limit_is_an_outer_bound_when_it_cannot_reproduce() {
     // Braking to a stop inside the interval: a is not (v1 − v0)/T. The inference still finds
     // an action that reproduces it (the edge of the consistent range).
-    let m = model(Backend::Rk4);
+    let m = model(SingleTrackBackend::Rk4);
     let m = SingleTrackKinematics::new(SingleTrackKinematicsParams {
         speed_range: RangeSpec::Pair(0.0, 30.0),
         ..*m.params()
@@ -211,7 +211,7 @@ fn tolerance_is_a_parameter() {
 /// no fps needed, gaps are fine; the report lists every transition.
 #[test]
 fn report_over_a_trajectory_with_gaps() {
-    let m = model(Backend::Rk4);
+    let m = model(SingleTrackBackend::Rk4);
     let mut s = State::new(0, 0.0, 0.0, 3.0, 2.0);
     let mut states = vec![s];
     for (k, interval) in [100u32, 100, 250, 40, 100, 200, 33, 100]

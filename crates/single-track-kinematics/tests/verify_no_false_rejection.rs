@@ -2,7 +2,8 @@
 //! random actions (clipped, so every limit is touched), over random intervals, sub-steps,
 //! backends and ranges, are all accepted; most of them by a reproducing inferred action.
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::SingleTrackBackend;
+use kinetics2d_single_track_kinematics::Verifier as _;
 use kinetics2d_single_track_kinematics::{
     Decision, SingleTrackKinematics, SingleTrackKinematicsParams,
 };
@@ -71,7 +72,7 @@ fn ten_thousand_own_transitions_are_accepted() {
             1 => Some(i64::from(rng.pick(&[1, 3, 5, 10]))),
             _ => Some(i64::from(1 + rng.below(80))),
         };
-        let backend = rng.pick(&[Backend::Rk4, Backend::Euler]);
+        let backend = rng.pick(&[SingleTrackBackend::Rk4, SingleTrackBackend::Euler]);
         let m = SingleTrackKinematics::new(SingleTrackKinematicsParams {
             steer_range: steer,
             speed_range: speed,
@@ -83,7 +84,8 @@ fn ten_thousand_own_transitions_are_accepted() {
         })
         .unwrap();
         let (v_lo, v_hi) = m
-            .speed_range()
+            .limits()
+            .speed
             .map_or((-20.0, 50.0), |r| (r.min(), r.max()));
         let v0 = match rng.below(8) {
             0 => 0.0,
@@ -92,7 +94,8 @@ fn ten_thousand_own_transitions_are_accepted() {
             _ => rng.uniform(v_lo - 2.0, v_hi + 2.0),
         };
         let (a_lo, a_hi) = m
-            .accel_range()
+            .limits()
+            .accel
             .map_or((-15.0, 15.0), |r| (r.min(), r.max()));
         let a = match rng.below(8) {
             0 => 0.0,

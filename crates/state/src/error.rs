@@ -56,16 +56,6 @@ pub enum Error {
         /// The value given.
         value: i64,
     },
-    /// An integrator backend that the model does not offer.
-    #[error("backend `{backend}` is not available for {model}; choose one of: {supported}")]
-    UnsupportedBackend {
-        /// The model's name.
-        model: &'static str,
-        /// The backend asked for.
-        backend: &'static str,
-        /// The backends the model offers, comma separated.
-        supported: &'static str,
-    },
     /// A state whose frame does not increase over its predecessor's.
     #[error("frame {frame} (state {index}) does not increase over the previous frame {previous}")]
     NonIncreasingFrame {

@@ -8,10 +8,10 @@
 //! - [`Trajectory`]: states ordered by strictly increasing frame;
 //! - [`Bounds`] and [`RangeSpec`]: the speed, acceleration and steering ranges with the
 //!   documented lenient rule and a strict alternative;
-//! - [`PhysicsModel`]: the trait every model implements (`step`, `verify_state`,
-//!   `verify_states`);
-//! - [`Error`]: the typed error every crate of the workspace returns for bad input;
-//! - [`ActionColumns`] and the column checks the models' structure-of-arrays batch steps share.
+//! - [`PhysicsModel`]: the trait every model implements (`build`, `step`, and the provided
+//!   constructors and accessors), and [`ModelCore`], [`VehicleLimits`] and [`RangeRule`], the
+//!   parts every model is built from (the interval, sub-step and range rules written once);
+//! - [`Error`]: the typed error every crate of the workspace returns for bad input.
 //!
 //! ```
 //! use kinetics2d_state::{State, Trajectory};
@@ -26,15 +26,14 @@
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
 mod angle;
-mod batch;
 mod error;
 mod model;
 mod range;
 mod state;
 mod trajectory;
+mod vehicle;
 
 pub use angle::wrap_to_two_pi;
-pub use batch::{ActionColumns, check_finite_columns, check_lengths, check_output_columns};
 pub use error::{Compact, Error, Result, check_finite, check_non_negative, check_positive};
 pub use glam::DVec2;
 pub use model::{
@@ -43,6 +42,10 @@ pub use model::{
 pub use range::{Bounds, RangeKind, RangeSpec, clamp_opt};
 pub use state::State;
 pub use trajectory::{Pairs, Trajectory};
+pub use vehicle::{
+    DEFAULT_DELTA_T_MS, DEFAULT_INTERVAL_MS, MIN_DELTA_T_MS, ModelCore, RangeRule, VehicleLimits,
+    normalize_delta_t,
+};
 
 /// Standard gravity used by every model, in m/s² (9.81, as in tactics2d and `CommonRoad`).
 pub const G: f64 = 9.81;

@@ -1,6 +1,6 @@
 //! The trait every kinetics2d model implements, and the actions models take.
 //!
-//! It lives in the state crate because its signature speaks only of [`State`], [`Trajectory`]
+//! It lives in the state crate because its signature speaks only of [`State`], [`ModelCore`]
 //! and [`Error`]: a crate of its own would hold this one file and be a dependency of exactly
 //! the crates that already depend on this one.
 
@@ -8,7 +8,7 @@ use glam::DVec2;
 
 use crate::error::{Error, Result, check_finite};
 use crate::state::State;
-use crate::trajectory::Trajectory;
+use crate::vehicle::{ModelCore, RangeRule, VehicleLimits};
 
 /// An action a model takes for one step. It validates itself, naming the offending field.
 pub trait Action: Copy + core::fmt::Debug {
@@ -78,17 +78,32 @@ pub fn resolve_interval(interval: Option<u32>, default: u32) -> Result<u32> {
     Ok(interval)
 }
 
-/// A physics model of a traffic participant: the seed's `step`, `verify_state` and
-/// `verify_states`.
-pub trait PhysicsModel {
+/// A physics model of a traffic participant: built from its parameters, it steps a [`State`]
+/// under an action (the seed's `step`). Verification (`verify_state`, `verify_states`) is the
+/// `Verifier` trait of the verify crate, which every model also implements.
+///
+/// A model implements [`PhysicsModel::build`], [`PhysicsModel::core`] and
+/// [`PhysicsModel::step`]; the constructors and the accessors are provided.
+pub trait PhysicsModel: Sized {
     /// What the model takes for one step.
     type Action: Action;
+
+    /// The parameters the model is built from.
+    type Params;
 
     /// The model's name, as the command line spells it (e.g. `"point_mass"`).
     const NAME: &'static str;
 
-    /// The default step interval in ms (100 unless set at construction).
-    fn interval(&self) -> u32;
+    /// Builds the model from `params`, reading its ranges by `rule`.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] / [`Error::NotPositive`] naming a parameter,
+    /// [`Error::InvalidMilliseconds`] for an interval of 0, and with [`RangeRule::Strict`]
+    /// [`Error::InvalidRange`].
+    fn build(params: Self::Params, rule: RangeRule) -> Result<Self>;
+
+    /// The parameters, limits and timing the model was built with.
+    fn core(&self) -> &ModelCore<Self::Params>;
 
     /// Advances `state` by `interval` ms (the model's default when `None`) under `action`.
     /// The action is clipped to the model's ranges once; the clipped action is returned.
@@ -103,32 +118,46 @@ pub trait PhysicsModel {
         interval: Option<u32>,
     ) -> Result<Step<Self::Action>>;
 
-    /// Whether `state` can follow `last_state` after `interval` ms (by default the frame
-    /// difference) under the model and its ranges.
+    /// Builds the model with the lenient range rule of docs/semantics.md §1 (a negative number
+    /// or an empty pair means no constraint).
     ///
     /// # Errors
-    /// [`Error::NonFinite`] for non-finite states, [`Error::InvalidMilliseconds`] when the
-    /// interval is not at least 1 ms.
-    fn verify_state(
-        &self,
-        state: &State,
-        last_state: &State,
-        interval: Option<u32>,
-    ) -> Result<bool>;
+    /// As [`PhysicsModel::build`].
+    fn new(params: Self::Params) -> Result<Self> {
+        Self::build(params, RangeRule::Lenient)
+    }
 
-    /// Whether every state of `trajectory` can follow its predecessor (each pair is checked
-    /// over its own frame difference; no fps is needed and gaps are fine).
+    /// Builds the model, refusing with [`Error::InvalidRange`] every range the lenient rule
+    /// would drop or change.
     ///
     /// # Errors
-    /// As [`PhysicsModel::verify_state`].
-    fn verify_states(&self, trajectory: &Trajectory) -> Result<bool> {
-        for (last, state) in trajectory.pairs() {
-            let interval = frame_interval(last, state)?;
-            if !self.verify_state(state, last, Some(interval))? {
-                return Ok(false);
-            }
-        }
-        Ok(true)
+    /// As [`PhysicsModel::build`].
+    fn new_strict(params: Self::Params) -> Result<Self> {
+        Self::build(params, RangeRule::Strict)
+    }
+
+    /// The parameters the model was built from.
+    #[must_use]
+    fn params(&self) -> &Self::Params {
+        self.core().params()
+    }
+
+    /// The normalised ranges.
+    #[must_use]
+    fn limits(&self) -> &VehicleLimits {
+        self.core().limits()
+    }
+
+    /// The default step interval, ms (100 unless set at construction).
+    #[must_use]
+    fn interval(&self) -> u32 {
+        self.core().interval()
+    }
+
+    /// The normalised sub-step, ms.
+    #[must_use]
+    fn delta_t(&self) -> u32 {
+        self.core().delta_t()
     }
 }
 

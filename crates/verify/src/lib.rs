@@ -8,12 +8,12 @@
 //! - [`infer`]: a small box-constrained Gauss–Newton / Levenberg–Marquardt solver over two
 //!   unknowns, to recover the action that takes one state to the next;
 //! - [`Report`] and [`report`]: per transition the frame, the verdict, the violated checks and
-//!   the inferred action; [`verify_all`] and [`bounds_only`] for a plain yes or no;
+//!   the inferred action; [`Verifier::verify_states`] and [`bounds_only`] for a plain yes or no;
 //! - [`held_accel`] and [`SpeedEnvelope`]: the longitudinal bounds (speed, acceleration, travel)
 //!   shared by the models whose speed follows a held acceleration clipped to a range.
 //!
-//! Each model crate implements [`Verifier`] with its own physics, and its
-//! `PhysicsModel::verify_state` delegates to it, so the layering stays
+//! Each model crate implements [`Verifier`] with its own physics; the seed's `verify_state`
+//! and `verify_states` are provided by the trait, written once, so the layering stays
 //! `state → verify → models`.
 
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
@@ -31,5 +31,4 @@ pub use envelope::{
 };
 pub use report::{
     Decision, Inferred, Report, Transition, Verifier, bounds_only, report, transition_interval,
-    verify_all,
 };

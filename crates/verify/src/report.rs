@@ -131,6 +131,37 @@ pub trait Verifier {
     fn is_feasible(&self, state: &State, last: &State, interval: u32) -> Result<bool> {
         Ok(self.check_transition(state, last, interval)?.valid)
     }
+
+    /// The seed's `verify_state`: whether `state` can follow `last_state` after `interval` ms
+    /// (by default the frame difference) under the model and its ranges.
+    ///
+    /// # Errors
+    /// [`kinetics2d_state::Error::NonFinite`] for non-finite states,
+    /// [`kinetics2d_state::Error::InvalidMilliseconds`] when the interval is not at least 1 ms.
+    fn verify_state(
+        &self,
+        state: &State,
+        last_state: &State,
+        interval: Option<u32>,
+    ) -> Result<bool> {
+        let interval = transition_interval(state, last_state, interval)?;
+        self.is_feasible(state, last_state, interval)
+    }
+
+    /// The seed's `verify_states`: whether every state of `trajectory` can follow its
+    /// predecessor (each pair over its own frame difference; no fps is needed and gaps are
+    /// fine). Stops at the first infeasible pair.
+    ///
+    /// # Errors
+    /// As [`Verifier::verify_state`].
+    fn verify_states(&self, trajectory: &Trajectory) -> Result<bool> {
+        for (last, state) in trajectory.pairs() {
+            if !self.is_feasible(state, last, frame_interval(last, state)?)? {
+                return Ok(false);
+            }
+        }
+        Ok(true)
+    }
 }
 
 /// The report of every consecutive pair of `trajectory`, each over its own frame difference.
@@ -148,19 +179,6 @@ pub fn report<V: Verifier>(verifier: &V, trajectory: &Trajectory) -> Result<Repo
         transitions.push(t);
     }
     Ok(Report { valid, transitions })
-}
-
-/// Whether every consecutive pair is feasible; stops at the first that is not.
-///
-/// # Errors
-/// As [`report`].
-pub fn verify_all<V: Verifier>(verifier: &V, trajectory: &Trajectory) -> Result<bool> {
-    for (last, state) in trajectory.pairs() {
-        if !verifier.is_feasible(state, last, frame_interval(last, state)?)? {
-            return Ok(false);
-        }
-    }
-    Ok(true)
 }
 
 /// Whether every consecutive pair passes the necessary bounds (no inference); stops at the

@@ -4,7 +4,7 @@ use kinetics2d_state::{Result, State, Trajectory};
 use kinetics2d_verify::infer::{Options, solve};
 use kinetics2d_verify::{
     Check, Decision, Inferred, Transition, Verifier, Violation, bound_violation, bounds_only,
-    report, verify_all,
+    report,
 };
 use proptest::prelude::*;
 
@@ -90,7 +90,7 @@ fn report_lists_each_transition_with_gaps() {
     assert_eq!(bad.violations[0].check, Check::Displacement);
     assert!((bad.violations[0].value - 20.0).abs() < 1e-9);
     assert!(r.transitions[0].valid && r.transitions[1].valid);
-    assert!(!verify_all(&Toy, &t).unwrap());
+    assert!(!Toy.verify_states(&t).unwrap());
     assert!(!bounds_only(&Toy, &t).unwrap());
 }
 
@@ -99,7 +99,7 @@ fn bounds_only_skips_inference() {
     // Passes the bound, fails the (inference) reproduction check.
     let t = Trajectory::from_states(vec![at(0, 0.0, 0.0), at(100, 0.5, 1.0)]).unwrap();
     assert!(bounds_only(&Toy, &t).unwrap());
-    assert!(!verify_all(&Toy, &t).unwrap());
+    assert!(!Toy.verify_states(&t).unwrap());
     let r = report(&Toy, &t).unwrap();
     assert_eq!(r.transitions[0].violations[0].check, Check::Reproduction);
 }

@@ -7,7 +7,8 @@
 
 use std::path::PathBuf;
 
-use kinetics2d_point_mass::{Backend, PointMass, PointMassParams};
+use kinetics2d_point_mass::PhysicsModel as _;
+use kinetics2d_point_mass::{PointMass, PointMassBackend, PointMassParams};
 use kinetics2d_state::{DVec2, RangeSpec, State};
 use serde_json::Value;
 
@@ -45,8 +46,8 @@ pub fn range(v: &Value) -> RangeSpec {
 /// The model of a scenario's `constructor_kwargs`.
 pub fn model(kwargs: &Value) -> PointMass {
     let backend = match kwargs["backend"].as_str().unwrap() {
-        "newton" => Backend::Newton,
-        "euler" => Backend::Euler,
+        "newton" => PointMassBackend::Newton,
+        "euler" => PointMassBackend::Euler,
         other => panic!("backend {other}"),
     };
     PointMass::new(PointMassParams {

@@ -6,7 +6,8 @@
 
 use std::path::PathBuf;
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::SingleTrackBackend;
+use kinetics2d_single_track_dynamics::PhysicsModel as _;
 use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
 use kinetics2d_state::{RangeSpec, State};
 use serde::Deserialize;
@@ -109,7 +110,7 @@ fn range(r: Option<[f64; 2]>) -> RangeSpec {
 pub fn params(
     kwargs: &Kwargs,
     attributes: &Attributes,
-    backend: Backend,
+    backend: SingleTrackBackend,
 ) -> SingleTrackDynamicsParams {
     SingleTrackDynamicsParams {
         lf: kwargs.lf,
@@ -133,7 +134,7 @@ pub fn model(scenario: &Scenario) -> SingleTrackDynamics {
     SingleTrackDynamics::new(params(
         &scenario.constructor_kwargs,
         &scenario.model_attributes,
-        Backend::Rk4,
+        SingleTrackBackend::Rk4,
     ))
     .unwrap()
 }

@@ -5,7 +5,8 @@
 
 use std::path::PathBuf;
 
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::SingleTrackBackend;
+use kinetics2d_single_track_kinematics::PhysicsModel as _;
 use kinetics2d_single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
 use kinetics2d_state::{RangeSpec, State};
 use serde::Deserialize;
@@ -83,7 +84,7 @@ fn range(r: Option<[f64; 2]>) -> RangeSpec {
     r.map_or(RangeSpec::Unbounded, |[a, b]| RangeSpec::Pair(a, b))
 }
 
-pub fn params(kwargs: &Kwargs, backend: Backend) -> SingleTrackKinematicsParams {
+pub fn params(kwargs: &Kwargs, backend: SingleTrackBackend) -> SingleTrackKinematicsParams {
     SingleTrackKinematicsParams {
         lf: kwargs.lf,
         lr: kwargs.lr,
@@ -96,7 +97,7 @@ pub fn params(kwargs: &Kwargs, backend: Backend) -> SingleTrackKinematicsParams 
     }
 }
 
-pub fn model(kwargs: &Kwargs, backend: Backend) -> SingleTrackKinematics {
+pub fn model(kwargs: &Kwargs, backend: SingleTrackBackend) -> SingleTrackKinematics {
     SingleTrackKinematics::new(params(kwargs, backend)).unwrap()
 }
 
