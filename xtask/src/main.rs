@@ -6,28 +6,168 @@
 //!   `cargo doc` with `-D warnings`. `--skip-readme-tests` leaves out the README's test command
 //!   (`.ci/run` runs it itself first, so its output opens the log). Last come the Python
 //!   bindings' checks, `crates/python/ci.sh` (a fresh venv, maturin, pytest); `--skip-python`
-//!   leaves them out for a quick local run.
+//!   leaves them out for a quick local run. Any other argument is a usage error.
 //! - `cargo xtask bench [--native] [--quick] [--compare-tactics2d] [--install-tactics2d]
-//!   [criterion args]`: the criterion benches of the facade crate (with `parallel`), then a
-//!   summary table read from criterion's output (ns per iteration, per agent step, per
-//!   agent-sub-step, and agent-sub-steps per second). `--native` builds with
+//!   [criterion args] [-- criterion args]`: the criterion benches of the facade crate (with
+//!   `parallel`), then a summary table read from criterion's output (ns per iteration, per
+//!   agent step, per agent-sub-step, and agent-sub-steps per second). `--native` builds with
 //!   `RUSTFLAGS=-C target-cpu=native` into `target/native`; `--compare-tactics2d` runs
 //!   tactics2d 0.1.9's step loop on the same scenarios (`xtask/tactics2d_step.py`, in
 //!   `.venv-tactics2d`, created by `--install-tactics2d` or when missing) and prints the ratios.
+//!   Any other argument goes to criterion; after `--` every argument does, xtask's flags and
+//!   `--help` included.
+//!
+//! `cargo xtask --help`, `cargo xtask ci --help` and `cargo xtask bench --help` print the help
+//! without building or running anything.
 
+use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
+/// The options of `cargo xtask ci`, with their one-line help.
+const CI_FLAGS: [(&str, &str); 3] = [
+    (
+        "--skip-readme-tests",
+        "leave out `cargo test --workspace --all-features` (.ci/run runs it first)",
+    ),
+    (
+        "--skip-python",
+        "leave out the Python bindings' checks (crates/python/ci.sh), for a quick run",
+    ),
+    ("-h, --help", "print this help (nothing is run)"),
+];
+
+/// The options of `cargo xtask bench`, with their one-line help.
+const BENCH_FLAGS: [(&str, &str); 5] = [
+    (
+        "--native",
+        "build with RUSTFLAGS=\"-C target-cpu=native\" into target/native",
+    ),
+    (
+        "--quick",
+        "shorter criterion warm-up (1 s) and measurement (2 s)",
+    ),
+    (
+        "--compare-tactics2d",
+        "also time tactics2d 0.1.9's step loop (.venv-tactics2d), print the ratios",
+    ),
+    (
+        "--install-tactics2d",
+        "(re)install tactics2d==0.1.9 in .venv-tactics2d; implies --compare-tactics2d",
+    ),
+    ("-h, --help", "print this help (nothing is built or run)"),
+];
+
+/// The top-level usage.
+fn main_help() -> String {
+    "usage: cargo xtask <task> [options]\n\n\
+     tasks:\n  \
+     ci        everything CI checks: tidy, fmt, clippy -D warnings, tests, docs, Python bindings\n  \
+     bench     the criterion benches with a summary table (and tactics2d's step loop, on request)\n  \
+     help      print this help; `cargo xtask help <task>` (or `<task> --help`) for a task's options\n"
+        .to_owned()
+}
+
+/// The lines `  FLAG  description` of a flag table, aligned.
+fn flag_lines(flags: &[(&str, &str)]) -> String {
+    let width = flags.iter().map(|(f, _)| f.len()).max().unwrap_or(0);
+    let mut out = String::new();
+    for (flag, text) in flags {
+        // Writing into a String cannot fail.
+        let _ = writeln!(out, "  {flag:<width$}  {text}");
+    }
+    out
+}
+
+/// The help of `cargo xtask ci`.
+fn ci_help() -> String {
+    format!(
+        "usage: cargo xtask ci [--skip-readme-tests] [--skip-python]\n\n\
+         Runs what .ci/run runs: the tidy check (every .rs file begins with //!), cargo fmt \
+         --check,\nclippy -D warnings on all targets and features, the tests with all and with \
+         default features,\ncargo doc -D warnings, then the Python bindings' checks.\n\n\
+         options:\n{}",
+        flag_lines(&CI_FLAGS)
+    )
+}
+
+/// The help of `cargo xtask bench`.
+fn bench_help() -> String {
+    format!(
+        "usage: cargo xtask bench [--native] [--quick] [--compare-tactics2d] \
+         [--install-tactics2d]\n                         [CRITERION ARGS] [-- CRITERION ARGS]\n\n\
+         Builds and runs the criterion benches of crates/kinetics2d (feature parallel) and \
+         crates/cli,\nthen prints a summary table: ns per iteration, per agent step and per agent-sub-step.\n\n\
+         options:\n{}\n\
+         Any other argument goes to criterion unchanged, e.g. a filter: \
+         `cargo xtask bench batch_dynamics`.\n\
+         After `--` every argument goes to criterion, these flags and --help included\n\
+         (`cargo xtask bench -- --help` builds the benches and prints criterion's help).\n",
+        flag_lines(&BENCH_FLAGS)
+    )
+}
+
+/// What the command line asks for.
+#[derive(Debug, PartialEq)]
+enum Task {
+    /// Print this text on stdout and succeed.
+    Help(String),
+    /// `cargo xtask ci`.
+    Ci(CiOptions),
+    /// `cargo xtask bench`.
+    Bench(BenchOptions),
+}
+
+/// A usage error: the message and the usage to print with it.
+#[derive(Debug, PartialEq)]
+struct Usage {
+    message: String,
+    usage: String,
+}
+
+fn is_help(arg: &str) -> bool {
+    matches!(arg, "-h" | "--help")
+}
+
+/// Reads the command line (without the program name).
+fn parse(args: &[String]) -> Result<Task, Usage> {
+    let Some(first) = args.first() else {
+        return Err(Usage {
+            message: "no task given".to_owned(),
+            usage: main_help(),
+        });
+    };
+    let rest = &args[1..];
+    match first.as_str() {
+        "ci" => ci_options(rest),
+        "bench" => Ok(bench_options(rest)),
+        "help" | "-h" | "--help" => match rest.first().map(String::as_str) {
+            None => Ok(Task::Help(main_help())),
+            Some("ci") => Ok(Task::Help(ci_help())),
+            Some("bench") => Ok(Task::Help(bench_help())),
+            Some(other) => Err(Usage {
+                message: format!("unknown task `{other}`"),
+                usage: main_help(),
+            }),
+        },
+        other => Err(Usage {
+            message: format!("unknown task `{other}`"),
+            usage: main_help(),
+        }),
+    }
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.first().map(String::as_str) {
-        Some("ci") => ci(&args[1..]),
-        Some("bench") => bench(&args[1..]),
-        _ => {
-            eprintln!(
-                "usage: cargo xtask ci [--skip-readme-tests] [--skip-python] | cargo xtask bench \
-                 [--native] [--quick] [--compare-tactics2d] [--install-tactics2d] [criterion args]"
-            );
+    let result = match parse(&args) {
+        Ok(Task::Help(text)) => {
+            print!("{text}");
+            return ExitCode::SUCCESS;
+        }
+        Ok(Task::Ci(options)) => ci(&options),
+        Ok(Task::Bench(options)) => bench(&options),
+        Err(Usage { message, usage }) => {
+            eprintln!("xtask: {message}\n\n{usage}");
             return ExitCode::from(2);
         }
     };
@@ -66,8 +206,33 @@ fn run(description: &str, mut cmd: Command) -> Result<(), String> {
 /// The README's test command.
 pub const README_TEST: [&str; 3] = ["test", "--workspace", "--all-features"];
 
-fn ci(args: &[String]) -> Result<(), String> {
-    let skip_readme_tests = args.iter().any(|a| a == "--skip-readme-tests");
+/// The options of `cargo xtask ci`.
+#[derive(Debug, Default, PartialEq)]
+struct CiOptions {
+    skip_readme_tests: bool,
+    skip_python: bool,
+}
+
+/// Reads `cargo xtask ci`'s arguments: its flags, `--help`, and nothing else.
+fn ci_options(args: &[String]) -> Result<Task, Usage> {
+    let mut o = CiOptions::default();
+    for a in args {
+        match a.as_str() {
+            "--skip-readme-tests" => o.skip_readme_tests = true,
+            "--skip-python" => o.skip_python = true,
+            a if is_help(a) => return Ok(Task::Help(ci_help())),
+            other => {
+                return Err(Usage {
+                    message: format!("ci: unknown argument `{other}`"),
+                    usage: ci_help(),
+                });
+            }
+        }
+    }
+    Ok(Task::Ci(o))
+}
+
+fn ci(o: &CiOptions) -> Result<(), String> {
     tidy()?;
     let mut fmt = cargo();
     fmt.args(["fmt", "--all", "--", "--check"]);
@@ -83,7 +248,7 @@ fn ci(args: &[String]) -> Result<(), String> {
         "warnings",
     ]);
     run("cargo clippy -D warnings", clippy)?;
-    if !skip_readme_tests {
+    if !o.skip_readme_tests {
         let mut test = cargo();
         test.args(README_TEST);
         run("cargo test --workspace --all-features", test)?;
@@ -95,7 +260,7 @@ fn ci(args: &[String]) -> Result<(), String> {
     doc.args(["doc", "--workspace", "--no-deps", "--all-features"])
         .env("RUSTDOCFLAGS", "-D warnings");
     run("cargo doc -D warnings", doc)?;
-    if !args.iter().any(|a| a == "--skip-python") {
+    if !o.skip_python {
         let mut python = Command::new("bash");
         python
             .arg(root().join("crates/python/ci.sh"))
@@ -143,7 +308,7 @@ fn tidy() -> Result<(), String> {
 /// The options of `cargo xtask bench`; everything it does not know goes to criterion.
 // Four independent command-line switches: flags, not a state machine.
 #[allow(clippy::struct_excessive_bools)]
-#[derive(Debug, Default)]
+#[derive(Debug, Default, PartialEq)]
 struct BenchOptions {
     native: bool,
     compare: bool,
@@ -152,10 +317,15 @@ struct BenchOptions {
     criterion: Vec<String>,
 }
 
-fn bench_options(args: &[String]) -> BenchOptions {
+/// Reads `cargo xtask bench`'s arguments: before `--`, its own flags and `-h`/`--help` (which
+/// asks for its help, so nothing is built), every other argument kept for criterion; after
+/// `--`, every argument for criterion.
+fn bench_options(args: &[String]) -> Task {
     let mut o = BenchOptions::default();
-    for a in args {
+    let mut args = args.iter();
+    for a in args.by_ref() {
         match a.as_str() {
+            "--" => break,
             "--native" => o.native = true,
             "--compare-tactics2d" => o.compare = true,
             "--install-tactics2d" => {
@@ -163,9 +333,11 @@ fn bench_options(args: &[String]) -> BenchOptions {
                 o.compare = true;
             }
             "--quick" => o.quick = true,
+            a if is_help(a) => return Task::Help(bench_help()),
             _ => o.criterion.push(a.clone()),
         }
     }
+    o.criterion.extend(args.cloned());
     if o.quick {
         o.criterion.extend(
             ["--warm-up-time", "1", "--measurement-time", "2"]
@@ -173,7 +345,7 @@ fn bench_options(args: &[String]) -> BenchOptions {
                 .map(|s| (*s).to_owned()),
         );
     }
-    o
+    Task::Bench(o)
 }
 
 /// `cargo xtask bench [--native] [--quick] [--compare-tactics2d] [--install-tactics2d]
@@ -183,8 +355,7 @@ fn bench_options(args: &[String]) -> BenchOptions {
 /// `--native` builds with `RUSTFLAGS=-C target-cpu=native` into `target/native` (a separate
 /// target directory, so the two builds do not invalidate each other; criterion's results then
 /// live in `target/native/criterion`). `--quick` shortens criterion's warm-up and measurement.
-fn bench(args: &[String]) -> Result<(), String> {
-    let o = bench_options(args);
+fn bench(o: &BenchOptions) -> Result<(), String> {
     let base =
         std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root().join("target"), PathBuf::from);
     let target = if o.native { base.join("native") } else { base };
@@ -427,4 +598,94 @@ fn mean_point_estimate(text: &str) -> Option<f64> {
     let end =
         rest.find(|c: char| !(c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e' | 'E')))?;
     rest[..end].parse().ok()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args(list: &[&str]) -> Vec<String> {
+        list.iter().map(|s| (*s).to_owned()).collect()
+    }
+
+    fn bench_of(list: &[&str]) -> BenchOptions {
+        match parse(&args(list)) {
+            Ok(Task::Bench(o)) => o,
+            other => panic!("{list:?}: {other:?}"),
+        }
+    }
+
+    #[test]
+    fn help_is_intercepted_everywhere() {
+        for list in [
+            &["--help"][..],
+            &["-h"],
+            &["help"],
+            &["help", "ci"],
+            &["help", "bench"],
+            &["ci", "--help"],
+            &["ci", "--skip-python", "-h"],
+            &["bench", "--help"],
+            &["bench", "-h"],
+            &["bench", "--native", "verify", "--help"],
+        ] {
+            assert!(matches!(parse(&args(list)), Ok(Task::Help(_))), "{list:?}");
+        }
+        assert_eq!(
+            parse(&args(&["bench", "--help"])),
+            Ok(Task::Help(bench_help()))
+        );
+        assert_eq!(parse(&args(&["ci", "-h"])), Ok(Task::Help(ci_help())));
+    }
+
+    #[test]
+    fn every_flag_has_one_help_line_and_is_parsed() {
+        for (flags, help) in [(&CI_FLAGS[..], ci_help()), (&BENCH_FLAGS[..], bench_help())] {
+            for (flag, text) in flags {
+                let lines: Vec<_> = help
+                    .lines()
+                    .filter(|l| l.trim_start().starts_with(flag))
+                    .collect();
+                assert_eq!(lines.len(), 1, "{flag}: {lines:?}");
+                assert!(lines[0].ends_with(text), "{flag}");
+            }
+        }
+        let o = bench_of(&["bench", "--native", "--quick", "--install-tactics2d"]);
+        assert!(o.native && o.quick && o.install && o.compare);
+        assert_eq!(
+            parse(&args(&["ci", "--skip-readme-tests", "--skip-python"])),
+            Ok(Task::Ci(CiOptions {
+                skip_readme_tests: true,
+                skip_python: true,
+            }))
+        );
+    }
+
+    #[test]
+    fn bench_passes_other_arguments_and_everything_after_the_separator_to_criterion() {
+        let o = bench_of(&["bench", "batch_dynamics", "--warm-up-time", "1"]);
+        assert_eq!(
+            o.criterion,
+            args(&["batch_dynamics", "--warm-up-time", "1"])
+        );
+        let o = bench_of(&["bench", "--native", "--", "--help", "--native", "verify"]);
+        assert!(o.native);
+        assert_eq!(o.criterion, args(&["--help", "--native", "verify"]));
+        let o = bench_of(&["bench", "--quick", "verify"]);
+        assert_eq!(
+            o.criterion,
+            args(&["verify", "--warm-up-time", "1", "--measurement-time", "2"])
+        );
+    }
+
+    #[test]
+    fn unknown_arguments_are_usage_errors() {
+        let err = parse(&args(&["ci", "--skip-pyhton"])).expect_err("typo");
+        assert!(err.message.contains("--skip-pyhton"));
+        assert_eq!(err.usage, ci_help());
+        assert!(parse(&args(&["ci", "extra"])).is_err());
+        assert!(parse(&args(&["test"])).is_err());
+        assert!(parse(&args(&["help", "test"])).is_err());
+        assert!(parse(&[]).is_err());
+    }
 }
