@@ -2,7 +2,7 @@
 //! (verification: `verify.rs`).
 
 use kinetics2d_integrate::{Euler, Integrator, Rk4, Schedule, SingleTrackBackend, crossing_time};
-use kinetics2d_math::scalar::Branching as _;
+use kinetics2d_math::scalar;
 use kinetics2d_state::{
     DVec2, G, ModelCore, PhysicsModel, RangeKind, RangeRule, Result, State, Step, VehicleAction,
     VehicleLimits, advance_frame, check_finite, check_non_negative, check_positive, clamp_opt,
@@ -13,8 +13,8 @@ use kinetics2d_verify::Tolerance;
 
 use crate::SingleTrackDriftParams;
 use crate::rhs::{
-    Consts, Held, Kinematics, V_MIN, body, kinematics, rolling_wheel_speeds, slip, w_std, wheel,
-    wheel_rate,
+    Consts, Held, Kinematics, V_MIN, blend_weight, body, kinematics, rolling_wheel_speeds, slip,
+    wheel, wheel_rate,
 };
 
 /// Largest number of pieces a sub-step is cut into where the body states are stiff.
@@ -175,8 +175,8 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
             omega_r.max(0.0),
         ];
         let [px, py, psi, v, psi_dot, beta, omega_f, omega_r] = self.motion(x, &held, schedule);
-        let (sin_m, cos_m) = (psi + beta).bsin_cos();
-        let (sin_h, cos_h) = psi.bsin_cos();
+        let (sin_m, cos_m) = scalar::sin_cos(psi + beta);
+        let (sin_h, cos_h) = scalar::sin_cos(psi);
         let out = State {
             frame,
             position: DVec2::new(px, py),
@@ -224,7 +224,7 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         let mut b = [x[0], x[1], x[2], x[3], x[4], x[5]];
         let (mut wf, mut wr) = (x[6], x[7]);
         for h in schedule {
-            let rho = w_std(b[3]) * self.body_stiffness / b[3].abs().max(V_MIN);
+            let rho = blend_weight(b[3]) * self.body_stiffness / b[3].abs().max(V_MIN);
             let pieces = split_count(rho * h / limit);
             let hh = h / f64::from(pieces);
             for _ in 0..pieces {
@@ -312,7 +312,7 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         let c = &self.consts;
         let tire = &self.params().tire;
         let k = kinematics(c, held, b[3], b[4], b[5]);
-        let w = w_std(b[3]);
+        let w = blend_weight(b[3]);
         let u = [k.u_wf, k.u_wr];
         let alpha = [k.alpha_f, k.alpha_r];
         let load = [held.f_zf, held.f_zr];

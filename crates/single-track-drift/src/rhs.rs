@@ -6,7 +6,7 @@
 //! here δ is held over an interval (the action) and is an argument, as is the steering rate
 //! (0 in the model; `CommonRoad`'s low-speed kinematic branch uses it).
 
-use kinetics2d_math::scalar::Branching as _;
+use kinetics2d_math::scalar;
 use kinetics2d_state::G;
 use kinetics2d_tire::{PreparedSlip, TireForces, TireModel};
 
@@ -93,14 +93,14 @@ pub(crate) struct Held {
 
 impl Held {
     pub(crate) fn new(c: &Consts, delta: f64, accel: f64, steer_rate: f64) -> Self {
-        let (sin_d, cos_d) = delta.bsin_cos();
+        let (sin_d, cos_d) = scalar::sin_cos(delta);
         let tan_d = delta.tan();
         let (t_b, t_e) = if accel > 0.0 {
             (0.0, c.m * c.r * accel)
         } else {
             (c.m * c.r * accel, 0.0)
         };
-        let beta_k = (tan_d * c.lr / c.l).batan();
+        let beta_k = scalar::atan(tan_d * c.lr / c.l);
         let cos2_d = cos_d * cos_d;
         let t = tan_d * tan_d * c.lr / c.l;
         Self {
@@ -115,7 +115,7 @@ impl Held {
             torque_f: c.t_sb * t_b + c.t_se * t_e,
             torque_r: (1.0 - c.t_sb) * t_b + (1.0 - c.t_se) * t_e,
             beta_k,
-            cos_bk: beta_k.bcos(),
+            cos_bk: scalar::cos(beta_k),
             cos2_d,
             d_beta_ks: (c.lr * steer_rate) / (c.l * cos2_d * (1.0 + t * t)),
         }
@@ -124,7 +124,7 @@ impl Held {
 
 /// The blend weight of the dynamic model, `0.5 (tanh((v − v_s)/v_b) + 1)`.
 #[inline]
-pub(crate) fn w_std(v: f64) -> f64 {
+pub(crate) fn blend_weight(v: f64) -> f64 {
     let z = (v - V_S) / V_B;
     // tanh(z) rounds to exactly 1 for z > 19.1: skip the call there (same bits).
     if z > 20.0 {
@@ -147,11 +147,11 @@ pub(crate) struct Kinematics {
 
 #[inline]
 pub(crate) fn kinematics(c: &Consts, h: &Held, v: f64, psi_dot: f64, beta: f64) -> Kinematics {
-    let (sin_b, cos_b) = beta.bsin_cos();
+    let (sin_b, cos_b) = scalar::sin_cos(beta);
     let (alpha_f, alpha_r) = if v > V_MIN {
         (
-            ((v * sin_b + psi_dot * c.lf) / (v * cos_b)).batan() - h.delta,
-            ((v * sin_b - psi_dot * c.lr) / (v * cos_b)).batan(),
+            scalar::atan((v * sin_b + psi_dot * c.lf) / (v * cos_b)) - h.delta,
+            scalar::atan((v * sin_b - psi_dot * c.lr) / (v * cos_b)),
         )
     } else {
         (0.0, 0.0)
@@ -202,7 +202,7 @@ fn body_with(
 ) -> [f64; 6] {
     let [_, _, psi, v, psi_dot, beta] = *b;
     // Independent of the tire forces: first, so that the processor overlaps it with them.
-    let (sin_m, cos_m) = (beta + psi).bsin_cos();
+    let (sin_m, cos_m) = scalar::sin_cos(beta + psi);
     let (ff, fr) = forces(k.alpha_f, k.alpha_r);
     let (f_xf, f_yf, f_xr, f_yr) = (ff.fx, ff.fy, fr.fx, fr.fy);
     // sin(δ − β), cos(δ − β) from the held sin δ, cos δ (equal to rounding, two calls fewer).
@@ -221,7 +221,7 @@ fn body_with(
     let dd_psi_ks = c.inv_l
         * (h.accel * k.cos_b * h.tan_d - v * k.sin_b * h.d_beta_ks * h.tan_d
             + v * k.cos_b * h.steer_rate / h.cos2_d);
-    let w = w_std(v);
+    let w = blend_weight(v);
     let w_ks = 1.0 - w;
     [
         v * cos_m,
@@ -323,7 +323,7 @@ pub fn derivatives<T: TireModel>(
             tire.forces(s_r, alpha_r, 0.0, h.f_zr),
         )
     });
-    let w = w_std(x[3]);
+    let w = blend_weight(x[3]);
     let (d_wf, _) = wheel(
         &c,
         &params.tire,
@@ -352,9 +352,9 @@ pub fn derivatives<T: TireModel>(
 /// in this model).
 #[must_use]
 pub fn rolling_wheel_speeds(speed: f64, slip_angle: f64, steer: f64, radius: f64) -> (f64, f64) {
-    let vc = speed * slip_angle.bcos();
+    let vc = speed * scalar::cos(slip_angle);
     (
-        (vc * steer.bcos() / radius).max(0.0),
+        (vc * scalar::cos(steer) / radius).max(0.0),
         (vc / radius).max(0.0),
     )
 }

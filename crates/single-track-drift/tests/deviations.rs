@@ -78,7 +78,7 @@ fn r2_commonroad_tire_values_matter() {
 fn r3_blend_instead_of_hard_switch() {
     let p = SingleTrackDriftParams::bmw_320i();
     // Across tactics2d's switch speed 0.1 m/s, the RHS changes only by the blend weight's
-    // share of the dynamic part (w_std(0.1) = 0.018), not from one model to the other.
+    // share of the dynamic part (blend_weight(0.1) = 0.018), not from one model to the other.
     let eps = 1e-9;
     let state = |v: f64| {
         let roll = v / p.radius;

@@ -60,7 +60,7 @@ pub struct SingleTrackDynamicsParams {
 
 impl Default for SingleTrackDynamicsParams {
     fn default() -> Self {
-        Self::seed_defaults(1.4, 1.4, 1500.0, 0.6)
+        Self::tactics2d_defaults(1.4, 1.4, 1500.0, 0.6)
     }
 }
 
@@ -69,7 +69,7 @@ impl SingleTrackDynamicsParams {
     /// μ 0.7, `I_z` 1500 kg·m², `cf = cr = 20.89` 1/rad, no ranges, interval 100 ms, `delta_t`
     /// 5 ms, RK4.
     #[must_use]
-    pub const fn seed_defaults(lf: f64, lr: f64, mass: f64, mass_height: f64) -> Self {
+    pub const fn tactics2d_defaults(lf: f64, lr: f64, mass: f64, mass_height: f64) -> Self {
         Self {
             lf,
             lr,

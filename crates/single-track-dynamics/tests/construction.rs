@@ -60,8 +60,8 @@ fn strict_constructor_and_inputs() {
 }
 
 #[test]
-fn seed_defaults() {
-    let p = SingleTrackDynamicsParams::seed_defaults(1.2, 1.5, 1200.0, 0.5);
+fn tactics2d_defaults() {
+    let p = SingleTrackDynamicsParams::tactics2d_defaults(1.2, 1.5, 1200.0, 0.5);
     assert_eq!((p.lf, p.lr, p.mass, p.mass_height), (1.2, 1.5, 1200.0, 0.5));
     assert_eq!((p.mu, p.i_z, p.cf, p.cr), (0.7, 1500.0, 20.89, 20.89));
     assert_eq!(

@@ -20,12 +20,12 @@ fn params(
         i_z,
         cf: c,
         cr: c * 0.9,
-        ..SingleTrackDynamicsParams::seed_defaults(lf, lr, mass, h)
+        ..SingleTrackDynamicsParams::tactics2d_defaults(lf, lr, mass, h)
     }
 }
 
 #[test]
-fn seed_defaults_are_fast_above_a_few_metres_per_second() {
+fn tactics2d_defaults_are_fast_above_a_few_metres_per_second() {
     let p = SingleTrackDynamicsParams::default();
     for (accel, steer) in [(0.0, 0.0), (-8.0, 0.3), (3.0, -0.5)] {
         let input = DynamicInput::new(&p, accel, steer);

@@ -26,7 +26,7 @@ use crate::rhs::{HEADING, KinematicInput, SPEED, X, Y, rhs};
 /// let model = SingleTrackKinematics::new(SingleTrackKinematicsParams {
 ///     steer_range: RangeSpec::Scalar(0.5),
 ///     speed_range: RangeSpec::Pair(0.0, 30.0),
-///     ..SingleTrackKinematicsParams::seed_defaults(1.4, 1.4)
+///     ..SingleTrackKinematicsParams::tactics2d_defaults(1.4, 1.4)
 /// })
 /// .unwrap();
 /// let step = model.step(&State::new(0, 0.0, 0.0, 0.0, 10.0), VehicleAction::new(1.0, 0.8), None).unwrap();

@@ -40,7 +40,7 @@ pub struct SingleTrackKinematicsParams {
 
 impl Default for SingleTrackKinematicsParams {
     fn default() -> Self {
-        Self::seed_defaults(1.4, 1.4)
+        Self::tactics2d_defaults(1.4, 1.4)
     }
 }
 
@@ -48,7 +48,7 @@ impl SingleTrackKinematicsParams {
     /// The seed's defaults for a vehicle with axle distances `lf` and `lr` (m): no ranges,
     /// interval 100 ms, `delta_t` 5 ms, RK4.
     #[must_use]
-    pub const fn seed_defaults(lf: f64, lr: f64) -> Self {
+    pub const fn tactics2d_defaults(lf: f64, lr: f64) -> Self {
         Self {
             lf,
             lr,

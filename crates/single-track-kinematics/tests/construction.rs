@@ -94,8 +94,8 @@ fn delta_t_is_normalised(
 }
 
 #[test]
-fn seed_defaults() {
-    let p = SingleTrackKinematicsParams::seed_defaults(1.2, 1.6);
+fn tactics2d_defaults() {
+    let p = SingleTrackKinematicsParams::tactics2d_defaults(1.2, 1.6);
     assert_eq!(
         (p.lf, p.lr, p.interval, p.delta_t, p.backend),
         (1.2, 1.6, 100, None, SingleTrackBackend::Rk4)

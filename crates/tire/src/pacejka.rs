@@ -23,7 +23,7 @@
 //! the results independent of the platform's libm. The branch-free kernels themselves were
 //! measured slower here (December 2026: 1.3–1.7x the drift step with libm); the branching forms
 //! skip the selects and the unused polynomial (see `docs/performance.md`).
-use kinetics2d_math::scalar::Branching as _;
+use kinetics2d_math::scalar;
 use kinetics2d_state::{Result, check_finite};
 
 use crate::{PreparedSlip, TireForces, TireModel};
@@ -221,7 +221,7 @@ fn cos_atan(x: f64) -> f64 {
 fn cos_shape_small(b: f64, c: f64, e: f64, x: f64) -> f64 {
     let bx = b * x;
     if bx.abs() >= 1e-3 {
-        return shape(b, c, e, x).bcos();
+        return scalar::cos(shape(b, c, e, x));
     }
     let atan_small = |u: f64| {
         let u2 = u * u;
@@ -230,7 +230,7 @@ fn cos_shape_small(b: f64, c: f64, e: f64, x: f64) -> f64 {
     let chi = bx - e * (bx - atan_small(bx));
     // |chi| <= |bx| (1 + |e|): still small enough for the series unless e is huge.
     if chi.abs() >= 1e-3 {
-        return shape(b, c, e, x).bcos();
+        return scalar::cos(shape(b, c, e, x));
     }
     let y = c * atan_small(chi);
     let y2 = y * y;
@@ -241,7 +241,7 @@ fn cos_shape_small(b: f64, c: f64, e: f64, x: f64) -> f64 {
 #[inline]
 fn shape(b: f64, c: f64, e: f64, x: f64) -> f64 {
     let bx = b * x;
-    c * (bx - e * (bx - bx.batan())).batan()
+    c * scalar::atan(bx - e * (bx - scalar::atan(bx)))
 }
 
 /// The Magic Formula shapes of `M` independent lanes `(b, c, e, x)`, step by step over the
@@ -256,9 +256,9 @@ fn shape_lanes<const M: usize>(
     x: [f64; M],
 ) -> ([f64; M], [f64; M], [f64; M]) {
     let bx: [f64; M] = core::array::from_fn(|i| b[i] * x[i]);
-    let inner: [f64; M] = core::array::from_fn(|i| bx[i].batan());
+    let inner: [f64; M] = core::array::from_fn(|i| scalar::atan(bx[i]));
     let chi: [f64; M] = core::array::from_fn(|i| bx[i] - e[i] * (bx[i] - inner[i]));
-    let outer: [f64; M] = core::array::from_fn(|i| chi[i].batan());
+    let outer: [f64; M] = core::array::from_fn(|i| scalar::atan(chi[i]));
     let psi: [f64; M] = core::array::from_fn(|i| c[i] * outer[i]);
     (bx, chi, psi)
 }
@@ -276,9 +276,9 @@ fn shapes_sin_or_cos<const M: usize>(
     let (_, _, psi) = shape_lanes(b, c, e, x);
     core::array::from_fn(|i| {
         if sine[i] {
-            psi[i].bsin()
+            scalar::sin(psi[i])
         } else {
-            psi[i].bcos()
+            scalar::cos(psi[i])
         }
     })
 }
@@ -346,7 +346,7 @@ impl MagicFormula {
         let e_x = p.p_ex1;
         let k_x = f_z * p.p_kx1;
         let b_x = k_x / (c_x * d_x);
-        d_x * (shape(b_x, c_x, e_x, kappa_x) + s_vx).bsin()
+        d_x * scalar::sin(shape(b_x, c_x, e_x, kappa_x) + s_vx)
     }
 
     /// Pure lateral force, N, and the lateral friction coefficient `μ_y`, for the slip angle
@@ -365,7 +365,7 @@ impl MagicFormula {
         let e_y = p.p_ey1;
         let k_y = f_z * p.p_ky1;
         let b_y = k_y / (c_y * d_y);
-        let f_y = d_y * shape(b_y, c_y, e_y, alpha_y).bsin() + s_vy;
+        let f_y = d_y * scalar::sin(shape(b_y, c_y, e_y, alpha_y)) + s_vy;
         (f_y, mu_y)
     }
 
@@ -378,11 +378,11 @@ impl MagicFormula {
         let p = &self.params;
         let s_hxalpha = p.r_hx1;
         let alpha_s = alpha + s_hxalpha;
-        let b_xalpha = p.r_bx1 * (p.r_bx2 * kappa).batan().bcos();
+        let b_xalpha = p.r_bx1 * scalar::cos(scalar::atan(p.r_bx2 * kappa));
         let c_xalpha = p.r_cx1;
         let e_xalpha = p.r_ex1;
-        let d_xalpha = f0_x / shape(b_xalpha, c_xalpha, e_xalpha, s_hxalpha).bcos();
-        d_xalpha * shape(b_xalpha, c_xalpha, e_xalpha, alpha_s).bcos()
+        let d_xalpha = f0_x / scalar::cos(shape(b_xalpha, c_xalpha, e_xalpha, s_hxalpha));
+        d_xalpha * scalar::cos(shape(b_xalpha, c_xalpha, e_xalpha, alpha_s))
     }
 
     /// Lateral force under combined slip, N, from the slip `kappa` (`s`), the slip angle
@@ -403,13 +403,14 @@ impl MagicFormula {
         let p = &self.params;
         let s_hykappa = p.r_hy1;
         let kappa_s = kappa + s_hykappa;
-        let b_ykappa = p.r_by1 * (p.r_by2 * (alpha - p.r_by3)).batan().bcos();
+        let b_ykappa = p.r_by1 * scalar::cos(scalar::atan(p.r_by2 * (alpha - p.r_by3)));
         let c_ykappa = p.r_cy1;
         let e_ykappa = p.r_ey1;
-        let d_ykappa = f0_y / shape(b_ykappa, c_ykappa, e_ykappa, s_hykappa).bcos();
-        let d_vykappa = mu_y * f_z * (p.r_vy1 + p.r_vy3 * gamma) * (p.r_vy4 * alpha).batan().bcos();
-        let s_vykappa = d_vykappa * (p.r_vy5 * (p.r_vy6 * kappa).batan()).bsin();
-        d_ykappa * shape(b_ykappa, c_ykappa, e_ykappa, kappa_s).bcos() + s_vykappa
+        let d_ykappa = f0_y / scalar::cos(shape(b_ykappa, c_ykappa, e_ykappa, s_hykappa));
+        let d_vykappa =
+            mu_y * f_z * (p.r_vy1 + p.r_vy3 * gamma) * scalar::cos(scalar::atan(p.r_vy4 * alpha));
+        let s_vykappa = d_vykappa * scalar::sin(p.r_vy5 * scalar::atan(p.r_vy6 * kappa));
+        d_ykappa * scalar::cos(shape(b_ykappa, c_ykappa, e_ykappa, kappa_s)) + s_vykappa
     }
 }
 
@@ -562,9 +563,9 @@ impl MagicFormula {
             let i = j % n;
             // The pure force adds S_vx inside the sine, as CommonRoad does.
             if j < n && valid(j) {
-                (psi[j] + load[i] * p.p_vx1).bsin_cos()
+                scalar::sin_cos(psi[j] + load[i] * p.p_vx1)
             } else {
-                psi[j].bsin_cos()
+                scalar::sin_cos(psi[j])
             }
         });
         core::array::from_fn(|i| {
@@ -647,11 +648,11 @@ impl MagicFormula {
             };
             // F0_x and the S_vyκ factor need the sine, D_xα's denominator the cosine.
             if j < n {
-                (psi[j] + shift).bsin()
+                scalar::sin(psi[j] + shift)
             } else if j < 2 * n {
-                psi[j].bcos()
+                scalar::cos(psi[j])
             } else {
-                psi[j].bsin()
+                scalar::sin(psi[j])
             }
         });
         core::array::from_fn(|i| {
@@ -802,7 +803,7 @@ mod tests {
         for b in [0.0, 0.5, 7.1433, 13.276, 150.0] {
             for x in [p.r_hy1, p.r_hx1, -p.r_hx1, 1e-9] {
                 let series = cos_shape_small(b, p.r_cy1, p.r_ey1, x);
-                let full = shape(b, p.r_cy1, p.r_ey1, x).bcos();
+                let full = scalar::cos(shape(b, p.r_cy1, p.r_ey1, x));
                 assert!((series - full).abs() <= 2.0 * f64::EPSILON, "{b} {x}");
             }
         }
