@@ -4,20 +4,17 @@
 //! Verification goes through each model's `kinetics2d_verify::Verifier`; the mapping of its
 //! violations to the JSON of `verify` is kept here, in one place (`check_with`).
 
-use kinetics2d::integrate::DEFAULT_INTERVAL_MS;
-use kinetics2d::point_mass::{PointMass, PointMassParams};
-use kinetics2d::single_track_drift::{SingleTrackDrift, SingleTrackDriftParams};
-use kinetics2d::single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
-use kinetics2d::single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
-use kinetics2d::state::{
-    Compact, DVec2, Error, PhysicsModel, RangeKind, RangeSpec, State, VehicleAction, frame_interval,
-};
-use kinetics2d::tire::{MagicFormula, PacejkaParams};
+use kinetics2d::point_mass::PointMass;
+use kinetics2d::single_track_drift::SingleTrackDrift;
+use kinetics2d::single_track_dynamics::SingleTrackDynamics;
+use kinetics2d::single_track_kinematics::SingleTrackKinematics;
+use kinetics2d::state::{DVec2, Error, PhysicsModel, State, VehicleAction, frame_interval};
+use kinetics2d::tire::MagicFormula;
 
 use kinetics2d_verify::Verifier;
 
-use crate::scenario::{ActionInput, ModelSpec, RangeInput};
-use crate::{CliError, scenario};
+use crate::CliError;
+use crate::scenario::{ActionInput, ModelSpec};
 
 /// Which optional state fields a model reports (the JSON shape of its states).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -119,133 +116,32 @@ pub fn model_error(prefix: &str, err: &Error) -> CliError {
     CliError::new(field, err.to_string())
 }
 
-fn warn_dropped(field: &str, range: RangeInput, kind: RangeKind, warnings: &mut Vec<String>) {
-    let spec = range.0;
-    if !spec.is_dropped_by_lenient_rule(kind) {
-        return;
-    }
-    let text = match spec {
-        RangeSpec::Scalar(f) => format!(
-            "{field} {} means no constraint (negative number)",
-            Compact(f)
-        ),
-        RangeSpec::Pair(lo, hi) if kind == RangeKind::Magnitude && (lo < 0.0 || hi < 0.0) => {
-            format!(
-                "{field} [{}, {}] means no constraint (min not below max once negative ends \
-                 are raised to 0)",
-                Compact(lo),
-                Compact(hi)
-            )
-        }
-        RangeSpec::Pair(lo, hi) => {
-            format!(
-                "{field} [{}, {}] means no constraint (min not below max)",
-                Compact(lo),
-                Compact(hi)
-            )
-        }
-        RangeSpec::Unbounded => return,
-    };
-    warnings.push(format!("warning: {text}"));
-}
-
 impl Model {
     /// Builds the model of a parsed `model` object with the lenient range rule, pushing one
-    /// warning line per range that the rule drops.
+    /// warning line per range that the rule drops ([`PhysicsModel::range_notes`]).
     ///
     /// # Errors
     /// A [`CliError`] naming the parameter the model refuses.
     pub fn build(spec: &ModelSpec, warnings: &mut Vec<String>) -> Result<Self, CliError> {
-        match spec {
-            ModelSpec::PointMass(p) => {
-                warn_dropped("speed_range", p.speed_range, RangeKind::Magnitude, warnings);
-                warn_dropped("accel_range", p.accel_range, RangeKind::Magnitude, warnings);
-                let defaults = PointMassParams::default();
-                let params = PointMassParams {
-                    speed_range: p.speed_range.0,
-                    accel_range: p.accel_range.0,
-                    interval: p.interval.map_or(defaults.interval, |i| i.0),
-                    delta_t: p.delta_t.map(|d| d.0),
-                    backend: p.backend,
-                };
-                PointMass::new(params)
-                    .map(Model::PointMass)
-                    .map_err(|e| model_error("model", &e))
-            }
-            ModelSpec::Kinematics(p) => {
-                let (steer_range, speed_range, accel_range) =
-                    vehicle_ranges(p.steer_range, p.speed_range, p.accel_range, warnings);
-                let params = SingleTrackKinematicsParams {
-                    lf: p.lf,
-                    lr: p.lr,
-                    steer_range,
-                    speed_range,
-                    accel_range,
-                    interval: p.interval.map_or(DEFAULT_INTERVAL_MS, |i| i.0),
-                    delta_t: p.delta_t.map(|d| d.0),
-                    backend: p.backend,
-                };
-                SingleTrackKinematics::new(params)
-                    .map(Model::Kinematics)
-                    .map_err(|e| model_error("model", &e))
-            }
-            ModelSpec::Dynamics(p) => {
-                let (steer_range, speed_range, accel_range) =
-                    vehicle_ranges(p.steer_range, p.speed_range, p.accel_range, warnings);
-                let params = SingleTrackDynamicsParams {
-                    lf: p.lf,
-                    lr: p.lr,
-                    mass: p.mass,
-                    mass_height: p.mass_height,
-                    mu: p.mu,
-                    i_z: p.i_z,
-                    cf: p.cf,
-                    cr: p.cr,
-                    steer_range,
-                    speed_range,
-                    accel_range,
-                    interval: p.interval.map_or(DEFAULT_INTERVAL_MS, |i| i.0),
-                    delta_t: p.delta_t.map(|d| d.0),
-                    backend: p.backend,
-                };
-                SingleTrackDynamics::new(params)
-                    .map(Model::Dynamics)
-                    .map_err(|e| model_error("model", &e))
-            }
-            ModelSpec::Drift(p) => {
-                let (steer_range, speed_range, accel_range) =
-                    vehicle_ranges(p.steer_range, p.speed_range, p.accel_range, warnings);
-                let tire = match &p.tire {
-                    None => PacejkaParams::default(),
-                    Some(map) => serde_path_to_error::deserialize::<_, PacejkaParams>(
-                        serde_json::Value::Object(map.clone()),
-                    )
-                    .map_err(|e| scenario::path_error("model.tire", &e))?,
-                };
-                let tire = MagicFormula::new(tire).map_err(|e| model_error("model", &e))?;
-                let params = SingleTrackDriftParams {
-                    lf: p.lf,
-                    lr: p.lr,
-                    mass: p.mass,
-                    mass_height: p.mass_height,
-                    radius: p.radius,
-                    t_sb: p.t_sb,
-                    t_se: p.t_se,
-                    tire,
-                    i_z: p.i_z,
-                    i_yw: p.i_yw,
-                    steer_range,
-                    speed_range,
-                    accel_range,
-                    interval: p.interval.map_or(DEFAULT_INTERVAL_MS, |i| i.0),
-                    delta_t: p.delta_t.map(|d| d.0),
-                    backend: p.backend,
-                };
-                SingleTrackDrift::new(params)
-                    .map(|m| Model::Drift(Box::new(m)))
-                    .map_err(|e| model_error("model", &e))
-            }
+        fn built<M: PhysicsModel>(
+            params: M::Params,
+            warnings: &mut Vec<String>,
+        ) -> Result<M, CliError> {
+            let model = M::new(params).map_err(|e| model_error("model", &e))?;
+            warnings.extend(
+                model
+                    .range_notes()
+                    .into_iter()
+                    .map(|n| format!("warning: {n}")),
+            );
+            Ok(model)
         }
+        Ok(match spec {
+            ModelSpec::PointMass(p) => Model::PointMass(built(*p, warnings)?),
+            ModelSpec::Kinematics(p) => Model::Kinematics(built(*p, warnings)?),
+            ModelSpec::Dynamics(p) => Model::Dynamics(built(*p, warnings)?),
+            ModelSpec::Drift(p) => Model::Drift(Box::new(built(**p, warnings)?)),
+        })
     }
 
     /// The model's name, as `type` spells it.
@@ -392,20 +288,6 @@ fn check_with<V: Verifier>(
             })
             .collect(),
     })
-}
-
-/// The three ranges of a single-track model (a number `f` is `[-f, f]`), with a warning for
-/// each that the lenient rule drops.
-fn vehicle_ranges(
-    steer: RangeInput,
-    speed: RangeInput,
-    accel: RangeInput,
-    warnings: &mut Vec<String>,
-) -> (RangeSpec, RangeSpec, RangeSpec) {
-    warn_dropped("steer_range", steer, RangeKind::Symmetric, warnings);
-    warn_dropped("speed_range", speed, RangeKind::Symmetric, warnings);
-    warn_dropped("accel_range", accel, RangeKind::Symmetric, warnings);
-    (steer.0, speed.0, accel.0)
 }
 
 /// The simulation loop, generic over the model so that the dispatch happens once.

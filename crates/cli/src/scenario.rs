@@ -14,10 +14,14 @@
 
 use core::fmt;
 
-use kinetics2d::integrate::{PointMassBackend, SingleTrackBackend};
-use kinetics2d::state::{DVec2, RangeSpec, State};
+use kinetics2d::point_mass::PointMassParams;
+use kinetics2d::single_track_drift::SingleTrackDriftParams;
+use kinetics2d::single_track_dynamics::SingleTrackDynamicsParams;
+use kinetics2d::single_track_kinematics::SingleTrackKinematicsParams;
+use kinetics2d::state::serde_fields::{Millis, read_pair};
+use kinetics2d::state::{DVec2, State};
 use serde::Deserialize;
-use serde::de::{self, DeserializeOwned, Deserializer, IgnoredAny, MapAccess, SeqAccess, Visitor};
+use serde::de::{self, DeserializeOwned, Deserializer, MapAccess, SeqAccess, Visitor};
 use serde_json::Value;
 
 use crate::CliError;
@@ -30,133 +34,15 @@ pub const MODEL_TYPES: [&str; 4] = [
     "single_track_drift",
 ];
 
-/// A whole number of milliseconds (`33` or `33.0`; not `33.5`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Millis(pub i64);
-
-struct MillisVisitor;
-
-impl Visitor<'_> for MillisVisitor {
-    type Value = Millis;
-
-    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str("a whole number of milliseconds")
-    }
-
-    fn visit_i64<E: de::Error>(self, v: i64) -> Result<Millis, E> {
-        Ok(Millis(v))
-    }
-
-    fn visit_u64<E: de::Error>(self, v: u64) -> Result<Millis, E> {
-        i64::try_from(v)
-            .map(Millis)
-            .map_err(|_| E::custom(format!("{v} ms is out of range")))
-    }
-
-    #[allow(clippy::cast_possible_truncation)]
-    fn visit_f64<E: de::Error>(self, v: f64) -> Result<Millis, E> {
-        // 2^63 as f64; every whole f64 below it in magnitude converts exactly.
-        const LIMIT: f64 = 9_223_372_036_854_775_808.0;
-        if v.fract() != 0.0 {
-            return Err(E::custom(format!(
-                "must be a whole number of milliseconds, got {v}"
-            )));
-        }
-        if !(-LIMIT..LIMIT).contains(&v) {
-            return Err(E::custom(format!("{v} ms is out of range")));
-        }
-        Ok(Millis(v as i64))
-    }
-}
-
-impl<'de> Deserialize<'de> for Millis {
-    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        deserializer.deserialize_any(MillisVisitor)
-    }
-}
-
-/// A step interval: a whole number of milliseconds ≥ 1 that fits in `u32`.
+/// A step interval: a whole number of milliseconds ≥ 1 that fits in `u32`
+/// ([`kinetics2d::state::serde_fields::interval`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Interval(pub u32);
 
 impl<'de> Deserialize<'de> for Interval {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        let Millis(ms) = Millis::deserialize(deserializer)?;
-        u32::try_from(ms)
-            .ok()
-            .filter(|&ms| ms >= 1)
-            .map(Interval)
-            .ok_or_else(|| {
-                de::Error::custom(format!(
-                    "must be a whole number of milliseconds >= 1, got {ms}"
-                ))
-            })
+        kinetics2d::state::serde_fields::interval(deserializer).map(Interval)
     }
-}
-
-/// A range as written: `null` (or absent), a number, or a pair `[min, max]`.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct RangeInput(pub RangeSpec);
-
-struct RangeVisitor;
-
-impl<'de> Visitor<'de> for RangeVisitor {
-    type Value = RangeInput;
-
-    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str("a number, a pair [min, max] or null")
-    }
-
-    fn visit_unit<E: de::Error>(self) -> Result<RangeInput, E> {
-        Ok(RangeInput(RangeSpec::Unbounded))
-    }
-
-    fn visit_none<E: de::Error>(self) -> Result<RangeInput, E> {
-        Ok(RangeInput(RangeSpec::Unbounded))
-    }
-
-    fn visit_f64<E: de::Error>(self, v: f64) -> Result<RangeInput, E> {
-        Ok(RangeInput(RangeSpec::Scalar(v)))
-    }
-
-    #[allow(clippy::cast_precision_loss)]
-    fn visit_i64<E: de::Error>(self, v: i64) -> Result<RangeInput, E> {
-        Ok(RangeInput(RangeSpec::Scalar(v as f64)))
-    }
-
-    #[allow(clippy::cast_precision_loss)]
-    fn visit_u64<E: de::Error>(self, v: u64) -> Result<RangeInput, E> {
-        Ok(RangeInput(RangeSpec::Scalar(v as f64)))
-    }
-
-    fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<RangeInput, A::Error> {
-        let [min, max] = read_pair(seq, "a range pair [min, max]")?;
-        Ok(RangeInput(RangeSpec::Pair(min, max)))
-    }
-}
-
-impl<'de> Deserialize<'de> for RangeInput {
-    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        deserializer.deserialize_any(RangeVisitor)
-    }
-}
-
-/// Reads exactly two numbers from a sequence.
-fn read_pair<'de, A: SeqAccess<'de>>(mut seq: A, what: &'static str) -> Result<[f64; 2], A::Error> {
-    let first = seq
-        .next_element::<f64>()?
-        .ok_or_else(|| de::Error::invalid_length(0, &what))?;
-    let second = seq
-        .next_element::<f64>()?
-        .ok_or_else(|| de::Error::invalid_length(1, &what))?;
-    let mut extra = 0usize;
-    while seq.next_element::<IgnoredAny>()?.is_some() {
-        extra += 1;
-    }
-    if extra > 0 {
-        return Err(de::Error::invalid_length(2 + extra, &what));
-    }
-    Ok([first, second])
 }
 
 /// Two numbers `[a, b]`: an action, `[ax, ay]` for the point mass and `[accel, steer]` for the
@@ -325,184 +211,19 @@ impl StateInput {
     }
 }
 
-/// `point_mass` parameters.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PointMassInput {
-    /// m/s.
-    #[serde(default)]
-    pub speed_range: RangeInput,
-    /// m/s².
-    #[serde(default)]
-    pub accel_range: RangeInput,
-    /// ms.
-    #[serde(default)]
-    pub interval: Option<Interval>,
-    /// ms.
-    #[serde(default)]
-    pub delta_t: Option<Millis>,
-    /// `newton` (default) or `euler`.
-    #[serde(default)]
-    pub backend: PointMassBackend,
-}
-
-/// `single_track_kinematics` parameters.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct KinematicsInput {
-    /// m, required.
-    pub lf: f64,
-    /// m, required.
-    pub lr: f64,
-    /// rad.
-    #[serde(default)]
-    pub steer_range: RangeInput,
-    /// m/s.
-    #[serde(default)]
-    pub speed_range: RangeInput,
-    /// m/s².
-    #[serde(default)]
-    pub accel_range: RangeInput,
-    /// ms.
-    #[serde(default)]
-    pub interval: Option<Interval>,
-    /// ms.
-    #[serde(default)]
-    pub delta_t: Option<Millis>,
-    /// `rk4` (default) or `euler`.
-    #[serde(default)]
-    pub backend: SingleTrackBackend,
-}
-
-fn default_mu() -> f64 {
-    0.7
-}
-fn default_i_z() -> f64 {
-    1500.0
-}
-fn default_cornering() -> f64 {
-    20.89
-}
-fn default_radius() -> f64 {
-    0.344
-}
-fn default_t_sb() -> f64 {
-    0.76
-}
-fn default_t_se() -> f64 {
-    1.0
-}
-fn default_i_yw() -> f64 {
-    1.7
-}
-
-/// `single_track_dynamics` parameters (seed defaults: `mu` 0.7, `I_z` 1500, `cf` = `cr` = 20.89).
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct DynamicsInput {
-    /// m, required.
-    pub lf: f64,
-    /// m, required.
-    pub lr: f64,
-    /// kg, required.
-    pub mass: f64,
-    /// m, required.
-    pub mass_height: f64,
-    /// Friction coefficient.
-    #[serde(default = "default_mu")]
-    pub mu: f64,
-    /// kg·m².
-    #[serde(default = "default_i_z", rename = "I_z")]
-    pub i_z: f64,
-    /// 1/rad.
-    #[serde(default = "default_cornering")]
-    pub cf: f64,
-    /// 1/rad.
-    #[serde(default = "default_cornering")]
-    pub cr: f64,
-    /// rad.
-    #[serde(default)]
-    pub steer_range: RangeInput,
-    /// m/s.
-    #[serde(default)]
-    pub speed_range: RangeInput,
-    /// m/s².
-    #[serde(default)]
-    pub accel_range: RangeInput,
-    /// ms.
-    #[serde(default)]
-    pub interval: Option<Interval>,
-    /// ms.
-    #[serde(default)]
-    pub delta_t: Option<Millis>,
-    /// `rk4` (default) or `euler`.
-    #[serde(default)]
-    pub backend: SingleTrackBackend,
-}
-
-/// `single_track_drift` parameters (seed defaults: `radius` 0.344, `T_sb` 0.76, `T_se` 1,
-/// `I_z` 1500, `I_yw` 1.7, `tire` `CommonRoad`'s Pacejka coefficients).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct DriftInput {
-    /// m, required.
-    pub lf: f64,
-    /// m, required.
-    pub lr: f64,
-    /// kg, required.
-    pub mass: f64,
-    /// m, required.
-    pub mass_height: f64,
-    /// Wheel radius, m.
-    #[serde(default = "default_radius")]
-    pub radius: f64,
-    /// Front share of the brake torque.
-    #[serde(default = "default_t_sb", rename = "T_sb")]
-    pub t_sb: f64,
-    /// Front share of the engine torque.
-    #[serde(default = "default_t_se", rename = "T_se")]
-    pub t_se: f64,
-    /// kg·m².
-    #[serde(default = "default_i_z", rename = "I_z")]
-    pub i_z: f64,
-    /// kg·m².
-    #[serde(default = "default_i_yw", rename = "I_yw")]
-    pub i_yw: f64,
-    /// Pacejka coefficients by `CommonRoad`'s names (`p_cx1`, ...); omitted ones take
-    /// `CommonRoad`'s values. Kept as JSON until the drift model parses it.
-    #[serde(default)]
-    pub tire: Option<serde_json::Map<String, Value>>,
-    /// rad.
-    #[serde(default)]
-    pub steer_range: RangeInput,
-    /// m/s.
-    #[serde(default)]
-    pub speed_range: RangeInput,
-    /// m/s².
-    #[serde(default)]
-    pub accel_range: RangeInput,
-    /// ms.
-    #[serde(default)]
-    pub interval: Option<Interval>,
-    /// ms.
-    #[serde(default)]
-    pub delta_t: Option<Millis>,
-    /// `rk4` (default) or `euler`.
-    #[serde(default)]
-    pub backend: SingleTrackBackend,
-}
-
-/// A `model` object parsed by its `type`.
+/// A `model` object parsed by its `type`: the model crates' own parameter structs, which
+/// carry the schema (field names, which are required, the defaults, the millisecond and range
+/// forms) once for the command line, serde and Python.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ModelSpec {
     /// `point_mass`.
-    PointMass(PointMassInput),
+    PointMass(PointMassParams),
     /// `single_track_kinematics`.
-    Kinematics(KinematicsInput),
+    Kinematics(SingleTrackKinematicsParams),
     /// `single_track_dynamics`.
-    Dynamics(DynamicsInput),
-    /// `single_track_drift`.
-    Drift(DriftInput),
+    Dynamics(SingleTrackDynamicsParams),
+    /// `single_track_drift` (boxed: the tire's coefficients make it several times larger).
+    Drift(Box<SingleTrackDriftParams>),
 }
 
 /// The file of `simulate`.
@@ -635,7 +356,7 @@ pub fn parse_model(value: Value) -> Result<ModelSpec, CliError> {
         "point_mass" => from_model_value(rest).map(ModelSpec::PointMass),
         "single_track_kinematics" => from_model_value(rest).map(ModelSpec::Kinematics),
         "single_track_dynamics" => from_model_value(rest).map(ModelSpec::Dynamics),
-        "single_track_drift" => from_model_value(rest).map(ModelSpec::Drift),
+        "single_track_drift" => from_model_value(rest).map(|p| ModelSpec::Drift(Box::new(p))),
         other => Err(CliError::new(
             "model.type",
             format!("unknown model type `{other}`; expected one of {expected}"),
@@ -668,26 +389,12 @@ mod tests {
     }
 
     #[test]
-    fn millis_accepts_whole_floats_only() {
-        assert_eq!(parse_any::<Millis>(b"33").unwrap(), Millis(33));
-        assert_eq!(parse_any::<Millis>(b"33.0").unwrap(), Millis(33));
-        assert_eq!(parse_any::<Millis>(b"-4").unwrap(), Millis(-4));
-        assert!(err::<Millis>("33.5").message.contains("whole number"));
-        assert!(err::<Millis>("1e30").message.contains("out of range"));
+    fn intervals_are_whole_milliseconds_of_at_least_one() {
         assert!(err::<Interval>("0").message.contains(">= 1"));
         assert!(err::<Interval>("-3").message.contains(">= 1"));
+        assert!(err::<Interval>("33.5").message.contains("whole number"));
         assert_eq!(parse_any::<Interval>(b"1").unwrap(), Interval(1));
-    }
-
-    #[test]
-    fn ranges() {
-        let r = |s: &str| parse_any::<RangeInput>(s.as_bytes()).map(|r| r.0);
-        assert_eq!(r("null").unwrap(), RangeSpec::Unbounded);
-        assert_eq!(r("3").unwrap(), RangeSpec::Scalar(3.0));
-        assert_eq!(r("[1, 2.5]").unwrap(), RangeSpec::Pair(1.0, 2.5));
-        assert!(r("[1, 2, 3]").is_err());
-        assert!(r("[1]").is_err());
-        assert!(r("\"wide\"").is_err());
+        assert_eq!(parse_any::<Interval>(b"33.0").unwrap(), Interval(33));
     }
 
     #[test]
@@ -708,7 +415,9 @@ mod tests {
     #[test]
     fn model_by_type() {
         let m = parse_model(serde_json::json!({"type": "point_mass", "backend": "euler"})).unwrap();
-        assert!(matches!(m, ModelSpec::PointMass(p) if p.backend == PointMassBackend::Euler));
+        assert!(
+            matches!(m, ModelSpec::PointMass(p) if p.backend == kinetics2d::integrate::PointMassBackend::Euler)
+        );
         let e = parse_model(serde_json::json!({"type": "point_mass", "lf": 1})).unwrap_err();
         assert!(e.field.starts_with("model"), "{e}");
         assert!(e.message.contains("unknown field `lf`"), "{e}");

@@ -66,9 +66,17 @@ pub struct PointMassParams {
     /// Range of the acceleration's norm, m/s², read like `speed_range`. Default: no constraint.
     pub accel_range: RangeSpec,
     /// Default step interval, ms (whole number ≥ 1). Default: 100.
+    #[cfg_attr(
+        feature = "serde",
+        serde(deserialize_with = "kinetics2d_state::serde_fields::interval")
+    )]
     pub interval: u32,
     /// Requested sub-step of the euler backend, ms: `max(delta_t, 1)` then `min(·, interval)`;
     /// `None` means 5 ms. The newton backend does not sub-step. Default: `None`.
+    #[cfg_attr(
+        feature = "serde",
+        serde(deserialize_with = "kinetics2d_state::serde_fields::delta_t")
+    )]
     pub delta_t: Option<i64>,
     /// [`PointMassBackend::Newton`] (default) or [`PointMassBackend::Euler`].
     pub backend: PointMassBackend,
@@ -284,9 +292,14 @@ impl PhysicsModel for PointMass {
     /// rule would drop or change a range (a negative number, a negative end, an empty pair).
     fn build(params: PointMassParams, rule: RangeRule) -> Result<Self> {
         let ranges = [RangeSpec::Unbounded, params.speed_range, params.accel_range];
-        let limits = VehicleLimits::new(RangeKind::Magnitude, rule, ranges)?;
         Ok(Self {
-            core: ModelCore::new(params, limits, params.interval, params.delta_t)?,
+            core: ModelCore::new(
+                params,
+                (RangeKind::Magnitude, rule),
+                ranges,
+                params.interval,
+                params.delta_t,
+            )?,
             tolerance: Tolerance::default(),
         })
     }

@@ -3,8 +3,7 @@
 //! A wrong Python type is a `TypeError` naming the parameter; a value the models refuse is a
 //! `ValueError` carrying [`kinetics2d_state::Error`]'s message, which names the field.
 
-use kinetics2d_integrate::Backend;
-use kinetics2d_state::{Bounds, Error, RangeSpec};
+use kinetics2d_state::{Bounds, Error};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyBytes, PyFloat, PyInt, PyString, PyTuple};
@@ -48,36 +47,6 @@ fn number_slow(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
     })
 }
 
-/// A range as the seed writes it: `None`, a number, or a pair `(min, max)` (any sequence of
-/// two numbers). Python ints count as numbers (tactics2d ignores them: a documented
-/// deviation).
-pub fn range(obj: Option<&Bound<'_, PyAny>>, name: &str) -> PyResult<RangeSpec> {
-    let Some(obj) = obj.filter(|o| !o.is_none()) else {
-        return Ok(RangeSpec::Unbounded);
-    };
-    let bad = || {
-        PyTypeError::new_err(format!(
-            "{name} must be None, a number or a pair (min, max), got {}",
-            type_name(obj)
-        ))
-    };
-    if obj.is_instance_of::<PyString>() || obj.is_instance_of::<PyBytes>() {
-        return Err(bad());
-    }
-    if obj.hasattr("__len__")? && obj.hasattr("__getitem__")? {
-        if obj.len().map_err(|_| bad())? != 2 {
-            return Err(PyTypeError::new_err(format!(
-                "{name} must be a pair (min, max) of two numbers, got {} items",
-                obj.len()?
-            )));
-        }
-        let lo = number(&obj.get_item(0)?, name)?;
-        let hi = number(&obj.get_item(1)?, name)?;
-        return Ok(RangeSpec::Pair(lo, hi));
-    }
-    number(obj, name).map(RangeSpec::Scalar).map_err(|_| bad())
-}
-
 /// A built range back as Python sees it: `None` or `(min, max)`.
 pub fn bounds_tuple(bounds: Option<Bounds>) -> Option<(f64, f64)> {
     bounds.map(|b| (b.min(), b.max()))
@@ -96,30 +65,6 @@ pub fn interval(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Option<u32>> {
     opt_integer(obj, "interval")?
         .map(|v| millis(v, "interval"))
         .transpose()
-}
-
-/// A model's default interval (omitted or None: 100 ms).
-pub fn default_interval(obj: Option<&Bound<'_, PyAny>>) -> PyResult<u32> {
-    millis(opt_integer(obj, "interval")?.unwrap_or(100), "interval")
-}
-
-/// A backend of the model's enum by name.
-pub fn backend<B: Backend>(name: &str) -> PyResult<B> {
-    let allowed = B::ALL;
-    allowed
-        .iter()
-        .copied()
-        .find(|b| b.name() == name)
-        .ok_or_else(|| {
-            let names: Vec<_> = allowed
-                .iter()
-                .map(|b| format!("\"{}\"", b.name()))
-                .collect();
-            PyValueError::new_err(format!(
-                "backend must be one of {}, got \"{name}\"",
-                names.join(", ")
-            ))
-        })
 }
 
 /// A pair of numbers from any sequence of two (tuple, list, numpy array).

@@ -8,6 +8,8 @@
 //!   `verify_states`, and `step_batch` over float64 numpy arrays (GIL released).
 //! - [`args`]: the argument conversions; a bad argument is a `TypeError` or a `ValueError`
 //!   naming the parameter, never a crash.
+//! - [`params`]: the constructors' arguments read through the parameter structs' serde schema,
+//!   the one the command line reads (names, defaults and errors written once).
 //! - [`batch`]: the in-place column steps.
 //! - [`call`]: argument binding for the per-call fast path of `step`.
 
@@ -15,6 +17,7 @@ mod args;
 mod batch;
 mod call;
 mod models;
+mod params;
 mod state;
 
 use pyo3::prelude::*;

@@ -6,7 +6,7 @@
 //! and returns a `State` object from a free list. The methods every model shares are written
 //! once, by [`model_class!`].
 
-use kinetics2d_integrate::{ActionColumns, Backend, BatchStep, PointMassBackend, SingleTrackBackend};
+use kinetics2d_integrate::{ActionColumns, Backend, BatchStep};
 use kinetics2d_point_mass::{PointMass, PointMassBatch, PointMassParams};
 use kinetics2d_single_track_drift::{DriftBatch, SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d_single_track_dynamics::DynamicBatch;
@@ -15,7 +15,7 @@ use kinetics2d_single_track_kinematics::KinematicBatch;
 use kinetics2d_single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
 use kinetics2d_state::Error;
 use kinetics2d_state::{DVec2, PhysicsModel, Trajectory, VehicleAction};
-use kinetics2d_tire::{MagicFormula, PacejkaParams};
+use kinetics2d_tire::PacejkaParams;
 use kinetics2d_verify::Verifier;
 use pyo3::exceptions::PyTypeError;
 use pyo3::exceptions::PyValueError;
@@ -25,6 +25,7 @@ use pyo3::types::{PyDict, PyString, PyTuple};
 use crate::args::{self, value_error};
 use crate::batch::{check_lengths, column, column_mut};
 use crate::call::Signature;
+use crate::params;
 use crate::state::{self, PyState};
 
 /// Steps a Rust batch (`$model.step_batch(args...)`): in parallel over rayon's threads with the
@@ -80,10 +81,16 @@ macro_rules! model_class {
             fn interval(&self) -> u32 {
                 self.model.interval()
             }
+
+            /// The class with every parameter, defaults included (the parameter struct's own
+            /// field names and values).
+            fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
+                let class = slf.get_type().name()?.to_string();
+                Ok(params::repr(&class, slf.get().model.params()))
+            }
         }
     };
 }
-
 
 /// The states of `trajectory`: a list (or any iterable) of states, or a tactics2d
 /// `Trajectory` (its `frames` and `history_states`).
@@ -178,16 +185,14 @@ model_class!(PyPointMass {
         delta_t: Option<&Bound<'_, PyAny>>,
         backend: &str,
     ) -> PyResult<Self> {
-        let params = PointMassParams {
-            speed_range: args::range(speed_range, "speed_range")?,
-            accel_range: args::range(accel_range, "accel_range")?,
-            interval: args::default_interval(interval)?,
-            delta_t: args::opt_integer(delta_t, "delta_t")?,
-            backend: args::backend::<PointMassBackend>(backend)?,
-        };
-        PointMass::new(params)
-            .map(|model| Self { model })
-            .map_err(|e| value_error(&e))
+        let params: PointMassParams = params::build(vec![
+            ("speed_range", params::arg(speed_range, "speed_range")?),
+            ("accel_range", params::arg(accel_range, "accel_range")?),
+            ("interval", params::arg(interval, "interval")?),
+            ("delta_t", params::arg(delta_t, "delta_t")?),
+            ("backend", Some(params::Arg::Str(backend.to_owned()))),
+        ])?;
+        new_model(params).map(|model| Self { model })
     }
 
 
@@ -290,19 +295,17 @@ model_class!(PySingleTrackKinematics {
         delta_t: Option<&Bound<'_, PyAny>>,
         backend: &str,
     ) -> PyResult<Self> {
-        let params = SingleTrackKinematicsParams {
-            lf: args::number(lf, "lf")?,
-            lr: args::number(lr, "lr")?,
-            steer_range: args::range(steer_range, "steer_range")?,
-            speed_range: args::range(speed_range, "speed_range")?,
-            accel_range: args::range(accel_range, "accel_range")?,
-            interval: args::default_interval(interval)?,
-            delta_t: args::opt_integer(delta_t, "delta_t")?,
-            backend: args::backend::<SingleTrackBackend>(backend)?,
-        };
-        SingleTrackKinematics::new(params)
-            .map(|model| Self { model })
-            .map_err(|e| value_error(&e))
+        let params: SingleTrackKinematicsParams = params::build(vec![
+            ("lf", params::arg(Some(lf), "lf")?),
+            ("lr", params::arg(Some(lr), "lr")?),
+            ("steer_range", params::arg(steer_range, "steer_range")?),
+            ("speed_range", params::arg(speed_range, "speed_range")?),
+            ("accel_range", params::arg(accel_range, "accel_range")?),
+            ("interval", params::arg(interval, "interval")?),
+            ("delta_t", params::arg(delta_t, "delta_t")?),
+            ("backend", Some(params::Arg::Str(backend.to_owned()))),
+        ])?;
+        new_model(params).map(|model| Self { model })
     }
 
 
@@ -427,25 +430,23 @@ model_class!(PySingleTrackDynamics {
         delta_t: Option<&Bound<'_, PyAny>>,
         backend: &str,
     ) -> PyResult<Self> {
-        let params = SingleTrackDynamicsParams {
-            lf: args::number(lf, "lf")?,
-            lr: args::number(lr, "lr")?,
-            mass: args::number(mass, "mass")?,
-            mass_height: args::number(mass_height, "mass_height")?,
-            mu: args::number_or(mu, "mu", 0.7)?,
-            i_z: args::number_or(I_z, "I_z", 1500.0)?,
-            cf: args::number_or(cf, "cf", 20.89)?,
-            cr: args::number_or(cr, "cr", 20.89)?,
-            steer_range: args::range(steer_range, "steer_range")?,
-            speed_range: args::range(speed_range, "speed_range")?,
-            accel_range: args::range(accel_range, "accel_range")?,
-            interval: args::default_interval(interval)?,
-            delta_t: args::opt_integer(delta_t, "delta_t")?,
-            backend: args::backend::<SingleTrackBackend>(backend)?,
-        };
-        SingleTrackDynamics::new(params)
-            .map(|model| Self { model })
-            .map_err(|e| value_error(&e))
+        let params: SingleTrackDynamicsParams = params::build(vec![
+            ("lf", params::arg(Some(lf), "lf")?),
+            ("lr", params::arg(Some(lr), "lr")?),
+            ("mass", params::arg(Some(mass), "mass")?),
+            ("mass_height", params::arg(Some(mass_height), "mass_height")?),
+            ("mu", params::arg(mu, "mu")?),
+            ("I_z", params::arg(I_z, "I_z")?),
+            ("cf", params::arg(cf, "cf")?),
+            ("cr", params::arg(cr, "cr")?),
+            ("steer_range", params::arg(steer_range, "steer_range")?),
+            ("speed_range", params::arg(speed_range, "speed_range")?),
+            ("accel_range", params::arg(accel_range, "accel_range")?),
+            ("interval", params::arg(interval, "interval")?),
+            ("delta_t", params::arg(delta_t, "delta_t")?),
+            ("backend", Some(params::Arg::Str(backend.to_owned()))),
+        ])?;
+        new_model(params).map(|model| Self { model })
     }
 
 
@@ -568,37 +569,46 @@ model_class!(PySingleTrackDynamics {
     }
 });
 
-/// The Magic Formula tire from `tire`: None (CommonRoad's coefficients), a dict, or an object
-/// with the coefficients as attributes (such as tactics2d's `Tire`); missing ones default.
-fn tire(obj: Option<&Bound<'_, PyAny>>) -> PyResult<MagicFormula> {
-    let mut p = PacejkaParams::default();
+/// The `tire` argument: None (`CommonRoad`'s coefficients), a dict, or an object with the
+/// coefficients as attributes (such as tactics2d's `Tire`); missing ones default.
+fn tire_arg(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Option<params::Arg>> {
     let Some(obj) = obj.filter(|o| !o.is_none()) else {
-        return MagicFormula::new(p).map_err(|e| value_error(&e));
+        return Ok(None);
     };
-    if obj.is_instance_of::<PyString>() {
-        return Err(PyTypeError::new_err(
-            "tire must be None, a dict of Magic Formula coefficients or an object with them",
-        ));
+    if obj.is_instance_of::<PyDict>() || obj.is_instance_of::<PyString>() {
+        return params::arg(Some(obj), "tire");
     }
-    let dict = obj.cast::<PyDict>().ok();
-    let set = |name: &str, field: &mut f64| -> PyResult<()> {
-        let value = match dict {
-            Some(d) => d.get_item(name)?,
-            None => obj.getattr(name).ok(),
-        };
-        if let Some(v) = value {
-            *field = args::number(&v, &format!("tire.{name}"))?;
-        }
-        Ok(())
+    // The coefficients' names, from the schema itself.
+    let names: Vec<String> = match serde_json::to_value(PacejkaParams::default()) {
+        Ok(serde_json::Value::Object(map)) => map.keys().cloned().collect(),
+        _ => Vec::new(),
     };
-    macro_rules! fields {
-        ($($f:ident)*) => { $( set(stringify!($f), &mut p.$f)?; )* };
-    }
-    fields!(p_cx1 p_dx1 p_dx3 p_ex1 p_kx1 p_hx1 p_vx1 r_bx1 r_bx2 r_cx1 r_ex1 r_hx1 p_cy1 p_dy1
-            p_dy3 p_ey1 p_ky1 p_hy1 p_hy3 p_vy1 p_vy3 r_by1 r_by2 r_by3 r_cy1 r_ey1 r_hy1 r_vy1
-            r_vy3 r_vy4 r_vy5 r_vy6);
-    MagicFormula::new(p).map_err(|e| value_error(&e))
+    params::Arg::from_attributes(obj, &names, "tire").map(Some)
 }
+
+/// A model built from its parameters with the lenient range rule, a model error as
+/// `ValueError`; each range the rule drops is a `kinetics2d.RangeWarning` with the command
+/// line's words.
+fn new_model<M: PhysicsModel>(params: M::Params) -> PyResult<M> {
+    let model = M::new(params).map_err(|e| value_error(&e))?;
+    let notes = model.range_notes();
+    if !notes.is_empty() {
+        Python::attach(|py| -> PyResult<()> {
+            let category = py.import("kinetics2d")?.getattr("RangeWarning")?;
+            for note in notes {
+                PyErr::warn(
+                    py,
+                    &category,
+                    &std::ffi::CString::new(note).unwrap_or_default(),
+                    1,
+                )?;
+            }
+            Ok(())
+        })?;
+    }
+    Ok(model)
+}
+
 /// The single-track drift model (CommonRoad STD, Pacejka tires, wheel dynamics):
 /// `SingleTrackDrift(lf, lr, mass, mass_height, radius=None, T_sb=None, T_se=1, tire=None,
 /// I_z=1500, I_yw=None, steer_range=None, speed_range=None, accel_range=None, interval=None,
@@ -665,27 +675,25 @@ model_class!(PySingleTrackDrift {
         delta_t: Option<&Bound<'_, PyAny>>,
         backend: &str,
     ) -> PyResult<Self> {
-        let params = SingleTrackDriftParams {
-            lf: args::number(lf, "lf")?,
-            lr: args::number(lr, "lr")?,
-            mass: args::number(mass, "mass")?,
-            mass_height: args::number(mass_height, "mass_height")?,
-            radius: args::number_or(radius, "radius", 0.344)?,
-            t_sb: args::number_or(T_sb, "T_sb", 0.76)?,
-            t_se: args::number_or(T_se, "T_se", 1.0)?,
-            tire: self::tire(tire)?,
-            i_z: args::number_or(I_z, "I_z", 1500.0)?,
-            i_yw: args::number_or(I_yw, "I_yw", 1.7)?,
-            steer_range: args::range(steer_range, "steer_range")?,
-            speed_range: args::range(speed_range, "speed_range")?,
-            accel_range: args::range(accel_range, "accel_range")?,
-            interval: args::default_interval(interval)?,
-            delta_t: args::opt_integer(delta_t, "delta_t")?,
-            backend: args::backend::<SingleTrackBackend>(backend)?,
-        };
-        SingleTrackDrift::new(params)
-            .map(|model| Self { model })
-            .map_err(|e| value_error(&e))
+        let params: SingleTrackDriftParams = params::build(vec![
+            ("lf", params::arg(Some(lf), "lf")?),
+            ("lr", params::arg(Some(lr), "lr")?),
+            ("mass", params::arg(Some(mass), "mass")?),
+            ("mass_height", params::arg(Some(mass_height), "mass_height")?),
+            ("radius", params::arg(radius, "radius")?),
+            ("T_sb", params::arg(T_sb, "T_sb")?),
+            ("T_se", params::arg(T_se, "T_se")?),
+            ("tire", tire_arg(tire)?),
+            ("I_z", params::arg(I_z, "I_z")?),
+            ("I_yw", params::arg(I_yw, "I_yw")?),
+            ("steer_range", params::arg(steer_range, "steer_range")?),
+            ("speed_range", params::arg(speed_range, "speed_range")?),
+            ("accel_range", params::arg(accel_range, "accel_range")?),
+            ("interval", params::arg(interval, "interval")?),
+            ("delta_t", params::arg(delta_t, "delta_t")?),
+            ("backend", Some(params::Arg::Str(backend.to_owned()))),
+        ])?;
+        new_model(params).map(|model| Self { model })
     }
 
 

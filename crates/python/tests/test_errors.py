@@ -203,3 +203,34 @@ def test_drift_batch_errors():
     before[6][2] = before[7][0] = 0.0
     for c, b in zip(cols, before):
         assert np.array_equal(c, b)
+
+
+@pytest.mark.parametrize(
+    "make,dropped,words",
+    [
+        (lambda: kin(speed_range=(30, 0)), "speed_range", "speed_range [30, 0] means no constraint (min not below max)"),
+        (lambda: kin(steer_range=-1), "steer_range", "steer_range -1 means no constraint (negative number)"),
+        (
+            lambda: k.PointMass(speed_range=(-2, -1)),
+            "speed_range",
+            "speed_range [-2, -1] means no constraint (min not below max once negative ends are raised to 0)",
+        ),
+    ],
+)
+def test_dropped_ranges_warn_with_the_command_lines_words(make, dropped, words):
+    with pytest.warns(k.RangeWarning) as record:
+        model = make()
+    assert [str(w.message) for w in record] == [words]
+    assert getattr(model, dropped) is None
+
+
+def test_a_kept_range_does_not_warn(recwarn):
+    kin(speed_range=(0, 30), steer_range=0.5)
+    assert not [w for w in recwarn if issubclass(w.category, k.RangeWarning)]
+
+
+def test_repr_lists_every_parameter_with_its_default():
+    text = repr(k.SingleTrackDynamics(1.4, 1.4, 1500, 0.6, speed_range=(0, 30)))
+    assert text.startswith("SingleTrackDynamics(lf=1.4, lr=1.4, mass=1500.0, mass_height=0.6")
+    assert "mu=0.7" in text and "I_z=1500.0" in text and "speed_range=(0.0, 30.0)" in text
+    assert "backend='rk4'" in text and "interval=100" in text

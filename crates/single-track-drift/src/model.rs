@@ -5,8 +5,8 @@ use kinetics2d_integrate::{Euler, Integrator, Rk4, Schedule, SingleTrackBackend,
 use kinetics2d_math::scalar;
 use kinetics2d_state::{
     DVec2, G, ModelCore, PhysicsModel, RangeKind, RangeRule, Result, State, Step, VehicleAction,
-    VehicleLimits, advance_frame, check_finite, check_non_negative, check_positive, clamp_opt,
-    resolve_interval, wrap_to_two_pi,
+    advance_frame, check_finite, check_non_negative, check_positive, clamp_opt, resolve_interval,
+    wrap_to_two_pi,
 };
 use kinetics2d_tire::{MagicFormula, PreparedSlip, TireModel};
 use kinetics2d_verify::Tolerance;
@@ -114,8 +114,13 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
     /// (as `CommonRoad` does). The returned state carries the new wheel speeds as well.
     ///
     /// # Errors
-    /// [`Error::NonFinite`](kinetics2d_state::Error::NonFinite) naming the field, [`Error::InvalidMilliseconds`](kinetics2d_state::Error::InvalidMilliseconds) for a zero
-    /// interval, [`Error::FrameOverflow`](kinetics2d_state::Error::FrameOverflow), [`Error::Overflow`](kinetics2d_state::Error::Overflow) for inputs too large for f64.
+    /// [`Error::NonFinite`] naming the field, [`Error::InvalidMilliseconds`] for a zero
+    /// interval, [`Error::FrameOverflow`], [`Error::Overflow`] for inputs too large for f64.
+    ///
+    /// [`Error::NonFinite`]: kinetics2d_state::Error::NonFinite
+    /// [`Error::InvalidMilliseconds`]: kinetics2d_state::Error::InvalidMilliseconds
+    /// [`Error::FrameOverflow`]: kinetics2d_state::Error::FrameOverflow
+    /// [`Error::Overflow`]: kinetics2d_state::Error::Overflow
     pub fn step_with_wheels(
         &self,
         state: &State,
@@ -474,10 +479,16 @@ impl<T: TireModel + Copy> PhysicsModel for SingleTrackDrift<T> {
     const NAME: &'static str = "single_track_drift";
 
     /// # Errors
-    /// [`Error::NotPositive`](kinetics2d_state::Error::NotPositive) for `lf`, `lr`, `mass`, `radius`, `I_z`, `I_yw`;
-    /// [`Error::Negative`](kinetics2d_state::Error::Negative) for `mass_height`, `T_sb`, `T_se`; [`Error::NonFinite`](kinetics2d_state::Error::NonFinite) for any
-    /// non-finite number (the tire's included); [`Error::InvalidMilliseconds`](kinetics2d_state::Error::InvalidMilliseconds) for an interval
-    /// of 0; with [`RangeRule::Strict`] [`Error::InvalidRange`](kinetics2d_state::Error::InvalidRange).
+    /// [`Error::NotPositive`] for `lf`, `lr`, `mass`, `radius`, `I_z`, `I_yw`;
+    /// [`Error::Negative`] for `mass_height`, `T_sb`, `T_se`; [`Error::NonFinite`] for any
+    /// non-finite number (the tire's included); [`Error::InvalidMilliseconds`] for an interval
+    /// of 0; with [`RangeRule::Strict`] [`Error::InvalidRange`].
+    ///
+    /// [`Error::NotPositive`]: kinetics2d_state::Error::NotPositive
+    /// [`Error::Negative`]: kinetics2d_state::Error::Negative
+    /// [`Error::NonFinite`]: kinetics2d_state::Error::NonFinite
+    /// [`Error::InvalidMilliseconds`]: kinetics2d_state::Error::InvalidMilliseconds
+    /// [`Error::InvalidRange`]: kinetics2d_state::Error::InvalidRange
     fn build(params: SingleTrackDriftParams<T>, rule: RangeRule) -> Result<Self> {
         let p = &params;
         check_positive("lf", p.lf)?;
@@ -491,12 +502,17 @@ impl<T: TireModel + Copy> PhysicsModel for SingleTrackDrift<T> {
         check_positive("I_yw", p.i_yw)?;
         p.tire.validate()?;
         let ranges = [p.steer_range, p.speed_range, p.accel_range];
-        let limits = VehicleLimits::new(RangeKind::Symmetric, rule, ranges)?;
         let consts = Consts::new(p);
         let (body_stiffness, force_ratio) = tire_figures(&consts, &p.tire);
         let (interval, delta_t) = (p.interval, p.delta_t);
         Ok(Self {
-            core: ModelCore::new(params, limits, interval, delta_t)?,
+            core: ModelCore::new(
+                params,
+                (RangeKind::Symmetric, rule),
+                ranges,
+                interval,
+                delta_t,
+            )?,
             consts,
             body_stiffness,
             force_ratio,

@@ -1,6 +1,6 @@
 //! The drift model's parameters, by the seed's names, with `CommonRoad`'s vehicles as presets.
 
-use kinetics2d_integrate::SingleTrackBackend;
+use kinetics2d_integrate::{DEFAULT_INTERVAL_MS, SingleTrackBackend};
 use kinetics2d_state::RangeSpec;
 use kinetics2d_tire::MagicFormula;
 
@@ -14,13 +14,14 @@ use kinetics2d_tire::MagicFormula;
 /// [`SingleTrackDriftParams::bmw_320i`] and its siblings are `CommonRoad`'s full vehicles.
 ///
 /// With the `serde` feature, fields are (de)serialized by the seed's names (`I_z`, `I_yw`,
-/// `T_sb`, `T_se`, the others as spelled here) and omitted ones take the defaults.
+/// `T_sb`, `T_se`, the others as spelled here); `lf`, `lr`, `mass` and `mass_height` are
+/// required (as in the seed) and omitted optional ones take the seed's defaults.
 ///
 /// The tire is a type parameter (any [`kinetics2d_tire::TireModel`]), `MagicFormula` with
 /// `CommonRoad`'s coefficients by default.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct SingleTrackDriftParams<T = MagicFormula> {
     /// Distance from the centre of gravity to the front axle, m. Seed `lf` (required);
     /// default 1.1561957064 (`CommonRoad` vehicle 2).
@@ -36,39 +37,60 @@ pub struct SingleTrackDriftParams<T = MagicFormula> {
     /// (`CommonRoad` vehicle 2).
     pub mass_height: f64,
     /// Wheel radius, m. Seed `radius`; default 0.344.
+    #[cfg_attr(feature = "serde", serde(default = "serde_defaults::radius"))]
     pub radius: f64,
     /// Front share of the brake torque, 0 to 1. Seed `T_sb`; default 0.76.
+    #[cfg_attr(feature = "serde", serde(default = "serde_defaults::t_sb"))]
     #[cfg_attr(feature = "serde", serde(rename = "T_sb"))]
     pub t_sb: f64,
     /// Front share of the engine torque, 0 to 1 (1 front-wheel drive, 0 rear-wheel drive).
     /// Seed `T_se`; default 1.
+    #[cfg_attr(feature = "serde", serde(default = "serde_defaults::t_se"))]
     #[cfg_attr(feature = "serde", serde(rename = "T_se"))]
     pub t_se: f64,
     /// Tire model of both axles. Seed `tire`; default `MagicFormula::default()`
     /// (`CommonRoad`'s `parameters_tire.yaml`).
+    #[cfg_attr(feature = "serde", serde(default))]
     pub tire: T,
     /// Yaw moment of inertia, kg·m². Seed `I_z`; default 1500.
+    #[cfg_attr(feature = "serde", serde(default = "serde_defaults::i_z"))]
     #[cfg_attr(feature = "serde", serde(rename = "I_z"))]
     pub i_z: f64,
     /// Moment of inertia of one axle's wheels about their axis, kg·m². Seed `I_yw`;
     /// default 1.7.
+    #[cfg_attr(feature = "serde", serde(default = "serde_defaults::i_yw"))]
     #[cfg_attr(feature = "serde", serde(rename = "I_yw"))]
     pub i_yw: f64,
     /// Steering angle range, rad (a number `f` means `[-f, f]`). Seed `steer_range`; default
     /// none.
+    #[cfg_attr(feature = "serde", serde(default))]
     pub steer_range: RangeSpec,
     /// Speed range, m/s (a number `f` means `[-f, f]`). Seed `speed_range`; default none.
+    #[cfg_attr(feature = "serde", serde(default))]
     pub speed_range: RangeSpec,
     /// Acceleration range, m/s² (a number `f` means `[-f, f]`). Seed `accel_range`; default
     /// none.
+    #[cfg_attr(feature = "serde", serde(default))]
     pub accel_range: RangeSpec,
     /// Default step interval, ms (whole number ≥ 1). Seed `interval`; default 100.
+    #[cfg_attr(
+        feature = "serde",
+        serde(
+            default = "kinetics2d_state::serde_fields::default_interval",
+            deserialize_with = "kinetics2d_state::serde_fields::interval"
+        )
+    )]
     pub interval: u32,
     /// Requested sub-step, ms: `None` is 5 ms, otherwise `max(delta_t, 1)` then
     /// `min(·, interval)`. Seed `delta_t`; default `None`.
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, deserialize_with = "kinetics2d_state::serde_fields::delta_t")
+    )]
     pub delta_t: Option<i64>,
     /// Integrator of the body states per sub-step: `Rk4` (default) or `Euler`; `Newton` is
     /// refused. The wheel speeds are always updated linearly implicitly (see the crate docs).
+    #[cfg_attr(feature = "serde", serde(default))]
     pub backend: SingleTrackBackend,
 }
 
@@ -96,7 +118,7 @@ impl<T> SingleTrackDriftParams<T> {
             steer_range: RangeSpec::Unbounded,
             speed_range: RangeSpec::Unbounded,
             accel_range: RangeSpec::Unbounded,
-            interval: 100,
+            interval: DEFAULT_INTERVAL_MS,
             delta_t: None,
             backend: SingleTrackBackend::Rk4,
         }
@@ -207,5 +229,31 @@ impl SingleTrackDriftParams<MagicFormula> {
             1.023,
             (-11.2, 41.7),
         )
+    }
+}
+
+/// The defaults of the optional fields when deserializing, read from
+/// [`SingleTrackDriftParams::with_tire`] (where they are written).
+#[cfg(feature = "serde")]
+mod serde_defaults {
+    use super::SingleTrackDriftParams as P;
+
+    fn d() -> P<()> {
+        P::with_tire(())
+    }
+    pub(super) fn radius() -> f64 {
+        d().radius
+    }
+    pub(super) fn t_sb() -> f64 {
+        d().t_sb
+    }
+    pub(super) fn t_se() -> f64 {
+        d().t_se
+    }
+    pub(super) fn i_z() -> f64 {
+        d().i_z
+    }
+    pub(super) fn i_yw() -> f64 {
+        d().i_yw
     }
 }

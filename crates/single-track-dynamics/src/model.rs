@@ -7,8 +7,8 @@ use kinetics2d_integrate::{
 };
 use kinetics2d_state::{
     Bounds, DVec2, ModelCore, PhysicsModel, RangeKind, RangeRule, Result, State, Step,
-    VehicleAction, VehicleLimits, advance_frame, check_non_negative, check_positive, clamp_opt,
-    resolve_interval, wrap_to_two_pi,
+    VehicleAction, advance_frame, check_non_negative, check_positive, clamp_opt, resolve_interval,
+    wrap_to_two_pi,
 };
 
 use kinetics2d_verify::Tolerance;
@@ -366,10 +366,16 @@ impl PhysicsModel for SingleTrackDynamics {
     const NAME: &'static str = "single_track_dynamics";
 
     /// # Errors
-    /// [`Error::NotPositive`](kinetics2d_state::Error::NotPositive) / [`Error::NonFinite`](kinetics2d_state::Error::NonFinite) for `lf`, `lr`, `mass`, `I_z`;
-    /// [`Error::Negative`](kinetics2d_state::Error::Negative) for `mass_height`, `mu`, `cf`, `cr`; [`Error::NonFinite`](kinetics2d_state::Error::NonFinite) for a
-    /// range end; [`Error::InvalidMilliseconds`](kinetics2d_state::Error::InvalidMilliseconds) for an interval of 0; with
-    /// [`RangeRule::Strict`] [`Error::InvalidRange`](kinetics2d_state::Error::InvalidRange).
+    /// [`Error::NotPositive`] / [`Error::NonFinite`] for `lf`, `lr`, `mass`, `I_z`;
+    /// [`Error::Negative`] for `mass_height`, `mu`, `cf`, `cr`; [`Error::NonFinite`] for a
+    /// range end; [`Error::InvalidMilliseconds`] for an interval of 0; with
+    /// [`RangeRule::Strict`] [`Error::InvalidRange`].
+    ///
+    /// [`Error::NotPositive`]: kinetics2d_state::Error::NotPositive
+    /// [`Error::NonFinite`]: kinetics2d_state::Error::NonFinite
+    /// [`Error::Negative`]: kinetics2d_state::Error::Negative
+    /// [`Error::InvalidMilliseconds`]: kinetics2d_state::Error::InvalidMilliseconds
+    /// [`Error::InvalidRange`]: kinetics2d_state::Error::InvalidRange
     fn build(params: SingleTrackDynamicsParams, rule: RangeRule) -> Result<Self> {
         check_positive("lf", params.lf)?;
         check_positive("lr", params.lr)?;
@@ -380,9 +386,14 @@ impl PhysicsModel for SingleTrackDynamics {
         check_non_negative("cf", params.cf)?;
         check_non_negative("cr", params.cr)?;
         let ranges = [params.steer_range, params.speed_range, params.accel_range];
-        let limits = VehicleLimits::new(RangeKind::Symmetric, rule, ranges)?;
         Ok(Self {
-            core: ModelCore::new(params, limits, params.interval, params.delta_t)?,
+            core: ModelCore::new(
+                params,
+                (RangeKind::Symmetric, rule),
+                ranges,
+                params.interval,
+                params.delta_t,
+            )?,
             tolerance: Tolerance::default(),
         })
     }

@@ -19,7 +19,7 @@ pub const COMMONROAD_CORNERING_STIFFNESS: f64 = 20.898_083_706_740_398;
 /// `mu · c · F_z` (N/rad) with the axle load `F_z` including the load transfer by `mass_height`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct SingleTrackDynamicsParams {
     /// Distance from the centre of gravity to the front axle, m, > 0. The seed has no default;
     /// [`Default`] uses 1.4 m (the tactics2d reference scenarios).
@@ -33,28 +33,47 @@ pub struct SingleTrackDynamicsParams {
     pub mass_height: f64,
     /// Friction coefficient μ, ≥ 0 (it scales the cornering stiffness; the linear tire does not
     /// saturate). Default: 0.7 (`CommonRoad` uses 1.0489).
+    #[cfg_attr(feature = "serde", serde(default = "serde_defaults::mu"))]
     pub mu: f64,
     /// Yaw moment of inertia, kg·m², > 0. The seed calls it `I_z` (and so does serde).
     /// Default: 1500.
+    #[cfg_attr(feature = "serde", serde(default = "serde_defaults::i_z"))]
     #[cfg_attr(feature = "serde", serde(rename = "I_z"))]
     pub i_z: f64,
     /// Front cornering stiffness per unit load, 1/rad, ≥ 0. Default: 20.89.
+    #[cfg_attr(feature = "serde", serde(default = "serde_defaults::cf"))]
     pub cf: f64,
     /// Rear cornering stiffness per unit load, 1/rad, ≥ 0. Default: 20.89.
+    #[cfg_attr(feature = "serde", serde(default = "serde_defaults::cr"))]
     pub cr: f64,
     /// Front-wheel steering range δ, rad. Default: none (unconstrained).
+    #[cfg_attr(feature = "serde", serde(default))]
     pub steer_range: RangeSpec,
     /// Speed range, m/s (signed: a negative lower end allows reversing). Default: none.
+    #[cfg_attr(feature = "serde", serde(default))]
     pub speed_range: RangeSpec,
     /// Longitudinal acceleration range, m/s². Default: none.
+    #[cfg_attr(feature = "serde", serde(default))]
     pub accel_range: RangeSpec,
     /// Default step interval, ms, ≥ 1. Default: 100.
+    #[cfg_attr(
+        feature = "serde",
+        serde(
+            default = "kinetics2d_state::serde_fields::default_interval",
+            deserialize_with = "kinetics2d_state::serde_fields::interval"
+        )
+    )]
     pub interval: u32,
     /// Requested integration sub-step, ms: `None` is 5 ms; otherwise `max(delta_t, 1)` then
     /// `min(·, interval)`. Default: `None`.
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, deserialize_with = "kinetics2d_state::serde_fields::delta_t")
+    )]
     pub delta_t: Option<i64>,
     /// Integrator per sub-step: [`SingleTrackBackend::Rk4`] (default, as tactics2d 0.1.9) or
     /// [`SingleTrackBackend::Euler`].
+    #[cfg_attr(feature = "serde", serde(default))]
     pub backend: SingleTrackBackend,
 }
 
@@ -170,5 +189,27 @@ impl SingleTrackDynamicsParams {
     #[must_use]
     pub fn wheel_base(&self) -> f64 {
         self.lf + self.lr
+    }
+}
+
+/// The defaults of the optional fields when deserializing, read from
+/// [`SingleTrackDynamicsParams::tactics2d_defaults`] (where they are written).
+#[cfg(feature = "serde")]
+mod serde_defaults {
+    use super::SingleTrackDynamicsParams as P;
+
+    const D: P = P::tactics2d_defaults(1.0, 1.0, 1.0, 0.0);
+
+    pub(super) fn mu() -> f64 {
+        D.mu
+    }
+    pub(super) fn i_z() -> f64 {
+        D.i_z
+    }
+    pub(super) fn cf() -> f64 {
+        D.cf
+    }
+    pub(super) fn cr() -> f64 {
+        D.cr
     }
 }

@@ -6,8 +6,7 @@ use kinetics2d_integrate::{
 };
 use kinetics2d_state::{
     Bounds, DVec2, ModelCore, PhysicsModel, RangeKind, RangeRule, Result, State, Step,
-    VehicleAction, VehicleLimits, advance_frame, check_positive, clamp_opt, resolve_interval,
-    wrap_to_two_pi,
+    VehicleAction, advance_frame, check_positive, clamp_opt, resolve_interval, wrap_to_two_pi,
 };
 use kinetics2d_verify::Tolerance;
 
@@ -390,17 +389,32 @@ impl PhysicsModel for SingleTrackKinematics {
     const NAME: &'static str = "single_track_kinematics";
 
     /// # Errors
-    /// [`Error::NotPositive`](kinetics2d_state::Error::NotPositive) / [`Error::NonFinite`](kinetics2d_state::Error::NonFinite) for `lf`, `lr`; [`Error::NonFinite`](kinetics2d_state::Error::NonFinite) for a
-    /// range end; [`Error::InvalidMilliseconds`](kinetics2d_state::Error::InvalidMilliseconds) for an interval of 0; with
-    /// [`RangeRule::Strict`] [`Error::InvalidRange`](kinetics2d_state::Error::InvalidRange).
+    /// [`Error::NotPositive`] / [`Error::NonFinite`] for `lf`, `lr`; [`Error::NonFinite`] for a
+    /// range end; [`Error::InvalidMilliseconds`] for an interval of 0; with
+    /// [`RangeRule::Strict`] [`Error::InvalidRange`].
+    ///
+    /// [`Error::NotPositive`]: kinetics2d_state::Error::NotPositive
+    /// [`Error::NonFinite`]: kinetics2d_state::Error::NonFinite
+    /// [`Error::InvalidMilliseconds`]: kinetics2d_state::Error::InvalidMilliseconds
+    /// [`Error::InvalidRange`]: kinetics2d_state::Error::InvalidRange
     fn build(params: SingleTrackKinematicsParams, rule: RangeRule) -> Result<Self> {
         check_positive("lf", params.lf)?;
         check_positive("lr", params.lr)?;
         let ranges = [params.steer_range, params.speed_range, params.accel_range];
-        let limits = VehicleLimits::new(RangeKind::Symmetric, rule, ranges)?;
+        let core = ModelCore::new(
+            params,
+            (RangeKind::Symmetric, rule),
+            ranges,
+            params.interval,
+            params.delta_t,
+        )?;
         Ok(Self {
-            max_yaw_per_speed: crate::verify::max_yaw_per_speed(params.lf, params.lr, limits.steer),
-            core: ModelCore::new(params, limits, params.interval, params.delta_t)?,
+            max_yaw_per_speed: crate::verify::max_yaw_per_speed(
+                params.lf,
+                params.lr,
+                core.limits().steer,
+            ),
+            core,
             tolerance: Tolerance::default(),
         })
     }

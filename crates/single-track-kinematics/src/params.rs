@@ -14,7 +14,7 @@ use kinetics2d_state::RangeSpec;
 /// ([`kinetics2d_state::PhysicsModel::new_strict`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct SingleTrackKinematicsParams {
     /// Distance from the reference point (the geometry centre) to the front axle, m, > 0.
     /// The seed has no default; [`Default`] uses 1.4 m (the tactics2d reference scenarios).
@@ -23,18 +23,33 @@ pub struct SingleTrackKinematicsParams {
     /// [`Default`] uses 1.4 m.
     pub lr: f64,
     /// Front-wheel steering range δ, rad. Default: none (unconstrained).
+    #[cfg_attr(feature = "serde", serde(default))]
     pub steer_range: RangeSpec,
     /// Speed range, m/s (signed: a negative lower end allows reversing). Default: none.
+    #[cfg_attr(feature = "serde", serde(default))]
     pub speed_range: RangeSpec,
     /// Longitudinal acceleration range, m/s². Default: none.
+    #[cfg_attr(feature = "serde", serde(default))]
     pub accel_range: RangeSpec,
     /// Default step interval, ms, ≥ 1. Default: 100.
+    #[cfg_attr(
+        feature = "serde",
+        serde(
+            default = "kinetics2d_state::serde_fields::default_interval",
+            deserialize_with = "kinetics2d_state::serde_fields::interval"
+        )
+    )]
     pub interval: u32,
     /// Requested integration sub-step, ms: `None` is 5 ms; otherwise `max(delta_t, 1)` then
     /// `min(·, interval)`. Default: `None`.
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, deserialize_with = "kinetics2d_state::serde_fields::delta_t")
+    )]
     pub delta_t: Option<i64>,
     /// Integrator per sub-step: [`SingleTrackBackend::Rk4`] (default, as tactics2d 0.1.9) or
     /// [`SingleTrackBackend::Euler`] (as tactics2d master).
+    #[cfg_attr(feature = "serde", serde(default))]
     pub backend: SingleTrackBackend,
 }
 

@@ -29,6 +29,8 @@ mod angle;
 mod error;
 mod model;
 mod range;
+#[cfg(feature = "serde")]
+pub mod serde_fields;
 mod state;
 mod trajectory;
 mod vehicle;

@@ -159,6 +159,14 @@ pub trait PhysicsModel: Sized {
     fn delta_t(&self) -> u32 {
         self.core().delta_t()
     }
+
+    /// One line per range the lenient rule dropped although one was given (e.g. "`speed_range
+    /// [30, 0]` means no constraint (min not below max)"): what the command line prints as a
+    /// warning and Python warns.
+    #[must_use]
+    fn range_notes(&self) -> Vec<String> {
+        self.core().range_notes()
+    }
 }
 
 /// The frame difference `state.frame - last.frame` as a step interval in ms.

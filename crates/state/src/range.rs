@@ -12,7 +12,7 @@
 //! [`Error::InvalidRange`] wherever the lenient rule would silently drop the constraint.
 //! Both refuse non-finite numbers.
 
-use crate::error::{Error, Result, check_finite};
+use crate::error::{Compact, Error, Result, check_finite};
 
 /// A closed interval `[min, max]` of finite numbers with `min <= max`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -107,9 +107,9 @@ pub enum RangeKind {
 }
 
 /// A range as a user writes it: nothing, one number, or a pair.
+///
+/// With the `serde` feature it reads and writes `null`, a number or a pair `[min, max]`.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(untagged))]
 pub enum RangeSpec {
     /// No constraint.
     #[default]
@@ -244,6 +244,43 @@ impl RangeSpec {
     #[must_use]
     pub fn is_dropped_by_lenient_rule(self, kind: RangeKind) -> bool {
         !matches!(self, Self::Unbounded) && matches!(self.lenient("range", kind), Ok(None))
+    }
+
+    /// The words of the warning the command line and Python give when the lenient rule drops
+    /// this range (`None` when it does not): e.g. "`speed_range [30, 0]` means no constraint
+    /// (min not below max)".
+    ///
+    /// ```
+    /// use kinetics2d_state::{RangeKind, RangeSpec};
+    /// let note = RangeSpec::Pair(30.0, 0.0).dropped_note("speed_range", RangeKind::Symmetric);
+    /// assert_eq!(note.as_deref(), Some("speed_range [30, 0] means no constraint (min not below max)"));
+    /// assert_eq!(RangeSpec::Scalar(3.0).dropped_note("accel_range", RangeKind::Symmetric), None);
+    /// ```
+    #[must_use]
+    pub fn dropped_note(self, field: &str, kind: RangeKind) -> Option<String> {
+        if !self.is_dropped_by_lenient_rule(kind) {
+            return None;
+        }
+        Some(match self {
+            Self::Scalar(f) => format!(
+                "{field} {} means no constraint (negative number)",
+                Compact(f)
+            ),
+            Self::Pair(lo, hi) if kind == RangeKind::Magnitude && (lo < 0.0 || hi < 0.0) => {
+                format!(
+                    "{field} [{}, {}] means no constraint (min not below max once negative ends are \
+                 raised to 0)",
+                    Compact(lo),
+                    Compact(hi)
+                )
+            }
+            Self::Pair(lo, hi) => format!(
+                "{field} [{}, {}] means no constraint (min not below max)",
+                Compact(lo),
+                Compact(hi)
+            ),
+            Self::Unbounded => return None,
+        })
     }
 }
 

@@ -118,24 +118,28 @@ impl VehicleLimits {
 }
 
 /// What every model holds besides its own caches: the parameters it was built from, its
-/// normalised limits, its default interval and its normalised sub-step.
+/// ranges as given and normalised, its default interval and its normalised sub-step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModelCore<P> {
     params: P,
+    ranges: [RangeSpec; 3],
+    kind: RangeKind,
     limits: VehicleLimits,
     interval: u32,
     delta_t: u32,
 }
 
 impl<P> ModelCore<P> {
-    /// The core of a model with default interval `interval` (ms, ≥ 1) and requested sub-step
-    /// `delta_t` (ms, normalised by [`normalize_delta_t`]).
+    /// The core of a model with the ranges `[steer_range, speed_range, accel_range]` as given
+    /// (read by `kind` and `rule`, [`VehicleLimits::new`]), default interval `interval` (ms,
+    /// ≥ 1) and requested sub-step `delta_t` (ms, normalised by [`normalize_delta_t`]).
     ///
     /// # Errors
-    /// [`Error::InvalidMilliseconds`] for an interval of 0.
+    /// [`Error::InvalidMilliseconds`] for an interval of 0; as [`VehicleLimits::new`].
     pub fn new(
         params: P,
-        limits: VehicleLimits,
+        (kind, rule): (RangeKind, RangeRule),
+        ranges: [RangeSpec; 3],
         interval: u32,
         delta_t: Option<i64>,
     ) -> Result<Self> {
@@ -145,12 +149,26 @@ impl<P> ModelCore<P> {
                 value: 0,
             });
         }
+        let limits = VehicleLimits::new(kind, rule, ranges)?;
         Ok(Self {
             params,
+            ranges,
+            kind,
             limits,
             interval,
             delta_t: normalize_delta_t(delta_t, interval),
         })
+    }
+
+    /// One line per range the lenient rule dropped although one was given
+    /// ([`RangeSpec::dropped_note`]): what the command line prints and Python warns.
+    #[must_use]
+    pub fn range_notes(&self) -> Vec<String> {
+        ["steer_range", "speed_range", "accel_range"]
+            .into_iter()
+            .zip(self.ranges)
+            .filter_map(|(field, spec)| spec.dropped_note(field, self.kind))
+            .collect()
     }
 
     /// The parameters the model was built from.
@@ -211,10 +229,25 @@ mod tests {
     }
 
     #[test]
-    fn core_checks_the_interval() {
-        let limits = VehicleLimits::default();
-        assert!(ModelCore::new((), limits, 0, None).is_err());
-        let core = ModelCore::new((), limits, 40, Some(100)).unwrap();
+    fn core_checks_the_interval_and_notes_dropped_ranges() {
+        let rule = (RangeKind::Symmetric, RangeRule::Lenient);
+        let none = [RangeSpec::Unbounded; 3];
+        assert!(ModelCore::new((), rule, none, 0, None).is_err());
+        let core = ModelCore::new((), rule, none, 40, Some(100)).unwrap();
         assert_eq!((core.interval(), core.delta_t()), (40, 40));
+        assert!(core.range_notes().is_empty());
+        let dropped = [
+            RangeSpec::Scalar(-1.0),
+            RangeSpec::Unbounded,
+            RangeSpec::Pair(2.0, 1.0),
+        ];
+        let core = ModelCore::new((), rule, dropped, 100, None).unwrap();
+        assert_eq!(
+            core.range_notes(),
+            [
+                "steer_range -1 means no constraint (negative number)",
+                "accel_range [2, 1] means no constraint (min not below max)"
+            ]
+        );
     }
 }

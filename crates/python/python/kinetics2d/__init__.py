@@ -10,7 +10,9 @@ The models take tactics2d 0.1.9's constructor keywords and return what its ``ste
 single-track models; ``(state, omega_wf, omega_wr, accel, delta)`` for ``SingleTrackDrift``).
 They accept ``kinetics2d.State`` or tactics2d ``State`` objects, and every model has
 ``step_batch`` over float64 numpy arrays, updated in place with the GIL released.
-Bad arguments raise ``TypeError`` or ``ValueError`` naming the parameter.
+Bad arguments raise ``TypeError`` or ``ValueError`` naming the parameter. A range that the
+lenient rule reads as "no constraint" (a negative number, an empty pair) is a
+``RangeWarning``, with the words the command line prints.
 """
 
 from ._kinetics2d import (
@@ -23,8 +25,16 @@ from ._kinetics2d import (
     __version__,
 )
 
+
+
+class RangeWarning(UserWarning):
+    """A range given to a model that the lenient rule reads as no constraint (e.g.
+    ``speed_range=(30, 0)``: min not below max). Use a pair ``(min, max)`` with ``min < max``."""
+
+
 __all__ = [
     "PARALLEL",
+    "RangeWarning",
     "PointMass",
     "SingleTrackDrift",
     "SingleTrackDynamics",
