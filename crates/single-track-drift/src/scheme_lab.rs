@@ -39,12 +39,12 @@
 use core::cell::Cell;
 
 use kinetics2d_integrate::Schedule;
-use kinetics2d_math::scalar::Branching as _;
-use kinetics2d_state::{G, Result};
+use kinetics2d_math::scalar;
+use kinetics2d_state::{G, PhysicsModel, Result};
 use kinetics2d_tire::{PreparedSlip, TireForces, TireModel};
 
 use crate::SingleTrackDrift;
-use crate::rhs::{Consts, Held, Kinematics, V_MIN, kinematics, slip, w_std, wheel_rate};
+use crate::rhs::{Consts, Held, Kinematics, V_MIN, kinematics, slip, blend_weight, wheel_rate};
 
 /// A prototype integration scheme.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -259,7 +259,7 @@ impl<T: TireModel + Copy> Lab<T> {
         if scheme == Scheme::Ars222 {
             let mut first = None;
             for h in schedule {
-                let rho = w_std(x[3]) * self.body_stiffness / x[3].abs().max(V_MIN);
+                let rho = blend_weight(x[3]) * self.body_stiffness / x[3].abs().max(V_MIN);
                 let pieces = pieces(rho * h / 2.0, 64);
                 let hh = h / f64::from(pieces);
                 for _ in 0..pieces {
@@ -276,7 +276,7 @@ impl<T: TireModel + Copy> Lab<T> {
             x = match scheme {
                 Scheme::Rk4Split { max_pieces } => self.rk4_split(&held, x, h, max_pieces, delta_t),
                 _ => {
-                    let rho = w_std(x[3]) * self.body_stiffness / x[3].abs().max(V_MIN);
+                    let rho = blend_weight(x[3]) * self.body_stiffness / x[3].abs().max(V_MIN);
                     let pieces = pieces(rho * h / 2.0, 64);
                     let hh = h / f64::from(pieces);
                     for _ in 0..pieces {
@@ -316,7 +316,7 @@ impl<T: TireModel + Copy> Lab<T> {
         let prepared = tire.prepare_pair(s, [0.0, 0.0], [held.f_zf, held.f_zr]);
         let [ff, fr] = tire.forces_prepared_pair(&prepared, [k.alpha_f, k.alpha_r]);
         let fb = body_rates(c, held, b, &k, &ff, &fr);
-        let ws = w_std(b[3]);
+        let ws = blend_weight(b[3]);
         let fw = [
             wheel_rate(c, ws, w[0], k.u_wf, held.torque_f, ff.fx, 0.0).0,
             wheel_rate(c, ws, w[1], k.u_wr, held.torque_r, fr.fx, 0.0).0,
@@ -338,7 +338,7 @@ impl<T: TireModel + Copy> Lab<T> {
             [0.0, 0.0],
             [held.f_zf, held.f_zr],
         );
-        let ws = w_std(b[3]);
+        let ws = blend_weight(b[3]);
         let torque = [held.torque_f, held.torque_r];
         [0, 1].map(|i| wheel_rate(c, ws, w[i], u[i], torque[i], fs[i].0, fs[i].1).1)
     }
@@ -360,7 +360,7 @@ impl<T: TireModel + Copy> Lab<T> {
             [0.0, 0.0],
             [held.f_zf, held.f_zr],
         );
-        let ws = w_std(b[3]);
+        let ws = blend_weight(b[3]);
         let torque = [held.torque_f, held.torque_r];
         let diag = [0, 1].map(|i| {
             wheel_rate(c, ws, w[i], u[i], torque[i], fs[i].0, fs[i].1)
@@ -626,7 +626,7 @@ impl<T: TireModel + Copy> Lab<T> {
                 ((1.0 - s_prev[1]) * ki.u_wr.max(V_MIN) / c.r).max(0.0),
             ];
             let (k, _s, mut f, slopes) = self.eval_with_slopes(held, &bi, pred);
-            let ws = w_std(bi[3]);
+            let ws = blend_weight(bi[3]);
             let u = [k.u_wf, k.u_wr];
             let torque = [held.torque_f, held.torque_r];
             let mut ok = true;
@@ -700,7 +700,7 @@ impl<T: TireModel + Copy> Lab<T> {
             // ω = rhs + h γ ω̇(b_i, ω) for each wheel, with the body stage b_i held.
             let hg = h * t.gamma;
             let k = kinematics(c, held, bi[3], bi[4], bi[5]);
-            let ws = w_std(bi[3]);
+            let ws = blend_weight(bi[3]);
             let u = [k.u_wf, k.u_wr];
             let alpha = [k.alpha_f, k.alpha_r];
             let load = [held.f_zf, held.f_zr];
@@ -755,7 +755,7 @@ impl<T: TireModel + Copy> Lab<T> {
         let c = &self.model.consts;
         let tire = &self.model.params().tire;
         let k = kinematics(c, held, b[3], b[4], b[5]);
-        let ws = w_std(b[3]);
+        let ws = blend_weight(b[3]);
         let u = [k.u_wf, k.u_wr];
         let alpha = [k.alpha_f, k.alpha_r];
         let load = [held.f_zf, held.f_zr];
@@ -820,7 +820,7 @@ impl<T: TireModel + Copy> Lab<T> {
         delta_t_ms: u32,
     ) -> [f64; 8] {
         let j = self.wheel_jacobian(held, &body_of(&y), [y[6], y[7]]);
-        let rho_body = w_std(y[3]) * self.body_stiffness / y[3].abs().max(V_MIN);
+        let rho_body = blend_weight(y[3]) * self.body_stiffness / y[3].abs().max(V_MIN);
         let rho = j[0].abs().max(j[1].abs()).max(rho_body);
         let n = pieces(rho * h / 2.0, max_pieces + 1);
         if n > max_pieces {
@@ -920,7 +920,7 @@ fn body_rates(
 ) -> [f64; 6] {
     let [_, _, psi, v, psi_dot, _] = *b;
     let beta = b[5];
-    let (sin_m, cos_m) = (beta + psi).bsin_cos();
+    let (sin_m, cos_m) = scalar::sin_cos(beta + psi);
     let (f_xf, f_yf, f_xr, f_yr) = (ff.fx, ff.fy, fr.fx, fr.fy);
     let sin_db = h.sin_d * k.cos_b - h.cos_d * k.sin_b;
     let cos_db = h.cos_d * k.cos_b + h.sin_d * k.sin_b;
@@ -936,7 +936,7 @@ fn body_rates(
     let dd_psi_ks = c.inv_l
         * (h.accel * k.cos_b * h.tan_d - v * k.sin_b * h.d_beta_ks * h.tan_d
             + v * k.cos_b * h.steer_rate / h.cos2_d);
-    let w = w_std(v);
+    let w = blend_weight(v);
     let w_ks = 1.0 - w;
     [
         v * cos_m,

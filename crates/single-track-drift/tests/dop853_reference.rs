@@ -17,7 +17,7 @@
 mod dop853;
 
 use dop853::{Errors, Scenario, preset, run, scenarios};
-use kinetics2d_integrate::Backend;
+use kinetics2d_integrate::SingleTrackBackend as Backend;
 use kinetics2d_single_track_drift::{SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d_state::{DVec2, PhysicsModel, State, VehicleAction};
 

@@ -10,7 +10,7 @@
 mod dop853;
 
 use dop853::{Errors, TARGET_CRUISE, TARGET_LAUNCH_BRAKING, preset, run, scenarios};
-use kinetics2d_single_track_drift::SingleTrackDrift;
+use kinetics2d_single_track_drift::{PhysicsModel, SingleTrackDrift};
 use kinetics2d_single_track_drift::scheme_lab::{Counting, Lab, Scheme, counts, reset_counts};
 use kinetics2d_tire::MagicFormula;
 
