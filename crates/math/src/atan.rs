@@ -121,6 +121,18 @@ fn atan_parts(a: f64, extra: f64) -> (f64, f64) {
     atan_poly(num / den, hi, lo, extra)
 }
 
+/// The arctangent's short path: |x| below this takes no reduction (fdlibm's first interval).
+pub(crate) const ATAN_SMALL: f64 = 0.4375;
+
+/// [`atan`] for |x| < [`ATAN_SMALL`] (meaningless beyond): the polynomial alone, exactly the
+/// operations [`atan`] and [`crate::scalar::atan`] perform there (the reduction divides by 1
+/// and adds zeros), so the same bits.
+#[inline(always)]
+pub(crate) fn atan_small(x: f64) -> f64 {
+    let (h, l) = atan_poly(x.abs(), 0.0, 0.0, 0.0);
+    xor_sign(h - l, x.to_bits() & SIGN)
+}
+
 /// Arctangent of `x` in radians, in [−π/2, π/2], within 2 ulp of `f64::atan` for every f64.
 ///
 /// Branch-free: the breakpoint constants are selected per input. `atan(−0) = −0`,

@@ -60,6 +60,7 @@
 
 mod atan;
 mod exp;
+pub mod real;
 mod rotor;
 pub mod scalar;
 mod slice;
@@ -67,6 +68,7 @@ mod trig;
 
 pub use atan::{atan, atan2};
 pub use exp::{expm1, tanh};
+pub use real::{LaneAccess, LaneMask, Lanes, Mask, Real, Two};
 pub use rotor::Rotor;
 pub use slice::{
     atan_slice, atan2_slice, cos_slice, expm1_slice, sin_cos_slice, sin_slice, tan_slice,

@@ -11,21 +11,20 @@
 //! # Integration of the stiff wheel mode
 //!
 //! The wheel-spin mode has `|λ| ≈ R² K_x / (I_yw u) ≈ 9000/u` 1/s, far beyond what an explicit
-//! 5 ms step can take. Each sub-step therefore
-//! 1. solves each wheel's backward-Euler equation `ω = ω_n + h ω̇(ω)` with the body state held
-//!    (Newton's method with the tire's `∂F_x/∂s`, kept inside a bracket of the root, with a
-//!    bisection fallback: the tire curve is not monotone past its peak). Backward Euler is
-//!    stable and free of oscillation for any `h`, and it settles the wheel on its quasi-static
-//!    slip as the true solution does;
-//! 2. advances the six body states `(x, y, φ, v, φ̇, β)` with the selected explicit backend
-//!    (RK4 by default, Euler) with the longitudinal slips of step 1 held (the wheels keep their
-//!    slip, not their speed, while the body moves). Where the body itself is stiff (only
-//!    between about 0.15 and 0.6 m/s, where the tanh blend has switched the tire forces on and
-//!    `1/v` is large) the sub-step is cut into `ceil(ρ h / 2)` equal pieces (`ρ h` for Euler),
-//!    `ρ` being an estimate of the body's spectral radius from the tire's cornering stiffness.
+//! 5 ms step can take. Each sub-step is one step of an additive (IMEX) Runge–Kutta pair,
+//! explicit in the six body states `(x, y, φ, v, φ̇, β)` and implicit in the two wheel speeds
+//! (`scheme.rs`): `ARK4(3)6L[2]SA` for the `rk4` backend (order 4; its implicit part is
+//! L-stable with a stability function positive on the whole negative axis, so the wheels settle
+//! on their quasi-static slip without overshoot or ringing at any step), IMEX Euler for
+//! `euler` (order 1). Each implicit stage solves the wheel equations at that stage's body state,
+//! by one Newton step with the tire's slip response from a predictor that holds the previous
+//! stage's slip, or, where that step is not safe, by a bracketed Newton iteration. Where the
+//! body itself is stiff (only between about 0.15 and 0.6 m/s, where the tanh blend has switched
+//! the tire forces on and `1/v` is large) the sub-step is cut into equal pieces.
 //!
-//! The speed is stopped at the end of its range inside a sub-step, and the wheel speeds never
-//! go negative.
+//! The speed is stopped at the end of its range inside a sub-step and rides it with the held
+//! steering and no acceleration; a car held at 0 m/s by its range is at rest. The wheel speeds
+//! never go negative.
 //!
 //! # Verification
 //!
@@ -48,13 +47,16 @@
 //! ```
 
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+// The equations and the integrator's stage are `#[inline(always)]` on purpose: the lane loops
+// of the batch vectorize only if every call in their body is inlined, and the scalar step's
+// stages overlap only when inlined.
+#![allow(clippy::inline_always)]
 
 mod batch;
 mod model;
 mod params;
 mod rhs;
-#[doc(hidden)]
-pub mod scheme_lab;
+pub mod scheme;
 mod verify;
 
 pub use batch::DriftBatch;
@@ -63,7 +65,7 @@ pub use kinetics2d_state::{
     Bounds, DVec2, Error, PhysicsModel, RangeRule, RangeSpec, Result, State, Step, Trajectory,
     VehicleAction, VehicleLimits,
 };
-pub use kinetics2d_tire::{MagicFormula, PacejkaParams, TireModel};
+pub use kinetics2d_tire::{MagicFormula, PacejkaParams, SlipResponse, TireForces, TireModel};
 pub use kinetics2d_verify::{
     Check, Decision, Inferred, Report, Tolerance, Transition, Verifier, Violation,
 };

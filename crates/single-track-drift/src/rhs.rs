@@ -1,14 +1,20 @@
-//! The right-hand side of `CommonRoad`'s STD (vehiclemodels 3.0.2, `vehicle_dynamics_std`) with
-//! the steering angle held, as a pure function, and the pieces the integrator reuses.
+//! The equations: the right-hand side of `CommonRoad`'s STD (vehiclemodels 3.0.2,
+//! `vehicle_dynamics_std`) with the steering angle held, in the pieces the integrator evaluates
+//! (kinematics, body rates from the tire forces, wheel rates), and the public pure function
+//! [`derivatives`] composed of them.
 //!
 //! State order: `[x, y, φ, v, φ̇, β, ω_f, ω_r]` (m, m, rad, m/s, rad/s, rad, rad/s, rad/s).
 //! `CommonRoad`'s state has the steering angle δ as its third entry, driven by a steering rate;
 //! here δ is held over an interval (the action) and is an argument, as is the steering rate
 //! (0 in the model; `CommonRoad`'s low-speed kinematic branch uses it).
+//!
+//! The pieces are written once, generic over [`Real`]: the scalar step evaluates them on `f64`
+//! (one vehicle, its two axles side by side as [`Two`]), the batch on lanes of vehicles, every
+//! lane bit for bit the scalar evaluation.
 
-use kinetics2d_math::scalar;
+use kinetics2d_math::{LaneAccess, Real, Two, scalar};
 use kinetics2d_state::G;
-use kinetics2d_tire::{PreparedSlip, TireForces, TireModel};
+use kinetics2d_tire::{TireForces, TireModel};
 
 use crate::SingleTrackDriftParams;
 
@@ -64,32 +70,34 @@ impl Consts {
 }
 
 /// Everything that is constant while the action is held: steering trigonometry, loads,
-/// torques and the kinematic model's pieces.
+/// torques and the kinematic model's pieces (of one vehicle, or lanes of vehicles).
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Held {
-    pub delta: f64,
-    pub sin_d: f64,
-    pub cos_d: f64,
-    pub tan_d: f64,
+pub(crate) struct Held<R = f64> {
+    pub delta: R,
+    pub sin_d: R,
+    pub cos_d: R,
+    pub tan_d: R,
     /// Steering rate u0, rad/s.
-    pub steer_rate: f64,
+    pub steer_rate: R,
     /// Acceleration u1, m/s².
-    pub accel: f64,
-    pub f_zf: f64,
-    pub f_zr: f64,
-    /// `T_sb T_B + T_se T_E`, N·m.
-    pub torque_f: f64,
-    /// `(1 − T_sb) T_B + (1 − T_se) T_E`, N·m.
-    pub torque_r: f64,
+    pub accel: R,
+    /// Axle loads `(F_zf, F_zr)`, N.
+    pub load: Two<R>,
+    /// Drive/brake torques `(T_sb T_B + T_se T_E, (1 − T_sb) T_B + (1 − T_se) T_E)`, N·m.
+    pub torque: Two<R>,
     /// Kinematic slip angle `atan(tan δ lr / l)`.
-    pub beta_k: f64,
+    pub beta_k: R,
     /// `cos β_k`.
-    pub cos_bk: f64,
+    pub cos_bk: R,
     /// `cos² δ`.
-    pub cos2_d: f64,
+    pub cos2_d: R,
     /// The kinematic β̇ (`d_beta_ks`), rad/s.
-    pub d_beta_ks: f64,
+    pub d_beta_ks: R,
 }
+
+/// The number of fields of [`Held`] (its lane form is gathered field by field).
+#[allow(dead_code)] // the lane batch (next commit)
+const HELD_FIELDS: usize = 14;
 
 impl Held {
     pub(crate) fn new(c: &Consts, delta: f64, accel: f64, steer_rate: f64) -> Self {
@@ -110,175 +118,214 @@ impl Held {
             tan_d,
             steer_rate,
             accel,
-            f_zf: c.m * (-accel * c.h_s + G * c.lr) / (c.lr + c.lf),
-            f_zr: c.m * (accel * c.h_s + G * c.lf) / (c.lr + c.lf),
-            torque_f: c.t_sb * t_b + c.t_se * t_e,
-            torque_r: (1.0 - c.t_sb) * t_b + (1.0 - c.t_se) * t_e,
+            load: Two(
+                c.m * (-accel * c.h_s + G * c.lr) / (c.lr + c.lf),
+                c.m * (accel * c.h_s + G * c.lf) / (c.lr + c.lf),
+            ),
+            torque: Two(
+                c.t_sb * t_b + c.t_se * t_e,
+                (1.0 - c.t_sb) * t_b + (1.0 - c.t_se) * t_e,
+            ),
             beta_k,
             cos_bk: scalar::cos(beta_k),
             cos2_d,
             d_beta_ks: (c.lr * steer_rate) / (c.l * cos2_d * (1.0 + t * t)),
         }
     }
+
+    #[allow(dead_code)] // the lane batch (next commit)
+    fn to_array(self) -> [f64; HELD_FIELDS] {
+        [
+            self.delta,
+            self.sin_d,
+            self.cos_d,
+            self.tan_d,
+            self.steer_rate,
+            self.accel,
+            self.load.0,
+            self.load.1,
+            self.torque.0,
+            self.torque.1,
+            self.beta_k,
+            self.cos_bk,
+            self.cos2_d,
+            self.d_beta_ks,
+        ]
+    }
+}
+
+#[allow(dead_code)] // the lane batch (next commit)
+impl<L: LaneAccess> Held<L> {
+    /// The lanes `lane(0), lane(1), ...` side by side.
+    pub(crate) fn gather(lane: impl Fn(usize) -> Held) -> Self {
+        let [
+            delta,
+            sin_d,
+            cos_d,
+            tan_d,
+            steer_rate,
+            accel,
+            lf,
+            lr,
+            tf,
+            tr,
+            beta_k,
+            cos_bk,
+            cos2_d,
+            d_beta_ks,
+        ] = L::gather(|i| lane(i).to_array());
+        Self {
+            delta,
+            sin_d,
+            cos_d,
+            tan_d,
+            steer_rate,
+            accel,
+            load: Two(lf, lr),
+            torque: Two(tf, tr),
+            beta_k,
+            cos_bk,
+            cos2_d,
+            d_beta_ks,
+        }
+    }
 }
 
 /// The blend weight of the dynamic model, `0.5 (tanh((v − v_s)/v_b) + 1)`.
-#[inline]
-pub(crate) fn blend_weight(v: f64) -> f64 {
+#[inline(always)]
+pub(crate) fn blend_weight<R: Real>(v: R) -> R {
     let z = (v - V_S) / V_B;
     // tanh(z) rounds to exactly 1 for z > 19.1: skip the call there (same bits).
-    if z > 20.0 {
-        1.0
-    } else {
-        0.5 * (z.tanh() + 1.0)
-    }
+    R::choose(
+        z.gt(R::splat(20.0)),
+        || R::splat(1.0),
+        || (z.tanh() + 1.0) * 0.5,
+    )
 }
 
 /// Per-axle kinematic quantities of a body state: slip angles and wheel-centre speeds.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Kinematics {
-    pub sin_b: f64,
-    pub cos_b: f64,
-    pub alpha_f: f64,
-    pub alpha_r: f64,
-    pub u_wf: f64,
-    pub u_wr: f64,
+pub(crate) struct Kinematics<R> {
+    pub sin_b: R,
+    pub cos_b: R,
+    /// `(α_f, α_r)`, rad.
+    pub alpha: Two<R>,
+    /// Wheel-centre speeds `(u_wf, u_wr)`, m/s (not negative).
+    pub u: Two<R>,
 }
 
-#[inline]
-pub(crate) fn kinematics(c: &Consts, h: &Held, v: f64, psi_dot: f64, beta: f64) -> Kinematics {
-    let (sin_b, cos_b) = scalar::sin_cos(beta);
-    let (alpha_f, alpha_r) = if v > V_MIN {
-        (
-            scalar::atan((v * sin_b + psi_dot * c.lf) / (v * cos_b)) - h.delta,
-            scalar::atan((v * sin_b - psi_dot * c.lr) / (v * cos_b)),
-        )
-    } else {
-        (0.0, 0.0)
-    };
+/// The [`Kinematics`] at speed `v`, yaw rate `psi_dot` and slip angle `beta`.
+#[inline(always)]
+pub(crate) fn kinematics<R: Real>(
+    c: &Consts,
+    h: &Held<R>,
+    v: R,
+    psi_dot: R,
+    beta: R,
+) -> Kinematics<R> {
+    let (sin_b, cos_b) = beta.sin_cos();
+    let moving = v.gt(R::splat(V_MIN));
+    let along = v * cos_b;
+    let across = v * sin_b;
+    // Both arctangents side by side (at or below v_min their arguments may be NaN: selected
+    // away).
+    let t = (Two(across + psi_dot * c.lf, across - psi_dot * c.lr) / Two(along, along)).atan();
+    let zero = R::splat(0.0);
     Kinematics {
         sin_b,
         cos_b,
-        alpha_f,
-        alpha_r,
-        u_wf: (v * cos_b * h.cos_d + (v * sin_b + c.lf * psi_dot) * h.sin_d).max(0.0),
-        u_wr: (v * cos_b).max(0.0),
+        alpha: Two(
+            R::select(moving, t.0 - h.delta, zero),
+            R::select(moving, t.1, zero),
+        ),
+        u: Two(
+            (along * h.cos_d + (across + psi_dot * c.lf) * h.sin_d).max(zero),
+            along.max(zero),
+        ),
     }
 }
 
-/// The longitudinal slip `1 − R ω / max(u_w, v_min)`.
-#[inline]
-pub(crate) fn slip(c: &Consts, omega: f64, u_w: f64) -> f64 {
-    1.0 - c.r * omega / u_w.max(V_MIN)
+/// The longitudinal slip `1 − R ω / max(u_w, v_min)` of both axles.
+#[inline(always)]
+pub(crate) fn slip<R: Real>(c: &Consts, omega: Two<R>, u: Two<R>) -> Two<R> {
+    Two::splat(1.0) - omega * c.r / u.max(Two::splat(V_MIN))
 }
 
-/// The derivatives of the six body states `[x, y, φ, v, φ̇, β]` at the body state `b`, whose
-/// [`kinematics`] are `k`, and the longitudinal slips prepared with the axle loads
-/// (`tire.prepare(s, 0, F_z)`).
-#[inline]
-pub(crate) fn body<T: TireModel>(
-    c: &Consts,
-    h: &Held,
-    tire: &T,
-    b: &[f64; 6],
-    k: &Kinematics,
-    front: &PreparedSlip,
-    rear: &PreparedSlip,
-) -> [f64; 6] {
-    body_with(c, h, b, k, |alpha_f, alpha_r| {
-        let [f, r] = tire.forces_prepared_pair(&[*front, *rear], [alpha_f, alpha_r]);
-        (f, r)
-    })
+/// The time derivatives of the heading, speed, yaw rate and slip angle (the body's rates; the
+/// positions move along `v (cos(φ + β), sin(φ + β))`).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct BodyRates<R> {
+    pub heading: R,
+    pub speed: R,
+    pub yaw_rate: R,
+    pub slip: R,
 }
 
-/// [`body`] with the tire forces `(front, rear)` from the slip angles `(α_f, α_r)`.
-#[inline]
-fn body_with(
+/// The body rates at speed `v`, yaw rate `psi_dot`, kinematics `k` and the tire forces
+/// `(front, rear)` in `f` (`CommonRoad`'s dynamic part blended with its kinematic one).
+#[inline(always)]
+pub(crate) fn body_rates<R: Real>(
     c: &Consts,
-    h: &Held,
-    b: &[f64; 6],
-    k: &Kinematics,
-    forces: impl FnOnce(f64, f64) -> (TireForces, TireForces),
-) -> [f64; 6] {
-    let [_, _, psi, v, psi_dot, beta] = *b;
-    // Independent of the tire forces: first, so that the processor overlaps it with them.
-    let (sin_m, cos_m) = scalar::sin_cos(beta + psi);
-    let (ff, fr) = forces(k.alpha_f, k.alpha_r);
-    let (f_xf, f_yf, f_xr, f_yr) = (ff.fx, ff.fy, fr.fx, fr.fy);
+    h: &Held<R>,
+    v: R,
+    psi_dot: R,
+    k: &Kinematics<R>,
+    f: &TireForces<Two<R>>,
+) -> BodyRates<R> {
+    let (Two(f_xf, f_xr), Two(f_yf, f_yr)) = (f.fx, f.fy);
+    let (sin_b, cos_b) = (k.sin_b, k.cos_b);
     // sin(δ − β), cos(δ − β) from the held sin δ, cos δ (equal to rounding, two calls fewer).
-    let sin_db = h.sin_d * k.cos_b - h.cos_d * k.sin_b;
-    let cos_db = h.cos_d * k.cos_b + h.sin_d * k.sin_b;
-    let d_v = c.inv_m * (-f_yf * sin_db + f_yr * k.sin_b + f_xr * k.cos_b + f_xf * cos_db);
-    let dd_psi = c.inv_i_z * (f_yf * h.cos_d * c.lf - f_yr * c.lr + f_xf * h.sin_d * c.lf);
-    let d_beta = if v > V_MIN {
+    let sin_db = h.sin_d * cos_b - h.cos_d * sin_b;
+    let cos_db = h.cos_d * cos_b + h.sin_d * sin_b;
+    let d_v = (-f_yf * sin_db + f_yr * sin_b + f_xr * cos_b + f_xf * cos_db) * c.inv_m;
+    let dd_psi = (f_yf * h.cos_d * c.lf - f_yr * c.lr + f_xf * h.sin_d * c.lf) * c.inv_i_z;
+    let zero = R::splat(0.0);
+    let d_beta = R::select(
+        v.gt(R::splat(V_MIN)),
         -psi_dot
-            + 1.0 / (c.m * v) * (f_yf * cos_db + f_yr * k.cos_b - f_xr * k.sin_b + f_xf * sin_db)
-    } else {
-        0.0
-    };
+            + R::splat(1.0) / (v * c.m)
+                * (f_yf * cos_db + f_yr * cos_b - f_xr * sin_b + f_xf * sin_db),
+        zero,
+    );
     // Kinematic model (CommonRoad's KS_cog and its low-speed β̇, ψ̈).
     let yaw_ks = v * h.cos_bk * h.tan_d / c.l;
-    let dd_psi_ks = c.inv_l
-        * (h.accel * k.cos_b * h.tan_d - v * k.sin_b * h.d_beta_ks * h.tan_d
-            + v * k.cos_b * h.steer_rate / h.cos2_d);
+    let dd_psi_ks = (h.accel * cos_b * h.tan_d - v * sin_b * h.d_beta_ks * h.tan_d
+        + v * cos_b * h.steer_rate / h.cos2_d)
+        * c.inv_l;
     let w = blend_weight(v);
-    let w_ks = 1.0 - w;
-    [
-        v * cos_m,
-        v * sin_m,
-        w * psi_dot + w_ks * yaw_ks,
-        w * d_v + w_ks * h.accel,
-        w * dd_psi + w_ks * dd_psi_ks,
-        w * d_beta + w_ks * h.d_beta_ks,
-    ]
+    let w_ks = R::splat(1.0) - w;
+    BodyRates {
+        heading: w * psi_dot + w_ks * yaw_ks,
+        speed: w * d_v + w_ks * h.accel,
+        yaw_rate: w * dd_psi + w_ks * dd_psi_ks,
+        slip: w * d_beta + w_ks * h.d_beta_ks,
+    }
 }
 
-/// One axle's wheel-speed derivative ω̇ and its derivative with respect to ω, ∂ω̇/∂ω (1/s²
-/// and 1/s), at the blend weight `w`, the axle's slip angle, wheel-centre speed, load and
-/// drive/brake torque.
+/// Both axles' wheel-speed derivatives ω̇ and their derivatives with respect to ω, ∂ω̇/∂ω
+/// (1/s² and 1/s), at the blend weight `w`, wheel-centre speeds `u`, torques and the tire's
+/// longitudinal forces `f_x` and slopes `∂F_x/∂s` at the slip [`slip`]`(c, omega, u)`.
 ///
 /// The dynamic part is zero for a negative ω and the kinematic relaxation uses `max(ω, 0)`, as
 /// in `CommonRoad`.
-#[inline]
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn wheel<T: TireModel>(
+#[inline(always)]
+pub(crate) fn wheel_rates<R: Real>(
     c: &Consts,
-    tire: &T,
-    w: f64,
-    omega: f64,
-    alpha: f64,
-    u_w: f64,
-    f_z: f64,
-    torque: f64,
-) -> (f64, f64) {
-    let s = slip(c, omega, u_w);
-    let (f_x, slope) = tire.longitudinal_force_and_slope(s, alpha, 0.0, f_z);
-    wheel_rate(c, w, omega, u_w, torque, f_x, slope)
-}
-
-/// [`wheel`] from the tire's longitudinal force `f_x` (N) and slope `∂F_x/∂s` (N) at the slip
-/// [`slip`]`(c, omega, u_w)`.
-#[inline]
-pub(crate) fn wheel_rate(
-    c: &Consts,
-    w: f64,
-    omega: f64,
-    u_w: f64,
-    torque: f64,
-    f_x: f64,
-    slope: f64,
-) -> (f64, f64) {
-    let denom = u_w.max(V_MIN);
-    let (dyn_rate, dyn_jac) = if omega >= 0.0 {
-        (
-            c.inv_i_yw * (-c.r * f_x + torque),
-            c.r * c.r * slope / (c.i_yw * denom),
-        )
-    } else {
-        (0.0, 0.0)
-    };
-    let ks_rate = (1.0 / WHEEL_RELAXATION) * (u_w / c.r - omega.max(0.0));
-    let w_ks = 1.0 - w;
+    w: R,
+    omega: Two<R>,
+    u: Two<R>,
+    torque: Two<R>,
+    f_x: Two<R>,
+    slope: Two<R>,
+) -> (Two<R>, Two<R>) {
+    let zero = Two::splat(0.0);
+    let spinning = omega.ge(zero);
+    let denom = u.max(Two::splat(V_MIN));
+    let dyn_rate = Two::select(spinning, (-f_x * c.r + torque) * c.inv_i_yw, zero);
+    let dyn_jac = Two::select(spinning, slope * (c.r * c.r) / (denom * c.i_yw), zero);
+    let ks_rate = (u / c.r - omega.max(zero)) * (1.0 / WHEEL_RELAXATION);
+    let w = Two(w, w);
+    let w_ks = Two::splat(1.0) - w;
     (
         w * dyn_rate + w_ks * ks_rate,
         w * dyn_jac - w_ks / WHEEL_RELAXATION,
@@ -312,39 +359,27 @@ pub fn derivatives<T: TireModel>(
 ) -> [f64; 8] {
     let c = Consts::new(params);
     let h = Held::new(&c, steer, accel, steer_rate);
-    let b = [x[0], x[1], x[2], x[3], x[4], x[5]];
-    let k = kinematics(&c, &h, x[3], x[4], x[5]);
+    let [_, _, psi, v, psi_dot, beta, omega_f, omega_r] = *x;
+    let k = kinematics(&c, &h, v, psi_dot, beta);
+    let omega = Two(omega_f, omega_r);
+    let s = slip(&c, omega, k.u);
+    // TireModel::forces of both axles (exactly as CommonRoad composes the four formulas).
     let tire = &params.tire;
-    let (s_f, s_r) = (slip(&c, x[6], k.u_wf), slip(&c, x[7], k.u_wr));
-    // TireModel::forces, exactly as CommonRoad composes the four formulas.
-    let fb = body_with(&c, &h, &b, &k, |alpha_f, alpha_r| {
-        (
-            tire.forces(s_f, alpha_f, 0.0, h.f_zf),
-            tire.forces(s_r, alpha_r, 0.0, h.f_zr),
-        )
-    });
-    let w = blend_weight(x[3]);
-    let (d_wf, _) = wheel(
-        &c,
-        &params.tire,
-        w,
-        x[6],
-        k.alpha_f,
-        k.u_wf,
-        h.f_zf,
-        h.torque_f,
-    );
-    let (d_wr, _) = wheel(
-        &c,
-        &params.tire,
-        w,
-        x[7],
-        k.alpha_r,
-        k.u_wr,
-        h.f_zr,
-        h.torque_r,
-    );
-    [fb[0], fb[1], fb[2], fb[3], fb[4], fb[5], d_wf, d_wr]
+    let f = tire.forces_lanes(s, k.alpha, Two::splat(0.0), h.load);
+    let rates = body_rates(&c, &h, v, psi_dot, &k, &f);
+    let (sin_m, cos_m) = scalar::sin_cos(beta + psi);
+    let w = blend_weight(v);
+    let (d_omega, _) = wheel_rates(&c, w, omega, k.u, h.torque, f.fx, Two::splat(0.0));
+    [
+        v * cos_m,
+        v * sin_m,
+        rates.heading,
+        rates.speed,
+        rates.yaw_rate,
+        rates.slip,
+        d_omega.0,
+        d_omega.1,
+    ]
 }
 
 /// The wheel speeds of rolling without slip, rad/s (`CommonRoad`'s `init_std`):

@@ -3,20 +3,20 @@
 //! action held per 100 ms interval; made by `tests/data/generate_dop853.py`), two vehicles
 //! (`CommonRoad` 1 and 2, the presets `ford_escort` and `bmw_320i`), cruise at 8, 15 and 25 m/s
 //! with a smooth steer, a launch from rest, braking from 20 m/s to about 0.6 m/s, 6 s each, at
-//! `delta_t` 2, 4 and 5 ms, both backends.
+//! `delta_t` 2, 4 and 5 ms.
 //!
 //! The model steps through the `PhysicsModel::step` State form, carrying the yaw rate, slip
-//! angle and wheel speeds. The bounds asserted here are what the current scheme (backward-Euler
-//! wheels, explicit body with the slips held: first order in the wheels) meets, with a margin
-//! of about 1.5–2x over the measured errors; `rk4_errors_per_scenario` prints the table. The
-//! issue's targets (`dop853::TARGET_CRUISE`, `dop853::TARGET_LAUNCH_BRAKING`: cruise positions
-//! ≤ 2e-5 m, speed ≤ 1e-5 m/s, wheels ≤ 1e-3 rad/s; launch and braking positions ≤ 1e-4 m,
-//! wheels ≤ 1e-2 rad/s; halving `delta_t` shrinks the cruise error ≥ 4x) are not met by this
-//! scheme and become the assertions when the higher-order integrator lands.
+//! angle and wheel speeds. The default backend (`rk4`: `ARK4(3)6L[2]SA`) is held to the issue's
+//! targets (`dop853::TARGET_CRUISE`, `dop853::TARGET_LAUNCH_BRAKING`: over 6 s, cruise positions
+//! ≤ 2e-5 m, speed ≤ 1e-5 m/s, wheel speeds ≤ 1e-3 rad/s; launch and braking positions ≤ 1e-4 m
+//! and wheel speeds ≤ 1e-2 rad/s) at every `delta_t`, and halving `delta_t` must shrink every
+//! cruise error that is above the reference's own accuracy by at least 4x. The `euler` backend
+//! (IMEX Euler, first order) is held to bounds of about 1.5x what it measures, and to its order.
+//! The tests print every run's errors (`-- --nocapture`).
 
 mod dop853;
 
-use dop853::{Errors, Scenario, preset, run, scenarios};
+use dop853::{Errors, Scenario, TARGET_CRUISE, TARGET_LAUNCH_BRAKING, preset, run, scenarios};
 use kinetics2d_integrate::SingleTrackBackend as Backend;
 use kinetics2d_single_track_drift::{SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d_state::{DVec2, PhysicsModel, State, VehicleAction};
@@ -61,30 +61,6 @@ fn errors(s: &Scenario, delta_t: i64, backend: Backend) -> Errors {
     Errors::of(&got, &s.states)
 }
 
-/// Bounds `(position m, speed m/s, wheels rad/s)` the current scheme meets at each `delta_t`
-/// (ms), per scenario class: the measured errors ×1.5 or so. Cruise errors are first order in
-/// `delta_t`; in the launch and braking the position and speed errors are not monotone in it
-/// (the low-speed phase dominates), so only their wheel bound scales.
-///
-/// Measured (2026-12-17), worst of both vehicles:
-///
-/// | backend | class | 2 ms: pos, v, ω | 5 ms: pos, v, ω |
-/// |---|---|---|---|
-/// | rk4 | cruise | 3.9e-4, 1.2e-4, 1.9e-3 | 1.0e-3, 3.1e-4, 4.9e-3 |
-/// | rk4 | launch, braking | 5.6e-3, 1.5e-3, 2.2e-2 | 7.3e-3, 1.8e-3, 4.8e-2 |
-/// | euler | cruise | 4.3e-3, 9.8e-5, 1.8e-3 | 1.1e-2, 2.8e-4, 4.6e-3 |
-/// | euler | launch, braking | 2.2e-2, 1.1e-3, 2.2e-2 | 5.0e-2, 7.8e-4, 4.8e-2 |
-fn current_bounds(backend: Backend, cruise: bool, delta_t: i64) -> (f64, f64, f64) {
-    let h = delta_t as f64 / 5.0;
-    let euler = matches!(backend, Backend::Euler);
-    match (euler, cruise) {
-        (false, true) => (1.6e-3 * h, 5e-4 * h, 7.5e-3 * h),
-        (false, false) => (1.2e-2, 3e-3, 0.075 * h),
-        (true, true) => (1.6e-2 * h, 4.5e-4 * h, 7e-3 * h),
-        (true, false) => (0.075 * h, 2e-3, 0.075 * h),
-    }
-}
-
 fn print_row(s: &Scenario, delta_t: i64, backend: Backend, e: &Errors) {
     println!(
         "{backend:5} {:16} {delta_t} ms | pos {:9.2e} m | v {:9.2e} m/s | omega {:9.2e} rad/s | \
@@ -99,24 +75,15 @@ fn print_row(s: &Scenario, delta_t: i64, backend: Backend, e: &Errors) {
     );
 }
 
-#[test]
-fn rk4_errors_per_scenario() {
-    check_backend(Backend::Rk4);
-}
-
-#[test]
-fn euler_errors_per_scenario() {
-    check_backend(Backend::Euler);
-}
-
-fn check_backend(backend: Backend) {
-    let all = scenarios();
+/// Every run at 2, 4 and 5 ms within `bound(cruise, delta_t)`; returns the worst errors at 5 ms
+/// of the cruise runs and of the launch and braking runs.
+fn check(backend: Backend, bound: impl Fn(bool, i64) -> (f64, f64, f64)) -> [Errors; 2] {
     let mut worst = [Errors::default(); 2];
-    for s in &all {
+    for s in &scenarios() {
         for delta_t in [2, 4, 5] {
             let e = errors(s, delta_t, backend);
             print_row(s, delta_t, backend, &e);
-            let (p, v, w) = current_bounds(backend, s.is_cruise(), delta_t);
+            let (p, v, w) = bound(s.is_cruise(), delta_t);
             let tag = format!("{backend} {} at {delta_t} ms", s.tag());
             assert!(e.position <= p, "{tag}: position {:e} > {p:e}", e.position);
             assert!(e.speed <= v, "{tag}: speed {:e} > {v:e}", e.speed);
@@ -129,24 +96,94 @@ fn check_backend(backend: Backend) {
     }
     println!("{backend} worst at 5 ms: cruise {:?}", worst[0]);
     println!("{backend} worst at 5 ms: launch/braking {:?}", worst[1]);
+    worst
 }
 
-/// The current scheme is first order: halving `delta_t` (4 → 2 ms) halves the wheel-speed error
-/// of every scenario, roughly (ratio between 1.6 and 2.6). The issue's target for the new
-/// integrator is a ratio of at least 4 in the cruise cases.
+/// The issue's accuracy targets, for every run and every `delta_t` (measured 2026-12-18, worst
+/// of both vehicles at 5 ms: cruise 1.6e-6 m, 1.8e-8 m/s, 1.6e-7 rad/s; launch and braking
+/// 8.3e-6 m, 4.1e-6 rad/s: 13x to 6000x inside the targets).
 #[test]
-fn current_scheme_is_first_order_in_the_wheels() {
+fn rk4_meets_the_accuracy_targets() {
+    check(Backend::Rk4, |cruise, _| {
+        if cruise {
+            TARGET_CRUISE
+        } else {
+            TARGET_LAUNCH_BRAKING
+        }
+    });
+}
+
+/// The `euler` backend (IMEX Euler) is first order: bounds about 1.5x the measured errors,
+/// scaling with `delta_t` in the cruise (2026-12-18, worst of both vehicles at 5 ms: cruise
+/// 1.1e-2 m, 2.6e-4 m/s, 4.6e-3 rad/s; launch and braking 4.5e-2 m, 4.3e-4 m/s, 4.5e-2 rad/s).
+#[test]
+fn euler_errors_per_scenario() {
+    check(Backend::Euler, |cruise, delta_t| {
+        let h = delta_t as f64 / 5.0;
+        if cruise {
+            (1.6e-2 * h, 4e-4 * h, 7e-3 * h)
+        } else {
+            (0.075 * h, 7e-4 * h, 0.075 * h)
+        }
+    });
+}
+
+/// The ratios of the errors at 4 ms and 2 ms of one run, `(position, speed, wheels)`, `None`
+/// where the 2 ms error is below the reference's own accuracy ([`Scenario::floor`]).
+fn ratios(s: &Scenario, backend: Backend) -> [Option<f64>; 3] {
+    let (e4, e2) = (errors(s, 4, backend), errors(s, 2, backend));
+    let (fp, fv, fw) = s.floor();
+    let ratio = |a: f64, b: f64, floor: f64| (b > floor).then_some(a / b);
+    let r = [
+        ratio(e4.position, e2.position, fp),
+        ratio(e4.speed, e2.speed, fv),
+        ratio(e4.wheels, e2.wheels, fw),
+    ];
+    println!(
+        "{backend} {}: 4 ms / 2 ms: position {:?} ({:.1e} / {:.1e}), speed {:?} ({:.1e} / \
+         {:.1e}), wheels {:?} ({:.1e} / {:.1e})",
+        s.tag(),
+        r[0],
+        e4.position,
+        e2.position,
+        r[1],
+        e4.speed,
+        e2.speed,
+        r[2],
+        e4.wheels,
+        e2.wheels
+    );
+    r
+}
+
+/// Halving `delta_t` (4 → 2 ms) shrinks every cruise error by at least 4x (order ≥ 2) where the
+/// 2 ms error is above ten times the reference's own error estimate. Measured: positions 10.7x
+/// to 14.9x in all six runs; speeds and wheel speeds at 2 ms are below that floor in most runs.
+#[test]
+fn rk4_halving_delta_t_shrinks_the_cruise_error_at_least_4x() {
+    let mut compared = 0;
+    for s in scenarios().iter().filter(|s| s.is_cruise()) {
+        for (r, what) in ratios(s, Backend::Rk4)
+            .iter()
+            .zip(["position", "speed", "wheels"])
+        {
+            if let Some(r) = *r {
+                compared += 1;
+                assert!(r >= 4.0, "{} {what}: ratio {r}", s.tag());
+            }
+        }
+    }
+    // Every cruise position error is above the floor: the test compares at least those.
+    assert!(compared >= 6, "{compared} comparisons");
+}
+
+/// The `euler` backend is first order: halving `delta_t` halves its errors, roughly (ratio
+/// between 1.6 and 2.6, every run).
+#[test]
+fn euler_is_first_order() {
     for s in &scenarios() {
-        let e4 = errors(s, 4, Backend::Rk4);
-        let e2 = errors(s, 2, Backend::Rk4);
-        let ratio = e4.wheels / e2.wheels;
-        println!(
-            "{}: wheel error 4 ms {:.2e}, 2 ms {:.2e}, ratio {ratio:.2}; position ratio {:.2}",
-            s.tag(),
-            e4.wheels,
-            e2.wheels,
-            e4.position / e2.position
-        );
-        assert!((1.6..=2.6).contains(&ratio), "{}: ratio {ratio}", s.tag());
+        for r in ratios(s, Backend::Euler).into_iter().flatten() {
+            assert!((1.6..=2.6).contains(&r), "{}: ratio {r}", s.tag());
+        }
     }
 }

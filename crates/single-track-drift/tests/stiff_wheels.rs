@@ -4,8 +4,10 @@
 //!   `tests/data/make_launch_reference.py`): within 1 % of the speed all along, and of the
 //!   final speed;
 //! - steady cruising at 5, 10 and 20 m/s: wheel speeds within 1 % of the rolling speed, with no
-//!   oscillation (and the same right-hand side under plain explicit Euler at 5 ms does
-//!   oscillate, so the treatment is what makes the difference);
+//!   oscillation: the deviation from rolling changes direction at most once (`rk4`: one
+//!   overshoot of 3e-5 of the transient) or never (`euler`); the same right-hand side under
+//!   plain explicit Euler at 5 ms does oscillate, so the treatment is what makes the difference
+//!   (issue 15's measurable criterion is `tests/no_oscillation.rs`);
 //! - braking from 20 m/s to a stop: no wheel speed ever negative, the car stops and stays;
 //! - a sweep over 0 to 45 m/s: 5 ms agrees with 1 ms sub-steps.
 
@@ -144,7 +146,13 @@ fn cruising_keeps_wheels_rolling_without_oscillation() {
                 worst = worst.max(f.abs()).max(r.abs());
             }
             assert!(worst < 0.01, "{backend} {v0} m/s: wheel deviation {worst}");
-            // No oscillation: the deviation never changes direction by more than rounding.
+            // No oscillation: the deviation changes direction (by more than rounding) at most
+            // once for `rk4`, never for `euler`. Until issue 15 both backends were held to "never":
+            // the `rk4` backend's ARK4(3)6L[2]SA wheels now overshoot their settled slip once
+            // from rolling, by 2.3e-9 at 5 m/s after a first step of 7.1e-5 (3e-5 of it), then
+            // settle monotonically: one overshoot, no ringing (issue 15's criterion,
+            // `tests/no_oscillation.rs`). `euler`'s backward-Euler wheels cannot overshoot.
+            let allowed = usize::from(backend == SingleTrackBackend::Rk4);
             for wheel in 0..2 {
                 let series: Vec<f64> = devs
                     .iter()
@@ -157,7 +165,10 @@ fn cruising_keeps_wheels_rolling_without_oscillation() {
                         reversals += 1;
                     }
                 }
-                assert_eq!(reversals, 0, "{backend} {v0} m/s wheel {wheel}");
+                assert!(
+                    reversals <= allowed,
+                    "{backend} {v0} m/s wheel {wheel}: {reversals} reversals"
+                );
             }
             println!("{backend} cruise {v0} m/s: worst wheel deviation from rolling {worst:e}");
             assert!((s.speed - v0).abs() < 0.01 * v0);

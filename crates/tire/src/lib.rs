@@ -1,8 +1,9 @@
 //! Tire-force models for kinetics2d. The crate knows nothing about vehicles.
 //!
 //! - [`TireModel`]: the trait a vehicle model calls: longitudinal and lateral force from the
-//!   longitudinal slip, the slip angle, the camber and the vertical load. Implement it to plug
-//!   in another tire.
+//!   longitudinal slip, the slip angle, the camber and the vertical load, and how they change
+//!   with the slip (for an implicit wheel-speed update). Implement [`TireModel::forces`] to plug
+//!   in another tire; everything else has a default built on it.
 //! - [`MagicFormula`] with [`PacejkaParams`]: the Pacejka Magic Formula exactly as
 //!   `CommonRoad`'s `vehiclemodels/utils/tire_model.py` (version 3.0.2): pure and combined slip,
 //!   longitudinal and lateral; the default parameters are `CommonRoad`'s `parameters_tire.yaml`.
@@ -27,39 +28,36 @@
 //! ```
 
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+// The private formula helpers are `#[inline(always)]` on purpose: a lane loop vectorizes only
+// if every call in its body is inlined.
+#![allow(clippy::inline_always)]
 
+mod dual;
 mod linear;
 mod pacejka;
 
+pub use kinetics2d_math::{LaneAccess, Real};
 pub use linear::LinearTire;
 pub use pacejka::{MagicFormula, PacejkaParams};
 
-/// A longitudinal slip, camber and load prepared for several force evaluations at different
-/// slip angles ([`TireModel::prepare`], [`TireModel::forces_prepared`]).
-///
-/// Integrators that hold the slip over a step (the drift model holds it over one body
-/// sub-step) let a tire compute what depends only on these once. `cache` is the tire's own
-/// scratch space: a tire that does not override `prepare` leaves it zero.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct PreparedSlip {
-    /// Longitudinal slip `s = 1 − R ω / u`.
-    pub slip: f64,
-    /// Camber γ, rad.
-    pub camber: f64,
-    /// Vertical load `F_z`, N.
-    pub load: f64,
-    /// Values the tire precomputed (meaning private to the tire model).
-    pub cache: [f64; 8],
-}
-
-/// The forces a tire transmits in its own frame, N.
+/// The forces a tire transmits in its own frame, N (of one tire, or lanes of several).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct TireForces {
+pub struct TireForces<R = f64> {
     /// Longitudinal force along the wheel heading, N (positive: traction).
-    pub fx: f64,
+    pub fx: R,
     /// Lateral force, N (positive: to the left of the wheel heading).
-    pub fy: f64,
+    pub fy: R,
+}
+
+/// The forces at a slip and their derivatives with respect to the longitudinal slip
+/// ([`TireModel::slip_response`]): what an implicit wheel-speed update needs.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SlipResponse<R = f64> {
+    /// The forces, N.
+    pub forces: TireForces<R>,
+    /// `∂F_x/∂s` and `∂F_y/∂s`, N per unit slip.
+    pub slip_slopes: TireForces<R>,
 }
 
 /// A tire: forces from slip, slip angle, camber and vertical load.
@@ -68,10 +66,41 @@ pub struct TireForces {
 /// `slip_angle` α in rad, `camber` γ in rad, `load` the vertical force `F_z` in N. A model
 /// should return zero forces for a load that is not positive (a wheel off the ground).
 ///
-/// The two provided methods serve integrators: [`TireModel::longitudinal_force`] skips the
-/// lateral force, and [`TireModel::longitudinal_force_and_slope`] gives `∂F_x/∂s` for a
-/// (semi-)implicit wheel-speed update. Their defaults are built on [`TireModel::forces`]
-/// (the slope by a forward difference); override them when something cheaper or exact exists.
+/// Only [`TireModel::forces`] is required. The provided methods serve integrators:
+/// [`TireModel::slip_response`] adds `∂F/∂s` (by default a forward difference of step 1e-7,
+/// one more call), and the `_lanes` forms evaluate several tires at once (a vehicle's axles, a
+/// batch of vehicles) on any [`LaneAccess`] type (`f64`, [`kinetics2d_math::Lanes`],
+/// [`kinetics2d_math::Two`]); their defaults call the single forms lane by lane, and a tire
+/// written against [`Real`] may override them with its own text on lanes (as
+/// [`MagicFormula`] does). A lane form must give every lane the bits of the single form: the
+/// drift model's batch relies on it to equal its scalar step bit for bit.
+///
+/// ```
+/// use kinetics2d_tire::{TireForces, TireModel};
+///
+/// /// A tire with a friction circle: linear up to μ F_z, then saturated.
+/// #[derive(Clone, Copy)]
+/// struct Brush {
+///     stiffness: f64,
+///     mu: f64,
+/// }
+///
+/// impl TireModel for Brush {
+///     fn forces(&self, slip: f64, slip_angle: f64, _camber: f64, load: f64) -> TireForces {
+///         if load <= 0.0 {
+///             return TireForces::default();
+///         }
+///         let (fx, fy) = (-self.stiffness * load * slip, -self.stiffness * load * slip_angle);
+///         let scale = (self.mu * load / fx.hypot(fy)).min(1.0);
+///         TireForces { fx: fx * scale, fy: fy * scale }
+///     }
+/// }
+///
+/// let tire = Brush { stiffness: 20.0, mu: 1.0 };
+/// let r = tire.slip_response(-0.01, 0.0, 0.0, 1000.0);
+/// assert!((r.forces.fx - 200.0).abs() < 1e-9);
+/// assert!((r.slip_slopes.fx + 20_000.0).abs() < 1e-3);
+/// ```
 pub trait TireModel {
     /// Checks the tire's parameters (a vehicle model calls this at construction).
     ///
@@ -84,89 +113,65 @@ pub trait TireModel {
     /// Longitudinal and lateral forces under combined slip, N.
     fn forces(&self, slip: f64, slip_angle: f64, camber: f64, load: f64) -> TireForces;
 
-    /// Prepares `slip`, `camber` and `load` for [`TireModel::forces_prepared`]. The default
-    /// stores them and precomputes nothing.
+    /// The forces and their derivatives with respect to the slip. The default takes a forward
+    /// difference of [`TireModel::forces`] with step `1e-7` (one extra call).
     #[inline]
-    fn prepare(&self, slip: f64, camber: f64, load: f64) -> PreparedSlip {
-        PreparedSlip {
-            slip,
-            camber,
-            load,
-            cache: [0.0; 8],
+    fn slip_response(&self, slip: f64, slip_angle: f64, camber: f64, load: f64) -> SlipResponse {
+        const EPS: f64 = 1e-7;
+        let f0 = self.forces(slip, slip_angle, camber, load);
+        let f1 = self.forces(slip + EPS, slip_angle, camber, load);
+        SlipResponse {
+            forces: f0,
+            slip_slopes: TireForces {
+                fx: (f1.fx - f0.fx) / EPS,
+                fy: (f1.fy - f0.fy) / EPS,
+            },
         }
     }
 
-    /// [`TireModel::prepare`] of two slips at once (a vehicle's front and rear axle), bit for
-    /// bit the two calls (the default makes them; a tire may interleave them for speed).
+    /// [`TireModel::forces`] of every lane. The default calls it lane by lane.
     #[inline]
-    fn prepare_pair(&self, slip: [f64; 2], camber: [f64; 2], load: [f64; 2]) -> [PreparedSlip; 2] {
-        [
-            self.prepare(slip[0], camber[0], load[0]),
-            self.prepare(slip[1], camber[1], load[1]),
-        ]
-    }
-
-    /// The forces at a prepared slip, camber and load and the slip angle `slip_angle` (rad);
-    /// equal to [`TireModel::forces`] with the prepared values (to rounding: an implementation
-    /// may evaluate the same formulas differently). The default calls `forces`.
-    #[inline]
-    fn forces_prepared(&self, prepared: &PreparedSlip, slip_angle: f64) -> TireForces {
-        self.forces(prepared.slip, slip_angle, prepared.camber, prepared.load)
-    }
-
-    /// [`TireModel::forces_prepared`] of two tires at once (a vehicle's front and rear axle):
-    /// `[forces_prepared(&prepared[0], slip_angles[0]), forces_prepared(&prepared[1],
-    /// slip_angles[1])]`, bit for bit. The default makes the two calls; a tire may interleave
-    /// the two evaluations (independent chains of transcendental functions) for speed.
-    #[inline]
-    fn forces_prepared_pair(
+    fn forces_lanes<L: LaneAccess>(
         &self,
-        prepared: &[PreparedSlip; 2],
-        slip_angles: [f64; 2],
-    ) -> [TireForces; 2] {
-        [
-            self.forces_prepared(&prepared[0], slip_angles[0]),
-            self.forces_prepared(&prepared[1], slip_angles[1]),
-        ]
+        slip: L,
+        slip_angle: L,
+        camber: L,
+        load: L,
+    ) -> TireForces<L> {
+        let [fx, fy] = L::gather(|i| {
+            let f = self.forces(
+                slip.lane(i),
+                slip_angle.lane(i),
+                camber.lane(i),
+                load.lane(i),
+            );
+            [f.fx, f.fy]
+        });
+        TireForces { fx, fy }
     }
 
-    /// The longitudinal force alone, N.
+    /// [`TireModel::slip_response`] of every lane. The default calls it lane by lane.
     #[inline]
-    fn longitudinal_force(&self, slip: f64, slip_angle: f64, camber: f64, load: f64) -> f64 {
-        self.forces(slip, slip_angle, camber, load).fx
-    }
-
-    /// [`TireModel::longitudinal_force_and_slope`] of two tires at once, bit for bit the two
-    /// calls (the default makes them; a tire may interleave them for speed).
-    #[inline]
-    fn longitudinal_force_and_slope_pair(
+    fn slip_response_lanes<L: LaneAccess>(
         &self,
-        slip: [f64; 2],
-        slip_angle: [f64; 2],
-        camber: [f64; 2],
-        load: [f64; 2],
-    ) -> [(f64, f64); 2] {
-        [
-            self.longitudinal_force_and_slope(slip[0], slip_angle[0], camber[0], load[0]),
-            self.longitudinal_force_and_slope(slip[1], slip_angle[1], camber[1], load[1]),
-        ]
-    }
-
-    /// The longitudinal force, N, and its derivative with respect to the slip, N per unit slip.
-    ///
-    /// The default takes a forward difference with step `1e-7` (one extra evaluation).
-    #[inline]
-    fn longitudinal_force_and_slope(
-        &self,
-        slip: f64,
-        slip_angle: f64,
-        camber: f64,
-        load: f64,
-    ) -> (f64, f64) {
-        const EPS: f64 = 1e-7;
-        let f0 = self.longitudinal_force(slip, slip_angle, camber, load);
-        let f1 = self.longitudinal_force(slip + EPS, slip_angle, camber, load);
-        (f0, (f1 - f0) / EPS)
+        slip: L,
+        slip_angle: L,
+        camber: L,
+        load: L,
+    ) -> SlipResponse<L> {
+        let [fx, fy, dfx, dfy] = L::gather(|i| {
+            let r = self.slip_response(
+                slip.lane(i),
+                slip_angle.lane(i),
+                camber.lane(i),
+                load.lane(i),
+            );
+            [r.forces.fx, r.forces.fy, r.slip_slopes.fx, r.slip_slopes.fy]
+        });
+        SlipResponse {
+            forces: TireForces { fx, fy },
+            slip_slopes: TireForces { fx: dfx, fy: dfy },
+        }
     }
 }
 
@@ -181,53 +186,29 @@ impl<T: TireModel + ?Sized> TireModel for &T {
     }
 
     #[inline]
-    fn prepare(&self, slip: f64, camber: f64, load: f64) -> PreparedSlip {
-        (**self).prepare(slip, camber, load)
+    fn slip_response(&self, slip: f64, slip_angle: f64, camber: f64, load: f64) -> SlipResponse {
+        (**self).slip_response(slip, slip_angle, camber, load)
     }
 
     #[inline]
-    fn prepare_pair(&self, slip: [f64; 2], camber: [f64; 2], load: [f64; 2]) -> [PreparedSlip; 2] {
-        (**self).prepare_pair(slip, camber, load)
-    }
-
-    #[inline]
-    fn forces_prepared(&self, prepared: &PreparedSlip, slip_angle: f64) -> TireForces {
-        (**self).forces_prepared(prepared, slip_angle)
-    }
-
-    #[inline]
-    fn forces_prepared_pair(
+    fn forces_lanes<L: LaneAccess>(
         &self,
-        prepared: &[PreparedSlip; 2],
-        slip_angles: [f64; 2],
-    ) -> [TireForces; 2] {
-        (**self).forces_prepared_pair(prepared, slip_angles)
+        slip: L,
+        slip_angle: L,
+        camber: L,
+        load: L,
+    ) -> TireForces<L> {
+        (**self).forces_lanes(slip, slip_angle, camber, load)
     }
 
     #[inline]
-    fn longitudinal_force(&self, slip: f64, slip_angle: f64, camber: f64, load: f64) -> f64 {
-        (**self).longitudinal_force(slip, slip_angle, camber, load)
-    }
-
-    #[inline]
-    fn longitudinal_force_and_slope(
+    fn slip_response_lanes<L: LaneAccess>(
         &self,
-        slip: f64,
-        slip_angle: f64,
-        camber: f64,
-        load: f64,
-    ) -> (f64, f64) {
-        (**self).longitudinal_force_and_slope(slip, slip_angle, camber, load)
-    }
-
-    #[inline]
-    fn longitudinal_force_and_slope_pair(
-        &self,
-        slip: [f64; 2],
-        slip_angle: [f64; 2],
-        camber: [f64; 2],
-        load: [f64; 2],
-    ) -> [(f64, f64); 2] {
-        (**self).longitudinal_force_and_slope_pair(slip, slip_angle, camber, load)
+        slip: L,
+        slip_angle: L,
+        camber: L,
+        load: L,
+    ) -> SlipResponse<L> {
+        (**self).slip_response_lanes(slip, slip_angle, camber, load)
     }
 }

@@ -2,7 +2,7 @@
 
 use kinetics2d_state::{Result, check_finite, check_non_negative};
 
-use crate::{TireForces, TireModel};
+use crate::{SlipResponse, TireForces, TireModel};
 
 /// The simple alternative to the Magic Formula: `F_x = −c_x F_z s`, `F_y = −c_y F_z α`, with no
 /// saturation and no camber effect (a load that is not positive gives no force).
@@ -79,28 +79,14 @@ impl TireModel for LinearTire {
         }
     }
 
+    /// The exact slopes: `∂F_x/∂s = −c_x F_z`, `∂F_y/∂s = 0`.
     #[inline]
-    fn longitudinal_force(&self, slip: f64, _slip_angle: f64, _camber: f64, load: f64) -> f64 {
-        if load <= 0.0 {
-            0.0
-        } else {
-            -self.c_x * load * slip
-        }
-    }
-
-    #[inline]
-    fn longitudinal_force_and_slope(
-        &self,
-        slip: f64,
-        slip_angle: f64,
-        camber: f64,
-        load: f64,
-    ) -> (f64, f64) {
+    fn slip_response(&self, slip: f64, slip_angle: f64, camber: f64, load: f64) -> SlipResponse {
         let slope = if load <= 0.0 { 0.0 } else { -self.c_x * load };
-        (
-            self.longitudinal_force(slip, slip_angle, camber, load),
-            slope,
-        )
+        SlipResponse {
+            forces: self.forces(slip, slip_angle, camber, load),
+            slip_slopes: TireForces { fx: slope, fy: 0.0 },
+        }
     }
 }
 
@@ -132,9 +118,7 @@ mod tests {
         assert!(LinearTire::new(1.0, f64::NAN).is_err());
         let t = LinearTire::new(10.0, 5.0).unwrap();
         assert_eq!(t.forces(0.1, 0.1, 0.0, 0.0), TireForces::default());
-        assert_eq!(
-            t.longitudinal_force_and_slope(0.1, 0.0, 0.0, 100.0),
-            (-100.0, -1000.0)
-        );
+        let r = t.slip_response(0.1, 0.0, 0.0, 100.0);
+        assert_eq!((r.forces.fx, r.slip_slopes.fx), (-100.0, -1000.0));
     }
 }

@@ -8,25 +8,32 @@
 //! longitudinal force is added inside the sine, and the combined-slip functions receive the slip
 //! `s` (not `κ = −s`).
 //!
-//! The public `formula_*` methods, [`TireModel::forces`] and [`TireModel::longitudinal_force`]
-//! are `CommonRoad`'s formulas in its order of operations (the reference path). The methods a
-//! vehicle model integrates with ([`TireModel::prepare`], [`TireModel::forces_prepared`],
-//! [`TireModel::longitudinal_force_and_slope`] and their `_pair` forms for both axles) evaluate
-//! the same formulas, equal to rounding, for speed: slip-only parts computed once, `cos(atan x)`
-//! as a square root, and the Magic Formula shapes of both tires (independent chains of `atan`,
-//! `atan`, `sin`/`cos`) written side by side so that the processor overlaps them.
+//! # One text
 //!
-//! Their `atan`, `sin` and `cos` are `kinetics2d-math`'s branching scalar forms
-//! ([`kinetics2d_math::scalar`], bit-identical to its branch-free kernels and within 2 ulp of
-//! `std`), not `std`'s libm calls: they take about 15 % fewer instructions per drift step than
-//! glibc's (which also save and restore the floating-point environment on every call), and make
-//! the results independent of the platform's libm. The branch-free kernels themselves were
-//! measured slower here (December 2026: 1.3–1.7x the drift step with libm); the branching forms
-//! skip the selects and the unused polynomial (see `docs/performance.md`).
-use kinetics2d_math::scalar;
+//! The formulas are written once, generic over [`Real`] (`kinetics2d-math`), and everything
+//! evaluates that text:
+//! - the public `formula_*` methods and [`TireModel::forces`] on `f64`, one tire;
+//! - [`TireModel::forces_lanes`] on lanes (a vehicle's two axles side by side, or many
+//!   vehicles' axles in the lanes of a batch), every lane bit for bit the `f64` evaluation;
+//! - [`TireModel::slip_response`] and its lane form on forward-mode dual numbers (`dual.rs`):
+//!   the forces and their slip derivatives `∂F_x/∂s`, `∂F_y/∂s` in one pass, the forces bit for
+//!   bit those of [`TireModel::forces`].
+//!
+//! Two rewritings of `CommonRoad`'s text, equal to rounding, are part of it: `cos(atan x)` is
+//! `1/√(1 + x²)`, and the denominator `cos(shape(B_yκ, C, E, r_hy1))` of the combined lateral
+//! force, whose argument is tiny (`|B r_hy1| ≤ |r_by1 r_hy1|`, 4e-5 with `CommonRoad`'s
+//! values), is its Taylor series where the parameters bound the argument below 1e-3
+//! (truncation below 1e-18 relative).
+//!
+//! The `atan`, `sin` and `cos` are `kinetics2d-math`'s: on `f64` its branching scalar forms
+//! ([`kinetics2d_math::scalar`]), on lanes its branch-free kernels, bit-identical to each other
+//! and within 2 ulp of `std`; not `std`'s libm, whose calls also save and restore the
+//! floating-point environment and make the results depend on the platform.
+use kinetics2d_math::{LaneAccess, Real};
 use kinetics2d_state::{Result, check_finite};
 
-use crate::{PreparedSlip, TireForces, TireModel};
+use crate::dual::Dual;
+use crate::{SlipResponse, TireForces, TireModel};
 
 /// Coefficients of the Magic Formula (`CommonRoad`'s names). `Default` is `CommonRoad`'s
 /// `parameters_tire.yaml`, the one set all its vehicles share. Coefficients are dimensionless
@@ -196,115 +203,194 @@ impl PacejkaParams {
 }
 
 /// `CommonRoad`'s sign function: `sign(0) = 0`.
-#[inline]
-fn sign(x: f64) -> f64 {
-    if x > 0.0 {
-        1.0
-    } else if x < 0.0 {
-        -1.0
-    } else {
-        0.0
-    }
+#[inline(always)]
+fn sign<R: Real>(x: R) -> R {
+    let zero = R::splat(0.0);
+    R::select(
+        x.gt(zero),
+        R::splat(1.0),
+        R::select(x.lt(zero), R::splat(-1.0), zero),
+    )
 }
 
 /// `cos(atan(x)) = 1/√(1 + x²)`, without the two calls.
-#[inline]
-fn cos_atan(x: f64) -> f64 {
-    1.0 / (1.0 + x * x).sqrt()
-}
-
-/// `cos(shape(b, c, e, x))` for the combined-slip denominators, whose `x` is a tiny shift
-/// (`r_hx1` 0.005, `r_hy1` 5.7e-6): where `|b x| < 1e-3` the two arctangents and the cosine are
-/// their Taylor series (truncation below 1e-18 relative, i.e. exact to rounding), otherwise the
-/// full shape.
-#[inline]
-fn cos_shape_small(b: f64, c: f64, e: f64, x: f64) -> f64 {
-    let bx = b * x;
-    if bx.abs() >= 1e-3 {
-        return scalar::cos(shape(b, c, e, x));
-    }
-    let atan_small = |u: f64| {
-        let u2 = u * u;
-        u * (1.0 - u2 * (1.0 / 3.0 - u2 * (1.0 / 5.0)))
-    };
-    let chi = bx - e * (bx - atan_small(bx));
-    // |chi| <= |bx| (1 + |e|): still small enough for the series unless e is huge.
-    if chi.abs() >= 1e-3 {
-        return scalar::cos(shape(b, c, e, x));
-    }
-    let y = c * atan_small(chi);
-    let y2 = y * y;
-    1.0 - y2 * (0.5 - y2 * (1.0 / 24.0))
+#[inline(always)]
+fn cos_atan<R: Real>(x: R) -> R {
+    R::splat(1.0) / (x * x + 1.0).sqrt()
 }
 
 /// The Magic Formula shape `C atan(B x − E (B x − atan(B x)))`.
-#[inline]
-fn shape(b: f64, c: f64, e: f64, x: f64) -> f64 {
+#[inline(always)]
+fn shape<R: Real>(b: R, c: f64, e: f64, x: R) -> R {
     let bx = b * x;
-    c * scalar::atan(bx - e * (bx - scalar::atan(bx)))
+    (bx - (bx - bx.atan()) * e).atan() * c
 }
 
-/// The Magic Formula shapes of `M` independent lanes `(b, c, e, x)`, step by step over the
-/// lanes so that the chains (atan, then atan) of different lanes overlap in the processor:
-/// returns `(b x, χ, ψ)` per lane with `χ = b x − e (b x − atan(b x))` and `ψ = c atan χ`,
-/// every `ψ` bit for bit [`shape`].
-#[inline]
-fn shape_lanes<const M: usize>(
-    b: [f64; M],
-    c: [f64; M],
-    e: [f64; M],
-    x: [f64; M],
-) -> ([f64; M], [f64; M], [f64; M]) {
-    let bx: [f64; M] = core::array::from_fn(|i| b[i] * x[i]);
-    let inner: [f64; M] = core::array::from_fn(|i| scalar::atan(bx[i]));
-    let chi: [f64; M] = core::array::from_fn(|i| bx[i] - e[i] * (bx[i] - inner[i]));
-    let outer: [f64; M] = core::array::from_fn(|i| scalar::atan(chi[i]));
-    let psi: [f64; M] = core::array::from_fn(|i| c[i] * outer[i]);
-    (bx, chi, psi)
+/// Whether `cos(shape(B, c, e, x))` may be taken as its Taylor series for every `|B| ≤ b_max`:
+/// `|B x|`, `|χ|` and `|c χ|` all stay below 1e-3, where the series of [`cos_shape`] are exact to
+/// rounding (their truncation is below 1e-18 relative).
+#[inline(always)]
+fn series_applies(b_max: f64, c: f64, e: f64, x: f64) -> bool {
+    (b_max * x).abs() * (1.0 + e.abs()) * c.abs().max(1.0) < 1e-3
 }
 
-/// `sin` (where `sine[i]`) or `cos` of [`shape`] for `M` independent lanes (see
-/// [`shape_lanes`]); `sine` is a constant pattern, so the choice folds away.
-#[inline]
-fn shapes_sin_or_cos<const M: usize>(
-    b: [f64; M],
-    c: [f64; M],
-    e: [f64; M],
-    x: [f64; M],
-    sine: [bool; M],
-) -> [f64; M] {
-    let (_, _, psi) = shape_lanes(b, c, e, x);
-    core::array::from_fn(|i| {
-        if sine[i] {
-            scalar::sin(psi[i])
-        } else {
-            scalar::cos(psi[i])
-        }
-    })
-}
-
-/// The series of [`cos_shape_small`] and whether it applies (both of its conditions), for a
-/// lane that has the full value computed anyway.
-#[inline]
-fn cos_shape_series(b: f64, c: f64, e: f64, x: f64) -> (bool, f64) {
-    let bx = b * x;
-    let atan_small = |u: f64| {
+/// `cos(shape(b, c, e, x))`; where `series` (see [`series_applies`]), the two arctangents and
+/// the cosine as their Taylor series, which is what the shape's value is to rounding there.
+#[inline(always)]
+fn cos_shape<R: Real>(b: R, c: f64, e: f64, x: R, series: bool) -> R {
+    if !series {
+        return shape(b, c, e, x).cos();
+    }
+    let one = R::splat(1.0);
+    let atan_small = |u: R| {
         let u2 = u * u;
-        u * (1.0 - u2 * (1.0 / 3.0 - u2 * (1.0 / 5.0)))
+        u * (one - u2 * (R::splat(1.0 / 3.0) - u2 * (1.0 / 5.0)))
     };
-    let chi = bx - e * (bx - atan_small(bx));
-    let y = c * atan_small(chi);
+    let bx = b * x;
+    let chi = bx - (bx - atan_small(bx)) * e;
+    let y = atan_small(chi) * c;
     let y2 = y * y;
-    (
-        bx.abs() < 1e-3 && chi.abs() < 1e-3,
-        1.0 - y2 * (0.5 - y2 * (1.0 / 24.0)),
-    )
+    one - y2 * (R::splat(0.5) - y2 * (1.0 / 24.0))
+}
+
+/// Pure longitudinal force (`formula_longitudinal`); see [`MagicFormula::formula_longitudinal`].
+#[inline(always)]
+fn formula_longitudinal<R: Real>(p: &PacejkaParams, kappa: R, gamma: R, f_z: R) -> R {
+    let kappa = -kappa;
+    let s_hx = p.p_hx1;
+    let s_vx = f_z * p.p_vx1;
+    let kappa_x = kappa + s_hx;
+    let mu_x = (R::splat(1.0) - gamma * gamma * p.p_dx3) * p.p_dx1;
+    let c_x = p.p_cx1;
+    let d_x = mu_x * f_z;
+    let e_x = p.p_ex1;
+    let k_x = f_z * p.p_kx1;
+    let b_x = k_x / (d_x * c_x);
+    (shape(b_x, c_x, e_x, kappa_x) + s_vx).sin() * d_x
+}
+
+/// Pure lateral force and `μ_y` (`formula_lateral`); see [`MagicFormula::formula_lateral`].
+#[inline(always)]
+fn formula_lateral<R: Real>(p: &PacejkaParams, alpha: R, gamma: R, f_z: R) -> (R, R) {
+    let sg = sign(gamma);
+    let s_hy = sg * (gamma.abs() * p.p_hy3 + p.p_hy1);
+    let s_vy = sg * f_z * (gamma.abs() * p.p_vy3 + p.p_vy1);
+    let alpha_y = alpha + s_hy;
+    let mu_y = (R::splat(1.0) - gamma * gamma * p.p_dy3) * p.p_dy1;
+    let c_y = p.p_cy1;
+    let d_y = mu_y * f_z;
+    let e_y = p.p_ey1;
+    let k_y = f_z * p.p_ky1;
+    let b_y = k_y / (d_y * c_y);
+    let f_y = shape(b_y, c_y, e_y, alpha_y).sin() * d_y + s_vy;
+    (f_y, mu_y)
+}
+
+/// Longitudinal force under combined slip (`formula_longitudinal_comb`); see
+/// [`MagicFormula::formula_longitudinal_comb`].
+#[inline(always)]
+fn formula_longitudinal_comb<R: Real>(p: &PacejkaParams, kappa: R, alpha: R, f0_x: R) -> R {
+    let s_hxalpha = p.r_hx1;
+    let alpha_s = alpha + s_hxalpha;
+    let b_xalpha = cos_atan(kappa * p.r_bx2) * p.r_bx1;
+    let c_xalpha = p.r_cx1;
+    let e_xalpha = p.r_ex1;
+    let series = series_applies(p.r_bx1, c_xalpha, e_xalpha, s_hxalpha);
+    let d_xalpha = f0_x / cos_shape(b_xalpha, c_xalpha, e_xalpha, R::splat(s_hxalpha), series);
+    shape(b_xalpha, c_xalpha, e_xalpha, alpha_s).cos() * d_xalpha
+}
+
+/// The slip-angle parts of `formula_lateral_comb`: `(B_yκ, D_yκ, D_vyκ)`.
+#[inline(always)]
+fn lateral_comb_peaks<R: Real>(
+    p: &PacejkaParams,
+    alpha: R,
+    gamma: R,
+    mu_y: R,
+    f_z: R,
+    f0_y: R,
+) -> (R, R, R) {
+    let s_hykappa = p.r_hy1;
+    let b_ykappa = cos_atan((alpha - p.r_by3) * p.r_by2) * p.r_by1;
+    let c_ykappa = p.r_cy1;
+    let e_ykappa = p.r_ey1;
+    let series = series_applies(p.r_by1, c_ykappa, e_ykappa, s_hykappa);
+    let d_ykappa = f0_y / cos_shape(b_ykappa, c_ykappa, e_ykappa, R::splat(s_hykappa), series);
+    let d_vykappa = mu_y * f_z * (gamma * p.r_vy3 + p.r_vy1) * cos_atan(alpha * p.r_vy4);
+    (b_ykappa, d_ykappa, d_vykappa)
+}
+
+/// The slip parts of `formula_lateral_comb`, from [`lateral_comb_peaks`].
+#[inline(always)]
+fn lateral_comb_force<R: Real>(
+    p: &PacejkaParams,
+    kappa: R,
+    (b_ykappa, d_ykappa, d_vykappa): (R, R, R),
+) -> R {
+    let kappa_s = kappa + p.r_hy1;
+    let s_vykappa = d_vykappa * ((kappa * p.r_vy6).atan() * p.r_vy5).sin();
+    shape(b_ykappa, p.r_cy1, p.r_ey1, kappa_s).cos() * d_ykappa + s_vykappa
+}
+
+/// `CommonRoad`'s STD composition at a load that is positive (the caller selects 0 elsewhere):
+/// the pure-slip forces, then the combined-slip ones.
+#[inline(always)]
+fn combined<R: Real>(p: &PacejkaParams, slip: R, alpha: R, gamma: R, f_z: R) -> TireForces<R> {
+    let f0_x = formula_longitudinal(p, slip, gamma, f_z);
+    let (f0_y, mu_y) = formula_lateral(p, alpha, gamma, f_z);
+    let fx = formula_longitudinal_comb(p, slip, alpha, f0_x);
+    let fy = lateral_comb_force(
+        p,
+        slip,
+        lateral_comb_peaks(p, alpha, gamma, mu_y, f_z, f0_y),
+    );
+    TireForces { fx, fy }
+}
+
+/// [`combined`], zero where the load is not positive.
+#[inline(always)]
+fn forces_of<R: Real>(p: &PacejkaParams, slip: R, alpha: R, gamma: R, f_z: R) -> TireForces<R> {
+    let loaded = f_z.gt(R::splat(0.0));
+    let f = combined(p, slip, alpha, gamma, f_z);
+    let zero = R::splat(0.0);
+    TireForces {
+        fx: R::select(loaded, f.fx, zero),
+        fy: R::select(loaded, f.fy, zero),
+    }
+}
+
+/// [`forces_of`] and the slip derivatives: the same text on dual numbers in the slip (the
+/// slip-angle-only parts on plain numbers), the forces bit for bit [`forces_of`]'s.
+#[inline(always)]
+fn response_of<R: Real>(p: &PacejkaParams, slip: R, alpha: R, gamma: R, f_z: R) -> SlipResponse<R> {
+    let c = Dual::constant;
+    let s = Dual::variable(slip);
+    let f0_x = formula_longitudinal(p, s, c(gamma), c(f_z));
+    let (f0_y, mu_y) = formula_lateral(p, alpha, gamma, f_z);
+    let fx = formula_longitudinal_comb(p, s, c(alpha), f0_x);
+    let (b, d, dv) = lateral_comb_peaks(p, alpha, gamma, mu_y, f_z, f0_y);
+    let fy = lateral_comb_force(p, s, (c(b), c(d), c(dv)));
+    let loaded = f_z.gt(R::splat(0.0));
+    let zero = R::splat(0.0);
+    let pick = |x: R| R::select(loaded, x, zero);
+    SlipResponse {
+        forces: TireForces {
+            fx: pick(fx.v),
+            fy: pick(fy.v),
+        },
+        slip_slopes: TireForces {
+            fx: pick(fx.d),
+            fy: pick(fy.d),
+        },
+    }
 }
 
 /// The Pacejka Magic Formula tire of `CommonRoad` (pure and combined slip).
 ///
 /// The four formulas are public methods named after `CommonRoad`'s functions, for users who need
-/// the pure-slip forces; [`TireModel::forces`] composes them as `CommonRoad`'s STD does.
+/// the pure-slip forces; [`TireModel::forces`] composes them as `CommonRoad`'s STD does. All of
+/// them, the lane forms and the slip response evaluate one generic text (see the module
+/// documentation).
 ///
 /// ```
 /// use kinetics2d_tire::{MagicFormula, PacejkaParams};
@@ -335,18 +421,7 @@ impl MagicFormula {
     #[must_use]
     #[inline]
     pub fn formula_longitudinal(&self, kappa: f64, gamma: f64, f_z: f64) -> f64 {
-        let p = &self.params;
-        let kappa = -kappa;
-        let s_hx = p.p_hx1;
-        let s_vx = f_z * p.p_vx1;
-        let kappa_x = kappa + s_hx;
-        let mu_x = p.p_dx1 * (1.0 - p.p_dx3 * (gamma * gamma));
-        let c_x = p.p_cx1;
-        let d_x = mu_x * f_z;
-        let e_x = p.p_ex1;
-        let k_x = f_z * p.p_kx1;
-        let b_x = k_x / (c_x * d_x);
-        d_x * scalar::sin(shape(b_x, c_x, e_x, kappa_x) + s_vx)
+        formula_longitudinal(&self.params, kappa, gamma, f_z)
     }
 
     /// Pure lateral force, N, and the lateral friction coefficient `μ_y`, for the slip angle
@@ -354,19 +429,7 @@ impl MagicFormula {
     #[must_use]
     #[inline]
     pub fn formula_lateral(&self, alpha: f64, gamma: f64, f_z: f64) -> (f64, f64) {
-        let p = &self.params;
-        let sg = sign(gamma);
-        let s_hy = sg * (p.p_hy1 + p.p_hy3 * gamma.abs());
-        let s_vy = sg * f_z * (p.p_vy1 + p.p_vy3 * gamma.abs());
-        let alpha_y = alpha + s_hy;
-        let mu_y = p.p_dy1 * (1.0 - p.p_dy3 * (gamma * gamma));
-        let c_y = p.p_cy1;
-        let d_y = mu_y * f_z;
-        let e_y = p.p_ey1;
-        let k_y = f_z * p.p_ky1;
-        let b_y = k_y / (c_y * d_y);
-        let f_y = d_y * scalar::sin(shape(b_y, c_y, e_y, alpha_y)) + s_vy;
-        (f_y, mu_y)
+        formula_lateral(&self.params, alpha, gamma, f_z)
     }
 
     /// Longitudinal force under combined slip, N, from the slip `kappa` (`s`, not negated), the
@@ -375,14 +438,7 @@ impl MagicFormula {
     #[must_use]
     #[inline]
     pub fn formula_longitudinal_comb(&self, kappa: f64, alpha: f64, f0_x: f64) -> f64 {
-        let p = &self.params;
-        let s_hxalpha = p.r_hx1;
-        let alpha_s = alpha + s_hxalpha;
-        let b_xalpha = p.r_bx1 * scalar::cos(scalar::atan(p.r_bx2 * kappa));
-        let c_xalpha = p.r_cx1;
-        let e_xalpha = p.r_ex1;
-        let d_xalpha = f0_x / scalar::cos(shape(b_xalpha, c_xalpha, e_xalpha, s_hxalpha));
-        d_xalpha * scalar::cos(shape(b_xalpha, c_xalpha, e_xalpha, alpha_s))
+        formula_longitudinal_comb(&self.params, kappa, alpha, f0_x)
     }
 
     /// Lateral force under combined slip, N, from the slip `kappa` (`s`), the slip angle
@@ -401,16 +457,11 @@ impl MagicFormula {
         f0_y: f64,
     ) -> f64 {
         let p = &self.params;
-        let s_hykappa = p.r_hy1;
-        let kappa_s = kappa + s_hykappa;
-        let b_ykappa = p.r_by1 * scalar::cos(scalar::atan(p.r_by2 * (alpha - p.r_by3)));
-        let c_ykappa = p.r_cy1;
-        let e_ykappa = p.r_ey1;
-        let d_ykappa = f0_y / scalar::cos(shape(b_ykappa, c_ykappa, e_ykappa, s_hykappa));
-        let d_vykappa =
-            mu_y * f_z * (p.r_vy1 + p.r_vy3 * gamma) * scalar::cos(scalar::atan(p.r_vy4 * alpha));
-        let s_vykappa = d_vykappa * scalar::sin(p.r_vy5 * scalar::atan(p.r_vy6 * kappa));
-        d_ykappa * scalar::cos(shape(b_ykappa, c_ykappa, e_ykappa, kappa_s)) + s_vykappa
+        lateral_comb_force(
+            p,
+            kappa,
+            lateral_comb_peaks(p, alpha, gamma, mu_y, f_z, f0_y),
+        )
     }
 }
 
@@ -423,338 +474,45 @@ impl TireModel for MagicFormula {
     /// Zero for a load that is not positive (the formulas divide by it).
     #[inline]
     fn forces(&self, slip: f64, slip_angle: f64, camber: f64, load: f64) -> TireForces {
-        if load <= 0.0 {
-            return TireForces::default();
-        }
-        let f0_x = self.formula_longitudinal(slip, camber, load);
-        let (f0_y, mu_y) = self.formula_lateral(slip_angle, camber, load);
-        TireForces {
-            fx: self.formula_longitudinal_comb(slip, slip_angle, f0_x),
-            fy: self.formula_lateral_comb(slip, slip_angle, camber, mu_y, load, f0_y),
-        }
+        forces_of(&self.params, slip, slip_angle, camber, load)
     }
 
+    /// The forces and their exact slip derivatives (forward-mode dual numbers through the same
+    /// text); the forces are bit for bit [`TireModel::forces`].
     #[inline]
-    fn longitudinal_force(&self, slip: f64, slip_angle: f64, camber: f64, load: f64) -> f64 {
-        if load <= 0.0 {
-            return 0.0;
-        }
-        let f0_x = self.formula_longitudinal(slip, camber, load);
-        self.formula_longitudinal_comb(slip, slip_angle, f0_x)
+    fn slip_response(&self, slip: f64, slip_angle: f64, camber: f64, load: f64) -> SlipResponse {
+        response_of(&self.params, slip, slip_angle, camber, load)
     }
 
-    /// The exact derivative of the combined-slip longitudinal force with respect to the slip
-    /// (chain rule through the pure force and through `B_xα(s)`); the force equals
-    /// [`TireModel::longitudinal_force`] to rounding (this path uses the kernels).
+    /// The same text on lanes: every lane bit for bit [`TireModel::forces`].
     #[inline]
-    fn longitudinal_force_and_slope(
+    fn forces_lanes<L: LaneAccess>(
         &self,
-        slip: f64,
-        slip_angle: f64,
-        camber: f64,
-        load: f64,
-    ) -> (f64, f64) {
-        let [r] = self.slope_lanes::<1, 3>([slip], [slip_angle], [camber], [load]);
-        r
+        slip: L,
+        slip_angle: L,
+        camber: L,
+        load: L,
+    ) -> TireForces<L> {
+        forces_of(&self.params, slip, slip_angle, camber, load)
     }
 
-    /// Both tires with their six shapes interleaved; each is bit for bit
-    /// [`TireModel::longitudinal_force_and_slope`].
+    /// The same text on lanes: every lane bit for bit [`TireModel::slip_response`].
     #[inline]
-    fn longitudinal_force_and_slope_pair(
+    fn slip_response_lanes<L: LaneAccess>(
         &self,
-        slip: [f64; 2],
-        slip_angle: [f64; 2],
-        camber: [f64; 2],
-        load: [f64; 2],
-    ) -> [(f64, f64); 2] {
-        self.slope_lanes::<2, 6>(slip, slip_angle, camber, load)
-    }
-
-    /// Precomputes the slip-only parts: the combined longitudinal stiffness factor `B_xα` and
-    /// the peak `D_xα`, and the slip factor `sin(r_vy5 atan(r_vy6 s))` of `S_vyκ`.
-    #[inline]
-    fn prepare(&self, slip: f64, camber: f64, load: f64) -> PreparedSlip {
-        let [q] = self.prepare_lanes::<1, 3>([slip], [camber], [load]);
-        q
-    }
-
-    /// Both slips with their shapes interleaved; each is bit for bit [`TireModel::prepare`].
-    #[inline]
-    fn prepare_pair(&self, slip: [f64; 2], camber: [f64; 2], load: [f64; 2]) -> [PreparedSlip; 2] {
-        self.prepare_lanes::<2, 6>(slip, camber, load)
-    }
-
-    /// The same formulas as [`TireModel::forces`], with `kinetics2d-math`'s kernels,
-    /// `cos(atan(x))` evaluated as `1/√(1 + x²)` and the combined-slip denominators by their
-    /// series where the argument is tiny (equal to rounding, and much cheaper).
-    #[inline]
-    fn forces_prepared(&self, prepared: &PreparedSlip, slip_angle: f64) -> TireForces {
-        let [f] = self.forces_lanes::<1, 3>(&[*prepared], [slip_angle]);
-        f
-    }
-
-    /// Both tires with their six Magic Formula shapes interleaved; each is bit for bit
-    /// [`TireModel::forces_prepared`].
-    #[inline]
-    fn forces_prepared_pair(
-        &self,
-        prepared: &[PreparedSlip; 2],
-        slip_angles: [f64; 2],
-    ) -> [TireForces; 2] {
-        self.forces_lanes::<2, 6>(prepared, slip_angles)
-    }
-}
-
-impl MagicFormula {
-    /// [`TireModel::longitudinal_force_and_slope`] of `N` tires (`M = 3N` lanes), the three
-    /// shapes of each (pure `F0_x`, `ψ_s` at the shift, `ψ_a` at the angle) evaluated together.
-    #[inline]
-    fn slope_lanes<const N: usize, const M: usize>(
-        &self,
-        slip: [f64; N],
-        slip_angle: [f64; N],
-        camber: [f64; N],
-        load: [f64; N],
-    ) -> [(f64, f64); N] {
-        debug_assert_eq!(M, 3 * N, "three shape lanes per tire");
-        let p = &self.params;
-        let (c_x, e_x) = (p.p_cx1, p.p_ex1);
-        let (c_a, e_a, s_h) = (p.r_cx1, p.r_ex1, p.r_hx1);
-        // Pure slip, as formula_longitudinal.
-        let kappa_x: [f64; N] = core::array::from_fn(|i| -slip[i] + p.p_hx1);
-        let d_x: [f64; N] = core::array::from_fn(|i| {
-            let mu_x = p.p_dx1 * (1.0 - p.p_dx3 * (camber[i] * camber[i]));
-            mu_x * load[i]
-        });
-        let b_x: [f64; N] = core::array::from_fn(|i| load[i] * p.p_kx1 / (c_x * d_x[i]));
-        // Combined slip, as formula_longitudinal_comb: F_x = F0_x g, g = cos ψ_a / cos ψ_s.
-        let z: [f64; N] = core::array::from_fn(|i| p.r_bx2 * slip[i]);
-        let cos_atan_z: [f64; N] = core::array::from_fn(|i| cos_atan(z[i]));
-        let b_a: [f64; N] = core::array::from_fn(|i| p.r_bx1 * cos_atan_z[i]);
-        // Lanes 0..N: F0_x; N..2N: ψ_s; 2N..3N: ψ_a. `M = 3N` lanes.
-        let n = N.max(1);
-        let lane = |j: usize, a: f64, b: f64, c: f64| match j / n {
-            0 => a,
-            1 => b,
-            _ => c,
-        };
-        let valid = |j: usize| j < 3 * N;
-        let bb: [f64; M] = core::array::from_fn(|j| {
-            let i = j % n;
-            if valid(j) {
-                lane(j, b_x[i], b_a[i], b_a[i])
-            } else {
-                0.0
-            }
-        });
-        let cc: [f64; M] = core::array::from_fn(|j| lane(j, c_x, c_a, c_a));
-        let ee: [f64; M] = core::array::from_fn(|j| lane(j, e_x, e_a, e_a));
-        let xx: [f64; M] = core::array::from_fn(|j| {
-            let i = j % n;
-            if valid(j) {
-                lane(j, kappa_x[i], s_h, slip_angle[i] + s_h)
-            } else {
-                0.0
-            }
-        });
-        let (bx, chi, psi) = shape_lanes(bb, cc, ee, xx);
-        let sc: [(f64, f64); M] = core::array::from_fn(|j| {
-            let i = j % n;
-            // The pure force adds S_vx inside the sine, as CommonRoad does.
-            if j < n && valid(j) {
-                scalar::sin_cos(psi[j] + load[i] * p.p_vx1)
-            } else {
-                scalar::sin_cos(psi[j])
-            }
-        });
-        core::array::from_fn(|i| {
-            if load[i] <= 0.0 {
-                return (0.0, 0.0);
-            }
-            let (bk, phi) = (bx[i], chi[i]);
-            let [(sin_t, cos_t), (sin_s, cos_s), (sin_a, cos_a)] =
-                [sc[i], sc[n + i], sc[2 * n + i]];
-            let f0_x = d_x[i] * sin_t;
-            let dphi_dk = b_x[i] * (1.0 - e_x) + e_x * b_x[i] / (1.0 + bk * bk);
-            let df0_ds = -(d_x[i] * cos_t * c_x / (1.0 + phi * phi) * dphi_dk);
-            let db_ds = -(p.r_bx1 * z[i] * cos_atan_z[i] * p.r_bx2 / (1.0 + z[i] * z[i]));
-            let dpsi_db = |x: f64, bx: f64, chi: f64| {
-                c_a / (1.0 + chi * chi) * (x - e_a * (x - x / (1.0 + bx * bx)))
-            };
-            let dpsi_s = dpsi_db(s_h, bx[n + i], chi[n + i]);
-            let dpsi_a = dpsi_db(slip_angle[i] + s_h, bx[2 * n + i], chi[2 * n + i]);
-            let inv_cos_s = 1.0 / cos_s;
-            let g = cos_a * inv_cos_s;
-            // ∂g/∂B = (−sin ψ_a ψ_a' + cos ψ_a tan ψ_s ψ_s') / cos ψ_s (no division by
-            // cos ψ_a).
-            let dg_db = (-sin_a * dpsi_a + cos_a * (sin_s * inv_cos_s) * dpsi_s) * inv_cos_s;
-            (f0_x * g, df0_ds * g + f0_x * dg_db * db_ds)
-        })
-    }
-
-    /// [`TireModel::prepare`] of `N` slips (`M = 3N` lanes) with the shapes of all of them
-    /// (pure `F0_x`, the `D_xα` denominator, and `r_vy5 atan(r_vy6 s)` as a shape with `E = 0`)
-    /// evaluated together.
-    #[inline]
-    fn prepare_lanes<const N: usize, const M: usize>(
-        &self,
-        slip: [f64; N],
-        camber: [f64; N],
-        load: [f64; N],
-    ) -> [PreparedSlip; N] {
-        debug_assert_eq!(M, 3 * N, "three shape lanes per tire");
-        let p = &self.params;
-        let b_xalpha: [f64; N] = core::array::from_fn(|i| p.r_bx1 * cos_atan(p.r_bx2 * slip[i]));
-        let mu_x: [f64; N] =
-            core::array::from_fn(|i| p.p_dx1 * (1.0 - p.p_dx3 * (camber[i] * camber[i])));
-        let d_x: [f64; N] = core::array::from_fn(|i| mu_x[i] * load[i]);
-        let b_x: [f64; N] = core::array::from_fn(|i| load[i] * p.p_kx1 / (p.p_cx1 * d_x[i]));
-        // Lanes 0..N: F0_x (b_x, −s + p_hx1); N..2N: D_xα's denominator (b_xα, r_hx1);
-        // 2N..3N: r_vy5 atan(r_vy6 s) (E = 0: χ = b x exactly). `M = 3N` lanes.
-        let n = N.max(1);
-        let lane = |j: usize, a: f64, b: f64, c: f64| match j / n {
-            0 => a,
-            1 => b,
-            _ => c,
-        };
-        let valid = |j: usize| j < 3 * N;
-        let bb: [f64; M] = core::array::from_fn(|j| {
-            let i = j % n;
-            if valid(j) {
-                lane(j, b_x[i], b_xalpha[i], p.r_vy6)
-            } else {
-                0.0
-            }
-        });
-        let cc: [f64; M] = core::array::from_fn(|j| lane(j, p.p_cx1, p.r_cx1, p.r_vy5));
-        let ee: [f64; M] = core::array::from_fn(|j| lane(j, p.p_ex1, p.r_ex1, 0.0));
-        let xx: [f64; M] = core::array::from_fn(|j| {
-            let i = j % n;
-            if valid(j) {
-                lane(j, -slip[i] + p.p_hx1, p.r_hx1, slip[i])
-            } else {
-                0.0
-            }
-        });
-        let (_, _, psi) = shape_lanes(bb, cc, ee, xx);
-        let sc: [f64; M] = core::array::from_fn(|j| {
-            let i = j % n;
-            // F0_x adds the vertical shift S_vx inside the sine, as CommonRoad does.
-            let shift = if j < n && valid(j) {
-                load[i] * p.p_vx1
-            } else {
-                0.0
-            };
-            // F0_x and the S_vyκ factor need the sine, D_xα's denominator the cosine.
-            if j < n {
-                scalar::sin(psi[j] + shift)
-            } else if j < 2 * n {
-                scalar::cos(psi[j])
-            } else {
-                scalar::sin(psi[j])
-            }
-        });
-        core::array::from_fn(|i| {
-            let mut prepared = PreparedSlip {
-                slip: slip[i],
-                camber: camber[i],
-                load: load[i],
-                cache: [0.0; 8],
-            };
-            if load[i] > 0.0 {
-                let (gamma, f_z) = (camber[i], load[i]);
-                let f0_x = d_x[i] * sc[i];
-                let (small, series) = cos_shape_series(b_xalpha[i], p.r_cx1, p.r_ex1, p.r_hx1);
-                let d_xalpha = f0_x / if small { series } else { sc[n + i] };
-                let s_vy_factor = sc[2 * n + i];
-                // The slip-angle-free parts of formula_lateral.
-                let sg = sign(gamma);
-                let s_hy = sg * (p.p_hy1 + p.p_hy3 * gamma.abs());
-                let s_vy = sg * f_z * (p.p_vy1 + p.p_vy3 * gamma.abs());
-                let mu_y = p.p_dy1 * (1.0 - p.p_dy3 * (gamma * gamma));
-                let d_y = mu_y * f_z;
-                let b_y = f_z * p.p_ky1 / (p.p_cy1 * d_y);
-                prepared.cache = [
-                    b_xalpha[i],
-                    d_xalpha,
-                    s_vy_factor,
-                    s_hy,
-                    s_vy,
-                    mu_y,
-                    d_y,
-                    b_y,
-                ];
-            }
-            prepared
-        })
-    }
-
-    /// [`TireModel::forces_prepared`] of `N` tires (`M = 3N` lanes), the shapes of all of
-    /// them (`F_x`, `F0_y`, `F_y` per tire) evaluated together.
-    #[inline]
-    fn forces_lanes<const N: usize, const M: usize>(
-        &self,
-        prepared: &[PreparedSlip; N],
-        slip_angle: [f64; N],
-    ) -> [TireForces; N] {
-        debug_assert_eq!(M, 3 * N, "three shape lanes per tire");
-        let p = &self.params;
-        let q = |i: usize| prepared[i].cache;
-        let b_ykappa: [f64; N] =
-            core::array::from_fn(|i| p.r_by1 * cos_atan(p.r_by2 * (slip_angle[i] - p.r_by3)));
-        // Lanes 0..N: F_x (b_xα, α + r_hx1); N..2N: F0_y (b_y, α + s_hy); 2N..3N: F_y (b_yκ,
-        // κ + r_hy1). `M = 3N` lanes.
-        let lane = |j: usize| (j / N.max(1), j % N.max(1));
-        let pick = |j: usize, fx: f64, fy0: f64, fy: f64| match lane(j).0 {
-            0 => fx,
-            1 => fy0,
-            _ => fy,
-        };
-        let b: [f64; M] = core::array::from_fn(|j| {
-            let i = lane(j).1;
-            if j >= 3 * N {
-                return 0.0;
-            }
-            pick(j, q(i)[0], q(i)[7], b_ykappa[i])
-        });
-        let c: [f64; M] = core::array::from_fn(|j| pick(j, p.r_cx1, p.p_cy1, p.r_cy1));
-        let e: [f64; M] = core::array::from_fn(|j| pick(j, p.r_ex1, p.p_ey1, p.r_ey1));
-        let x: [f64; M] = core::array::from_fn(|j| {
-            let i = lane(j).1;
-            if j >= 3 * N {
-                return 0.0;
-            }
-            pick(
-                j,
-                slip_angle[i] + p.r_hx1,
-                slip_angle[i] + q(i)[3],
-                prepared[i].slip + p.r_hy1,
-            )
-        });
-        let sine: [bool; M] = core::array::from_fn(|j| j / N.max(1) == 1);
-        let sc = shapes_sin_or_cos(b, c, e, x, sine);
-        core::array::from_fn(|i| {
-            let (gamma, f_z) = (prepared[i].camber, prepared[i].load);
-            if f_z <= 0.0 {
-                return TireForces::default();
-            }
-            let [_, d_xalpha, s_vy_factor, _, s_vy, mu_y, d_y, _] = q(i);
-            let fx = d_xalpha * sc[i];
-            let f0_y = d_y * sc[N + i] + s_vy;
-            let d_ykappa = f0_y / cos_shape_small(b_ykappa[i], p.r_cy1, p.r_ey1, p.r_hy1);
-            let d_vykappa =
-                mu_y * f_z * (p.r_vy1 + p.r_vy3 * gamma) * cos_atan(p.r_vy4 * slip_angle[i]);
-            let s_vykappa = d_vykappa * s_vy_factor;
-            let fy = d_ykappa * sc[2 * N + i] + s_vykappa;
-            TireForces { fx, fy }
-        })
+        slip: L,
+        slip_angle: L,
+        camber: L,
+        load: L,
+    ) -> SlipResponse<L> {
+        response_of(&self.params, slip, slip_angle, camber, load)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use kinetics2d_math::{Lanes, Two};
 
     #[test]
     fn defaults_are_commonroad_yaml() {
@@ -783,7 +541,8 @@ mod tests {
     fn no_load_no_force() {
         let tire = MagicFormula::default();
         assert_eq!(tire.forces(-0.1, 0.1, 0.0, 0.0), TireForces::default());
-        assert_eq!(tire.longitudinal_force(-0.1, 0.1, 0.0, -5.0), 0.0);
+        let r = tire.slip_response(-0.1, 0.1, 0.0, -5.0);
+        assert_eq!((r.forces, r.slip_slopes), Default::default());
     }
 
     #[test]
@@ -800,74 +559,108 @@ mod tests {
     #[test]
     fn small_shape_series_is_exact_to_rounding() {
         let p = PacejkaParams::default();
-        for b in [0.0, 0.5, 7.1433, 13.276, 150.0] {
-            for x in [p.r_hy1, p.r_hx1, -p.r_hx1, 1e-9] {
-                let series = cos_shape_small(b, p.r_cy1, p.r_ey1, x);
-                let full = scalar::cos(shape(b, p.r_cy1, p.r_ey1, x));
+        assert!(series_applies(p.r_by1, p.r_cy1, p.r_ey1, p.r_hy1));
+        assert!(!series_applies(p.r_bx1, p.r_cx1, p.r_ex1, p.r_hx1));
+        for b in [0.0, 0.5, 3.0, 7.1433] {
+            for x in [p.r_hy1, -p.r_hy1, 1e-9] {
+                let series = cos_shape(b, p.r_cy1, p.r_ey1, x, true);
+                let full = shape(b, p.r_cy1, p.r_ey1, x).cos();
                 assert!((series - full).abs() <= 2.0 * f64::EPSILON, "{b} {x}");
             }
         }
     }
 
+    /// Inputs over the drift model's range: slips, slip angles, cambers, loads.
+    fn grid() -> Vec<[f64; 4]> {
+        let mut out = Vec::new();
+        for s in [-40.0, -3.0, -0.2, -0.01, 0.0, 0.003, 0.03, 0.5, 1.0] {
+            for a in [-1.2, -0.1, 0.0, 0.02, 0.4] {
+                for g in [0.0, 0.01, -0.03] {
+                    for load in [-5.0, 0.0, 800.0, 6000.0] {
+                        out.push([s, a, g, load]);
+                    }
+                }
+            }
+        }
+        out
+    }
+
     #[test]
-    fn prepared_forces_equal_forces_to_rounding() {
+    fn lanes_and_slip_response_give_the_bits_of_forces() {
         let tire = MagicFormula::default();
-        for s in [-3.0, -0.2, -0.01, 0.0, 0.03, 0.5, 1.0] {
-            for load in [0.0, 800.0, 6000.0] {
-                let prepared = tire.prepare(s, 0.01, load);
-                for a in [-1.2, -0.1, 0.0, 0.02, 0.4] {
-                    let (f, g) = (
-                        tire.forces_prepared(&prepared, a),
-                        tire.forces(s, a, 0.01, load),
-                    );
-                    // Rounding, amplified where a combined-slip cosine is near zero.
-                    let tol = 1e-12 * load;
-                    assert!(
-                        (f.fx - g.fx).abs() <= tol,
-                        "{s} {a} {load}: {} {}",
-                        f.fx,
-                        g.fx
-                    );
-                    assert!(
-                        (f.fy - g.fy).abs() <= tol,
-                        "{s} {a} {load}: {} {}",
-                        f.fy,
-                        g.fy
-                    );
+        let cases = grid();
+        for w in cases.chunks_exact(4) {
+            let lane = |k: usize| Lanes::<4>(core::array::from_fn(|i| w[i][k]));
+            let f = tire.forces_lanes(lane(0), lane(1), lane(2), lane(3));
+            let r = tire.slip_response_lanes(lane(0), lane(1), lane(2), lane(3));
+            let pair = |k: usize| Two(w[0][k], w[1][k]);
+            let two = tire.slip_response_lanes(pair(0), pair(1), pair(2), pair(3));
+            for (i, c) in w.iter().enumerate() {
+                let want = tire.forces(c[0], c[1], c[2], c[3]);
+                let one = tire.slip_response(c[0], c[1], c[2], c[3]);
+                let bits = |x: f64| x.to_bits();
+                assert_eq!(bits(f.fx.0[i]), bits(want.fx), "{c:?}");
+                assert_eq!(bits(f.fy.0[i]), bits(want.fy), "{c:?}");
+                assert_eq!(bits(one.forces.fx), bits(want.fx), "{c:?}");
+                assert_eq!(bits(one.forces.fy), bits(want.fy), "{c:?}");
+                assert_eq!(bits(r.forces.fx.0[i]), bits(want.fx), "{c:?}");
+                assert_eq!(
+                    bits(r.slip_slopes.fx.0[i]),
+                    bits(one.slip_slopes.fx),
+                    "{c:?}"
+                );
+                assert_eq!(
+                    bits(r.slip_slopes.fy.0[i]),
+                    bits(one.slip_slopes.fy),
+                    "{c:?}"
+                );
+                if i < 2 {
+                    let (sx, sy) = if i == 0 {
+                        (two.slip_slopes.fx.0, two.slip_slopes.fy.0)
+                    } else {
+                        (two.slip_slopes.fx.1, two.slip_slopes.fy.1)
+                    };
+                    assert_eq!(bits(sx), bits(one.slip_slopes.fx), "{c:?}");
+                    assert_eq!(bits(sy), bits(one.slip_slopes.fy), "{c:?}");
                 }
             }
         }
     }
 
     #[test]
-    fn slope_is_the_derivative() {
+    fn slip_slopes_are_the_derivatives() {
         let tire = MagicFormula::default();
-        for &(s, a) in &[
-            (0.0, 0.0),
-            (-0.05, 0.02),
-            (0.1, -0.1),
-            (-0.5, 0.3),
-            (0.9, 1.1),
-            (-40.0, 0.0),
-        ] {
-            let (f, slope) = tire.longitudinal_force_and_slope(s, a, 0.0, 5000.0);
-            let exact = tire.longitudinal_force(s, a, 0.0, 5000.0);
-            assert!(
-                (f - exact).abs() <= 1e-14 * exact.abs().max(1.0),
-                "{f} vs {exact}"
+        for c in grid() {
+            let [s, a, g, load] = c;
+            if load <= 0.0 {
+                continue;
+            }
+            let r = tire.slip_response(s, a, g, load);
+            let h = 1e-6 * s.abs().max(1.0);
+            let (p, m) = (
+                tire.forces(s + h, a, g, load),
+                tire.forces(s - h, a, g, load),
             );
-            let h = 1e-5;
-            let central = (tire.longitudinal_force(s + h, a, 0.0, 5000.0)
-                - tire.longitudinal_force(s - h, a, 0.0, 5000.0))
-                / (2.0 * h);
+            let dfx = (p.fx - m.fx) / (2.0 * h);
+            let dfy = (p.fy - m.fy) / (2.0 * h);
+            let tol = |d: f64| 1e-5 * d.abs() + 1e-4 * load;
             assert!(
-                (slope - central).abs() <= 1e-3 * central.abs().max(1.0),
-                "{s} {a}"
+                (r.slip_slopes.fx - dfx).abs() <= tol(dfx),
+                "{c:?}: {} {dfx}",
+                r.slip_slopes.fx
+            );
+            assert!(
+                (r.slip_slopes.fy - dfy).abs() <= tol(dfy),
+                "{c:?}: {} {dfy}",
+                r.slip_slopes.fy
             );
         }
         // Near zero slip the slope is the slip stiffness -p_kx1 F_z (within the combined-slip
         // reduction and the shifts).
-        let (_, slope) = tire.longitudinal_force_and_slope(0.0, 0.0, 0.0, 5000.0);
-        assert!((slope / (-22.303 * 5000.0) - 1.0).abs() < 0.05, "{slope}");
+        let r = tire.slip_response(0.0, 0.0, 0.0, 5000.0);
+        assert!(
+            (r.slip_slopes.fx / (-22.303 * 5000.0) - 1.0).abs() < 0.05,
+            "{r:?}"
+        );
     }
 }

@@ -18,6 +18,9 @@ pub struct Scenario {
     pub vehicle: u64,
     pub actions: Vec<(f64, f64)>,
     pub states: Vec<[f64; 8]>,
+    /// The reference's own error estimate: its largest difference from a DOP853 solution at
+    /// rtol = atol = 1e-10, per state component.
+    pub check: [f64; 8],
 }
 
 impl Scenario {
@@ -93,6 +96,7 @@ pub fn scenarios() -> Vec<Scenario> {
                 .iter()
                 .map(row8)
                 .collect(),
+            check: row8(&s["check_max_abs_diff"]),
         })
         .collect();
     assert_eq!(out.len(), 10);
@@ -168,8 +172,18 @@ pub fn run(s: &Scenario, mut step: impl FnMut(&[f64; 8], f64, f64) -> [f64; 8]) 
     out
 }
 
-/// The issue-15 targets (phase 2): `(position m, speed m/s, wheels rad/s)` over 6 s, for the
-/// cruise cases and for the launch and braking (whose speed has no target of its own).
+/// The issue-15 targets: `(position m, speed m/s, wheels rad/s)` over 6 s, for the cruise cases
+/// and for the launch and braking (whose speed has no target of its own).
 pub const TARGET_CRUISE: (f64, f64, f64) = (2e-5, 1e-5, 1e-3);
 /// See [`TARGET_CRUISE`].
 pub const TARGET_LAUNCH_BRAKING: (f64, f64, f64) = (1e-4, f64::INFINITY, 1e-2);
+
+impl Scenario {
+    /// The errors below which a comparison with this reference says nothing about the scheme:
+    /// ten times the reference's own error estimate ([`Scenario::check`]), as `(position m,
+    /// speed m/s, wheels rad/s)`.
+    pub fn floor(&self) -> (f64, f64, f64) {
+        let c = &self.check;
+        (10.0 * c[0].hypot(c[1]), 10.0 * c[3], 10.0 * c[6].max(c[7]))
+    }
+}
