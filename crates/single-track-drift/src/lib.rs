@@ -53,6 +53,7 @@
 #![allow(clippy::inline_always)]
 
 mod batch;
+mod lane;
 mod model;
 mod params;
 mod rhs;

@@ -8,15 +8,16 @@
 //! here δ is held over an interval (the action) and is an argument, as is the steering rate
 //! (0 in the model; `CommonRoad`'s low-speed kinematic branch uses it).
 //!
-//! The pieces are written once, generic over [`Real`]: the scalar step evaluates them on `f64`
-//! (one vehicle, its two axles side by side as [`Two`]), the batch on lanes of vehicles, every
-//! lane bit for bit the scalar evaluation.
+//! The pieces are written once, generic over the lane type ([`Lane`]): the scalar step evaluates
+//! them on `f64` (one vehicle, its two axles as the two lanes of a vector), the batch on lanes of
+//! vehicles, every lane bit for bit the scalar evaluation.
 
-use kinetics2d_math::{LaneAccess, Real, Two, scalar};
+use kinetics2d_math::{Real, scalar};
 use kinetics2d_state::G;
 use kinetics2d_tire::{TireForces, TireModel};
 
 use crate::SingleTrackDriftParams;
+use crate::lane::Lane;
 
 /// Speed below which the slip angles and β̇ of the dynamic part are zero, and the floor of
 /// the wheel-speed denominator of the slip, m/s (`CommonRoad`'s `v_min = v_s / 2`).
@@ -72,7 +73,7 @@ impl Consts {
 /// Everything that is constant while the action is held: steering trigonometry, loads,
 /// torques and the kinematic model's pieces (of one vehicle, or lanes of vehicles).
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Held<R = f64> {
+pub(crate) struct Held<R: Lane = f64> {
     pub delta: R,
     pub sin_d: R,
     pub cos_d: R,
@@ -82,9 +83,9 @@ pub(crate) struct Held<R = f64> {
     /// Acceleration u1, m/s².
     pub accel: R,
     /// Axle loads `(F_zf, F_zr)`, N.
-    pub load: Two<R>,
+    pub load: R::Axles,
     /// Drive/brake torques `(T_sb T_B + T_se T_E, (1 − T_sb) T_B + (1 − T_se) T_E)`, N·m.
-    pub torque: Two<R>,
+    pub torque: R::Axles,
     /// Kinematic slip angle `atan(tan δ lr / l)`.
     pub beta_k: R,
     /// `cos β_k`.
@@ -118,11 +119,11 @@ impl Held {
             tan_d,
             steer_rate,
             accel,
-            load: Two(
+            load: f64::axles(
                 c.m * (-accel * c.h_s + G * c.lr) / (c.lr + c.lf),
                 c.m * (accel * c.h_s + G * c.lf) / (c.lr + c.lf),
             ),
-            torque: Two(
+            torque: f64::axles(
                 c.t_sb * t_b + c.t_se * t_e,
                 (1.0 - c.t_sb) * t_b + (1.0 - c.t_se) * t_e,
             ),
@@ -142,10 +143,10 @@ impl Held {
             self.tan_d,
             self.steer_rate,
             self.accel,
-            self.load.0,
-            self.load.1,
-            self.torque.0,
-            self.torque.1,
+            f64::front(self.load),
+            f64::rear(self.load),
+            f64::front(self.torque),
+            f64::rear(self.torque),
             self.beta_k,
             self.cos_bk,
             self.cos2_d,
@@ -155,7 +156,7 @@ impl Held {
 }
 
 #[allow(dead_code)] // the lane batch (next commit)
-impl<L: LaneAccess> Held<L> {
+impl<L: Lane> Held<L> {
     /// The lanes `lane(0), lane(1), ...` side by side.
     pub(crate) fn gather(lane: impl Fn(usize) -> Held) -> Self {
         let [
@@ -181,8 +182,8 @@ impl<L: LaneAccess> Held<L> {
             tan_d,
             steer_rate,
             accel,
-            load: Two(lf, lr),
-            torque: Two(tf, tr),
+            load: L::axles(lf, lr),
+            torque: L::axles(tf, tr),
             beta_k,
             cos_bk,
             cos2_d,
@@ -205,18 +206,18 @@ pub(crate) fn blend_weight<R: Real>(v: R) -> R {
 
 /// Per-axle kinematic quantities of a body state: slip angles and wheel-centre speeds.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Kinematics<R> {
+pub(crate) struct Kinematics<R: Lane> {
     pub sin_b: R,
     pub cos_b: R,
     /// `(α_f, α_r)`, rad.
-    pub alpha: Two<R>,
+    pub alpha: R::Axles,
     /// Wheel-centre speeds `(u_wf, u_wr)`, m/s (not negative).
-    pub u: Two<R>,
+    pub u: R::Axles,
 }
 
 /// The [`Kinematics`] at speed `v`, yaw rate `psi_dot` and slip angle `beta`.
 #[inline(always)]
-pub(crate) fn kinematics<R: Real>(
+pub(crate) fn kinematics<R: Lane>(
     c: &Consts,
     h: &Held<R>,
     v: R,
@@ -229,26 +230,26 @@ pub(crate) fn kinematics<R: Real>(
     let across = v * sin_b;
     // Both arctangents side by side (at or below v_min their arguments may be NaN: selected
     // away).
-    let t = (Two(across + psi_dot * c.lf, across - psi_dot * c.lr) / Two(along, along)).atan();
-    let zero = R::splat(0.0);
+    let t = (R::axles(across + psi_dot * c.lf, across - psi_dot * c.lr) / R::axles(along, along))
+        .atan();
+    let alpha = R::Axles::select(
+        R::on_axles(moving),
+        t - R::axles(h.delta, R::splat(0.0)),
+        R::Axles::splat(0.0),
+    );
+    let u = R::axles(along * h.cos_d + (across + psi_dot * c.lf) * h.sin_d, along);
     Kinematics {
         sin_b,
         cos_b,
-        alpha: Two(
-            R::select(moving, t.0 - h.delta, zero),
-            R::select(moving, t.1, zero),
-        ),
-        u: Two(
-            (along * h.cos_d + (across + psi_dot * c.lf) * h.sin_d).max(zero),
-            along.max(zero),
-        ),
+        alpha,
+        u: u.max(R::Axles::splat(0.0)),
     }
 }
 
 /// The longitudinal slip `1 − R ω / max(u_w, v_min)` of both axles.
 #[inline(always)]
-pub(crate) fn slip<R: Real>(c: &Consts, omega: Two<R>, u: Two<R>) -> Two<R> {
-    Two::splat(1.0) - omega * c.r / u.max(Two::splat(V_MIN))
+pub(crate) fn slip<A: Real>(c: &Consts, omega: A, u: A) -> A {
+    A::splat(1.0) - omega * c.r / u.max(A::splat(V_MIN))
 }
 
 /// The time derivatives of the heading, speed, yaw rate and slip angle (the body's rates; the
@@ -264,15 +265,16 @@ pub(crate) struct BodyRates<R> {
 /// The body rates at speed `v`, yaw rate `psi_dot`, kinematics `k` and the tire forces
 /// `(front, rear)` in `f` (`CommonRoad`'s dynamic part blended with its kinematic one).
 #[inline(always)]
-pub(crate) fn body_rates<R: Real>(
+pub(crate) fn body_rates<R: Lane>(
     c: &Consts,
     h: &Held<R>,
     v: R,
     psi_dot: R,
     k: &Kinematics<R>,
-    f: &TireForces<Two<R>>,
+    f: &TireForces<R::Axles>,
 ) -> BodyRates<R> {
-    let (Two(f_xf, f_xr), Two(f_yf, f_yr)) = (f.fx, f.fy);
+    let (f_xf, f_xr) = (R::front(f.fx), R::rear(f.fx));
+    let (f_yf, f_yr) = (R::front(f.fy), R::rear(f.fy));
     let (sin_b, cos_b) = (k.sin_b, k.cos_b);
     // sin(δ − β), cos(δ − β) from the held sin δ, cos δ (equal to rounding, two calls fewer).
     let sin_db = h.sin_d * cos_b - h.cos_d * sin_b;
@@ -309,23 +311,23 @@ pub(crate) fn body_rates<R: Real>(
 /// The dynamic part is zero for a negative ω and the kinematic relaxation uses `max(ω, 0)`, as
 /// in `CommonRoad`.
 #[inline(always)]
-pub(crate) fn wheel_rates<R: Real>(
+pub(crate) fn wheel_rates<R: Lane>(
     c: &Consts,
     w: R,
-    omega: Two<R>,
-    u: Two<R>,
-    torque: Two<R>,
-    f_x: Two<R>,
-    slope: Two<R>,
-) -> (Two<R>, Two<R>) {
-    let zero = Two::splat(0.0);
+    omega: R::Axles,
+    u: R::Axles,
+    torque: R::Axles,
+    f_x: R::Axles,
+    slope: R::Axles,
+) -> (R::Axles, R::Axles) {
+    let zero = R::Axles::splat(0.0);
     let spinning = omega.ge(zero);
-    let denom = u.max(Two::splat(V_MIN));
-    let dyn_rate = Two::select(spinning, (-f_x * c.r + torque) * c.inv_i_yw, zero);
-    let dyn_jac = Two::select(spinning, slope * (c.r * c.r) / (denom * c.i_yw), zero);
+    let denom = u.max(R::Axles::splat(V_MIN));
+    let dyn_rate = R::Axles::select(spinning, (-f_x * c.r + torque) * c.inv_i_yw, zero);
+    let dyn_jac = R::Axles::select(spinning, slope * (c.r * c.r) / (denom * c.i_yw), zero);
     let ks_rate = (u / c.r - omega.max(zero)) * (1.0 / WHEEL_RELAXATION);
-    let w = Two(w, w);
-    let w_ks = Two::splat(1.0) - w;
+    let w = R::axles(w, w);
+    let w_ks = R::Axles::splat(1.0) - w;
     (
         w * dyn_rate + w_ks * ks_rate,
         w * dyn_jac - w_ks / WHEEL_RELAXATION,
@@ -361,15 +363,15 @@ pub fn derivatives<T: TireModel>(
     let h = Held::new(&c, steer, accel, steer_rate);
     let [_, _, psi, v, psi_dot, beta, omega_f, omega_r] = *x;
     let k = kinematics(&c, &h, v, psi_dot, beta);
-    let omega = Two(omega_f, omega_r);
+    let omega = f64::axles(omega_f, omega_r);
     let s = slip(&c, omega, k.u);
     // TireModel::forces of both axles (exactly as CommonRoad composes the four formulas).
     let tire = &params.tire;
-    let f = tire.forces_lanes(s, k.alpha, Two::splat(0.0), h.load);
+    let f = tire.forces_lanes(s, k.alpha, Real::splat(0.0), h.load);
     let rates = body_rates(&c, &h, v, psi_dot, &k, &f);
     let (sin_m, cos_m) = scalar::sin_cos(beta + psi);
     let w = blend_weight(v);
-    let (d_omega, _) = wheel_rates(&c, w, omega, k.u, h.torque, f.fx, Two::splat(0.0));
+    let (d_omega, _) = wheel_rates(&c, w, omega, k.u, h.torque, f.fx, Real::splat(0.0));
     [
         v * cos_m,
         v * sin_m,
@@ -377,8 +379,8 @@ pub fn derivatives<T: TireModel>(
         rates.speed,
         rates.yaw_rate,
         rates.slip,
-        d_omega.0,
-        d_omega.1,
+        f64::front(d_omega),
+        f64::rear(d_omega),
     ]
 }
 

@@ -25,10 +25,11 @@
 //! [`substep`].
 
 use kinetics2d_integrate::{Schedule, crossing_time};
-use kinetics2d_math::{LaneAccess, Mask as _, Real, Rotor, Two};
+use kinetics2d_math::{Lanes, Mask as _, Real, Rotor};
 use kinetics2d_state::Bounds;
 use kinetics2d_tire::{SlipResponse, TireForces, TireModel};
 
+use crate::lane::Lane;
 use crate::rhs::{
     BodyRates, Consts, Held, Kinematics, V_MIN, blend_weight, body_rates, kinematics, slip,
     wheel_rates,
@@ -155,14 +156,14 @@ pub(crate) enum Mode {
 /// The state through a sub-step: the six body states, the wheel speeds and the rotor of
 /// `θ = φ + β` (of one vehicle, or lanes of vehicles).
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Motion<R> {
+pub(crate) struct Motion<R: Lane> {
     pub x: R,
     pub y: R,
     pub heading: R,
     pub speed: R,
     pub yaw_rate: R,
     pub slip: R,
-    pub omega: Two<R>,
+    pub omega: R::Axles,
     /// `(sin θ, cos θ)`.
     pub rotor: (R, R),
 }
@@ -178,7 +179,7 @@ impl Motion<f64> {
             speed: s[3],
             yaw_rate: s[4],
             slip: s[5],
-            omega: Two(s[6], s[7]),
+            omega: f64::axles(s[6], s[7]),
             rotor: (r.sin, r.cos),
         }
     }
@@ -192,8 +193,8 @@ impl Motion<f64> {
             self.speed,
             self.yaw_rate,
             self.slip,
-            self.omega.0,
-            self.omega.1,
+            f64::front(self.omega),
+            f64::rear(self.omega),
         ]
     }
 
@@ -207,23 +208,23 @@ impl Motion<f64> {
 /// A wheel-speed equation `ω = c + hγ ω̇(b_i, ω)` of both axles that the one-Newton stage did
 /// not accept, for [`solve_wheels`].
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct StageSolve<R> {
+pub(crate) struct StageSolve<R: Lane> {
     /// `c_i`, rad/s.
-    pub c: Two<R>,
+    pub c: R::Axles,
     /// The predictor the Newton step started from, rad/s.
-    pub start: Two<R>,
+    pub start: R::Axles,
     /// `h γ`, s.
     pub hg: f64,
     /// Blend weight at the stage speed.
     pub w: R,
     /// Slip angles, rad.
-    pub alpha: Two<R>,
+    pub alpha: R::Axles,
     /// Wheel-centre speeds, m/s.
-    pub u: Two<R>,
+    pub u: R::Axles,
 }
 
 /// The vehicle-side inputs of the kernel: constants, tire, the held action.
-pub(crate) struct Inputs<'a, R, T> {
+pub(crate) struct Inputs<'a, R: Lane, T> {
     pub c: &'a Consts,
     pub tire: &'a T,
     pub held: &'a Held<R>,
@@ -235,18 +236,18 @@ pub(crate) struct Inputs<'a, R, T> {
 /// scalar [`substep`], whatever this step gives it).
 #[inline(always)]
 #[allow(clippy::too_many_lines, clippy::needless_range_loop)]
-pub(crate) fn ark_step<R: LaneAccess, T: TireModel, const S: usize>(
+pub(crate) fn ark_step<R: Lane, T: TireModel, const S: usize>(
     inputs: &Inputs<'_, R, T>,
     t: &Tableau<S>,
     mode: Mode,
     m: &Motion<R>,
     dt: f64,
-    fallback: &mut impl FnMut(&StageSolve<R>) -> Option<(Two<R>, TireForces<Two<R>>)>,
+    fallback: &mut impl FnMut(&StageSolve<R>) -> Option<(R::Axles, TireForces<R::Axles>)>,
 ) -> (Motion<R>, R::Mask) {
     let Inputs { c, tire, held } = *inputs;
     let zero = R::splat(0.0);
-    let camber = Two::splat(0.0);
-    let rates_of = |v: R, psi_dot: R, k: &Kinematics<R>, f: &TireForces<Two<R>>| match mode {
+    let camber = R::Axles::splat(0.0);
+    let rates_of = |v: R, psi_dot: R, k: &Kinematics<R>, f: &TireForces<R::Axles>| match mode {
         Mode::Free => body_rates(c, held, v, psi_dot, k, f),
         Mode::Ride => BodyRates {
             speed: zero,
@@ -265,12 +266,12 @@ pub(crate) fn ark_step<R: LaneAccess, T: TireModel, const S: usize>(
         yaw_rate: zero,
         slip: zero,
     }; S];
-    let mut fi = [Two::splat(0.0); S];
+    let mut fi = [R::Axles::splat(0.0); S];
     // Stage speeds and θ increments (for the positions).
     let mut v_stage = [zero; S];
     let mut rot = [(zero, R::splat(1.0)); S];
     let mut accepted = R::ge(zero, zero);
-    let mut s_prev = Two::splat(0.0);
+    let mut s_prev = R::Axles::splat(0.0);
     let mut omega = m.omega;
     for i in 0..S {
         // The explicit body stage.
@@ -297,27 +298,27 @@ pub(crate) fn ark_step<R: LaneAccess, T: TireModel, const S: usize>(
         let f = if t.ai[i][i] == 0.0 {
             // An explicit stage (the first, at the sub-step's start).
             let f = tire.forces_lanes(s_prev, k.alpha, camber, held.load);
-            fi[i] = wheel_rates(c, w, m.omega, k.u, held.torque, f.fx, Two::splat(0.0)).0;
+            fi[i] = wheel_rates(c, w, m.omega, k.u, held.torque, f.fx, R::Axles::splat(0.0)).0;
             f
         } else {
             // The implicit wheel stage: ω = c_i + hγ ω̇(b_i, ω).
-            let mut ci = Two::splat(0.0);
+            let mut ci = R::Axles::splat(0.0);
             for j in 0..i {
                 ci = ci + fi[j] * t.ai[i][j];
             }
             let ci = m.omega + ci * dt;
             let hg = dt * t.ai[i][i];
-            let floor = k.u.max(Two::splat(V_MIN));
-            let scale = ci.abs().max(k.u / c.r).max(Two::splat(1.0));
-            let mut pred = ((Two::splat(1.0) - s_prev) * floor / c.r).max(Two::splat(0.0));
-            let one = Two::splat(1.0);
+            let floor = k.u.max(R::Axles::splat(V_MIN));
+            let scale = ci.abs().max(k.u / c.r).max(R::Axles::splat(1.0));
+            let one = R::Axles::splat(1.0);
+            let mut pred = ((one - s_prev) * floor / c.r).max(R::Axles::splat(0.0));
             // Newton steps with the forces continued to first order in the slip, each lane
             // until its step is below NEWTON_TOL of its scale (the lanes that are done keep
             // their result: each gets the bits of iterating alone).
             let mut next = pred;
             let mut f = TireForces {
-                fx: Two::splat(0.0),
-                fy: Two::splat(0.0),
+                fx: R::Axles::splat(0.0),
+                fy: R::Axles::splat(0.0),
             };
             let mut done = R::lt(zero, zero);
             let mut safe = R::ge(zero, zero);
@@ -334,16 +335,13 @@ pub(crate) fn ark_step<R: LaneAccess, T: TireModel, const S: usize>(
                 let ds = -(new - pred) * c.r / floor;
                 let lane_safe = gp
                     .ge(one)
-                    .and(new.ge(Two::splat(0.0)))
+                    .and(new.ge(R::Axles::splat(0.0)))
                     .and(step.abs().le(scale * SAFE_STEP));
                 let lane_done = step.abs().le(scale * NEWTON_TOL);
-                let both = |m: Two<R::Mask>| m.0.and(m.1);
-                let (lane_safe, lane_done) = (both(lane_safe), both(lane_done));
+                let (lane_safe, lane_done) = (R::both(lane_safe), R::both(lane_done));
                 // Lanes still iterating take this step's results.
-                let take = done.not();
-                let pick = |a: Two<R>, b: Two<R>| {
-                    Two(R::select(take, a.0, b.0), R::select(take, a.1, b.1))
-                };
+                let take = R::on_axles(done.not());
+                let pick = |a: R::Axles, b: R::Axles| R::Axles::select(take, a, b);
                 next = pick(new, next);
                 f = TireForces {
                     fx: pick(forces.fx + slip_slopes.fx * ds, f.fx),
@@ -434,9 +432,9 @@ pub(crate) fn solve_wheels<T: TireModel>(
     tire: &T,
     held: &Held,
     st: &StageSolve<f64>,
-) -> (Two<f64>, TireForces<Two<f64>>) {
-    let camber = Two::splat(0.0);
-    let rates = |om: Two<f64>| {
+) -> (Lanes<2>, TireForces<Lanes<2>>) {
+    let camber = Lanes::splat(0.0);
+    let rates = |om: Lanes<2>| {
         let r = tire.slip_response_lanes(slip(c, om, st.u), st.alpha, camber, held.load);
         wheel_rates(
             c,
@@ -448,10 +446,10 @@ pub(crate) fn solve_wheels<T: TireModel>(
             r.slip_slopes.fx,
         )
     };
-    let lanes = |t: Two<f64>| [t.0, t.1];
+    let lanes = |t: Lanes<2>| t.0;
     let (c_w, hg) = (lanes(st.c), st.hg);
     let rolling = lanes(st.u / c.r);
-    let mut w = lanes(st.start.max(Two::splat(0.0)));
+    let mut w = lanes(st.start.max(Lanes::splat(0.0)));
     let mut lo = [0.0f64; 2];
     let mut lo_checked = [false; 2];
     let mut hi = [f64::INFINITY; 2];
@@ -462,7 +460,7 @@ pub(crate) fn solve_wheels<T: TireModel>(
         if done[0].is_some() && done[1].is_some() {
             break;
         }
-        let (f, j) = rates(Two(w[0], w[1]));
+        let (f, j) = rates(Lanes(w));
         let (f, j) = (lanes(f), lanes(j));
         for i in 0..2 {
             if done[i].is_some() {
@@ -493,7 +491,7 @@ pub(crate) fn solve_wheels<T: TireModel>(
             if next <= 0.0 || (g > 0.0 && !lo_checked[i] && newton <= 0.0) {
                 // The root may be at ω = 0: hold the wheel there if the residual is not
                 // negative.
-                let f0 = lanes(*at_zero.get_or_insert_with(|| rates(Two::splat(0.0)).0));
+                let f0 = lanes(*at_zero.get_or_insert_with(|| rates(Lanes::splat(0.0)).0));
                 if -c_w[i] - hg * f0[i] >= 0.0 {
                     done[i] = Some(0.0);
                     continue;
@@ -512,7 +510,7 @@ pub(crate) fn solve_wheels<T: TireModel>(
         }
     }
     let out = [0, 1].map(|i| done[i].unwrap_or(w[i].max(0.0)));
-    let wheels = Two(out[0], out[1]);
+    let wheels = Lanes(out);
     let forces = tire.forces_lanes(slip(c, wheels, st.u), st.alpha, camber, held.load);
     (wheels, forces)
 }

@@ -253,19 +253,26 @@ fn cos_shape<R: Real>(b: R, c: f64, e: f64, x: R, series: bool) -> R {
     one - y2 * (R::splat(0.5) - y2 * (1.0 / 24.0))
 }
 
-/// Pure longitudinal force (`formula_longitudinal`); see [`MagicFormula::formula_longitudinal`].
+/// The slip-free parts of `formula_longitudinal`: `(B_x, D_x, S_vx)`.
 #[inline(always)]
-fn formula_longitudinal<R: Real>(p: &PacejkaParams, kappa: R, gamma: R, f_z: R) -> R {
-    let kappa = -kappa;
-    let s_hx = p.p_hx1;
+fn longitudinal_peaks<R: Real>(p: &PacejkaParams, gamma: R, f_z: R) -> (R, R, R) {
     let s_vx = f_z * p.p_vx1;
-    let kappa_x = kappa + s_hx;
     let mu_x = (R::splat(1.0) - gamma * gamma * p.p_dx3) * p.p_dx1;
     let c_x = p.p_cx1;
     let d_x = mu_x * f_z;
-    let e_x = p.p_ex1;
     let k_x = f_z * p.p_kx1;
     let b_x = k_x / (d_x * c_x);
+    (b_x, d_x, s_vx)
+}
+
+/// Pure longitudinal force (`formula_longitudinal`) from [`longitudinal_peaks`]; see
+/// [`MagicFormula::formula_longitudinal`].
+#[inline(always)]
+fn longitudinal_force<R: Real>(p: &PacejkaParams, kappa: R, (b_x, d_x, s_vx): (R, R, R)) -> R {
+    let kappa = -kappa;
+    let s_hx = p.p_hx1;
+    let kappa_x = kappa + s_hx;
+    let (c_x, e_x) = (p.p_cx1, p.p_ex1);
     (shape(b_x, c_x, e_x, kappa_x) + s_vx).sin() * d_x
 }
 
@@ -336,7 +343,7 @@ fn lateral_comb_force<R: Real>(
 /// the pure-slip forces, then the combined-slip ones.
 #[inline(always)]
 fn combined<R: Real>(p: &PacejkaParams, slip: R, alpha: R, gamma: R, f_z: R) -> TireForces<R> {
-    let f0_x = formula_longitudinal(p, slip, gamma, f_z);
+    let f0_x = longitudinal_force(p, slip, longitudinal_peaks(p, gamma, f_z));
     let (f0_y, mu_y) = formula_lateral(p, alpha, gamma, f_z);
     let fx = formula_longitudinal_comb(p, slip, alpha, f0_x);
     let fy = lateral_comb_force(
@@ -365,7 +372,8 @@ fn forces_of<R: Real>(p: &PacejkaParams, slip: R, alpha: R, gamma: R, f_z: R) ->
 fn response_of<R: Real>(p: &PacejkaParams, slip: R, alpha: R, gamma: R, f_z: R) -> SlipResponse<R> {
     let c = Dual::constant;
     let s = Dual::variable(slip);
-    let f0_x = formula_longitudinal(p, s, c(gamma), c(f_z));
+    let (b_x, d_x, s_vx) = longitudinal_peaks(p, gamma, f_z);
+    let f0_x = longitudinal_force(p, s, (c(b_x), c(d_x), c(s_vx)));
     let (f0_y, mu_y) = formula_lateral(p, alpha, gamma, f_z);
     let fx = formula_longitudinal_comb(p, s, c(alpha), f0_x);
     let (b, d, dv) = lateral_comb_peaks(p, alpha, gamma, mu_y, f_z, f0_y);
@@ -421,7 +429,8 @@ impl MagicFormula {
     #[must_use]
     #[inline]
     pub fn formula_longitudinal(&self, kappa: f64, gamma: f64, f_z: f64) -> f64 {
-        formula_longitudinal(&self.params, kappa, gamma, f_z)
+        let p = &self.params;
+        longitudinal_force(p, kappa, longitudinal_peaks(p, gamma, f_z))
     }
 
     /// Pure lateral force, N, and the lateral friction coefficient `μ_y`, for the slip angle
