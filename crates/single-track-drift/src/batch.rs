@@ -1,17 +1,18 @@
 //! The structure-of-arrays batch step of the drift model: many agents, one interval, states
 //! updated in place.
 //!
-//! Each agent runs the kernel the scalar step runs (`SingleTrackDrift::motion`: the wheel solve,
-//! the stiffness-aware body sub-steps), so its result is bit for bit that of stepping it alone.
-//! The drift step branches per agent at every sub-step (the backward-Euler wheel solve, the
-//! split count of the body step), so agents are stepped one after the other rather than in
-//! vector lanes; `step_batch_par` splits the batch across threads.
+//! Agents are stepped in groups side by side through the integrator's own stage text on vector
+//! lanes (`fast/lanes.rs`); a lane that needs what the lane kernel does not do (a stage's
+//! bracketed wheel solve, a split sub-step at walking pace, a speed-range crossing) is stepped
+//! again by the scalar sub-step, so every agent's result is bit for bit that of stepping it
+//! alone. `step_batch_par` splits the batch across threads.
 
-use kinetics2d_integrate::{Batch, BatchStep, Schedule};
-use kinetics2d_state::{PhysicsModel, VehicleAction, clamp_opt, wrap_to_two_pi};
+use kinetics2d_integrate::{Batch, BatchStep, Schedule, SingleTrackBackend};
+use kinetics2d_state::PhysicsModel;
 use kinetics2d_tire::TireModel;
 
 use crate::SingleTrackDrift;
+use crate::scheme::{ARK4, IMEX_EULER};
 
 /// The states of a batch of drift agents, one column per field, in the order `[x, y,
 /// heading, speed, yaw_rate, slip_angle, omega_front, omega_rear]` (m, m, rad, m/s, rad/s, rad,
@@ -48,30 +49,10 @@ impl<T: TireModel + Copy + Sync> BatchStep<8> for SingleTrackDrift<T> {
     // A drift step costs about 50 kinematic ones: smaller chunks keep both threads busy.
     const PARALLEL_CHUNK: usize = kinetics2d_integrate::PARALLEL_CHUNK / 16;
 
-    fn step_block(
-        &self,
-        states: [&mut [f64]; 8],
-        [accels, steers]: [&[f64]; 2],
-        schedule: Schedule,
-    ) {
-        let [xs, ys, headings, speeds, yaw_rates, slips, fronts, rears] = states;
-        for i in 0..xs.len() {
-            let action = self.limits().clip(VehicleAction::new(accels[i], steers[i]));
-            let held = self.held(action.accel, action.steer);
-            let x = [
-                xs[i],
-                ys[i],
-                headings[i],
-                clamp_opt(self.limits().speed, speeds[i]),
-                yaw_rates[i],
-                slips[i],
-                fronts[i].max(0.0),
-                rears[i].max(0.0),
-            ];
-            let [px, py, psi, v, psi_dot, beta, omega_f, omega_r] = self.motion(x, &held, schedule);
-            (xs[i], ys[i], headings[i]) = (px, py, wrap_to_two_pi(psi));
-            (speeds[i], yaw_rates[i], slips[i]) = (v, psi_dot, beta);
-            (fronts[i], rears[i]) = (omega_f, omega_r);
+    fn step_block(&self, states: [&mut [f64]; 8], actions: [&[f64]; 2], schedule: Schedule) {
+        match self.params().backend {
+            SingleTrackBackend::Euler => self.step_lanes(&IMEX_EULER, states, actions, schedule),
+            SingleTrackBackend::Rk4 => self.step_lanes(&ARK4, states, actions, schedule),
         }
     }
 }

@@ -53,6 +53,7 @@
 #![allow(clippy::inline_always)]
 
 mod batch;
+mod fast;
 mod lane;
 mod model;
 mod params;
@@ -66,7 +67,9 @@ pub use kinetics2d_state::{
     Bounds, DVec2, Error, PhysicsModel, RangeRule, RangeSpec, Result, State, Step, Trajectory,
     VehicleAction, VehicleLimits,
 };
-pub use kinetics2d_tire::{MagicFormula, PacejkaParams, SlipResponse, TireForces, TireModel};
+pub use kinetics2d_tire::{
+    LinearTire, MagicFormula, PacejkaParams, SlipResponse, TireForces, TireModel,
+};
 pub use kinetics2d_verify::{
     Check, Decision, Inferred, Report, Tolerance, Transition, Verifier, Violation,
 };

@@ -97,7 +97,6 @@ pub(crate) struct Held<R: Lane = f64> {
 }
 
 /// The number of fields of [`Held`] (its lane form is gathered field by field).
-#[allow(dead_code)] // the lane batch (next commit)
 const HELD_FIELDS: usize = 14;
 
 impl Held {
@@ -134,7 +133,6 @@ impl Held {
         }
     }
 
-    #[allow(dead_code)] // the lane batch (next commit)
     fn to_array(self) -> [f64; HELD_FIELDS] {
         [
             self.delta,
@@ -155,7 +153,6 @@ impl Held {
     }
 }
 
-#[allow(dead_code)] // the lane batch (next commit)
 impl<L: Lane> Held<L> {
     /// The lanes `lane(0), lane(1), ...` side by side.
     pub(crate) fn gather(lane: impl Fn(usize) -> Held) -> Self {

@@ -530,6 +530,15 @@ pub(crate) fn split_count(x: f64) -> u32 {
     }
 }
 
+/// The number of pieces of a sub-step of `h` seconds from speed `v`: `ceil(ρ h / split)` with
+/// `ρ = w(v) body_stiffness / max(|v|, v_min)` the body's stiffness estimate (large only in the
+/// blend zone, about 0.15 to 0.6 m/s).
+#[inline]
+pub(crate) fn pieces<const S: usize>(t: &Tableau<S>, body_stiffness: f64, v: f64, h: f64) -> u32 {
+    let rho = blend_weight(v) * body_stiffness / v.abs().max(V_MIN);
+    split_count(rho * h / t.split)
+}
+
 /// What the scalar sub-step needs of the model.
 pub(crate) struct Scalar<'a, T> {
     pub c: &'a Consts,
@@ -544,15 +553,6 @@ pub(crate) struct Scalar<'a, T> {
 }
 
 impl<T: TireModel> Scalar<'_, T> {
-    /// The number of pieces of a sub-step of `h` seconds from speed `v`: `ceil(ρ h / split)`
-    /// with `ρ` the body's stiffness estimate (large only in the blend zone, about 0.15 to
-    /// 0.6 m/s).
-    #[inline]
-    pub(crate) fn pieces<const S: usize>(&self, t: &Tableau<S>, v: f64, h: f64) -> u32 {
-        let rho = blend_weight(v) * self.body_stiffness / v.abs().max(V_MIN);
-        split_count(rho * h / t.split)
-    }
-
     /// One step of the pair in `mode` under `held`, stages solved by [`solve_wheels`] where the
     /// one-Newton step is not accepted.
     #[inline]
@@ -577,7 +577,7 @@ impl<T: TireModel> Scalar<'_, T> {
     /// sub-step and the batch for its lanes that its lane kernel does not cover.
     #[inline]
     pub(crate) fn substep<const S: usize>(&mut self, t: &Tableau<S>, m: &mut Motion<f64>, h: f64) {
-        let pieces = self.pieces(t, m.speed, h);
+        let pieces = pieces(t, self.body_stiffness, m.speed, h);
         if pieces == 1 {
             self.piece(t, m, h);
             return;

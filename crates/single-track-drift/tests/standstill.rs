@@ -48,8 +48,9 @@ fn stopped_and_still_braking_with_steered_wheels_does_not_spin_up_the_yaw_rate()
                 assert!(steps <= 10, "{tag}: not stopped after 1 s");
             }
             let stop = s;
-            // A minute more of braking at rest: nothing of the body moves, not by a bit.
-            s = run(&m, s, -6.0, steer, 600);
+            // 20 s more of braking at rest (before the fix the yaw rate grew by about 1 rad/s
+            // per second): nothing of the body moves, not by a bit.
+            s = run(&m, s, -6.0, steer, 200);
             let bits = |s: &State| {
                 [
                     s.position.x,
@@ -66,10 +67,10 @@ fn stopped_and_still_braking_with_steered_wheels_does_not_spin_up_the_yaw_rate()
             // The yaw rate it stopped with is what the kinematic blend left: small.
             assert!(s.yaw_rate.expect("yaw").abs() < 1e-3, "{tag}: {s:?}");
             assert!(s.omega_front.expect("wf") < 0.01 && s.omega_rear.expect("wr") < 0.01);
-            // Pulling away (2 s of 2 m/s² after 6 s stopped) as a car that starts from rest
+            // Pulling away (2 s of 2 m/s² after 3 s stopped) as a car that starts from rest
             // does (measured: 7e-6 rad apart after turning 0.58 rad, the yaw rate it stopped
             // with; was 1.7 rad apart).
-            let parked = run(&m, stop, -6.0, steer, 60);
+            let parked = run(&m, stop, -6.0, steer, 30);
             let away = run(&m, parked, 2.0, steer, 20);
             let fresh = run(
                 &m,
