@@ -2,7 +2,7 @@
 //! lanes ([`Lanes`]) or on two independent evaluations written side by side ([`Two`]).
 //!
 //! A formula written against [`Real`] is the same sequence of IEEE operations for every
-//! implementation, lane by lane: `f64` calls the branching [`scalar`](crate::scalar) kernels,
+//! implementation, lane by lane: `f64` calls the branching [`scalar`] kernels,
 //! [`Lanes`] the branch-free kernels of the crate root in loops over its lanes (which LLVM
 //! vectorizes), and [`Two`] applies every operation to both halves, so that two independent
 //! chains of transcendental calls interleave in the instruction stream. The kernels are

@@ -58,7 +58,7 @@ mod lane;
 mod model;
 mod params;
 mod rhs;
-pub mod scheme;
+mod scheme;
 mod verify;
 
 pub use batch::DriftBatch;

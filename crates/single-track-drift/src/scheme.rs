@@ -5,24 +5,26 @@
 //! - `rk4` (default): `ARK4(3)6L[2]SA` (Kennedy & Carpenter 2003, the coefficients SUNDIALS
 //!   ships): six stages, order 4, the implicit part L-stable and stiffly accurate with a
 //!   stability function positive on the whole negative axis, so a wheel approaches its
-//!   quasi-static slip without overshoot at any step (`tests/stiff_wheels.rs`).
+//!   quasi-static slip without ringing at any step (`tests/no_oscillation.rs`).
 //! - `euler`: IMEX Euler, one stage (backward-Euler wheels at the sub-step's start, then a
 //!   forward-Euler body with their forces), order 1.
 //!
-//! A stage `i > 0` forms the body state `b_i = b_n + h Σ a^E_ij f_b(Y_j)` and solves each wheel's
-//! equation `ω = c_i + h γ ω̇(b_i, ω)`, `c_i = ω_n + h Σ_{j<i} a^I_ij ω̇_j`, by one Newton step from
-//! a predictor that holds the previous stage's slip, with the tire's [`SlipResponse`] (forces
-//! and `∂F/∂s` in one evaluation) at the predictor; the forces at the stage's wheel speed are
-//! then the first-order Taylor step from there in the slip. Where that step is not safe (the
-//! tire past its peak, a wheel that would stop, a step above [`ACCEPT`] of the wheel-speed
-//! scale), the stage falls back to the bracketed Newton solve of [`solve_wheels`] and fresh
-//! forces. The body and the rotor of `φ + β` advance with the explicit weights; the wheels
-//! end at the last stage (stiffly accurate).
+//! A stage forms the body state `b_i = b_n + h Σ_{j<i} a^E_ij f_b(Y_j)` and, where it is implicit,
+//! solves each wheel's equation `ω = c_i + h a^I_ii ω̇(b_i, ω)`, `c_i = ω_n + h Σ_{j<i} a^I_ij ω̇_j`,
+//! by Newton steps from a predictor that holds the previous stage's slip, with the tire's
+//! [`SlipResponse`] (forces and `∂F/∂s` in one evaluation) at the iterate and the forces at the
+//! new wheel speed continued to first order in the slip, until the step is below
+//! [`NEWTON_TOL`] of the wheel-speed scale (one step in steady driving). Where a step is not
+//! safe (the tire past its peak, a wheel that would stop, a step that changes the slip by more
+//! than [`SAFE_SLIP`]) or the iteration does not settle in [`NEWTON_STEPS`], the stage falls back to the
+//! bracketed Newton solve of [`solve_wheels`] and fresh forces. The body and the rotor of
+//! `φ + β` advance with the explicit weights; the wheels end at the last stage (stiffly
+//! accurate).
 //!
-//! [`ark_step`] is written once, generic over [`Real`] lanes: the scalar step runs it on `f64`
-//! and the batch (`fast/batch.rs`) on lanes of vehicles; a lane that needs what the lanes do not
+//! [`ark_step`] is written once, generic over the lane type: the scalar step runs it on `f64`
+//! and the batch (`fast/lanes.rs`) on lanes of vehicles; a lane that needs what the lanes do not
 //! do (the fallback, a split sub-step, a speed-range crossing) is stepped again by the scalar
-//! [`substep`].
+//! [`Scalar::substep`].
 
 use kinetics2d_integrate::{Schedule, crossing_time};
 use kinetics2d_math::{Lanes, Mask as _, Real, Rotor};
@@ -38,9 +40,10 @@ use crate::rhs::{
 /// A stage's Newton iteration is done when its step is at most this times the wheel-speed
 /// scale `max(|c_i|, u/R, 1)`.
 pub(crate) const NEWTON_TOL: f64 = 1e-5;
-/// A Newton step larger than this times the scale (or one from a tire past its peak, or one to
-/// a negative wheel speed) is not taken: the stage falls back to [`solve_wheels`].
-pub(crate) const SAFE_STEP: f64 = 1e-3;
+/// A Newton step that changes the slip by more than this (or one from a tire past its peak, or
+/// one to a negative wheel speed) is not taken: the stage falls back to [`solve_wheels`]. The
+/// tire's peak is at a slip of about 0.1: a step of at most half that cannot jump over it.
+pub(crate) const SAFE_SLIP: f64 = 0.05;
 /// Newton steps per stage before the stage falls back to [`solve_wheels`].
 pub(crate) const NEWTON_STEPS: usize = 4;
 
@@ -233,7 +236,7 @@ pub(crate) struct Inputs<'a, R: Lane, T> {
 /// One step of the pair `t` over `dt` seconds from `m`, and whether every stage's one-Newton
 /// solve was accepted (per lane). Where a stage is not accepted, `fallback` may solve it (the
 /// scalar step: [`solve_wheels`]) or return `None` (the lanes: the lane is stepped again by the
-/// scalar [`substep`], whatever this step gives it).
+/// scalar [`Scalar::substep`], whatever this step gives it).
 #[inline(always)]
 #[allow(clippy::too_many_lines, clippy::needless_range_loop)]
 pub(crate) fn ark_step<R: Lane, T: TireModel, const S: usize>(
@@ -336,7 +339,7 @@ pub(crate) fn ark_step<R: Lane, T: TireModel, const S: usize>(
                 let lane_safe = gp
                     .ge(one)
                     .and(new.ge(R::Axles::splat(0.0)))
-                    .and(step.abs().le(scale * SAFE_STEP));
+                    .and(ds.abs().le(R::Axles::splat(SAFE_SLIP)));
                 let lane_done = step.abs().le(scale * NEWTON_TOL);
                 let (lane_safe, lane_done) = (R::both(lane_safe), R::both(lane_done));
                 // Lanes still iterating take this step's results.

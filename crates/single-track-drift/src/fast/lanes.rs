@@ -3,7 +3,7 @@
 //! share vector instructions. Per sub-step, a lane whose stage solves were not all accepted,
 //! whose sub-step the scalar step would split (the body stiff, at walking pace) or whose speed
 //! leaves its range is stepped again from its saved start by the scalar sub-step
-//! ([`Scalar::substep`]); every other lane did exactly the scalar sub-step's operations. So
+//! ([`crate::scheme::Scalar::substep`]); every other lane did exactly the scalar sub-step's operations. So
 //! every vehicle ends bit for bit where the scalar step takes it (`fast/mod.rs` names the
 //! tests).
 
