@@ -13,8 +13,8 @@
 //! solves each wheel's equation `ω = c_i + h a^I_ii ω̇(b_i, ω)`, `c_i = ω_n + h Σ_{j<i} a^I_ij ω̇_j`,
 //! by Newton steps from a predictor that holds the previous stage's slip, with the tire's
 //! [`SlipResponse`] (forces and `∂F/∂s` in one evaluation) at the iterate and the forces at the
-//! new wheel speed continued to first order in the slip, until the step is below
-//! [`NEWTON_TOL`] of the wheel-speed scale (one step in steady driving). Where a step is not
+//! new wheel speed continued to first order in the slip, until the step is below the pair's
+//! [`Tableau::newton_tol`] of the wheel-speed scale (one step in steady driving). Where a step is not
 //! safe (the tire past its peak, a wheel that would stop, a step that changes the slip by more
 //! than [`SAFE_SLIP`]) or the iteration does not settle in [`NEWTON_STEPS`], the stage falls back to the
 //! bracketed Newton solve of [`solve_wheels`] and fresh forces. The body and the rotor of
@@ -37,9 +37,6 @@ use crate::rhs::{
     wheel_rates,
 };
 
-/// A stage's Newton iteration is done when its step is at most this times the wheel-speed
-/// scale `max(|c_i|, u/R, 1)`.
-pub(crate) const NEWTON_TOL: f64 = 1e-5;
 /// A Newton step that changes the slip by more than this (or one from a tire past its peak, or
 /// one to a negative wheel speed) is not taken: the stage falls back to [`solve_wheels`]. The
 /// tire's peak is at a slip of about 0.1: a step of at most half that cannot jump over it.
@@ -61,6 +58,10 @@ pub(crate) struct Tableau<const S: usize> {
     /// `ρ h` up to which the explicit part is monotone for the body's stiff mode: the sub-step
     /// is cut into `ceil(ρ h / split)` pieces beyond.
     pub split: f64,
+    /// A stage's Newton iteration is done when its step is at most this times the wheel-speed
+    /// scale `max(|c_i|, u/R, 1)` (the forces are then continued to first order from the last
+    /// iterate: the error is second order in the step).
+    pub newton_tol: f64,
 }
 
 /// `ARK4(3)6L[2]SA` (Kennedy & Carpenter 2003, Appl. Numer. Math. 44; the rational
@@ -130,6 +131,9 @@ pub(crate) const ARK4: Tableau<6> = {
         ],
         be: b,
         split: 3.0,
+        // 1e-3 would meet the accuracy targets, but leaves an error floor of about 2e-8 m over
+        // 6 s that the order test at 2 ms sees (tests/dop853_reference.rs).
+        newton_tol: 1e-5,
     }
 };
 
@@ -141,6 +145,8 @@ pub(crate) const IMEX_EULER: Tableau<1> = Tableau {
     ai: [[1.0]],
     be: [1.0],
     split: 1.0,
+    // First order: a step's error of order h² is far above that of an accepted Newton step.
+    newton_tol: 1e-3,
 };
 
 /// What the body does in a stage evaluation.
@@ -316,7 +322,7 @@ pub(crate) fn ark_step<R: Lane, T: TireModel, const S: usize>(
             let one = R::Axles::splat(1.0);
             let mut pred = ((one - s_prev) * floor / c.r).max(R::Axles::splat(0.0));
             // Newton steps with the forces continued to first order in the slip, each lane
-            // until its step is below NEWTON_TOL of its scale (the lanes that are done keep
+            // until its step is below the pair's tolerance of its scale (the lanes that are done keep
             // their result: each gets the bits of iterating alone).
             let mut next = pred;
             let mut f = TireForces {
@@ -340,7 +346,7 @@ pub(crate) fn ark_step<R: Lane, T: TireModel, const S: usize>(
                     .ge(one)
                     .and(new.ge(R::Axles::splat(0.0)))
                     .and(ds.abs().le(R::Axles::splat(SAFE_SLIP)));
-                let lane_done = step.abs().le(scale * NEWTON_TOL);
+                let lane_done = step.abs().le(scale * t.newton_tol);
                 let (lane_safe, lane_done) = (R::both(lane_safe), R::both(lane_done));
                 // Lanes still iterating take this step's results.
                 let take = R::on_axles(done.not());
