@@ -58,6 +58,6 @@ pub mod prelude {
         Bounds, DVec2, Error, PhysicsModel, RangeRule, RangeSpec, State, Step, Trajectory,
         VehicleAction, VehicleLimits,
     };
-    pub use kinetics2d_tire::{LinearTire, MagicFormula, TireModel};
+    pub use kinetics2d_tire::{LinearTire, MagicFormula, SlipResponse, TireForces, TireModel};
     pub use kinetics2d_verify::{Check, Decision, Report, Tolerance, Verifier, Violation};
 }

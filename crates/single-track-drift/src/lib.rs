@@ -15,12 +15,18 @@
 //! explicit in the six body states `(x, y, φ, v, φ̇, β)` and implicit in the two wheel speeds
 //! (`scheme.rs`): `ARK4(3)6L[2]SA` for the `rk4` backend (order 4; its implicit part is
 //! L-stable with a stability function positive on the whole negative axis, so the wheels settle
-//! on their quasi-static slip without overshoot or ringing at any step), IMEX Euler for
-//! `euler` (order 1). Each implicit stage solves the wheel equations at that stage's body state,
-//! by one Newton step with the tire's slip response from a predictor that holds the previous
-//! stage's slip, or, where that step is not safe, by a bracketed Newton iteration. Where the
-//! body itself is stiff (only between about 0.15 and 0.6 m/s, where the tanh blend has switched
-//! the tire forces on and `1/v` is large) the sub-step is cut into equal pieces.
+//! on their quasi-static slip without ringing at any step), IMEX Euler for `euler` (order 1).
+//! Each implicit stage solves the wheel equations at that stage's body state by Newton steps
+//! with the tire's slip response (forces and slip slopes in one evaluation), from a predictor
+//! that holds the previous stage's slip (one step in steady driving), or, where a step is not
+//! safe, by a bracketed Newton iteration. Where the body itself is stiff (only between about
+//! 0.15 and 0.6 m/s, where the tanh blend has switched the tire forces on and `1/v` is large)
+//! the sub-step is cut into equal pieces. Against DOP853 solutions of `CommonRoad`'s equations
+//! `rk4` is within 2e-5 m, 1e-5 m/s and 1e-3 rad/s over 6 s of cruise at the default 5 ms
+//! (`tests/dop853_reference.rs`).
+//!
+//! The crate's layout: `rhs.rs` the equations, `model.rs` construction and the step,
+//! `scheme.rs` the integrator, `fast/` the batch's lane kernel (bit for bit the scalar step).
 //!
 //! The speed is stopped at the end of its range inside a sub-step and rides it with the held
 //! steering and no acceleration; a car held at 0 m/s by its range is at rest. The wheel speeds

@@ -214,15 +214,15 @@ impl Motion<f64> {
     }
 }
 
-/// A wheel-speed equation `ω = c + hγ ω̇(b_i, ω)` of both axles that the one-Newton stage did
-/// not accept, for [`solve_wheels`].
+/// A stage's wheel-speed equations `ω = c + h a_ii ω̇(b_i, ω)` of both axles whose Newton
+/// iteration did not settle safely, for [`solve_wheels`].
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct StageSolve<R: Lane> {
     /// `c_i`, rad/s.
     pub c: R::Axles,
-    /// The predictor the Newton step started from, rad/s.
+    /// The last Newton iterate (the bracketed solve starts there), rad/s.
     pub start: R::Axles,
-    /// `h γ`, s.
+    /// `h a_ii`, s.
     pub hg: f64,
     /// Blend weight at the stage speed.
     pub w: R,
@@ -239,8 +239,8 @@ pub(crate) struct Inputs<'a, R: Lane, T> {
     pub held: &'a Held<R>,
 }
 
-/// One step of the pair `t` over `dt` seconds from `m`, and whether every stage's one-Newton
-/// solve was accepted (per lane). Where a stage is not accepted, `fallback` may solve it (the
+/// One step of the pair `t` over `dt` seconds from `m`, and whether every stage's Newton
+/// iteration settled safely (per lane). Where one did not, `fallback` may solve the stage (the
 /// scalar step: [`solve_wheels`]) or return `None` (the lanes: the lane is stepped again by the
 /// scalar [`Scalar::substep`], whatever this step gives it).
 #[inline(always)]
@@ -310,7 +310,7 @@ pub(crate) fn ark_step<R: Lane, T: TireModel, const S: usize>(
             fi[i] = wheel_rates(c, w, m.omega, k.u, held.torque, f.fx, R::Axles::splat(0.0)).0;
             f
         } else {
-            // The implicit wheel stage: ω = c_i + hγ ω̇(b_i, ω).
+            // The implicit wheel stage: ω = c_i + h a_ii ω̇(b_i, ω).
             let mut ci = R::Axles::splat(0.0);
             for j in 0..i {
                 ci = ci + fi[j] * t.ai[i][j];
@@ -322,8 +322,8 @@ pub(crate) fn ark_step<R: Lane, T: TireModel, const S: usize>(
             let one = R::Axles::splat(1.0);
             let mut pred = ((one - s_prev) * floor / c.r).max(R::Axles::splat(0.0));
             // Newton steps with the forces continued to first order in the slip, each lane
-            // until its step is below the pair's tolerance of its scale (the lanes that are done keep
-            // their result: each gets the bits of iterating alone).
+            // until its step is below the pair's tolerance of its scale (the lanes that are done
+            // keep their result: each gets the bits of iterating alone).
             let mut next = pred;
             let mut f = TireForces {
                 fx: R::Axles::splat(0.0),
