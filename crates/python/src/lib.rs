@@ -1,8 +1,9 @@
 //! The `kinetics2d._kinetics2d` extension module: kinetics2d's models behind the API of
 //! tactics2d 0.1.9's `tactics2d.physics`, plus numpy batch steps.
 //!
-//! - [`state`]: `State`, with the fields tactics2d users read, convertible to and from a
-//!   tactics2d `State` (duck-typed: tactics2d is imported only by `State.to_tactics2d`).
+//! - [`state`]: `State`, with the fields tactics2d users read, and the conversions of the
+//!   states a caller passes and gets back: a step given a tactics2d `State` returns one
+//!   (tactics2d is imported only by `State.to_tactics2d`).
 //! - [`models`]: `PointMass`, `SingleTrackKinematics`, `SingleTrackDynamics`,
 //!   `SingleTrackDrift` with the seed's constructor keywords, `step`, `verify_state`,
 //!   `verify_states`, and `step_batch` over float64 numpy arrays (GIL released).
@@ -22,7 +23,7 @@ use pyo3::prelude::*;
 /// The extension module.
 #[pymodule]
 fn _kinetics2d(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_class::<state::PyState>()?;
+    m.add_class::<state::StateClass>()?;
     m.add_class::<models::PyPointMass>()?;
     m.add_class::<models::PySingleTrackKinematics>()?;
     m.add_class::<models::PySingleTrackDynamics>()?;

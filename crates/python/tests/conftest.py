@@ -37,3 +37,10 @@ def tactics2d_state():
     """tactics2d's ``State`` class, or a skip when tactics2d is not installed."""
     module = pytest.importorskip("tactics2d.participant.trajectory")
     return module.State
+
+
+def pytest_configure(config):
+    """tactics2d's dependencies warn on import (matplotlib, scikit-learn, gymnasium, pygame) and
+    its renderer about unbound sensors: not ours to act on."""
+    for module in ("matplotlib", "sklearn", "gymnasium", "pygame", "tactics2d", "shapely"):
+        config.addinivalue_line("filterwarnings", f"ignore:::{module}(\\..*)?")

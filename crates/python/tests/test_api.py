@@ -98,9 +98,12 @@ def test_models_take_tactics2d_states(tactics2d_state):
     m = k.SingleTrackKinematics(1.4, 1.4)
     ours = m.step(k.State(0, heading=0.2, speed=8.0), 1.0, 0.1)[0]
     theirs = m.step(tactics2d_state(0, heading=0.2, speed=8.0), 1.0, 0.1)[0]
-    assert ours == theirs
+    assert type(theirs) is tactics2d_state  # type in, type out (test_tactics2d_state.py)
+    assert k.State.from_tactics2d(theirs) == ours
     pm = k.PointMass()
-    assert pm.step(tactics2d_state(0, vx=1.0, vy=0.5), (0.1, 0.0)) == pm.step(k.State(0, vx=1.0, vy=0.5), (0.1, 0.0))
+    out = pm.step(tactics2d_state(0, vx=1.0, vy=0.5), (0.1, 0.0))
+    assert type(out) is tactics2d_state
+    assert k.State.from_tactics2d(out) == pm.step(k.State(0, vx=1.0, vy=0.5), (0.1, 0.0))
 
 
 def test_verify_states_takes_a_tactics2d_trajectory(tactics2d_state):
