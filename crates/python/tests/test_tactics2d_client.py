@@ -292,3 +292,18 @@ def test_racing_env_200_steps_and_every_physics_call_replayed(installed):
     assert len(recorder.calls) == 200
     worst, n, clipped = replay(recorder, kwargs)
     assert n == 200 - len(clipped) and n >= 150 and worst <= 1e-9
+
+
+@pytest.mark.filterwarnings("ignore")
+def test_env_bench_times_both_physics(capsys):
+    from kinetics2d import bench
+
+    results = bench.main(["--tactics2d-env", "--steps", "5", "--rounds", "1"])
+    assert set(results) == {"ParkingEnv", "RacingEnv"}
+    for rows in results.values():
+        assert set(rows) == {"tactics2d", "kinetics2d"}
+        for parts in rows.values():
+            assert 0 < parts["physics call"] <= parts["physics"] * 5 + 1e-9
+            assert 0 < sum(parts[p] for p in bench.ENV_PARTS) < parts["step"]
+    assert "with kinetics2d: env steps" in capsys.readouterr().out
+    assert not kt.is_installed()

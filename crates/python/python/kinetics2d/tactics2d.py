@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import abc
 import contextlib
+import importlib
 import sys
 import types
 from typing import Any, Dict, Iterator, List, Set, Tuple
@@ -52,10 +53,9 @@ _INSTALLED = False
 
 def _physics() -> types.ModuleType:
     try:
-        import tactics2d.physics as physics
-    except ImportError as e:  # pragma: no cover - depends on the environment
+        return importlib.import_module("tactics2d.physics")
+    except ImportError as e:
         raise ImportError(f"kinetics2d.tactics2d.install() needs tactics2d installed: {e}") from e
-    return physics
 
 
 def originals() -> Dict[str, type]:
