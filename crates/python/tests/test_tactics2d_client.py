@@ -4,13 +4,14 @@ vehicles, its trajectories, its ``ParkingEnv`` and ``RacingEnv``. Skipped withou
 
 Every physics call an environment makes is recorded and replayed, one call at a time from the
 same input state, through tactics2d 0.1.9's own model built with the environment's keywords:
-the two agree to 1e-9 relative (x, y, heading, speed; measured: at most 1.5e-16) except in the
+the two agree to 1e-9 relative (x, y, heading, speed; measured: at most 2.2e-16) except in the
 calls where tactics2d clips the speed, row K1 of docs/deviations.md: ParkingEnv's ±0.5 m/s
 limit. There tactics2d's RK4 stages run past the limit by up to ``|a|·h`` before the clip, so it
 travels up to ``|a|·h·T/2`` further per call (5e-4 m at 2 m/s², h = 5 ms, T = 100 ms; measured
-4.7e-4 m) and turns correspondingly more; the speeds are equal. The environments' actions
+5.0e-4 m, 74 and 90 such calls of 200 in two runs) and turns up to 1.0e-4 rad more; the speeds
+are equal. The environments' actions
 are ``np.float32`` (``action_space.sample()``, float32 policies): tactics2d 0.1.9 then computes
-part of its step in float32 (numpy 2 promotion, NEP 50; 3.8e-6 relative measured, row Y5), so
+part of its step in float32 (numpy 2 promotion, NEP 50; up to 4.9e-6 relative measured, row Y5), so
 its model is replayed with the same action values as Python floats, and kinetics2d is shown to
 read a float32 action exactly.
 
@@ -210,13 +211,15 @@ def drive(env, steps, seed):
 
 def replay(recorder, kwargs):
     """Each recorded call through tactics2d 0.1.9's model built with ``kwargs``: ``(the worst
-    relative error over calls tactics2d does not clip, their count, the clipped calls' worst
-    (position m, heading rad, speed) differences against their bounds, their count)``."""
+    relative error over the calls tactics2d does not clip, their count, the clipped calls'
+    (position m, heading rad, speed) differences, each checked against its bound, and the
+    largest relative difference in x, y of tactics2d's step given the float32 action itself
+    against its step given the same value as a float)``."""
     theirs = THEIRS["SingleTrackKinematics"](**kwargs)
     ours = recorder.model
     lo, hi = ours.speed_range
     h, wheel_base = ours.delta_t / 1000, ours.lf + ours.lr
-    worst, n, clipped = 0.0, 0, []
+    worst, n, clipped, float32 = 0.0, 0, [], 0.0
     for state, accel, delta, interval, (out, applied_accel, applied_delta) in recorder.calls:
         assert type(state) is State and type(out) is State
         assert type(accel) is np.float32  # what the environments pass
@@ -224,6 +227,8 @@ def replay(recorder, kwargs):
         again = ours.step(state, float(accel), float(delta), interval)
         assert vars(again[0]) == vars(out) and again[1:] == (applied_accel, applied_delta)
         t_out, t_accel, t_delta = theirs.step(state, float(accel), float(delta), interval)
+        t32 = theirs.step(state, accel, delta, interval)[0]  # tactics2d given the float32 itself (Y5)
+        float32 = max(float32, rel_err(t32.x, t_out.x), rel_err(t32.y, t_out.y))
         assert out.frame == t_out.frame and (applied_accel, applied_delta) == (float(t_accel), float(t_delta))
         period = (interval or ours.interval) / 1000
         end = state.speed + applied_accel * period
@@ -241,7 +246,7 @@ def replay(recorder, kwargs):
             assert diff[0] <= travel * 1.01 + 1e-12 and diff[1] <= turn * 1.01 + 1e-12 and diff[2] <= 1e-12, (
                 state.frame, diff, travel, turn)
             clipped.append(diff)
-    return worst, n, clipped
+    return worst, n, clipped, float32
 
 
 def build_env(env_class, module):
@@ -275,9 +280,10 @@ def test_parking_env_200_steps_and_every_physics_call_replayed(installed):
     finally:
         env.close()
     assert len(recorder.calls) == 200
-    worst, n, clipped = replay(recorder, kwargs)
+    worst, n, clipped, float32 = replay(recorder, kwargs)
     assert n >= 50 and worst <= 1e-9
     assert clipped, "the full-throttle blocks ride the ±0.5 m/s limit"
+    assert 1e-9 < float32 < 1e-4  # Y5: tactics2d computes in float32 given a float32 (4.9e-6 measured)
 
 
 @pytest.mark.filterwarnings("ignore")
@@ -290,8 +296,9 @@ def test_racing_env_200_steps_and_every_physics_call_replayed(installed):
     finally:
         env.close()
     assert len(recorder.calls) == 200
-    worst, n, clipped = replay(recorder, kwargs)
+    worst, n, clipped, float32 = replay(recorder, kwargs)
     assert n == 200 - len(clipped) and n >= 150 and worst <= 1e-9
+    assert 1e-9 < float32 < 1e-4  # Y5 (1.9e-6 measured)
 
 
 @pytest.mark.filterwarnings("ignore")
@@ -307,3 +314,12 @@ def test_env_bench_times_both_physics(capsys):
             assert 0 < sum(parts[p] for p in bench.ENV_PARTS) < parts["step"]
     assert "with kinetics2d: env steps" in capsys.readouterr().out
     assert not kt.is_installed()
+
+
+def test_state_bench_times_both_kinds(capsys):
+    from kinetics2d import bench
+
+    results = bench.main(["--tactics2d-state", "--quick"])
+    assert set(bench.SCENARIOS) <= set(results)
+    assert all(0 < ours < 1e-3 and 0 < theirs < 1e-3 for ours, theirs in results.values())
+    assert "State.from_tactics2d(t)" in capsys.readouterr().out

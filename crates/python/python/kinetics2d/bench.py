@@ -14,12 +14,17 @@ the lowest and highest ratio of one round.
 ``python -m kinetics2d.bench --tactics2d-env`` instead runs tactics2d's ``ParkingEnv`` and
 ``RacingEnv`` (headless: ``SDL_VIDEODRIVER=dummy``, ``render_mode="none"``) with tactics2d's
 physics and with kinetics2d's (``kinetics2d.tactics2d.install()`` before the environment is
-built), in one process, the two alternating round by round, the same seeds and the same
-sampled actions: environment steps per second (``env.step`` only; the resets of finished
+built), in one process, the two alternating round by round, the same seeds (the environment's,
+its action space's, and numpy's global generator, which tactics2d's map generators use: the
+same maps) and so the same sampled actions: environment steps per second (``env.step`` only; the resets of finished
 episodes are not timed), and where the time of a step goes, measured by timing wrappers around
 the physics model's ``step``, the renderer's ``update``, the observation (``get_observation``)
 and the status checks (``check_status``); the rest is tactics2d's other per-step code (action
 check, ``Trajectory.add_state``, the reward, the racing track's tile search).
+
+``python -m kinetics2d.bench --tactics2d-state`` times ``step()`` with a ``kinetics2d.State``
+and with a tactics2d ``State`` (which it returns as a tactics2d ``State``) for each model, the
+two alternating: the difference is the cost of reading and building tactics2d's object.
 """
 
 import argparse
@@ -184,6 +189,9 @@ def env_round(env_class: Any, ours: bool, steps: int, seed: int) -> Dict[str, fl
         manager.render_manager.update = _Timed(manager.render_manager.update, totals, "render")
         manager.get_observation = _Timed(manager.get_observation, totals, "observation")
         manager.check_status = _Timed(manager.check_status, totals, "status")
+        # tactics2d's map generators draw from numpy's global generator: seeded, the maps of a
+        # round are the same for both physics.
+        np.random.seed(seed)
         env.reset(seed=seed)
         env.action_space.seed(seed)
         for _ in range(5):  # warm-up, not timed
@@ -198,6 +206,7 @@ def env_round(env_class: Any, ours: bool, steps: int, seed: int) -> Dict[str, fl
             totals["step"] += time.perf_counter() - t0
             if terminated or truncated:
                 episode += 1
+                np.random.seed(seed + episode)
                 env.reset(seed=seed + episode)
         env.close()
     result = {key: value / steps for key, value in totals.items()}
@@ -246,6 +255,39 @@ def env_main(steps: int, rounds: int, seed: int) -> Dict[str, Dict[str, Dict[str
     return results
 
 
+def state_main(calls: int, repeats: int) -> Dict[str, Tuple[float, float]]:
+    """Prints and returns ``{model: (seconds per step() with our State, with a tactics2d State)}``
+    (medians, the two alternating), plus ``State.from_tactics2d`` and ``to_tactics2d``."""
+    try:
+        trajectory = importlib.import_module("tactics2d.participant.trajectory")
+    except ImportError as e:
+        print(f"--tactics2d-state needs tactics2d: pip install tactics2d==0.1.9 ({e})")
+        return {}
+    print("step() with a kinetics2d.State and with a tactics2d State (returned as given); "
+          f"medians of {repeats} alternating runs")
+    print(f"{'call':<36} {'ours µs':>9} {'tactics2d µs':>13} {'difference µs':>14}")
+    results: Dict[str, Tuple[float, float]] = {}
+    for name, (kwargs, state_kwargs, action) in SCENARIOS.items():
+        model = getattr(k, name)(**kwargs)
+        ours = k.State(0, x=0.0, y=0.0, heading=0.0, **state_kwargs)
+        theirs = trajectory.State(0, x=0.0, y=0.0, heading=0.0, **state_kwargs)
+        n = calls if name != "SingleTrackDrift" else max(1, calls // 20)
+        a, b, _ = alternated(step_call(model, ours, action), step_call(model, theirs, action), n, n, repeats)
+        results[name] = (a, b)
+        print(f"{name + '.step()':<36} {a * 1e6:>9.3f} {b * 1e6:>13.3f} {(b - a) * 1e6:>14.3f}")
+    t2d = trajectory.State(0, x=1.0, y=2.0, heading=0.3, speed=4.0)
+    g = {"k": k, "t": t2d, "s": k.State.from_tactics2d(t2d), "State": trajectory.State}
+    for label, stmt in [
+        ("State.from_tactics2d(t)", "k.State.from_tactics2d(t)"),
+        ("s.to_tactics2d()", "s.to_tactics2d()"),
+        ("for scale: tactics2d's State(...)", "State(100, x=1.0, y=2.0, heading=0.3, vx=1.0, vy=0.1, speed=1.0, accel=1.0)"),
+    ]:
+        t = timed(timeit.Timer(stmt, globals=g), calls, repeats)
+        results[label] = (t, t)
+        print(f"{label:<36} {t * 1e6:>9.3f}")
+    return results
+
+
 def main(argv: Optional[List[str]] = None) -> Dict[str, Any]:
     """Prints the table; returns ``{model: (kinetics2d s, batch s, tactics2d s or None)}``
     (``step()`` seconds per call, ``step_batch`` seconds per batch of 4096)."""
@@ -253,6 +295,8 @@ def main(argv: Optional[List[str]] = None) -> Dict[str, Any]:
     parser.add_argument("--quick", action="store_true", help="fewer repetitions (a smoke run)")
     parser.add_argument("--tactics2d-env", action="store_true",
                         help="time tactics2d's ParkingEnv and RacingEnv with its physics and with ours")
+    parser.add_argument("--tactics2d-state", action="store_true",
+                        help="time step() with a tactics2d State against our State (the conversion)")
     parser.add_argument("--steps", type=int, default=300, help="env steps per round (--tactics2d-env)")
     parser.add_argument("--rounds", type=int, default=3, help="rounds per physics (--tactics2d-env)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the environments (--tactics2d-env)")
@@ -260,6 +304,8 @@ def main(argv: Optional[List[str]] = None) -> Dict[str, Any]:
     if args.tactics2d_env:
         return env_main(20 if args.quick else args.steps, 1 if args.quick else args.rounds, args.seed)
     calls, repeats, t2d_calls = (200, 3, 3) if args.quick else (20000, 7, 200)
+    if args.tactics2d_state:
+        return dict(state_main(calls, repeats))
     results: Dict[str, Any] = {}
     print(f"kinetics2d {k.__version__} (parallel: {k.PARALLEL}); one step = 100 ms in 5 ms sub-steps")
     print(f"{'model':<22} {'step() µs':>10} {'interval= µs':>13} {'tactics2d µs':>13} {'ratio':>14} {'batch 4096 µs':>14} {'µs/agent':>9} {'batch ratio':>12}")
