@@ -210,13 +210,22 @@ fn tactics2d(py: Python<'_>) -> Option<&'static Tactics2d> {
 /// The `sys` module, for `sys.modules`.
 static SYS: PyOnceLock<Py<PyModule>> = PyOnceLock::new();
 
+/// Looks tactics2d's `State` up in `sys.modules` (a dictionary lookup: no import, and no
+/// exception while tactics2d is not imported), caching it once found.
 #[cold]
 fn lookup_tactics2d(py: Python<'_>) -> Option<&'static Tactics2d> {
+    let sys = SYS
+        .get_or_try_init(py, || py.import("sys").map(Bound::unbind))
+        .ok()?;
+    let modules = sys.bind(py).getattr(intern!(py, "modules")).ok()?;
+    let module = modules
+        .cast::<PyDict>()
+        .ok()?
+        .get_item(TACTICS2D_STATE_MODULE)
+        .ok()??;
     TACTICS2D
         .get_or_try_init(py, || -> PyResult<Tactics2d> {
-            let sys = SYS.get_or_try_init(py, || py.import("sys").map(Bound::unbind))?;
-            let modules = sys.bind(py).getattr(intern!(py, "modules"))?;
-            let module = modules.get_item(TACTICS2D_STATE_MODULE)?;
+            // A module still being imported may not define `State` yet: not cached then.
             let class = module
                 .getattr(intern!(py, "State"))?
                 .cast_into::<PyType>()?;
