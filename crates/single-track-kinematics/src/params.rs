@@ -1,7 +1,7 @@
 //! The parameters of the kinematic single-track model, with the seed's names and defaults and
 //! the `CommonRoad` vehicles as presets.
 
-use kinetics2d_integrate::{Backend, DEFAULT_INTERVAL_MS};
+use kinetics2d_integrate::{DEFAULT_INTERVAL_MS, SingleTrackBackend};
 use kinetics2d_state::RangeSpec;
 
 /// Parameters of [`crate::SingleTrackKinematics`], named as the seed's constructor
@@ -10,11 +10,11 @@ use kinetics2d_state::RangeSpec;
 ///
 /// Ranges follow the single-track rule of docs/semantics.md §1 ([`kinetics2d_state::RangeKind::Symmetric`]):
 /// a number `f` means `[-f, f]`, a pair is kept, a negative number or an empty pair means no
-/// constraint ([`crate::SingleTrackKinematics::new`]) or an error
-/// ([`crate::SingleTrackKinematics::new_strict`]).
+/// constraint ([`kinetics2d_state::PhysicsModel::new`]) or an error
+/// ([`kinetics2d_state::PhysicsModel::new_strict`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct SingleTrackKinematicsParams {
     /// Distance from the reference point (the geometry centre) to the front axle, m, > 0.
     /// The seed has no default; [`Default`] uses 1.4 m (the tactics2d reference scenarios).
@@ -23,24 +23,39 @@ pub struct SingleTrackKinematicsParams {
     /// [`Default`] uses 1.4 m.
     pub lr: f64,
     /// Front-wheel steering range δ, rad. Default: none (unconstrained).
+    #[cfg_attr(feature = "serde", serde(default))]
     pub steer_range: RangeSpec,
     /// Speed range, m/s (signed: a negative lower end allows reversing). Default: none.
+    #[cfg_attr(feature = "serde", serde(default))]
     pub speed_range: RangeSpec,
     /// Longitudinal acceleration range, m/s². Default: none.
+    #[cfg_attr(feature = "serde", serde(default))]
     pub accel_range: RangeSpec,
     /// Default step interval, ms, ≥ 1. Default: 100.
+    #[cfg_attr(
+        feature = "serde",
+        serde(
+            default = "kinetics2d_state::serde_fields::default_interval",
+            deserialize_with = "kinetics2d_state::serde_fields::interval"
+        )
+    )]
     pub interval: u32,
     /// Requested integration sub-step, ms: `None` is 5 ms; otherwise `max(delta_t, 1)` then
     /// `min(·, interval)`. Default: `None`.
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, deserialize_with = "kinetics2d_state::serde_fields::delta_t")
+    )]
     pub delta_t: Option<i64>,
-    /// Integrator per sub-step: [`Backend::Rk4`] (default, as tactics2d 0.1.9) or
-    /// [`Backend::Euler`] (as tactics2d master). [`Backend::Newton`] is refused.
-    pub backend: Backend,
+    /// Integrator per sub-step: [`SingleTrackBackend::Rk4`] (default, as tactics2d 0.1.9) or
+    /// [`SingleTrackBackend::Euler`] (as tactics2d master).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub backend: SingleTrackBackend,
 }
 
 impl Default for SingleTrackKinematicsParams {
     fn default() -> Self {
-        Self::seed_defaults(1.4, 1.4)
+        Self::tactics2d_defaults(1.4, 1.4)
     }
 }
 
@@ -48,7 +63,7 @@ impl SingleTrackKinematicsParams {
     /// The seed's defaults for a vehicle with axle distances `lf` and `lr` (m): no ranges,
     /// interval 100 ms, `delta_t` 5 ms, RK4.
     #[must_use]
-    pub const fn seed_defaults(lf: f64, lr: f64) -> Self {
+    pub const fn tactics2d_defaults(lf: f64, lr: f64) -> Self {
         Self {
             lf,
             lr,
@@ -57,7 +72,7 @@ impl SingleTrackKinematicsParams {
             accel_range: RangeSpec::Unbounded,
             interval: DEFAULT_INTERVAL_MS,
             delta_t: None,
-            backend: Backend::Rk4,
+            backend: SingleTrackBackend::Rk4,
         }
     }
 
@@ -111,7 +126,7 @@ impl SingleTrackKinematicsParams {
             accel_range: RangeSpec::Pair(-a_max, a_max),
             interval: DEFAULT_INTERVAL_MS,
             delta_t: None,
-            backend: Backend::Rk4,
+            backend: SingleTrackBackend::Rk4,
         }
     }
 

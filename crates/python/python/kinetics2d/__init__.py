@@ -16,11 +16,10 @@ single-track models; ``(state, omega_wf, omega_wr, accel, delta)`` for ``SingleT
 A step given a tactics2d ``State`` returns a tactics2d ``State``; given a ``kinetics2d.State``
 (or any object with tactics2d's ``State`` attributes), a ``kinetics2d.State``. Every model has
 ``step_batch`` over float64 numpy arrays, updated in place with the GIL released. Bad
-arguments raise ``TypeError`` or ``ValueError`` naming the parameter. Units: ms, m, rad, m/s,
-m/s², rad/s.
+arguments raise ``TypeError`` or ``ValueError`` naming the parameter. A range that the lenient
+rule reads as "no constraint" (a negative number, an empty pair) is a ``RangeWarning``, with
+the words the command line prints. Units: ms, m, rad, m/s, m/s², rad/s.
 """
-
-from typing import Any, Tuple
 
 from ._kinetics2d import (
     PARALLEL,
@@ -32,8 +31,15 @@ from ._kinetics2d import (
     __version__,
 )
 
+
+class RangeWarning(UserWarning):
+    """A range given to a model that the lenient rule reads as no constraint (e.g.
+    ``speed_range=(30, 0)``: min not below max). Use a pair ``(min, max)`` with ``min < max``."""
+
+
 __all__ = [
     "PARALLEL",
+    "RangeWarning",
     "PointMass",
     "SingleTrackDrift",
     "SingleTrackDynamics",
@@ -41,28 +47,3 @@ __all__ = [
     "State",
     "__version__",
 ]
-
-# The parameters each model's repr() shows, in its constructor's order (the getters' names).
-_PARAMETERS = {
-    PointMass: ("speed_range", "accel_range", "interval", "delta_t", "backend"),
-    SingleTrackKinematics: ("lf", "lr", "steer_range", "speed_range", "accel_range", "interval", "delta_t",
-                            "backend"),
-    SingleTrackDynamics: ("lf", "lr", "mass", "mass_height", "mu", "I_z", "cf", "cr", "steer_range", "speed_range",
-                          "accel_range", "interval", "delta_t", "backend"),
-    SingleTrackDrift: ("lf", "lr", "mass", "mass_height", "radius", "T_sb", "T_se", "I_z", "I_yw", "steer_range",
-                       "speed_range", "accel_range", "interval", "backend"),
-}
-
-
-def _model_repr(model: Any) -> str:
-    """``SingleTrackKinematics(lf=1.4, lr=1.4, steer_range=(-0.5, 0.5), ...)``: the model's
-    parameters as built (ranges normalised, defaults filled), units as in ``help()``."""
-    names: Tuple[str, ...] = _PARAMETERS[type(model)]
-    args = ", ".join(f"{name}={getattr(model, name)!r}" for name in names if hasattr(model, name))
-    return f"{type(model).__name__}({args})"
-
-
-for _cls in _PARAMETERS:
-    if getattr(_cls, "__repr__") is object.__repr__:  # none in the extension yet (issue 16 rewrites it)
-        setattr(_cls, "__repr__", _model_repr)
-del _cls
