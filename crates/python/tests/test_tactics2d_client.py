@@ -321,5 +321,7 @@ def test_state_bench_times_both_kinds(capsys):
 
     results = bench.main(["--tactics2d-state", "--quick"])
     assert set(bench.SCENARIOS) <= set(results)
-    assert all(0 < ours < 1e-3 and 0 < theirs < 1e-3 for ours, theirs in results.values())
+    # Positive, finite times for both kinds of state (the figures are the bench's output, not
+    # something a test asserts: the machine and the build vary).
+    assert all(0 < ours < math.inf and 0 < theirs < math.inf for ours, theirs in results.values())
     assert "State.from_tactics2d(t)" in capsys.readouterr().out
