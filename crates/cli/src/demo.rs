@@ -1,5 +1,6 @@
 //! `kinetics2d demo`: an embedded city manoeuvre run through every model, a short table on
-//! stdout and an SVG plot (paths, speed and heading over time).
+//! stdout and the figure of [`crate::plot`] (paths with start and end markers, speed, heading,
+//! yaw rate and slip angle over time), as SVG or PNG.
 //!
 //! The manoeuvre, in 100 ms steps for a car of `CommonRoad`'s vehicle 2 (BMW 320i) geometry:
 //! pull away from rest to 10 m/s, brake to 6 m/s for a junction, turn left by about 90°,
@@ -7,13 +8,12 @@
 //! models take the actions `[accel, steer]` as they are. The point mass takes an acceleration
 //! vector: the same longitudinal acceleration along its heading plus the lateral acceleration
 //! `v² tan δ / L` the steering asks for (never braking below zero speed).
-//!
-//! The SVG is written without dependencies ([`Svg`]): three panels with labelled axes, tick
-//! labels, units and a legend.
 
 use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
+
+use crate::plot::{self, ImageFormat, Trace};
 
 use kinetics2d::state::State;
 use serde_json::{Value, json};
@@ -149,12 +149,26 @@ pub fn max_lateral_accel(states: &[State]) -> f64 {
     max
 }
 
-/// `kinetics2d demo`: runs every model, prints the table to `out` and writes the SVG to
-/// `svg_path`, printing where.
+/// `kinetics2d demo`: runs every model, prints the table to `out` and writes the figure to
+/// `plot_path` (SVG or PNG by its extension), printing where; warnings are dropped (see
+/// [`run_demo_with`]).
 ///
 /// # Errors
-/// A [`CliError`] if the SVG cannot be written.
-pub fn run_demo<W: Write>(mut out: W, svg_path: &Path) -> Result<Vec<ModelRun>, CliError> {
+/// A [`CliError`] if the extension is neither `.svg` nor `.png` or the file cannot be written.
+pub fn run_demo<W: Write>(out: W, plot_path: &Path) -> Result<Vec<ModelRun>, CliError> {
+    run_demo_with(out, std::io::sink(), plot_path)
+}
+
+/// [`run_demo`], with warnings (a PNG without fonts for its text) written to `diag`.
+///
+/// # Errors
+/// As [`run_demo`].
+pub fn run_demo_with<W: Write, E: Write>(
+    mut out: W,
+    mut diag: E,
+    plot_path: &Path,
+) -> Result<Vec<ModelRun>, CliError> {
+    let format = ImageFormat::from_path(plot_path, "--output")?;
     let mut runs = Vec::new();
     let mut missing = Vec::new();
     for object in model_objects() {
@@ -164,13 +178,23 @@ pub fn run_demo<W: Write>(mut out: W, svg_path: &Path) -> Result<Vec<ModelRun>, 
             Err(err) => missing.push(format!("{spec_name}: {err}", spec_name = spec_name(&spec))),
         }
     }
-    let svg = plot(&runs);
-    std::fs::write(svg_path, svg).map_err(|e| {
-        CliError::new(
-            format!("--output {}", svg_path.display()),
-            format!("cannot write: {e}"),
-        )
-    })?;
+    let traces: Vec<Trace<'_>> = runs
+        .iter()
+        .map(|r| Trace {
+            label: r.name,
+            states: &r.states,
+        })
+        .collect();
+    let warning = plot::write_figure(
+        plot_path,
+        format,
+        "--output",
+        "kinetics2d demo: city manoeuvre through four models",
+        &traces,
+    )?;
+    if let Some(warning) = warning {
+        let _ = writeln!(diag, "{warning}");
+    }
     let mut text = String::new();
     let _ = writeln!(
         text,
@@ -204,7 +228,7 @@ pub fn run_demo<W: Write>(mut out: W, svg_path: &Path) -> Result<Vec<ModelRun>, 
     for line in &missing {
         let _ = writeln!(text, "not run: {line}");
     }
-    let _ = writeln!(text, "plot written to {}", svg_path.display());
+    let _ = writeln!(text, "plot written to {}", plot_path.display());
     out.write_all(text.as_bytes())
         .and_then(|()| out.flush())
         .map_err(|e| CliError::new("output", e.to_string()))?;
@@ -221,400 +245,9 @@ fn spec_name(spec: &crate::scenario::ModelSpec) -> &'static str {
     }
 }
 
-/// Colour and dash pattern of each model in the plot.
-fn style(name: &str) -> (&'static str, &'static str) {
-    match name {
-        "point_mass" => ("#1f77b4", ""),
-        "single_track_kinematics" => ("#ff7f0e", "8 4"),
-        "single_track_dynamics" => ("#2ca02c", "2 3"),
-        _ => ("#d62728", "10 3 2 3"),
-    }
-}
-
-/// Heading without the jumps of the `[0, 2π)` wrap.
-fn unwrapped_headings(states: &[State]) -> Vec<f64> {
-    let mut out: Vec<f64> = Vec::with_capacity(states.len());
-    for s in states {
-        let h = match out.last() {
-            None => s.heading,
-            Some(&prev) => {
-                let two_pi = core::f64::consts::TAU;
-                prev + (s.heading - prev + core::f64::consts::PI).rem_euclid(two_pi)
-                    - core::f64::consts::PI
-            }
-        };
-        out.push(h);
-    }
-    out
-}
-
-/// The demo's SVG: the paths (x, y in m), speed (m/s) and heading (rad) over time (s).
-#[must_use]
-pub fn plot(runs: &[ModelRun]) -> String {
-    let mut svg = Svg::new(1100.0, 680.0);
-    svg.text(
-        550.0,
-        28.0,
-        "kinetics2d demo: city manoeuvre through four models",
-        "middle",
-        18.0,
-        0.0,
-    );
-    let time = |s: &State| s.frame as f64 / 1000.0;
-    let paths: Vec<Series> = runs
-        .iter()
-        .map(|r| Series {
-            name: r.name,
-            points: r
-                .states
-                .iter()
-                .map(|s| (s.position.x, s.position.y))
-                .collect(),
-        })
-        .collect();
-    let speeds: Vec<Series> = runs
-        .iter()
-        .map(|r| Series {
-            name: r.name,
-            points: r.states.iter().map(|s| (time(s), s.speed)).collect(),
-        })
-        .collect();
-    let headings: Vec<Series> = runs
-        .iter()
-        .map(|r| Series {
-            name: r.name,
-            points: r
-                .states
-                .iter()
-                .zip(unwrapped_headings(&r.states))
-                .map(|(s, h)| (time(s), h))
-                .collect(),
-        })
-        .collect();
-    let path_panel = Panel {
-        left: 80.0,
-        top: 60.0,
-        width: 440.0,
-        height: 500.0,
-        title: "path",
-        x_label: "x [m]",
-        y_label: "y [m]",
-        equal_aspect: true,
-    };
-    svg.panel(&path_panel, &paths);
-    let speed_panel = Panel {
-        left: 640.0,
-        top: 60.0,
-        width: 420.0,
-        height: 200.0,
-        title: "speed over time",
-        x_label: "time t [s]",
-        y_label: "speed [m/s]",
-        equal_aspect: false,
-    };
-    svg.panel(&speed_panel, &speeds);
-    let heading_panel = Panel {
-        left: 640.0,
-        top: 360.0,
-        width: 420.0,
-        height: 200.0,
-        title: "heading over time",
-        x_label: "time t [s]",
-        y_label: "heading [rad]",
-        equal_aspect: false,
-    };
-    svg.panel(&heading_panel, &headings);
-    // Legend under the panels.
-    let names: Vec<&str> = runs.iter().map(|r| r.name).collect();
-    svg.legend(80.0, 655.0, &names);
-    svg.finish()
-}
-
-/// One line of a plot.
-struct Series {
-    name: &'static str,
-    points: Vec<(f64, f64)>,
-}
-
-/// A panel's place on the page (px) and labels.
-struct Panel {
-    left: f64,
-    top: f64,
-    width: f64,
-    height: f64,
-    title: &'static str,
-    x_label: &'static str,
-    y_label: &'static str,
-    equal_aspect: bool,
-}
-
-/// Round tick positions covering `[min, max]` with about `count` intervals (steps of 1, 2 or
-/// 5 times a power of ten); returns the ticks, widened to include both ends.
-fn nice_ticks(min: f64, max: f64, count: f64) -> Vec<f64> {
-    let (min, max) = if max - min < 1e-9 {
-        (min - 1.0, max + 1.0)
-    } else {
-        (min, max)
-    };
-    let raw = (max - min) / count;
-    let magnitude = 10f64.powf(raw.log10().floor());
-    let step = [1.0, 2.0, 5.0, 10.0]
-        .into_iter()
-        .map(|m| m * magnitude)
-        .find(|&s| s >= raw)
-        .unwrap_or(10.0 * magnitude);
-    let first = (min / step).floor();
-    let last = (max / step).ceil();
-    let mut ticks = Vec::new();
-    let mut k = first;
-    while k <= last + 1e-9 {
-        ticks.push(k * step);
-        k += 1.0;
-    }
-    ticks
-}
-
-fn tick_label(value: f64, step: f64) -> String {
-    let decimals = if step >= 1.0 {
-        0
-    } else {
-        // Enough decimals to tell the ticks apart (steps below 1: 1 to 6 decimals).
-        let mut decimals = 1;
-        while decimals < 6 && step * 10f64.powi(i32::try_from(decimals).unwrap_or(6)) < 0.999 {
-            decimals += 1;
-        }
-        decimals
-    };
-    let text = format!("{value:.decimals$}");
-    if text
-        .trim_start_matches('-')
-        .chars()
-        .all(|c| c == '0' || c == '.')
-    {
-        "0".to_owned()
-    } else {
-        text
-    }
-}
-
-/// A small SVG writer: text, lines, polylines, panels with axes, a legend.
-pub struct Svg {
-    body: String,
-    width: f64,
-    height: f64,
-}
-
-impl Svg {
-    /// An empty white page of `width` × `height` px.
-    #[must_use]
-    pub fn new(width: f64, height: f64) -> Self {
-        let mut body = String::new();
-        let _ = write!(
-            body,
-            r#"<rect x="0" y="0" width="{width}" height="{height}" fill="white"/>"#
-        );
-        Self {
-            body,
-            width,
-            height,
-        }
-    }
-
-    /// Text at `(x, y)` with an anchor (`start`, `middle`, `end`), a size and a rotation.
-    pub fn text(&mut self, x: f64, y: f64, text: &str, anchor: &str, size: f64, rotate: f64) {
-        let escaped = text
-            .replace('&', "&amp;")
-            .replace('<', "&lt;")
-            .replace('>', "&gt;");
-        let transform = if rotate == 0.0 {
-            String::new()
-        } else {
-            format!(r#" transform="rotate({rotate:.1} {x:.1} {y:.1})""#)
-        };
-        let _ = write!(
-            self.body,
-            r#"<text x="{x:.1}" y="{y:.1}" font-size="{size}" text-anchor="{anchor}"{transform}>{escaped}</text>"#
-        );
-    }
-
-    fn line(&mut self, (x1, y1): (f64, f64), (x2, y2): (f64, f64), stroke: &str, width: f64) {
-        let _ = write!(
-            self.body,
-            r#"<line x1="{x1:.1}" y1="{y1:.1}" x2="{x2:.1}" y2="{y2:.1}" stroke="{stroke}" stroke-width="{width}"/>"#
-        );
-    }
-
-    fn polyline(&mut self, points: &[(f64, f64)], colour: &str, dash: &str) {
-        let mut coords = String::new();
-        for (x, y) in points {
-            let _ = write!(coords, "{x:.2},{y:.2} ");
-        }
-        let dash = if dash.is_empty() {
-            String::new()
-        } else {
-            format!(r#" stroke-dasharray="{dash}""#)
-        };
-        let _ = write!(
-            self.body,
-            r#"<polyline points="{}" fill="none" stroke="{colour}" stroke-width="2"{dash} stroke-linejoin="round"/>"#,
-            coords.trim_end()
-        );
-    }
-
-    #[allow(clippy::too_many_lines)]
-    fn panel(&mut self, panel: &Panel, series: &[Series]) {
-        let all = series.iter().flat_map(|s| s.points.iter());
-        let (mut x_min, mut x_max, mut y_min, mut y_max) = all.fold(
-            (f64::MAX, f64::MIN, f64::MAX, f64::MIN),
-            |(a, b, c, d), &(x, y)| (a.min(x), b.max(x), c.min(y), d.max(y)),
-        );
-        if x_min > x_max {
-            (x_min, x_max, y_min, y_max) = (0.0, 1.0, 0.0, 1.0);
-        }
-        if panel.equal_aspect {
-            // One metre is as long on both axes: widen the narrower range around its centre.
-            let (xc, yc) = (0.5 * (x_min + x_max), 0.5 * (y_min + y_max));
-            let scale = ((x_max - x_min) / panel.width)
-                .max((y_max - y_min) / panel.height)
-                .max(1e-9)
-                * 1.08;
-            x_min = xc - 0.5 * scale * panel.width;
-            x_max = xc + 0.5 * scale * panel.width;
-            y_min = yc - 0.5 * scale * panel.height;
-            y_max = yc + 0.5 * scale * panel.height;
-        }
-        let x_ticks = nice_ticks(x_min, x_max, 6.0);
-        let y_ticks = nice_ticks(y_min, y_max, if panel.height > 300.0 { 8.0 } else { 4.0 });
-        let (x_lo, x_hi) = if panel.equal_aspect {
-            (x_min, x_max)
-        } else {
-            (x_ticks[0], x_ticks[x_ticks.len() - 1])
-        };
-        let (y_lo, y_hi) = if panel.equal_aspect {
-            (y_min, y_max)
-        } else {
-            (y_ticks[0], y_ticks[y_ticks.len() - 1])
-        };
-        let px = |x: f64| panel.left + (x - x_lo) / (x_hi - x_lo) * panel.width;
-        let py = |y: f64| panel.top + panel.height - (y - y_lo) / (y_hi - y_lo) * panel.height;
-        let (left, top, right, bottom) = (
-            panel.left,
-            panel.top,
-            panel.left + panel.width,
-            panel.top + panel.height,
-        );
-        // Grid and tick labels.
-        let x_step = x_ticks.get(1).map_or(1.0, |t| t - x_ticks[0]);
-        for &t in &x_ticks {
-            let x = px(t);
-            if x < left - 0.5 || x > right + 0.5 {
-                continue;
-            }
-            self.line((x, top), (x, bottom), "#e4e4e4", 1.0);
-            self.line((x, bottom), (x, bottom + 5.0), "#333", 1.0);
-            self.text(
-                x,
-                bottom + 19.0,
-                &tick_label(t, x_step),
-                "middle",
-                12.0,
-                0.0,
-            );
-        }
-        let y_step = y_ticks.get(1).map_or(1.0, |t| t - y_ticks[0]);
-        for &t in &y_ticks {
-            let y = py(t);
-            if y < top - 0.5 || y > bottom + 0.5 {
-                continue;
-            }
-            self.line((left, y), (right, y), "#e4e4e4", 1.0);
-            self.line((left - 5.0, y), (left, y), "#333", 1.0);
-            self.text(
-                left - 8.0,
-                y + 4.0,
-                &tick_label(t, y_step),
-                "end",
-                12.0,
-                0.0,
-            );
-        }
-        // Data, clipped to the panel.
-        let _ = write!(
-            self.body,
-            r#"<svg x="{left:.1}" y="{top:.1}" width="{:.1}" height="{:.1}" viewBox="{left:.1} {top:.1} {:.1} {:.1}" overflow="hidden">"#,
-            panel.width, panel.height, panel.width, panel.height
-        );
-        for s in series {
-            let (colour, dash) = style(s.name);
-            let points: Vec<(f64, f64)> = s.points.iter().map(|&(x, y)| (px(x), py(y))).collect();
-            self.polyline(&points, colour, dash);
-        }
-        self.body.push_str("</svg>");
-        // Frame, title, axis labels.
-        let _ = write!(
-            self.body,
-            r##"<rect x="{left:.1}" y="{top:.1}" width="{:.1}" height="{:.1}" fill="none" stroke="#333"/>"##,
-            panel.width, panel.height
-        );
-        self.text(
-            0.5 * (left + right),
-            top - 10.0,
-            panel.title,
-            "middle",
-            14.0,
-            0.0,
-        );
-        self.text(
-            0.5 * (left + right),
-            bottom + 40.0,
-            panel.x_label,
-            "middle",
-            13.0,
-            0.0,
-        );
-        let y_mid = 0.5 * (top + bottom);
-        self.text(left - 52.0, y_mid, panel.y_label, "middle", 13.0, -90.0);
-    }
-
-    fn legend(&mut self, left: f64, top: f64, names: &[&str]) {
-        let mut x = left;
-        for name in names {
-            let (colour, dash) = style(name);
-            self.polyline(&[(x, top), (x + 36.0, top)], colour, dash);
-            self.text(x + 44.0, top + 4.0, name, "start", 13.0, 0.0);
-            x += 250.0;
-        }
-    }
-
-    /// The complete SVG document.
-    #[must_use]
-    pub fn finish(self) -> String {
-        format!(
-            r#"<?xml version="1.0" encoding="UTF-8"?>
-<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="DejaVu Sans, Arial, sans-serif">
-{body}
-</svg>
-"#,
-            w = self.width,
-            h = self.height,
-            body = self.body
-        )
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn ticks_are_round_and_cover_the_range() {
-        let t = nice_ticks(0.3, 9.7, 5.0);
-        assert_eq!(t.first(), Some(&0.0));
-        assert_eq!(t.last(), Some(&10.0));
-        assert_eq!(tick_label(0.5, 0.5), "0.5");
-        assert_eq!(tick_label(-0.0, 0.5), "0");
-        assert_eq!(nice_ticks(2.0, 2.0, 4.0).len(), 5);
-    }
 
     #[test]
     fn lateral_acceleration_of_a_circle() {
@@ -636,6 +269,6 @@ mod tests {
     fn the_manoeuvre_ends_at_rest() {
         let total: usize = SEGMENTS.iter().map(|s| s.0).sum();
         assert_eq!(actions().len(), total);
-        assert!(unwrapped_headings(&[]).is_empty());
+        assert!(crate::plot::unwrapped_headings(&[]).is_empty());
     }
 }

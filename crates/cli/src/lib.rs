@@ -38,6 +38,7 @@ use std::time::{Duration, Instant};
 pub mod demo;
 pub mod models;
 pub mod output;
+pub mod plot;
 pub mod scenario;
 
 use models::Model;

@@ -126,7 +126,8 @@ fn main() -> ExitCode {
             })
         }),
         Command::Demo { output } => {
-            kinetics2d_cli::demo::run_demo(stdout.lock(), &output).map(|_| ExitCode::SUCCESS)
+            kinetics2d_cli::demo::run_demo_with(stdout.lock(), stderr.lock(), &output)
+                .map(|_| ExitCode::SUCCESS)
         }
     };
     match result {
