@@ -175,7 +175,7 @@ pub fn run_demo_with<W: Write, E: Write>(
         let spec = parse_model(object)?;
         match Model::build(&spec, &mut Vec::new()) {
             Ok(model) => runs.push(run_model(&model)?),
-            Err(err) => missing.push(format!("{spec_name}: {err}", spec_name = spec_name(&spec))),
+            Err(err) => missing.push(format!("{}: {err}", spec.name())),
         }
     }
     let traces: Vec<Trace<'_>> = runs
@@ -233,16 +233,6 @@ pub fn run_demo_with<W: Write, E: Write>(
         .and_then(|()| out.flush())
         .map_err(|e| CliError::new("output", e.to_string()))?;
     Ok(runs)
-}
-
-fn spec_name(spec: &crate::scenario::ModelSpec) -> &'static str {
-    use crate::scenario::ModelSpec;
-    match spec {
-        ModelSpec::PointMass(_) => "point_mass",
-        ModelSpec::Kinematics(_) => "single_track_kinematics",
-        ModelSpec::Dynamics(_) => "single_track_dynamics",
-        ModelSpec::Drift(_) => "single_track_drift",
-    }
 }
 
 #[cfg(test)]

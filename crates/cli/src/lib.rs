@@ -38,11 +38,16 @@ use std::time::{Duration, Instant};
 pub mod demo;
 pub mod models;
 pub mod output;
+pub mod params_help;
 pub mod plot;
+pub mod progress;
 pub mod scenario;
+pub mod table;
+pub mod trajectory;
 
 use models::Model;
-use scenario::{SimulateFile, VerifyFile};
+use progress::Progress;
+use scenario::{ModelSpec, SimulateFile, VerifyFile};
 
 /// A bad input: the field (a JSON path such as `model.lf`, or the file) and what is wrong.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -82,22 +87,33 @@ impl std::error::Error for CliError {}
 /// # Errors
 /// A [`CliError`] naming the file when it cannot be read (missing, a directory, no permission).
 pub fn read_input(file: &str) -> Result<Vec<u8>, CliError> {
+    read_file("FILE", file)
+}
+
+/// Reads the file of an argument or option (`flag`: `FILE`, `--actions`, `--model`) whole,
+/// `-` being standard input.
+///
+/// # Errors
+/// A [`CliError`] at `{flag} {file}` when it cannot be read.
+pub fn read_file(flag: &str, file: &str) -> Result<Vec<u8>, CliError> {
     let mut bytes = Vec::new();
     if file == "-" {
         std::io::stdin()
             .lock()
             .read_to_end(&mut bytes)
-            .map_err(|e| CliError::new("FILE -", format!("cannot read standard input: {e}")))?;
+            .map_err(|e| CliError::new(format!("{flag} -"), format!("cannot read standard input: {e}")))?;
     } else {
         let path = Path::new(file);
         if path.is_dir() {
-            return Err(CliError::new(
-                format!("FILE {file}"),
-                "is a directory, not a scenario file",
-            ));
+            let what = if flag == "FILE" {
+                "is a directory, not a scenario file"
+            } else {
+                "is a directory, not a file"
+            };
+            return Err(CliError::new(format!("{flag} {file}"), what));
         }
         bytes = std::fs::read(path)
-            .map_err(|e| CliError::new(format!("FILE {file}"), format!("cannot read: {e}")))?;
+            .map_err(|e| CliError::new(format!("{flag} {file}"), format!("cannot read: {e}")))?;
     }
     Ok(bytes)
 }
@@ -136,6 +152,43 @@ fn write_warnings<E: Write>(diag: &mut E, warnings: &[String]) {
     }
 }
 
+/// The format of `simulate`'s standard output.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Format {
+    /// One JSON document (`{"model", "states", "applied_actions"}`).
+    #[default]
+    Json,
+    /// CSV, one row per state, a header with units ([`output::write_simulate_csv`]).
+    Csv,
+}
+
+/// A file given by a flag, read whole: its name (for errors) and bytes.
+#[derive(Debug, Clone, Copy)]
+pub struct Source<'a> {
+    /// The name errors give it (the path as given, or `-`).
+    pub name: &'a str,
+    /// Its contents.
+    pub bytes: &'a [u8],
+}
+
+/// What `simulate` does besides running the scenario.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct SimulateOptions<'a> {
+    /// Print one timing line on `diag`.
+    pub timings: bool,
+    /// The format of the output.
+    pub format: Format,
+    /// Actions from CSV (`--actions FILE.csv`), replacing the scenario's.
+    pub actions: Option<Source<'a>>,
+    /// Write the figure of the run here (`--plot PATH`, `.svg` or `.png`).
+    pub plot: Option<&'a Path>,
+    /// The scenario's name for the figure's title (the file as given).
+    pub scenario_name: &'a str,
+    /// Draw a progress bar on stderr when the run takes long ([`progress`]); the binary
+    /// sets it when stderr is a terminal and `--quiet` is not given.
+    pub progress: bool,
+}
+
 /// `kinetics2d simulate`: parses the scenario `input`, runs it, and writes the document to
 /// `out`; warnings (and, with `timings`, one timing line) go to `diag`.
 ///
@@ -144,28 +197,86 @@ fn write_warnings<E: Write>(diag: &mut E, warnings: &[String]) {
 pub fn run_simulate<W: Write, E: Write>(
     input: &[u8],
     out: W,
-    mut diag: E,
+    diag: E,
     timings: bool,
 ) -> Result<Timings, CliError> {
+    run_simulate_with(
+        input,
+        &SimulateOptions {
+            timings,
+            ..SimulateOptions::default()
+        },
+        out,
+        diag,
+    )
+}
+
+/// [`run_simulate`] with every option: the output format, actions from CSV, a plot of the
+/// run and a progress bar. The plot is written before anything goes to `out`, so a plot that
+/// cannot be written leaves stdout empty too.
+///
+/// # Errors
+/// A [`CliError`] for bad input (an unknown plot extension is found before the run), an
+/// unwritable plot, or an output error.
+pub fn run_simulate_with<W: Write, E: Write>(
+    input: &[u8],
+    options: &SimulateOptions<'_>,
+    out: W,
+    mut diag: E,
+) -> Result<Timings, CliError> {
     let start = Instant::now();
+    let plot_format = options
+        .plot
+        .map(|path| plot::ImageFormat::from_path(path, "--plot"))
+        .transpose()?;
     let file: SimulateFile = scenario::parse_document(input)?;
     let spec = scenario::parse_model(file.model)?;
     let mut warnings = Vec::new();
     let model = Model::build(&spec, &mut warnings)?;
     let initial = file.initial_state.to_state("initial_state")?;
-    if file.actions.is_empty() {
+    let actions = match (options.actions, file.actions) {
+        (Some(csv), _) => scenario::read_actions_csv(csv.bytes, csv.name, model.action_names())?,
+        (None, Some(actions)) => actions,
+        (None, None) => {
+            return Err(CliError::new(
+                "actions",
+                "missing: the scenario has no `actions` (or give --actions FILE.csv)",
+            ));
+        }
+    };
+    if actions.is_empty() {
         return Err(CliError::new(
             "actions",
             "must hold at least one action ([a, b] per step)",
         ));
     }
     let parsed = Instant::now();
-    let run = model.simulate(&initial, &file.actions)?;
+    let mut progress = Progress::new("steps", actions.len(), options.progress);
+    let run = model.simulate(&initial, &actions, &mut progress)?;
+    progress.finish();
+    drop(actions);
+    let simulated = Instant::now();
+    if let (Some(path), Some(format)) = (options.plot, plot_format) {
+        let title = format!(
+            "kinetics2d simulate: {} ({})",
+            model.name(),
+            display_name(options.scenario_name)
+        );
+        let trace = plot::Trace {
+            label: model.name(),
+            states: &run.states,
+        };
+        warnings.extend(plot::write_figure(path, format, "--plot", &title, &[trace])?);
+    }
     // Only a run that succeeds warns: bad input gets its one error line alone.
     write_warnings(&mut diag, &warnings);
-    drop(file.actions);
-    let simulated = Instant::now();
-    output::write_simulate(out, &run, model.extras()).map_err(|e| CliError::output(&e))?;
+    match options.format {
+        Format::Json => output::write_simulate(out, &spec, &run, model.extras()),
+        Format::Csv => {
+            output::write_simulate_csv(out, &run, model.extras(), model.applied_action_headers())
+        }
+    }
+    .map_err(|e| CliError::output(&e))?;
     let written = Instant::now();
     let t = Timings {
         parse: parsed - start,
@@ -173,20 +284,63 @@ pub fn run_simulate<W: Write, E: Write>(
         write: written - simulated,
         steps: run.applied_actions.len(),
     };
-    if timings {
+    if options.timings {
         let _ = writeln!(diag, "{t}");
     }
     Ok(t)
 }
 
+/// A file's name for titles and legends: `standard input` for `-`, the path otherwise.
+fn display_name(name: &str) -> &str {
+    match name {
+        "-" => "standard input",
+        "" => "scenario",
+        other => other,
+    }
+}
+
+/// What `verify` does besides checking the file.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct VerifyOptions<'a> {
+    /// The model from another file (`--model FILE`: a model object, or any document with a
+    /// `model`, such as the scenario), replacing the file's own.
+    pub model: Option<Source<'a>>,
+    /// Draw a progress bar on stderr when the verification takes long.
+    pub progress: bool,
+}
+
 /// `kinetics2d verify`: parses the file `input` (model and states), checks each consecutive
 /// pair, and writes the document to `out`. Returns whether every transition is valid.
+/// Warnings (dropped ranges, and the checks that cannot fire for want of a range) go to
+/// `diag`.
 ///
 /// # Errors
 /// A [`CliError`] for bad input, including states whose frames do not increase.
-pub fn run_verify<W: Write, E: Write>(input: &[u8], out: W, mut diag: E) -> Result<bool, CliError> {
+pub fn run_verify<W: Write, E: Write>(input: &[u8], out: W, diag: E) -> Result<bool, CliError> {
+    run_verify_with(input, &VerifyOptions::default(), out, diag)
+}
+
+/// [`run_verify`] with a model from another file and a progress bar.
+///
+/// # Errors
+/// As [`run_verify`], and for a `--model` file without a model.
+pub fn run_verify_with<W: Write, E: Write>(
+    input: &[u8],
+    options: &VerifyOptions<'_>,
+    out: W,
+    mut diag: E,
+) -> Result<bool, CliError> {
     let file: VerifyFile = scenario::parse_document(input)?;
-    let spec = scenario::parse_model(file.model)?;
+    let spec = match (options.model, file.model) {
+        (Some(source), _) => model_from_file(source)?,
+        (None, Some(model)) => scenario::parse_model(model)?,
+        (None, None) => {
+            return Err(CliError::new(
+                "model",
+                "missing: the file has no `model` (or give --model FILE)",
+            ));
+        }
+    };
     let mut warnings = Vec::new();
     let model = Model::build(&spec, &mut warnings)?;
     let mut states = Vec::with_capacity(file.states.len() + 1);
@@ -217,10 +371,13 @@ pub fn run_verify<W: Write, E: Write>(input: &[u8], out: W, mut diag: E) -> Resu
     if file.states.is_empty() {
         return Err(CliError::new("states", "must hold at least one state"));
     }
-    let transitions = model.verify_all(&states).map_err(|e| {
+    let mut progress = Progress::new("transitions", states.len() - 1, options.progress);
+    let transitions = model.verify_all_with(&states, &mut progress).map_err(|e| {
         // Re-index errors onto `states` when an initial state came first.
         if offset == 1 { renumber(e) } else { e }
     })?;
+    progress.finish();
+    warnings.extend(model.unchecked_notes());
     write_warnings(&mut diag, &warnings);
     let valid = transitions.iter().all(|t| t.valid);
     output::write_document(
@@ -232,6 +389,71 @@ pub fn run_verify<W: Write, E: Write>(input: &[u8], out: W, mut diag: E) -> Resu
     )
     .map_err(|e| CliError::output(&e))?;
     Ok(valid)
+}
+
+/// The model of a `--model FILE`: a model object (with a `type`), or a document with a
+/// `model` (a scenario, a `simulate` output).
+fn model_from_file(source: Source<'_>) -> Result<ModelSpec, CliError> {
+    let field = format!("--model {}", source.name);
+    let value: serde_json::Value = scenario::parse_document(source.bytes)
+        .map_err(|e| CliError::new(format!("{field}: {}", e.field), e.message))?;
+    let model = match value {
+        serde_json::Value::Object(mut map) if !map.contains_key("type") => {
+            map.remove("model").ok_or_else(|| {
+                CliError::new(
+                    &field,
+                    "neither a model object (no `type`) nor a file with a `model`",
+                )
+            })?
+        }
+        other => other,
+    };
+    scenario::parse_model(model).map_err(|e| CliError::new(format!("{field}: {}", e.field), e.message))
+}
+
+/// `kinetics2d plot`: draws the states of every `inputs` file (a `simulate` output, a
+/// verify-style file of states, or `simulate --format csv` output) over each other and writes
+/// the figure to `path` (`.svg` or `.png`); prints where on `out`, warnings on `diag`.
+///
+/// # Errors
+/// A [`CliError`] naming the file (and its field, row or column) for bad input, an unknown
+/// extension, or a figure that cannot be written.
+pub fn run_plot<W: Write, E: Write>(
+    inputs: &[Source<'_>],
+    path: &Path,
+    mut out: W,
+    mut diag: E,
+) -> Result<(), CliError> {
+    let format = plot::ImageFormat::from_path(path, "--output")?;
+    let mut runs = Vec::with_capacity(inputs.len());
+    for source in inputs {
+        runs.push(trajectory::read(source)?);
+    }
+    let labels: Vec<String> = runs
+        .iter()
+        .zip(inputs)
+        .map(|(run, source)| match run.model {
+            Some(model) => format!("{} ({model})", display_name(source.name)),
+            None => display_name(source.name).to_owned(),
+        })
+        .collect();
+    let traces: Vec<plot::Trace<'_>> = runs
+        .iter()
+        .zip(&labels)
+        .map(|(run, label)| plot::Trace {
+            label,
+            states: &run.states,
+        })
+        .collect();
+    let title = match labels.as_slice() {
+        [one] => format!("kinetics2d plot: {one}"),
+        many => format!("kinetics2d plot: {} trajectories", many.len()),
+    };
+    let warning = plot::write_figure(path, format, "--output", &title, &traces)?;
+    write_warnings(&mut diag, &warning.into_iter().collect::<Vec<_>>());
+    writeln!(out, "plot written to {}", path.display())
+        .and_then(|()| out.flush())
+        .map_err(|e| CliError::output(&e))
 }
 
 /// `states[i]` of the combined list is `states[i - 1]` of the file when `initial_state` came

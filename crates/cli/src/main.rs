@@ -4,18 +4,22 @@
 //! transition, 2 bad input or a usage error, with one line `error: <field>: <message>` on
 //! stderr and nothing on stdout.
 
-use std::io::Write;
+use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
+use kinetics2d_cli::{CliError, Format, SimulateOptions, Source, VerifyOptions};
 
 const EXAMPLES: &str = "\
 Examples:
   kinetics2d demo                              # run the four models, write kinetics2d-demo.svg
   kinetics2d simulate scenario.json > out.json
+  kinetics2d simulate scenario.json --plot run.png --format csv > run.csv
   cat scenario.json | kinetics2d simulate -
+  kinetics2d simulate scenario.json | kinetics2d verify -
   kinetics2d verify recorded.json              # exit 0 valid, 1 invalid, 2 bad input
+  kinetics2d plot out.json recorded.json -o compare.svg
 
 A scenario file:
   {\"model\": {\"type\": \"single_track_kinematics\", \"lf\": 1.4, \"lr\": 1.4,
@@ -26,40 +30,84 @@ A scenario file:
 const ABOUT: &str = "Physics models for traffic participants: simulate and verify JSON scenarios";
 
 const LONG_ABOUT: &str = "\
-Physics models for traffic participants: simulate and verify JSON scenarios.
+Physics models for traffic participants: simulate, verify and plot JSON scenarios.
 
 Models: point_mass, single_track_kinematics, single_track_dynamics, single_track_drift.
 Exit codes: 0 ok, 1 verify found an invalid transition, 2 bad input (one line on stderr naming
 the field, nothing on stdout).";
 
 const SIMULATE_ABOUT: &str = "\
-Step a model through a scenario's actions and print every state as JSON.
+Step a model through a scenario's actions and print every state as JSON or CSV.
 
 Reads {\"model\": {...}, \"initial_state\": {...}, \"actions\": [[a, b], ...]} and prints
-{\"states\": [N+1 states], \"applied_actions\": [[a, b], ...]} on one line. Actions are [ax, ay]
-for the point mass and [accel, steer] for the single-track models; an action may carry its own
-interval: {\"action\": [a, b], \"interval\": 33}.";
+{\"model\": {...}, \"states\": [N+1 states], \"applied_actions\": [[a, b], ...]} on one line (the
+model with every parameter the run used, so that `verify -` reads the output as it is).
+Actions are [ax, ay] for the point mass and [accel, steer] for the single-track models; an
+action may carry its own interval: {\"action\": [a, b], \"interval\": 33}. --actions FILE.csv
+reads them from CSV instead; --format csv prints one row per state with units in the header;
+--plot PATH writes the figure of the run.";
+
+const SIMULATE_EXAMPLES: &str = "\
+Examples:
+  kinetics2d simulate scenario.json | python3 -m json.tool
+  kinetics2d simulate scenario.json --actions actions.csv --format csv > states.csv
+  kinetics2d simulate scenario.json --plot run.svg > run.json
+  kinetics2d simulate scenario.json | kinetics2d verify -
+
+An actions CSV (one row per step; an empty interval is the model's):
+  accel,steer,interval
+  1.0,0.1,
+  0.5,0.05,50";
 
 const VERIFY_ABOUT: &str = "\
 Check that each state of a trajectory can follow its predecessor under the model.
 
-Reads {\"model\": {...}, \"states\": [...]} (an optional \"initial_state\" comes first) and prints
-{\"valid\": bool, \"transitions\": [{\"frame\", \"valid\", \"violations\"}]}. Exit code 0 when
-every transition is valid, 1 otherwise.";
+Reads {\"model\": {...}, \"states\": [...]} (an optional \"initial_state\" comes first; a
+`simulate` output is such a file as it is) and prints {\"valid\": bool, \"transitions\":
+[{\"frame\", \"valid\", \"violations\"}]}. Exit code 0 when every transition is valid, 1
+otherwise. Stderr says which checks cannot fire because a range is missing (\"no accel_range:
+accelerations are not checked\"): valid then means valid under the checks that ran.";
+
+const VERIFY_EXAMPLES: &str = "\
+Examples:
+  kinetics2d simulate s.json | kinetics2d verify -      # the scenario's own model and ranges
+  kinetics2d verify --model s.json recorded.json         # a recording under the scenario's model";
+
+const PLOT_ABOUT: &str = "\
+Draw one or more trajectories over each other: the figure of `simulate --plot`.
+
+Each FILE is a `simulate` output (JSON or --format csv) or a verify-style file of states (a
+recording). The figure shows the paths (equal scales on both axes, a circle at each start and
+a square at each end), speed and heading over time, and yaw rate and slip angle over time when
+a file has them. SVG or PNG by the extension of --output.";
 
 const DEMO_ABOUT: &str = "\
-Run an embedded city manoeuvre through all four models, print a table and write an SVG plot.
+Run an embedded city manoeuvre through all four models, print a table and write a plot.
 
 The manoeuvre pulls away from rest, turns left at a junction, changes lane and brakes to a stop.
 The table gives each model's final position, heading and speed, its largest lateral acceleration
-and whether its own verify accepts the trajectory; the SVG shows the paths (m), the speed (m/s)
-and the heading (rad) over time (s), with a legend.";
+and whether its own verify accepts the trajectory; the figure (SVG or PNG by the extension)
+shows the paths (m), the speed (m/s), heading (rad), yaw rate (rad/s) and slip angle (rad) over
+time (s), with a legend.";
 
 #[derive(Debug, Parser)]
 #[command(name = "kinetics2d", version, about = ABOUT, long_about = LONG_ABOUT, after_help = EXAMPLES)]
 struct Cli {
+    /// No progress bar (one is drawn on stderr only when it is a terminal and the work runs
+    /// for over a second).
+    #[arg(long, short, global = true)]
+    quiet: bool,
     #[command(subcommand)]
     command: Command,
+}
+
+/// The format of `simulate`'s output.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum OutputFormat {
+    /// One JSON document.
+    Json,
+    /// CSV, one row per state, a header with units.
+    Csv,
 }
 
 #[derive(Debug, Subcommand)]
@@ -67,12 +115,24 @@ enum Command {
     #[command(
         about = SIMULATE_ABOUT.lines().next(),
         long_about = SIMULATE_ABOUT,
-        after_help = "Example:\n  kinetics2d simulate scenario.json | python3 -m json.tool"
+        after_help = SIMULATE_EXAMPLES,
     )]
     Simulate {
         /// The scenario file (JSON); `-` reads standard input.
         #[arg(value_name = "FILE")]
         file: String,
+        /// The output: `json` (one document) or `csv` (one row per state).
+        #[arg(long, value_enum, default_value = "json", value_name = "FORMAT")]
+        format: OutputFormat,
+        /// Read the actions from a CSV file instead of the scenario's `actions`: a header
+        /// `accel,steer` (single-track models) or `ax,ay` (point mass), optionally `interval`
+        /// (ms), and one row per step; `-` reads standard input.
+        #[arg(long, value_name = "FILE.csv")]
+        actions: Option<String>,
+        /// Also write the figure of the run (path with start and end markers, speed, heading,
+        /// yaw rate and slip over time) to PATH, SVG or PNG by its extension.
+        #[arg(long, value_name = "PATH")]
+        plot: Option<PathBuf>,
         /// Print the time spent parsing, simulating and writing to stderr.
         #[arg(long)]
         timings: bool,
@@ -80,20 +140,39 @@ enum Command {
     #[command(
         about = VERIFY_ABOUT.lines().next(),
         long_about = VERIFY_ABOUT,
-        after_help = "Example:\n  kinetics2d simulate s.json | jq '{model: {type: \"point_mass\"}, states: .states}' | kinetics2d verify -"
+        after_help = VERIFY_EXAMPLES,
     )]
     Verify {
-        /// The file (JSON); `-` reads standard input.
+        /// The file (JSON): a `simulate` output, or a model with states; `-` reads standard
+        /// input.
         #[arg(value_name = "FILE")]
         file: String,
+        /// Take the model from this file instead: a model object, or any file with a `model`
+        /// (the scenario, a `simulate` output).
+        #[arg(long, value_name = "FILE")]
+        model: Option<String>,
+    },
+    #[command(
+        about = PLOT_ABOUT.lines().next(),
+        long_about = PLOT_ABOUT,
+        after_help = "Example:\n  kinetics2d simulate a.json > a.out.json && kinetics2d simulate b.json > b.out.json\n  kinetics2d plot a.out.json b.out.json --output compare.png"
+    )]
+    Plot {
+        /// The files to draw: `simulate` outputs (JSON or CSV) or verify-style files of states;
+        /// `-` reads standard input (once).
+        #[arg(value_name = "FILE", required = true)]
+        files: Vec<String>,
+        /// Where to write the figure, SVG or PNG by its extension.
+        #[arg(long, short, value_name = "PATH", default_value = "kinetics2d-plot.svg")]
+        output: PathBuf,
     },
     #[command(
         about = DEMO_ABOUT.lines().next(),
         long_about = DEMO_ABOUT,
-        after_help = "Example:\n  kinetics2d demo --output /tmp/demo.svg"
+        after_help = "Example:\n  kinetics2d demo --output /tmp/demo.svg\n  kinetics2d demo --output demo.png"
     )]
     Demo {
-        /// Where to write the SVG plot.
+        /// Where to write the figure, SVG or PNG by its extension.
         #[arg(
             long,
             short,
@@ -104,37 +183,128 @@ enum Command {
     },
 }
 
-fn main() -> ExitCode {
-    // clap prints help and --version with exit 0 and usage errors with exit 2.
-    let cli = Cli::parse();
+/// At most one of the files may be standard input.
+fn one_stdin<'a>(files: impl IntoIterator<Item = (&'a str, &'a str)>) -> Result<(), CliError> {
+    let mut seen: Option<&str> = None;
+    for (flag, file) in files {
+        if file == "-" {
+            if let Some(first) = seen {
+                return Err(CliError::new(
+                    format!("{flag} -"),
+                    format!("standard input is already read for {first}"),
+                ));
+            }
+            seen = Some(flag);
+        }
+    }
+    Ok(())
+}
+
+fn run(cli: Cli) -> Result<ExitCode, CliError> {
     let stdout = std::io::stdout();
     let stderr = std::io::stderr();
-    let result = match cli.command {
-        Command::Simulate { file, timings } => {
-            kinetics2d_cli::read_input(&file).and_then(|bytes| {
-                kinetics2d_cli::run_simulate(&bytes, stdout.lock(), stderr.lock(), timings)
-                    .map(|_| ExitCode::SUCCESS)
+    let progress = !cli.quiet && stderr.is_terminal();
+    match cli.command {
+        Command::Simulate {
+            file,
+            format,
+            actions,
+            plot,
+            timings,
+        } => {
+            one_stdin([("FILE", file.as_str())].into_iter().chain(
+                actions.as_deref().map(|a| ("--actions", a)),
+            ))?;
+            let bytes = kinetics2d_cli::read_input(&file)?;
+            let actions_bytes = actions
+                .as_deref()
+                .map(|a| kinetics2d_cli::read_file("--actions", a))
+                .transpose()?;
+            let options = SimulateOptions {
+                timings,
+                format: match format {
+                    OutputFormat::Json => Format::Json,
+                    OutputFormat::Csv => Format::Csv,
+                },
+                actions: actions
+                    .as_deref()
+                    .zip(actions_bytes.as_deref())
+                    .map(|(name, bytes)| Source { name, bytes }),
+                plot: plot.as_deref(),
+                scenario_name: &file,
+                progress,
+            };
+            kinetics2d_cli::run_simulate_with(&bytes, &options, stdout.lock(), stderr.lock())?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Verify { file, model } => {
+            one_stdin([("FILE", file.as_str())].into_iter().chain(
+                model.as_deref().map(|m| ("--model", m)),
+            ))?;
+            let bytes = kinetics2d_cli::read_input(&file)?;
+            let model_bytes = model
+                .as_deref()
+                .map(|m| kinetics2d_cli::read_file("--model", m))
+                .transpose()?;
+            let options = VerifyOptions {
+                model: model
+                    .as_deref()
+                    .zip(model_bytes.as_deref())
+                    .map(|(name, bytes)| Source { name, bytes }),
+                progress,
+            };
+            let valid =
+                kinetics2d_cli::run_verify_with(&bytes, &options, stdout.lock(), stderr.lock())?;
+            Ok(if valid {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::from(1)
             })
         }
-        Command::Verify { file } => kinetics2d_cli::read_input(&file).and_then(|bytes| {
-            kinetics2d_cli::run_verify(&bytes, stdout.lock(), stderr.lock()).map(|valid| {
-                if valid {
-                    ExitCode::SUCCESS
-                } else {
-                    ExitCode::from(1)
-                }
-            })
-        }),
+        Command::Plot { files, output } => {
+            one_stdin(files.iter().map(|f| ("FILE", f.as_str())))?;
+            // The extension is checked before any file is read.
+            kinetics2d_cli::plot::ImageFormat::from_path(&output, "--output")?;
+            let contents = files
+                .iter()
+                .map(|f| kinetics2d_cli::read_input(f))
+                .collect::<Result<Vec<_>, _>>()?;
+            let sources: Vec<Source<'_>> = files
+                .iter()
+                .zip(&contents)
+                .map(|(name, bytes)| Source { name, bytes })
+                .collect();
+            kinetics2d_cli::run_plot(&sources, &output, stdout.lock(), stderr.lock())?;
+            Ok(ExitCode::SUCCESS)
+        }
         Command::Demo { output } => {
-            kinetics2d_cli::demo::run_demo_with(stdout.lock(), stderr.lock(), &output)
-                .map(|_| ExitCode::SUCCESS)
+            kinetics2d_cli::demo::run_demo_with(stdout.lock(), stderr.lock(), &output)?;
+            Ok(ExitCode::SUCCESS)
         }
+    }
+}
+
+fn main() -> ExitCode {
+    // clap prints help and --version with exit 0 and usage errors with exit 2.
+    let matches = command().get_matches();
+    let cli = match Cli::from_arg_matches(&matches) {
+        Ok(cli) => cli,
+        Err(err) => err.exit(),
     };
-    match result {
+    match run(cli) {
         Ok(code) => code,
         Err(err) => {
-            let _ = writeln!(stderr.lock(), "error: {err}");
+            let _ = writeln!(std::io::stderr().lock(), "error: {err}");
             ExitCode::from(2)
         }
     }
+}
+
+/// The command with the model parameters (generated from the params structs) after the
+/// long help of `simulate` and `verify`.
+fn command() -> clap::Command {
+    let parameters = kinetics2d_cli::params_help::text();
+    Cli::command()
+        .mut_subcommand("simulate", |c| c.after_long_help(format!("{SIMULATE_EXAMPLES}\n\n{parameters}")))
+        .mut_subcommand("verify", |c| c.after_long_help(format!("{VERIFY_EXAMPLES}\n\n{parameters}")))
 }

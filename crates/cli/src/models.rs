@@ -14,6 +14,7 @@ use kinetics2d::tire::MagicFormula;
 use kinetics2d_verify::Verifier;
 
 use crate::CliError;
+use crate::progress::Progress;
 use crate::scenario::{ActionInput, ModelSpec};
 
 /// Which optional state fields a model reports (the JSON shape of its states).
@@ -174,16 +175,53 @@ impl Model {
         }
     }
 
-    /// Steps `initial` through every action.
+    /// The names of the two numbers of an action, as the actions CSV's columns spell them:
+    /// `ax, ay` for the point mass, `accel, steer` for the single-track models.
+    #[must_use]
+    pub fn action_names(&self) -> [&'static str; 2] {
+        match self {
+            Model::PointMass(_) => ["ax", "ay"],
+            _ => ["accel", "steer"],
+        }
+    }
+
+    /// The headers of the applied action's columns in `simulate --format csv`, with units.
+    #[must_use]
+    pub fn applied_action_headers(&self) -> [&'static str; 2] {
+        match self {
+            Model::PointMass(_) => ["applied_ax_m_s2", "applied_ay_m_s2"],
+            _ => ["applied_accel_m_s2", "applied_steer_rad"],
+        }
+    }
+
+    /// What the model's verification cannot check for want of a range (or at all), in the
+    /// verify crate's words ([`Verifier::unchecked_notes`]), each as a `warning:` line.
+    #[must_use]
+    pub fn unchecked_notes(&self) -> Vec<String> {
+        let notes = match self {
+            Model::PointMass(m) => m.unchecked_notes(),
+            Model::Kinematics(m) => m.unchecked_notes(),
+            Model::Dynamics(m) => m.unchecked_notes(),
+            Model::Drift(m) => m.as_ref().unchecked_notes(),
+        };
+        notes.into_iter().map(|n| format!("warning: {n}")).collect()
+    }
+
+    /// Steps `initial` through every action, reporting to `progress`.
     ///
     /// # Errors
     /// A [`CliError`] at `actions[i]` for the first step the model refuses (e.g. an overflow).
-    pub fn simulate(&self, initial: &State, actions: &[ActionInput]) -> Result<Run, CliError> {
+    pub fn simulate(
+        &self,
+        initial: &State,
+        actions: &[ActionInput],
+        progress: &mut Progress,
+    ) -> Result<Run, CliError> {
         match self {
-            Model::PointMass(m) => simulate(m, initial, actions),
-            Model::Kinematics(m) => simulate(m, initial, actions),
-            Model::Dynamics(m) => simulate(m, initial, actions),
-            Model::Drift(m) => simulate(m.as_ref(), initial, actions),
+            Model::PointMass(m) => simulate(m, initial, actions, progress),
+            Model::Kinematics(m) => simulate(m, initial, actions, progress),
+            Model::Dynamics(m) => simulate(m, initial, actions, progress),
+            Model::Drift(m) => simulate(m.as_ref(), initial, actions, progress),
         }
     }
 
@@ -238,10 +276,25 @@ impl Model {
     /// # Errors
     /// As [`Model::check`].
     pub fn verify_all(&self, states: &[State]) -> Result<Vec<Transition>, CliError> {
+        self.verify_all_with(states, &mut Progress::hidden())
+    }
+
+    /// [`Model::verify_all`], reporting each transition to `progress`.
+    ///
+    /// # Errors
+    /// As [`Model::check`].
+    pub fn verify_all_with(
+        &self,
+        states: &[State],
+        progress: &mut Progress,
+    ) -> Result<Vec<Transition>, CliError> {
         states
             .windows(2)
             .enumerate()
-            .map(|(i, pair)| self.check(&pair[0], &pair[1], &format!("states[{}]", i + 1)))
+            .map(|(i, pair)| {
+                progress.set(i);
+                self.check(&pair[0], &pair[1], &format!("states[{}]", i + 1))
+            })
             .collect()
     }
 }
@@ -291,7 +344,12 @@ fn check_with<V: Verifier>(
 }
 
 /// The simulation loop, generic over the model so that the dispatch happens once.
-fn simulate<M>(model: &M, initial: &State, actions: &[ActionInput]) -> Result<Run, CliError>
+fn simulate<M>(
+    model: &M,
+    initial: &State,
+    actions: &[ActionInput],
+    progress: &mut Progress,
+) -> Result<Run, CliError>
 where
     M: PhysicsModel,
     M::Action: PairAction,
@@ -301,6 +359,7 @@ where
     states.push(*initial);
     let mut state = *initial;
     for (i, input) in actions.iter().enumerate() {
+        progress.set(i);
         let step = model
             .step(&state, M::Action::from_pair(input.action), input.interval)
             .map_err(|e| model_error(&format!("actions[{i}]"), &e))?;

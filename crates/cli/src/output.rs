@@ -8,12 +8,18 @@
 //! two agree byte for byte).
 //!
 //! Shapes (docs/semantics.md §7):
-//! - `simulate`: `{"states": [state, ...], "applied_actions": [[a, b], ...]}`, each state
+//! - `simulate`: `{"model": {...}, "states": [state, ...], "applied_actions": [[a, b], ...]}`,
+//!   the model object first (every parameter, as [`ModelSpec`] serializes it), each state
 //!   `{"frame", "x", "y", "heading", "speed", "vx", "vy", "accel"}` plus, by model,
 //!   `"yaw_rate", "slip_angle"` (single-track models) and `"omega_front", "omega_rear"` (drift);
 //!   an optional value the state does not have (an initial state without a yaw rate) is `null`.
 //! - `verify`: `{"valid": bool, "transitions": [{"frame", "valid", "violations":
 //!   [{"check", "value", "limit"}]}]}`.
+//! - `simulate --format csv` ([`write_simulate_csv`]): a header with units (`frame_ms, x_m,
+//!   y_m, heading_rad, speed_m_s, vx_m_s, vy_m_s, accel_m_s2`, then by model `yaw_rate_rad_s,
+//!   slip_angle_rad`, `omega_front_rad_s, omega_rear_rad_s`, and the applied action's two
+//!   columns), one row per state; a value the state lacks (the initial state's yaw rate, the
+//!   initial state's applied action) is an empty cell.
 
 use std::io::Write;
 
@@ -23,6 +29,7 @@ use serde::ser::{SerializeSeq, SerializeStruct, Serializer};
 use serde_json::ser::{CompactFormatter, Formatter};
 
 use crate::models::{Extras, Run, Transition, Violation};
+use crate::scenario::ModelSpec;
 
 /// One state with the model's field set.
 struct StateRow<'a> {
@@ -76,6 +83,8 @@ impl Serialize for States<'_> {
 
 /// The `simulate` document.
 pub struct SimulateDoc<'a> {
+    /// The model that ran.
+    pub model: &'a ModelSpec,
     /// The run to print.
     pub run: &'a Run,
     /// The model's field set.
@@ -84,7 +93,8 @@ pub struct SimulateDoc<'a> {
 
 impl Serialize for SimulateDoc<'_> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut doc = serializer.serialize_struct("Simulation", 2)?;
+        let mut doc = serializer.serialize_struct("Simulation", 3)?;
+        doc.serialize_field("model", self.model)?;
         doc.serialize_field(
             "states",
             &States {
@@ -143,10 +153,17 @@ impl Serialize for VerifyDoc<'_> {
 ///
 /// # Errors
 /// The writer's I/O error.
-pub fn write_simulate<W: Write>(out: W, run: &Run, extras: Extras) -> std::io::Result<()> {
+pub fn write_simulate<W: Write>(
+    out: W,
+    model: &ModelSpec,
+    run: &Run,
+    extras: Extras,
+) -> std::io::Result<()> {
     let mut out = std::io::BufWriter::with_capacity(1 << 16, out);
     let mut f = CompactFormatter;
-    out.write_all(b"{\"states\":[")?;
+    out.write_all(b"{\"model\":")?;
+    serde_json::to_writer(&mut out, model).map_err(std::io::Error::from)?;
+    out.write_all(b",\"states\":[")?;
     for (i, s) in run.states.iter().enumerate() {
         out.write_all(if i == 0 {
             b"{\"frame\":"
@@ -209,6 +226,85 @@ fn write_number<W: Write>(
     }
 }
 
+/// The header of `simulate --format csv`: the state's columns with units, then
+/// `action_headers`.
+#[must_use]
+pub fn csv_header(extras: Extras, action_headers: [&'static str; 2]) -> Vec<&'static str> {
+    let mut header = vec![
+        "frame_ms",
+        "x_m",
+        "y_m",
+        "heading_rad",
+        "speed_m_s",
+        "vx_m_s",
+        "vy_m_s",
+        "accel_m_s2",
+    ];
+    if extras.yaw_and_slip {
+        header.extend(["yaw_rate_rad_s", "slip_angle_rad"]);
+    }
+    if extras.wheels {
+        header.extend(["omega_front_rad_s", "omega_rear_rad_s"]);
+    }
+    header.extend(action_headers);
+    header
+}
+
+/// Writes `run` as CSV (the `csv` crate's writer): [`csv_header`], then one row per state,
+/// numbers in `serde_json`'s shortest round-trip form, empty cells for values a state lacks;
+/// row `i > 0` ends with the action applied in step `i`.
+///
+/// # Errors
+/// The writer's I/O error.
+pub fn write_simulate_csv<W: Write>(
+    out: W,
+    run: &Run,
+    extras: Extras,
+    action_headers: [&'static str; 2],
+) -> std::io::Result<()> {
+    let mut csv = csv::WriterBuilder::new()
+        .buffer_capacity(1 << 16)
+        .from_writer(out);
+    let io = |e: csv::Error| std::io::Error::other(e.to_string());
+    csv.write_record(csv_header(extras, action_headers))
+        .map_err(io)?;
+    let mut cell = Vec::with_capacity(32);
+    let mut number = |csv: &mut csv::Writer<W>, value: Option<f64>| {
+        cell.clear();
+        if let Some(v) = value.filter(|v| v.is_finite()) {
+            CompactFormatter.write_f64(&mut cell, v)?;
+        }
+        csv.write_field(&cell).map_err(io)
+    };
+    for (i, s) in run.states.iter().enumerate() {
+        csv.write_field(s.frame.to_string()).map_err(io)?;
+        for v in [
+            s.position.x,
+            s.position.y,
+            s.heading,
+            s.speed,
+            s.velocity.x,
+            s.velocity.y,
+            s.accel,
+        ] {
+            number(&mut csv, Some(v))?;
+        }
+        if extras.yaw_and_slip {
+            number(&mut csv, s.yaw_rate)?;
+            number(&mut csv, s.slip_angle)?;
+        }
+        if extras.wheels {
+            number(&mut csv, s.omega_front)?;
+            number(&mut csv, s.omega_rear)?;
+        }
+        let applied = i.checked_sub(1).and_then(|k| run.applied_actions.get(k));
+        number(&mut csv, applied.map(|a| a[0]))?;
+        number(&mut csv, applied.map(|a| a[1]))?;
+        csv.write_record(std::iter::empty::<&[u8]>()).map_err(io)?;
+    }
+    csv.flush()
+}
+
 /// Writes `doc` as one line of compact JSON, then a newline, and flushes.
 ///
 /// # Errors
@@ -235,23 +331,44 @@ mod tests {
             states: vec![a, b],
             applied_actions: vec![[1.5, -0.1]],
         };
-        for (yaw_and_slip, wheels) in [(false, false), (true, false), (true, true)] {
+        let models = [
+            ModelSpec::PointMass(kinetics2d::point_mass::PointMassParams::default()),
+            ModelSpec::Kinematics(
+                kinetics2d::single_track_kinematics::SingleTrackKinematicsParams::bmw_320i(),
+            ),
+            ModelSpec::Drift(Box::default()),
+        ];
+        for (model, (yaw_and_slip, wheels)) in
+            models
+                .iter()
+                .zip([(false, false), (true, false), (true, true)])
+        {
             let extras = Extras {
                 yaw_and_slip,
                 wheels,
             };
             let mut fast = Vec::new();
-            write_simulate(&mut fast, &run, extras).unwrap();
+            write_simulate(&mut fast, model, &run, extras).unwrap();
             let mut slow = Vec::new();
-            write_document(&mut slow, &SimulateDoc { run: &run, extras }).unwrap();
+            write_document(
+                &mut slow,
+                &SimulateDoc {
+                    model,
+                    run: &run,
+                    extras,
+                },
+            )
+            .unwrap();
             assert_eq!(
                 String::from_utf8(fast).unwrap(),
                 String::from_utf8(slow).unwrap()
             );
         }
         let mut empty = Vec::new();
+        let model = ModelSpec::PointMass(kinetics2d::point_mass::PointMassParams::default());
         write_simulate(
             &mut empty,
+            &model,
             &Run::default(),
             Extras {
                 yaw_and_slip: false,
@@ -259,6 +376,11 @@ mod tests {
             },
         )
         .unwrap();
-        assert_eq!(empty, b"{\"states\":[],\"applied_actions\":[]}\n");
+        assert_eq!(
+            String::from_utf8(empty).unwrap(),
+            "{\"model\":{\"type\":\"point_mass\",\"speed_range\":null,\"accel_range\":null,\
+             \"interval\":100,\"delta_t\":null,\"backend\":\"newton\"},\"states\":[],\
+             \"applied_actions\":[]}\n"
+        );
     }
 }

@@ -20,7 +20,7 @@ use kinetics2d::single_track_dynamics::SingleTrackDynamicsParams;
 use kinetics2d::single_track_kinematics::SingleTrackKinematicsParams;
 use kinetics2d::state::serde_fields::{Millis, read_pair};
 use kinetics2d::state::{DVec2, State};
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use serde::de::{self, DeserializeOwned, Deserializer, MapAccess, SeqAccess, Visitor};
 use serde_json::Value;
 
@@ -214,16 +214,38 @@ impl StateInput {
 /// A `model` object parsed by its `type`: the model crates' own parameter structs, which
 /// carry the schema (field names, which are required, the defaults, the millisecond and range
 /// forms) once for the command line, serde and Python.
-#[derive(Debug, Clone, PartialEq)]
+///
+/// It serializes as the `model` object `simulate` prints: `{"type": ..., every parameter}`,
+/// omitted ones with the defaults the run used, which [`parse_model`] reads back to the same
+/// parameters (so `simulate | verify -` checks with the scenario's own model and ranges).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "type")]
 pub enum ModelSpec {
     /// `point_mass`.
+    #[serde(rename = "point_mass")]
     PointMass(PointMassParams),
     /// `single_track_kinematics`.
+    #[serde(rename = "single_track_kinematics")]
     Kinematics(SingleTrackKinematicsParams),
     /// `single_track_dynamics`.
+    #[serde(rename = "single_track_dynamics")]
     Dynamics(SingleTrackDynamicsParams),
     /// `single_track_drift` (boxed: the tire's coefficients make it several times larger).
+    #[serde(rename = "single_track_drift")]
     Drift(Box<SingleTrackDriftParams>),
+}
+
+impl ModelSpec {
+    /// The model's name, as `type` spells it.
+    #[must_use]
+    pub fn name(&self) -> &'static str {
+        match self {
+            ModelSpec::PointMass(_) => MODEL_TYPES[0],
+            ModelSpec::Kinematics(_) => MODEL_TYPES[1],
+            ModelSpec::Dynamics(_) => MODEL_TYPES[2],
+            ModelSpec::Drift(_) => MODEL_TYPES[3],
+        }
+    }
 }
 
 /// The file of `simulate`.
@@ -234,22 +256,100 @@ pub struct SimulateFile {
     pub model: Value,
     /// The first state.
     pub initial_state: StateInput,
-    /// One action per step.
-    pub actions: Vec<ActionInput>,
+    /// One action per step (required unless the actions come from `--actions FILE.csv`).
+    #[serde(default)]
+    pub actions: Option<Vec<ActionInput>>,
 }
 
-/// The file of `verify`: `states`, optionally preceded by `initial_state`.
+/// The file of `verify`: `states`, optionally preceded by `initial_state`; a `simulate`
+/// output as it is (`model`, `states`, `applied_actions`) is one.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct VerifyFile {
-    /// The model object, parsed by [`parse_model`].
-    pub model: Value,
+    /// The model object, parsed by [`parse_model`] (required unless `--model FILE` gives it).
+    #[serde(default)]
+    pub model: Option<Value>,
     /// A first state placed before `states` (optional, so that a simulate file with its
     /// `actions` replaced by `states` verifies).
     #[serde(default)]
     pub initial_state: Option<StateInput>,
     /// The states, in frame order.
     pub states: Vec<StateInput>,
+    /// The actions a `simulate` output lists; read (each must be a pair of numbers) and not
+    /// used: verification infers what each transition needs.
+    #[serde(default)]
+    pub applied_actions: Option<Vec<Pair>>,
+}
+
+/// A file `plot` draws: a `simulate` output or a verify-style file of states.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlotFile {
+    /// The model object; only its `type` is used (for the legend).
+    #[serde(default)]
+    pub model: Option<Value>,
+    /// A first state placed before `states`.
+    #[serde(default)]
+    pub initial_state: Option<StateInput>,
+    /// The states, in frame order (a scenario's `actions` are refused with a hint).
+    #[serde(default)]
+    pub states: Option<Vec<StateInput>>,
+    /// The actions of a `simulate` output (not drawn).
+    #[serde(default)]
+    pub applied_actions: Option<de::IgnoredAny>,
+    /// A scenario's actions: refused, with the command that plots a scenario.
+    #[serde(default)]
+    pub actions: Option<de::IgnoredAny>,
+}
+
+/// Reads actions from CSV: a header with `accel,steer` (single-track models) or `ax,ay` (point
+/// mass), as `names` gives them, and optionally `interval` (whole ms ≥ 1; an empty cell is the
+/// model's interval), one row per step. `source` names the file in errors, which name the row
+/// and column (`actions.csv row 3, column steer`).
+///
+/// # Errors
+/// A [`CliError`] for a missing or unknown column, a cell that is not a finite number, an
+/// interval that is not a whole number of milliseconds ≥ 1, or a file without rows.
+pub fn read_actions_csv<R: std::io::Read>(
+    reader: R,
+    source: &str,
+    names: [&str; 2],
+) -> Result<Vec<ActionInput>, CliError> {
+    use crate::table::{Column, Others, Table};
+    let columns = vec![
+        Column::required(names[0]),
+        Column::required(names[1]),
+        Column::optional("interval"),
+    ];
+    let mut table = Table::new(reader, source, columns, Others::Refuse)?;
+    let mut actions = Vec::new();
+    while let Some(row) = table.next_row()? {
+        let a = row.required_number(0)?;
+        let b = row.required_number(1)?;
+        let interval = match row.millis(2)? {
+            None => None,
+            Some(ms) => Some(u32::try_from(ms).ok().filter(|&ms| ms >= 1).ok_or_else(|| {
+                CliError::new(
+                    row.field(2),
+                    format!("must be a whole number of milliseconds >= 1, got {ms}"),
+                )
+            })?),
+        };
+        actions.push(ActionInput {
+            action: [a, b],
+            interval,
+        });
+    }
+    if actions.is_empty() {
+        return Err(CliError::new(
+            source,
+            format!(
+                "no actions: the file has a header and no rows (one row {}, {} per step)",
+                names[0], names[1]
+            ),
+        ));
+    }
+    Ok(actions)
 }
 
 /// A document whose top level must be a JSON object (serde's derived structs would also take

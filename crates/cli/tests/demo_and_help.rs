@@ -96,11 +96,11 @@ fn help_explains_with_examples() {
     for word in ["simulate", "verify", "demo", "Examples:", "kinetics2d demo"] {
         assert!(out.stdout.contains(word), "no `{word}` in --help");
     }
-    for sub in ["simulate", "verify", "demo"] {
+    for sub in ["simulate", "verify", "plot", "demo"] {
         let out = common::run(&[sub, "--help"], b"");
         assert_eq!(out.code, Some(0), "{out:?}");
         assert!(
-            out.stdout.contains("Example:"),
+            out.stdout.contains("Example:") || out.stdout.contains("Examples:"),
             "{sub} --help: {}",
             out.stdout
         );

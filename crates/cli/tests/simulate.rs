@@ -124,8 +124,12 @@ fn output_is_one_line_with_the_documented_keys() {
     assert_eq!(out.code, Some(0), "{out:?}");
     assert_eq!(out.stdout.lines().count(), 1);
     let doc = common::json(&out.stdout);
-    // Key order as documented (serde_json's Value sorts keys, so read the text).
-    assert!(out.stdout.starts_with(r#"{"states":[{"frame":0,"x":0.0,"y":0.0,"heading":0.0,"speed":0.0,"vx":0.0,"vy":0.0,"accel":0.0},"#), "{}", out.stdout);
+    // Key order as documented (serde_json's Value sorts keys, so read the text): the model
+    // with every parameter the run used, then the states.
+    assert!(out.stdout.starts_with(concat!(
+        r#"{"model":{"type":"point_mass","speed_range":null,"accel_range":null,"interval":100,"delta_t":null,"backend":"newton"},"#,
+        r#""states":[{"frame":0,"x":0.0,"y":0.0,"heading":0.0,"speed":0.0,"vx":0.0,"vy":0.0,"accel":0.0},"#
+    )), "{}", out.stdout);
     assert!(
         out.stdout
             .trim_end()
@@ -133,7 +137,7 @@ fn output_is_one_line_with_the_documented_keys() {
         "{}",
         out.stdout
     );
-    assert_eq!(doc.as_object().unwrap().len(), 2);
+    assert_eq!(doc.as_object().unwrap().len(), 3);
     assert_eq!(doc["states"][1].as_object().unwrap().len(), 8);
     // 1 m/s² for 0.1 s from rest: x = 0.005 m, printed in its shortest form.
     assert!(out.stdout.contains(r#""x":0.005"#), "{}", out.stdout);

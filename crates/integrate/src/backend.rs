@@ -34,7 +34,8 @@ pub trait Backend: Copy + Eq + Default + fmt::Debug + fmt::Display + FromStr + '
     fn name(self) -> &'static str;
 }
 
-/// Names, parsing, `Display` and serde (by the lowercase name) of a backend enum.
+/// Names, parsing, `Display`, serde and (feature `schemars`) the JSON schema, all by the
+/// lowercase name, of a backend enum.
 macro_rules! backend_names {
     ($backend:ident, $expected:literal, $($variant:ident => $name:literal),+) => {
         impl Backend for $backend {
@@ -79,6 +80,22 @@ macro_rules! backend_names {
             fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
                 let name = <std::borrow::Cow<'de, str>>::deserialize(deserializer)?;
                 name.parse().map_err(serde::de::Error::custom)
+            }
+        }
+
+        /// The schema serde reads: one of the lowercase names.
+        #[cfg(feature = "schemars")]
+        impl schemars::JsonSchema for $backend {
+            fn inline_schema() -> bool {
+                true
+            }
+
+            fn schema_name() -> std::borrow::Cow<'static, str> {
+                std::borrow::Cow::Borrowed(stringify!($backend))
+            }
+
+            fn json_schema(_generator: &mut schemars::SchemaGenerator) -> schemars::Schema {
+                schemars::json_schema!({"type": "string", "enum": [$($name),+]})
             }
         }
     };

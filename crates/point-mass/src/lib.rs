@@ -59,6 +59,7 @@ const CLIP_EPS: f64 = 1e-12;
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct PointMassParams {
     /// Speed range, m/s: a number `f` means `[0, f]`; a pair is raised to 0 at each end; a
     /// negative number or an empty pair means no constraint. Default: no constraint.

@@ -22,6 +22,8 @@ use kinetics2d_tire::MagicFormula;
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
+#[cfg_attr(feature = "schemars", schemars(bound = "T: Default"))]
 pub struct SingleTrackDriftParams<T = MagicFormula> {
     /// Distance from the centre of gravity to the front axle, m. Seed `lf` (required);
     /// default 1.1561957064 (`CommonRoad` vehicle 2).
@@ -51,6 +53,10 @@ pub struct SingleTrackDriftParams<T = MagicFormula> {
     /// Tire model of both axles. Seed `tire`; default `MagicFormula::default()`
     /// (`CommonRoad`'s `parameters_tire.yaml`).
     #[cfg_attr(feature = "serde", serde(default))]
+    #[cfg_attr(
+        feature = "schemars",
+        schemars(with = "kinetics2d_state::schema::ParameterObject")
+    )]
     pub tire: T,
     /// Yaw moment of inertia, kg·m². Seed `I_z`; default 1500.
     #[cfg_attr(feature = "serde", serde(default = "serde_defaults::i_z"))]

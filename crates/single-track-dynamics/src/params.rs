@@ -20,6 +20,7 @@ pub const COMMONROAD_CORNERING_STIFFNESS: f64 = 20.898_083_706_740_398;
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct SingleTrackDynamicsParams {
     /// Distance from the centre of gravity to the front axle, m, > 0. The seed has no default;
     /// [`Default`] uses 1.4 m (the tactics2d reference scenarios).

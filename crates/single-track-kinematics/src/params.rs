@@ -15,6 +15,7 @@ use kinetics2d_state::RangeSpec;
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct SingleTrackKinematicsParams {
     /// Distance from the reference point (the geometry centre) to the front axle, m, > 0.
     /// The seed has no default; [`Default`] uses 1.4 m (the tactics2d reference scenarios).

@@ -11,7 +11,9 @@
 //! - [`PhysicsModel`]: the trait every model implements (`build`, `step`, and the provided
 //!   constructors and accessors), and [`ModelCore`], [`VehicleLimits`] and [`RangeRule`], the
 //!   parts every model is built from (the interval, sub-step and range rules written once);
-//! - [`Error`]: the typed error every crate of the workspace returns for bad input.
+//! - [`Error`]: the typed error every crate of the workspace returns for bad input;
+//! - with the feature `schemars`, `schema`: the JSON schemas of [`RangeSpec`] and of nested
+//!   coefficient objects, so that every params struct derives `schemars::JsonSchema`.
 //!
 //! ```
 //! use kinetics2d_state::{State, Trajectory};
@@ -29,6 +31,8 @@ mod angle;
 mod error;
 mod model;
 mod range;
+#[cfg(feature = "schemars")]
+pub mod schema;
 #[cfg(feature = "serde")]
 pub mod serde_fields;
 mod state;

@@ -10,7 +10,9 @@
 //! - [`Report`] and [`report`]: per transition the frame, the verdict, the violated checks and
 //!   the inferred action; [`Verifier::verify_states`] and [`bounds_only`] for a plain yes or no;
 //! - [`held_accel`] and [`SpeedEnvelope`]: the longitudinal bounds (speed, acceleration, travel)
-//!   shared by the models whose speed follows a held acceleration clipped to a range.
+//!   shared by the models whose speed follows a held acceleration clipped to a range;
+//! - [`unchecked_notes`] ([`Verifier::unchecked_notes`]): the words that say which checks
+//!   cannot fire because a range is missing, for the command line and Python alike.
 //!
 //! Each model crate implements [`Verifier`] with its own physics; the seed's `verify_state`
 //! and `verify_states` are provided by the trait, written once, so the layering stays
@@ -19,12 +21,14 @@
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
 mod check;
+mod coverage;
 mod envelope;
 pub mod infer;
 
 mod report;
 
 pub use check::{Check, Tolerance, Violation, bound_violation};
+pub use coverage::unchecked_notes;
 pub use envelope::{
     ROUND_PER_SUBSTEP, ROUNDING, SpeedEnvelope, displacement_violation, heading_change,
     heading_violation, held_accel,

@@ -124,6 +124,16 @@ pub trait Verifier {
         })
     }
 
+    /// What this model's verification cannot check with its ranges, one sentence per check
+    /// (`no accel_range: accelerations are not checked`): the words the command line prints
+    /// and Python warns ([`crate::unchecked_notes`] of the model's name and limits).
+    fn unchecked_notes(&self) -> Vec<String>
+    where
+        Self: kinetics2d_state::PhysicsModel + Sized,
+    {
+        crate::unchecked_notes(Self::NAME, self.limits())
+    }
+
     /// Whether `last → state` is feasible (the verdict of [`Verifier::check_transition`]).
     ///
     /// # Errors
