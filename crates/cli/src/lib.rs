@@ -101,7 +101,12 @@ pub fn read_file(flag: &str, file: &str) -> Result<Vec<u8>, CliError> {
         std::io::stdin()
             .lock()
             .read_to_end(&mut bytes)
-            .map_err(|e| CliError::new(format!("{flag} -"), format!("cannot read standard input: {e}")))?;
+            .map_err(|e| {
+                CliError::new(
+                    format!("{flag} -"),
+                    format!("cannot read standard input: {e}"),
+                )
+            })?;
     } else {
         let path = Path::new(file);
         if path.is_dir() {
@@ -266,7 +271,13 @@ pub fn run_simulate_with<W: Write, E: Write>(
             label: model.name(),
             states: &run.states,
         };
-        warnings.extend(plot::write_figure(path, format, "--plot", &title, &[trace])?);
+        warnings.extend(plot::write_figure(
+            path,
+            format,
+            "--plot",
+            &title,
+            &[trace],
+        )?);
     }
     // Only a run that succeeds warns: bad input gets its one error line alone.
     write_warnings(&mut diag, &warnings);
@@ -291,7 +302,7 @@ pub fn run_simulate_with<W: Write, E: Write>(
 }
 
 /// A file's name for titles and legends: `standard input` for `-`, the path otherwise.
-fn display_name(name: &str) -> &str {
+pub(crate) fn display_name(name: &str) -> &str {
     match name {
         "-" => "standard input",
         "" => "scenario",
@@ -408,7 +419,8 @@ fn model_from_file(source: Source<'_>) -> Result<ModelSpec, CliError> {
         }
         other => other,
     };
-    scenario::parse_model(model).map_err(|e| CliError::new(format!("{field}: {}", e.field), e.message))
+    scenario::parse_model(model)
+        .map_err(|e| CliError::new(format!("{field}: {}", e.field), e.message))
 }
 
 /// `kinetics2d plot`: draws the states of every `inputs` file (a `simulate` output, a

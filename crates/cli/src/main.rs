@@ -163,7 +163,12 @@ enum Command {
         #[arg(value_name = "FILE", required = true)]
         files: Vec<String>,
         /// Where to write the figure, SVG or PNG by its extension.
-        #[arg(long, short, value_name = "PATH", default_value = "kinetics2d-plot.svg")]
+        #[arg(
+            long,
+            short,
+            value_name = "PATH",
+            default_value = "kinetics2d-plot.svg"
+        )]
         output: PathBuf,
     },
     #[command(
@@ -212,9 +217,11 @@ fn run(cli: Cli) -> Result<ExitCode, CliError> {
             plot,
             timings,
         } => {
-            one_stdin([("FILE", file.as_str())].into_iter().chain(
-                actions.as_deref().map(|a| ("--actions", a)),
-            ))?;
+            one_stdin(
+                [("FILE", file.as_str())]
+                    .into_iter()
+                    .chain(actions.as_deref().map(|a| ("--actions", a))),
+            )?;
             let bytes = kinetics2d_cli::read_input(&file)?;
             let actions_bytes = actions
                 .as_deref()
@@ -238,9 +245,11 @@ fn run(cli: Cli) -> Result<ExitCode, CliError> {
             Ok(ExitCode::SUCCESS)
         }
         Command::Verify { file, model } => {
-            one_stdin([("FILE", file.as_str())].into_iter().chain(
-                model.as_deref().map(|m| ("--model", m)),
-            ))?;
+            one_stdin(
+                [("FILE", file.as_str())]
+                    .into_iter()
+                    .chain(model.as_deref().map(|m| ("--model", m))),
+            )?;
             let bytes = kinetics2d_cli::read_input(&file)?;
             let model_bytes = model
                 .as_deref()
@@ -305,6 +314,10 @@ fn main() -> ExitCode {
 fn command() -> clap::Command {
     let parameters = kinetics2d_cli::params_help::text();
     Cli::command()
-        .mut_subcommand("simulate", |c| c.after_long_help(format!("{SIMULATE_EXAMPLES}\n\n{parameters}")))
-        .mut_subcommand("verify", |c| c.after_long_help(format!("{VERIFY_EXAMPLES}\n\n{parameters}")))
+        .mut_subcommand("simulate", |c| {
+            c.after_long_help(format!("{SIMULATE_EXAMPLES}\n\n{parameters}"))
+        })
+        .mut_subcommand("verify", |c| {
+            c.after_long_help(format!("{VERIFY_EXAMPLES}\n\n{parameters}"))
+        })
 }

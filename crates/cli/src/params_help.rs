@@ -266,7 +266,10 @@ mod tests {
             "Wheel radius, m."
         );
         assert_eq!(first_sentence("μ, ≥ 0 (e.g. 0.7)."), "μ, ≥ 0 (e.g. 0.7).");
-        assert_eq!(first_sentence("Axle, m, > 0. `Default`: 1.4 m."), "Axle, m, > 0.");
+        assert_eq!(
+            first_sentence("Axle, m, > 0. `Default`: 1.4 m."),
+            "Axle, m, > 0."
+        );
         assert_eq!(one_line("[`A::B`] or\n[`C`]."), "`A::B` or `C`.");
     }
 

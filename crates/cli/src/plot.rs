@@ -145,8 +145,11 @@ pub struct Layout {
     pub legend_top: f64,
 }
 
-/// Legend entries per row.
-const LEGEND_COLUMNS: usize = 4;
+/// Legend entries per row, and their spacing, px.
+const LEGEND_COLUMNS: usize = 3;
+const LEGEND_SPACING: f64 = 360.0;
+/// The longest label the legend writes whole (longer ones end in `…`).
+const LEGEND_CHARS: usize = 42;
 
 impl Layout {
     /// The layout for `traces`: speed and heading always, yaw rate and slip angle when some
@@ -614,15 +617,15 @@ impl Svg {
         self.text(left - 56.0, y_mid, panel.y_label, "middle", 13.0, -90.0);
     }
 
-    /// The legend: each trace's line and label, four to a row, then the markers' meaning.
+    /// The legend: each trace's line and label, three to a row, then the markers' meaning.
     fn legend(&mut self, left: f64, top: f64, traces: &[Trace<'_>]) {
         for (i, trace) in traces.iter().enumerate() {
             let (colour, dash) = style(i);
-            let x = left + 270.0 * (i % LEGEND_COLUMNS) as f64;
+            let x = left + LEGEND_SPACING * (i % LEGEND_COLUMNS) as f64;
             let y = top + 22.0 * (i / LEGEND_COLUMNS) as f64;
             self.polyline(&[(x, y), (x + 36.0, y)], colour, dash);
-            let label: String = if trace.label.chars().count() > 30 {
-                let head: String = trace.label.chars().take(29).collect();
+            let label: String = if trace.label.chars().count() > LEGEND_CHARS {
+                let head: String = trace.label.chars().take(LEGEND_CHARS - 1).collect();
                 format!("{head}…")
             } else {
                 trace.label.to_owned()

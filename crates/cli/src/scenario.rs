@@ -20,8 +20,8 @@ use kinetics2d::single_track_dynamics::SingleTrackDynamicsParams;
 use kinetics2d::single_track_kinematics::SingleTrackKinematicsParams;
 use kinetics2d::state::serde_fields::{Millis, read_pair};
 use kinetics2d::state::{DVec2, State};
-use serde::{Deserialize, Serialize};
 use serde::de::{self, DeserializeOwned, Deserializer, MapAccess, SeqAccess, Visitor};
+use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
 use crate::CliError;
@@ -326,15 +326,18 @@ pub fn read_actions_csv<R: std::io::Read>(
     while let Some(row) = table.next_row()? {
         let a = row.required_number(0)?;
         let b = row.required_number(1)?;
-        let interval = match row.millis(2)? {
-            None => None,
-            Some(ms) => Some(u32::try_from(ms).ok().filter(|&ms| ms >= 1).ok_or_else(|| {
-                CliError::new(
-                    row.field(2),
-                    format!("must be a whole number of milliseconds >= 1, got {ms}"),
-                )
-            })?),
-        };
+        let interval =
+            match row.millis(2)? {
+                None => None,
+                Some(ms) => Some(u32::try_from(ms).ok().filter(|&ms| ms >= 1).ok_or_else(
+                    || {
+                        CliError::new(
+                            row.field(2),
+                            format!("must be a whole number of milliseconds >= 1, got {ms}"),
+                        )
+                    },
+                )?),
+            };
         actions.push(ActionInput {
             action: [a, b],
             interval,

@@ -94,10 +94,7 @@ impl<R: Read> Table<R> {
             .trim(csv::Trim::All)
             .from_reader(reader);
         let header_field = format!("{source} row 1");
-        let headers = reader
-            .headers()
-            .map_err(|e| csv_error(source, &e))?
-            .clone();
+        let headers = reader.headers().map_err(|e| csv_error(source, &e))?.clone();
         if headers.is_empty() || (headers.len() == 1 && headers[0].is_empty()) {
             return Err(CliError::new(
                 header_field,
@@ -287,9 +284,9 @@ impl Row<'_> {
         let Some(v) = self.number(column)? else {
             return Ok(None);
         };
-        whole_millis((v * 1000.0).round()).map(Some).ok_or_else(|| {
-            CliError::new(self.field(column), format!("{v} s is out of range"))
-        })
+        whole_millis((v * 1000.0).round())
+            .map(Some)
+            .ok_or_else(|| CliError::new(self.field(column), format!("{v} s is out of range")))
     }
 }
 
@@ -313,7 +310,11 @@ mod tests {
     fn columns_by_name_in_any_order() {
         let mut t = table(
             "b, a ,extra\n2,1,x\n 4 ,3.5,y\n",
-            vec![Column::required("a"), Column::required("b"), Column::optional("c")],
+            vec![
+                Column::required("a"),
+                Column::required("b"),
+                Column::optional("c"),
+            ],
             Others::Ignore,
         )
         .unwrap();
@@ -361,8 +362,19 @@ mod tests {
 
     #[test]
     fn seconds_become_milliseconds() {
-        let mut t = table("t\n0.1\n1.0005\n", vec![Column::required("t")], Others::Refuse).unwrap();
-        assert_eq!(t.next_row().unwrap().unwrap().seconds_as_millis(0).unwrap(), Some(100));
-        assert_eq!(t.next_row().unwrap().unwrap().seconds_as_millis(0).unwrap(), Some(1001));
+        let mut t = table(
+            "t\n0.1\n1.0005\n",
+            vec![Column::required("t")],
+            Others::Refuse,
+        )
+        .unwrap();
+        assert_eq!(
+            t.next_row().unwrap().unwrap().seconds_as_millis(0).unwrap(),
+            Some(100)
+        );
+        assert_eq!(
+            t.next_row().unwrap().unwrap().seconds_as_millis(0).unwrap(),
+            Some(1001)
+        );
     }
 }

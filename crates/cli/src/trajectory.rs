@@ -26,7 +26,10 @@ pub struct Recorded {
 /// A [`CliError`] for malformed input, a scenario (it has `actions`, not `states`), or a file
 /// without states.
 pub fn read(source: &Source<'_>) -> Result<Recorded, CliError> {
-    let text = source.bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(source.bytes);
+    let text = source
+        .bytes
+        .strip_prefix(b"\xEF\xBB\xBF")
+        .unwrap_or(source.bytes);
     let first = text.iter().find(|b| !b.is_ascii_whitespace());
     let recorded = if first == Some(&b'{') {
         read_json(source)?
@@ -43,7 +46,8 @@ pub fn read(source: &Source<'_>) -> Result<Recorded, CliError> {
 }
 
 fn read_json(source: &Source<'_>) -> Result<Recorded, CliError> {
-    let within = |e: CliError| CliError::new(format!("{} {}", source.name, e.field), e.message);
+    let name = crate::display_name(source.name);
+    let within = |e: CliError| CliError::new(format!("{name} {}", e.field), e.message);
     let file: PlotFile = scenario::parse_document(source.bytes).map_err(within)?;
     let model = match file.model {
         Some(value) => Some(scenario::parse_model(value).map_err(within)?.name()),
@@ -90,7 +94,8 @@ fn read_csv(source: &Source<'_>) -> Result<Recorded, CliError> {
             }
         })
         .collect();
-    let mut table = Table::new(source.bytes, source.name, columns, Others::Ignore)?;
+    let name = crate::display_name(source.name);
+    let mut table = Table::new(source.bytes, name, columns, Others::Ignore)?;
     let mut states = Vec::new();
     while let Some(row) = table.next_row()? {
         let frame = row

@@ -130,7 +130,12 @@ mod tests {
     #[test]
     fn full_ranges_leave_nothing_unchecked_but_the_dynamic_heading() {
         let all = limits(Some((-0.5, 0.5)), true, true);
-        for model in ["point_mass", "single_track_kinematics", "single_track_drift", "other"] {
+        for model in [
+            "point_mass",
+            "single_track_kinematics",
+            "single_track_drift",
+            "other",
+        ] {
             assert!(unchecked_notes(model, &all).is_empty(), "{model}");
         }
         let notes = unchecked_notes("single_track_dynamics", &all);
@@ -149,8 +154,14 @@ mod tests {
             "other",
         ] {
             let notes = unchecked_notes(model, &none);
-            assert!(notes[0].starts_with("no speed_range: "), "{model}: {notes:?}");
-            assert!(notes[1].starts_with("no accel_range: "), "{model}: {notes:?}");
+            assert!(
+                notes[0].starts_with("no speed_range: "),
+                "{model}: {notes:?}"
+            );
+            assert!(
+                notes[1].starts_with("no accel_range: "),
+                "{model}: {notes:?}"
+            );
             let steer = notes.iter().any(|n| n.contains("steer"));
             assert_eq!(steer, model != "point_mass", "{model}: {notes:?}");
         }
