@@ -256,7 +256,7 @@ pub fn run_simulate_with<W: Write, E: Write>(
         ));
     }
     let parsed = Instant::now();
-    let mut progress = Progress::new("steps", actions.len(), options.progress);
+    let mut progress = Progress::since("steps", actions.len(), options.progress, start);
     let run = model.simulate(&initial, &actions, &mut progress)?;
     progress.finish();
     drop(actions);
@@ -281,13 +281,21 @@ pub fn run_simulate_with<W: Write, E: Write>(
     }
     // Only a run that succeeds warns: bad input gets its one error line alone.
     write_warnings(&mut diag, &warnings);
+    let mut progress = Progress::since("states written", run.states.len(), options.progress, start);
     match options.format {
-        Format::Json => output::write_simulate(out, &spec, &run, model.extras()),
-        Format::Csv => {
-            output::write_simulate_csv(out, &run, model.extras(), model.applied_action_headers())
+        Format::Json => {
+            output::write_simulate_with(out, &spec, &run, model.extras(), &mut progress)
         }
+        Format::Csv => output::write_simulate_csv(
+            out,
+            &run,
+            model.extras(),
+            model.applied_action_headers(),
+            &mut progress,
+        ),
     }
     .map_err(|e| CliError::output(&e))?;
+    progress.finish();
     let written = Instant::now();
     let t = Timings {
         parse: parsed - start,
@@ -341,6 +349,7 @@ pub fn run_verify_with<W: Write, E: Write>(
     out: W,
     mut diag: E,
 ) -> Result<bool, CliError> {
+    let start = Instant::now();
     let file: VerifyFile = scenario::parse_document(input)?;
     let spec = match (options.model, file.model) {
         (Some(source), _) => model_from_file(source)?,
@@ -382,7 +391,7 @@ pub fn run_verify_with<W: Write, E: Write>(
     if file.states.is_empty() {
         return Err(CliError::new("states", "must hold at least one state"));
     }
-    let mut progress = Progress::new("transitions", states.len() - 1, options.progress);
+    let mut progress = Progress::since("transitions", states.len() - 1, options.progress, start);
     let transitions = model.verify_all_with(&states, &mut progress).map_err(|e| {
         // Re-index errors onto `states` when an initial state came first.
         if offset == 1 { renumber(e) } else { e }

@@ -29,6 +29,7 @@ use serde::ser::{SerializeSeq, SerializeStruct, Serializer};
 use serde_json::ser::{CompactFormatter, Formatter};
 
 use crate::models::{Extras, Run, Transition, Violation};
+use crate::progress::Progress;
 use crate::scenario::ModelSpec;
 
 /// One state with the model's field set.
@@ -159,12 +160,27 @@ pub fn write_simulate<W: Write>(
     run: &Run,
     extras: Extras,
 ) -> std::io::Result<()> {
+    write_simulate_with(out, model, run, extras, &mut Progress::hidden())
+}
+
+/// [`write_simulate`], reporting each state written to `progress`.
+///
+/// # Errors
+/// The writer's I/O error.
+pub fn write_simulate_with<W: Write>(
+    out: W,
+    model: &ModelSpec,
+    run: &Run,
+    extras: Extras,
+    progress: &mut Progress,
+) -> std::io::Result<()> {
     let mut out = std::io::BufWriter::with_capacity(1 << 16, out);
     let mut f = CompactFormatter;
     out.write_all(b"{\"model\":")?;
     serde_json::to_writer(&mut out, model).map_err(std::io::Error::from)?;
     out.write_all(b",\"states\":[")?;
     for (i, s) in run.states.iter().enumerate() {
+        progress.set(i);
         out.write_all(if i == 0 {
             b"{\"frame\":"
         } else {
@@ -261,6 +277,7 @@ pub fn write_simulate_csv<W: Write>(
     run: &Run,
     extras: Extras,
     action_headers: [&'static str; 2],
+    progress: &mut Progress,
 ) -> std::io::Result<()> {
     let mut csv = csv::WriterBuilder::new()
         .buffer_capacity(1 << 16)
@@ -277,6 +294,7 @@ pub fn write_simulate_csv<W: Write>(
         csv.write_field(&cell).map_err(io)
     };
     for (i, s) in run.states.iter().enumerate() {
+        progress.set(i);
         csv.write_field(s.frame.to_string()).map_err(io)?;
         for v in [
             s.position.x,

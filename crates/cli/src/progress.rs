@@ -29,10 +29,18 @@ pub struct Progress {
 }
 
 impl Progress {
-    /// Progress over `total` items called `label` (`steps`, `transitions`); nothing is ever
-    /// drawn unless `enabled`.
+    /// Progress over `total` items called `label` (`steps`, `transitions`), the work started
+    /// now; nothing is ever drawn unless `enabled`.
     #[must_use]
     pub fn new(label: &'static str, total: usize, enabled: bool) -> Self {
+        Self::since(label, total, enabled, Instant::now())
+    }
+
+    /// Progress of a phase of work that started at `start` (an earlier phase of the same run
+    /// counts towards the delay, so a run of several phases shows its bar after a second
+    /// however the time is split).
+    #[must_use]
+    pub fn since(label: &'static str, total: usize, enabled: bool, start: Instant) -> Self {
         let delay = std::env::var("KINETICS2D_PROGRESS_DELAY_MS")
             .ok()
             .and_then(|v| v.trim().parse::<u64>().ok())
@@ -41,7 +49,7 @@ impl Progress {
             enabled,
             label,
             total: total as u64,
-            start: Instant::now(),
+            start,
             delay,
             next_check: 0,
             bar: None,
@@ -71,7 +79,8 @@ impl Progress {
         if let Some(bar) = &self.bar {
             bar.set_position(done);
         } else if self.start.elapsed() >= self.delay {
-            let bar = ProgressBar::with_draw_target(Some(self.total), ProgressDrawTarget::stderr());
+            let bar = ProgressBar::with_draw_target(Some(self.total), ProgressDrawTarget::stderr())
+                .with_elapsed(self.start.elapsed());
             let template = format!(
                 "{{elapsed_precise}} [{{wide_bar}}] {{human_pos}}/{{human_len}} {} ({{per_sec}}, {{eta}} left)",
                 self.label
@@ -95,5 +104,31 @@ impl Progress {
 impl Drop for Progress {
     fn drop(&mut self) {
         self.finish();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_bar_waits_for_the_delay_and_needs_enabling() {
+        if std::env::var_os("KINETICS2D_PROGRESS_DELAY_MS").is_some() {
+            return;
+        }
+        let mut quick = Progress::new("steps", 1000, true);
+        for i in 0..1000 {
+            quick.set(i);
+        }
+        assert!(!quick.shown(), "a run shorter than a second has no bar");
+        let long_ago = Instant::now() - Duration::from_millis(1500);
+        let mut slow = Progress::since("steps", 1000, true, long_ago);
+        slow.set(0);
+        assert!(slow.shown(), "a run past a second shows its bar");
+        slow.finish();
+        assert!(!slow.shown());
+        let mut quiet = Progress::since("steps", 1000, false, long_ago);
+        quiet.set(0);
+        assert!(!quiet.shown(), "a disabled bar never shows");
     }
 }
