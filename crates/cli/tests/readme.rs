@@ -38,3 +38,61 @@ fn readme_demo_table_is_current() {
     }
     assert_eq!(lines, 6);
 }
+
+/// The shell block of the README that starts with `first_line`, up to its closing fence.
+fn readme_block(first_line: &str) -> String {
+    let readme = include_str!("../../../README.md");
+    let rest = readme
+        .split(&format!("```sh\n{first_line}\n"))
+        .nth(1)
+        .unwrap_or_else(|| panic!("the README has a block starting `{first_line}`"));
+    format!("{first_line}\n{}\n", rest.split("\n```").next().unwrap())
+}
+
+#[test]
+fn readme_plot_is_made_by_the_command_it_prints() {
+    let dir = common::temp_dir("readme-turn");
+    std::fs::create_dir(dir.join("docs")).unwrap();
+    let out = common::shell(&readme_block("cat > turn.json <<'EOF'"), &dir);
+    assert_eq!(out.code, Some(0), "{out:?}");
+    let made = std::fs::read_to_string(dir.join("docs/turn.svg")).unwrap();
+    let shown = include_str!("../../../docs/turn.svg");
+    assert!(
+        made == shown,
+        "docs/turn.svg is not what the README's command makes: run the block in the README's \
+         `Plots` paragraph from the repository's top folder"
+    );
+    let readme = include_str!("../../../README.md");
+    assert!(readme.contains("![The U-turn"), "the README shows the plot");
+    // The pipe the README prints verifies the run.
+    let pipe = "kinetics2d simulate turn.json --actions turn.csv | kinetics2d verify -";
+    assert!(readme.contains(pipe));
+    let out = common::shell(pipe, &dir);
+    assert_eq!(out.code, Some(0), "{out:?}");
+    assert_eq!(common::json(&out.stdout)["valid"], true);
+    // The CSV error the README shows is the one the binary prints.
+    let csv = std::fs::read_to_string(dir.join("turn.csv")).unwrap();
+    let mut lines: Vec<&str> = csv.lines().collect();
+    lines[2] = "1.0,fast";
+    std::fs::write(dir.join("turn.csv"), lines.join("\n")).unwrap();
+    let out = common::shell("kinetics2d simulate turn.json --actions turn.csv", &dir);
+    assert_eq!(out.code, Some(2), "{out:?}");
+    let shown = "error: turn.csv row 3, column steer: \"fast\" is not a number";
+    assert!(readme.contains(&format!("`{shown}`")));
+    assert_eq!(out.stderr.trim_end(), shown);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn readme_help_claims_hold() {
+    // "`simulate --help` and `verify --help` list every model's parameters with their units
+    // and defaults".
+    for sub in ["simulate", "verify"] {
+        let out = common::run(&[sub, "--help"], b"");
+        assert!(
+            out.stdout
+                .contains("single_track_drift\n    lf  (number, required)"),
+            "{sub}"
+        );
+    }
+}
