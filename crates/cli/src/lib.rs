@@ -1,13 +1,21 @@
-//! The library behind the `kinetics2d` command line (docs/semantics.md §7): `simulate` and `verify` of
-//! JSON scenario files, and a demo that plots the four models.
+//! The library behind the `kinetics2d` command line (docs/semantics.md §7): `simulate`,
+//! `verify` and `plot` of your own scenarios and trajectories (JSON or CSV), and a demo that
+//! plots the four models.
 //!
-//! The binary is a thin layer over [`run_simulate`], [`run_verify`] and [`demo::run_demo`];
-//! each takes the input bytes and writers, so tests and benches call them directly.
+//! The binary is a thin layer over [`run_simulate_with`], [`run_verify_with`], [`run_plot`]
+//! and [`demo::run_demo_with`]; each takes the input bytes and writers, so tests and benches
+//! call them directly ([`run_simulate`] and [`run_verify`] are the plain forms).
 //!
-//! - [`scenario`]: the input types (serde, unknown fields refused, errors naming the field);
+//! - [`scenario`]: the input types (serde, unknown fields refused, errors naming the field) and
+//!   the actions CSV;
+//! - [`table`]: CSV input, columns by name, streamed, errors naming the row and column;
+//! - [`trajectory`]: the files `plot` draws (JSON or CSV states);
 //! - [`models`]: one enum over the built models, dispatching `step` and the checks;
-//! - [`output`]: the JSON documents, streamed;
-//! - [`demo`]: the embedded city manoeuvre, its table and its SVG plot.
+//! - [`output`]: the JSON and CSV documents, streamed;
+//! - [`plot`]: the one figure of every command, SVG or PNG;
+//! - [`progress`]: the progress bar of long work on a terminal;
+//! - [`params_help`]: the model parameters of `--help`, from the params structs' schemas;
+//! - [`demo`]: the embedded city manoeuvre and its table.
 //!
 //! Exit codes of the binary: 0 success (verify: valid), 1 verify found an invalid transition,
 //! 2 bad input, with one line `error: <field>: <message>` on stderr and nothing on stdout. The

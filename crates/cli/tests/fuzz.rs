@@ -1,9 +1,11 @@
 //! Seeded random scenarios through `run_simulate` and `run_verify`, in-process: valid ones
-//! across every model, backend, range shape and action form, and ones with a single absurd or
-//! malformed value mixed in. Whatever the input: no panic; either a complete JSON document
+//! across every model, backend, range shape and action form (JSON, or a CSV file of actions
+//! with its columns in any order), and ones with a single absurd or malformed value mixed in
+//! (a JSON value or a CSV cell). Whatever the input: no panic; either a complete JSON document
 //! with every state number finite and every heading in [0, 2π) (exit 0/1) or one error line
-//! naming a field (exit 2); and a trajectory the model produced itself, left untouched,
-//! verifies as valid.
+//! naming a field (exit 2); actions read from CSV give the run the same actions in JSON give;
+//! and a trajectory the model produced itself, left untouched, verifies as valid, whether its
+//! states are copied into a verify file or the `simulate` output is piped in as it is.
 //!
 //! A fuzz run of this kind found that a steering range wholly beyond ±π/2 made the kinematic
 //! model's verification panic (`single-track-kinematics/tests/verify.rs` pins that case).
@@ -166,6 +168,77 @@ fn action(rng: &mut Rng) -> Value {
     }
 }
 
+/// The actions of `doc` as a CSV file with the model's column names, the columns in a random
+/// order, an `interval` column when some action has one (empty cells for the others), and,
+/// when `spoil`, one cell or row made malformed. Returns `None` when an action is not a
+/// plain pair or `{"action", "interval"}` (a spoiled JSON action).
+fn actions_csv(rng: &mut Rng, doc: &Value, spoil: bool) -> Option<String> {
+    let point_mass = doc["model"]["type"] == "point_mass";
+    let names = if point_mass {
+        ["ax", "ay"]
+    } else {
+        ["accel", "steer"]
+    };
+    let mut rows = Vec::new();
+    for a in doc["actions"].as_array()? {
+        let (pair, interval) = match a {
+            Value::Array(p) => (p, None),
+            Value::Object(m) => (m.get("action")?.as_array()?, m.get("interval")),
+            _ => return None,
+        };
+        let [x, y] = [pair.first()?.as_f64()?, pair.get(1)?.as_f64()?];
+        let interval = interval
+            .map(|i| i.as_u64().map(|v| v.to_string()))
+            .unwrap_or(Some(String::new()))?;
+        rows.push([format!("{x:?}"), format!("{y:?}"), interval]);
+    }
+    let with_interval = rows.iter().any(|r| !r[2].is_empty()) || rng.chance(0.2);
+    let mut order: Vec<usize> = if with_interval {
+        vec![0, 1, 2]
+    } else {
+        vec![0, 1]
+    };
+    for i in (1..order.len()).rev() {
+        let j = usize::try_from(rng.next() % (i as u64 + 1)).unwrap_or(0);
+        order.swap(i, j);
+    }
+    let header = [names[0], names[1], "interval"];
+    let mut lines = vec![
+        order
+            .iter()
+            .map(|&c| header[c])
+            .collect::<Vec<_>>()
+            .join(","),
+    ];
+    for r in &rows {
+        lines.push(
+            order
+                .iter()
+                .map(|&c| r[c].as_str())
+                .collect::<Vec<_>>()
+                .join(","),
+        );
+    }
+    if spoil {
+        let line = 1 + usize::try_from(rng.next() % rows.len().max(1) as u64).unwrap_or(0);
+        let bad = rng.pick(&[
+            "x", "nan", "inf", "", "1e999", "0.5.1", "\"q\"", "1,2", "-0",
+        ]);
+        let mut cells: Vec<String> = lines[line.min(lines.len() - 1)]
+            .split(',')
+            .map(str::to_owned)
+            .collect();
+        let c = usize::try_from(rng.next() % cells.len() as u64).unwrap_or(0);
+        cells[c] = bad.to_owned();
+        let i = line.min(lines.len() - 1);
+        lines[i] = cells.join(",");
+        if rng.chance(0.1) {
+            lines[0] = lines[0].replace(names[1], "stear");
+        }
+    }
+    Some(lines.join("\n") + "\n")
+}
+
 /// Replaces one number somewhere in `doc` (model, a state or an action) by an absurd value.
 fn spoil(rng: &mut Rng, doc: &mut Value) {
     let target = rng.pick(&["model", "initial_state", "actions", "states"]);
@@ -197,7 +270,21 @@ enum Kind {
     Verify { own: bool },
 }
 
-fn scenario(rng: &mut Rng) -> (Kind, String) {
+/// How a case's input is handed over.
+#[derive(Clone, PartialEq)]
+enum Input {
+    /// One JSON document.
+    Json(String),
+    /// A simulate scenario without actions, and its actions as CSV (`spoiled`: one bad cell);
+    /// `reference`: the same scenario with JSON actions, when the CSV is clean.
+    Csv {
+        scenario: String,
+        csv: String,
+        reference: Option<String>,
+    },
+}
+
+fn scenario(rng: &mut Rng) -> (Kind, Input) {
     let mut own = false;
     let simulate = rng.chance(0.6);
     let mut doc = json!({"model": model(rng), "initial_state": state(rng, 0)});
@@ -209,6 +296,13 @@ fn scenario(rng: &mut Rng) -> (Kind, String) {
         let mut out = Vec::new();
         let text = doc.to_string();
         if kinetics2d_cli::run_simulate(text.as_bytes(), &mut out, Vec::new(), false).is_ok() {
+            if rng.chance(0.4) {
+                // The pipe: `simulate | verify -`, the output as it is.
+                return (
+                    Kind::Verify { own: true },
+                    Input::Json(String::from_utf8(out).unwrap_or_default()),
+                );
+            }
             if let Ok(Value::Object(mut run)) = serde_json::from_slice::<Value>(&out) {
                 let mut states = run.remove("states").unwrap_or(Value::Null);
                 if let Value::Array(items) = &mut states {
@@ -244,6 +338,28 @@ fn scenario(rng: &mut Rng) -> (Kind, String) {
     if !simulate {
         doc.as_object_mut().map(|m| m.remove("actions"));
     }
+    if simulate && rng.chance(0.3) {
+        // Actions from CSV, now and then with a bad cell, and the scenario left whole.
+        let spoiled = rng.chance(0.3);
+        if let Some(csv) = actions_csv(rng, &doc, spoiled) {
+            let mut reference = (!spoiled).then(|| doc.to_string());
+            if let Some(m) = doc.as_object_mut() {
+                m.remove("actions");
+            }
+            if rng.chance(0.2) {
+                spoil(rng, &mut doc);
+                reference = None;
+            }
+            return (
+                Kind::Simulate,
+                Input::Csv {
+                    scenario: doc.to_string(),
+                    csv,
+                    reference,
+                },
+            );
+        }
+    }
     if rng.chance(0.25) {
         spoil(rng, &mut doc);
         own = false;
@@ -253,7 +369,7 @@ fn scenario(rng: &mut Rng) -> (Kind, String) {
     } else {
         Kind::Verify { own }
     };
-    (kind, doc.to_string())
+    (kind, Input::Json(doc.to_string()))
 }
 
 /// Every number of every state in a simulate document is finite (`serde_json` writes NaN as
@@ -285,16 +401,36 @@ fn random_scenarios_never_panic_and_answer_in_the_contract() {
     let cases = setting("FUZZ_CASES", 600);
     let mut rng = Rng(0x9E37_79B9_7F4A_7C15 ^ setting("FUZZ_SEED", 0).wrapping_mul(0x2545_F491));
     let (mut simulated, mut verified, mut rejected, mut own_accepted) = (0, 0, 0, 0);
+    let (mut from_csv, mut csv_matched) = (0, 0);
     for case in 0..cases {
-        let (kind, text) = scenario(&mut rng);
+        let (kind, input) = scenario(&mut rng);
         let simulate = kind == Kind::Simulate;
         let (mut out, mut diag) = (Vec::new(), Vec::new());
-        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            if simulate {
+        let text = match &input {
+            Input::Json(text) => text.clone(),
+            Input::Csv { scenario, csv, .. } => format!("{scenario} with actions.csv:\n{csv}"),
+        };
+        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match &input {
+            Input::Json(text) if simulate => {
                 kinetics2d_cli::run_simulate(text.as_bytes(), &mut out, &mut diag, false)
                     .map(|_| true)
-            } else {
-                kinetics2d_cli::run_verify(text.as_bytes(), &mut out, &mut diag)
+            }
+            Input::Json(text) => kinetics2d_cli::run_verify(text.as_bytes(), &mut out, &mut diag),
+            Input::Csv { scenario, csv, .. } => {
+                let options = kinetics2d_cli::SimulateOptions {
+                    actions: Some(kinetics2d_cli::Source {
+                        name: "actions.csv",
+                        bytes: csv.as_bytes(),
+                    }),
+                    ..kinetics2d_cli::SimulateOptions::default()
+                };
+                kinetics2d_cli::run_simulate_with(
+                    scenario.as_bytes(),
+                    &options,
+                    &mut out,
+                    &mut diag,
+                )
+                .map(|_| true)
             }
         }));
         let Ok(result) = result else {
@@ -307,6 +443,26 @@ fn random_scenarios_never_panic_and_answer_in_the_contract() {
                 if simulate {
                     assert!(states_are_finite(&doc), "case {case}: {doc} from {text}");
                     simulated += 1;
+                    if let Input::Csv { reference, .. } = &input {
+                        from_csv += 1;
+                        if let Some(reference) = reference {
+                            // The same actions in JSON give the same run, byte for byte.
+                            let mut json_out = Vec::new();
+                            let json = kinetics2d_cli::run_simulate(
+                                reference.as_bytes(),
+                                &mut json_out,
+                                Vec::new(),
+                                false,
+                            );
+                            if json.is_ok() {
+                                assert_eq!(
+                                    json_out, out,
+                                    "case {case}: CSV and JSON actions differ: {text}"
+                                );
+                                csv_matched += 1;
+                            }
+                        }
+                    }
                 } else {
                     assert!(doc["valid"].is_boolean(), "case {case}: {doc}");
                     if kind == (Kind::Verify { own: true }) {
@@ -331,7 +487,9 @@ fn random_scenarios_never_panic_and_answer_in_the_contract() {
         share(simulated) > 150
             && share(verified) > 30
             && share(rejected) > 60
-            && share(own_accepted) > 20,
-        "{simulated} {verified} {rejected} {own_accepted} of {cases}"
+            && share(own_accepted) > 20
+            && share(from_csv) > 30
+            && share(csv_matched) > 15,
+        "{simulated} {verified} {rejected} {own_accepted} {from_csv} {csv_matched} of {cases}"
     );
 }
