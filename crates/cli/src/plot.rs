@@ -528,18 +528,17 @@ impl Svg {
         let (x_min, x_max, y_min, y_max) =
             extent(series.iter().flatten().copied().map(clamp)).unwrap_or((0.0, 1.0, 0.0, 1.0));
         let y_count = (rect.height / 45.0).clamp(2.0, 8.0).floor();
-        let ((x_lo, x_hi), (y_lo, y_hi), x_ticks, y_ticks) = match panel.range {
-            Some((xr, yr)) => (
+        let ((x_lo, x_hi), (y_lo, y_hi), x_ticks, y_ticks) = if let Some((xr, yr)) = panel.range {
+            (
                 xr,
                 yr,
                 nice_ticks(xr.0, xr.1, 6.0),
                 nice_ticks(yr.0, yr.1, y_count + 2.0),
-            ),
-            None => {
-                let xt = nice_ticks(x_min, x_max, 6.0);
-                let yt = nice_ticks(y_min, y_max, y_count);
-                ((xt[0], xt[xt.len() - 1]), (yt[0], yt[yt.len() - 1]), xt, yt)
-            }
+            )
+        } else {
+            let xt = nice_ticks(x_min, x_max, 6.0);
+            let yt = nice_ticks(y_min, y_max, y_count);
+            ((xt[0], xt[xt.len() - 1]), (yt[0], yt[yt.len() - 1]), xt, yt)
         };
         let px = |x: f64| rect.left + (x - x_lo) / (x_hi - x_lo) * rect.width;
         let py = |y: f64| rect.top + rect.height - (y - y_lo) / (y_hi - y_lo) * rect.height;

@@ -121,7 +121,9 @@ mod tests {
             quick.set(i);
         }
         assert!(!quick.shown(), "a run shorter than a second has no bar");
-        let long_ago = Instant::now() - Duration::from_millis(1500);
+        let Some(long_ago) = Instant::now().checked_sub(Duration::from_millis(1500)) else {
+            return;
+        };
         let mut slow = Progress::since("steps", 1000, true, long_ago);
         slow.set(0);
         assert!(slow.shown(), "a run past a second shows its bar");

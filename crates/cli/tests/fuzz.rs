@@ -187,9 +187,8 @@ fn actions_csv(rng: &mut Rng, doc: &Value, spoil: bool) -> Option<String> {
             _ => return None,
         };
         let [x, y] = [pair.first()?.as_f64()?, pair.get(1)?.as_f64()?];
-        let interval = interval
-            .map(|i| i.as_u64().map(|v| v.to_string()))
-            .unwrap_or(Some(String::new()))?;
+        let interval =
+            interval.map_or(Some(String::new()), |i| i.as_u64().map(|v| v.to_string()))?;
         rows.push([format!("{x:?}"), format!("{y:?}"), interval]);
     }
     let with_interval = rows.iter().any(|r| !r[2].is_empty()) || rng.chance(0.2);
@@ -229,7 +228,7 @@ fn actions_csv(rng: &mut Rng, doc: &Value, spoil: bool) -> Option<String> {
             .map(str::to_owned)
             .collect();
         let c = usize::try_from(rng.next() % cells.len() as u64).unwrap_or(0);
-        cells[c] = bad.to_owned();
+        bad.clone_into(&mut cells[c]);
         let i = line.min(lines.len() - 1);
         lines[i] = cells.join(",");
         if rng.chance(0.1) {

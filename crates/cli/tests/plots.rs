@@ -3,6 +3,9 @@
 //! scales on the path's axes), the SVG parsed (the path's points where the states map to, the
 //! start and end markers).
 
+// Pixel coordinates and colour channels are small non-negative numbers cast on purpose.
+#![allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+
 mod common;
 
 use kinetics2d::state::State;
