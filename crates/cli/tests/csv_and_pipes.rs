@@ -184,7 +184,9 @@ fn csv_action_errors_name_the_row_and_column(
     #[case] field: &str,
     #[case] words: &str,
 ) {
-    let dir = common::temp_dir(&format!("csv-bad-{}", field.len() * 31 + csv.len()));
+    static CASE: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let case = CASE.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let dir = common::temp_dir(&format!("csv-bad-{case}"));
     write(&dir, "s.json", KINEMATIC_NO_ACTIONS);
     write(&dir, "a.csv", csv);
     let out = common::shell("kinetics2d simulate s.json --actions a.csv", &dir);
