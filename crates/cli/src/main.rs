@@ -27,7 +27,8 @@ A scenario file:
    \"initial_state\": {\"frame\": 0, \"x\": 0, \"y\": 0, \"heading\": 0, \"speed\": 10},
    \"actions\": [[1.0, 0.1], {\"action\": [0.5, 0.05], \"interval\": 50}]}";
 
-const ABOUT: &str = "Physics models for traffic participants: simulate, verify and plot your scenarios";
+const ABOUT: &str =
+    "Physics models for traffic participants: simulate, verify and plot your scenarios";
 
 const LONG_ABOUT: &str = "\
 Physics models for traffic participants: simulate, verify and plot JSON scenarios.
