@@ -118,7 +118,7 @@ fn states_of(trajectory: &Bound<'_, PyAny>) -> PyResult<Trajectory> {
     Trajectory::from_states(states).map_err(|e| value_error(&e))
 }
 
-fn verify_state<M: Verifier>(
+fn verify_state<M: Verifier + PhysicsModel>(
     model: &M,
     state: &Bound<'_, PyAny>,
     last_state: &Bound<'_, PyAny>,
@@ -126,14 +126,39 @@ fn verify_state<M: Verifier>(
 ) -> PyResult<bool> {
     let s = state::extract(state, "state")?;
     let last = state::extract(last_state, "last_state")?;
-    model
+    let valid = model
         .verify_state(&s, &last, args::interval(interval)?)
-        .map_err(|e| value_error(&e))
+        .map_err(|e| value_error(&e))?;
+    warn_range_notes(state.py(), model.unchecked_notes())?;
+    Ok(valid)
 }
 
-fn verify_states<M: Verifier>(model: &M, trajectory: &Bound<'_, PyAny>) -> PyResult<bool> {
+fn verify_states<M: Verifier + PhysicsModel>(
+    model: &M,
+    trajectory: &Bound<'_, PyAny>,
+) -> PyResult<bool> {
     let t = states_of(trajectory)?;
-    model.verify_states(&t).map_err(|e| value_error(&e))
+    let valid = model.verify_states(&t).map_err(|e| value_error(&e))?;
+    warn_range_notes(trajectory.py(), model.unchecked_notes())?;
+    Ok(valid)
+}
+
+/// Each note as a `kinetics2d.RangeWarning`, with the words the command line prints (the
+/// default warnings filter shows each once per calling line).
+fn warn_range_notes(py: Python<'_>, notes: Vec<String>) -> PyResult<()> {
+    if notes.is_empty() {
+        return Ok(());
+    }
+    let category = py.import("kinetics2d")?.getattr("RangeWarning")?;
+    for note in notes {
+        PyErr::warn(
+            py,
+            &category,
+            &std::ffi::CString::new(note).unwrap_or_default(),
+            1,
+        )?;
+    }
+    Ok(())
 }
 
 /// The parameters of the kinematic and dynamic models' `step`.
@@ -591,21 +616,7 @@ fn tire_arg(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Option<params::Arg>> {
 /// line's words.
 fn new_model<M: PhysicsModel>(params: M::Params) -> PyResult<M> {
     let model = M::new(params).map_err(|e| value_error(&e))?;
-    let notes = model.range_notes();
-    if !notes.is_empty() {
-        Python::attach(|py| -> PyResult<()> {
-            let category = py.import("kinetics2d")?.getattr("RangeWarning")?;
-            for note in notes {
-                PyErr::warn(
-                    py,
-                    &category,
-                    &std::ffi::CString::new(note).unwrap_or_default(),
-                    1,
-                )?;
-            }
-            Ok(())
-        })?;
-    }
+    Python::attach(|py| warn_range_notes(py, model.range_notes()))?;
     Ok(model)
 }
 
