@@ -1,0 +1,110 @@
+//! The parallel batch step against the serial one: the same bits on any number of threads.
+//!
+//! The kit enables no `parallel` feature: the caller, compiled with its crate's feature,
+//! hands `step_batch_par` over as a closure, `|m, batch, actions| m.step_batch_par(batch,
+//! actions, None)`.
+
+use std::path::Path;
+
+use kinetics2d_integrate::{ActionColumns, Batch, BatchStep};
+use kinetics2d_state::Result;
+
+use crate::batch::bits;
+use crate::snapshot::assert_pinned_file;
+
+/// The input of a pinned parallel run: the state and action columns, the number of steps (of
+/// the model's interval), and the agents whose final states the pin prints.
+#[derive(Debug, Clone)]
+pub struct Run<const N: usize> {
+    /// The state columns, in the model's order.
+    pub states: [Vec<f64>; N],
+    /// The action columns.
+    pub actions: [Vec<f64>; 2],
+    /// Steps of the model's default interval.
+    pub steps: usize,
+    /// The agents printed in the pin.
+    pub agents: Vec<usize>,
+}
+
+impl<const N: usize> Run<N> {
+    /// `steps` steps of `states` under `actions`, pinning the final states of `agents`.
+    #[must_use]
+    pub fn new(
+        states: [Vec<f64>; N],
+        actions: [Vec<f64>; 2],
+        steps: usize,
+        agents: &[usize],
+    ) -> Self {
+        let agents = agents.to_vec();
+        Self {
+            states,
+            actions,
+            steps,
+            agents,
+        }
+    }
+}
+
+/// The thread counts of [`assert_matches_serial`].
+pub const THREADS: [usize; 4] = [1, 2, 3, 4];
+
+/// Steps the columns `steps` times with the serial `step_batch` (the model's interval), then
+/// the same input `steps` times with `parallel` on rayon pools of 1, 2, 3 and 4 threads: every
+/// bit of every column equal to the serial result. Returns the serial result.
+pub fn assert_matches_serial<M, const N: usize>(
+    model: &M,
+    states: &[Vec<f64>; N],
+    actions: &[Vec<f64>; 2],
+    steps: usize,
+    parallel: impl Fn(&M, &mut Batch<'_, N>, ActionColumns<'_>) -> Result<()> + Sync,
+) -> [Vec<f64>; N]
+where
+    M: BatchStep<N>,
+{
+    let actions = ActionColumns::new(&actions[0], &actions[1]);
+    let mut serial = states.clone();
+    for _ in 0..steps {
+        let mut batch = Batch::new(serial.each_mut().map(|c| &mut c[..]));
+        model
+            .step_batch(&mut batch, actions, None)
+            .unwrap_or_else(|e| panic!("serial: {e}"));
+    }
+    let want = bits(&serial);
+    for threads in THREADS {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap_or_else(|e| panic!("a pool of {threads} threads: {e}"));
+        let mut cols = states.clone();
+        for _ in 0..steps {
+            let mut batch = Batch::new(cols.each_mut().map(|c| &mut c[..]));
+            pool.install(|| parallel(model, &mut batch, actions))
+                .unwrap_or_else(|e| panic!("{threads} threads: {e}"));
+        }
+        let got = bits(&cols);
+        for (k, name) in M::STATE_COLUMNS.iter().enumerate() {
+            if let Some(i) = (0..got[k].len()).find(|&i| got[k][i] != want[k][i]) {
+                panic!(
+                    "{threads} threads: agent {i}, {name}: {:?}, serial {:?}",
+                    cols[k][i], serial[k][i]
+                );
+            }
+        }
+    }
+    serial
+}
+
+/// [`assert_matches_serial`] on `run`, and the serial result equal to the pin in the file at
+/// `pinned` ([`crate::snapshot::assert_pinned_file`]: the printed states of `run.agents` and the
+/// hash of every column).
+pub fn assert_pinned<M, const N: usize>(
+    model: &M,
+    run: &Run<N>,
+    pinned: impl AsRef<Path>,
+    parallel: impl Fn(&M, &mut Batch<'_, N>, ActionColumns<'_>) -> Result<()> + Sync,
+) where
+    M: BatchStep<N>,
+{
+    let out = assert_matches_serial(model, &run.states, &run.actions, run.steps, parallel);
+    assert_pinned_file(M::STATE_COLUMNS, &out, &run.agents, pinned);
+}

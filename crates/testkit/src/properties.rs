@@ -1,0 +1,79 @@
+//! Properties every single-track model has: finite output from any finite input (random
+//! inputs with proptest), and braking to rest without creeping backwards.
+
+use kinetics2d_state::{Error, PhysicsModel, State, VehicleAction};
+use proptest::test_runner::{Config, TestCaseError, TestRunner};
+
+/// Any finite input, of any magnitude (positions, headings, speeds and accelerations up to
+/// ±1e300, steering up to ±1e3 rad, intervals 1 to 999 ms), gives a finite output or a typed
+/// error (`Error::Overflow` when the magnitudes are too large for f64): never NaN, never a
+/// panic. `cases` random inputs (proptest, shrinking a failure to a small one).
+pub fn assert_finite_or_overflow<M>(model: &M, cases: u32)
+where
+    M: PhysicsModel<Action = VehicleAction>,
+{
+    let config = Config {
+        cases,
+        failure_persistence: None,
+        ..Config::default()
+    };
+    let inputs = (
+        -1e300f64..1e300,
+        -1e300f64..1e300,
+        -1e300f64..1e300,
+        -1e300f64..1e300,
+        -1e3f64..1e3,
+        1u32..1000,
+    );
+    let result = TestRunner::new(config).run(&inputs, |(x, heading, speed, accel, steer, ms)| {
+        let state = State::new(0, x, -x, heading, speed);
+        match model.step(&state, VehicleAction::new(accel, steer), Some(ms)) {
+            Ok(step) => step
+                .state
+                .validate()
+                .map_err(|e| TestCaseError::fail(format!("{e}: {:?}", step.state))),
+            Err(Error::Overflow { .. }) => Ok(()),
+            Err(e) => Err(TestCaseError::fail(format!("{e}"))),
+        }
+    });
+    if let Err(e) = result {
+        panic!("{e}");
+    }
+}
+
+/// Braking from `start` under `action`: `steps` steps, each moving forward along the velocity
+/// it starts with (no creep backwards), the speed then 0, and one more step moving nothing
+/// (position and heading held). Returns the states, `start` first.
+pub fn assert_brakes_to_rest_without_creep<M>(
+    model: &M,
+    start: State,
+    action: VehicleAction,
+    steps: usize,
+) -> Vec<State>
+where
+    M: PhysicsModel<Action = VehicleAction>,
+{
+    let step = |s: &State| {
+        model
+            .step(s, action, None)
+            .unwrap_or_else(|e| panic!("{e}"))
+            .state
+    };
+    let mut states = vec![start];
+    for _ in 0..steps {
+        let last = states[states.len() - 1];
+        let next = step(&last);
+        let forward = (next.position - last.position).dot(last.velocity);
+        assert!(forward >= 0.0, "creeps backwards: {last:?} -> {next:?}");
+        states.push(next);
+    }
+    let stopped = states[steps];
+    assert_eq!(stopped.speed, 0.0, "not stopped after {steps} steps");
+    let held = step(&stopped);
+    assert_eq!(
+        (held.position, held.heading),
+        (stopped.position, stopped.heading),
+        "moves after the stop"
+    );
+    states
+}

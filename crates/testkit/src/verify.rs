@@ -1,0 +1,93 @@
+//! No false rejection, for any model with a verifier: what the model itself produces is
+//! accepted.
+//!
+//! - [`assert_own_trajectories_accepted`]: seeded random trajectories of the model (random
+//!   starts, random actions reaching beyond the ranges, random intervals) are each accepted
+//!   whole by `Verifier::verify_states`;
+//! - [`assert_accepted`]: one transition accepted by the full check and by `verify_state`.
+
+use kinetics2d_state::{PhysicsModel, State, Trajectory};
+use kinetics2d_verify::{Verifier, report, transition_interval};
+
+use crate::Rng;
+use crate::columns::ActionRow;
+
+/// `last → state` (over the frame difference) is valid by the model's full check and by
+/// `verify_state`; returns the verdict for further checks.
+pub fn assert_accepted<M: Verifier>(
+    model: &M,
+    state: &State,
+    last: &State,
+) -> kinetics2d_verify::Transition<M::Action> {
+    let interval = transition_interval(state, last, None).unwrap_or_else(|e| panic!("{e}"));
+    let t = model
+        .check_transition(state, last, interval)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(t.valid, "rejected {last:?} -> {state:?}: {t:?}");
+    assert_eq!(model.verify_state(state, last, None), Ok(true));
+    t
+}
+
+/// A random start: frame 0, 1 000 or −40 ms, position within 10 km, heading within ±10 rad,
+/// speed at rest, on either end of the model's speed range or up to 2 m/s beyond it (within
+/// [−5, 30] m/s for an unbounded range).
+pub fn random_start<M: PhysicsModel>(model: &M, rng: &mut Rng) -> State {
+    let (lo, hi) = model
+        .limits()
+        .speed
+        .map_or((-5.0, 30.0), |b| (b.min(), b.max()));
+    // At rest, on either end of the range (three times in eight), or anywhere near it.
+    let speed = [0.0, lo, hi]
+        .get(rng.index(8))
+        .copied()
+        .unwrap_or_else(|| rng.uniform(lo - 2.0, hi + 2.0));
+    State::new(
+        rng.pick(&[0, 1_000, -40]),
+        rng.uniform(-1e4, 1e4),
+        rng.uniform(-1e4, 1e4),
+        rng.uniform(-10.0, 10.0),
+        speed,
+    )
+}
+
+/// `count` trajectories of `steps` steps each, seeded by `seed`: from [`random_start`], each
+/// step under an [`ActionRow::random`] action over a random interval (one of 100, 33, 9, 50, 4
+/// and 1 ms, or 1 to 300 ms); every trajectory accepted whole by `verify_states` (the model's
+/// own output: a rejection is a false one). A rejection panics naming the first rejected
+/// transition.
+pub fn assert_own_trajectories_accepted<M>(model: &M, count: usize, steps: usize, seed: u64)
+where
+    M: PhysicsModel + Verifier + core::fmt::Debug,
+    <M as PhysicsModel>::Action: ActionRow,
+{
+    let mut rng = Rng::new(seed);
+    for run in 0..count {
+        let mut state = random_start(model, &mut rng);
+        let mut trajectory = Trajectory::with_capacity(steps + 1);
+        trajectory.push(state).unwrap_or_else(|e| panic!("{e}"));
+        let mut actions = Vec::with_capacity(steps);
+        for _ in 0..steps {
+            let action = <M as PhysicsModel>::Action::random(model.limits(), &mut rng);
+            let interval = match rng.below(4) {
+                0 => rng.pick(&[100, 33, 9, 50, 4, 1]),
+                _ => 1 + rng.below(300),
+            };
+            state = model
+                .step(&state, action, Some(interval))
+                .unwrap_or_else(|e| panic!("run {run}: {e}"))
+                .state;
+            trajectory.push(state).unwrap_or_else(|e| panic!("{e}"));
+            actions.push((action, interval));
+        }
+        if model.verify_states(&trajectory) != Ok(true) {
+            let r = report(model, &trajectory).unwrap_or_else(|e| panic!("{e}"));
+            let k = r.transitions.iter().position(|t| !t.valid);
+            panic!(
+                "run {run} of seed {seed:#x}: the model's own trajectory is rejected at transition {k:?}\n{model:?}\nstates {:?}\nactions {:?}\n{:?}",
+                k.map(|k| &trajectory.states()[k..=k + 1]),
+                k.map(|k| actions[k]),
+                r.first_invalid()
+            );
+        }
+    }
+}
