@@ -8,36 +8,8 @@
 //! A fuzz run of this kind found that a steering range wholly beyond ±π/2 made the kinematic
 //! model's verification panic (`single-track-kinematics/tests/verify.rs` pins that case).
 
+use kinetics2d_testkit::Rng;
 use serde_json::{Value, json};
-
-/// Marsaglia's xorshift64: deterministic and dependency-free.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-    /// Uniform in [0, 1).
-    fn unit(&mut self) -> f64 {
-        // 53 random bits: exact in f64.
-        #[allow(clippy::cast_precision_loss)]
-        let bits = (self.next() >> 11) as f64;
-        bits / 9_007_199_254_740_992.0
-    }
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-    fn chance(&mut self, p: f64) -> bool {
-        self.unit() < p
-    }
-    fn pick<T: Clone>(&mut self, items: &[T]) -> T {
-        let i = usize::try_from(self.next() % items.len() as u64).unwrap_or(0);
-        items[i].clone()
-    }
-}
 
 /// Values that stand where a number is expected in the malformed cases.
 fn absurd(rng: &mut Rng) -> Value {
@@ -182,7 +154,7 @@ fn spoil(rng: &mut Rng, doc: &mut Value) {
             }
         }
         Value::Array(items) if !items.is_empty() => {
-            let i = usize::try_from(rng.next() % items.len() as u64).unwrap_or(0);
+            let i = rng.index(items.len());
             items[i] = bad;
         }
         _ => *slot = bad,
@@ -201,7 +173,7 @@ fn scenario(rng: &mut Rng) -> (Kind, String) {
     let mut own = false;
     let simulate = rng.chance(0.6);
     let mut doc = json!({"model": model(rng), "initial_state": state(rng, 0)});
-    let n = usize::try_from(rng.next() % 12).unwrap_or(0) + 1;
+    let n = rng.index(12) + 1;
     doc["actions"] = Value::Array((0..n).map(|_| action(rng)).collect());
     if !simulate && rng.chance(0.6) {
         // A trajectory the model itself produced (so that verification gets as far as its
@@ -231,7 +203,7 @@ fn scenario(rng: &mut Rng) -> (Kind, String) {
     }
     if !simulate && doc.get("states").is_none() {
         let mut frame = 0;
-        let n = rng.next() % 6 + 1;
+        let n = rng.below(6) + 1;
         doc["states"] = Value::Array(
             (0..n)
                 .map(|_| {

@@ -1,13 +1,13 @@
 //! One test per documented deviation of the point mass from tactics2d 0.1.9
 //! (docs/deviations.md, rows P1–P5), each compared with what tactics2d's reference shows.
 
-mod common;
-
 use std::f64::consts::{PI, TAU};
 
 use kinetics2d_point_mass::{PointMass, PointMassBackend, PointMassParams};
 use kinetics2d_state::{DVec2, PhysicsModel, State};
+use kinetics2d_testkit::{data, reference};
 use rstest::rstest;
+use serde_json::Value;
 
 fn model(backend: PointMassBackend, speed: (f64, f64), accel: (f64, f64)) -> PointMass {
     PointMass::new(PointMassParams {
@@ -38,11 +38,9 @@ fn acceleration_clipped_by_norm(#[case] backend: PointMassBackend, #[case] folde
     assert!((step.state.speed - 0.2).abs() < 1e-15);
     assert!((step.state.x() - 0.01).abs() < 1e-15);
 
-    let data = common::load(
-        &std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!(
-            "tests/data/PointMass_{folder}/limits_accel_and_max_speed.json"
-        )),
-    );
+    let data: Value = reference::read_json(data!().join(format!(
+        "PointMass_{folder}/limits_accel_and_max_speed.json"
+    )));
     let tactics2d_speed = data["steps"][0]["state"]["speed"].as_f64().unwrap();
     assert!(
         (tactics2d_speed - 0.3).abs() < 1e-12,
@@ -113,10 +111,8 @@ fn initial_over_range_speed_clamped(#[case] backend: PointMassBackend, #[case] f
         .unwrap();
     assert!((step.state.speed - 5.0).abs() < 1e-15);
     assert!((step.state.x() - 0.5).abs() < 1e-12);
-    let data = common::load(
-        &std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!(
-            "tests/data/PointMass_{folder}/initial_over_max_speed.json"
-        )),
+    let data: Value = reference::read_json(
+        data!().join(format!("PointMass_{folder}/initial_over_max_speed.json")),
     );
     let tactics2d_x = data["steps"][0]["state"]["x"].as_f64().unwrap();
     // newton: 0.8 m at 8 m/s; euler's trapezoid mixes 8 and 5 m/s in its first sub-step.

@@ -6,11 +6,10 @@
 //! each vehicle's preset (μ = 1.0489, `cf = cr = 20.898083706740398`, `mass_height = h_s`).
 //! Tolerance: `1e-12` relative per component, relative to `max(|f|, 1)`.
 
-mod common;
-
 use kinetics2d_single_track_dynamics::{
     DYNAMIC_SPEED, DynamicInput, SingleTrackDynamicsParams, dynamic_rhs, rhs,
 };
+use kinetics2d_testkit::{data, reference};
 use rstest::rstest;
 use serde::Deserialize;
 
@@ -39,7 +38,7 @@ fn expected(f: &[f64; 7]) -> [f64; 6] {
 #[case::bmw_320i(2)]
 #[case::vw_vanagon(3)]
 fn dynamic_branch_matches_commonroad(#[case] vehicle: u8) {
-    let checks: Checks = common::read("commonroad_st_rhs.json");
+    let checks: Checks = reference::read_json(data!("commonroad_st_rhs.json"));
     let params = SingleTrackDynamicsParams::commonroad_vehicle(vehicle).unwrap();
     let mut used = 0;
     let mut worst: f64 = 0.0;

@@ -4,6 +4,7 @@
 use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
 use kinetics2d_state::{Error, PhysicsModel, RangeSpec, State, VehicleAction};
+use kinetics2d_testkit::{data, reference};
 use rstest::rstest;
 
 #[rstest]
@@ -76,63 +77,22 @@ fn tactics2d_defaults() {
 #[case::bmw_320i(2)]
 #[case::vw_vanagon(3)]
 fn commonroad_presets_match_params_vehicles(#[case] id: u8) {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/tests/data/commonroad_params_vehicles.json"
-    );
-    let all: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
-    let (v, d) = (
-        &all[id.to_string()]["params"],
-        &all[id.to_string()]["derived"],
-    );
-    let f = |x: &serde_json::Value| x.as_f64().unwrap();
+    let v = reference::commonroad_vehicle(data!("commonroad_params_vehicles.json"), id);
     let p = SingleTrackDynamicsParams::commonroad_vehicle(id).unwrap();
-    assert_eq!(
-        (p.lf, p.lr, p.mass, p.i_z),
-        (f(&v["a"]), f(&v["b"]), f(&v["m"]), f(&v["I_z"]))
-    );
-    assert_eq!(p.mass_height, f(&v["h_s"]));
-    assert_eq!(p.mu, f(&d["mu_ST=p_dy1"]));
-    assert_eq!(
-        (p.cf, p.cr),
-        (f(&d["C_S_ST=-p_ky1/p_dy1"]), f(&d["C_S_ST=-p_ky1/p_dy1"]))
-    );
-    assert_eq!(
-        p.steer_range,
-        RangeSpec::Pair(f(&v["steering"]["min"]), f(&v["steering"]["max"]))
-    );
-    assert_eq!(
-        p.speed_range,
-        RangeSpec::Pair(
-            f(&v["longitudinal"]["v_min"]),
-            f(&v["longitudinal"]["v_max"])
-        )
-    );
-    let a_max = f(&v["longitudinal"]["a_max"]);
-    assert_eq!(p.accel_range, RangeSpec::Pair(-a_max, a_max));
+    let cr = v.params;
+    assert_eq!((p.lf, p.lr, p.mass, p.i_z), (cr.a, cr.b, cr.m, cr.i_z));
+    assert_eq!(p.mass_height, cr.h_s);
+    assert_eq!(p.mu, v.derived.mu);
+    assert_eq!((p.cf, p.cr), (v.derived.c_s, v.derived.c_s));
+    assert_eq!([p.steer_range, p.speed_range, p.accel_range], v.ranges());
     assert!(SingleTrackDynamics::new_strict(p).is_ok());
     assert!(SingleTrackDynamicsParams::commonroad_vehicle(0).is_none());
 }
 
-proptest::proptest! {
-    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
-
-    /// Any finite input gives a finite output or a typed error (`Error::Overflow` when the
-    /// magnitudes are too large for f64), never NaN and never a panic.
-    #[test]
-    fn never_panics_never_nan(
-        x in -1e300f64..1e300,
-        heading in -1e300f64..1e300,
-        speed in -1e300f64..1e300,
-        accel in -1e300f64..1e300,
-        steer in -1e3f64..1e3,
-        interval in 1u32..1000,
-    ) {
-        let m = SingleTrackDynamics::new(SingleTrackDynamicsParams::default()).unwrap();
-        match m.step(&State::new(0, x, -x, heading, speed), VehicleAction::new(accel, steer), Some(interval)) {
-            Ok(step) => proptest::prop_assert!(step.state.validate().is_ok()),
-            Err(e) => proptest::prop_assert!(matches!(e, Error::Overflow { .. }), "{e}"),
-        }
-    }
+/// Any finite input gives a finite output or a typed error (`Error::Overflow` when the
+/// magnitudes are too large for f64), never NaN and never a panic.
+#[test]
+fn never_panics_never_nan() {
+    let m = SingleTrackDynamics::new(SingleTrackDynamicsParams::default()).unwrap();
+    kinetics2d_testkit::properties::assert_finite_or_overflow(&m, 64);
 }

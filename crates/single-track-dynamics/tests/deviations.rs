@@ -1,19 +1,15 @@
 //! The differences from tactics2d, one test each (listed in `docs/deviations.md`). The low-speed
 //! and stability deviations are in `tests/low_speed.rs` and `tests/stability.rs`.
 
+mod common;
+
 use std::f64::consts::TAU;
 
-use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
-use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
+use kinetics2d_single_track_dynamics::{SingleTrackBackend, SingleTrackDynamics};
+use kinetics2d_state::{PhysicsModel, State, VehicleAction};
 
 fn model() -> SingleTrackDynamics {
-    SingleTrackDynamics::new(SingleTrackDynamicsParams {
-        steer_range: RangeSpec::Pair(-0.5, 0.5),
-        speed_range: RangeSpec::Pair(0.0, 30.0),
-        accel_range: RangeSpec::Pair(-8.0, 3.0),
-        ..SingleTrackDynamicsParams::default()
-    })
-    .unwrap()
+    common::reference_model(SingleTrackBackend::Rk4)
 }
 
 /// Missing yaw rate and slip angle start from the kinematic values with `lr/L`
@@ -84,24 +80,14 @@ fn yaw_rate_and_slip_are_carried() {
 #[test]
 fn remainder_substep_is_integrated() {
     let m = model();
-    let out = m
-        .step(
-            &State::new(0, 0.0, 0.0, 0.0, 6.0),
-            VehicleAction::new(0.0, 0.0),
-            Some(4),
-        )
-        .unwrap()
-        .state;
-    assert!((out.position.x - 0.024).abs() < 1e-12);
-    let out = m
-        .step(
-            &State::new(0, 0.0, 0.0, 0.0, 6.0),
-            VehicleAction::new(0.0, 0.0),
-            Some(33),
-        )
-        .unwrap()
-        .state;
-    assert!((out.position.x - 0.198).abs() < 1e-12);
+    for (interval, x) in [(4, 0.024), (33, 0.198)] {
+        let start = State::new(0, 0.0, 0.0, 0.0, 6.0);
+        let out = m.step(&start, VehicleAction::new(0.0, 0.0), Some(interval));
+        assert!(
+            (out.unwrap().state.position.x - x).abs() < 1e-12,
+            "{interval} ms"
+        );
+    }
 }
 
 /// The output carries velocity along φ + β, the yaw rate and the slip angle, the applied
@@ -130,23 +116,12 @@ fn output_state_is_complete() {
 /// Braking to the bottom of the speed range stops exactly there and stays (no backward creep).
 #[test]
 fn braking_stops_without_creep() {
-    let m = model();
-    let mut state = State::new(0, 0.0, 0.0, 0.0, 2.0);
-    for _ in 0..10 {
-        let next = m
-            .step(&state, VehicleAction::new(-6.0, 0.2), None)
-            .unwrap()
-            .state;
-        assert!((next.position - state.position).dot(state.velocity) >= 0.0);
-        state = next;
-    }
-    assert_eq!(state.speed, 0.0);
-    let next = m
-        .step(&state, VehicleAction::new(-6.0, 0.2), None)
-        .unwrap()
-        .state;
-    assert_eq!(
-        (next.position, next.heading),
-        (state.position, state.heading)
+    let start = State::new(0, 0.0, 0.0, 0.0, 2.0);
+    let action = VehicleAction::new(-6.0, 0.2);
+    kinetics2d_testkit::properties::assert_brakes_to_rest_without_creep(
+        &model(),
+        start,
+        action,
+        10,
     );
 }

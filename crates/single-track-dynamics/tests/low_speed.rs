@@ -4,18 +4,19 @@
 //!
 //! tactics2d's figures come from its reference files and from `common::tactics2d_step`, a
 //! re-statement of its documented scheme that `emulation_reproduces_tactics2d_reference` checks
-//! against those files first.
+//! against every one of those files first.
 
 mod common;
 
-use common::{
-    RefState, heading_err, kinematic_heading, load_scenario, max_yaw_per_speed, tactics2d_step,
-};
+use common::{kinematic_heading, max_yaw_per_speed, tactics2d_step};
 use kinetics2d_single_track_dynamics::{
     BLEND_SPEED, DYNAMIC_SPEED, DynamicInput, SingleTrackDynamics, SingleTrackDynamicsParams,
     blend_weight, rhs,
 };
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
+use kinetics2d_testkit::data;
+use kinetics2d_testkit::measure::heading_err;
+use kinetics2d_testkit::reference::{self, RefState};
 use rstest::rstest;
 
 /// The seed defaults with the reference scenarios' ranges (tactics2d 0.1.9 used `I_z` 1538.85).
@@ -26,18 +27,6 @@ fn params() -> SingleTrackDynamicsParams {
         speed_range: RangeSpec::Pair(0.0, 30.0),
         accel_range: RangeSpec::Pair(-8.0, 3.0),
         ..SingleTrackDynamicsParams::default()
-    }
-}
-
-fn ref_state(s: &State) -> RefState {
-    RefState {
-        frame: s.frame,
-        x: s.x(),
-        y: s.y(),
-        heading: s.heading,
-        speed: s.speed,
-        yaw_rate: s.yaw_rate,
-        slip_angle: s.slip_angle,
     }
 }
 
@@ -80,50 +69,54 @@ fn blend_is_continuous_no_hard_switch() {
     assert_eq!(blend_weight(0.0), 0.0);
 }
 
-#[test]
-fn emulation_reproduces_tactics2d_reference() {
-    // One step from each reference state of the flagged scenarios, loose where tactics2d's own
-    // blow-up amplifies rounding (the low-speed steps of these scenarios grow by 1e10 a step).
+/// One step from each of the first six reference states of every scenario file (found by
+/// glob), loose where tactics2d's own blow-up amplifies rounding (the low-speed steps of the
+/// flagged scenarios grow by 1e10 a step).
+#[rstest]
+fn emulation_reproduces_tactics2d_reference(
+    #[files("tests/data/tactics2d-0.1.9/*.json")]
+    #[exclude("manifest|single_substep_grid")]
+    path: std::path::PathBuf,
+) {
+    let name = reference::name(&path);
+    let s = reference::scenario(&path);
+    let p = common::params(
+        &s.constructor_kwargs,
+        &s.attributes(),
+        kinetics2d_integrate::SingleTrackBackend::Rk4,
+    );
+    // tactics2d's sub-step: the file's `delta_t`, 5 ms by default.
+    let delta_t = s
+        .constructor_kwargs
+        .delta_t
+        .map_or(5, |d| u32::try_from(d).unwrap());
     let mut compared = 0;
-    for name in [
-        "low_speed_threshold",
-        "brake_to_stop",
-        "reverse",
-        "const_steer_turn",
-    ] {
-        let s = load_scenario(name);
-        let p = common::params(
-            &s.constructor_kwargs,
-            &s.model_attributes,
-            kinetics2d_integrate::SingleTrackBackend::Rk4,
+    let mut last = s.initial_state.clone();
+    for step in s.steps.iter().take(6) {
+        let out = tactics2d_step(
+            &p,
+            s.constructor_kwargs.speed_range,
+            &last,
+            step.applied_accel,
+            step.applied_delta,
+            step.interval,
+            delta_t,
         );
-        let mut last = s.initial_state.clone();
-        for step in s.steps.iter().take(6) {
-            let out = tactics2d_step(
-                &p,
-                s.constructor_kwargs.speed_range,
-                &last,
-                step.applied_accel,
-                step.applied_delta,
-                step.interval,
-                5,
-            );
-            let scale = 1.0 + step.state.yaw_rate.unwrap().abs();
-            assert!(
-                (out.yaw_rate.unwrap() - step.state.yaw_rate.unwrap()).abs() <= 1e-6 * scale,
-                "{name}: {out:?} vs {:?}",
-                step.state
-            );
-            assert!(
-                heading_err(out.heading, step.state.heading) <= 1e-6,
-                "{name}: {out:?} vs {:?}",
-                step.state
-            );
-            last = step.state.clone();
-            compared += 1;
-        }
+        let scale = 1.0 + step.state.yaw_rate.unwrap().abs();
+        assert!(
+            (out.yaw_rate.unwrap() - step.state.yaw_rate.unwrap()).abs() <= 1e-6 * scale,
+            "{name}: {out:?} vs {:?}",
+            step.state
+        );
+        assert!(
+            heading_err(out.heading, step.state.heading) <= 1e-6,
+            "{name}: {out:?} vs {:?}",
+            step.state
+        );
+        last = step.state.clone();
+        compared += 1;
     }
-    assert_eq!(compared, 24);
+    assert_eq!(compared, 6, "{name}");
 }
 
 /// Constant speed, steer 0.2 for 3 s: heading against the kinematic model's
@@ -137,7 +130,7 @@ fn walking_pace_follows_the_kinematic_model(#[case] v: f64) {
     let p = model.params();
     let action = VehicleAction::new(0.0, 0.2);
     let mut ours = State::new(0, 0.0, 0.0, 0.0, v);
-    let mut theirs = ref_state(&ours);
+    let mut theirs = RefState::of(&ours);
     let mut theirs_max_yaw = 0.0f64;
     for _ in 0..30 {
         ours = model.step(&ours, action, None).unwrap().state;
@@ -173,7 +166,7 @@ fn braking_to_a_stop_has_no_heading_jump() {
     let gain = max_yaw_per_speed(p.lf, p.lr, 0.3);
     let action = VehicleAction::new(-6.0, 0.3);
     let mut ours = State::new(0, 0.0, 0.0, 0.0, 10.0);
-    let mut theirs = ref_state(&ours);
+    let mut theirs = RefState::of(&ours);
     let (mut turned, mut max_jump, mut their_max_jump) = (0.0f64, 0.0f64, 0.0f64);
     for _ in 0..25 {
         let next = model.step(&ours, action, None).unwrap().state;
@@ -222,7 +215,7 @@ fn braking_to_a_stop_has_no_heading_jump() {
 /// `reverse` scenario): bounded, and the kinematic model's heading to 1 % or 1e-3 rad.
 #[test]
 fn reversing_does_not_diverge() {
-    let s = load_scenario("reverse");
+    let s = reference::scenario(data!("tactics2d-0.1.9/reverse.json"));
     let model = common::model(&s);
     let p = *model.params();
     let mut ours = s.initial_state.to_state();
@@ -255,52 +248,6 @@ fn reversing_does_not_diverge() {
     );
     assert!(ours.speed == -5.0 && err <= (0.01 * kin.abs()).max(1e-3));
     assert!(theirs > 1e100);
-}
-
-/// The scenarios the manifest flags `numerically_unstable`, run whole from their initial state:
-/// kinetics2d stays finite, its yaw rate within twice the kinematic maximum at the scenario's
-/// top speed, while tactics2d's recorded yaw rates and heading jumps explode.
-#[rstest]
-#[case::brake_to_stop("brake_to_stop")]
-#[case::limits_clip("limits_clip")]
-#[case::low_speed_threshold("low_speed_threshold")]
-#[case::reverse("reverse")]
-fn flagged_scenarios_stay_bounded(#[case] name: &str) {
-    let flags = common::flags(name);
-    assert!(flags.numerically_unstable);
-    let s = load_scenario(name);
-    let model = common::model(&s);
-    let p = *model.params();
-    let v_top = s
-        .steps
-        .iter()
-        .map(|st| st.state.speed.abs())
-        .fold(s.initial_state.speed.abs(), f64::max);
-    let bound = 2.0 * v_top * max_yaw_per_speed(p.lf, p.lr, 0.5);
-    let mut state = s.initial_state.to_state();
-    let (mut max_yaw, mut max_jump) = (0.0f64, 0.0f64);
-    for step in &s.steps {
-        let next = model
-            .step(
-                &state,
-                VehicleAction::new(step.action[0], step.action[1]),
-                Some(step.interval),
-            )
-            .unwrap()
-            .state;
-        assert!(next.validate().is_ok());
-        max_yaw = max_yaw.max(next.yaw_rate.unwrap().abs());
-        max_jump = max_jump.max(heading_err(next.heading, state.heading));
-        state = next;
-    }
-    eprintln!(
-        "{name}: kinetics2d max |yaw rate| {max_yaw:.3} (bound {bound:.3}), max heading step {max_jump:.4}; tactics2d {:e}, {:.3}",
-        flags.max_abs_yaw_rate, flags.max_heading_jump_per_step
-    );
-    assert!(max_yaw <= bound);
-    assert!(max_jump <= 0.1 * bound + 1e-9);
-    assert!(flags.max_abs_yaw_rate > 1e6 && flags.max_heading_jump_per_step > 1.0);
-    assert!(flags.max_abs_yaw_rate > 1e5 * max_yaw);
 }
 
 /// Sub-steps are split only where the system is stiff: one plain RK4 step per 5 ms sub-step

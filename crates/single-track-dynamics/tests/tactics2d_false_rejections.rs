@@ -3,41 +3,22 @@
 //! at constant speed, headings near π and turns above about 55 % of the steering range are the
 //! model's own output and are accepted.
 
+mod common;
+
 use std::f64::consts::PI;
 
-use kinetics2d_integrate::SingleTrackBackend;
-use kinetics2d_single_track_dynamics::Verifier as _;
-use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
-use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
+use common::reference_model as model;
+use kinetics2d_single_track_dynamics::SingleTrackBackend;
+use kinetics2d_testkit::false_rejections;
 use rstest::rstest;
-
-fn model(backend: SingleTrackBackend) -> SingleTrackDynamics {
-    SingleTrackDynamics::new(SingleTrackDynamicsParams {
-        steer_range: RangeSpec::Pair(-0.5, 0.5),
-        speed_range: RangeSpec::Pair(0.0, 30.0),
-        accel_range: RangeSpec::Pair(-8.0, 3.0),
-        backend,
-        ..SingleTrackDynamicsParams::default()
-    })
-    .unwrap()
-}
-
-fn accepted(m: &SingleTrackDynamics, state: &State, last: &State) {
-    let t = m.check_transition(state, last, None).unwrap();
-    assert!(t.valid, "{t:?}");
-    assert!(m.verify_state(state, last, None).unwrap());
-}
 
 #[rstest]
 fn rest_to_rest(
     #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
 ) {
-    let m = model(backend);
-    let rest = State::new(0, 12.0, -3.0, 1.0, 0.0);
-    for action in [VehicleAction::new(0.0, 0.3), VehicleAction::new(-8.0, -0.5)] {
-        let next = m.step(&rest, action, None).unwrap().state;
-        assert_eq!((next.position, next.speed), (rest.position, 0.0));
-        accepted(&m, &next, &rest);
+    let (rest, next) = false_rejections::rest_to_rest(&model(backend));
+    for s in next {
+        assert_eq!(s.position, rest.position);
     }
 }
 
@@ -45,15 +26,8 @@ fn rest_to_rest(
 fn straight_at_constant_speed(
     #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
 ) {
-    let m = model(backend);
-    let last = State::new(0, 0.0, 0.0, 0.0, 10.0);
-    let next = m
-        .step(&last, VehicleAction::new(0.0, 0.0), None)
-        .unwrap()
-        .state;
-    assert!((next.position.x - 1.0).abs() < 1e-12);
-    accepted(&m, &next, &last);
-    accepted(&m, &State::new(100, 1.0, 0.0, 0.0, 10.0), &last);
+    let (first, _) = false_rejections::straight_at_constant_speed(&model(backend), 5);
+    assert!((first.position.x - 1.0).abs() < 1e-12);
 }
 
 #[rstest]
@@ -61,31 +35,14 @@ fn heading_near_pi(
     #[values(PI - 0.01, PI, PI + 0.01)] heading: f64,
     #[values(-0.2, 0.0, 0.2)] steer: f64,
 ) {
-    let m = model(SingleTrackBackend::Rk4);
-    let last = State::new(0, 50.0, 20.0, heading, 8.0);
-    let next = m
-        .step(&last, VehicleAction::new(0.5, steer), None)
-        .unwrap()
-        .state;
-    accepted(&m, &next, &last);
+    false_rejections::heading_near_pi(&model(SingleTrackBackend::Rk4), heading, steer);
 }
 
+/// Ten steps, so that the carried yaw rate builds up.
 #[rstest]
 fn turn_above_half_steer(
     #[values(0.6, 0.75, 0.9, 1.0, 1.4)] fraction: f64,
     #[values(2.0, 8.0, 25.0)] speed: f64,
 ) {
-    let m = model(SingleTrackBackend::Rk4);
-    for steer in [0.5 * fraction, -0.5 * fraction] {
-        let mut last = State::new(0, 0.0, 0.0, 1.0, speed);
-        // Ten steps, so that the carried yaw rate builds up.
-        for _ in 0..10 {
-            let next = m
-                .step(&last, VehicleAction::new(0.0, steer), None)
-                .unwrap()
-                .state;
-            accepted(&m, &next, &last);
-            last = next;
-        }
-    }
+    false_rejections::turn_above_half_steer(&model(SingleTrackBackend::Rk4), fraction, speed, 10);
 }

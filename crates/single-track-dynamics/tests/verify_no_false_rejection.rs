@@ -7,35 +7,8 @@ use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_dynamics::Verifier as _;
 use kinetics2d_single_track_dynamics::{Decision, SingleTrackDynamics, SingleTrackDynamicsParams};
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
-
-/// `SplitMix64`: a tiny seeded generator, so that the 10 000 cases are the same on every run.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in `[lo, hi)`.
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        #[allow(clippy::cast_precision_loss)]
-        let u = (self.next() >> 11) as f64 / (1u64 << 53) as f64;
-        lo + (hi - lo) * u
-    }
-    fn pick<T: Copy>(&mut self, items: &[T]) -> T {
-        #[allow(clippy::cast_possible_truncation)]
-        let i = (self.next() % items.len() as u64) as usize;
-        items[i]
-    }
-    fn below(&mut self, n: u32) -> u32 {
-        #[allow(clippy::cast_possible_truncation)]
-        let v = (self.next() % u64::from(n)) as u32;
-        v
-    }
-}
+// The seeded SplitMix64 generator, so that the 10 000 cases are the same on every run.
+use kinetics2d_testkit::Rng;
 
 const SPEED: [RangeSpec; 3] = [
     RangeSpec::Pair(0.0, 45.0),

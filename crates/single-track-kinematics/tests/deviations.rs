@@ -5,22 +5,11 @@ mod common;
 use std::f64::consts::TAU;
 
 use kinetics2d_integrate::SingleTrackBackend;
-use kinetics2d_single_track_kinematics::{
-    KinematicInput, SingleTrackKinematics, SingleTrackKinematicsParams, slip_angle,
-};
-use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
+use kinetics2d_single_track_kinematics::{KinematicInput, slip_angle};
+use kinetics2d_state::{PhysicsModel, State, VehicleAction};
+use kinetics2d_testkit::properties::assert_brakes_to_rest_without_creep;
+use kinetics2d_testkit::reference;
 use rstest::rstest;
-
-fn ranged(backend: SingleTrackBackend) -> SingleTrackKinematics {
-    SingleTrackKinematics::new(SingleTrackKinematicsParams {
-        steer_range: RangeSpec::Pair(-0.5, 0.5),
-        speed_range: RangeSpec::Pair(0.0, 30.0),
-        accel_range: RangeSpec::Pair(-8.0, 3.0),
-        backend,
-        ..SingleTrackKinematicsParams::default()
-    })
-    .unwrap()
-}
 
 /// The reference `brake_to_stop` (10 m/s, −6 m/s², steer 0.05): kinetics2d stops exactly when
 /// the speed reaches 0 inside a sub-step. With RK4 the heading turned is the exact
@@ -28,19 +17,14 @@ fn ranged(backend: SingleTrackBackend) -> SingleTrackKinematics {
 /// tactics2d 0.1.9 (RK4, then clip) creeps backwards by about 1.5 mm and 2.7e-5 rad per step.
 #[test]
 fn braking_stops_exactly_at_zero_without_creep() {
-    let scenario = common::load_scenario("tactics2d-0.1.9", "brake_to_stop");
+    let scenario = reference::scenario(kinetics2d_testkit::data!(
+        "tactics2d-0.1.9/brake_to_stop.json"
+    ));
     let model = common::model(&scenario.constructor_kwargs, SingleTrackBackend::Rk4);
     let mut state = scenario.initial_state.to_state();
     let mut trajectory = vec![state];
     for step in &scenario.steps {
-        state = model
-            .step(
-                &state,
-                VehicleAction::new(step.action[0], step.action[1]),
-                None,
-            )
-            .unwrap()
-            .state;
+        state = model.step(&state, step.action(), None).unwrap().state;
         trajectory.push(state);
     }
     let gain = KinematicInput::new(1.4, 1.4, 0.0, 0.05).yaw_per_speed;
@@ -78,31 +62,19 @@ fn braking_stops_exactly_at_zero_without_creep() {
 /// The same with Euler: no creep either, and the stop is reached inside the sub-step.
 #[test]
 fn euler_braking_holds_at_zero() {
-    let model = ranged(SingleTrackBackend::Euler);
-    let mut state = State::new(0, 0.0, 0.0, 0.0, 1.0);
-    for _ in 0..5 {
-        let next = model
-            .step(&state, VehicleAction::new(-6.0, 0.2), None)
-            .unwrap()
-            .state;
-        assert!(next.position.x >= state.position.x && next.heading >= state.heading);
-        state = next;
+    let model = common::reference_model(SingleTrackBackend::Euler);
+    let start = State::new(0, 0.0, 0.0, 0.0, 1.0);
+    let action = VehicleAction::new(-6.0, 0.2);
+    let states = assert_brakes_to_rest_without_creep(&model, start, action, 5);
+    for w in states.windows(2) {
+        assert!(w[1].position.x >= w[0].position.x && w[1].heading >= w[0].heading);
     }
-    assert_eq!(state.speed, 0.0);
-    let next = model
-        .step(&state, VehicleAction::new(-6.0, 0.2), None)
-        .unwrap()
-        .state;
-    assert_eq!(
-        (next.position, next.heading),
-        (state.position, state.heading)
-    );
 }
 
 /// Reaching the top of the speed range inside a sub-step: ride it from there on.
 #[test]
 fn top_speed_is_reached_inside_the_substep() {
-    let model = ranged(SingleTrackBackend::Rk4);
+    let model = common::reference_model(SingleTrackBackend::Rk4);
     let state = State::new(0, 0.0, 0.0, 0.0, 29.99);
     let out = model
         .step(&state, VehicleAction::new(3.0, 0.0), None)
@@ -123,7 +95,7 @@ fn top_speed_is_reached_inside_the_substep() {
 /// first sub-step at the out-of-range speed).
 #[test]
 fn initial_speed_outside_the_range_is_clamped_first() {
-    let model = ranged(SingleTrackBackend::Rk4);
+    let model = common::reference_model(SingleTrackBackend::Rk4);
     let out = model
         .step(
             &State::new(0, 0.0, 0.0, 0.0, 35.0),
@@ -153,7 +125,7 @@ fn initial_speed_outside_the_range_is_clamped_first() {
 #[case::left(0.3)]
 #[case::right(-0.4)]
 fn velocity_points_along_heading_plus_beta(#[case] steer: f64) {
-    let model = ranged(SingleTrackBackend::Rk4);
+    let model = common::reference_model(SingleTrackBackend::Rk4);
     let out = model
         .step(
             &State::new(0, 0.0, 0.0, 1.0, 10.0),
@@ -176,7 +148,7 @@ fn velocity_points_along_heading_plus_beta(#[case] steer: f64) {
 /// Heading in [0, 2π) (tactics2d's `np.mod` can return exactly 2π).
 #[test]
 fn heading_is_in_zero_two_pi() {
-    let model = ranged(SingleTrackBackend::Rk4);
+    let model = common::reference_model(SingleTrackBackend::Rk4);
     let mut state = State::new(0, 0.0, 0.0, 0.0, 8.0);
     for _ in 0..200 {
         state = model

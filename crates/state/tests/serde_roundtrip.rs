@@ -1,6 +1,9 @@
-//! Round trips of the serde feature: `State`, `Trajectory`, `Bounds` and `RangeSpec` through JSON.
+//! Round trips of the serde feature: `State`, `Trajectory`, `Bounds` and `RangeSpec` through JSON
+//! (the test kit's round-trip harness: equal back through the text and through
+//! `serde_json::Value`, the same text again).
 
 use kinetics2d_state::{Bounds, DVec2, RangeSpec, State, Trajectory, VehicleAction};
+use kinetics2d_testkit::serde::{assert_round_trip, assert_unknown_field_refused};
 
 #[test]
 fn state_round_trips_exactly() {
@@ -8,12 +11,9 @@ fn state_round_trips_exactly() {
         .with_yaw_rate(0.123_456_789_012_345_67)
         .with_slip_angle(-0.01)
         .with_wheel_speeds(30.1, 29.9);
-    let json = serde_json::to_string(&state).unwrap();
-    let back: State = serde_json::from_str(&json).unwrap();
-    assert_eq!(back, state);
-    let plain = State::new(0, 0.0, 0.0, 0.0, 1.0).with_velocity(DVec2::new(0.6, 0.8));
-    let back: State = serde_json::from_str(&serde_json::to_string(&plain).unwrap()).unwrap();
-    assert_eq!(back, plain);
+    assert_round_trip(&state);
+    assert_round_trip(&State::new(0, 0.0, 0.0, 0.0, 1.0).with_velocity(DVec2::new(0.6, 0.8)));
+    assert_unknown_field_refused(&state, "wheel_base");
 }
 
 #[test]
@@ -24,9 +24,8 @@ fn trajectory_round_trips_and_revalidates() {
         State::new(300, 0.3, 0.0, 0.0, 1.0),
     ])
     .unwrap();
-    let json = serde_json::to_string(&t).unwrap();
+    let json = assert_round_trip(&t);
     let back: Trajectory = serde_json::from_str(&json).unwrap();
-    assert_eq!(back, t);
     assert!(!back.is_stable_frequency());
 
     // A serialized trajectory whose frames go backwards is refused on the way in.
@@ -38,19 +37,11 @@ fn trajectory_round_trips_and_revalidates() {
 #[test]
 fn bounds_and_specs_round_trip() {
     let b = Bounds::new("speed_range", 0.0, 30.0).unwrap();
-    let json = serde_json::to_string(&b).unwrap();
-    assert_eq!(json, "[0.0,30.0]");
-    assert_eq!(serde_json::from_str::<Bounds>(&json).unwrap(), b);
+    assert_eq!(assert_round_trip(&b), "[0.0,30.0]");
     assert!(serde_json::from_str::<Bounds>("[3.0,1.0]").is_err());
 
     for spec in [RangeSpec::Scalar(5.0), RangeSpec::Pair(-0.5, 0.5)] {
-        let json = serde_json::to_string(&spec).unwrap();
-        assert_eq!(serde_json::from_str::<RangeSpec>(&json).unwrap(), spec);
+        assert_round_trip(&spec);
     }
-    let action = VehicleAction::new(1.5, -0.25);
-    let json = serde_json::to_string(&action).unwrap();
-    assert_eq!(
-        serde_json::from_str::<VehicleAction>(&json).unwrap(),
-        action
-    );
+    assert_round_trip(&VehicleAction::new(1.5, -0.25));
 }

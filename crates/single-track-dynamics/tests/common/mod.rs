@@ -1,153 +1,62 @@
-//! Loading of the reference vectors copied into `tests/data` (tactics2d 0.1.9 scenarios trimmed
-//! to the fields the tests use, `CommonRoad` 3.0.2 ST right-hand sides and vehicle parameters;
-//! the numbers are the reference files' own, written with Python's round-trip repr).
+//! The dynamic model of a tactics2d 0.1.9 reference scenario, and tactics2d's own step written
+//! out for comparison (the loaders and error measures are the test kit's,
+//! `kinetics2d_testkit::reference`).
 
-#![allow(dead_code, unreachable_pub)]
+#![allow(dead_code, reason = "each test file uses a part of this module")]
 
-use std::path::PathBuf;
+use kinetics2d_single_track_dynamics::{
+    PhysicsModel as _, SingleTrackBackend, SingleTrackDynamics, SingleTrackDynamicsParams,
+};
+use kinetics2d_testkit::false_rejections::REFERENCE_RANGES;
+use kinetics2d_testkit::reference::{Attributes, Kwargs, RefState, Scenario};
 
-use kinetics2d_integrate::SingleTrackBackend;
-use kinetics2d_single_track_dynamics::PhysicsModel as _;
-use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
-use kinetics2d_state::{RangeSpec, State};
-use serde::Deserialize;
-
-/// The constructor arguments of a reference scenario.
-#[derive(Debug, Deserialize)]
-pub struct Kwargs {
-    pub lf: f64,
-    pub lr: f64,
-    pub mass: f64,
-    pub mass_height: f64,
-    pub steer_range: Option<[f64; 2]>,
-    pub speed_range: Option<[f64; 2]>,
-    pub accel_range: Option<[f64; 2]>,
-    pub interval: u32,
-    pub delta_t: Option<i64>,
+/// The model with the reference scenarios' ranges (steer ±0.5 rad, speed [0, 30] m/s, accel
+/// [−8, 3] m/s²) and the defaults otherwise, with `backend`.
+pub fn reference_model(backend: SingleTrackBackend) -> SingleTrackDynamics {
+    let [steer_range, speed_range, accel_range] = REFERENCE_RANGES;
+    SingleTrackDynamics::new(SingleTrackDynamicsParams {
+        steer_range,
+        speed_range,
+        accel_range,
+        backend,
+        ..SingleTrackDynamicsParams::default()
+    })
+    .unwrap()
 }
 
-/// The class attributes of the reference model (the defaults tactics2d 0.1.9 applied).
-#[derive(Debug, Deserialize)]
-pub struct Attributes {
-    pub mu: f64,
-    #[serde(rename = "I_z")]
-    pub i_z: f64,
-    pub cf: f64,
-    pub cr: f64,
-}
-
-/// A reference state.
-#[derive(Debug, Clone, Deserialize)]
-pub struct RefState {
-    pub frame: i64,
-    pub x: f64,
-    pub y: f64,
-    pub heading: f64,
-    pub speed: f64,
-    pub yaw_rate: Option<f64>,
-    pub slip_angle: Option<f64>,
-}
-
-impl RefState {
-    pub fn to_state(&self) -> State {
-        let mut s = State::new(self.frame, self.x, self.y, self.heading, self.speed);
-        s.yaw_rate = self.yaw_rate;
-        s.slip_angle = self.slip_angle;
-        s
-    }
-}
-
-/// One reference step.
-#[derive(Debug, Deserialize)]
-pub struct RefStep {
-    pub action: [f64; 2],
-    pub interval: u32,
-    pub applied_accel: f64,
-    pub applied_delta: f64,
-    pub state: RefState,
-}
-
-/// A reference scenario file.
-#[derive(Debug, Deserialize)]
-pub struct Scenario {
-    pub constructor_kwargs: Kwargs,
-    pub model_attributes: Attributes,
-    pub initial_state: RefState,
-    pub steps: Vec<RefStep>,
-}
-
-/// The manifest's figures for one file.
-#[derive(Debug, Deserialize)]
-pub struct Flags {
-    pub numerically_unstable: bool,
-    pub max_abs_yaw_rate: f64,
-    pub max_heading_jump_per_step: f64,
-}
-
-pub fn data_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data")
-}
-
-pub fn read<T: serde::de::DeserializeOwned>(relative: &str) -> T {
-    let path = data_dir().join(relative);
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
-}
-
-pub fn load_scenario(name: &str) -> Scenario {
-    read(&format!("tactics2d-0.1.9/{name}.json"))
-}
-
-pub fn flags(name: &str) -> Flags {
-    let mut all: std::collections::HashMap<String, Flags> = read("tactics2d-0.1.9/manifest.json");
-    all.remove(&format!("{name}.json")).unwrap()
-}
-
-fn range(r: Option<[f64; 2]>) -> RangeSpec {
-    r.map_or(RangeSpec::Unbounded, |[a, b]| RangeSpec::Pair(a, b))
-}
-
+/// The parameters of a reference file's constructor arguments and class attributes.
 pub fn params(
     kwargs: &Kwargs,
     attributes: &Attributes,
     backend: SingleTrackBackend,
 ) -> SingleTrackDynamicsParams {
+    let [steer_range, speed_range, accel_range] = kwargs.ranges();
     SingleTrackDynamicsParams {
         lf: kwargs.lf,
         lr: kwargs.lr,
-        mass: kwargs.mass,
-        mass_height: kwargs.mass_height,
+        mass: kwargs.mass(),
+        mass_height: kwargs.mass_height(),
         mu: attributes.mu,
         i_z: attributes.i_z,
         cf: attributes.cf,
         cr: attributes.cr,
-        steer_range: range(kwargs.steer_range),
-        speed_range: range(kwargs.speed_range),
-        accel_range: range(kwargs.accel_range),
+        steer_range,
+        speed_range,
+        accel_range,
         interval: kwargs.interval,
         delta_t: kwargs.delta_t,
         backend,
     }
 }
 
+/// The RK4 model of a reference scenario.
 pub fn model(scenario: &Scenario) -> SingleTrackDynamics {
     SingleTrackDynamics::new(params(
         &scenario.constructor_kwargs,
-        &scenario.model_attributes,
+        &scenario.attributes(),
         SingleTrackBackend::Rk4,
     ))
     .unwrap()
-}
-
-/// `|a - b| / max(1, |b|)`.
-pub fn rel_err(a: f64, b: f64) -> f64 {
-    (a - b).abs() / b.abs().max(1.0)
-}
-
-/// The difference of two headings folded onto `[0, π]`.
-pub fn heading_err(a: f64, b: f64) -> f64 {
-    let d = (a - b).rem_euclid(std::f64::consts::TAU);
-    d.min(std::f64::consts::TAU - d)
 }
 
 /// The kinematic heading after `t` s at constant speed `v` and steering `delta` from heading 0:

@@ -1,0 +1,129 @@
+//! The test kit's harnesses on the drift model: the batch step equals the scalar step bit for
+//! bit (cruising, launching from rest, braking to a stop, fast, out-of-range speeds, wheels
+//! spinning or locking against the road) and refuses bad columns; the parallel batch equals
+//! the serial one on 1 to 4 threads, its result pinned; the model's own random trajectories
+//! are accepted by `verify_states`.
+
+use kinetics2d_single_track_drift::{
+    PhysicsModel, RangeSpec, SingleTrackBackend, SingleTrackDrift, SingleTrackDriftParams, State,
+    VehicleAction,
+};
+use kinetics2d_testkit::{Rng, batch, verify};
+use rstest::rstest;
+
+/// The drift agents: cruising, launching from rest, braking to a stop, fast, and out-of-range
+/// speeds, their wheels within 10 % of rolling (the wheel radius is 0.344 m).
+fn agent(i: usize, rng: &mut Rng) -> (State, VehicleAction) {
+    let (speed, accel) = match i % 5 {
+        0 => (rng.uniform(2.0, 14.0), rng.uniform(-2.0, 2.0)),
+        1 => (0.0, 2.5),
+        2 => (0.4, -6.0),
+        3 => (25.0, 1.0),
+        _ => (rng.uniform(-60.0, 60.0), rng.uniform(-8.0, 8.0)),
+    };
+    let roll = speed.abs() / 0.344;
+    let (x, y) = (rng.uniform(-100.0, 100.0), rng.uniform(-100.0, 100.0));
+    let start = State::new(0, x, y, rng.uniform(-3.0, 3.0), speed)
+        .with_yaw_rate(rng.uniform(-0.3, 0.3))
+        .with_slip_angle(rng.uniform(-0.05, 0.05))
+        .with_wheel_speeds(roll * rng.uniform(0.95, 1.05), roll * rng.uniform(0.9, 1.1));
+    (start, VehicleAction::new(accel, rng.uniform(-0.4, 0.4)))
+}
+
+/// The BMW 320i with the ranges `[steer, speed, accel]`, `backend` and `delta_t`.
+fn model(
+    [steer, speed, accel]: [RangeSpec; 3],
+    backend: SingleTrackBackend,
+    delta_t: Option<i64>,
+) -> SingleTrackDrift {
+    let mut p = SingleTrackDriftParams::bmw_320i();
+    (p.steer_range, p.speed_range, p.accel_range) = (steer, speed, accel);
+    (p.backend, p.delta_t) = (backend, delta_t);
+    SingleTrackDrift::new(p).unwrap()
+}
+
+/// The BMW 320i with its own ranges (steer ±1.066 rad, speed [−13.9, 50.8] m/s, accel ±11.5
+/// m/s²).
+fn bmw_320i(backend: SingleTrackBackend, delta_t: Option<i64>) -> SingleTrackDrift {
+    let p = SingleTrackDriftParams::bmw_320i();
+    model(
+        [p.steer_range, p.speed_range, p.accel_range],
+        backend,
+        delta_t,
+    )
+}
+
+#[rstest]
+#[case::rk4(SingleTrackBackend::Rk4, None, 100)]
+#[case::euler(SingleTrackBackend::Euler, None, 100)]
+#[case::rk4_remainder(SingleTrackBackend::Rk4, Some(7), 33)]
+fn batch_equals_scalar_bit_for_bit(
+    #[case] backend: SingleTrackBackend,
+    #[case] delta_t: Option<i64>,
+    #[case] interval: u32,
+) {
+    batch::assert_matches_scalar(&bmw_320i(backend, delta_t), Some(interval), agent);
+}
+
+#[test]
+fn bad_batch_input_is_refused() {
+    let m = bmw_320i(SingleTrackBackend::Rk4, None);
+    batch::assert_refuses_bad_input(&m, agent);
+    let message = "agent 6: omega_rear must be a finite number, got NaN";
+    batch::assert_refused(
+        &m,
+        &batch::agents(10, agent),
+        &[("omega_rear", 6, f64::NAN)],
+        message,
+    );
+}
+
+/// The pinned parallel runs: three steps of 160 agents (ten chunks of a parallel drift batch),
+/// the eight state columns and `[accel, steer]` from kinetics2d-math's sin and cos (not
+/// libm's, so that the pins are portable).
+#[cfg(feature = "parallel")]
+fn pinned_run() -> kinetics2d_testkit::parallel::Run<8> {
+    use kinetics2d_math::{cos, sin};
+    let rows: Vec<[f64; 10]> = (0..160)
+        .map(|i| {
+            let t = f64::from(i);
+            let s = sin(t * 0.3).abs();
+            let row = [t, 0.0, t * 0.01, s * 20.0, 0.0, 0.0, s * 60.0, s * 65.0];
+            let [x, y, heading, speed, yaw, slip, front, rear] = row;
+            let (accel, steer) = (cos(t * 1.7) * 3.0, sin(t * 0.7) * 0.3);
+            [x, y, heading, speed, yaw, slip, front, rear, accel, steer]
+        })
+        .collect();
+    let [x, y, heading, speed, yaw, slip, front, rear, accel, steer] =
+        kinetics2d_testkit::columns::transpose(&rows);
+    let states = [x, y, heading, speed, yaw, slip, front, rear];
+    kinetics2d_testkit::parallel::Run::new(states, [accel, steer], 3, &[1, 80, 159])
+}
+
+/// The BMW 320i.
+#[cfg(feature = "parallel")]
+#[rstest]
+fn parallel_equals_serial_on_any_thread_count_and_is_pinned(
+    #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
+) {
+    use kinetics2d_single_track_drift::BatchStep as _;
+    let file = kinetics2d_testkit::data!("pinned").join(format!("parallel_{backend}.txt"));
+    kinetics2d_testkit::parallel::assert_pinned(
+        &bmw_320i(backend, None),
+        &pinned_run(),
+        file,
+        |m, b, a| m.step_batch_par(b, a, None),
+    );
+}
+
+/// The model's own trajectories (20 of 20 steps per case, from rolling wheels, then carrying
+/// yaw rate, slip angle and wheel speeds) are accepted whole.
+#[rstest]
+#[case::fast([RangeSpec::Scalar(1.066), RangeSpec::Pair(0.0, 45.0), RangeSpec::Scalar(11.5)])]
+#[case::slow_and_soft([RangeSpec::Pair(-0.5, 0.5), RangeSpec::Pair(0.0, 20.0), RangeSpec::Pair(-8.0, 3.0)])]
+fn own_trajectories_are_accepted(
+    #[case] ranges: [RangeSpec; 3],
+    #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
+) {
+    verify::assert_own_trajectories_accepted(&model(ranges, backend, None), 20, 20, 0x5EED_0017);
+}

@@ -1,0 +1,163 @@
+//! The test kit's harnesses on the dynamic model: the batch step equals the scalar step bit
+//! for bit (random batches of limit-touching, stopped, low-speed (blended, stiff), reversing
+//! and fast agents, and spinning ones whose angle increments are too large for the rotor) and
+//! refuses bad columns; the parallel batch equals the serial one on 1 to 4 threads, its result
+//! pinned; the model's own random trajectories are accepted by `verify_states`.
+
+use kinetics2d_single_track_dynamics::{
+    PhysicsModel, RangeSpec, SingleTrackBackend, SingleTrackDynamics, SingleTrackDynamicsParams,
+    State, VehicleAction,
+};
+use kinetics2d_testkit::{Rng, batch, verify};
+use rstest::rstest;
+
+/// The dynamic agents: cruising, braking to a stop, riding the top speed, reversing, walking
+/// pace, standing and out-of-range starts; every ninth spins (a yaw rate of hundreds of rad/s,
+/// angle increments too large for the rotor: the fast kernel takes the full sines and cosines).
+fn agent(i: usize, rng: &mut Rng) -> (State, VehicleAction) {
+    let (speed, accel) = match i % 7 {
+        0 => (rng.uniform(3.0, 30.0), rng.uniform(-3.0, 3.0)),
+        1 => (rng.uniform(0.0, 0.5), rng.uniform(-12.0, -1.0)),
+        2 => (rng.uniform(29.0, 30.0), rng.uniform(1.0, 12.0)),
+        3 => (rng.uniform(-14.0, 0.0), rng.uniform(-5.0, 5.0)),
+        4 => (rng.uniform(0.05, 2.5), rng.uniform(-1.0, 1.0)),
+        5 => (0.0, if rng.chance(0.5) { 0.0 } else { -4.0 }),
+        _ => (rng.uniform(-40.0, 60.0), rng.uniform(-20.0, 20.0)),
+    };
+    let yaw = if i % 9 == 8 {
+        rng.uniform(150.0, 400.0).copysign(rng.uniform(-1.0, 1.0))
+    } else {
+        rng.uniform(-1.0, 1.0)
+    };
+    let (x, y) = (rng.uniform(-100.0, 100.0), rng.uniform(-100.0, 100.0));
+    let start = State::new(0, x, y, rng.uniform(-20.0, 20.0), speed)
+        .with_yaw_rate(yaw)
+        .with_slip_angle(rng.uniform(-0.2, 0.2));
+    (start, VehicleAction::new(accel, rng.uniform(-1.2, 1.2)))
+}
+
+/// `base` with the ranges `[steer, speed, accel]`, `backend` and `delta_t`.
+fn model(
+    mut p: SingleTrackDynamicsParams,
+    [steer, speed, accel]: [RangeSpec; 3],
+    backend: SingleTrackBackend,
+    delta_t: Option<i64>,
+) -> SingleTrackDynamics {
+    (p.steer_range, p.speed_range, p.accel_range) = (steer, speed, accel);
+    (p.backend, p.delta_t) = (backend, delta_t);
+    SingleTrackDynamics::new(p).unwrap()
+}
+
+/// The batch cases' model: the BMW 320i, steer ±0.5 rad, accel [−10, 8] m/s².
+fn batch_model(
+    speed: RangeSpec,
+    backend: SingleTrackBackend,
+    delta_t: Option<i64>,
+) -> SingleTrackDynamics {
+    let ranges = [
+        RangeSpec::Pair(-0.5, 0.5),
+        speed,
+        RangeSpec::Pair(-10.0, 8.0),
+    ];
+    model(
+        SingleTrackDynamicsParams::bmw_320i(),
+        ranges,
+        backend,
+        delta_t,
+    )
+}
+
+#[rstest]
+#[case::rk4_bounded(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, None, 100)]
+#[case::rk4_reversing(RangeSpec::Pair(-13.9, 30.0), SingleTrackBackend::Rk4, None, 100)]
+#[case::rk4_unbounded(RangeSpec::Unbounded, SingleTrackBackend::Rk4, None, 100)]
+#[case::rk4_remainder(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, Some(7), 33)]
+#[case::rk4_coarse(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, Some(20), 100)]
+#[case::euler_bounded(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Euler, Some(1), 100)]
+#[case::euler_reversing(RangeSpec::Pair(-13.9, 30.0), SingleTrackBackend::Euler, Some(3), 50)]
+fn batch_equals_scalar_bit_for_bit(
+    #[case] speed_range: RangeSpec,
+    #[case] backend: SingleTrackBackend,
+    #[case] delta_t: Option<i64>,
+    #[case] interval: u32,
+) {
+    batch::assert_matches_scalar(
+        &batch_model(speed_range, backend, delta_t),
+        Some(interval),
+        agent,
+    );
+}
+
+#[test]
+fn bad_batch_input_is_refused() {
+    let m = batch_model(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, None);
+    batch::assert_refuses_bad_input(&m, agent);
+    // The yaw rate is checked before the slip angle, as `State::validate` checks them.
+    let message = "agent 40: yaw_rate must be a finite number, got NaN";
+    let bad = [
+        ("slip_angle", 40, f64::NEG_INFINITY),
+        ("yaw_rate", 40, f64::NAN),
+    ];
+    batch::assert_refused(&m, &batch::agents(100, agent), &bad, message);
+}
+
+/// The pinned parallel runs: five steps of 5 000 agents, `[x, y, heading, speed, yaw_rate,
+/// slip_angle]` and `[accel, steer]` from kinetics2d-math's sin and cos (not libm's, so that
+/// the pins are portable); every sixth agent brakes to a stop inside the step.
+#[cfg(feature = "parallel")]
+fn pinned_run() -> kinetics2d_testkit::parallel::Run<6> {
+    use kinetics2d_math::{cos, sin};
+    let rows: Vec<[f64; 8]> = (0..5000)
+        .map(|i| {
+            let t = f64::from(i);
+            let braking = i % 6 == 0;
+            [
+                sin(t * 0.37) * 50.0,
+                cos(t * 0.11) * 50.0,
+                t * 0.013,
+                if braking { 0.3 } else { sin(t * 0.7) * 20.0 },
+                sin(t * 0.21) * 0.3,
+                sin(t * 0.17) * 0.05,
+                if braking { -6.0 } else { cos(t * 1.3) * 4.0 },
+                sin(t * 0.9) * 0.6,
+            ]
+        })
+        .collect();
+    let [x, y, heading, speed, yaw, slip, accel, steer] =
+        kinetics2d_testkit::columns::transpose(&rows);
+    let (states, actions) = ([x, y, heading, speed, yaw, slip], [accel, steer]);
+    kinetics2d_testkit::parallel::Run::new(states, actions, 5, &[1, 6, 2500, 4999])
+}
+
+/// Steer ±0.5 rad, speed [−5, 30] m/s, the default parameters otherwise.
+#[cfg(feature = "parallel")]
+#[rstest]
+fn parallel_equals_serial_on_any_thread_count_and_is_pinned(
+    #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
+) {
+    use kinetics2d_single_track_dynamics::BatchStep as _;
+    let ranges = [
+        RangeSpec::Pair(-0.5, 0.5),
+        RangeSpec::Pair(-5.0, 30.0),
+        RangeSpec::Unbounded,
+    ];
+    let m = model(SingleTrackDynamicsParams::default(), ranges, backend, None);
+    let file = kinetics2d_testkit::data!("pinned").join(format!("parallel_{backend}.txt"));
+    kinetics2d_testkit::parallel::assert_pinned(&m, &pinned_run(), file, |m, b, a| {
+        m.step_batch_par(b, a, None)
+    });
+}
+
+/// The model's own trajectories (40 of 25 steps per case, starting without and carrying a yaw
+/// rate and slip angle) are accepted whole.
+#[rstest]
+#[case::forward([RangeSpec::Pair(-0.6, 0.6), RangeSpec::Pair(0.0, 45.0), RangeSpec::Pair(-8.0, 3.0)])]
+#[case::reversing_min_accel([RangeSpec::Pair(-0.6, 0.6), RangeSpec::Pair(-5.0, 30.0), RangeSpec::Pair(1.0, 3.0)])]
+#[case::unbounded([RangeSpec::Pair(-0.6, 0.6), RangeSpec::Unbounded, RangeSpec::Unbounded])]
+fn own_trajectories_are_accepted(
+    #[case] ranges: [RangeSpec; 3],
+    #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
+) {
+    let m = model(SingleTrackDynamicsParams::bmw_320i(), ranges, backend, None);
+    verify::assert_own_trajectories_accepted(&m, 40, 25, 0x5EED_0016);
+}
