@@ -54,13 +54,8 @@ fn batch_equals_scalar_bit_for_bit(
 fn bad_batch_input_is_refused() {
     let model = PointMass::new(PointMassParams::default()).unwrap();
     batch::assert_refuses_bad_input(&model, agent);
-    let message = "agent 12: ax must be a finite number, got inf";
-    batch::assert_refused(
-        &model,
-        &batch::agents(20, agent),
-        &[("ax", 12, f64::INFINITY)],
-        message,
-    );
+    let bad = [("ax", 12, f64::INFINITY)];
+    batch::assert_refused(&model, &batch::agents(20, agent), &bad, (12, "ax"));
 }
 
 /// The pinned parallel runs: five steps of 5 000 agents, `[x, y, vx, vy, heading]` and

@@ -69,13 +69,8 @@ fn batch_equals_scalar_bit_for_bit(
 fn bad_batch_input_is_refused() {
     let m = bmw_320i(SingleTrackBackend::Rk4, None);
     batch::assert_refuses_bad_input(&m, agent);
-    let message = "agent 6: omega_rear must be a finite number, got NaN";
-    batch::assert_refused(
-        &m,
-        &batch::agents(10, agent),
-        &[("omega_rear", 6, f64::NAN)],
-        message,
-    );
+    let bad = [("omega_rear", 6, f64::NAN)];
+    batch::assert_refused(&m, &batch::agents(10, agent), &bad, (6, "omega_rear"));
 }
 
 /// The pinned parallel runs: three steps of 160 agents (ten chunks of a parallel drift batch),

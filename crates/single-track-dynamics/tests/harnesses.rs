@@ -93,12 +93,11 @@ fn bad_batch_input_is_refused() {
     let m = batch_model(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, None);
     batch::assert_refuses_bad_input(&m, agent);
     // The yaw rate is checked before the slip angle, as `State::validate` checks them.
-    let message = "agent 40: yaw_rate must be a finite number, got NaN";
     let bad = [
         ("slip_angle", 40, f64::NEG_INFINITY),
         ("yaw_rate", 40, f64::NAN),
     ];
-    batch::assert_refused(&m, &batch::agents(100, agent), &bad, message);
+    batch::assert_refused(&m, &batch::agents(100, agent), &bad, (40, "yaw_rate"));
 }
 
 /// The pinned parallel runs: five steps of 5 000 agents, `[x, y, heading, speed, yaw_rate,

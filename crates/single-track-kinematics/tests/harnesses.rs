@@ -85,9 +85,8 @@ fn batch_equals_scalar_bit_for_bit(
 fn bad_batch_input_is_refused() {
     let m = batch_model(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, None);
     batch::assert_refuses_bad_input(&m, agent);
-    let message = "agent 71: steer must be a finite number, got NaN";
     let bad = [("steer", 71, f64::NAN), ("speed", 80, f64::INFINITY)];
-    batch::assert_refused(&m, &batch::agents(100, agent), &bad, message);
+    batch::assert_refused(&m, &batch::agents(100, agent), &bad, (71, "steer"));
 }
 
 #[test]

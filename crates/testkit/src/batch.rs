@@ -114,31 +114,44 @@ pub fn assert_matches_scalar<M, const N: usize>(
 }
 
 /// The batch of `agents` with `bad` (column name, agent, value) written into it: refused with
-/// exactly `message`, every column unchanged.
+/// [`Error::Agent`] naming agent `index` and [`Error::NonFinite`] naming `field` with the value
+/// written there (`agent i: field must be a finite number, got v`), every column unchanged.
 pub fn assert_refused<M, const N: usize>(
     model: &M,
     agents: &[(State, M::Action)],
     bad: &[(&str, usize, f64)],
-    message: &str,
+    (index, field): (usize, &str),
 ) where
     M: BatchStep<N>,
     M::Action: ActionRow,
 {
     let (mut states, mut actions) = agent_columns::<M, N>(agents);
     for &(name, i, value) in bad {
-        *column_mut(
+        let column = column_mut(
             &mut states,
             &mut actions,
             M::STATE_COLUMNS,
             M::ACTION_COLUMNS,
             name,
-        )
-        .get_mut(i)
-        .unwrap_or_else(|| panic!("no agent {i}")) = value;
+        );
+        *column.get_mut(i).unwrap_or_else(|| panic!("no agent {i}")) = value;
     }
+    let value = bad
+        .iter()
+        .find(|&&(name, i, _)| (i, name) == (index, field))
+        .map_or(f64::NAN, |b| b.2);
+    let message = format!(
+        "agent {index}: {field} must be a finite number, got {}",
+        Compact(value)
+    );
     let before = (bits(&states), bits(&actions));
-    let err = step(model, &mut states, &actions, None).expect_err(message);
+    let err = step(model, &mut states, &actions, None).expect_err(&message);
     assert_eq!(err.to_string(), message);
+    assert!(
+        matches!(&err, Error::Agent { index: i, source } if *i == index
+            && matches!(**source, Error::NonFinite { field: f, .. } if f == field)),
+        "{err:?}"
+    );
     assert_eq!(
         (bits(&states), bits(&actions)),
         before,
@@ -190,24 +203,15 @@ pub fn assert_refuses_bad_input<M, const N: usize>(
     let values = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
     for (k, &name) in order.iter().enumerate() {
         let (i, value) = (17 + 5 * k, values[k % 3]);
-        let message = format!(
-            "agent {i}: {name} must be a finite number, got {}",
-            Compact(value)
-        );
         // This column and every later one bad at agent i, the earlier ones at agent i + 1.
         let mut bad: Vec<_> = order[k..].iter().map(|&c| (c, i, f64::NAN)).collect();
         bad[0].2 = value;
         bad.extend(order[..k].iter().map(|&c| (c, i + 1, f64::NAN)));
-        assert_refused(model, &agents, &bad, &message);
+        assert_refused(model, &agents, &bad, (i, name));
         // The lowest agent wins over the check order.
         let last = order[order.len() - 1];
-        let earlier = format!("agent {}: {last} must be a finite number, got NaN", i - 3);
-        assert_refused(
-            model,
-            &agents,
-            &[(name, i, value), (last, i - 3, f64::NAN)],
-            &earlier,
-        );
+        let bad = [(name, i, value), (last, i - 3, f64::NAN)];
+        assert_refused(model, &agents, &bad, (i - 3, last));
     }
 
     let (states, actions) = agent_columns::<M, N>(&agents);

@@ -204,14 +204,9 @@ fn batch_harness() {
     // The refusals are checked for what they say, and that they happen at all.
     let agents = batch::agents(10, agent);
     let bad = [("x", 4, f64::NAN), ("speed", 4, f64::NAN)];
-    let message = |name: &str| format!("agent 4: {name} must be a finite number, got NaN");
-    batch::assert_refused(&sound, &agents, &bad, &message("x"));
-    assert!(fails(|| batch::assert_refused(
-        &sound,
-        &agents,
-        &bad,
-        &message("speed")
-    )));
+    batch::assert_refused(&sound, &agents, &bad, (4, "x"));
+    let refused = |expected| fails(|| batch::assert_refused(&sound, &agents, &bad, expected));
+    assert!(refused((4, "speed")) && refused((5, "x")));
     let unchecked = Unchecked(Toy::flawed(Flaw::None));
     batch::assert_matches_scalar(&unchecked, None, agent);
     assert!(fails(|| batch::assert_refuses_bad_input(&unchecked, agent)));
