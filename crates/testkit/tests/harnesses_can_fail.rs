@@ -9,7 +9,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use kinetics2d_integrate::{ActionColumns, Batch, BatchStep, Schedule};
 use kinetics2d_state::{
-    Bounds, ModelCore, PhysicsModel, RangeRule, Result, State, Step, VehicleAction, VehicleLimits,
+    ModelCore, PhysicsModel, RangeKind, RangeRule, RangeSpec, Result, State, Step, VehicleAction,
     advance_frame, clamp_opt, resolve_interval,
 };
 use kinetics2d_testkit::{Rng, batch, parallel, properties, verify};
@@ -54,14 +54,14 @@ impl PhysicsModel for Toy {
     type Params = Flaw;
     const NAME: &'static str = "toy";
 
-    fn build(params: Flaw, _: RangeRule) -> Result<Self> {
-        let limits = VehicleLimits {
-            steer: None,
-            speed: Some(Bounds::new("speed_range", 0.0, 30.0)?),
-            accel: Some(Bounds::new("accel_range", -3.0, 3.0)?),
-        };
+    fn build(params: Flaw, rule: RangeRule) -> Result<Self> {
+        let ranges = [
+            RangeSpec::Unbounded,
+            RangeSpec::Pair(0.0, 30.0),
+            RangeSpec::Pair(-3.0, 3.0),
+        ];
         Ok(Self {
-            core: ModelCore::new(params, limits, 100, None)?,
+            core: ModelCore::new(params, (RangeKind::Symmetric, rule), ranges, 100, None)?,
         })
     }
 
