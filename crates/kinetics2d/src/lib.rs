@@ -1,9 +1,29 @@
-#![doc = include_str!("../../../README.md")]
+//! kinetics2d: physics models for traffic participants in a 2D plane — a point mass for
+//! pedestrians ([`point_mass`]), a kinematic single-track bicycle ([`single_track_kinematics`]),
+//! a dynamic single-track (`CommonRoad` ST, [`single_track_dynamics`]) and a single-track
+//! drift model with Pacejka tires (`CommonRoad` STD, [`single_track_drift`]), with
+//! verification of recorded trajectories ([`verify`]).
 //!
-//! ## This crate
+//! This crate is the facade: one module alias per kinetics2d crate, a [`prelude`], and glam
+//! re-exported. Depend on a single model crate instead when that is all you need (each
+//! re-exports what its users need).
 //!
-//! The facade: one module alias per kinetics2d crate, a [`prelude`], and glam re-exported.
-//! Depend on a single model crate instead when that is all you need.
+//! ```
+//! use kinetics2d::prelude::*;
+//!
+//! let model = SingleTrackKinematics::new(SingleTrackKinematicsParams::bmw_320i())?;
+//! let step = model.step(&State::new(0, 0.0, 0.0, 0.0, 10.0), VehicleAction::new(1.0, 0.1), None)?;
+//! assert_eq!(step.state.frame, 100);
+//! # Ok::<(), Error>(())
+//! ```
+//!
+//! ## Guides
+//!
+//! The repository's `docs/` folder, rendered here: [`guide::architecture`] (the crates and
+//! their invariants, adding a model), [`guide::semantics`] (the behavioural contract),
+//! [`guide::models`] (every model's equations and integration), [`guide::verification`]
+//! (feasibility checks, noise, recorded datasets), [`guide::deviations`] (every difference
+//! from tactics2d, why, and the test), [`guide::performance`] and [`guide::math`].
 //!
 //! ## Many agents at once
 //!
@@ -29,6 +49,12 @@
 //! ```
 
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+
+/// The README's Rust examples, run as doctests (the README is the repository's front page;
+/// its links point into `docs/`, which [`guide`] renders here).
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+pub struct ReadmeDoctests;
 
 pub use glam;
 pub use kinetics2d_integrate as integrate;
@@ -60,4 +86,26 @@ pub mod prelude {
     };
     pub use kinetics2d_tire::{LinearTire, MagicFormula, TireModel};
     pub use kinetics2d_verify::{Check, Decision, Report, Tolerance, Verifier, Violation};
+}
+
+/// The guides of the repository's `docs/` folder, rendered with the API (documentation builds
+/// only).
+#[cfg(doc)]
+pub mod guide {
+    //! One module per guide of the repository's `docs/` folder (their links to each other
+    //! name the files).
+    #[doc = include_str!("../../../docs/ARCHITECTURE.md")]
+    pub mod architecture {}
+    #[doc = include_str!("../../../docs/semantics.md")]
+    pub mod semantics {}
+    #[doc = include_str!("../../../docs/models.md")]
+    pub mod models {}
+    #[doc = include_str!("../../../docs/verification.md")]
+    pub mod verification {}
+    #[doc = include_str!("../../../docs/deviations.md")]
+    pub mod deviations {}
+    #[doc = include_str!("../../../docs/performance.md")]
+    pub mod performance {}
+    #[doc = include_str!("../../../docs/math.md")]
+    pub mod math {}
 }
