@@ -57,5 +57,5 @@ pub mod prelude {
         VehicleAction,
     };
     pub use kinetics2d_tire::{LinearTire, MagicFormula, TireModel};
-    pub use kinetics2d_verify::{Check, Decision, Report, Tolerance, Verifier, Violation};
+    pub use kinetics2d_verify::{Check, Decision, Noise, Report, Tolerance, Verifier, Violation};
 }

@@ -49,7 +49,7 @@ mod verify;
 
 pub use batch::PointMassBatch;
 
-pub use kinetics2d_verify::{Check, Tolerance, Transition, Violation};
+pub use kinetics2d_verify::{Check, Decision, Inferred, Noise, Tolerance, Transition, Violation};
 
 /// Tolerance of the euler backend's "was the speed clipped" test, m/s (as tactics2d).
 const CLIP_EPS: f64 = 1e-12;

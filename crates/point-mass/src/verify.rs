@@ -1,30 +1,51 @@
-//! Sound feasibility checks of one point-mass transition, and action inference.
+//! Sound feasibility checks of one point-mass transition under measurement noise, and the search
+//! for a reproducing acceleration.
 //!
-//! Bounds (necessary conditions): with the velocity `v0` of `last` clamped onto the speed range
-//! (as `step` does), the implied constant acceleration is `a = 2 (Δp − v0 T) / T²`. Every backend
-//! keeps `|a| ≤ max accel` (the newton backend's frozen velocity and the euler backend's
-//! trapezoid positions only lower it) and the velocity change `|v1 − v0| ≤ max accel · T`; the
-//! new speed lies in the speed range. A positive minimum acceleration is not a bound: a velocity
-//! frozen at a speed limit lowers the implied acceleration below it legitimately.
+//! The true velocities lie in annular sectors ([`Sector`]: speed within `noise.speed`, direction
+//! within `noise.heading`, inside the speed range), the true positions within `noise.position`.
+//! A true motion is an acceleration `a` (`|a|` at most the range's maximum) held until some
+//! `t_c ≤ T`, then the velocity held (what the model does at a speed limit; allowed at any speed,
+//! which keeps the verdict monotone in the limits): `v₁' = v₀' + a t_c`,
+//! `Δp'/T = (v₀' + v₁')/2 + μ (v₁' − v₀')` with `μ = (1 − t_c/T)/2 ∈ [0, ½ − |v₁' − v₀'|/(2 a_max T)]`.
+//! Necessary conditions (docs/verification.md):
+//! - **speed**: each recorded speed within the noise of the speed range;
+//! - **velocity change**: the distance between the two sectors at most `a_max T`;
+//! - **accel**: `2 dist(Δp/T, S₀)/T` and `2 dist(Δp/T, S₁)/T` (the least position-implied
+//!   accelerations from either end) at most `a_max + 4 δp/T²`;
+//! - **reproduction**: `Δp/T − (v₀ + v₁)/2` within `max(R₀, R₁) + 2 δp/T` of the segment
+//!   `{μ (v₁ − v₀) : 0 ≤ μ ≤ μ_max}` (`R` the sectors' radii about the recorded velocities).
 //!
-//! Inference: the acceleration that reproduces `(p1, v1)` is solved for by least squares over
-//! the model's own step, starting from `(v1 − v0) / T` (exact when no limit is touched).
+//! The search: the model's own step from the recorded start shifted inside its sector, under
+//! the acceleration of the velocity change; a reproduction within the noise proves feasibility.
 
 use kinetics2d_state::{DVec2, PhysicsModel, Result, State};
 use kinetics2d_verify::infer::{Options, solve};
 use kinetics2d_verify::{
-    Check, Decision, Inferred, Transition, Verifier, Violation, bound_violation,
+    Check, Inferred, Noise, Sector, Tolerance, Transition, Verifier, Violation, bound_violation,
+    position_rounding,
 };
 
-use crate::{PointMass, norm};
+use crate::{Backend, PointMass, norm};
 
 /// Relative floating-point slack of positions, used to widen the acceleration bound by the
 /// rounding of `Δp` (`rel · (|p0| + |p1| + |v0| T) · 2 / T²`).
 const POSITION_REL: f64 = 1e-13;
 
+/// What the bound checks found, for the search.
+struct Geometry {
+    dt: f64,
+    s0: Sector,
+    s1: Sector,
+    /// The recorded velocities moved radially into their sectors.
+    v0: DVec2,
+    v1: DVec2,
+    /// The position slack of the reproduction, m (noise of both ends, floor, rounding).
+    position_slack: f64,
+}
+
 impl PointMass {
-    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference):
-    /// the violated bounds, and the inferred acceleration with its residual.
+    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference)
+    /// without measurement noise.
     ///
     /// # Errors
     /// [`kinetics2d_state::Error::NonFinite`] for a non-finite state,
@@ -35,148 +56,225 @@ impl PointMass {
         last_state: &State,
         interval: Option<u32>,
     ) -> Result<Transition<DVec2>> {
-        let interval = kinetics2d_verify::transition_interval(state, last_state, interval)?;
-        Verifier::check_transition(self, state, last_state, interval)
-    }
-}
-
-impl Verifier for PointMass {
-    type Action = DVec2;
-
-    fn check_bounds(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        out: &mut Vec<Violation>,
-    ) -> Result<()> {
-        let tol = self.tolerance;
-        let dt = f64::from(interval) / 1000.0;
-        if let Some(range) = self.speed_range {
-            let speed = norm(state.velocity);
-            out.extend(bound_violation(
-                Check::Speed,
-                speed,
-                range.min(),
-                range.max(),
-                tol.speed,
-            ));
-        }
-        if let Some(range) = self.accel_range {
-            let v0 = self.clamp_velocity(last.velocity, last.heading);
-            let implied = (state.position - last.position - v0 * dt) * (2.0 / (dt * dt));
-            let scale = last.position.abs().max_element()
-                + state.position.abs().max_element()
-                + v0.abs().max_element() * dt;
-            let slack = tol.accel + POSITION_REL * scale * 2.0 / (dt * dt);
-            let magnitude = norm(implied);
-            out.extend(bound_violation(
-                Check::Accel,
-                magnitude,
-                f64::NEG_INFINITY,
-                range.max(),
-                slack,
-            ));
-            let dv = state.velocity - v0;
-            out.extend(bound_violation(
-                Check::VelocityChange,
-                norm(dv),
-                f64::NEG_INFINITY,
-                range.max() * dt,
-                tol.speed,
-            ));
-        }
-        Ok(())
+        self.check_transition_with(state, last_state, interval, &Noise::NONE)
     }
 
-    fn check_transition(
+    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference)
+    /// under measurement noise `noise`: the violated conditions, or the reproducing
+    /// acceleration with its residual.
+    ///
+    /// # Errors
+    /// As [`PointMass::check_transition`], and an error naming the field for an invalid noise.
+    pub fn check_transition_with(
         &self,
         state: &State,
-        last: &State,
-        interval: u32,
+        last_state: &State,
+        interval: Option<u32>,
+        noise: &Noise,
     ) -> Result<Transition<DVec2>> {
-        let mut violations = Vec::new();
-        self.check_bounds(state, last, interval, &mut violations)?;
-        if !violations.is_empty() {
-            return Ok(Transition {
-                frame: state.frame,
-                interval,
-                valid: false,
-                violations,
-                inferred: None,
-                decided_by: Decision::Bounds,
-            });
-        }
-        let inferred = self.infer(state, last, interval);
-        if inferred.residual <= 1.0 {
-            return Ok(Transition {
-                frame: state.frame,
-                interval,
-                valid: true,
-                violations,
-                inferred: Some(inferred),
-                decided_by: Decision::Inference,
-            });
-        }
-        // When no speed limit is touched, both backends give v1 = v0 + a T exactly, so the
-        // first start, (v1 − v0) / T, is the action itself and reproduces the state. A residual
-        // above tolerance therefore proves infeasibility unless a limit was reachable within the
-        // interval: there the clipping makes the map piecewise and the solve may stall, and the
-        // bounds (passed) decide.
-        if self.limit_reachable(last, interval) {
-            return Ok(Transition {
-                frame: state.frame,
-                interval,
-                valid: true,
-                violations,
-                inferred: Some(inferred),
-                decided_by: Decision::OuterBound,
-            });
-        }
-        violations.push(Violation {
-            check: Check::Reproduction,
-            value: inferred.residual,
-            limit: 1.0,
-        });
-        Ok(Transition {
-            frame: state.frame,
-            interval,
-            valid: false,
-            violations,
-            inferred: Some(inferred),
-            decided_by: Decision::Inference,
-        })
-    }
-}
-
-impl PointMass {
-    /// Whether some admissible acceleration can bring the speed of `last` onto an end of the
-    /// speed range within `interval` ms.
-    fn limit_reachable(&self, last: &State, interval: u32) -> bool {
-        let Some(range) = self.speed_range else {
-            return false;
-        };
-        let Some(accel) = self.accel_range else {
-            return true;
-        };
-        let dt = f64::from(interval) / 1000.0;
-        let tol = self.tolerance.speed;
-        let v0 = self.clamp_velocity(last.velocity, last.heading);
-        let speed = norm(v0);
-        let reach = accel.max() * dt;
-        speed + reach >= range.max() - tol
-            || (range.min() > 0.0 && speed - reach <= range.min() + tol)
+        let interval = kinetics2d_verify::transition_interval(state, last_state, interval)?;
+        Verifier::check_transition_with(self, state, last_state, interval, noise)
     }
 
-    /// The admissible acceleration that best reproduces `last → state`.
-    fn infer(&self, state: &State, last: &State, interval: u32) -> Inferred<DVec2> {
+    /// The tolerance the checks use as their floor.
+    fn floor(&self) -> Tolerance {
+        self.tolerance
+    }
+
+    fn bounds(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        noise: &Noise,
+        out: &mut Vec<Violation>,
+    ) -> Option<Geometry> {
+        let tol = self.floor();
         let dt = f64::from(interval) / 1000.0;
-        let tol = self.tolerance;
-        let v0 = self.clamp_velocity(last.velocity, last.heading);
-        // Starts: the velocity-implied and the position-implied constant accelerations (equal
-        // when no limit is touched); a limit hit inside the interval lies between them.
-        let from_velocity = (state.velocity - v0) / dt;
-        let from_position = (state.position - last.position - v0 * dt) * (2.0 / (dt * dt));
+        let speed_noise = noise.speed + tol.speed;
+        let dir_noise = noise.heading + tol.heading;
+        let sector = |s: &State| {
+            Sector::around(s.velocity, s.heading, speed_noise, dir_noise, self.speed_range)
+        };
+        let (s0, s1) = (sector(last), sector(state));
+        let (Some(s0), Some(s1)) = (s0, s1) else {
+            let range = self.speed_range?;
+            for (s, sector) in [(last, s0), (state, s1)] {
+                if sector.is_none() {
+                    out.extend(bound_violation(
+                        Check::Speed,
+                        norm(s.velocity),
+                        range.min(),
+                        range.max(),
+                        speed_noise,
+                    ));
+                }
+            }
+            return None;
+        };
+        let inside = |s: &Sector, v: DVec2| s.on_bisector(norm(v).clamp(s.r_lo, s.r_hi));
+        let (v0, v1) = (inside(&s0, last.velocity), inside(&s1, state.velocity));
+        let dp = state.position - last.position;
+        let mean = dp / dt;
+        let substeps = match self.backend {
+            Backend::Euler => interval.div_ceil(self.delta_t),
+            Backend::Newton | Backend::Rk4 => 1,
+        };
+        let scale = last.position.abs().max_element()
+            + state.position.abs().max_element()
+            + (norm(v0) + norm(v1)) * dt;
+        let rounding = POSITION_REL * scale + position_rounding(scale, substeps);
+        let position_slack = 2.0 * noise.position + rounding;
+        let geometry = Geometry {
+            dt,
+            s0,
+            s1,
+            v0,
+            v1,
+            position_slack: position_slack + tol.position,
+        };
+        let Some(range) = self.accel_range else {
+            // Any acceleration: only the reproduction condition with μ up to ½ (a jump, held).
+            out.extend(self.reproduction_violation(&geometry, mean, f64::INFINITY, position_slack));
+            return out.is_empty().then_some(geometry);
+        };
+        let a_max = range.max() + tol.accel;
+        out.extend(bound_violation(
+            Check::VelocityChange,
+            s0.distance_to(&s1),
+            f64::NEG_INFINITY,
+            a_max * dt,
+            0.0,
+        ));
+        let accel_slack = 2.0 * position_slack / (dt * dt);
+        let implied = 2.0 * s0.distance_to_point(mean).max(s1.distance_to_point(mean)) / dt;
+        out.extend(bound_violation(
+            Check::Accel,
+            implied,
+            f64::NEG_INFINITY,
+            a_max,
+            accel_slack,
+        ));
+        out.extend(self.reproduction_violation(&geometry, mean, a_max, position_slack));
+        out.is_empty().then_some(geometry)
+    }
+
+    /// [`Check::Reproduction`]: the mean velocity against the segment of the held-then-frozen
+    /// motions (module documentation). Euler's radial clip at a limit moves the mean by at most
+    /// `a_max h` from such a motion.
+    fn reproduction_violation(
+        &self,
+        g: &Geometry,
+        mean: DVec2,
+        a_max: f64,
+        position_slack: f64,
+    ) -> Option<Violation> {
+        let r0 = g.s0.farthest_from_bisector(norm(g.v0));
+        let r1 = g.s1.farthest_from_bisector(norm(g.v1));
+        let clip = match (self.backend, self.speed_range) {
+            (Backend::Euler, Some(_)) if a_max.is_finite() => {
+                a_max * f64::from(self.delta_t) / 1000.0
+            }
+            (Backend::Euler, Some(_)) => return None,
+            _ => 0.0,
+        };
+        let w = g.v1 - g.v0;
+        let mu_max = if a_max.is_finite() && a_max > 0.0 {
+            (0.5 - (norm(w) - r0 - r1 - clip).max(0.0) / (2.0 * a_max * g.dt)).clamp(0.0, 0.5)
+        } else {
+            0.5
+        };
+        let r = mean - (g.v0 + g.v1) * 0.5;
+        let ww = w.length_squared();
+        let mu = if ww > 0.0 {
+            (r.dot(w) / ww).clamp(0.0, mu_max)
+        } else {
+            0.0
+        };
+        bound_violation(
+            Check::Reproduction,
+            norm(r - w * mu),
+            f64::NEG_INFINITY,
+            r0.max(r1) + position_slack / g.dt + clip,
+            0.0,
+        )
+    }
+
+    /// The model's own step from the recorded start moved to `v0` under `accel`, and its
+    /// residual against `state` (≤ 1: reproduced).
+    fn attempt(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        g: &Geometry,
+        v0: DVec2,
+        accel: DVec2,
+    ) -> Option<(f64, DVec2)> {
+        let start = State {
+            velocity: v0,
+            speed: norm(v0),
+            ..*last
+        };
+        let step = self.step(&start, accel, Some(interval)).ok()?;
+        let end = step.state;
+        let position = (end.position - state.position).length() / g.position_slack;
+        let tol = self.floor();
+        let radius = g.s1.farthest_from_bisector(norm(g.v1)) + tol.speed;
+        let velocity = (end.velocity - g.v1).length() / radius;
+        let outside = g.s1.distance_to_point(end.velocity) > tol.speed;
+        let residual = position.max(velocity);
+        Some((if outside { residual.max(1.0 + velocity) } else { residual }, step.action))
+    }
+
+    /// The admissible acceleration that best reproduces `last → state` from a start inside the
+    /// start's sector: first the acceleration of the velocity change with both ends shifted
+    /// alike (which moves the mean velocity without changing the acceleration), then the
+    /// position-implied ones, then a short least-squares refinement.
+    fn reproduce(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        g: &Geometry,
+    ) -> Inferred<DVec2> {
+        let dt = g.dt;
+        let mean = (state.position - last.position) / dt;
+        let r = mean - (g.v0 + g.v1) * 0.5;
+        let room = g
+            .s0
+            .inscribed_radius(norm(g.v0))
+            .min(g.s1.inscribed_radius(norm(g.v1)));
+        let shift = if norm(r) > room {
+            r * (room / norm(r))
+        } else {
+            r
+        };
+        let from_velocity = (g.v1 - g.v0) / dt;
+        let mut best = Inferred {
+            action: self.clip_accel(from_velocity),
+            residual: f64::INFINITY,
+        };
+        let consider = |v0: DVec2, accel: DVec2, best: &mut Inferred<DVec2>| {
+            if let Some((residual, action)) = self.attempt(state, last, interval, g, v0, accel) {
+                if residual < best.residual {
+                    *best = Inferred { action, residual };
+                }
+            }
+            best.residual <= 1.0
+        };
+        for v0 in [g.v0 + shift, g.v0] {
+            if consider(v0, from_velocity, &mut best) {
+                return best;
+            }
+        }
+        let from_position = (mean - g.v0) * (2.0 / dt);
+        for accel in [from_position, (from_position + from_velocity) * 0.5] {
+            if consider(g.v0, accel, &mut best) {
+                return best;
+            }
+        }
+        // A limit reached inside the interval: refine the acceleration from the best start.
         let max = self.accel_range.map_or_else(
             || {
                 from_velocity
@@ -188,47 +286,70 @@ impl PointMass {
             },
             kinetics2d_state::Bounds::max,
         );
+        let v0 = g.v0 + shift;
+        let tol = self.floor();
         let residual = |a: [f64; 2]| -> Option<[f64; 4]> {
-            let next = self
-                .step(last, DVec2::new(a[0], a[1]), Some(interval))
-                .ok()?
-                .state;
+            let start = State {
+                velocity: v0,
+                speed: norm(v0),
+                ..*last
+            };
+            let next = self.step(&start, DVec2::new(a[0], a[1]), Some(interval)).ok()?.state;
+            let dv = next.velocity - g.v1;
+            let radius = g.s1.inscribed_radius(norm(g.v1)).max(tol.speed);
             Some([
-                (next.position.x - state.position.x) / tol.position,
-                (next.position.y - state.position.y) / tol.position,
-                (next.velocity.x - state.velocity.x) / tol.speed,
-                (next.velocity.y - state.velocity.y) / tol.speed,
+                (next.position.x - state.position.x) / g.position_slack,
+                (next.position.y - state.position.y) / g.position_slack,
+                dv.x / radius,
+                dv.y / radius,
             ])
         };
-        let mut best = None::<kinetics2d_verify::infer::Solution>;
-        for start in [
-            from_velocity,
-            from_position,
-            (from_velocity + from_position) * 0.5,
-        ] {
-            let start = self.clip_accel(start);
-            let s = solve(
-                residual,
-                [start.x, start.y],
-                [-max, -max],
-                [max, max],
-                Options::default(),
-            );
-            if best.is_none_or(|b| s.residual < b.residual) {
-                best = Some(s);
-            }
-            if s.residual <= 1.0 {
-                break;
-            }
-        }
-        let s = best.unwrap_or(kinetics2d_verify::infer::Solution {
-            x: [0.0; 2],
-            residual: f64::INFINITY,
-            iterations: 0,
-        });
-        Inferred {
-            action: self.clip_accel(DVec2::new(s.x[0], s.x[1])),
-            residual: s.residual,
-        }
+        let start = best.action;
+        let s = solve(
+            residual,
+            [start.x, start.y],
+            [-max, -max],
+            [max, max],
+            Options {
+                max_iterations: 8,
+                target: 0.5,
+                ..Options::default()
+            },
+        );
+        consider(v0, DVec2::new(s.x[0], s.x[1]), &mut best);
+        best
+    }
+}
+
+impl Verifier for PointMass {
+    type Action = DVec2;
+
+    fn check_bounds_with(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        noise: &Noise,
+        out: &mut Vec<Violation>,
+    ) -> Result<()> {
+        noise.validate()?;
+        let _ = self.bounds(state, last, interval, noise, out);
+        Ok(())
+    }
+
+    fn check_transition_with(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        noise: &Noise,
+    ) -> Result<Transition<DVec2>> {
+        noise.validate()?;
+        let mut violations = Vec::new();
+        let Some(g) = self.bounds(state, last, interval, noise, &mut violations) else {
+            return Ok(Transition::rejected(state.frame, interval, violations));
+        };
+        let inferred = self.reproduce(state, last, interval, &g);
+        Ok(Transition::accepted(state.frame, interval, Some(inferred)))
     }
 }

@@ -56,7 +56,7 @@ mod rhs;
 mod verify;
 
 pub use batch::DriftBatch;
-pub use kinetics2d_verify::{Check, Decision, Tolerance, Transition, Violation};
+pub use kinetics2d_verify::{Check, Decision, Inferred, Noise, Tolerance, Transition, Violation};
 pub use model::{DriftStep, SingleTrackDrift};
 pub use params::SingleTrackDriftParams;
 pub use rhs::{V_B, V_MIN, V_S, WHEEL_RELAXATION, derivatives, rolling_wheel_speeds};

@@ -26,7 +26,7 @@ use kinetics2d_integrate::normalize_delta_t;
 use kinetics2d_state::{G, Result, State, VehicleAction};
 use kinetics2d_tire::TireModel;
 use kinetics2d_verify::{
-    Check, Transition, Verifier, Violation, bound_violation, displacement_violation,
+    Check, Noise, Transition, Verifier, Violation, bound_violation, displacement_violation,
     heading_violation,
 };
 
@@ -64,13 +64,15 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
 impl<T: TireModel + Copy> Verifier for SingleTrackDrift<T> {
     type Action = VehicleAction;
 
-    fn check_bounds(
+    fn check_bounds_with(
         &self,
         state: &State,
         last: &State,
         interval: u32,
+        noise: &Noise,
         out: &mut Vec<Violation>,
     ) -> Result<()> {
+        noise.validate()?;
         let tol = self.tolerance();
         let t = f64::from(interval) / 1000.0;
         let c = &self.consts;
@@ -113,7 +115,7 @@ impl<T: TireModel + Copy> Verifier for SingleTrackDrift<T> {
             state.position,
             v_max * t * (1.0 + RELATIVE_SLACK),
             substeps,
-            &tol,
+            tol.position,
         ));
         // Beyond ±π/2 a steering range holds angles of any |tan δ| (the kinematic part's ψ̈
         // grows with it): no heading bound then.
@@ -132,7 +134,7 @@ impl<T: TireModel + Copy> Verifier for SingleTrackDrift<T> {
                 state.heading,
                 yaw_max * t * (1.0 + RELATIVE_SLACK),
                 substeps,
-                &tol,
+                tol.heading,
             ));
         }
         Ok(())

@@ -52,7 +52,7 @@ mod rhs;
 mod verify;
 
 pub use batch::{DynamicBatch, LANES};
-pub use kinetics2d_verify::{Check, Decision, Tolerance, Transition, Violation};
+pub use kinetics2d_verify::{Check, Decision, Inferred, Noise, Tolerance, Transition, Violation};
 pub use model::{MAX_PIECES, MAX_RHO_H, SingleTrackDynamics};
 pub use params::{COMMONROAD_CORNERING_STIFFNESS, COMMONROAD_MU, SingleTrackDynamicsParams};
 pub use rhs::{

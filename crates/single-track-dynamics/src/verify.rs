@@ -15,7 +15,9 @@
 
 use kinetics2d_integrate::Backend;
 use kinetics2d_state::{Result, State, VehicleAction};
-use kinetics2d_verify::{Transition, Verifier, Violation, displacement_violation, held_accel};
+use kinetics2d_verify::{
+    Noise, Transition, Verifier, Violation, displacement_violation, held_accel,
+};
 
 use crate::SingleTrackDynamics;
 
@@ -41,13 +43,15 @@ impl SingleTrackDynamics {
 impl Verifier for SingleTrackDynamics {
     type Action = VehicleAction;
 
-    fn check_bounds(
+    fn check_bounds_with(
         &self,
         state: &State,
         last: &State,
         interval: u32,
+        noise: &Noise,
         out: &mut Vec<Violation>,
     ) -> Result<()> {
+        noise.validate()?;
         let tol = self.tolerance();
         let dt = f64::from(interval) / 1000.0;
         let Some(speed) = held_accel(
@@ -56,6 +60,7 @@ impl Verifier for SingleTrackDynamics {
             dt,
             self.speed_range(),
             self.accel_range(),
+            noise.speed,
             &tol,
             out,
         ) else {
@@ -71,7 +76,7 @@ impl Verifier for SingleTrackDynamics {
             state.position,
             travel,
             n,
-            &tol,
+            tol.position + 2.0 * noise.position,
         ));
         Ok(())
     }
@@ -93,6 +98,6 @@ mod tests {
             .state;
         let t = m.check_transition(&next, &last, None).unwrap();
         assert!(t.valid && t.inferred.is_none());
-        assert_eq!(t.decided_by, Decision::OuterBound);
+        assert_eq!(t.decided_by, Decision::OuterBounds);
     }
 }

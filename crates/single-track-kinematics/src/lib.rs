@@ -46,7 +46,7 @@ mod rhs;
 mod verify;
 
 pub use batch::{KinematicBatch, LANES};
-pub use kinetics2d_verify::{Check, Decision, Inferred, Tolerance, Transition, Violation};
+pub use kinetics2d_verify::{Check, Decision, Inferred, Noise, Tolerance, Transition, Violation};
 pub use model::SingleTrackKinematics;
 pub use params::SingleTrackKinematicsParams;
 pub use rhs::{HEADING, KinematicInput, SPEED, X, Y, rhs, slip_angle};

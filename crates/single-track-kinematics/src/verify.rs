@@ -1,59 +1,99 @@
-//! Sound feasibility checks of one kinematic single-track transition, and action inference.
+//! Sound feasibility checks of one kinematic single-track transition under measurement noise,
+//! and the search for a reproducing action.
 //!
-//! Bounds (necessary conditions, [`Verifier::check_bounds`]):
-//! - speed and acceleration: [`kinetics2d_verify::held_accel`] (`v̇ = a` held, clipped to the
-//!   speed range with the limit reached exactly inside a sub-step);
-//! - displacement: `|p₁ − p₀| ≤ ∫ max |v| dt` over the consistent accelerations
-//!   ([`SpeedEnvelope::abs_speed_integral`]), plus the discretisation slack of the backend
-//!   (Euler's left sums overshoot a decreasing `|v|` by at most `h · max |Δv|` per monotone
-//!   piece; RK4 is exact on linear `v` except in the one sub-step where `v` changes sign);
-//! - heading: `|Δφ| ≤ g_max · ∫|v| dt` with `g = cos β tan δ / L = tan δ / (L √(1 + k² tan² δ))`
-//!   (`k = lr/L`), which increases with `|tan δ|`: its maximum over the steering range is at the
-//!   largest `|δ|`, and `1/lr` (its supremum) without a range or beyond ±π/2.
+//! Necessary conditions ([`Verifier::check_bounds_with`]; derivations in docs/verification.md):
+//! - speed and acceleration: [`kinetics2d_verify::held_accel`] on the speed bands;
+//! - displacement: `|Δp| ≤ ∫|v| dt + 2 δp` over the consistent speed profiles, and
+//!   `|Δp| ≥ |s|_min sinc(θ_max/2) − 2 δp` (the chord of the shortest arc);
+//! - heading: `|Δφ| ≤ g_max ∫|v| dt + 2 δφ` with `g = cos β tan δ / L`, largest at the largest
+//!   `|δ|`, `1/lr` without a range or beyond ±π/2;
+//! - direction: the continuous model moves along a circular arc of signed length `s` and turn
+//!   `θ = g s`, so the chord points along `φ₀ + β + θ/2` with `sin β = lr g`; within the noise,
+//!   `angle(Δp) − φ₀ − Δφ/2` lies within `δφ + asin(2 δp / |Δp|)` of `[β(g_lo), β(g_hi)]`, `g`
+//!   restricted to the curvatures `θ/s` the heading change and the travel allow.
 //!
-//! Inference: `a` from the speed change, `δ` in closed form from the heading change
-//! (`tan δ = c / √(1 − k² c²)`, `c = Δφ L / s`, `s` the backend's own `∫ v dt`), refined by
-//! least squares over the model's own step. See docs/verification.md for when a failed
-//! reproduction proves infeasibility.
+//! Both geometric conditions hold for the continuous model; the backends' positions are within
+//! an explicit bound of it (RK4: Simpson's error on the arc integrand plus the midpoint stages'
+//! angle offsets; Euler: the left sums of the arc), added to the position slack.
+//!
+//! The search: a closed-form start from the arc geometry (the travel from the chord and the
+//! speeds, the turn and the start's heading offset from the heading change and the chord's
+//! direction), then Levenberg–Marquardt over the action `(a, δ)` and the start's speed and
+//! heading offsets within the noise, with the model's own step.
 
-use core::f64::consts::{FRAC_PI_2, TAU};
+use core::f64::consts::{FRAC_PI_2, PI, TAU};
 
 use kinetics2d_integrate::Backend;
 use kinetics2d_state::{Bounds, PhysicsModel, Result, State, VehicleAction};
-use kinetics2d_verify::infer::{Options, Solution, solve};
+use kinetics2d_verify::infer::{Options, SolutionN, solve_n};
 use kinetics2d_verify::{
-    Check, Decision, Inferred, SpeedEnvelope, Transition, Verifier, Violation,
-    displacement_violation, heading_change, heading_violation, held_accel,
+    Check, Inferred, Noise, SpeedEnvelope, Transition, Verifier, Violation, bound_violation,
+    displacement_violation, heading_change, heading_violation, held_accel, position_rounding,
 };
 
 use crate::SingleTrackKinematics;
 use crate::rhs::KinematicInput;
 
-/// The largest `|δ|` (rad) the inference searches: just inside ±π/2, where `tan δ` is finite.
+/// The largest `|δ|` (rad) the search uses: just inside ±π/2, where `tan δ` is finite.
 const STEER_LIMIT: f64 = FRAC_PI_2 - 1e-9;
 
 /// The largest `|cos β tan δ| / L` over `steer_range` for axle distances `lf`, `lr`, 1/m.
 pub(crate) fn max_yaw_per_speed(lf: f64, lr: f64, steer_range: Option<Bounds>) -> f64 {
-    match steer_range {
-        Some(r) if r.min().abs().max(r.max().abs()) < FRAC_PI_2 => {
-            let steer = r.min().abs().max(r.max().abs());
-            KinematicInput::new(lf, lr, 0.0, steer).yaw_per_speed.abs()
-        }
-        _ => 1.0 / lr,
-    }
+    let (lo, hi) = yaw_per_speed_range(lf, lr, steer_range);
+    lo.abs().max(hi.abs())
 }
 
-/// What [`SingleTrackKinematics::bounds`] found: the envelope and the heading bound.
-struct Envelope {
+/// The range of the yaw rate per unit speed `g(δ) = cos β tan δ / L` over `steer_range`, 1/m.
+/// `g` increases with `tan δ` (its derivative in `tan δ` is `1/(L (1 + k² tan² δ)^{3/2})`), so a
+/// range inside one branch of `tan` gives `[g(lo), g(hi)]`; one that holds an odd multiple of
+/// π/2 (or none) gives every `g` in `(−1/lr, 1/lr)`.
+pub(crate) fn yaw_per_speed_range(lf: f64, lr: f64, steer_range: Option<Bounds>) -> (f64, f64) {
+    let full = (-1.0 / lr, 1.0 / lr);
+    let Some(r) = steer_range else {
+        return full;
+    };
+    // The branch of tan holding each end: k with δ ∈ (kπ − π/2, kπ + π/2).
+    let branch = |d: f64| ((d + FRAC_PI_2) / PI).floor();
+    if branch(r.min()) != branch(r.max()) || (r.max() - r.min()) >= PI {
+        return full;
+    }
+    let g = |d: f64| KinematicInput::new(lf, lr, 0.0, d).yaw_per_speed;
+    let (a, b) = (g(r.min()), g(r.max()));
+    (a.min(b), a.max(b))
+}
+
+/// `sin x / x`, 1 at 0.
+fn sinc(x: f64) -> f64 {
+    if x.abs() < 1e-8 { 1.0 } else { x.sin() / x }
+}
+
+/// A bound, m, of the distance between RK4's positions and the exact arc over an interval of
+/// `t` s in sub-steps of at most `h`, for speeds up to `v`, speed changes within a sub-step up
+/// to `q` and `|g| ≤ g`. Per sub-step RK4 is Simpson's rule on `v u(ψ)` (`ψ` quadratic in time,
+/// integrated exactly) except that the two midpoint stages use angles `∓ g a h²/8` off the
+/// exact one: Simpson's error `h⁵/2880 · max|f⁗|` with
+/// `|f⁗| ≤ v (x⁴ + 6x²y + 3y²) + 4|a| (x³ + 3xy)` (`x = g v`, `y = g |a|`: the majorant series of
+/// `e^{iψ}`), plus `(h/3) v ε²` for the midpoint offsets `ε`.
+fn rk4_arc_error(t: f64, h: f64, v: f64, q: f64, g: f64) -> f64 {
+    let x = g * v * h;
+    let y = g * q * h;
+    t * ((v * (x.powi(4) + 6.0 * x * x * y + 3.0 * y * y) + 4.0 * q * (x.powi(3) + 3.0 * x * y))
+        / 2880.0
+        + v * y * y / 192.0)
+}
+
+/// What [`SingleTrackKinematics::bounds`] found, for the search.
+struct Geometry {
     speed: SpeedEnvelope,
-    /// The largest heading change the bounds allow, rad (before tolerance).
+    /// The largest heading change the bounds allow, rad (before the noise).
     heading_limit: f64,
+    /// The position slack of a reproduction, m: the noise of both ends and the floor.
+    position_slack: f64,
 }
 
 impl SingleTrackKinematics {
-    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference):
-    /// the violated bounds, the inferred action `(accel, steer)` with its residual, and which
-    /// check decided.
+    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference)
+    /// without measurement noise.
     ///
     /// # Errors
     /// [`kinetics2d_state::Error::NonFinite`] for a non-finite state,
@@ -65,8 +105,25 @@ impl SingleTrackKinematics {
         last_state: &State,
         interval: Option<u32>,
     ) -> Result<Transition<VehicleAction>> {
+        self.check_transition_with(state, last_state, interval, &Noise::NONE)
+    }
+
+    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference)
+    /// under measurement noise `noise`: the violated conditions, or the action `(accel, steer)`
+    /// that reproduces the transition with its residual.
+    ///
+    /// # Errors
+    /// As [`SingleTrackKinematics::check_transition`], and an error naming the field for an
+    /// invalid noise.
+    pub fn check_transition_with(
+        &self,
+        state: &State,
+        last_state: &State,
+        interval: Option<u32>,
+        noise: &Noise,
+    ) -> Result<Transition<VehicleAction>> {
         let interval = kinetics2d_verify::transition_interval(state, last_state, interval)?;
-        Verifier::check_transition(self, state, last_state, interval)
+        Verifier::check_transition_with(self, state, last_state, interval, noise)
     }
 
     /// The sub-step `h` (s) and the number of sub-steps of an interval.
@@ -78,13 +135,19 @@ impl SingleTrackKinematics {
         )
     }
 
+    fn euler(&self) -> bool {
+        self.params().backend == Backend::Euler
+    }
+
+    #[allow(clippy::too_many_lines)]
     fn bounds(
         &self,
         state: &State,
         last: &State,
         interval: u32,
+        noise: &Noise,
         out: &mut Vec<Violation>,
-    ) -> Option<Envelope> {
+    ) -> Option<Geometry> {
         let tol = self.tolerance();
         let dt = f64::from(interval) / 1000.0;
         let speed = held_accel(
@@ -93,66 +156,157 @@ impl SingleTrackKinematics {
             dt,
             self.speed_range(),
             self.accel_range(),
+            noise.speed,
             &tol,
             out,
         )?;
         let (h, n) = self.substeps(interval);
-        let euler = self.params().backend == Backend::Euler;
-        let travel = speed.abs_speed_sum_bound(h, euler);
+        let euler = self.euler();
+        let abs_travel = speed.abs_speed_sum_bound(h, euler);
+        let g_max = self.max_yaw_per_speed();
+        let v_max = speed.max_abs_speed();
+        let a_abs = (-speed.a_down).max(speed.a_up);
+        let q = (a_abs * h).min(speed.max_speed_change());
+        let arc_error = if euler {
+            0.5 * g_max * v_max * h * abs_travel
+        } else {
+            rk4_arc_error(dt, h, v_max, q, g_max)
+        };
+        let position_slack = tol.position + 2.0 * noise.position;
         out.extend(displacement_violation(
             last.position,
             state.position,
-            travel,
+            abs_travel,
             n,
-            &tol,
+            position_slack,
         ));
         // Δφ = g ∫v dt; RK4 integrates the signed ∫v exactly (Simpson on linear v), so only
         // Euler's left sums need the slack.
-        let heading_limit = self.max_yaw_per_speed()
+        let heading_limit = g_max
             * if euler {
-                travel
+                abs_travel
             } else {
                 speed.abs_speed_integral()
             };
+        let heading_slack = tol.heading + 2.0 * noise.heading;
         out.extend(heading_violation(
             last.heading,
             state.heading,
             heading_limit,
             n,
-            &tol,
+            heading_slack,
         ));
-        Some(Envelope {
+        if !out.is_empty() {
+            return None;
+        }
+        let geometry = Geometry {
             speed,
             heading_limit,
-        })
+            position_slack,
+        };
+        // The arc geometry: skipped where the heading bound allows three turns or more (every
+        // direction is then reachable in some winding).
+        let heading_room = heading_limit + heading_slack + 1e-9;
+        if heading_room >= 3.0 * TAU || !arc_error.is_finite() {
+            return Some(geometry);
+        }
+        let dp = state.position - last.position;
+        let chord = dp.length();
+        let scale = last.position.abs().max_element() + state.position.abs().max_element() + abs_travel;
+        let slack = position_slack + arc_error + position_rounding(scale, n);
+        let turn = heading_change(last.heading, state.heading);
+        let windings: Vec<f64> = (-3..=3)
+            .map(|k| turn + f64::from(k) * TAU)
+            .filter(|t| t.abs() <= heading_room)
+            .collect();
+        let (s_lo, s_hi) = speed.travel_sum_range(h, euler);
+        // The shortest chord: the shortest |s| on the tightest arc the turn allows.
+        let s_min = if s_lo > 0.0 {
+            s_lo
+        } else if s_hi < 0.0 {
+            -s_hi
+        } else {
+            0.0
+        };
+        let turn_max = windings
+            .iter()
+            .map(|t| t.abs() + heading_slack)
+            .fold(0.0, f64::max)
+            .min(heading_limit);
+        if turn_max < TAU {
+            let shortest = s_min * sinc(0.5 * turn_max);
+            out.extend(bound_violation(
+                Check::Displacement,
+                chord,
+                shortest - slack,
+                f64::INFINITY,
+                0.0,
+            ));
+        }
+        // The chord's direction against the heading turned by the slip angle.
+        if chord > slack {
+            let spread = (slack / chord).asin();
+            let (g_lo, g_hi) = yaw_per_speed_range(self.params().lf, self.params().lr, self.steer_range());
+            let lr = self.params().lr;
+            let toward = dp.y.atan2(dp.x) - last.heading;
+            let mut misfit = f64::INFINITY;
+            for &mid in &windings {
+                let (t_lo, t_hi) = (mid - heading_slack, mid + heading_slack);
+                for (lo, hi, back) in [(s_lo.max(0.0), s_hi, false), (s_lo, s_hi.min(0.0), true)] {
+                    if lo > hi || (lo == hi && lo == 0.0) {
+                        continue;
+                    }
+                    let Some((r_lo, r_hi)) = ratio_range(t_lo, t_hi, lo, hi) else {
+                        continue;
+                    };
+                    let (gl, gh) = (r_lo.max(g_lo), r_hi.min(g_hi));
+                    if gl > gh {
+                        continue;
+                    }
+                    let beta = |g: f64| (lr * g).clamp(-1.0, 1.0).asin();
+                    let target = toward - 0.5 * mid + if back { PI } else { 0.0 };
+                    misfit = misfit.min(angle_outside(target, beta(gl), beta(gh)));
+                }
+            }
+            let allowed = noise.heading + tol.heading + spread;
+            if misfit.is_finite() {
+                out.extend(bound_violation(
+                    Check::Direction,
+                    misfit,
+                    f64::NEG_INFINITY,
+                    allowed,
+                    0.0,
+                ));
+            }
+        }
+        out.is_empty().then_some(geometry)
     }
 
-    /// The backend's own `∫ v dt` over the interval under acceleration `a` (s), m: RK4 integrates
-    /// the linear speed exactly; Euler takes left sums. With a speed limit reached, the continuous
-    /// integral (a start value only).
-    fn travel(&self, env: &SpeedEnvelope, a: f64, interval: u32) -> f64 {
-        let dt = env.dt;
-        let v1 = env.speed(a, dt);
-        let free = env.v0 + a * dt;
+    /// The backend's own `∫ v dt` over the interval under acceleration `a` from `v0` (inside
+    /// the speed range), m: RK4 integrates the linear speed exactly; Euler takes left sums.
+    /// With a speed limit reached, the continuous integral (a start value only).
+    fn travel(&self, v0: f64, a: f64, interval: u32) -> f64 {
+        let dt = f64::from(interval) / 1000.0;
+        let free = v0 + a * dt;
+        let v1 = self.speed_range().map_or(free, |r| r.clamp(free));
         if v1 != free {
-            // A limit was reached at tc: linear until there, then ridden.
             let tc = if a == 0.0 {
                 dt
             } else {
-                ((v1 - env.v0) / a).clamp(0.0, dt)
+                ((v1 - v0) / a).clamp(0.0, dt)
             };
-            return env.v0 * tc + 0.5 * a * tc * tc + v1 * (dt - tc);
+            return v0 * tc + 0.5 * a * tc * tc + v1 * (dt - tc);
         }
-        if self.params().backend == Backend::Euler {
+        if self.euler() {
             // Σ h_k t_k over the schedule: n sub-steps of h, then the remainder r.
             let (h, _) = self.substeps(interval);
             let delta_t = self.delta_t().min(interval);
             let full = f64::from(interval / delta_t);
             let r = f64::from(interval % delta_t) / 1000.0;
             let sum_ht = h * h * full * (full - 1.0) * 0.5 + r * full * h;
-            env.v0 * dt + a * sum_ht
+            v0 * dt + a * sum_ht
         } else {
-            env.v0 * dt + 0.5 * a * dt * dt
+            v0 * dt + 0.5 * a * dt * dt
         }
     }
 
@@ -171,164 +325,286 @@ impl SingleTrackKinematics {
         (c / q.sqrt()).atan()
     }
 
-    /// The admissible action that best reproduces `last → state`, and whether a failure to
-    /// reproduce is a proof of infeasibility.
-    fn infer(
+    /// The steering box of the search: the range within ±π/2 (a range wholly beyond is searched
+    /// as given).
+    fn steer_box(&self) -> (f64, f64) {
+        match self.steer_range() {
+            Some(r) if r.min() > STEER_LIMIT || r.max() < -STEER_LIMIT => (r.min(), r.max()),
+            Some(r) => (r.min().max(-STEER_LIMIT), r.max().min(STEER_LIMIT)),
+            None => (-STEER_LIMIT, STEER_LIMIT),
+        }
+    }
+
+    /// The admissible action that best reproduces `last → state` from a true start within the
+    /// noise, searched over `[accel, steer, start speed offset, start heading offset]`.
+    #[allow(clippy::too_many_lines)]
+    fn reproduce(
         &self,
         state: &State,
         last: &State,
         interval: u32,
-        env: &Envelope,
-    ) -> (Inferred<VehicleAction>, bool) {
+        noise: &Noise,
+        g: &Geometry,
+    ) -> Inferred<VehicleAction> {
         let tol = self.tolerance();
-        let speed = &env.speed;
+        let speed = &g.speed;
         let dt = speed.dt;
-        let a0 = (state.speed - speed.v0) / dt;
-        let cap = 10.0 * a0.abs() + 1e3;
-        let (a_min, a_max) = self.accel_range().map_or_else(
-            || (speed.a_lo.max(a0 - cap), speed.a_hi.min(a0 + cap)),
-            |r| (r.min(), r.max()),
-        );
-        let (d_min, d_max, steer_proof) = match self.steer_range() {
-            // A range that lies wholly beyond ±π/2 has no point in (−π/2, π/2): the search
-            // runs over the range as given (tan δ of such angles is what the model steps
-            // with), and a failure is no proof.
-            Some(r) if r.min() > STEER_LIMIT || r.max() < -STEER_LIMIT => (r.min(), r.max(), false),
-            Some(r) => (
-                r.min().max(-STEER_LIMIT),
-                r.max().min(STEER_LIMIT),
-                r.min() > -FRAC_PI_2 && r.max() < FRAC_PI_2,
-            ),
-            None => (-STEER_LIMIT, STEER_LIMIT, true),
-        };
-        let residual = |x: [f64; 2]| -> Option<[f64; 4]> {
+        let v0 = last.speed.clamp(speed.v0_lo, speed.v0_hi);
+        let a_rec = (state.speed - v0) / dt;
+        let cap = 10.0 * a_rec.abs() + 1e3;
+        let (a_min, a_max) = self
+            .accel_range()
+            .map_or((a_rec - cap, a_rec + cap), |r| (r.min(), r.max()));
+        let (d_min, d_max) = self.steer_box();
+        let (nu_lo, nu_hi) = (speed.v0_lo - last.speed, speed.v0_hi - last.speed);
+        let eta = noise.heading;
+        let scale = last.position.abs().max_element() + state.position.abs().max_element();
+        let p_allow = g.position_slack + position_rounding(scale, self.substeps(interval).1);
+        let h_allow = noise.heading + tol.heading;
+        let v_allow = noise.speed + tol.speed;
+        let run = |x: [f64; 4]| -> Option<[f64; 4]> {
+            let start = State {
+                speed: last.speed + x[2],
+                heading: last.heading + x[3],
+                ..*last
+            };
             let next = self
-                .step(last, VehicleAction::new(x[0], x[1]), Some(interval))
+                .step(&start, VehicleAction::new(x[0], x[1]), Some(interval))
                 .ok()?
                 .state;
             Some([
-                (next.position.x - state.position.x) / tol.position,
-                (next.position.y - state.position.y) / tol.position,
-                heading_change(state.heading, next.heading) / tol.heading,
-                (next.speed - state.speed) / tol.speed,
+                (next.position.x - state.position.x) / p_allow,
+                (next.position.y - state.position.y) / p_allow,
+                heading_change(state.heading, next.heading) / h_allow,
+                (next.speed - state.speed) / v_allow,
             ])
         };
-        // Starts: a from the speed change (and, at a limit, the end of the consistent range);
-        // δ from each heading change Δφ + 2πk the bounds allow.
-        let mut accels = [a0, f64::NAN];
-        if speed.limit_touched {
-            let edge = if state.speed >= speed.v0 {
-                a_max
-            } else {
-                a_min
-            };
-            accels[1] = edge;
-        }
+        let score = |r: &[f64; 4]| r[0].hypot(r[1]).max(r[2].abs()).max(r[3].abs());
+        let lo = [a_min, d_min, nu_lo, -eta];
+        let hi = [a_max, d_max, nu_hi, eta];
+        let options = Options {
+            max_iterations: 12,
+            target: 0.5,
+            ..Options::default()
+        };
+        // Starts: a from the speed change (and, with the end speed on a limit, the edge of the
+        // range); the turn from each heading change Δφ + 2πk the bounds allow, the closest first.
         let turn = heading_change(last.heading, state.heading);
-        let windings = (env.heading_limit / TAU).ceil().min(3.0);
-        let mut proof = steer_proof
-            && !speed.limit_touched
-            && speed.v0 * state.speed >= 0.0
-            && env.heading_limit <= 3.0 * TAU;
-        let mut best: Option<Solution> = None;
-        'starts: for a in accels.into_iter().filter(|a| a.is_finite()) {
-            let a = a.clamp(a_min, a_max);
-            let s = self.travel(speed, a, interval);
-            let mut k = -windings;
-            while k <= windings {
-                let target = turn + k * TAU;
-                k += 1.0;
-                if target.abs() > env.heading_limit + 2.0 * tol.heading {
-                    continue;
+        let windings = (g.heading_limit / TAU).ceil().min(3.0);
+        let mut targets: Vec<f64> = (-3..=3)
+            .map(|k| turn + f64::from(k) * TAU)
+            .filter(|t| {
+                t.abs() <= windings * TAU + PI
+                    && t.abs() <= g.heading_limit + 2.0 * noise.heading + 2.0 * tol.heading
+            })
+            .collect();
+        targets.sort_by(|a, b| a.abs().total_cmp(&b.abs()));
+        if targets.is_empty() {
+            targets.push(turn);
+        }
+        let limit_touched = self.speed_range().is_some_and(|r| {
+            speed.v1_hi >= r.max() || speed.v1_lo <= r.min()
+        });
+        let mut accels = [a_rec.clamp(a_min, a_max), f64::NAN];
+        if limit_touched {
+            accels[1] = if state.speed >= v0 { a_max } else { a_min };
+        }
+        let mut best: Option<([f64; 4], f64)> = None;
+        for a in accels.into_iter().filter(|a| a.is_finite()) {
+            for &target in &targets {
+                let x0 = self.closed_form(state, last, interval, noise, g, v0, a, target, (lo, hi));
+                let Some(r) = run(x0) else { continue };
+                let s0 = score(&r);
+                if best.is_none_or(|b| s0 < b.1) {
+                    best = Some((x0, s0));
                 }
-                let d = self.steer_for(target, s).clamp(d_min, d_max);
-                let sol = solve(
-                    residual,
-                    [a, d],
-                    [a_min, d_min],
-                    [a_max, d_max],
-                    Options::default(),
-                );
-                if best.is_none_or(|b| sol.residual < b.residual) {
-                    best = Some(sol);
+                if s0 <= 1.0 {
+                    return self.inferred(x0, s0);
                 }
-                if sol.residual <= 1.0 {
-                    break 'starts;
+                let sol: SolutionN<4> = solve_n(run, x0, lo, hi, options);
+                if let Some(r) = run(sol.x) {
+                    let s = score(&r);
+                    if best.is_none_or(|b| s < b.1) {
+                        best = Some((sol.x, s));
+                    }
+                    if s <= 1.0 {
+                        return self.inferred(sol.x, s);
+                    }
                 }
             }
         }
-        let sol = best.unwrap_or_else(|| {
-            proof = false;
-            solve(
-                residual,
-                [a0.clamp(a_min, a_max), 0.0],
-                [a_min, d_min],
-                [a_max, d_max],
-                Options::default(),
-            )
+        let (x, s) = best.unwrap_or(([a_rec.clamp(a_min, a_max), 0.0, 0.0, 0.0], f64::INFINITY));
+        self.inferred(x, s)
+    }
+
+    fn inferred(&self, x: [f64; 4], residual: f64) -> Inferred<VehicleAction> {
+        Inferred {
+            action: self.clip_action(VehicleAction::new(x[0], x[1])),
+            residual,
+        }
+    }
+
+    /// The closed-form start of the search, `[a, δ, ν₀, η₀]`: with no noise, `a` from the speed
+    /// change and `δ` from the heading change over the backend's own travel; with noise, the
+    /// travel is moved (through a common speed offset of both ends) towards the chord's arc
+    /// length `|Δp| / sinc(θ/2)`, and the turn `θ` and the start's heading offset `η₀` are fitted
+    /// to the heading change and to the chord's direction `φ₀ + η₀ + β + θ/2`.
+    #[allow(clippy::too_many_arguments)]
+    fn closed_form(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        noise: &Noise,
+        g: &Geometry,
+        v0: f64,
+        a: f64,
+        target: f64,
+        (lo, hi): ([f64; 4], [f64; 4]),
+    ) -> [f64; 4] {
+        let tol = self.tolerance();
+        let dt = g.speed.dt;
+        let base = self.travel(v0, a, interval);
+        let mut nu = v0 - last.speed;
+        let mut s = base;
+        let mut theta = target;
+        let mut eta = 0.0;
+        let dp = state.position - last.position;
+        let chord = dp.length();
+        let noisy = !noise.is_none();
+        if noisy && chord > 0.0 {
+            let lr = self.params().lr;
+            let (g_lo, g_hi) =
+                yaw_per_speed_range(self.params().lf, lr, self.steer_range());
+            let toward = heading_change(last.heading, dp.y.atan2(dp.x));
+            let sd = noise.heading + tol.heading;
+            let spread = (g.position_slack / chord).min(1.0).asin().max(1e-9);
+            // The start speed offset may not take the end speed beyond its noise either.
+            let end = v0 + a * dt - state.speed;
+            let (nu_lo, nu_hi) = (
+                lo[2].max(-noise.speed - tol.speed - end + (v0 - last.speed)),
+                hi[2].min(noise.speed + tol.speed - end + (v0 - last.speed)),
+            );
+            for _ in 0..2 {
+                let back = s < 0.0 || (s == 0.0 && toward.abs() > FRAC_PI_2);
+                let sign = if back { -1.0 } else { 1.0 };
+                let curv = if s.abs() > 1e-9 { (theta / s).clamp(g_lo, g_hi) } else { 0.0 };
+                let sin_b = (lr * curv).clamp(-0.999_999, 0.999_999);
+                let beta = sin_b.asin();
+                let dbeta = if s.abs() > 1e-9 {
+                    lr / (s * (1.0 - sin_b * sin_b).sqrt())
+                } else {
+                    0.0
+                };
+                // Linearised in (η, θ): heading η + θ = target, direction
+                // η + β + β'(θ − θc) + θ/2 = toward (reversing: + π), prior η = 0.
+                let dir_target = heading_change(0.0, toward - if back { PI } else { 0.0 });
+                if sd > 0.0 {
+                    let rows = [
+                        ([1.0 / sd, 1.0 / sd], target / sd),
+                        (
+                            [1.0 / spread, (0.5 + dbeta) / spread],
+                            (dir_target - beta + dbeta * theta) / spread,
+                        ),
+                        ([1.0 / sd, 0.0], 0.0),
+                    ];
+                    let (mut a00, mut a01, mut a11, mut b0, mut b1) = (0.0, 0.0, 0.0, 0.0, 0.0);
+                    for ([c0, c1], rhs) in rows {
+                        a00 += c0 * c0;
+                        a01 += c0 * c1;
+                        a11 += c1 * c1;
+                        b0 += c0 * rhs;
+                        b1 += c1 * rhs;
+                    }
+                    let det = a00 * a11 - a01 * a01;
+                    if det.abs() > 1e-300 {
+                        eta = ((b0 * a11 - b1 * a01) / det).clamp(lo[3], hi[3]);
+                        // θ given the clamped η (one-dimensional least squares of rows 0, 1).
+                        let (c_h, c_d) = (1.0 / sd, (0.5 + dbeta) / spread);
+                        let r_h = (target - eta) / sd;
+                        let r_d = (dir_target - beta + dbeta * theta - eta) / spread;
+                        theta = (c_h * r_h + c_d * r_d) / (c_h * c_h + c_d * c_d);
+                    }
+                }
+                // The travel from the chord of the arc with this turn.
+                let arc = sign * chord / sinc(0.5 * theta);
+                let want = ((arc - base) / dt + (v0 - last.speed)).max(nu_lo).min(nu_hi);
+                if want.is_finite() && nu_lo <= nu_hi {
+                    nu = want;
+                    s = base + (nu - (v0 - last.speed)) * dt;
+                }
+            }
+        }
+        let steer = self.steer_for(theta, s).clamp(lo[1], hi[1]);
+        [a, steer, nu.clamp(lo[2], hi[2]), eta]
+    }
+}
+
+/// The range of `θ/s` over `θ ∈ [t_lo, t_hi]`, `s ∈ [s_lo, s_hi]` with `s` of one sign (an end
+/// may be 0: the ratio is then unbounded on that side); `None` when it is everything.
+fn ratio_range(t_lo: f64, t_hi: f64, s_lo: f64, s_hi: f64) -> Option<(f64, f64)> {
+    let zero_end = s_lo == 0.0 || s_hi == 0.0;
+    if zero_end {
+        let other = if s_lo == 0.0 { s_hi } else { s_lo };
+        if t_lo <= 0.0 && t_hi >= 0.0 {
+            return Some((f64::NEG_INFINITY, f64::INFINITY));
+        }
+        // θ of one sign over s from 0 to `other`: from θ/other (smallest |θ|, farthest s) out to
+        // ±∞.
+        let near = if t_lo > 0.0 { t_lo } else { t_hi };
+        let r = near / other;
+        return Some(if (near > 0.0) == (other > 0.0) {
+            (r, f64::INFINITY)
+        } else {
+            (f64::NEG_INFINITY, r)
         });
-        (
-            Inferred {
-                action: self.clip_action(VehicleAction::new(sol.x[0], sol.x[1])),
-                residual: sol.residual,
-            },
-            proof,
-        )
+    }
+    let c = [t_lo / s_lo, t_lo / s_hi, t_hi / s_lo, t_hi / s_hi];
+    Some((
+        c.iter().copied().fold(f64::INFINITY, f64::min),
+        c.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    ))
+}
+
+/// The angular distance from `a` to the arc `[lo, hi]` (`lo ≤ hi`, within `(−π/2, π/2)`), rad.
+fn angle_outside(a: f64, lo: f64, hi: f64) -> f64 {
+    let rel = heading_change(lo, a);
+    if rel >= 0.0 && rel <= hi - lo {
+        0.0
+    } else {
+        kinetics2d_verify::fold_angle(a - lo).min(kinetics2d_verify::fold_angle(a - hi))
     }
 }
 
 impl Verifier for SingleTrackKinematics {
     type Action = VehicleAction;
 
-    fn check_bounds(
+    fn check_bounds_with(
         &self,
         state: &State,
         last: &State,
         interval: u32,
+        noise: &Noise,
         out: &mut Vec<Violation>,
     ) -> Result<()> {
-        let _ = self.bounds(state, last, interval, out);
+        noise.validate()?;
+        let _ = self.bounds(state, last, interval, noise, out);
         Ok(())
     }
 
-    fn check_transition(
+    fn check_transition_with(
         &self,
         state: &State,
         last: &State,
         interval: u32,
+        noise: &Noise,
     ) -> Result<Transition<VehicleAction>> {
+        noise.validate()?;
         let mut violations = Vec::new();
-        let env = self.bounds(state, last, interval, &mut violations);
-        let Some(env) = env.filter(|_| violations.is_empty()) else {
-            return Ok(Transition {
-                frame: state.frame,
-                interval,
-                valid: false,
-                violations,
-                inferred: None,
-                decided_by: Decision::Bounds,
-            });
+        let Some(g) = self.bounds(state, last, interval, noise, &mut violations) else {
+            return Ok(Transition::rejected(state.frame, interval, violations));
         };
-        let (inferred, proof) = self.infer(state, last, interval, &env);
-        let (valid, decided_by) = if inferred.residual <= 1.0 {
-            (true, Decision::Inference)
-        } else if proof {
-            violations.push(Violation {
-                check: Check::Reproduction,
-                value: inferred.residual,
-                limit: 1.0,
-            });
-            (false, Decision::Inference)
-        } else {
-            (true, Decision::OuterBound)
-        };
-        Ok(Transition {
-            frame: state.frame,
-            interval,
-            valid,
-            violations,
-            inferred: Some(inferred),
-            decided_by,
-        })
+        let inferred = self.reproduce(state, last, interval, noise, &g);
+        Ok(Transition::accepted(state.frame, interval, Some(inferred)))
     }
 }

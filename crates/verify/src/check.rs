@@ -1,4 +1,4 @@
-//! Checks, violations and tolerances.
+//! Checks, violations and the numerical floor of every comparison.
 
 use core::fmt;
 
@@ -23,8 +23,13 @@ pub enum Check {
     Displacement,
     /// The velocity change must not exceed the maximum acceleration over the interval.
     VelocityChange,
-    /// No admissible action reproduces the new state within tolerance (action inference).
+    /// The positions and velocities disagree beyond what any admissible motion within the noise
+    /// explains (the point mass: the mean velocity over the interval is not between the two end
+    /// velocities as a held acceleration makes it).
     Reproduction,
+    /// The direction of travel is not the heading turned by a slip angle the steering range
+    /// allows (the single-track models: `β + Δφ/2` off the start heading, within the noise).
+    Direction,
 }
 
 impl Check {
@@ -41,7 +46,28 @@ impl Check {
             Self::Displacement => "displacement",
             Self::VelocityChange => "velocity_change",
             Self::Reproduction => "reproduction",
+            Self::Direction => "direction",
         }
+    }
+
+    /// Every check, in a fixed order (that of [`Check::index`]).
+    pub const ALL: [Self; 10] = [
+        Self::Frame,
+        Self::Speed,
+        Self::Accel,
+        Self::Steer,
+        Self::Heading,
+        Self::YawRate,
+        Self::Displacement,
+        Self::VelocityChange,
+        Self::Reproduction,
+        Self::Direction,
+    ];
+
+    /// The position of the check in [`Check::ALL`].
+    #[must_use]
+    pub const fn index(self) -> usize {
+        self as usize
     }
 }
 
@@ -98,12 +124,13 @@ pub fn bound_violation(
     }
 }
 
-/// The numerical slack of every check, explicit and documented.
+/// The numerical floor of every check, explicit and documented: what the comparisons allow
+/// beyond the measurement noise ([`crate::Noise`]), for the integrators' own errors.
 ///
 /// Bound checks widen each limit by the absolute slack of its unit (plus the floating-point
-/// rounding of the quantities they are computed from, which each model adds). Action inference
-/// accepts a transition when the state reproduced from the inferred action is within
-/// `position`, `heading`, `speed` and `yaw_rate` of the recorded one.
+/// rounding of the quantities they are computed from, which each model adds) on top of what the
+/// noise allows. The action search accepts a reproduction when the model's state is within the
+/// noise plus these of the recorded one.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(default))]

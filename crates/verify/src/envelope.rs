@@ -1,17 +1,19 @@
-//! Speed envelopes of models whose speed follows a held acceleration, clipped to a speed range.
+//! Speed envelopes of models whose speed follows an acceleration held over the interval.
 //!
 //! The kinematic and the dynamic single-track models share the longitudinal law `v̇ = a` with
-//! `a` held for the interval, an initial speed outside the range first clamped onto it, and a
-//! speed limit reached exactly inside a sub-step and then ridden (`crossing_time`). The speed is
-//! therefore `v_a(t) = clamp(v₀ + a t, range)` for every backend (linear `v` is integrated
-//! exactly by Euler and RK4 alike), and:
-//! - the recorded end speed `v₁` pins `a` down to an interval ([`held_accel`]): exactly
-//!   `(v₁ − v₀)/T` when `v₁` is strictly inside the range, and a half-line when `v₁` sits on
-//!   a limit; intersected with the acceleration range, an empty interval proves infeasibility;
-//! - for every admissible `a` in that interval and every `t`, `|v_a(t)| ≤ w(t) =
-//!   max(|v_lo(t)|, |v_hi(t)|)` (`|clamp(v₀ + a t)|` is quasi-convex in `a`), so the travel
-//!   and the integral of `|v|` are bounded by `∫₀ᵀ w` ([`SpeedEnvelope::abs_speed_integral`]),
-//!   computed exactly on the pieces where both ends are linear.
+//! `a` held, and ride a speed limit they reach (`v̇ = 0` from there on). Verification admits one
+//! more freedom (docs/verification.md, "Semantics"): the speed may be held from any moment `t_c`
+//! on at a value inside the speed range, which is what a participant with a limit of its own
+//! inside the model's range does, and what makes the verdict monotone in the limits. The true
+//! speed profiles are therefore `v(t) = v₀' + a min(t, t_c)`: monotone from `v₀'` to `v₁'`, with
+//! `a` in the acceleration range, `v₀'` and `v₁'` within the speed noise of the recorded speeds and
+//! inside the speed range. So:
+//! - the end speeds are consistent iff some `v₁' − v₀'` lies in `[min(a_min, 0) T, max(a_max, 0) T]`
+//!   ([`held_accel`]; zero is always possible: hold from the start);
+//! - every profile lies between the ramps `lower(t) = min(v₀_lo, max(v₀_lo + a↓ t, v₁_lo))` and
+//!   `upper(t) = max(v₀_hi, min(v₀_hi + a↑ t, v₁_hi))` (`a↓ = min(a_min, 0)`, `a↑ = max(a_max, 0)`),
+//!   so the signed travel `∫v` lies in `[∫lower, ∫upper]` and `∫|v| ≤ ∫max(upper, −lower)`
+//!   ([`SpeedEnvelope`]), computed exactly on the linear pieces.
 
 use kinetics2d_state::{Bounds, DVec2};
 
@@ -22,125 +24,205 @@ use crate::check::{Check, Tolerance, Violation};
 /// sub-steps (measured: below 1e-13).
 pub const ROUNDING: f64 = 1e-12;
 
-/// The accelerations consistent with a transition, and the speeds they reach.
+/// A ramp then a hold: `start + slope · t` until `kink`, then `end`. `slope` may be infinite
+/// (the ramp is then instantaneous: `kink = 0`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Ramp {
+    start: f64,
+    slope: f64,
+    end: f64,
+    kink: f64,
+}
+
+impl Ramp {
+    /// From `start` towards `target` at `slope` (with the sign of `target − start`, or 0) and
+    /// held there.
+    fn new(start: f64, slope: f64, target: f64) -> Self {
+        let rise = target - start;
+        if rise == 0.0 || slope == 0.0 || (rise > 0.0) != (slope > 0.0) {
+            return Self {
+                start,
+                slope: 0.0,
+                end: start,
+                kink: f64::INFINITY,
+            };
+        }
+        let kink = if slope.is_finite() { rise / slope } else { 0.0 };
+        Self {
+            start,
+            slope,
+            end: target,
+            kink,
+        }
+    }
+
+    /// From `start` to `end` at a constant rate over `dt` s.
+    fn linear(start: f64, end: f64, dt: f64) -> Self {
+        Self {
+            start,
+            slope: (end - start) / dt,
+            end,
+            kink: dt,
+        }
+    }
+
+    fn at(&self, t: f64) -> f64 {
+        if t <= 0.0 {
+            self.start
+        } else if t >= self.kink {
+            self.end
+        } else {
+            self.start + self.slope * t
+        }
+    }
+
+    fn integral(&self, t_end: f64) -> f64 {
+        let k = self.kink.min(t_end);
+        let ramp = if k > 0.0 {
+            self.start * k + 0.5 * self.slope * k * k
+        } else {
+            0.0
+        };
+        ramp + self.end * (t_end - k).max(0.0)
+    }
+}
+
+/// The speed profiles consistent with a transition (see the module documentation).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SpeedEnvelope {
-    /// Initial speed, clamped onto the speed range, m/s.
-    pub v0: f64,
-    /// Smallest consistent acceleration, m/s² (may be −∞ when the speed sits on the bottom of
-    /// the range and no acceleration range is set).
-    pub a_lo: f64,
-    /// Largest consistent acceleration, m/s² (may be +∞ likewise).
-    pub a_hi: f64,
     /// Interval, s.
     pub dt: f64,
+    /// Smallest true start speed, m/s.
+    pub v0_lo: f64,
+    /// Largest true start speed, m/s.
+    pub v0_hi: f64,
+    /// Smallest true end speed, m/s.
+    pub v1_lo: f64,
+    /// Largest true end speed, m/s.
+    pub v1_hi: f64,
+    /// Steepest decrease of the speed, m/s² (≤ 0; `−∞` without an acceleration range).
+    pub a_down: f64,
+    /// Steepest increase of the speed, m/s² (≥ 0; `+∞` without an acceleration range).
+    pub a_up: f64,
     /// Speed range, m/s.
     pub range: Option<Bounds>,
-    /// Whether the recorded end speed sits on a limit of the speed range (within tolerance):
-    /// then the speed was clipped inside the interval and `a` is not `(v₁ − v₀)/T`.
-    pub limit_touched: bool,
 }
 
 impl SpeedEnvelope {
-    /// The speed at `t` s under acceleration `a` (infinite `a` reaches the limit at once).
-    #[must_use]
-    #[inline]
-    pub fn speed(&self, a: f64, t: f64) -> f64 {
-        if t <= 0.0 {
-            return self.v0;
-        }
-        let v = self.v0 + a * t;
-        match self.range {
-            Some(r) => r.clamp(v),
-            None => v,
+    /// The lowest profile: the fastest fall from `v0_lo` to `v1_lo`, or, when the speed must
+    /// rise, the slowest rise (linear over the interval: a rise held for part of it is higher).
+    fn lower(&self) -> Ramp {
+        if self.v1_lo < self.v0_lo {
+            Ramp::new(self.v0_lo, self.a_down, self.v1_lo)
+        } else {
+            Ramp::linear(self.v0_lo, self.v1_lo, self.dt)
         }
     }
 
-    /// The largest `|v|` over the interval.
+    /// The highest profile: the fastest rise from `v0_hi` to `v1_hi`, or the slowest fall.
+    fn upper(&self) -> Ramp {
+        if self.v1_hi > self.v0_hi {
+            Ramp::new(self.v0_hi, self.a_up, self.v1_hi)
+        } else {
+            Ramp::linear(self.v0_hi, self.v1_hi, self.dt)
+        }
+    }
+
+    /// The smallest speed any consistent profile has at `t` s, m/s.
+    #[must_use]
+    pub fn lowest(&self, t: f64) -> f64 {
+        self.lower().at(t)
+    }
+
+    /// The largest speed any consistent profile has at `t` s, m/s.
+    #[must_use]
+    pub fn highest(&self, t: f64) -> f64 {
+        self.upper().at(t)
+    }
+
+    /// The largest `|v|` over the interval, m/s.
     #[must_use]
     pub fn max_abs_speed(&self) -> f64 {
-        self.v0
-            .abs()
-            .max(self.speed(self.a_lo, self.dt).abs())
-            .max(self.speed(self.a_hi, self.dt).abs())
+        let (lo, hi) = (self.lower(), self.upper());
+        lo.start.abs().max(lo.end.abs()).max(hi.start.abs()).max(hi.end.abs())
     }
 
-    /// The largest `|a|` of the consistent accelerations (finite ones; ∞ otherwise).
+    /// The largest change of speed `|v₁' − v₀'|` of a consistent profile, m/s.
     #[must_use]
-    pub fn max_abs_accel(&self) -> f64 {
-        self.a_lo.abs().max(self.a_hi.abs())
+    pub fn max_speed_change(&self) -> f64 {
+        let up = (self.v1_hi - self.v0_lo).max(0.0).min(self.a_up * self.dt);
+        let down = (self.v0_hi - self.v1_lo).max(0.0).min(-self.a_down * self.dt);
+        up.max(down)
     }
 
-    /// Whether some consistent acceleration makes the speed change sign inside the interval.
+    /// Whether some consistent profile changes sign inside the interval.
     #[must_use]
     pub fn crosses_zero(&self) -> bool {
-        (self.v0 > 0.0 && self.speed(self.a_lo, self.dt) < 0.0)
-            || (self.v0 < 0.0 && self.speed(self.a_hi, self.dt) > 0.0)
+        (self.v0_hi > 0.0 && self.lowest(self.dt) < 0.0)
+            || (self.v0_lo < 0.0 && self.highest(self.dt) > 0.0)
     }
 
-    /// `∫₀ᵀ max(|v_lo(t)|, |v_hi(t)|) dt`, m: an upper bound of `∫|v| dt` for every consistent
-    /// acceleration, exact (to rounding) on the pieces where both speeds are linear.
+    /// The signed travel `∫v dt` of every consistent profile lies in the returned interval, m.
+    #[must_use]
+    pub fn travel_range(&self) -> (f64, f64) {
+        (
+            self.lower().integral(self.dt),
+            self.upper().integral(self.dt),
+        )
+    }
+
+    /// The signed travel as a backend sums it over sub-steps of at most `h` s: RK4 integrates
+    /// linear pieces exactly, Euler's left sums of a monotone profile are within `h · |Δv|` of
+    /// the integral.
+    #[must_use]
+    pub fn travel_sum_range(&self, h: f64, left_sums: bool) -> (f64, f64) {
+        let (lo, hi) = self.travel_range();
+        if left_sums {
+            let slack = h * self.max_speed_change();
+            (lo - slack, hi + slack)
+        } else {
+            (lo, hi)
+        }
+    }
+
+    /// `∫₀ᵀ max(|lower(t)|, |upper(t)|) dt`, m: an upper bound of `∫|v| dt` for every consistent
+    /// profile, exact (to rounding) on the linear pieces.
     #[must_use]
     pub fn abs_speed_integral(&self) -> f64 {
+        // lower ≤ upper everywhere, so max(|lower|, |upper|) = max(upper, −lower).
+        let (lo, hi) = (self.lower(), self.upper());
         let t_end = self.dt;
-        let mut points = [0.0f64; 10];
+        let mut points = [0.0f64; 4];
         let mut n = 0;
-        let mut add = |t: f64| {
-            if t > 0.0 && t < t_end && n < points.len() {
-                points[n] = t;
+        for k in [lo.kink, hi.kink] {
+            if k > 0.0 && k < t_end {
+                points[n] = k;
                 n += 1;
-            }
-        };
-        for a in [self.a_lo, self.a_hi] {
-            if a != 0.0 && a.is_finite() {
-                add(-self.v0 / a);
-                if let Some(r) = self.range {
-                    add((r.min() - self.v0) / a);
-                    add((r.max() - self.v0) / a);
-                }
             }
         }
         let inner = &mut points[..n];
         inner.sort_by(f64::total_cmp);
-        let w = |t: f64| {
-            (
-                self.speed(self.a_lo, t).abs(),
-                self.speed(self.a_hi, t).abs(),
-            )
-        };
+        let f = |t: f64| (hi.at(t), -lo.at(t));
         let mut total = 0.0;
         let mut t0 = 0.0;
-        let (mut lo0, mut hi0) = (self.v0.abs(), self.v0.abs());
-        // An infinite acceleration jumps onto the limit right after 0: start from there.
-        if !self.a_lo.is_finite() || !self.a_hi.is_finite() {
-            let tiny = t_end * 1e-12;
-            (lo0, hi0) = w(tiny);
-        }
+        // An instantaneous ramp jumps right after 0: start each piece from its right limit.
+        let right = |t: f64| f(t + (t_end * 1e-15).max(f64::MIN_POSITIVE));
+        let (mut a0, mut b0) = right(0.0);
         for &t1 in inner.iter().chain(core::iter::once(&t_end)) {
-            let (lo1, hi1) = w(t1);
-            let (d0, d1) = (hi0 - lo0, hi1 - lo1);
+            let (a1, b1) = f(t1);
+            let (d0, d1) = (a0 - b0, a1 - b1);
             if d0 * d1 < 0.0 {
-                // The two speeds' magnitudes cross inside the piece: split at the crossing.
                 let tc = t0 + (t1 - t0) * d0 / (d0 - d1);
-                let wc = lo0 + (lo1 - lo0) * (tc - t0) / (t1 - t0);
-                total += 0.5 * (tc - t0) * (lo0.max(hi0) + wc);
-                total += 0.5 * (t1 - tc) * (wc + lo1.max(hi1));
+                let wc = a0 + (a1 - a0) * (tc - t0) / (t1 - t0);
+                total += 0.5 * (tc - t0) * (a0.max(b0) + wc);
+                total += 0.5 * (t1 - tc) * (wc + a1.max(b1));
             } else {
-                total += 0.5 * (t1 - t0) * (lo0.max(hi0) + lo1.max(hi1));
+                total += 0.5 * (t1 - t0) * (a0.max(b0) + a1.max(b1));
             }
-            (t0, lo0, hi0) = (t1, lo1, hi1);
+            t0 = t1;
+            (a0, b0) = right(t1);
         }
         total
-    }
-}
-
-impl SpeedEnvelope {
-    /// The largest change of speed over the interval, m/s.
-    #[must_use]
-    pub fn max_speed_change(&self) -> f64 {
-        (self.speed(self.a_lo, self.dt) - self.v0)
-            .abs()
-            .max((self.speed(self.a_hi, self.dt) - self.v0).abs())
     }
 
     /// An upper bound, m, of `Σ h_k |v|` as a backend integrates `∫|v| dt` over sub-steps of at
@@ -166,15 +248,23 @@ impl SpeedEnvelope {
 /// safety factor of 4), times the magnitudes involved and the number of sub-steps.
 pub const ROUND_PER_SUBSTEP: f64 = 4.0 * f64::EPSILON;
 
-/// [`Check::Displacement`]: `|p₁ − p₀| ≤ limit`, widened by `tol.position` and the rounding
-/// of `substeps` position updates of magnitude `|p|`.
+/// The rounding slack, m, of `substeps` position updates of magnitude up to `scale`.
+#[must_use]
+#[inline]
+pub fn position_rounding(scale: f64, substeps: u32) -> f64 {
+    f64::from(substeps.saturating_add(2)) * ROUND_PER_SUBSTEP * scale
+}
+
+/// [`Check::Displacement`]: `|p₁ − p₀| ≤ limit`, widened by `slack` (the floor, the position
+/// noise of both states, any discretisation bound) and the rounding of `substeps` position
+/// updates of magnitude `|p|`.
 #[must_use]
 pub fn displacement_violation(
     from: DVec2,
     to: DVec2,
     limit: f64,
     substeps: u32,
-    tol: &Tolerance,
+    slack: f64,
 ) -> Option<Violation> {
     let scale = from.abs().max_element() + to.abs().max_element() + limit;
     crate::bound_violation(
@@ -182,19 +272,20 @@ pub fn displacement_violation(
         (to - from).length(),
         f64::NEG_INFINITY,
         limit,
-        tol.position + f64::from(substeps + 2) * ROUND_PER_SUBSTEP * scale,
+        slack + position_rounding(scale, substeps),
     )
 }
 
 /// [`Check::Heading`]: the folded heading change from `from` to `to` at most `limit` rad,
-/// widened by `tol.heading` and the rounding of `substeps` heading updates.
+/// widened by `slack` (the floor and the heading noise of both states) and the rounding of
+/// `substeps` heading updates.
 #[must_use]
 pub fn heading_violation(
     from: f64,
     to: f64,
     limit: f64,
     substeps: u32,
-    tol: &Tolerance,
+    slack: f64,
 ) -> Option<Violation> {
     let scale = from.abs() + to.abs() + core::f64::consts::TAU + limit;
     crate::bound_violation(
@@ -202,78 +293,86 @@ pub fn heading_violation(
         heading_change(from, to).abs(),
         f64::NEG_INFINITY,
         limit,
-        tol.heading + f64::from(substeps + 2) * ROUND_PER_SUBSTEP * scale,
+        slack + position_rounding(scale, substeps),
     )
 }
 
-/// Checks the longitudinal part of a transition of a held-acceleration model: the end speed
-/// `v1` in the speed range ([`Check::Speed`]) and an acceleration in the acceleration range
-/// that takes `v0` to `v1` over `dt` s ([`Check::Accel`], with the implied `(v₁ − v₀)/T` as the
-/// value). Appends the violations to `out`; returns the envelope of the consistent
-/// accelerations, or `None` when there is none.
-///
-/// `v0` is the previous state's speed as recorded (it is clamped onto the range here, as the
-/// models do first).
+/// Checks the longitudinal part of a transition of a held-acceleration model under speed noise
+/// `noise` (m/s): a true start speed within the noise of `v0` inside the speed range and a true
+/// end speed within the noise of `v1` inside it ([`Check::Speed`], the value the recorded speed),
+/// and a change between them that an acceleration of the range held for part of the interval
+/// gives ([`Check::Accel`], with the recorded `(v₁ − v₀)/T` as the value). Appends the
+/// violations to `out`; returns the envelope of the consistent profiles, or `None` when there is
+/// none.
 #[must_use]
+#[allow(clippy::too_many_arguments)]
 pub fn held_accel(
     v0: f64,
     v1: f64,
     dt: f64,
     speed_range: Option<Bounds>,
     accel_range: Option<Bounds>,
+    noise: f64,
     tol: &Tolerance,
     out: &mut Vec<Violation>,
 ) -> Option<SpeedEnvelope> {
-    let v0 = speed_range.map_or(v0, |r| r.clamp(v0));
     let slack = tol.speed + ROUNDING * (1.0 + v0.abs() + v1.abs());
-    let mut limit_touched = false;
-    let (mut lo, mut hi) = ((v1 - slack - v0) / dt, (v1 + slack - v0) / dt);
-    if let Some(r) = speed_range {
-        out.extend(crate::bound_violation(
-            Check::Speed,
-            v1,
-            r.min(),
-            r.max(),
-            slack,
-        ));
-        if v1 >= r.max() - slack {
-            hi = f64::INFINITY;
-            limit_touched = true;
+    let band = |v: f64| {
+        let (mut lo, mut hi) = (v - noise - slack, v + noise + slack);
+        if let Some(r) = speed_range {
+            lo = lo.max(r.min());
+            hi = hi.min(r.max());
         }
-        if v1 <= r.min() + slack {
-            lo = f64::NEG_INFINITY;
-            limit_touched = true;
+        (lo, hi)
+    };
+    let (v0_lo, v0_hi) = band(v0);
+    let (v1_lo, v1_hi) = band(v1);
+    let before = out.len();
+    if let Some(r) = speed_range {
+        for (v, lo, hi) in [(v0, v0_lo, v0_hi), (v1, v1_lo, v1_hi)] {
+            if lo > hi {
+                out.extend(crate::bound_violation(
+                    Check::Speed,
+                    v,
+                    r.min(),
+                    r.max(),
+                    noise + slack,
+                ));
+            }
         }
     }
+    if out.len() > before {
+        return None;
+    }
+    let (a_down, a_up) = accel_range.map_or((f64::NEG_INFINITY, f64::INFINITY), |a| {
+        ((a.min() - tol.accel).min(0.0), (a.max() + tol.accel).max(0.0))
+    });
     let implied = (v1 - v0) / dt;
-    if let Some(a) = accel_range {
-        let (amin, amax) = (a.min() - tol.accel, a.max() + tol.accel);
-        if lo > amax {
-            out.push(Violation {
-                check: Check::Accel,
-                value: implied,
-                limit: amax + slack / dt,
-            });
-            return None;
-        }
-        if hi < amin {
-            out.push(Violation {
-                check: Check::Accel,
-                value: implied,
-                limit: amin - slack / dt,
-            });
-            return None;
-        }
-        lo = lo.max(amin);
-        hi = hi.min(amax);
+    if v1_lo - v0_hi > a_up * dt {
+        out.push(Violation {
+            check: Check::Accel,
+            value: implied,
+            limit: a_up + ((v1 - v1_lo) + (v0_hi - v0)) / dt,
+        });
+        return None;
+    }
+    if v1_hi - v0_lo < a_down * dt {
+        out.push(Violation {
+            check: Check::Accel,
+            value: implied,
+            limit: a_down - ((v1_hi - v1) + (v0 - v0_lo)) / dt,
+        });
+        return None;
     }
     Some(SpeedEnvelope {
-        v0,
-        a_lo: lo,
-        a_hi: hi,
         dt,
+        v0_lo,
+        v0_hi,
+        v1_lo,
+        v1_hi,
+        a_down,
+        a_up,
         range: speed_range,
-        limit_touched,
     })
 }
 
@@ -303,89 +402,93 @@ mod tests {
         Bounds::new("r", a, b).unwrap()
     }
 
-    #[test]
-    fn integral_of_a_single_linear_speed() {
-        let e = SpeedEnvelope {
-            v0: 10.0,
-            a_lo: 2.0,
-            a_hi: 2.0,
-            dt: 0.5,
-            range: None,
-            limit_touched: false,
+    fn env(v0: f64, v1: f64, dt: f64, speed: Option<Bounds>, accel: Option<Bounds>) -> SpeedEnvelope {
+        let mut out = Vec::new();
+        let tol = Tolerance {
+            speed: 0.0,
+            accel: 0.0,
+            ..Tolerance::default()
         };
-        assert!((e.abs_speed_integral() - (5.0 + 0.25)).abs() < 1e-12);
+        held_accel(v0, v1, dt, speed, accel, 0.0, &tol, &mut out).unwrap()
+    }
+
+    /// A fine midpoint sum of `f` over `[0, t]`.
+    fn quad(f: impl Fn(f64) -> f64, t: f64) -> f64 {
+        let n = 200_000;
+        let h = t / f64::from(n);
+        (0..n).map(|i| f((f64::from(i) + 0.5) * h) * h).sum()
     }
 
     #[test]
-    fn integral_through_zero_and_a_clamp() {
-        // v from 1 at −4 m/s² over 0.5 s: 1 → −1, |v| integral 0.25; v_hi at +4: 1 → 3 clamped
-        // at 2 after 0.25 s: 0.25·1.5 + 0.25·2 = 0.875. The max is v_hi all along.
-        let e = SpeedEnvelope {
-            v0: 1.0,
-            a_lo: -4.0,
-            a_hi: 4.0,
-            dt: 0.5,
-            range: Some(bounds(-5.0, 2.0)),
-            limit_touched: false,
-        };
-        assert!((e.abs_speed_integral() - 0.875).abs() < 1e-12);
+    fn an_accelerating_profile_may_ramp_then_hold() {
+        // 10 → 10.2 m/s in 0.1 s with a ≤ 4: the fastest profile ramps at 4 m/s² for 0.05 s and
+        // holds 10.2; the slowest is the linear one (hold only at the end).
+        let e = env(10.0, 10.2, 0.1, None, Some(bounds(-8.0, 4.0)));
+        let (lo, hi) = e.travel_range();
+        assert!((lo - 1.01).abs() < 1e-9, "{lo}");
+        assert!((hi - (10.0 * 0.05 + 2.0 * 0.05 * 0.05 + 10.2 * 0.05)).abs() < 1e-9, "{hi}");
+        assert!((e.abs_speed_integral() - hi).abs() < 1e-9);
+        assert!((e.max_speed_change() - 0.2).abs() < 1e-9);
+    }
+
+    #[test]
+    fn integral_through_zero() {
+        // v from 1 towards −1 at up to −4 m/s² over 0.5 s (range [−5, 2]), upper 1 → 1 held.
+        let e = env(1.0, -1.0, 0.5, Some(bounds(-5.0, 2.0)), Some(bounds(-4.0, 4.0)));
         assert!(e.crosses_zero());
-        // Magnitudes crossing: v0 = 0.5, a in [−10, 1] over 0.2 s: |v_lo| overtakes v_hi.
-        let e = SpeedEnvelope {
-            v0: 0.5,
-            a_lo: -10.0,
-            a_hi: 1.0,
-            dt: 0.2,
-            range: None,
-            limit_touched: false,
-        };
-        let exact = {
-            // Fine midpoint sum of the max.
-            let n = 200_000;
-            let h = 0.2 / f64::from(n);
-            (0..n)
-                .map(|i| {
-                    let t = (f64::from(i) + 0.5) * h;
-                    (0.5 - 10.0 * t).abs().max((0.5 + t).abs()) * h
-                })
-                .sum::<f64>()
-        };
+        let exact = quad(|t| e.highest(t).abs().max(e.lowest(t).abs()), 0.5);
         assert!((e.abs_speed_integral() - exact).abs() < 1e-9);
+        // Magnitudes crossing: a profile falling fast through zero overtakes the held one.
+        let e = SpeedEnvelope {
+            dt: 0.2,
+            v0_lo: 0.5,
+            v0_hi: 0.5,
+            v1_lo: -1.5,
+            v1_hi: 0.7,
+            a_down: -10.0,
+            a_up: 1.0,
+            range: None,
+        };
+        let exact = quad(|t| e.highest(t).abs().max(e.lowest(t).abs()), 0.2);
+        assert!((e.abs_speed_integral() - exact).abs() < 1e-9, "{exact}");
     }
 
     #[test]
-    fn infinite_acceleration_rides_the_limit() {
-        let mut out = Vec::new();
-        // Speed at the top of [0, 30], no acceleration range: any a ≥ (30 − 20)/0.1.
-        let e = held_accel(
-            20.0,
-            30.0,
-            0.1,
-            Some(bounds(0.0, 30.0)),
-            None,
-            &Tolerance::default(),
-            &mut out,
-        )
-        .unwrap();
-        assert!(out.is_empty() && e.limit_touched && e.a_hi.is_infinite());
-        assert!(e.abs_speed_integral() <= 3.0 + 1e-9);
-        assert!(e.abs_speed_integral() >= 2.5 - 1e-6);
+    fn no_accel_range_jumps_at_once() {
+        let e = env(20.0, 30.0, 0.1, Some(bounds(0.0, 30.0)), None);
+        assert!(e.a_up.is_infinite());
+        assert!((e.abs_speed_integral() - 3.0).abs() < 1e-9);
+        assert!((e.travel_range().0 - 2.5).abs() < 1e-9);
     }
 
     #[test]
-    fn accel_outside_the_range_is_reported() {
+    fn accel_outside_the_range_is_reported_with_the_noise() {
+        let tol = Tolerance {
+            speed: 0.0,
+            accel: 0.0,
+            ..Tolerance::default()
+        };
+        let (speed, accel) = (Some(bounds(0.0, 30.0)), Some(bounds(-8.0, 3.0)));
         let mut out = Vec::new();
-        let e = held_accel(
-            10.0,
-            12.0,
-            0.1,
-            Some(bounds(0.0, 30.0)),
-            Some(bounds(-8.0, 3.0)),
-            &Tolerance::default(),
-            &mut out,
-        );
-        assert!(e.is_none());
+        assert!(held_accel(10.0, 12.0, 0.1, speed, accel, 0.0, &tol, &mut out).is_none());
         assert_eq!(out[0].check, Check::Accel);
-        assert!((out[0].value - 20.0).abs() < 1e-9);
+        assert!((out[0].value - 20.0).abs() < 1e-9 && (out[0].limit - 3.0).abs() < 1e-9);
+        // 0.85 m/s of noise on each end: 2 − 1.7 = 0.3 m/s in 0.1 s is reachable.
+        out.clear();
+        assert!(held_accel(10.0, 12.0, 0.1, speed, accel, 0.85, &tol, &mut out).is_some());
+        out.clear();
+        assert!(held_accel(10.0, 12.0, 0.1, speed, accel, 0.84, &tol, &mut out).is_none());
+        assert!((out[0].limit - (3.0 + 16.8)).abs() < 1e-9, "{out:?}");
+    }
+
+    #[test]
+    fn speeds_outside_the_range_are_reported_for_either_state() {
+        let tol = Tolerance::default();
+        let r = Some(bounds(0.0, 30.0));
+        let mut out = Vec::new();
+        assert!(held_accel(31.0, 29.0, 0.1, r, None, 0.5, &tol, &mut out).is_none());
+        assert_eq!((out[0].check, out[0].value), (Check::Speed, 31.0));
+        out.clear();
+        assert!(held_accel(31.0, 29.9, 0.1, r, None, 1.5, &tol, &mut out).is_some());
     }
 }

@@ -1,22 +1,25 @@
-//! Action inference: a box-constrained least-squares solve over two unknowns.
+//! Action search: a box-constrained least-squares solve over a few unknowns.
 //!
-//! The model is run forward from `last_state` with a candidate action; the residual is the
-//! difference to the recorded state, each component divided by its tolerance, so that "within
-//! tolerance" means a largest scaled residual ≤ 1. Levenberg–Marquardt with a forward-difference
-//! Jacobian and projection onto the admissible box: two unknowns keep each iteration to two
-//! extra model evaluations and a 2×2 solve. A good initial guess (models give a closed-form
-//! one) makes one or two iterations the rule.
+//! The model is run forward from a candidate true start with a candidate action; the residual
+//! is the difference to the recorded state, each component divided by what the noise and the
+//! floor allow, so that "reproduced" means a largest scaled residual ≤ 1. Levenberg–Marquardt
+//! with a forward-difference Jacobian and projection onto the admissible box ([`solve`] over
+//! two unknowns, [`solve_n`] over up to a handful: the action and the start's speed and heading
+//! offsets within the noise). A good initial guess (models give a closed-form one) makes one or
+//! two iterations the rule.
 //!
-//! It fails — returns a residual above 1 — when no admissible action reproduces the state, or
-//! when the residual is flat in some direction and the guess is far off (a recorded state that
-//! the model reaches only through a clipped limit, say); models then report the residual and
-//! the transition as infeasible only if their bounds or a second start agree.
+//! A failure (a residual above 1) proves nothing: the search is local. Models reject a
+//! transition only by their necessary conditions, and report a failed search as
+//! [`crate::Decision::OuterBounds`].
 
-/// The result of [`solve`].
+/// The result of [`solve`] (two unknowns).
+pub type Solution = SolutionN<2>;
+
+/// The result of [`solve_n`].
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Solution {
+pub struct SolutionN<const N: usize> {
     /// The best admissible unknowns found.
-    pub x: [f64; 2],
+    pub x: [f64; N],
     /// The largest absolute scaled residual at `x` (∞ when the model failed everywhere).
     pub residual: f64,
     /// Iterations used.
@@ -75,20 +78,50 @@ fn sum_sq<const N: usize>(r: &[f64; N]) -> f64 {
 /// assert!((s.x[0] - 0.3).abs() < 1e-6 && (s.x[1] + 0.2).abs() < 1e-6);
 /// ```
 #[must_use]
-pub fn solve<const N: usize, F>(
-    mut f: F,
+pub fn solve<const M: usize, F>(
+    f: F,
     x0: [f64; 2],
     lo: [f64; 2],
     hi: [f64; 2],
     options: Options,
 ) -> Solution
 where
-    F: FnMut([f64; 2]) -> Option<[f64; N]>,
+    F: FnMut([f64; 2]) -> Option<[f64; M]>,
 {
-    let clamp = |x: [f64; 2]| [x[0].clamp(lo[0], hi[0]), x[1].clamp(lo[1], hi[1])];
+    solve_n(f, x0, lo, hi, options)
+}
+
+/// [`solve`] over `N` unknowns (an unknown with `lo == hi` is held fixed). Each iteration costs
+/// `N + 1` evaluations of `f` (forward differences) and an `N × N` solve.
+///
+/// ```
+/// use kinetics2d_verify::infer::{Options, solve_n};
+/// // Four unknowns, the last held at 0.5 by its box.
+/// let f = |x: [f64; 4]| Some([
+///     (x[0] + x[1] - 1.0) * 1e3,
+///     (x[1] - 2.0 * x[2]) * 1e3,
+///     (x[2] * x[3] - 0.1) * 1e3,
+///     (x[0] - 0.6) * 1e3,
+/// ]);
+/// let s = solve_n(f, [0.0; 4], [-1.0, -1.0, -1.0, 0.5], [1.0, 1.0, 1.0, 0.5], Options::default());
+/// assert!(s.residual < 1.0, "{s:?}");
+/// assert!((s.x[2] - 0.2).abs() < 1e-5 && s.x[3] == 0.5);
+/// ```
+#[must_use]
+pub fn solve_n<const N: usize, const M: usize, F>(
+    mut f: F,
+    x0: [f64; N],
+    lo: [f64; N],
+    hi: [f64; N],
+    options: Options,
+) -> SolutionN<N>
+where
+    F: FnMut([f64; N]) -> Option<[f64; M]>,
+{
+    let clamp = |x: [f64; N]| -> [f64; N] { core::array::from_fn(|j| x[j].clamp(lo[j], hi[j])) };
     let mut x = clamp(x0);
     let Some(mut r) = f(x) else {
-        return Solution {
+        return SolutionN {
             x,
             residual: f64::INFINITY,
             iterations: 0,
@@ -99,9 +132,13 @@ where
     let mut iterations = 0;
     while iterations < options.max_iterations && max_abs(&r) > options.target {
         iterations += 1;
-        // Forward-difference Jacobian, stepping inward at an upper bound.
-        let mut jac = [[0.0; 2]; N];
-        for j in 0..2 {
+        // Forward-difference Jacobian, stepping inward at an upper bound; fixed unknowns have a
+        // zero column.
+        let mut jac = [[0.0; N]; M];
+        for j in 0..N {
+            if lo[j] >= hi[j] {
+                continue;
+            }
             let mut h = options.fd_step * x[j].abs().max(1.0);
             if x[j] + h > hi[j] {
                 h = -h;
@@ -109,36 +146,38 @@ where
             let mut xp = x;
             xp[j] += h;
             let Some(rp) = f(xp) else {
-                return Solution {
+                return SolutionN {
                     x,
                     residual: max_abs(&r),
                     iterations,
                 };
             };
-            for i in 0..N {
+            for i in 0..M {
                 jac[i][j] = (rp[i] - r[i]) / h;
             }
         }
         // Normal equations JᵀJ δ = −Jᵀr with Marquardt's diagonal damping.
-        let (mut a00, mut a01, mut a11, mut g0, mut g1) = (0.0, 0.0, 0.0, 0.0, 0.0);
-        for i in 0..N {
-            a00 += jac[i][0] * jac[i][0];
-            a01 += jac[i][0] * jac[i][1];
-            a11 += jac[i][1] * jac[i][1];
-            g0 += jac[i][0] * r[i];
-            g1 += jac[i][1] * r[i];
+        let mut a = [[0.0; N]; N];
+        let mut g = [0.0; N];
+        for i in 0..M {
+            for j in 0..N {
+                g[j] += jac[i][j] * r[i];
+                for k in 0..N {
+                    a[j][k] += jac[i][j] * jac[i][k];
+                }
+            }
         }
         let mut improved = false;
         for _ in 0..12 {
-            let d00 = a00 + lambda * a00.max(1e-12);
-            let d11 = a11 + lambda * a11.max(1e-12);
-            let det = d00 * d11 - a01 * a01;
-            if !det.is_finite() || det == 0.0 {
+            let mut d = a;
+            for j in 0..N {
+                d[j][j] += lambda * a[j][j].max(1e-12);
+            }
+            let Some(step) = solve_linear(d, g.map(|v| -v)) else {
                 lambda *= 10.0;
                 continue;
-            }
-            let step = [(-g0 * d11 + g1 * a01) / det, (-g1 * d00 + g0 * a01) / det];
-            let candidate = clamp([x[0] + step[0], x[1] + step[1]]);
+            };
+            let candidate = clamp(core::array::from_fn(|j| x[j] + step[j]));
             if let Some(rc) = f(candidate) {
                 let c = sum_sq(&rc);
                 if c < cost {
@@ -156,9 +195,38 @@ where
             break;
         }
     }
-    Solution {
+    SolutionN {
         x,
         residual: max_abs(&r),
         iterations,
     }
+}
+
+/// Solves `a x = b` by Gaussian elimination with partial pivoting; `None` when singular or not
+/// finite.
+fn solve_linear<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> Option<[f64; N]> {
+    for col in 0..N {
+        let pivot = (col..N).max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))?;
+        if !(a[pivot][col].abs() > 0.0) || !a[pivot][col].is_finite() {
+            return None;
+        }
+        a.swap(col, pivot);
+        b.swap(col, pivot);
+        for row in col + 1..N {
+            let factor = a[row][col] / a[col][col];
+            for k in col..N {
+                a[row][k] -= factor * a[col][k];
+            }
+            b[row] -= factor * b[col];
+        }
+    }
+    let mut x = [0.0; N];
+    for row in (0..N).rev() {
+        let mut s = b[row];
+        for k in row + 1..N {
+            s -= a[row][k] * x[k];
+        }
+        x[row] = s / a[row][row];
+    }
+    x.iter().all(|v| v.is_finite()).then_some(x)
 }

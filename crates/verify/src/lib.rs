@@ -1,35 +1,42 @@
-//! Feasibility checks, action inference and reports for recorded or simulated trajectories.
+//! Feasibility checks, action search and reports for recorded or simulated trajectories.
 //!
 //! This crate knows no model. It holds what every model's verification shares:
+//! - [`Noise`]: the measurement noise of the recorded states, one bound per quantity in physical
+//!   units, passed to every check (default: none);
 //! - [`Check`] and [`Violation`]: which necessary condition failed, by how much;
-//! - [`Tolerance`]: the explicit numerical slack, with documented defaults;
-//! - [`Verifier`]: the trait a model implements — cheap bound checks (necessary conditions
-//!   that no admissible action can break) and a full check that may infer the action;
-//! - [`infer`]: a small box-constrained Gauss–Newton / Levenberg–Marquardt solver over two
-//!   unknowns, to recover the action that takes one state to the next;
-//! - [`Report`] and [`report`]: per transition the frame, the verdict, the violated checks and
-//!   the inferred action; [`verify_all`] and [`bounds_only`] for a plain yes or no;
-//! - [`held_accel`] and [`SpeedEnvelope`]: the longitudinal bounds (speed, acceleration, travel)
-//!   shared by the models whose speed follows a held acceleration clipped to a range.
+//! - [`Tolerance`]: the numerical floor of every comparison, with documented defaults;
+//! - [`Verifier`]: the trait a model implements — sound necessary conditions under the noise
+//!   and a full verdict that may search for a reproducing action;
+//! - [`Transition`] and [`Decision`]: per transition the verdict and how it was reached
+//!   (reproduced by an admissible action, accepted by the outer bounds only, or rejected by a
+//!   named check with its value and limit);
+//! - [`infer`]: a small box-constrained Levenberg–Marquardt solver over a few unknowns;
+//! - [`Report`], [`report_with`] and [`Summary`]: verdicts over a trajectory, counts over many;
+//!   [`verify_all_with`] and [`bounds_only_with`] for a plain yes or no;
+//! - [`held_accel`] and [`SpeedEnvelope`]: the longitudinal bounds shared by the models whose
+//!   speed follows a held acceleration; [`Sector`]: velocity noise as an annular sector.
 //!
 //! Each model crate implements [`Verifier`] with its own physics, and its
 //! `PhysicsModel::verify_state` delegates to it, so the layering stays
-//! `state → verify → models`.
+//! `state → verify → models`. The semantics of a verdict are in docs/verification.md.
 
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
 mod check;
 mod envelope;
 pub mod infer;
-
+mod noise;
 mod report;
+mod sector;
 
 pub use check::{Check, Tolerance, Violation, bound_violation};
 pub use envelope::{
     ROUND_PER_SUBSTEP, ROUNDING, SpeedEnvelope, displacement_violation, heading_change,
-    heading_violation, held_accel,
+    heading_violation, held_accel, position_rounding,
 };
+pub use noise::Noise;
 pub use report::{
-    Decision, Inferred, Report, Transition, Verifier, bounds_only, report, transition_interval,
-    verify_all,
+    Decision, Inferred, Report, Summary, Transition, Verifier, bounds_only, bounds_only_with,
+    report, report_with, transition_interval, verify_all, verify_all_with,
 };
+pub use sector::{Sector, fold_angle};

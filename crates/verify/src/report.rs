@@ -1,31 +1,58 @@
-//! The `Verifier` trait and reports over whole trajectories.
+//! The `Verifier` trait, per-transition verdicts and reports over whole trajectories.
 
 use kinetics2d_state::{Result, State, Trajectory, frame_interval, resolve_interval};
 
-use crate::check::Violation;
+use crate::check::{Check, Violation};
+use crate::noise::Noise;
 
-/// An action recovered from a transition, with how well it reproduces the recorded state.
+/// An admissible action that reproduces a transition, with how well it does.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Inferred<A> {
-    /// The admissible action that best reproduces the transition.
+    /// The admissible action (inside the model's ranges) found by the search.
     pub action: A,
-    /// The largest reproduction error divided by its tolerance (≤ 1: reproduced).
+    /// The largest end-state error of the model's own step from the chosen true start, each
+    /// divided by what the noise and the numerical floor allow (≤ 1: reproduced).
     pub residual: f64,
 }
 
-/// Which kind of check decided a transition's verdict.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// How a transition's verdict was reached.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum Decision {
-    /// A necessary bound failed: no admissible action can produce the transition.
-    Bounds,
-    /// An admissible action was inferred and reproduces the transition (or none does).
-    Inference,
-    /// Only necessary bounds exist for this model (the dynamic models): the transition passed
-    /// them. A pass is "not proven impossible", a failure is proven.
-    OuterBound,
+    /// Valid, proven: the model's own step from a true start within the noise, under the
+    /// admissible action in [`Transition::inferred`], ends within the noise of the recorded
+    /// state.
+    Reproduced,
+    /// Valid, not proven: every necessary condition holds, but no reproducing action was found
+    /// (not proven impossible).
+    OuterBounds,
+    /// Invalid, proven: a necessary condition fails, named by the first of
+    /// [`Transition::violations`] with its value and limit.
+    Rejected,
+}
+
+impl Decision {
+    /// The decision's name, as reports and the command line spell it.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Reproduced => "reproduced",
+            Self::OuterBounds => "outer_bounds",
+            Self::Rejected => "rejected",
+        }
+    }
+
+    /// A small integer code (0 reproduced, 1 outer bounds, 2 rejected), for columnar outputs.
+    #[must_use]
+    pub const fn code(self) -> u8 {
+        match self {
+            Self::Reproduced => 0,
+            Self::OuterBounds => 1,
+            Self::Rejected => 2,
+        }
+    }
 }
 
 /// The verdict on one transition `last → state`.
@@ -35,14 +62,58 @@ pub struct Transition<A> {
     pub frame: i64,
     /// The interval checked, ms.
     pub interval: u32,
-    /// Whether the transition is feasible.
+    /// Whether the transition is feasible (not [`Decision::Rejected`]).
     pub valid: bool,
-    /// The checks it breaks (empty when valid).
+    /// The necessary conditions it breaks (empty when valid), the deciding one first.
     pub violations: Vec<Violation>,
-    /// The inferred action, where the model infers one.
+    /// The reproducing action, where one was found.
     pub inferred: Option<Inferred<A>>,
-    /// Which check decided.
+    /// How the verdict was reached.
     pub decided_by: Decision,
+}
+
+impl<A> Transition<A> {
+    /// A rejection by `violations` (not empty: the first decides).
+    #[must_use]
+    pub fn rejected(frame: i64, interval: u32, violations: Vec<Violation>) -> Self {
+        Self {
+            frame,
+            interval,
+            valid: false,
+            violations,
+            inferred: None,
+            decided_by: Decision::Rejected,
+        }
+    }
+
+    /// An acceptance: [`Decision::Reproduced`] when `inferred` reproduces (residual ≤ 1),
+    /// [`Decision::OuterBounds`] otherwise (`inferred` is then the best action found, if any).
+    #[must_use]
+    pub fn accepted(frame: i64, interval: u32, inferred: Option<Inferred<A>>) -> Self {
+        let decided_by = if inferred.as_ref().is_some_and(|i| i.residual <= 1.0) {
+            Decision::Reproduced
+        } else {
+            Decision::OuterBounds
+        };
+        Self {
+            frame,
+            interval,
+            valid: true,
+            violations: Vec::new(),
+            inferred,
+            decided_by,
+        }
+    }
+
+    /// The check that rejected the transition, with its value and limit.
+    #[must_use]
+    pub fn rejected_by(&self) -> Option<&Violation> {
+        if self.valid {
+            None
+        } else {
+            self.violations.first()
+        }
+    }
 }
 
 /// Per-transition verdicts of a whole trajectory.
@@ -62,6 +133,67 @@ impl<A> Report<A> {
     }
 }
 
+/// Counts over many transitions (of one or many reports): accepted and rejected, per decision
+/// and per deciding check.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Summary {
+    /// Transitions counted.
+    pub transitions: u64,
+    /// Valid ones.
+    pub accepted: u64,
+    /// Invalid ones.
+    pub rejected: u64,
+    /// Per [`Decision`]: reproduced, outer bounds, rejected (indexed by [`Decision::code`]).
+    pub by_decision: [u64; 3],
+    /// Rejections per deciding check, in [`Check::ALL`] order.
+    pub by_check: [u64; Check::ALL.len()],
+}
+
+impl Summary {
+    /// Counts one transition.
+    pub fn add<A>(&mut self, t: &Transition<A>) {
+        self.transitions += 1;
+        if t.valid {
+            self.accepted += 1;
+        } else {
+            self.rejected += 1;
+        }
+        self.by_decision[usize::from(t.decided_by.code())] += 1;
+        if let Some(v) = t.rejected_by() {
+            self.by_check[v.check.index()] += 1;
+        }
+    }
+
+    /// Counts every transition of `report`.
+    pub fn add_report<A>(&mut self, report: &Report<A>) {
+        for t in &report.transitions {
+            self.add(t);
+        }
+    }
+
+    /// The rejections decided by `check`.
+    #[must_use]
+    pub fn rejected_by(&self, check: Check) -> u64 {
+        self.by_check[check.index()]
+    }
+
+    /// The transitions decided by `decision`.
+    #[must_use]
+    pub fn decided(&self, decision: Decision) -> u64 {
+        self.by_decision[usize::from(decision.code())]
+    }
+
+    /// The accepted share, 0 to 1 (1 for no transitions).
+    #[must_use]
+    pub fn accepted_share(&self) -> f64 {
+        if self.transitions == 0 {
+            1.0
+        } else {
+            self.accepted as f64 / self.transitions as f64
+        }
+    }
+}
+
 /// The interval of a transition: `interval` when given (≥ 1 ms), else the frame difference.
 /// Both states are validated first.
 ///
@@ -77,104 +209,177 @@ pub fn transition_interval(state: &State, last: &State, interval: Option<u32>) -
     }
 }
 
-/// A model's verification: cheap necessary bounds and a full verdict.
+/// A model's verification: sound necessary conditions and a full verdict, under measurement
+/// noise.
+///
+/// Models implement [`Verifier::check_bounds_with`] and, where they search for a reproducing
+/// action, [`Verifier::check_transition_with`]; the noise-free forms are provided.
 pub trait Verifier {
     /// The model's action.
     type Action: Copy + core::fmt::Debug;
 
-    /// Appends to `out` every necessary condition that `last → state` over `interval` ms breaks:
-    /// conditions that no admissible action can break (speed range, acceleration bounds, maximum
-    /// yaw, maximum travel, …). Sound: never appends for a transition the model can produce.
+    /// Appends to `out` every cheap necessary condition that `last → state` over `interval` ms
+    /// breaks under `noise` (speed range, acceleration, maximum travel, maximum yaw, ...).
+    /// Sound: never appends for a transition some admissible motion within the noise explains.
     ///
     /// # Errors
-    /// [`kinetics2d_state::Error::NonFinite`] for non-finite states.
+    /// [`kinetics2d_state::Error::NonFinite`] for non-finite states, an error naming the field
+    /// for an invalid noise ([`Noise::validate`]).
+    fn check_bounds_with(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        noise: &Noise,
+        out: &mut Vec<Violation>,
+    ) -> Result<()>;
+
+    /// The full verdict under `noise`: valid iff no necessary condition fails, and then whether
+    /// an admissible action reproduces it. The default runs [`Verifier::check_bounds_with`]
+    /// only ([`Decision::OuterBounds`] on a pass); models that can search for the action
+    /// override it.
+    ///
+    /// # Errors
+    /// As [`Verifier::check_bounds_with`].
+    fn check_transition_with(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        noise: &Noise,
+    ) -> Result<Transition<Self::Action>> {
+        let mut violations = Vec::new();
+        self.check_bounds_with(state, last, interval, noise, &mut violations)?;
+        Ok(if violations.is_empty() {
+            Transition::accepted(state.frame, interval, None)
+        } else {
+            Transition::rejected(state.frame, interval, violations)
+        })
+    }
+
+    /// [`Verifier::check_bounds_with`] without measurement noise.
+    ///
+    /// # Errors
+    /// As [`Verifier::check_bounds_with`].
     fn check_bounds(
         &self,
         state: &State,
         last: &State,
         interval: u32,
         out: &mut Vec<Violation>,
-    ) -> Result<()>;
+    ) -> Result<()> {
+        self.check_bounds_with(state, last, interval, &Noise::NONE, out)
+    }
 
-    /// The full verdict. The default runs the bounds only ([`Decision::OuterBound`] on a
-    /// pass); models that can infer their action override it.
+    /// [`Verifier::check_transition_with`] without measurement noise.
     ///
     /// # Errors
-    /// As [`Verifier::check_bounds`].
+    /// As [`Verifier::check_bounds_with`].
     fn check_transition(
         &self,
         state: &State,
         last: &State,
         interval: u32,
     ) -> Result<Transition<Self::Action>> {
-        let mut violations = Vec::new();
-        self.check_bounds(state, last, interval, &mut violations)?;
-        let valid = violations.is_empty();
-        Ok(Transition {
-            frame: state.frame,
-            interval,
-            valid,
-            violations,
-            inferred: None,
-            decided_by: if valid {
-                Decision::OuterBound
-            } else {
-                Decision::Bounds
-            },
-        })
+        self.check_transition_with(state, last, interval, &Noise::NONE)
     }
 
     /// Whether `last → state` is feasible (the verdict of [`Verifier::check_transition`]).
     ///
     /// # Errors
-    /// As [`Verifier::check_bounds`].
+    /// As [`Verifier::check_bounds_with`].
     fn is_feasible(&self, state: &State, last: &State, interval: u32) -> Result<bool> {
         Ok(self.check_transition(state, last, interval)?.valid)
     }
 }
 
-/// The report of every consecutive pair of `trajectory`, each over its own frame difference.
+/// The report of every consecutive pair of `trajectory` under `noise`, each over its own frame
+/// difference.
 ///
 /// # Errors
-/// As [`Verifier::check_bounds`]; [`kinetics2d_state::Error::InvalidMilliseconds`] for frame gaps above `u32::MAX`
-/// ms.
-pub fn report<V: Verifier>(verifier: &V, trajectory: &Trajectory) -> Result<Report<V::Action>> {
+/// As [`Verifier::check_bounds_with`]; [`kinetics2d_state::Error::InvalidMilliseconds`] for
+/// frame gaps above `u32::MAX` ms.
+pub fn report_with<V: Verifier>(
+    verifier: &V,
+    trajectory: &Trajectory,
+    noise: &Noise,
+) -> Result<Report<V::Action>> {
+    noise.validate()?;
     let mut transitions = Vec::with_capacity(trajectory.len().saturating_sub(1));
     let mut valid = true;
     for (last, state) in trajectory.pairs() {
         let interval = frame_interval(last, state)?;
-        let t = verifier.check_transition(state, last, interval)?;
+        let t = verifier.check_transition_with(state, last, interval, noise)?;
         valid &= t.valid;
         transitions.push(t);
     }
     Ok(Report { valid, transitions })
 }
 
-/// Whether every consecutive pair is feasible; stops at the first that is not.
+/// [`report_with`] without measurement noise.
 ///
 /// # Errors
-/// As [`report`].
-pub fn verify_all<V: Verifier>(verifier: &V, trajectory: &Trajectory) -> Result<bool> {
+/// As [`report_with`].
+pub fn report<V: Verifier>(verifier: &V, trajectory: &Trajectory) -> Result<Report<V::Action>> {
+    report_with(verifier, trajectory, &Noise::NONE)
+}
+
+/// Whether every consecutive pair is feasible under `noise`; stops at the first that is not.
+///
+/// # Errors
+/// As [`report_with`].
+pub fn verify_all_with<V: Verifier>(
+    verifier: &V,
+    trajectory: &Trajectory,
+    noise: &Noise,
+) -> Result<bool> {
+    noise.validate()?;
     for (last, state) in trajectory.pairs() {
-        if !verifier.is_feasible(state, last, frame_interval(last, state)?)? {
+        let interval = frame_interval(last, state)?;
+        if !verifier
+            .check_transition_with(state, last, interval, noise)?
+            .valid
+        {
             return Ok(false);
         }
     }
     Ok(true)
 }
 
-/// Whether every consecutive pair passes the necessary bounds (no inference); stops at the
-/// first that does not. The fast screen for large datasets.
+/// [`verify_all_with`] without measurement noise.
 ///
 /// # Errors
-/// As [`report`].
-pub fn bounds_only<V: Verifier>(verifier: &V, trajectory: &Trajectory) -> Result<bool> {
+/// As [`report_with`].
+pub fn verify_all<V: Verifier>(verifier: &V, trajectory: &Trajectory) -> Result<bool> {
+    verify_all_with(verifier, trajectory, &Noise::NONE)
+}
+
+/// Whether every consecutive pair passes the cheap necessary conditions under `noise` (no
+/// action search); stops at the first that does not. The fast screen for large datasets.
+///
+/// # Errors
+/// As [`report_with`].
+pub fn bounds_only_with<V: Verifier>(
+    verifier: &V,
+    trajectory: &Trajectory,
+    noise: &Noise,
+) -> Result<bool> {
+    noise.validate()?;
     let mut buffer = Vec::new();
     for (last, state) in trajectory.pairs() {
-        verifier.check_bounds(state, last, frame_interval(last, state)?, &mut buffer)?;
+        let interval = frame_interval(last, state)?;
+        verifier.check_bounds_with(state, last, interval, noise, &mut buffer)?;
         if !buffer.is_empty() {
             return Ok(false);
         }
     }
     Ok(true)
+}
+
+/// [`bounds_only_with`] without measurement noise.
+///
+/// # Errors
+/// As [`report_with`].
+pub fn bounds_only<V: Verifier>(verifier: &V, trajectory: &Trajectory) -> Result<bool> {
+    bounds_only_with(verifier, trajectory, &Noise::NONE)
 }

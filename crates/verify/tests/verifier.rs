@@ -3,22 +3,25 @@
 use kinetics2d_state::{Result, State, Trajectory};
 use kinetics2d_verify::infer::{Options, solve};
 use kinetics2d_verify::{
-    Check, Decision, Inferred, Transition, Verifier, Violation, bound_violation, bounds_only,
-    report, verify_all,
+    Check, Decision, Inferred, Noise, Summary, Transition, Verifier, Violation, bound_violation,
+    bounds_only, bounds_only_with, report, report_with, verify_all,
 };
 use proptest::prelude::*;
 
-/// A toy model: moves along x at a speed in [0, 10] m/s; it infers its speed.
+/// A toy model: moves along x at a speed in [0, 10] m/s, y fixed; it infers its speed. Its
+/// displacement bound is cheap; the y condition is checked only by the full verdict (a model
+/// whose `check_bounds_with` leaves a condition out is still sound, only weaker).
 struct Toy;
 
 impl Verifier for Toy {
     type Action = f64;
 
-    fn check_bounds(
+    fn check_bounds_with(
         &self,
         state: &State,
         last: &State,
         interval: u32,
+        noise: &Noise,
         out: &mut Vec<Violation>,
     ) -> Result<()> {
         let dt = f64::from(interval) / 1000.0;
@@ -27,40 +30,41 @@ impl Verifier for Toy {
             (state.x() - last.x()) / dt,
             0.0,
             10.0,
-            1e-9,
+            1e-9 + 2.0 * noise.position / dt,
         ));
         Ok(())
     }
 
-    fn check_transition(
+    fn check_transition_with(
         &self,
         state: &State,
         last: &State,
         interval: u32,
+        noise: &Noise,
     ) -> Result<Transition<f64>> {
         let mut violations = Vec::new();
-        self.check_bounds(state, last, interval, &mut violations)?;
+        self.check_bounds_with(state, last, interval, noise, &mut violations)?;
         let dt = f64::from(interval) / 1000.0;
-        let speed = (state.x() - last.x()) / dt;
-        let valid = violations.is_empty() && state.y() == last.y();
-        if state.y() != last.y() {
+        let speed = ((state.x() - last.x()) / dt).clamp(0.0, 10.0);
+        let off = (state.y() - last.y()).abs();
+        if off > 2.0 * noise.position {
             violations.push(Violation {
                 check: Check::Reproduction,
-                value: (state.y() - last.y()).abs(),
-                limit: 0.0,
+                value: off,
+                limit: 2.0 * noise.position,
             });
         }
-        Ok(Transition {
-            frame: state.frame,
+        if !violations.is_empty() {
+            return Ok(Transition::rejected(state.frame, interval, violations));
+        }
+        Ok(Transition::accepted(
+            state.frame,
             interval,
-            valid,
-            violations,
-            inferred: Some(Inferred {
+            Some(Inferred {
                 action: speed,
                 residual: 0.0,
             }),
-            decided_by: Decision::Inference,
-        })
+        ))
     }
 }
 
@@ -92,6 +96,27 @@ fn report_lists_each_transition_with_gaps() {
     assert!(r.transitions[0].valid && r.transitions[1].valid);
     assert!(!verify_all(&Toy, &t).unwrap());
     assert!(!bounds_only(&Toy, &t).unwrap());
+    assert_eq!(bad.decided_by, Decision::Rejected);
+    assert_eq!(bad.rejected_by().map(|v| v.check), Some(Check::Displacement));
+    assert_eq!(r.transitions[0].decided_by, Decision::Reproduced);
+    let mut summary = Summary::default();
+    summary.add_report(&r);
+    assert_eq!((summary.transitions, summary.accepted, summary.rejected), (3, 2, 1));
+    assert_eq!(summary.rejected_by(Check::Displacement), 1);
+    assert_eq!(summary.decided(Decision::Reproduced), 2);
+}
+
+#[test]
+fn noise_widens_the_checks_and_is_validated() {
+    // 1 m in 50 ms is 20 m/s; 0.3 m of noise on each end allows 1.2 m more over 50 ms.
+    let t = Trajectory::from_states(vec![at(0, 0.0, 0.0), at(50, 1.0, 0.1)]).unwrap();
+    assert!(!report(&Toy, &t).unwrap().valid);
+    let noise = Noise::new(0.3, 0.0, 0.0);
+    assert!(report_with(&Toy, &t, &noise).unwrap().valid);
+    assert!(bounds_only_with(&Toy, &t, &noise).unwrap());
+    let bad = Noise::new(f64::NAN, 0.0, 0.0);
+    assert!(report_with(&Toy, &t, &bad).is_err());
+    assert!(report_with(&Toy, &t, &Noise::new(0.0, -1.0, 0.0)).is_err());
 }
 
 #[test]
