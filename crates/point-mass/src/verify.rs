@@ -9,6 +9,7 @@
 //! `Δp'/T = (v₀' + v₁')/2 + μ (v₁' − v₀')` with `μ = (1 − t_c/T)/2 ∈ [0, ½ − |v₁' − v₀'|/(2 a_max T)]`.
 //! Necessary conditions (docs/verification.md):
 //! - **speed**: each recorded speed within the noise of the speed range;
+//! - **displacement**: `|Δp| ≤ ∫₀ᵀ min(v_max, |v₀|_max + a_max t) dt + 2 δp`;
 //! - **velocity change**: the distance between the two sectors at most `a_max T`;
 //! - **accel**: `2 dist(Δp/T, S₀)/T` and `2 dist(Δp/T, S₁)/T` (the least position-implied
 //!   accelerations from either end) at most `a_max + 4 δp/T²`;
@@ -133,6 +134,25 @@ impl PointMass {
             v1,
             position_slack: position_slack + tol.position,
         };
+        // The travel: |v(t)| ≤ min(v_max, |v₀'| + a_max t) (Euler's trapezoid of this concave
+        // bound is below its integral).
+        let a_top = self.accel_range.map_or(f64::INFINITY, |r| r.max() + tol.accel);
+        let v_top = self.speed_range.map_or(f64::INFINITY, |r| r.max());
+        let travel = if a_top.is_infinite() {
+            v_top * dt
+        } else {
+            let t_top = ((v_top - s0.r_hi) / a_top).clamp(0.0, dt);
+            s0.r_hi * t_top + 0.5 * a_top * t_top * t_top + (s0.r_hi + a_top * t_top).min(v_top) * (dt - t_top)
+        };
+        if travel.is_finite() {
+            out.extend(bound_violation(
+                Check::Displacement,
+                norm(dp),
+                f64::NEG_INFINITY,
+                travel,
+                position_slack + tol.position,
+            ));
+        }
         let Some(range) = self.accel_range else {
             // Any acceleration: only the reproduction condition with μ up to ½ (a jump, held).
             out.extend(self.reproduction_violation(&geometry, mean, f64::INFINITY, position_slack));

@@ -17,12 +17,14 @@ fn model(backend: Backend) -> PointMass {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(10_000))]
 
-    /// No false rejection: every transition the model itself produces is accepted, for both
-    /// backends, any interval and sub-step, with the limits touched.
+    /// No false rejection: every transition the model itself produces from one of its states
+    /// (speed inside the range) is accepted, for both backends, any interval and sub-step, with
+    /// the limits touched.
     #[test]
     fn accepts_its_own_transitions(
         x in -1e4f64..1e4, y in -1e4f64..1e4, heading in 0.0f64..std::f64::consts::TAU,
-        speed in 0.0f64..7.0, dir in 0.0f64..std::f64::consts::TAU,
+        speed in prop_oneof![0.0f64..5.0, Just(5.0), Just(0.0)],
+        dir in 0.0f64..std::f64::consts::TAU,
         ax in -4.0f64..4.0, ay in -4.0f64..4.0,
         interval in 1u32..400, delta_t in 1i64..60, euler in any::<bool>(),
     ) {
@@ -39,6 +41,20 @@ proptest! {
         let t = m.check_transition(&next, &s, None).unwrap();
         prop_assert!(t.valid, "{t:?}");
     }
+}
+
+/// A start outside the speed range is not a state of the model: the transition from it is
+/// rejected by the speed check (the model's step would clamp it first, which a recorded
+/// trajectory cannot do), unless the speed noise reaches the range.
+#[test]
+fn rejects_a_start_outside_the_range() {
+    let m = model(Backend::Newton);
+    let last = State::new(0, 0.0, 0.0, 0.0, 6.0);
+    let next = m.step(&last, DVec2::ZERO, None).unwrap().state;
+    let t = m.check_transition(&next, &last, None).unwrap();
+    assert_eq!(t.rejected_by().map(|v| (v.check, v.value)), Some((Check::Speed, 6.0)));
+    let noise = kinetics2d_point_mass::Noise::new(0.0, 0.0, 1.0);
+    assert!(m.check_transition_with(&next, &last, None, &noise).unwrap().valid);
 }
 
 #[test]

@@ -17,7 +17,7 @@
 //!   part is at most the largest tire moment over `I_z`, the kinematic part's yaw rate is
 //!   `v tan δ / L`-bounded (`φ̇₀` the recorded yaw rate, the kinematic value when missing).
 //!
-//! A pass is [`kinetics2d_verify::Decision::OuterBound`]: not proven feasible, only not proven
+//! A pass is [`kinetics2d_verify::Decision::OuterBounds`]: not proven feasible, only not proven
 //! impossible.
 
 use core::f64::consts::FRAC_PI_2;
@@ -37,7 +37,7 @@ const RELATIVE_SLACK: f64 = 1e-9;
 
 impl<T: TireModel + Copy> SingleTrackDrift<T> {
     /// The verdict on `last_state → state` over `interval` ms (by default the frame difference):
-    /// the violated outer bounds; [`kinetics2d_verify::Decision::OuterBound`] on a pass.
+    /// the violated outer bounds; [`kinetics2d_verify::Decision::OuterBounds`] on a pass.
     ///
     /// # Errors
     /// [`kinetics2d_state::Error::NonFinite`] for a non-finite state,

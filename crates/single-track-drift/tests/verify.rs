@@ -25,7 +25,7 @@ fn legal() -> (SingleTrackDrift, State, State) {
 
 fn checks(m: &SingleTrackDrift, state: &State, last: &State) -> Vec<Check> {
     let t = m.check_transition(state, last, None).unwrap();
-    assert!(!t.valid && t.decided_by == Decision::Bounds, "{t:?}");
+    assert!(!t.valid && t.decided_by == Decision::Rejected, "{t:?}");
     assert!(!m.verify_state(state, last, None).unwrap());
     t.violations.iter().map(|v| v.check).collect()
 }
@@ -35,7 +35,7 @@ fn legal_transition_passes_the_outer_bounds() {
     let (m, last, next) = legal();
     let t = m.check_transition(&next, &last, None).unwrap();
     assert!(t.valid && t.violations.is_empty(), "{t:?}");
-    assert_eq!(t.decided_by, Decision::OuterBound);
+    assert_eq!(t.decided_by, Decision::OuterBounds);
 }
 
 #[test]

@@ -100,7 +100,7 @@ fn ten_thousand_own_transitions_are_accepted() {
             "case {case}: {:?}\nstart {start:?}\naction ({a}, {d}) over {interval} ms\n{t:?}",
             m.params()
         );
-        assert_eq!(t.decided_by, Decision::OuterBound);
+        assert_eq!(t.decided_by, Decision::OuterBounds);
         assert!(m.verify_state(&next, &start, Some(interval)).unwrap());
     }
 }

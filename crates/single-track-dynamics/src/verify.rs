@@ -11,7 +11,7 @@
 //! the linear tire of `CommonRoad` ST does not saturate, so no finite yaw rate follows from the
 //! steering and friction limits alone; a bound through the (r, β) dynamics' growth rate is
 //! exponential in `1/v` and so uninformative exactly where it is needed. A pass is
-//! [`kinetics2d_verify::Decision::OuterBound`]: not proven feasible, only not proven impossible.
+//! [`kinetics2d_verify::Decision::OuterBounds`]: not proven feasible, only not proven impossible.
 
 use kinetics2d_integrate::Backend;
 use kinetics2d_state::{Result, State, VehicleAction};
@@ -23,7 +23,7 @@ use crate::SingleTrackDynamics;
 
 impl SingleTrackDynamics {
     /// The verdict on `last_state → state` over `interval` ms (by default the frame difference):
-    /// the violated outer bounds; [`kinetics2d_verify::Decision::OuterBound`] on a pass.
+    /// the violated outer bounds; [`kinetics2d_verify::Decision::OuterBounds`] on a pass.
     ///
     /// # Errors
     /// [`kinetics2d_state::Error::NonFinite`] for a non-finite state,

@@ -29,7 +29,7 @@ fn legal() -> (SingleTrackDynamics, State, State) {
 
 fn checks(m: &SingleTrackDynamics, state: &State, last: &State) -> Vec<Check> {
     let t = m.check_transition(state, last, None).unwrap();
-    assert!(!t.valid && t.decided_by == Decision::Bounds, "{t:?}");
+    assert!(!t.valid && t.decided_by == Decision::Rejected, "{t:?}");
     assert!(!m.verify_state(state, last, None).unwrap());
     t.violations.iter().map(|v| v.check).collect()
 }
@@ -39,7 +39,7 @@ fn legal_transition_passes_the_outer_bounds() {
     let (m, last, next) = legal();
     let t = m.check_transition(&next, &last, None).unwrap();
     assert!(t.valid && t.violations.is_empty(), "{t:?}");
-    assert_eq!(t.decided_by, Decision::OuterBound);
+    assert_eq!(t.decided_by, Decision::OuterBounds);
     assert!(t.inferred.is_none());
 }
 
@@ -94,7 +94,7 @@ fn report_over_a_trajectory_with_gaps() {
     assert!(
         r.transitions
             .iter()
-            .all(|t| t.decided_by == Decision::OuterBound)
+            .all(|t| t.decided_by == Decision::OuterBounds)
     );
     states[3].speed += 1.0;
     let r = report(&m, &Trajectory::from_states(states).unwrap()).unwrap();

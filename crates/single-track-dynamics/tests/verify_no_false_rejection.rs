@@ -108,7 +108,7 @@ fn ten_thousand_own_transitions_are_accepted() {
             t.valid,
             "case {case}: {m:?}\nstart {start:?}\naction ({a}, {d}) over {interval} ms\n{t:?}"
         );
-        assert_eq!(t.decided_by, Decision::OuterBound);
+        assert_eq!(t.decided_by, Decision::OuterBounds);
         assert!(m.verify_state(&next, &start, Some(interval)).unwrap());
     }
 }

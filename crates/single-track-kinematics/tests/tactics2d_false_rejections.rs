@@ -62,7 +62,7 @@ fn straight_at_constant_speed(#[values(Backend::Rk4, Backend::Euler)] backend: B
     let last = State::new(0, 0.0, 0.0, 0.0, 10.0);
     let next = State::new(100, 1.0, 0.0, 0.0, 10.0);
     let t = m.check_transition(&next, &last, None).unwrap();
-    assert!(t.valid && t.decided_by == Decision::Inference, "{t:?}");
+    assert!(t.valid && t.decided_by == Decision::Reproduced, "{t:?}");
     let action = t.inferred.unwrap().action;
     assert!(
         action.accel.abs() < 1e-9 && action.steer.abs() < 1e-9,

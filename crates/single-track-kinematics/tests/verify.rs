@@ -44,7 +44,7 @@ fn legal_transition_is_accepted_by_inference() {
     let (m, last, next) = legal();
     let t = m.check_transition(&next, &last, None).unwrap();
     assert!(t.valid && t.violations.is_empty(), "{t:?}");
-    assert_eq!(t.decided_by, Decision::Inference);
+    assert_eq!(t.decided_by, Decision::Reproduced);
     assert!(m.verify_state(&next, &last, Some(100)).unwrap());
 }
 
@@ -86,12 +86,14 @@ fn rejects_heading_change_beyond_maximum_steer() {
 #[test]
 fn rejects_displacement_beyond_maximum_travel() {
     let (m, last, mut next) = legal();
-    // The end speed 10.1 m/s pins a = 1 m/s²: at most (10 + 10.1)/2 · 0.1 = 1.005 m in 100 ms.
+    // The end speed 10.1 m/s: the farthest profile rises at the largest 3 m/s² for 1/30 s and
+    // holds 10.1 m/s (the speed may be held from any moment on): 1.008333 m in 100 ms.
     next.position.x = 1.1;
     next.position.y = 0.0;
     let v = m.check_transition(&next, &last, None).unwrap().violations;
     let d = v.iter().find(|v| v.check == Check::Displacement).unwrap();
-    assert!((d.limit - 1.005).abs() < 1e-5, "{d:?}");
+    let far = 10.0 / 30.0 + 1.5 / 900.0 + 10.1 * (0.1 - 1.0 / 30.0);
+    assert!((d.limit - far).abs() < 1e-5, "{d:?}");
     // An end speed on the top of the range leaves a ≥ 2 m/s² open: the bound is the fastest
     // admissible profile, 29.8 → 30 m/s at 3 m/s² and then 30 m/s: 2.99333 m.
     let last = State::new(0, 0.0, 0.0, 0.0, 29.8);
@@ -122,20 +124,29 @@ fn rejects_what_no_action_reproduces() {
         .step(&last, VehicleAction::new(0.0, 0.0), None)
         .unwrap()
         .state;
-    // 5 cm sideways and 5 cm short: within every bound, but no (a, δ) produces it with this
-    // heading and speed.
+    // 5 cm sideways and 5 cm short: within the travel and the heading bounds, but the heading
+    // does not change, so the car went straight (β = 0) along its heading, at least 1 m at
+    // 10 m/s: the direction of travel is 0.05 rad off, and the chord 4.9 cm short.
     next.position.x -= 0.05;
     next.position.y += 0.05;
     let t = m.check_transition(&next, &last, None).unwrap();
     assert!(!t.valid, "{t:?}");
-    assert_eq!(t.decided_by, Decision::Inference);
-    assert_eq!(t.violations.len(), 1);
-    assert_eq!(t.violations[0].check, Check::Reproduction);
-    assert!(t.violations[0].value > 1.0);
-    // The bounds alone pass it: it is the inference that decides.
+    assert_eq!(t.decided_by, Decision::Rejected);
+    assert_eq!(t.violations.len(), 2);
+    let d = t.violations[0];
+    assert_eq!(d.check, Check::Displacement);
+    assert!(d.value < d.limit && (d.limit - 1.0).abs() < 1e-5, "{d:?}");
+    let v = t.violations[1];
+    assert_eq!(v.check, Check::Direction);
+    assert!((v.value - (0.05f64 / 0.95).atan()).abs() < 1e-5 && v.limit < 1e-5, "{v:?}");
+    // The same check is among the bounds: bounds_only gives the same verdict.
     let mut out = Vec::new();
     m.check_bounds(&next, &last, 100, &mut out).unwrap();
-    assert!(out.is_empty());
+    assert_eq!(out, t.violations);
+    // With 5 cm of position noise the offset is explained (the positions may be 10 cm off).
+    let noise = kinetics2d_verify::Noise::new(0.05, 0.0, 0.0);
+    let t = m.check_transition_with(&next, &last, None, &noise).unwrap();
+    assert!(t.valid && t.decided_by == Decision::Reproduced, "{t:?}");
 }
 
 #[rstest]
@@ -159,7 +170,7 @@ fn infers_the_applied_action(
         .unwrap()
         .state;
     let t = m.check_transition(&next, &last, None).unwrap();
-    assert!(t.valid && t.decided_by == Decision::Inference, "{t:?}");
+    assert!(t.valid && t.decided_by == Decision::Reproduced, "{t:?}");
     let inferred = t.inferred.unwrap();
     assert!(inferred.residual <= 1.0);
     assert!((inferred.action.accel - accel).abs() < 1e-6, "{inferred:?}");
@@ -192,7 +203,7 @@ fn inference_at_a_speed_limit_is_an_outer_bound_when_it_cannot_reproduce() {
     let mut noisy = next;
     noisy.position.x += 0.01;
     let t = m.check_transition(&noisy, &last, None).unwrap();
-    assert!(t.valid && t.decided_by == Decision::OuterBound, "{t:?}");
+    assert!(t.valid && t.decided_by == Decision::OuterBounds, "{t:?}");
 }
 
 #[test]
@@ -204,7 +215,7 @@ fn tolerance_is_a_parameter() {
     let loose = m.with_tolerance(Tolerance::default().scaled(1e3));
     assert_eq!(loose.tolerance().position, 1e-3);
     let t = loose.check_transition(&next, &last, None).unwrap();
-    assert!(t.valid && t.decided_by == Decision::Inference, "{t:?}");
+    assert!(t.valid && t.decided_by == Decision::Reproduced, "{t:?}");
 }
 
 /// `verify_states` compares each state with its predecessor over its own frame difference:

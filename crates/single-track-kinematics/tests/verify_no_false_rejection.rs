@@ -1,6 +1,7 @@
-//! No false rejection: 10 000 transitions the model itself produces, from random states with
-//! random actions (clipped, so every limit is touched), over random intervals, sub-steps,
-//! backends and ranges, are all accepted; most of them by a reproducing inferred action.
+//! No false rejection: 10 000 transitions the model itself produces, from random states of the
+//! model (speeds inside the range, on its limits too) with random actions (clipped, so every
+//! limit is touched), over random intervals, sub-steps, backends and ranges, are all accepted;
+//! most of them by a reproducing inferred action.
 
 use kinetics2d_integrate::Backend;
 use kinetics2d_single_track_kinematics::{
@@ -89,7 +90,7 @@ fn ten_thousand_own_transitions_are_accepted() {
             0 => 0.0,
             1 => v_hi,
             2 => v_lo,
-            _ => rng.uniform(v_lo - 2.0, v_hi + 2.0),
+            _ => rng.uniform(v_lo, v_hi),
         };
         let (a_lo, a_hi) = m
             .accel_range()
@@ -118,7 +119,7 @@ fn ten_thousand_own_transitions_are_accepted() {
             t.valid,
             "case {case}: {m:?}\nstart {start:?}\naction ({a}, {d}) over {interval} ms\n{t:?}"
         );
-        if t.decided_by == Decision::Inference {
+        if t.decided_by == Decision::Reproduced {
             by_inference += 1;
         }
         assert!(m.verify_state(&next, &start, Some(interval)).unwrap());
