@@ -252,6 +252,15 @@ impl SingleTrackKinematics {
             let mut misfit = f64::INFINITY;
             for &mid in &windings {
                 let (t_lo, t_hi) = (mid - heading_slack, mid + heading_slack);
+                // The chord is s sinc(θ/2) along ψ₀ + θ/2: beyond a full turn sinc changes sign
+                // (the chord points back); a turn that may be a whole number of turns leaves the
+                // direction open.
+                let turns = |t: f64| (t.abs() / TAU).floor();
+                if turns(t_lo) != turns(t_hi) || (t_lo < 0.0 && t_hi > 0.0 && t_lo.abs().max(t_hi) >= TAU) {
+                    misfit = 0.0;
+                    continue;
+                }
+                let flip = turns(mid) % 2.0 == 1.0;
                 for (lo, hi, back) in [(s_lo.max(0.0), s_hi, false), (s_lo, s_hi.min(0.0), true)] {
                     if lo > hi || (lo == hi && lo == 0.0) {
                         continue;
@@ -264,7 +273,7 @@ impl SingleTrackKinematics {
                         continue;
                     }
                     let beta = |g: f64| (lr * g).clamp(-1.0, 1.0).asin();
-                    let target = toward - 0.5 * mid + if back { PI } else { 0.0 };
+                    let target = toward - 0.5 * mid + if back != flip { PI } else { 0.0 };
                     misfit = misfit.min(angle_outside(target, beta(gl), beta(gh)));
                 }
             }
@@ -498,7 +507,9 @@ impl SingleTrackKinematics {
                 };
                 // Linearised in (η, θ): heading η + θ = target, direction
                 // η + β + β'(θ − θc) + θ/2 = toward (reversing: + π), prior η = 0.
-                let dir_target = heading_change(0.0, toward - if back { PI } else { 0.0 });
+                // Beyond a full turn the chord points back (sinc(θ/2) < 0).
+                let flip = (theta.abs() / TAU).floor() % 2.0 == 1.0;
+                let dir_target = heading_change(0.0, toward - if back != flip { PI } else { 0.0 });
                 if sd > 0.0 {
                     let rows = [
                         ([1.0 / sd, 1.0 / sd], target / sd),
@@ -527,9 +538,10 @@ impl SingleTrackKinematics {
                     }
                 }
                 // The travel from the chord of the arc with this turn.
-                let arc = sign * chord / sinc(0.5 * theta);
+                let shrink = sinc(0.5 * theta).abs();
+                let arc = sign * chord / shrink;
                 let want = ((arc - base) / dt + (v0 - last.speed)).max(nu_lo).min(nu_hi);
-                if want.is_finite() && nu_lo <= nu_hi {
+                if want.is_finite() && nu_lo <= nu_hi && shrink > 1e-3 {
                     nu = want;
                     s = base + (nu - (v0 - last.speed)) * dt;
                 }

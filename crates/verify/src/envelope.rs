@@ -171,15 +171,25 @@ impl SpeedEnvelope {
         )
     }
 
+    /// The largest rise `v₁' − v₀'` and the largest fall `v₀' − v₁'` of a consistent profile,
+    /// m/s (each ≥ 0).
+    #[must_use]
+    pub fn max_rise_and_fall(&self) -> (f64, f64) {
+        (
+            (self.v1_hi - self.v0_lo).max(0.0).min(self.a_up * self.dt),
+            (self.v0_hi - self.v1_lo).max(0.0).min(-self.a_down * self.dt),
+        )
+    }
+
     /// The signed travel as a backend sums it over sub-steps of at most `h` s: RK4 integrates
-    /// linear pieces exactly, Euler's left sums of a monotone profile are within `h · |Δv|` of
-    /// the integral.
+    /// linear pieces exactly; Euler's left sums of a monotone profile are below the integral by
+    /// at most `h` times its rise, above it by at most `h` times its fall.
     #[must_use]
     pub fn travel_sum_range(&self, h: f64, left_sums: bool) -> (f64, f64) {
         let (lo, hi) = self.travel_range();
         if left_sums {
-            let slack = h * self.max_speed_change();
-            (lo - slack, hi + slack)
+            let (rise, fall) = self.max_rise_and_fall();
+            (lo - h * rise, hi + h * fall)
         } else {
             (lo, hi)
         }
@@ -227,16 +237,27 @@ impl SpeedEnvelope {
 
     /// An upper bound, m, of `Σ h_k |v|` as a backend integrates `∫|v| dt` over sub-steps of at
     /// most `h` s (limits reached exactly inside a sub-step): [`Self::abs_speed_integral`] plus
-    /// the discretisation slack. Euler (`left_sums`) overshoots a decreasing `|v|` by at most
-    /// `h · max |Δv|` over each of its (at most two) monotone pieces; RK4 is exact on linear `v`
-    /// (Simpson's rule) except in the one sub-step where `v` changes sign, where it is at most
-    /// the trapezoid, `h · max |Δv|` above the integral.
+    /// the discretisation slack. Euler's left sums (`left_sums`) overshoot `∫|v|` only where `|v|`
+    /// falls, by at most `h` times the fall (a monotone profile falls in `|v|` on one piece:
+    /// towards zero); RK4 is exact on linear `v` (Simpson's rule) except in the one sub-step
+    /// where `v` changes sign: Simpson's rule on `|c + a t|` over `[0, h]` with the kink at `τh`
+    /// exceeds the integral by `|a| h² (τ/3 − τ²)`, at most `|a| h²/36` (at `τ = 1/6`).
     #[must_use]
     pub fn abs_speed_sum_bound(&self, h: f64, left_sums: bool) -> f64 {
         let slack = if left_sums {
-            2.0 * h * self.max_speed_change()
+            // |v| falls where a positive speed falls or a negative one rises.
+            let (rise, fall) = self.max_rise_and_fall();
+            let mut most = 0.0f64;
+            if self.v0_hi > 0.0 {
+                most = most.max(fall.min(self.v0_hi));
+            }
+            if self.v0_lo < 0.0 {
+                most = most.max(rise.min(-self.v0_lo));
+            }
+            h * most
         } else if self.crosses_zero() {
-            h * self.max_speed_change()
+            let per_step = ((-self.a_down).max(self.a_up) * h).min(self.max_speed_change());
+            h * per_step / 36.0
         } else {
             0.0
         };
