@@ -1,29 +1,108 @@
-//! Sound outer bounds of one dynamic single-track transition.
+//! Sound feasibility checks of one dynamic single-track transition under measurement noise, and
+//! the search for a reproducing action.
 //!
-//! The speed of the dynamic model follows `v̇ = a` exactly (the held, clipped command; the
-//! speed limit is reached inside a sub-step and ridden, as in the kinematic model), and the
-//! centre of gravity moves at `|v|` along `φ + β` in every integrator stage. So:
-//! - speed and acceleration: [`kinetics2d_verify::held_accel`];
-//! - displacement: `|p₁ − p₀| ≤` [`kinetics2d_verify::SpeedEnvelope::abs_speed_sum_bound`]
-//!   with the sub-step `delta_t` (the stiffness split only shortens the sub-steps).
+//! Necessary conditions ([`Verifier::check_bounds_with`]; docs/verification.md):
+//! - speed, acceleration: [`kinetics2d_verify::held_accel`] (`v̇ = a` exactly, the limit ridden);
+//! - displacement: `|Δp| ≤` [`SpeedEnvelope::abs_speed_sum_bound`] `+ 2 δp` (the centre of
+//!   gravity moves at `|v|` along `φ + β` in every stage);
+//! - heading and direction, where every speed of the interval is in `CommonRoad` ST's regime
+//!   (blend weight 1, no stiffness split: `v ≥` [`DynamicInput::fast_speed`]): there
+//!   `(φ̇, β)` follows `ż = A(v, a) z + b(v, a) δ`, linear in `(φ̇, β, δ)`, and each RK4 sub-step
+//!   is `z' = M z + N δ` with `M = I + h/6 (A₁ + 4A₂ + A₃) + h²/6 (A₂A₁ + A₂² + A₃A₂) + …`. With
+//!   `Â` bounding `|A|` entrywise over the sub-step's speeds and the accelerations, the vector
+//!   `u ≥ |z|` propagated by `u' = (|I + h[A]| + h²Â²/2 + h³Â³/6 + h⁴Â⁴/24) u + (h b̂ + h²Âb̂/2 +
+//!   h³Â²b̂/6 + h⁴Â³b̂/24) |δ|_max` bounds the yaw rate and the slip angle (a componentwise
+//!   majorant that keeps the contraction of the diagonal), the heading change is at most the
+//!   sum of the sub-steps' `h u_φ̇ + h²/6 (K₁ + K₂ + K₃)_φ̇`, and the chord's direction lies within
+//!   the largest `|φ − φ₀| + |β|` of the stages. A missing start yaw rate or slip angle is the
+//!   model's own kinematic start, bounded over the steering range.
 //!
-//! No heading bound: the yaw rate is carried state (any recorded value is a legal start) and
-//! the linear tire of `CommonRoad` ST does not saturate, so no finite yaw rate follows from the
-//! steering and friction limits alone; a bound through the (r, β) dynamics' growth rate is
-//! exponential in `1/v` and so uninformative exactly where it is needed. A pass is
-//! [`kinetics2d_verify::Decision::OuterBounds`]: not proven feasible, only not proven impossible.
+//! The search: Levenberg–Marquardt over `(a, δ)` and the start's speed and heading offsets
+//! within the noise, with the model's own step, from the kinematic closed form.
 
-use kinetics2d_integrate::Backend;
-use kinetics2d_state::{Result, State, VehicleAction};
+use core::f64::consts::{FRAC_PI_2, PI};
+
+use kinetics2d_integrate::{Backend, Schedule};
+use kinetics2d_state::{PhysicsModel, Result, State, VehicleAction};
+use kinetics2d_verify::infer::{Options, solve_n};
 use kinetics2d_verify::{
-    Noise, Transition, Verifier, Violation, displacement_violation, held_accel,
+    Check, Inferred, Noise, SpeedEnvelope, Transition, Verifier, Violation, bound_violation,
+    displacement_violation, heading_change, heading_violation, held_accel, position_rounding,
 };
 
-use crate::SingleTrackDynamics;
+use crate::{DYNAMIC_SPEED, DynamicInput, SingleTrackDynamics};
+
+/// Relative widening of the majorant's heading and direction bounds (rounding).
+const RELATIVE_SLACK: f64 = 1e-9;
+
+/// An interval `[lo, hi]`.
+#[derive(Debug, Clone, Copy)]
+struct Iv(f64, f64);
+
+impl Iv {
+    fn of(a: f64, b: f64) -> Self {
+        Self(a.min(b), a.max(b))
+    }
+    fn mul(self, o: Self) -> Self {
+        let p = [self.0 * o.0, self.0 * o.1, self.1 * o.0, self.1 * o.1];
+        Self(
+            p.iter().copied().fold(f64::INFINITY, f64::min),
+            p.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        )
+    }
+    fn abs_max(self) -> f64 {
+        self.0.abs().max(self.1.abs())
+    }
+}
+
+type M2 = [[f64; 2]; 2];
+
+fn mat_mul(a: &M2, b: &M2) -> M2 {
+    [
+        [
+            a[0][0] * b[0][0] + a[0][1] * b[1][0],
+            a[0][0] * b[0][1] + a[0][1] * b[1][1],
+        ],
+        [
+            a[1][0] * b[0][0] + a[1][1] * b[1][0],
+            a[1][0] * b[0][1] + a[1][1] * b[1][1],
+        ],
+    ]
+}
+
+fn mat_vec(a: &M2, v: [f64; 2]) -> [f64; 2] {
+    [
+        a[0][0] * v[0] + a[0][1] * v[1],
+        a[1][0] * v[0] + a[1][1] * v[1],
+    ]
+}
+
+fn add(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+    [a[0] + b[0], a[1] + b[1]]
+}
+
+fn scale(a: [f64; 2], s: f64) -> [f64; 2] {
+    [a[0] * s, a[1] * s]
+}
+
+/// What the yaw majorant bounds over an interval.
+struct YawBound {
+    /// The largest `|Δφ|`, rad.
+    heading: f64,
+    /// The largest `|φ + β − φ₀|` of any stage (the direction of any position increment), rad.
+    direction: f64,
+}
+
+/// What [`SingleTrackDynamics::bounds`] found, for the search.
+struct Geometry {
+    speed: SpeedEnvelope,
+    /// The position slack of a reproduction, m: the noise of both ends and the floor.
+    position_slack: f64,
+}
 
 impl SingleTrackDynamics {
-    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference):
-    /// the violated outer bounds; [`kinetics2d_verify::Decision::OuterBounds`] on a pass.
+    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference)
+    /// without measurement noise.
     ///
     /// # Errors
     /// [`kinetics2d_state::Error::NonFinite`] for a non-finite state,
@@ -35,8 +114,347 @@ impl SingleTrackDynamics {
         last_state: &State,
         interval: Option<u32>,
     ) -> Result<Transition<VehicleAction>> {
+        self.check_transition_with(state, last_state, interval, &Noise::NONE)
+    }
+
+    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference)
+    /// under measurement noise `noise`: the violated conditions, or the action that reproduces
+    /// the transition with its residual.
+    ///
+    /// # Errors
+    /// As [`SingleTrackDynamics::check_transition`], and an error naming the field for an
+    /// invalid noise.
+    pub fn check_transition_with(
+        &self,
+        state: &State,
+        last_state: &State,
+        interval: Option<u32>,
+        noise: &Noise,
+    ) -> Result<Transition<VehicleAction>> {
         let interval = kinetics2d_verify::transition_interval(state, last_state, interval)?;
-        Verifier::check_transition(self, state, last_state, interval)
+        Verifier::check_transition_with(self, state, last_state, interval, noise)
+    }
+
+    fn euler(&self) -> bool {
+        self.params().backend == Backend::Euler
+    }
+
+    fn bounds(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        noise: &Noise,
+        out: &mut Vec<Violation>,
+    ) -> Option<Geometry> {
+        let tol = self.tolerance();
+        let dt = f64::from(interval) / 1000.0;
+        let speed = held_accel(
+            last.speed,
+            state.speed,
+            dt,
+            self.speed_range(),
+            self.accel_range(),
+            noise.speed,
+            &tol,
+            out,
+        )?;
+        let delta_t = self.delta_t().min(interval);
+        let h = f64::from(delta_t) / 1000.0;
+        // Sub-steps, each split into at most MAX_PIECES pieces (rounding only).
+        let n = (interval / delta_t + 1).saturating_mul(crate::MAX_PIECES);
+        let travel = speed.abs_speed_sum_bound(h, self.euler());
+        let position_slack = tol.position + 2.0 * noise.position;
+        out.extend(displacement_violation(
+            last.position,
+            state.position,
+            travel,
+            n,
+            position_slack,
+        ));
+        if !out.is_empty() {
+            return None;
+        }
+        if let Some(yaw) = self.yaw_bound(&speed, last, interval, noise) {
+            let heading_slack = tol.heading + 2.0 * noise.heading;
+            out.extend(heading_violation(
+                last.heading,
+                state.heading,
+                yaw.heading,
+                interval.div_ceil(delta_t),
+                heading_slack,
+            ));
+            let dp = state.position - last.position;
+            let chord = dp.length();
+            let slack = position_slack + position_rounding(travel, n);
+            if chord > slack {
+                let spread = (slack / chord).asin();
+                let allowed = yaw.direction + noise.heading + tol.heading + spread;
+                if allowed < FRAC_PI_2 {
+                    let off = heading_change(last.heading, dp.y.atan2(dp.x)).abs();
+                    out.extend(bound_violation(
+                        Check::Direction,
+                        off,
+                        f64::NEG_INFINITY,
+                        allowed,
+                        0.0,
+                    ));
+                }
+            }
+        }
+        out.is_empty().then_some(Geometry {
+            speed,
+            position_slack,
+        })
+    }
+
+    /// The componentwise majorant of the `(φ̇, β)` dynamics over the interval (module
+    /// documentation), or `None` where it does not apply: no steering or acceleration range,
+    /// a speed of the interval outside ST's unsplit regime, an unknown start yaw rate or slip.
+    #[allow(clippy::too_many_lines)]
+    fn yaw_bound(
+        &self,
+        speed: &SpeedEnvelope,
+        last: &State,
+        interval: u32,
+        noise: &Noise,
+    ) -> Option<YawBound> {
+        let tol = self.tolerance();
+        let steer = self.steer_range()?;
+        let accel = self.accel_range()?;
+        let p = self.params();
+        // The hold semantics: any acceleration of the range, and 0 once the speed is held.
+        let (a_lo, a_hi) = ((accel.min() - tol.accel).min(0.0), (accel.max() + tol.accel).max(0.0));
+        let (lo, hi) = (DynamicInput::new(p, a_lo, 0.0), DynamicInput::new(p, a_hi, 0.0));
+        let over_a = |f: fn(&DynamicInput) -> f64| Iv::of(f(&lo), f(&hi));
+        let c1 = over_a(|i| i.mu_m_iz * (i.lf2_cf_ff + i.lr2_cr_fr));
+        let c12 = over_a(|i| i.mu_m_iz * (i.lr_cr_fr - i.lf_cf_ff));
+        let c3 = over_a(|i| i.mu * (i.lr_cr_fr - i.lf_cf_ff));
+        let c2 = over_a(|i| i.mu * (i.cr_fr + i.cf_ff));
+        let b1 = over_a(|i| i.mu_m_iz * i.lf_cf_ff);
+        let b2 = over_a(|i| i.mu * i.cf_ff);
+        // The speed from which every sub-step is one unsplit step of ST, for every a of the
+        // interval: the fast speed of the largest coefficients.
+        let schedule = Schedule::with_delta_t(interval, self.delta_t().min(interval)).ok()?;
+        let worst = DynamicInput {
+            lf_cf_ff: 0.0,
+            lr_cr_fr: c12.abs_max() / lo.mu_m_iz.max(f64::MIN_POSITIVE),
+            lf2_cf_ff: c1.abs_max() / lo.mu_m_iz.max(f64::MIN_POSITIVE),
+            lr2_cr_fr: 0.0,
+            cf_ff: 0.0,
+            cr_fr: c2.abs_max() / lo.mu.max(f64::MIN_POSITIVE),
+            ..lo
+        };
+        let v_fast = worst.fast_speed(schedule.max_h()).max(DYNAMIC_SPEED);
+        let dt = speed.dt;
+        let v_min = speed.lowest(0.0).min(speed.lowest(dt));
+        if !(v_min >= v_fast) || !v_fast.is_finite() {
+            return None;
+        }
+        let d_max = steer.min().abs().max(steer.max().abs());
+        // The start: recorded (within its noise), or the model's kinematic start over the
+        // steering range (|g| < 1/lr always; β_k = asin(lr g)).
+        let v0_max = speed.v0_lo.abs().max(speed.v0_hi.abs());
+        let g_kin = if d_max < FRAC_PI_2 {
+            let i = DynamicInput::new(p, 0.0, d_max);
+            i.yaw_per_speed_k.abs()
+        } else {
+            1.0 / p.lr
+        };
+        let r0 = match last.yaw_rate {
+            Some(r) => r.abs() + noise.yaw_rate + tol.yaw_rate,
+            None => v0_max * g_kin,
+        };
+        let beta0 = match last.slip_angle {
+            Some(b) => b.abs() + noise.slip_angle + tol.yaw_rate,
+            None => (p.lr * g_kin).min(1.0).asin(),
+        };
+        if !(r0.is_finite() && beta0.is_finite()) {
+            return None;
+        }
+        let euler = self.euler();
+        let mut u = [r0, beta0];
+        let (mut heading, mut direction) = (0.0f64, beta0);
+        let mut t = 0.0;
+        for h in schedule {
+            let (va, vb) = (
+                speed.lowest(t).min(speed.lowest(t + h)),
+                speed.highest(t).max(speed.highest(t + h)),
+            );
+            t += h;
+            let inv = Iv::of(1.0 / va, 1.0 / vb);
+            let inv2 = inv.mul(inv);
+            let a11 = Iv(-c1.1, -c1.0).mul(inv);
+            let a12 = c12;
+            let a21 = {
+                let q = c3.mul(inv2);
+                Iv(q.0 - 1.0, q.1 - 1.0)
+            };
+            let a22 = Iv(-c2.1, -c2.0).mul(inv);
+            let big: M2 = [
+                [a11.abs_max(), a12.abs_max()],
+                [a21.abs_max(), a22.abs_max()],
+            ];
+            let bhat = [b1.abs_max() * d_max, b2.mul(inv).abs_max() * d_max];
+            let diag = |a: Iv| (1.0 + h * a.0).abs().max((1.0 + h * a.1).abs());
+            let mut m: M2 = [[diag(a11), h * big[0][1]], [h * big[1][0], diag(a22)]];
+            let mut n_vec = scale(bhat, h);
+            let (k1, k2, k3);
+            if euler {
+                k1 = add(mat_vec(&big, u), bhat);
+                k2 = k1;
+                k3 = k1;
+                heading += h * u[0];
+            } else {
+                let a2 = mat_mul(&big, &big);
+                let a3 = mat_mul(&a2, &big);
+                let a4 = mat_mul(&a3, &big);
+                for i in 0..2 {
+                    for j in 0..2 {
+                        m[i][j] += h * h * a2[i][j] / 2.0
+                            + h.powi(3) * a3[i][j] / 6.0
+                            + h.powi(4) * a4[i][j] / 24.0;
+                    }
+                }
+                let ab = mat_vec(&big, bhat);
+                n_vec = add(
+                    n_vec,
+                    add(
+                        scale(ab, h * h / 2.0),
+                        add(
+                            scale(mat_vec(&big, ab), h.powi(3) / 6.0),
+                            scale(mat_vec(&a2, ab), h.powi(4) / 24.0),
+                        ),
+                    ),
+                );
+                k1 = add(mat_vec(&big, u), bhat);
+                k2 = add(mat_vec(&big, add(u, scale(k1, h / 2.0))), bhat);
+                k3 = add(mat_vec(&big, add(u, scale(k2, h / 2.0))), bhat);
+                heading += h * u[0] + h * h / 6.0 * (k1[0] + k2[0] + k3[0]);
+            }
+            // Any stage's φ − φ₀ and β within this sub-step.
+            let stage_r = u[0] + h * k3[0].max(k2[0]).max(k1[0]);
+            let stage_b = u[1] + h * k3[1].max(k2[1]).max(k1[1]);
+            direction = direction.max(heading + h * stage_r + stage_b);
+            u = add(mat_vec(&m, u), n_vec);
+            if !(u[0].is_finite() && u[1].is_finite()) {
+                return None;
+            }
+        }
+        let widen = |x: f64| x * (1.0 + RELATIVE_SLACK) + 1e-12;
+        Some(YawBound {
+            heading: widen(heading),
+            direction: widen(direction).min(PI),
+        })
+    }
+
+    /// The admissible action that best reproduces `last → state` from a true start within the
+    /// noise, searched over `[accel, steer, start speed offset, start heading offset]` from the
+    /// kinematic closed form (a from the speed change, δ from the heading change over the
+    /// travel).
+    fn reproduce(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        noise: &Noise,
+        g: &Geometry,
+    ) -> Inferred<VehicleAction> {
+        let tol = self.tolerance();
+        let speed = &g.speed;
+        let dt = speed.dt;
+        let v0 = last.speed.clamp(speed.v0_lo, speed.v0_hi);
+        let a_rec = (state.speed - v0) / dt;
+        let cap = 10.0 * a_rec.abs() + 1e3;
+        let (a_min, a_max) = self
+            .accel_range()
+            .map_or((a_rec - cap, a_rec + cap), |r| (r.min(), r.max()));
+        let (d_min, d_max) = match self.steer_range() {
+            Some(r) => (r.min(), r.max()),
+            None => (-FRAC_PI_2 + 1e-9, FRAC_PI_2 - 1e-9),
+        };
+        let p = self.params();
+        let turn = heading_change(last.heading, state.heading);
+        let s = 0.5 * (v0 + state.speed) * dt;
+        let l = p.wheel_base();
+        let steer0 = if s.abs() > 1e-9 {
+            let c = turn * l / s;
+            let k = p.lr / l;
+            let q = 1.0 - k * k * c * c;
+            if q > 0.0 { (c / q.sqrt()).atan() } else { (FRAC_PI_2 - 1e-9).copysign(c) }
+        } else {
+            0.0
+        };
+        let scale_p = last.position.abs().max_element() + state.position.abs().max_element();
+        let p_allow = g.position_slack + position_rounding(scale_p, interval.saturating_mul(64));
+        let h_allow = noise.heading + tol.heading;
+        let v_allow = noise.speed + tol.speed;
+        let yaw = state.yaw_rate.filter(|_| noise.yaw_rate.is_finite());
+        let slip = state.slip_angle.filter(|_| noise.slip_angle.is_finite());
+        let r_allow = noise.yaw_rate + tol.yaw_rate;
+        let b_allow = noise.slip_angle + tol.yaw_rate;
+        let run = |x: [f64; 4]| -> Option<[f64; 6]> {
+            let start = State {
+                speed: last.speed + x[2],
+                heading: last.heading + x[3],
+                ..*last
+            };
+            let next = self
+                .step(&start, VehicleAction::new(x[0], x[1]), Some(interval))
+                .ok()?
+                .state;
+            let opt = |rec: Option<f64>, got: Option<f64>, allow: f64| match (rec, got) {
+                (Some(r), Some(g)) => (g - r) / allow,
+                _ => 0.0,
+            };
+            Some([
+                (next.position.x - state.position.x) / p_allow,
+                (next.position.y - state.position.y) / p_allow,
+                heading_change(state.heading, next.heading) / h_allow,
+                (next.speed - state.speed) / v_allow,
+                opt(yaw, next.yaw_rate, r_allow),
+                opt(slip, next.slip_angle, b_allow),
+            ])
+        };
+        let score = |r: &[f64; 6]| {
+            r[0].hypot(r[1])
+                .max(r[2].abs())
+                .max(r[3].abs())
+                .max(r[4].abs())
+                .max(r[5].abs())
+        };
+        let lo = [a_min, d_min, speed.v0_lo - last.speed, -noise.heading];
+        let hi = [a_max, d_max, speed.v0_hi - last.speed, noise.heading];
+        let x0 = [
+            a_rec.clamp(a_min, a_max),
+            steer0.clamp(d_min, d_max),
+            v0 - last.speed,
+            0.0,
+        ];
+        let mut best = (x0, run(x0).map_or(f64::INFINITY, |r| score(&r)));
+        if best.1 > 1.0 {
+            let sol = solve_n(
+                run,
+                x0,
+                lo,
+                hi,
+                Options {
+                    max_iterations: 12,
+                    target: 0.5,
+                    ..Options::default()
+                },
+            );
+            if let Some(r) = run(sol.x) {
+                let s = score(&r);
+                if s < best.1 {
+                    best = (sol.x, s);
+                }
+            }
+        }
+        Inferred {
+            action: self.clip_action(VehicleAction::new(best.0[0], best.0[1])),
+            residual: best.1,
+        }
     }
 }
 
@@ -52,33 +470,24 @@ impl Verifier for SingleTrackDynamics {
         out: &mut Vec<Violation>,
     ) -> Result<()> {
         noise.validate()?;
-        let tol = self.tolerance();
-        let dt = f64::from(interval) / 1000.0;
-        let Some(speed) = held_accel(
-            last.speed,
-            state.speed,
-            dt,
-            self.speed_range(),
-            self.accel_range(),
-            noise.speed,
-            &tol,
-            out,
-        ) else {
-            return Ok(());
-        };
-        let delta_t = self.delta_t().min(interval);
-        let h = f64::from(delta_t) / 1000.0;
-        // Sub-steps, each split into at most MAX_PIECES pieces (rounding only).
-        let n = (interval / delta_t + 1).saturating_mul(crate::MAX_PIECES);
-        let travel = speed.abs_speed_sum_bound(h, self.params().backend == Backend::Euler);
-        out.extend(displacement_violation(
-            last.position,
-            state.position,
-            travel,
-            n,
-            tol.position + 2.0 * noise.position,
-        ));
+        let _ = self.bounds(state, last, interval, noise, out);
         Ok(())
+    }
+
+    fn check_transition_with(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        noise: &Noise,
+    ) -> Result<Transition<VehicleAction>> {
+        noise.validate()?;
+        let mut violations = Vec::new();
+        let Some(g) = self.bounds(state, last, interval, noise, &mut violations) else {
+            return Ok(Transition::rejected(state.frame, interval, violations));
+        };
+        let inferred = self.reproduce(state, last, interval, noise, &g);
+        Ok(Transition::accepted(state.frame, interval, Some(inferred)))
     }
 }
 
@@ -88,8 +497,7 @@ mod tests {
     use kinetics2d_verify::Decision;
 
     #[test]
-    fn a_pass_is_an_outer_bound() {
-        use kinetics2d_state::PhysicsModel;
+    fn own_output_is_reproduced() {
         let m = SingleTrackDynamics::new(crate::SingleTrackDynamicsParams::default()).unwrap();
         let last = State::new(0, 0.0, 0.0, 0.0, 10.0);
         let next = m
@@ -97,7 +505,7 @@ mod tests {
             .unwrap()
             .state;
         let t = m.check_transition(&next, &last, None).unwrap();
-        assert!(t.valid && t.inferred.is_none());
-        assert_eq!(t.decided_by, Decision::OuterBounds);
+        assert!(t.valid, "{t:?}");
+        assert_eq!(t.decided_by, Decision::Reproduced, "{t:?}");
     }
 }

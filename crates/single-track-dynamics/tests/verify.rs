@@ -39,8 +39,9 @@ fn legal_transition_passes_the_outer_bounds() {
     let (m, last, next) = legal();
     let t = m.check_transition(&next, &last, None).unwrap();
     assert!(t.valid && t.violations.is_empty(), "{t:?}");
-    assert_eq!(t.decided_by, Decision::OuterBounds);
-    assert!(t.inferred.is_none());
+    assert_eq!(t.decided_by, Decision::Reproduced);
+    let action = t.inferred.unwrap().action;
+    assert!((action.accel - 1.0).abs() < 1e-4 && (action.steer - 0.2).abs() < 1e-4, "{action:?}");
 }
 
 #[test]
@@ -94,7 +95,7 @@ fn report_over_a_trajectory_with_gaps() {
     assert!(
         r.transitions
             .iter()
-            .all(|t| t.decided_by == Decision::OuterBounds)
+            .all(|t| t.decided_by == Decision::Reproduced)
     );
     states[3].speed += 1.0;
     let r = report(&m, &Trajectory::from_states(states).unwrap()).unwrap();

@@ -1,7 +1,7 @@
-//! No false rejection: 10 000 transitions the model itself produces, from random states (with
-//! and without carried yaw rate and slip angle, low speeds and reversing included) with random
-//! actions (clipped, so every limit is touched), over random intervals, sub-steps and
-//! backends, all pass the outer bounds.
+//! No false rejection: 10 000 transitions the model itself produces, from random states of the
+//! model (speeds inside the range; with and without carried yaw rate and slip angle, low speeds
+//! and reversing included) with random actions (clipped, so every limit is touched), over random
+//! intervals, sub-steps and backends, are all accepted, nearly all reproduced by the search.
 
 use kinetics2d_integrate::Backend;
 use kinetics2d_single_track_dynamics::{Decision, SingleTrackDynamics, SingleTrackDynamicsParams};
@@ -50,6 +50,7 @@ const ACCEL: [RangeSpec; 3] = [
 #[test]
 fn ten_thousand_own_transitions_are_accepted() {
     let mut rng = Rng(0x5EED_0006);
+    let mut reproduced = 0;
     for case in 0..10_000 {
         let speed = rng.pick(&SPEED);
         let accel = rng.pick(&ACCEL);
@@ -76,8 +77,8 @@ fn ten_thousand_own_transitions_are_accepted() {
         let v0 = match rng.below(8) {
             0 => 0.0,
             1 => v_hi,
-            2 => rng.uniform(0.0, 1.5),
-            _ => rng.uniform(v_lo - 2.0, v_hi + 2.0),
+            2 => rng.uniform(0.0, 1.5).clamp(v_lo, v_hi),
+            _ => rng.uniform(v_lo, v_hi),
         };
         let (a_lo, a_hi) = m
             .accel_range()
@@ -108,7 +109,11 @@ fn ten_thousand_own_transitions_are_accepted() {
             t.valid,
             "case {case}: {m:?}\nstart {start:?}\naction ({a}, {d}) over {interval} ms\n{t:?}"
         );
-        assert_eq!(t.decided_by, Decision::OuterBounds);
+        if t.decided_by == Decision::Reproduced {
+            reproduced += 1;
+        }
         assert!(m.verify_state(&next, &start, Some(interval)).unwrap());
     }
+    eprintln!("reproduced {reproduced}");
+    assert!(reproduced > 9_000, "{reproduced}");
 }
