@@ -296,45 +296,64 @@ impl SingleTrackDynamics {
                 [a21.abs_max(), a22.abs_max()],
             ];
             let bhat = [b1.abs_max() * d_max, b2.mul(inv).abs_max() * d_max];
-            let diag = |a: Iv| (1.0 + h * a.0).abs().max((1.0 + h * a.1).abs());
-            let mut m: M2 = [[diag(a11), h * big[0][1]], [h * big[1][0], diag(a22)]];
-            let mut n_vec = scale(bhat, h);
-            let (k1, k2, k3);
+            // |I + c h [A]|: the diagonal keeps its contraction.
+            let first = |c: f64| -> M2 {
+                let d = |a: Iv| (1.0 + c * h * a.0).abs().max((1.0 + c * h * a.1).abs());
+                [[d(a11), c * h * big[0][1]], [c * h * big[1][0], d(a22)]]
+            };
+            let a2 = mat_mul(&big, &big);
+            let a3 = mat_mul(&a2, &big);
+            let a4 = mat_mul(&a3, &big);
+            let plus = |m: M2, k: &M2, c: f64| -> M2 {
+                [
+                    [m[0][0] + c * k[0][0], m[0][1] + c * k[0][1]],
+                    [m[1][0] + c * k[1][0], m[1][1] + c * k[1][1]],
+                ]
+            };
+            let ab = mat_vec(&big, bhat);
+            let a2b = mat_vec(&a2, bhat);
+            let a3b = mat_vec(&a3, bhat);
+            // The stage states y₁ = z, y₂ = z + h/2 k₁, y₃ = z + h/2 k₂, y₄ = z + h k₃ (RK4) and
+            // the new state, each as (matrix) z + (vector) δ with the matrices' terms beyond the
+            // first bounded entrywise by powers of Â.
+            let (y2, y3, y4, m, n_vec);
             if euler {
-                k1 = add(mat_vec(&big, u), bhat);
-                k2 = k1;
-                k3 = k1;
+                y2 = u;
+                y3 = u;
+                y4 = u;
+                m = first(1.0);
+                n_vec = scale(bhat, h);
                 heading += h * u[0];
             } else {
-                let a2 = mat_mul(&big, &big);
-                let a3 = mat_mul(&a2, &big);
-                let a4 = mat_mul(&a3, &big);
-                for i in 0..2 {
-                    for j in 0..2 {
-                        m[i][j] += h * h * a2[i][j] / 2.0
-                            + h.powi(3) * a3[i][j] / 6.0
-                            + h.powi(4) * a4[i][j] / 24.0;
-                    }
-                }
-                let ab = mat_vec(&big, bhat);
+                let h2 = h * h;
+                y2 = add(mat_vec(&first(0.5), u), scale(bhat, h / 2.0));
+                y3 = add(
+                    mat_vec(&plus(first(0.5), &a2, h2 / 4.0), u),
+                    add(scale(bhat, h / 2.0), scale(ab, h2 / 4.0)),
+                );
+                y4 = add(
+                    mat_vec(&plus(plus(first(1.0), &a2, h2 / 2.0), &a3, h2 * h / 4.0), u),
+                    add(scale(bhat, h), add(scale(ab, h2 / 2.0), scale(a2b, h2 * h / 4.0))),
+                );
+                m = plus(
+                    plus(plus(first(1.0), &a2, h2 / 2.0), &a3, h2 * h / 6.0),
+                    &a4,
+                    h2 * h2 / 24.0,
+                );
                 n_vec = add(
-                    n_vec,
+                    scale(bhat, h),
                     add(
-                        scale(ab, h * h / 2.0),
-                        add(
-                            scale(mat_vec(&big, ab), h.powi(3) / 6.0),
-                            scale(mat_vec(&a2, ab), h.powi(4) / 24.0),
-                        ),
+                        scale(ab, h2 / 2.0),
+                        add(scale(a2b, h2 * h / 6.0), scale(a3b, h2 * h2 / 24.0)),
                     ),
                 );
-                k1 = add(mat_vec(&big, u), bhat);
-                k2 = add(mat_vec(&big, add(u, scale(k1, h / 2.0))), bhat);
-                k3 = add(mat_vec(&big, add(u, scale(k2, h / 2.0))), bhat);
-                heading += h * u[0] + h * h / 6.0 * (k1[0] + k2[0] + k3[0]);
+                // Δφ = h/6 (φ̇₁ + 2φ̇₂ + 2φ̇₃ + φ̇₄) over the stage states.
+                heading += h / 6.0 * (u[0] + 2.0 * y2[0] + 2.0 * y3[0] + y4[0]);
             }
-            // Any stage's φ − φ₀ and β within this sub-step.
-            let stage_r = u[0] + h * k3[0].max(k2[0]).max(k1[0]);
-            let stage_b = u[1] + h * k3[1].max(k2[1]).max(k1[1]);
+            // Any stage's φ − φ₀ (at most the heading so far plus h times the stage yaw rates)
+            // and β within this sub-step.
+            let stage_r = u[0].max(y2[0]).max(y3[0]).max(y4[0]);
+            let stage_b = u[1].max(y2[1]).max(y3[1]).max(y4[1]);
             direction = direction.max(heading + h * stage_r + stage_b);
             u = add(mat_vec(&m, u), n_vec);
             if !(u[0].is_finite() && u[1].is_finite()) {
