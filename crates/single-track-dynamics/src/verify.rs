@@ -450,25 +450,44 @@ impl SingleTrackDynamics {
             v0 - last.speed,
             0.0,
         ];
-        let mut best = (x0, run(x0).map_or(f64::INFINITY, |r| score(&r)));
+        let mut best = (x0, f64::INFINITY);
+        let mut consider = |x: [f64; 4], best: &mut ([f64; 4], f64)| -> Option<[f64; 6]> {
+            let r = run(x)?;
+            let s = score(&r);
+            if s < best.1 {
+                *best = (x, s);
+            }
+            Some(r)
+        };
+        // In ST's regime the heading is affine in δ (for a given a): a secant through two
+        // steering angles lands on the heading change.
+        if let Some(r1) = consider(x0, &mut best) {
+            if best.1 > 1.0 {
+                let d2 = if x0[1] + 0.05 <= d_max { x0[1] + 0.05 } else { x0[1] - 0.05 };
+                let x1 = [x0[0], d2, x0[2], x0[3]];
+                if let Some(r2) = consider(x1, &mut best) {
+                    let slope = (r2[2] - r1[2]) / (d2 - x0[1]);
+                    if best.1 > 1.0 && slope.is_finite() && slope != 0.0 {
+                        let d = (x0[1] - r1[2] / slope).clamp(d_min, d_max);
+                        consider([x0[0], d, x0[2], x0[3]], &mut best);
+                    }
+                }
+            }
+        }
         if best.1 > 1.0 {
+            let x0 = best.0;
             let sol = solve_n(
                 run,
                 x0,
                 lo,
                 hi,
                 Options {
-                    max_iterations: 12,
+                    max_iterations: 8,
                     target: 0.5,
                     ..Options::default()
                 },
             );
-            if let Some(r) = run(sol.x) {
-                let s = score(&r);
-                if s < best.1 {
-                    best = (sol.x, s);
-                }
-            }
+            consider(sol.x, &mut best);
         }
         Inferred {
             action: self.clip_action(VehicleAction::new(best.0[0], best.0[1])),

@@ -12,6 +12,7 @@ use kinetics2d_integrate::Backend;
 use kinetics2d_single_track_kinematics::{
     Decision, Noise, SingleTrackKinematics, SingleTrackKinematicsParams,
 };
+use kinetics2d_verify::Verifier;
 use kinetics2d_state::{DVec2, PhysicsModel, RangeSpec, State, VehicleAction};
 
 /// `SplitMix64`: a tiny seeded generator, so that the cases are the same on every run.
@@ -246,10 +247,20 @@ fn tighter_limits_never_accept_more() {
             2 => b.speed += rng.uniform(-1.0, 1.0),
             _ => {}
         }
-        let t = tight.check_transition_with(&b, &a, Some(interval), &noise).unwrap();
-        let l = loose.check_transition_with(&b, &a, Some(interval), &noise).unwrap();
-        assert!(!t.valid || l.valid, "case {case}: tight {t:?}\nloose {l:?}\n{a:?} -> {b:?}");
-        match (t.valid, l.valid) {
+        // The verdict is the necessary conditions' (the search only labels an acceptance):
+        // checked on every tenth case, the bounds decide the rest.
+        let valid = |m: &_| {
+            let mut out = Vec::new();
+            Verifier::check_bounds_with(m, &b, &a, interval, &noise, &mut out).unwrap();
+            if case % 10 == 0 {
+                let full = Verifier::check_transition_with(m, &b, &a, interval, &noise).unwrap();
+                assert_eq!(full.valid, out.is_empty(), "case {case}: {full:?} {out:?}");
+            }
+            out.is_empty()
+        };
+        let (t, l) = (valid(&tight), valid(&loose));
+        assert!(!t || l, "case {case}: tight rejects, loose accepts\n{a:?} -> {b:?}");
+        match (t, l) {
             (true, true) => both += 1,
             (false, true) => only_loose += 1,
             _ => {}
