@@ -23,11 +23,12 @@
 use core::f64::consts::FRAC_PI_2;
 
 use kinetics2d_integrate::normalize_delta_t;
-use kinetics2d_state::{G, Result, State, VehicleAction};
+use kinetics2d_state::{G, PhysicsModel, Result, State, VehicleAction, clamp_opt};
 use kinetics2d_tire::TireModel;
+use kinetics2d_verify::infer::{Options, solve_n};
 use kinetics2d_verify::{
-    Check, Noise, Transition, Verifier, Violation, bound_violation, displacement_violation,
-    heading_violation,
+    Check, Inferred, Noise, Transition, Verifier, Violation, bound_violation,
+    displacement_violation, heading_change, heading_violation,
 };
 
 use crate::SingleTrackDrift;
@@ -35,9 +36,9 @@ use crate::SingleTrackDrift;
 /// Relative widening of the travel and heading bounds (rounding of the integrated values).
 const RELATIVE_SLACK: f64 = 1e-9;
 
-impl<T: TireModel + Copy> SingleTrackDrift<T> {
-    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference):
-    /// the violated outer bounds; [`kinetics2d_verify::Decision::OuterBounds`] on a pass.
+impl<T: TireModel + Copy + core::fmt::Debug> SingleTrackDrift<T> {
+    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference)
+    /// without measurement noise.
     ///
     /// # Errors
     /// [`kinetics2d_state::Error::NonFinite`] for a non-finite state,
@@ -49,10 +50,29 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         last_state: &State,
         interval: Option<u32>,
     ) -> Result<Transition<VehicleAction>> {
-        let interval = kinetics2d_verify::transition_interval(state, last_state, interval)?;
-        Verifier::check_transition(self, state, last_state, interval)
+        self.check_transition_with(state, last_state, interval, &Noise::NONE)
     }
 
+    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference)
+    /// under measurement noise `noise`: the violated friction bounds, or the action that
+    /// reproduces the transition with its residual.
+    ///
+    /// # Errors
+    /// As [`SingleTrackDrift::check_transition`], and an error naming the field for an invalid
+    /// noise.
+    pub fn check_transition_with(
+        &self,
+        state: &State,
+        last_state: &State,
+        interval: Option<u32>,
+        noise: &Noise,
+    ) -> Result<Transition<VehicleAction>> {
+        let interval = kinetics2d_verify::transition_interval(state, last_state, interval)?;
+        Verifier::check_transition_with(self, state, last_state, interval, noise)
+    }
+}
+
+impl<T: TireModel + Copy> SingleTrackDrift<T> {
     /// The friction bound `μ̂` (dimensionless) of the verification: 1.5 × the tire's largest
     /// sampled force per unit load, plus 0.1.
     #[must_use]
@@ -61,46 +81,68 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
     }
 }
 
-impl<T: TireModel + Copy> Verifier for SingleTrackDrift<T> {
-    type Action = VehicleAction;
-
-    fn check_bounds_with(
+impl<T: TireModel + Copy + core::fmt::Debug> SingleTrackDrift<T> {
+    /// The necessary conditions under `noise`; the speed bands when they all hold.
+    #[allow(clippy::too_many_lines)]
+    fn bounds(
         &self,
         state: &State,
         last: &State,
         interval: u32,
         noise: &Noise,
         out: &mut Vec<Violation>,
-    ) -> Result<()> {
-        noise.validate()?;
+    ) -> Option<[f64; 4]> {
         let tol = self.tolerance();
         let t = f64::from(interval) / 1000.0;
         let c = &self.consts;
+        // The true speeds: within the noise of the recorded ones, inside the speed range.
+        let slack = tol.speed + kinetics2d_verify::ROUNDING * (1.0 + last.speed.abs() + state.speed.abs());
+        let band = |v: f64| {
+            let (mut lo, mut hi) = (v - noise.speed - slack, v + noise.speed + slack);
+            if let Some(r) = self.speed_range() {
+                lo = lo.max(r.min());
+                hi = hi.min(r.max());
+            }
+            (lo, hi)
+        };
+        let ((v0_lo, v0_hi), (v1_lo, v1_hi)) = (band(last.speed), band(state.speed));
         if let Some(r) = self.speed_range() {
-            out.extend(bound_violation(
-                Check::Speed,
-                state.speed,
-                r.min(),
-                r.max(),
-                tol.speed,
-            ));
+            for (v, lo, hi) in [(last.speed, v0_lo, v0_hi), (state.speed, v1_lo, v1_hi)] {
+                if lo > hi {
+                    out.extend(bound_violation(
+                        Check::Speed,
+                        v,
+                        r.min(),
+                        r.max(),
+                        noise.speed + slack,
+                    ));
+                }
+            }
+            if !out.is_empty() {
+                return None;
+            }
         }
         let mu = self.friction_bound();
         let a_cmd = self
             .accel_range()
             .map_or(state.accel.abs(), |r| r.min().abs().max(r.max().abs()));
-        let a_max = a_cmd + mu * G;
-        let v0 = self
-            .speed_range()
-            .map_or(last.speed, |r| r.clamp(last.speed));
-        out.extend(bound_violation(
-            Check::Accel,
-            (state.speed - v0) / t,
-            -a_max,
-            a_max,
-            (tol.speed + kinetics2d_verify::ROUNDING * (1.0 + v0.abs())) / t + tol.accel,
-        ));
-        let reach = last.speed.abs().max(state.speed.abs()) + a_max * t;
+        let a_max = a_cmd + mu * G + tol.accel;
+        let implied = (state.speed - last.speed) / t;
+        if v1_lo - v0_hi > a_max * t {
+            out.push(Violation {
+                check: Check::Accel,
+                value: implied,
+                limit: a_max + ((state.speed - v1_lo) + (v0_hi - last.speed)) / t,
+            });
+        } else if v0_lo - v1_hi > a_max * t {
+            out.push(Violation {
+                check: Check::Accel,
+                value: implied,
+                limit: -a_max - ((v1_hi - state.speed) + (last.speed - v0_lo)) / t,
+            });
+        }
+        let fastest = v0_lo.abs().max(v0_hi.abs()).max(v1_lo.abs()).max(v1_hi.abs());
+        let reach = fastest + a_max * t;
         // The speed range caps the speed after every sub-step, but an RK4 stage inside a
         // sub-step of h may run up to A h beyond it (found by the no-false-rejection test).
         let h =
@@ -115,7 +157,7 @@ impl<T: TireModel + Copy> Verifier for SingleTrackDrift<T> {
             state.position,
             v_max * t * (1.0 + RELATIVE_SLACK),
             substeps,
-            tol.position,
+            tol.position + 2.0 * noise.position,
         ));
         // Beyond ±π/2 a steering range holds angles of any |tan δ| (the kinematic part's ψ̈
         // grows with it): no heading bound then.
@@ -126,7 +168,9 @@ impl<T: TireModel + Copy> Verifier for SingleTrackDrift<T> {
         if let Some(steer_max) = steer_max {
             let tan_max = steer_max.tan();
             let yaw_kin = v_max * tan_max / c.l;
-            let yaw0 = last.yaw_rate.map_or(yaw_kin, f64::abs);
+            let yaw0 = last
+                .yaw_rate
+                .map_or(yaw_kin, |r| r.abs() + noise.yaw_rate + tol.yaw_rate);
             let yaw_acc = mu * c.m * G * (2.0 * c.lf + c.lr) / c.i_z + a_cmd * tan_max / c.l;
             let yaw_max = (yaw0 + yaw_acc * t).max(yaw_kin);
             out.extend(heading_violation(
@@ -134,9 +178,178 @@ impl<T: TireModel + Copy> Verifier for SingleTrackDrift<T> {
                 state.heading,
                 yaw_max * t * (1.0 + RELATIVE_SLACK),
                 substeps,
-                tol.heading,
+                tol.heading + 2.0 * noise.heading,
             ));
         }
+        out.is_empty().then_some([v0_lo, v0_hi, v1_lo, v1_hi])
+    }
+
+    /// The admissible action that best reproduces `last → state` from a true start within the
+    /// noise, searched over `[accel, steer, start speed offset, start heading offset]`: the
+    /// recorded applied acceleration (or the speed change) and a secant in the steering on the
+    /// heading change, then a short Levenberg–Marquardt refinement with the model's own step.
+    fn reproduce(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        noise: &Noise,
+        bands: [f64; 4],
+    ) -> Inferred<VehicleAction> {
+        let tol = self.tolerance();
+        let t = f64::from(interval) / 1000.0;
+        let [v0_lo, v0_hi, ..] = bands;
+        let v0 = last.speed.clamp(v0_lo, v0_hi);
+        let a_rec = if state.accel == 0.0 {
+            (state.speed - v0) / t
+        } else {
+            state.accel
+        };
+        let cap = 10.0 * a_rec.abs() + 1e3;
+        let (a_min, a_max) = self
+            .accel_range()
+            .map_or((a_rec - cap, a_rec + cap), |r| (r.min(), r.max()));
+        let (d_min, d_max) = self
+            .steer_range()
+            .map_or((-FRAC_PI_2 + 1e-9, FRAC_PI_2 - 1e-9), |r| (r.min(), r.max()));
+        let scale = last.position.abs().max_element() + state.position.abs().max_element();
+        let p_allow = tol.position + 2.0 * noise.position + kinetics2d_verify::position_rounding(scale, interval.saturating_mul(64));
+        let h_allow = noise.heading + tol.heading;
+        let v_allow = noise.speed + tol.speed;
+        let recorded = |rec: Option<f64>, allow: f64| rec.filter(|_| allow.is_finite());
+        let yaw = recorded(state.yaw_rate, noise.yaw_rate);
+        let slip = recorded(state.slip_angle, noise.slip_angle);
+        let front = recorded(state.omega_front, noise.wheel_speed);
+        let rear = recorded(state.omega_rear, noise.wheel_speed);
+        let w_allow = noise.wheel_speed + tol.speed;
+        let run = |x: [f64; 4]| -> Option<[f64; 8]> {
+            let start = State {
+                speed: last.speed + x[2],
+                heading: last.heading + x[3],
+                ..*last
+            };
+            let next = self
+                .step(&start, VehicleAction::new(x[0], x[1]), Some(interval))
+                .ok()?
+                .state;
+            let off = |rec: Option<f64>, got: Option<f64>, allow: f64| match (rec, got) {
+                (Some(r), Some(g)) => (g - r) / allow,
+                _ => 0.0,
+            };
+            Some([
+                (next.position.x - state.position.x) / p_allow,
+                (next.position.y - state.position.y) / p_allow,
+                heading_change(state.heading, next.heading) / h_allow,
+                (next.speed - state.speed) / v_allow,
+                off(yaw, next.yaw_rate, noise.yaw_rate + tol.yaw_rate),
+                off(slip, next.slip_angle, noise.slip_angle + tol.yaw_rate),
+                off(front, next.omega_front, w_allow),
+                off(rear, next.omega_rear, w_allow),
+            ])
+        };
+        let score = |r: &[f64; 8]| {
+            r[2..]
+                .iter()
+                .fold(r[0].hypot(r[1]), |m, v| m.max(v.abs()))
+        };
+        let mut best = ([0.0; 4], f64::INFINITY);
+        let consider = |x: [f64; 4], best: &mut ([f64; 4], f64)| -> Option<[f64; 8]> {
+            let r = run(x)?;
+            let s = score(&r);
+            if s < best.1 {
+                *best = (x, s);
+            }
+            Some(r)
+        };
+        let c = &self.consts;
+        let turn = heading_change(last.heading, state.heading);
+        let travel = 0.5 * (v0 + state.speed) * t;
+        let steer0 = if travel.abs() > 1e-9 {
+            (turn * c.l / travel).atan()
+        } else {
+            0.0
+        }
+        .clamp(d_min, d_max);
+        // Secants: the steering on the heading residual, then the acceleration on the speed
+        // residual (the tire forces make v̇ differ from the command).
+        let mut x = [a_rec.clamp(a_min, a_max), steer0, v0 - last.speed, 0.0];
+        for (k, (lo, hi, residual)) in [(d_min, d_max, 2), (a_min, a_max, 3), (d_min, d_max, 2)]
+            .into_iter()
+            .enumerate()
+        {
+            let var = if k == 1 { 0 } else { 1 };
+            let Some(r1) = consider(x, &mut best) else {
+                break;
+            };
+            if best.1 <= 1.0 {
+                break;
+            }
+            let step = if var == 0 { 0.5 } else { 0.05 };
+            let mut x2 = x;
+            x2[var] = if x[var] + step <= hi { x[var] + step } else { x[var] - step };
+            let Some(r2) = consider(x2, &mut best) else {
+                break;
+            };
+            let slope = (r2[residual] - r1[residual]) / (x2[var] - x[var]);
+            if best.1 <= 1.0 || !slope.is_finite() || slope == 0.0 {
+                break;
+            }
+            x[var] = (x[var] - r1[residual] / slope).clamp(lo, hi);
+        }
+        consider(x, &mut best);
+        if best.1 > 1.0 && best.1.is_finite() {
+            let sol = solve_n(
+                run,
+                best.0,
+                [a_min, d_min, v0_lo - last.speed, -noise.heading],
+                [a_max, d_max, v0_hi - last.speed, noise.heading],
+                Options {
+                    max_iterations: 6,
+                    target: 0.5,
+                    ..Options::default()
+                },
+            );
+            consider(sol.x, &mut best);
+        }
+        Inferred {
+            action: VehicleAction::new(
+                clamp_opt(self.accel_range(), best.0[0]),
+                clamp_opt(self.steer_range(), best.0[1]),
+            ),
+            residual: best.1,
+        }
+    }
+}
+
+impl<T: TireModel + Copy + core::fmt::Debug> Verifier for SingleTrackDrift<T> {
+    type Action = VehicleAction;
+
+    fn check_bounds_with(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        noise: &Noise,
+        out: &mut Vec<Violation>,
+    ) -> Result<()> {
+        noise.validate()?;
+        let _ = self.bounds(state, last, interval, noise, out);
         Ok(())
+    }
+
+    fn check_transition_with(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        noise: &Noise,
+    ) -> Result<Transition<VehicleAction>> {
+        noise.validate()?;
+        let mut violations = Vec::new();
+        let Some(bands) = self.bounds(state, last, interval, noise, &mut violations) else {
+            return Ok(Transition::rejected(state.frame, interval, violations));
+        };
+        let inferred = self.reproduce(state, last, interval, noise, bands);
+        Ok(Transition::accepted(state.frame, interval, Some(inferred)))
     }
 }

@@ -31,11 +31,13 @@ fn checks(m: &SingleTrackDrift, state: &State, last: &State) -> Vec<Check> {
 }
 
 #[test]
-fn legal_transition_passes_the_outer_bounds() {
+fn legal_transition_is_reproduced() {
     let (m, last, next) = legal();
     let t = m.check_transition(&next, &last, None).unwrap();
     assert!(t.valid && t.violations.is_empty(), "{t:?}");
-    assert_eq!(t.decided_by, Decision::OuterBounds);
+    assert_eq!(t.decided_by, Decision::Reproduced, "{t:?}");
+    let action = t.inferred.unwrap().action;
+    assert!((action.accel - 1.0).abs() < 1e-3 && (action.steer - 0.05).abs() < 1e-3, "{action:?}");
 }
 
 #[test]

@@ -1,11 +1,14 @@
-//! No false rejection: 10 000 transitions the model itself produces, from random states (with
-//! and without carried yaw rate, slip angle and wheel speeds; launch from rest, low speeds,
-//! high speeds) with random actions (clipped, so every limit is touched), over random
-//! intervals, sub-steps and backends, all pass the outer bounds.
+//! No false rejection: 10 000 transitions the model itself produces, from random states of the
+//! model (speeds inside the range; with and without carried yaw rate, slip angle and wheel
+//! speeds; launch from rest, low speeds, high speeds) with random actions (clipped, so every
+//! limit is touched), over random intervals, sub-steps and backends, all pass the necessary
+//! conditions (which are the verdict); the full verdict with the search for a reproducing
+//! action (costly with this model) runs on every 25th and reproduces most of them.
 
 use kinetics2d_integrate::Backend;
 use kinetics2d_single_track_drift::{Decision, SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
+use kinetics2d_verify::Verifier;
 
 /// `SplitMix64`: a tiny seeded generator, so that the 10 000 cases are the same on every run.
 struct Rng(u64);
@@ -46,6 +49,7 @@ const ACCEL: [RangeSpec; 2] = [RangeSpec::Pair(-11.5, 11.5), RangeSpec::Pair(-8.
 #[test]
 fn ten_thousand_own_transitions_are_accepted() {
     let mut rng = Rng(0x5EED_0007);
+    let mut reproduced = 0;
     for case in 0..10_000 {
         let interval = match rng.below(4) {
             0 => rng.pick(&[100, 33, 9, 50, 4, 1]),
@@ -69,7 +73,7 @@ fn ten_thousand_own_transitions_are_accepted() {
             0 => 0.0,
             1 => rng.uniform(0.0, 1.0),
             2 => v_hi,
-            _ => rng.uniform(0.0, v_hi + 2.0),
+            _ => rng.uniform(0.0, v_hi),
         };
         let (a_lo, a_hi) = m
             .accel_range()
@@ -94,13 +98,22 @@ fn ten_thousand_own_transitions_are_accepted() {
             .step(&start, VehicleAction::new(a, d), Some(interval))
             .unwrap()
             .state;
-        let t = m.check_transition(&next, &start, None).unwrap();
+        let mut out = Vec::new();
+        m.check_bounds(&next, &start, interval, &mut out).unwrap();
         assert!(
-            t.valid,
-            "case {case}: {:?}\nstart {start:?}\naction ({a}, {d}) over {interval} ms\n{t:?}",
+            out.is_empty(),
+            "case {case}: {:?}\nstart {start:?}\naction ({a}, {d}) over {interval} ms\n{out:?}",
             m.params()
         );
-        assert_eq!(t.decided_by, Decision::OuterBounds);
-        assert!(m.verify_state(&next, &start, Some(interval)).unwrap());
+        if case % 25 == 0 {
+            let t = m.check_transition(&next, &start, None).unwrap();
+            assert!(t.valid, "case {case}: {t:?}");
+            if t.decided_by == Decision::Reproduced {
+                reproduced += 1;
+            }
+            assert!(m.verify_state(&next, &start, Some(interval)).unwrap());
+        }
     }
+    eprintln!("reproduced {reproduced}");
+    assert!(reproduced > 300, "{reproduced} of 400");
 }
