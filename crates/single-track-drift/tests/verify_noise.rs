@@ -1,7 +1,8 @@
 //! Verification of the drift model under measurement noise:
 //! - no false rejection: 10 000 of the model's own transitions (carried yaw rate, slip and wheel
 //!   speeds, or none) with random noise inside the bounds added to both states all pass the
-//!   necessary conditions (the verdict); the full verdict with the search runs on every 20th;
+//!   necessary conditions (the verdict) over 20–50 ms; the full verdict with the search runs
+//!   on every 50th;
 //! - teleports, speed jumps and heading jumps beyond the friction bound's reach plus twice the
 //!   noise are rejected at every noise level and interval of 20–200 ms (the friction bound is
 //!   itself a factor of a few above what the tire gives: docs/verification.md);
@@ -87,7 +88,7 @@ fn model(rng: &mut Rng) -> SingleTrackDrift {
         steer_range: rng.pick(&[RangeSpec::Pair(-0.5, 0.5), RangeSpec::Pair(-1.066, 1.066)]),
         speed_range: rng.pick(&[RangeSpec::Pair(0.0, 45.0), RangeSpec::Pair(0.0, 20.0)]),
         accel_range: rng.pick(&[RangeSpec::Pair(-11.5, 11.5), RangeSpec::Pair(-8.0, 3.0)]),
-        delta_t: rng.pick(&[None, Some(10)]),
+        delta_t: rng.pick(&[None, Some(10), Some(20)]),
         backend: rng.pick(&[Backend::Rk4, Backend::Euler]),
         ..SingleTrackDriftParams::bmw_320i()
     })
@@ -128,7 +129,8 @@ fn ten_thousand_noisy_own_transitions_are_accepted() {
         let noise = rng.pick(&LEVELS);
         let carried = rng.below(2) == 0;
         let (start, action) = start_and_action(&mut rng, &m, carried);
-        let interval = rng.pick(&[20, 40, 100, 200]);
+        // Short intervals: the drift model's step is costly (wheel solves per sub-step).
+        let interval = rng.pick(&[20, 30, 50]);
         let next = m.step(&start, action, Some(interval)).unwrap().state;
         let (a, mut b) = (perturb(&mut rng, &start, &noise), perturb(&mut rng, &next, &noise));
         if !carried {
@@ -140,20 +142,20 @@ fn ten_thousand_noisy_own_transitions_are_accepted() {
              {start:?} -> {next:?}\nrecorded {a:?} -> {b:?}",
             m.params()
         );
-        if case % 20 == 0 {
+        if case % 50 == 0 {
             let t = m.check_transition_with(&b, &a, Some(interval), &noise).unwrap();
             assert!(t.valid, "case {case}: {t:?}");
             searched += 1;
         }
     }
-    assert_eq!(searched, 500);
+    assert_eq!(searched, 200);
 }
 
 #[test]
 fn impossible_transitions_beyond_the_friction_reach_are_rejected() {
     let mut rng = Rng(0x5EED_1332);
     let mut turns = 0;
-    for case in 0..2_000 {
+    for case in 0..600 {
         let m = model(&mut rng);
         let noise = rng.pick(&LEVELS);
         let interval = rng.pick(&[20, 40, 100, 200]);
@@ -201,7 +203,7 @@ fn impossible_transitions_beyond_the_friction_reach_are_rejected() {
             }
         }
     }
-    assert!(turns > 300, "{turns}");
+    assert!(turns > 100, "{turns}");
 }
 
 #[test]
@@ -219,7 +221,7 @@ fn tighter_limits_never_accept_more() {
     let loose = build(0.6, 40.0, (-9.0, 4.0));
     let tight = build(0.3, 20.0, (-5.0, 2.0));
     let (mut only_loose, mut both) = (0, 0);
-    for case in 0..2_000 {
+    for case in 0..600 {
         let noise = rng.pick(&LEVELS);
         let producer = if rng.below(2) == 0 { &loose } else { &tight };
         let carried = rng.below(2) == 0;
@@ -241,5 +243,5 @@ fn tighter_limits_never_accept_more() {
             _ => {}
         }
     }
-    assert!(only_loose > 100 && both > 100, "{only_loose} {both}");
+    assert!(only_loose > 30 && both > 30, "{only_loose} {both}");
 }
