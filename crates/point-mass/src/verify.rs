@@ -95,7 +95,13 @@ impl PointMass {
         let speed_noise = noise.speed + tol.speed;
         let dir_noise = noise.heading + tol.heading;
         let sector = |s: &State| {
-            Sector::around(s.velocity, s.heading, speed_noise, dir_noise, self.speed_range)
+            Sector::around(
+                s.velocity,
+                s.heading,
+                speed_noise,
+                dir_noise,
+                self.speed_range,
+            )
         };
         let (s0, s1) = (sector(last), sector(state));
         let (Some(s0), Some(s1)) = (s0, s1) else {
@@ -136,13 +142,19 @@ impl PointMass {
         };
         // The travel: |v(t)| ≤ min(v_max, |v₀'| + a_max t) (Euler's trapezoid of this concave
         // bound is below its integral).
-        let a_top = self.accel_range.map_or(f64::INFINITY, |r| r.max() + tol.accel);
-        let v_top = self.speed_range.map_or(f64::INFINITY, |r| r.max());
+        let a_top = self
+            .accel_range
+            .map_or(f64::INFINITY, |r| r.max() + tol.accel);
+        let v_top = self
+            .speed_range
+            .map_or(f64::INFINITY, kinetics2d_state::Bounds::max);
         let travel = if a_top.is_infinite() {
             v_top * dt
         } else {
             let t_top = ((v_top - s0.r_hi) / a_top).clamp(0.0, dt);
-            s0.r_hi * t_top + 0.5 * a_top * t_top * t_top + (s0.r_hi + a_top * t_top).min(v_top) * (dt - t_top)
+            s0.r_hi * t_top
+                + 0.5 * a_top * t_top * t_top
+                + (s0.r_hi + a_top * t_top).min(v_top) * (dt - t_top)
         };
         if travel.is_finite() {
             out.extend(bound_violation(
@@ -244,7 +256,14 @@ impl PointMass {
         let velocity = (end.velocity - g.v1).length() / radius;
         let outside = g.s1.distance_to_point(end.velocity) > tol.speed;
         let residual = position.max(velocity);
-        Some((if outside { residual.max(1.0 + velocity) } else { residual }, step.action))
+        Some((
+            if outside {
+                residual.max(1.0 + velocity)
+            } else {
+                residual
+            },
+            step.action,
+        ))
     }
 
     /// The admissible acceleration that best reproduces `last → state` from a start inside the
@@ -261,10 +280,9 @@ impl PointMass {
         let dt = g.dt;
         let mean = (state.position - last.position) / dt;
         let r = mean - (g.v0 + g.v1) * 0.5;
-        let room = g
-            .s0
-            .inscribed_radius(norm(g.v0))
-            .min(g.s1.inscribed_radius(norm(g.v1)));
+        let room =
+            g.s0.inscribed_radius(norm(g.v0))
+                .min(g.s1.inscribed_radius(norm(g.v1)));
         let shift = if norm(r) > room {
             r * (room / norm(r))
         } else {
@@ -314,7 +332,10 @@ impl PointMass {
                 speed: norm(v0),
                 ..*last
             };
-            let next = self.step(&start, DVec2::new(a[0], a[1]), Some(interval)).ok()?.state;
+            let next = self
+                .step(&start, DVec2::new(a[0], a[1]), Some(interval))
+                .ok()?
+                .state;
             let dv = next.velocity - g.v1;
             let radius = g.s1.inscribed_radius(norm(g.v1)).max(tol.speed);
             Some([

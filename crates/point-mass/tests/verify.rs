@@ -52,9 +52,16 @@ fn rejects_a_start_outside_the_range() {
     let last = State::new(0, 0.0, 0.0, 0.0, 6.0);
     let next = m.step(&last, DVec2::ZERO, None).unwrap().state;
     let t = m.check_transition(&next, &last, None).unwrap();
-    assert_eq!(t.rejected_by().map(|v| (v.check, v.value)), Some((Check::Speed, 6.0)));
+    assert_eq!(
+        t.rejected_by().map(|v| (v.check, v.value)),
+        Some((Check::Speed, 6.0))
+    );
     let noise = kinetics2d_point_mass::Noise::new(0.0, 0.0, 1.0);
-    assert!(m.check_transition_with(&next, &last, None, &noise).unwrap().valid);
+    assert!(
+        m.check_transition_with(&next, &last, None, &noise)
+            .unwrap()
+            .valid
+    );
 }
 
 #[test]

@@ -9,8 +9,8 @@
 use core::f64::consts::{PI, TAU};
 
 use kinetics2d_point_mass::{Backend, Decision, Noise, PointMass, PointMassParams};
-use kinetics2d_verify::Verifier;
 use kinetics2d_state::{DVec2, PhysicsModel, RangeSpec, State};
+use kinetics2d_verify::Verifier;
 
 /// `SplitMix64`: a tiny seeded generator, so that the cases are the same on every run.
 struct Rng(u64);
@@ -108,7 +108,7 @@ fn start_and_action(rng: &mut Rng, m: &PointMass) -> (State, DVec2) {
         0.0,
     )
     .with_velocity(DVec2::new(speed * dir.cos(), speed * dir.sin()));
-    let a_hi = m.accel_range().map_or(8.0, |r| r.max()) * 1.5;
+    let a_hi = m.accel_range().map_or(8.0, kinetics2d_state::Bounds::max) * 1.5;
     let a = rng.uniform(0.0, a_hi);
     let ad = rng.uniform(-PI, PI);
     (start, DVec2::new(a * ad.cos(), a * ad.sin()))
@@ -132,8 +132,13 @@ fn ten_thousand_noisy_own_transitions_are_accepted() {
         let (start, action) = start_and_action(&mut rng, &m);
         let interval = interval(&mut rng);
         let next = m.step(&start, action, Some(interval)).unwrap().state;
-        let (a, b) = (perturb(&mut rng, &start, &noise), perturb(&mut rng, &next, &noise));
-        let t = m.check_transition_with(&b, &a, Some(interval), &noise).unwrap();
+        let (a, b) = (
+            perturb(&mut rng, &start, &noise),
+            perturb(&mut rng, &next, &noise),
+        );
+        let t = m
+            .check_transition_with(&b, &a, Some(interval), &noise)
+            .unwrap();
         assert!(
             t.valid,
             "case {case}: {m:?} noise {noise:?}\ntrue {start:?} -> {next:?}\nrecorded {a:?} -> \
@@ -153,8 +158,12 @@ fn ten_thousand_noisy_own_transitions_are_accepted() {
 /// The largest distance the point mass can cover from a recorded speed `speed` with speed
 /// noise `dv`: at most the speed limit, and at most `(speed + dv) T + a_max T²/2`.
 fn reach(m: &PointMass, speed: f64, dv: f64, t: f64) -> f64 {
-    let a = m.accel_range().map_or(f64::INFINITY, |r| r.max());
-    let v_max = m.speed_range().map_or(f64::INFINITY, |r| r.max());
+    let a = m
+        .accel_range()
+        .map_or(f64::INFINITY, kinetics2d_state::Bounds::max);
+    let v_max = m
+        .speed_range()
+        .map_or(f64::INFINITY, kinetics2d_state::Bounds::max);
     ((speed + dv) * t + 0.5 * a * t * t).min(v_max * t)
 }
 
@@ -177,7 +186,10 @@ fn impossible_transitions_beyond_reach_plus_twice_the_noise_are_rejected() {
         let t = f64::from(interval) / 1000.0;
         let (start, action) = start_and_action(&mut rng, &m);
         let next = m.step(&start, action, Some(interval)).unwrap().state;
-        let (a, b) = (perturb(&mut rng, &start, &noise), perturb(&mut rng, &next, &noise));
+        let (a, b) = (
+            perturb(&mut rng, &start, &noise),
+            perturb(&mut rng, &next, &noise),
+        );
         let margin = 1.001;
         let speed = a.velocity.length();
         // A teleport: the end position beyond the reach plus twice the position noise.
@@ -187,23 +199,37 @@ fn impossible_transitions_beyond_reach_plus_twice_the_noise_are_rejected() {
             position: a.position + DVec2::new(far * dir.cos(), far * dir.sin()),
             ..b
         };
-        let v = m.check_transition_with(&teleport, &a, Some(interval), &noise).unwrap();
-        assert!(!v.valid, "case {case}: teleport {far} m over {interval} ms: {v:?}");
+        let v = m
+            .check_transition_with(&teleport, &a, Some(interval), &noise)
+            .unwrap();
+        assert!(
+            !v.valid,
+            "case {case}: teleport {far} m over {interval} ms: {v:?}"
+        );
         teleports += 1;
         // A speed jump along the same direction, beyond a_max T plus twice the speed noise
         // (inside the speed range, so that it is the acceleration that rejects it).
         let jump = (a_max * t + 2.0 * noise.speed) * margin + 1e-6;
-        let v_max = m.speed_range().map_or(f64::INFINITY, |r| r.max());
+        let v_max = m
+            .speed_range()
+            .map_or(f64::INFINITY, kinetics2d_state::Bounds::max);
         let target = speed + jump;
         if target <= v_max {
-            let dir = a.velocity.normalize_or(DVec2::new(a.heading.cos(), a.heading.sin()));
+            let dir = a
+                .velocity
+                .normalize_or(DVec2::new(a.heading.cos(), a.heading.sin()));
             let jumped = State {
                 position: a.position + (a.velocity + dir * target) * (0.5 * t),
                 ..b
             }
             .with_velocity(dir * target);
-            let v = m.check_transition_with(&jumped, &a, Some(interval), &noise).unwrap();
-            assert!(!v.valid, "case {case}: speed jump {jump} m/s over {interval} ms: {v:?}");
+            let v = m
+                .check_transition_with(&jumped, &a, Some(interval), &noise)
+                .unwrap();
+            assert!(
+                !v.valid,
+                "case {case}: speed jump {jump} m/s over {interval} ms: {v:?}"
+            );
             jumps += 1;
         }
         // A direction jump beyond the largest turn of the velocity (asin(a_max T / v) at the
@@ -219,8 +245,13 @@ fn impossible_transitions_beyond_reach_plus_twice_the_noise_are_rejected() {
                     ..b
                 }
                 .with_velocity(v1);
-                let v = m.check_transition_with(&turned, &a, Some(interval), &noise).unwrap();
-                assert!(!v.valid, "case {case}: turn {turn} rad over {interval} ms: {v:?}");
+                let v = m
+                    .check_transition_with(&turned, &a, Some(interval), &noise)
+                    .unwrap();
+                assert!(
+                    !v.valid,
+                    "case {case}: turn {turn} rad over {interval} ms: {v:?}"
+                );
                 turns += 1;
             }
         }
@@ -251,7 +282,10 @@ fn tighter_limits_never_accept_more() {
         let (start, action) = start_and_action(&mut rng, producer);
         let interval = interval(&mut rng);
         let next = producer.step(&start, action, Some(interval)).unwrap().state;
-        let (a, mut b) = (perturb(&mut rng, &start, &noise), perturb(&mut rng, &next, &noise));
+        let (a, mut b) = (
+            perturb(&mut rng, &start, &noise),
+            perturb(&mut rng, &next, &noise),
+        );
         // Nudged now and then beyond the noise.
         if rng.below(3) == 0 {
             b.position += DVec2::new(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3));
@@ -268,7 +302,10 @@ fn tighter_limits_never_accept_more() {
             out.is_empty()
         };
         let (t, l) = (valid(&tight), valid(&loose));
-        assert!(!t || l, "case {case}: tight rejects, loose accepts\n{a:?} -> {b:?}");
+        assert!(
+            !t || l,
+            "case {case}: tight rejects, loose accepts\n{a:?} -> {b:?}"
+        );
         match (t, l) {
             (true, true) => both += 1,
             (false, true) => only_loose += 1,

@@ -96,7 +96,8 @@ impl<T: TireModel + Copy + core::fmt::Debug> SingleTrackDrift<T> {
         let t = f64::from(interval) / 1000.0;
         let c = &self.consts;
         // The true speeds: within the noise of the recorded ones, inside the speed range.
-        let slack = tol.speed + kinetics2d_verify::ROUNDING * (1.0 + last.speed.abs() + state.speed.abs());
+        let slack =
+            tol.speed + kinetics2d_verify::ROUNDING * (1.0 + last.speed.abs() + state.speed.abs());
         let band = |v: f64| {
             let (mut lo, mut hi) = (v - noise.speed - slack, v + noise.speed + slack);
             if let Some(r) = self.speed_range() {
@@ -141,7 +142,11 @@ impl<T: TireModel + Copy + core::fmt::Debug> SingleTrackDrift<T> {
                 limit: -a_max - ((v1_hi - state.speed) + (last.speed - v0_lo)) / t,
             });
         }
-        let fastest = v0_lo.abs().max(v0_hi.abs()).max(v1_lo.abs()).max(v1_hi.abs());
+        let fastest = v0_lo
+            .abs()
+            .max(v0_hi.abs())
+            .max(v1_lo.abs())
+            .max(v1_hi.abs());
         let reach = fastest + a_max * t;
         // The speed range caps the speed after every sub-step, but an RK4 stage inside a
         // sub-step of h may run up to A h beyond it (found by the no-false-rejection test).
@@ -188,6 +193,7 @@ impl<T: TireModel + Copy + core::fmt::Debug> SingleTrackDrift<T> {
     /// noise, searched over `[accel, steer, start speed offset, start heading offset]`: the
     /// recorded applied acceleration (or the speed change) and a secant in the steering on the
     /// heading change, then a short Levenberg–Marquardt refinement with the model's own step.
+    #[allow(clippy::too_many_lines)]
     fn reproduce(
         &self,
         state: &State,
@@ -211,9 +217,13 @@ impl<T: TireModel + Copy + core::fmt::Debug> SingleTrackDrift<T> {
             .map_or((a_rec - cap, a_rec + cap), |r| (r.min(), r.max()));
         let (d_min, d_max) = self
             .steer_range()
-            .map_or((-FRAC_PI_2 + 1e-9, FRAC_PI_2 - 1e-9), |r| (r.min(), r.max()));
+            .map_or((-FRAC_PI_2 + 1e-9, FRAC_PI_2 - 1e-9), |r| {
+                (r.min(), r.max())
+            });
         let scale = last.position.abs().max_element() + state.position.abs().max_element();
-        let p_allow = tol.position + 2.0 * noise.position + kinetics2d_verify::position_rounding(scale, interval.saturating_mul(64));
+        let p_allow = tol.position
+            + 2.0 * noise.position
+            + kinetics2d_verify::position_rounding(scale, interval.saturating_mul(64));
         let h_allow = noise.heading + tol.heading;
         let v_allow = noise.speed + tol.speed;
         let recorded = |rec: Option<f64>, allow: f64| rec.filter(|_| allow.is_finite());
@@ -247,11 +257,7 @@ impl<T: TireModel + Copy + core::fmt::Debug> SingleTrackDrift<T> {
                 off(rear, next.omega_rear, w_allow),
             ])
         };
-        let score = |r: &[f64; 8]| {
-            r[2..]
-                .iter()
-                .fold(r[0].hypot(r[1]), |m, v| m.max(v.abs()))
-        };
+        let score = |r: &[f64; 8]| r[2..].iter().fold(r[0].hypot(r[1]), |m, v| m.max(v.abs()));
         let mut best = ([0.0; 4], f64::INFINITY);
         let consider = |x: [f64; 4], best: &mut ([f64; 4], f64)| -> Option<[f64; 8]> {
             let r = run(x)?;
@@ -277,7 +283,7 @@ impl<T: TireModel + Copy + core::fmt::Debug> SingleTrackDrift<T> {
             .into_iter()
             .enumerate()
         {
-            let var = if k == 1 { 0 } else { 1 };
+            let var = usize::from(k != 1);
             let Some(r1) = consider(x, &mut best) else {
                 break;
             };
@@ -286,7 +292,11 @@ impl<T: TireModel + Copy + core::fmt::Debug> SingleTrackDrift<T> {
             }
             let step = if var == 0 { 0.5 } else { 0.05 };
             let mut x2 = x;
-            x2[var] = if x[var] + step <= hi { x[var] + step } else { x[var] - step };
+            x2[var] = if x[var] + step <= hi {
+                x[var] + step
+            } else {
+                x[var] - step
+            };
             let Some(r2) = consider(x2, &mut best) else {
                 break;
             };

@@ -37,7 +37,10 @@ fn legal_transition_is_reproduced() {
     assert!(t.valid && t.violations.is_empty(), "{t:?}");
     assert_eq!(t.decided_by, Decision::Reproduced, "{t:?}");
     let action = t.inferred.unwrap().action;
-    assert!((action.accel - 1.0).abs() < 1e-3 && (action.steer - 0.05).abs() < 1e-3, "{action:?}");
+    assert!(
+        (action.accel - 1.0).abs() < 1e-3 && (action.steer - 0.05).abs() < 1e-3,
+        "{action:?}"
+    );
 }
 
 #[test]

@@ -102,21 +102,36 @@ fn start_and_action(rng: &mut Rng, m: &SingleTrackDrift, carried: bool) -> (Stat
         1 => v_hi,
         _ => rng.uniform(2.0, v_hi),
     };
-    let mut start = State::new(0, rng.uniform(-1e3, 1e3), rng.uniform(-1e3, 1e3), rng.uniform(-7.0, 7.0), speed);
+    let mut start = State::new(
+        0,
+        rng.uniform(-1e3, 1e3),
+        rng.uniform(-1e3, 1e3),
+        rng.uniform(-7.0, 7.0),
+        speed,
+    );
     if carried {
         let roll = speed / m.params().radius;
         start = start
             .with_yaw_rate(rng.uniform(-0.5, 0.5))
             .with_slip_angle(rng.uniform(-0.05, 0.05))
-            .with_wheel_speeds(roll * rng.uniform(0.95, 1.05), roll * rng.uniform(0.95, 1.05));
+            .with_wheel_speeds(
+                roll * rng.uniform(0.95, 1.05),
+                roll * rng.uniform(0.95, 1.05),
+            );
     }
-    let (a_lo, a_hi) = m.accel_range().map_or((-11.5, 11.5), |r| (r.min(), r.max()));
-    (start, VehicleAction::new(rng.uniform(a_lo * 1.2, a_hi * 1.2), rng.uniform(-1.2, 1.2)))
+    let (a_lo, a_hi) = m
+        .accel_range()
+        .map_or((-11.5, 11.5), |r| (r.min(), r.max()));
+    (
+        start,
+        VehicleAction::new(rng.uniform(a_lo * 1.2, a_hi * 1.2), rng.uniform(-1.2, 1.2)),
+    )
 }
 
 fn valid(m: &SingleTrackDrift, b: &State, a: &State, interval: u32, noise: &Noise) -> bool {
     let mut out = Vec::new();
-    m.check_bounds_with(b, a, interval, noise, &mut out).unwrap();
+    m.check_bounds_with(b, a, interval, noise, &mut out)
+        .unwrap();
     out.is_empty()
 }
 
@@ -132,7 +147,10 @@ fn ten_thousand_noisy_own_transitions_are_accepted() {
         // Short intervals: the drift model's step is costly (wheel solves per sub-step).
         let interval = rng.pick(&[20, 30, 50]);
         let next = m.step(&start, action, Some(interval)).unwrap().state;
-        let (a, mut b) = (perturb(&mut rng, &start, &noise), perturb(&mut rng, &next, &noise));
+        let (a, mut b) = (
+            perturb(&mut rng, &start, &noise),
+            perturb(&mut rng, &next, &noise),
+        );
         if !carried {
             (b.yaw_rate, b.slip_angle, b.omega_front, b.omega_rear) = (None, None, None, None);
         }
@@ -143,7 +161,9 @@ fn ten_thousand_noisy_own_transitions_are_accepted() {
             m.params()
         );
         if case % 50 == 0 {
-            let t = m.check_transition_with(&b, &a, Some(interval), &noise).unwrap();
+            let t = m
+                .check_transition_with(&b, &a, Some(interval), &noise)
+                .unwrap();
             assert!(t.valid, "case {case}: {t:?}");
             searched += 1;
         }
@@ -163,11 +183,18 @@ fn impossible_transitions_beyond_the_friction_reach_are_rejected() {
         let carried = rng.below(2) == 0;
         let (start, action) = start_and_action(&mut rng, &m, carried);
         let next = m.step(&start, action, Some(interval)).unwrap().state;
-        let (a, b) = (perturb(&mut rng, &start, &noise), perturb(&mut rng, &next, &noise));
+        let (a, b) = (
+            perturb(&mut rng, &start, &noise),
+            perturb(&mut rng, &next, &noise),
+        );
         // The friction bound's reach: |v̇| ≤ a_max + μ̂ g.
-        let a_cmd = m.accel_range().map_or(0.0, |r| r.min().abs().max(r.max().abs()));
+        let a_cmd = m
+            .accel_range()
+            .map_or(0.0, |r| r.min().abs().max(r.max().abs()));
         let reach_a = a_cmd + m.friction_bound() * G;
-        let v_top = m.speed_range().map_or(f64::INFINITY, |r| r.max());
+        let v_top = m
+            .speed_range()
+            .map_or(f64::INFINITY, kinetics2d_state::Bounds::max);
         #[allow(clippy::cast_precision_loss)]
         let h = m.params().delta_t.unwrap_or(5) as f64 / 1000.0;
         let fastest = (a.speed.abs() + noise.speed).max(b.speed.abs() + noise.speed) + reach_a * t;
@@ -179,26 +206,40 @@ fn impossible_transitions_beyond_the_friction_reach_are_rejected() {
             position: a.position + DVec2::new(far * dir.cos(), far * dir.sin()),
             ..b
         };
-        assert!(!valid(&m, &teleport, &a, interval, &noise), "case {case}: teleport {far}");
+        assert!(
+            !valid(&m, &teleport, &a, interval, &noise),
+            "case {case}: teleport {far}"
+        );
         let sign = if rng.below(2) == 0 { 1.0 } else { -1.0 };
         let target = a.speed + sign * ((reach_a * t + 2.0 * noise.speed) * margin + 1e-6);
         if (0.0..=v_top).contains(&target) {
             let jumped = State { speed: target, ..b };
-            assert!(!valid(&m, &jumped, &a, interval, &noise), "case {case}: jump to {target}");
+            assert!(
+                !valid(&m, &jumped, &a, interval, &noise),
+                "case {case}: jump to {target}"
+            );
         }
         // The friction bound on the heading (docs/verification.md, drift model).
-        let d_max = m.steer_range().map_or(1.0, |r| r.max());
+        let d_max = m.steer_range().map_or(1.0, kinetics2d_state::Bounds::max);
         if d_max < FRAC_PI_2 {
             let c_l = m.params().lf + m.params().lr;
             let tan = d_max.tan();
             let yaw_kin = travel / t * tan / c_l;
             let yaw0 = a.yaw_rate.map_or(yaw_kin, |r| r.abs() + noise.yaw_rate);
             let p = m.params();
-            let yaw_acc = m.friction_bound() * p.mass * G * (2.0 * p.lf + p.lr) / p.i_z + a_cmd * tan / c_l;
-            let turn = ((yaw0 + yaw_acc * t).max(yaw_kin) * t + 2.0 * noise.heading) * margin + 1e-6;
+            let yaw_acc =
+                m.friction_bound() * p.mass * G * (2.0 * p.lf + p.lr) / p.i_z + a_cmd * tan / c_l;
+            let turn =
+                ((yaw0 + yaw_acc * t).max(yaw_kin) * t + 2.0 * noise.heading) * margin + 1e-6;
             if turn < PI {
-                let turned = State { heading: a.heading + sign * turn, ..b };
-                assert!(!valid(&m, &turned, &a, interval, &noise), "case {case}: turn {turn}");
+                let turned = State {
+                    heading: a.heading + sign * turn,
+                    ..b
+                };
+                assert!(
+                    !valid(&m, &turned, &a, interval, &noise),
+                    "case {case}: turn {turn}"
+                );
                 turns += 1;
             }
         }
@@ -228,15 +269,24 @@ fn tighter_limits_never_accept_more() {
         let (start, action) = start_and_action(&mut rng, producer, carried);
         let interval = rng.pick(&[20, 40, 100, 200]);
         let next = producer.step(&start, action, Some(interval)).unwrap().state;
-        let (a, mut b) = (perturb(&mut rng, &start, &noise), perturb(&mut rng, &next, &noise));
+        let (a, mut b) = (
+            perturb(&mut rng, &start, &noise),
+            perturb(&mut rng, &next, &noise),
+        );
         match rng.below(4) {
             0 => b.position += DVec2::new(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)),
             1 => b.heading += rng.uniform(-1.0, 1.0),
             2 => b.speed += rng.uniform(-3.0, 3.0),
             _ => {}
         }
-        let (t, l) = (valid(&tight, &b, &a, interval, &noise), valid(&loose, &b, &a, interval, &noise));
-        assert!(!t || l, "case {case}: tight accepts, loose rejects\n{a:?} -> {b:?}");
+        let (t, l) = (
+            valid(&tight, &b, &a, interval, &noise),
+            valid(&loose, &b, &a, interval, &noise),
+        );
+        assert!(
+            !t || l,
+            "case {case}: tight accepts, loose rejects\n{a:?} -> {b:?}"
+        );
         match (t, l) {
             (true, true) => both += 1,
             (false, true) => only_loose += 1,

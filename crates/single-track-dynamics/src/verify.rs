@@ -224,8 +224,14 @@ impl SingleTrackDynamics {
         let accel = self.accel_range()?;
         let p = self.params();
         // The hold semantics: any acceleration of the range, and 0 once the speed is held.
-        let (a_lo, a_hi) = ((accel.min() - tol.accel).min(0.0), (accel.max() + tol.accel).max(0.0));
-        let (lo, hi) = (DynamicInput::new(p, a_lo, 0.0), DynamicInput::new(p, a_hi, 0.0));
+        let (a_lo, a_hi) = (
+            (accel.min() - tol.accel).min(0.0),
+            (accel.max() + tol.accel).max(0.0),
+        );
+        let (lo, hi) = (
+            DynamicInput::new(p, a_lo, 0.0),
+            DynamicInput::new(p, a_hi, 0.0),
+        );
         let over_a = |f: fn(&DynamicInput) -> f64| Iv::of(f(&lo), f(&hi));
         let c1 = over_a(|i| i.mu_m_iz * (i.lf2_cf_ff + i.lr2_cr_fr));
         let c12 = over_a(|i| i.mu_m_iz * (i.lr_cr_fr - i.lf_cf_ff));
@@ -248,7 +254,7 @@ impl SingleTrackDynamics {
         let v_fast = worst.fast_speed(schedule.max_h()).max(DYNAMIC_SPEED);
         let dt = speed.dt;
         let v_min = speed.lowest(0.0).min(speed.lowest(dt));
-        if !(v_min >= v_fast) || !v_fast.is_finite() {
+        if v_min.is_nan() || v_min < v_fast || !v_fast.is_finite() {
             return None;
         }
         let d_max = steer.min().abs().max(steer.max().abs());
@@ -333,7 +339,10 @@ impl SingleTrackDynamics {
                 );
                 y4 = add(
                     mat_vec(&plus(plus(first(1.0), &a2, h2 / 2.0), &a3, h2 * h / 4.0), u),
-                    add(scale(bhat, h), add(scale(ab, h2 / 2.0), scale(a2b, h2 * h / 4.0))),
+                    add(
+                        scale(bhat, h),
+                        add(scale(ab, h2 / 2.0), scale(a2b, h2 * h / 4.0)),
+                    ),
                 );
                 m = plus(
                     plus(plus(first(1.0), &a2, h2 / 2.0), &a3, h2 * h / 6.0),
@@ -371,6 +380,7 @@ impl SingleTrackDynamics {
     /// noise, searched over `[accel, steer, start speed offset, start heading offset]` from the
     /// kinematic closed form (a from the speed change, δ from the heading change over the
     /// travel).
+    #[allow(clippy::too_many_lines)]
     fn reproduce(
         &self,
         state: &State,
@@ -400,7 +410,11 @@ impl SingleTrackDynamics {
             let c = turn * l / s;
             let k = p.lr / l;
             let q = 1.0 - k * k * c * c;
-            if q > 0.0 { (c / q.sqrt()).atan() } else { (FRAC_PI_2 - 1e-9).copysign(c) }
+            if q > 0.0 {
+                (c / q.sqrt()).atan()
+            } else {
+                (FRAC_PI_2 - 1e-9).copysign(c)
+            }
         } else {
             0.0
         };
@@ -451,7 +465,7 @@ impl SingleTrackDynamics {
             0.0,
         ];
         let mut best = (x0, f64::INFINITY);
-        let mut consider = |x: [f64; 4], best: &mut ([f64; 4], f64)| -> Option<[f64; 6]> {
+        let consider = |x: [f64; 4], best: &mut ([f64; 4], f64)| -> Option<[f64; 6]> {
             let r = run(x)?;
             let s = score(&r);
             if s < best.1 {
@@ -463,7 +477,11 @@ impl SingleTrackDynamics {
         // steering angles lands on the heading change.
         if let Some(r1) = consider(x0, &mut best) {
             if best.1 > 1.0 {
-                let d2 = if x0[1] + 0.05 <= d_max { x0[1] + 0.05 } else { x0[1] - 0.05 };
+                let d2 = if x0[1] + 0.05 <= d_max {
+                    x0[1] + 0.05
+                } else {
+                    x0[1] - 0.05
+                };
                 let x1 = [x0[0], d2, x0[2], x0[3]];
                 if let Some(r2) = consider(x1, &mut best) {
                     let slope = (r2[2] - r1[2]) / (d2 - x0[1]);

@@ -41,7 +41,10 @@ fn legal_transition_passes_the_outer_bounds() {
     assert!(t.valid && t.violations.is_empty(), "{t:?}");
     assert_eq!(t.decided_by, Decision::Reproduced);
     let action = t.inferred.unwrap().action;
-    assert!((action.accel - 1.0).abs() < 1e-4 && (action.steer - 0.2).abs() < 1e-4, "{action:?}");
+    assert!(
+        (action.accel - 1.0).abs() < 1e-4 && (action.steer - 0.2).abs() < 1e-4,
+        "{action:?}"
+    );
 }
 
 #[test]

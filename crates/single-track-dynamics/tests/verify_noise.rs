@@ -106,7 +106,11 @@ fn model(rng: &mut Rng) -> SingleTrackDynamics {
     .unwrap()
 }
 
-fn start_and_action(rng: &mut Rng, m: &SingleTrackDynamics, carried: bool) -> (State, VehicleAction) {
+fn start_and_action(
+    rng: &mut Rng,
+    m: &SingleTrackDynamics,
+    carried: bool,
+) -> (State, VehicleAction) {
     let (v_lo, v_hi) = m.speed_range().map_or((-5.0, 40.0), |r| (r.min(), r.max()));
     let speed = match rng.below(8) {
         0 => v_lo,
@@ -114,13 +118,21 @@ fn start_and_action(rng: &mut Rng, m: &SingleTrackDynamics, carried: bool) -> (S
         2 => rng.uniform(0.0, 2.0).clamp(v_lo, v_hi),
         _ => rng.uniform(v_lo, v_hi),
     };
-    let mut start = State::new(0, rng.uniform(-1e3, 1e3), rng.uniform(-1e3, 1e3), rng.uniform(-7.0, 7.0), speed);
+    let mut start = State::new(
+        0,
+        rng.uniform(-1e3, 1e3),
+        rng.uniform(-1e3, 1e3),
+        rng.uniform(-7.0, 7.0),
+        speed,
+    );
     if carried {
         start = start
             .with_yaw_rate(rng.uniform(-0.5, 0.5))
             .with_slip_angle(rng.uniform(-0.05, 0.05));
     }
-    let (a_lo, a_hi) = m.accel_range().map_or((-10.0, 10.0), |r| (r.min(), r.max()));
+    let (a_lo, a_hi) = m
+        .accel_range()
+        .map_or((-10.0, 10.0), |r| (r.min(), r.max()));
     let accel = rng.uniform(a_lo * 1.2, a_hi * 1.2);
     let steer = rng.uniform(-1.0, 1.0);
     (start, VehicleAction::new(accel, steer))
@@ -138,13 +150,18 @@ fn ten_thousand_noisy_own_transitions_are_accepted() {
         let any = 1 + rng.below(400);
         let interval = rng.pick(&[20, 40, 100, 200, 400, any]);
         let next = m.step(&start, action, Some(interval)).unwrap().state;
-        let (a, mut b) = (perturb(&mut rng, &start, &noise), perturb(&mut rng, &next, &noise));
+        let (a, mut b) = (
+            perturb(&mut rng, &start, &noise),
+            perturb(&mut rng, &next, &noise),
+        );
         if !carried {
             // Data without yaw rate and slip angle: the end state's are not recorded either.
             b.yaw_rate = None;
             b.slip_angle = None;
         }
-        let t = m.check_transition_with(&b, &a, Some(interval), &noise).unwrap();
+        let t = m
+            .check_transition_with(&b, &a, Some(interval), &noise)
+            .unwrap();
         assert!(
             t.valid,
             "case {case}: {:?} noise {noise:?}\naction {action:?} over {interval} ms\ntrue \
@@ -163,8 +180,10 @@ fn ten_thousand_noisy_own_transitions_are_accepted() {
 /// accelerations, from the recorded start and its yaw rate and slip angle at the ends of their
 /// noise.
 fn own_turn(m: &SingleTrackDynamics, a: &State, interval: u32, noise: &Noise) -> f64 {
-    let (lo, hi) = m.accel_range().map_or((-10.0, 10.0), |r| (r.min(), r.max()));
-    let d = m.steer_range().map_or(1.0, |r| r.max());
+    let (lo, hi) = m
+        .accel_range()
+        .map_or((-10.0, 10.0), |r| (r.min(), r.max()));
+    let d = m.steer_range().map_or(1.0, kinetics2d_state::Bounds::max);
     let mut starts = vec![*a];
     if let (Some(r), Some(b)) = (a.yaw_rate, a.slip_angle) {
         for (dr, db) in [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)] {
@@ -179,7 +198,10 @@ fn own_turn(m: &SingleTrackDynamics, a: &State, interval: u32, noise: &Noise) ->
         for k in 0..=4 {
             let accel = lo + (hi - lo) * f64::from(k) / 4.0;
             for steer in [-d, d] {
-                let n = m.step(s, VehicleAction::new(accel, steer), Some(interval)).unwrap().state;
+                let n = m
+                    .step(s, VehicleAction::new(accel, steer), Some(interval))
+                    .unwrap()
+                    .state;
                 most = most.max(heading_change(a.heading, n.heading).abs());
             }
         }
@@ -199,9 +221,16 @@ fn impossible_transitions_are_rejected() {
         let carried = rng.below(2) == 0;
         let (start, action) = start_and_action(&mut rng, &m, carried);
         let next = m.step(&start, action, Some(interval)).unwrap().state;
-        let (a, b) = (perturb(&mut rng, &start, &noise), perturb(&mut rng, &next, &noise));
-        let a_max = m.accel_range().map_or(f64::INFINITY, |r| r.min().abs().max(r.max().abs()));
-        let v_max = m.speed_range().map_or(f64::INFINITY, |r| r.min().abs().max(r.max().abs()));
+        let (a, b) = (
+            perturb(&mut rng, &start, &noise),
+            perturb(&mut rng, &next, &noise),
+        );
+        let a_max = m
+            .accel_range()
+            .map_or(f64::INFINITY, |r| r.min().abs().max(r.max().abs()));
+        let v_max = m
+            .speed_range()
+            .map_or(f64::INFINITY, |r| r.min().abs().max(r.max().abs()));
         let h = f64::from(m.delta_t()) / 1000.0;
         let mut travel = ((a.speed.abs() + noise.speed) * t + 0.5 * a_max * t * t).min(v_max * t);
         if m.params().backend == Backend::Euler {
@@ -213,23 +242,45 @@ fn impossible_transitions_are_rejected() {
             position: a.position + DVec2::new(far * dir.cos(), far * dir.sin()),
             ..b
         };
-        let v = m.check_transition_with(&teleport, &a, Some(interval), &noise).unwrap();
-        assert!(!v.valid, "case {case}: teleport {far} m over {interval} ms: {v:?}");
+        let v = m
+            .check_transition_with(&teleport, &a, Some(interval), &noise)
+            .unwrap();
+        assert!(
+            !v.valid,
+            "case {case}: teleport {far} m over {interval} ms: {v:?}"
+        );
         teleports += 1;
         let jump = (a_max * t + 2.0 * noise.speed) * 1.001 + 1e-6;
         let sign = if rng.below(2) == 0 { 1.0 } else { -1.0 };
-        let jumped = State { speed: a.speed + sign * jump, ..b };
-        let v = m.check_transition_with(&jumped, &a, Some(interval), &noise).unwrap();
-        assert!(!v.valid, "case {case}: speed jump {jump} m/s over {interval} ms: {v:?}");
+        let jumped = State {
+            speed: a.speed + sign * jump,
+            ..b
+        };
+        let v = m
+            .check_transition_with(&jumped, &a, Some(interval), &noise)
+            .unwrap();
+        assert!(
+            !v.valid,
+            "case {case}: speed jump {jump} m/s over {interval} ms: {v:?}"
+        );
         jumps += 1;
         // Heading jumps where the bound is stated: 20 m/s and more over at most 100 ms in
         // sub-steps of 5 ms.
         if a.speed - noise.speed >= 20.0 && interval <= 100 && m.delta_t() <= 5 {
             let turn = 2.0 * own_turn(&m, &a, interval, &noise) + 2.0 * noise.heading;
             if turn < PI {
-                let turned = State { heading: a.heading + sign * turn, ..b };
-                let v = m.check_transition_with(&turned, &a, Some(interval), &noise).unwrap();
-                assert!(!v.valid, "case {case}: turn {turn} rad over {interval} ms: {v:?}\n{:?} {noise:?}\n{a:?}", m.params());
+                let turned = State {
+                    heading: a.heading + sign * turn,
+                    ..b
+                };
+                let v = m
+                    .check_transition_with(&turned, &a, Some(interval), &noise)
+                    .unwrap();
+                assert!(
+                    !v.valid,
+                    "case {case}: turn {turn} rad over {interval} ms: {v:?}\n{:?} {noise:?}\n{a:?}",
+                    m.params()
+                );
                 turns += 1;
             }
         }
@@ -251,7 +302,10 @@ fn a_heading_jump_of_1_2_rad_in_100_ms_at_10_m_s_is_rejected() {
     })
     .unwrap();
     let last = State::new(0, 0.0, 0.0, 0.0, 10.0);
-    let next = m.step(&last, VehicleAction::new(0.0, 0.0), None).unwrap().state;
+    let next = m
+        .step(&last, VehicleAction::new(0.0, 0.0), None)
+        .unwrap()
+        .state;
     for carried in [false, true] {
         let mut jumped = next;
         jumped.heading += 1.2;
@@ -260,8 +314,14 @@ fn a_heading_jump_of_1_2_rad_in_100_ms_at_10_m_s_is_rejected() {
             jumped.slip_angle = None;
         }
         for noise in [Noise::NONE, Noise::new(0.1, 0.05, 0.5)] {
-            let t = m.check_transition_with(&jumped, &last, None, &noise).unwrap();
-            assert_eq!(t.rejected_by().map(|v| v.check), Some(Check::Heading), "{t:?}");
+            let t = m
+                .check_transition_with(&jumped, &last, None, &noise)
+                .unwrap();
+            assert_eq!(
+                t.rejected_by().map(|v| v.check),
+                Some(Check::Heading),
+                "{t:?}"
+            );
         }
     }
 }
@@ -270,7 +330,10 @@ fn a_heading_jump_of_1_2_rad_in_100_ms_at_10_m_s_is_rejected() {
 fn out_of_range_steering_at_speed_is_rejected() {
     // tactics2d's test steps with steering beyond the range unclipped: a model with twice the
     // range produces the transitions, the model with the range must reject them.
-    for params in [SingleTrackDynamicsParams::default(), SingleTrackDynamicsParams::bmw_320i()] {
+    for params in [
+        SingleTrackDynamicsParams::default(),
+        SingleTrackDynamicsParams::bmw_320i(),
+    ] {
         let m = SingleTrackDynamics::new(SingleTrackDynamicsParams {
             steer_range: RangeSpec::Pair(-0.3, 0.3),
             accel_range: RangeSpec::Pair(-8.0, 3.0),
@@ -285,10 +348,18 @@ fn out_of_range_steering_at_speed_is_rejected() {
         .unwrap();
         for v in [20.0, 30.0, 40.0] {
             for interval in [20, 50, 100] {
-                let last = State::new(0, 0.0, 0.0, 0.0, v).with_yaw_rate(0.0).with_slip_angle(0.0);
-                let inside = m.step(&last, VehicleAction::new(0.0, 0.3), Some(interval)).unwrap().state;
+                let last = State::new(0, 0.0, 0.0, 0.0, v)
+                    .with_yaw_rate(0.0)
+                    .with_slip_angle(0.0);
+                let inside = m
+                    .step(&last, VehicleAction::new(0.0, 0.3), Some(interval))
+                    .unwrap()
+                    .state;
                 assert!(m.check_transition(&inside, &last, None).unwrap().valid);
-                let beyond = wide.step(&last, VehicleAction::new(0.0, 0.6), Some(interval)).unwrap().state;
+                let beyond = wide
+                    .step(&last, VehicleAction::new(0.0, 0.6), Some(interval))
+                    .unwrap()
+                    .state;
                 let t = m.check_transition(&beyond, &last, None).unwrap();
                 assert!(!t.valid, "{v} m/s over {interval} ms: {t:?}");
             }
@@ -318,7 +389,10 @@ fn tighter_limits_never_accept_more() {
         let (start, action) = start_and_action(&mut rng, producer, carried);
         let interval = rng.pick(&[20, 40, 100, 200, 400]);
         let next = producer.step(&start, action, Some(interval)).unwrap().state;
-        let (a, mut b) = (perturb(&mut rng, &start, &noise), perturb(&mut rng, &next, &noise));
+        let (a, mut b) = (
+            perturb(&mut rng, &start, &noise),
+            perturb(&mut rng, &next, &noise),
+        );
         match rng.below(4) {
             0 => b.position += DVec2::new(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)),
             1 => b.heading += rng.uniform(-0.2, 0.2),
@@ -337,7 +411,10 @@ fn tighter_limits_never_accept_more() {
             out.is_empty()
         };
         let (t, l) = (valid(&tight), valid(&loose));
-        assert!(!t || l, "case {case}: tight rejects, loose accepts\n{a:?} -> {b:?}");
+        assert!(
+            !t || l,
+            "case {case}: tight rejects, loose accepts\n{a:?} -> {b:?}"
+        );
         match (t, l) {
             (true, true) => both += 1,
             (false, true) => only_loose += 1,

@@ -212,7 +212,8 @@ impl SingleTrackKinematics {
         }
         let dp = state.position - last.position;
         let chord = dp.length();
-        let scale = last.position.abs().max_element() + state.position.abs().max_element() + abs_travel;
+        let scale =
+            last.position.abs().max_element() + state.position.abs().max_element() + abs_travel;
         let slack = position_slack + arc_error + position_rounding(scale, n);
         let turn = heading_change(last.heading, state.heading);
         let windings: Vec<f64> = (-3..=3)
@@ -246,7 +247,8 @@ impl SingleTrackKinematics {
         // The chord's direction against the heading turned by the slip angle.
         if chord > slack {
             let spread = (slack / chord).asin();
-            let (g_lo, g_hi) = yaw_per_speed_range(self.params().lf, self.params().lr, self.steer_range());
+            let (g_lo, g_hi) =
+                yaw_per_speed_range(self.params().lf, self.params().lr, self.steer_range());
             let lr = self.params().lr;
             let toward = dp.y.atan2(dp.x) - last.heading;
             let mut misfit = f64::INFINITY;
@@ -256,7 +258,9 @@ impl SingleTrackKinematics {
                 // (the chord points back); a turn that may be a whole number of turns leaves the
                 // direction open.
                 let turns = |t: f64| (t.abs() / TAU).floor();
-                if turns(t_lo) != turns(t_hi) || (t_lo < 0.0 && t_hi > 0.0 && t_lo.abs().max(t_hi) >= TAU) {
+                if turns(t_lo) != turns(t_hi)
+                    || (t_lo < 0.0 && t_hi > 0.0 && t_lo.abs().max(t_hi) >= TAU)
+                {
                     misfit = 0.0;
                     continue;
                 }
@@ -265,15 +269,13 @@ impl SingleTrackKinematics {
                     if lo > hi || (lo == hi && lo == 0.0) {
                         continue;
                     }
-                    let Some((r_lo, r_hi)) = ratio_range(t_lo, t_hi, lo, hi) else {
-                        continue;
-                    };
+                    let (r_lo, r_hi) = ratio_range(t_lo, t_hi, lo, hi);
                     let (gl, gh) = (r_lo.max(g_lo), r_hi.min(g_hi));
                     if gl > gh {
                         continue;
                     }
                     let beta = |g: f64| (lr * g).clamp(-1.0, 1.0).asin();
-                    let target = toward - 0.5 * mid + if back != flip { PI } else { 0.0 };
+                    let target = toward - 0.5 * mid + if back == flip { 0.0 } else { PI };
                     misfit = misfit.min(angle_outside(target, beta(gl), beta(gh)));
                 }
             }
@@ -411,9 +413,9 @@ impl SingleTrackKinematics {
         if targets.is_empty() {
             targets.push(turn);
         }
-        let limit_touched = self.speed_range().is_some_and(|r| {
-            speed.v1_hi >= r.max() || speed.v1_lo <= r.min()
-        });
+        let limit_touched = self
+            .speed_range()
+            .is_some_and(|r| speed.v1_hi >= r.max() || speed.v1_lo <= r.min());
         let mut accels = [a_rec.clamp(a_min, a_max), f64::NAN];
         if limit_touched {
             accels[1] = if state.speed >= v0 { a_max } else { a_min };
@@ -483,8 +485,7 @@ impl SingleTrackKinematics {
         let noisy = !noise.is_none();
         if noisy && chord > 0.0 {
             let lr = self.params().lr;
-            let (g_lo, g_hi) =
-                yaw_per_speed_range(self.params().lf, lr, self.steer_range());
+            let (g_lo, g_hi) = yaw_per_speed_range(self.params().lf, lr, self.steer_range());
             let toward = heading_change(last.heading, dp.y.atan2(dp.x));
             let sd = noise.heading + tol.heading;
             let spread = (g.position_slack / chord).min(1.0).asin().max(1e-9);
@@ -497,7 +498,11 @@ impl SingleTrackKinematics {
             for _ in 0..2 {
                 let back = s < 0.0 || (s == 0.0 && toward.abs() > FRAC_PI_2);
                 let sign = if back { -1.0 } else { 1.0 };
-                let curv = if s.abs() > 1e-9 { (theta / s).clamp(g_lo, g_hi) } else { 0.0 };
+                let curv = if s.abs() > 1e-9 {
+                    (theta / s).clamp(g_lo, g_hi)
+                } else {
+                    0.0
+                };
                 let sin_b = (lr * curv).clamp(-0.999_999, 0.999_999);
                 let beta = sin_b.asin();
                 let dbeta = if s.abs() > 1e-9 {
@@ -509,7 +514,7 @@ impl SingleTrackKinematics {
                 // η + β + β'(θ − θc) + θ/2 = toward (reversing: + π), prior η = 0.
                 // Beyond a full turn the chord points back (sinc(θ/2) < 0).
                 let flip = (theta.abs() / TAU).floor() % 2.0 == 1.0;
-                let dir_target = heading_change(0.0, toward - if back != flip { PI } else { 0.0 });
+                let dir_target = heading_change(0.0, toward - if back == flip { 0.0 } else { PI });
                 if sd > 0.0 {
                     let rows = [
                         ([1.0 / sd, 1.0 / sd], target / sd),
@@ -540,7 +545,9 @@ impl SingleTrackKinematics {
                 // The travel from the chord of the arc with this turn.
                 let shrink = sinc(0.5 * theta).abs();
                 let arc = sign * chord / shrink;
-                let want = ((arc - base) / dt + (v0 - last.speed)).max(nu_lo).min(nu_hi);
+                let want = ((arc - base) / dt + (v0 - last.speed))
+                    .max(nu_lo)
+                    .min(nu_hi);
                 if want.is_finite() && nu_lo <= nu_hi && shrink > 1e-3 {
                     nu = want;
                     s = base + (nu - (v0 - last.speed)) * dt;
@@ -553,29 +560,29 @@ impl SingleTrackKinematics {
 }
 
 /// The range of `θ/s` over `θ ∈ [t_lo, t_hi]`, `s ∈ [s_lo, s_hi]` with `s` of one sign (an end
-/// may be 0: the ratio is then unbounded on that side); `None` when it is everything.
-fn ratio_range(t_lo: f64, t_hi: f64, s_lo: f64, s_hi: f64) -> Option<(f64, f64)> {
+/// may be 0: the ratio is then unbounded on that side).
+fn ratio_range(t_lo: f64, t_hi: f64, s_lo: f64, s_hi: f64) -> (f64, f64) {
     let zero_end = s_lo == 0.0 || s_hi == 0.0;
     if zero_end {
         let other = if s_lo == 0.0 { s_hi } else { s_lo };
         if t_lo <= 0.0 && t_hi >= 0.0 {
-            return Some((f64::NEG_INFINITY, f64::INFINITY));
+            return (f64::NEG_INFINITY, f64::INFINITY);
         }
         // θ of one sign over s from 0 to `other`: from θ/other (smallest |θ|, farthest s) out to
         // ±∞.
         let near = if t_lo > 0.0 { t_lo } else { t_hi };
         let r = near / other;
-        return Some(if (near > 0.0) == (other > 0.0) {
+        return if (near > 0.0) == (other > 0.0) {
             (r, f64::INFINITY)
         } else {
             (f64::NEG_INFINITY, r)
-        });
+        };
     }
     let c = [t_lo / s_lo, t_lo / s_hi, t_hi / s_lo, t_hi / s_hi];
-    Some((
+    (
         c.iter().copied().fold(f64::INFINITY, f64::min),
         c.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-    ))
+    )
 }
 
 /// The angular distance from `a` to the arc `[lo, hi]` (`lo ≤ hi`, within `(−π/2, π/2)`), rad.

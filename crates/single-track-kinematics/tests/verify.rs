@@ -138,7 +138,10 @@ fn rejects_what_no_action_reproduces() {
     assert!(d.value < d.limit && (d.limit - 1.0).abs() < 1e-5, "{d:?}");
     let v = t.violations[1];
     assert_eq!(v.check, Check::Direction);
-    assert!((v.value - (0.05f64 / 0.95).atan()).abs() < 1e-5 && v.limit < 1e-5, "{v:?}");
+    assert!(
+        (v.value - (0.05f64 / 0.95).atan()).abs() < 1e-5 && v.limit < 1e-5,
+        "{v:?}"
+    );
     // The same check is among the bounds: bounds_only gives the same verdict.
     let mut out = Vec::new();
     m.check_bounds(&next, &last, 100, &mut out).unwrap();

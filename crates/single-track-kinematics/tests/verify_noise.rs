@@ -12,8 +12,8 @@ use kinetics2d_integrate::Backend;
 use kinetics2d_single_track_kinematics::{
     Decision, Noise, SingleTrackKinematics, SingleTrackKinematicsParams,
 };
-use kinetics2d_verify::Verifier;
 use kinetics2d_state::{DVec2, PhysicsModel, RangeSpec, State, VehicleAction};
+use kinetics2d_verify::Verifier;
 
 /// `SplitMix64`: a tiny seeded generator, so that the cases are the same on every run.
 struct Rng(u64);
@@ -97,7 +97,9 @@ fn model(rng: &mut Rng) -> SingleTrackKinematics {
 /// A random state of `m` (speed inside the range, its limits included) and an action that often
 /// goes beyond the ranges.
 fn start_and_action(rng: &mut Rng, m: &SingleTrackKinematics) -> (State, VehicleAction) {
-    let (v_lo, v_hi) = m.speed_range().map_or((-10.0, 40.0), |r| (r.min(), r.max()));
+    let (v_lo, v_hi) = m
+        .speed_range()
+        .map_or((-10.0, 40.0), |r| (r.min(), r.max()));
     let speed = match rng.below(8) {
         0 => v_lo,
         1 => v_hi,
@@ -111,7 +113,9 @@ fn start_and_action(rng: &mut Rng, m: &SingleTrackKinematics) -> (State, Vehicle
         rng.uniform(-7.0, 7.0),
         speed,
     );
-    let (a_lo, a_hi) = m.accel_range().map_or((-12.0, 12.0), |r| (r.min(), r.max()));
+    let (a_lo, a_hi) = m
+        .accel_range()
+        .map_or((-12.0, 12.0), |r| (r.min(), r.max()));
     let accel = rng.uniform(a_lo * 1.3 - 0.5, a_hi * 1.3 + 0.5);
     let steer = match rng.below(6) {
         0 => 0.0,
@@ -138,8 +142,13 @@ fn ten_thousand_noisy_own_transitions_are_accepted() {
         let (start, action) = start_and_action(&mut rng, &m);
         let interval = interval(&mut rng);
         let next = m.step(&start, action, Some(interval)).unwrap().state;
-        let (a, b) = (perturb(&mut rng, &start, &noise), perturb(&mut rng, &next, &noise));
-        let t = m.check_transition_with(&b, &a, Some(interval), &noise).unwrap();
+        let (a, b) = (
+            perturb(&mut rng, &start, &noise),
+            perturb(&mut rng, &next, &noise),
+        );
+        let t = m
+            .check_transition_with(&b, &a, Some(interval), &noise)
+            .unwrap();
         assert!(
             t.valid,
             "case {case}: {:?} noise {noise:?}\naction {action:?} over {interval} ms\ntrue \
@@ -183,7 +192,10 @@ fn impossible_transitions_beyond_reach_plus_twice_the_noise_are_rejected() {
         let t = f64::from(interval) / 1000.0;
         let (start, action) = start_and_action(&mut rng, &m);
         let next = m.step(&start, action, Some(interval)).unwrap().state;
-        let (a, b) = (perturb(&mut rng, &start, &noise), perturb(&mut rng, &next, &noise));
+        let (a, b) = (
+            perturb(&mut rng, &start, &noise),
+            perturb(&mut rng, &next, &noise),
+        );
         let (travel, dv_max) = reach(&m, a.speed, noise.speed, t);
         let margin = 1.001;
         if travel.is_finite() {
@@ -193,16 +205,27 @@ fn impossible_transitions_beyond_reach_plus_twice_the_noise_are_rejected() {
                 position: a.position + DVec2::new(far * dir.cos(), far * dir.sin()),
                 ..b
             };
-            let v = m.check_transition_with(&teleport, &a, Some(interval), &noise).unwrap();
-            assert!(!v.valid, "case {case}: teleport {far} m over {interval} ms: {v:?}\n{:?} {noise:?}\n{a:?}\n{teleport:?}", m.params());
+            let v = m
+                .check_transition_with(&teleport, &a, Some(interval), &noise)
+                .unwrap();
+            assert!(
+                !v.valid,
+                "case {case}: teleport {far} m over {interval} ms: {v:?}\n{:?} {noise:?}\n{a:?}\n{teleport:?}",
+                m.params()
+            );
             teleports += 1;
         }
         if dv_max.is_finite() {
             let sign = if rng.below(2) == 0 { 1.0 } else { -1.0 };
             let jump = (dv_max + 2.0 * noise.speed) * margin + 1e-6;
             let jumped = State::new(b.frame, b.x(), b.y(), b.heading, a.speed + sign * jump);
-            let v = m.check_transition_with(&jumped, &a, Some(interval), &noise).unwrap();
-            assert!(!v.valid, "case {case}: speed jump {jump} m/s over {interval} ms: {v:?}");
+            let v = m
+                .check_transition_with(&jumped, &a, Some(interval), &noise)
+                .unwrap();
+            assert!(
+                !v.valid,
+                "case {case}: speed jump {jump} m/s over {interval} ms: {v:?}"
+            );
             jumps += 1;
         }
         // The largest turn: the largest yaw rate per unit speed times the largest travel.
@@ -210,13 +233,22 @@ fn impossible_transitions_beyond_reach_plus_twice_the_noise_are_rejected() {
         if turn < PI {
             let sign = if rng.below(2) == 0 { 1.0 } else { -1.0 };
             let turned = State::new(b.frame, b.x(), b.y(), a.heading + sign * turn, b.speed);
-            let v = m.check_transition_with(&turned, &a, Some(interval), &noise).unwrap();
-            assert!(!v.valid, "case {case}: turn {turn} rad over {interval} ms: {v:?}\n{:?}\n{a:?}\n{turned:?}", m.params());
+            let v = m
+                .check_transition_with(&turned, &a, Some(interval), &noise)
+                .unwrap();
+            assert!(
+                !v.valid,
+                "case {case}: turn {turn} rad over {interval} ms: {v:?}\n{:?}\n{a:?}\n{turned:?}",
+                m.params()
+            );
             turns += 1;
         }
     }
     eprintln!("{teleports} {jumps} {turns}");
-    assert!(teleports > 1_000 && jumps > 1_000 && turns > 1_000, "{teleports} {jumps} {turns}");
+    assert!(
+        teleports > 1_000 && jumps > 1_000 && turns > 1_000,
+        "{teleports} {jumps} {turns}"
+    );
 }
 
 #[test]
@@ -240,7 +272,10 @@ fn tighter_limits_never_accept_more() {
         let (start, action) = start_and_action(&mut rng, producer);
         let interval = interval(&mut rng);
         let next = producer.step(&start, action, Some(interval)).unwrap().state;
-        let (a, mut b) = (perturb(&mut rng, &start, &noise), perturb(&mut rng, &next, &noise));
+        let (a, mut b) = (
+            perturb(&mut rng, &start, &noise),
+            perturb(&mut rng, &next, &noise),
+        );
         match rng.below(4) {
             0 => b.position += DVec2::new(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)),
             1 => b.heading += rng.uniform(-0.2, 0.2),
@@ -259,7 +294,10 @@ fn tighter_limits_never_accept_more() {
             out.is_empty()
         };
         let (t, l) = (valid(&tight), valid(&loose));
-        assert!(!t || l, "case {case}: tight rejects, loose accepts\n{a:?} -> {b:?}");
+        assert!(
+            !t || l,
+            "case {case}: tight rejects, loose accepts\n{a:?} -> {b:?}"
+        );
         match (t, l) {
             (true, true) => both += 1,
             (false, true) => only_loose += 1,

@@ -20,7 +20,10 @@ struct Track {
 }
 
 fn tracks() -> Vec<Track> {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/real/commonroad_vehicles.jsonl");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/real/commonroad_vehicles.jsonl"
+    );
     let text = std::fs::read_to_string(path).unwrap();
     text.lines()
         .map(|line| {
@@ -118,11 +121,13 @@ fn every_injected_impossibility_is_rejected() {
                 ..b
             };
             let slower = (b.speed - 5.0).max(0.0);
-            let speed_glitch = State::new(b.frame, b.x(), b.y(), b.heading, if slower > 0.0 {
-                slower
-            } else {
-                b.speed + 5.0
-            });
+            let speed_glitch = State::new(
+                b.frame,
+                b.x(),
+                b.y(),
+                b.heading,
+                if slower > 0.0 { slower } else { b.speed + 5.0 },
+            );
             let spun = State::new(b.frame, b.x(), b.y(), b.heading + 1.2 * sign, b.speed);
             for (what, bad) in [
                 ("teleport", teleport),
@@ -132,7 +137,12 @@ fn every_injected_impossibility_is_rejected() {
                 ("5 m/s", speed_glitch),
                 ("1.2 rad", spun),
             ] {
-                assert!(rejected(&bad, &a), "{what} at frame {} of {}: {bad:?} after {a:?}", b.frame, track.source);
+                assert!(
+                    rejected(&bad, &a),
+                    "{what} at frame {} of {}: {bad:?} after {a:?}",
+                    b.frame,
+                    track.source
+                );
                 injected += 1;
             }
         }
@@ -155,5 +165,8 @@ fn every_injected_impossibility_is_rejected() {
         }
     }
     eprintln!("{injected} injected impossibilities and {switches} identity switches rejected");
-    assert!(injected >= 6 * 1_286 && switches > 1_000, "{injected} {switches}");
+    assert!(
+        injected >= 6 * 1_286 && switches > 1_000,
+        "{injected} {switches}"
+    );
 }

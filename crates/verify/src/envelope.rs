@@ -144,14 +144,20 @@ impl SpeedEnvelope {
     #[must_use]
     pub fn max_abs_speed(&self) -> f64 {
         let (lo, hi) = (self.lower(), self.upper());
-        lo.start.abs().max(lo.end.abs()).max(hi.start.abs()).max(hi.end.abs())
+        lo.start
+            .abs()
+            .max(lo.end.abs())
+            .max(hi.start.abs())
+            .max(hi.end.abs())
     }
 
     /// The largest change of speed `|v₁' − v₀'|` of a consistent profile, m/s.
     #[must_use]
     pub fn max_speed_change(&self) -> f64 {
         let up = (self.v1_hi - self.v0_lo).max(0.0).min(self.a_up * self.dt);
-        let down = (self.v0_hi - self.v1_lo).max(0.0).min(-self.a_down * self.dt);
+        let down = (self.v0_hi - self.v1_lo)
+            .max(0.0)
+            .min(-self.a_down * self.dt);
         up.max(down)
     }
 
@@ -177,7 +183,9 @@ impl SpeedEnvelope {
     pub fn max_rise_and_fall(&self) -> (f64, f64) {
         (
             (self.v1_hi - self.v0_lo).max(0.0).min(self.a_up * self.dt),
-            (self.v0_hi - self.v1_lo).max(0.0).min(-self.a_down * self.dt),
+            (self.v0_hi - self.v1_lo)
+                .max(0.0)
+                .min(-self.a_down * self.dt),
         )
     }
 
@@ -366,7 +374,10 @@ pub fn held_accel(
         return None;
     }
     let (a_down, a_up) = accel_range.map_or((f64::NEG_INFINITY, f64::INFINITY), |a| {
-        ((a.min() - tol.accel).min(0.0), (a.max() + tol.accel).max(0.0))
+        (
+            (a.min() - tol.accel).min(0.0),
+            (a.max() + tol.accel).max(0.0),
+        )
     });
     let implied = (v1 - v0) / dt;
     if v1_lo - v0_hi > a_up * dt {
@@ -423,7 +434,13 @@ mod tests {
         Bounds::new("r", a, b).unwrap()
     }
 
-    fn env(v0: f64, v1: f64, dt: f64, speed: Option<Bounds>, accel: Option<Bounds>) -> SpeedEnvelope {
+    fn env(
+        v0: f64,
+        v1: f64,
+        dt: f64,
+        speed: Option<Bounds>,
+        accel: Option<Bounds>,
+    ) -> SpeedEnvelope {
         let mut out = Vec::new();
         let tol = Tolerance {
             speed: 0.0,
@@ -447,7 +464,10 @@ mod tests {
         let e = env(10.0, 10.2, 0.1, None, Some(bounds(-8.0, 4.0)));
         let (lo, hi) = e.travel_range();
         assert!((lo - 1.01).abs() < 1e-9, "{lo}");
-        assert!((hi - (10.0 * 0.05 + 2.0 * 0.05 * 0.05 + 10.2 * 0.05)).abs() < 1e-9, "{hi}");
+        assert!(
+            (hi - (10.0 * 0.05 + 2.0 * 0.05 * 0.05 + 10.2 * 0.05)).abs() < 1e-9,
+            "{hi}"
+        );
         assert!((e.abs_speed_integral() - hi).abs() < 1e-9);
         assert!((e.max_speed_change() - 0.2).abs() < 1e-9);
     }
@@ -455,7 +475,13 @@ mod tests {
     #[test]
     fn integral_through_zero() {
         // v from 1 towards −1 at up to −4 m/s² over 0.5 s (range [−5, 2]), upper 1 → 1 held.
-        let e = env(1.0, -1.0, 0.5, Some(bounds(-5.0, 2.0)), Some(bounds(-4.0, 4.0)));
+        let e = env(
+            1.0,
+            -1.0,
+            0.5,
+            Some(bounds(-5.0, 2.0)),
+            Some(bounds(-4.0, 4.0)),
+        );
         assert!(e.crosses_zero());
         let exact = quad(|t| e.highest(t).abs().max(e.lowest(t).abs()), 0.5);
         assert!((e.abs_speed_integral() - exact).abs() < 1e-9);

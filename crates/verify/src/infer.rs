@@ -207,15 +207,17 @@ where
 fn solve_linear<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> Option<[f64; N]> {
     for col in 0..N {
         let pivot = (col..N).max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))?;
-        if !(a[pivot][col].abs() > 0.0) || !a[pivot][col].is_finite() {
+        let p = a[pivot][col];
+        if p == 0.0 || !p.is_finite() {
             return None;
         }
         a.swap(col, pivot);
         b.swap(col, pivot);
+        let top = a[col];
         for row in col + 1..N {
-            let factor = a[row][col] / a[col][col];
-            for k in col..N {
-                a[row][k] -= factor * a[col][k];
+            let factor = a[row][col] / top[col];
+            for (x, t) in a[row].iter_mut().zip(top.iter()).skip(col) {
+                *x -= factor * t;
             }
             b[row] -= factor * b[col];
         }

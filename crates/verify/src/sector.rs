@@ -95,7 +95,9 @@ impl Sector {
     /// The smallest distance between a point of `self` and a point of `other`.
     #[must_use]
     pub fn distance_to(&self, other: &Self) -> f64 {
-        let radial = (other.r_lo - self.r_hi).max(self.r_lo - other.r_hi).max(0.0);
+        let radial = (other.r_lo - self.r_hi)
+            .max(self.r_lo - other.r_hi)
+            .max(0.0);
         if self.is_annulus() || other.is_annulus() {
             return radial;
         }
@@ -223,7 +225,10 @@ mod tests {
                 .flat_map(|p| pb.iter().map(move |q| (*q - *p).length()))
                 .fold(f64::INFINITY, f64::min);
             assert!(exact <= sampled + 1e-12, "{b:?} {exact} {sampled}");
-            assert!(sampled - exact < spacing(&a) + spacing(&b), "{b:?} {exact} {sampled}");
+            assert!(
+                sampled - exact < spacing(&a) + spacing(&b),
+                "{b:?} {exact} {sampled}"
+            );
         }
     }
 

@@ -97,11 +97,17 @@ fn report_lists_each_transition_with_gaps() {
     assert!(!verify_all(&Toy, &t).unwrap());
     assert!(!bounds_only(&Toy, &t).unwrap());
     assert_eq!(bad.decided_by, Decision::Rejected);
-    assert_eq!(bad.rejected_by().map(|v| v.check), Some(Check::Displacement));
+    assert_eq!(
+        bad.rejected_by().map(|v| v.check),
+        Some(Check::Displacement)
+    );
     assert_eq!(r.transitions[0].decided_by, Decision::Reproduced);
     let mut summary = Summary::default();
     summary.add_report(&r);
-    assert_eq!((summary.transitions, summary.accepted, summary.rejected), (3, 2, 1));
+    assert_eq!(
+        (summary.transitions, summary.accepted, summary.rejected),
+        (3, 2, 1)
+    );
     assert_eq!(summary.rejected_by(Check::Displacement), 1);
     assert_eq!(summary.decided(Decision::Reproduced), 2);
 }
