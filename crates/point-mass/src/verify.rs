@@ -9,10 +9,10 @@
 //! `Δp'/T = (v₀' + v₁')/2 + μ (v₁' − v₀')` with `μ = (1 − t_c/T)/2 ∈ [0, ½ − |v₁' − v₀'|/(2 a_max T)]`.
 //! Necessary conditions (docs/verification.md):
 //! - **speed**: each recorded speed within the noise of the speed range;
-//! - **displacement**: `|Δp| ≤ ∫₀ᵀ min(v_max, |v₀|_max + a_max t) dt + 2 δp`;
 //! - **velocity change**: the distance between the two sectors at most `a_max T`;
 //! - **accel**: `2 dist(Δp/T, S₀)/T` and `2 dist(Δp/T, S₁)/T` (the least position-implied
 //!   accelerations from either end) at most `a_max + 4 δp/T²`;
+//! - **displacement**: `|Δp| ≤ ∫₀ᵀ min(v_max, |v₀|_max + a_max t) dt + 2 δp`;
 //! - **reproduction**: `Δp/T − (v₀ + v₁)/2` within `max(R₀, R₁) + 2 δp/T` of the segment
 //!   `{μ (v₁ − v₀) : 0 ≤ μ ≤ μ_max}` (`R` the sectors' radii about the recorded velocities).
 //!
@@ -140,7 +140,39 @@ impl PointMass {
             v1,
             position_slack: position_slack + tol.position,
         };
-        // The travel: |v(t)| ≤ min(v_max, |v₀'| + a_max t) (Euler's trapezoid of this concave
+        let Some(range) = self.accel_range else {
+            // Any acceleration: the speed limit's travel and the reproduction condition with μ
+            // up to ½ (a jump, held).
+            if let Some(r) = self.speed_range {
+                out.extend(bound_violation(
+                    Check::Displacement,
+                    norm(dp),
+                    f64::NEG_INFINITY,
+                    r.max() * dt,
+                    position_slack + tol.position,
+                ));
+            }
+            out.extend(self.reproduction_violation(&geometry, mean, f64::INFINITY, position_slack));
+            return out.is_empty().then_some(geometry);
+        };
+        let a_max = range.max() + tol.accel;
+        out.extend(bound_violation(
+            Check::VelocityChange,
+            s0.distance_to(&s1),
+            f64::NEG_INFINITY,
+            a_max * dt,
+            0.0,
+        ));
+        let accel_slack = 2.0 * position_slack / (dt * dt);
+        let implied = 2.0 * s0.distance_to_point(mean).max(s1.distance_to_point(mean)) / dt;
+        out.extend(bound_violation(
+            Check::Accel,
+            implied,
+            f64::NEG_INFINITY,
+            a_max,
+            accel_slack,
+        ));
+        // The travel (after the acceleration checks, which name a jump first): |v(t)| ≤ min(v_max, |v₀'| + a_max t) (Euler's trapezoid of this concave
         // bound is below its integral).
         let a_top = self
             .accel_range
@@ -165,28 +197,6 @@ impl PointMass {
                 position_slack + tol.position,
             ));
         }
-        let Some(range) = self.accel_range else {
-            // Any acceleration: only the reproduction condition with μ up to ½ (a jump, held).
-            out.extend(self.reproduction_violation(&geometry, mean, f64::INFINITY, position_slack));
-            return out.is_empty().then_some(geometry);
-        };
-        let a_max = range.max() + tol.accel;
-        out.extend(bound_violation(
-            Check::VelocityChange,
-            s0.distance_to(&s1),
-            f64::NEG_INFINITY,
-            a_max * dt,
-            0.0,
-        ));
-        let accel_slack = 2.0 * position_slack / (dt * dt);
-        let implied = 2.0 * s0.distance_to_point(mean).max(s1.distance_to_point(mean)) / dt;
-        out.extend(bound_violation(
-            Check::Accel,
-            implied,
-            f64::NEG_INFINITY,
-            a_max,
-            accel_slack,
-        ));
         out.extend(self.reproduction_violation(&geometry, mean, a_max, position_slack));
         out.is_empty().then_some(geometry)
     }

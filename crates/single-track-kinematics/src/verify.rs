@@ -85,6 +85,8 @@ fn rk4_arc_error(t: f64, h: f64, v: f64, q: f64, g: f64) -> f64 {
 /// What [`SingleTrackKinematics::bounds`] found, for the search.
 struct Geometry {
     speed: SpeedEnvelope,
+    /// The range of the yaw rate per unit speed over the steering range, 1/m.
+    yaw_per_speed: (f64, f64),
     /// The largest heading change the bounds allow, rad (before the noise).
     heading_limit: f64,
     /// The position slack of a reproduction, m: the noise of both ends and the floor.
@@ -137,6 +139,18 @@ impl SingleTrackKinematics {
 
     fn euler(&self) -> bool {
         self.params().backend == Backend::Euler
+    }
+
+    /// [`yaw_per_speed_range`] of the model: from the cached largest magnitude for a symmetric
+    /// range inside ±π/2 (the common case), computed otherwise.
+    fn yaw_per_speed_bounds(&self) -> (f64, f64) {
+        match self.steer_range() {
+            Some(r) if r.min() == -r.max() && r.max() < FRAC_PI_2 => {
+                let g = self.max_yaw_per_speed();
+                (-g, g)
+            }
+            range => yaw_per_speed_range(self.params().lf, self.params().lr, range),
+        }
     }
 
     #[allow(clippy::too_many_lines)]
@@ -199,8 +213,10 @@ impl SingleTrackKinematics {
         if !out.is_empty() {
             return None;
         }
+        let yaw_per_speed = self.yaw_per_speed_bounds();
         let geometry = Geometry {
             speed,
+            yaw_per_speed,
             heading_limit,
             position_slack,
         };
@@ -216,10 +232,16 @@ impl SingleTrackKinematics {
             last.position.abs().max_element() + state.position.abs().max_element() + abs_travel;
         let slack = position_slack + arc_error + position_rounding(scale, n);
         let turn = heading_change(last.heading, state.heading);
-        let windings: Vec<f64> = (-3..=3)
-            .map(|k| turn + f64::from(k) * TAU)
-            .filter(|t| t.abs() <= heading_room)
-            .collect();
+        let mut windings = [0.0f64; 7];
+        let mut count = 0;
+        for k in -3..=3 {
+            let t = turn + f64::from(k) * TAU;
+            if t.abs() <= heading_room {
+                windings[count] = t;
+                count += 1;
+            }
+        }
+        let windings = &windings[..count];
         let (s_lo, s_hi) = speed.travel_sum_range(h, euler);
         // The shortest chord: the shortest |s| on the tightest arc the turn allows.
         let s_min = if s_lo > 0.0 {
@@ -247,12 +269,11 @@ impl SingleTrackKinematics {
         // The chord's direction against the heading turned by the slip angle.
         if chord > slack {
             let spread = (slack / chord).asin();
-            let (g_lo, g_hi) =
-                yaw_per_speed_range(self.params().lf, self.params().lr, self.steer_range());
+            let (g_lo, g_hi) = yaw_per_speed;
             let lr = self.params().lr;
             let toward = dp.y.atan2(dp.x) - last.heading;
             let mut misfit = f64::INFINITY;
-            for &mid in &windings {
+            for &mid in windings {
                 let (t_lo, t_hi) = (mid - heading_slack, mid + heading_slack);
                 // The chord is s sinc(θ/2) along ψ₀ + θ/2: beyond a full turn sinc changes sign
                 // (the chord points back); a turn that may be a whole number of turns leaves the
@@ -402,17 +423,23 @@ impl SingleTrackKinematics {
         // range); the turn from each heading change Δφ + 2πk the bounds allow, the closest first.
         let turn = heading_change(last.heading, state.heading);
         let windings = (g.heading_limit / TAU).ceil().min(3.0);
-        let mut targets: Vec<f64> = (-3..=3)
-            .map(|k| turn + f64::from(k) * TAU)
-            .filter(|t| {
-                t.abs() <= windings * TAU + PI
-                    && t.abs() <= g.heading_limit + 2.0 * noise.heading + 2.0 * tol.heading
-            })
-            .collect();
-        targets.sort_by(|a, b| a.abs().total_cmp(&b.abs()));
-        if targets.is_empty() {
-            targets.push(turn);
+        let mut targets = [0.0f64; 7];
+        let mut count = 0;
+        for k in -3..=3 {
+            let t = turn + f64::from(k) * TAU;
+            if t.abs() <= windings * TAU + PI
+                && t.abs() <= g.heading_limit + 2.0 * noise.heading + 2.0 * tol.heading
+            {
+                targets[count] = t;
+                count += 1;
+            }
         }
+        if count == 0 {
+            targets[0] = turn;
+            count = 1;
+        }
+        let targets = &mut targets[..count];
+        targets.sort_by(|a, b| a.abs().total_cmp(&b.abs()));
         let limit_touched = self
             .speed_range()
             .is_some_and(|r| speed.v1_hi >= r.max() || speed.v1_lo <= r.min());
@@ -420,10 +447,35 @@ impl SingleTrackKinematics {
         if limit_touched {
             accels[1] = if state.speed >= v0 { a_max } else { a_min };
         }
+        // The continuous model of the step (the arc geometry, exact for RK4 up to the arc error
+        // bound of the module documentation): the same residuals without a model step.
+        let (lf, lr) = (self.params().lf, self.params().lr);
+        let arc = |x: [f64; 4]| -> Option<[f64; 4]> {
+            let v0 = last.speed + x[2];
+            let free = v0 + x[0] * dt;
+            let v1 = self.speed_range().map_or(free, |r| r.clamp(free));
+            let s = self.travel(v0, x[0], interval);
+            let input = KinematicInput::new(lf, lr, x[0], x[1]);
+            let theta = input.yaw_per_speed * s;
+            let chord = s * sinc(0.5 * theta);
+            let (sin, cos) = (last.heading + x[3] + input.beta + 0.5 * theta).sin_cos();
+            Some([
+                (last.position.x + chord * cos - state.position.x) / p_allow,
+                (last.position.y + chord * sin - state.position.y) / p_allow,
+                heading_change(state.heading, last.heading + x[3] + theta) / h_allow,
+                (v1 - state.speed) / v_allow,
+            ])
+        };
+        let arc_options = Options {
+            max_iterations: 10,
+            target: 0.5,
+            ..Options::default()
+        };
         let mut best: Option<([f64; 4], f64)> = None;
         for a in accels.into_iter().filter(|a| a.is_finite()) {
-            for &target in &targets {
-                let x0 = self.closed_form(state, last, interval, noise, g, v0, a, target, (lo, hi));
+            for &target in targets.iter() {
+                let mut x0 =
+                    self.closed_form(state, last, interval, noise, g, v0, a, target, (lo, hi));
                 let Some(r) = run(x0) else { continue };
                 let s0 = score(&r);
                 if best.is_none_or(|b| s0 < b.1) {
@@ -431,6 +483,27 @@ impl SingleTrackKinematics {
                 }
                 if s0 <= 1.0 {
                     return self.inferred(x0, s0);
+                }
+                // Refine on the arc model, verify with one step. Where the arc model cannot
+                // reproduce either, no held action does (the arc is the model up to its error
+                // bound): leave it to the bounds. Where it can but the step is off, the
+                // discretisation is: refine with the model's own step.
+                let refined: SolutionN<4> = solve_n(arc, x0, lo, hi, arc_options);
+                let arc_score = arc(refined.x).map_or(f64::INFINITY, |r| score(&r));
+                if let Some(r) = run(refined.x) {
+                    let s = score(&r);
+                    if best.is_none_or(|b| s < b.1) {
+                        best = Some((refined.x, s));
+                    }
+                    if s <= 1.0 {
+                        return self.inferred(refined.x, s);
+                    }
+                    if s < s0 {
+                        x0 = refined.x;
+                    }
+                }
+                if arc_score > 1.0 {
+                    continue;
                 }
                 let sol: SolutionN<4> = solve_n(run, x0, lo, hi, options);
                 if let Some(r) = run(sol.x) {
@@ -485,7 +558,7 @@ impl SingleTrackKinematics {
         let noisy = !noise.is_none();
         if noisy && chord > 0.0 {
             let lr = self.params().lr;
-            let (g_lo, g_hi) = yaw_per_speed_range(self.params().lf, lr, self.steer_range());
+            let (g_lo, g_hi) = g.yaw_per_speed;
             let toward = heading_change(last.heading, dp.y.atan2(dp.x));
             let sd = noise.heading + tol.heading;
             let spread = (g.position_slack / chord).min(1.0).asin().max(1e-9);
