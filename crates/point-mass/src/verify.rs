@@ -82,6 +82,7 @@ impl PointMass {
         self.tolerance
     }
 
+    #[allow(clippy::too_many_lines)]
     fn bounds(
         &self,
         state: &State,
