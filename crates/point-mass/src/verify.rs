@@ -21,9 +21,10 @@
 
 use kinetics2d_state::{DVec2, PhysicsModel, Result, State};
 use kinetics2d_verify::infer::{Options, solve};
+use kinetics2d_verify::window::{curvature_violation, window_intervals};
 use kinetics2d_verify::{
-    Check, Inferred, Noise, Sector, Tolerance, Transition, Verifier, Violation, bound_violation,
-    position_rounding,
+    Check, Inferred, Noise, Sector, Tolerance, Transition, Verifier, Violation, WindowVerifier,
+    bound_violation, position_rounding,
 };
 
 use crate::{Backend, PointMass, norm};
@@ -403,5 +404,100 @@ impl Verifier for PointMass {
         };
         let inferred = self.reproduce(state, last, interval, &g);
         Ok(Transition::accepted(state.frame, interval, Some(inferred)))
+    }
+}
+
+impl WindowVerifier for PointMass {
+    /// The transitions' conditions, and over the window: the velocity change between the first
+    /// and the last state (`dist(S_first, S_last) ≤ a_max W`), the travel (`|Δp| ≤` the sum of the
+    /// intervals' travel bounds `+ 2δp`), and the curvature of the path (the point mass moves on
+    /// a once continuously differentiable path with `|p''| ≤ a_max`:
+    /// [`kinetics2d_verify::window::curvature_violation`]).
+    fn check_window_with(
+        &self,
+        states: &[State],
+        noise: &Noise,
+        out: &mut Vec<Violation>,
+    ) -> Result<()> {
+        noise.validate()?;
+        let intervals = window_intervals(states)?;
+        for pair in states.windows(2) {
+            let interval = kinetics2d_state::frame_interval(&pair[0], &pair[1])?;
+            let _ = self.bounds(&pair[1], &pair[0], interval, noise, out);
+        }
+        let (Some(first), Some(last)) = (states.first(), states.last()) else {
+            return Ok(());
+        };
+        if states.len() < 3 {
+            return Ok(());
+        }
+        let tol = self.floor();
+        let sector = |s: &State| {
+            Sector::around(
+                s.velocity,
+                s.heading,
+                noise.speed + tol.speed,
+                noise.heading + tol.heading,
+                self.speed_range,
+            )
+        };
+        let span: f64 = intervals.iter().sum();
+        let a_max = self
+            .accel_range
+            .map_or(f64::INFINITY, |r| r.max() + tol.accel);
+        let v_top = self
+            .speed_range
+            .map_or(f64::INFINITY, kinetics2d_state::Bounds::max);
+        let scale = first.position.abs().max_element() + last.position.abs().max_element();
+        let substeps = u32::try_from(states.len())
+            .unwrap_or(u32::MAX)
+            .saturating_mul(2);
+        let rounding = POSITION_REL * scale + position_rounding(scale, substeps);
+        if let (Some(s0), Some(s1)) = (sector(first), sector(last)) {
+            out.extend(bound_violation(
+                Check::VelocityChange,
+                s0.distance_to(&s1),
+                f64::NEG_INFINITY,
+                a_max * span,
+                0.0,
+            ));
+        }
+        // The travel: `∫ min(v_max, r + a_max t)` from a speed `r`, per interval from each
+        // state's, and over the whole window from the first's (or, backwards, the last's).
+        let ramp = |r: f64, dt: f64| {
+            let r = r.min(v_top);
+            if a_max.is_infinite() {
+                v_top * dt
+            } else {
+                let t_top = ((v_top - r) / a_max).clamp(0.0, dt);
+                r * t_top
+                    + 0.5 * a_max * t_top * t_top
+                    + (r + a_max * t_top).min(v_top) * (dt - t_top)
+            }
+        };
+        let fastest = |s: &State| norm(s.velocity) + noise.speed + tol.speed;
+        let per_interval: f64 = states
+            .iter()
+            .zip(&intervals)
+            .map(|(s, &dt)| ramp(fastest(s), dt))
+            .sum();
+        let travel = per_interval
+            .min(ramp(fastest(first), span))
+            .min(ramp(fastest(last), span));
+        if travel.is_finite() {
+            out.extend(bound_violation(
+                Check::Displacement,
+                norm(last.position - first.position),
+                f64::NEG_INFINITY,
+                travel,
+                2.0 * noise.position + tol.position + rounding,
+            ));
+        }
+        out.extend(curvature_violation(
+            states,
+            a_max,
+            noise.position + rounding,
+        ));
+        Ok(())
     }
 }

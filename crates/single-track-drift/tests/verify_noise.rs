@@ -1,7 +1,7 @@
 //! Verification of the drift model under measurement noise:
 //! - no false rejection: 10 000 of the model's own transitions (carried yaw rate, slip and wheel
 //!   speeds, or none) with random noise inside the bounds added to both states all pass the
-//!   necessary conditions (the verdict) over 20–50 ms; the full verdict with the search runs
+//!   necessary conditions (the verdict) over 20–40 ms; the full verdict with the search runs
 //!   on every 50th;
 //! - teleports, speed jumps and heading jumps beyond the friction bound's reach plus twice the
 //!   noise are rejected at every noise level and interval of 20–200 ms (the friction bound is
@@ -84,11 +84,15 @@ fn perturb(rng: &mut Rng, state: &State, noise: &Noise) -> State {
 }
 
 fn model(rng: &mut Rng) -> SingleTrackDrift {
+    model_with(rng, &[None, Some(10), Some(20)])
+}
+
+fn model_with(rng: &mut Rng, delta_t: &[Option<i64>]) -> SingleTrackDrift {
     SingleTrackDrift::new(SingleTrackDriftParams {
         steer_range: rng.pick(&[RangeSpec::Pair(-0.5, 0.5), RangeSpec::Pair(-1.066, 1.066)]),
         speed_range: rng.pick(&[RangeSpec::Pair(0.0, 45.0), RangeSpec::Pair(0.0, 20.0)]),
         accel_range: rng.pick(&[RangeSpec::Pair(-11.5, 11.5), RangeSpec::Pair(-8.0, 3.0)]),
-        delta_t: rng.pick(&[None, Some(10), Some(20)]),
+        delta_t: rng.pick(delta_t),
         backend: rng.pick(&[Backend::Rk4, Backend::Euler]),
         ..SingleTrackDriftParams::bmw_320i()
     })
@@ -140,12 +144,12 @@ fn ten_thousand_noisy_own_transitions_are_accepted() {
     let mut rng = Rng(0x5EED_1331);
     let mut searched = 0;
     for case in 0..10_000 {
-        let m = model(&mut rng);
+        // Sub-steps of 10–20 ms over 20–40 ms: the drift step is costly in debug builds.
+        let m = model_with(&mut rng, &[Some(10), Some(20)]);
         let noise = rng.pick(&LEVELS);
         let carried = rng.below(2) == 0;
         let (start, action) = start_and_action(&mut rng, &m, carried);
-        // Short intervals: the drift model's step is costly (wheel solves per sub-step).
-        let interval = rng.pick(&[20, 30, 50]);
+        let interval = rng.pick(&[20, 30, 40]);
         let next = m.step(&start, action, Some(interval)).unwrap().state;
         let (a, mut b) = (
             perturb(&mut rng, &start, &noise),

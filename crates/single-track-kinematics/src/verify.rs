@@ -26,9 +26,11 @@ use core::f64::consts::{FRAC_PI_2, PI, TAU};
 use kinetics2d_integrate::Backend;
 use kinetics2d_state::{Bounds, PhysicsModel, Result, State, VehicleAction};
 use kinetics2d_verify::infer::{Options, SolutionN, solve_n};
+use kinetics2d_verify::window::window_intervals;
 use kinetics2d_verify::{
-    Check, Inferred, Noise, SpeedEnvelope, Transition, Verifier, Violation, bound_violation,
-    displacement_violation, heading_change, heading_violation, held_accel, position_rounding,
+    Check, Inferred, Noise, SpeedEnvelope, Transition, Verifier, Violation, WindowVerifier,
+    bound_violation, displacement_violation, heading_change, heading_violation, held_accel,
+    position_rounding,
 };
 
 use crate::SingleTrackKinematics;
@@ -698,5 +700,122 @@ impl Verifier for SingleTrackKinematics {
         };
         let inferred = self.reproduce(state, last, interval, noise, &g);
         Ok(Transition::accepted(state.frame, interval, Some(inferred)))
+    }
+}
+
+impl WindowVerifier for SingleTrackKinematics {
+    /// The transitions' conditions, and over the window (the noise of the first and the last
+    /// state entering once): the speed change (`v_last' − v_first' ∈ [a↓ W, a↑ W]`), the travel
+    /// (`|Δp| ≤` the sum of the intervals' `∫|v|` bounds `+ 2δp`) and the heading change (the
+    /// sum of the folded changes at most the sum of the intervals' heading bounds `+ 2δφ`, where
+    /// every interval's bound plus the noise stays below π, so that each folded change is the
+    /// true one within the noise). The path's direction jumps with the steering (β), so there is
+    /// no curvature condition on the positions.
+    fn check_window_with(
+        &self,
+        states: &[State],
+        noise: &Noise,
+        out: &mut Vec<Violation>,
+    ) -> Result<()> {
+        noise.validate()?;
+        let intervals = window_intervals(states)?;
+        let before = out.len();
+        for pair in states.windows(2) {
+            let interval = kinetics2d_state::frame_interval(&pair[0], &pair[1])?;
+            let _ = self.bounds(&pair[1], &pair[0], interval, noise, out);
+        }
+        let (Some(first), Some(last)) = (states.first(), states.last()) else {
+            return Ok(());
+        };
+        if states.len() < 3 || out.len() > before {
+            return Ok(());
+        }
+        let tol = self.tolerance();
+        let span: f64 = intervals.iter().sum();
+        // The speed change over the window, as held_accel over one interval of the span.
+        let mut scratch = Vec::new();
+        if held_accel(
+            first.speed,
+            last.speed,
+            span,
+            self.speed_range(),
+            self.accel_range(),
+            noise.speed,
+            &tol,
+            &mut scratch,
+        )
+        .is_none()
+        {
+            out.append(&mut scratch);
+        }
+        let euler = self.euler();
+        let g_max = self.max_yaw_per_speed();
+        let (mut travel, mut heading, mut turn, mut folded_ok) = (0.0, 0.0, 0.0, true);
+        let mut substeps = 0u32;
+        for pair in states.windows(2) {
+            let interval = kinetics2d_state::frame_interval(&pair[0], &pair[1])?;
+            let dt = f64::from(interval) / 1000.0;
+            let Some(env) = held_accel(
+                pair[0].speed,
+                pair[1].speed,
+                dt,
+                self.speed_range(),
+                self.accel_range(),
+                noise.speed,
+                &tol,
+                &mut scratch,
+            ) else {
+                return Ok(());
+            };
+            let (h, n) = self.substeps(interval);
+            substeps = substeps.saturating_add(n);
+            let abs = env.abs_speed_sum_bound(h, euler);
+            travel += abs;
+            let limit = g_max * if euler { abs } else { env.abs_speed_integral() };
+            heading += limit;
+            folded_ok &= limit + 2.0 * noise.heading + 2.0 * tol.heading < PI;
+            turn += heading_change(pair[0].heading, pair[1].heading);
+        }
+        // RK4: the whole window's ramp from the first (or, backwards, the last) speed bounds
+        // ∫|v| too, |v(t)| ≤ |v₀'| + a t and ≤ the range's largest |v|.
+        if !euler {
+            let a = self.accel_range().map_or(f64::INFINITY, |r| {
+                r.min().abs().max(r.max().abs()) + tol.accel
+            });
+            let v_top = self
+                .speed_range()
+                .map_or(f64::INFINITY, |r| r.min().abs().max(r.max().abs()));
+            let ramp = |v: f64| {
+                let r = (v.abs() + noise.speed + tol.speed).min(v_top);
+                if a.is_infinite() {
+                    return v_top * span;
+                }
+                let t_top = ((v_top - r) / a).clamp(0.0, span);
+                r * t_top + 0.5 * a * t_top * t_top + (r + a * t_top).min(v_top) * (span - t_top)
+            };
+            let whole = ramp(first.speed).min(ramp(last.speed));
+            if whole < travel {
+                travel = whole;
+                heading = heading.min(g_max * whole);
+            }
+        }
+        out.extend(displacement_violation(
+            first.position,
+            last.position,
+            travel,
+            substeps,
+            tol.position + 2.0 * noise.position,
+        ));
+        if folded_ok {
+            let scale = first.heading.abs() + last.heading.abs() + TAU + heading;
+            out.extend(bound_violation(
+                Check::Heading,
+                turn.abs(),
+                f64::NEG_INFINITY,
+                heading,
+                tol.heading + 2.0 * noise.heading + position_rounding(scale, substeps),
+            ));
+        }
+        Ok(())
     }
 }

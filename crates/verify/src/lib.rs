@@ -14,7 +14,9 @@
 //! - [`Report`], [`report_with`] and [`Summary`]: verdicts over a trajectory, counts over many;
 //!   [`verify_all_with`] and [`bounds_only_with`] for a plain yes or no;
 //! - [`held_accel`] and [`SpeedEnvelope`]: the longitudinal bounds shared by the models whose
-//!   speed follows a held acceleration; [`Sector`]: velocity noise as an annular sector.
+//!   speed follows a held acceleration; [`Sector`]: velocity noise as an annular sector;
+//! - [`window`]: checks over a window of states, where the noise enters once instead of per
+//!   transition (sharp at high frame rates).
 //!
 //! Each model crate implements [`Verifier`] with its own physics, and its
 //! `PhysicsModel::verify_state` delegates to it, so the layering stays
@@ -28,6 +30,7 @@ pub mod infer;
 mod noise;
 mod report;
 mod sector;
+pub mod window;
 
 pub use check::{Check, Tolerance, Violation, bound_violation};
 pub use envelope::{
@@ -40,3 +43,4 @@ pub use report::{
     report, report_with, transition_interval, verify_all, verify_all_with,
 };
 pub use sector::{Sector, fold_angle};
+pub use window::{Window, WindowVerifier, report_windows_with};

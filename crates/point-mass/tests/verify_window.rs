@@ -1,0 +1,223 @@
+//! Window checks of the point mass (is there one admissible motion that stays within the noise
+//! of every state of a window?), sound in both directions:
+//! - no false rejection: 10 000 windows of the model's own trajectories (3–30 states, actions
+//!   changing every step, 20–200 ms) with noise inside the bounds added to every state;
+//! - teleports, speed jumps beyond the window's reach plus twice the noise are rejected;
+//! - sharp where transitions are not: at 50 Hz with 10 cm of position noise a path wobbling at
+//!   60 m/s² (each state within 30 cm of a straight walk) passes every transition but not the
+//!   windows of half a second.
+
+use core::f64::consts::{PI, TAU};
+
+use kinetics2d_point_mass::{Backend, Noise, PointMass, PointMassParams};
+use kinetics2d_state::{DVec2, PhysicsModel, RangeSpec, State, Trajectory};
+use kinetics2d_verify::{Verifier, WindowVerifier, report_windows_with};
+
+/// `SplitMix64`: a tiny seeded generator, so that the cases are the same on every run.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        #[allow(clippy::cast_precision_loss)]
+        let u = (self.next() >> 11) as f64 / (1u64 << 53) as f64;
+        lo + (hi - lo) * u
+    }
+    fn pick<T: Copy>(&mut self, items: &[T]) -> T {
+        #[allow(clippy::cast_possible_truncation)]
+        let i = (self.next() % items.len() as u64) as usize;
+        items[i]
+    }
+    fn below(&mut self, n: u32) -> u32 {
+        #[allow(clippy::cast_possible_truncation)]
+        let v = (self.next() % u64::from(n)) as u32;
+        v
+    }
+}
+
+const LEVELS: [Noise; 4] = [
+    Noise::NONE,
+    Noise::new(0.01, 0.01, 0.05),
+    Noise::new(0.1, 0.05, 0.5),
+    Noise::new(0.3, 0.2, 0.3),
+];
+
+fn perturb(rng: &mut Rng, state: &State, noise: &Noise) -> State {
+    let r = noise.position * rng.uniform(0.0, 1.0).sqrt();
+    let a = rng.uniform(0.0, TAU);
+    let speed = (state.velocity.length() + rng.uniform(-noise.speed, noise.speed)).max(0.0);
+    let dir = if state.velocity == DVec2::ZERO {
+        state.heading
+    } else {
+        state.velocity.y.atan2(state.velocity.x)
+    } + rng.uniform(-noise.heading, noise.heading);
+    State {
+        position: state.position + DVec2::new(r * a.cos(), r * a.sin()),
+        heading: dir,
+        ..*state
+    }
+    .with_velocity(DVec2::new(speed * dir.cos(), speed * dir.sin()))
+}
+
+fn model(rng: &mut Rng) -> PointMass {
+    PointMass::new(PointMassParams {
+        speed_range: rng.pick(&[RangeSpec::Pair(0.0, 3.0), RangeSpec::Pair(0.0, 7.0)]),
+        accel_range: rng.pick(&[RangeSpec::Pair(0.0, 3.0), RangeSpec::Pair(0.0, 6.0)]),
+        delta_t: rng.pick(&[None, Some(10)]),
+        backend: rng.pick(&[Backend::Newton, Backend::Euler]),
+        ..PointMassParams::default()
+    })
+    .unwrap()
+}
+
+/// A trajectory of `m` of `n` states, every `interval` ms, with a new random action each step.
+fn own(rng: &mut Rng, m: &PointMass, n: usize, interval: u32) -> Vec<State> {
+    let v_hi = m.speed_range().map_or(5.0, kinetics2d_state::Bounds::max);
+    let a_hi = m.accel_range().map_or(5.0, kinetics2d_state::Bounds::max);
+    let speed = rng.uniform(0.0, v_hi);
+    let dir = rng.uniform(-PI, PI);
+    let mut s = State::new(
+        0,
+        rng.uniform(-100.0, 100.0),
+        rng.uniform(-100.0, 100.0),
+        dir,
+        0.0,
+    )
+    .with_velocity(DVec2::new(speed * dir.cos(), speed * dir.sin()));
+    let mut out = vec![s];
+    for _ in 1..n {
+        let (a, ad) = (rng.uniform(0.0, 1.3 * a_hi), rng.uniform(-PI, PI));
+        s = m
+            .step(&s, DVec2::new(a * ad.cos(), a * ad.sin()), Some(interval))
+            .unwrap()
+            .state;
+        out.push(s);
+    }
+    out
+}
+
+fn window_valid(m: &PointMass, states: &[State], noise: &Noise) -> bool {
+    let mut out = Vec::new();
+    m.check_window_with(states, noise, &mut out).unwrap();
+    out.is_empty()
+}
+
+#[test]
+fn ten_thousand_noisy_own_windows_are_accepted() {
+    let mut rng = Rng(0x5EED_1341);
+    for case in 0..10_000 {
+        let m = model(&mut rng);
+        let noise = rng.pick(&LEVELS);
+        let n = 3 + rng.below(28) as usize;
+        let interval = rng.pick(&[20, 40, 100, 200]);
+        let truth = own(&mut rng, &m, n, interval);
+        let recorded: Vec<State> = truth.iter().map(|s| perturb(&mut rng, s, &noise)).collect();
+        let mut out = Vec::new();
+        m.check_window_with(&recorded, &noise, &mut out).unwrap();
+        assert!(
+            out.is_empty(),
+            "case {case}: {m:?} {noise:?} {interval} ms\n{out:?}\n{recorded:?}"
+        );
+    }
+}
+
+#[test]
+fn impossible_windows_are_rejected() {
+    let mut rng = Rng(0x5EED_1342);
+    for case in 0..2_000 {
+        let m = model(&mut rng);
+        let noise = rng.pick(&LEVELS);
+        let n = 3 + rng.below(28) as usize;
+        let interval = rng.pick(&[20, 40, 100, 200]);
+        let truth = own(&mut rng, &m, n, interval);
+        let recorded: Vec<State> = truth.iter().map(|s| perturb(&mut rng, s, &noise)).collect();
+        let a_max = m.accel_range().unwrap().max();
+        let v_max = m.speed_range().unwrap().max();
+        #[allow(clippy::cast_precision_loss)]
+        let span = (n - 1) as f64 * f64::from(interval) / 1000.0;
+        let first = recorded[0];
+        // The last state beyond the window's reach plus twice the noise.
+        let reach = ((first.velocity.length() + noise.speed) * span + 0.5 * a_max * span * span)
+            .min(v_max * span);
+        let dir = rng.uniform(-PI, PI);
+        let far = (reach + 2.0 * noise.position) * 1.001 + 1e-6;
+        let mut teleport = recorded.clone();
+        teleport[n - 1].position = first.position + DVec2::new(far * dir.cos(), far * dir.sin());
+        assert!(
+            !window_valid(&m, &teleport, &noise),
+            "case {case}: teleport {far}"
+        );
+        // The last velocity beyond a_max W plus twice the speed noise from the first.
+        let jump = (a_max * span + 2.0 * noise.speed) * 1.001 + 1e-6;
+        let v = first.velocity.length() + jump;
+        if v <= v_max {
+            let mut jumped = recorded.clone();
+            let u = first.velocity.normalize_or(DVec2::X);
+            jumped[n - 1] = jumped[n - 1].with_velocity(u * v);
+            assert!(
+                !window_valid(&m, &jumped, &noise),
+                "case {case}: jump {jump}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_wobble_passes_every_transition_at_50_hz_but_not_the_window() {
+    let m = PointMass::new(PointMassParams {
+        speed_range: RangeSpec::Pair(0.0, 3.0),
+        accel_range: RangeSpec::Pair(0.0, 3.0),
+        ..PointMassParams::default()
+    })
+    .unwrap();
+    let noise = Noise::new(0.1, 0.05, 0.5);
+    // Walking at 1.4 m/s along x, 50 Hz, with a sideways wobble 0.3 sin(5πt) (60 m/s² peak):
+    // the recorded velocity is the walk's (a tracker's smoothed one).
+    let states: Vec<State> = (0..101_i32)
+        .map(|k| {
+            let t = f64::from(k) * 0.02;
+            State::new(
+                i64::from(k) * 20,
+                1.4 * t,
+                0.3 * (5.0 * PI * t).sin(),
+                0.0,
+                1.4,
+            )
+        })
+        .collect();
+    let trajectory = Trajectory::from_states(states).unwrap();
+    for (last, state) in trajectory.pairs() {
+        let t = m.check_transition_with(state, last, None, &noise).unwrap();
+        assert!(t.valid, "{t:?}");
+    }
+    let windows = report_windows_with(&m, &trajectory, 26, &noise).unwrap();
+    let rejected = windows.iter().filter(|w| !w.valid).count();
+    assert!(
+        rejected * 2 > windows.len(),
+        "{rejected} of {}",
+        windows.len()
+    );
+    // The straight walk itself passes every window.
+    let straight: Vec<State> = (0..101_i32)
+        .map(|k| State::new(i64::from(k) * 20, 1.4 * f64::from(k) * 0.02, 0.0, 0.0, 1.4))
+        .collect();
+    let straight = Trajectory::from_states(straight).unwrap();
+    assert!(
+        report_windows_with(&m, &straight, 26, &noise)
+            .unwrap()
+            .iter()
+            .all(|w| w.valid)
+    );
+    // The window check contains the transitions' conditions.
+    let mut out = Vec::new();
+    let s = trajectory.states();
+    m.check_bounds_with(&s[1], &s[0], 20, &noise, &mut out)
+        .unwrap();
+    assert!(out.is_empty());
+}
