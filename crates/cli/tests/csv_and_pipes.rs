@@ -300,7 +300,7 @@ fn simulate_pipes_into_verify_with_its_own_model_and_ranges() {
 }
 
 #[rstest]
-#[case::point_mass(r#"{"type": "point_mass", "speed_range": [0.5, 3], "accel_range": 2, "backend": "euler", "delta_t": 7}"#)]
+#[case::point_mass(r#"{"type": "point_mass", "speed_range": [0.5, 6], "accel_range": 2, "backend": "euler", "delta_t": 7}"#)]
 #[case::kinematics(r#"{"type": "single_track_kinematics", "lf": 1.2, "lr": 1.6, "steer_range": 0.4, "interval": 50, "backend": "euler"}"#)]
 #[case::dynamics(r#"{"type": "single_track_dynamics", "lf": 1.2, "lr": 1.6, "mass": 1200, "mass_height": 0.5, "I_z": 1700, "speed_range": [0, 25], "accel_range": [-6, 2]}"#)]
 #[case::drift(r#"{"type": "single_track_drift", "lf": 1.2, "lr": 1.6, "mass": 1200, "mass_height": 0.5, "steer_range": 0.5, "speed_range": [0, 25], "accel_range": [-6, 2], "tire": {"p_cx1": 1.7}}"#)]

@@ -255,6 +255,29 @@ enum Input {
     },
 }
 
+/// The model's own run of `doc`'s actions from its first output: the generated first state may
+/// lie outside the model's ranges, which verification rightly refuses (docs/verification.md:
+/// true states are states of the model), so `doc` is moved on by its first action and run
+/// again. `None` when the scenario fails or has a single action.
+fn own_run(doc: &mut Value) -> Option<Vec<u8>> {
+    let mut out = Vec::new();
+    kinetics2d_cli::run_simulate(doc.to_string().as_bytes(), &mut out, Vec::new(), false).ok()?;
+    let mut start = serde_json::from_slice::<Value>(&out).ok()?["states"]
+        .get(1)?
+        .clone();
+    if doc["actions"].as_array().map_or(0, Vec::len) < 2 {
+        return None;
+    }
+    if let Value::Object(m) = &mut start {
+        m.retain(|_, v| !v.is_null());
+    }
+    doc["initial_state"] = start;
+    doc["actions"].as_array_mut()?.remove(0);
+    out.clear();
+    kinetics2d_cli::run_simulate(doc.to_string().as_bytes(), &mut out, Vec::new(), false).ok()?;
+    Some(out)
+}
+
 fn scenario(rng: &mut Rng) -> (Kind, Input) {
     let mut own = false;
     let simulate = rng.chance(0.6);
@@ -264,9 +287,7 @@ fn scenario(rng: &mut Rng) -> (Kind, Input) {
     if !simulate && rng.chance(0.6) {
         // A trajectory the model itself produced (so that verification gets as far as its
         // action search), each state nudged a little now and then.
-        let mut out = Vec::new();
-        let text = doc.to_string();
-        if kinetics2d_cli::run_simulate(text.as_bytes(), &mut out, Vec::new(), false).is_ok() {
+        if let Some(out) = own_run(&mut doc) {
             if rng.chance(0.4) {
                 // The pipe: `simulate | verify -`, the output as it is.
                 return (

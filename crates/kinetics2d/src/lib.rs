@@ -85,7 +85,7 @@ pub mod prelude {
         VehicleAction, VehicleLimits,
     };
     pub use kinetics2d_tire::{LinearTire, MagicFormula, TireModel};
-    pub use kinetics2d_verify::{Check, Decision, Report, Tolerance, Verifier, Violation};
+    pub use kinetics2d_verify::{Check, Decision, Noise, Report, Tolerance, Verifier, Violation};
 }
 
 /// The guides of the repository's `docs/` folder, rendered with the API (documentation builds

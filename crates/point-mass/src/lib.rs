@@ -49,7 +49,8 @@ pub use kinetics2d_state::{
     VehicleLimits,
 };
 pub use kinetics2d_verify::{
-    Check, Decision, Inferred, Report, Tolerance, Transition, Verifier, Violation,
+    Check, Decision, Inferred, Noise, Report, Summary, Tolerance, Transition, Verifier, Violation,
+    report_with,
 };
 
 /// Tolerance of the euler backend's "was the speed clipped" test, m/s (as tactics2d).

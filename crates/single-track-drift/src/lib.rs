@@ -63,7 +63,8 @@ pub use kinetics2d_state::{
 };
 pub use kinetics2d_tire::{MagicFormula, PacejkaParams, TireModel};
 pub use kinetics2d_verify::{
-    Check, Decision, Inferred, Report, Tolerance, Transition, Verifier, Violation,
+    Check, Decision, Inferred, Noise, Report, Summary, Tolerance, Transition, Verifier, Violation,
+    report_with,
 };
 pub use model::{DriftStep, SingleTrackDrift};
 pub use params::SingleTrackDriftParams;

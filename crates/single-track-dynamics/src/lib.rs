@@ -62,7 +62,8 @@ pub use kinetics2d_state::{
     VehicleAction, VehicleLimits,
 };
 pub use kinetics2d_verify::{
-    Check, Decision, Inferred, Report, Tolerance, Transition, Verifier, Violation,
+    Check, Decision, Inferred, Noise, Report, Summary, Tolerance, Transition, Verifier, Violation,
+    report_with,
 };
 pub use model::{MAX_PIECES, MAX_RHO_H, SingleTrackDynamics};
 pub use params::{COMMONROAD_CORNERING_STIFFNESS, COMMONROAD_MU, SingleTrackDynamicsParams};

@@ -56,7 +56,8 @@ pub use kinetics2d_state::{
     VehicleAction, VehicleLimits,
 };
 pub use kinetics2d_verify::{
-    Check, Decision, Inferred, Report, Tolerance, Transition, Verifier, Violation,
+    Check, Decision, Inferred, Noise, Report, Summary, Tolerance, Transition, Verifier, Violation,
+    report_with,
 };
 pub use model::SingleTrackKinematics;
 pub use params::SingleTrackKinematicsParams;

@@ -50,8 +50,8 @@ pub fn random_start<M: PhysicsModel>(model: &M, rng: &mut Rng) -> State {
     )
 }
 
-/// `count` trajectories of `steps` steps each, seeded by `seed`: from [`random_start`], each
-/// step under an [`ActionRow::random`] action over a random interval (one of 100, 33, 9, 50, 4
+/// `count` trajectories of `steps` steps each, seeded by `seed`: from the model's step of a
+/// [`random_start`] (so from a state of the model), each step under an [`ActionRow::random`] action over a random interval (one of 100, 33, 9, 50, 4
 /// and 1 ms, or 1 to 300 ms); every trajectory accepted whole by `verify_states` (the model's
 /// own output: a rejection is a false one). A rejection panics naming the first rejected
 /// transition.
@@ -62,7 +62,15 @@ where
 {
     let mut rng = Rng::new(seed);
     for run in 0..count {
-        let mut state = random_start(model, &mut rng);
+        // The generated start may lie outside the speed range (the step clamps it), and a
+        // recorded state outside the range is rightly refused (docs/verification.md: true
+        // states are states of the model): the trajectory starts at the model's first output.
+        let start = random_start(model, &mut rng);
+        let action = <M as PhysicsModel>::Action::random(model.limits(), &mut rng);
+        let mut state = model
+            .step(&start, action, Some(1 + rng.below(300)))
+            .unwrap_or_else(|e| panic!("run {run}: {e}"))
+            .state;
         let mut trajectory = Trajectory::with_capacity(steps + 1);
         trajectory.push(state).unwrap_or_else(|e| panic!("{e}"));
         let mut actions = Vec::with_capacity(steps);

@@ -13,7 +13,7 @@ use kinetics2d_state::{
     advance_frame, clamp_opt, resolve_interval,
 };
 use kinetics2d_testkit::{Rng, batch, parallel, properties, verify};
-use kinetics2d_verify::{Check, Verifier, Violation};
+use kinetics2d_verify::{Check, Noise, Verifier, Violation};
 
 /// The flaw the toy model has, if any (its parameters).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -153,7 +153,14 @@ impl BatchStep<4> for Unchecked {
 impl Verifier for Toy {
     type Action = A;
 
-    fn check_bounds(&self, s: &State, l: &State, ms: u32, v: &mut Out) -> Result<()> {
+    fn check_bounds_with(
+        &self,
+        s: &State,
+        l: &State,
+        ms: u32,
+        _noise: &Noise,
+        v: &mut Out,
+    ) -> Result<()> {
         // The reachable speeds: the last speed moved by at most 3 m/s² over the interval,
         // clipped to the range (none but the last speed itself for the flawed verifier).
         let flawed = *self.params() == Flaw::Rejects;
