@@ -44,8 +44,10 @@
 #![allow(clippy::inline_always)]
 
 mod batch;
+mod fast;
 mod model;
 mod params;
+mod reference;
 mod rhs;
 mod verify;
 

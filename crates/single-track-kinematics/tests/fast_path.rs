@@ -1,0 +1,125 @@
+//! The model's step (`src/fast/`: rotor sub-steps, plain-step proofs, chunked sub-steps)
+//! against `step_reference` (`src/reference.rs`: the integrator over `rhs` with a full
+//! `sin_cos` per stage), over random states, actions, speed ranges and schedules, both
+//! backends, and over 20 s steps of 1 ms sub-steps (20 000 sub-steps, the rotor re-evaluated
+//! every 16).
+//!
+//! Requirement ("equal"): the speed, the heading, the velocity, the yaw rate and the action bit
+//! for bit (the same operations: only the positions go through the rotor); the position
+//! within 2⁻⁴⁰ ≈ 9.1e-13 of `max(|x|, |y|, 1)` (the rotor differs from `sin_cos` of the
+//! rounded stage angle by about an ulp per sub-step; measured at most about 4e-14 after
+//! 20 000 sub-steps, see `--nocapture`).
+
+use kinetics2d_single_track_kinematics::{
+    PhysicsModel, RangeSpec, SingleTrackBackend, SingleTrackKinematics,
+    SingleTrackKinematicsParams, State, VehicleAction,
+};
+use proptest::prelude::*;
+use proptest::strategy::ValueTree;
+use rstest::rstest;
+
+const BOUND: f64 = 1.0 / (1u64 << 40) as f64;
+
+/// The step and the reference step from `state`: the position difference relative to
+/// `max(|x|, |y|, 1)`, after checking that everything else is equal bit for bit.
+fn difference(
+    model: &SingleTrackKinematics,
+    state: &State,
+    action: VehicleAction,
+    interval: u32,
+) -> f64 {
+    let ours = model.step(state, action, Some(interval)).unwrap();
+    let reference = model.step_reference(state, action, Some(interval)).unwrap();
+    let (p, q) = (ours.state.position, reference.state.position);
+    assert_eq!(ours.action, reference.action);
+    assert_eq!(
+        State {
+            position: q,
+            ..ours.state
+        },
+        reference.state,
+        "only the position may differ"
+    );
+    (p - q).abs().max_element() / q.abs().max_element().max(1.0)
+}
+
+fn backend() -> impl Strategy<Value = SingleTrackBackend> {
+    prop_oneof![
+        Just(SingleTrackBackend::Rk4),
+        Just(SingleTrackBackend::Euler)
+    ]
+}
+
+fn range(lo: f64, hi: f64) -> impl Strategy<Value = RangeSpec> {
+    prop_oneof![
+        Just(RangeSpec::Unbounded),
+        (lo..0.0, 0.0..hi).prop_map(|(a, b)| RangeSpec::Pair(a, b)),
+        (0.0..hi).prop_map(RangeSpec::Scalar),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(1000))]
+    #[test]
+    fn step_equals_the_reference_step(
+        backend in backend(), speed_range in range(-15.0, 40.0), steer in 0.1f64..1.5,
+        interval in 1u32..=300, delta_t in proptest::option::of(-5i64..=120),
+        xy in (-1e3f64..1e3, -1e3f64..1e3), heading in -7.0f64..7.0, speed in -20.0f64..45.0,
+        accel in -12.0f64..12.0, steer_action in -1.6f64..1.6,
+    ) {
+        let model = SingleTrackKinematics::new(SingleTrackKinematicsParams {
+            speed_range,
+            steer_range: RangeSpec::Scalar(steer),
+            accel_range: RangeSpec::Unbounded,
+            delta_t,
+            backend,
+            ..SingleTrackKinematicsParams::bmw_320i()
+        })
+        .unwrap();
+        let state = State::new(0, xy.0, xy.1, heading, speed);
+        let d = difference(&model, &state, VehicleAction::new(accel, steer_action), interval);
+        prop_assert!(d <= BOUND, "{d:e}");
+    }
+}
+
+/// Long steps: 100 random agents, one 20 s step of 1 ms sub-steps each.
+#[rstest]
+#[case::rk4(SingleTrackBackend::Rk4, RangeSpec::Unbounded)]
+#[case::rk4_speed_range(SingleTrackBackend::Rk4, RangeSpec::Pair(0.0, 20.0))]
+#[case::euler(SingleTrackBackend::Euler, RangeSpec::Unbounded)]
+fn twenty_second_steps_equal_the_reference(
+    #[case] backend: SingleTrackBackend,
+    #[case] speed_range: RangeSpec,
+) {
+    let model = SingleTrackKinematics::new(SingleTrackKinematicsParams {
+        speed_range,
+        steer_range: RangeSpec::Pair(-0.9, 0.9),
+        accel_range: RangeSpec::Unbounded,
+        delta_t: Some(1),
+        backend,
+        ..SingleTrackKinematicsParams::bmw_320i()
+    })
+    .unwrap();
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let agent = (
+        -50.0f64..50.0,
+        -50.0f64..50.0,
+        0.0f64..6.3,
+        -15.0f64..35.0,
+        -2.0f64..2.0,
+        -0.9f64..0.9,
+    );
+    let mut worst: f64 = 0.0;
+    for _ in 0..100 {
+        let (x, y, heading, speed, accel, steer) = agent.new_tree(&mut runner).unwrap().current();
+        let state = State::new(0, x, y, heading, speed);
+        worst = worst.max(difference(
+            &model,
+            &state,
+            VehicleAction::new(accel, steer),
+            20_000,
+        ));
+    }
+    eprintln!("{backend}, {speed_range:?}, 20 s: largest relative position difference {worst:.2e}");
+    assert!(worst <= BOUND, "{worst:e}");
+}
