@@ -52,6 +52,7 @@ mod batch;
 mod fast;
 mod model;
 mod params;
+mod reference;
 mod rhs;
 mod verify;
 
@@ -64,8 +65,9 @@ pub use kinetics2d_state::{
 pub use kinetics2d_verify::{
     Check, Decision, Inferred, Report, Tolerance, Transition, Verifier, Violation,
 };
-pub use model::{MAX_PIECES, MAX_RHO_H, SingleTrackDynamics};
+pub use model::SingleTrackDynamics;
 pub use params::{COMMONROAD_CORNERING_STIFFNESS, COMMONROAD_MU, SingleTrackDynamicsParams};
+pub use reference::{MAX_PIECES, MAX_RHO_H};
 pub use rhs::{
     BLEND_SPEED, BLEND_WIDTH, DYNAMIC_SPEED, DYNAMIC_SPEED_FLOOR, DynamicInput, FAST_RHO_H,
     HEADING, RELAXATION_TIME, SLIP, SPEED, X, Y, YAW_RATE, blend_weight, dynamic_rhs,

@@ -1,6 +1,10 @@
 //! The right-hand sides of the dynamic single-track model over `[x, y, φ, v, φ̇, β]`: the
 //! `CommonRoad` ST equations ([`dynamic_rhs`]), the kinematic model they blend into at low
-//! speed, and the blended model kinetics2d integrates ([`rhs`]).
+//! speed, and the blended model kinetics2d integrates ([`rhs`]). ST's coefficients
+//! ([`StCoefficients`]) and yaw and slip rates ([`st_rates`]) are written once, here: the fast
+//! kernel (`crate::fast`) calls the same function, and the stiffness estimate
+//! ([`DynamicInput::spectral_radius`], [`DynamicInput::fast_speed`]) uses their Jacobian
+//! ([`DynamicInput::jacobian`]).
 //!
 //! The trigonometry and the blend's tanh are `kinetics2d-math`'s (within 2 ulp of std,
 //! vectorizable), so the scalar step and the structure-of-arrays batch run the same kernels.
@@ -37,9 +41,6 @@ pub const DYNAMIC_SPEED_FLOOR: f64 = 0.1;
 /// [`crate::MAX_RHO_H`] = 1, with room for rounding).
 pub const FAST_RHO_H: f64 = 0.999;
 
-/// The number of fields of [`DynamicInput`].
-pub(crate) const INPUT_FIELDS: usize = 12;
-
 /// Time constant (s) with which the kinematic part pulls the carried yaw rate and slip angle
 /// onto their kinematic values (the wheel relaxation time of `CommonRoad` STD).
 pub const RELAXATION_TIME: f64 = 0.02;
@@ -70,35 +71,61 @@ pub fn blend_weight(v: f64) -> f64 {
     }
 }
 
+/// ST's coefficients under a step's load transfer, the one form every path uses them in
+/// ([`st_rates`], [`DynamicInput::jacobian`], [`DynamicInput::fast_speed`]), with
+/// `F_f = (g lr − a h)/L` and `F_r = (g lf + a h)/L` the axle loads per unit mass (m/s²).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(crate) struct StCoefficients {
+    /// `μ m / I_z`, 1/m².
+    pub mu_m_iz: f64,
+    /// `lf cf F_f δ`.
+    pub front_steer: f64,
+    /// `lr cr F_r − lf cf F_f`.
+    pub cross: f64,
+    /// `lf² cf F_f + lr² cr F_r`.
+    pub yaw_damping: f64,
+    /// μ.
+    pub mu: f64,
+    /// `cf F_f δ`.
+    pub front_force: f64,
+    /// `cr F_r + cf F_f`.
+    pub slip_damping: f64,
+}
+
+/// ST's yaw acceleration and slip-angle rate (the `φ̈`, `β̇` of [`dynamic_rhs`]), the one text
+/// of these equations, where `per_v(x)` is `x / v`: a division in [`dynamic_rhs`] and [`rhs`],
+/// a product with the stage's reciprocal speed in the fast kernel (three divisions per RK4
+/// sub-step instead of twelve), which rounds differently (`tests/fast_path.rs` bounds the
+/// difference of the steps).
+#[inline(always)]
+pub(crate) fn st_rates(
+    c: &StCoefficients,
+    per_v: impl Fn(f64) -> f64,
+    yaw_rate: f64,
+    beta: f64,
+) -> (f64, f64) {
+    let yaw_acc = c.mu_m_iz * (c.front_steer + c.cross * beta - per_v(c.yaw_damping * yaw_rate));
+    let slip_rate = per_v(c.mu)
+        * (c.front_force - c.slip_damping * beta + per_v(c.cross * yaw_rate))
+        - yaw_rate;
+    (yaw_acc, slip_rate)
+}
+
 /// The quantities of the right-hand side that are constant over a step (the action is held):
 /// the ST coefficients with the load transfer of the step's acceleration, and the kinematic
 /// slip angle and yaw rate per unit speed.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct DynamicInput {
     /// Longitudinal acceleration `v̇`, m/s² (also drives the load transfer).
     pub accel: f64,
     /// Steering angle δ, rad.
     pub steer: f64,
-    /// μ, dimensionless.
-    pub mu: f64,
-    /// `μ · m / I_z`, 1/m².
-    pub mu_m_iz: f64,
-    /// `lf · cf · F_f`, with `F_f = (g lr − a h) / L` the front load per unit mass (m/s²).
-    pub lf_cf_ff: f64,
-    /// `lr · cr · F_r`, with `F_r = (g lf + a h) / L`.
-    pub lr_cr_fr: f64,
-    /// `lf² · cf · F_f`.
-    pub lf2_cf_ff: f64,
-    /// `lr² · cr · F_r`.
-    pub lr2_cr_fr: f64,
-    /// `cf · F_f`.
-    pub cf_ff: f64,
-    /// `cr · F_r`.
-    pub cr_fr: f64,
     /// Kinematic slip angle `β_k = atan(lr / L · tan δ)`, rad.
     pub beta_k: f64,
     /// Kinematic yaw rate per unit speed, `cos β_k · tan δ / L`, 1/m.
     pub yaw_per_speed_k: f64,
+    /// The ST coefficients.
+    pub(crate) st: StCoefficients,
 }
 
 impl DynamicInput {
@@ -112,59 +139,22 @@ impl DynamicInput {
         let fr = (G * lf + accel * h) / wheel_base;
         let tan_steer = tan(steer);
         let beta_k = atan(lr / wheel_base * tan_steer);
+        let (lf_cf_ff, lr_cr_fr) = (lf * params.cf * ff, lr * params.cr * fr);
+        let (cf_ff, cr_fr) = (params.cf * ff, params.cr * fr);
         Self {
             accel,
             steer,
-            mu: params.mu,
-            mu_m_iz: params.mu * params.mass / params.i_z,
-            lf_cf_ff: lf * params.cf * ff,
-            lr_cr_fr: lr * params.cr * fr,
-            lf2_cf_ff: lf * lf * params.cf * ff,
-            lr2_cr_fr: lr * lr * params.cr * fr,
-            cf_ff: params.cf * ff,
-            cr_fr: params.cr * fr,
             beta_k,
             yaw_per_speed_k: tan_steer * cos(beta_k) / wheel_base,
-        }
-    }
-
-    /// The fields as an array, in declaration order (the batch keeps one column per field).
-    #[must_use]
-    #[inline]
-    pub(crate) fn to_array(self) -> [f64; INPUT_FIELDS] {
-        [
-            self.accel,
-            self.steer,
-            self.mu,
-            self.mu_m_iz,
-            self.lf_cf_ff,
-            self.lr_cr_fr,
-            self.lf2_cf_ff,
-            self.lr2_cr_fr,
-            self.cf_ff,
-            self.cr_fr,
-            self.beta_k,
-            self.yaw_per_speed_k,
-        ]
-    }
-
-    /// The inverse of `to_array`.
-    #[must_use]
-    #[inline]
-    pub(crate) fn from_array(a: [f64; INPUT_FIELDS]) -> Self {
-        Self {
-            accel: a[0],
-            steer: a[1],
-            mu: a[2],
-            mu_m_iz: a[3],
-            lf_cf_ff: a[4],
-            lr_cr_fr: a[5],
-            lf2_cf_ff: a[6],
-            lr2_cr_fr: a[7],
-            cf_ff: a[8],
-            cr_fr: a[9],
-            beta_k: a[10],
-            yaw_per_speed_k: a[11],
+            st: StCoefficients {
+                mu_m_iz: params.mu * params.mass / params.i_z,
+                front_steer: lf_cf_ff * steer,
+                cross: lr_cr_fr - lf_cf_ff,
+                yaw_damping: lf * lf * params.cf * ff + lr * lr * params.cr * fr,
+                mu: params.mu,
+                front_force: cf_ff * steer,
+                slip_damping: cr_fr + cf_ff,
+            },
         }
     }
 
@@ -185,14 +175,21 @@ impl DynamicInput {
     #[must_use]
     pub fn fast_speed(&self, h: f64) -> f64 {
         let target = FAST_RHO_H / h;
-        let cross = self.lr_cr_fr - self.lf_cf_ff;
-        let c1 = (self.mu_m_iz * (self.lf2_cf_ff + self.lr2_cr_fr)).abs();
-        let c2 = (self.mu * (self.cr_fr + self.cf_ff)).abs();
+        let StCoefficients {
+            mu_m_iz,
+            cross,
+            yaw_damping,
+            mu,
+            slip_damping,
+            ..
+        } = self.st;
+        let c1 = (mu_m_iz * yaw_damping).abs();
+        let c2 = (mu * slip_damping).abs();
         // The diagonal similarity diag(1, s) leaves ρ unchanged and scales a12 by s and a21 by
         // 1/s; s = 1/√max(c12, 1) balances a large coupling a12 against |a21| ≈ 1.
-        let c12 = (self.mu_m_iz * cross).abs();
+        let c12 = (mu_m_iz * cross).abs();
         let s = 1.0 / c12.max(1.0).sqrt();
-        let (c12, c3, one) = (c12 * s, (self.mu * cross).abs() / s, 1.0 / s);
+        let (c12, c3, one) = (c12 * s, (mu * cross).abs() / s, 1.0 / s);
         let rest = target - one;
         if !(target > c12 && rest > 0.0) {
             return f64::INFINITY;
@@ -217,20 +214,6 @@ impl DynamicInput {
         v * self.yaw_per_speed_k
     }
 
-    /// ST's yaw acceleration and slip-angle rate at speed `v` (no guard on `v`).
-    #[inline(always)]
-    fn dynamic_rates(&self, v: f64, yaw_rate: f64, beta: f64) -> (f64, f64) {
-        let delta = self.steer;
-        let yaw_acc = self.mu_m_iz
-            * (self.lf_cf_ff * delta + (self.lr_cr_fr - self.lf_cf_ff) * beta
-                - (self.lf2_cf_ff + self.lr2_cr_fr) * yaw_rate / v);
-        let slip_rate = self.mu / v
-            * (self.cf_ff * delta - (self.cr_fr + self.cf_ff) * beta
-                + (self.lr_cr_fr - self.lf_cf_ff) * yaw_rate / v)
-            - yaw_rate;
-        (yaw_acc, slip_rate)
-    }
-
     /// The kinematic part's yaw acceleration and slip-angle rate: the derivative of the
     /// kinematic yaw rate under the held action, plus a relaxation of the carried values onto
     /// the kinematic ones with [`RELAXATION_TIME`].
@@ -241,6 +224,22 @@ impl DynamicInput {
                 + (self.kinematic_yaw_rate(v) - yaw_rate) / RELAXATION_TIME,
             (self.beta_k - beta) / RELAXATION_TIME,
         )
+    }
+
+    /// The Jacobian of [`dynamic_rhs`]'s `(φ̈, β̇)` over `(φ̇, β)` at speed `v` (they are affine
+    /// in them): `[∂φ̈/∂φ̇, ∂φ̈/∂β, ∂β̇/∂φ̇, ∂β̇/∂β]`, the 2×2 block `A(v)` of
+    /// [`DynamicInput::spectral_radius`] (`tests/fast_path.rs` checks it against differences of
+    /// [`dynamic_rhs`]).
+    #[must_use]
+    #[inline]
+    pub fn jacobian(&self, v: f64) -> [f64; 4] {
+        let c = &self.st;
+        [
+            -c.mu_m_iz * c.yaw_damping / v,
+            c.mu_m_iz * c.cross,
+            c.mu * c.cross / (v * v) - 1.0,
+            -c.mu * c.slip_damping / v,
+        ]
     }
 
     /// An upper bound of the spectral radius (1/s) of the Jacobian of [`rhs`] at speed `v`.
@@ -256,12 +255,7 @@ impl DynamicInput {
         if w == 0.0 {
             return relax;
         }
-        let vd = v.max(DYNAMIC_SPEED_FLOOR);
-        let cross = self.lr_cr_fr - self.lf_cf_ff;
-        let a11 = -self.mu_m_iz * (self.lf2_cf_ff + self.lr2_cr_fr) / vd;
-        let a12 = self.mu_m_iz * cross;
-        let a21 = self.mu * cross / (vd * vd) - 1.0;
-        let a22 = -self.mu * (self.cr_fr + self.cf_ff) / vd;
+        let [a11, a12, a21, a22] = self.jacobian(v.max(DYNAMIC_SPEED_FLOOR));
         let (m11, m12, m21, m22) = (w * a11 - relax, w * a12, w * a21, w * a22 - relax);
         let half_trace = 0.5 * (m11 + m22);
         let det = m11 * m22 - m12 * m21;
@@ -287,7 +281,7 @@ impl DynamicInput {
 pub fn dynamic_rhs(state: &[f64; 6], input: &DynamicInput) -> [f64; 6] {
     let v = state[SPEED];
     let (sin, cos) = sin_cos(state[HEADING] + state[SLIP]);
-    let (yaw_acc, slip_rate) = input.dynamic_rates(v, state[YAW_RATE], state[SLIP]);
+    let (yaw_acc, slip_rate) = st_rates(&input.st, |x| x / v, state[YAW_RATE], state[SLIP]);
     [
         v * cos,
         v * sin,
@@ -334,7 +328,8 @@ pub fn rhs(state: &[f64; 6], input: &DynamicInput) -> [f64; 6] {
     }
     let (yaw_rate, beta) = (state[YAW_RATE], state[SLIP]);
     let (sin, cos) = sin_cos(state[HEADING] + beta);
-    let (dyn_acc, dyn_slip) = input.dynamic_rates(v.max(DYNAMIC_SPEED_FLOOR), yaw_rate, beta);
+    let vd = v.max(DYNAMIC_SPEED_FLOOR);
+    let (dyn_acc, dyn_slip) = st_rates(&input.st, |x| x / vd, yaw_rate, beta);
     let (kin_acc, kin_slip) = input.kinematic_rates(v, yaw_rate, beta);
     let k = 1.0 - w;
     [

@@ -1,10 +1,29 @@
-//! `DynamicInput::fast_speed` is sound: at every speed at or above it the blend weight is 1 and
-//! `pieces` is 1, so skipping the spectral radius there never changes a result.
+//! The fast paths of the dynamic model (`src/fast/`) against the reference step
+//! (`src/reference.rs`):
+//!
+//! - `DynamicInput::fast_speed` is sound: at every speed at or above it the blend weight is 1
+//!   and `pieces` is 1, so skipping the spectral radius there never changes a result.
+//! - The Jacobian of the stiffness estimate (`DynamicInput::jacobian`) is that of
+//!   `dynamic_rhs`.
+//! - The model's step equals `step_reference` over random vehicles, states, actions, speed
+//!   ranges and schedules, both backends, and over 20 s steps of 1 ms sub-steps. "Equal": the
+//!   action and the speed bit for bit (the same operations); the position within 2⁻⁴⁰ ≈
+//!   9.1e-13 of `max(|x|, |y|, 1)`, the heading, yaw rate and slip angle within 2⁻⁴⁰ of
+//!   `max(|·|, 1)`. The fast kernel's reciprocal speeds (`x · (1/v)` for `x / v` in the same
+//!   `st_rates`) and its rotor (angle addition for `sin_cos`) round differently by about an ulp
+//!   per sub-step; measured at most about 4e-14 after 20 000 sub-steps (`--nocapture`).
 
 use kinetics2d_single_track_dynamics::{
-    DYNAMIC_SPEED, DynamicInput, SingleTrackDynamics, SingleTrackDynamicsParams, blend_weight,
+    DYNAMIC_SPEED, DynamicInput, PhysicsModel, RangeSpec, SLIP, SingleTrackBackend,
+    SingleTrackDynamics, SingleTrackDynamicsParams, State, VehicleAction, YAW_RATE, blend_weight,
+    dynamic_rhs,
 };
 use proptest::prelude::*;
+use proptest::strategy::ValueTree;
+use rstest::rstest;
+use std::f64::consts::TAU;
+
+const BOUND: f64 = 1.0 / (1u64 << 40) as f64;
 
 fn params(
     lf: f64,
@@ -66,4 +85,151 @@ proptest! {
         }
         prop_assert!(checked > 0);
     }
+}
+
+// The Jacobian the stiffness estimate uses is that of `dynamic_rhs`: the yaw acceleration and
+// slip rate are affine in `(φ̇, β)`, so differences over unit steps of them are the Jacobian's
+// columns to the rounding of the differences (bound: 1e-13 of the largest term; measured below
+// 1e-14).
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+    #[test]
+    fn jacobian_is_that_of_dynamic_rhs(
+        lf in 0.5f64..3.0, lr in 0.5f64..3.0, mass in 200.0f64..40_000.0, hcg in 0.0f64..2.0,
+        mu in 0.0f64..1.5, gyration in 0.3f64..3.0, c in 0.0f64..40.0,
+        accel in -15.0f64..15.0, steer in -1.2f64..1.2, v in 0.1f64..60.0,
+    ) {
+        let input = DynamicInput::new(&params(lf, lr, mass, hcg, mu, mass * gyration, c), accel, steer);
+        let rates = |r: f64, b: f64| {
+            let d = dynamic_rhs(&[0.0, 0.0, 0.0, v, r, b], &input);
+            [d[YAW_RATE], d[SLIP]]
+        };
+        let (at0, dr, db) = (rates(0.0, 0.0), rates(1.0, 0.0), rates(0.0, 1.0));
+        let diff = [dr[0] - at0[0], db[0] - at0[0], dr[1] - at0[1], db[1] - at0[1]];
+        let scale = [at0[0], dr[0], db[0], at0[1], dr[1], db[1]]
+            .iter()
+            .fold(1.0f64, |m, x| m.max(x.abs()));
+        for (ours, theirs) in input.jacobian(v).into_iter().zip(diff) {
+            prop_assert!((ours - theirs).abs() <= 1e-13 * scale, "{ours:e} vs {theirs:e}");
+        }
+    }
+}
+
+fn backend() -> impl Strategy<Value = SingleTrackBackend> {
+    prop_oneof![
+        Just(SingleTrackBackend::Rk4),
+        Just(SingleTrackBackend::Euler)
+    ]
+}
+
+fn range(lo: f64, hi: f64) -> impl Strategy<Value = RangeSpec> {
+    prop_oneof![
+        Just(RangeSpec::Unbounded),
+        (lo..0.0, 0.0..hi).prop_map(|(a, b)| RangeSpec::Pair(a, b)),
+        (0.0..hi).prop_map(RangeSpec::Scalar),
+    ]
+}
+
+fn vehicle() -> impl Strategy<Value = SingleTrackDynamicsParams> {
+    prop_oneof![
+        Just(SingleTrackDynamicsParams::default()),
+        Just(SingleTrackDynamicsParams::bmw_320i()),
+        Just(SingleTrackDynamicsParams::ford_escort()),
+        Just(SingleTrackDynamicsParams::vw_vanagon()),
+    ]
+}
+
+/// The step and the reference step from `state`: the largest difference of the position
+/// (relative to `max(|x|, |y|, 1)`), the heading, the yaw rate and the slip angle (relative to
+/// `max(|·|, 1)`), after checking that the action and the speed are equal bit for bit.
+fn difference(
+    model: &SingleTrackDynamics,
+    state: &State,
+    action: VehicleAction,
+    interval: u32,
+) -> f64 {
+    let ours = model.step(state, action, Some(interval)).unwrap();
+    let reference = model.step_reference(state, action, Some(interval)).unwrap();
+    let (p, q) = (ours.state, reference.state);
+    assert_eq!(ours.action, reference.action);
+    assert_eq!(
+        p.speed.to_bits(),
+        q.speed.to_bits(),
+        "the speed is equal bit for bit"
+    );
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1.0);
+    // The heading is wrapped to [0, 2π): a difference across the wrap counts as its rest.
+    let heading = (p.heading - q.heading).abs();
+    [
+        (p.position - q.position).abs().max_element() / q.position.abs().max_element().max(1.0),
+        heading.min(TAU - heading) / q.heading.max(1.0),
+        rel(p.yaw_rate.unwrap(), q.yaw_rate.unwrap()),
+        rel(p.slip_angle.unwrap(), q.slip_angle.unwrap()),
+    ]
+    .into_iter()
+    .fold(0.0, f64::max)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+    #[test]
+    fn step_equals_the_reference_step(
+        vehicle in vehicle(), backend in backend(), speed_range in range(-5.0, 40.0),
+        interval in 1u32..=300, delta_t in proptest::option::of(-5i64..=60),
+        xy in (-1e3f64..1e3, -1e3f64..1e3), heading in -7.0f64..7.0, speed in -5.0f64..45.0,
+        carried in proptest::option::of((-1.0f64..1.0, -0.3f64..0.3)),
+        accel in -10.0f64..10.0, steer in -0.6f64..0.6,
+    ) {
+        let model = SingleTrackDynamics::new(SingleTrackDynamicsParams {
+            speed_range,
+            delta_t,
+            backend,
+            ..vehicle
+        })
+        .unwrap();
+        let mut state = State::new(0, xy.0, xy.1, heading, speed);
+        if let Some((yaw_rate, slip)) = carried {
+            state = state.with_yaw_rate(yaw_rate).with_slip_angle(slip);
+        }
+        let d = difference(&model, &state, VehicleAction::new(accel, steer), interval);
+        prop_assert!(d <= BOUND, "{d:e}");
+    }
+}
+
+/// Long steps: 100 random agents, one 20 s step of 1 ms sub-steps each (20 000 sub-steps, the
+/// rotor re-evaluated every 16), speeds from 2 to 35 m/s, accelerations of ±2 m/s².
+#[rstest]
+#[case::rk4(SingleTrackBackend::Rk4, RangeSpec::Unbounded)]
+#[case::rk4_speed_range(SingleTrackBackend::Rk4, RangeSpec::Pair(0.0, 30.0))]
+#[case::euler(SingleTrackBackend::Euler, RangeSpec::Pair(0.0, 30.0))]
+fn twenty_second_steps_equal_the_reference(
+    #[case] backend: SingleTrackBackend,
+    #[case] speed_range: RangeSpec,
+) {
+    let model = SingleTrackDynamics::new(SingleTrackDynamicsParams {
+        speed_range,
+        delta_t: Some(1),
+        backend,
+        ..SingleTrackDynamicsParams::bmw_320i()
+    })
+    .unwrap();
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let agent = (
+        (-50.0f64..50.0, -50.0f64..50.0, 0.0f64..6.3, 2.0f64..35.0),
+        (-2.0f64..2.0, -0.3f64..0.3),
+    );
+    let mut worst: f64 = 0.0;
+    for _ in 0..100 {
+        let ((x, y, heading, speed), (accel, steer)) =
+            agent.new_tree(&mut runner).unwrap().current();
+        let state = State::new(0, x, y, heading, speed);
+        worst = worst.max(difference(
+            &model,
+            &state,
+            VehicleAction::new(accel, steer),
+            20_000,
+        ));
+    }
+    eprintln!("{backend}, {speed_range:?}, 20 s: largest relative difference {worst:.2e}");
+    assert!(worst <= BOUND, "{worst:e}");
 }

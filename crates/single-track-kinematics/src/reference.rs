@@ -4,8 +4,8 @@
 //! with `a = 0` for the rest of it. No rotor and no plain-step proofs: `crate::fast` is this
 //! step optimized, and `tests/fast_path.rs` holds the model's step to it.
 
-use kinetics2d_integrate::{Euler, Integrator, Rk4, Schedule, SingleTrackBackend, crossing_time};
-use kinetics2d_state::{Bounds, PhysicsModel, Result, State, Step, VehicleAction, clamp_opt};
+use kinetics2d_integrate::{Euler, Integrator, Rk4, SingleTrackBackend, crossing_time};
+use kinetics2d_state::{PhysicsModel, Result, State, Step, VehicleAction, clamp_opt};
 
 use crate::SingleTrackKinematics;
 use crate::rhs::{KinematicInput, SPEED, rhs};
@@ -25,52 +25,39 @@ impl SingleTrackKinematics {
     ) -> Result<Step<VehicleAction>> {
         let range = self.limits().speed;
         self.step_with(state, action, interval, |x, schedule, input| {
-            match self.params().backend {
-                SingleTrackBackend::Euler => integrate::<Euler>(x, input, schedule, range),
-                SingleTrackBackend::Rk4 => integrate::<Rk4>(x, input, schedule, range),
+            x[SPEED] = clamp_opt(range, x[SPEED]);
+            for h in schedule {
+                let crossing = range.and_then(|b| crossing_time(x[SPEED], input.accel, h, b));
+                match self.params().backend {
+                    SingleTrackBackend::Euler => substep::<Euler>(x, input, h, crossing),
+                    SingleTrackBackend::Rk4 => substep::<Rk4>(x, input, h, crossing),
+                }
+                x[SPEED] = clamp_opt(range, x[SPEED]);
             }
         })
     }
 }
 
-/// One step of `[x, y, φ, v]`: a speed outside the range clamped onto it, then [`substep`]s.
-fn integrate<I: Integrator>(
-    x: &mut [f64; 4],
-    input: &KinematicInput,
-    schedule: Schedule,
-    range: Option<Bounds>,
-) {
-    x[SPEED] = clamp_opt(range, x[SPEED]);
-    for h in schedule {
-        let crossing = range.and_then(|b| crossing_time(x[SPEED], input.accel, h, b));
-        substep::<I>(x, input, h, crossing, range);
-    }
-}
-
 /// One sub-step of `h` seconds whose speed reaches a limit after `t` seconds (`crossing`
 /// `Some((t, limit))`, [`crossing_time`]) or never (`None`): the integrator's step of [`rhs`]
-/// up to the crossing, the speed set to the limit, the rest ridden with `a = 0`, and the speed
-/// clamped onto the range. The fast sub-step falls back to it.
+/// up to the crossing, the speed set to the limit, the rest ridden with `a = 0`. The caller
+/// clamps the speed onto the range after it. The fast sub-step falls back to it.
 #[inline]
 pub(crate) fn substep<I: Integrator>(
     x: &mut [f64; 4],
     input: &KinematicInput,
     h: f64,
     crossing: Option<(f64, f64)>,
-    range: Option<Bounds>,
 ) {
     let run = |x: &mut [f64; 4], input: &KinematicInput, t: f64| {
         if t > 0.0 {
             *x = I::step(|s: &[f64; 4]| rhs(s, input), x, t);
         }
     };
-    match crossing {
-        None => run(x, input, h),
-        Some((t, limit)) => {
-            run(x, input, t);
-            x[SPEED] = limit;
-            run(x, &input.with_accel(0.0), h - t);
-        }
-    }
-    x[SPEED] = clamp_opt(range, x[SPEED]);
+    let Some((t, limit)) = crossing else {
+        return run(x, input, h);
+    };
+    run(x, input, t);
+    x[SPEED] = limit;
+    run(x, &input.with_accel(0.0), h - t);
 }

@@ -148,9 +148,8 @@ pub(crate) fn substep<I: Kernel>(
             I::rotor_substep(x, rotor, &ride, h);
         }
         _ => {
-            reference::substep::<I>(x, input, h, crossing, range);
+            reference::substep::<I>(x, input, h, crossing);
             *rotor = Rotor::new(x[HEADING] + input.beta);
-            return;
         }
     }
     x[SPEED] = clamp_opt(range, x[SPEED]);

@@ -4,10 +4,10 @@
 //! position, and the position advance along `φ + β`, which uses a [`Rotor`] instead of a full
 //! `sin_cos` per stage.
 //!
-//! - **Core**: the ST rates with the reciprocal speeds of the stages (`1/v`, `1/(v + a h/2)`,
-//!   `1/(v + a h)`: three divisions per RK4 sub-step instead of twelve), the same equations as
-//!   [`dynamic_rhs`](crate::dynamic_rhs) to rounding. It also returns the stage increments of
-//!   the angle `θ = φ + β` and its advance over the sub-step ([`Path`]).
+//! - **Core**: [`st_rates`], the function [`dynamic_rhs`](crate::dynamic_rhs) calls, with the
+//!   reciprocal speeds of the stages (`1/v`, `1/(v + a h/2)`, `1/(v + a h)`: three divisions
+//!   per RK4 sub-step instead of twelve). It also returns the stage increments of the angle
+//!   `θ = φ + β` and its advance over the sub-step ([`Path`]).
 //! - **Positions**: stage `i` moves along the rotor of the start turned by the increment
 //!   `dᵢ`, so RK4's position advance `h/6 Σ bᵢ vᵢ (cos, sin)(θ + dᵢ)` is the start's rotor
 //!   applied to `h/6 (Σ bᵢ vᵢ cos dᵢ, Σ bᵢ vᵢ sin dᵢ)`; the increments' sines and cosines are
@@ -20,7 +20,7 @@
 use kinetics2d_integrate::{Euler, Integrator, Rk4};
 use kinetics2d_math::{Rotor, SMALL_ANGLE_MAX, sin_cos, sin_cos_small};
 
-use crate::DynamicInput;
+use crate::rhs::{DynamicInput, StCoefficients, st_rates};
 
 /// The core of the state in the fast kernel: `[φ, v, φ̇, β]` (heading, speed, yaw rate, slip
 /// angle).
@@ -64,90 +64,78 @@ pub(crate) fn advance_positions(xy: &mut [f64; 2], rotor: &mut Rotor, inc: &Incr
     *rotor = r.rotated(inc.sin, inc.cos);
 }
 
-/// The ST coefficients of a step's [`DynamicInput`] in the form the fast kernel uses them,
-/// derived once per step (the same products and sums [`dynamic_rhs`](crate::dynamic_rhs) forms).
+/// What the fast kernel needs of a step's [`DynamicInput`]: the acceleration and ST's
+/// coefficients (the batch keeps one column per field, [`FastInput::to_array`]).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub(crate) struct FastInput {
     /// Longitudinal acceleration, m/s².
     pub accel: f64,
-    /// `μ m / I_z`, 1/m².
-    pub mu_m_iz: f64,
-    /// `lf cf F_f δ`.
-    pub front_steer: f64,
-    /// `lr cr F_r − lf cf F_f`.
-    pub cross: f64,
-    /// `lf² cf F_f + lr² cr F_r`.
-    pub yaw_damping: f64,
-    /// μ.
-    pub mu: f64,
-    /// `cf F_f δ`.
-    pub front_force: f64,
-    /// `cr F_r + cf F_f`.
-    pub slip_damping: f64,
+    /// ST's coefficients.
+    pub st: StCoefficients,
 }
 
 /// The number of fields of [`FastInput`].
 pub(crate) const FAST_FIELDS: usize = 8;
 
 impl FastInput {
-    /// The coefficients of `input`.
+    /// The fast kernel's part of `input`.
     #[inline(always)]
     pub(crate) fn new(input: &DynamicInput) -> Self {
         Self {
             accel: input.accel,
-            mu_m_iz: input.mu_m_iz,
-            front_steer: input.lf_cf_ff * input.steer,
-            cross: input.lr_cr_fr - input.lf_cf_ff,
-            yaw_damping: input.lf2_cf_ff + input.lr2_cr_fr,
-            mu: input.mu,
-            front_force: input.cf_ff * input.steer,
-            slip_damping: input.cr_fr + input.cf_ff,
+            st: input.st,
         }
     }
 
-    /// The fields as an array, in declaration order (the batch keeps one column per field).
+    /// The fields as an array (the batch keeps one column per field).
     #[inline(always)]
     pub(crate) fn to_array(self) -> [f64; FAST_FIELDS] {
+        let c = self.st;
         [
             self.accel,
-            self.mu_m_iz,
-            self.front_steer,
-            self.cross,
-            self.yaw_damping,
-            self.mu,
-            self.front_force,
-            self.slip_damping,
+            c.mu_m_iz,
+            c.front_steer,
+            c.cross,
+            c.yaw_damping,
+            c.mu,
+            c.front_force,
+            c.slip_damping,
         ]
     }
 
     /// The inverse of `to_array`.
     #[inline(always)]
     pub(crate) fn from_array(a: [f64; FAST_FIELDS]) -> Self {
+        let [
+            accel,
+            mu_m_iz,
+            front_steer,
+            cross,
+            yaw_damping,
+            mu,
+            front_force,
+            slip_damping,
+        ] = a;
         Self {
-            accel: a[0],
-            mu_m_iz: a[1],
-            front_steer: a[2],
-            cross: a[3],
-            yaw_damping: a[4],
-            mu: a[5],
-            front_force: a[6],
-            slip_damping: a[7],
+            accel,
+            st: StCoefficients {
+                mu_m_iz,
+                front_steer,
+                cross,
+                yaw_damping,
+                mu,
+                front_force,
+                slip_damping,
+            },
         }
     }
 }
 
-/// ST's yaw acceleration and slip-angle rate at the reciprocal speed `inv = 1/v`:
-/// `μ m/I_z (lf cf F_f δ + (lr cr F_r − lf cf F_f) β − (lf² cf F_f + lr² cr F_r) φ̇ / v)` and
-/// `μ/v (cf F_f δ − (cr F_r + cf F_f) β + (lr cr F_r − lf cf F_f) φ̇ / v) − φ̇`.
+/// ST's yaw acceleration and slip-angle rate at the reciprocal speed `inv = 1/v`: [`st_rates`]
+/// with `x / v` computed as `x · inv`.
 #[inline(always)]
 pub(crate) fn rates(input: &FastInput, inv: f64, yaw_rate: f64, beta: f64) -> (f64, f64) {
-    let yaw_acc = input.mu_m_iz
-        * (input.front_steer + input.cross * beta - input.yaw_damping * yaw_rate * inv);
-    let slip_rate = input.mu
-        * inv
-        * (input.front_force - input.slip_damping * beta + input.cross * yaw_rate * inv)
-        - yaw_rate;
-    (yaw_acc, slip_rate)
+    st_rates(&input.st, |x| x * inv, yaw_rate, beta)
 }
 
 /// The stage speeds of an RK4 sub-step of `h` from `v` under `accel` and their reciprocals:
