@@ -2,7 +2,8 @@
 //! model.
 //!
 //! - [`Schedule`]: how a step of `interval` ms is cut into sub-steps of `delta_t` ms plus the
-//!   remainder (docs/semantics.md §1), with the `delta_t` normalisation of the seed API.
+//!   remainder (docs/semantics.md §1), with the `delta_t` normalisation of the seed API;
+//!   [`begin_step`], the checks and the schedule every model's step starts with.
 //! - [`Integrator`] with [`Euler`] and [`Rk4`]: one explicit step of an autonomous ODE over a
 //!   fixed-size state array. Models write their right-hand side once and are generic over the
 //!   integrator; [`SingleTrackBackend`] and [`PointMassBackend`] select one at run time
@@ -54,4 +55,4 @@ pub use kinetics2d_state::{
 };
 pub use limit::{crosses, crossing_time, linear_hull, never_crosses, rides_limit};
 pub use ode::{Euler, Integrator, Rk4};
-pub use schedule::{Chunks, Schedule, SubSteps};
+pub use schedule::{Chunks, Schedule, SubSteps, begin_step};

@@ -1,6 +1,28 @@
 //! The sub-step schedule: `interval / delta_t` sub-steps of `delta_t`, then the remainder.
 
-use kinetics2d_state::{Error, Result, normalize_delta_t};
+use kinetics2d_state::{
+    Action, Error, PhysicsModel, Result, State, advance_frame, normalize_delta_t, resolve_interval,
+};
+
+/// What every model's step does before it moves anything: `state` and `action` checked (naming
+/// the field) and the interval resolved against the model's default, giving the output frame
+/// and the sub-step schedule.
+///
+/// # Errors
+/// [`Error::NonFinite`] for a non-finite number in the state or the action,
+/// [`Error::InvalidMilliseconds`] for a zero interval, [`Error::FrameOverflow`].
+pub fn begin_step<M: PhysicsModel>(
+    model: &M,
+    state: &State,
+    action: &M::Action,
+    interval: Option<u32>,
+) -> Result<(i64, Schedule)> {
+    state.validate()?;
+    action.validate()?;
+    let interval = resolve_interval(interval, model.interval())?;
+    let frame = advance_frame(state.frame, interval)?;
+    Ok((frame, Schedule::with_delta_t(interval, model.delta_t())?))
+}
 
 /// How one step of `interval` ms is cut into sub-steps.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -1,10 +1,10 @@
 //! The point mass: construction and `step` (the motion: `motion.rs`; the reference step:
 //! `reference.rs`; verification: `verify.rs`).
 
-use kinetics2d_integrate::Schedule;
+use kinetics2d_integrate::{Schedule, begin_step};
 use kinetics2d_state::{
     DVec2, ModelCore, PhysicsModel, RangeKind, RangeRule, RangeSpec, Result, State, Step,
-    VehicleLimits, advance_frame, resolve_interval, wrap_to_two_pi,
+    VehicleLimits, wrap_to_two_pi,
 };
 use kinetics2d_verify::Tolerance;
 
@@ -71,12 +71,8 @@ impl PointMass {
         interval: Option<u32>,
         motion: impl FnOnce(DVec2, DVec2, f64, DVec2, Schedule) -> (DVec2, DVec2, f64),
     ) -> Result<Step<DVec2>> {
-        state.validate()?;
-        kinetics2d_state::Action::validate(&action)?;
-        let interval = resolve_interval(interval, self.interval())?;
-        let frame = advance_frame(state.frame, interval)?;
+        let (frame, schedule) = begin_step(self, state, &action, interval)?;
         let accel = self.clip_accel(action);
-        let schedule = Schedule::with_delta_t(interval, self.delta_t())?;
         let (position, velocity, heading) = motion(
             state.position,
             state.velocity,

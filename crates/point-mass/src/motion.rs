@@ -30,7 +30,11 @@ impl PointMass {
     ) -> (DVec2, DVec2, f64) {
         let v0 = self.clamp_velocity(velocity, heading);
         match self.params().backend {
-            PointMassBackend::Newton => self.newton(position, v0, heading, accel, schedule),
+            PointMassBackend::Newton => {
+                let t = f64::from(schedule.interval_ms()) / 1000.0;
+                let (p, v) = self.newton(position, v0, accel, t);
+                (p, v, heading_of(v, heading))
+            }
             PointMassBackend::Euler => {
                 // The clip test on squared speeds. Squares of limits beyond 1.3e154 overflow:
                 // capped, so that such speeds take the exact (norm) path instead of being waved
@@ -48,24 +52,16 @@ impl PointMass {
         }
     }
 
-    /// Closed-form motion over the step from a velocity inside the speed range: (position,
-    /// velocity, heading before wrapping). The velocity is frozen from the first time the
-    /// speed reaches a limit on ([`limit_time`]).
-    pub(crate) fn newton(
-        &self,
-        position: DVec2,
-        velocity: DVec2,
-        heading: f64,
-        accel: DVec2,
-        schedule: Schedule,
-    ) -> (DVec2, DVec2, f64) {
-        let t = f64::from(schedule.interval_ms()) / 1000.0;
+    /// Closed-form motion over `t` seconds from a velocity inside the speed range: (position,
+    /// velocity), the velocity frozen from the first time the speed reaches a limit on
+    /// ([`limit_time`]).
+    fn newton(&self, position: DVec2, velocity: DVec2, accel: DVec2, t: f64) -> (DVec2, DVec2) {
         let t1 = self
             .limits()
             .speed
             .map_or(t, |range| limit_time(velocity, accel, t, range));
         let (p1, v1) = newton::constant_acceleration(position, velocity, accel, t1);
-        (p1 + v1 * (t - t1), v1, heading_of(v1, heading))
+        (p1 + v1 * (t - t1), v1)
     }
 
     /// Forward Euler sub-steps with trapezoid positions from a velocity inside the speed

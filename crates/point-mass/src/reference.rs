@@ -1,7 +1,7 @@
 //! The reference step of the point mass, the oracle of the tests: the newton backend's closed
-//! form (which has no faster form) and the euler backend's sub-steps with the "was the speed
-//! clipped" test on the norm of the new velocity, where the model's step compares squared
-//! speeds. `tests/fast_path.rs` holds the model's step to it.
+//! form (the model's own: it has no faster form) and the euler backend's sub-steps with the
+//! "was the speed clipped" test on the norm of the new velocity, where the model's step
+//! compares squared speeds. `tests/fast_path.rs` holds the model's step to it.
 
 use kinetics2d_state::{DVec2, PhysicsModel, Result, State, Step};
 
@@ -26,18 +26,16 @@ impl PointMass {
             state,
             action,
             interval,
-            |position, velocity, heading, accel, schedule| {
-                let v0 = self.clamp_velocity(velocity, heading);
-                match self.params().backend {
-                    PointMassBackend::Newton => self.newton(position, v0, heading, accel, schedule),
-                    PointMassBackend::Euler => {
-                        let clipped = |v: DVec2| {
-                            let speed = norm(v);
-                            speed > hi || speed < lo
-                        };
-                        self.euler(position, v0, heading, accel, schedule, clipped)
-                    }
+            |position, velocity, heading, accel, steps| {
+                if self.params().backend == PointMassBackend::Newton {
+                    return self.motion(position, velocity, heading, accel, steps);
                 }
+                let v0 = self.clamp_velocity(velocity, heading);
+                let clipped = |v: DVec2| {
+                    let speed = norm(v);
+                    speed > hi || speed < lo
+                };
+                self.euler(position, v0, heading, accel, steps, clipped)
             },
         )
     }

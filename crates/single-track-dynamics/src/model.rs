@@ -2,16 +2,15 @@
 //! textbook step with stiffness-aware sub-stepping: `reference.rs`; its optimized form, which
 //! `step` runs: `fast/`; verification: `verify.rs`).
 
-use kinetics2d_integrate::{Euler, Rk4, Schedule, SingleTrackBackend};
+use kinetics2d_integrate::{Euler, Rk4, Schedule, SingleTrackBackend, begin_step};
 use kinetics2d_math::sin_cos;
 use kinetics2d_state::{
-    DVec2, ModelCore, PhysicsModel, RangeKind, RangeRule, Result, State, Step, VehicleAction,
-    VehicleLimits, advance_frame, check_non_negative, check_positive, resolve_interval,
-    wrap_to_two_pi,
+    ModelCore, PhysicsModel, RangeKind, RangeRule, Result, State, Step, VehicleAction,
+    VehicleLimits, check_non_negative, check_positive,
 };
 use kinetics2d_verify::Tolerance;
 
-use crate::rhs::{DynamicInput, HEADING, SLIP, SPEED, X, Y, YAW_RATE};
+use crate::rhs::DynamicInput;
 use crate::{SingleTrackDynamicsParams, fast};
 
 /// The dynamic single-track model (`CommonRoad` ST, chapter 7) with load transfer, blended
@@ -68,15 +67,9 @@ impl SingleTrackDynamics {
         interval: Option<u32>,
         integrate: impl FnOnce(&mut [f64; 6], Schedule, &DynamicInput),
     ) -> Result<Step<VehicleAction>> {
-        use kinetics2d_state::Action as _;
-        state.validate()?;
-        action.validate()?;
-        let interval = resolve_interval(interval, self.interval())?;
-        let frame = advance_frame(state.frame, interval)?;
-        let schedule = Schedule::with_delta_t(interval, self.delta_t())?;
+        let (frame, schedule) = begin_step(self, state, &action, interval)?;
         let action = self.limits().clip(action);
         let input = self.input(action);
-
         let v = state.speed;
         let beta = state.slip_angle.unwrap_or(input.beta_k);
         let yaw_rate = state
@@ -84,27 +77,11 @@ impl SingleTrackDynamics {
             .unwrap_or_else(|| input.kinematic_yaw_rate(v));
         let mut x = [state.x(), state.y(), state.heading, v, yaw_rate, beta];
         integrate(&mut x, schedule, &input);
-
-        let v = x[SPEED];
-        let (sin_m, cos_m) = sin_cos(x[HEADING] + x[SLIP]);
-        let (sin_h, cos_h) = sin_cos(x[HEADING]);
-        let out = State {
-            frame,
-            position: DVec2::new(x[X], x[Y]),
-            heading: wrap_to_two_pi(x[HEADING]),
-            velocity: DVec2::new(v * cos_m, v * sin_m),
-            speed: v,
-            accel: action.accel,
-            acceleration: DVec2::new(action.accel * cos_h, action.accel * sin_h),
-            yaw_rate: Some(x[YAW_RATE]),
-            slip_angle: Some(x[SLIP]),
-            omega_front: None,
-            omega_rear: None,
-        };
-        Ok(Step {
-            state: out.validate_output()?,
-            action,
-        })
+        let [px, py, heading, v, yaw_rate, beta] = x;
+        let (motion, along) = (sin_cos(heading + beta), sin_cos(heading));
+        let x = [px, py, heading, v];
+        let state = State::single_track(frame, x, motion, along, action.accel, [yaw_rate, beta])?;
+        Ok(Step { state, action })
     }
 }
 

@@ -25,22 +25,20 @@ use std::f64::consts::TAU;
 
 const BOUND: f64 = 1.0 / (1u64 << 40) as f64;
 
-fn params(
-    lf: f64,
-    lr: f64,
-    mass: f64,
-    h: f64,
-    mu: f64,
-    i_z: f64,
-    c: f64,
-) -> SingleTrackDynamicsParams {
-    SingleTrackDynamicsParams {
-        mu,
-        i_z,
-        cf: c,
-        cr: c * 0.9,
-        ..SingleTrackDynamicsParams::tactics2d_defaults(lf, lr, mass, h)
-    }
+/// Vehicles over wide ranges: `lf`, `lr`, mass, centre-of-gravity height, μ, `I_z` = mass ×
+/// gyration, `cf` = c, `cr` = 0.9 c.
+fn random_vehicle() -> impl Strategy<Value = SingleTrackDynamicsParams> {
+    let axles = (0.5f64..3.0, 0.5f64..3.0, 200.0f64..40_000.0, 0.0f64..2.0);
+    let tires = (0.0f64..1.5, 0.3f64..3.0, 0.0f64..40.0);
+    (axles, tires).prop_map(
+        |((lf, lr, mass, h), (mu, gyration, c))| SingleTrackDynamicsParams {
+            mu,
+            i_z: mass * gyration,
+            cf: c,
+            cr: c * 0.9,
+            ..SingleTrackDynamicsParams::tactics2d_defaults(lf, lr, mass, h)
+        },
+    )
 }
 
 #[test]
@@ -58,12 +56,9 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(4000))]
     #[test]
     fn one_piece_and_no_blend_at_and_above_the_fast_speed(
-        lf in 0.5f64..3.0, lr in 0.5f64..3.0, mass in 200.0f64..40_000.0, hcg in 0.0f64..2.0,
-        mu in 0.0f64..1.5, gyration in 0.3f64..3.0, c in 0.0f64..40.0,
-        accel in -15.0f64..15.0, steer in -1.2f64..1.2, dt_ms in 1u32..=100,
-        above in 0.0f64..1.0, scale in 0.0f64..3.0,
+        p in random_vehicle(), accel in -15.0f64..15.0, steer in -1.2f64..1.2,
+        dt_ms in 1u32..=100, above in 0.0f64..1.0, scale in 0.0f64..3.0,
     ) {
-        let p = params(lf, lr, mass, hcg, mu, mass * gyration, c);
         let input = DynamicInput::new(&p, accel, steer);
         let h = f64::from(dt_ms) / 1000.0;
         let v_fast = input.fast_speed(h);
@@ -95,11 +90,9 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(2000))]
     #[test]
     fn jacobian_is_that_of_dynamic_rhs(
-        lf in 0.5f64..3.0, lr in 0.5f64..3.0, mass in 200.0f64..40_000.0, hcg in 0.0f64..2.0,
-        mu in 0.0f64..1.5, gyration in 0.3f64..3.0, c in 0.0f64..40.0,
-        accel in -15.0f64..15.0, steer in -1.2f64..1.2, v in 0.1f64..60.0,
+        p in random_vehicle(), accel in -15.0f64..15.0, steer in -1.2f64..1.2, v in 0.1f64..60.0,
     ) {
-        let input = DynamicInput::new(&params(lf, lr, mass, hcg, mu, mass * gyration, c), accel, steer);
+        let input = DynamicInput::new(&p, accel, steer);
         let rates = |r: f64, b: f64| {
             let d = dynamic_rhs(&[0.0, 0.0, 0.0, v, r, b], &input);
             [d[YAW_RATE], d[SLIP]]

@@ -2,15 +2,15 @@
 //! textbook step: `reference.rs`; its optimized form, which `step` runs: `fast/`;
 //! verification: `verify.rs`).
 
-use kinetics2d_integrate::{Euler, Rk4, Schedule, SingleTrackBackend};
+use kinetics2d_integrate::{Euler, Rk4, Schedule, SingleTrackBackend, begin_step};
 use kinetics2d_math::sin_cos;
 use kinetics2d_state::{
-    DVec2, ModelCore, PhysicsModel, RangeKind, RangeRule, Result, State, Step, VehicleAction,
-    VehicleLimits, advance_frame, check_positive, resolve_interval, wrap_to_two_pi,
+    ModelCore, PhysicsModel, RangeKind, RangeRule, Result, State, Step, VehicleAction,
+    VehicleLimits, check_positive,
 };
 use kinetics2d_verify::Tolerance;
 
-use crate::rhs::{HEADING, KinematicInput, SPEED, X, Y};
+use crate::rhs::{HEADING, KinematicInput, SPEED};
 use crate::{SingleTrackKinematicsParams, fast};
 
 /// The kinematic single-track (bicycle) model of Kong et al. 2015, reference point at the
@@ -83,38 +83,15 @@ impl SingleTrackKinematics {
         interval: Option<u32>,
         integrate: impl FnOnce(&mut [f64; 4], Schedule, &KinematicInput),
     ) -> Result<Step<VehicleAction>> {
-        use kinetics2d_state::Action as _;
-        state.validate()?;
-        action.validate()?;
-        let interval = resolve_interval(interval, self.interval())?;
-        let frame = advance_frame(state.frame, interval)?;
-        let schedule = Schedule::with_delta_t(interval, self.delta_t())?;
+        let (frame, schedule) = begin_step(self, state, &action, interval)?;
         let action = self.limits().clip(action);
         let input = self.input(action);
-
         let mut x = [state.x(), state.y(), state.heading, state.speed];
         integrate(&mut x, schedule, &input);
-
-        let v = x[SPEED];
-        let (sin_m, cos_m) = sin_cos(x[HEADING] + input.beta);
-        let (sin_h, cos_h) = sin_cos(x[HEADING]);
-        let out = State {
-            frame,
-            position: DVec2::new(x[X], x[Y]),
-            heading: wrap_to_two_pi(x[HEADING]),
-            velocity: DVec2::new(v * cos_m, v * sin_m),
-            speed: v,
-            accel: action.accel,
-            acceleration: DVec2::new(action.accel * cos_h, action.accel * sin_h),
-            yaw_rate: Some(v * input.yaw_per_speed),
-            slip_angle: Some(input.beta),
-            omega_front: None,
-            omega_rear: None,
-        };
-        Ok(Step {
-            state: out.validate_output()?,
-            action,
-        })
+        let (motion, along) = (sin_cos(x[HEADING] + input.beta), sin_cos(x[HEADING]));
+        let rates = [x[SPEED] * input.yaw_per_speed, input.beta];
+        let state = State::single_track(frame, x, motion, along, action.accel, rates)?;
+        Ok(Step { state, action })
     }
 }
 

@@ -170,6 +170,38 @@ impl State {
             other => other,
         })
     }
+
+    /// A single-track model's output at `frame` from `[x, y, φ, v]`: the heading wrapped to
+    /// `[0, 2π)`, the signed speed `v` with the velocity `v (cos θ, sin θ)` along the direction
+    /// of motion θ (`motion` = `(sin θ, cos θ)`), the acceleration `accel` along the heading
+    /// (`along` = `(sin φ, cos φ)`; the models compute both with their own trigonometry), and
+    /// the yaw rate and slip angle `[φ̇, β]`, checked by [`State::validate_output`].
+    ///
+    /// # Errors
+    /// [`crate::Error::Overflow`].
+    pub fn single_track(
+        frame: i64,
+        [x, y, heading, v]: [f64; 4],
+        (sin_m, cos_m): (f64, f64),
+        (sin_h, cos_h): (f64, f64),
+        accel: f64,
+        [yaw_rate, slip_angle]: [f64; 2],
+    ) -> Result<Self> {
+        State {
+            frame,
+            position: DVec2::new(x, y),
+            heading: crate::wrap_to_two_pi(heading),
+            velocity: DVec2::new(v * cos_m, v * sin_m),
+            speed: v,
+            accel,
+            acceleration: DVec2::new(accel * cos_h, accel * sin_h),
+            yaw_rate: Some(yaw_rate),
+            slip_angle: Some(slip_angle),
+            omega_front: None,
+            omega_rear: None,
+        }
+        .validate_output()
+    }
 }
 
 #[cfg(test)]

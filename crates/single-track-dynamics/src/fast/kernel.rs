@@ -106,28 +106,16 @@ impl FastInput {
     /// The inverse of `to_array`.
     #[inline(always)]
     pub(crate) fn from_array(a: [f64; FAST_FIELDS]) -> Self {
-        let [
-            accel,
-            mu_m_iz,
-            front_steer,
-            cross,
-            yaw_damping,
-            mu,
-            front_force,
-            slip_damping,
-        ] = a;
-        Self {
-            accel,
-            st: StCoefficients {
-                mu_m_iz,
-                front_steer,
-                cross,
-                yaw_damping,
-                mu,
-                front_force,
-                slip_damping,
-            },
-        }
+        let st = StCoefficients {
+            mu_m_iz: a[1],
+            front_steer: a[2],
+            cross: a[3],
+            yaw_damping: a[4],
+            mu: a[5],
+            front_force: a[6],
+            slip_damping: a[7],
+        };
+        Self { accel: a[0], st }
     }
 }
 
