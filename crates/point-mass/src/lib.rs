@@ -14,6 +14,9 @@
 //! during the interval, not only at its end; an initial speed outside the range is first
 //! clamped onto it; a stopped point mass keeps its heading; heading is in `[0, 2π)`.
 //!
+//! The motion is `motion.rs`; `reference.rs` is the textbook step (`tests/fast_path.rs` holds
+//! the model's step to it).
+//!
 //! [`BatchStep::step_batch`] steps many agents held in a structure-of-arrays [`PointMassBatch`],
 //! bit for bit as the scalar step (`step_batch_par` with the `parallel` feature splits the batch
 //! across rayon's threads). Everything a user of this crate alone needs is re-exported here.

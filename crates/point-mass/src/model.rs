@@ -107,9 +107,11 @@ impl PhysicsModel for PointMass {
     const NAME: &'static str = "point_mass";
 
     /// # Errors
-    /// [`Error::NonFinite`] for a non-finite range end, [`Error::InvalidMilliseconds`] for an
-    /// interval of 0, and with [`RangeRule::Strict`] [`Error::InvalidRange`] wherever the lenient
-    /// rule would drop or change a range (a negative number, a negative end, an empty pair).
+    /// [`Error::NonFinite`](crate::Error::NonFinite) for a non-finite range end,
+    /// [`Error::InvalidMilliseconds`](crate::Error::InvalidMilliseconds) for an interval of 0, and
+    /// with [`RangeRule::Strict`] [`Error::InvalidRange`](crate::Error::InvalidRange) wherever
+    /// the lenient rule would drop or change a range (a negative number, a negative end, an empty
+    /// pair).
     fn build(params: PointMassParams, rule: RangeRule) -> Result<Self> {
         let ranges = [RangeSpec::Unbounded, params.speed_range, params.accel_range];
         let limits = VehicleLimits::new(RangeKind::Magnitude, rule, ranges)?;

@@ -11,9 +11,6 @@ use crate::{PointMass, PointMassBackend};
 impl PointMass {
     /// [`PhysicsModel::step`] with the reference motion in place of the model's (the same
     /// validation, clipping and output): what the tests compare the model's step with.
-    ///
-    /// # Errors
-    /// As [`PhysicsModel::step`].
     #[doc(hidden)]
     pub fn step_reference(
         &self,

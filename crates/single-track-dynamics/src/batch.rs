@@ -9,7 +9,7 @@ use crate::SingleTrackDynamics;
 
 /// The states of a batch of dynamic single-track agents, one column per field, in the order
 /// `[x, y, heading, speed, yaw_rate, slip_angle]` (m, m, rad, signed m/s, rad/s, rad; the
-/// indices of [`crate::rhs`]), updated in place by [`BatchStep::step_batch`].
+/// indices [`X`](crate::X) to [`SLIP`](crate::SLIP)), updated in place by [`BatchStep::step_batch`].
 ///
 /// The yaw rate and slip angle are always carried: where a scalar
 /// [`State`](kinetics2d_state::State) would have none, fill in the kinematic values

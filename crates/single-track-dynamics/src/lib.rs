@@ -5,13 +5,17 @@
 //! State `(x, y, φ, v, φ̇, β)` of the centre of gravity; action `(a, δ)` held for the step.
 //! - Above [`DYNAMIC_SPEED`] (1.2 m/s) the right-hand side is `CommonRoad` ST exactly
 //!   ([`dynamic_rhs`]); below, it blends continuously into the kinematic model with
-//!   `CommonRoad` STD's tanh weight ([`blend_weight`], [`rhs`]); at standstill and when
+//!   `CommonRoad` STD's tanh weight ([`blend_weight`], [`rhs()`]); at standstill and when
 //!   reversing it is the kinematic model.
 //! - RK4 per `delta_t` sub-step (Euler selectable), as tactics2d 0.1.9; a sub-step is split
 //!   into equal pieces only where the system is stiff (spectral radius × step above
 //!   [`MAX_RHO_H`]), which is what makes the default 5 ms stable at every speed.
 //! - Yaw rate and slip angle are carried in the [`kinetics2d_state::State`]; missing ones start
 //!   from the kinematic values `β = atan(lr/L · tan δ)`, `φ̇ = v cos β tan δ / L`.
+//! - The model reads in two files: `rhs.rs`, the equations (ST's rates written once, in the
+//!   form the fast kernel and the stiffness estimate share), and `reference.rs`, the textbook
+//!   step; `fast/` is that step optimized (the fast regime's kernel, plain steps, the batch's
+//!   lane kernels), held to it by `tests/fast_path.rs`.
 //! - [`BatchStep::step_batch`] steps many agents in a structure-of-arrays [`DynamicBatch`],
 //!   bit for bit as the scalar step, vectorized where the sub-step is provably neither
 //!   blended nor stiff ([`DynamicInput::fast_speed`]); `step_batch_par` (feature `parallel`)

@@ -48,9 +48,6 @@ impl SingleTrackDynamics {
 
     /// [`PhysicsModel::step`] with the reference integration in place of the fast one (the same
     /// validation, clipping and output): what the tests compare the model's step with.
-    ///
-    /// # Errors
-    /// As [`PhysicsModel::step`].
     #[doc(hidden)]
     pub fn step_reference(
         &self,

@@ -12,7 +12,10 @@
 //!   ([`kinetics2d_integrate::crossing_time`]): no backward creep when braking to a stop.
 //! - The output velocity points along `φ + β`, `slip_angle = β` and `yaw_rate` is the
 //!   kinematic yaw rate.
-//! - [`rhs`] is the pure right-hand side over `[f64; 4]`, reusable by batch and verify code.
+//! - [`rhs()`] is the pure right-hand side over `[f64; 4]`, reusable by batch and verify code.
+//!   The model reads in two files: `rhs.rs`, the equations, and `reference.rs`, the textbook
+//!   step; `fast/` is that step optimized (the rotor, plain steps, the batch's lane kernels),
+//!   held to it by `tests/fast_path.rs`.
 //! - [`BatchStep::step_batch`] steps many agents in a structure-of-arrays [`KinematicBatch`],
 //!   bit for bit as the scalar step, vectorized; `step_batch_par` (feature `parallel`) splits
 //!   the batch across rayon's threads.

@@ -179,6 +179,7 @@ impl State {
     ///
     /// # Errors
     /// [`crate::Error::Overflow`].
+    #[inline]
     pub fn single_track(
         frame: i64,
         [x, y, heading, v]: [f64; 4],

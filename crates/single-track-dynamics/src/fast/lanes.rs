@@ -1,13 +1,9 @@
-//! The lane kernels of the dynamic batch: one block of at most [`LANES`] agents held in local
-//! arrays, the sub-step loop outside and the lanes inside.
-//!
-//! A sub-step of a lane is *fast* when its speed stays at or above the lane's
-//! [`DynamicInput::fast_speed`] and no speed limit is reached inside it (or it rides one with a
-//! fast held input): there the lane loops run the scalar step's fast kernel ([`Kernel`]), the
-//! RK4 stages of the core one loop across the lanes each ([`rk4_lanes`]). Lanes that are not
-//! fast in a sub-step (low speed, stiff, reaching a limit) are recomputed for that sub-step by
-//! the scalar [`substep`]. Every agent's result is therefore bit for bit that of stepping it
-//! alone (`tests/batch.rs`).
+//! The lane kernels of the dynamic batch: a block of at most [`LANES`] agents in local arrays,
+//! the sub-step loop outside and the lanes inside. A lane's sub-step is fast when it stays at or
+//! above the lane's [`DynamicInput::fast_speed`] and reaches no speed limit (or rides one with a
+//! fast held input): there the lanes run the scalar step's fast kernel ([`Kernel`]), RK4 one loop
+//! across the lanes per stage ([`rk4_lanes`]); a lane that is not fast is recomputed by the
+//! scalar [`substep`].
 
 use kinetics2d_integrate::{LANES, Schedule, crosses};
 use kinetics2d_math::Rotor;

@@ -1,23 +1,16 @@
 //! The dynamic step optimized: what [`crate::reference`] computes, to rounding, several times
-//! faster, and vectorized across the agents of a batch.
+//! faster, and vectorized across a batch's agents:
+//! - **the fast regime** ([`is_fast`]): where every stage speed of a sub-step is at or above
+//!   [`DynamicInput::fast_speed`] the blend weight is 1 and the sub-step one piece, so the
+//!   spectral radius is skipped and the sub-step runs the fast kernel ([`Kernel`], `kernel.rs`);
+//! - **plain steps** ([`plain_input`]): proven once per step to be fast throughout and to reach
+//!   no speed limit (or to ride one), the sub-steps run without checks, in chunks whose
+//!   trigonometry vectorizes ([`plain_chunk`]);
+//! - **lane kernels** (`lanes.rs`): a batch's blocks of agents, RK4 stage by stage.
 //!
-//! - **The fast regime** ([`is_fast`]): where every stage speed of a sub-step is at or above
-//!   [`DynamicInput::fast_speed`] (computed once per step), the blend weight is 1 and the
-//!   sub-step is one piece, so the spectral radius is skipped and the sub-step runs the fast
-//!   kernel ([`Kernel`], `kernel.rs`): ST's rates with reciprocal stage speeds, and the
-//!   positions along a [`Rotor`] of `φ + β` instead of a full `sin_cos` per stage.
-//! - **Plain steps** ([`plain_input`]): where it is proven once for the step that every
-//!   sub-step is fast and reaches no speed limit (or that every one rides it), the sub-steps run
-//!   without per-sub-step checks, in chunks of [`Rotor::RESYNC`] whose trigonometry is a loop of
-//!   its own that vectorizes ([`plain_chunk`]).
-//! - **Lane kernels** (`lanes.rs`): a batch's blocks of [`LANES`](kinetics2d_integrate::LANES)
-//!   agents run the fast kernel RK4 stage by stage across the lanes.
-//!
-//! A sub-step where none applies is [`reference::substep`] itself. Proven equal by
-//! `tests/fast_path.rs` (`fast_speed` is sound: one piece and weight 1 at and above it; the
-//! step against `step_reference` over random states, actions, ranges and schedules: the speed
-//! and the action bit for bit, the rest within a stated rounding bound) and `tests/batch.rs`
-//! (every agent of a batch bit for bit its scalar step).
+//! A sub-step where none applies is [`reference::substep`]. Proven equal by `tests/fast_path.rs`
+//! (`fast_speed` sound; the step against `step_reference`: the speed bit for bit, the rest within
+//! 2⁻⁴⁰ relative) and `tests/batch.rs` (every agent of a batch bit for bit its scalar step).
 
 mod kernel;
 mod lanes;

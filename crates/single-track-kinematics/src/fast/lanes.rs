@@ -1,13 +1,8 @@
-//! The lane kernel of the kinematic batch: one block of at most [`LANES`] agents held in local
-//! arrays, the sub-step loop outside and the lanes inside, so LLVM vectorizes the lane loop
-//! (the trigonometry is `kinetics2d-math`'s, which has no calls and no branches).
-//!
-//! Every lane runs the very kernel the scalar step runs ([`Kernel::rotor_substep`], with each
-//! lane's rotor of `φ + β` re-evaluated at the same sub-steps); when every lane of a block is
-//! plain for the step ([`plain_input`]) the sub-steps run without checks, otherwise a lane whose
-//! speed reaches a limit inside a sub-step, or whose increments are too large for the rotor, is
-//! recomputed for that sub-step by the scalar [`substep`], so every agent's result is bit for
-//! bit that of stepping it alone (`tests/batch.rs`).
+//! The lane kernel of the kinematic batch: a block of at most [`LANES`] agents in local arrays,
+//! the sub-step loop outside and the lanes inside, so LLVM vectorizes the lane loop. Every lane
+//! runs the scalar step's kernel ([`Kernel::rotor_substep`], the rotor re-evaluated at the same
+//! sub-steps), without checks when every lane is plain ([`plain_input`]); otherwise a lane off
+//! the rotor path in a sub-step is recomputed by the scalar [`substep`].
 
 use kinetics2d_integrate::{LANES, Schedule, crosses};
 use kinetics2d_math::Rotor;
@@ -100,7 +95,7 @@ impl SingleTrackKinematics {
                             sin: rs[i],
                             cos: rc[i],
                         };
-                        substep::<I>(&mut s, &mut r, &input, h, range);
+                        substep::<I>(&mut s, &mut r, &input, &input.with_accel(0.0), h, range);
                         fixed[count] = (s, r);
                         flagged[count] = i;
                         count += 1;

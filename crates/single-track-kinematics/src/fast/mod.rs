@@ -1,20 +1,15 @@
 //! The kinematic step optimized: what [`crate::reference`] computes, to rounding, in about a
-//! third of the time, and vectorized across the agents of a batch.
+//! third of the time, and vectorized across a batch's agents:
+//! - **rotor sub-steps** ([`Kernel`], `rotor.rs`): `sin_cos(φ + β)` carried as a [`Rotor`]
+//!   across the stages and advanced by angle addition;
+//! - **plain steps** ([`plain_input`]): proven once per step to reach no speed limit (or to ride
+//!   one) and to fit the rotor, the sub-steps run without checks, in chunks whose trigonometry
+//!   vectorizes ([`plain_chunk`]);
+//! - **lane kernels** (`lanes.rs`): a batch's blocks of agents, lane by lane.
 //!
-//! - **Rotor sub-steps** ([`Kernel`], `rotor.rs`): the sine and cosine of `φ + β` carried as a
-//!   [`Rotor`] across the integrator's stages and advanced by angle addition with
-//!   `sin_cos_small` of the stage increments, instead of a full `sin_cos` per stage.
-//! - **Plain steps** ([`plain_input`]): where it is proven once for the step that no sub-step
-//!   reaches a speed limit (or that every one rides it) and that the rotor fits every sub-step,
-//!   the sub-steps run without per-sub-step checks, in chunks of [`Rotor::RESYNC`] whose
-//!   increments' trigonometry is a loop of its own that vectorizes ([`plain_chunk`]).
-//! - **Lane kernels** (`lanes.rs`): a batch's blocks of [`LANES`](kinetics2d_integrate::LANES)
-//!   agents run these kernels lane by lane, the sub-step loop outside.
-//!
-//! A sub-step where none applies is [`reference::substep`] itself. Proven equal by
-//! `tests/fast_path.rs` (the step against `step_reference` over random states, actions,
-//! ranges and schedules: speed and heading bit for bit, positions within 2⁻⁴⁰ relative) and
-//! `tests/batch.rs` (every agent of a batch bit for bit its scalar step).
+//! A sub-step where none applies is [`reference::substep`]. Proven equal by `tests/fast_path.rs`
+//! (the step against `step_reference`: speed and heading bit for bit, positions within 2⁻⁴⁰
+//! relative) and `tests/batch.rs` (every agent of a batch bit for bit its scalar step).
 
 mod lanes;
 mod rotor;
@@ -47,11 +42,12 @@ pub(crate) fn integrate<I: Kernel>(
             plain_chunk::<I>(x, &mut rotor, &plain, h, m);
         }
     } else {
+        let hold = input.with_accel(0.0);
         for (i, h) in schedule.into_iter().enumerate() {
             if Rotor::resyncs(i) && i > 0 {
                 rotor = Rotor::new(x[HEADING] + input.beta);
             }
-            substep::<I>(x, &mut rotor, input, h, range);
+            substep::<I>(x, &mut rotor, input, &hold, h, range);
         }
     }
 }
@@ -126,7 +122,7 @@ pub(crate) fn plain_input<I: Kernel>(
 }
 
 /// One sub-step of `h` seconds: the rotor sub-step where it applies (also when the speed rides
-/// a limit for the whole sub-step, with the held input `a = 0`), otherwise
+/// a limit for the whole sub-step, with `hold`, the input with `a = 0`), otherwise
 /// [`reference::substep`], after which the rotor is re-evaluated. The function the scalar step
 /// calls for every sub-step of a step that is not plain, and the batch for its lanes that are
 /// not on the rotor path.
@@ -135,17 +131,17 @@ pub(crate) fn substep<I: Kernel>(
     x: &mut [f64; 4],
     rotor: &mut Rotor,
     input: &KinematicInput,
+    hold: &KinematicInput,
     h: f64,
     range: Option<Bounds>,
 ) {
     let crossing = range.and_then(|b| crossing_time(x[SPEED], input.accel, h, b));
-    let ride = input.with_accel(0.0);
     match crossing {
         None if I::rotor_fits(x[SPEED], input, h) => I::rotor_substep(x, rotor, input, h),
         // Riding the limit for the whole sub-step.
-        Some((t, limit)) if t == 0.0 && I::rotor_fits(limit, &ride, h) => {
+        Some((t, limit)) if t == 0.0 && I::rotor_fits(limit, hold, h) => {
             x[SPEED] = limit;
-            I::rotor_substep(x, rotor, &ride, h);
+            I::rotor_substep(x, rotor, hold, h);
         }
         _ => {
             reference::substep::<I>(x, input, h, crossing);
