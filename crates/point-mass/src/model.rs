@@ -126,13 +126,8 @@ impl PhysicsModel for PointMass {
     }
 
     fn step(&self, state: &State, action: DVec2, interval: Option<u32>) -> Result<Step<DVec2>> {
-        self.step_with(
-            state,
-            action,
-            interval,
-            |position, velocity, heading, accel, schedule| {
-                self.motion(position, velocity, heading, accel, schedule)
-            },
-        )
+        self.step_with(state, action, interval, |p, v, heading, a, steps| {
+            self.motion(p, v, heading, a, steps)
+        })
     }
 }

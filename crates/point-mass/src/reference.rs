@@ -19,21 +19,16 @@ impl PointMass {
         interval: Option<u32>,
     ) -> Result<Step<DVec2>> {
         let (lo, hi) = self.limits().speed.map_or((0.0, 0.0), clip_thresholds);
-        self.step_with(
-            state,
-            action,
-            interval,
-            |position, velocity, heading, accel, steps| {
-                if self.params().backend == PointMassBackend::Newton {
-                    return self.motion(position, velocity, heading, accel, steps);
-                }
-                let v0 = self.clamp_velocity(velocity, heading);
-                let clipped = |v: DVec2| {
-                    let speed = norm(v);
-                    speed > hi || speed < lo
-                };
-                self.euler(position, v0, heading, accel, steps, clipped)
-            },
-        )
+        self.step_with(state, action, interval, |p, v, heading, a, steps| {
+            if self.params().backend == PointMassBackend::Newton {
+                return self.motion(p, v, heading, a, steps);
+            }
+            let clipped = |v: DVec2| {
+                let speed = norm(v);
+                speed > hi || speed < lo
+            };
+            let v0 = self.clamp_velocity(v, heading);
+            self.euler(p, v0, heading, a, steps, clipped)
+        })
     }
 }

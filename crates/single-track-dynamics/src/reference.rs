@@ -1,10 +1,8 @@
-//! The reference step of the dynamic model, the oracle of the tests: the schedule's sub-steps,
-//! each split into equal pieces where the system is stiff ([`SingleTrackDynamics::pieces`]),
-//! each piece one step of the integrator over the blended [`rhs`] (a full `sin_cos` per
-//! stage, divisions by the speed); a speed limit reached inside a sub-step is reached exactly
-//! there ([`crossing_time`]) and ridden with `a = 0` (so without load transfer). No fast
-//! kernel, no rotor and no plain-step proofs: `crate::fast` is this step optimized, and
-//! `tests/fast_path.rs` holds the model's step to it.
+//! The reference step of the dynamic model, the oracle of the tests (`tests/fast_path.rs`):
+//! the schedule's sub-steps, split into equal pieces where the system is stiff
+//! ([`SingleTrackDynamics::pieces`]), each piece one step of the integrator over the blended
+//! [`rhs`]; a speed limit reached inside a sub-step is reached exactly there
+//! ([`crossing_time`]) and ridden with `a = 0`. `crate::fast` is this step optimized.
 
 use kinetics2d_integrate::{Euler, Integrator, Rk4, SingleTrackBackend, crossing_time};
 use kinetics2d_state::{PhysicsModel, Result, State, Step, VehicleAction, clamp_opt};

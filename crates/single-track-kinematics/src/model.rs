@@ -65,12 +65,8 @@ impl SingleTrackKinematics {
     #[must_use]
     #[inline]
     pub fn input(&self, action: VehicleAction) -> KinematicInput {
-        KinematicInput::new(
-            self.params().lf,
-            self.params().lr,
-            action.accel,
-            action.steer,
-        )
+        let p = self.params();
+        KinematicInput::new(p.lf, p.lr, action.accel, action.steer)
     }
 
     /// The step around an integration of `[x, y, φ, v]` over the schedule under the step's

@@ -1,8 +1,7 @@
-//! The reference step of the kinematic model, the oracle of the tests: the schedule's
-//! sub-steps, each one step of the integrator over [`rhs`] (a full `sin_cos` per stage), a
-//! speed limit reached inside a sub-step reached exactly there ([`crossing_time`]) and ridden
-//! with `a = 0` for the rest of it. No rotor and no plain-step proofs: `crate::fast` is this
-//! step optimized, and `tests/fast_path.rs` holds the model's step to it.
+//! The reference step of the kinematic model, the oracle of the tests (`tests/fast_path.rs`):
+//! the schedule's sub-steps, each one step of the integrator over [`rhs`] (a full `sin_cos` per
+//! stage); a speed limit reached inside a sub-step is reached exactly there ([`crossing_time`])
+//! and ridden with `a = 0`. `crate::fast` is this step optimized.
 
 use kinetics2d_integrate::{Euler, Integrator, Rk4, SingleTrackBackend, crossing_time};
 use kinetics2d_state::{PhysicsModel, Result, State, Step, VehicleAction, clamp_opt};
