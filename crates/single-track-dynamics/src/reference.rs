@@ -98,6 +98,10 @@ pub(crate) fn substep<I: Integrator>(
 #[inline]
 fn advance<I: Integrator>(x: &mut [f64; 6], input: &DynamicInput, h: f64) {
     let k = SingleTrackDynamics::pieces(input, x[SPEED], h);
+    if k == 1 {
+        *x = I::step(|s: &[f64; 6]| rhs(s, input), x, h);
+        return;
+    }
     let piece = h / f64::from(k);
     for _ in 0..k {
         *x = I::step(|s: &[f64; 6]| rhs(s, input), x, piece);
