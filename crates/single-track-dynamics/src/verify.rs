@@ -30,6 +30,7 @@ use kinetics2d_verify::{
     displacement_violation, heading_change, heading_violation, held_accel, position_rounding,
 };
 
+use crate::rhs::StCoefficients;
 use crate::{DYNAMIC_SPEED, DynamicInput, SingleTrackDynamics};
 
 /// Relative widening of the majorant's heading and direction bounds (rounding).
@@ -228,27 +229,31 @@ impl SingleTrackDynamics {
             (accel.min() - tol.accel).min(0.0),
             (accel.max() + tol.accel).max(0.0),
         );
+        // Built at δ = 1 rad: the steering terms are then the coefficients per unit steer
+        // (the others do not depend on δ).
         let (lo, hi) = (
-            DynamicInput::new(p, a_lo, 0.0),
-            DynamicInput::new(p, a_hi, 0.0),
+            DynamicInput::new(p, a_lo, 1.0),
+            DynamicInput::new(p, a_hi, 1.0),
         );
-        let over_a = |f: fn(&DynamicInput) -> f64| Iv::of(f(&lo), f(&hi));
-        let c1 = over_a(|i| i.mu_m_iz * (i.lf2_cf_ff + i.lr2_cr_fr));
-        let c12 = over_a(|i| i.mu_m_iz * (i.lr_cr_fr - i.lf_cf_ff));
-        let c3 = over_a(|i| i.mu * (i.lr_cr_fr - i.lf_cf_ff));
-        let c2 = over_a(|i| i.mu * (i.cr_fr + i.cf_ff));
-        let b1 = over_a(|i| i.mu_m_iz * i.lf_cf_ff);
-        let b2 = over_a(|i| i.mu * i.cf_ff);
+        let over_a = |f: fn(&StCoefficients) -> f64| Iv::of(f(&lo.st), f(&hi.st));
+        let c1 = over_a(|c| c.mu_m_iz * c.yaw_damping);
+        let c12 = over_a(|c| c.mu_m_iz * c.cross);
+        let c3 = over_a(|c| c.mu * c.cross);
+        let c2 = over_a(|c| c.mu * c.slip_damping);
+        let b1 = over_a(|c| c.mu_m_iz * c.front_steer);
+        let b2 = over_a(|c| c.mu * c.front_force);
         // The speed from which every sub-step is one unsplit step of ST, for every a of the
         // interval: the fast speed of the largest coefficients.
         let schedule = Schedule::with_delta_t(interval, self.delta_t().min(interval)).ok()?;
         let worst = DynamicInput {
-            lf_cf_ff: 0.0,
-            lr_cr_fr: c12.abs_max() / lo.mu_m_iz.max(f64::MIN_POSITIVE),
-            lf2_cf_ff: c1.abs_max() / lo.mu_m_iz.max(f64::MIN_POSITIVE),
-            lr2_cr_fr: 0.0,
-            cf_ff: 0.0,
-            cr_fr: c2.abs_max() / lo.mu.max(f64::MIN_POSITIVE),
+            st: StCoefficients {
+                cross: c12.abs_max() / lo.st.mu_m_iz.max(f64::MIN_POSITIVE),
+                yaw_damping: c1.abs_max() / lo.st.mu_m_iz.max(f64::MIN_POSITIVE),
+                slip_damping: c2.abs_max() / lo.st.mu.max(f64::MIN_POSITIVE),
+                front_steer: 0.0,
+                front_force: 0.0,
+                ..lo.st
+            },
             ..lo
         };
         let v_fast = worst.fast_speed(schedule.max_h()).max(DYNAMIC_SPEED);
