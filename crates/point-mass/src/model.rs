@@ -13,7 +13,7 @@ use crate::motion::norm;
 
 /// A point mass (pedestrian) model. Build it with [`PhysicsModel::new`] or
 /// [`PhysicsModel::new_strict`]; its speed and acceleration ranges bound magnitudes
-/// ([`VehicleLimits::speed`], [`VehicleLimits::accel`]; it has no steering range).
+/// ([`crate::VehicleLimits::speed`], [`crate::VehicleLimits::accel`]; it has no steering range).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PointMass {
     core: ModelCore<PointMassParams>,
