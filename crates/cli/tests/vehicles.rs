@@ -43,6 +43,7 @@ fn library_model(kind: &str, backend: SingleTrackBackend) -> Stepper {
             let m = SingleTrackKinematics::new(SingleTrackKinematicsParams {
                 lf: LF,
                 lr: LR,
+                mu: None,
                 steer_range: ranges.0,
                 speed_range: ranges.1,
                 accel_range: ranges.2,
@@ -60,6 +61,7 @@ fn library_model(kind: &str, backend: SingleTrackBackend) -> Stepper {
                 mass: 1093.3,
                 mass_height: 0.614,
                 mu: 0.7,
+                friction_ellipse: false,
                 i_z: 1791.6,
                 cf: 20.89,
                 cr: 20.89,

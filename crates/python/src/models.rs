@@ -294,9 +294,10 @@ model_class!(PyPointMass {
     }
 });
 
-/// The kinematic single-track bicycle (Kong et al.): `SingleTrackKinematics(lf, lr,
+/// The kinematic single-track bicycle (Kong et al.): `SingleTrackKinematics(lf, lr, mu=None,
 /// steer_range=None, speed_range=None, accel_range=None, interval=None, delta_t=None,
-/// backend="rk4")`. Ranges are a number `f` (`[-f, f]`), a pair `(min, max)` or None.
+/// backend="rk4")`, tactics2d 0.1.9's positional order. `mu` caps the yaw rate at `μ g / v`
+/// (0.1.9's grip limit). Ranges are a number `f` (`[-f, f]`), a pair `(min, max)` or None.
 #[pyclass(name = "SingleTrackKinematics", module = "kinetics2d", frozen)]
 pub struct PySingleTrackKinematics {
     model: SingleTrackKinematics,
@@ -307,12 +308,13 @@ static KINEMATICS_STEP: Signature<3, 1> =
 
 model_class!(PySingleTrackKinematics {
     #[new]
-    #[pyo3(signature = (lf, lr, steer_range=None, speed_range=None, accel_range=None,
+    #[pyo3(signature = (lf, lr, mu=None, steer_range=None, speed_range=None, accel_range=None,
                         interval=None, delta_t=None, backend="rk4"),
-           text_signature = "(lf, lr, steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None, backend=\"rk4\")")]
+           text_signature = "(lf, lr, mu=None, steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None, backend=\"rk4\")")]
     fn py_new(
         lf: &Bound<'_, PyAny>,
         lr: &Bound<'_, PyAny>,
+        mu: Option<&Bound<'_, PyAny>>,
         steer_range: Option<&Bound<'_, PyAny>>,
         speed_range: Option<&Bound<'_, PyAny>>,
         accel_range: Option<&Bound<'_, PyAny>>,
@@ -323,6 +325,7 @@ model_class!(PySingleTrackKinematics {
         let params: SingleTrackKinematicsParams = params::build(vec![
             ("lf", params::arg(Some(lf), "lf")?),
             ("lr", params::arg(Some(lr), "lr")?),
+            ("mu", params::arg(mu, "mu")?),
             ("steer_range", params::arg(steer_range, "steer_range")?),
             ("speed_range", params::arg(speed_range, "speed_range")?),
             ("accel_range", params::arg(accel_range, "accel_range")?),
@@ -402,6 +405,11 @@ model_class!(PySingleTrackKinematics {
     fn wheel_base(&self) -> f64 {
         self.model.params().wheel_base()
     }
+    /// The grip limit's friction coefficient (the yaw rate capped at `mu g / v`), or None.
+    #[getter]
+    fn mu(&self) -> Option<f64> {
+        self.model.params().mu
+    }
     /// The steering range `(min, max)`, rad, or None.
     #[getter]
     fn steer_range(&self) -> Option<(f64, f64)> {
@@ -421,8 +429,9 @@ model_class!(PySingleTrackKinematics {
 
 /// The dynamic single-track model (CommonRoad ST with load transfer, blended into the
 /// kinematic model at low speed): `SingleTrackDynamics(lf, lr, mass, mass_height, mu=None,
-/// I_z=1500, cf=None, cr=None, steer_range=None, speed_range=None, accel_range=None,
-/// interval=None, delta_t=None, backend="rk4")`. Yaw rate and slip angle are carried in the
+/// friction_ellipse=False, I_z=1500, cf=None, cr=None, steer_range=None, speed_range=None,
+/// accel_range=None, interval=None, delta_t=None, backend="rk4")`, tactics2d 0.1.9's positional
+/// order. Yaw rate and slip angle are carried in the
 /// states.
 #[pyclass(name = "SingleTrackDynamics", module = "kinetics2d", frozen)]
 pub struct PySingleTrackDynamics {
@@ -434,17 +443,18 @@ static DYNAMICS_STEP: Signature<3, 1> =
 
 model_class!(PySingleTrackDynamics {
     #[new]
-    #[pyo3(signature = (lf, lr, mass, mass_height, mu=None, I_z=None, cf=None, cr=None,
-                        steer_range=None, speed_range=None, accel_range=None, interval=None,
-                        delta_t=None, backend="rk4"),
-           text_signature = "(lf, lr, mass, mass_height, mu=0.7, I_z=1500, cf=20.89, cr=20.89, steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None, backend=\"rk4\")")]
-    #[allow(non_snake_case)]
+    #[pyo3(signature = (lf, lr, mass, mass_height, mu=None, friction_ellipse=None, I_z=None,
+                        cf=None, cr=None, steer_range=None, speed_range=None, accel_range=None,
+                        interval=None, delta_t=None, backend="rk4"),
+           text_signature = "(lf, lr, mass, mass_height, mu=0.7, friction_ellipse=False, I_z=1500, cf=20.89, cr=20.89, steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None, backend=\"rk4\")")]
+    #[allow(non_snake_case, clippy::too_many_arguments)]
     fn py_new(
         lf: &Bound<'_, PyAny>,
         lr: &Bound<'_, PyAny>,
         mass: &Bound<'_, PyAny>,
         mass_height: &Bound<'_, PyAny>,
         mu: Option<&Bound<'_, PyAny>>,
+        friction_ellipse: Option<&Bound<'_, PyAny>>,
         I_z: Option<&Bound<'_, PyAny>>,
         cf: Option<&Bound<'_, PyAny>>,
         cr: Option<&Bound<'_, PyAny>>,
@@ -461,6 +471,7 @@ model_class!(PySingleTrackDynamics {
             ("mass", params::arg(Some(mass), "mass")?),
             ("mass_height", params::arg(Some(mass_height), "mass_height")?),
             ("mu", params::arg(mu, "mu")?),
+            ("friction_ellipse", params::arg(friction_ellipse, "friction_ellipse")?),
             ("I_z", params::arg(I_z, "I_z")?),
             ("cf", params::arg(cf, "cf")?),
             ("cr", params::arg(cr, "cr")?),
@@ -560,6 +571,11 @@ model_class!(PySingleTrackDynamics {
     #[getter]
     fn mu(&self) -> f64 {
         self.model.params().mu
+    }
+    /// Whether the lateral grip follows the friction ellipse (0.1.9's `friction_ellipse`).
+    #[getter]
+    fn friction_ellipse(&self) -> bool {
+        self.model.params().friction_ellipse
     }
     /// Yaw moment of inertia, kg·m².
     #[getter]

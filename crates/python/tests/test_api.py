@@ -28,6 +28,31 @@ def test_constructor_defaults_are_the_seeds():
     assert "interval=100" in inspect.signature(k.SingleTrackKinematics).__str__()
 
 
+def test_constructors_take_0_1_9s_positional_order():
+    # tactics2d 0.1.9: SingleTrackKinematics(lf, lr, mu, steer_range, ...), and
+    # SingleTrackDynamics(lf, lr, mass, mass_height, mu, friction_ellipse, I_z, cf, cr, ...).
+    stk = k.SingleTrackKinematics(2.0, 2.0, None, 0.5)
+    assert (stk.mu, stk.steer_range, stk.speed_range) == (None, (-0.5, 0.5), None)
+    assert k.SingleTrackKinematics(2.0, 2.0, 0.85).mu == 0.85
+    std = k.SingleTrackDynamics(1.4, 1.4, 1500, 0.5, 0.6, True, 1600.0)
+    assert (std.mu, std.friction_ellipse, std.I_z) == (0.6, True, 1600.0)
+    assert k.SingleTrackDynamics(1.4, 1.4, 1500, 0.5).friction_ellipse is False
+    with pytest.raises(ValueError, match="mu"):
+        k.SingleTrackKinematics(2.0, 2.0, -0.5)
+    with pytest.raises(TypeError, match="friction_ellipse"):
+        k.SingleTrackDynamics(1.4, 1.4, 1500, 0.5, friction_ellipse="yes")
+
+
+def test_grip_limit_caps_the_yaw_rate():
+    # 15 m/s at a 0.4 rad steer wants about 2.2 rad/s; mu g / v = 0.85 * 9.81 / 15 = 0.556.
+    capped = k.SingleTrackKinematics(1.4, 1.4, 0.85, steer_range=0.5)
+    free = k.SingleTrackKinematics(1.4, 1.4, steer_range=0.5)
+    s = k.State(0, speed=15.0)
+    a, b = capped.step(s, 0.0, 0.4)[0], free.step(s, 0.0, 0.4)[0]
+    assert abs(a.heading - 0.85 * 9.81 / 15.0 * 0.1) < 1e-12
+    assert b.heading > 3 * a.heading
+
+
 def test_ranges_follow_the_lenient_rule():
     assert k.PointMass(speed_range=5).speed_range == (0.0, 5.0)  # an int is a number here
     assert k.PointMass(speed_range=(-5, 5)).speed_range == (0.0, 5.0)

@@ -96,7 +96,8 @@ def st_state(v):
 
 
 def st_kwargs(kw):
-    return {key: kw[key] for key in ("lf", "lr", "steer_range", "speed_range", "accel_range", "interval", "delta_t")}
+    keys = ("lf", "lr", "mu", "steer_range", "speed_range", "accel_range", "interval", "delta_t")
+    return {key: kw[key] for key in keys if key in kw}
 
 
 def clipped(kw, speed):
@@ -104,11 +105,15 @@ def clipped(kw, speed):
     return sr is not None and (speed <= sr[0] or speed >= sr[1])
 
 
-KINEMATIC_SCENARIOS = files("single-track-kinematics/tests/data/tactics2d-0.1.9")
+KINEMATIC_SCENARIOS = [
+    (implementation, backend, name)
+    for implementation, backend in [("tactics2d-0.1.9", "rk4"), ("tactics2d-master", "euler")]
+    # master has no grip limit: its files are the scenarios both releases share.
+    for name in files(f"single-track-kinematics/tests/data/{implementation}")
+]
 
 
-@pytest.mark.parametrize("implementation,backend", [("tactics2d-0.1.9", "rk4"), ("tactics2d-master", "euler")])
-@pytest.mark.parametrize("name", KINEMATIC_SCENARIOS)
+@pytest.mark.parametrize("implementation,backend,name", KINEMATIC_SCENARIOS)
 def test_kinematics_matches_tactics2d(implementation, backend, name):
     data = load(f"single-track-kinematics/tests/data/{implementation}/{name}")
     kw = data["constructor_kwargs"]

@@ -40,7 +40,6 @@ import kinetics2d.tactics2d as kt  # noqa: E402
 from conftest import heading_err, rel_err  # noqa: E402
 
 THEIRS = kt.originals()
-ITEM_2 = "issue 14 item 2 (not built yet): "
 
 
 @pytest.fixture
@@ -134,7 +133,6 @@ def drive_vehicle(vehicle, name, extra, reference):
     assert len(vehicle.trajectory) == 0
 
 
-@pytest.mark.xfail(strict=True, raises=TypeError, reason=ITEM_2 + "SingleTrackKinematics has no `mu` (grip cap)")
 def test_vehicle_kinematics_with_mu():
     vehicle = medium_car()
     theirs = vehicle.build_physics_model(THEIRS["SingleTrackKinematics"], mu=0.3)
@@ -147,7 +145,6 @@ def test_vehicle_kinematics_with_mu():
         state = b
 
 
-@pytest.mark.xfail(strict=True, raises=TypeError, reason=ITEM_2 + "SingleTrackDynamics has no `friction_ellipse`")
 def test_vehicle_dynamics_with_friction_ellipse():
     vehicle = medium_car()
     theirs = vehicle.build_physics_model(THEIRS["SingleTrackDynamics"], I_z=1538.85, friction_ellipse=True)
@@ -160,7 +157,6 @@ def test_vehicle_dynamics_with_friction_ellipse():
         state = b
 
 
-@pytest.mark.xfail(strict=True, reason=ITEM_2 + "0.1.9's positional order (mu 3rd; friction_ellipse 6th)")
 def test_0_1_9_positional_order():
     theirs = THEIRS["SingleTrackKinematics"](2.0, 2.0, None, 0.5)  # lf, lr, mu, steer_range
     ours = k.SingleTrackKinematics(2.0, 2.0, None, 0.5)

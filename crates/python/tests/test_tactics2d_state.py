@@ -22,7 +22,7 @@ TACTICS2D_FIELDS = ["frame", "x", "y", "heading", "vx", "vy", "_speed", "ax", "a
 def models():
     """One model of each class with ranges, and a step function taking (model, state, i)."""
     return {
-        "PointMass": (k.PointMass(speed_range=3.0, accel_range=2.0),
+        "PointMass": (k.PointMass(speed_range=8.0, accel_range=2.0),
                       lambda m, s, i: m.step(s, (0.8 * math.cos(i / 4), 0.5 * math.sin(i / 3)))),
         "SingleTrackKinematics": (
             k.SingleTrackKinematics(1.3, 1.5, steer_range=0.5, speed_range=(-5, 30), accel_range=(-8, 3)),

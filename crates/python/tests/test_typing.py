@@ -74,7 +74,7 @@ def test_help_names_parameters_units_and_ranges():
     import pydoc
 
     text = pydoc.render_doc(k.SingleTrackKinematics, renderer=pydoc.plaintext)
-    assert "SingleTrackKinematics(lf, lr, steer_range=None" in text
+    assert "SingleTrackKinematics(lf, lr, mu=None, steer_range=None" in text
     assert "m/s" in text and "rad" in text and "(min, max)" in text
     state_text = pydoc.render_doc(k.State, renderer=pydoc.plaintext)
     assert "Yaw rate, rad/s" in state_text and "Time stamp, ms" in state_text

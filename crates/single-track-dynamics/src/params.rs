@@ -10,7 +10,8 @@ pub const COMMONROAD_MU: f64 = 1.0489;
 pub const COMMONROAD_CORNERING_STIFFNESS: f64 = 20.898_083_706_740_398;
 
 /// Parameters of [`crate::SingleTrackDynamics`], named as the seed's constructor
-/// `SingleTrackDynamics(lf, lr, mass, mass_height, mu=0.7, I_z=1500, cf=20.89, cr=20.89,
+/// `SingleTrackDynamics(lf, lr, mass, mass_height, mu=0.7, friction_ellipse=False, I_z=1500,
+/// cf=20.89, cr=20.89,
 /// steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None)`.
 ///
 /// Ranges follow the single-track rule of docs/semantics.md §1 ([`kinetics2d_state::RangeKind::Symmetric`]).
@@ -36,6 +37,11 @@ pub struct SingleTrackDynamicsParams {
     /// saturate). Default: 0.7 (`CommonRoad` uses 1.0489).
     #[cfg_attr(feature = "serde", serde(default = "serde_defaults::mu"))]
     pub mu: f64,
+    /// tactics2d 0.1.9's friction ellipse: the lateral grip shrinks with the longitudinal
+    /// acceleration, `μ_lat = μ √max(0, 1 − (a / (μ g))²)` replacing μ in the tire forces (with
+    /// μ > 0; `|a| ≥ μ g` leaves no lateral grip). Default: `false` (μ throughout).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub friction_ellipse: bool,
     /// Yaw moment of inertia, kg·m², > 0. The seed calls it `I_z` (and so does serde).
     /// Default: 1500.
     #[cfg_attr(feature = "serde", serde(default = "serde_defaults::i_z"))]
@@ -96,6 +102,7 @@ impl SingleTrackDynamicsParams {
             mass,
             mass_height,
             mu: 0.7,
+            friction_ellipse: false,
             i_z: 1500.0,
             cf: 20.89,
             cr: 20.89,
@@ -174,6 +181,7 @@ impl SingleTrackDynamicsParams {
             mass,
             mass_height: h_s,
             mu: COMMONROAD_MU,
+            friction_ellipse: false,
             i_z,
             cf: COMMONROAD_CORNERING_STIFFNESS,
             cr: COMMONROAD_CORNERING_STIFFNESS,

@@ -92,6 +92,21 @@ pub(crate) struct StCoefficients {
     pub slip_damping: f64,
 }
 
+/// The friction coefficient of the tire forces at the (held) acceleration `accel`: μ, or with
+/// the friction ellipse `μ √max(0, 1 − (a / (μ g))²)` (tactics2d 0.1.9's `friction_ellipse`;
+/// only for μ > 0).
+#[must_use]
+#[inline]
+pub fn lateral_mu(params: &SingleTrackDynamicsParams, accel: f64) -> f64 {
+    let mu = params.mu;
+    if params.friction_ellipse && mu > 0.0 {
+        let share = accel / (mu * G);
+        mu * (1.0 - share * share).max(0.0).sqrt()
+    } else {
+        mu
+    }
+}
+
 /// ST's yaw acceleration and slip-angle rate (the `φ̈`, `β̇` of [`dynamic_rhs`]), the one text
 /// of these equations, where `per_v(x)` is `x / v`: a division in [`dynamic_rhs`] and [`rhs`],
 /// a product with the stage's reciprocal speed in the fast kernel (three divisions per RK4
@@ -141,17 +156,18 @@ impl DynamicInput {
         let beta_k = atan(lr / wheel_base * tan_steer);
         let (lf_cf_ff, lr_cr_fr) = (lf * params.cf * ff, lr * params.cr * fr);
         let (cf_ff, cr_fr) = (params.cf * ff, params.cr * fr);
+        let mu = lateral_mu(params, accel);
         Self {
             accel,
             steer,
             beta_k,
             yaw_per_speed_k: tan_steer * cos(beta_k) / wheel_base,
             st: StCoefficients {
-                mu_m_iz: params.mu * params.mass / params.i_z,
+                mu_m_iz: mu * params.mass / params.i_z,
                 front_steer: lf_cf_ff * steer,
                 cross: lr_cr_fr - lf_cf_ff,
                 yaw_damping: lf * lf * params.cf * ff + lr * lr * params.cr * fr,
-                mu: params.mu,
+                mu,
                 front_force: cf_ff * steer,
                 slip_damping: cr_fr + cf_ff,
             },

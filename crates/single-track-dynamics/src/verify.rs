@@ -230,29 +230,40 @@ impl SingleTrackDynamics {
             (accel.max() + tol.accel).max(0.0),
         );
         // Built at δ = 1 rad: the steering terms are then the coefficients per unit steer
-        // (the others do not depend on δ).
+        // (the others do not depend on δ). The load terms are linear in a (extremes at the
+        // ends); the friction coefficient is constant, or with the friction ellipse concave in
+        // a with its top at a = 0 (the hold semantics put 0 inside [a_lo, a_hi]).
         let (lo, hi) = (
             DynamicInput::new(p, a_lo, 1.0),
             DynamicInput::new(p, a_hi, 1.0),
         );
-        let over_a = |f: fn(&StCoefficients) -> f64| Iv::of(f(&lo.st), f(&hi.st));
-        let c1 = over_a(|c| c.mu_m_iz * c.yaw_damping);
-        let c12 = over_a(|c| c.mu_m_iz * c.cross);
-        let c3 = over_a(|c| c.mu * c.cross);
-        let c2 = over_a(|c| c.mu * c.slip_damping);
-        let b1 = over_a(|c| c.mu_m_iz * c.front_steer);
-        let b2 = over_a(|c| c.mu * c.front_force);
+        let zero = DynamicInput::new(p, 0.0, 1.0);
+        let linear = |f: fn(&StCoefficients) -> f64| Iv::of(f(&lo.st), f(&hi.st));
+        let grip = |f: fn(&StCoefficients) -> f64| {
+            let ends = Iv::of(f(&lo.st), f(&hi.st));
+            Iv(ends.0, ends.1.max(f(&zero.st)))
+        };
+        let (mu_m_iz, mu) = (grip(|c| c.mu_m_iz), grip(|c| c.mu));
+        let c1 = mu_m_iz.mul(linear(|c| c.yaw_damping));
+        let c12 = mu_m_iz.mul(linear(|c| c.cross));
+        let c3 = mu.mul(linear(|c| c.cross));
+        let c2 = mu.mul(linear(|c| c.slip_damping));
+        let b1 = mu_m_iz.mul(linear(|c| c.front_steer));
+        let b2 = mu.mul(linear(|c| c.front_force));
         // The speed from which every sub-step is one unsplit step of ST, for every a of the
         // interval: the fast speed of the largest coefficients.
         let schedule = Schedule::with_delta_t(interval, self.delta_t().min(interval)).ok()?;
         let worst = DynamicInput {
+            // The largest friction (the ellipse's top) with the load terms that give the
+            // largest products.
             st: StCoefficients {
-                cross: c12.abs_max() / lo.st.mu_m_iz.max(f64::MIN_POSITIVE),
-                yaw_damping: c1.abs_max() / lo.st.mu_m_iz.max(f64::MIN_POSITIVE),
-                slip_damping: c2.abs_max() / lo.st.mu.max(f64::MIN_POSITIVE),
+                mu_m_iz: mu_m_iz.1,
+                mu: mu.1,
+                cross: c12.abs_max() / mu_m_iz.1.max(f64::MIN_POSITIVE),
+                yaw_damping: c1.abs_max() / mu_m_iz.1.max(f64::MIN_POSITIVE),
+                slip_damping: c2.abs_max() / mu.1.max(f64::MIN_POSITIVE),
                 front_steer: 0.0,
                 front_force: 0.0,
-                ..lo.st
             },
             ..lo
         };

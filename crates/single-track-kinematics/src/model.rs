@@ -5,8 +5,8 @@
 use kinetics2d_integrate::{Euler, Rk4, Schedule, SingleTrackBackend, begin_step};
 use kinetics2d_math::sin_cos;
 use kinetics2d_state::{
-    ModelCore, PhysicsModel, RangeKind, RangeRule, Result, State, Step, VehicleAction,
-    check_positive,
+    G, ModelCore, PhysicsModel, RangeKind, RangeRule, Result, State, Step, VehicleAction,
+    check_non_negative, check_positive,
 };
 use kinetics2d_verify::Tolerance;
 
@@ -66,7 +66,8 @@ impl SingleTrackKinematics {
     #[inline]
     pub fn input(&self, action: VehicleAction) -> KinematicInput {
         let p = self.params();
-        KinematicInput::new(p.lf, p.lr, action.accel, action.steer)
+        let grip = p.mu.map_or(f64::INFINITY, |mu| mu * G);
+        KinematicInput::new(p.lf, p.lr, action.accel, action.steer).with_grip(grip)
     }
 
     /// The step around an integration of `[x, y, φ, v]` over the schedule under the step's
@@ -85,7 +86,7 @@ impl SingleTrackKinematics {
         let mut x = [state.x(), state.y(), state.heading, state.speed];
         integrate(&mut x, schedule, &input);
         let (motion, along) = (sin_cos(x[HEADING] + input.beta), sin_cos(x[HEADING]));
-        let rates = [x[SPEED] * input.yaw_per_speed, input.beta];
+        let rates = [input.yaw_rate(x[SPEED]), input.beta];
         let state = State::single_track(frame, x, motion, along, action.accel, rates)?;
         Ok(Step { state, action })
     }
@@ -109,6 +110,9 @@ impl PhysicsModel for SingleTrackKinematics {
     fn build(params: SingleTrackKinematicsParams, rule: RangeRule) -> Result<Self> {
         check_positive("lf", params.lf)?;
         check_positive("lr", params.lr)?;
+        if let Some(mu) = params.mu {
+            check_non_negative("mu", mu)?;
+        }
         let ranges = [params.steer_range, params.speed_range, params.accel_range];
         let core = ModelCore::new(
             params,

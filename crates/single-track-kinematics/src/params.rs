@@ -4,9 +4,9 @@
 use kinetics2d_integrate::{DEFAULT_INTERVAL_MS, SingleTrackBackend};
 use kinetics2d_state::RangeSpec;
 
-/// Parameters of [`crate::SingleTrackKinematics`], named as the seed's constructor
-/// `SingleTrackKinematics(lf, lr, steer_range=None, speed_range=None, accel_range=None,
-/// interval=100, delta_t=None)`.
+/// Parameters of [`crate::SingleTrackKinematics`], named as tactics2d 0.1.9's constructor
+/// `SingleTrackKinematics(lf, lr, mu=None, steer_range=None, speed_range=None,
+/// accel_range=None, interval=100, delta_t=None)`.
 ///
 /// Ranges follow the single-track rule of docs/semantics.md §1 ([`kinetics2d_state::RangeKind::Symmetric`]):
 /// a number `f` means `[-f, f]`, a pair is kept, a negative number or an empty pair means no
@@ -23,6 +23,11 @@ pub struct SingleTrackKinematicsParams {
     /// Distance from the reference point to the rear axle, m, > 0. The seed has no default;
     /// [`Default`] uses 1.4 m.
     pub lr: f64,
+    /// Friction coefficient μ of tactics2d 0.1.9's grip limit, ≥ 0: forward, the yaw rate is
+    /// capped to `|φ̇| ≤ μ g / v` in every integration stage (a lateral acceleration of at most
+    /// μ g; reversing and standing are not capped). Default: `None` (no cap).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub mu: Option<f64>,
     /// Front-wheel steering range δ, rad. Default: none (unconstrained).
     #[cfg_attr(feature = "serde", serde(default))]
     pub steer_range: RangeSpec,
@@ -68,6 +73,7 @@ impl SingleTrackKinematicsParams {
         Self {
             lf,
             lr,
+            mu: None,
             steer_range: RangeSpec::Unbounded,
             speed_range: RangeSpec::Unbounded,
             accel_range: RangeSpec::Unbounded,
@@ -122,6 +128,7 @@ impl SingleTrackKinematicsParams {
         Self {
             lf,
             lr,
+            mu: None,
             steer_range: RangeSpec::Pair(-steer, steer),
             speed_range: RangeSpec::Pair(v_min, v_max),
             accel_range: RangeSpec::Pair(-a_max, a_max),

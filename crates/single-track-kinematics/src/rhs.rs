@@ -23,7 +23,8 @@ pub fn slip_angle(lf: f64, lr: f64, steer: f64) -> f64 {
 }
 
 /// The quantities of the right-hand side that are constant over a step (the action is held):
-/// the acceleration, `β` and the yaw rate per unit speed `cos β · tan δ / (lf + lr)`.
+/// the acceleration, `β`, the yaw rate per unit speed `cos β · tan δ / (lf + lr)` and the grip
+/// cap of the yaw rate.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct KinematicInput {
     /// Longitudinal acceleration `v̇`, m/s².
@@ -32,6 +33,9 @@ pub struct KinematicInput {
     pub beta: f64,
     /// Yaw rate per unit speed, `cos β · tan δ / L`, 1/m.
     pub yaw_per_speed: f64,
+    /// The lateral-acceleration cap `μ g` of the yaw rate, m/s² (tactics2d 0.1.9's `mu`):
+    /// forward, `|φ̇| ≤ μ g / v`; `+∞` without a cap.
+    pub grip: f64,
 }
 
 impl KinematicInput {
@@ -47,7 +51,48 @@ impl KinematicInput {
             accel,
             beta,
             yaw_per_speed: tan_steer * cos(beta) / wheel_base,
+            grip: f64::INFINITY,
         }
+    }
+
+    /// The same constants with the yaw rate capped at `|φ̇| ≤ grip / v` forward (`grip = μ g`,
+    /// m/s²; `+∞`: no cap).
+    #[must_use]
+    #[inline]
+    pub fn with_grip(self, grip: f64) -> Self {
+        Self { grip, ..self }
+    }
+
+    /// The yaw rate at speed `v`, rad/s: `v cos β tan δ / L`, clipped forward to `±grip / v`
+    /// (tactics2d 0.1.9's grip limit; reversing and standing are not capped). Without a cap
+    /// exactly `v · yaw_per_speed`.
+    #[must_use]
+    #[inline(always)]
+    pub fn yaw_rate(&self, v: f64) -> f64 {
+        let w = v * self.yaw_per_speed;
+        if v > 0.0 {
+            // Comparisons, not `f64::clamp` (which panics on a NaN bound: an overflowing input
+            // makes `grip / v` NaN, and the step then reports the overflow).
+            let cap = self.grip / v;
+            if w > cap {
+                cap
+            } else if w < -cap {
+                -cap
+            } else {
+                w
+            }
+        } else {
+            w
+        }
+    }
+
+    /// Whether the grip cap leaves the yaw rate alone at every speed of magnitude at most
+    /// `v_max`: `v_max² |cos β tan δ / L| ≤ μ g`, with room for the rounding of the cap's
+    /// division (so [`KinematicInput::yaw_rate`] is then `v · yaw_per_speed` exactly).
+    #[must_use]
+    #[inline(always)]
+    pub fn grip_idle(&self, v_max: f64) -> bool {
+        v_max * v_max * self.yaw_per_speed.abs() * (1.0 + 1e-12) <= self.grip
     }
 
     /// The same constants with another acceleration (e.g. 0 while the speed is held at a
@@ -59,7 +104,8 @@ impl KinematicInput {
     }
 }
 
-/// `d/dt [x, y, φ, v] = [v cos(φ+β), v sin(φ+β), v cos β tan δ / L, a]`.
+/// `d/dt [x, y, φ, v] = [v cos(φ+β), v sin(φ+β), v cos β tan δ / L, a]`, the yaw rate capped
+/// by the grip ([`KinematicInput::yaw_rate`]).
 ///
 /// ```
 /// use kinetics2d_single_track_kinematics::{KinematicInput, rhs};
@@ -71,5 +117,5 @@ impl KinematicInput {
 pub fn rhs(state: &[f64; 4], input: &KinematicInput) -> [f64; 4] {
     let v = state[SPEED];
     let (sin, cos) = sin_cos(state[HEADING] + input.beta);
-    [v * cos, v * sin, v * input.yaw_per_speed, input.accel]
+    [v * cos, v * sin, input.yaw_rate(v), input.accel]
 }

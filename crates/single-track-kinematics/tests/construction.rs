@@ -13,6 +13,9 @@ use rstest::rstest;
 #[case::nan_lf(SingleTrackKinematicsParams { lf: f64::NAN, ..Default::default() }, "lf")]
 #[case::nan_range(SingleTrackKinematicsParams { speed_range: RangeSpec::Pair(0.0, f64::INFINITY), ..Default::default() }, "speed_range")]
 #[case::zero_interval(SingleTrackKinematicsParams { interval: 0, ..Default::default() }, "interval")]
+// tactics2d 0.1.9 takes a negative grip and flips the yaw rate (docs/deviations.md K8).
+#[case::negative_mu(SingleTrackKinematicsParams { mu: Some(-0.5), ..Default::default() }, "mu")]
+#[case::nan_mu(SingleTrackKinematicsParams { mu: Some(f64::NAN), ..Default::default() }, "mu")]
 fn bad_parameters_are_typed_errors(
     #[case] params: SingleTrackKinematicsParams,
     #[case] names: &str,

@@ -4,6 +4,9 @@
 //! backends, and over 20 s steps of 1 ms sub-steps (20 000 sub-steps, the rotor re-evaluated
 //! every 16).
 //!
+//! The grip limit (`mu`) is drawn too: a sub-step where it may cap the yaw rate takes the
+//! reference sub-step, so the capped steps are the reference's.
+//!
 //! Requirement ("equal"): the speed, the heading, the velocity, the yaw rate and the action bit
 //! for bit (the same operations: only the positions go through the rotor); the position
 //! within 2⁻⁴⁰ ≈ 9.1e-13 of `max(|x|, |y|, 1)` (the rotor differs from `sin_cos` of the
@@ -66,8 +69,10 @@ proptest! {
         interval in 1u32..=300, delta_t in proptest::option::of(-5i64..=120),
         xy in (-1e3f64..1e3, -1e3f64..1e3), heading in -7.0f64..7.0, speed in -20.0f64..45.0,
         accel in -12.0f64..12.0, steer_action in -1.6f64..1.6,
+        mu in proptest::option::of(0.0f64..1.5),
     ) {
         let model = SingleTrackKinematics::new(SingleTrackKinematicsParams {
+            mu,
             speed_range,
             steer_range: RangeSpec::Scalar(steer),
             accel_range: RangeSpec::Unbounded,

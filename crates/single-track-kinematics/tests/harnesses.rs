@@ -81,6 +81,24 @@ fn batch_equals_scalar_bit_for_bit(
     );
 }
 
+/// tactics2d 0.1.9's grip limit (μ = 0.85: the yaw rate of the faster, harder-steered agents is
+/// capped inside the step, so their lanes take the reference sub-step): still bit for bit.
+#[rstest]
+fn batch_with_a_grip_limit_equals_scalar_bit_for_bit(
+    #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
+) {
+    let ranges = [
+        RangeSpec::Pair(-0.9, 0.9),
+        RangeSpec::Pair(-13.9, 30.0),
+        RangeSpec::Pair(-10.0, 8.0),
+    ];
+    let p = SingleTrackKinematicsParams {
+        mu: Some(0.85),
+        ..SingleTrackKinematicsParams::bmw_320i()
+    };
+    batch::assert_matches_scalar(&model(p, ranges, backend, None), Some(100), agent);
+}
+
 #[test]
 fn bad_batch_input_is_refused() {
     let m = batch_model(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, None);

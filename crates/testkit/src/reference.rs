@@ -90,6 +90,12 @@ pub struct Kwargs {
     pub interval: u32,
     /// Sub-step, ms (`None`: tactics2d's default).
     pub delta_t: Option<i64>,
+    /// tactics2d 0.1.9's grip limit of the kinematic model (`None`: no cap).
+    #[serde(default)]
+    pub mu: Option<f64>,
+    /// tactics2d 0.1.9's friction ellipse of the dynamic model.
+    #[serde(default)]
+    pub friction_ellipse: bool,
 }
 
 impl Kwargs {

@@ -139,6 +139,7 @@ class SingleTrackKinematics:
         cls,
         lf: SupportsFloat,
         lr: SupportsFloat,
+        mu: Optional[SupportsFloat] = None,
         steer_range: _Range = None,
         speed_range: _Range = None,
         accel_range: _Range = None,
@@ -171,6 +172,8 @@ class SingleTrackKinematics:
     @property
     def wheel_base(self) -> float: ...
     @property
+    def mu(self) -> Optional[float]: ...
+    @property
     def steer_range(self) -> Optional[Tuple[float, float]]: ...
     @property
     def delta_t(self) -> int: ...
@@ -199,6 +202,7 @@ class SingleTrackDynamics:
         mass: SupportsFloat,
         mass_height: SupportsFloat,
         mu: Optional[SupportsFloat] = 0.7,
+        friction_ellipse: Optional[bool] = False,
         I_z: Optional[SupportsFloat] = 1500,
         cf: Optional[SupportsFloat] = 20.89,
         cr: Optional[SupportsFloat] = 20.89,
@@ -239,6 +243,8 @@ class SingleTrackDynamics:
     def mass_height(self) -> float: ...
     @property
     def mu(self) -> float: ...
+    @property
+    def friction_ellipse(self) -> bool: ...
     @property
     def I_z(self) -> float: ...
     @property

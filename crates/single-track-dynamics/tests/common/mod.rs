@@ -37,6 +37,7 @@ pub fn params(
         mass: kwargs.mass(),
         mass_height: kwargs.mass_height(),
         mu: attributes.mu,
+        friction_ellipse: kwargs.friction_ellipse,
         i_z: attributes.i_z,
         cf: attributes.cf,
         cr: attributes.cr,
@@ -87,6 +88,12 @@ pub fn tactics2d_step(
     let l = lf + lr;
     let ff = (g * lr - accel * h) / l;
     let fr = (g * lf + accel * h) / l;
+    // 0.1.9's friction ellipse: the lateral friction coefficient at the held acceleration.
+    let mu = if p.friction_ellipse && p.mu > 0.0 {
+        p.mu * (1.0 - (accel / (p.mu * g)).powi(2)).max(0.0).sqrt()
+    } else {
+        p.mu
+    };
     let f = |s: &[f64; 6]| -> [f64; 6] {
         let (v, yaw, beta) = (s[3], s[4], s[5]);
         let vs = if v.abs() > 1e-6 {
@@ -98,10 +105,10 @@ pub fn tactics2d_step(
         };
         let (yaw_acc, slip_rate) = if v.abs() >= 0.1 {
             (
-                p.mu * p.mass / p.i_z
+                mu * p.mass / p.i_z
                     * (lf * p.cf * ff * delta + (lr * p.cr * fr - lf * p.cf * ff) * beta
                         - (lf * lf * p.cf * ff + lr * lr * p.cr * fr) * yaw / vs),
-                p.mu / vs
+                mu / vs
                     * (p.cf * ff * delta - (p.cr * fr + p.cf * ff) * beta
                         + (lr * p.cr * fr - lf * p.cf * ff) * yaw / vs)
                     - yaw,

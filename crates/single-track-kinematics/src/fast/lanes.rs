@@ -39,9 +39,11 @@ impl SingleTrackKinematics {
         }
         // The step constants of each lane, as the scalar step computes them.
         let (mut accel, mut beta, mut yps) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+        let mut grip = f64::INFINITY;
         for i in 0..n {
             let input = self.input(self.limits().clip(VehicleAction::new(accels[i], steers[i])));
             (accel[i], beta[i], yps[i]) = (input.accel, input.beta, input.yaw_per_speed);
+            grip = input.grip;
         }
         // Whether every lane runs the rotor kernel at every sub-step (decided for the step, as
         // the scalar step decides it): then the sub-steps need no per-lane checks.
@@ -54,6 +56,7 @@ impl SingleTrackKinematics {
                 accel: accel[i],
                 beta: beta[i],
                 yaw_per_speed: yps[i],
+                grip,
             };
             match plain_input::<I>(v[i], &input, schedule, range) {
                 Some(input) => plain_accel[i] = input.accel,
@@ -67,6 +70,7 @@ impl SingleTrackKinematics {
             accel: accel[i],
             beta: beta[i],
             yaw_per_speed: yps[i],
+            grip,
         };
         let (mut rs, mut rc) = ([0.0; LANES], [0.0; LANES]);
         let mut fixed = [([0.0; 4], Rotor { sin: 0.0, cos: 1.0 }); LANES];

@@ -11,7 +11,9 @@ use crate::rhs::{HEADING, KinematicInput, SPEED, X, Y};
 const ROTOR_MAX: f64 = 0.1;
 
 /// The integrators with a rotor sub-step: the positions move along `(cos(φ+β), sin(φ+β))`, and
-/// the stages of a sub-step differ from its start by `φ` increments of `v · (cos β tan δ / L) · c h`.
+/// the stages of a sub-step differ from its start by `φ` increments of `v · (cos β tan δ / L) · c h`
+/// (so the grip cap must be idle: [`KinematicInput::grip_idle`]; a capped sub-step takes the
+/// reference sub-step).
 /// Instead of a full `sin_cos` per stage, the sub-step carries the sine and cosine of `φ + β` as a
 /// [`Rotor`] and advances it by angle addition with `sin_cos_small` of the increments (no
 /// argument reduction), which is a third of the work and vectorizes. The results differ from
@@ -81,12 +83,15 @@ impl Kernel for Rk4 {
         let half = 0.5 * h;
         let d2 = half * (v * input.yaw_per_speed);
         let d3 = half * ((v + half * input.accel) * input.yaw_per_speed);
-        (d2.abs() <= ROTOR_MAX) & (d3.abs() <= ROTOR_MAX)
+        // The stage speeds lie between v and v + h a (linear): the grip cap idle at both.
+        let stage_max = v.abs().max((v + h * input.accel).abs());
+        (d2.abs() <= ROTOR_MAX) & (d3.abs() <= ROTOR_MAX) & input.grip_idle(stage_max)
     }
 
     #[inline]
     fn rotor_fits_all(v_max: f64, input: &KinematicInput, schedule: Schedule) -> bool {
         0.5 * schedule.max_h() * v_max * input.yaw_per_speed.abs() * (1.0 + 1e-12) <= ROTOR_MAX
+            && input.grip_idle(v_max)
     }
 
     /// RK4 of `[x, y, φ, v]`. The speed is linear (`v̇ = a`), so the second and third stage
@@ -129,12 +134,13 @@ impl Kernel for Rk4 {
 impl Kernel for Euler {
     #[inline(always)]
     fn rotor_fits(v: f64, input: &KinematicInput, h: f64) -> bool {
-        Rotor::fits(h * (v * input.yaw_per_speed))
+        Rotor::fits(h * (v * input.yaw_per_speed)) & input.grip_idle(v.abs())
     }
 
     #[inline]
     fn rotor_fits_all(v_max: f64, input: &KinematicInput, schedule: Schedule) -> bool {
         Rotor::fits(schedule.max_h() * v_max * input.yaw_per_speed.abs() * (1.0 + 1e-12))
+            && input.grip_idle(v_max)
     }
 
     /// Forward Euler: the heading advance `h w` is the rotor's increment, the position advance

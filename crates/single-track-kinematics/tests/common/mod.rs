@@ -16,6 +16,7 @@ pub fn model(k: &Kwargs, backend: SingleTrackBackend) -> SingleTrackKinematics {
     SingleTrackKinematics::new(SingleTrackKinematicsParams {
         lf: k.lf,
         lr: k.lr,
+        mu: k.mu,
         steer_range,
         speed_range,
         accel_range,
