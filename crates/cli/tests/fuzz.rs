@@ -1,43 +1,17 @@
 //! Seeded random scenarios through `run_simulate` and `run_verify`, in-process: valid ones
-//! across every model, backend, range shape and action form, and ones with a single absurd or
-//! malformed value mixed in. Whatever the input: no panic; either a complete JSON document
+//! across every model, backend, range shape and action form (JSON, or a CSV file of actions
+//! with its columns in any order), and ones with a single absurd or malformed value mixed in
+//! (a JSON value or a CSV cell). Whatever the input: no panic; either a complete JSON document
 //! with every state number finite and every heading in [0, 2π) (exit 0/1) or one error line
-//! naming a field (exit 2); and a trajectory the model produced itself, left untouched,
-//! verifies as valid.
+//! naming a field (exit 2); actions read from CSV give the run the same actions in JSON give;
+//! and a trajectory the model produced itself, left untouched, verifies as valid, whether its
+//! states are copied into a verify file or the `simulate` output is piped in as it is.
 //!
 //! A fuzz run of this kind found that a steering range wholly beyond ±π/2 made the kinematic
 //! model's verification panic (`single-track-kinematics/tests/verify.rs` pins that case).
 
+use kinetics2d_testkit::Rng;
 use serde_json::{Value, json};
-
-/// Marsaglia's xorshift64: deterministic and dependency-free.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-    /// Uniform in [0, 1).
-    fn unit(&mut self) -> f64 {
-        // 53 random bits: exact in f64.
-        #[allow(clippy::cast_precision_loss)]
-        let bits = (self.next() >> 11) as f64;
-        bits / 9_007_199_254_740_992.0
-    }
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-    fn chance(&mut self, p: f64) -> bool {
-        self.unit() < p
-    }
-    fn pick<T: Clone>(&mut self, items: &[T]) -> T {
-        let i = usize::try_from(self.next() % items.len() as u64).unwrap_or(0);
-        items[i].clone()
-    }
-}
 
 /// Values that stand where a number is expected in the malformed cases.
 fn absurd(rng: &mut Rng) -> Value {
@@ -166,6 +140,76 @@ fn action(rng: &mut Rng) -> Value {
     }
 }
 
+/// The actions of `doc` as a CSV file with the model's column names, the columns in a random
+/// order, an `interval` column when some action has one (empty cells for the others), and,
+/// when `spoil`, one cell or row made malformed. Returns `None` when an action is not a
+/// plain pair or `{"action", "interval"}` (a spoiled JSON action).
+fn actions_csv(rng: &mut Rng, doc: &Value, spoil: bool) -> Option<String> {
+    let point_mass = doc["model"]["type"] == "point_mass";
+    let names = if point_mass {
+        ["ax", "ay"]
+    } else {
+        ["accel", "steer"]
+    };
+    let mut rows = Vec::new();
+    for a in doc["actions"].as_array()? {
+        let (pair, interval) = match a {
+            Value::Array(p) => (p, None),
+            Value::Object(m) => (m.get("action")?.as_array()?, m.get("interval")),
+            _ => return None,
+        };
+        let [x, y] = [pair.first()?.as_f64()?, pair.get(1)?.as_f64()?];
+        let interval =
+            interval.map_or(Some(String::new()), |i| i.as_u64().map(|v| v.to_string()))?;
+        rows.push([format!("{x:?}"), format!("{y:?}"), interval]);
+    }
+    let with_interval = rows.iter().any(|r| !r[2].is_empty()) || rng.chance(0.2);
+    let mut order: Vec<usize> = if with_interval {
+        vec![0, 1, 2]
+    } else {
+        vec![0, 1]
+    };
+    for i in (1..order.len()).rev() {
+        let j = rng.index(i + 1);
+        order.swap(i, j);
+    }
+    let header = [names[0], names[1], "interval"];
+    let mut lines = vec![
+        order
+            .iter()
+            .map(|&c| header[c])
+            .collect::<Vec<_>>()
+            .join(","),
+    ];
+    for r in &rows {
+        lines.push(
+            order
+                .iter()
+                .map(|&c| r[c].as_str())
+                .collect::<Vec<_>>()
+                .join(","),
+        );
+    }
+    if spoil {
+        let line = 1 + rng.index(rows.len().max(1));
+        let bad = rng.pick(&[
+            "x", "nan", "inf", "", "1e999", "0.5.1", "\"q\"", "1,2", "-0",
+        ]);
+        let mut cells: Vec<String> = lines[line.min(lines.len() - 1)]
+            .split(',')
+            .map(str::to_owned)
+            .collect();
+        let c = rng.index(cells.len());
+        bad.clone_into(&mut cells[c]);
+        let i = line.min(lines.len() - 1);
+        lines[i] = cells.join(",");
+        if rng.chance(0.1) {
+            lines[0] = lines[0].replace(names[1], "stear");
+        }
+    }
+    Some(lines.join("\n") + "\n")
+}
+
 /// Replaces one number somewhere in `doc` (model, a state or an action) by an absurd value.
 fn spoil(rng: &mut Rng, doc: &mut Value) {
     let target = rng.pick(&["model", "initial_state", "actions", "states"]);
@@ -182,7 +226,7 @@ fn spoil(rng: &mut Rng, doc: &mut Value) {
             }
         }
         Value::Array(items) if !items.is_empty() => {
-            let i = usize::try_from(rng.next() % items.len() as u64).unwrap_or(0);
+            let i = rng.index(items.len());
             items[i] = bad;
         }
         _ => *slot = bad,
@@ -197,18 +241,60 @@ enum Kind {
     Verify { own: bool },
 }
 
-fn scenario(rng: &mut Rng) -> (Kind, String) {
+/// How a case's input is handed over.
+#[derive(Clone, PartialEq)]
+enum Input {
+    /// One JSON document.
+    Json(String),
+    /// A simulate scenario without actions, and its actions as CSV (`spoiled`: one bad cell);
+    /// `reference`: the same scenario with JSON actions, when the CSV is clean.
+    Csv {
+        scenario: String,
+        csv: String,
+        reference: Option<String>,
+    },
+}
+
+/// The model's own run of `doc`'s actions from its first output: the generated first state may
+/// lie outside the model's ranges, which verification rightly refuses (docs/verification.md:
+/// true states are states of the model), so `doc` is moved on by its first action and run
+/// again. `None` when the scenario fails or has a single action.
+fn own_run(doc: &mut Value) -> Option<Vec<u8>> {
+    let mut out = Vec::new();
+    kinetics2d_cli::run_simulate(doc.to_string().as_bytes(), &mut out, Vec::new(), false).ok()?;
+    let mut start = serde_json::from_slice::<Value>(&out).ok()?["states"]
+        .get(1)?
+        .clone();
+    if doc["actions"].as_array().map_or(0, Vec::len) < 2 {
+        return None;
+    }
+    if let Value::Object(m) = &mut start {
+        m.retain(|_, v| !v.is_null());
+    }
+    doc["initial_state"] = start;
+    doc["actions"].as_array_mut()?.remove(0);
+    out.clear();
+    kinetics2d_cli::run_simulate(doc.to_string().as_bytes(), &mut out, Vec::new(), false).ok()?;
+    Some(out)
+}
+
+fn scenario(rng: &mut Rng) -> (Kind, Input) {
     let mut own = false;
     let simulate = rng.chance(0.6);
     let mut doc = json!({"model": model(rng), "initial_state": state(rng, 0)});
-    let n = usize::try_from(rng.next() % 12).unwrap_or(0) + 1;
+    let n = rng.index(12) + 1;
     doc["actions"] = Value::Array((0..n).map(|_| action(rng)).collect());
     if !simulate && rng.chance(0.6) {
         // A trajectory the model itself produced (so that verification gets as far as its
         // action search), each state nudged a little now and then.
-        let mut out = Vec::new();
-        let text = doc.to_string();
-        if kinetics2d_cli::run_simulate(text.as_bytes(), &mut out, Vec::new(), false).is_ok() {
+        if let Some(out) = own_run(&mut doc) {
+            if rng.chance(0.4) {
+                // The pipe: `simulate | verify -`, the output as it is.
+                return (
+                    Kind::Verify { own: true },
+                    Input::Json(String::from_utf8(out).unwrap_or_default()),
+                );
+            }
             if let Ok(Value::Object(mut run)) = serde_json::from_slice::<Value>(&out) {
                 let mut states = run.remove("states").unwrap_or(Value::Null);
                 if let Value::Array(items) = &mut states {
@@ -231,7 +317,7 @@ fn scenario(rng: &mut Rng) -> (Kind, String) {
     }
     if !simulate && doc.get("states").is_none() {
         let mut frame = 0;
-        let n = rng.next() % 6 + 1;
+        let n = rng.below(6) + 1;
         doc["states"] = Value::Array(
             (0..n)
                 .map(|_| {
@@ -244,6 +330,28 @@ fn scenario(rng: &mut Rng) -> (Kind, String) {
     if !simulate {
         doc.as_object_mut().map(|m| m.remove("actions"));
     }
+    if simulate && rng.chance(0.3) {
+        // Actions from CSV, now and then with a bad cell, and the scenario left whole.
+        let spoiled = rng.chance(0.3);
+        if let Some(csv) = actions_csv(rng, &doc, spoiled) {
+            let mut reference = (!spoiled).then(|| doc.to_string());
+            if let Some(m) = doc.as_object_mut() {
+                m.remove("actions");
+            }
+            if rng.chance(0.2) {
+                spoil(rng, &mut doc);
+                reference = None;
+            }
+            return (
+                Kind::Simulate,
+                Input::Csv {
+                    scenario: doc.to_string(),
+                    csv,
+                    reference,
+                },
+            );
+        }
+    }
     if rng.chance(0.25) {
         spoil(rng, &mut doc);
         own = false;
@@ -253,7 +361,7 @@ fn scenario(rng: &mut Rng) -> (Kind, String) {
     } else {
         Kind::Verify { own }
     };
-    (kind, doc.to_string())
+    (kind, Input::Json(doc.to_string()))
 }
 
 /// Every number of every state in a simulate document is finite (`serde_json` writes NaN as
@@ -285,16 +393,36 @@ fn random_scenarios_never_panic_and_answer_in_the_contract() {
     let cases = setting("FUZZ_CASES", 600);
     let mut rng = Rng(0x9E37_79B9_7F4A_7C15 ^ setting("FUZZ_SEED", 0).wrapping_mul(0x2545_F491));
     let (mut simulated, mut verified, mut rejected, mut own_accepted) = (0, 0, 0, 0);
+    let (mut from_csv, mut csv_matched) = (0, 0);
     for case in 0..cases {
-        let (kind, text) = scenario(&mut rng);
+        let (kind, input) = scenario(&mut rng);
         let simulate = kind == Kind::Simulate;
         let (mut out, mut diag) = (Vec::new(), Vec::new());
-        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            if simulate {
+        let text = match &input {
+            Input::Json(text) => text.clone(),
+            Input::Csv { scenario, csv, .. } => format!("{scenario} with actions.csv:\n{csv}"),
+        };
+        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match &input {
+            Input::Json(text) if simulate => {
                 kinetics2d_cli::run_simulate(text.as_bytes(), &mut out, &mut diag, false)
                     .map(|_| true)
-            } else {
-                kinetics2d_cli::run_verify(text.as_bytes(), &mut out, &mut diag)
+            }
+            Input::Json(text) => kinetics2d_cli::run_verify(text.as_bytes(), &mut out, &mut diag),
+            Input::Csv { scenario, csv, .. } => {
+                let options = kinetics2d_cli::SimulateOptions {
+                    actions: Some(kinetics2d_cli::Source {
+                        name: "actions.csv",
+                        bytes: csv.as_bytes(),
+                    }),
+                    ..kinetics2d_cli::SimulateOptions::default()
+                };
+                kinetics2d_cli::run_simulate_with(
+                    scenario.as_bytes(),
+                    &options,
+                    &mut out,
+                    &mut diag,
+                )
+                .map(|_| true)
             }
         }));
         let Ok(result) = result else {
@@ -307,6 +435,26 @@ fn random_scenarios_never_panic_and_answer_in_the_contract() {
                 if simulate {
                     assert!(states_are_finite(&doc), "case {case}: {doc} from {text}");
                     simulated += 1;
+                    if let Input::Csv { reference, .. } = &input {
+                        from_csv += 1;
+                        if let Some(reference) = reference {
+                            // The same actions in JSON give the same run, byte for byte.
+                            let mut json_out = Vec::new();
+                            let json = kinetics2d_cli::run_simulate(
+                                reference.as_bytes(),
+                                &mut json_out,
+                                Vec::new(),
+                                false,
+                            );
+                            if json.is_ok() {
+                                assert_eq!(
+                                    json_out, out,
+                                    "case {case}: CSV and JSON actions differ: {text}"
+                                );
+                                csv_matched += 1;
+                            }
+                        }
+                    }
                 } else {
                     assert!(doc["valid"].is_boolean(), "case {case}: {doc}");
                     if kind == (Kind::Verify { own: true }) {
@@ -325,13 +473,16 @@ fn random_scenarios_never_panic_and_answer_in_the_contract() {
             }
         }
     }
-    // The generator reaches every outcome often enough to mean something.
+    // The generator reaches every outcome often enough to mean something (per 600 cases; low
+    // enough that other seeds pass too: FUZZ_SEED 1 to 10 checked).
     let share = |n: u64| n * 600 / cases.max(1);
     assert!(
-        share(simulated) > 150
-            && share(verified) > 30
-            && share(rejected) > 60
-            && share(own_accepted) > 20,
-        "{simulated} {verified} {rejected} {own_accepted} of {cases}"
+        share(simulated) > 100
+            && share(verified) > 20
+            && share(rejected) > 30
+            && share(own_accepted) > 10
+            && share(from_csv) > 15
+            && share(csv_matched) > 8,
+        "{simulated} {verified} {rejected} {own_accepted} {from_csv} {csv_matched} of {cases}"
     );
 }

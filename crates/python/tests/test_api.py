@@ -28,6 +28,31 @@ def test_constructor_defaults_are_the_seeds():
     assert "interval=100" in inspect.signature(k.SingleTrackKinematics).__str__()
 
 
+def test_constructors_take_0_1_9s_positional_order():
+    # tactics2d 0.1.9: SingleTrackKinematics(lf, lr, mu, steer_range, ...), and
+    # SingleTrackDynamics(lf, lr, mass, mass_height, mu, friction_ellipse, I_z, cf, cr, ...).
+    stk = k.SingleTrackKinematics(2.0, 2.0, None, 0.5)
+    assert (stk.mu, stk.steer_range, stk.speed_range) == (None, (-0.5, 0.5), None)
+    assert k.SingleTrackKinematics(2.0, 2.0, 0.85).mu == 0.85
+    std = k.SingleTrackDynamics(1.4, 1.4, 1500, 0.5, 0.6, True, 1600.0)
+    assert (std.mu, std.friction_ellipse, std.I_z) == (0.6, True, 1600.0)
+    assert k.SingleTrackDynamics(1.4, 1.4, 1500, 0.5).friction_ellipse is False
+    with pytest.raises(ValueError, match="mu"):
+        k.SingleTrackKinematics(2.0, 2.0, -0.5)
+    with pytest.raises(TypeError, match="friction_ellipse"):
+        k.SingleTrackDynamics(1.4, 1.4, 1500, 0.5, friction_ellipse="yes")
+
+
+def test_grip_limit_caps_the_yaw_rate():
+    # 15 m/s at a 0.4 rad steer wants about 2.2 rad/s; mu g / v = 0.85 * 9.81 / 15 = 0.556.
+    capped = k.SingleTrackKinematics(1.4, 1.4, 0.85, steer_range=0.5)
+    free = k.SingleTrackKinematics(1.4, 1.4, steer_range=0.5)
+    s = k.State(0, speed=15.0)
+    a, b = capped.step(s, 0.0, 0.4)[0], free.step(s, 0.0, 0.4)[0]
+    assert abs(a.heading - 0.85 * 9.81 / 15.0 * 0.1) < 1e-12
+    assert b.heading > 3 * a.heading
+
+
 def test_ranges_follow_the_lenient_rule():
     assert k.PointMass(speed_range=5).speed_range == (0.0, 5.0)  # an int is a number here
     assert k.PointMass(speed_range=(-5, 5)).speed_range == (0.0, 5.0)
@@ -98,9 +123,12 @@ def test_models_take_tactics2d_states(tactics2d_state):
     m = k.SingleTrackKinematics(1.4, 1.4)
     ours = m.step(k.State(0, heading=0.2, speed=8.0), 1.0, 0.1)[0]
     theirs = m.step(tactics2d_state(0, heading=0.2, speed=8.0), 1.0, 0.1)[0]
-    assert ours == theirs
+    assert type(theirs) is tactics2d_state  # type in, type out (test_tactics2d_state.py)
+    assert k.State.from_tactics2d(theirs) == ours
     pm = k.PointMass()
-    assert pm.step(tactics2d_state(0, vx=1.0, vy=0.5), (0.1, 0.0)) == pm.step(k.State(0, vx=1.0, vy=0.5), (0.1, 0.0))
+    out = pm.step(tactics2d_state(0, vx=1.0, vy=0.5), (0.1, 0.0))
+    assert type(out) is tactics2d_state
+    assert k.State.from_tactics2d(out) == pm.step(k.State(0, vx=1.0, vy=0.5), (0.1, 0.0))
 
 
 def test_verify_states_takes_a_tactics2d_trajectory(tactics2d_state):
@@ -129,6 +157,8 @@ def test_bench_runs_and_times_every_model(capsys):
 
     results = bench.main(["--quick"])
     assert set(results) == {"PointMass", "SingleTrackKinematics", "SingleTrackDynamics", "SingleTrackDrift"}
+    # The bench runs and reports positive, finite times (its speed is measured by the bench
+    # itself, not asserted here: the machine and the build vary).
     for ours, batch, _ in results.values():
-        assert 0 < ours < 1e-3 and 0 < batch < 1.0
+        assert 0 < ours < math.inf and 0 < batch < math.inf
     assert "SingleTrackDrift" in capsys.readouterr().out

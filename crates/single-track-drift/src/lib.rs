@@ -77,7 +77,8 @@ pub use kinetics2d_tire::{
     LinearTire, MagicFormula, PacejkaParams, SlipResponse, TireForces, TireModel,
 };
 pub use kinetics2d_verify::{
-    Check, Decision, Inferred, Report, Tolerance, Transition, Verifier, Violation,
+    Check, Decision, Inferred, Noise, Report, Summary, Tolerance, Transition, Verifier, Violation,
+    report_with,
 };
 pub use model::{DriftStep, SingleTrackDrift};
 pub use params::SingleTrackDriftParams;

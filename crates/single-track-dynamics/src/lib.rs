@@ -5,13 +5,17 @@
 //! State `(x, y, φ, v, φ̇, β)` of the centre of gravity; action `(a, δ)` held for the step.
 //! - Above [`DYNAMIC_SPEED`] (1.2 m/s) the right-hand side is `CommonRoad` ST exactly
 //!   ([`dynamic_rhs`]); below, it blends continuously into the kinematic model with
-//!   `CommonRoad` STD's tanh weight ([`blend_weight`], [`rhs`]); at standstill and when
+//!   `CommonRoad` STD's tanh weight ([`blend_weight`], [`rhs()`]); at standstill and when
 //!   reversing it is the kinematic model.
 //! - RK4 per `delta_t` sub-step (Euler selectable), as tactics2d 0.1.9; a sub-step is split
 //!   into equal pieces only where the system is stiff (spectral radius × step above
 //!   [`MAX_RHO_H`]), which is what makes the default 5 ms stable at every speed.
 //! - Yaw rate and slip angle are carried in the [`kinetics2d_state::State`]; missing ones start
 //!   from the kinematic values `β = atan(lr/L · tan δ)`, `φ̇ = v cos β tan δ / L`.
+//! - The model reads in two files: `rhs.rs`, the equations (ST's rates written once, in the
+//!   form the fast kernel and the stiffness estimate share), and `reference.rs`, the textbook
+//!   step; `fast/` is that step optimized (the fast regime's kernel, plain steps, the batch's
+//!   lane kernels), held to it by `tests/fast_path.rs`.
 //! - [`BatchStep::step_batch`] steps many agents in a structure-of-arrays [`DynamicBatch`],
 //!   bit for bit as the scalar step, vectorized where the sub-step is provably neither
 //!   blended nor stiff ([`DynamicInput::fast_speed`]); `step_batch_par` (feature `parallel`)
@@ -52,6 +56,7 @@ mod batch;
 mod fast;
 mod model;
 mod params;
+mod reference;
 mod rhs;
 mod verify;
 
@@ -62,10 +67,12 @@ pub use kinetics2d_state::{
     VehicleAction, VehicleLimits,
 };
 pub use kinetics2d_verify::{
-    Check, Decision, Inferred, Report, Tolerance, Transition, Verifier, Violation,
+    Check, Decision, Inferred, Noise, Report, Summary, Tolerance, Transition, Verifier, Violation,
+    report_with,
 };
-pub use model::{MAX_PIECES, MAX_RHO_H, SingleTrackDynamics};
+pub use model::SingleTrackDynamics;
 pub use params::{COMMONROAD_CORNERING_STIFFNESS, COMMONROAD_MU, SingleTrackDynamicsParams};
+pub use reference::{MAX_PIECES, MAX_RHO_H};
 pub use rhs::{
     BLEND_SPEED, BLEND_WIDTH, DYNAMIC_SPEED, DYNAMIC_SPEED_FLOOR, DynamicInput, FAST_RHO_H,
     HEADING, RELAXATION_TIME, SLIP, SPEED, X, Y, YAW_RATE, blend_weight, dynamic_rhs,

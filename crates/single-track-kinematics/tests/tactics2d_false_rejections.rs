@@ -67,7 +67,7 @@ fn straight_at_constant_speed(
     let last = State::new(0, 0.0, 0.0, 0.0, 10.0);
     let next = State::new(100, 1.0, 0.0, 0.0, 10.0);
     let t = m.check_transition(&next, &last, None).unwrap();
-    assert!(t.valid && t.decided_by == Decision::Inference, "{t:?}");
+    assert!(t.valid && t.decided_by == Decision::Reproduced, "{t:?}");
     let action = t.inferred.unwrap().action;
     assert!(
         action.accel.abs() < 1e-9 && action.steer.abs() < 1e-9,

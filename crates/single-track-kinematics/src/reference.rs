@@ -1,0 +1,59 @@
+//! The reference step of the kinematic model, the oracle of the tests (`tests/fast_path.rs`):
+//! the schedule's sub-steps, each one step of the integrator over [`rhs`] (a full `sin_cos` per
+//! stage); a speed limit reached inside a sub-step is reached exactly there ([`crossing_time`])
+//! and ridden with `a = 0`. `crate::fast` is this step optimized.
+
+use kinetics2d_integrate::{Euler, Integrator, Rk4, SingleTrackBackend, crossing_time};
+use kinetics2d_state::{PhysicsModel, Result, State, Step, VehicleAction, clamp_opt};
+
+use crate::SingleTrackKinematics;
+use crate::rhs::{KinematicInput, SPEED, rhs};
+
+impl SingleTrackKinematics {
+    /// [`PhysicsModel::step`] with the reference integration in place of the fast one (the same
+    /// validation, clipping and output): what the tests compare the model's step with.
+    #[doc(hidden)]
+    pub fn step_reference(
+        &self,
+        state: &State,
+        action: VehicleAction,
+        interval: Option<u32>,
+    ) -> Result<Step<VehicleAction>> {
+        let range = self.limits().speed;
+        self.step_with(state, action, interval, |x, schedule, input| {
+            x[SPEED] = clamp_opt(range, x[SPEED]);
+            for h in schedule {
+                let crossing = range.and_then(|b| crossing_time(x[SPEED], input.accel, h, b));
+                match self.params().backend {
+                    SingleTrackBackend::Euler => substep::<Euler>(x, input, h, crossing),
+                    SingleTrackBackend::Rk4 => substep::<Rk4>(x, input, h, crossing),
+                }
+                x[SPEED] = clamp_opt(range, x[SPEED]);
+            }
+        })
+    }
+}
+
+/// One sub-step of `h` seconds whose speed reaches a limit after `t` seconds (`crossing`
+/// `Some((t, limit))`, [`crossing_time`]) or never (`None`): the integrator's step of [`rhs`]
+/// up to the crossing, the speed set to the limit, the rest ridden with `a = 0`. The caller
+/// clamps the speed onto the range after it. The fast sub-step falls back to it.
+#[inline]
+pub(crate) fn substep<I: Integrator>(
+    x: &mut [f64; 4],
+    input: &KinematicInput,
+    h: f64,
+    crossing: Option<(f64, f64)>,
+) {
+    let run = |x: &mut [f64; 4], input: &KinematicInput, t: f64| {
+        if t > 0.0 {
+            *x = I::step(|s: &[f64; 4]| rhs(s, input), x, t);
+        }
+    };
+    let Some((t, limit)) = crossing else {
+        return run(x, input, h);
+    };
+    run(x, input, t);
+    x[SPEED] = limit;
+    run(x, &input.with_accel(0.0), h - t);
+}
