@@ -99,7 +99,7 @@ fn check(backend: Backend, bound: impl Fn(bool, i64) -> (f64, f64, f64)) -> [Err
     worst
 }
 
-/// The accuracy targets, for every run and every `delta_t` (measured 2026-12-18, worst
+/// The accuracy targets, for every run and every `delta_t` (measured 2026-12-17, worst
 /// of both vehicles at 5 ms: cruise 1.6e-6 m, 1.8e-8 m/s, 1.6e-7 rad/s; launch and braking
 /// 8.3e-6 m, 4.1e-6 rad/s: 13x to 6000x inside the targets).
 #[test]
@@ -114,7 +114,7 @@ fn rk4_meets_the_accuracy_targets() {
 }
 
 /// The `euler` backend (IMEX Euler) is first order: bounds about 1.5x the measured errors,
-/// scaling with `delta_t` in the cruise (2026-12-18, worst of both vehicles at 5 ms: cruise
+/// scaling with `delta_t` in the cruise (2026-12-17, worst of both vehicles at 5 ms: cruise
 /// 1.1e-2 m, 2.6e-4 m/s, 4.6e-3 rad/s; launch and braking 4.5e-2 m, 4.3e-4 m/s, 4.5e-2 rad/s).
 #[test]
 fn euler_errors_per_scenario() {
