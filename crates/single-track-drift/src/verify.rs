@@ -17,6 +17,10 @@
 //!   part is at most the largest tire moment over `I_z`, the kinematic part's yaw rate is
 //!   `v tan δ / L`-bounded (`φ̇₀` the recorded yaw rate, the kinematic value when missing).
 //!
+//! The convexity argument holds for the `euler` backend; the `rk4` backend's `ARK4(3)6L[2]SA`
+//! has a negative weight (`b₅ = −2260/8211`, `Σ|bᵢ| = 1.55`), so for it these bounds are
+//! measured (the acceptance tests), not proven (docs/verification.md).
+//!
 //! A pass is [`kinetics2d_verify::Decision::OuterBounds`]: not proven feasible, only not proven
 //! impossible.
 
