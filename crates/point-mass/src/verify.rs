@@ -41,6 +41,11 @@ struct Geometry {
     /// The recorded velocities moved radially into their sectors.
     v0: DVec2,
     v1: DVec2,
+    /// The recorded velocities as they are: the centres of the reproduction condition, which
+    /// do not depend on the limits (so that tighter limits only shrink its radii and its
+    /// segment, and never accept more).
+    c0: DVec2,
+    c1: DVec2,
     /// The position slack of the reproduction, m (noise of both ends, floor, rounding).
     position_slack: f64,
 }
@@ -140,6 +145,8 @@ impl PointMass {
             s1,
             v0,
             v1,
+            c0: last.velocity,
+            c1: state.velocity,
             position_slack: position_slack + tol.position,
         };
         let Some(range) = self.limits().accel else {
@@ -215,8 +222,10 @@ impl PointMass {
         a_max: f64,
         position_slack: f64,
     ) -> Option<Violation> {
-        let r0 = g.s0.farthest_from_bisector(norm(g.v0));
-        let r1 = g.s1.farthest_from_bisector(norm(g.v1));
+        // The farthest sector points from the recorded velocities (on the bisectors, possibly
+        // beyond the speed range by up to the noise).
+        let r0 = g.s0.farthest_from_bisector(norm(g.c0));
+        let r1 = g.s1.farthest_from_bisector(norm(g.c1));
         let clip = match (self.params().backend, self.limits().speed) {
             (PointMassBackend::Euler, Some(_)) if a_max.is_finite() => {
                 a_max * f64::from(self.delta_t()) / 1000.0
@@ -224,13 +233,13 @@ impl PointMass {
             (PointMassBackend::Euler, Some(_)) => return None,
             _ => 0.0,
         };
-        let w = g.v1 - g.v0;
+        let w = g.c1 - g.c0;
         let mu_max = if a_max.is_finite() && a_max > 0.0 {
             (0.5 - (norm(w) - r0 - r1 - clip).max(0.0) / (2.0 * a_max * g.dt)).clamp(0.0, 0.5)
         } else {
             0.5
         };
-        let r = mean - (g.v0 + g.v1) * 0.5;
+        let r = mean - (g.c0 + g.c1) * 0.5;
         let ww = w.length_squared();
         let mu = if ww > 0.0 {
             (r.dot(w) / ww).clamp(0.0, mu_max)

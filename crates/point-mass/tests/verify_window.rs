@@ -7,39 +7,13 @@
 //!   60 m/s² (each state within 30 cm of a straight walk) passes every transition but not the
 //!   windows of half a second.
 
-use core::f64::consts::{PI, TAU};
+use core::f64::consts::PI;
 
 use kinetics2d_point_mass::{Noise, PointMass, PointMassBackend, PointMassParams};
 use kinetics2d_state::{DVec2, PhysicsModel, RangeSpec, State, Trajectory};
+use kinetics2d_testkit::Rng;
+use kinetics2d_testkit::noise::perturb_velocity;
 use kinetics2d_verify::{Verifier, WindowVerifier, report_windows_with};
-
-/// `SplitMix64`: a tiny seeded generator, so that the cases are the same on every run.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        #[allow(clippy::cast_precision_loss)]
-        let u = (self.next() >> 11) as f64 / (1u64 << 53) as f64;
-        lo + (hi - lo) * u
-    }
-    fn pick<T: Copy>(&mut self, items: &[T]) -> T {
-        #[allow(clippy::cast_possible_truncation)]
-        let i = (self.next() % items.len() as u64) as usize;
-        items[i]
-    }
-    fn below(&mut self, n: u32) -> u32 {
-        #[allow(clippy::cast_possible_truncation)]
-        let v = (self.next() % u64::from(n)) as u32;
-        v
-    }
-}
 
 const LEVELS: [Noise; 4] = [
     Noise::NONE,
@@ -47,23 +21,6 @@ const LEVELS: [Noise; 4] = [
     Noise::new(0.1, 0.05, 0.5),
     Noise::new(0.3, 0.2, 0.3),
 ];
-
-fn perturb(rng: &mut Rng, state: &State, noise: &Noise) -> State {
-    let r = noise.position * rng.uniform(0.0, 1.0).sqrt();
-    let a = rng.uniform(0.0, TAU);
-    let speed = (state.velocity.length() + rng.uniform(-noise.speed, noise.speed)).max(0.0);
-    let dir = if state.velocity == DVec2::ZERO {
-        state.heading
-    } else {
-        state.velocity.y.atan2(state.velocity.x)
-    } + rng.uniform(-noise.heading, noise.heading);
-    State {
-        position: state.position + DVec2::new(r * a.cos(), r * a.sin()),
-        heading: dir,
-        ..*state
-    }
-    .with_velocity(DVec2::new(speed * dir.cos(), speed * dir.sin()))
-}
 
 fn model(rng: &mut Rng) -> PointMass {
     PointMass::new(PointMassParams {
@@ -117,7 +74,10 @@ fn ten_thousand_noisy_own_windows_are_accepted() {
         let n = 3 + rng.below(28) as usize;
         let interval = rng.pick(&[20, 40, 100, 200]);
         let truth = own(&mut rng, &m, n, interval);
-        let recorded: Vec<State> = truth.iter().map(|s| perturb(&mut rng, s, &noise)).collect();
+        let recorded: Vec<State> = truth
+            .iter()
+            .map(|s| perturb_velocity(&mut rng, s, &noise))
+            .collect();
         let mut out = Vec::new();
         m.check_window_with(&recorded, &noise, &mut out).unwrap();
         assert!(
@@ -136,7 +96,10 @@ fn impossible_windows_are_rejected() {
         let n = 3 + rng.below(28) as usize;
         let interval = rng.pick(&[20, 40, 100, 200]);
         let truth = own(&mut rng, &m, n, interval);
-        let recorded: Vec<State> = truth.iter().map(|s| perturb(&mut rng, s, &noise)).collect();
+        let recorded: Vec<State> = truth
+            .iter()
+            .map(|s| perturb_velocity(&mut rng, s, &noise))
+            .collect();
         let a_max = m.limits().accel.unwrap().max();
         let v_max = m.limits().speed.unwrap().max();
         #[allow(clippy::cast_precision_loss)]

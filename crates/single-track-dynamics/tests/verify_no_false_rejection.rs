@@ -4,94 +4,88 @@
 //! intervals, sub-steps and backends, are all accepted, nearly all reproduced by the search.
 
 use kinetics2d_integrate::SingleTrackBackend;
-use kinetics2d_single_track_dynamics::Verifier as _;
-use kinetics2d_single_track_dynamics::{Decision, SingleTrackDynamics, SingleTrackDynamicsParams};
+use kinetics2d_single_track_dynamics::{Noise, SingleTrackDynamics, SingleTrackDynamicsParams};
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
-// The seeded SplitMix64 generator, so that the 10 000 cases are the same on every run.
 use kinetics2d_testkit::Rng;
+use kinetics2d_testkit::noise::{Cases, Draw, assert_noisy_own_transitions_accepted, exact};
 
-const SPEED: [RangeSpec; 3] = [
-    RangeSpec::Pair(0.0, 45.0),
-    RangeSpec::Pair(-5.0, 30.0),
-    RangeSpec::Unbounded,
-];
-const ACCEL: [RangeSpec; 3] = [
-    RangeSpec::Pair(-8.0, 3.0),
-    RangeSpec::Pair(1.0, 3.0),
-    RangeSpec::Unbounded,
-];
+fn model(rng: &mut Rng) -> SingleTrackDynamics {
+    let speed_range = rng.pick(&[
+        RangeSpec::Pair(0.0, 45.0),
+        RangeSpec::Pair(-5.0, 30.0),
+        RangeSpec::Unbounded,
+    ]);
+    let accel_range = rng.pick(&[
+        RangeSpec::Pair(-8.0, 3.0),
+        RangeSpec::Pair(1.0, 3.0),
+        RangeSpec::Unbounded,
+    ]);
+    let delta_t = match rng.below(3) {
+        0 => None,
+        1 => Some(i64::from(rng.pick(&[1, 3, 5, 10]))),
+        _ => Some(i64::from(1 + rng.below(40))),
+    };
+    SingleTrackDynamics::new(SingleTrackDynamicsParams {
+        steer_range: RangeSpec::Pair(-0.6, 0.6),
+        speed_range,
+        accel_range,
+        delta_t,
+        backend: rng.pick(&[SingleTrackBackend::Rk4, SingleTrackBackend::Euler]),
+        ..SingleTrackDynamicsParams::bmw_320i()
+    })
+    .unwrap()
+}
+
+fn draw(rng: &mut Rng, m: &SingleTrackDynamics) -> Draw<VehicleAction> {
+    let interval = match rng.below(4) {
+        0 => rng.pick(&[100, 33, 9, 50, 4, 1]),
+        _ => 1 + rng.below(300),
+    };
+    let (v_lo, v_hi) = m
+        .limits()
+        .speed
+        .map_or((-5.0, 45.0), |r| (r.min(), r.max()));
+    let v0 = match rng.below(8) {
+        0 => 0.0,
+        1 => v_hi,
+        2 => rng.uniform(0.0, 1.5).clamp(v_lo, v_hi),
+        _ => rng.uniform(v_lo, v_hi),
+    };
+    let (a_lo, a_hi) = m
+        .limits()
+        .accel
+        .map_or((-15.0, 15.0), |r| (r.min(), r.max()));
+    let a = match rng.below(8) {
+        0 => 0.0,
+        _ => rng.uniform(a_lo * 1.5 - 1.0, a_hi * 1.5 + 1.0),
+    };
+    let mut start = State::new(
+        rng.pick(&[0, 1_000, -40]),
+        rng.uniform(-1e4, 1e4),
+        rng.uniform(-1e4, 1e4),
+        rng.uniform(-10.0, 10.0),
+        v0,
+    );
+    if rng.chance(0.5) {
+        start = start
+            .with_yaw_rate(rng.uniform(-1.5, 1.5))
+            .with_slip_angle(rng.uniform(-0.2, 0.2));
+    }
+    Draw {
+        start,
+        action: VehicleAction::new(a, rng.uniform(-0.9, 0.9)),
+        interval,
+        rates_recorded: true,
+    }
+}
 
 #[test]
 fn ten_thousand_own_transitions_are_accepted() {
-    let mut rng = Rng(0x5EED_0006);
-    let mut reproduced = 0;
-    for case in 0..10_000 {
-        let speed = rng.pick(&SPEED);
-        let accel = rng.pick(&ACCEL);
-        let interval = match rng.below(4) {
-            0 => rng.pick(&[100, 33, 9, 50, 4, 1]),
-            _ => 1 + rng.below(300),
-        };
-        let delta_t = match rng.below(3) {
-            0 => None,
-            1 => Some(i64::from(rng.pick(&[1, 3, 5, 10]))),
-            _ => Some(i64::from(1 + rng.below(40))),
-        };
-        let backend = rng.pick(&[SingleTrackBackend::Rk4, SingleTrackBackend::Euler]);
-        let m = SingleTrackDynamics::new(SingleTrackDynamicsParams {
-            steer_range: RangeSpec::Pair(-0.6, 0.6),
-            speed_range: speed,
-            accel_range: accel,
-            delta_t,
-            backend,
-            ..SingleTrackDynamicsParams::bmw_320i()
-        })
-        .unwrap();
-        let (v_lo, v_hi) = m
-            .limits()
-            .speed
-            .map_or((-5.0, 45.0), |r| (r.min(), r.max()));
-        let v0 = match rng.below(8) {
-            0 => 0.0,
-            1 => v_hi,
-            2 => rng.uniform(0.0, 1.5).clamp(v_lo, v_hi),
-            _ => rng.uniform(v_lo, v_hi),
-        };
-        let (a_lo, a_hi) = m
-            .limits()
-            .accel
-            .map_or((-15.0, 15.0), |r| (r.min(), r.max()));
-        let a = match rng.below(8) {
-            0 => 0.0,
-            _ => rng.uniform(a_lo * 1.5 - 1.0, a_hi * 1.5 + 1.0),
-        };
-        let d = rng.uniform(-0.9, 0.9);
-        let mut start = State::new(
-            rng.pick(&[0, 1_000, -40]),
-            rng.uniform(-1e4, 1e4),
-            rng.uniform(-1e4, 1e4),
-            rng.uniform(-10.0, 10.0),
-            v0,
-        );
-        if rng.below(2) == 0 {
-            start = start
-                .with_yaw_rate(rng.uniform(-1.5, 1.5))
-                .with_slip_angle(rng.uniform(-0.2, 0.2));
-        }
-        let next = m
-            .step(&start, VehicleAction::new(a, d), Some(interval))
-            .unwrap()
-            .state;
-        let t = m.check_transition(&next, &start, None).unwrap();
-        assert!(
-            t.valid,
-            "case {case}: {m:?}\nstart {start:?}\naction ({a}, {d}) over {interval} ms\n{t:?}"
-        );
-        if t.decided_by == Decision::Reproduced {
-            reproduced += 1;
-        }
-        assert!(m.verify_state(&next, &start, Some(interval)).unwrap());
-    }
-    eprintln!("reproduced {reproduced}");
-    assert!(reproduced > 9_000, "{reproduced}");
+    let cases = Cases {
+        seed: 0x5EED_0006,
+        count: 10_000,
+        levels: &[Noise::NONE],
+        perturb: exact,
+    };
+    assert_noisy_own_transitions_accepted(cases, model, draw, 1, 9_000);
 }

@@ -9,42 +9,19 @@
 //!   car's limits), and steering twice the range at 20 m/s and more, are rejected;
 //! - tighter limits never accept more.
 
-use core::f64::consts::{PI, TAU};
+use core::f64::consts::PI;
 
 use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_dynamics::{
-    Check, Decision, Noise, SingleTrackDynamics, SingleTrackDynamicsParams,
+    Check, Noise, SingleTrackDynamics, SingleTrackDynamicsParams,
 };
 use kinetics2d_state::{DVec2, PhysicsModel, RangeSpec, State, VehicleAction};
-use kinetics2d_verify::{Verifier, heading_change};
-
-/// `SplitMix64`: a tiny seeded generator, so that the cases are the same on every run.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        #[allow(clippy::cast_precision_loss)]
-        let u = (self.next() >> 11) as f64 / (1u64 << 53) as f64;
-        lo + (hi - lo) * u
-    }
-    fn pick<T: Copy>(&mut self, items: &[T]) -> T {
-        #[allow(clippy::cast_possible_truncation)]
-        let i = (self.next() % items.len() as u64) as usize;
-        items[i]
-    }
-    fn below(&mut self, n: u32) -> u32 {
-        #[allow(clippy::cast_possible_truncation)]
-        let v = (self.next() % u64::from(n)) as u32;
-        v
-    }
-}
+use kinetics2d_testkit::Rng;
+use kinetics2d_testkit::noise::{
+    Cases, Draw, Spoiled, assert_impossible_rejected, assert_noisy_own_transitions_accepted,
+    assert_tighter_never_accepts_more, nudge_pose, perturb,
+};
+use kinetics2d_verify::heading_change;
 
 /// Noise levels: none, and position / heading / speed (yaw rate, slip) of 1 cm to 50 cm.
 const LEVELS: [Noise; 5] = [
@@ -71,25 +48,6 @@ const LEVELS: [Noise; 5] = [
     },
 ];
 
-fn perturb(rng: &mut Rng, state: &State, noise: &Noise) -> State {
-    let r = noise.position * rng.uniform(0.0, 1.0).sqrt();
-    let a = rng.uniform(0.0, TAU);
-    let mut s = State::new(
-        state.frame,
-        state.position.x + r * a.cos(),
-        state.position.y + r * a.sin(),
-        state.heading + rng.uniform(-noise.heading, noise.heading),
-        state.speed + rng.uniform(-noise.speed, noise.speed),
-    );
-    s.yaw_rate = state
-        .yaw_rate
-        .map(|v| v + rng.uniform(-noise.yaw_rate, noise.yaw_rate));
-    s.slip_angle = state
-        .slip_angle
-        .map(|v| v + rng.uniform(-noise.slip_angle, noise.slip_angle));
-    s
-}
-
 fn model(rng: &mut Rng) -> SingleTrackDynamics {
     SingleTrackDynamics::new(SingleTrackDynamicsParams {
         steer_range: rng.pick(&[RangeSpec::Pair(-0.5, 0.5), RangeSpec::Pair(-0.9, 0.9)]),
@@ -110,11 +68,11 @@ fn model(rng: &mut Rng) -> SingleTrackDynamics {
     .unwrap()
 }
 
-fn start_and_action(
-    rng: &mut Rng,
-    m: &SingleTrackDynamics,
-    carried: bool,
-) -> (State, VehicleAction) {
+/// A random state of `m` (speed inside the range, its limits included; yaw rate and slip angle
+/// carried one time in two) and an action often beyond the ranges, over one of 20, 40, 100, 200
+/// and 400 ms or 1 to 400 ms.
+fn draw(rng: &mut Rng, m: &SingleTrackDynamics) -> Draw<VehicleAction> {
+    let carried = rng.chance(0.5);
     let (v_lo, v_hi) = m
         .limits()
         .speed
@@ -143,45 +101,28 @@ fn start_and_action(
         .map_or((-10.0, 10.0), |r| (r.min(), r.max()));
     let accel = rng.uniform(a_lo * 1.2, a_hi * 1.2);
     let steer = rng.uniform(-1.0, 1.0);
-    (start, VehicleAction::new(accel, steer))
+    let any = 1 + rng.below(400);
+    Draw {
+        start,
+        action: VehicleAction::new(accel, steer),
+        interval: rng.pick(&[20, 40, 100, 200, 400, any]),
+        rates_recorded: carried,
+    }
+}
+
+/// `count` cases seeded by `seed` at the noise levels of this file.
+fn cases(seed: u64, count: usize) -> Cases<'static> {
+    Cases {
+        seed,
+        count,
+        levels: &LEVELS,
+        perturb,
+    }
 }
 
 #[test]
 fn ten_thousand_noisy_own_transitions_are_accepted() {
-    let mut rng = Rng(0x5EED_1321);
-    let mut reproduced = 0;
-    for case in 0..10_000 {
-        let m = model(&mut rng);
-        let noise = rng.pick(&LEVELS);
-        let carried = rng.below(2) == 0;
-        let (start, action) = start_and_action(&mut rng, &m, carried);
-        let any = 1 + rng.below(400);
-        let interval = rng.pick(&[20, 40, 100, 200, 400, any]);
-        let next = m.step(&start, action, Some(interval)).unwrap().state;
-        let (a, mut b) = (
-            perturb(&mut rng, &start, &noise),
-            perturb(&mut rng, &next, &noise),
-        );
-        if !carried {
-            // Data without yaw rate and slip angle: the end state's are not recorded either.
-            b.yaw_rate = None;
-            b.slip_angle = None;
-        }
-        let t = m
-            .check_transition_with(&b, &a, Some(interval), &noise)
-            .unwrap();
-        assert!(
-            t.valid,
-            "case {case}: {:?} noise {noise:?}\naction {action:?} over {interval} ms\ntrue \
-             {start:?} -> {next:?}\nrecorded {a:?} -> {b:?}\n{t:?}",
-            m.params()
-        );
-        if t.decided_by == Decision::Reproduced {
-            reproduced += 1;
-        }
-    }
-    eprintln!("reproduced {reproduced}");
-    assert!(reproduced > 8_500, "{reproduced}");
+    assert_noisy_own_transitions_accepted(cases(0x5EED_1321, 10_000), model, draw, 1, 8_500);
 }
 
 /// The model's own largest turn from `a` over `interval`: full steering either way at a grid of
@@ -218,86 +159,84 @@ fn own_turn(m: &SingleTrackDynamics, a: &State, interval: u32, noise: &Noise) ->
     most
 }
 
-#[test]
-fn impossible_transitions_are_rejected() {
-    let mut rng = Rng(0x5EED_1322);
-    let (mut teleports, mut jumps, mut turns) = (0, 0, 0);
-    for case in 0..2_000 {
-        let m = model(&mut rng);
-        let noise = rng.pick(&LEVELS);
-        let interval = rng.pick(&[20, 40, 100, 200, 400]);
-        let t = f64::from(interval) / 1000.0;
-        let carried = rng.below(2) == 0;
-        let (start, action) = start_and_action(&mut rng, &m, carried);
-        let next = m.step(&start, action, Some(interval)).unwrap().state;
-        let (a, b) = (
-            perturb(&mut rng, &start, &noise),
-            perturb(&mut rng, &next, &noise),
-        );
-        let a_max = m
-            .limits()
-            .accel
-            .map_or(f64::INFINITY, |r| r.min().abs().max(r.max().abs()));
-        let v_max = m
-            .limits()
-            .speed
-            .map_or(f64::INFINITY, |r| r.min().abs().max(r.max().abs()));
-        let h = f64::from(m.delta_t()) / 1000.0;
-        let mut travel = ((a.speed.abs() + noise.speed) * t + 0.5 * a_max * t * t).min(v_max * t);
-        if m.params().backend == SingleTrackBackend::Euler {
-            travel += h * (a.speed.abs() + noise.speed);
-        }
-        let dir = rng.uniform(-PI, PI);
-        let far = (travel + 2.0 * noise.position) * 1.001 + 1e-6;
-        let teleport = State {
-            position: a.position + DVec2::new(far * dir.cos(), far * dir.sin()),
-            ..b
-        };
-        let v = m
-            .check_transition_with(&teleport, &a, Some(interval), &noise)
-            .unwrap();
-        assert!(
-            !v.valid,
-            "case {case}: teleport {far} m over {interval} ms: {v:?}"
-        );
-        teleports += 1;
-        let jump = (a_max * t + 2.0 * noise.speed) * 1.001 + 1e-6;
-        let sign = if rng.below(2) == 0 { 1.0 } else { -1.0 };
-        let jumped = State {
-            speed: a.speed + sign * jump,
-            ..b
-        };
-        let v = m
-            .check_transition_with(&jumped, &a, Some(interval), &noise)
-            .unwrap();
-        assert!(
-            !v.valid,
-            "case {case}: speed jump {jump} m/s over {interval} ms: {v:?}"
-        );
-        jumps += 1;
-        // Heading jumps where the bound is stated: 20 m/s and more over at most 100 ms in
-        // sub-steps of 5 ms.
-        if a.speed - noise.speed >= 20.0 && interval <= 100 && m.delta_t() <= 5 {
-            let turn = 2.0 * own_turn(&m, &a, interval, &noise) + 2.0 * noise.heading;
-            if turn < PI {
-                let turned = State {
-                    heading: a.heading + sign * turn,
-                    ..b
-                };
-                let v = m
-                    .check_transition_with(&turned, &a, Some(interval), &noise)
-                    .unwrap();
-                assert!(
-                    !v.valid,
-                    "case {case}: turn {turn} rad over {interval} ms: {v:?}\n{:?} {noise:?}\n{a:?}",
-                    m.params()
-                );
-                turns += 1;
-            }
+/// The end state `b` of the recorded `a → b` moved beyond the reach plus twice the noise: a
+/// teleport and a speed jump either way, at every noise level and interval; a turn of twice
+/// the model's own largest turn plus twice the noise where the heading bound is stated (20 m/s
+/// and more over at most 100 ms in sub-steps of 5 ms).
+fn spoil(
+    m: &SingleTrackDynamics,
+    a: &State,
+    b: &State,
+    noise: &Noise,
+    interval: u32,
+    rng: &mut Rng,
+) -> Vec<Spoiled> {
+    let t = f64::from(interval) / 1000.0;
+    let a_max = m
+        .limits()
+        .accel
+        .map_or(f64::INFINITY, |r| r.min().abs().max(r.max().abs()));
+    let v_max = m
+        .limits()
+        .speed
+        .map_or(f64::INFINITY, |r| r.min().abs().max(r.max().abs()));
+    let h = f64::from(m.delta_t()) / 1000.0;
+    let mut travel = ((a.speed.abs() + noise.speed) * t + 0.5 * a_max * t * t).min(v_max * t);
+    if m.params().backend == SingleTrackBackend::Euler {
+        travel += h * (a.speed.abs() + noise.speed);
+    }
+    let dir = rng.uniform(-PI, PI);
+    let far = (travel + 2.0 * noise.position) * 1.001 + 1e-6;
+    let teleport = State {
+        position: a.position + DVec2::new(far * dir.cos(), far * dir.sin()),
+        ..*b
+    };
+    let jump = (a_max * t + 2.0 * noise.speed) * 1.001 + 1e-6;
+    let sign = if rng.chance(0.5) { 1.0 } else { -1.0 };
+    let jumped = State {
+        speed: a.speed + sign * jump,
+        ..*b
+    };
+    let mut out = vec![
+        Spoiled {
+            what: "teleport",
+            by: far,
+            state: teleport,
+        },
+        Spoiled {
+            what: "speed jump",
+            by: jump,
+            state: jumped,
+        },
+    ];
+    if a.speed - noise.speed >= 20.0 && interval <= 100 && m.delta_t() <= 5 {
+        let turn = 2.0 * own_turn(m, a, interval, noise) + 2.0 * noise.heading;
+        if turn < PI {
+            let state = State {
+                heading: a.heading + sign * turn,
+                ..*b
+            };
+            out.push(Spoiled {
+                what: "turn",
+                by: turn,
+                state,
+            });
         }
     }
-    eprintln!("{teleports} {jumps} {turns}");
-    assert!(turns > 100, "{teleports} {jumps} {turns}");
+    out
+}
+
+#[test]
+fn impossible_transitions_are_rejected() {
+    let counts = assert_impossible_rejected(
+        cases(0x5EED_1322, 2_000),
+        &[20, 40, 100, 200, 400],
+        model,
+        draw,
+        &mut spoil,
+    );
+    let turns = counts.iter().find(|c| c.0 == "turn").map_or(0, |c| c.1);
+    assert!(turns > 100, "{counts:?}");
 }
 
 #[test]
@@ -380,7 +319,6 @@ fn out_of_range_steering_at_speed_is_rejected() {
 
 #[test]
 fn tighter_limits_never_accept_more() {
-    let mut rng = Rng(0x5EED_1323);
     let build = |steer: f64, speed: f64, accel: (f64, f64)| {
         SingleTrackDynamics::new(SingleTrackDynamicsParams {
             steer_range: RangeSpec::Pair(-steer, steer),
@@ -392,46 +330,11 @@ fn tighter_limits_never_accept_more() {
     };
     let loose = build(0.6, 40.0, (-9.0, 4.0));
     let tight = build(0.3, 20.0, (-5.0, 2.0));
-    let (mut only_loose, mut both) = (0, 0);
-    for case in 0..3_000 {
-        let noise = rng.pick(&LEVELS);
-        let producer = if rng.below(2) == 0 { &loose } else { &tight };
-        let carried = rng.below(2) == 0;
-        let (start, action) = start_and_action(&mut rng, producer, carried);
-        let interval = rng.pick(&[20, 40, 100, 200, 400]);
-        let next = producer.step(&start, action, Some(interval)).unwrap().state;
-        let (a, mut b) = (
-            perturb(&mut rng, &start, &noise),
-            perturb(&mut rng, &next, &noise),
-        );
-        match rng.below(4) {
-            0 => b.position += DVec2::new(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)),
-            1 => b.heading += rng.uniform(-0.2, 0.2),
-            2 => b.speed += rng.uniform(-1.0, 1.0),
-            _ => {}
-        }
-        // The verdict is the necessary conditions' (the search only labels an acceptance):
-        // checked on every tenth case, the bounds decide the rest.
-        let valid = |m: &_| {
-            let mut out = Vec::new();
-            Verifier::check_bounds_with(m, &b, &a, interval, &noise, &mut out).unwrap();
-            if case % 10 == 0 {
-                let full = Verifier::check_transition_with(m, &b, &a, interval, &noise).unwrap();
-                assert_eq!(full.valid, out.is_empty(), "case {case}: {full:?} {out:?}");
-            }
-            out.is_empty()
-        };
-        let (t, l) = (valid(&tight), valid(&loose));
-        assert!(
-            !t || l,
-            "case {case}: tight rejects, loose accepts\n{a:?} -> {b:?}"
-        );
-        match (t, l) {
-            (true, true) => both += 1,
-            (false, true) => only_loose += 1,
-            _ => {}
-        }
-    }
-    eprintln!("{only_loose} {both}");
-    assert!(only_loose > 300 && both > 300, "{only_loose} {both}");
+    assert_tighter_never_accepts_more(
+        cases(0x5EED_1323, 3_000),
+        [&tight, &loose],
+        draw,
+        nudge_pose,
+        300,
+    );
 }

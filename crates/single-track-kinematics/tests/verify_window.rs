@@ -8,42 +8,16 @@
 //!   recorded 30 % low, or a heading drifting at four times the largest yaw rate, pass every
 //!   transition but not the windows of half a second.
 
-use core::f64::consts::{PI, TAU};
+use core::f64::consts::PI;
 
 use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_kinematics::{
     Noise, SingleTrackKinematics, SingleTrackKinematicsParams,
 };
 use kinetics2d_state::{DVec2, PhysicsModel, RangeSpec, State, Trajectory, VehicleAction};
+use kinetics2d_testkit::Rng;
+use kinetics2d_testkit::noise::perturb;
 use kinetics2d_verify::{WindowVerifier, report_windows_with};
-
-/// `SplitMix64`: a tiny seeded generator, so that the cases are the same on every run.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        #[allow(clippy::cast_precision_loss)]
-        let u = (self.next() >> 11) as f64 / (1u64 << 53) as f64;
-        lo + (hi - lo) * u
-    }
-    fn pick<T: Copy>(&mut self, items: &[T]) -> T {
-        #[allow(clippy::cast_possible_truncation)]
-        let i = (self.next() % items.len() as u64) as usize;
-        items[i]
-    }
-    fn below(&mut self, n: u32) -> u32 {
-        #[allow(clippy::cast_possible_truncation)]
-        let v = (self.next() % u64::from(n)) as u32;
-        v
-    }
-}
 
 const LEVELS: [Noise; 4] = [
     Noise::NONE,
@@ -51,18 +25,6 @@ const LEVELS: [Noise; 4] = [
     Noise::new(0.1, 0.05, 0.5),
     Noise::new(0.3, 0.2, 0.3),
 ];
-
-fn perturb(rng: &mut Rng, state: &State, noise: &Noise) -> State {
-    let r = noise.position * rng.uniform(0.0, 1.0).sqrt();
-    let a = rng.uniform(0.0, TAU);
-    State::new(
-        state.frame,
-        state.position.x + r * a.cos(),
-        state.position.y + r * a.sin(),
-        state.heading + rng.uniform(-noise.heading, noise.heading),
-        state.speed + rng.uniform(-noise.speed, noise.speed),
-    )
-}
 
 fn model(rng: &mut Rng) -> SingleTrackKinematics {
     SingleTrackKinematics::new(SingleTrackKinematicsParams {

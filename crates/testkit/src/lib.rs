@@ -12,7 +12,8 @@
 //!   bit for bit, bad columns are refused), [`parallel`] (the parallel batch equals the serial
 //!   one on 1 to 4 threads), [`snapshot`] (pinned results as printed numbers and the hash of
 //!   all of them), [`verify`] (no false rejection: the model's own trajectories are accepted)
-//!   and [`serde`](mod@crate::serde) (round trips); [`false_rejections`]: the transitions
+//!   [`noise`] (verification under measurement noise, sound both ways) and
+//!   [`serde`](mod@crate::serde) (round trips); [`false_rejections`]: the transitions
 //!   tactics2d master wrongly rejects, for any single-track model; [`properties`]: finite
 //!   output or a typed error from any finite input.
 //!
@@ -32,6 +33,7 @@ pub mod batch;
 pub mod columns;
 pub mod false_rejections;
 pub mod measure;
+pub mod noise;
 pub mod parallel;
 pub mod properties;
 pub mod reference;

@@ -1,0 +1,329 @@
+//! Verification under measurement noise, sound in both directions, for any model with a
+//! verifier (issue 13's two soundness tests, docs/verification.md):
+//!
+//! - [`assert_noisy_own_transitions_accepted`]: the model's own transitions, both states moved by
+//!   a random error inside the noise bounds, are all accepted (no false rejection), most of them
+//!   reproduced by an admissible action;
+//! - [`assert_impossible_rejected`]: recorded transitions spoiled beyond what any admissible motion
+//!   within the noise explains (a teleport, a speed jump, a heading jump: the model's test says
+//!   how far) are all rejected (no false acceptance);
+//! - [`assert_tighter_never_accepts_more`]: a model with tighter limits never accepts a transition
+//!   the looser one rejects.
+//!
+//! A model's test file supplies its random models, starts and actions, and its reach; the
+//! recorded errors come from [`perturb`] (heading and speed) or [`perturb_velocity`] (the
+//! direction and length of the velocity, for the point mass), or none ([`exact`], with
+//! [`Noise::NONE`]: the model's own output as it is).
+
+use core::f64::consts::TAU;
+
+use kinetics2d_state::{DVec2, PhysicsModel, State};
+use kinetics2d_verify::{Decision, Noise, Transition, Verifier};
+
+use crate::Rng;
+
+/// Noise levels of the position, heading and speed: none, and 1 cm to 50 cm.
+pub const LEVELS: [Noise; 6] = [
+    Noise::NONE,
+    Noise::new(0.01, 0.01, 0.05),
+    Noise::new(0.05, 0.02, 0.2),
+    Noise::new(0.1, 0.05, 0.5),
+    Noise::new(0.2, 0.1, 1.0),
+    Noise::new(0.5, 0.3, 0.3),
+];
+
+/// One drawn case: the true start, the action held from it and the interval, ms; with
+/// `rates_recorded` false the recorded end state has no yaw rate, slip angle and wheel speeds
+/// (data that do not carry them).
+#[derive(Clone, Copy, Debug)]
+pub struct Draw<A> {
+    /// The true start state.
+    pub start: State,
+    /// The action held over the interval.
+    pub action: A,
+    /// The interval, ms.
+    pub interval: u32,
+    /// Whether the recorded end state keeps its yaw rate, slip angle and wheel speeds.
+    pub rates_recorded: bool,
+}
+
+/// A random recorded interval: one of 20, 40, 100, 200 and 400 ms, or 1 to 20 ms, or 20 to
+/// 400 ms.
+pub fn interval(rng: &mut Rng) -> u32 {
+    match rng.below(5) {
+        0 => rng.pick(&[20, 40, 100, 200, 400]),
+        1 => 1 + rng.below(20),
+        _ => 20 + rng.below(381),
+    }
+}
+
+/// The position moved by a random error inside the noise disc.
+fn shifted(rng: &mut Rng, state: &State, noise: &Noise) -> DVec2 {
+    let r = noise.position * rng.unit().sqrt();
+    let a = rng.uniform(0.0, TAU);
+    state.position + DVec2::new(r * a.cos(), r * a.sin())
+}
+
+/// `state` as recorded with a random error inside `noise`: the position within the disc, the
+/// heading and the speed within theirs, and the yaw rate, slip angle and wheel speeds (where the
+/// state has them) within theirs.
+pub fn perturb(rng: &mut Rng, state: &State, noise: &Noise) -> State {
+    let position = shifted(rng, state, noise);
+    let mut s = State::new(
+        state.frame,
+        position.x,
+        position.y,
+        state.heading + rng.uniform(-noise.heading, noise.heading),
+        state.speed + rng.uniform(-noise.speed, noise.speed),
+    );
+    let mut jitter = |v: Option<f64>, n: f64| v.map(|v| v + rng.uniform(-n, n));
+    s.yaw_rate = jitter(state.yaw_rate, noise.yaw_rate);
+    s.slip_angle = jitter(state.slip_angle, noise.slip_angle);
+    s.omega_front = jitter(state.omega_front, noise.wheel_speed);
+    s.omega_rear = jitter(state.omega_rear, noise.wheel_speed);
+    s
+}
+
+/// `state` as recorded with a random error inside `noise`, for a model whose state is its
+/// velocity: the position within the disc, the length of the velocity within the speed noise
+/// (not below zero), its direction within the heading noise (the heading follows it).
+pub fn perturb_velocity(rng: &mut Rng, state: &State, noise: &Noise) -> State {
+    let position = shifted(rng, state, noise);
+    let speed = (state.velocity.length() + rng.uniform(-noise.speed, noise.speed)).max(0.0);
+    let dir = if state.velocity == DVec2::ZERO {
+        state.heading
+    } else {
+        state.velocity.y.atan2(state.velocity.x)
+    } + rng.uniform(-noise.heading, noise.heading);
+    State {
+        position,
+        heading: dir,
+        ..*state
+    }
+    .with_velocity(DVec2::new(speed * dir.cos(), speed * dir.sin()))
+}
+
+/// The state as it is: the recorded states of noise-free data.
+#[must_use]
+pub fn exact(_: &mut Rng, state: &State, _: &Noise) -> State {
+    *state
+}
+
+/// How a recorded state is made from a true one.
+pub type Perturb = fn(&mut Rng, &State, &Noise) -> State;
+
+/// What every harness of this module draws its cases with.
+#[derive(Clone, Copy, Debug)]
+pub struct Cases<'a> {
+    /// The seed of the cases.
+    pub seed: u64,
+    /// How many cases.
+    pub count: usize,
+    /// The noise levels, one picked per case.
+    pub levels: &'a [Noise],
+    /// How the true states are recorded: [`perturb`] or [`perturb_velocity`].
+    pub perturb: Perturb,
+}
+
+/// The true transition of `draw` under `model`, recorded under `noise` by `perturb`.
+fn recorded<M>(
+    rng: &mut Rng,
+    model: &M,
+    draw: &Draw<<M as PhysicsModel>::Action>,
+    noise: &Noise,
+    perturb: Perturb,
+) -> (State, State, State)
+where
+    M: PhysicsModel,
+{
+    let next = model
+        .step(&draw.start, draw.action, Some(draw.interval))
+        .unwrap_or_else(|e| panic!("{e}"))
+        .state;
+    let a = perturb(rng, &draw.start, noise);
+    let mut b = perturb(rng, &next, noise);
+    if !draw.rates_recorded {
+        (b.yaw_rate, b.slip_angle, b.omega_front, b.omega_rear) = (None, None, None, None);
+    }
+    (next, a, b)
+}
+
+/// The [`Cases`]: a model from `model`, a noise level, a true transition from `draw`, both
+/// states recorded; every one passes the necessary conditions (which decide the verdict), and
+/// every `full_every`-th the full check with the search too, more than `min_reproduced` of
+/// those reproduced by an action. A rejection panics naming the case, the true and the
+/// recorded states and the violations.
+pub fn assert_noisy_own_transitions_accepted<M>(
+    cases: Cases<'_>,
+    mut model: impl FnMut(&mut Rng) -> M,
+    mut draw: impl FnMut(&mut Rng, &M) -> Draw<<M as PhysicsModel>::Action>,
+    full_every: usize,
+    min_reproduced: usize,
+) where
+    M: PhysicsModel + Verifier<Action = <M as PhysicsModel>::Action> + core::fmt::Debug,
+{
+    let mut rng = Rng::new(cases.seed);
+    let mut reproduced = 0;
+    for case in 0..cases.count {
+        let m = model(&mut rng);
+        let noise = rng.pick(cases.levels);
+        let d = draw(&mut rng, &m);
+        let (next, a, b) = recorded(&mut rng, &m, &d, &noise, cases.perturb);
+        let why = || {
+            format!(
+                "case {case}: {m:?} noise {noise:?}\naction {:?} over {} ms\ntrue {:?} -> \
+                 {next:?}\nrecorded {a:?} -> {b:?}",
+                d.action, d.interval, d.start
+            )
+        };
+        if case % full_every == 0 {
+            let t = Verifier::check_transition_with(&m, &b, &a, d.interval, &noise)
+                .unwrap_or_else(|e| panic!("case {case}: {e}"));
+            assert!(t.valid, "{}\n{t:?}", why());
+            if noise == Noise::NONE {
+                assert_eq!(
+                    m.verify_state(&b, &a, Some(d.interval)),
+                    Ok(true),
+                    "{}",
+                    why()
+                );
+            }
+            if t.decided_by == Decision::Reproduced {
+                reproduced += 1;
+            }
+        } else {
+            let mut out = Vec::new();
+            m.check_bounds_with(&b, &a, d.interval, &noise, &mut out)
+                .unwrap_or_else(|e| panic!("case {case}: {e}"));
+            assert!(out.is_empty(), "{}\n{out:?}", why());
+        }
+    }
+    let full = cases.count.div_ceil(full_every);
+    eprintln!("reproduced {reproduced} of {full}");
+    assert!(
+        reproduced > min_reproduced,
+        "reproduced {reproduced} of {full}"
+    );
+}
+
+/// A recorded transition spoiled beyond the model's reach, for [`assert_impossible_rejected`].
+#[derive(Clone, Copy, Debug)]
+pub struct Spoiled {
+    /// What was spoiled, for the counts and the message ("teleport", "speed jump", ...).
+    pub what: &'static str,
+    /// By how much (m, m/s or rad), for the message.
+    pub by: f64,
+    /// The spoiled end state.
+    pub state: State,
+}
+
+/// What a model's test gives [`assert_impossible_rejected`] to spoil a recorded transition:
+/// `(model, recorded start, recorded end, noise, interval, rng)` to the spoiled end states.
+pub type Spoil<'a, M> = dyn FnMut(&M, &State, &State, &Noise, u32, &mut Rng) -> Vec<Spoiled> + 'a;
+
+/// The [`Cases`] as in [`assert_noisy_own_transitions_accepted`], the interval one of
+/// `intervals`; each recorded end state spoiled by `spoil` (the model's test puts each change
+/// beyond the reach plus twice the noise), and every spoiled transition rejected. Returns how
+/// many of each kind were checked, in the order first seen.
+pub fn assert_impossible_rejected<M>(
+    cases: Cases<'_>,
+    intervals: &[u32],
+    mut model: impl FnMut(&mut Rng) -> M,
+    mut draw: impl FnMut(&mut Rng, &M) -> Draw<<M as PhysicsModel>::Action>,
+    spoil: &mut Spoil<'_, M>,
+) -> Vec<(&'static str, usize)>
+where
+    M: PhysicsModel + Verifier<Action = <M as PhysicsModel>::Action> + core::fmt::Debug,
+{
+    let mut rng = Rng::new(cases.seed);
+    let mut counts: Vec<(&'static str, usize)> = Vec::new();
+    for case in 0..cases.count {
+        let m = model(&mut rng);
+        let noise = rng.pick(cases.levels);
+        let mut d = draw(&mut rng, &m);
+        d.interval = rng.pick(intervals);
+        let (_, a, b) = recorded(&mut rng, &m, &d, &noise, cases.perturb);
+        for s in spoil(&m, &a, &b, &noise, d.interval, &mut rng) {
+            let t: Transition<_> =
+                Verifier::check_transition_with(&m, &s.state, &a, d.interval, &noise)
+                    .unwrap_or_else(|e| panic!("case {case}: {e}"));
+            assert!(
+                !t.valid,
+                "case {case}: {} of {} over {} ms accepted\n{m:?} noise {noise:?}\n{a:?} -> {:?}\n{t:?}",
+                s.what, s.by, d.interval, s.state
+            );
+            match counts.iter_mut().find(|(w, _)| *w == s.what) {
+                Some((_, n)) => *n += 1,
+                None => counts.push((s.what, 1)),
+            }
+        }
+    }
+    eprintln!("rejected {counts:?}");
+    counts
+}
+
+/// The [`Cases`]: a noise level, a producer (`tight` or `loose`) and its true transition from
+/// `draw`, recorded and now and then moved further by `nudge`; whenever `tight` accepts, `loose` accepts (the verdict of the necessary conditions,
+/// which decide; on every tenth case the full check is asserted to agree with them). More than
+/// `min_each` cases must be accepted by both and by the loose model only, so that the test
+/// sees both sides.
+pub fn assert_tighter_never_accepts_more<M>(
+    cases: Cases<'_>,
+    [tight, loose]: [&M; 2],
+    mut draw: impl FnMut(&mut Rng, &M) -> Draw<<M as PhysicsModel>::Action>,
+    mut nudge: impl FnMut(&mut Rng, &mut State),
+    min_each: usize,
+) where
+    M: PhysicsModel + Verifier<Action = <M as PhysicsModel>::Action> + core::fmt::Debug,
+{
+    let mut rng = Rng::new(cases.seed);
+    let (mut only_loose, mut both) = (0, 0);
+    for case in 0..cases.count {
+        let noise = rng.pick(cases.levels);
+        let producer = if rng.chance(0.5) { loose } else { tight };
+        let d = draw(&mut rng, producer);
+        let (_, a, mut b) = recorded(&mut rng, producer, &d, &noise, cases.perturb);
+        nudge(&mut rng, &mut b);
+        let violations = |m: &M| {
+            let mut out = Vec::new();
+            m.check_bounds_with(&b, &a, d.interval, &noise, &mut out)
+                .unwrap_or_else(|e| panic!("case {case}: {e}"));
+            if case % 10 == 0 {
+                let full = Verifier::check_transition_with(m, &b, &a, d.interval, &noise)
+                    .unwrap_or_else(|e| panic!("case {case}: {e}"));
+                assert_eq!(full.valid, out.is_empty(), "case {case}: {full:?} {out:?}");
+            }
+            out
+        };
+        let t = violations(tight).is_empty();
+        let loose_violations = violations(loose);
+        let l = loose_violations.is_empty();
+        assert!(
+            !t || l,
+            "case {case}: the tight model accepts, the loose one rejects ({loose_violations:?})\n\
+             noise {noise:?} over {} ms\n{tight:?}\n{loose:?}\n{a:?} -> {b:?}",
+            d.interval
+        );
+        match (t, l) {
+            (true, true) => both += 1,
+            (false, true) => only_loose += 1,
+            _ => {}
+        }
+    }
+    eprintln!("accepted by both {both}, by the loose only {only_loose}");
+    assert!(
+        only_loose > min_each && both > min_each,
+        "accepted by both {both}, by the loose only {only_loose}"
+    );
+}
+
+/// A nudge for [`assert_tighter_never_accepts_more`]: one time in four each, the end position
+/// by up to 0.3 m per axis, the heading by up to 0.2 rad, the speed by up to 1 m/s, or nothing.
+pub fn nudge_pose(rng: &mut Rng, b: &mut State) {
+    match rng.below(4) {
+        0 => b.position += DVec2::new(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)),
+        1 => b.heading += rng.uniform(-0.2, 0.2),
+        2 => b.speed += rng.uniform(-1.0, 1.0),
+        _ => {}
+    }
+}
