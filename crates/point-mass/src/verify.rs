@@ -23,7 +23,7 @@ use kinetics2d_state::{DVec2, PhysicsModel, Result, State};
 use kinetics2d_verify::infer::{Options, solve};
 use kinetics2d_verify::window::{curvature_violation, window_intervals};
 use kinetics2d_verify::{
-    Check, Inferred, Noise, Sector, Tolerance, Transition, Verifier, Violation, WindowVerifier,
+    Check, Inferred, Noise, Sector, Tolerance, Verifier, Violation, WindowVerifier,
     bound_violation, position_rounding,
 };
 
@@ -34,7 +34,7 @@ use crate::{PointMass, PointMassBackend, norm};
 const POSITION_REL: f64 = 1e-13;
 
 /// What the bound checks found, for the search.
-struct Geometry {
+pub struct Geometry {
     dt: f64,
     s0: Sector,
     s1: Sector,
@@ -51,42 +51,92 @@ struct Geometry {
 }
 
 impl PointMass {
-    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference)
-    /// without measurement noise.
-    ///
-    /// # Errors
-    /// [`kinetics2d_state::Error::NonFinite`] for a non-finite state,
-    /// [`kinetics2d_state::Error::InvalidMilliseconds`] when the interval is not at least 1 ms.
-    pub fn check_transition(
-        &self,
-        state: &State,
-        last_state: &State,
-        interval: Option<u32>,
-    ) -> Result<Transition<DVec2>> {
-        self.check_transition_with(state, last_state, interval, &Noise::NONE)
-    }
-
-    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference)
-    /// under measurement noise `noise`: the violated conditions, or the reproducing
-    /// acceleration with its residual.
-    ///
-    /// # Errors
-    /// As [`PointMass::check_transition`], and an error naming the field for an invalid noise.
-    pub fn check_transition_with(
-        &self,
-        state: &State,
-        last_state: &State,
-        interval: Option<u32>,
-        noise: &Noise,
-    ) -> Result<Transition<DVec2>> {
-        let interval = kinetics2d_verify::transition_interval(state, last_state, interval)?;
-        Verifier::check_transition_with(self, state, last_state, interval, noise)
-    }
-
     /// The tolerance the checks use as their floor.
     fn floor(&self) -> Tolerance {
         self.tolerance
     }
+
+    /// [`Check::Reproduction`]: the mean velocity against the segment of the held-then-frozen
+    /// motions (module documentation). Euler's radial clip at a limit moves the mean by at most
+    /// `a_max h` from such a motion.
+    fn reproduction_violation(
+        &self,
+        g: &Geometry,
+        mean: DVec2,
+        a_max: f64,
+        position_slack: f64,
+    ) -> Option<Violation> {
+        // The farthest sector points from the recorded velocities (on the bisectors, possibly
+        // beyond the speed range by up to the noise).
+        let r0 = g.s0.farthest_from_bisector(norm(g.c0));
+        let r1 = g.s1.farthest_from_bisector(norm(g.c1));
+        let clip = match (self.params().backend, self.limits().speed) {
+            (PointMassBackend::Euler, Some(_)) if a_max.is_finite() => {
+                a_max * f64::from(self.delta_t()) / 1000.0
+            }
+            (PointMassBackend::Euler, Some(_)) => return None,
+            _ => 0.0,
+        };
+        let w = g.c1 - g.c0;
+        let mu_max = if a_max.is_finite() && a_max > 0.0 {
+            (0.5 - (norm(w) - r0 - r1 - clip).max(0.0) / (2.0 * a_max * g.dt)).clamp(0.0, 0.5)
+        } else {
+            0.5
+        };
+        let r = mean - (g.c0 + g.c1) * 0.5;
+        let ww = w.length_squared();
+        let mu = if ww > 0.0 {
+            (r.dot(w) / ww).clamp(0.0, mu_max)
+        } else {
+            0.0
+        };
+        bound_violation(
+            Check::Reproduction,
+            norm(r - w * mu),
+            f64::NEG_INFINITY,
+            r0.max(r1) + position_slack / g.dt + clip,
+            0.0,
+        )
+    }
+
+    /// The model's own step from the recorded start moved to `v0` under `accel`, and its
+    /// residual against `state` (≤ 1: reproduced).
+    fn attempt(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        g: &Geometry,
+        v0: DVec2,
+        accel: DVec2,
+    ) -> Option<(f64, DVec2)> {
+        let start = State {
+            velocity: v0,
+            speed: norm(v0),
+            ..*last
+        };
+        let step = self.step(&start, accel, Some(interval)).ok()?;
+        let end = step.state;
+        let position = (end.position - state.position).length() / g.position_slack;
+        let tol = self.floor();
+        let radius = g.s1.farthest_from_bisector(norm(g.v1)) + tol.speed;
+        let velocity = (end.velocity - g.v1).length() / radius;
+        let outside = g.s1.distance_to_point(end.velocity) > tol.speed;
+        let residual = position.max(velocity);
+        Some((
+            if outside {
+                residual.max(1.0 + velocity)
+            } else {
+                residual
+            },
+            step.action,
+        ))
+    }
+}
+
+impl Verifier for PointMass {
+    type Action = DVec2;
+    type Found = Geometry;
 
     #[allow(clippy::too_many_lines)]
     fn bounds(
@@ -212,83 +262,6 @@ impl PointMass {
         out.is_empty().then_some(geometry)
     }
 
-    /// [`Check::Reproduction`]: the mean velocity against the segment of the held-then-frozen
-    /// motions (module documentation). Euler's radial clip at a limit moves the mean by at most
-    /// `a_max h` from such a motion.
-    fn reproduction_violation(
-        &self,
-        g: &Geometry,
-        mean: DVec2,
-        a_max: f64,
-        position_slack: f64,
-    ) -> Option<Violation> {
-        // The farthest sector points from the recorded velocities (on the bisectors, possibly
-        // beyond the speed range by up to the noise).
-        let r0 = g.s0.farthest_from_bisector(norm(g.c0));
-        let r1 = g.s1.farthest_from_bisector(norm(g.c1));
-        let clip = match (self.params().backend, self.limits().speed) {
-            (PointMassBackend::Euler, Some(_)) if a_max.is_finite() => {
-                a_max * f64::from(self.delta_t()) / 1000.0
-            }
-            (PointMassBackend::Euler, Some(_)) => return None,
-            _ => 0.0,
-        };
-        let w = g.c1 - g.c0;
-        let mu_max = if a_max.is_finite() && a_max > 0.0 {
-            (0.5 - (norm(w) - r0 - r1 - clip).max(0.0) / (2.0 * a_max * g.dt)).clamp(0.0, 0.5)
-        } else {
-            0.5
-        };
-        let r = mean - (g.c0 + g.c1) * 0.5;
-        let ww = w.length_squared();
-        let mu = if ww > 0.0 {
-            (r.dot(w) / ww).clamp(0.0, mu_max)
-        } else {
-            0.0
-        };
-        bound_violation(
-            Check::Reproduction,
-            norm(r - w * mu),
-            f64::NEG_INFINITY,
-            r0.max(r1) + position_slack / g.dt + clip,
-            0.0,
-        )
-    }
-
-    /// The model's own step from the recorded start moved to `v0` under `accel`, and its
-    /// residual against `state` (≤ 1: reproduced).
-    fn attempt(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        g: &Geometry,
-        v0: DVec2,
-        accel: DVec2,
-    ) -> Option<(f64, DVec2)> {
-        let start = State {
-            velocity: v0,
-            speed: norm(v0),
-            ..*last
-        };
-        let step = self.step(&start, accel, Some(interval)).ok()?;
-        let end = step.state;
-        let position = (end.position - state.position).length() / g.position_slack;
-        let tol = self.floor();
-        let radius = g.s1.farthest_from_bisector(norm(g.v1)) + tol.speed;
-        let velocity = (end.velocity - g.v1).length() / radius;
-        let outside = g.s1.distance_to_point(end.velocity) > tol.speed;
-        let residual = position.max(velocity);
-        Some((
-            if outside {
-                residual.max(1.0 + velocity)
-            } else {
-                residual
-            },
-            step.action,
-        ))
-    }
-
     /// The admissible acceleration that best reproduces `last → state` from a start inside the
     /// start's sector: first the acceleration of the velocity change with both ends shifted
     /// alike (which moves the mean velocity without changing the acceleration), then the
@@ -298,8 +271,9 @@ impl PointMass {
         state: &State,
         last: &State,
         interval: u32,
+        _noise: &Noise,
         g: &Geometry,
-    ) -> Inferred<DVec2> {
+    ) -> Option<Inferred<DVec2>> {
         let dt = g.dt;
         let mean = (state.position - last.position) / dt;
         let r = mean - (g.v0 + g.v1) * 0.5;
@@ -326,13 +300,13 @@ impl PointMass {
         };
         for v0 in [g.v0 + shift, g.v0] {
             if consider(v0, from_velocity, &mut best) {
-                return best;
+                return Some(best);
             }
         }
         let from_position = (mean - g.v0) * (2.0 / dt);
         for accel in [from_position, (from_position + from_velocity) * 0.5] {
             if consider(g.v0, accel, &mut best) {
-                return best;
+                return Some(best);
             }
         }
         // A limit reached inside the interval: refine the acceleration from the best start.
@@ -381,40 +355,7 @@ impl PointMass {
             },
         );
         consider(v0, DVec2::new(s.x[0], s.x[1]), &mut best);
-        best
-    }
-}
-
-impl Verifier for PointMass {
-    type Action = DVec2;
-
-    fn check_bounds_with(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-        out: &mut Vec<Violation>,
-    ) -> Result<()> {
-        noise.validate()?;
-        let _ = self.bounds(state, last, interval, noise, out);
-        Ok(())
-    }
-
-    fn check_transition_with(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-    ) -> Result<Transition<DVec2>> {
-        noise.validate()?;
-        let mut violations = Vec::new();
-        let Some(g) = self.bounds(state, last, interval, noise, &mut violations) else {
-            return Ok(Transition::rejected(state.frame, interval, violations));
-        };
-        let inferred = self.reproduce(state, last, interval, &g);
-        Ok(Transition::accepted(state.frame, interval, Some(inferred)))
+        Some(best)
     }
 }
 

@@ -22,54 +22,18 @@
 
 use core::f64::consts::FRAC_PI_2;
 
-use kinetics2d_state::{G, PhysicsModel, Result, State, VehicleAction, clamp_opt};
+use kinetics2d_state::{G, PhysicsModel, State, VehicleAction, clamp_opt};
 use kinetics2d_tire::TireModel;
 use kinetics2d_verify::infer::{Options, solve_n};
 use kinetics2d_verify::{
-    Check, Inferred, Noise, Transition, Verifier, Violation, bound_violation,
-    displacement_violation, heading_change, heading_violation,
+    Check, Inferred, Noise, Verifier, Violation, bound_violation, displacement_violation,
+    heading_change, heading_violation,
 };
 
 use crate::SingleTrackDrift;
 
 /// Relative widening of the travel and heading bounds (rounding of the integrated values).
 const RELATIVE_SLACK: f64 = 1e-9;
-
-impl<T: TireModel + Copy + core::fmt::Debug> SingleTrackDrift<T> {
-    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference)
-    /// without measurement noise.
-    ///
-    /// # Errors
-    /// [`kinetics2d_state::Error::NonFinite`] for a non-finite state,
-    /// [`kinetics2d_state::Error::InvalidMilliseconds`] when the interval is not at least 1 ms
-    /// (frames that do not increase).
-    pub fn check_transition(
-        &self,
-        state: &State,
-        last_state: &State,
-        interval: Option<u32>,
-    ) -> Result<Transition<VehicleAction>> {
-        self.check_transition_with(state, last_state, interval, &Noise::NONE)
-    }
-
-    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference)
-    /// under measurement noise `noise`: the violated friction bounds, or the action that
-    /// reproduces the transition with its residual.
-    ///
-    /// # Errors
-    /// As [`SingleTrackDrift::check_transition`], and an error naming the field for an invalid
-    /// noise.
-    pub fn check_transition_with(
-        &self,
-        state: &State,
-        last_state: &State,
-        interval: Option<u32>,
-        noise: &Noise,
-    ) -> Result<Transition<VehicleAction>> {
-        let interval = kinetics2d_verify::transition_interval(state, last_state, interval)?;
-        Verifier::check_transition_with(self, state, last_state, interval, noise)
-    }
-}
 
 impl<T: TireModel + Copy> SingleTrackDrift<T> {
     /// The friction bound `μ̂` (dimensionless) of the verification: 1.5 × the tire's largest
@@ -80,7 +44,10 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
     }
 }
 
-impl<T: TireModel + Copy + core::fmt::Debug> SingleTrackDrift<T> {
+impl<T: TireModel + Copy + core::fmt::Debug> Verifier for SingleTrackDrift<T> {
+    type Action = VehicleAction;
+    type Found = [f64; 4];
+
     /// The necessary conditions under `noise`; the speed bands when they all hold.
     #[allow(clippy::too_many_lines)]
     fn bounds(
@@ -200,8 +167,8 @@ impl<T: TireModel + Copy + core::fmt::Debug> SingleTrackDrift<T> {
         last: &State,
         interval: u32,
         noise: &Noise,
-        bands: [f64; 4],
-    ) -> Inferred<VehicleAction> {
+        &bands: &[f64; 4],
+    ) -> Option<Inferred<VehicleAction>> {
         let tol = self.tolerance();
         let t = f64::from(interval) / 1000.0;
         let [v0_lo, v0_hi, ..] = bands;
@@ -323,45 +290,12 @@ impl<T: TireModel + Copy + core::fmt::Debug> SingleTrackDrift<T> {
             );
             consider(sol.x, &mut best);
         }
-        Inferred {
+        Some(Inferred {
             action: VehicleAction::new(
                 clamp_opt(self.limits().accel, best.0[0]),
                 clamp_opt(self.limits().steer, best.0[1]),
             ),
             residual: best.1,
-        }
-    }
-}
-
-impl<T: TireModel + Copy + core::fmt::Debug> Verifier for SingleTrackDrift<T> {
-    type Action = VehicleAction;
-
-    fn check_bounds_with(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-        out: &mut Vec<Violation>,
-    ) -> Result<()> {
-        noise.validate()?;
-        let _ = self.bounds(state, last, interval, noise, out);
-        Ok(())
-    }
-
-    fn check_transition_with(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-    ) -> Result<Transition<VehicleAction>> {
-        noise.validate()?;
-        let mut violations = Vec::new();
-        let Some(bands) = self.bounds(state, last, interval, noise, &mut violations) else {
-            return Ok(Transition::rejected(state.frame, interval, violations));
-        };
-        let inferred = self.reproduce(state, last, interval, noise, bands);
-        Ok(Transition::accepted(state.frame, interval, Some(inferred)))
+        })
     }
 }

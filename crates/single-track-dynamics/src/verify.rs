@@ -23,10 +23,10 @@
 use core::f64::consts::{FRAC_PI_2, PI};
 
 use kinetics2d_integrate::{Schedule, SingleTrackBackend};
-use kinetics2d_state::{PhysicsModel, Result, State, VehicleAction};
+use kinetics2d_state::{PhysicsModel, State, VehicleAction};
 use kinetics2d_verify::infer::{Options, solve_n};
 use kinetics2d_verify::{
-    Check, Inferred, Noise, SpeedEnvelope, Transition, Verifier, Violation, bound_violation,
+    Check, Inferred, Noise, SpeedEnvelope, Verifier, Violation, bound_violation,
     displacement_violation, heading_change, heading_violation, held_accel, position_rounding,
 };
 
@@ -94,119 +94,16 @@ struct YawBound {
     direction: f64,
 }
 
-/// What [`SingleTrackDynamics::bounds`] found, for the search.
-struct Geometry {
+/// What [`Verifier::bounds`] found, for the search.
+pub struct Geometry {
     speed: SpeedEnvelope,
     /// The position slack of a reproduction, m: the noise of both ends and the floor.
     position_slack: f64,
 }
 
 impl SingleTrackDynamics {
-    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference)
-    /// without measurement noise.
-    ///
-    /// # Errors
-    /// [`kinetics2d_state::Error::NonFinite`] for a non-finite state,
-    /// [`kinetics2d_state::Error::InvalidMilliseconds`] when the interval is not at least 1 ms
-    /// (frames that do not increase).
-    pub fn check_transition(
-        &self,
-        state: &State,
-        last_state: &State,
-        interval: Option<u32>,
-    ) -> Result<Transition<VehicleAction>> {
-        self.check_transition_with(state, last_state, interval, &Noise::NONE)
-    }
-
-    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference)
-    /// under measurement noise `noise`: the violated conditions, or the action that reproduces
-    /// the transition with its residual.
-    ///
-    /// # Errors
-    /// As [`SingleTrackDynamics::check_transition`], and an error naming the field for an
-    /// invalid noise.
-    pub fn check_transition_with(
-        &self,
-        state: &State,
-        last_state: &State,
-        interval: Option<u32>,
-        noise: &Noise,
-    ) -> Result<Transition<VehicleAction>> {
-        let interval = kinetics2d_verify::transition_interval(state, last_state, interval)?;
-        Verifier::check_transition_with(self, state, last_state, interval, noise)
-    }
-
     fn euler(&self) -> bool {
         self.params().backend == SingleTrackBackend::Euler
-    }
-
-    fn bounds(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-        out: &mut Vec<Violation>,
-    ) -> Option<Geometry> {
-        let tol = self.tolerance();
-        let dt = f64::from(interval) / 1000.0;
-        let speed = held_accel(
-            last.speed,
-            state.speed,
-            dt,
-            self.limits().speed,
-            self.limits().accel,
-            noise.speed,
-            &tol,
-            out,
-        )?;
-        let delta_t = self.delta_t().min(interval);
-        let h = f64::from(delta_t) / 1000.0;
-        // Sub-steps, each split into at most MAX_PIECES pieces (rounding only).
-        let n = (interval / delta_t + 1).saturating_mul(crate::MAX_PIECES);
-        let travel = speed.abs_speed_sum_bound(h, self.euler());
-        let position_slack = tol.position + 2.0 * noise.position;
-        out.extend(displacement_violation(
-            last.position,
-            state.position,
-            travel,
-            n,
-            position_slack,
-        ));
-        if !out.is_empty() {
-            return None;
-        }
-        if let Some(yaw) = self.yaw_bound(&speed, last, interval, noise) {
-            let heading_slack = tol.heading + 2.0 * noise.heading;
-            out.extend(heading_violation(
-                last.heading,
-                state.heading,
-                yaw.heading,
-                interval.div_ceil(delta_t),
-                heading_slack,
-            ));
-            let dp = state.position - last.position;
-            let chord = dp.length();
-            let slack = position_slack + position_rounding(travel, n);
-            if chord > slack {
-                let spread = (slack / chord).asin();
-                let allowed = yaw.direction + noise.heading + tol.heading + spread;
-                if allowed < FRAC_PI_2 {
-                    let off = heading_change(last.heading, dp.y.atan2(dp.x)).abs();
-                    out.extend(bound_violation(
-                        Check::Direction,
-                        off,
-                        f64::NEG_INFINITY,
-                        allowed,
-                        0.0,
-                    ));
-                }
-            }
-        }
-        out.is_empty().then_some(Geometry {
-            speed,
-            position_slack,
-        })
     }
 
     /// The componentwise majorant of the `(φ̇, β)` dynamics over the interval (module
@@ -391,6 +288,80 @@ impl SingleTrackDynamics {
             direction: widen(direction).min(PI),
         })
     }
+}
+
+impl Verifier for SingleTrackDynamics {
+    type Action = VehicleAction;
+    type Found = Geometry;
+
+    fn bounds(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        noise: &Noise,
+        out: &mut Vec<Violation>,
+    ) -> Option<Geometry> {
+        let tol = self.tolerance();
+        let dt = f64::from(interval) / 1000.0;
+        let speed = held_accel(
+            last.speed,
+            state.speed,
+            dt,
+            self.limits().speed,
+            self.limits().accel,
+            noise.speed,
+            &tol,
+            out,
+        )?;
+        let delta_t = self.delta_t().min(interval);
+        let h = f64::from(delta_t) / 1000.0;
+        // Sub-steps, each split into at most MAX_PIECES pieces (rounding only).
+        let n = (interval / delta_t + 1).saturating_mul(crate::MAX_PIECES);
+        let travel = speed.abs_speed_sum_bound(h, self.euler());
+        let position_slack = tol.position + 2.0 * noise.position;
+        out.extend(displacement_violation(
+            last.position,
+            state.position,
+            travel,
+            n,
+            position_slack,
+        ));
+        if !out.is_empty() {
+            return None;
+        }
+        if let Some(yaw) = self.yaw_bound(&speed, last, interval, noise) {
+            let heading_slack = tol.heading + 2.0 * noise.heading;
+            out.extend(heading_violation(
+                last.heading,
+                state.heading,
+                yaw.heading,
+                interval.div_ceil(delta_t),
+                heading_slack,
+            ));
+            let dp = state.position - last.position;
+            let chord = dp.length();
+            let slack = position_slack + position_rounding(travel, n);
+            if chord > slack {
+                let spread = (slack / chord).asin();
+                let allowed = yaw.direction + noise.heading + tol.heading + spread;
+                if allowed < FRAC_PI_2 {
+                    let off = heading_change(last.heading, dp.y.atan2(dp.x)).abs();
+                    out.extend(bound_violation(
+                        Check::Direction,
+                        off,
+                        f64::NEG_INFINITY,
+                        allowed,
+                        0.0,
+                    ));
+                }
+            }
+        }
+        out.is_empty().then_some(Geometry {
+            speed,
+            position_slack,
+        })
+    }
 
     /// The admissible action that best reproduces `last → state` from a true start within the
     /// noise, searched over `[accel, steer, start speed offset, start heading offset]` from the
@@ -404,7 +375,7 @@ impl SingleTrackDynamics {
         interval: u32,
         noise: &Noise,
         g: &Geometry,
-    ) -> Inferred<VehicleAction> {
+    ) -> Option<Inferred<VehicleAction>> {
         let tol = self.tolerance();
         let speed = &g.speed;
         let dt = speed.dt;
@@ -524,43 +495,10 @@ impl SingleTrackDynamics {
             );
             consider(sol.x, &mut best);
         }
-        Inferred {
+        Some(Inferred {
             action: self.limits().clip(VehicleAction::new(best.0[0], best.0[1])),
             residual: best.1,
-        }
-    }
-}
-
-impl Verifier for SingleTrackDynamics {
-    type Action = VehicleAction;
-
-    fn check_bounds_with(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-        out: &mut Vec<Violation>,
-    ) -> Result<()> {
-        noise.validate()?;
-        let _ = self.bounds(state, last, interval, noise, out);
-        Ok(())
-    }
-
-    fn check_transition_with(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-    ) -> Result<Transition<VehicleAction>> {
-        noise.validate()?;
-        let mut violations = Vec::new();
-        let Some(g) = self.bounds(state, last, interval, noise, &mut violations) else {
-            return Ok(Transition::rejected(state.frame, interval, violations));
-        };
-        let inferred = self.reproduce(state, last, interval, noise, &g);
-        Ok(Transition::accepted(state.frame, interval, Some(inferred)))
+        })
     }
 }
 

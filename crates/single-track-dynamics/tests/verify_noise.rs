@@ -10,6 +10,7 @@
 //! - tighter limits never accept more.
 
 use core::f64::consts::PI;
+use kinetics2d_single_track_dynamics::Verifier as _;
 
 use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_dynamics::{

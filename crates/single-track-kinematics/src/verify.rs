@@ -28,9 +28,8 @@ use kinetics2d_state::{Bounds, PhysicsModel, Result, State, VehicleAction};
 use kinetics2d_verify::infer::{Options, SolutionN, solve_n};
 use kinetics2d_verify::window::window_intervals;
 use kinetics2d_verify::{
-    Check, Inferred, Noise, SpeedEnvelope, Transition, Verifier, Violation, WindowVerifier,
-    bound_violation, displacement_violation, heading_change, heading_violation, held_accel,
-    position_rounding,
+    Check, Inferred, Noise, SpeedEnvelope, Verifier, Violation, WindowVerifier, bound_violation,
+    displacement_violation, heading_change, heading_violation, held_accel, position_rounding,
 };
 
 use crate::SingleTrackKinematics;
@@ -84,8 +83,8 @@ fn rk4_arc_error(t: f64, h: f64, v: f64, q: f64, g: f64) -> f64 {
         + v * y * y / 192.0)
 }
 
-/// What [`SingleTrackKinematics::bounds`] found, for the search.
-struct Geometry {
+/// What [`Verifier::bounds`] found, for the search.
+pub struct Geometry {
     speed: SpeedEnvelope,
     /// The range of the yaw rate per unit speed over the steering range, 1/m.
     yaw_per_speed: (f64, f64),
@@ -96,40 +95,6 @@ struct Geometry {
 }
 
 impl SingleTrackKinematics {
-    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference)
-    /// without measurement noise.
-    ///
-    /// # Errors
-    /// [`kinetics2d_state::Error::NonFinite`] for a non-finite state,
-    /// [`kinetics2d_state::Error::InvalidMilliseconds`] when the interval is not at least 1 ms
-    /// (frames that do not increase).
-    pub fn check_transition(
-        &self,
-        state: &State,
-        last_state: &State,
-        interval: Option<u32>,
-    ) -> Result<Transition<VehicleAction>> {
-        self.check_transition_with(state, last_state, interval, &Noise::NONE)
-    }
-
-    /// The verdict on `last_state → state` over `interval` ms (by default the frame difference)
-    /// under measurement noise `noise`: the violated conditions, or the action `(accel, steer)`
-    /// that reproduces the transition with its residual.
-    ///
-    /// # Errors
-    /// As [`SingleTrackKinematics::check_transition`], and an error naming the field for an
-    /// invalid noise.
-    pub fn check_transition_with(
-        &self,
-        state: &State,
-        last_state: &State,
-        interval: Option<u32>,
-        noise: &Noise,
-    ) -> Result<Transition<VehicleAction>> {
-        let interval = kinetics2d_verify::transition_interval(state, last_state, interval)?;
-        Verifier::check_transition_with(self, state, last_state, interval, noise)
-    }
-
     /// The sub-step `h` (s) and the number of sub-steps of an interval.
     fn substeps(&self, interval: u32) -> (f64, u32) {
         let dt = self.delta_t().min(interval);
@@ -154,6 +119,210 @@ impl SingleTrackKinematics {
             range => yaw_per_speed_range(self.params().lf, self.params().lr, range),
         }
     }
+
+    /// The backend's own `∫ v dt` over the interval under acceleration `a` from `v0` (inside
+    /// the speed range), m: RK4 integrates the linear speed exactly; Euler takes left sums.
+    /// With a speed limit reached, the continuous integral (a start value only).
+    fn travel(&self, v0: f64, a: f64, interval: u32) -> f64 {
+        let dt = f64::from(interval) / 1000.0;
+        let free = v0 + a * dt;
+        let v1 = self.limits().speed.map_or(free, |r| r.clamp(free));
+        if v1 != free {
+            let tc = if a == 0.0 {
+                dt
+            } else {
+                ((v1 - v0) / a).clamp(0.0, dt)
+            };
+            return v0 * tc + 0.5 * a * tc * tc + v1 * (dt - tc);
+        }
+        if self.euler() {
+            // Σ h_k t_k over the schedule: n sub-steps of h, then the remainder r.
+            let (h, _) = self.substeps(interval);
+            let delta_t = self.delta_t().min(interval);
+            let full = f64::from(interval / delta_t);
+            let r = f64::from(interval % delta_t) / 1000.0;
+            let sum_ht = h * h * full * (full - 1.0) * 0.5 + r * full * h;
+            v0 * dt + a * sum_ht
+        } else {
+            v0 * dt + 0.5 * a * dt * dt
+        }
+    }
+
+    /// The closed-form steering angle that turns the heading by `turn` over a signed travel `s`.
+    fn steer_for(&self, turn: f64, s: f64) -> f64 {
+        if s == 0.0 {
+            return 0.0;
+        }
+        let l = self.params().wheel_base();
+        let k = self.params().lr / l;
+        let c = turn * l / s;
+        let q = 1.0 - k * k * c * c;
+        if q <= 0.0 {
+            return STEER_LIMIT.copysign(c);
+        }
+        (c / q.sqrt()).atan()
+    }
+
+    /// The steering box of the search: the range within ±π/2 (a range wholly beyond is searched
+    /// as given).
+    fn steer_box(&self) -> (f64, f64) {
+        match self.limits().steer {
+            Some(r) if r.min() > STEER_LIMIT || r.max() < -STEER_LIMIT => (r.min(), r.max()),
+            Some(r) => (r.min().max(-STEER_LIMIT), r.max().min(STEER_LIMIT)),
+            None => (-STEER_LIMIT, STEER_LIMIT),
+        }
+    }
+
+    fn inferred(&self, x: [f64; 4], residual: f64) -> Inferred<VehicleAction> {
+        Inferred {
+            action: self.limits().clip(VehicleAction::new(x[0], x[1])),
+            residual,
+        }
+    }
+
+    /// The closed-form start of the search, `[a, δ, ν₀, η₀]`: with no noise, `a` from the speed
+    /// change and `δ` from the heading change over the backend's own travel; with noise, the
+    /// travel is moved (through a common speed offset of both ends) towards the chord's arc
+    /// length `|Δp| / sinc(θ/2)`, and the turn `θ` and the start's heading offset `η₀` are fitted
+    /// to the heading change and to the chord's direction `φ₀ + η₀ + β + θ/2`.
+    #[allow(clippy::too_many_arguments)]
+    fn closed_form(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        noise: &Noise,
+        g: &Geometry,
+        v0: f64,
+        a: f64,
+        target: f64,
+        (lo, hi): ([f64; 4], [f64; 4]),
+    ) -> [f64; 4] {
+        let tol = self.tolerance();
+        let dt = g.speed.dt;
+        let base = self.travel(v0, a, interval);
+        let mut nu = v0 - last.speed;
+        let mut s = base;
+        let mut theta = target;
+        let mut eta = 0.0;
+        let dp = state.position - last.position;
+        let chord = dp.length();
+        let noisy = !noise.is_none();
+        if noisy && chord > 0.0 {
+            let lr = self.params().lr;
+            let (g_lo, g_hi) = g.yaw_per_speed;
+            let toward = heading_change(last.heading, dp.y.atan2(dp.x));
+            let sd = noise.heading + tol.heading;
+            let spread = (g.position_slack / chord).min(1.0).asin().max(1e-9);
+            // The start speed offset may not take the end speed beyond its noise either.
+            let end = v0 + a * dt - state.speed;
+            let (nu_lo, nu_hi) = (
+                lo[2].max(-noise.speed - tol.speed - end + (v0 - last.speed)),
+                hi[2].min(noise.speed + tol.speed - end + (v0 - last.speed)),
+            );
+            for _ in 0..2 {
+                let back = s < 0.0 || (s == 0.0 && toward.abs() > FRAC_PI_2);
+                let sign = if back { -1.0 } else { 1.0 };
+                let curv = if s.abs() > 1e-9 {
+                    (theta / s).clamp(g_lo, g_hi)
+                } else {
+                    0.0
+                };
+                let sin_b = (lr * curv).clamp(-0.999_999, 0.999_999);
+                let beta = sin_b.asin();
+                let dbeta = if s.abs() > 1e-9 {
+                    lr / (s * (1.0 - sin_b * sin_b).sqrt())
+                } else {
+                    0.0
+                };
+                // Linearised in (η, θ): heading η + θ = target, direction
+                // η + β + β'(θ − θc) + θ/2 = toward (reversing: + π), prior η = 0.
+                // Beyond a full turn the chord points back (sinc(θ/2) < 0).
+                let flip = (theta.abs() / TAU).floor() % 2.0 == 1.0;
+                let dir_target = heading_change(0.0, toward - if back == flip { 0.0 } else { PI });
+                if sd > 0.0 {
+                    let rows = [
+                        ([1.0 / sd, 1.0 / sd], target / sd),
+                        (
+                            [1.0 / spread, (0.5 + dbeta) / spread],
+                            (dir_target - beta + dbeta * theta) / spread,
+                        ),
+                        ([1.0 / sd, 0.0], 0.0),
+                    ];
+                    let (mut a00, mut a01, mut a11, mut b0, mut b1) = (0.0, 0.0, 0.0, 0.0, 0.0);
+                    for ([c0, c1], rhs) in rows {
+                        a00 += c0 * c0;
+                        a01 += c0 * c1;
+                        a11 += c1 * c1;
+                        b0 += c0 * rhs;
+                        b1 += c1 * rhs;
+                    }
+                    let det = a00 * a11 - a01 * a01;
+                    if det.abs() > 1e-300 {
+                        eta = ((b0 * a11 - b1 * a01) / det).clamp(lo[3], hi[3]);
+                        // θ given the clamped η (one-dimensional least squares of rows 0, 1).
+                        let (c_h, c_d) = (1.0 / sd, (0.5 + dbeta) / spread);
+                        let r_h = (target - eta) / sd;
+                        let r_d = (dir_target - beta + dbeta * theta - eta) / spread;
+                        theta = (c_h * r_h + c_d * r_d) / (c_h * c_h + c_d * c_d);
+                    }
+                }
+                // The travel from the chord of the arc with this turn.
+                let shrink = sinc(0.5 * theta).abs();
+                let arc = sign * chord / shrink;
+                let want = ((arc - base) / dt + (v0 - last.speed))
+                    .max(nu_lo)
+                    .min(nu_hi);
+                if want.is_finite() && nu_lo <= nu_hi && shrink > 1e-3 {
+                    nu = want;
+                    s = base + (nu - (v0 - last.speed)) * dt;
+                }
+            }
+        }
+        let steer = self.steer_for(theta, s).clamp(lo[1], hi[1]);
+        [a, steer, nu.clamp(lo[2], hi[2]), eta]
+    }
+}
+
+/// The range of `θ/s` over `θ ∈ [t_lo, t_hi]`, `s ∈ [s_lo, s_hi]` with `s` of one sign (an end
+/// may be 0: the ratio is then unbounded on that side).
+fn ratio_range(t_lo: f64, t_hi: f64, s_lo: f64, s_hi: f64) -> (f64, f64) {
+    let zero_end = s_lo == 0.0 || s_hi == 0.0;
+    if zero_end {
+        let other = if s_lo == 0.0 { s_hi } else { s_lo };
+        if t_lo <= 0.0 && t_hi >= 0.0 {
+            return (f64::NEG_INFINITY, f64::INFINITY);
+        }
+        // θ of one sign over s from 0 to `other`: from θ/other (smallest |θ|, farthest s) out to
+        // ±∞.
+        let near = if t_lo > 0.0 { t_lo } else { t_hi };
+        let r = near / other;
+        return if (near > 0.0) == (other > 0.0) {
+            (r, f64::INFINITY)
+        } else {
+            (f64::NEG_INFINITY, r)
+        };
+    }
+    let c = [t_lo / s_lo, t_lo / s_hi, t_hi / s_lo, t_hi / s_hi];
+    (
+        c.iter().copied().fold(f64::INFINITY, f64::min),
+        c.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    )
+}
+
+/// The angular distance from `a` to the arc `[lo, hi]` (`lo ≤ hi`, within `(−π/2, π/2)`), rad.
+fn angle_outside(a: f64, lo: f64, hi: f64) -> f64 {
+    let rel = heading_change(lo, a);
+    if rel >= 0.0 && rel <= hi - lo {
+        0.0
+    } else {
+        kinetics2d_verify::fold_angle(a - lo).min(kinetics2d_verify::fold_angle(a - hi))
+    }
+}
+
+impl Verifier for SingleTrackKinematics {
+    type Action = VehicleAction;
+    type Found = Geometry;
 
     #[allow(clippy::too_many_lines)]
     fn bounds(
@@ -316,59 +485,6 @@ impl SingleTrackKinematics {
         out.is_empty().then_some(geometry)
     }
 
-    /// The backend's own `∫ v dt` over the interval under acceleration `a` from `v0` (inside
-    /// the speed range), m: RK4 integrates the linear speed exactly; Euler takes left sums.
-    /// With a speed limit reached, the continuous integral (a start value only).
-    fn travel(&self, v0: f64, a: f64, interval: u32) -> f64 {
-        let dt = f64::from(interval) / 1000.0;
-        let free = v0 + a * dt;
-        let v1 = self.limits().speed.map_or(free, |r| r.clamp(free));
-        if v1 != free {
-            let tc = if a == 0.0 {
-                dt
-            } else {
-                ((v1 - v0) / a).clamp(0.0, dt)
-            };
-            return v0 * tc + 0.5 * a * tc * tc + v1 * (dt - tc);
-        }
-        if self.euler() {
-            // Σ h_k t_k over the schedule: n sub-steps of h, then the remainder r.
-            let (h, _) = self.substeps(interval);
-            let delta_t = self.delta_t().min(interval);
-            let full = f64::from(interval / delta_t);
-            let r = f64::from(interval % delta_t) / 1000.0;
-            let sum_ht = h * h * full * (full - 1.0) * 0.5 + r * full * h;
-            v0 * dt + a * sum_ht
-        } else {
-            v0 * dt + 0.5 * a * dt * dt
-        }
-    }
-
-    /// The closed-form steering angle that turns the heading by `turn` over a signed travel `s`.
-    fn steer_for(&self, turn: f64, s: f64) -> f64 {
-        if s == 0.0 {
-            return 0.0;
-        }
-        let l = self.params().wheel_base();
-        let k = self.params().lr / l;
-        let c = turn * l / s;
-        let q = 1.0 - k * k * c * c;
-        if q <= 0.0 {
-            return STEER_LIMIT.copysign(c);
-        }
-        (c / q.sqrt()).atan()
-    }
-
-    /// The steering box of the search: the range within ±π/2 (a range wholly beyond is searched
-    /// as given).
-    fn steer_box(&self) -> (f64, f64) {
-        match self.limits().steer {
-            Some(r) if r.min() > STEER_LIMIT || r.max() < -STEER_LIMIT => (r.min(), r.max()),
-            Some(r) => (r.min().max(-STEER_LIMIT), r.max().min(STEER_LIMIT)),
-            None => (-STEER_LIMIT, STEER_LIMIT),
-        }
-    }
-
     /// The admissible action that best reproduces `last → state` from a true start within the
     /// noise, searched over `[accel, steer, start speed offset, start heading offset]`.
     #[allow(clippy::too_many_lines)]
@@ -379,7 +495,7 @@ impl SingleTrackKinematics {
         interval: u32,
         noise: &Noise,
         g: &Geometry,
-    ) -> Inferred<VehicleAction> {
+    ) -> Option<Inferred<VehicleAction>> {
         let tol = self.tolerance();
         let speed = &g.speed;
         let dt = speed.dt;
@@ -486,7 +602,7 @@ impl SingleTrackKinematics {
                     best = Some((x0, s0));
                 }
                 if s0 <= 1.0 {
-                    return self.inferred(x0, s0);
+                    return Some(self.inferred(x0, s0));
                 }
                 // Refine on the arc model, verify with one step. Where the arc model cannot
                 // reproduce either, no held action does (the arc is the model up to its error
@@ -500,7 +616,7 @@ impl SingleTrackKinematics {
                         best = Some((refined.x, s));
                     }
                     if s <= 1.0 {
-                        return self.inferred(refined.x, s);
+                        return Some(self.inferred(refined.x, s));
                     }
                     if s < s0 {
                         x0 = refined.x;
@@ -516,192 +632,13 @@ impl SingleTrackKinematics {
                         best = Some((sol.x, s));
                     }
                     if s <= 1.0 {
-                        return self.inferred(sol.x, s);
+                        return Some(self.inferred(sol.x, s));
                     }
                 }
             }
         }
         let (x, s) = best.unwrap_or(([a_rec.clamp(a_min, a_max), 0.0, 0.0, 0.0], f64::INFINITY));
-        self.inferred(x, s)
-    }
-
-    fn inferred(&self, x: [f64; 4], residual: f64) -> Inferred<VehicleAction> {
-        Inferred {
-            action: self.limits().clip(VehicleAction::new(x[0], x[1])),
-            residual,
-        }
-    }
-
-    /// The closed-form start of the search, `[a, δ, ν₀, η₀]`: with no noise, `a` from the speed
-    /// change and `δ` from the heading change over the backend's own travel; with noise, the
-    /// travel is moved (through a common speed offset of both ends) towards the chord's arc
-    /// length `|Δp| / sinc(θ/2)`, and the turn `θ` and the start's heading offset `η₀` are fitted
-    /// to the heading change and to the chord's direction `φ₀ + η₀ + β + θ/2`.
-    #[allow(clippy::too_many_arguments)]
-    fn closed_form(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-        g: &Geometry,
-        v0: f64,
-        a: f64,
-        target: f64,
-        (lo, hi): ([f64; 4], [f64; 4]),
-    ) -> [f64; 4] {
-        let tol = self.tolerance();
-        let dt = g.speed.dt;
-        let base = self.travel(v0, a, interval);
-        let mut nu = v0 - last.speed;
-        let mut s = base;
-        let mut theta = target;
-        let mut eta = 0.0;
-        let dp = state.position - last.position;
-        let chord = dp.length();
-        let noisy = !noise.is_none();
-        if noisy && chord > 0.0 {
-            let lr = self.params().lr;
-            let (g_lo, g_hi) = g.yaw_per_speed;
-            let toward = heading_change(last.heading, dp.y.atan2(dp.x));
-            let sd = noise.heading + tol.heading;
-            let spread = (g.position_slack / chord).min(1.0).asin().max(1e-9);
-            // The start speed offset may not take the end speed beyond its noise either.
-            let end = v0 + a * dt - state.speed;
-            let (nu_lo, nu_hi) = (
-                lo[2].max(-noise.speed - tol.speed - end + (v0 - last.speed)),
-                hi[2].min(noise.speed + tol.speed - end + (v0 - last.speed)),
-            );
-            for _ in 0..2 {
-                let back = s < 0.0 || (s == 0.0 && toward.abs() > FRAC_PI_2);
-                let sign = if back { -1.0 } else { 1.0 };
-                let curv = if s.abs() > 1e-9 {
-                    (theta / s).clamp(g_lo, g_hi)
-                } else {
-                    0.0
-                };
-                let sin_b = (lr * curv).clamp(-0.999_999, 0.999_999);
-                let beta = sin_b.asin();
-                let dbeta = if s.abs() > 1e-9 {
-                    lr / (s * (1.0 - sin_b * sin_b).sqrt())
-                } else {
-                    0.0
-                };
-                // Linearised in (η, θ): heading η + θ = target, direction
-                // η + β + β'(θ − θc) + θ/2 = toward (reversing: + π), prior η = 0.
-                // Beyond a full turn the chord points back (sinc(θ/2) < 0).
-                let flip = (theta.abs() / TAU).floor() % 2.0 == 1.0;
-                let dir_target = heading_change(0.0, toward - if back == flip { 0.0 } else { PI });
-                if sd > 0.0 {
-                    let rows = [
-                        ([1.0 / sd, 1.0 / sd], target / sd),
-                        (
-                            [1.0 / spread, (0.5 + dbeta) / spread],
-                            (dir_target - beta + dbeta * theta) / spread,
-                        ),
-                        ([1.0 / sd, 0.0], 0.0),
-                    ];
-                    let (mut a00, mut a01, mut a11, mut b0, mut b1) = (0.0, 0.0, 0.0, 0.0, 0.0);
-                    for ([c0, c1], rhs) in rows {
-                        a00 += c0 * c0;
-                        a01 += c0 * c1;
-                        a11 += c1 * c1;
-                        b0 += c0 * rhs;
-                        b1 += c1 * rhs;
-                    }
-                    let det = a00 * a11 - a01 * a01;
-                    if det.abs() > 1e-300 {
-                        eta = ((b0 * a11 - b1 * a01) / det).clamp(lo[3], hi[3]);
-                        // θ given the clamped η (one-dimensional least squares of rows 0, 1).
-                        let (c_h, c_d) = (1.0 / sd, (0.5 + dbeta) / spread);
-                        let r_h = (target - eta) / sd;
-                        let r_d = (dir_target - beta + dbeta * theta - eta) / spread;
-                        theta = (c_h * r_h + c_d * r_d) / (c_h * c_h + c_d * c_d);
-                    }
-                }
-                // The travel from the chord of the arc with this turn.
-                let shrink = sinc(0.5 * theta).abs();
-                let arc = sign * chord / shrink;
-                let want = ((arc - base) / dt + (v0 - last.speed))
-                    .max(nu_lo)
-                    .min(nu_hi);
-                if want.is_finite() && nu_lo <= nu_hi && shrink > 1e-3 {
-                    nu = want;
-                    s = base + (nu - (v0 - last.speed)) * dt;
-                }
-            }
-        }
-        let steer = self.steer_for(theta, s).clamp(lo[1], hi[1]);
-        [a, steer, nu.clamp(lo[2], hi[2]), eta]
-    }
-}
-
-/// The range of `θ/s` over `θ ∈ [t_lo, t_hi]`, `s ∈ [s_lo, s_hi]` with `s` of one sign (an end
-/// may be 0: the ratio is then unbounded on that side).
-fn ratio_range(t_lo: f64, t_hi: f64, s_lo: f64, s_hi: f64) -> (f64, f64) {
-    let zero_end = s_lo == 0.0 || s_hi == 0.0;
-    if zero_end {
-        let other = if s_lo == 0.0 { s_hi } else { s_lo };
-        if t_lo <= 0.0 && t_hi >= 0.0 {
-            return (f64::NEG_INFINITY, f64::INFINITY);
-        }
-        // θ of one sign over s from 0 to `other`: from θ/other (smallest |θ|, farthest s) out to
-        // ±∞.
-        let near = if t_lo > 0.0 { t_lo } else { t_hi };
-        let r = near / other;
-        return if (near > 0.0) == (other > 0.0) {
-            (r, f64::INFINITY)
-        } else {
-            (f64::NEG_INFINITY, r)
-        };
-    }
-    let c = [t_lo / s_lo, t_lo / s_hi, t_hi / s_lo, t_hi / s_hi];
-    (
-        c.iter().copied().fold(f64::INFINITY, f64::min),
-        c.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-    )
-}
-
-/// The angular distance from `a` to the arc `[lo, hi]` (`lo ≤ hi`, within `(−π/2, π/2)`), rad.
-fn angle_outside(a: f64, lo: f64, hi: f64) -> f64 {
-    let rel = heading_change(lo, a);
-    if rel >= 0.0 && rel <= hi - lo {
-        0.0
-    } else {
-        kinetics2d_verify::fold_angle(a - lo).min(kinetics2d_verify::fold_angle(a - hi))
-    }
-}
-
-impl Verifier for SingleTrackKinematics {
-    type Action = VehicleAction;
-
-    fn check_bounds_with(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-        out: &mut Vec<Violation>,
-    ) -> Result<()> {
-        noise.validate()?;
-        let _ = self.bounds(state, last, interval, noise, out);
-        Ok(())
-    }
-
-    fn check_transition_with(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-    ) -> Result<Transition<VehicleAction>> {
-        noise.validate()?;
-        let mut violations = Vec::new();
-        let Some(g) = self.bounds(state, last, interval, noise, &mut violations) else {
-            return Ok(Transition::rejected(state.frame, interval, violations));
-        };
-        let inferred = self.reproduce(state, last, interval, noise, &g);
-        Ok(Transition::accepted(state.frame, interval, Some(inferred)))
+        Some(self.inferred(x, s))
     }
 }
 

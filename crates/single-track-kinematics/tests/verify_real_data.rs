@@ -6,6 +6,7 @@
 //! 1.2 rad in 100 ms), and identity switches (one track continued by another).
 
 use kinetics2d_single_track_kinematics::PhysicsModel as _;
+use kinetics2d_single_track_kinematics::Verifier as _;
 use kinetics2d_single_track_kinematics::{
     Decision, Noise, SingleTrackKinematics, SingleTrackKinematicsParams,
 };

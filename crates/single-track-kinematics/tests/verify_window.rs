@@ -9,6 +9,7 @@
 //!   transition but not the windows of half a second.
 
 use core::f64::consts::PI;
+use kinetics2d_single_track_kinematics::Verifier as _;
 
 use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_kinematics::{

@@ -152,15 +152,9 @@ impl BatchStep<4> for Unchecked {
 
 impl Verifier for Toy {
     type Action = A;
+    type Found = ();
 
-    fn check_bounds_with(
-        &self,
-        s: &State,
-        l: &State,
-        ms: u32,
-        _noise: &Noise,
-        v: &mut Out,
-    ) -> Result<()> {
+    fn bounds(&self, s: &State, l: &State, ms: u32, _noise: &Noise, v: &mut Out) -> Option<()> {
         // The reachable speeds: the last speed moved by at most 3 m/s² over the interval,
         // clipped to the range (none but the last speed itself for the flawed verifier).
         let flawed = *self.params() == Flaw::Rejects;
@@ -179,8 +173,9 @@ impl Verifier for Toy {
                 value,
                 limit,
             });
+            return None;
         }
-        Ok(())
+        Some(())
     }
 }
 

@@ -212,19 +212,52 @@ pub fn transition_interval(state: &State, last: &State, interval: Option<u32>) -
 /// A model's verification: sound necessary conditions and a full verdict, under measurement
 /// noise.
 ///
-/// Models implement [`Verifier::check_bounds_with`] and, where they search for a reproducing
-/// action, [`Verifier::check_transition_with`]; the noise-free forms are provided.
+/// A model implements [`Verifier::bounds`] (the sound necessary conditions, which decide the
+/// verdict) and, where it searches for a reproducing action, [`Verifier::reproduce`] (which says
+/// how an acceptance was reached); the checks with and without noise, `verify_state` and
+/// `verify_states` are provided.
 pub trait Verifier {
     /// The model's action.
     type Action: Copy + core::fmt::Debug;
 
+    /// What the necessary conditions found that the search starts from (the sectors, the
+    /// bands of the unknowns, ...); `()` for a model without a search.
+    type Found;
+
     /// Appends to `out` every cheap necessary condition that `last → state` over `interval` ms
-    /// breaks under `noise` (speed range, acceleration, maximum travel, maximum yaw, ...).
-    /// Sound: never appends for a transition some admissible motion within the noise explains.
+    /// breaks under `noise` (a valid noise: the provided methods validate it), and returns what
+    /// the conditions found when none failed. Sound: never appends for a transition some
+    /// admissible motion within the noise explains.
+    fn bounds(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        noise: &Noise,
+        out: &mut Vec<Violation>,
+    ) -> Option<Self::Found>;
+
+    /// The admissible action that best reproduces `last → state` (which passed every condition
+    /// of [`Verifier::bounds`], with what they `found`), with its residual; `None` (the
+    /// default) for a model without a search, whose acceptances are then
+    /// [`Decision::OuterBounds`].
+    fn reproduce(
+        &self,
+        state: &State,
+        last: &State,
+        interval: u32,
+        noise: &Noise,
+        found: &Self::Found,
+    ) -> Option<Inferred<Self::Action>> {
+        let _ = (state, last, interval, noise, found);
+        None
+    }
+
+    /// Appends to `out` every necessary condition that `last → state` over `interval` ms breaks
+    /// under `noise` ([`Verifier::bounds`]).
     ///
     /// # Errors
-    /// [`kinetics2d_state::Error::NonFinite`] for non-finite states, an error naming the field
-    /// for an invalid noise ([`Noise::validate`]).
+    /// An error naming the field for an invalid noise ([`Noise::validate`]).
     fn check_bounds_with(
         &self,
         state: &State,
@@ -232,29 +265,37 @@ pub trait Verifier {
         interval: u32,
         noise: &Noise,
         out: &mut Vec<Violation>,
-    ) -> Result<()>;
+    ) -> Result<()> {
+        noise.validate()?;
+        let _ = self.bounds(state, last, interval, noise, out);
+        Ok(())
+    }
 
-    /// The full verdict under `noise`: valid iff no necessary condition fails, and then whether
-    /// an admissible action reproduces it. The default runs [`Verifier::check_bounds_with`]
-    /// only ([`Decision::OuterBounds`] on a pass); models that can search for the action
-    /// override it.
+    /// The full verdict on `last → state` over `interval` ms (a number, `Some`, or `None` for
+    /// the frame difference) under `noise`: valid iff no necessary condition fails, and then the
+    /// reproducing action where the model searches for one.
     ///
     /// # Errors
-    /// As [`Verifier::check_bounds_with`].
+    /// [`kinetics2d_state::Error::InvalidMilliseconds`] when the interval is not at least 1 ms,
+    /// an error naming the field for an invalid noise ([`Noise::validate`]).
     fn check_transition_with(
         &self,
         state: &State,
         last: &State,
-        interval: u32,
+        interval: impl Into<Option<u32>>,
         noise: &Noise,
     ) -> Result<Transition<Self::Action>> {
+        let interval = transition_interval(state, last, interval.into())?;
+        noise.validate()?;
         let mut violations = Vec::new();
-        self.check_bounds_with(state, last, interval, noise, &mut violations)?;
-        Ok(if violations.is_empty() {
-            Transition::accepted(state.frame, interval, None)
-        } else {
-            Transition::rejected(state.frame, interval, violations)
-        })
+        let Some(found) = self.bounds(state, last, interval, noise, &mut violations) else {
+            return Ok(Transition::rejected(state.frame, interval, violations));
+        };
+        if !violations.is_empty() {
+            return Ok(Transition::rejected(state.frame, interval, violations));
+        }
+        let inferred = self.reproduce(state, last, interval, noise, &found);
+        Ok(Transition::accepted(state.frame, interval, inferred))
     }
 
     /// [`Verifier::check_bounds_with`] without measurement noise.
@@ -279,7 +320,7 @@ pub trait Verifier {
         &self,
         state: &State,
         last: &State,
-        interval: u32,
+        interval: impl Into<Option<u32>>,
     ) -> Result<Transition<Self::Action>> {
         self.check_transition_with(state, last, interval, &Noise::NONE)
     }

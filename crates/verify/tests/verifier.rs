@@ -1,70 +1,60 @@
 //! The generic verification machinery on a toy model whose feasibility is known exactly.
 
-use kinetics2d_state::{Result, State, Trajectory};
+use kinetics2d_state::{State, Trajectory};
 use kinetics2d_verify::infer::{Options, solve};
 use kinetics2d_verify::{
-    Check, Decision, Inferred, Noise, Summary, Transition, Verifier, Violation, bound_violation,
-    bounds_only, bounds_only_with, report, report_with,
+    Check, Decision, Inferred, Noise, Summary, Verifier, Violation, bound_violation, bounds_only,
+    bounds_only_with, report, report_with,
 };
 use proptest::prelude::*;
 
-/// A toy model: moves along x at a speed in [0, 10] m/s, y fixed; it infers its speed. Its
-/// displacement bound is cheap; the y condition is checked only by the full verdict (a model
-/// whose `check_bounds_with` leaves a condition out is still sound, only weaker).
+/// A toy model: moves along x at a speed in [0, 10] m/s, y fixed; it infers its speed.
 struct Toy;
 
 impl Verifier for Toy {
     type Action = f64;
+    type Found = f64;
 
-    fn check_bounds_with(
+    fn bounds(
         &self,
         state: &State,
         last: &State,
         interval: u32,
         noise: &Noise,
         out: &mut Vec<Violation>,
-    ) -> Result<()> {
+    ) -> Option<f64> {
         let dt = f64::from(interval) / 1000.0;
+        let speed = (state.x() - last.x()) / dt;
         out.extend(bound_violation(
             Check::Displacement,
-            (state.x() - last.x()) / dt,
+            speed,
             0.0,
             10.0,
             1e-9 + 2.0 * noise.position / dt,
         ));
-        Ok(())
-    }
-
-    fn check_transition_with(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-    ) -> Result<Transition<f64>> {
-        let mut violations = Vec::new();
-        self.check_bounds_with(state, last, interval, noise, &mut violations)?;
-        let dt = f64::from(interval) / 1000.0;
-        let speed = ((state.x() - last.x()) / dt).clamp(0.0, 10.0);
         let off = (state.y() - last.y()).abs();
         if off > 2.0 * noise.position {
-            violations.push(Violation {
+            out.push(Violation {
                 check: Check::Reproduction,
                 value: off,
                 limit: 2.0 * noise.position,
             });
         }
-        if !violations.is_empty() {
-            return Ok(Transition::rejected(state.frame, interval, violations));
-        }
-        Ok(Transition::accepted(
-            state.frame,
-            interval,
-            Some(Inferred {
-                action: speed,
-                residual: 0.0,
-            }),
-        ))
+        out.is_empty().then_some(speed)
+    }
+
+    fn reproduce(
+        &self,
+        _: &State,
+        _: &State,
+        _: u32,
+        _: &Noise,
+        &speed: &f64,
+    ) -> Option<Inferred<f64>> {
+        Some(Inferred {
+            action: speed.clamp(0.0, 10.0),
+            residual: 0.0,
+        })
     }
 }
 
@@ -127,12 +117,19 @@ fn noise_widens_the_checks_and_is_validated() {
 
 #[test]
 fn bounds_only_skips_inference() {
-    // Passes the bound, fails the (inference) reproduction check.
-    let t = Trajectory::from_states(vec![at(0, 0.0, 0.0), at(100, 0.5, 1.0)]).unwrap();
-    assert!(bounds_only(&Toy, &t).unwrap());
-    assert!(!Toy.verify_states(&t).unwrap());
-    let r = report(&Toy, &t).unwrap();
+    // The verdict is the necessary conditions' (the search only says how an acceptance was
+    // reached): bounds_only gives the same verdict without the search.
+    let ok = Trajectory::from_states(vec![at(0, 0.0, 0.0), at(100, 0.5, 0.0)]).unwrap();
+    assert!(bounds_only(&Toy, &ok).unwrap());
+    let r = report(&Toy, &ok).unwrap();
+    assert_eq!(r.transitions[0].decided_by, Decision::Reproduced);
+    assert_eq!(r.transitions[0].inferred.map(|i| i.action), Some(5.0));
+    let off = Trajectory::from_states(vec![at(0, 0.0, 0.0), at(100, 0.5, 1.0)]).unwrap();
+    assert!(!bounds_only(&Toy, &off).unwrap());
+    assert!(!Toy.verify_states(&off).unwrap());
+    let r = report(&Toy, &off).unwrap();
     assert_eq!(r.transitions[0].violations[0].check, Check::Reproduction);
+    assert_eq!(r.transitions[0].inferred, None);
 }
 
 #[test]
