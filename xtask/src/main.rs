@@ -3,8 +3,9 @@
 //! - `cargo xtask ci`: exactly what `.ci/run` runs: the tidy check (every `.rs` file begins with
 //!   `//!`), `cargo fmt --check`, clippy with `-D warnings` on all targets and features, the
 //!   tests with all features (the README's test command) and with default features, and
-//!   `cargo doc` with `-D warnings`. `--skip-readme-tests` leaves out the README's test command
-//!   (`.ci/run` runs it itself first, so its output opens the log). Last come the Python
+//!   `cargo doc` with `-D warnings` (public, then private items). `--skip-readme-tests` leaves
+//!   out the README's test command (`.ci/run` runs it itself first, so its output opens the
+//!   log). Last come the Python
 //!   bindings' checks, `crates/python/ci.sh` (a fresh venv, maturin, pytest); `--skip-python`
 //!   leaves them out for a quick local run. Any other argument is a usage error.
 //! - `cargo xtask bench [--native] [--quick] [--compare-tactics2d] [--install-tactics2d]
@@ -85,7 +86,8 @@ fn ci_help() -> String {
         "usage: cargo xtask ci [--skip-readme-tests] [--skip-python]\n\n\
          Runs what .ci/run runs: the tidy check (every .rs file begins with //!), cargo fmt \
          --check,\nclippy -D warnings on all targets and features, the tests with all and with \
-         default features,\ncargo doc -D warnings, then the Python bindings' checks.\n\n\
+         default features,\ncargo doc -D warnings (public and private items), then the Python \
+         bindings' checks.\n\n\
          options:\n{}",
         flag_lines(&CI_FLAGS)
     )
@@ -260,6 +262,13 @@ fn ci(o: &CiOptions) -> Result<(), String> {
     doc.args(["doc", "--workspace", "--no-deps", "--all-features"])
         .env("RUSTDOCFLAGS", "-D warnings");
     run("cargo doc -D warnings", doc)?;
+    // The private items' links too (a module's helpers document their invariants).
+    let mut private = cargo();
+    private
+        .args(["doc", "--workspace", "--no-deps", "--all-features"])
+        .arg("--document-private-items")
+        .env("RUSTDOCFLAGS", "-D warnings");
+    run("cargo doc --document-private-items -D warnings", private)?;
     if !o.skip_python {
         let mut python = Command::new("bash");
         python

@@ -22,7 +22,7 @@
 //! | function | accurate range | beyond |
 //! |---|---|---|
 //! | [`sin`], [`cos`], [`sin_cos`], [`tan`] | \|x\| ≤ [`TRIG_EXACT_MAX`] ≈ 1.647e6 | see [`TRIG_EXACT_MAX`] |
-//! | [`atan`], [`atan2`] | all f64 | — |
+//! | [`atan`](fn@atan), [`atan2`] | all f64 | — |
 //! | [`tanh`], [`expm1`] | all f64 | — |
 //!
 //! NaN gives NaN, ±∞ gives what `std` gives (`sin(∞) = NaN`, `atan(±∞) = ±π/2`,
@@ -30,7 +30,7 @@
 //!
 //! # Scalar code
 //!
-//! [`scalar`] has branching forms of [`atan`], [`atan2`], [`sin`], [`cos`] and [`sin_cos`] with
+//! [`scalar`] has branching forms of [`atan`](fn@atan), [`atan2`], [`sin`], [`cos`] and [`sin_cos`] with
 //! exactly the same results: they take only the path an input needs, which a lone scalar
 //! evaluation prefers, and do not vectorize.
 //!

@@ -25,7 +25,7 @@ use crate::atan::{atan_poly, atan2_with, reduce_atan_branching};
 use crate::trig::{SMALL_ANGLE_MAX, cos_kernel, reduce, sin_kernel};
 use crate::{SIGN, xor_sign};
 
-/// Arctangent of `x` in radians: bit-identical to [`crate::atan`] (within 2 ulp of
+/// Arctangent of `x` in radians: bit-identical to [`crate::atan`](fn@crate::atan) (within 2 ulp of
 /// `f64::atan` for every f64), with branches.
 #[inline]
 #[must_use]

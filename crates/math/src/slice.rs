@@ -68,7 +68,7 @@ pub fn tan_slice(x: &[f64], out: &mut [f64]) {
     map(x, out, tan);
 }
 
-/// `out[i] = atan(x[i])`, vectorized; the same bits as [`atan`].
+/// `out[i] = atan(x[i])`, vectorized; the same bits as [`atan`](fn@atan).
 ///
 /// # Panics
 ///
