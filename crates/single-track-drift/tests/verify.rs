@@ -3,8 +3,10 @@
 
 use kinetics2d_single_track_drift::Verifier as _;
 use kinetics2d_single_track_drift::{Check, Decision, SingleTrackDrift, SingleTrackDriftParams};
-use kinetics2d_state::{PhysicsModel, RangeSpec, State, Trajectory, VehicleAction};
-use kinetics2d_verify::report;
+use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
+use kinetics2d_testkit::verify::{
+    assert_frames_must_increase, assert_report_over_gaps, rejected_by,
+};
 
 fn model() -> SingleTrackDrift {
     SingleTrackDrift::new(SingleTrackDriftParams {
@@ -24,13 +26,6 @@ fn legal() -> (SingleTrackDrift, State, State) {
     (m, last, next)
 }
 
-fn checks(m: &SingleTrackDrift, state: &State, last: &State) -> Vec<Check> {
-    let t = m.check_transition(state, last, None).unwrap();
-    assert!(!t.valid && t.decided_by == Decision::Rejected, "{t:?}");
-    assert!(!m.verify_state(state, last, None).unwrap());
-    t.violations.iter().map(|v| v.check).collect()
-}
-
 #[test]
 fn legal_transition_is_reproduced() {
     let (m, last, next) = legal();
@@ -48,7 +43,7 @@ fn legal_transition_is_reproduced() {
 fn rejects_speed_outside_speed_range() {
     let (m, last, mut next) = legal();
     next.speed = 40.5;
-    assert!(checks(&m, &next, &last).contains(&Check::Speed));
+    assert!(rejected_by(&m, &next, &last).contains(&Check::Speed));
 }
 
 #[test]
@@ -58,59 +53,37 @@ fn rejects_acceleration_beyond_command_and_friction() {
     let limit = 11.5 + m.friction_bound() * 9.81;
     assert!(limit < 40.0, "{limit}");
     next.speed = 14.0;
-    assert!(checks(&m, &next, &last).contains(&Check::Accel));
+    assert!(rejected_by(&m, &next, &last).contains(&Check::Accel));
     next.speed = 6.0;
-    assert!(checks(&m, &next, &last).contains(&Check::Accel));
+    assert!(rejected_by(&m, &next, &last).contains(&Check::Accel));
 }
 
 #[test]
 fn rejects_heading_change_beyond_the_yaw_limit() {
     let (m, last, mut next) = legal();
     next.heading = 3.0;
-    assert!(checks(&m, &next, &last).contains(&Check::Heading));
+    assert!(rejected_by(&m, &next, &last).contains(&Check::Heading));
 }
 
 #[test]
 fn rejects_displacement_beyond_maximum_travel() {
     let (m, last, mut next) = legal();
     next.position.x += 5.0;
-    assert!(checks(&m, &next, &last).contains(&Check::Displacement));
+    assert!(rejected_by(&m, &next, &last).contains(&Check::Displacement));
 }
 
 #[test]
 fn rejects_frame_that_does_not_increase() {
-    let (m, last, mut next) = legal();
-    next.frame = last.frame;
-    assert!(m.check_transition(&next, &last, None).is_err());
-    assert!(m.verify_state(&next, &last, None).is_err());
-    assert!(Trajectory::from_states(vec![last, next]).is_err());
+    let (m, last, next) = legal();
+    assert_frames_must_increase(&m, &last, &next);
 }
 
 #[test]
 fn report_over_a_trajectory_with_gaps() {
-    let m = model();
-    let mut s = State::new(0, 0.0, 0.0, 0.0, 12.0);
-    let mut states = vec![s];
-    for interval in [100u32, 250, 40, 100, 33] {
-        s = m
-            .step(&s, VehicleAction::new(-2.0, 0.1), Some(interval))
-            .unwrap()
-            .state;
-        states.push(s);
-    }
-    let t = Trajectory::from_states(states.clone()).unwrap();
-    assert!(m.verify_states(&t).unwrap());
-    let r = report(&m, &t).unwrap();
-    assert!(r.valid && r.transitions.len() == 5);
-    states[4].position.y += 10.0;
-    let r = report(&m, &Trajectory::from_states(states).unwrap()).unwrap();
-    let bad = r.first_invalid().unwrap();
-    assert_eq!(bad.frame, 490);
-    assert!(
-        bad.violations
-            .iter()
-            .any(|v| v.check == Check::Displacement)
-    );
+    let steps = [100, 250, 40, 100, 33].map(|i| (VehicleAction::new(-2.0, 0.1), i));
+    let start = State::new(0, 0.0, 0.0, 0.0, 12.0);
+    let spoil = |s: &mut State| s.position.y += 10.0;
+    assert_report_over_gaps(&model(), start, &steps, 4, spoil, Check::Displacement);
 }
 
 /// A steering range reaching beyond ±π/2 (found by the CLI fuzz test): `tan` of its largest

@@ -5,8 +5,10 @@ use kinetics2d_single_track_dynamics::Verifier as _;
 use kinetics2d_single_track_dynamics::{
     Check, Decision, SingleTrackDynamics, SingleTrackDynamicsParams,
 };
-use kinetics2d_state::{PhysicsModel, RangeSpec, State, Trajectory, VehicleAction};
-use kinetics2d_verify::report;
+use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
+use kinetics2d_testkit::verify::{
+    assert_frames_must_increase, assert_report_over_gaps, rejected_by,
+};
 
 fn model() -> SingleTrackDynamics {
     SingleTrackDynamics::new(SingleTrackDynamicsParams {
@@ -28,13 +30,6 @@ fn legal() -> (SingleTrackDynamics, State, State) {
     (m, last, next)
 }
 
-fn checks(m: &SingleTrackDynamics, state: &State, last: &State) -> Vec<Check> {
-    let t = m.check_transition(state, last, None).unwrap();
-    assert!(!t.valid && t.decided_by == Decision::Rejected, "{t:?}");
-    assert!(!m.verify_state(state, last, None).unwrap());
-    t.violations.iter().map(|v| v.check).collect()
-}
-
 #[test]
 fn legal_transition_passes_the_outer_bounds() {
     let (m, last, next) = legal();
@@ -52,56 +47,34 @@ fn legal_transition_passes_the_outer_bounds() {
 fn rejects_speed_outside_speed_range() {
     let (m, last, mut next) = legal();
     next.speed = 46.0;
-    assert!(checks(&m, &next, &last).contains(&Check::Speed));
+    assert!(rejected_by(&m, &next, &last).contains(&Check::Speed));
 }
 
 #[test]
 fn rejects_acceleration_outside_accel_range() {
     let (m, last, mut next) = legal();
     next.speed = 9.0; // −1 m/s in 0.1 s is −10 m/s²; the range allows −8
-    assert!(checks(&m, &next, &last).contains(&Check::Accel));
+    assert!(rejected_by(&m, &next, &last).contains(&Check::Accel));
     next.speed = 10.5; // +5 m/s² > 3
-    assert!(checks(&m, &next, &last).contains(&Check::Accel));
+    assert!(rejected_by(&m, &next, &last).contains(&Check::Accel));
 }
 
 #[test]
 fn rejects_displacement_beyond_maximum_travel() {
     let (m, last, mut next) = legal();
     next.position.y += 0.5;
-    assert!(checks(&m, &next, &last).contains(&Check::Displacement));
+    assert!(rejected_by(&m, &next, &last).contains(&Check::Displacement));
 }
 
 #[test]
 fn rejects_frame_that_does_not_increase() {
-    let (m, last, mut next) = legal();
-    next.frame = last.frame;
-    assert!(m.check_transition(&next, &last, None).is_err());
-    assert!(m.verify_state(&next, &last, None).is_err());
-    assert!(Trajectory::from_states(vec![last, next]).is_err());
+    let (m, last, next) = legal();
+    assert_frames_must_increase(&m, &last, &next);
 }
 
 #[test]
 fn report_over_a_trajectory_with_gaps() {
-    let m = model();
-    let mut s = State::new(0, 0.0, 0.0, 0.0, 12.0);
-    let mut states = vec![s];
-    for interval in [100u32, 250, 40, 100, 33] {
-        s = m
-            .step(&s, VehicleAction::new(-2.0, 0.1), Some(interval))
-            .unwrap()
-            .state;
-        states.push(s);
-    }
-    let t = Trajectory::from_states(states.clone()).unwrap();
-    assert!(m.verify_states(&t).unwrap());
-    let r = report(&m, &t).unwrap();
-    assert!(r.valid && r.transitions.len() == 5);
-    assert!(
-        r.transitions
-            .iter()
-            .all(|t| t.decided_by == Decision::Reproduced)
-    );
-    states[3].speed += 1.0;
-    let r = report(&m, &Trajectory::from_states(states).unwrap()).unwrap();
-    assert_eq!(r.first_invalid().unwrap().frame, 390);
+    let steps = [100, 250, 40, 100, 33].map(|i| (VehicleAction::new(-2.0, 0.1), i));
+    let start = State::new(0, 0.0, 0.0, 0.0, 12.0);
+    assert_report_over_gaps(&model(), start, &steps, 3, |s| s.speed += 1.0, Check::Accel);
 }

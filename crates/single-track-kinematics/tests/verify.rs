@@ -7,7 +7,10 @@ use kinetics2d_single_track_kinematics::{
     Check, Decision, SingleTrackKinematics, SingleTrackKinematicsParams, Tolerance,
 };
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, Trajectory, VehicleAction};
-use kinetics2d_verify::{Verifier, bounds_only, report};
+use kinetics2d_testkit::verify::{
+    assert_frames_must_increase, assert_report_over_gaps, rejected_by,
+};
+use kinetics2d_verify::{Verifier, report};
 use rstest::rstest;
 
 fn model(backend: SingleTrackBackend) -> SingleTrackKinematics {
@@ -32,13 +35,6 @@ fn legal() -> (SingleTrackKinematics, State, State) {
     (m, last, next)
 }
 
-fn checks(m: &SingleTrackKinematics, state: &State, last: &State) -> Vec<Check> {
-    let t = m.check_transition(state, last, None).unwrap();
-    assert!(!t.valid, "{t:?}");
-    assert!(!m.verify_state(state, last, None).unwrap());
-    t.violations.iter().map(|v| v.check).collect()
-}
-
 #[test]
 fn legal_transition_is_accepted_by_inference() {
     let (m, last, next) = legal();
@@ -52,7 +48,7 @@ fn legal_transition_is_accepted_by_inference() {
 fn rejects_speed_outside_speed_range() {
     let (m, last, mut next) = legal();
     next.speed = 30.5;
-    assert!(checks(&m, &next, &last).contains(&Check::Speed));
+    assert!(rejected_by(&m, &next, &last).contains(&Check::Speed));
 }
 
 #[test]
@@ -67,7 +63,7 @@ fn rejects_acceleration_outside_accel_range() {
         "{v:?}"
     );
     next.speed = 9.0;
-    assert!(checks(&m, &next, &last).contains(&Check::Accel));
+    assert!(rejected_by(&m, &next, &last).contains(&Check::Accel));
 }
 
 #[test]
@@ -80,7 +76,7 @@ fn rejects_heading_change_beyond_maximum_steer() {
     assert!(h.limit > 0.18 && h.limit < 0.2, "{h:?}");
     // The same, turning right across 0 (heading wraps to 2π − 0.25).
     next.heading = std::f64::consts::TAU - 0.25;
-    assert!(checks(&m, &next, &last).contains(&Check::Heading));
+    assert!(rejected_by(&m, &next, &last).contains(&Check::Heading));
 }
 
 #[test]
@@ -102,15 +98,13 @@ fn rejects_displacement_beyond_maximum_travel() {
     fast.position.x = 2.993;
     assert!(m.check_transition(&fast, &last, None).unwrap().valid);
     fast.position.x = 2.994;
-    assert!(checks(&m, &fast, &last).contains(&Check::Displacement));
+    assert!(rejected_by(&m, &fast, &last).contains(&Check::Displacement));
 }
 
 #[test]
 fn rejects_frame_that_does_not_increase() {
     let (m, last, mut next) = legal();
-    next.frame = last.frame;
-    assert!(m.check_transition(&next, &last, None).is_err());
-    assert!(m.verify_state(&next, &last, None).is_err());
+    assert_frames_must_increase(&m, &last, &next);
     next.frame = last.frame - 100;
     assert!(m.verify_state(&next, &last, None).is_err());
     assert!(Trajectory::from_states(vec![last, next]).is_err());
@@ -226,40 +220,26 @@ fn tolerance_is_a_parameter() {
 #[test]
 fn report_over_a_trajectory_with_gaps() {
     let m = model(SingleTrackBackend::Rk4);
-    let mut s = State::new(0, 0.0, 0.0, 3.0, 2.0);
-    let mut states = vec![s];
-    for (k, interval) in [100u32, 100, 250, 40, 100, 200, 33, 100]
+    let steps: Vec<_> = [100u32, 100, 250, 40, 100, 200, 33, 100]
         .into_iter()
         .enumerate()
-    {
-        let action = VehicleAction::new(if k < 4 { 3.0 } else { -2.0 }, 0.5 - 0.12 * k as f64);
-        s = m.step(&s, action, Some(interval)).unwrap().state;
-        states.push(s);
-    }
-    let t = Trajectory::from_states(states.clone()).unwrap();
-    assert!(!t.is_stable_frequency());
-    assert!(m.verify_states(&t).unwrap());
-    assert!(bounds_only(&m, &t).unwrap());
-    let r = report(&m, &t).unwrap();
-    assert!(r.valid);
-    assert_eq!(r.transitions.len(), 8);
-    assert_eq!(r.transitions[2].interval, 250);
-    assert_eq!(r.transitions[2].frame, 450);
-    assert!(r.transitions.iter().all(|t| t.inferred.is_some()));
-    // One impossible jump anywhere: the report names the frame and the check.
-    let mut bad = states;
-    bad[5].position.x += 3.0;
-    let t = Trajectory::from_states(bad).unwrap();
-    assert!(!m.verify_states(&t).unwrap());
-    let r = report(&m, &t).unwrap();
-    let first = r.first_invalid().unwrap();
-    assert_eq!(first.frame, 590);
+        .map(|(k, interval)| {
+            let accel = if k < 4 { 3.0 } else { -2.0 };
+            (VehicleAction::new(accel, 0.5 - 0.12 * k as f64), interval)
+        })
+        .collect();
+    let start = State::new(0, 0.0, 0.0, 3.0, 2.0);
+    // One impossible jump anywhere: the report names the frame and the check, and the next
+    // transition (from the jumped state) is rejected too.
+    let spoil = |s: &mut State| s.position.x += 3.0;
+    let mut states = assert_report_over_gaps(&m, start, &steps, 5, spoil, Check::Displacement);
     assert!(
-        first
-            .violations
-            .iter()
-            .any(|v| v.check == Check::Displacement)
+        !Trajectory::from_states(states.clone())
+            .unwrap()
+            .is_stable_frequency()
     );
+    states[5].position.x += 3.0;
+    let r = report(&m, &Trajectory::from_states(states).unwrap()).unwrap();
     assert_eq!(r.transitions.iter().filter(|t| !t.valid).count(), 2);
 }
 

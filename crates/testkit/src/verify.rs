@@ -4,10 +4,14 @@
 //! - [`assert_own_trajectories_accepted`]: seeded random trajectories of the model (random
 //!   starts, random actions reaching beyond the ranges, random intervals) are each accepted
 //!   whole by `Verifier::verify_states`;
-//! - [`assert_accepted`]: one transition accepted by the full check and by `verify_state`.
+//! - [`assert_accepted`]: one transition accepted by the full check and by `verify_state`;
+//!   [`rejected_by`]: the checks that reject one;
+//! - [`assert_frames_must_increase`]: a repeated frame is an error, not a verdict;
+//! - [`assert_report_over_gaps`]: the report of a trajectory with uneven intervals, and of the
+//!   same with one state spoiled.
 
 use kinetics2d_state::{PhysicsModel, State, Trajectory};
-use kinetics2d_verify::{Verifier, report, transition_interval};
+use kinetics2d_verify::{Check, Decision, Verifier, bounds_only, report, transition_interval};
 
 use crate::Rng;
 use crate::columns::ActionRow;
@@ -98,4 +102,73 @@ where
             );
         }
     }
+}
+
+/// The checks that reject `last → state` (over the frame difference), deciding first; asserts
+/// that the transition is rejected, by the full check and by `verify_state`.
+pub fn rejected_by<M: Verifier>(model: &M, state: &State, last: &State) -> Vec<Check> {
+    let t = model
+        .check_transition(state, last, None)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(!t.valid && t.decided_by == Decision::Rejected, "{t:?}");
+    assert_eq!(model.verify_state(state, last, None), Ok(false));
+    t.violations.iter().map(|v| v.check).collect()
+}
+
+/// A transition whose frame does not increase is an error (not a verdict), for the full check,
+/// for `verify_state` and for a trajectory.
+pub fn assert_frames_must_increase<M: Verifier>(model: &M, last: &State, next: &State) {
+    let mut next = *next;
+    next.frame = last.frame;
+    assert!(model.check_transition(&next, last, None).is_err());
+    assert!(model.verify_state(&next, last, None).is_err());
+    assert!(Trajectory::from_states(vec![*last, next]).is_err());
+}
+
+/// The model's trajectory from `start` under `steps` (an action and its interval, ms, each;
+/// the intervals uneven, with gaps) is accepted whole: by `verify_states`, by the necessary
+/// conditions alone and by the report, one transition per step, each over its own interval and
+/// frame, every one reproduced. Then the state after step `spoiled` is changed by `spoil`: the
+/// report's first invalid transition is that one, rejected by `check`. Returns the states.
+pub fn assert_report_over_gaps<M>(
+    model: &M,
+    start: State,
+    steps: &[(<M as PhysicsModel>::Action, u32)],
+    spoiled: usize,
+    spoil: impl FnOnce(&mut State),
+    check: Check,
+) -> Vec<State>
+where
+    M: PhysicsModel + Verifier,
+{
+    let mut states = vec![start];
+    let mut s = start;
+    for &(action, interval) in steps {
+        s = model
+            .step(&s, action, Some(interval))
+            .unwrap_or_else(|e| panic!("{e}"))
+            .state;
+        states.push(s);
+    }
+    let t = Trajectory::from_states(states.clone()).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(model.verify_states(&t), Ok(true));
+    assert_eq!(bounds_only(model, &t), Ok(true));
+    let r = report(model, &t).unwrap_or_else(|e| panic!("{e}"));
+    assert!(r.valid && r.transitions.len() == steps.len(), "{r:?}");
+    for (k, (t, &(_, interval))) in r.transitions.iter().zip(steps).enumerate() {
+        assert_eq!((t.frame, t.interval), (states[k + 1].frame, interval));
+        assert_eq!(t.decided_by, Decision::Reproduced, "transition {k}: {t:?}");
+    }
+    let mut bad = states.clone();
+    spoil(&mut bad[spoiled]);
+    let t = Trajectory::from_states(bad).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(model.verify_states(&t), Ok(false));
+    let r = report(model, &t).unwrap_or_else(|e| panic!("{e}"));
+    let first = r.first_invalid().unwrap_or_else(|| panic!("{r:?}"));
+    assert_eq!(first.frame, states[spoiled].frame);
+    assert!(
+        first.violations.iter().any(|v| v.check == check),
+        "{first:?}"
+    );
+    states
 }
