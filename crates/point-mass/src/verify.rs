@@ -23,7 +23,7 @@ use kinetics2d_state::{DVec2, PhysicsModel, Result, State};
 use kinetics2d_verify::infer::{Options, solve};
 use kinetics2d_verify::window::{curvature_violation, window_intervals};
 use kinetics2d_verify::{
-    Check, Inferred, Noise, Sector, Tolerance, Verifier, Violation, WindowVerifier,
+    Check, Inferred, Noise, Recorded, Sector, Tolerance, Verifier, Violation, WindowVerifier,
     bound_violation, position_rounding,
 };
 
@@ -139,14 +139,13 @@ impl Verifier for PointMass {
     type Found = Geometry;
 
     #[allow(clippy::too_many_lines)]
-    fn bounds(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-        out: &mut Vec<Violation>,
-    ) -> Option<Geometry> {
+    fn bounds(&self, t: Recorded<'_>, out: &mut Vec<Violation>) -> Option<Geometry> {
+        let Recorded {
+            state,
+            last,
+            interval,
+            noise,
+        } = t;
         let tol = self.floor();
         let dt = f64::from(interval) / 1000.0;
         let speed_noise = noise.speed + tol.speed;
@@ -266,14 +265,13 @@ impl Verifier for PointMass {
     /// start's sector: first the acceleration of the velocity change with both ends shifted
     /// alike (which moves the mean velocity without changing the acceleration), then the
     /// position-implied ones, then a short least-squares refinement.
-    fn reproduce(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        _noise: &Noise,
-        g: &Geometry,
-    ) -> Option<Inferred<DVec2>> {
+    fn reproduce(&self, t: Recorded<'_>, g: &Geometry) -> Option<Inferred<DVec2>> {
+        let Recorded {
+            state,
+            last,
+            interval,
+            noise: _,
+        } = t;
         let dt = g.dt;
         let mean = (state.position - last.position) / dt;
         let r = mean - (g.v0 + g.v1) * 0.5;
@@ -375,7 +373,7 @@ impl WindowVerifier for PointMass {
         let intervals = window_intervals(states)?;
         for pair in states.windows(2) {
             let interval = kinetics2d_state::frame_interval(&pair[0], &pair[1])?;
-            let _ = self.bounds(&pair[1], &pair[0], interval, noise, out);
+            let _ = self.bounds(Recorded::new(&pair[1], &pair[0], interval, noise), out);
         }
         let (Some(first), Some(last)) = (states.first(), states.last()) else {
             return Ok(());

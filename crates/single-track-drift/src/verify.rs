@@ -26,7 +26,7 @@ use kinetics2d_state::{G, PhysicsModel, State, VehicleAction, clamp_opt};
 use kinetics2d_tire::TireModel;
 use kinetics2d_verify::infer::{Options, solve_n};
 use kinetics2d_verify::{
-    Check, Inferred, Noise, Verifier, Violation, bound_violation, displacement_violation,
+    Check, Inferred, Recorded, Verifier, Violation, bound_violation, displacement_violation,
     heading_change, heading_violation,
 };
 
@@ -50,14 +50,13 @@ impl<T: TireModel + Copy + core::fmt::Debug> Verifier for SingleTrackDrift<T> {
 
     /// The necessary conditions under `noise`; the speed bands when they all hold.
     #[allow(clippy::too_many_lines)]
-    fn bounds(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-        out: &mut Vec<Violation>,
-    ) -> Option<[f64; 4]> {
+    fn bounds(&self, t: Recorded<'_>, out: &mut Vec<Violation>) -> Option<[f64; 4]> {
+        let Recorded {
+            state,
+            last,
+            interval,
+            noise,
+        } = t;
         let tol = self.tolerance();
         let t = f64::from(interval) / 1000.0;
         let c = &self.consts;
@@ -161,14 +160,14 @@ impl<T: TireModel + Copy + core::fmt::Debug> Verifier for SingleTrackDrift<T> {
     /// recorded applied acceleration (or the speed change) and a secant in the steering on the
     /// heading change, then a short Levenberg–Marquardt refinement with the model's own step.
     #[allow(clippy::too_many_lines)]
-    fn reproduce(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-        &bands: &[f64; 4],
-    ) -> Option<Inferred<VehicleAction>> {
+    fn reproduce(&self, t: Recorded<'_>, found: &[f64; 4]) -> Option<Inferred<VehicleAction>> {
+        let Recorded {
+            state,
+            last,
+            interval,
+            noise,
+        } = t;
+        let bands = *found;
         let tol = self.tolerance();
         let t = f64::from(interval) / 1000.0;
         let [v0_lo, v0_hi, ..] = bands;

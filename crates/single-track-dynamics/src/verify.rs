@@ -26,7 +26,7 @@ use kinetics2d_integrate::{Schedule, SingleTrackBackend};
 use kinetics2d_state::{PhysicsModel, State, VehicleAction};
 use kinetics2d_verify::infer::{Options, solve_n};
 use kinetics2d_verify::{
-    Check, Inferred, Noise, SpeedEnvelope, Verifier, Violation, bound_violation,
+    Check, Inferred, Noise, Recorded, SpeedEnvelope, Verifier, Violation, bound_violation,
     displacement_violation, heading_change, heading_violation, held_accel, position_rounding,
 };
 
@@ -294,14 +294,13 @@ impl Verifier for SingleTrackDynamics {
     type Action = VehicleAction;
     type Found = Geometry;
 
-    fn bounds(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-        out: &mut Vec<Violation>,
-    ) -> Option<Geometry> {
+    fn bounds(&self, t: Recorded<'_>, out: &mut Vec<Violation>) -> Option<Geometry> {
+        let Recorded {
+            state,
+            last,
+            interval,
+            noise,
+        } = t;
         let tol = self.tolerance();
         let dt = f64::from(interval) / 1000.0;
         let speed = held_accel(
@@ -368,14 +367,13 @@ impl Verifier for SingleTrackDynamics {
     /// kinematic closed form (a from the speed change, δ from the heading change over the
     /// travel).
     #[allow(clippy::too_many_lines)]
-    fn reproduce(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-        g: &Geometry,
-    ) -> Option<Inferred<VehicleAction>> {
+    fn reproduce(&self, t: Recorded<'_>, g: &Geometry) -> Option<Inferred<VehicleAction>> {
+        let Recorded {
+            state,
+            last,
+            interval,
+            noise,
+        } = t;
         let tol = self.tolerance();
         let speed = &g.speed;
         let dt = speed.dt;

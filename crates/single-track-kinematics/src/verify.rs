@@ -28,8 +28,9 @@ use kinetics2d_state::{Bounds, PhysicsModel, Result, State, VehicleAction};
 use kinetics2d_verify::infer::{Options, SolutionN, solve_n};
 use kinetics2d_verify::window::window_intervals;
 use kinetics2d_verify::{
-    Check, Inferred, Noise, SpeedEnvelope, Verifier, Violation, WindowVerifier, bound_violation,
-    displacement_violation, heading_change, heading_violation, held_accel, position_rounding,
+    Check, Inferred, Noise, Recorded, SpeedEnvelope, Verifier, Violation, WindowVerifier,
+    bound_violation, displacement_violation, heading_change, heading_violation, held_accel,
+    position_rounding,
 };
 
 use crate::SingleTrackKinematics;
@@ -325,14 +326,13 @@ impl Verifier for SingleTrackKinematics {
     type Found = Geometry;
 
     #[allow(clippy::too_many_lines)]
-    fn bounds(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-        out: &mut Vec<Violation>,
-    ) -> Option<Geometry> {
+    fn bounds(&self, t: Recorded<'_>, out: &mut Vec<Violation>) -> Option<Geometry> {
+        let Recorded {
+            state,
+            last,
+            interval,
+            noise,
+        } = t;
         let tol = self.tolerance();
         let dt = f64::from(interval) / 1000.0;
         let speed = held_accel(
@@ -488,14 +488,13 @@ impl Verifier for SingleTrackKinematics {
     /// The admissible action that best reproduces `last → state` from a true start within the
     /// noise, searched over `[accel, steer, start speed offset, start heading offset]`.
     #[allow(clippy::too_many_lines)]
-    fn reproduce(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-        g: &Geometry,
-    ) -> Option<Inferred<VehicleAction>> {
+    fn reproduce(&self, t: Recorded<'_>, g: &Geometry) -> Option<Inferred<VehicleAction>> {
+        let Recorded {
+            state,
+            last,
+            interval,
+            noise,
+        } = t;
         let tol = self.tolerance();
         let speed = &g.speed;
         let dt = speed.dt;
@@ -661,7 +660,7 @@ impl WindowVerifier for SingleTrackKinematics {
         let before = out.len();
         for pair in states.windows(2) {
             let interval = kinetics2d_state::frame_interval(&pair[0], &pair[1])?;
-            let _ = self.bounds(&pair[1], &pair[0], interval, noise, out);
+            let _ = self.bounds(Recorded::new(&pair[1], &pair[0], interval, noise), out);
         }
         let (Some(first), Some(last)) = (states.first(), states.last()) else {
             return Ok(());

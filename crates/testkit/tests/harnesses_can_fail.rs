@@ -13,7 +13,7 @@ use kinetics2d_state::{
     advance_frame, clamp_opt, resolve_interval,
 };
 use kinetics2d_testkit::{Rng, batch, parallel, properties, verify};
-use kinetics2d_verify::{Check, Noise, Verifier, Violation};
+use kinetics2d_verify::{Check, Recorded, Verifier, Violation};
 
 /// The flaw the toy model has, if any (its parameters).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -154,7 +154,8 @@ impl Verifier for Toy {
     type Action = A;
     type Found = ();
 
-    fn bounds(&self, s: &State, l: &State, ms: u32, _noise: &Noise, v: &mut Out) -> Option<()> {
+    fn bounds(&self, t: Recorded<'_>, v: &mut Out) -> Option<()> {
+        let (s, l, ms) = (t.state, t.last, t.interval);
         // The reachable speeds: the last speed moved by at most 3 m/s² over the interval,
         // clipped to the range (none but the last speed itself for the flawed verifier).
         let flawed = *self.params() == Flaw::Rejects;

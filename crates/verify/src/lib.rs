@@ -44,8 +44,8 @@ pub use envelope::{
 };
 pub use noise::Noise;
 pub use report::{
-    Decision, Inferred, Report, Summary, Transition, Verifier, bounds_only, bounds_only_with,
-    report, report_with, transition_interval, verify_all_with,
+    Decision, Inferred, Recorded, Report, Summary, Transition, Verifier, bounds_only,
+    bounds_only_with, report, report_with, transition_interval, verify_all_with,
 };
 pub use sector::{Sector, fold_angle};
 pub use window::{Window, WindowVerifier, report_windows_with};

@@ -209,6 +209,33 @@ pub fn transition_interval(state: &State, last: &State, interval: Option<u32>) -
     }
 }
 
+/// One recorded transition as a model's checks see it: `last → state` over `interval` ms under
+/// the measurement noise `noise` (valid: the provided methods of [`Verifier`] validate it).
+#[derive(Clone, Copy, Debug)]
+pub struct Recorded<'a> {
+    /// The later recorded state.
+    pub state: &'a State,
+    /// The earlier recorded state.
+    pub last: &'a State,
+    /// The interval between them, ms (≥ 1).
+    pub interval: u32,
+    /// The measurement noise of both.
+    pub noise: &'a Noise,
+}
+
+impl<'a> Recorded<'a> {
+    /// `last → state` over `interval` ms under `noise`.
+    #[must_use]
+    pub fn new(state: &'a State, last: &'a State, interval: u32, noise: &'a Noise) -> Self {
+        Self {
+            state,
+            last,
+            interval,
+            noise,
+        }
+    }
+}
+
 /// A model's verification: sound necessary conditions and a full verdict, under measurement
 /// noise.
 ///
@@ -224,32 +251,17 @@ pub trait Verifier {
     /// bands of the unknowns, ...); `()` for a model without a search.
     type Found;
 
-    /// Appends to `out` every cheap necessary condition that `last → state` over `interval` ms
-    /// breaks under `noise` (a valid noise: the provided methods validate it), and returns what
-    /// the conditions found when none failed. Sound: never appends for a transition some
+    /// Appends to `out` every cheap necessary condition that the recorded transition `t` breaks,
+    /// and returns what the conditions found when none failed. Sound: never appends for a transition some
     /// admissible motion within the noise explains.
-    fn bounds(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-        out: &mut Vec<Violation>,
-    ) -> Option<Self::Found>;
+    fn bounds(&self, t: Recorded<'_>, out: &mut Vec<Violation>) -> Option<Self::Found>;
 
-    /// The admissible action that best reproduces `last → state` (which passed every condition
-    /// of [`Verifier::bounds`], with what they `found`), with its residual; `None` (the
+    /// The admissible action that best reproduces `t` (which passed every condition of
+    /// [`Verifier::bounds`], with what they `found`), with its residual; `None` (the
     /// default) for a model without a search, whose acceptances are then
     /// [`Decision::OuterBounds`].
-    fn reproduce(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-        found: &Self::Found,
-    ) -> Option<Inferred<Self::Action>> {
-        let _ = (state, last, interval, noise, found);
+    fn reproduce(&self, t: Recorded<'_>, found: &Self::Found) -> Option<Inferred<Self::Action>> {
+        let _ = (t, found);
         None
     }
 
@@ -267,7 +279,7 @@ pub trait Verifier {
         out: &mut Vec<Violation>,
     ) -> Result<()> {
         noise.validate()?;
-        let _ = self.bounds(state, last, interval, noise, out);
+        let _ = self.bounds(Recorded::new(state, last, interval, noise), out);
         Ok(())
     }
 
@@ -288,13 +300,14 @@ pub trait Verifier {
         let interval = transition_interval(state, last, interval.into())?;
         noise.validate()?;
         let mut violations = Vec::new();
-        let Some(found) = self.bounds(state, last, interval, noise, &mut violations) else {
+        let t = Recorded::new(state, last, interval, noise);
+        let Some(found) = self.bounds(t, &mut violations) else {
             return Ok(Transition::rejected(state.frame, interval, violations));
         };
         if !violations.is_empty() {
             return Ok(Transition::rejected(state.frame, interval, violations));
         }
-        let inferred = self.reproduce(state, last, interval, noise, &found);
+        let inferred = self.reproduce(t, &found);
         Ok(Transition::accepted(state.frame, interval, inferred))
     }
 

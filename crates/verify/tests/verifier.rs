@@ -3,8 +3,8 @@
 use kinetics2d_state::{State, Trajectory};
 use kinetics2d_verify::infer::{Options, solve};
 use kinetics2d_verify::{
-    Check, Decision, Inferred, Noise, Summary, Verifier, Violation, bound_violation, bounds_only,
-    bounds_only_with, report, report_with,
+    Check, Decision, Inferred, Noise, Recorded, Summary, Verifier, Violation, bound_violation,
+    bounds_only, bounds_only_with, report, report_with,
 };
 use proptest::prelude::*;
 
@@ -15,14 +15,13 @@ impl Verifier for Toy {
     type Action = f64;
     type Found = f64;
 
-    fn bounds(
-        &self,
-        state: &State,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-        out: &mut Vec<Violation>,
-    ) -> Option<f64> {
+    fn bounds(&self, t: Recorded<'_>, out: &mut Vec<Violation>) -> Option<f64> {
+        let Recorded {
+            state,
+            last,
+            interval,
+            noise,
+        } = t;
         let dt = f64::from(interval) / 1000.0;
         let speed = (state.x() - last.x()) / dt;
         out.extend(bound_violation(
@@ -43,14 +42,7 @@ impl Verifier for Toy {
         out.is_empty().then_some(speed)
     }
 
-    fn reproduce(
-        &self,
-        _: &State,
-        _: &State,
-        _: u32,
-        _: &Noise,
-        &speed: &f64,
-    ) -> Option<Inferred<f64>> {
+    fn reproduce(&self, _: Recorded<'_>, &speed: &f64) -> Option<Inferred<f64>> {
         Some(Inferred {
             action: speed.clamp(0.0, 10.0),
             residual: 0.0,
