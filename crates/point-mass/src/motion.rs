@@ -138,6 +138,7 @@ fn heading_of(velocity: DVec2, previous: f64) -> f64 {
 
 /// The first time in `[0, t]` at which `|v + a s|` leaves `range` (or `t` if it never does).
 /// `v` is inside the range.
+#[inline]
 fn limit_time(v: DVec2, a: DVec2, t: f64, range: Bounds) -> f64 {
     let mut first = t;
     // Above the maximum: |v(s)|² is convex, so it exceeds the maximum inside [0, t] iff it does

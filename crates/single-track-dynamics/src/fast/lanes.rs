@@ -44,15 +44,21 @@ impl SingleTrackDynamics {
         // The step constants of each lane, one column per field, as the scalar step computes
         // them, and the lane's fast speed.
         let h_max = schedule.max_h();
-        let mut inputs = [DynamicInput::default(); LANES];
+        // Built in place (not a default array overwritten: the inputs are large).
+        let inputs: [DynamicInput; LANES] = core::array::from_fn(|i| {
+            if i < n {
+                self.input(self.limits().clip(VehicleAction::new(accels[i], steers[i])))
+            } else {
+                DynamicInput::default()
+            }
+        });
         let mut fast = [[0.0; LANES]; FAST_FIELDS];
         let (mut accel, mut v_fast) = ([0.0; LANES], [0.0; LANES]);
-        for i in 0..n {
-            let input = self.input(self.limits().clip(VehicleAction::new(accels[i], steers[i])));
-            for (col, v) in fast.iter_mut().zip(FastInput::new(&input).to_array()) {
+        for (i, input) in inputs[..n].iter().enumerate() {
+            for (col, v) in fast.iter_mut().zip(FastInput::new(input).to_array()) {
                 col[i] = v;
             }
-            (inputs[i], accel[i], v_fast[i]) = (input, input.accel, input.fast_speed(h_max));
+            (accel[i], v_fast[i]) = (input.accel, input.fast_speed(h_max));
         }
         let lane_state =
             |s: &[[f64; LANES]; 6], i: usize| -> [f64; 6] { core::array::from_fn(|k| s[k][i]) };
