@@ -68,7 +68,7 @@ pub trait Real:
 
     /// Every lane `x`.
     fn splat(x: f64) -> Self;
-    /// Arctangent (see [`crate::atan`]).
+    /// Arctangent (see [`crate::atan`](fn@crate::atan)).
     #[must_use]
     fn atan(self) -> Self;
     /// Sine (see [`crate::sin`]).
