@@ -43,6 +43,7 @@ use std::io::{Read, Write};
 use std::path::Path;
 use std::time::{Duration, Instant};
 
+pub mod dataset;
 pub mod demo;
 pub mod models;
 pub mod output;
@@ -50,12 +51,16 @@ pub mod params_help;
 pub mod plot;
 pub mod progress;
 pub mod scenario;
+pub mod stats;
 pub mod table;
+pub mod tracks;
 pub mod trajectory;
 
+use kinetics2d::verify::Noise;
 use models::Model;
 use progress::Progress;
 use scenario::{ModelSpec, SimulateFile, VerifyFile};
+pub use stats::StatsOptions;
 
 /// A bad input: the field (a JSON path such as `model.lf`, or the file) and what is wrong.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -129,6 +134,29 @@ pub fn read_file(flag: &str, file: &str) -> Result<Vec<u8>, CliError> {
             .map_err(|e| CliError::new(format!("{flag} {file}"), format!("cannot read: {e}")))?;
     }
     Ok(bytes)
+}
+
+/// Opens `FILE` (`-` is standard input) for reading as a stream, with its size when known
+/// (for the progress bar).
+///
+/// # Errors
+/// A [`CliError`] at `FILE {file}` when it cannot be opened (missing, a directory, no
+/// permission).
+pub fn open_input(file: &str) -> Result<(Box<dyn Read>, Option<u64>), CliError> {
+    if file == "-" {
+        return Ok((Box::new(std::io::stdin()), None));
+    }
+    let path = Path::new(file);
+    if path.is_dir() {
+        return Err(CliError::new(
+            format!("FILE {file}"),
+            "is a directory, not a file",
+        ));
+    }
+    let f = std::fs::File::open(path)
+        .map_err(|e| CliError::new(format!("FILE {file}"), format!("cannot read: {e}")))?;
+    let size = f.metadata().ok().map(|m| m.len());
+    Ok((Box::new(f), size))
 }
 
 /// How long each phase of `simulate` took.
@@ -326,14 +354,129 @@ pub(crate) fn display_name(name: &str) -> &str {
     }
 }
 
+/// The format of `verify`'s (and `stats`') input.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum InputFormat {
+    /// By the file's extension: `.jsonl` or `.ndjson` JSON Lines, `.csv` CSV, otherwise (and
+    /// standard input) JSON.
+    #[default]
+    Auto,
+    /// One JSON document: `{"model", "states"}` or `{"model", "tracks"}`.
+    Json,
+    /// JSON Lines: one track `{"id", "states"}` a line; the model from `--model FILE`.
+    Jsonl,
+    /// CSV: one state a row, columns by `--columns`; the model from `--model FILE`.
+    Csv,
+}
+
+impl InputFormat {
+    /// The format of the file called `name` (resolving [`InputFormat::Auto`] by extension).
+    #[must_use]
+    pub fn resolve(self, name: &str) -> Self {
+        match self {
+            Self::Auto => {
+                let lower = name.to_ascii_lowercase();
+                if lower.ends_with(".jsonl") || lower.ends_with(".ndjson") {
+                    Self::Jsonl
+                } else if lower.ends_with(".csv") {
+                    Self::Csv
+                } else {
+                    Self::Json
+                }
+            }
+            other => other,
+        }
+    }
+}
+
+/// The `--noise-*` flags: each replaces the file's field.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct NoiseFlags {
+    /// `--noise-position`, m.
+    pub position: Option<f64>,
+    /// `--noise-heading`, rad.
+    pub heading: Option<f64>,
+    /// `--noise-speed`, m/s.
+    pub speed: Option<f64>,
+    /// `--noise-yaw-rate`, rad/s.
+    pub yaw_rate: Option<f64>,
+    /// `--noise-slip-angle`, rad.
+    pub slip_angle: Option<f64>,
+    /// `--noise-wheel-speed`, rad/s.
+    pub wheel_speed: Option<f64>,
+}
+
+impl NoiseFlags {
+    /// `base` with every flag given replacing its field, validated.
+    ///
+    /// # Errors
+    /// A [`CliError`] at the flag for a NaN or negative value, at `noise.FIELD` for a file's
+    /// negative bound.
+    pub fn apply(&self, base: Noise) -> Result<Noise, CliError> {
+        base.validate().map_err(|e| state_error(&e))?;
+        let mut noise = base;
+        for (flag, value, slot) in [
+            ("--noise-position", self.position, &mut noise.position),
+            ("--noise-heading", self.heading, &mut noise.heading),
+            ("--noise-speed", self.speed, &mut noise.speed),
+            ("--noise-yaw-rate", self.yaw_rate, &mut noise.yaw_rate),
+            ("--noise-slip-angle", self.slip_angle, &mut noise.slip_angle),
+            (
+                "--noise-wheel-speed",
+                self.wheel_speed,
+                &mut noise.wheel_speed,
+            ),
+        ] {
+            if let Some(v) = value {
+                if v.is_nan() || v < 0.0 {
+                    return Err(CliError::new(
+                        flag,
+                        format!("must be a number >= 0 (inf: not measured), got {v}"),
+                    ));
+                }
+                *slot = v;
+            }
+        }
+        Ok(noise)
+    }
+}
+
+/// A model-crate error as a [`CliError`] at the field it names (`noise.position`).
+fn state_error(err: &kinetics2d::state::Error) -> CliError {
+    use kinetics2d::state::Error;
+    let field = match err {
+        Error::NonFinite { field, .. } | Error::Negative { field, .. } => (*field).to_owned(),
+        _ => "input".to_owned(),
+    };
+    CliError::new(field, err.to_string())
+}
+
 /// What `verify` does besides checking the file.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct VerifyOptions<'a> {
     /// The model from another file (`--model FILE`: a model object, or any document with a
-    /// `model`, such as the scenario), replacing the file's own.
+    /// `model`, such as the scenario, and then also its `noise`), replacing the file's own.
     pub model: Option<Source<'a>>,
     /// Draw a progress bar on stderr when the verification takes long.
     pub progress: bool,
+    /// The input's name, for errors and to resolve [`InputFormat::Auto`] (`-`: standard
+    /// input; empty: `input`).
+    pub name: &'a str,
+    /// The input's format.
+    pub format: InputFormat,
+    /// The `--noise-*` flags.
+    pub noise: NoiseFlags,
+    /// CSV: `--columns key=header,...` ([`dataset::ColumnMap`]).
+    pub columns: Option<&'a str>,
+    /// CSV: the time column's unit (`--time-unit`).
+    pub time_unit: dataset::TimeUnit,
+    /// Make headings and speeds from the positions (`--derive`).
+    pub derive: bool,
+    /// The participant's largest `|p''|`, m/s², for the noise of derived values
+    /// (`--derive-accel`; default: the model's own bound).
+    pub derive_accel: Option<f64>,
+    /// Leave the tracks out of a many-track output (`--summary-only`).
+    pub summary_only: bool,
 }
 
 /// `kinetics2d verify`: parses the file `input` (model and states), checks each consecutive
@@ -347,7 +490,8 @@ pub fn run_verify<W: Write, E: Write>(input: &[u8], out: W, diag: E) -> Result<b
     run_verify_with(input, &VerifyOptions::default(), out, diag)
 }
 
-/// [`run_verify`] with a model from another file and a progress bar.
+/// [`run_verify`] with every option (a model from another file, noise, the input's format,
+/// derived headings and speeds, a progress bar).
 ///
 /// # Errors
 /// As [`run_verify`], and for a `--model` file without a model.
@@ -355,36 +499,225 @@ pub fn run_verify_with<W: Write, E: Write>(
     input: &[u8],
     options: &VerifyOptions<'_>,
     out: W,
+    diag: E,
+) -> Result<bool, CliError> {
+    run_verify_reader(input, None, options, out, diag)
+}
+
+/// A reader that counts the bytes read, for the progress of a stream.
+struct Counting<R> {
+    inner: R,
+    count: std::rc::Rc<std::cell::Cell<usize>>,
+}
+
+impl<R: Read> Read for Counting<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        self.count.set(self.count.get() + n);
+        Ok(n)
+    }
+}
+
+/// [`run_verify_with`] on a reader: JSON is read whole, JSON Lines and CSV stream (a file
+/// larger than memory works), `size` (bytes, when known) sizing the progress bar.
+///
+/// # Errors
+/// As [`run_verify_with`].
+pub fn run_verify_reader<R: Read, W: Write, E: Write>(
+    input: R,
+    size: Option<u64>,
+    options: &VerifyOptions<'_>,
+    out: W,
     mut diag: E,
 ) -> Result<bool, CliError> {
     let start = Instant::now();
-    let file: VerifyFile = scenario::parse_document(input)?;
-    let spec = match (options.model, file.model) {
-        (Some(source), _) => model_from_file(source)?,
-        (None, Some(model)) => scenario::parse_model(model)?,
-        (None, None) => {
-            return Err(CliError::new(
-                "model",
-                "missing: the file has no `model` (or give --model FILE)",
-            ));
+    let name = match options.name {
+        "" => "input",
+        other => other,
+    };
+    let format = options.format.resolve(name);
+    if format != InputFormat::Csv && options.columns.is_some() {
+        return Err(CliError::new("--columns", "applies to CSV input only"));
+    }
+    let from_file = options.model.map(model_from_file).transpose()?;
+    let mut warnings = Vec::new();
+    let derive = dataset::Derive(options.derive);
+    let file_noise = from_file.as_ref().and_then(|f| f.1);
+    let settings = |noise: Option<Noise>| -> Result<tracks::Settings, CliError> {
+        let base = noise.or(file_noise).unwrap_or(Noise::NONE);
+        Ok(tracks::Settings {
+            noise: options.noise.apply(base)?,
+            derive: options.derive.then_some(options.derive_accel),
+            summary_only: options.summary_only,
+        })
+    };
+    let count = std::rc::Rc::new(std::cell::Cell::new(0usize));
+    let reader = Counting {
+        inner: input,
+        count: count.clone(),
+    };
+    let position = || count.get();
+    let stream_progress = || {
+        Progress::since(
+            "bytes",
+            size.and_then(|s| usize::try_from(s).ok()).unwrap_or(0),
+            options.progress && size.is_some(),
+            start,
+        )
+    };
+    let valid = match format {
+        InputFormat::Jsonl | InputFormat::Csv => {
+            let Some((spec, _)) = &from_file else {
+                return Err(CliError::new(
+                    "--model",
+                    "missing: JSON Lines and CSV hold no model (give --model FILE)",
+                ));
+            };
+            let model = Model::build(spec, &mut warnings)?;
+            let settings = settings(None)?;
+            let prepared = tracks::Prepared::new(&model, &settings, &mut warnings)?;
+            let mut progress = stream_progress();
+            let valid = if format == InputFormat::Jsonl {
+                let mut source =
+                    dataset::JsonlReader::new(std::io::BufReader::new(reader), name, derive);
+                tracks::run(
+                    &model,
+                    &mut source,
+                    &prepared,
+                    options.summary_only,
+                    out,
+                    &mut progress,
+                    &position,
+                )?
+            } else {
+                let map = dataset::ColumnMap::parse(options.columns.unwrap_or(""))?;
+                let mut source =
+                    dataset::CsvReader::new(reader, name, &map, options.time_unit, derive)?;
+                tracks::run(
+                    &model,
+                    &mut source,
+                    &prepared,
+                    options.summary_only,
+                    out,
+                    &mut progress,
+                    &position,
+                )?
+            };
+            progress.finish();
+            warnings.extend(model.unchecked_notes());
+            valid
+        }
+        InputFormat::Json | InputFormat::Auto => {
+            let mut bytes = Vec::new();
+            let mut reader = reader;
+            reader
+                .read_to_end(&mut bytes)
+                .map_err(|e| CliError::new(name, format!("cannot read: {e}")))?;
+            let file: VerifyFile = scenario::parse_document(&bytes)?;
+            drop(bytes);
+            let spec = match (from_file, file.model) {
+                (Some((spec, _)), _) => spec,
+                (None, Some(model)) => scenario::parse_model(model)?,
+                (None, None) => {
+                    return Err(CliError::new(
+                        "model",
+                        "missing: the file has no `model` (or give --model FILE)",
+                    ));
+                }
+            };
+            let model = Model::build(&spec, &mut warnings)?;
+            let settings = settings(file.noise)?;
+            let prepared = tracks::Prepared::new(&model, &settings, &mut warnings)?;
+            let valid = match (file.states, file.tracks) {
+                (Some(_), Some(_)) => {
+                    return Err(CliError::new(
+                        "tracks",
+                        "give either `states` (one trajectory) or `tracks`, not both",
+                    ));
+                }
+                (None, None) => {
+                    return Err(CliError::new(
+                        "states",
+                        "missing: the file has neither `states` nor `tracks`",
+                    ));
+                }
+                (None, Some(list)) => {
+                    if file.initial_state.is_some() {
+                        return Err(CliError::new(
+                            "initial_state",
+                            "goes with `states`, not with `tracks`",
+                        ));
+                    }
+                    if list.is_empty() {
+                        return Err(CliError::new("tracks", "must hold at least one track"));
+                    }
+                    let list = list
+                        .into_iter()
+                        .enumerate()
+                        .map(|(i, t)| (t.id, format!("tracks[{i}].states"), t.states))
+                        .collect();
+                    let mut source = dataset::DocumentTracks::new(list, derive);
+                    let mut progress = Progress::hidden();
+                    tracks::run(
+                        &model,
+                        &mut source,
+                        &prepared,
+                        options.summary_only,
+                        out,
+                        &mut progress,
+                        &|| 0,
+                    )?
+                }
+                (Some(states), None) => verify_one(
+                    &model,
+                    file.initial_state.as_ref(),
+                    &states,
+                    &prepared,
+                    derive,
+                    options.progress,
+                    start,
+                    out,
+                )?,
+            };
+            warnings.extend(model.unchecked_notes());
+            valid
         }
     };
-    let mut warnings = Vec::new();
-    let model = Model::build(&spec, &mut warnings)?;
-    let mut states = Vec::with_capacity(file.states.len() + 1);
-    if let Some(first) = &file.initial_state {
-        states.push(first.to_state("initial_state")?);
+    write_warnings(&mut diag, &warnings);
+    Ok(valid)
+}
+
+/// The one-trajectory form of `verify`: `{"valid", "transitions"}`.
+#[allow(clippy::too_many_arguments)]
+fn verify_one<W: Write>(
+    model: &Model,
+    initial: Option<&scenario::RecordedState>,
+    recorded: &[scenario::RecordedState],
+    prepared: &tracks::Prepared,
+    derive: dataset::Derive,
+    progress: bool,
+    start: Instant,
+    out: W,
+) -> Result<bool, CliError> {
+    if recorded.is_empty() {
+        return Err(CliError::new("states", "must hold at least one state"));
     }
-    let offset = states.len();
-    for (i, s) in file.states.iter().enumerate() {
-        let state = s.to_state(&format!("states[{i}]"))?;
+    let mut states = Vec::with_capacity(recorded.len() + 1);
+    let mut from_velocity = Vec::with_capacity(recorded.len() + 1);
+    if let Some(first) = initial {
+        let (state, made) = dataset::to_state(first, derive, &|f| format!("initial_state.{f}"))?;
+        states.push(state);
+        from_velocity.push(made);
+    }
+    for (i, r) in recorded.iter().enumerate() {
+        let (state, made) = dataset::to_state(r, derive, &|f| format!("states[{i}].{f}"))?;
+        let previous = if i == 0 {
+            "initial_state".to_owned()
+        } else {
+            format!("states[{}]", i - 1)
+        };
         if let Some(last) = states.last() {
             if state.frame <= last.frame {
-                let previous = if i == 0 {
-                    "initial_state".to_owned()
-                } else {
-                    format!("states[{}]", i - 1)
-                };
                 return Err(CliError::new(
                     format!("states[{i}].frame"),
                     format!(
@@ -395,18 +728,23 @@ pub fn run_verify_with<W: Write, E: Write>(
             }
         }
         states.push(state);
+        from_velocity.push(made);
     }
-    if file.states.is_empty() {
-        return Err(CliError::new("states", "must hold at least one state"));
-    }
-    let mut progress = Progress::since("transitions", states.len() - 1, options.progress, start);
-    let transitions = model.verify_all_with(&states, &mut progress).map_err(|e| {
-        // Re-index errors onto `states` when an initial state came first.
-        if offset == 1 { renumber(e) } else { e }
-    })?;
+    let offset = usize::from(initial.is_some());
+    let extra = prepared.state_noise(&mut states, &from_velocity);
+    let base = prepared.noise();
+    let noise = |i: usize| match &extra {
+        Some(e) => base.plus(&e[i - 1].max(&e[i])),
+        None => base,
+    };
+    let mut progress = Progress::since("transitions", states.len() - 1, progress, start);
+    let transitions = model
+        .verify_all_noisy(&states, &noise, &mut progress)
+        .map_err(|e| {
+            // Re-index errors onto `states` when an initial state came first.
+            if offset == 1 { renumber(e) } else { e }
+        })?;
     progress.finish();
-    warnings.extend(model.unchecked_notes());
-    write_warnings(&mut diag, &warnings);
     let valid = transitions.iter().all(|t| t.valid);
     output::write_document(
         out,
@@ -419,25 +757,35 @@ pub fn run_verify_with<W: Write, E: Write>(
     Ok(valid)
 }
 
-/// The model of a `--model FILE`: a model object (with a `type`), or a document with a
-/// `model` (a scenario, a `simulate` output).
-fn model_from_file(source: Source<'_>) -> Result<ModelSpec, CliError> {
+/// The model of a `--model FILE` (a model object with a `type`, or a document with a
+/// `model`: a scenario, a `simulate` output), and the document's `noise` if it has one.
+fn model_from_file(source: Source<'_>) -> Result<(ModelSpec, Option<Noise>), CliError> {
     let field = format!("--model {}", source.name);
     let value: serde_json::Value = scenario::parse_document(source.bytes)
         .map_err(|e| CliError::new(format!("{field}: {}", e.field), e.message))?;
-    let model = match value {
+    let (model, noise) = match value {
         serde_json::Value::Object(mut map) if !map.contains_key("type") => {
-            map.remove("model").ok_or_else(|| {
+            let model = map.remove("model").ok_or_else(|| {
                 CliError::new(
                     &field,
                     "neither a model object (no `type`) nor a file with a `model`",
                 )
-            })?
+            })?;
+            let noise = match map.remove("noise") {
+                None => None,
+                Some(v) => Some(
+                    serde_path_to_error::deserialize::<_, Noise>(v)
+                        .map_err(|e| scenario::path_error("noise", &e))
+                        .map_err(|e| CliError::new(format!("{field}: {}", e.field), e.message))?,
+                ),
+            };
+            (model, noise)
         }
-        other => other,
+        other => (other, None),
     };
-    scenario::parse_model(model)
-        .map_err(|e| CliError::new(format!("{field}: {}", e.field), e.message))
+    let spec = scenario::parse_model(model)
+        .map_err(|e| CliError::new(format!("{field}: {}", e.field), e.message))?;
+    Ok((spec, noise))
 }
 
 /// `kinetics2d plot`: draws the states of every `inputs` file (a `simulate` output, a

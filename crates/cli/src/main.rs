@@ -9,7 +9,10 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
-use kinetics2d_cli::{CliError, Format, SimulateOptions, Source, VerifyOptions};
+use kinetics2d_cli::dataset::TimeUnit;
+use kinetics2d_cli::{
+    CliError, Format, InputFormat, NoiseFlags, SimulateOptions, Source, StatsOptions, VerifyOptions,
+};
 
 const EXAMPLES: &str = "\
 Examples:
@@ -19,6 +22,8 @@ Examples:
   cat scenario.json | kinetics2d simulate -
   kinetics2d simulate scenario.json | kinetics2d verify -
   kinetics2d verify recorded.json              # exit 0 valid, 1 invalid, 2 bad input
+  kinetics2d stats tracks.jsonl                # a recording's consistency, to choose the noise
+  kinetics2d verify --model car.json --noise-position 0.1 tracks.jsonl
   kinetics2d plot out.json recorded.json -o compare.svg
 
 A scenario file:
@@ -61,18 +66,45 @@ An actions CSV (one row per step; an empty interval is the model's):
   0.5,0.05,50";
 
 const VERIFY_ABOUT: &str = "\
-Check that each state of a trajectory can follow its predecessor under the model.
+Check that each state of a trajectory, or of many tracks, can follow its predecessor under the
+model, within the recording's measurement noise.
 
 Reads {\"model\": {...}, \"states\": [...]} (an optional \"initial_state\" comes first; a
 `simulate` output is such a file as it is) and prints {\"valid\": bool, \"transitions\":
-[{\"frame\", \"valid\", \"violations\"}]}. Exit code 0 when every transition is valid, 1
-otherwise. Stderr says which checks cannot fire because a range is missing (\"no accel_range:
+[{\"frame\", \"valid\", \"decided_by\", \"inferred\", \"violations\"}]}: decided_by is
+reproduced (an admissible action, in inferred with its residual, explains the transition),
+outer_bounds (not proven impossible) or rejected (the first violation names the check, its
+value and limit). {\"model\", \"tracks\": [{\"id\", \"states\"}]}, JSON Lines (one track a line)
+and CSV (one state a row, --columns) print {\"tracks\": [{\"id\", \"valid\", \"transitions\"}],
+\"summary\": {...}, \"valid\"}, the tracks verified in parallel; JSON Lines and CSV stream and
+take the model from --model FILE. \"noise\": {\"position\": m, \"heading\": rad, \"speed\": m/s}
+(or --noise-*) is the recording's measurement noise (default none); `kinetics2d stats FILE`
+helps choose it. Exit code 0 when every transition is valid, 1 otherwise, 2 on bad input.
+Stderr says which checks cannot fire because a range is missing (\"no accel_range:
 accelerations are not checked\"): valid then means valid under the checks that ran.";
 
 const VERIFY_EXAMPLES: &str = "\
 Examples:
   kinetics2d simulate s.json | kinetics2d verify -      # the scenario's own model and ranges
-  kinetics2d verify --model s.json recorded.json         # a recording under the scenario's model";
+  kinetics2d verify --model s.json recorded.json         # a recording under the scenario's model
+  kinetics2d verify --model car.json --format jsonl --noise-position 0.1 \\
+      --noise-heading 0.05 --noise-speed 0.5 tracks.jsonl
+  kinetics2d verify --model walker.json --derive --noise-position 0.05 \\
+      --columns id=track_id,time=timestamp_ms,x=x,y=y --summary-only tracks.csv";
+
+const STATS_ABOUT: &str = "\
+Print a recording's own consistency statistics, to choose verify's noise bounds.
+
+Per transition: positions against velocities |dp - (v0+v1) T/2|, the mean speed the positions
+imply against the recorded speeds, the direction of travel against the mean heading, the speed
+change |dv|/T and the acceleration 2|dp - v0 T|/T^2 the positions imply, each as p50, p90, p99
+and max; then a starting noise. Reads what verify reads (JSON, JSON Lines, CSV with --columns);
+no model is needed.";
+
+const STATS_EXAMPLES: &str = "\
+Examples:
+  kinetics2d stats tracks.jsonl
+  kinetics2d stats --columns id=track_id,time=timestamp_ms,heading=psi_rad,vx=vx,vy=vy tracks.csv";
 
 const PLOT_ABOUT: &str = "\
 Draw one or more trajectories over each other: the figure of `simulate --plot`.
@@ -100,6 +132,48 @@ struct Cli {
     quiet: bool,
     #[command(subcommand)]
     command: Command,
+}
+
+/// The format of `verify`'s and `stats`' input.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum InFormat {
+    /// By the file's extension: .jsonl or .ndjson JSON Lines, .csv CSV, otherwise JSON.
+    Auto,
+    /// One JSON document (states or tracks).
+    Json,
+    /// JSON Lines: one track {"id", "states"} a line.
+    Jsonl,
+    /// CSV: one state a row.
+    Csv,
+}
+
+impl InFormat {
+    fn format(self) -> InputFormat {
+        match self {
+            Self::Auto => InputFormat::Auto,
+            Self::Json => InputFormat::Json,
+            Self::Jsonl => InputFormat::Jsonl,
+            Self::Csv => InputFormat::Csv,
+        }
+    }
+}
+
+/// The unit of a CSV time column.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum TimeUnitArg {
+    /// Whole milliseconds.
+    Ms,
+    /// Seconds (rounded to the nearest millisecond).
+    S,
+}
+
+impl TimeUnitArg {
+    fn unit(self) -> TimeUnit {
+        match self {
+            Self::Ms => TimeUnit::Millis,
+            Self::S => TimeUnit::Seconds,
+        }
+    }
 }
 
 /// The format of `simulate`'s output.
@@ -144,14 +218,80 @@ enum Command {
         after_help = VERIFY_EXAMPLES,
     )]
     Verify {
-        /// The file (JSON): a `simulate` output, or a model with states; `-` reads standard
-        /// input.
+        /// The file: a `simulate` output or a model with states or tracks (JSON), JSON Lines
+        /// (one track a line) or CSV (one state a row); `-` reads standard input.
         #[arg(value_name = "FILE")]
         file: String,
         /// Take the model from this file instead: a model object, or any file with a `model`
-        /// (the scenario, a `simulate` output).
+        /// (the scenario, a `simulate` output; its `noise`, if any, too). Required for JSON
+        /// Lines and CSV.
         #[arg(long, value_name = "FILE")]
         model: Option<String>,
+        /// The input's format; `auto`: by the extension (.jsonl/.ndjson, .csv, else JSON).
+        #[arg(long, value_enum, default_value = "auto", value_name = "FORMAT")]
+        format: InFormat,
+        /// Position noise of the recordings, m (Euclidean): replaces the file's `noise.position`.
+        #[arg(long, value_name = "M")]
+        noise_position: Option<f64>,
+        /// Heading noise, rad (point mass: the velocity's direction).
+        #[arg(long, value_name = "RAD")]
+        noise_heading: Option<f64>,
+        /// Speed noise, m/s (point mass: the velocity's norm).
+        #[arg(long, value_name = "M/S")]
+        noise_speed: Option<f64>,
+        /// Yaw-rate noise, rad/s, where states carry a yaw rate (`inf`: not measured).
+        #[arg(long, value_name = "RAD/S")]
+        noise_yaw_rate: Option<f64>,
+        /// Slip-angle noise, rad, where states carry a slip angle.
+        #[arg(long, value_name = "RAD")]
+        noise_slip_angle: Option<f64>,
+        /// Wheel-speed noise, rad/s, where states carry wheel speeds.
+        #[arg(long, value_name = "RAD/S")]
+        noise_wheel_speed: Option<f64>,
+        /// CSV columns as key=header pairs (keys: id, time, x, y, heading, speed, vx, vy,
+        /// accel, yaw_rate, slip_angle, omega_front, omega_rear; default: each key's own name,
+        /// time in `frame`), e.g. id=track_id,time=timestamp_ms,heading=psi_rad.
+        #[arg(long, value_name = "KEY=COLUMN,...")]
+        columns: Option<String>,
+        /// The unit of the CSV time column.
+        #[arg(long, value_enum, default_value = "ms", value_name = "UNIT")]
+        time_unit: TimeUnitArg,
+        /// Make headings and speeds from the positions (central differences, the heading held
+        /// below 0.2 m/s), their noise propagated from the position noise.
+        #[arg(long)]
+        derive: bool,
+        /// With --derive: the participant's largest acceleration, lateral included, m/s²
+        /// (default: the model's own bound).
+        #[arg(long, value_name = "M/S2", requires = "derive")]
+        derive_accel: Option<f64>,
+        /// Print only the summary of a many-track run, not every transition.
+        #[arg(long)]
+        summary_only: bool,
+        /// Threads verifying tracks (default: one per core).
+        #[arg(long, value_name = "N")]
+        threads: Option<usize>,
+    },
+    #[command(
+        about = STATS_ABOUT.lines().next(),
+        long_about = STATS_ABOUT,
+        after_help = STATS_EXAMPLES,
+    )]
+    Stats {
+        /// The recording: JSON (states or tracks), JSON Lines or CSV; `-` reads standard input.
+        #[arg(value_name = "FILE")]
+        file: String,
+        /// The input's format; `auto`: by the extension.
+        #[arg(long, value_enum, default_value = "auto", value_name = "FORMAT")]
+        format: InFormat,
+        /// CSV columns as key=header pairs (as `verify --columns`).
+        #[arg(long, value_name = "KEY=COLUMN,...")]
+        columns: Option<String>,
+        /// The unit of the CSV time column.
+        #[arg(long, value_enum, default_value = "ms", value_name = "UNIT")]
+        time_unit: TimeUnitArg,
+        /// Make headings and speeds from the positions first (as `verify --derive`).
+        #[arg(long)]
+        derive: bool,
     },
     #[command(
         about = PLOT_ABOUT.lines().next(),
@@ -245,13 +385,37 @@ fn run(cli: Cli) -> Result<ExitCode, CliError> {
             kinetics2d_cli::run_simulate_with(&bytes, &options, stdout.lock(), stderr.lock())?;
             Ok(ExitCode::SUCCESS)
         }
-        Command::Verify { file, model } => {
+        Command::Verify {
+            file,
+            model,
+            format,
+            noise_position,
+            noise_heading,
+            noise_speed,
+            noise_yaw_rate,
+            noise_slip_angle,
+            noise_wheel_speed,
+            columns,
+            time_unit,
+            derive,
+            derive_accel,
+            summary_only,
+            threads,
+        } => {
             one_stdin(
                 [("FILE", file.as_str())]
                     .into_iter()
                     .chain(model.as_deref().map(|m| ("--model", m))),
             )?;
-            let bytes = kinetics2d_cli::read_input(&file)?;
+            if let Some(n) = threads {
+                if n == 0 {
+                    return Err(CliError::new("--threads", "must be at least 1"));
+                }
+                // The first pool built in this process: it cannot already exist.
+                let _ = rayon::ThreadPoolBuilder::new()
+                    .num_threads(n)
+                    .build_global();
+            }
             let model_bytes = model
                 .as_deref()
                 .map(|m| kinetics2d_cli::read_file("--model", m))
@@ -262,14 +426,53 @@ fn run(cli: Cli) -> Result<ExitCode, CliError> {
                     .zip(model_bytes.as_deref())
                     .map(|(name, bytes)| Source { name, bytes }),
                 progress,
+                name: &file,
+                format: format.format(),
+                noise: NoiseFlags {
+                    position: noise_position,
+                    heading: noise_heading,
+                    speed: noise_speed,
+                    yaw_rate: noise_yaw_rate,
+                    slip_angle: noise_slip_angle,
+                    wheel_speed: noise_wheel_speed,
+                },
+                columns: columns.as_deref(),
+                time_unit: time_unit.unit(),
+                derive,
+                derive_accel,
+                summary_only,
             };
-            let valid =
-                kinetics2d_cli::run_verify_with(&bytes, &options, stdout.lock(), stderr.lock())?;
+            let (reader, size) = kinetics2d_cli::open_input(&file)?;
+            let valid = kinetics2d_cli::run_verify_reader(
+                reader,
+                size,
+                &options,
+                stdout.lock(),
+                stderr.lock(),
+            )?;
             Ok(if valid {
                 ExitCode::SUCCESS
             } else {
                 ExitCode::from(1)
             })
+        }
+        Command::Stats {
+            file,
+            format,
+            columns,
+            time_unit,
+            derive,
+        } => {
+            let options = StatsOptions {
+                name: &file,
+                format: format.format(),
+                columns: columns.as_deref(),
+                time_unit: time_unit.unit(),
+                derive,
+            };
+            let (reader, _) = kinetics2d_cli::open_input(&file)?;
+            kinetics2d_cli::stats::run_stats(reader, &options, stdout.lock())?;
+            Ok(ExitCode::SUCCESS)
         }
         Command::Plot { files, output } => {
             one_stdin(files.iter().map(|f| ("FILE", f.as_str())))?;

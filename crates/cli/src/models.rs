@@ -11,11 +11,12 @@ use kinetics2d::single_track_kinematics::SingleTrackKinematics;
 use kinetics2d::state::{DVec2, Error, PhysicsModel, State, VehicleAction, frame_interval};
 use kinetics2d::tire::MagicFormula;
 
-use kinetics2d_verify::Verifier;
+use kinetics2d_verify::derive::MotionBounds;
+use kinetics2d_verify::{Check, Decision, Noise, Summary, Track, Verifier, report_track_with};
 
 use crate::CliError;
 use crate::progress::Progress;
-use crate::scenario::{ActionInput, ModelSpec};
+use crate::scenario::{ActionInput, ModelSpec, TrackId};
 
 /// Which optional state fields a model reports (the JSON shape of its states).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -43,13 +44,22 @@ pub enum Model {
 /// One failed check of a transition.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Violation {
-    /// The check's name, as the verify crate spells it (`speed`, `accel`, `velocity_change`,
-    /// `heading`, `displacement`, `reproduction`, ...).
-    pub check: &'static str,
+    /// The check (its name, as the verify crate spells it: `speed`, `accel`,
+    /// `velocity_change`, `heading`, `displacement`, `reproduction`, ...).
+    pub check: Check,
     /// The value found (`None` when the model does not say, or it is not a number).
     pub value: Option<f64>,
     /// The limit it broke (`None` when the model does not say).
     pub limit: Option<f64>,
+}
+
+/// The action a transition was reproduced with (or the best one found).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InferredAction {
+    /// `[ax, ay]` (m/s², point mass) or `[accel, steer]` (m/s², rad).
+    pub action: [f64; 2],
+    /// The largest end-state error over what the noise allows (≤ 1: reproduced).
+    pub residual: f64,
 }
 
 /// The verdict on one transition.
@@ -59,8 +69,21 @@ pub struct Transition {
     pub frame: i64,
     /// Whether the model accepts the transition.
     pub valid: bool,
-    /// The checks that failed (empty when valid).
+    /// How the verdict was reached: reproduced, outer bounds, rejected.
+    pub decided_by: Decision,
+    /// The reproducing action (or the best found), if the search ran.
+    pub inferred: Option<InferredAction>,
+    /// The checks that failed (empty when valid), the deciding one first.
     pub violations: Vec<Violation>,
+}
+
+/// The verdicts of one track and their counts.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrackVerdict {
+    /// Every transition's verdict, in frame order.
+    pub transitions: Vec<Transition>,
+    /// Their counts (one track).
+    pub summary: Summary,
 }
 
 /// What a simulation produced: `N + 1` states and `N` applied (clipped) actions.
@@ -245,11 +268,55 @@ impl Model {
         }
     }
 
-    /// Checks one transition `last → state` over its frame difference.
+    /// What every motion of the model allows of its path, for derived headings and speeds
+    /// ([`Verifier::motion_bounds`]).
+    #[must_use]
+    pub fn motion_bounds(&self) -> MotionBounds {
+        match self {
+            Model::PointMass(m) => m.motion_bounds(),
+            Model::Kinematics(m) => m.motion_bounds(),
+            Model::Dynamics(m) => m.motion_bounds(),
+            Model::Drift(m) => m.as_ref().motion_bounds(),
+        }
+    }
+
+    /// Verifies every track under `noise` (plus each track's per-state noise), in parallel
+    /// over rayon's threads, the verdicts in the tracks' order.
+    ///
+    /// # Errors
+    /// The first failing track's index and error.
+    pub fn verify_tracks(
+        &self,
+        tracks: &[Track<TrackId>],
+        noise: &Noise,
+    ) -> Result<Vec<TrackVerdict>, (usize, Error)> {
+        match self {
+            Model::PointMass(m) => verify_tracks(m, tracks, noise),
+            Model::Kinematics(m) => verify_tracks(m, tracks, noise),
+            Model::Dynamics(m) => verify_tracks(m, tracks, noise),
+            Model::Drift(m) => verify_tracks(m.as_ref(), tracks, noise),
+        }
+    }
+
+    /// Checks one transition `last → state` over its frame difference, without noise.
     ///
     /// # Errors
     /// A [`CliError`] at `field` when the model refuses the states.
     pub fn check(&self, last: &State, state: &State, field: &str) -> Result<Transition, CliError> {
+        self.check_with(last, state, &Noise::NONE, field)
+    }
+
+    /// Checks one transition `last → state` over its frame difference under `noise`.
+    ///
+    /// # Errors
+    /// A [`CliError`] at `field` when the model refuses the states.
+    pub fn check_with(
+        &self,
+        last: &State,
+        state: &State,
+        noise: &Noise,
+        field: &str,
+    ) -> Result<Transition, CliError> {
         let gap = state.frame.saturating_sub(last.frame);
         if gap > i64::from(u32::MAX) {
             return Err(CliError::new(
@@ -263,10 +330,10 @@ impl Model {
         }
         let interval = frame_interval(last, state).map_err(|e| model_error(field, &e))?;
         match self {
-            Model::PointMass(m) => check_with(m, last, state, interval, field),
-            Model::Kinematics(m) => check_with(m, last, state, interval, field),
-            Model::Dynamics(m) => check_with(m, last, state, interval, field),
-            Model::Drift(m) => check_with(m.as_ref(), last, state, interval, field),
+            Model::PointMass(m) => check_with(m, last, state, interval, noise, field),
+            Model::Kinematics(m) => check_with(m, last, state, interval, noise, field),
+            Model::Dynamics(m) => check_with(m, last, state, interval, noise, field),
+            Model::Drift(m) => check_with(m.as_ref(), last, state, interval, noise, field),
         }
     }
 
@@ -288,12 +355,30 @@ impl Model {
         states: &[State],
         progress: &mut Progress,
     ) -> Result<Vec<Transition>, CliError> {
+        self.verify_all_noisy(states, &|_| Noise::NONE, progress)
+    }
+
+    /// [`Model::verify_all_with`] under `noise(i)` for the transition into state `i`.
+    ///
+    /// # Errors
+    /// As [`Model::check`].
+    pub fn verify_all_noisy(
+        &self,
+        states: &[State],
+        noise: &dyn Fn(usize) -> Noise,
+        progress: &mut Progress,
+    ) -> Result<Vec<Transition>, CliError> {
         states
             .windows(2)
             .enumerate()
             .map(|(i, pair)| {
                 progress.set(i);
-                self.check(&pair[0], &pair[1], &format!("states[{}]", i + 1))
+                self.check_with(
+                    &pair[0],
+                    &pair[1],
+                    &noise(i + 1),
+                    &format!("states[{}]", i + 1),
+                )
             })
             .collect()
     }
@@ -323,24 +408,64 @@ fn check_with<V: Verifier>(
     last: &State,
     state: &State,
     interval: u32,
+    noise: &Noise,
     field: &str,
-) -> Result<Transition, CliError> {
+) -> Result<Transition, CliError>
+where
+    V::Action: PairAction,
+{
     let t = verifier
-        .check_transition(state, last, interval)
+        .check_transition_with(state, last, interval, noise)
         .map_err(|e| model_error(field, &e))?;
-    Ok(Transition {
+    Ok(transition(&t))
+}
+
+/// A verify crate transition in the command line's shape.
+fn transition<A: PairAction>(t: &kinetics2d_verify::Transition<A>) -> Transition {
+    Transition {
         frame: t.frame,
         valid: t.valid,
+        decided_by: t.decided_by,
+        inferred: t.inferred.map(|i| InferredAction {
+            action: i.action.to_pair(),
+            residual: i.residual,
+        }),
         violations: t
             .violations
             .iter()
             .map(|v| Violation {
-                check: v.check.name(),
+                check: v.check,
                 value: Some(v.value).filter(|x| x.is_finite()),
                 limit: Some(v.limit).filter(|x| x.is_finite()),
             })
             .collect(),
-    })
+    }
+}
+
+/// The tracks' verdicts under one model, in parallel (rayon), in the tracks' order.
+fn verify_tracks<V>(
+    verifier: &V,
+    tracks: &[Track<TrackId>],
+    noise: &Noise,
+) -> Result<Vec<TrackVerdict>, (usize, Error)>
+where
+    V: Verifier + Sync,
+    V::Action: PairAction + Send,
+{
+    use rayon::prelude::*;
+    tracks
+        .par_iter()
+        .enumerate()
+        .map(|(i, track)| {
+            let report = report_track_with(verifier, track, noise).map_err(|e| (i, e))?;
+            let mut summary = Summary::default();
+            summary.add_report(&report);
+            Ok(TrackVerdict {
+                transitions: report.transitions.iter().map(transition).collect(),
+                summary,
+            })
+        })
+        .collect()
 }
 
 /// The simulation loop, generic over the model so that the dispatch happens once.

@@ -13,8 +13,10 @@
 //!   `{"frame", "x", "y", "heading", "speed", "vx", "vy", "accel"}` plus, by model,
 //!   `"yaw_rate", "slip_angle"` (single-track models) and `"omega_front", "omega_rear"` (drift);
 //!   an optional value the state does not have (an initial state without a yaw rate) is `null`.
-//! - `verify`: `{"valid": bool, "transitions": [{"frame", "valid", "violations":
-//!   [{"check", "value", "limit"}]}]}`.
+//! - `verify` of one trajectory: `{"valid": bool, "transitions": [{"frame", "valid",
+//!   "decided_by", "inferred": {"action": [a, b], "residual"} | null, "violations": [{"check",
+//!   "value", "limit"}]}]}`; of many tracks: `{"tracks": [{"id", "valid", "transitions"}],
+//!   "summary": {...}, "valid"}` ([`crate::tracks`]).
 //! - `simulate --format csv` ([`write_simulate_csv`]): a header with units (`frame_ms, x_m,
 //!   y_m, heading_rad, speed_m_s, vx_m_s, vy_m_s, accel_m_s2`, then by model `yaw_rate_rad_s,
 //!   slip_angle_rad`, `omega_front_rad_s, omega_rear_rad_s`, and the applied action's two
@@ -28,7 +30,7 @@ use serde::Serialize;
 use serde::ser::{SerializeSeq, SerializeStruct, Serializer};
 use serde_json::ser::{CompactFormatter, Formatter};
 
-use crate::models::{Extras, Run, Transition, Violation};
+use crate::models::{Extras, InferredAction, Run, Transition, Violation};
 use crate::progress::Progress;
 use crate::scenario::ModelSpec;
 
@@ -111,18 +113,30 @@ impl Serialize for SimulateDoc<'_> {
 impl Serialize for Violation {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         let mut v = serializer.serialize_struct("Violation", 3)?;
-        v.serialize_field("check", self.check)?;
+        v.serialize_field("check", self.check.name())?;
         v.serialize_field("value", &self.value)?;
         v.serialize_field("limit", &self.limit)?;
         v.end()
     }
 }
 
+impl Serialize for InferredAction {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let finite = |v: f64| Some(v).filter(|x| x.is_finite());
+        let mut v = serializer.serialize_struct("Inferred", 2)?;
+        v.serialize_field("action", &self.action.map(finite))?;
+        v.serialize_field("residual", &finite(self.residual))?;
+        v.end()
+    }
+}
+
 impl Serialize for Transition {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut t = serializer.serialize_struct("Transition", 3)?;
+        let mut t = serializer.serialize_struct("Transition", 5)?;
         t.serialize_field("frame", &self.frame)?;
         t.serialize_field("valid", &self.valid)?;
+        t.serialize_field("decided_by", self.decided_by.name())?;
+        t.serialize_field("inferred", &self.inferred)?;
         t.serialize_field("violations", &self.violations)?;
         t.end()
     }

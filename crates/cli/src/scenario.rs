@@ -20,6 +20,7 @@ use kinetics2d::single_track_dynamics::SingleTrackDynamicsParams;
 use kinetics2d::single_track_kinematics::SingleTrackKinematicsParams;
 use kinetics2d::state::serde_fields::{Millis, read_pair};
 use kinetics2d::state::{DVec2, State};
+use kinetics2d::verify::Noise;
 use serde::de::{self, DeserializeOwned, Deserializer, MapAccess, SeqAccess, Visitor};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -211,6 +212,87 @@ impl StateInput {
     }
 }
 
+/// A recorded state of `verify`: the shape of [`StateInput`], with `heading` and `speed`
+/// optional (made from `vx`, `vy` where those are given, or from the positions with
+/// `--derive`; [`crate::dataset`]).
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RecordedState {
+    /// ms, a whole number.
+    pub frame: Millis,
+    /// m.
+    pub x: f64,
+    /// m.
+    pub y: f64,
+    /// rad (default: the direction of `vx`, `vy`).
+    #[serde(default)]
+    pub heading: Option<f64>,
+    /// m/s (default: the norm of `vx`, `vy`).
+    #[serde(default)]
+    pub speed: Option<f64>,
+    /// m/s; with `vy`, the velocity vector (default: `speed` along `heading`).
+    #[serde(default)]
+    pub vx: Option<f64>,
+    /// m/s; see `vx`.
+    #[serde(default)]
+    pub vy: Option<f64>,
+    /// m/s².
+    #[serde(default)]
+    pub accel: Option<f64>,
+    /// rad/s.
+    #[serde(default)]
+    pub yaw_rate: Option<f64>,
+    /// rad.
+    #[serde(default)]
+    pub slip_angle: Option<f64>,
+    /// rad/s (drift model).
+    #[serde(default)]
+    pub omega_front: Option<f64>,
+    /// rad/s (drift model).
+    #[serde(default)]
+    pub omega_rear: Option<f64>,
+}
+
+/// A track's id as a dataset gives it: a whole number or a string, printed back as given.
+#[derive(Debug, Clone, PartialEq, Eq, Hash, Deserialize, Serialize)]
+#[serde(untagged)]
+pub enum TrackId {
+    /// A whole number.
+    Number(i64),
+    /// A string.
+    Text(String),
+}
+
+impl fmt::Display for TrackId {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Number(n) => write!(f, "{n}"),
+            Self::Text(t) => f.write_str(t),
+        }
+    }
+}
+
+/// One track of a verify document's `tracks`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrackInput {
+    /// The track's id (a whole number or a string).
+    pub id: TrackId,
+    /// Its states, in frame order.
+    pub states: Vec<RecordedState>,
+}
+
+/// One line of a JSON Lines file of tracks: `{"id", "states", ...}`. Other keys (a dataset's
+/// `source`, `kind`, ...) are ignored; the model comes from `--model FILE`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct TrackLine {
+    /// The track's id (default: the line number).
+    #[serde(default)]
+    pub id: Option<TrackId>,
+    /// Its states, in frame order.
+    pub states: Vec<RecordedState>,
+}
+
 /// A `model` object parsed by its `type`: the model crates' own parameter structs, which
 /// carry the schema (field names, which are required, the defaults, the millisecond and range
 /// forms) once for the command line, serde and Python.
@@ -261,20 +343,28 @@ pub struct SimulateFile {
     pub actions: Option<Vec<ActionInput>>,
 }
 
-/// The file of `verify`: `states`, optionally preceded by `initial_state`; a `simulate`
-/// output as it is (`model`, `states`, `applied_actions`) is one.
+/// The file of `verify`: `states`, optionally preceded by `initial_state`, or `tracks`; a
+/// `simulate` output as it is (`model`, `states`, `applied_actions`) is one.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct VerifyFile {
     /// The model object, parsed by [`parse_model`] (required unless `--model FILE` gives it).
     #[serde(default)]
     pub model: Option<Value>,
+    /// The measurement noise of the recorded states (default: none; `--noise-*` flags
+    /// override each field).
+    #[serde(default)]
+    pub noise: Option<Noise>,
     /// A first state placed before `states` (optional, so that a simulate file with its
     /// `actions` replaced by `states` verifies).
     #[serde(default)]
-    pub initial_state: Option<StateInput>,
-    /// The states, in frame order.
-    pub states: Vec<StateInput>,
+    pub initial_state: Option<RecordedState>,
+    /// The states, in frame order (one trajectory).
+    #[serde(default)]
+    pub states: Option<Vec<RecordedState>>,
+    /// Many tracks instead of `states`: `[{"id", "states"}]`.
+    #[serde(default)]
+    pub tracks: Option<Vec<TrackInput>>,
     /// The actions a `simulate` output lists; read (each must be a pair of numbers) and not
     /// used: verification infers what each transition needs.
     #[serde(default)]

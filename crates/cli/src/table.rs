@@ -155,6 +155,12 @@ impl<R: Read> Table<R> {
         self.positions.get(column).is_some_and(Option::is_some)
     }
 
+    /// The header of wanted column `column` (an index into the caller's list).
+    #[must_use]
+    pub fn header(&self, column: usize) -> Option<&str> {
+        self.columns.get(column).map(|c| c.header.as_str())
+    }
+
     /// The next data row, or `None` at the end.
     ///
     /// # Errors

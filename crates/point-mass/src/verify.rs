@@ -20,6 +20,7 @@
 //! the acceleration of the velocity change; a reproduction within the noise proves feasibility.
 
 use kinetics2d_state::{DVec2, PhysicsModel, Result, State};
+use kinetics2d_verify::derive::MotionBounds;
 use kinetics2d_verify::infer::{Options, solve};
 use kinetics2d_verify::window::{curvature_violation, window_intervals};
 use kinetics2d_verify::{
@@ -378,6 +379,33 @@ impl PointMass {
 
 impl Verifier for PointMass {
     type Action = DVec2;
+
+    /// Without `speed_range` no speed is checked; without `accel_range` neither the
+    /// acceleration nor the velocity change is (only the reproduction condition with a jump of
+    /// the velocity allowed, and the travel at the top speed).
+    fn unchecked_notes(&self) -> Vec<String> {
+        let mut notes = Vec::new();
+        if self.limits().speed.is_none() {
+            notes.push(kinetics2d_verify::coverage::NO_SPEED_RANGE.to_owned());
+        }
+        if self.limits().accel.is_none() {
+            notes.push(
+                "no accel_range: accelerations and velocity changes are not checked (any \
+                 acceleration that reproduces the state is accepted)"
+                    .to_owned(),
+            );
+        }
+        notes
+    }
+
+    /// The point mass moves on a once continuously differentiable path with `|p''|` at most the
+    /// acceleration limit (both backends, a held speed included), along its heading.
+    fn motion_bounds(&self) -> MotionBounds {
+        MotionBounds {
+            accel: self.limits().accel.map(|r| r.max() + self.floor().accel),
+            direction_offset: Some(0.0),
+        }
+    }
 
     fn check_bounds_with(
         &self,

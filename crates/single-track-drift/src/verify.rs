@@ -336,6 +336,31 @@ impl<T: TireModel + Copy + core::fmt::Debug> SingleTrackDrift<T> {
 impl<T: TireModel + Copy + core::fmt::Debug> Verifier for SingleTrackDrift<T> {
     type Action = VehicleAction;
 
+    /// Without `speed_range` no speed is checked; without `accel_range` speed changes are
+    /// bounded only by the tires' friction limit plus each state's recorded `accel`; headings
+    /// are bounded only with a steering range inside ±π/2.
+    fn unchecked_notes(&self) -> Vec<String> {
+        let limits = self.limits();
+        let mut notes = Vec::new();
+        if limits.speed.is_none() {
+            notes.push(kinetics2d_verify::coverage::NO_SPEED_RANGE);
+        }
+        if limits.accel.is_none() {
+            notes.push(
+                "no accel_range: accelerations are checked only against the tires' friction \
+                 limit plus each state's recorded accel",
+            );
+        }
+        match limits.steer {
+            None => notes.push("no steer_range: headings are not checked"),
+            Some(r) if !kinetics2d_verify::coverage::inside_quarter_turn(r) => {
+                notes.push("steer_range reaches ±π/2: headings are not checked");
+            }
+            Some(_) => {}
+        }
+        notes.into_iter().map(str::to_owned).collect()
+    }
+
     fn check_bounds_with(
         &self,
         state: &State,

@@ -93,6 +93,35 @@ struct YawBound {
     direction: f64,
 }
 
+/// The `(φ̇, β)` system's coefficients over the accelerations of the hold semantics (any
+/// acceleration of the range, and 0 once the speed is held): intervals of each entry.
+struct Coefficients {
+    /// The input at the lowest acceleration (for its `mu`, `mu_m_iz`).
+    lo: DynamicInput,
+    c1: Iv,
+    c12: Iv,
+    c3: Iv,
+    c2: Iv,
+    b1: Iv,
+    b2: Iv,
+}
+
+/// The speed, m/s, from which every sub-step of at most `max_h` s is one unsplit step of
+/// `CommonRoad` ST for every acceleration of the coefficients: the fast speed of the largest
+/// coefficients, at least [`DYNAMIC_SPEED`].
+fn regime_speed(lo: &DynamicInput, c1: Iv, c12: Iv, c2: Iv, max_h: f64) -> f64 {
+    let worst = DynamicInput {
+        lf_cf_ff: 0.0,
+        lr_cr_fr: c12.abs_max() / lo.mu_m_iz.max(f64::MIN_POSITIVE),
+        lf2_cf_ff: c1.abs_max() / lo.mu_m_iz.max(f64::MIN_POSITIVE),
+        lr2_cr_fr: 0.0,
+        cf_ff: 0.0,
+        cr_fr: c2.abs_max() / lo.mu.max(f64::MIN_POSITIVE),
+        ..*lo
+    };
+    worst.fast_speed(max_h).max(DYNAMIC_SPEED)
+}
+
 /// What [`SingleTrackDynamics::bounds`] found, for the search.
 struct Geometry {
     speed: SpeedEnvelope,
@@ -137,6 +166,45 @@ impl SingleTrackDynamics {
 
     fn euler(&self) -> bool {
         self.params().backend == SingleTrackBackend::Euler
+    }
+
+    /// The coefficients of the `(φ̇, β)` system over the acceleration range, or `None`
+    /// without one.
+    fn coefficients(&self) -> Option<Coefficients> {
+        let tol = self.tolerance();
+        let accel = self.limits().accel?;
+        let p = self.params();
+        // The hold semantics: any acceleration of the range, and 0 once the speed is held.
+        let (a_lo, a_hi) = (
+            (accel.min() - tol.accel).min(0.0),
+            (accel.max() + tol.accel).max(0.0),
+        );
+        let (lo, hi) = (
+            DynamicInput::new(p, a_lo, 0.0),
+            DynamicInput::new(p, a_hi, 0.0),
+        );
+        let over_a = |f: fn(&DynamicInput) -> f64| Iv::of(f(&lo), f(&hi));
+        Some(Coefficients {
+            c1: over_a(|i| i.mu_m_iz * (i.lf2_cf_ff + i.lr2_cr_fr)),
+            c12: over_a(|i| i.mu_m_iz * (i.lr_cr_fr - i.lf_cf_ff)),
+            c3: over_a(|i| i.mu * (i.lr_cr_fr - i.lf_cf_ff)),
+            c2: over_a(|i| i.mu * (i.cr_fr + i.cf_ff)),
+            b1: over_a(|i| i.mu_m_iz * i.lf_cf_ff),
+            b2: over_a(|i| i.mu * i.cf_ff),
+            lo,
+        })
+    }
+
+    /// The speed, m/s, above which (at every speed of a transition) headings and the direction
+    /// of travel are bounded, for transitions of the model's default interval: `CommonRoad`
+    /// ST's unsplit regime at the model's sub-step. `None` without a steering and an
+    /// acceleration range (no heading bound at all).
+    #[must_use]
+    pub fn heading_regime_speed(&self) -> Option<f64> {
+        self.limits().steer?;
+        let c = self.coefficients()?;
+        let h = f64::from(self.delta_t().min(self.interval())) / 1000.0;
+        Some(regime_speed(&c.lo, c.c1, c.c12, c.c2, h))
     }
 
     fn bounds(
@@ -221,37 +289,18 @@ impl SingleTrackDynamics {
     ) -> Option<YawBound> {
         let tol = self.tolerance();
         let steer = self.limits().steer?;
-        let accel = self.limits().accel?;
         let p = self.params();
-        // The hold semantics: any acceleration of the range, and 0 once the speed is held.
-        let (a_lo, a_hi) = (
-            (accel.min() - tol.accel).min(0.0),
-            (accel.max() + tol.accel).max(0.0),
-        );
-        let (lo, hi) = (
-            DynamicInput::new(p, a_lo, 0.0),
-            DynamicInput::new(p, a_hi, 0.0),
-        );
-        let over_a = |f: fn(&DynamicInput) -> f64| Iv::of(f(&lo), f(&hi));
-        let c1 = over_a(|i| i.mu_m_iz * (i.lf2_cf_ff + i.lr2_cr_fr));
-        let c12 = over_a(|i| i.mu_m_iz * (i.lr_cr_fr - i.lf_cf_ff));
-        let c3 = over_a(|i| i.mu * (i.lr_cr_fr - i.lf_cf_ff));
-        let c2 = over_a(|i| i.mu * (i.cr_fr + i.cf_ff));
-        let b1 = over_a(|i| i.mu_m_iz * i.lf_cf_ff);
-        let b2 = over_a(|i| i.mu * i.cf_ff);
-        // The speed from which every sub-step is one unsplit step of ST, for every a of the
-        // interval: the fast speed of the largest coefficients.
+        let Coefficients {
+            lo,
+            c1,
+            c12,
+            c3,
+            c2,
+            b1,
+            b2,
+        } = self.coefficients()?;
         let schedule = Schedule::with_delta_t(interval, self.delta_t().min(interval)).ok()?;
-        let worst = DynamicInput {
-            lf_cf_ff: 0.0,
-            lr_cr_fr: c12.abs_max() / lo.mu_m_iz.max(f64::MIN_POSITIVE),
-            lf2_cf_ff: c1.abs_max() / lo.mu_m_iz.max(f64::MIN_POSITIVE),
-            lr2_cr_fr: 0.0,
-            cf_ff: 0.0,
-            cr_fr: c2.abs_max() / lo.mu.max(f64::MIN_POSITIVE),
-            ..lo
-        };
-        let v_fast = worst.fast_speed(schedule.max_h()).max(DYNAMIC_SPEED);
+        let v_fast = regime_speed(&lo, c1, c12, c2, schedule.max_h());
         let dt = speed.dt;
         let v_min = speed.lowest(0.0).min(speed.lowest(dt));
         if v_min.is_nan() || v_min < v_fast || !v_fast.is_finite() {
@@ -517,6 +566,37 @@ impl SingleTrackDynamics {
 
 impl Verifier for SingleTrackDynamics {
     type Action = VehicleAction;
+
+    /// Without `speed_range` no speed is checked. Headings and the direction of travel (and
+    /// through them the steering) are bounded only with a steering and an acceleration range,
+    /// and only where every speed of a transition is in `CommonRoad` ST's unsplit regime
+    /// ([`SingleTrackDynamics::heading_regime_speed`]).
+    fn unchecked_notes(&self) -> Vec<String> {
+        let limits = self.limits();
+        let mut notes = Vec::new();
+        if limits.speed.is_none() {
+            notes.push(kinetics2d_verify::coverage::NO_SPEED_RANGE.to_owned());
+        }
+        if limits.accel.is_none() {
+            notes.push(
+                "no accel_range: accelerations, steering angles and headings are not checked \
+                 (the heading bound needs the acceleration range)"
+                    .to_owned(),
+            );
+        }
+        if limits.steer.is_none() {
+            notes.push("no steer_range: steering angles and headings are not checked".to_owned());
+        }
+        if let Some(v) = self.heading_regime_speed() {
+            let ms = self.delta_t().min(self.interval());
+            notes.push(format!(
+                "single_track_dynamics: steering angles and headings are checked only where a \
+                 transition's speeds stay above {v:.1} m/s (CommonRoad ST's unsplit regime at \
+                 {ms} ms sub-steps); below, only speeds, accelerations and travel"
+            ));
+        }
+        notes
+    }
 
     fn check_bounds_with(
         &self,

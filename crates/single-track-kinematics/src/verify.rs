@@ -25,6 +25,7 @@ use core::f64::consts::{FRAC_PI_2, PI, TAU};
 
 use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_state::{Bounds, PhysicsModel, Result, State, VehicleAction};
+use kinetics2d_verify::derive::MotionBounds;
 use kinetics2d_verify::infer::{Options, SolutionN, solve_n};
 use kinetics2d_verify::window::window_intervals;
 use kinetics2d_verify::{
@@ -674,6 +675,53 @@ fn angle_outside(a: f64, lo: f64, hi: f64) -> f64 {
 
 impl Verifier for SingleTrackKinematics {
     type Action = VehicleAction;
+
+    /// Without `speed_range` no speed is checked, without `accel_range` no acceleration;
+    /// without `steer_range` (or with one reaching ±π/2) headings are bounded only by the
+    /// geometric limit `1/lr` of a ±90° steer.
+    fn unchecked_notes(&self) -> Vec<String> {
+        let limits = self.limits();
+        let mut notes = Vec::new();
+        if limits.speed.is_none() {
+            notes.push(kinetics2d_verify::coverage::NO_SPEED_RANGE);
+        }
+        if limits.accel.is_none() {
+            notes.push("no accel_range: accelerations are not checked");
+        }
+        match limits.steer {
+            None => notes.push(
+                "no steer_range: steering angles are not checked (headings only against the \
+                 kinematic limit of a ±90° steer)",
+            ),
+            Some(r) if !kinetics2d_verify::coverage::inside_quarter_turn(r) => notes.push(
+                "steer_range reaches ±π/2: headings are checked only against the kinematic \
+                 limit of a ±90° steer",
+            ),
+            Some(_) => {}
+        }
+        notes.into_iter().map(str::to_owned).collect()
+    }
+
+    /// The reference point moves along `φ + β` with `sin β = lr g`, so the direction of travel
+    /// is within the largest slip angle `asin(lr g_max)` of the heading; `|p''|² = a² + (v² g)²`
+    /// is bounded over the ranges (loose at high speeds: a participant's own bound, stated by
+    /// the caller, is sharper).
+    fn motion_bounds(&self) -> MotionBounds {
+        let g = self.max_yaw_per_speed();
+        let direction_offset = Some((self.params().lr * g).min(1.0).asin());
+        let accel = match (self.limits().accel, self.limits().speed) {
+            (Some(a), Some(v)) => {
+                let a = a.min().abs().max(a.max().abs());
+                let v = v.min().abs().max(v.max().abs());
+                Some(a.hypot(v * v * g))
+            }
+            _ => None,
+        };
+        MotionBounds {
+            accel,
+            direction_offset,
+        }
+    }
 
     fn check_bounds_with(
         &self,

@@ -18,8 +18,12 @@
 //!   speed follows a held acceleration; [`Sector`]: velocity noise as an annular sector;
 //! - [`window`]: checks over a window of states, where the noise enters once instead of per
 //!   transition (sharp at high frame rates);
-//! - [`unchecked_notes`] ([`Verifier::unchecked_notes`]): the words that say which checks
-//!   cannot fire because a range is missing, for the command line and Python alike.
+//! - [`Verifier::unchecked_notes`] (each model's, in its own `verify.rs`; shared sentences in
+//!   [`coverage`]): the words that say which checks cannot fire because a range is missing, for
+//!   the command line and Python alike;
+//! - [`Track`], [`report_tracks_with`]: many tracks in one run, in parallel with the
+//!   `parallel` feature, with a [`Summary`] and the [`WorstTracks`];
+//! - [`derive`]: speeds and headings derived from positions, with the noise they carry.
 //!
 //! Each model crate implements [`Verifier`] with its own physics; the seed's `verify_state`
 //! and `verify_states` are provided by the trait, written once, so the layering stays
@@ -28,16 +32,17 @@
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
 mod check;
-mod coverage;
+pub mod coverage;
+pub mod derive;
 mod envelope;
 pub mod infer;
 mod noise;
 mod report;
 mod sector;
+mod tracks;
 pub mod window;
 
 pub use check::{Check, Tolerance, Violation, bound_violation};
-pub use coverage::unchecked_notes;
 pub use envelope::{
     ROUND_PER_SUBSTEP, ROUNDING, SpeedEnvelope, displacement_violation, heading_change,
     heading_violation, held_accel, position_rounding,
@@ -48,4 +53,7 @@ pub use report::{
     report, report_with, transition_interval, verify_all_with,
 };
 pub use sector::{Sector, fold_angle};
+pub use tracks::{
+    Track, TracksReport, WORST_TRACKS, WorstTracks, report_track_with, report_tracks_with,
+};
 pub use window::{Window, WindowVerifier, report_windows_with};

@@ -86,6 +86,41 @@ impl Noise {
         }
     }
 
+    /// The sum of two noises, field by field: `self` widened by `other` (for example the noise
+    /// propagated into derived speeds and headings, [`crate::derive`]).
+    ///
+    /// ```
+    /// use kinetics2d_verify::Noise;
+    /// let n = Noise::new(0.1, 0.05, 0.5).plus(&Noise { speed: 0.25, ..Noise::NONE });
+    /// assert_eq!((n.position, n.heading, n.speed), (0.1, 0.05, 0.75));
+    /// ```
+    #[must_use]
+    pub fn plus(&self, other: &Self) -> Self {
+        Self {
+            position: self.position + other.position,
+            heading: self.heading + other.heading,
+            speed: self.speed + other.speed,
+            yaw_rate: self.yaw_rate + other.yaw_rate,
+            slip_angle: self.slip_angle + other.slip_angle,
+            wheel_speed: self.wheel_speed + other.wheel_speed,
+        }
+    }
+
+    /// The larger of two noises, field by field (the noise of a transition whose two states
+    /// carry different bounds: checking both under the larger is sound, since every check is
+    /// monotone in the noise).
+    #[must_use]
+    pub fn max(&self, other: &Self) -> Self {
+        Self {
+            position: self.position.max(other.position),
+            heading: self.heading.max(other.heading),
+            speed: self.speed.max(other.speed),
+            yaw_rate: self.yaw_rate.max(other.yaw_rate),
+            slip_angle: self.slip_angle.max(other.slip_angle),
+            wheel_speed: self.wheel_speed.max(other.wheel_speed),
+        }
+    }
+
     /// Whether every bound is zero.
     #[must_use]
     pub fn is_none(&self) -> bool {

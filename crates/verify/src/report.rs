@@ -134,9 +134,13 @@ impl<A> Report<A> {
 }
 
 /// Counts over many transitions (of one or many reports): accepted and rejected, per decision
-/// and per deciding check.
+/// and per deciding check, and the tracks (reports) they came from.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
 pub struct Summary {
+    /// Tracks (reports) counted by [`Summary::add_report`].
+    pub tracks: u64,
+    /// Those whose every transition is valid.
+    pub valid_tracks: u64,
     /// Transitions counted.
     pub transitions: u64,
     /// Valid ones.
@@ -164,10 +168,27 @@ impl Summary {
         }
     }
 
-    /// Counts every transition of `report`.
+    /// Counts every transition of `report`, and the report as one track.
     pub fn add_report<A>(&mut self, report: &Report<A>) {
+        self.tracks += 1;
+        self.valid_tracks += u64::from(report.valid);
         for t in &report.transitions {
             self.add(t);
+        }
+    }
+
+    /// Adds the counts of `other` (summaries of parts of a dataset, counted apart).
+    pub fn merge(&mut self, other: &Self) {
+        self.tracks += other.tracks;
+        self.valid_tracks += other.valid_tracks;
+        self.transitions += other.transitions;
+        self.accepted += other.accepted;
+        self.rejected += other.rejected;
+        for (a, b) in self.by_decision.iter_mut().zip(other.by_decision) {
+            *a += b;
+        }
+        for (a, b) in self.by_check.iter_mut().zip(other.by_check) {
+            *a += b;
         }
     }
 
@@ -284,14 +305,24 @@ pub trait Verifier {
         self.check_transition_with(state, last, interval, &Noise::NONE)
     }
 
-    /// What this model's verification cannot check with its ranges, one sentence per check
-    /// (`no accel_range: accelerations are not checked`): the words the command line prints
-    /// and Python warns ([`crate::unchecked_notes`] of the model's name and limits).
+    /// What this model's verification cannot check with its ranges (or at all), one sentence
+    /// per check, starting with the missing range's name (`no accel_range: accelerations are
+    /// not checked`): the words the command line prints and Python warns. The default is
+    /// [`crate::coverage::generic_notes`]; each model crate's `verify.rs` overrides it with the
+    /// truth about its own checks.
     fn unchecked_notes(&self) -> Vec<String>
     where
         Self: kinetics2d_state::PhysicsModel + Sized,
     {
-        crate::unchecked_notes(Self::NAME, self.limits())
+        crate::coverage::generic_notes(self.limits())
+    }
+
+    /// What every motion of the model allows of its reference point's path (a bound on
+    /// `|p''|`, the angle between heading and direction of travel), for speeds and headings
+    /// derived from positions ([`crate::derive`]). The default knows nothing
+    /// ([`crate::derive::MotionBounds::UNKNOWN`]).
+    fn motion_bounds(&self) -> crate::derive::MotionBounds {
+        crate::derive::MotionBounds::UNKNOWN
     }
 
     /// Whether `last → state` is feasible (the verdict of [`Verifier::check_transition`]).
