@@ -301,25 +301,18 @@ impl<R: BufRead> TrackSource for JsonlReader<R> {
             if text.is_empty() {
                 continue;
             }
-            let mut de = serde_json::Deserializer::from_str(text);
-            let parsed: Result<TrackLine, _> = serde_path_to_error::deserialize(&mut de);
-            let line: TrackLine = match parsed {
-                Ok(line) => line,
-                Err(e) => {
-                    let e = scenario::path_error("", &e);
-                    let field = if e.field == "input" {
-                        at
-                    } else {
-                        format!("{at}, {}", e.field)
-                    };
-                    return Err(CliError::new(field, e.message));
-                }
-            };
-            de.end().map_err(|e| {
-                CliError::new(
-                    &at,
-                    format!("{e} (one track per line: {{\"id\", \"states\"}})"),
-                )
+            let line: TrackLine = scenario::parse_object(text).map_err(|e| {
+                let field = if e.field == "input" {
+                    at.clone()
+                } else {
+                    format!("{at}, {}", e.field)
+                };
+                let message = if e.field == "input" {
+                    format!("{} (one track per line: {{\"id\", \"states\"}})", e.message)
+                } else {
+                    e.message
+                };
+                CliError::new(field, message)
             })?;
             let id = line.id.unwrap_or(TrackId::Number(
                 i64::try_from(self.line).unwrap_or(i64::MAX),

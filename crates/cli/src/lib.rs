@@ -539,6 +539,7 @@ pub fn run_verify_reader<R: Read, W: Write, E: Write>(
     if format != InputFormat::Csv && options.columns.is_some() {
         return Err(CliError::new("--columns", "applies to CSV input only"));
     }
+    let columns = dataset::ColumnMap::parse(options.columns.unwrap_or(""))?;
     let from_file = options.model.map(model_from_file).transpose()?;
     let mut warnings = Vec::new();
     let derive = dataset::Derive(options.derive);
@@ -590,9 +591,8 @@ pub fn run_verify_reader<R: Read, W: Write, E: Write>(
                     &position,
                 )?
             } else {
-                let map = dataset::ColumnMap::parse(options.columns.unwrap_or(""))?;
                 let mut source =
-                    dataset::CsvReader::new(reader, name, &map, options.time_unit, derive)?;
+                    dataset::CsvReader::new(reader, name, &columns, options.time_unit, derive)?;
                 tracks::run(
                     &model,
                     &mut source,

@@ -507,6 +507,19 @@ pub fn parse_document<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, CliError> 
     Ok(value)
 }
 
+/// Parses one JSON object from `text` (a line of JSON Lines), naming the field of any error
+/// (`input` for the object itself).
+///
+/// # Errors
+/// A [`CliError`] naming the JSON path of the first problem.
+pub fn parse_object<T: DeserializeOwned>(text: &str) -> Result<T, CliError> {
+    let mut de = serde_json::Deserializer::from_str(text);
+    let Root(value) = serde_path_to_error::deserialize(&mut de).map_err(|e| path_error("", &e))?;
+    de.end()
+        .map_err(|e| CliError::new("input", e.to_string()))?;
+    Ok(value)
+}
+
 fn from_model_value<T: DeserializeOwned>(value: Value) -> Result<T, CliError> {
     serde_path_to_error::deserialize(value).map_err(|e| path_error("model", &e))
 }

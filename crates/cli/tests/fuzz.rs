@@ -486,3 +486,292 @@ fn random_scenarios_never_panic_and_answer_in_the_contract() {
         "{simulated} {verified} {rejected} {own_accepted} {from_csv} {csv_matched} of {cases}"
     );
 }
+
+/// The input forms of a dataset case.
+#[derive(Clone, Copy, PartialEq, Debug)]
+enum Form {
+    /// `{"model", "tracks": [...]}`.
+    Tracks,
+    /// JSON Lines, the model from `--model`.
+    Jsonl,
+    /// CSV with a column mapping, the model from `--model`.
+    Csv,
+}
+
+/// The CSV of `tracks` with renamed columns in a random order, time in ms or s, and the
+/// `--columns` mapping that reads it back; `spoil`: one bad cell.
+fn dataset_csv(
+    rng: &mut Rng,
+    tracks: &[(String, Vec<Value>)],
+    spoil: bool,
+) -> (String, String, bool) {
+    let keys = [
+        "id",
+        "time",
+        "x",
+        "y",
+        "heading",
+        "speed",
+        "vx",
+        "vy",
+        "accel",
+        "yaw_rate",
+        "slip_angle",
+        "omega_front",
+        "omega_rear",
+    ];
+    let seconds = rng.chance(0.3);
+    let mut order: Vec<usize> = (0..keys.len()).collect();
+    for i in (1..order.len()).rev() {
+        let j = rng.index(i + 1);
+        order.swap(i, j);
+    }
+    let header = |k: usize| format!("c_{}", keys[k]);
+    let columns = order
+        .iter()
+        .map(|&k| format!("{}={}", keys[k], header(k)))
+        .collect::<Vec<_>>()
+        .join(",");
+    let mut lines = vec![
+        order
+            .iter()
+            .map(|&k| header(k))
+            .collect::<Vec<_>>()
+            .join(","),
+    ];
+    for (id, states) in tracks {
+        for s in states {
+            let cell = |k: usize| -> String {
+                match keys[k] {
+                    "id" => id.clone(),
+                    "time" => {
+                        let ms = s["frame"].as_i64().unwrap_or(0);
+                        if seconds {
+                            format!("{:?}", ms as f64 / 1000.0)
+                        } else {
+                            ms.to_string()
+                        }
+                    }
+                    key => s
+                        .get(key)
+                        .and_then(Value::as_f64)
+                        .map_or(String::new(), |v| format!("{v:?}")),
+                }
+            };
+            lines.push(order.iter().map(|&k| cell(k)).collect::<Vec<_>>().join(","));
+        }
+    }
+    if spoil && lines.len() > 1 {
+        let line = 1 + rng.index(lines.len() - 1);
+        let mut cells: Vec<String> = lines[line].split(',').map(str::to_owned).collect();
+        let c = rng.index(cells.len());
+        let bad = rng.pick(&["x", "nan", "inf", "1e999", "0.5.1", "1,2", "-"]);
+        bad.clone_into(&mut cells[c]);
+        lines[line] = cells.join(",");
+        if rng.chance(0.2) {
+            lines[0] = lines[0].replacen("c_x", "c_q", 1);
+        }
+    }
+    (lines.join("\n") + "\n", columns, seconds)
+}
+
+/// Seeded random datasets through `run_verify_reader` in every form (a `tracks` document,
+/// JSON Lines, CSV with a random column mapping and time unit), with noise from the file, the
+/// flags or neither, now and then one spoiled value, line or cell, a repeated frame or a track
+/// id that comes back: no panic; a complete document with a summary whose counts add up
+/// (exit 0/1), or one error line naming a field (exit 2) and nothing on stdout; and tracks the
+/// model produced itself, left untouched, verify as valid in every form.
+#[test]
+fn random_datasets_never_panic_and_answer_in_the_contract() {
+    let cases = setting("FUZZ_CASES", 600) / 4;
+    let mut rng = Rng(0x2545_F491_4F6C_DD1D ^ setting("FUZZ_SEED", 0).wrapping_mul(0x9E37_79B9));
+    let (mut answered, mut refused, mut own_accepted) = (0u64, 0u64, 0u64);
+    for case in 0..cases {
+        let model_value = model(&mut rng);
+        let n_tracks = rng.index(4) + 1;
+        let mut own = true;
+        let mut tracks: Vec<(String, Vec<Value>)> = Vec::new();
+        for k in 0..n_tracks {
+            let mut doc = json!({"model": model_value, "initial_state": state(&mut rng, 0)});
+            let n = rng.index(10) + 2;
+            doc["actions"] = Value::Array((0..n).map(|_| action(&mut rng)).collect());
+            let states = own_run(&mut doc)
+                .and_then(|out| serde_json::from_slice::<Value>(&out).ok())
+                .and_then(|v| v["states"].as_array().cloned());
+            let states = match states {
+                Some(mut s) => {
+                    for st in &mut s {
+                        if let Value::Object(m) = st {
+                            m.retain(|_, v| !v.is_null());
+                        }
+                    }
+                    s
+                }
+                None => {
+                    own = false;
+                    let mut frame = 0;
+                    (0..rng.below(5) + 1)
+                        .map(|_| {
+                            frame += rng.pick(&[40, 100, 400]);
+                            state(&mut rng, frame)
+                        })
+                        .collect()
+                }
+            };
+            tracks.push((format!("t{k}"), states));
+        }
+        let spoiled = rng.chance(0.3);
+        if spoiled {
+            own = false;
+            let (_, states) = &mut tracks[rng.index(n_tracks)];
+            let i = rng.index(states.len());
+            match rng.below(3) {
+                0 => {
+                    let keys: Vec<String> = states[i]
+                        .as_object()
+                        .map(|m| m.keys().cloned().collect())
+                        .unwrap_or_default();
+                    let key = rng.pick(&keys);
+                    states[i][key] = absurd(&mut rng);
+                }
+                1 => {
+                    let again = states[i].clone();
+                    states.insert(i, again);
+                }
+                _ => states[i]["x"] = json!(states[i]["x"].as_f64().unwrap_or(0.0) + 50.0),
+            }
+        }
+        let noise = rng.pick(&[0.0, 0.0, 0.01, 0.1, 0.5]);
+        let form = rng.pick(&[Form::Tracks, Form::Jsonl, Form::Csv]);
+        let model_text = json!({"model": model_value}).to_string();
+        let mut options = kinetics2d_cli::VerifyOptions::default();
+        let flags = rng.chance(0.5);
+        if flags {
+            options.noise = kinetics2d_cli::NoiseFlags {
+                position: Some(noise),
+                heading: Some(noise),
+                speed: Some(noise),
+                ..kinetics2d_cli::NoiseFlags::default()
+            };
+        }
+        let (text, columns, seconds) = match form {
+            Form::Tracks => {
+                let mut doc = json!({
+                    "model": model_value,
+                    "tracks": tracks.iter().map(|(id, s)| json!({"id": id, "states": s})).collect::<Vec<_>>(),
+                });
+                if !flags {
+                    doc["noise"] = json!({"position": noise, "heading": noise, "speed": noise});
+                }
+                (doc.to_string(), String::new(), false)
+            }
+            Form::Jsonl => {
+                let mut text: String = tracks
+                    .iter()
+                    .map(|(id, s)| json!({"id": id, "states": s}).to_string() + "\n")
+                    .collect();
+                if rng.chance(0.1) {
+                    text.push_str("{\"id\": \"broken\", \"states\": [\n");
+                    own = false;
+                }
+                (text, String::new(), false)
+            }
+            Form::Csv => {
+                let spoil_cell = rng.chance(0.2);
+                own &= !spoil_cell;
+                if rng.chance(0.1) && tracks.len() > 1 {
+                    // A track that comes back after another one.
+                    let again = tracks[0].clone();
+                    tracks.push(again);
+                    own = false;
+                }
+                dataset_csv(&mut rng, &tracks, spoil_cell)
+            }
+        };
+        let model_with_noise = if flags || form == Form::Tracks {
+            model_text
+        } else {
+            json!({"model": model_value, "noise": {"position": noise, "heading": noise, "speed": noise}}).to_string()
+        };
+        options.format = match form {
+            Form::Tracks => kinetics2d_cli::InputFormat::Json,
+            Form::Jsonl => kinetics2d_cli::InputFormat::Jsonl,
+            Form::Csv => kinetics2d_cli::InputFormat::Csv,
+        };
+        if form != Form::Tracks {
+            options.model = Some(kinetics2d_cli::Source {
+                name: "model.json",
+                bytes: model_with_noise.as_bytes(),
+            });
+        }
+        if form == Form::Csv {
+            options.columns = Some(&columns);
+            if seconds {
+                options.time_unit = kinetics2d_cli::dataset::TimeUnit::Seconds;
+            }
+        }
+        options.name = "data";
+        let (mut out, mut diag) = (Vec::new(), Vec::new());
+        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            kinetics2d_cli::run_verify_reader(text.as_bytes(), None, &options, &mut out, &mut diag)
+        }));
+        let Ok(result) = result else {
+            panic!("case {case} ({form:?}) panicked on {text}");
+        };
+        match result {
+            Ok(valid) => {
+                let doc: Value = serde_json::from_slice(&out)
+                    .unwrap_or_else(|e| panic!("case {case}: not JSON ({e}): {text}"));
+                let s = &doc["summary"];
+                let count = |k: &str| s[k].as_u64().unwrap_or(u64::MAX);
+                assert_eq!(
+                    count("accepted") + count("rejected"),
+                    count("transitions"),
+                    "case {case}: {s}"
+                );
+                let decided: u64 = s["by_decision"]
+                    .as_object()
+                    .unwrap()
+                    .values()
+                    .filter_map(Value::as_u64)
+                    .sum();
+                assert_eq!(decided, count("transitions"), "case {case}: {s}");
+                let checks: u64 = s["by_check"]
+                    .as_object()
+                    .unwrap()
+                    .values()
+                    .filter_map(Value::as_u64)
+                    .sum();
+                assert_eq!(checks, count("rejected"), "case {case}: {s}");
+                assert_eq!(doc["valid"], json!(valid), "case {case}");
+                assert_eq!(
+                    doc["tracks"].as_array().map(Vec::len),
+                    Some(count("tracks") as usize)
+                );
+                if own {
+                    assert!(
+                        valid,
+                        "case {case} ({form:?}): the model's own tracks rejected: {doc} for {text}"
+                    );
+                    own_accepted += 1;
+                }
+                answered += 1;
+            }
+            Err(e) => {
+                assert!(
+                    !own || text.is_empty(),
+                    "case {case} ({form:?}): own tracks refused: {e} for {text}"
+                );
+                assert!(out.is_empty(), "case {case}: partial stdout for {text}");
+                assert!(!e.field.is_empty(), "case {case}: no field in {e:?}");
+                assert!(!e.message.contains('\n'), "case {case}: {e:?}");
+                refused += 1;
+            }
+        }
+    }
+    let share = |n: u64| n * 150 / cases.max(1);
+    assert!(
+        share(answered) > 30 && share(refused) > 15 && share(own_accepted) > 15,
+        "{answered} {refused} {own_accepted} of {cases}"
+    );
+}
