@@ -30,6 +30,7 @@ use kinetics2d_verify::{
     displacement_violation, heading_change, heading_violation, held_accel, position_rounding,
 };
 
+use crate::rhs::StCoefficients;
 use crate::{DYNAMIC_SPEED, DynamicInput, SingleTrackDynamics};
 
 /// Relative widening of the majorant's heading and direction bounds (rounding).
@@ -96,8 +97,12 @@ struct YawBound {
 /// The `(φ̇, β)` system's coefficients over the accelerations of the hold semantics (any
 /// acceleration of the range, and 0 once the speed is held): intervals of each entry.
 struct Coefficients {
-    /// The input at the lowest acceleration (for its `mu`, `mu_m_iz`).
+    /// The input at the lowest acceleration (its geometry for the regime speed).
     lo: DynamicInput,
+    /// The friction factors `μ m / I_z` and `μ` over the accelerations (with the friction
+    /// ellipse concave in a, its top at a = 0).
+    mu_m_iz: Iv,
+    mu: Iv,
     c1: Iv,
     c12: Iv,
     c3: Iv,
@@ -108,16 +113,24 @@ struct Coefficients {
 
 /// The speed, m/s, from which every sub-step of at most `max_h` s is one unsplit step of
 /// `CommonRoad` ST for every acceleration of the coefficients: the fast speed of the largest
-/// coefficients, at least [`DYNAMIC_SPEED`].
-fn regime_speed(lo: &DynamicInput, c1: Iv, c12: Iv, c2: Iv, max_h: f64) -> f64 {
+/// coefficients (the largest friction, the ellipse's top, with the load terms that give the
+/// largest products), at least [`DYNAMIC_SPEED`].
+fn regime_speed(c: &Coefficients, max_h: f64) -> f64 {
+    let (mu_m_iz, mu) = (
+        c.mu_m_iz.1.max(f64::MIN_POSITIVE),
+        c.mu.1.max(f64::MIN_POSITIVE),
+    );
     let worst = DynamicInput {
-        lf_cf_ff: 0.0,
-        lr_cr_fr: c12.abs_max() / lo.mu_m_iz.max(f64::MIN_POSITIVE),
-        lf2_cf_ff: c1.abs_max() / lo.mu_m_iz.max(f64::MIN_POSITIVE),
-        lr2_cr_fr: 0.0,
-        cf_ff: 0.0,
-        cr_fr: c2.abs_max() / lo.mu.max(f64::MIN_POSITIVE),
-        ..*lo
+        st: StCoefficients {
+            mu_m_iz: c.mu_m_iz.1,
+            mu: c.mu.1,
+            cross: c.c12.abs_max() / mu_m_iz,
+            yaw_damping: c.c1.abs_max() / mu_m_iz,
+            slip_damping: c.c2.abs_max() / mu,
+            front_steer: 0.0,
+            front_force: 0.0,
+        },
+        ..c.lo
     };
     worst.fast_speed(max_h).max(DYNAMIC_SPEED)
 }
@@ -179,18 +192,30 @@ impl SingleTrackDynamics {
             (accel.min() - tol.accel).min(0.0),
             (accel.max() + tol.accel).max(0.0),
         );
+        // Built at δ = 1 rad: the steering terms are then the coefficients per unit steer
+        // (the others do not depend on δ). The load terms are linear in a (extremes at the
+        // ends); the friction coefficient is constant, or with the friction ellipse concave in
+        // a with its top at a = 0 (the hold semantics put 0 inside [a_lo, a_hi]).
         let (lo, hi) = (
-            DynamicInput::new(p, a_lo, 0.0),
-            DynamicInput::new(p, a_hi, 0.0),
+            DynamicInput::new(p, a_lo, 1.0),
+            DynamicInput::new(p, a_hi, 1.0),
         );
-        let over_a = |f: fn(&DynamicInput) -> f64| Iv::of(f(&lo), f(&hi));
+        let zero = DynamicInput::new(p, 0.0, 1.0);
+        let linear = |f: fn(&StCoefficients) -> f64| Iv::of(f(&lo.st), f(&hi.st));
+        let grip = |f: fn(&StCoefficients) -> f64| {
+            let ends = Iv::of(f(&lo.st), f(&hi.st));
+            Iv(ends.0, ends.1.max(f(&zero.st)))
+        };
+        let (mu_m_iz, mu) = (grip(|c| c.mu_m_iz), grip(|c| c.mu));
         Some(Coefficients {
-            c1: over_a(|i| i.mu_m_iz * (i.lf2_cf_ff + i.lr2_cr_fr)),
-            c12: over_a(|i| i.mu_m_iz * (i.lr_cr_fr - i.lf_cf_ff)),
-            c3: over_a(|i| i.mu * (i.lr_cr_fr - i.lf_cf_ff)),
-            c2: over_a(|i| i.mu * (i.cr_fr + i.cf_ff)),
-            b1: over_a(|i| i.mu_m_iz * i.lf_cf_ff),
-            b2: over_a(|i| i.mu * i.cf_ff),
+            c1: mu_m_iz.mul(linear(|c| c.yaw_damping)),
+            c12: mu_m_iz.mul(linear(|c| c.cross)),
+            c3: mu.mul(linear(|c| c.cross)),
+            c2: mu.mul(linear(|c| c.slip_damping)),
+            b1: mu_m_iz.mul(linear(|c| c.front_steer)),
+            b2: mu.mul(linear(|c| c.front_force)),
+            mu_m_iz,
+            mu,
             lo,
         })
     }
@@ -204,7 +229,7 @@ impl SingleTrackDynamics {
         self.limits().steer?;
         let c = self.coefficients()?;
         let h = f64::from(self.delta_t().min(self.interval())) / 1000.0;
-        Some(regime_speed(&c.lo, c.c1, c.c12, c.c2, h))
+        Some(regime_speed(&c, h))
     }
 
     fn bounds(
@@ -290,17 +315,18 @@ impl SingleTrackDynamics {
         let tol = self.tolerance();
         let steer = self.limits().steer?;
         let p = self.params();
+        let coefficients = self.coefficients()?;
+        let schedule = Schedule::with_delta_t(interval, self.delta_t().min(interval)).ok()?;
+        let v_fast = regime_speed(&coefficients, schedule.max_h());
         let Coefficients {
-            lo,
             c1,
             c12,
             c3,
             c2,
             b1,
             b2,
-        } = self.coefficients()?;
-        let schedule = Schedule::with_delta_t(interval, self.delta_t().min(interval)).ok()?;
-        let v_fast = regime_speed(&lo, c1, c12, c2, schedule.max_h());
+            ..
+        } = coefficients;
         let dt = speed.dt;
         let v_min = speed.lowest(0.0).min(speed.lowest(dt));
         if v_min.is_nan() || v_min < v_fast || !v_fast.is_finite() {
