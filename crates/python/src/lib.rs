@@ -13,6 +13,8 @@
 //!   the one the command line reads (names, defaults and errors written once).
 //! - [`batch`]: the in-place column steps.
 //! - [`call`]: argument binding for the per-call fast path of `step`.
+//! - [`verify`]: the `noise` argument, `verify_batch` over numpy columns sorted by track, and
+//!   the models' pickling.
 
 mod args;
 mod batch;
@@ -20,6 +22,7 @@ mod call;
 mod models;
 mod params;
 mod state;
+mod verify;
 
 use pyo3::prelude::*;
 
@@ -33,5 +36,8 @@ fn _kinetics2d(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<models::PySingleTrackDrift>()?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("PARALLEL", cfg!(feature = "parallel"))?;
+    m.add("DECISIONS", verify::decisions())?;
+    m.add("CHECKS", verify::checks())?;
+    m.add_function(wrap_pyfunction!(models::_model_from_params, m)?)?;
     Ok(())
 }

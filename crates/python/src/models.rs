@@ -49,20 +49,87 @@ macro_rules! model_class {
         impl $class {
             $($methods)*
 
-            /// `verify_state(state, last_state, interval=None) -> bool`.
-            #[pyo3(signature = (state, last_state, interval=None))]
+            /// `verify_state(state, last_state, interval=None, noise=None) -> bool`: `noise` is
+            /// the measurement noise (a dict with `position` m, `heading` rad, `speed` m/s,
+            /// `yaw_rate`, `slip_angle`, `wheel_speed`, or `(position, heading, speed)`).
+            #[pyo3(signature = (state, last_state, interval=None, noise=None))]
             fn verify_state(
                 &self,
                 state: &Bound<'_, PyAny>,
                 last_state: &Bound<'_, PyAny>,
                 interval: Option<&Bound<'_, PyAny>>,
+                noise: Option<&Bound<'_, PyAny>>,
             ) -> PyResult<bool> {
-                verify_state(&self.model, state, last_state, interval)
+                verify_state(&self.model, state, last_state, interval, noise)
             }
 
-            /// `verify_states(trajectory) -> bool`: each state against its predecessor.
-            fn verify_states(&self, trajectory: &Bound<'_, PyAny>) -> PyResult<bool> {
-                verify_states(&self.model, trajectory)
+            /// `verify_states(trajectory, noise=None) -> bool`: each state against its
+            /// predecessor, under the measurement noise `noise` (as `verify_state`'s).
+            #[pyo3(signature = (trajectory, noise=None))]
+            fn verify_states(
+                &self,
+                trajectory: &Bound<'_, PyAny>,
+                noise: Option<&Bound<'_, PyAny>>,
+            ) -> PyResult<bool> {
+                verify_states(&self.model, trajectory, noise)
+            }
+
+            /// `verify_batch(track_id, frame, x, y, heading, speed, *, vx=None, vy=None,
+            /// accel=None, yaw_rate=None, slip_angle=None, omega_front=None, omega_rear=None,
+            /// noise=None) -> dict`: every row's transition from the previous row of its track
+            /// (rows sorted by track, then frame; float64 columns, NaN in an optional column
+            /// meaning "not recorded"), verified with the GIL released, tracks in parallel.
+            /// Returns numpy arrays aligned with the rows: `valid`, `decided_by` (int8:
+            /// `DECISIONS` codes, -1 for a track's first row), `check` (int8: `CHECKS` code of
+            /// the deciding check, -1 for none), `value`, `limit`, the inferred action's two
+            /// numbers and `residual` (NaN where there is none).
+            #[pyo3(signature = (track_id, frame, x, y, heading, speed, *, vx=None, vy=None,
+                                accel=None, yaw_rate=None, slip_angle=None, omega_front=None,
+                                omega_rear=None, noise=None))]
+            fn verify_batch<'py>(
+                &self,
+                py: Python<'py>,
+                track_id: &Bound<'py, PyAny>,
+                frame: &Bound<'py, PyAny>,
+                x: &Bound<'py, PyAny>,
+                y: &Bound<'py, PyAny>,
+                heading: &Bound<'py, PyAny>,
+                speed: &Bound<'py, PyAny>,
+                vx: Option<&Bound<'py, PyAny>>,
+                vy: Option<&Bound<'py, PyAny>>,
+                accel: Option<&Bound<'py, PyAny>>,
+                yaw_rate: Option<&Bound<'py, PyAny>>,
+                slip_angle: Option<&Bound<'py, PyAny>>,
+                omega_front: Option<&Bound<'py, PyAny>>,
+                omega_rear: Option<&Bound<'py, PyAny>>,
+                noise: Option<&Bound<'py, PyAny>>,
+            ) -> PyResult<Bound<'py, PyDict>> {
+                let optional = crate::verify::Optional {
+                    columns: [
+                        ("vx", vx),
+                        ("vy", vy),
+                        ("accel", accel),
+                        ("yaw_rate", yaw_rate),
+                        ("slip_angle", slip_angle),
+                        ("omega_front", omega_front),
+                        ("omega_rear", omega_rear),
+                    ],
+                };
+                crate::verify::verify_batch(
+                    py, &self.model, track_id, frame, x, y, heading, speed, &optional, noise,
+                )
+            }
+
+            /// Pickling: the class and its parameters (as JSON), for worker processes.
+            fn __reduce__<'py>(
+                slf: &Bound<'py, Self>,
+            ) -> PyResult<(Bound<'py, PyAny>, (String, String))> {
+                let py = slf.py();
+                let rebuild = py.import("kinetics2d._kinetics2d")?.getattr("_model_from_params")?;
+                let class = slf.get_type().name()?.to_string();
+                let json = serde_json::to_string(slf.get().model.params())
+                    .map_err(|e| PyValueError::new_err(format!("cannot pickle the model: {e}")))?;
+                Ok((rebuild, (class, json)))
             }
 
             /// The speed range `(min, max)`, m/s, or None.
@@ -123,12 +190,17 @@ fn verify_state<M: Verifier + PhysicsModel>(
     state: &Bound<'_, PyAny>,
     last_state: &Bound<'_, PyAny>,
     interval: Option<&Bound<'_, PyAny>>,
+    noise: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<bool> {
+    let noise = crate::verify::noise_arg(noise)?;
     let s = state::extract(state, "state")?;
     let last = state::extract(last_state, "last_state")?;
-    let valid = model
-        .verify_state(&s, &last, args::interval(interval)?)
+    let interval = kinetics2d_verify::transition_interval(&s, &last, args::interval(interval)?)
         .map_err(|e| value_error(&e))?;
+    let valid = model
+        .check_transition_with(&s, &last, interval, &noise)
+        .map_err(|e| value_error(&e))?
+        .valid;
     warn_range_notes(state.py(), model.unchecked_notes())?;
     Ok(valid)
 }
@@ -136,11 +208,63 @@ fn verify_state<M: Verifier + PhysicsModel>(
 fn verify_states<M: Verifier + PhysicsModel>(
     model: &M,
     trajectory: &Bound<'_, PyAny>,
+    noise: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<bool> {
+    let noise = crate::verify::noise_arg(noise)?;
     let t = states_of(trajectory)?;
-    let valid = model.verify_states(&t).map_err(|e| value_error(&e))?;
+    let valid =
+        kinetics2d_verify::verify_all_with(model, &t, &noise).map_err(|e| value_error(&e))?;
     warn_range_notes(trajectory.py(), model.unchecked_notes())?;
     Ok(valid)
+}
+
+/// `_model_from_params(class, json)`: the model of a pickle ([`__reduce__`] of every model
+/// class), built from its parameters with the lenient rule (no warnings: the original warned).
+#[pyfunction]
+pub fn _model_from_params(py: Python<'_>, class_name: &str, json: &str) -> PyResult<Py<PyAny>> {
+    fn build<M: PhysicsModel>(json: &str) -> PyResult<M>
+    where
+        M::Params: serde::de::DeserializeOwned,
+    {
+        let params: M::Params = serde_json::from_str(json)
+            .map_err(|e| PyValueError::new_err(format!("cannot unpickle the model: {e}")))?;
+        M::new(params).map_err(|e| value_error(&e))
+    }
+    Ok(match class_name {
+        "PointMass" => Py::new(
+            py,
+            PyPointMass {
+                model: build(json)?,
+            },
+        )?
+        .into_any(),
+        "SingleTrackKinematics" => Py::new(
+            py,
+            PySingleTrackKinematics {
+                model: build(json)?,
+            },
+        )?
+        .into_any(),
+        "SingleTrackDynamics" => Py::new(
+            py,
+            PySingleTrackDynamics {
+                model: build(json)?,
+            },
+        )?
+        .into_any(),
+        "SingleTrackDrift" => Py::new(
+            py,
+            PySingleTrackDrift {
+                model: build(json)?,
+            },
+        )?
+        .into_any(),
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "cannot unpickle a model of class {other}"
+            )));
+        }
+    })
 }
 
 /// Each note as a `kinetics2d.RangeWarning`, with the words the command line prints (the

@@ -18,10 +18,15 @@ A step given a tactics2d ``State`` returns a tactics2d ``State``; given a ``kine
 ``step_batch`` over float64 numpy arrays, updated in place with the GIL released. Bad
 arguments raise ``TypeError`` or ``ValueError`` naming the parameter. A range that the lenient
 rule reads as "no constraint" (a negative number, an empty pair) is a ``RangeWarning``, with
-the words the command line prints. Units: ms, m, rad, m/s, m/s², rad/s.
+the words the command line prints. ``verify_state``, ``verify_states`` and ``verify_batch`` (numpy
+columns sorted by track, the GIL released) take the measurement noise of recorded data
+(``noise={"position": m, "heading": rad, "speed": m/s}``); ``kinetics2d.dataset`` runs
+``verify_batch`` over Parquet on Ray Data (or Dask, Spark). Units: ms, m, rad, m/s, m/s², rad/s.
 """
 
 from ._kinetics2d import (
+    CHECKS,
+    DECISIONS,
     PARALLEL,
     PointMass,
     SingleTrackDrift,
@@ -38,6 +43,8 @@ class RangeWarning(UserWarning):
 
 
 __all__ = [
+    "CHECKS",
+    "DECISIONS",
     "PARALLEL",
     "RangeWarning",
     "PointMass",

@@ -7,21 +7,44 @@ tactics2d ``State`` when given one (typed ``Any`` here: tactics2d is not a depen
 ``State`` otherwise.
 """
 
-from typing import Any, Iterable, Optional, Sequence, SupportsFloat, SupportsIndex, Tuple, Union, final, overload
+from typing import Any, Dict, Iterable, Mapping, Optional, Sequence, SupportsFloat, SupportsIndex, Tuple, Union, final, overload
 
 import numpy as np
 from numpy.typing import NDArray
 from typing_extensions import Self, TypeAlias
 
-__all__ = ["State", "PointMass", "SingleTrackKinematics", "SingleTrackDynamics", "SingleTrackDrift", "__version__", "PARALLEL"]
+__all__ = ["State", "PointMass", "SingleTrackKinematics", "SingleTrackDynamics", "SingleTrackDrift", "__version__", "PARALLEL", "CHECKS", "DECISIONS", "_model_from_params"]
 __version__: str
 PARALLEL: bool
+#: The names of ``verify_batch``'s ``decided_by`` codes, in code order (``DECISIONS[code]``):
+#: -1 a track's first row (no transition into it), 0 ``"reproduced"`` (valid, proven: the model's
+#: own step under the inferred admissible action, from a start within the noise, ends within the
+#: noise of the recorded state), 1 ``"outer_bounds"`` (valid, not proven: every necessary
+#: condition holds but no reproducing action was found), 2 ``"rejected"`` (invalid, proven: the
+#: necessary condition ``check`` fails by ``value`` against ``limit``).
+DECISIONS: list[str]
+#: The names of ``verify_batch``'s ``check`` codes, in code order (``CHECKS[code]``; -1 none):
+#: 0 ``"frame"`` (frames must increase), 1 ``"speed"`` (the speed range), 2 ``"accel"`` (the
+#: implied acceleration, m/s²), 3 ``"steer"`` (the implied steering angle, rad), 4 ``"heading"``
+#: (the heading change, rad), 5 ``"yaw_rate"`` (rad/s), 6 ``"displacement"`` (m), 7
+#: ``"velocity_change"`` (m/s), 8 ``"reproduction"`` (positions and velocities disagree beyond
+#: any admissible motion within the noise), 9 ``"direction"`` (the direction of travel off the
+#: heading beyond any admissible slip, rad). docs/verification.md has the same tables.
+CHECKS: list[str]
+
+def _model_from_params(class_name: str, json: str) -> Any:
+    """A pickled model, rebuilt from its class name and parameters (``__reduce__``)."""
 
 #: A range: None (no limit), a number ``f`` (``[0, f]`` for the point mass, ``[-f, f]`` for the
 #: single-track models) or a pair ``(min, max)``.
 _Range: TypeAlias = Union[None, SupportsFloat, Tuple[SupportsFloat, SupportsFloat], Sequence[SupportsFloat]]
 #: A float64 numpy column of ``step_batch``.
 _Column: TypeAlias = NDArray[np.float64]
+#: Measurement noise: None, ``{"position": m, "heading": rad, "speed": m/s, "yaw_rate": rad/s,
+#: "slip_angle": rad, "wheel_speed": rad/s}`` (any subset) or ``(position, heading, speed)``.
+_Noise: TypeAlias = Union[None, Mapping[str, SupportsFloat], Tuple[SupportsFloat, SupportsFloat, SupportsFloat], Sequence[SupportsFloat]]
+#: Any one-dimensional numpy array (track ids of any dtype; frames as integers or whole floats).
+_AnyColumn: TypeAlias = NDArray[Any]
 
 @final
 class State:
@@ -77,11 +100,46 @@ class State:
 class PointMass:
     """A point mass (pedestrians); backends ``"newton"`` (closed form) and ``"euler"``."""
 
-    def verify_state(self, state: Any, last_state: Any, interval: Optional[SupportsIndex] = None) -> bool:
+    def verify_state(
+        self, state: Any, last_state: Any, interval: Optional[SupportsIndex] = None, noise: _Noise = None
+    ) -> bool:
         """Whether ``state`` is reachable from ``last_state`` in ``interval`` ms (default: the
-        frame difference)."""
-    def verify_states(self, trajectory: Union[Iterable[Any], Any]) -> bool:
+        frame difference), within the measurement noise ``noise``."""
+    def verify_states(self, trajectory: Union[Iterable[Any], Any], noise: _Noise = None) -> bool:
         """Each state of a list (or a tactics2d ``Trajectory``) against its predecessor."""
+    def verify_batch(
+        self,
+        track_id: _AnyColumn,
+        frame: _AnyColumn,
+        x: _Column,
+        y: _Column,
+        heading: _Column,
+        speed: _Column,
+        *,
+        vx: Optional[_Column] = None,
+        vy: Optional[_Column] = None,
+        accel: Optional[_Column] = None,
+        yaw_rate: Optional[_Column] = None,
+        slip_angle: Optional[_Column] = None,
+        omega_front: Optional[_Column] = None,
+        omega_rear: Optional[_Column] = None,
+        noise: _Noise = None,
+    ) -> Dict[str, NDArray[Any]]:
+        """Every row's transition from the previous row of its track (rows sorted by track,
+        then frame; ``frame`` in integer or whole ms), verified with the GIL released, tracks in
+        parallel. NaN in an optional column means "not recorded"; ``vx`` and ``vy`` go together.
+
+        Returns float64/bool/int8 numpy arrays aligned with the rows: ``valid``, ``decided_by``
+        (``DECISIONS`` codes, -1 on a track's first row), ``check`` (``CHECKS`` code of the
+        deciding check, -1 for none), ``value`` and ``limit`` (of the deciding check, NaN for
+        none), the inferred action (``inferred_ax``/``inferred_ay`` for the point mass,
+        ``inferred_accel``/``inferred_steer`` otherwise: the reproducing action, or on
+        ``outer_bounds`` the best found, NaN for none) and ``residual`` (≤ 1 when reproduced).
+
+        Raises ``ValueError`` naming the column and row: unequal lengths, a non-finite value,
+        a track whose rows are not consecutive, frames that do not increase within a track;
+        ``TypeError`` for a column that is not a one-dimensional array."""
+    def __reduce__(self) -> Tuple[Any, Tuple[str, str]]: ...
     @property
     def speed_range(self) -> Optional[Tuple[float, float]]: ...
     @property
@@ -122,11 +180,46 @@ class PointMass:
 class SingleTrackKinematics:
     """The kinematic single-track bicycle (Kong et al.), backends ``"rk4"`` and ``"euler"``."""
 
-    def verify_state(self, state: Any, last_state: Any, interval: Optional[SupportsIndex] = None) -> bool:
+    def verify_state(
+        self, state: Any, last_state: Any, interval: Optional[SupportsIndex] = None, noise: _Noise = None
+    ) -> bool:
         """Whether ``state`` is reachable from ``last_state`` in ``interval`` ms (default: the
-        frame difference)."""
-    def verify_states(self, trajectory: Union[Iterable[Any], Any]) -> bool:
+        frame difference), within the measurement noise ``noise``."""
+    def verify_states(self, trajectory: Union[Iterable[Any], Any], noise: _Noise = None) -> bool:
         """Each state of a list (or a tactics2d ``Trajectory``) against its predecessor."""
+    def verify_batch(
+        self,
+        track_id: _AnyColumn,
+        frame: _AnyColumn,
+        x: _Column,
+        y: _Column,
+        heading: _Column,
+        speed: _Column,
+        *,
+        vx: Optional[_Column] = None,
+        vy: Optional[_Column] = None,
+        accel: Optional[_Column] = None,
+        yaw_rate: Optional[_Column] = None,
+        slip_angle: Optional[_Column] = None,
+        omega_front: Optional[_Column] = None,
+        omega_rear: Optional[_Column] = None,
+        noise: _Noise = None,
+    ) -> Dict[str, NDArray[Any]]:
+        """Every row's transition from the previous row of its track (rows sorted by track,
+        then frame; ``frame`` in integer or whole ms), verified with the GIL released, tracks in
+        parallel. NaN in an optional column means "not recorded"; ``vx`` and ``vy`` go together.
+
+        Returns float64/bool/int8 numpy arrays aligned with the rows: ``valid``, ``decided_by``
+        (``DECISIONS`` codes, -1 on a track's first row), ``check`` (``CHECKS`` code of the
+        deciding check, -1 for none), ``value`` and ``limit`` (of the deciding check, NaN for
+        none), the inferred action (``inferred_ax``/``inferred_ay`` for the point mass,
+        ``inferred_accel``/``inferred_steer`` otherwise: the reproducing action, or on
+        ``outer_bounds`` the best found, NaN for none) and ``residual`` (≤ 1 when reproduced).
+
+        Raises ``ValueError`` naming the column and row: unequal lengths, a non-finite value,
+        a track whose rows are not consecutive, frames that do not increase within a track;
+        ``TypeError`` for a column that is not a one-dimensional array."""
+    def __reduce__(self) -> Tuple[Any, Tuple[str, str]]: ...
     @property
     def speed_range(self) -> Optional[Tuple[float, float]]: ...
     @property
@@ -182,11 +275,46 @@ class SingleTrackKinematics:
 class SingleTrackDynamics:
     """The dynamic single-track model (CommonRoad ST), backends ``"rk4"`` and ``"euler"``."""
 
-    def verify_state(self, state: Any, last_state: Any, interval: Optional[SupportsIndex] = None) -> bool:
+    def verify_state(
+        self, state: Any, last_state: Any, interval: Optional[SupportsIndex] = None, noise: _Noise = None
+    ) -> bool:
         """Whether ``state`` is reachable from ``last_state`` in ``interval`` ms (default: the
-        frame difference)."""
-    def verify_states(self, trajectory: Union[Iterable[Any], Any]) -> bool:
+        frame difference), within the measurement noise ``noise``."""
+    def verify_states(self, trajectory: Union[Iterable[Any], Any], noise: _Noise = None) -> bool:
         """Each state of a list (or a tactics2d ``Trajectory``) against its predecessor."""
+    def verify_batch(
+        self,
+        track_id: _AnyColumn,
+        frame: _AnyColumn,
+        x: _Column,
+        y: _Column,
+        heading: _Column,
+        speed: _Column,
+        *,
+        vx: Optional[_Column] = None,
+        vy: Optional[_Column] = None,
+        accel: Optional[_Column] = None,
+        yaw_rate: Optional[_Column] = None,
+        slip_angle: Optional[_Column] = None,
+        omega_front: Optional[_Column] = None,
+        omega_rear: Optional[_Column] = None,
+        noise: _Noise = None,
+    ) -> Dict[str, NDArray[Any]]:
+        """Every row's transition from the previous row of its track (rows sorted by track,
+        then frame; ``frame`` in integer or whole ms), verified with the GIL released, tracks in
+        parallel. NaN in an optional column means "not recorded"; ``vx`` and ``vy`` go together.
+
+        Returns float64/bool/int8 numpy arrays aligned with the rows: ``valid``, ``decided_by``
+        (``DECISIONS`` codes, -1 on a track's first row), ``check`` (``CHECKS`` code of the
+        deciding check, -1 for none), ``value`` and ``limit`` (of the deciding check, NaN for
+        none), the inferred action (``inferred_ax``/``inferred_ay`` for the point mass,
+        ``inferred_accel``/``inferred_steer`` otherwise: the reproducing action, or on
+        ``outer_bounds`` the best found, NaN for none) and ``residual`` (≤ 1 when reproduced).
+
+        Raises ``ValueError`` naming the column and row: unequal lengths, a non-finite value,
+        a track whose rows are not consecutive, frames that do not increase within a track;
+        ``TypeError`` for a column that is not a one-dimensional array."""
+    def __reduce__(self) -> Tuple[Any, Tuple[str, str]]: ...
     @property
     def speed_range(self) -> Optional[Tuple[float, float]]: ...
     @property
@@ -260,11 +388,46 @@ class SingleTrackDynamics:
 class SingleTrackDrift:
     """The single-track drift model (CommonRoad STD, Pacejka tires, wheel dynamics)."""
 
-    def verify_state(self, state: Any, last_state: Any, interval: Optional[SupportsIndex] = None) -> bool:
+    def verify_state(
+        self, state: Any, last_state: Any, interval: Optional[SupportsIndex] = None, noise: _Noise = None
+    ) -> bool:
         """Whether ``state`` is reachable from ``last_state`` in ``interval`` ms (default: the
-        frame difference)."""
-    def verify_states(self, trajectory: Union[Iterable[Any], Any]) -> bool:
+        frame difference), within the measurement noise ``noise``."""
+    def verify_states(self, trajectory: Union[Iterable[Any], Any], noise: _Noise = None) -> bool:
         """Each state of a list (or a tactics2d ``Trajectory``) against its predecessor."""
+    def verify_batch(
+        self,
+        track_id: _AnyColumn,
+        frame: _AnyColumn,
+        x: _Column,
+        y: _Column,
+        heading: _Column,
+        speed: _Column,
+        *,
+        vx: Optional[_Column] = None,
+        vy: Optional[_Column] = None,
+        accel: Optional[_Column] = None,
+        yaw_rate: Optional[_Column] = None,
+        slip_angle: Optional[_Column] = None,
+        omega_front: Optional[_Column] = None,
+        omega_rear: Optional[_Column] = None,
+        noise: _Noise = None,
+    ) -> Dict[str, NDArray[Any]]:
+        """Every row's transition from the previous row of its track (rows sorted by track,
+        then frame; ``frame`` in integer or whole ms), verified with the GIL released, tracks in
+        parallel. NaN in an optional column means "not recorded"; ``vx`` and ``vy`` go together.
+
+        Returns float64/bool/int8 numpy arrays aligned with the rows: ``valid``, ``decided_by``
+        (``DECISIONS`` codes, -1 on a track's first row), ``check`` (``CHECKS`` code of the
+        deciding check, -1 for none), ``value`` and ``limit`` (of the deciding check, NaN for
+        none), the inferred action (``inferred_ax``/``inferred_ay`` for the point mass,
+        ``inferred_accel``/``inferred_steer`` otherwise: the reproducing action, or on
+        ``outer_bounds`` the best found, NaN for none) and ``residual`` (≤ 1 when reproduced).
+
+        Raises ``ValueError`` naming the column and row: unequal lengths, a non-finite value,
+        a track whose rows are not consecutive, frames that do not increase within a track;
+        ``TypeError`` for a column that is not a one-dimensional array."""
+    def __reduce__(self) -> Tuple[Any, Tuple[str, str]]: ...
     @property
     def speed_range(self) -> Optional[Tuple[float, float]]: ...
     @property
