@@ -74,3 +74,6 @@ def test_the_batch_function_takes_numpy_dicts_and_pandas():
     as_frame = verify(renamed.to_pandas())
     assert isinstance(as_dict, dict) and "px" in as_dict
     np.testing.assert_array_equal(as_dict["valid"], as_frame["valid"].to_numpy())
+    # An empty partition (what Dask's map_partitions calls to infer the output's columns).
+    empty = verify(renamed.to_pandas().iloc[:0])
+    assert len(empty) == 0 and {"valid", "decided_by", "check", "inferred_accel"} <= set(empty.columns)

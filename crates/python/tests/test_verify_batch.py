@@ -210,3 +210,32 @@ def test_the_commonroad_vehicles_at_the_recommended_noise():
     assert transitions == 1286
     accepted = (out["valid"] & (out["decided_by"] >= 0)).sum()
     assert accepted == 1254  # as the command line and docs/verification.md count them
+
+
+def test_the_dynamic_models_note_is_true():
+    """The words the dynamic model warns with (the command line prints the same note): headings
+    and steering checked above the regime speed with a bounded start, only speeds,
+    accelerations and travel elsewhere, nothing of headings without an acceleration range."""
+    import re
+    import warnings
+
+    m = k.SingleTrackDynamics(1.4, 1.4, 1500, 0.6, mu=0.9, I_z=1538.85, steer_range=0.5, speed_range=(0, 50), accel_range=(-9, 4))
+    start = k.State(0, speed=10.0)
+    jump = k.State(100, x=1.0, heading=1.2, speed=10.0)
+    with pytest.warns(k.RangeWarning) as record:
+        assert m.verify_state(jump, start, noise=RECOMMENDED) is False  # above the regime: rejected
+    (note,) = [str(w.message) for w in record]
+    regime = float(re.search(r"speeds stay above ([0-9.]+) m/s", note).group(1))
+    assert 1.2 <= regime < 10.0 and "yaw rate and slip angle are bounded" in note and "infinite" in note
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", k.RangeWarning)
+        # Below the regime speed: only speeds, accelerations and travel.
+        slow = regime / 2
+        assert m.verify_state(k.State(100, x=slow / 10, heading=1.2, speed=slow), k.State(0, speed=slow)) is True
+        # A recorded start of infinite yaw-rate noise: no heading bound; of finite noise: rejected.
+        recorded = k.State(0, speed=10.0, yaw_rate=0.0, slip_angle=0.0)
+        assert m.verify_state(jump, recorded, noise=RECOMMENDED) is False
+        assert m.verify_state(jump, recorded, noise=dict(RECOMMENDED, yaw_rate=float("inf"))) is True
+    free = k.SingleTrackDynamics(1.4, 1.4, 1500, 0.6, steer_range=0.5, speed_range=(0, 50))
+    with pytest.warns(k.RangeWarning, match="no accel_range: accelerations, steering angles and headings are not checked"):
+        assert free.verify_state(jump, start) is True

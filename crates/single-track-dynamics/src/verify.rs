@@ -303,7 +303,8 @@ impl SingleTrackDynamics {
 
     /// The componentwise majorant of the `(φ̇, β)` dynamics over the interval (module
     /// documentation), or `None` where it does not apply: no steering or acceleration range,
-    /// a speed of the interval outside ST's unsplit regime, an unknown start yaw rate or slip.
+    /// a speed of the interval outside ST's unsplit regime, a recorded start yaw rate or slip angle of
+    /// infinite noise (a missing one is the model's kinematic start).
     #[allow(clippy::too_many_lines)]
     fn yaw_bound(
         &self,
@@ -618,7 +619,9 @@ impl Verifier for SingleTrackDynamics {
             notes.push(format!(
                 "single_track_dynamics: steering angles and headings are checked only where a \
                  transition's speeds stay above {v:.1} m/s (CommonRoad ST's unsplit regime at \
-                 {ms} ms sub-steps); below, only speeds, accelerations and travel"
+                 {ms} ms sub-steps) and the start's yaw rate and slip angle are bounded \
+                 (missing: the model's kinematic start; recorded: within their noise, none \
+                 where it is infinite); elsewhere, only speeds, accelerations and travel"
             ));
         }
         notes
