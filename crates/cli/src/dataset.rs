@@ -409,7 +409,7 @@ impl ColumnMap {
                     format!("`{key}=` names no column"),
                 ));
             }
-            map.headers[k] = header.to_owned();
+            header.clone_into(&mut map.headers[k]);
             map.explicit[k] = true;
         }
         Ok(map)
@@ -426,6 +426,9 @@ impl ColumnMap {
     }
 }
 
+/// A CSV row read: `(id, row number, state, heading from velocity)`.
+type CsvRow = (Option<String>, u64, State, bool);
+
 /// CSV, one row per state, consecutive rows of one id a track.
 pub struct CsvReader<R: std::io::Read> {
     table: Table<R>,
@@ -434,7 +437,7 @@ pub struct CsvReader<R: std::io::Read> {
     derive: Derive,
     /// The row that started the next track: its id, origin, state and whether its heading came
     /// from its velocity.
-    pending: Option<(Option<String>, u64, State, bool)>,
+    pending: Option<CsvRow>,
     seen: HashSet<String>,
     done: bool,
 }
@@ -506,7 +509,7 @@ impl<R: std::io::Read> CsvReader<R> {
     }
 
     /// The next row as `(id, row number, state, heading from velocity)`.
-    fn next_state(&mut self) -> Result<Option<(Option<String>, u64, State, bool)>, CliError> {
+    fn next_state(&mut self) -> Result<Option<CsvRow>, CliError> {
         let unit = self.unit;
         let derive = self.derive;
         let has_id = self.table.has(ColumnMap::index("id"));
@@ -576,15 +579,13 @@ impl<R: std::io::Read> TrackSource for CsvReader<R> {
         if self.done {
             return Ok(None);
         }
-        let first = match self.pending.take() {
-            Some(p) => p,
-            None => match self.next_state()? {
-                Some(p) => p,
-                None => {
-                    self.done = true;
-                    return Ok(None);
-                }
-            },
+        let first = if let Some(p) = self.pending.take() {
+            p
+        } else if let Some(p) = self.next_state()? {
+            p
+        } else {
+            self.done = true;
+            return Ok(None);
         };
         let (id, first_row, state, made) = first;
         if let Some(id) = &id {

@@ -372,6 +372,8 @@ pub enum InputFormat {
 impl InputFormat {
     /// The format of the file called `name` (resolving [`InputFormat::Auto`] by extension).
     #[must_use]
+    // The name is lowercased first: the extension comparison is case-insensitive.
+    #[allow(clippy::case_sensitive_file_extension_comparisons)]
     pub fn resolve(self, name: &str) -> Self {
         match self {
             Self::Auto => {
@@ -523,6 +525,7 @@ impl<R: Read> Read for Counting<R> {
 ///
 /// # Errors
 /// As [`run_verify_with`].
+#[allow(clippy::too_many_lines)]
 pub fn run_verify_reader<R: Read, W: Write, E: Write>(
     input: R,
     size: Option<u64>,

@@ -251,6 +251,8 @@ enum Command {
         /// CSV columns as key=header pairs (keys: id, time, x, y, heading, speed, vx, vy,
         /// accel, yaw_rate, slip_angle, omega_front, omega_rear; default: each key's own name,
         /// time in `frame`), e.g. id=track_id,time=timestamp_ms,heading=psi_rad.
+        // The text is the --help text: plain names, as the user types them.
+        #[allow(clippy::doc_markdown)]
         #[arg(long, value_name = "KEY=COLUMN,...")]
         columns: Option<String>,
         /// The unit of the CSV time column.
@@ -346,6 +348,7 @@ fn one_stdin<'a>(files: impl IntoIterator<Item = (&'a str, &'a str)>) -> Result<
     Ok(())
 }
 
+#[allow(clippy::too_many_lines)]
 fn run(cli: Cli) -> Result<ExitCode, CliError> {
     let stdout = std::io::stdout();
     let stderr = std::io::stderr();

@@ -264,7 +264,7 @@ pub fn collect<R: std::io::Read>(input: R, options: &StatsOptions<'_>) -> Result
 fn fmt(v: Option<f64>) -> String {
     match v {
         None => "-".to_owned(),
-        Some(v) if v == 0.0 => "0".to_owned(),
+        Some(0.0) => "0".to_owned(),
         Some(v) if v.abs() >= 1e4 || v.abs() < 1e-3 => format!("{v:.2e}"),
         Some(v) => {
             #[allow(clippy::cast_possible_truncation)]

@@ -330,10 +330,10 @@ pub fn run<S: TrackSource, W: Write>(
     let io = |e: std::io::Error| CliError::new("output", e.to_string());
     let json = |e: serde_json::Error| CliError::new("output", e.to_string());
     let mut out = Held::new(out);
-    if !summary_only {
-        out.write_all(b"{\"tracks\":[").map_err(io)?;
-    } else {
+    if summary_only {
         out.write_all(b"{").map_err(io)?;
+    } else {
+        out.write_all(b"{\"tracks\":[").map_err(io)?;
     }
     let mut summary = Summary::default();
     let mut worst = WorstTracks::new(WORST_TRACKS);
@@ -409,7 +409,7 @@ pub fn run<S: TrackSource, W: Write>(
     )
     .map_err(json)?;
     let valid = summary.rejected == 0;
-    write!(out, ",\"valid\":{valid}}}\n").map_err(io)?;
+    writeln!(out, ",\"valid\":{valid}}}").map_err(io)?;
     out.finish().map_err(io)?;
     Ok(valid)
 }

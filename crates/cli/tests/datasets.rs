@@ -7,6 +7,8 @@
 
 mod common;
 
+use std::fmt::Write as _;
+
 use kinetics2d::prelude::*;
 use kinetics2d_testkit::Rng;
 use rstest::rstest;
@@ -105,8 +107,9 @@ fn csv_seconds(tracks: &[(String, Vec<State>)]) -> String {
     let mut out = String::from("track_id,t_s,px,py,vx,vy,agent_type\n");
     for (id, states) in tracks {
         for s in states {
-            out += &format!(
-                "{id},{},{:?},{:?},{:?},{:?},pedestrian\n",
+            let _ = writeln!(
+                out,
+                "{id},{},{:?},{:?},{:?},{:?},pedestrian",
                 s.frame as f64 / 1000.0,
                 s.position.x,
                 s.position.y,
@@ -422,7 +425,11 @@ fn positions_alone_verify_with_derive() {
     let mut text = String::from("ped,frame_ms,x,y\n");
     for (id, states) in &tracks {
         for s in states {
-            text += &format!("{id},{},{:?},{:?}\n", s.frame, s.position.x, s.position.y);
+            let _ = writeln!(
+                text,
+                "{id},{},{:?},{:?}",
+                s.frame, s.position.x, s.position.y
+            );
         }
     }
     let model = write("walker-derive.json", WALKER);

@@ -582,6 +582,7 @@ fn dataset_csv(
 /// (exit 0/1), or one error line naming a field (exit 2) and nothing on stdout; and tracks the
 /// model produced itself, left untouched, verify as valid in every form.
 #[test]
+#[allow(clippy::too_many_lines)]
 fn random_datasets_never_panic_and_answer_in_the_contract() {
     let cases = setting("FUZZ_CASES", 600) / 4;
     let mut rng = Rng(0x2545_F491_4F6C_DD1D ^ setting("FUZZ_SEED", 0).wrapping_mul(0x9E37_79B9));
@@ -598,25 +599,22 @@ fn random_datasets_never_panic_and_answer_in_the_contract() {
             let states = own_run(&mut doc)
                 .and_then(|out| serde_json::from_slice::<Value>(&out).ok())
                 .and_then(|v| v["states"].as_array().cloned());
-            let states = match states {
-                Some(mut s) => {
-                    for st in &mut s {
-                        if let Value::Object(m) = st {
-                            m.retain(|_, v| !v.is_null());
-                        }
+            let states = if let Some(mut s) = states {
+                for st in &mut s {
+                    if let Value::Object(m) = st {
+                        m.retain(|_, v| !v.is_null());
                     }
-                    s
                 }
-                None => {
-                    own = false;
-                    let mut frame = 0;
-                    (0..rng.below(5) + 1)
-                        .map(|_| {
-                            frame += rng.pick(&[40, 100, 400]);
-                            state(&mut rng, frame)
-                        })
-                        .collect()
-                }
+                s
+            } else {
+                own = false;
+                let mut frame = 0;
+                (0..=rng.below(5))
+                    .map(|_| {
+                        frame += rng.pick(&[40, 100, 400]);
+                        state(&mut rng, frame)
+                    })
+                    .collect()
             };
             tracks.push((format!("t{k}"), states));
         }
@@ -746,7 +744,7 @@ fn random_datasets_never_panic_and_answer_in_the_contract() {
                 assert_eq!(doc["valid"], json!(valid), "case {case}");
                 assert_eq!(
                     doc["tracks"].as_array().map(Vec::len),
-                    Some(count("tracks") as usize)
+                    usize::try_from(count("tracks")).ok()
                 );
                 if own {
                     assert!(

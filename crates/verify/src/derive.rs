@@ -1,6 +1,6 @@
 //! Speeds and headings derived from positions, with the noise they carry into the checks.
 //!
-//! Datasets that record positions alone (most pedestrian sets, LiDAR and camera tracks) have no
+//! Datasets that record positions alone (most pedestrian sets, `LiDAR` and camera tracks) have no
 //! heading or speed to verify. [`derive_states`] makes them from the positions by central
 //! differences, `d_k = (p[k+1] − p[k−1]) / (t[k+1] − t[k−1])` (one-sided at a track's ends),
 //! speed `|d_k|`, heading the direction of `d_k`, held at the previous heading below a speed
@@ -139,7 +139,7 @@ pub fn derive_states(states: &mut [State], options: &DeriveOptions) -> Vec<Noise
             0.0
         };
         let span = h_minus + h_plus;
-        if !(span > 0.0) {
+        if span.is_nan() || span <= 0.0 {
             // Frames that do not increase (refused by every reader before): nothing derived.
             velocities.push(DVec2::ZERO);
             noise.push(unknown);
@@ -182,6 +182,7 @@ pub fn derive_states(states: &mut [State], options: &DeriveOptions) -> Vec<Noise
 }
 
 #[cfg(test)]
+#[allow(clippy::cast_possible_truncation, clippy::cast_possible_wrap)]
 mod tests {
     use super::*;
 

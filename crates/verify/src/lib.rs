@@ -23,7 +23,7 @@
 //!   the command line and Python alike;
 //! - [`Track`], [`report_tracks_with`]: many tracks in one run, in parallel with the
 //!   `parallel` feature, with a [`Summary`] and the [`WorstTracks`];
-//! - [`derive`]: speeds and headings derived from positions, with the noise they carry.
+//! - [`derive`](mod@derive): speeds and headings derived from positions, with the noise they carry.
 //!
 //! Each model crate implements [`Verifier`] with its own physics; the seed's `verify_state`
 //! and `verify_states` are provided by the trait, written once, so the layering stays
