@@ -386,6 +386,7 @@ fn bench(o: &BenchOptions) -> Result<(), String> {
     }
     run("cargo bench (command line)", cli)?;
     let rows = summary(&target.join("criterion"))?;
+    verification_summary(&rows);
     if o.compare {
         compare_tactics2d(&rows, o.install, o.quick)?;
     }
@@ -443,6 +444,53 @@ fn summary(dir: &Path) -> Result<Vec<Row>, String> {
         return Err(format!("no criterion estimates under {}", dir.display()));
     }
     Ok(rows)
+}
+
+/// The verification rows (`verify_noisy/*`, `cli_verify/*`: elements are transitions) as
+/// transitions per second, per thread where the row names its threads, against issue 13's
+/// targets (point mass 1 000 000 and kinematic 200 000 transitions per second per core), and
+/// the speed-up of 2 threads over 1 in the same run.
+fn verification_summary(rows: &[Row]) {
+    let verify: Vec<&Row> = rows
+        .iter()
+        .filter(|r| r.name.starts_with("verify_noisy/") || r.name.starts_with("cli_verify/"))
+        .collect();
+    if verify.is_empty() {
+        return;
+    }
+    println!();
+    println!(
+        "{:<48} {:>14} {:>16} {:>10} {:>8}",
+        "verification (noisy tracks)", "transitions/s", "per thread", "target", "2 vs 1"
+    );
+    for r in &verify {
+        let Some(e) = r.elements else { continue };
+        let rate = e / r.ns * 1e9;
+        let threads = if r.name.ends_with("_2_threads") {
+            Some(2.0)
+        } else if r.name.ends_with("_1_thread") {
+            Some(1.0)
+        } else {
+            None
+        };
+        let per = threads.map_or(String::new(), |t| format!("{:.3e}", rate / t));
+        let target = if r.name.contains("point_mass") {
+            "1.0e6"
+        } else if r.name.contains("kinematics") && threads.is_some() {
+            "2.0e5"
+        } else {
+            ""
+        };
+        let speedup = r
+            .name
+            .strip_suffix("_2_threads")
+            .and_then(|base| verify.iter().find(|o| o.name == format!("{base}_1_thread")))
+            .map_or(String::new(), |one| format!("{:.2}x", one.ns / r.ns));
+        println!(
+            "{:<48} {:>14.3e} {:>16} {:>10} {:>8}",
+            r.name, rate, per, target, speedup
+        );
+    }
 }
 
 fn collect_estimates(base: &Path, dir: &Path, rows: &mut Vec<Row>) {

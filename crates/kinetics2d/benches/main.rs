@@ -10,6 +10,11 @@
 //!   single-agent groups: 20 per step, 1 for the point mass's closed form).
 //! - `single_track_drift_step`, `batch_drift_rk4`: the drift model alone and in batches.
 //! - `verify`: trajectory verification (transitions per second).
+//! - `verify_noisy`: noisy recorded-like tracks verified under their noise with
+//!   `report_tracks_with` on a rayon pool of 1 and of 2 threads: point-mass pedestrians
+//!   (3 m/s, 3 m/s², 400 ms, positions within 5 cm) and kinematic cars (100 ms, the
+//!   recommended noise 0.1 m / 0.05 rad / 0.5 m/s, perturbations inside it), counted in
+//!   transitions (targets: point mass ≥ 1 000 000 and kinematic ≥ 200 000 per second per core).
 
 use std::hint::black_box;
 
@@ -320,6 +325,170 @@ fn verify(c: &mut Criterion) {
     group.finish();
 }
 
+/// A small deterministic generator for the noisy tracks (xorshift*).
+struct Noisy(u64);
+
+impl Noisy {
+    fn unit(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+    /// `s` with its position moved by up to `dp` (m), its heading by up to `dh` (rad) and its
+    /// speed by up to `dv` (m/s), the velocity kept along the heading.
+    fn perturb(&mut self, mut s: State, dp: f64, dh: f64, dv: f64) -> State {
+        let (r, a) = (
+            self.uniform(0.0, dp),
+            self.uniform(0.0, core::f64::consts::TAU),
+        );
+        s.position += DVec2::new(a.cos(), a.sin()) * r;
+        s.heading += self.uniform(-dh, dh);
+        s.speed = (s.speed + self.uniform(-dv, dv)).max(0.0);
+        s.velocity = DVec2::new(s.heading.cos(), s.heading.sin()) * s.speed;
+        s
+    }
+}
+
+/// Noisy tracks of the model's own motion: `tracks` of `steps` transitions.
+fn noisy_tracks<M: PhysicsModel>(
+    model: &M,
+    tracks: usize,
+    steps: usize,
+    start: impl Fn(&mut Noisy) -> State,
+    action: impl Fn(&mut Noisy) -> M::Action,
+    perturb: impl Fn(&mut Noisy, State) -> State,
+) -> Vec<kinetics2d::verify::Track<usize>> {
+    let mut rng = Noisy(0x9e37_79b9_7f4a_7c15);
+    (0..tracks)
+        .map(|id| {
+            let mut s = start(&mut rng);
+            let mut states = vec![perturb(&mut rng, s)];
+            for _ in 0..steps {
+                let a = action(&mut rng);
+                s = model.step(&s, a, None).expect("finite").state;
+                states.push(perturb(&mut rng, s));
+            }
+            kinetics2d::verify::Track::new(
+                id,
+                Trajectory::from_states(states).expect("increasing frames"),
+            )
+        })
+        .collect()
+}
+
+/// `report_tracks_with` of `tracks` under `noise` on pools of 1 and 2 threads.
+fn bench_noisy<V>(
+    group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    name: &str,
+    model: &V,
+    tracks: &[kinetics2d::verify::Track<usize>],
+    noise: &Noise,
+) where
+    V: kinetics2d::verify::Verifier + Sync,
+    V::Action: Send,
+{
+    let transitions: usize = tracks.iter().map(|t| t.trajectory.len() - 1).sum();
+    let report = kinetics2d::verify::report_tracks_with(model, tracks, noise).expect("valid");
+    // Noise inside the bounds: every transition is accepted (docs/verification.md).
+    assert_eq!(report.summary.accepted, transitions as u64, "{name}");
+    group.throughput(Throughput::Elements(transitions as u64));
+    for threads in [1, 2] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("a thread pool");
+        let label = if threads == 1 { "thread" } else { "threads" };
+        group.bench_function(format!("{name}_{threads}_{label}"), |b| {
+            b.iter(|| {
+                pool.install(|| {
+                    kinetics2d::verify::report_tracks_with(model, black_box(tracks), noise)
+                })
+            });
+        });
+    }
+}
+
+/// Verification of noisy tracks under their noise, per model, on 1 and 2 threads.
+fn verify_noisy(c: &mut Criterion) {
+    let mut group = c.benchmark_group("verify_noisy");
+    group.sample_size(10);
+    let walker = PointMass::new(PointMassParams {
+        speed_range: 3.0.into(),
+        accel_range: 3.0.into(),
+        interval: 400,
+        ..PointMassParams::default()
+    })
+    .expect("valid parameters");
+    let walks = noisy_tracks(
+        &walker,
+        2_000,
+        50,
+        |r| {
+            let h = r.uniform(0.0, core::f64::consts::TAU);
+            State::new(
+                0,
+                r.uniform(-50.0, 50.0),
+                r.uniform(-50.0, 50.0),
+                h,
+                r.uniform(0.5, 2.0),
+            )
+        },
+        |r| DVec2::new(r.uniform(-1.5, 1.5), r.uniform(-1.5, 1.5)),
+        |r, s| {
+            // The point mass's heading is its velocity's direction: perturb the velocity.
+            let mut p = r.perturb(s, 0.05, 0.0, 0.0);
+            let dir = p.velocity.y.atan2(p.velocity.x) + r.uniform(-0.05, 0.05);
+            let v = (p.velocity.length() + r.uniform(-0.05, 0.05)).max(0.0);
+            p.velocity = DVec2::new(dir.cos(), dir.sin()) * v;
+            p.speed = v;
+            p.heading = dir.rem_euclid(core::f64::consts::TAU);
+            p
+        },
+    );
+    bench_noisy(
+        &mut group,
+        "point_mass",
+        &walker,
+        &walks,
+        &Noise::new(0.05, 0.05, 0.05),
+    );
+    let car = SingleTrackKinematics::new(SingleTrackKinematicsParams {
+        steer_range: (-0.6, 0.6).into(),
+        speed_range: (0.0, 50.0).into(),
+        accel_range: (-9.0, 4.0).into(),
+        ..SingleTrackKinematicsParams::tactics2d_defaults(1.3, 1.5)
+    })
+    .expect("valid parameters");
+    let cars = noisy_tracks(
+        &car,
+        1_000,
+        50,
+        |r| {
+            State::new(
+                0,
+                r.uniform(-500.0, 500.0),
+                r.uniform(-500.0, 500.0),
+                r.uniform(0.0, core::f64::consts::TAU),
+                r.uniform(3.0, 25.0),
+            )
+        },
+        |r| VehicleAction::new(r.uniform(-3.0, 2.0), r.uniform(-0.2, 0.2)),
+        |r, s| r.perturb(s, 0.07, 0.04, 0.4),
+    );
+    bench_noisy(
+        &mut group,
+        "kinematics",
+        &car,
+        &cars,
+        &Noise::new(0.1, 0.05, 0.5),
+    );
+    group.finish();
+}
+
 /// One 100 ms drift step (`CommonRoad` BMW 320i, 20 sub-steps of 5 ms, rk4 and euler), with the
 /// kinematic model's rk4 step measured in the same group as the baseline of the ratio
 /// (issue 4: a drift step should cost no more than about 30 kinematic steps).
@@ -397,6 +566,7 @@ criterion_group!(
     single_track,
     single_track_drift,
     verify,
+    verify_noisy,
     batch_kinematics,
     batch_dynamics,
     batch_point_mass,
