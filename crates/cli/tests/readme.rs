@@ -1,4 +1,5 @@
-//! The README shows what the binary prints: the `simulate` example and the demo table.
+//! The README shows what the binary prints: the `simulate` example, the demo table and the
+//! dataset example of `verify`.
 
 mod common;
 
@@ -95,4 +96,26 @@ fn readme_help_claims_hold() {
             "{sub}"
         );
     }
+}
+
+#[test]
+fn readme_dataset_example_is_current() {
+    let dir = common::temp_dir("readme-dataset");
+    let out = common::shell(&readme_block("cat > car.json <<'EOF'"), &dir);
+    let readme = include_str!("../../../README.md");
+    let shown = readme
+        .split("prints one line (wrapped here at each track and at the summary) and exits 1:\n\n```json\n")
+        .nth(1)
+        .and_then(|rest| rest.split("\n```").next())
+        .expect("the README shows the dataset output");
+    assert_eq!(out.code, Some(1), "{out:?}");
+    assert_eq!(out.stdout.trim_end(), shown.replace("\n ", ""));
+    // The figures of the sentence after it.
+    let report = common::json(&out.stdout);
+    let rejected = &report["tracks"][1]["transitions"][1]["violations"][0];
+    assert_eq!(rejected["check"], "displacement");
+    assert!(readme.contains("Track 8 moves 3.58 m from frame 100 to 200"));
+    assert!((rejected["value"].as_f64().unwrap() - 3.58).abs() < 1e-9);
+    assert!((rejected["limit"].as_f64().unwrap() - (0.555 + 0.2)).abs() < 1e-3);
+    std::fs::remove_dir_all(&dir).unwrap();
 }
