@@ -154,16 +154,18 @@ pub const WORST_TRACKS: usize = 10;
 /// ```
 /// use kinetics2d_state::{State, Trajectory};
 /// use kinetics2d_verify::{Noise, Track, report_tracks_with};
-/// # use kinetics2d_verify::{Violation, Verifier};
+/// # use kinetics2d_verify::{Recorded, Violation, Verifier};
 /// # struct Slow;
 /// # impl Verifier for Slow {
 /// #     type Action = ();
-/// #     fn check_bounds_with(&self, s: &State, l: &State, _: u32, n: &Noise,
-/// #         out: &mut Vec<Violation>) -> kinetics2d_state::Result<()> {
-/// #         let d = (s.position - l.position).length();
-/// #         out.extend(kinetics2d_verify::bound_violation(
-/// #             kinetics2d_verify::Check::Displacement, d, 0.0, 1.0, 2.0 * n.position));
-/// #         Ok(())
+/// #     type Found = ();
+/// #     fn bounds(&self, t: Recorded<'_>, out: &mut Vec<Violation>) -> Option<()> {
+/// #         let d = (t.state.position - t.last.position).length();
+/// #         let v = kinetics2d_verify::bound_violation(
+/// #             kinetics2d_verify::Check::Displacement, d, 0.0, 1.0, 2.0 * t.noise.position);
+/// #         let ok = v.is_none();
+/// #         out.extend(v);
+/// #         ok.then_some(())
 /// #     }
 /// # }
 /// let track = |id: &str, xs: &[f64]| {
