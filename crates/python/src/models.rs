@@ -41,9 +41,21 @@ macro_rules! batch_step {
 }
 
 /// The `#[pymethods]` of a model class: the methods given, plus those every model has
-/// (`verify_state`, `verify_states`, and the `speed_range`, `accel_range` and `interval`
-/// getters), each a call into the Rust model `self.model`.
+/// (`verify_state`, `verify_states`, `verify_batch`, pickling, `repr`, and the `speed_range`,
+/// `accel_range`, `interval`, `delta_t` and `backend` getters; with `vehicle`, the
+/// `steer_range` getter too), each a call into the Rust model `self.model`.
 macro_rules! model_class {
+    (vehicle $class:ty { $($methods:tt)* }) => {
+        model_class!($class {
+            $($methods)*
+
+            /// The steering range `(min, max)`, rad, or None.
+            #[getter]
+            fn steer_range(&self) -> Option<(f64, f64)> {
+                args::bounds_tuple(self.model.limits().steer)
+            }
+        });
+    };
     ($class:ty { $($methods:tt)* }) => {
         #[pymethods]
         impl $class {
@@ -147,6 +159,16 @@ macro_rules! model_class {
             #[getter]
             fn interval(&self) -> u32 {
                 self.model.interval()
+            }
+            /// The integration sub-step, ms.
+            #[getter]
+            fn delta_t(&self) -> u32 {
+                self.model.delta_t()
+            }
+            /// The backend's name.
+            #[getter]
+            fn backend(&self) -> &'static str {
+                self.model.params().backend.name()
             }
 
             /// The class with every parameter, defaults included (the parameter struct's own
@@ -406,16 +428,6 @@ model_class!(PyPointMass {
             .map_err(|e| PyValueError::new_err(e.to_string()))
     }
 
-    /// The integration sub-step, ms.
-    #[getter]
-    fn delta_t(&self) -> u32 {
-        self.model.delta_t()
-    }
-    /// The backend's name.
-    #[getter]
-    fn backend(&self) -> &'static str {
-        self.model.params().backend.name()
-    }
 });
 
 /// The kinematic single-track bicycle (Kong et al.): `SingleTrackKinematics(lf, lr, mu=None,
@@ -430,7 +442,7 @@ pub struct PySingleTrackKinematics {
 static KINEMATICS_STEP: Signature<3, 1> =
     Signature::new("SingleTrackKinematics.step()", VEHICLE_STEP, ["interval"]);
 
-model_class!(PySingleTrackKinematics {
+model_class!(vehicle PySingleTrackKinematics {
     #[new]
     #[pyo3(signature = (lf, lr, mu=None, steer_range=None, speed_range=None, accel_range=None,
                         interval=None, delta_t=None, backend="rk4"),
@@ -534,21 +546,6 @@ model_class!(PySingleTrackKinematics {
     fn mu(&self) -> Option<f64> {
         self.model.params().mu
     }
-    /// The steering range `(min, max)`, rad, or None.
-    #[getter]
-    fn steer_range(&self) -> Option<(f64, f64)> {
-        args::bounds_tuple(self.model.limits().steer)
-    }
-    /// The integration sub-step, ms.
-    #[getter]
-    fn delta_t(&self) -> u32 {
-        self.model.delta_t()
-    }
-    /// The backend's name.
-    #[getter]
-    fn backend(&self) -> &'static str {
-        self.model.params().backend.name()
-    }
 });
 
 /// The dynamic single-track model (CommonRoad ST with load transfer, blended into the
@@ -565,7 +562,7 @@ pub struct PySingleTrackDynamics {
 static DYNAMICS_STEP: Signature<3, 1> =
     Signature::new("SingleTrackDynamics.step()", VEHICLE_STEP, ["interval"]);
 
-model_class!(PySingleTrackDynamics {
+model_class!(vehicle PySingleTrackDynamics {
     #[new]
     #[pyo3(signature = (lf, lr, mass, mass_height, mu=None, friction_ellipse=None, I_z=None,
                         cf=None, cr=None, steer_range=None, speed_range=None, accel_range=None,
@@ -717,21 +714,6 @@ model_class!(PySingleTrackDynamics {
     fn cr(&self) -> f64 {
         self.model.params().cr
     }
-    /// The steering range `(min, max)`, rad, or None.
-    #[getter]
-    fn steer_range(&self) -> Option<(f64, f64)> {
-        args::bounds_tuple(self.model.limits().steer)
-    }
-    /// The integration sub-step, ms.
-    #[getter]
-    fn delta_t(&self) -> u32 {
-        self.model.delta_t()
-    }
-    /// The backend's name.
-    #[getter]
-    fn backend(&self) -> &'static str {
-        self.model.params().backend.name()
-    }
 });
 
 /// The `tire` argument: None (`CommonRoad`'s coefficients), a dict, or an object with the
@@ -801,7 +783,7 @@ fn drift_batch_error(error: Error) -> PyErr {
     value_error(&error)
 }
 
-model_class!(PySingleTrackDrift {
+model_class!(vehicle PySingleTrackDrift {
     #[new]
     #[pyo3(signature = (lf, lr, mass, mass_height, radius=None, T_sb=None, T_se=None, tire=None,
                         I_z=None, I_yw=None, steer_range=None, speed_range=None,
@@ -1003,15 +985,5 @@ model_class!(PySingleTrackDrift {
     #[allow(non_snake_case)]
     fn I_yw(&self) -> f64 {
         self.model.params().i_yw
-    }
-    /// The steering range `(min, max)`, rad, or None.
-    #[getter]
-    fn steer_range(&self) -> Option<(f64, f64)> {
-        args::bounds_tuple(self.model.limits().steer)
-    }
-    /// The backend's name.
-    #[getter]
-    fn backend(&self) -> &'static str {
-        self.model.params().backend.name()
     }
 });

@@ -96,9 +96,8 @@ class State:
     def __copy__(self) -> State: ...
     def __deepcopy__(self, memo: Any) -> State: ...
 
-@final
-class PointMass:
-    """A point mass (pedestrians); backends ``"newton"`` (closed form) and ``"euler"``."""
+class _Model:
+    """What every model class has (not a runtime class: each model class has these itself)."""
 
     def verify_state(
         self, state: Any, last_state: Any, interval: Optional[SupportsIndex] = None, noise: _Noise = None
@@ -148,6 +147,19 @@ class PointMass:
     def interval(self) -> int: ...
     @property
     def backend(self) -> str: ...
+    @property
+    def delta_t(self) -> int: ...
+
+class _Vehicle(_Model):
+    """What every single-track model class has besides (not a runtime class)."""
+
+    @property
+    def steer_range(self) -> Optional[Tuple[float, float]]: ...
+
+@final
+class PointMass(_Model):
+    """A point mass (pedestrians); backends ``"newton"`` (closed form) and ``"euler"``."""
+
     def __new__(
         cls,
         speed_range: _Range = None,
@@ -173,61 +185,11 @@ class PointMass:
         ay: _Column,
         interval: Optional[SupportsIndex] = None,
     ) -> None: ...
-    @property
-    def delta_t(self) -> int: ...
 
 @final
-class SingleTrackKinematics:
+class SingleTrackKinematics(_Vehicle):
     """The kinematic single-track bicycle (Kong et al.), backends ``"rk4"`` and ``"euler"``."""
 
-    def verify_state(
-        self, state: Any, last_state: Any, interval: Optional[SupportsIndex] = None, noise: _Noise = None
-    ) -> bool:
-        """Whether ``state`` is reachable from ``last_state`` in ``interval`` ms (default: the
-        frame difference), within the measurement noise ``noise``."""
-    def verify_states(self, trajectory: Union[Iterable[Any], Any], noise: _Noise = None) -> bool:
-        """Each state of a list (or a tactics2d ``Trajectory``) against its predecessor."""
-    def verify_batch(
-        self,
-        track_id: _AnyColumn,
-        frame: _AnyColumn,
-        x: _Column,
-        y: _Column,
-        heading: _Column,
-        speed: _Column,
-        *,
-        vx: Optional[_Column] = None,
-        vy: Optional[_Column] = None,
-        accel: Optional[_Column] = None,
-        yaw_rate: Optional[_Column] = None,
-        slip_angle: Optional[_Column] = None,
-        omega_front: Optional[_Column] = None,
-        omega_rear: Optional[_Column] = None,
-        noise: _Noise = None,
-    ) -> Dict[str, NDArray[Any]]:
-        """Every row's transition from the previous row of its track (rows sorted by track,
-        then frame; ``frame`` in integer or whole ms), verified with the GIL released, tracks in
-        parallel. NaN in an optional column means "not recorded"; ``vx`` and ``vy`` go together.
-
-        Returns float64/bool/int8 numpy arrays aligned with the rows: ``valid``, ``decided_by``
-        (``DECISIONS`` codes, -1 on a track's first row), ``check`` (``CHECKS`` code of the
-        deciding check, -1 for none), ``value`` and ``limit`` (of the deciding check, NaN for
-        none), the inferred action (``inferred_ax``/``inferred_ay`` for the point mass,
-        ``inferred_accel``/``inferred_steer`` otherwise: the reproducing action, or on
-        ``outer_bounds`` the best found, NaN for none) and ``residual`` (≤ 1 when reproduced).
-
-        Raises ``ValueError`` naming the column and row: unequal lengths, a non-finite value,
-        a track whose rows are not consecutive, frames that do not increase within a track;
-        ``TypeError`` for a column that is not a one-dimensional array."""
-    def __reduce__(self) -> Tuple[Any, Tuple[str, str]]: ...
-    @property
-    def speed_range(self) -> Optional[Tuple[float, float]]: ...
-    @property
-    def accel_range(self) -> Optional[Tuple[float, float]]: ...
-    @property
-    def interval(self) -> int: ...
-    @property
-    def backend(self) -> str: ...
     def __new__(
         cls,
         lf: SupportsFloat,
@@ -266,63 +228,11 @@ class SingleTrackKinematics:
     def wheel_base(self) -> float: ...
     @property
     def mu(self) -> Optional[float]: ...
-    @property
-    def steer_range(self) -> Optional[Tuple[float, float]]: ...
-    @property
-    def delta_t(self) -> int: ...
 
 @final
-class SingleTrackDynamics:
+class SingleTrackDynamics(_Vehicle):
     """The dynamic single-track model (CommonRoad ST), backends ``"rk4"`` and ``"euler"``."""
 
-    def verify_state(
-        self, state: Any, last_state: Any, interval: Optional[SupportsIndex] = None, noise: _Noise = None
-    ) -> bool:
-        """Whether ``state`` is reachable from ``last_state`` in ``interval`` ms (default: the
-        frame difference), within the measurement noise ``noise``."""
-    def verify_states(self, trajectory: Union[Iterable[Any], Any], noise: _Noise = None) -> bool:
-        """Each state of a list (or a tactics2d ``Trajectory``) against its predecessor."""
-    def verify_batch(
-        self,
-        track_id: _AnyColumn,
-        frame: _AnyColumn,
-        x: _Column,
-        y: _Column,
-        heading: _Column,
-        speed: _Column,
-        *,
-        vx: Optional[_Column] = None,
-        vy: Optional[_Column] = None,
-        accel: Optional[_Column] = None,
-        yaw_rate: Optional[_Column] = None,
-        slip_angle: Optional[_Column] = None,
-        omega_front: Optional[_Column] = None,
-        omega_rear: Optional[_Column] = None,
-        noise: _Noise = None,
-    ) -> Dict[str, NDArray[Any]]:
-        """Every row's transition from the previous row of its track (rows sorted by track,
-        then frame; ``frame`` in integer or whole ms), verified with the GIL released, tracks in
-        parallel. NaN in an optional column means "not recorded"; ``vx`` and ``vy`` go together.
-
-        Returns float64/bool/int8 numpy arrays aligned with the rows: ``valid``, ``decided_by``
-        (``DECISIONS`` codes, -1 on a track's first row), ``check`` (``CHECKS`` code of the
-        deciding check, -1 for none), ``value`` and ``limit`` (of the deciding check, NaN for
-        none), the inferred action (``inferred_ax``/``inferred_ay`` for the point mass,
-        ``inferred_accel``/``inferred_steer`` otherwise: the reproducing action, or on
-        ``outer_bounds`` the best found, NaN for none) and ``residual`` (≤ 1 when reproduced).
-
-        Raises ``ValueError`` naming the column and row: unequal lengths, a non-finite value,
-        a track whose rows are not consecutive, frames that do not increase within a track;
-        ``TypeError`` for a column that is not a one-dimensional array."""
-    def __reduce__(self) -> Tuple[Any, Tuple[str, str]]: ...
-    @property
-    def speed_range(self) -> Optional[Tuple[float, float]]: ...
-    @property
-    def accel_range(self) -> Optional[Tuple[float, float]]: ...
-    @property
-    def interval(self) -> int: ...
-    @property
-    def backend(self) -> str: ...
     def __new__(
         cls,
         lf: SupportsFloat,
@@ -379,63 +289,11 @@ class SingleTrackDynamics:
     def cf(self) -> float: ...
     @property
     def cr(self) -> float: ...
-    @property
-    def steer_range(self) -> Optional[Tuple[float, float]]: ...
-    @property
-    def delta_t(self) -> int: ...
 
 @final
-class SingleTrackDrift:
+class SingleTrackDrift(_Vehicle):
     """The single-track drift model (CommonRoad STD, Pacejka tires, wheel dynamics)."""
 
-    def verify_state(
-        self, state: Any, last_state: Any, interval: Optional[SupportsIndex] = None, noise: _Noise = None
-    ) -> bool:
-        """Whether ``state`` is reachable from ``last_state`` in ``interval`` ms (default: the
-        frame difference), within the measurement noise ``noise``."""
-    def verify_states(self, trajectory: Union[Iterable[Any], Any], noise: _Noise = None) -> bool:
-        """Each state of a list (or a tactics2d ``Trajectory``) against its predecessor."""
-    def verify_batch(
-        self,
-        track_id: _AnyColumn,
-        frame: _AnyColumn,
-        x: _Column,
-        y: _Column,
-        heading: _Column,
-        speed: _Column,
-        *,
-        vx: Optional[_Column] = None,
-        vy: Optional[_Column] = None,
-        accel: Optional[_Column] = None,
-        yaw_rate: Optional[_Column] = None,
-        slip_angle: Optional[_Column] = None,
-        omega_front: Optional[_Column] = None,
-        omega_rear: Optional[_Column] = None,
-        noise: _Noise = None,
-    ) -> Dict[str, NDArray[Any]]:
-        """Every row's transition from the previous row of its track (rows sorted by track,
-        then frame; ``frame`` in integer or whole ms), verified with the GIL released, tracks in
-        parallel. NaN in an optional column means "not recorded"; ``vx`` and ``vy`` go together.
-
-        Returns float64/bool/int8 numpy arrays aligned with the rows: ``valid``, ``decided_by``
-        (``DECISIONS`` codes, -1 on a track's first row), ``check`` (``CHECKS`` code of the
-        deciding check, -1 for none), ``value`` and ``limit`` (of the deciding check, NaN for
-        none), the inferred action (``inferred_ax``/``inferred_ay`` for the point mass,
-        ``inferred_accel``/``inferred_steer`` otherwise: the reproducing action, or on
-        ``outer_bounds`` the best found, NaN for none) and ``residual`` (≤ 1 when reproduced).
-
-        Raises ``ValueError`` naming the column and row: unequal lengths, a non-finite value,
-        a track whose rows are not consecutive, frames that do not increase within a track;
-        ``TypeError`` for a column that is not a one-dimensional array."""
-    def __reduce__(self) -> Tuple[Any, Tuple[str, str]]: ...
-    @property
-    def speed_range(self) -> Optional[Tuple[float, float]]: ...
-    @property
-    def accel_range(self) -> Optional[Tuple[float, float]]: ...
-    @property
-    def interval(self) -> int: ...
-    @property
-    def backend(self) -> str: ...
     def __new__(
         cls,
         lf: SupportsFloat,
@@ -507,5 +365,3 @@ class SingleTrackDrift:
     def I_z(self) -> float: ...
     @property
     def I_yw(self) -> float: ...
-    @property
-    def steer_range(self) -> Optional[Tuple[float, float]]: ...
