@@ -41,28 +41,107 @@ macro_rules! batch_step {
 }
 
 /// The `#[pymethods]` of a model class: the methods given, plus those every model has
-/// (`verify_state`, `verify_states`, and the `speed_range`, `accel_range` and `interval`
-/// getters), each a call into the Rust model `self.model`.
+/// (`verify_state`, `verify_states`, `verify_batch`, pickling, `repr`, and the `speed_range`,
+/// `accel_range`, `interval`, `delta_t` and `backend` getters; with `vehicle`, the
+/// `steer_range` getter too), each a call into the Rust model `self.model`.
 macro_rules! model_class {
+    (vehicle $class:ty { $($methods:tt)* }) => {
+        model_class!($class {
+            $($methods)*
+
+            /// The steering range `(min, max)`, rad, or None.
+            #[getter]
+            fn steer_range(&self) -> Option<(f64, f64)> {
+                args::bounds_tuple(self.model.limits().steer)
+            }
+        });
+    };
     ($class:ty { $($methods:tt)* }) => {
         #[pymethods]
         impl $class {
             $($methods)*
 
-            /// `verify_state(state, last_state, interval=None) -> bool`.
-            #[pyo3(signature = (state, last_state, interval=None))]
+            /// `verify_state(state, last_state, interval=None, noise=None) -> bool`: `noise` is
+            /// the measurement noise (a dict with `position` m, `heading` rad, `speed` m/s,
+            /// `yaw_rate`, `slip_angle`, `wheel_speed`, or `(position, heading, speed)`).
+            #[pyo3(signature = (state, last_state, interval=None, noise=None))]
             fn verify_state(
                 &self,
                 state: &Bound<'_, PyAny>,
                 last_state: &Bound<'_, PyAny>,
                 interval: Option<&Bound<'_, PyAny>>,
+                noise: Option<&Bound<'_, PyAny>>,
             ) -> PyResult<bool> {
-                verify_state(&self.model, state, last_state, interval)
+                verify_state(&self.model, state, last_state, interval, noise)
             }
 
-            /// `verify_states(trajectory) -> bool`: each state against its predecessor.
-            fn verify_states(&self, trajectory: &Bound<'_, PyAny>) -> PyResult<bool> {
-                verify_states(&self.model, trajectory)
+            /// `verify_states(trajectory, noise=None) -> bool`: each state against its
+            /// predecessor, under the measurement noise `noise` (as `verify_state`'s).
+            #[pyo3(signature = (trajectory, noise=None))]
+            fn verify_states(
+                &self,
+                trajectory: &Bound<'_, PyAny>,
+                noise: Option<&Bound<'_, PyAny>>,
+            ) -> PyResult<bool> {
+                verify_states(&self.model, trajectory, noise)
+            }
+
+            /// `verify_batch(track_id, frame, x, y, heading, speed, *, vx=None, vy=None,
+            /// accel=None, yaw_rate=None, slip_angle=None, omega_front=None, omega_rear=None,
+            /// noise=None) -> dict`: every row's transition from the previous row of its track
+            /// (rows sorted by track, then frame; float64 columns, NaN in an optional column
+            /// meaning "not recorded"), verified with the GIL released, tracks in parallel.
+            /// Returns numpy arrays aligned with the rows: `valid`, `decided_by` (int8:
+            /// `DECISIONS` codes, -1 for a track's first row), `check` (int8: `CHECKS` code of
+            /// the deciding check, -1 for none), `value`, `limit`, the inferred action's two
+            /// numbers and `residual` (NaN where there is none).
+            #[pyo3(signature = (track_id, frame, x, y, heading, speed, *, vx=None, vy=None,
+                                accel=None, yaw_rate=None, slip_angle=None, omega_front=None,
+                                omega_rear=None, noise=None))]
+            fn verify_batch<'py>(
+                &self,
+                py: Python<'py>,
+                track_id: &Bound<'py, PyAny>,
+                frame: &Bound<'py, PyAny>,
+                x: &Bound<'py, PyAny>,
+                y: &Bound<'py, PyAny>,
+                heading: &Bound<'py, PyAny>,
+                speed: &Bound<'py, PyAny>,
+                vx: Option<&Bound<'py, PyAny>>,
+                vy: Option<&Bound<'py, PyAny>>,
+                accel: Option<&Bound<'py, PyAny>>,
+                yaw_rate: Option<&Bound<'py, PyAny>>,
+                slip_angle: Option<&Bound<'py, PyAny>>,
+                omega_front: Option<&Bound<'py, PyAny>>,
+                omega_rear: Option<&Bound<'py, PyAny>>,
+                noise: Option<&Bound<'py, PyAny>>,
+            ) -> PyResult<Bound<'py, PyDict>> {
+                let optional = crate::verify::Optional {
+                    columns: [
+                        ("vx", vx),
+                        ("vy", vy),
+                        ("accel", accel),
+                        ("yaw_rate", yaw_rate),
+                        ("slip_angle", slip_angle),
+                        ("omega_front", omega_front),
+                        ("omega_rear", omega_rear),
+                    ],
+                };
+                crate::verify::verify_batch(
+                    py, &self.model, track_id, frame, x, y, heading, speed, &optional, noise,
+                )
+            }
+
+            /// Pickling: the class and its parameters (as JSON), for worker processes.
+            fn __reduce__<'py>(
+                slf: &Bound<'py, Self>,
+            ) -> PyResult<(Bound<'py, PyAny>, (String, String))> {
+                let py = slf.py();
+                let rebuild = py.import("kinetics2d._kinetics2d")?.getattr("_model_from_params")?;
+                let class = slf.get_type().name()?.to_string();
+                let json = serde_json::to_string(slf.get().model.params())
+                    .map_err(|e| PyValueError::new_err(format!("cannot pickle the model: {e}")))?;
+                Ok((rebuild, (class, json)))
             }
 
             /// The speed range `(min, max)`, m/s, or None.
@@ -80,6 +159,16 @@ macro_rules! model_class {
             #[getter]
             fn interval(&self) -> u32 {
                 self.model.interval()
+            }
+            /// The integration sub-step, ms.
+            #[getter]
+            fn delta_t(&self) -> u32 {
+                self.model.delta_t()
+            }
+            /// The backend's name.
+            #[getter]
+            fn backend(&self) -> &'static str {
+                self.model.params().backend.name()
             }
 
             /// The class with every parameter, defaults included (the parameter struct's own
@@ -123,12 +212,17 @@ fn verify_state<M: Verifier + PhysicsModel>(
     state: &Bound<'_, PyAny>,
     last_state: &Bound<'_, PyAny>,
     interval: Option<&Bound<'_, PyAny>>,
+    noise: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<bool> {
+    let noise = crate::verify::noise_arg(noise)?;
     let s = state::extract(state, "state")?;
     let last = state::extract(last_state, "last_state")?;
-    let valid = model
-        .verify_state(&s, &last, args::interval(interval)?)
+    let interval = kinetics2d_verify::transition_interval(&s, &last, args::interval(interval)?)
         .map_err(|e| value_error(&e))?;
+    let valid = model
+        .check_transition_with(&s, &last, interval, &noise)
+        .map_err(|e| value_error(&e))?
+        .valid;
     warn_range_notes(state.py(), model.unchecked_notes())?;
     Ok(valid)
 }
@@ -136,11 +230,63 @@ fn verify_state<M: Verifier + PhysicsModel>(
 fn verify_states<M: Verifier + PhysicsModel>(
     model: &M,
     trajectory: &Bound<'_, PyAny>,
+    noise: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<bool> {
+    let noise = crate::verify::noise_arg(noise)?;
     let t = states_of(trajectory)?;
-    let valid = model.verify_states(&t).map_err(|e| value_error(&e))?;
+    let valid =
+        kinetics2d_verify::verify_all_with(model, &t, &noise).map_err(|e| value_error(&e))?;
     warn_range_notes(trajectory.py(), model.unchecked_notes())?;
     Ok(valid)
+}
+
+/// `_model_from_params(class, json)`: the model of a pickle ([`__reduce__`] of every model
+/// class), built from its parameters with the lenient rule (no warnings: the original warned).
+#[pyfunction]
+pub fn _model_from_params(py: Python<'_>, class_name: &str, json: &str) -> PyResult<Py<PyAny>> {
+    fn build<M: PhysicsModel>(json: &str) -> PyResult<M>
+    where
+        M::Params: serde::de::DeserializeOwned,
+    {
+        let params: M::Params = serde_json::from_str(json)
+            .map_err(|e| PyValueError::new_err(format!("cannot unpickle the model: {e}")))?;
+        M::new(params).map_err(|e| value_error(&e))
+    }
+    Ok(match class_name {
+        "PointMass" => Py::new(
+            py,
+            PyPointMass {
+                model: build(json)?,
+            },
+        )?
+        .into_any(),
+        "SingleTrackKinematics" => Py::new(
+            py,
+            PySingleTrackKinematics {
+                model: build(json)?,
+            },
+        )?
+        .into_any(),
+        "SingleTrackDynamics" => Py::new(
+            py,
+            PySingleTrackDynamics {
+                model: build(json)?,
+            },
+        )?
+        .into_any(),
+        "SingleTrackDrift" => Py::new(
+            py,
+            PySingleTrackDrift {
+                model: build(json)?,
+            },
+        )?
+        .into_any(),
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "cannot unpickle a model of class {other}"
+            )));
+        }
+    })
 }
 
 /// Each note as a `kinetics2d.RangeWarning`, with the words the command line prints (the
@@ -282,16 +428,6 @@ model_class!(PyPointMass {
             .map_err(|e| PyValueError::new_err(e.to_string()))
     }
 
-    /// The integration sub-step, ms.
-    #[getter]
-    fn delta_t(&self) -> u32 {
-        self.model.delta_t()
-    }
-    /// The backend's name.
-    #[getter]
-    fn backend(&self) -> &'static str {
-        self.model.params().backend.name()
-    }
 });
 
 /// The kinematic single-track bicycle (Kong et al.): `SingleTrackKinematics(lf, lr, mu=None,
@@ -306,7 +442,7 @@ pub struct PySingleTrackKinematics {
 static KINEMATICS_STEP: Signature<3, 1> =
     Signature::new("SingleTrackKinematics.step()", VEHICLE_STEP, ["interval"]);
 
-model_class!(PySingleTrackKinematics {
+model_class!(vehicle PySingleTrackKinematics {
     #[new]
     #[pyo3(signature = (lf, lr, mu=None, steer_range=None, speed_range=None, accel_range=None,
                         interval=None, delta_t=None, backend="rk4"),
@@ -410,21 +546,6 @@ model_class!(PySingleTrackKinematics {
     fn mu(&self) -> Option<f64> {
         self.model.params().mu
     }
-    /// The steering range `(min, max)`, rad, or None.
-    #[getter]
-    fn steer_range(&self) -> Option<(f64, f64)> {
-        args::bounds_tuple(self.model.limits().steer)
-    }
-    /// The integration sub-step, ms.
-    #[getter]
-    fn delta_t(&self) -> u32 {
-        self.model.delta_t()
-    }
-    /// The backend's name.
-    #[getter]
-    fn backend(&self) -> &'static str {
-        self.model.params().backend.name()
-    }
 });
 
 /// The dynamic single-track model (CommonRoad ST with load transfer, blended into the
@@ -441,7 +562,7 @@ pub struct PySingleTrackDynamics {
 static DYNAMICS_STEP: Signature<3, 1> =
     Signature::new("SingleTrackDynamics.step()", VEHICLE_STEP, ["interval"]);
 
-model_class!(PySingleTrackDynamics {
+model_class!(vehicle PySingleTrackDynamics {
     #[new]
     #[pyo3(signature = (lf, lr, mass, mass_height, mu=None, friction_ellipse=None, I_z=None,
                         cf=None, cr=None, steer_range=None, speed_range=None, accel_range=None,
@@ -593,21 +714,6 @@ model_class!(PySingleTrackDynamics {
     fn cr(&self) -> f64 {
         self.model.params().cr
     }
-    /// The steering range `(min, max)`, rad, or None.
-    #[getter]
-    fn steer_range(&self) -> Option<(f64, f64)> {
-        args::bounds_tuple(self.model.limits().steer)
-    }
-    /// The integration sub-step, ms.
-    #[getter]
-    fn delta_t(&self) -> u32 {
-        self.model.delta_t()
-    }
-    /// The backend's name.
-    #[getter]
-    fn backend(&self) -> &'static str {
-        self.model.params().backend.name()
-    }
 });
 
 /// The `tire` argument: None (`CommonRoad`'s coefficients), a dict, or an object with the
@@ -677,7 +783,7 @@ fn drift_batch_error(error: Error) -> PyErr {
     value_error(&error)
 }
 
-model_class!(PySingleTrackDrift {
+model_class!(vehicle PySingleTrackDrift {
     #[new]
     #[pyo3(signature = (lf, lr, mass, mass_height, radius=None, T_sb=None, T_se=None, tire=None,
                         I_z=None, I_yw=None, steer_range=None, speed_range=None,
@@ -879,15 +985,5 @@ model_class!(PySingleTrackDrift {
     #[allow(non_snake_case)]
     fn I_yw(&self) -> f64 {
         self.model.params().i_yw
-    }
-    /// The steering range `(min, max)`, rad, or None.
-    #[getter]
-    fn steer_range(&self) -> Option<(f64, f64)> {
-        args::bounds_tuple(self.model.limits().steer)
-    }
-    /// The backend's name.
-    #[getter]
-    fn backend(&self) -> &'static str {
-        self.model.params().backend.name()
     }
 });

@@ -94,6 +94,47 @@ struct YawBound {
     direction: f64,
 }
 
+/// The `(φ̇, β)` system's coefficients over the accelerations of the hold semantics (any
+/// acceleration of the range, and 0 once the speed is held): intervals of each entry.
+struct Coefficients {
+    /// The input at the lowest acceleration (its geometry for the regime speed).
+    lo: DynamicInput,
+    /// The friction factors `μ m / I_z` and `μ` over the accelerations (with the friction
+    /// ellipse concave in a, its top at a = 0).
+    mu_m_iz: Iv,
+    mu: Iv,
+    c1: Iv,
+    c12: Iv,
+    c3: Iv,
+    c2: Iv,
+    b1: Iv,
+    b2: Iv,
+}
+
+/// The speed, m/s, from which every sub-step of at most `max_h` s is one unsplit step of
+/// `CommonRoad` ST for every acceleration of the coefficients: the fast speed of the largest
+/// coefficients (the largest friction, the ellipse's top, with the load terms that give the
+/// largest products), at least [`DYNAMIC_SPEED`].
+fn regime_speed(c: &Coefficients, max_h: f64) -> f64 {
+    let (mu_m_iz, mu) = (
+        c.mu_m_iz.1.max(f64::MIN_POSITIVE),
+        c.mu.1.max(f64::MIN_POSITIVE),
+    );
+    let worst = DynamicInput {
+        st: StCoefficients {
+            mu_m_iz: c.mu_m_iz.1,
+            mu: c.mu.1,
+            cross: c.c12.abs_max() / mu_m_iz,
+            yaw_damping: c.c1.abs_max() / mu_m_iz,
+            slip_damping: c.c2.abs_max() / mu,
+            front_steer: 0.0,
+            front_force: 0.0,
+        },
+        ..c.lo
+    };
+    worst.fast_speed(max_h).max(DYNAMIC_SPEED)
+}
+
 /// What [`Verifier::bounds`] found, for the search.
 pub struct Geometry {
     speed: SpeedEnvelope,
@@ -106,19 +147,10 @@ impl SingleTrackDynamics {
         self.params().backend == SingleTrackBackend::Euler
     }
 
-    /// The componentwise majorant of the `(φ̇, β)` dynamics over the interval (module
-    /// documentation), or `None` where it does not apply: no steering or acceleration range,
-    /// a speed of the interval outside ST's unsplit regime, an unknown start yaw rate or slip.
-    #[allow(clippy::too_many_lines)]
-    fn yaw_bound(
-        &self,
-        speed: &SpeedEnvelope,
-        last: &State,
-        interval: u32,
-        noise: &Noise,
-    ) -> Option<YawBound> {
+    /// The coefficients of the `(φ̇, β)` system over the acceleration range, or `None`
+    /// without one.
+    fn coefficients(&self) -> Option<Coefficients> {
         let tol = self.tolerance();
-        let steer = self.limits().steer?;
         let accel = self.limits().accel?;
         let p = self.params();
         // The hold semantics: any acceleration of the range, and 0 once the speed is held.
@@ -141,30 +173,58 @@ impl SingleTrackDynamics {
             Iv(ends.0, ends.1.max(f(&zero.st)))
         };
         let (mu_m_iz, mu) = (grip(|c| c.mu_m_iz), grip(|c| c.mu));
-        let c1 = mu_m_iz.mul(linear(|c| c.yaw_damping));
-        let c12 = mu_m_iz.mul(linear(|c| c.cross));
-        let c3 = mu.mul(linear(|c| c.cross));
-        let c2 = mu.mul(linear(|c| c.slip_damping));
-        let b1 = mu_m_iz.mul(linear(|c| c.front_steer));
-        let b2 = mu.mul(linear(|c| c.front_force));
-        // The speed from which every sub-step is one unsplit step of ST, for every a of the
-        // interval: the fast speed of the largest coefficients.
+        Some(Coefficients {
+            c1: mu_m_iz.mul(linear(|c| c.yaw_damping)),
+            c12: mu_m_iz.mul(linear(|c| c.cross)),
+            c3: mu.mul(linear(|c| c.cross)),
+            c2: mu.mul(linear(|c| c.slip_damping)),
+            b1: mu_m_iz.mul(linear(|c| c.front_steer)),
+            b2: mu.mul(linear(|c| c.front_force)),
+            mu_m_iz,
+            mu,
+            lo,
+        })
+    }
+
+    /// The speed, m/s, above which (at every speed of a transition) headings and the direction
+    /// of travel are bounded, for transitions of the model's default interval: `CommonRoad`
+    /// ST's unsplit regime at the model's sub-step. `None` without a steering and an
+    /// acceleration range (no heading bound at all).
+    #[must_use]
+    pub fn heading_regime_speed(&self) -> Option<f64> {
+        self.limits().steer?;
+        let c = self.coefficients()?;
+        let h = f64::from(self.delta_t().min(self.interval())) / 1000.0;
+        Some(regime_speed(&c, h))
+    }
+
+    /// The componentwise majorant of the `(φ̇, β)` dynamics over the interval (module
+    /// documentation), or `None` where it does not apply: no steering or acceleration range,
+    /// a speed of the interval outside ST's unsplit regime, a recorded start yaw rate or slip angle of
+    /// infinite noise (a missing one is the model's kinematic start).
+    #[allow(clippy::too_many_lines)]
+    fn yaw_bound(
+        &self,
+        speed: &SpeedEnvelope,
+        last: &State,
+        interval: u32,
+        noise: &Noise,
+    ) -> Option<YawBound> {
+        let tol = self.tolerance();
+        let steer = self.limits().steer?;
+        let p = self.params();
+        let coefficients = self.coefficients()?;
         let schedule = Schedule::with_delta_t(interval, self.delta_t().min(interval)).ok()?;
-        let worst = DynamicInput {
-            // The largest friction (the ellipse's top) with the load terms that give the
-            // largest products.
-            st: StCoefficients {
-                mu_m_iz: mu_m_iz.1,
-                mu: mu.1,
-                cross: c12.abs_max() / mu_m_iz.1.max(f64::MIN_POSITIVE),
-                yaw_damping: c1.abs_max() / mu_m_iz.1.max(f64::MIN_POSITIVE),
-                slip_damping: c2.abs_max() / mu.1.max(f64::MIN_POSITIVE),
-                front_steer: 0.0,
-                front_force: 0.0,
-            },
-            ..lo
-        };
-        let v_fast = worst.fast_speed(schedule.max_h()).max(DYNAMIC_SPEED);
+        let v_fast = regime_speed(&coefficients, schedule.max_h());
+        let Coefficients {
+            c1,
+            c12,
+            c3,
+            c2,
+            b1,
+            b2,
+            ..
+        } = coefficients;
         let dt = speed.dt;
         let v_min = speed.lowest(0.0).min(speed.lowest(dt));
         if v_min.is_nan() || v_min < v_fast || !v_fast.is_finite() {
@@ -293,6 +353,39 @@ impl SingleTrackDynamics {
 impl Verifier for SingleTrackDynamics {
     type Action = VehicleAction;
     type Found = Geometry;
+
+    /// Without `speed_range` no speed is checked. Headings and the direction of travel (and
+    /// through them the steering) are bounded only with a steering and an acceleration range,
+    /// and only where every speed of a transition is in `CommonRoad` ST's unsplit regime
+    /// ([`SingleTrackDynamics::heading_regime_speed`]).
+    fn unchecked_notes(&self) -> Vec<String> {
+        let limits = self.limits();
+        let mut notes = Vec::new();
+        if limits.speed.is_none() {
+            notes.push(kinetics2d_verify::coverage::NO_SPEED_RANGE.to_owned());
+        }
+        if limits.accel.is_none() {
+            notes.push(
+                "no accel_range: accelerations, steering angles and headings are not checked \
+                 (the heading bound needs the acceleration range)"
+                    .to_owned(),
+            );
+        }
+        if limits.steer.is_none() {
+            notes.push("no steer_range: steering angles and headings are not checked".to_owned());
+        }
+        if let Some(v) = self.heading_regime_speed() {
+            let ms = self.delta_t().min(self.interval());
+            notes.push(format!(
+                "single_track_dynamics: steering angles and headings are checked only where a \
+                 transition's speeds stay above {v:.1} m/s (CommonRoad ST's unsplit regime at \
+                 {ms} ms sub-steps) and the start's yaw rate and slip angle are bounded \
+                 (missing: the model's kinematic start; recorded: within their noise, none \
+                 where it is infinite); elsewhere, only speeds, accelerations and travel"
+            ));
+        }
+        notes
+    }
 
     fn bounds(&self, t: Recorded<'_>, out: &mut Vec<Violation>) -> Option<Geometry> {
         let Recorded {

@@ -7,21 +7,44 @@ tactics2d ``State`` when given one (typed ``Any`` here: tactics2d is not a depen
 ``State`` otherwise.
 """
 
-from typing import Any, Iterable, Optional, Sequence, SupportsFloat, SupportsIndex, Tuple, Union, final, overload
+from typing import Any, Dict, Iterable, Mapping, Optional, Sequence, SupportsFloat, SupportsIndex, Tuple, Union, final, overload
 
 import numpy as np
 from numpy.typing import NDArray
 from typing_extensions import Self, TypeAlias
 
-__all__ = ["State", "PointMass", "SingleTrackKinematics", "SingleTrackDynamics", "SingleTrackDrift", "__version__", "PARALLEL"]
+__all__ = ["State", "PointMass", "SingleTrackKinematics", "SingleTrackDynamics", "SingleTrackDrift", "__version__", "PARALLEL", "CHECKS", "DECISIONS", "_model_from_params"]
 __version__: str
 PARALLEL: bool
+#: The names of ``verify_batch``'s ``decided_by`` codes, in code order (``DECISIONS[code]``):
+#: -1 a track's first row (no transition into it), 0 ``"reproduced"`` (valid, proven: the model's
+#: own step under the inferred admissible action, from a start within the noise, ends within the
+#: noise of the recorded state), 1 ``"outer_bounds"`` (valid, not proven: every necessary
+#: condition holds but no reproducing action was found), 2 ``"rejected"`` (invalid, proven: the
+#: necessary condition ``check`` fails by ``value`` against ``limit``).
+DECISIONS: list[str]
+#: The names of ``verify_batch``'s ``check`` codes, in code order (``CHECKS[code]``; -1 none):
+#: 0 ``"frame"`` (frames must increase), 1 ``"speed"`` (the speed range), 2 ``"accel"`` (the
+#: implied acceleration, m/s²), 3 ``"steer"`` (the implied steering angle, rad), 4 ``"heading"``
+#: (the heading change, rad), 5 ``"yaw_rate"`` (rad/s), 6 ``"displacement"`` (m), 7
+#: ``"velocity_change"`` (m/s), 8 ``"reproduction"`` (positions and velocities disagree beyond
+#: any admissible motion within the noise), 9 ``"direction"`` (the direction of travel off the
+#: heading beyond any admissible slip, rad). docs/verification.md has the same tables.
+CHECKS: list[str]
+
+def _model_from_params(class_name: str, json: str) -> Any:
+    """A pickled model, rebuilt from its class name and parameters (``__reduce__``)."""
 
 #: A range: None (no limit), a number ``f`` (``[0, f]`` for the point mass, ``[-f, f]`` for the
 #: single-track models) or a pair ``(min, max)``.
 _Range: TypeAlias = Union[None, SupportsFloat, Tuple[SupportsFloat, SupportsFloat], Sequence[SupportsFloat]]
 #: A float64 numpy column of ``step_batch``.
 _Column: TypeAlias = NDArray[np.float64]
+#: Measurement noise: None, ``{"position": m, "heading": rad, "speed": m/s, "yaw_rate": rad/s,
+#: "slip_angle": rad, "wheel_speed": rad/s}`` (any subset) or ``(position, heading, speed)``.
+_Noise: TypeAlias = Union[None, Mapping[str, SupportsFloat], Tuple[SupportsFloat, SupportsFloat, SupportsFloat], Sequence[SupportsFloat]]
+#: Any one-dimensional numpy array (track ids of any dtype; frames as integers or whole floats).
+_AnyColumn: TypeAlias = NDArray[Any]
 
 @final
 class State:
@@ -73,15 +96,49 @@ class State:
     def __copy__(self) -> State: ...
     def __deepcopy__(self, memo: Any) -> State: ...
 
-@final
-class PointMass:
-    """A point mass (pedestrians); backends ``"newton"`` (closed form) and ``"euler"``."""
+class _Model:
+    """What every model class has (not a runtime class: each model class has these itself)."""
 
-    def verify_state(self, state: Any, last_state: Any, interval: Optional[SupportsIndex] = None) -> bool:
+    def verify_state(
+        self, state: Any, last_state: Any, interval: Optional[SupportsIndex] = None, noise: _Noise = None
+    ) -> bool:
         """Whether ``state`` is reachable from ``last_state`` in ``interval`` ms (default: the
-        frame difference)."""
-    def verify_states(self, trajectory: Union[Iterable[Any], Any]) -> bool:
+        frame difference), within the measurement noise ``noise``."""
+    def verify_states(self, trajectory: Union[Iterable[Any], Any], noise: _Noise = None) -> bool:
         """Each state of a list (or a tactics2d ``Trajectory``) against its predecessor."""
+    def verify_batch(
+        self,
+        track_id: _AnyColumn,
+        frame: _AnyColumn,
+        x: _Column,
+        y: _Column,
+        heading: _Column,
+        speed: _Column,
+        *,
+        vx: Optional[_Column] = None,
+        vy: Optional[_Column] = None,
+        accel: Optional[_Column] = None,
+        yaw_rate: Optional[_Column] = None,
+        slip_angle: Optional[_Column] = None,
+        omega_front: Optional[_Column] = None,
+        omega_rear: Optional[_Column] = None,
+        noise: _Noise = None,
+    ) -> Dict[str, NDArray[Any]]:
+        """Every row's transition from the previous row of its track (rows sorted by track,
+        then frame; ``frame`` in integer or whole ms), verified with the GIL released, tracks in
+        parallel. NaN in an optional column means "not recorded"; ``vx`` and ``vy`` go together.
+
+        Returns float64/bool/int8 numpy arrays aligned with the rows: ``valid``, ``decided_by``
+        (``DECISIONS`` codes, -1 on a track's first row), ``check`` (``CHECKS`` code of the
+        deciding check, -1 for none), ``value`` and ``limit`` (of the deciding check, NaN for
+        none), the inferred action (``inferred_ax``/``inferred_ay`` for the point mass,
+        ``inferred_accel``/``inferred_steer`` otherwise: the reproducing action, or on
+        ``outer_bounds`` the best found, NaN for none) and ``residual`` (≤ 1 when reproduced).
+
+        Raises ``ValueError`` naming the column and row: unequal lengths, a non-finite value,
+        a track whose rows are not consecutive, frames that do not increase within a track;
+        ``TypeError`` for a column that is not a one-dimensional array."""
+    def __reduce__(self) -> Tuple[Any, Tuple[str, str]]: ...
     @property
     def speed_range(self) -> Optional[Tuple[float, float]]: ...
     @property
@@ -90,6 +147,19 @@ class PointMass:
     def interval(self) -> int: ...
     @property
     def backend(self) -> str: ...
+    @property
+    def delta_t(self) -> int: ...
+
+class _Vehicle(_Model):
+    """What every single-track model class has besides (not a runtime class)."""
+
+    @property
+    def steer_range(self) -> Optional[Tuple[float, float]]: ...
+
+@final
+class PointMass(_Model):
+    """A point mass (pedestrians); backends ``"newton"`` (closed form) and ``"euler"``."""
+
     def __new__(
         cls,
         speed_range: _Range = None,
@@ -115,26 +185,11 @@ class PointMass:
         ay: _Column,
         interval: Optional[SupportsIndex] = None,
     ) -> None: ...
-    @property
-    def delta_t(self) -> int: ...
 
 @final
-class SingleTrackKinematics:
+class SingleTrackKinematics(_Vehicle):
     """The kinematic single-track bicycle (Kong et al.), backends ``"rk4"`` and ``"euler"``."""
 
-    def verify_state(self, state: Any, last_state: Any, interval: Optional[SupportsIndex] = None) -> bool:
-        """Whether ``state`` is reachable from ``last_state`` in ``interval`` ms (default: the
-        frame difference)."""
-    def verify_states(self, trajectory: Union[Iterable[Any], Any]) -> bool:
-        """Each state of a list (or a tactics2d ``Trajectory``) against its predecessor."""
-    @property
-    def speed_range(self) -> Optional[Tuple[float, float]]: ...
-    @property
-    def accel_range(self) -> Optional[Tuple[float, float]]: ...
-    @property
-    def interval(self) -> int: ...
-    @property
-    def backend(self) -> str: ...
     def __new__(
         cls,
         lf: SupportsFloat,
@@ -173,28 +228,11 @@ class SingleTrackKinematics:
     def wheel_base(self) -> float: ...
     @property
     def mu(self) -> Optional[float]: ...
-    @property
-    def steer_range(self) -> Optional[Tuple[float, float]]: ...
-    @property
-    def delta_t(self) -> int: ...
 
 @final
-class SingleTrackDynamics:
+class SingleTrackDynamics(_Vehicle):
     """The dynamic single-track model (CommonRoad ST), backends ``"rk4"`` and ``"euler"``."""
 
-    def verify_state(self, state: Any, last_state: Any, interval: Optional[SupportsIndex] = None) -> bool:
-        """Whether ``state`` is reachable from ``last_state`` in ``interval`` ms (default: the
-        frame difference)."""
-    def verify_states(self, trajectory: Union[Iterable[Any], Any]) -> bool:
-        """Each state of a list (or a tactics2d ``Trajectory``) against its predecessor."""
-    @property
-    def speed_range(self) -> Optional[Tuple[float, float]]: ...
-    @property
-    def accel_range(self) -> Optional[Tuple[float, float]]: ...
-    @property
-    def interval(self) -> int: ...
-    @property
-    def backend(self) -> str: ...
     def __new__(
         cls,
         lf: SupportsFloat,
@@ -251,28 +289,11 @@ class SingleTrackDynamics:
     def cf(self) -> float: ...
     @property
     def cr(self) -> float: ...
-    @property
-    def steer_range(self) -> Optional[Tuple[float, float]]: ...
-    @property
-    def delta_t(self) -> int: ...
 
 @final
-class SingleTrackDrift:
+class SingleTrackDrift(_Vehicle):
     """The single-track drift model (CommonRoad STD, Pacejka tires, wheel dynamics)."""
 
-    def verify_state(self, state: Any, last_state: Any, interval: Optional[SupportsIndex] = None) -> bool:
-        """Whether ``state`` is reachable from ``last_state`` in ``interval`` ms (default: the
-        frame difference)."""
-    def verify_states(self, trajectory: Union[Iterable[Any], Any]) -> bool:
-        """Each state of a list (or a tactics2d ``Trajectory``) against its predecessor."""
-    @property
-    def speed_range(self) -> Optional[Tuple[float, float]]: ...
-    @property
-    def accel_range(self) -> Optional[Tuple[float, float]]: ...
-    @property
-    def interval(self) -> int: ...
-    @property
-    def backend(self) -> str: ...
     def __new__(
         cls,
         lf: SupportsFloat,
@@ -344,5 +365,3 @@ class SingleTrackDrift:
     def I_z(self) -> float: ...
     @property
     def I_yw(self) -> float: ...
-    @property
-    def steer_range(self) -> Optional[Tuple[float, float]]: ...
