@@ -505,21 +505,7 @@ fn dataset_csv(
     tracks: &[(String, Vec<Value>)],
     spoil: bool,
 ) -> (String, String, bool) {
-    let keys = [
-        "id",
-        "time",
-        "x",
-        "y",
-        "heading",
-        "speed",
-        "vx",
-        "vy",
-        "accel",
-        "yaw_rate",
-        "slip_angle",
-        "omega_front",
-        "omega_rear",
-    ];
+    let keys = kinetics2d_cli::dataset::COLUMN_KEYS;
     let seconds = rng.chance(0.3);
     let mut order: Vec<usize> = (0..keys.len()).collect();
     for i in (1..order.len()).rev() {
