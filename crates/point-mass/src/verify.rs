@@ -168,12 +168,7 @@ impl Verifier for PointMass {
 
     #[allow(clippy::too_many_lines)]
     fn bounds(&self, t: Recorded<'_>, out: &mut Vec<Violation>) -> Option<Geometry> {
-        let Recorded {
-            state,
-            last,
-            interval,
-            noise,
-        } = t;
+        let (state, last, interval, noise) = (t.state, t.last, t.interval, t.noise);
         let tol = self.floor();
         let dt = f64::from(interval) / 1000.0;
         let speed_noise = noise.speed + tol.speed;
@@ -294,12 +289,7 @@ impl Verifier for PointMass {
     /// alike (which moves the mean velocity without changing the acceleration), then the
     /// position-implied ones, then a short least-squares refinement.
     fn reproduce(&self, t: Recorded<'_>, g: &Geometry) -> Option<Inferred<DVec2>> {
-        let Recorded {
-            state,
-            last,
-            interval,
-            noise: _,
-        } = t;
+        let (state, last, interval) = (t.state, t.last, t.interval);
         let dt = g.dt;
         let mean = (state.position - last.position) / dt;
         let r = mean - (g.v0 + g.v1) * 0.5;

@@ -80,12 +80,7 @@ impl<T: TireModel + Copy + core::fmt::Debug> Verifier for SingleTrackDrift<T> {
     /// The necessary conditions under `noise`; the speed bands when they all hold.
     #[allow(clippy::too_many_lines)]
     fn bounds(&self, t: Recorded<'_>, out: &mut Vec<Violation>) -> Option<[f64; 4]> {
-        let Recorded {
-            state,
-            last,
-            interval,
-            noise,
-        } = t;
+        let (state, last, interval, noise) = (t.state, t.last, t.interval, t.noise);
         let tol = self.tolerance();
         let t = f64::from(interval) / 1000.0;
         let c = &self.consts;
@@ -190,12 +185,7 @@ impl<T: TireModel + Copy + core::fmt::Debug> Verifier for SingleTrackDrift<T> {
     /// heading change, then a short Levenberg–Marquardt refinement with the model's own step.
     #[allow(clippy::too_many_lines)]
     fn reproduce(&self, t: Recorded<'_>, found: &[f64; 4]) -> Option<Inferred<VehicleAction>> {
-        let Recorded {
-            state,
-            last,
-            interval,
-            noise,
-        } = t;
+        let (state, last, interval, noise) = (t.state, t.last, t.interval, t.noise);
         let bands = *found;
         let tol = self.tolerance();
         let t = f64::from(interval) / 1000.0;

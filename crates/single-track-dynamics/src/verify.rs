@@ -2,7 +2,7 @@
 //! the search for a reproducing action.
 //!
 //! Necessary conditions ([`Verifier::check_bounds_with`]; docs/verification.md):
-//! - speed, acceleration: [`kinetics2d_verify::held_accel`] (`v̇ = a` exactly, the limit ridden);
+//! - speed, acceleration: [`kinetics2d_verify::held_accel_of`] (`v̇ = a` exactly, the limit ridden);
 //! - displacement: `|Δp| ≤` [`SpeedEnvelope::abs_speed_sum_bound`] `+ 2 δp` (the centre of
 //!   gravity moves at `|v|` along `φ + β` in every stage);
 //! - heading and direction, where every speed of the interval is in `CommonRoad` ST's regime
@@ -27,7 +27,7 @@ use kinetics2d_state::{PhysicsModel, State, VehicleAction};
 use kinetics2d_verify::infer::{Options, solve_n};
 use kinetics2d_verify::{
     Check, Inferred, Noise, Recorded, SpeedEnvelope, Verifier, Violation, bound_violation,
-    displacement_violation, heading_change, heading_violation, held_accel, position_rounding,
+    displacement_violation, heading_change, heading_violation, held_accel_of, position_rounding,
 };
 
 use crate::rhs::StCoefficients;
@@ -388,24 +388,9 @@ impl Verifier for SingleTrackDynamics {
     }
 
     fn bounds(&self, t: Recorded<'_>, out: &mut Vec<Violation>) -> Option<Geometry> {
-        let Recorded {
-            state,
-            last,
-            interval,
-            noise,
-        } = t;
+        let (state, last, interval, noise) = (t.state, t.last, t.interval, t.noise);
         let tol = self.tolerance();
-        let dt = f64::from(interval) / 1000.0;
-        let speed = held_accel(
-            last.speed,
-            state.speed,
-            dt,
-            self.limits().speed,
-            self.limits().accel,
-            noise.speed,
-            &tol,
-            out,
-        )?;
+        let speed = held_accel_of(t, self.limits(), &tol, out)?;
         let delta_t = self.delta_t().min(interval);
         let h = f64::from(delta_t) / 1000.0;
         // Sub-steps, each split into at most MAX_PIECES pieces (rounding only).
@@ -461,12 +446,7 @@ impl Verifier for SingleTrackDynamics {
     /// travel).
     #[allow(clippy::too_many_lines)]
     fn reproduce(&self, t: Recorded<'_>, g: &Geometry) -> Option<Inferred<VehicleAction>> {
-        let Recorded {
-            state,
-            last,
-            interval,
-            noise,
-        } = t;
+        let (state, last, interval, noise) = (t.state, t.last, t.interval, t.noise);
         let tol = self.tolerance();
         let speed = &g.speed;
         let dt = speed.dt;

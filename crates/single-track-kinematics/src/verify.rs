@@ -31,7 +31,7 @@ use kinetics2d_verify::window::window_intervals;
 use kinetics2d_verify::{
     Check, Inferred, Noise, Recorded, SpeedEnvelope, Verifier, Violation, WindowVerifier,
     bound_violation, displacement_violation, heading_change, heading_violation, held_accel,
-    position_rounding,
+    held_accel_of, position_rounding,
 };
 
 use crate::SingleTrackKinematics;
@@ -375,24 +375,10 @@ impl Verifier for SingleTrackKinematics {
 
     #[allow(clippy::too_many_lines)]
     fn bounds(&self, t: Recorded<'_>, out: &mut Vec<Violation>) -> Option<Geometry> {
-        let Recorded {
-            state,
-            last,
-            interval,
-            noise,
-        } = t;
+        let (state, last, interval, noise) = (t.state, t.last, t.interval, t.noise);
         let tol = self.tolerance();
         let dt = f64::from(interval) / 1000.0;
-        let speed = held_accel(
-            last.speed,
-            state.speed,
-            dt,
-            self.limits().speed,
-            self.limits().accel,
-            noise.speed,
-            &tol,
-            out,
-        )?;
+        let speed = held_accel_of(t, self.limits(), &tol, out)?;
         let (h, n) = self.substeps(interval);
         let euler = self.euler();
         let abs_travel = speed.abs_speed_sum_bound(h, euler);
@@ -537,12 +523,7 @@ impl Verifier for SingleTrackKinematics {
     /// noise, searched over `[accel, steer, start speed offset, start heading offset]`.
     #[allow(clippy::too_many_lines)]
     fn reproduce(&self, t: Recorded<'_>, g: &Geometry) -> Option<Inferred<VehicleAction>> {
-        let Recorded {
-            state,
-            last,
-            interval,
-            noise,
-        } = t;
+        let (state, last, interval, noise) = (t.state, t.last, t.interval, t.noise);
         let tol = self.tolerance();
         let speed = &g.speed;
         let dt = speed.dt;

@@ -326,6 +326,29 @@ pub fn heading_violation(
     )
 }
 
+/// [`held_accel`] of the recorded transition `t` under a model's `limits` (its speed and
+/// acceleration ranges) and the noise of its speeds.
+#[must_use]
+pub fn held_accel_of(
+    t: crate::Recorded<'_>,
+    limits: &kinetics2d_state::VehicleLimits,
+    tol: &Tolerance,
+    out: &mut Vec<Violation>,
+) -> Option<SpeedEnvelope> {
+    let dt = f64::from(t.interval) / 1000.0;
+    let (v0, v1) = (t.last.speed, t.state.speed);
+    held_accel(
+        v0,
+        v1,
+        dt,
+        limits.speed,
+        limits.accel,
+        t.noise.speed,
+        tol,
+        out,
+    )
+}
+
 /// Checks the longitudinal part of a transition of a held-acceleration model under speed noise
 /// `noise` (m/s): a true start speed within the noise of `v0` inside the speed range and a true
 /// end speed within the noise of `v1` inside it ([`Check::Speed`], the value the recorded speed),

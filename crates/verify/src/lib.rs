@@ -45,7 +45,7 @@ pub mod window;
 pub use check::{Check, Tolerance, Violation, bound_violation};
 pub use envelope::{
     ROUND_PER_SUBSTEP, ROUNDING, SpeedEnvelope, displacement_violation, heading_change,
-    heading_violation, held_accel, position_rounding,
+    heading_violation, held_accel, held_accel_of, position_rounding,
 };
 pub use noise::Noise;
 pub use report::{

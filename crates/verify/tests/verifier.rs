@@ -16,12 +16,7 @@ impl Verifier for Toy {
     type Found = f64;
 
     fn bounds(&self, t: Recorded<'_>, out: &mut Vec<Violation>) -> Option<f64> {
-        let Recorded {
-            state,
-            last,
-            interval,
-            noise,
-        } = t;
+        let (state, last, interval, noise) = (t.state, t.last, t.interval, t.noise);
         let dt = f64::from(interval) / 1000.0;
         let speed = (state.x() - last.x()) / dt;
         out.extend(bound_violation(
