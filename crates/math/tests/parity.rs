@@ -59,13 +59,16 @@ fn slices_match_scalar_bits() {
 }
 
 /// A hash of the bit patterns of every function on fixed inputs: a change of any result bit
-/// (another compiler, target or optimization level must not cause one) fails here.
+/// (another compiler, target or optimization level must not cause one) fails here. A NaN
+/// result (from a NaN or infinite input) is hashed as one NaN: which NaN an operation returns
+/// (its sign, its payload) is not specified and does change with the optimization level (the
+/// CPU's default NaN at run time, a positive one when folded at compile time).
 #[test]
 fn results_are_pinned() {
     let x = inputs(3);
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     let mut eat = |v: f64| {
-        h ^= v.to_bits();
+        h ^= if v.is_nan() { f64::NAN } else { v }.to_bits();
         h = h.wrapping_mul(0x0000_0100_0000_01B3);
     };
     for &v in &x {
