@@ -34,7 +34,7 @@
 //!
 //! # Verification
 //!
-//! [`SingleTrackDrift::check_transition`] (and `verify_state` / `verify_states`): sound outer
+//! [`Verifier::check_transition`] (and `verify_state` / `verify_states`): outer
 //! bounds on speed, acceleration, displacement and heading from the tire's friction limit
 //! (`docs/verification.md`).
 //!

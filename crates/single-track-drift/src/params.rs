@@ -94,8 +94,9 @@ pub struct SingleTrackDriftParams<T = MagicFormula> {
         serde(default, deserialize_with = "kinetics2d_state::serde_fields::delta_t")
     )]
     pub delta_t: Option<i64>,
-    /// Integrator of the body states per sub-step: `Rk4` (default) or `Euler`; `Newton` is
-    /// refused. The wheel speeds are always updated linearly implicitly (see the crate docs).
+    /// Integrator per sub-step, explicit in the body states and implicit in the wheel speeds:
+    /// [`SingleTrackBackend::Rk4`] (default: the `ARK4(3)6L[2]SA` pair, order 4) or
+    /// [`SingleTrackBackend::Euler`] (IMEX Euler, order 1; see the crate docs).
     #[cfg_attr(feature = "serde", serde(default))]
     pub backend: SingleTrackBackend,
 }
