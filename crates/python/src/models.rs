@@ -244,43 +244,23 @@ fn verify_states<M: Verifier + PhysicsModel>(
 /// class), built from its parameters with the lenient rule (no warnings: the original warned).
 #[pyfunction]
 pub fn _model_from_params(py: Python<'_>, class_name: &str, json: &str) -> PyResult<Py<PyAny>> {
-    fn build<M: PhysicsModel>(json: &str) -> PyResult<M>
+    /// The class object around the model built from `json`.
+    fn unpickle<M, C>(py: Python<'_>, json: &str, class: fn(M) -> C) -> PyResult<Py<PyAny>>
     where
+        M: PhysicsModel,
         M::Params: serde::de::DeserializeOwned,
+        C: pyo3::PyClass + Into<pyo3::PyClassInitializer<C>>,
     {
         let params: M::Params = serde_json::from_str(json)
             .map_err(|e| PyValueError::new_err(format!("cannot unpickle the model: {e}")))?;
-        M::new(params).map_err(|e| value_error(&e))
+        let model = M::new(params).map_err(|e| value_error(&e))?;
+        Ok(Py::new(py, class(model))?.into_any())
     }
     Ok(match class_name {
-        "PointMass" => Py::new(
-            py,
-            PyPointMass {
-                model: build(json)?,
-            },
-        )?
-        .into_any(),
-        "SingleTrackKinematics" => Py::new(
-            py,
-            PySingleTrackKinematics {
-                model: build(json)?,
-            },
-        )?
-        .into_any(),
-        "SingleTrackDynamics" => Py::new(
-            py,
-            PySingleTrackDynamics {
-                model: build(json)?,
-            },
-        )?
-        .into_any(),
-        "SingleTrackDrift" => Py::new(
-            py,
-            PySingleTrackDrift {
-                model: build(json)?,
-            },
-        )?
-        .into_any(),
+        "PointMass" => unpickle(py, json, |model| PyPointMass { model })?,
+        "SingleTrackKinematics" => unpickle(py, json, |model| PySingleTrackKinematics { model })?,
+        "SingleTrackDynamics" => unpickle(py, json, |model| PySingleTrackDynamics { model })?,
+        "SingleTrackDrift" => unpickle(py, json, |model| PySingleTrackDrift { model })?,
         other => {
             return Err(PyValueError::new_err(format!(
                 "cannot unpickle a model of class {other}"

@@ -527,13 +527,8 @@ impl Verifier for SingleTrackKinematics {
         let tol = self.tolerance();
         let speed = &g.speed;
         let dt = speed.dt;
-        let v0 = last.speed.clamp(speed.v0_lo, speed.v0_hi);
-        let a_rec = (state.speed - v0) / dt;
-        let cap = 10.0 * a_rec.abs() + 1e3;
-        let (a_min, a_max) = self
-            .limits()
-            .accel
-            .map_or((a_rec - cap, a_rec + cap), |r| (r.min(), r.max()));
+        let (v0, a_rec, (a_min, a_max)) =
+            speed.accel_start(last.speed, state.speed, self.limits().accel);
         let (d_min, d_max) = self.steer_box();
         let (nu_lo, nu_hi) = (speed.v0_lo - last.speed, speed.v0_hi - last.speed);
         let eta = noise.heading;

@@ -109,6 +109,22 @@ pub struct SpeedEnvelope {
 }
 
 impl SpeedEnvelope {
+    /// Where an action search over a held acceleration starts: the recorded start speed moved
+    /// into its band `v0`, the acceleration `(v1 − v0)/T` it implies, and the search's bounds
+    /// on the acceleration (the range's, or without one that acceleration ± (10 |a| + 1000)
+    /// m/s²).
+    #[must_use]
+    pub fn accel_start(&self, v0: f64, v1: f64, range: Option<Bounds>) -> (f64, f64, (f64, f64)) {
+        let v0 = v0.clamp(self.v0_lo, self.v0_hi);
+        let a = (v1 - v0) / self.dt;
+        let cap = 10.0 * a.abs() + 1e3;
+        (
+            v0,
+            a,
+            range.map_or((a - cap, a + cap), |r| (r.min(), r.max())),
+        )
+    }
+
     /// The lowest profile: the fastest fall from `v0_lo` to `v1_lo`, or, when the speed must
     /// rise, the slowest rise (linear over the interval: a rise held for part of it is higher).
     fn lower(&self) -> Ramp {
