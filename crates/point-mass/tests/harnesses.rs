@@ -63,25 +63,16 @@ fn bad_batch_input_is_refused() {
 #[cfg(feature = "parallel")]
 fn pinned_run() -> kinetics2d_testkit::parallel::Run<5> {
     use kinetics2d_math::{cos, sin};
-    let rows: Vec<[f64; 7]> = (0..5000)
-        .map(|i| {
-            let t = f64::from(i);
-            let (x, y) = (sin(t * 0.3) * 20.0, cos(t * 0.2) * 20.0);
-            let (vx, vy, heading) = (sin(t * 0.7) * 2.0, cos(t * 0.5), t * 0.01);
-            [
-                x,
-                y,
-                vx,
-                vy,
-                heading,
-                sin(t * 1.1) * 3.0,
-                cos(t * 1.7) * 3.0,
-            ]
-        })
-        .collect();
-    let [x, y, vx, vy, heading, ax, ay] = kinetics2d_testkit::columns::transpose(&rows);
-    let (states, actions) = ([x, y, vx, vy, heading], [ax, ay]);
-    kinetics2d_testkit::parallel::Run::new(states, actions, 5, &[1, 6, 2500, 4999])
+    let agent = |i| {
+        let t = f64::from(i);
+        let (x, y) = (sin(t * 0.3) * 20.0, cos(t * 0.2) * 20.0);
+        let (vx, vy, heading) = (sin(t * 0.7) * 2.0, cos(t * 0.5), t * 0.01);
+        (
+            [x, y, vx, vy, heading],
+            [sin(t * 1.1) * 3.0, cos(t * 1.7) * 3.0],
+        )
+    };
+    kinetics2d_testkit::parallel::Run::from_fn(5000, agent, 5, &[1, 6, 2500, 4999])
 }
 
 /// Speed [0.3, 2.5] m/s, acceleration norm up to 2 m/s².

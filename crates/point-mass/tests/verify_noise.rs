@@ -13,7 +13,7 @@ use kinetics2d_state::{Bounds, DVec2, PhysicsModel, RangeSpec, State};
 use kinetics2d_testkit::Rng;
 use kinetics2d_testkit::noise::{
     Cases, Draw, LEVELS, Spoiled, assert_impossible_rejected,
-    assert_noisy_own_transitions_accepted, assert_tighter_never_accepts_more, interval,
+    assert_noisy_own_transitions_accepted, assert_tighter_never_accepts_more, beyond, interval,
     perturb_velocity,
 };
 
@@ -69,12 +69,7 @@ fn draw(rng: &mut Rng, m: &PointMass) -> Draw<DVec2> {
 
 /// `count` cases seeded by `seed` at the noise levels of this file.
 fn cases(seed: u64, count: usize) -> Cases<'static> {
-    Cases {
-        seed,
-        count,
-        levels: &LEVELS,
-        perturb: perturb_velocity,
-    }
+    Cases::new(seed, count, &LEVELS, perturb_velocity)
 }
 
 #[test]
@@ -120,20 +115,10 @@ fn spoil(
 ) -> Vec<Spoiled> {
     let a_max = m.limits().accel.map_or(f64::INFINITY, Bounds::max);
     let t = f64::from(interval) / 1000.0;
-    let margin = 1.001;
     let speed = a.velocity.length();
-    let mut out = Vec::new();
-    let dir = rng.uniform(-PI, PI);
-    let far = (reach(m, speed, noise.speed, t) + 2.0 * noise.position) * margin + 1e-6;
-    out.push(Spoiled {
-        what: "teleport",
-        by: far,
-        state: State {
-            position: a.position + DVec2::new(far * dir.cos(), far * dir.sin()),
-            ..*b
-        },
-    });
-    let jump = (a_max * t + 2.0 * noise.speed) * margin + 1e-6;
+    let travel = reach(m, speed, noise.speed, t);
+    let mut out = vec![Spoiled::teleport(rng, a, b, travel, noise)];
+    let jump = beyond(a_max * t, noise.speed);
     let target = speed + jump;
     if target <= m.limits().speed.map_or(f64::INFINITY, Bounds::max) {
         let dir = a
@@ -152,10 +137,9 @@ fn spoil(
     }
     let low = speed - noise.speed;
     if low > 2.0 * a_max * t {
-        let turn = ((a_max * t / low).asin() + 2.0 * noise.heading) * margin + 1e-6;
+        let turn = beyond((a_max * t / low).asin(), noise.heading);
         if turn < PI {
-            let side = if rng.chance(0.5) { 1.0 } else { -1.0 };
-            let v1 = a.velocity.rotate(DVec2::from_angle(side * turn));
+            let v1 = a.velocity.rotate(DVec2::from_angle(rng.sign() * turn));
             let state = State {
                 position: a.position + (a.velocity + v1) * (0.5 * t),
                 ..*b

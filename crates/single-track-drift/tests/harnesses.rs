@@ -79,20 +79,13 @@ fn bad_batch_input_is_refused() {
 #[cfg(feature = "parallel")]
 fn pinned_run() -> kinetics2d_testkit::parallel::Run<8> {
     use kinetics2d_math::{cos, sin};
-    let rows: Vec<[f64; 10]> = (0..160)
-        .map(|i| {
-            let t = f64::from(i);
-            let s = sin(t * 0.3).abs();
-            let row = [t, 0.0, t * 0.01, s * 20.0, 0.0, 0.0, s * 60.0, s * 65.0];
-            let [x, y, heading, speed, yaw, slip, front, rear] = row;
-            let (accel, steer) = (cos(t * 1.7) * 3.0, sin(t * 0.7) * 0.3);
-            [x, y, heading, speed, yaw, slip, front, rear, accel, steer]
-        })
-        .collect();
-    let [x, y, heading, speed, yaw, slip, front, rear, accel, steer] =
-        kinetics2d_testkit::columns::transpose(&rows);
-    let states = [x, y, heading, speed, yaw, slip, front, rear];
-    kinetics2d_testkit::parallel::Run::new(states, [accel, steer], 3, &[1, 80, 159])
+    let agent = |i| {
+        let t = f64::from(i);
+        let s = sin(t * 0.3).abs();
+        let state = [t, 0.0, t * 0.01, s * 20.0, 0.0, 0.0, s * 60.0, s * 65.0];
+        (state, [cos(t * 1.7) * 3.0, sin(t * 0.7) * 0.3])
+    };
+    kinetics2d_testkit::parallel::Run::from_fn(160, agent, 3, &[1, 80, 159])
 }
 
 /// The BMW 320i.

@@ -6,17 +6,15 @@
 //! action (costly with this model) runs on every 25th and reproduces most of them.
 
 use kinetics2d_integrate::SingleTrackBackend;
-use kinetics2d_single_track_drift::{Noise, SingleTrackDrift, SingleTrackDriftParams};
-use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
+use kinetics2d_single_track_drift::{SingleTrackDrift, SingleTrackDriftParams};
+use kinetics2d_state::{PhysicsModel, RangeSpec, VehicleAction};
 use kinetics2d_testkit::Rng;
-use kinetics2d_testkit::noise::{Cases, Draw, assert_noisy_own_transitions_accepted, exact};
+use kinetics2d_testkit::limits::ends;
+use kinetics2d_testkit::noise::{Cases, Draw, assert_noisy_own_transitions_accepted};
+use kinetics2d_testkit::verify::{random_delta_t, random_interval, start_at};
 
 fn model(rng: &mut Rng) -> SingleTrackDrift {
-    let delta_t = match rng.below(3) {
-        0 => None,
-        1 => Some(i64::from(rng.pick(&[1, 3, 5, 10]))),
-        _ => Some(i64::from(1 + rng.below(20))),
-    };
+    let delta_t = random_delta_t(rng, 20);
     SingleTrackDrift::new(SingleTrackDriftParams {
         speed_range: rng.pick(&[
             RangeSpec::Pair(0.0, 45.0),
@@ -32,10 +30,7 @@ fn model(rng: &mut Rng) -> SingleTrackDrift {
 }
 
 fn draw(rng: &mut Rng, m: &SingleTrackDrift) -> Draw<VehicleAction> {
-    let interval = match rng.below(4) {
-        0 => rng.pick(&[100, 33, 9, 50, 4, 1]),
-        _ => 1 + rng.below(100),
-    };
+    let interval = random_interval(rng, 100);
     let v_hi = m.limits().speed.map_or(45.0, kinetics2d_state::Bounds::max);
     let v0 = match rng.below(6) {
         0 => 0.0,
@@ -43,19 +38,10 @@ fn draw(rng: &mut Rng, m: &SingleTrackDrift) -> Draw<VehicleAction> {
         2 => v_hi,
         _ => rng.uniform(0.0, v_hi),
     };
-    let (a_lo, a_hi) = m
-        .limits()
-        .accel
-        .map_or((-11.5, 11.5), |r| (r.min(), r.max()));
+    let (a_lo, a_hi) = ends(m.limits().accel, (-11.5, 11.5));
     let a = rng.uniform(a_lo * 1.5, a_hi * 1.5);
     let d = rng.uniform(-1.3, 1.3);
-    let mut start = State::new(
-        rng.pick(&[0, 1_000, -40]),
-        rng.uniform(-1e4, 1e4),
-        rng.uniform(-1e4, 1e4),
-        rng.uniform(-10.0, 10.0),
-        v0,
-    );
+    let mut start = start_at(rng, &[0, 1_000, -40], v0);
     if rng.chance(0.5) {
         let roll = v0 / m.params().radius;
         start = start
@@ -73,11 +59,6 @@ fn draw(rng: &mut Rng, m: &SingleTrackDrift) -> Draw<VehicleAction> {
 
 #[test]
 fn ten_thousand_own_transitions_are_accepted() {
-    let cases = Cases {
-        seed: 0x5EED_0007,
-        count: 10_000,
-        levels: &[Noise::NONE],
-        perturb: exact,
-    };
+    let cases = Cases::exact(0x5EED_0007, 10_000);
     assert_noisy_own_transitions_accepted(cases, model, draw, 25, 300);
 }

@@ -14,9 +14,10 @@ use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_drift::{Noise, SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d_state::{DVec2, G, PhysicsModel, RangeSpec, State, VehicleAction};
 use kinetics2d_testkit::Rng;
+use kinetics2d_testkit::limits::ends;
 use kinetics2d_testkit::noise::{
     Cases, Draw, Spoiled, assert_impossible_rejected, assert_noisy_own_transitions_accepted,
-    assert_tighter_never_accepts_more, perturb,
+    assert_tighter_never_accepts_more, beyond, count_of, perturb, start,
 };
 
 /// Noise levels: none, and position / heading / speed (yaw rate, slip, wheel speeds) of 1 cm
@@ -69,13 +70,7 @@ fn draw_over(rng: &mut Rng, m: &SingleTrackDrift, intervals: &[u32]) -> Draw<Veh
         1 => v_hi,
         _ => rng.uniform(2.0, v_hi),
     };
-    let mut start = State::new(
-        0,
-        rng.uniform(-1e3, 1e3),
-        rng.uniform(-1e3, 1e3),
-        rng.uniform(-7.0, 7.0),
-        speed,
-    );
+    let mut start = start(rng, 0, speed);
     if carried {
         let roll = speed / m.params().radius;
         start = start
@@ -86,10 +81,7 @@ fn draw_over(rng: &mut Rng, m: &SingleTrackDrift, intervals: &[u32]) -> Draw<Veh
                 roll * rng.uniform(0.95, 1.05),
             );
     }
-    let (a_lo, a_hi) = m
-        .limits()
-        .accel
-        .map_or((-11.5, 11.5), |r| (r.min(), r.max()));
+    let (a_lo, a_hi) = ends(m.limits().accel, (-11.5, 11.5));
     Draw {
         start,
         action: VehicleAction::new(rng.uniform(a_lo * 1.2, a_hi * 1.2), rng.uniform(-1.2, 1.2)),
@@ -105,12 +97,7 @@ fn draw(rng: &mut Rng, m: &SingleTrackDrift) -> Draw<VehicleAction> {
 
 /// `count` cases seeded by `seed` at the noise levels of this file.
 fn cases(seed: u64, count: usize) -> Cases<'static> {
-    Cases {
-        seed,
-        count,
-        levels: &LEVELS,
-        perturb,
-    }
+    Cases::new(seed, count, &LEVELS, perturb)
 }
 
 #[test]
@@ -152,30 +139,11 @@ fn spoil(
     let h = m.params().delta_t.unwrap_or(5) as f64 / 1000.0;
     let fastest = (a.speed.abs() + noise.speed).max(b.speed.abs() + noise.speed) + reach_a * t;
     let travel = fastest.min(v_top + reach_a * h) * t;
-    let margin = 1.001;
-    let dir = rng.uniform(-PI, PI);
-    let far = (travel + 2.0 * noise.position) * margin + 1e-6;
-    let teleport = State {
-        position: a.position + DVec2::new(far * dir.cos(), far * dir.sin()),
-        ..*b
-    };
-    let mut out = vec![Spoiled {
-        what: "teleport",
-        by: far,
-        state: teleport,
-    }];
-    let sign = if rng.chance(0.5) { 1.0 } else { -1.0 };
-    let target = a.speed + sign * ((reach_a * t + 2.0 * noise.speed) * margin + 1e-6);
+    let mut out = vec![Spoiled::teleport(rng, a, b, travel, noise)];
+    let sign = rng.sign();
+    let target = a.speed + sign * beyond(reach_a * t, noise.speed);
     if (0.0..=v_top).contains(&target) {
-        let state = State {
-            speed: target,
-            ..*b
-        };
-        out.push(Spoiled {
-            what: "speed jump",
-            by: target - a.speed,
-            state,
-        });
+        out.push(Spoiled::speed_jump(b, target, target - a.speed));
     }
     let d_max = m.limits().steer.map_or(1.0, kinetics2d_state::Bounds::max);
     if d_max < FRAC_PI_2 {
@@ -186,17 +154,9 @@ fn spoil(
         let p = m.params();
         let yaw_acc =
             m.friction_bound() * p.mass * G * (2.0 * p.lf + p.lr) / p.i_z + a_cmd * tan / c_l;
-        let turn = ((yaw0 + yaw_acc * t).max(yaw_kin) * t + 2.0 * noise.heading) * margin + 1e-6;
+        let turn = beyond((yaw0 + yaw_acc * t).max(yaw_kin) * t, noise.heading);
         if turn < PI {
-            let state = State {
-                heading: a.heading + sign * turn,
-                ..*b
-            };
-            out.push(Spoiled {
-                what: "turn",
-                by: turn,
-                state,
-            });
+            out.push(Spoiled::turn(b, a.heading + sign * turn, turn));
         }
     }
     out
@@ -211,8 +171,7 @@ fn impossible_transitions_beyond_the_friction_reach_are_rejected() {
         draw,
         &mut spoil,
     );
-    let turns = counts.iter().find(|c| c.0 == "turn").map_or(0, |c| c.1);
-    assert!(turns > 100, "{counts:?}");
+    assert!(count_of(&counts, "turn") > 100, "{counts:?}");
 }
 
 #[test]

@@ -100,32 +100,20 @@ fn bad_batch_input_is_refused() {
     batch::assert_refused(&m, &batch::agents(100, agent), &bad, (40, "yaw_rate"));
 }
 
-/// The pinned parallel runs: five steps of 5 000 agents, `[x, y, heading, speed, yaw_rate,
-/// slip_angle]` and `[accel, steer]` from kinetics2d-math's sin and cos (not libm's, so that
-/// the pins are portable); every sixth agent brakes to a stop inside the step.
+/// The pinned parallel runs: five steps of 5 000 agents, the single-track agents
+/// ([`kinetics2d_testkit::parallel::single_track_agent`]) with a yaw rate and a slip angle from
+/// kinetics2d-math's sin.
 #[cfg(feature = "parallel")]
 fn pinned_run() -> kinetics2d_testkit::parallel::Run<6> {
-    use kinetics2d_math::{cos, sin};
-    let rows: Vec<[f64; 8]> = (0..5000)
-        .map(|i| {
-            let t = f64::from(i);
-            let braking = i % 6 == 0;
-            [
-                sin(t * 0.37) * 50.0,
-                cos(t * 0.11) * 50.0,
-                t * 0.013,
-                if braking { 0.3 } else { sin(t * 0.7) * 20.0 },
-                sin(t * 0.21) * 0.3,
-                sin(t * 0.17) * 0.05,
-                if braking { -6.0 } else { cos(t * 1.3) * 4.0 },
-                sin(t * 0.9) * 0.6,
-            ]
-        })
-        .collect();
-    let [x, y, heading, speed, yaw, slip, accel, steer] =
-        kinetics2d_testkit::columns::transpose(&rows);
-    let (states, actions) = ([x, y, heading, speed, yaw, slip], [accel, steer]);
-    kinetics2d_testkit::parallel::Run::new(states, actions, 5, &[1, 6, 2500, 4999])
+    use kinetics2d_math::sin;
+    use kinetics2d_testkit::parallel::{Run, single_track_agent};
+    let agent = |i| {
+        let ([x, y, heading, speed], action) = single_track_agent(i);
+        let t = f64::from(i);
+        let (yaw, slip) = (sin(t * 0.21) * 0.3, sin(t * 0.17) * 0.05);
+        ([x, y, heading, speed, yaw, slip], action)
+    };
+    Run::from_fn(5000, agent, 5, &[1, 6, 2500, 4999])
 }
 
 /// Steer ±0.5 rad, speed [−5, 30] m/s, the default parameters otherwise.

@@ -4,10 +4,12 @@
 //! intervals, sub-steps and backends, are all accepted, nearly all reproduced by the search.
 
 use kinetics2d_integrate::SingleTrackBackend;
-use kinetics2d_single_track_dynamics::{Noise, SingleTrackDynamics, SingleTrackDynamicsParams};
-use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
+use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
+use kinetics2d_state::{PhysicsModel, RangeSpec, VehicleAction};
 use kinetics2d_testkit::Rng;
-use kinetics2d_testkit::noise::{Cases, Draw, assert_noisy_own_transitions_accepted, exact};
+use kinetics2d_testkit::limits::ends;
+use kinetics2d_testkit::noise::{Cases, Draw, assert_noisy_own_transitions_accepted};
+use kinetics2d_testkit::verify::{random_delta_t, random_interval, start_at};
 
 fn model(rng: &mut Rng) -> SingleTrackDynamics {
     let speed_range = rng.pick(&[
@@ -20,11 +22,7 @@ fn model(rng: &mut Rng) -> SingleTrackDynamics {
         RangeSpec::Pair(1.0, 3.0),
         RangeSpec::Unbounded,
     ]);
-    let delta_t = match rng.below(3) {
-        0 => None,
-        1 => Some(i64::from(rng.pick(&[1, 3, 5, 10]))),
-        _ => Some(i64::from(1 + rng.below(40))),
-    };
+    let delta_t = random_delta_t(rng, 40);
     SingleTrackDynamics::new(SingleTrackDynamicsParams {
         steer_range: RangeSpec::Pair(-0.6, 0.6),
         speed_range,
@@ -37,35 +35,20 @@ fn model(rng: &mut Rng) -> SingleTrackDynamics {
 }
 
 fn draw(rng: &mut Rng, m: &SingleTrackDynamics) -> Draw<VehicleAction> {
-    let interval = match rng.below(4) {
-        0 => rng.pick(&[100, 33, 9, 50, 4, 1]),
-        _ => 1 + rng.below(300),
-    };
-    let (v_lo, v_hi) = m
-        .limits()
-        .speed
-        .map_or((-5.0, 45.0), |r| (r.min(), r.max()));
+    let interval = random_interval(rng, 300);
+    let (v_lo, v_hi) = ends(m.limits().speed, (-5.0, 45.0));
     let v0 = match rng.below(8) {
         0 => 0.0,
         1 => v_hi,
         2 => rng.uniform(0.0, 1.5).clamp(v_lo, v_hi),
         _ => rng.uniform(v_lo, v_hi),
     };
-    let (a_lo, a_hi) = m
-        .limits()
-        .accel
-        .map_or((-15.0, 15.0), |r| (r.min(), r.max()));
+    let (a_lo, a_hi) = ends(m.limits().accel, (-15.0, 15.0));
     let a = match rng.below(8) {
         0 => 0.0,
         _ => rng.uniform(a_lo * 1.5 - 1.0, a_hi * 1.5 + 1.0),
     };
-    let mut start = State::new(
-        rng.pick(&[0, 1_000, -40]),
-        rng.uniform(-1e4, 1e4),
-        rng.uniform(-1e4, 1e4),
-        rng.uniform(-10.0, 10.0),
-        v0,
-    );
+    let mut start = start_at(rng, &[0, 1_000, -40], v0);
     if rng.chance(0.5) {
         start = start
             .with_yaw_rate(rng.uniform(-1.5, 1.5))
@@ -81,11 +64,6 @@ fn draw(rng: &mut Rng, m: &SingleTrackDynamics) -> Draw<VehicleAction> {
 
 #[test]
 fn ten_thousand_own_transitions_are_accepted() {
-    let cases = Cases {
-        seed: 0x5EED_0006,
-        count: 10_000,
-        levels: &[Noise::NONE],
-        perturb: exact,
-    };
+    let cases = Cases::exact(0x5EED_0006, 10_000);
     assert_noisy_own_transitions_accepted(cases, model, draw, 1, 9_000);
 }

@@ -16,11 +16,12 @@ use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_dynamics::{
     Check, Noise, SingleTrackDynamics, SingleTrackDynamicsParams,
 };
-use kinetics2d_state::{DVec2, PhysicsModel, RangeSpec, State, VehicleAction};
+use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
 use kinetics2d_testkit::Rng;
+use kinetics2d_testkit::limits::{ends, magnitude};
 use kinetics2d_testkit::noise::{
     Cases, Draw, Spoiled, assert_impossible_rejected, assert_noisy_own_transitions_accepted,
-    assert_tighter_never_accepts_more, nudge_pose, perturb,
+    assert_tighter_never_accepts_more, beyond, count_of, nudge_pose, perturb, start,
 };
 use kinetics2d_verify::heading_change;
 
@@ -74,32 +75,20 @@ fn model(rng: &mut Rng) -> SingleTrackDynamics {
 /// and 400 ms or 1 to 400 ms.
 fn draw(rng: &mut Rng, m: &SingleTrackDynamics) -> Draw<VehicleAction> {
     let carried = rng.chance(0.5);
-    let (v_lo, v_hi) = m
-        .limits()
-        .speed
-        .map_or((-5.0, 40.0), |r| (r.min(), r.max()));
+    let (v_lo, v_hi) = ends(m.limits().speed, (-5.0, 40.0));
     let speed = match rng.below(8) {
         0 => v_lo,
         1 => v_hi,
         2 => rng.uniform(0.0, 2.0).clamp(v_lo, v_hi),
         _ => rng.uniform(v_lo, v_hi),
     };
-    let mut start = State::new(
-        0,
-        rng.uniform(-1e3, 1e3),
-        rng.uniform(-1e3, 1e3),
-        rng.uniform(-7.0, 7.0),
-        speed,
-    );
+    let mut start = start(rng, 0, speed);
     if carried {
         start = start
             .with_yaw_rate(rng.uniform(-0.5, 0.5))
             .with_slip_angle(rng.uniform(-0.05, 0.05));
     }
-    let (a_lo, a_hi) = m
-        .limits()
-        .accel
-        .map_or((-10.0, 10.0), |r| (r.min(), r.max()));
+    let (a_lo, a_hi) = ends(m.limits().accel, (-10.0, 10.0));
     let accel = rng.uniform(a_lo * 1.2, a_hi * 1.2);
     let steer = rng.uniform(-1.0, 1.0);
     let any = 1 + rng.below(400);
@@ -113,12 +102,7 @@ fn draw(rng: &mut Rng, m: &SingleTrackDynamics) -> Draw<VehicleAction> {
 
 /// `count` cases seeded by `seed` at the noise levels of this file.
 fn cases(seed: u64, count: usize) -> Cases<'static> {
-    Cases {
-        seed,
-        count,
-        levels: &LEVELS,
-        perturb,
-    }
+    Cases::new(seed, count, &LEVELS, perturb)
 }
 
 #[test]
@@ -130,10 +114,7 @@ fn ten_thousand_noisy_own_transitions_are_accepted() {
 /// accelerations, from the recorded start and its yaw rate and slip angle at the ends of their
 /// noise.
 fn own_turn(m: &SingleTrackDynamics, a: &State, interval: u32, noise: &Noise) -> f64 {
-    let (lo, hi) = m
-        .limits()
-        .accel
-        .map_or((-10.0, 10.0), |r| (r.min(), r.max()));
+    let (lo, hi) = ends(m.limits().accel, (-10.0, 10.0));
     let d = m.limits().steer.map_or(1.0, kinetics2d_state::Bounds::max);
     let mut starts = vec![*a];
     if let (Some(r), Some(b)) = (a.yaw_rate, a.slip_angle) {
@@ -173,55 +154,23 @@ fn spoil(
     rng: &mut Rng,
 ) -> Vec<Spoiled> {
     let t = f64::from(interval) / 1000.0;
-    let a_max = m
-        .limits()
-        .accel
-        .map_or(f64::INFINITY, |r| r.min().abs().max(r.max().abs()));
-    let v_max = m
-        .limits()
-        .speed
-        .map_or(f64::INFINITY, |r| r.min().abs().max(r.max().abs()));
+    let (a_max, v_max) = (magnitude(m.limits().accel), magnitude(m.limits().speed));
     let h = f64::from(m.delta_t()) / 1000.0;
     let mut travel = ((a.speed.abs() + noise.speed) * t + 0.5 * a_max * t * t).min(v_max * t);
     if m.params().backend == SingleTrackBackend::Euler {
         travel += h * (a.speed.abs() + noise.speed);
     }
-    let dir = rng.uniform(-PI, PI);
-    let far = (travel + 2.0 * noise.position) * 1.001 + 1e-6;
-    let teleport = State {
-        position: a.position + DVec2::new(far * dir.cos(), far * dir.sin()),
-        ..*b
-    };
-    let jump = (a_max * t + 2.0 * noise.speed) * 1.001 + 1e-6;
-    let sign = if rng.chance(0.5) { 1.0 } else { -1.0 };
-    let jumped = State {
-        speed: a.speed + sign * jump,
-        ..*b
-    };
+    let teleport = Spoiled::teleport(rng, a, b, travel, noise);
+    let jump = beyond(a_max * t, noise.speed);
+    let sign = rng.sign();
     let mut out = vec![
-        Spoiled {
-            what: "teleport",
-            by: far,
-            state: teleport,
-        },
-        Spoiled {
-            what: "speed jump",
-            by: jump,
-            state: jumped,
-        },
+        teleport,
+        Spoiled::speed_jump(b, a.speed + sign * jump, jump),
     ];
     if a.speed - noise.speed >= 20.0 && interval <= 100 && m.delta_t() <= 5 {
         let turn = 2.0 * own_turn(m, a, interval, noise) + 2.0 * noise.heading;
         if turn < PI {
-            let state = State {
-                heading: a.heading + sign * turn,
-                ..*b
-            };
-            out.push(Spoiled {
-                what: "turn",
-                by: turn,
-                state,
-            });
+            out.push(Spoiled::turn(b, a.heading + sign * turn, turn));
         }
     }
     out
@@ -236,8 +185,7 @@ fn impossible_transitions_are_rejected() {
         draw,
         &mut spoil,
     );
-    let turns = counts.iter().find(|c| c.0 == "turn").map_or(0, |c| c.1);
-    assert!(turns > 100, "{counts:?}");
+    assert!(count_of(&counts, "turn") > 100, "{counts:?}");
 }
 
 #[test]

@@ -5,12 +5,12 @@
 //! touched inside the interval, where a failed solve proves nothing).
 
 use kinetics2d_integrate::SingleTrackBackend;
-use kinetics2d_single_track_kinematics::{
-    Noise, SingleTrackKinematics, SingleTrackKinematicsParams,
-};
-use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
+use kinetics2d_single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
+use kinetics2d_state::{PhysicsModel, RangeSpec, VehicleAction};
 use kinetics2d_testkit::Rng;
-use kinetics2d_testkit::noise::{Cases, Draw, assert_noisy_own_transitions_accepted, exact};
+use kinetics2d_testkit::limits::ends;
+use kinetics2d_testkit::noise::{Cases, Draw, assert_noisy_own_transitions_accepted};
+use kinetics2d_testkit::verify::{random_delta_t, random_interval, start_at};
 
 fn model(rng: &mut Rng) -> SingleTrackKinematics {
     let steer_range = rng.pick(&[
@@ -29,11 +29,7 @@ fn model(rng: &mut Rng) -> SingleTrackKinematics {
         RangeSpec::Pair(1.0, 3.0),
         RangeSpec::Unbounded,
     ]);
-    let delta_t = match rng.below(3) {
-        0 => None,
-        1 => Some(i64::from(rng.pick(&[1, 3, 5, 10]))),
-        _ => Some(i64::from(1 + rng.below(80))),
-    };
+    let delta_t = random_delta_t(rng, 80);
     SingleTrackKinematics::new(SingleTrackKinematicsParams {
         steer_range,
         speed_range,
@@ -47,24 +43,15 @@ fn model(rng: &mut Rng) -> SingleTrackKinematics {
 }
 
 fn draw(rng: &mut Rng, m: &SingleTrackKinematics) -> Draw<VehicleAction> {
-    let interval = match rng.below(4) {
-        0 => rng.pick(&[100, 33, 9, 50, 4, 1]),
-        _ => 1 + rng.below(400),
-    };
-    let (v_lo, v_hi) = m
-        .limits()
-        .speed
-        .map_or((-20.0, 50.0), |r| (r.min(), r.max()));
+    let interval = random_interval(rng, 400);
+    let (v_lo, v_hi) = ends(m.limits().speed, (-20.0, 50.0));
     let v0 = match rng.below(8) {
         0 => 0.0,
         1 => v_hi,
         2 => v_lo,
         _ => rng.uniform(v_lo, v_hi),
     };
-    let (a_lo, a_hi) = m
-        .limits()
-        .accel
-        .map_or((-15.0, 15.0), |r| (r.min(), r.max()));
+    let (a_lo, a_hi) = ends(m.limits().accel, (-15.0, 15.0));
     let a = match rng.below(8) {
         0 => 0.0,
         _ => rng.uniform(a_lo * 1.5 - 1.0, a_hi * 1.5 + 1.0),
@@ -73,13 +60,7 @@ fn draw(rng: &mut Rng, m: &SingleTrackKinematics) -> Draw<VehicleAction> {
         0 => 0.0,
         _ => rng.uniform(-1.6, 1.6),
     };
-    let start = State::new(
-        rng.pick(&[0, 1_000, -40, 1_700_000_000_000]),
-        rng.uniform(-1e4, 1e4),
-        rng.uniform(-1e4, 1e4),
-        rng.uniform(-10.0, 10.0),
-        v0,
-    );
+    let start = start_at(rng, &[0, 1_000, -40, 1_700_000_000_000], v0);
     Draw {
         start,
         action: VehicleAction::new(a, d),
@@ -90,11 +71,6 @@ fn draw(rng: &mut Rng, m: &SingleTrackKinematics) -> Draw<VehicleAction> {
 
 #[test]
 fn ten_thousand_own_transitions_are_accepted() {
-    let cases = Cases {
-        seed: 0x5EED_0005,
-        count: 10_000,
-        levels: &[Noise::NONE],
-        perturb: exact,
-    };
+    let cases = Cases::exact(0x5EED_0005, 10_000);
     assert_noisy_own_transitions_accepted(cases, model, draw, 1, 9_500);
 }

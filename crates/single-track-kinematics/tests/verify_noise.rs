@@ -12,12 +12,13 @@ use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_kinematics::{
     Noise, SingleTrackKinematics, SingleTrackKinematicsParams,
 };
-use kinetics2d_state::{DVec2, PhysicsModel, RangeSpec, State, VehicleAction};
+use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
 use kinetics2d_testkit::Rng;
+use kinetics2d_testkit::limits::{ends, magnitude};
 use kinetics2d_testkit::noise::{
     Cases, Draw, LEVELS, Spoiled, assert_impossible_rejected,
-    assert_noisy_own_transitions_accepted, assert_tighter_never_accepts_more, interval, nudge_pose,
-    perturb,
+    assert_noisy_own_transitions_accepted, assert_tighter_never_accepts_more, beyond, interval,
+    nudge_pose, perturb, start,
 };
 
 fn model(rng: &mut Rng) -> SingleTrackKinematics {
@@ -54,27 +55,16 @@ fn model(rng: &mut Rng) -> SingleTrackKinematics {
 /// A random state of `m` (speed inside the range, its limits included) and an action that often
 /// goes beyond the ranges, over a random interval.
 fn draw(rng: &mut Rng, m: &SingleTrackKinematics) -> Draw<VehicleAction> {
-    let (v_lo, v_hi) = m
-        .limits()
-        .speed
-        .map_or((-10.0, 40.0), |r| (r.min(), r.max()));
+    let (v_lo, v_hi) = ends(m.limits().speed, (-10.0, 40.0));
     let speed = match rng.below(8) {
         0 => v_lo,
         1 => v_hi,
         2 => 0.0_f64.clamp(v_lo, v_hi),
         _ => rng.uniform(v_lo, v_hi),
     };
-    let start = State::new(
-        rng.pick(&[0, 40_000, -1_000]),
-        rng.uniform(-1e3, 1e3),
-        rng.uniform(-1e3, 1e3),
-        rng.uniform(-7.0, 7.0),
-        speed,
-    );
-    let (a_lo, a_hi) = m
-        .limits()
-        .accel
-        .map_or((-12.0, 12.0), |r| (r.min(), r.max()));
+    let frame = rng.pick(&[0, 40_000, -1_000]);
+    let start = start(rng, frame, speed);
+    let (a_lo, a_hi) = ends(m.limits().accel, (-12.0, 12.0));
     let accel = rng.uniform(a_lo * 1.3 - 0.5, a_hi * 1.3 + 0.5);
     let steer = match rng.below(6) {
         0 => 0.0,
@@ -90,12 +80,7 @@ fn draw(rng: &mut Rng, m: &SingleTrackKinematics) -> Draw<VehicleAction> {
 
 /// `count` cases seeded by `seed` at the noise levels of this file.
 fn cases(seed: u64, count: usize) -> Cases<'static> {
-    Cases {
-        seed,
-        count,
-        levels: &LEVELS,
-        perturb,
-    }
+    Cases::new(seed, count, &LEVELS, perturb)
 }
 
 #[test]
@@ -108,14 +93,7 @@ fn ten_thousand_noisy_own_transitions_are_accepted() {
 /// acceleration magnitude. Euler's left sums go up to `h` times the fall of `|v|` (at most
 /// `|v| + dv`) further than the integral.
 fn reach(m: &SingleTrackKinematics, v: f64, dv: f64, t: f64) -> (f64, f64) {
-    let a = m
-        .limits()
-        .accel
-        .map_or(f64::INFINITY, |r| r.min().abs().max(r.max().abs()));
-    let v_max = m
-        .limits()
-        .speed
-        .map_or(f64::INFINITY, |r| r.min().abs().max(r.max().abs()));
+    let (a, v_max) = (magnitude(m.limits().accel), magnitude(m.limits().speed));
     let mut travel = ((v.abs() + dv) * t + 0.5 * a * t * t).min(v_max * t);
     if m.params().backend == SingleTrackBackend::Euler {
         travel += f64::from(m.delta_t()) / 1000.0 * (v.abs() + dv).min(v_max);
@@ -136,24 +114,13 @@ fn spoil(
 ) -> Vec<Spoiled> {
     let t = f64::from(interval) / 1000.0;
     let (travel, dv_max) = reach(m, a.speed, noise.speed, t);
-    let margin = 1.001;
     let mut out = Vec::new();
     if travel.is_finite() {
-        let dir = rng.uniform(-PI, PI);
-        let far = (travel + 2.0 * noise.position) * margin + 1e-6;
-        let state = State {
-            position: a.position + DVec2::new(far * dir.cos(), far * dir.sin()),
-            ..*b
-        };
-        out.push(Spoiled {
-            what: "teleport",
-            by: far,
-            state,
-        });
+        out.push(Spoiled::teleport(rng, a, b, travel, noise));
     }
     if dv_max.is_finite() {
-        let sign = if rng.chance(0.5) { 1.0 } else { -1.0 };
-        let jump = (dv_max + 2.0 * noise.speed) * margin + 1e-6;
+        let sign = rng.sign();
+        let jump = beyond(dv_max, noise.speed);
         let state = State::new(b.frame, b.x(), b.y(), b.heading, a.speed + sign * jump);
         out.push(Spoiled {
             what: "speed jump",
@@ -161,9 +128,9 @@ fn spoil(
             state,
         });
     }
-    let turn = (m.max_yaw_per_speed() * travel + 2.0 * noise.heading) * margin + 1e-6;
+    let turn = beyond(m.max_yaw_per_speed() * travel, noise.heading);
     if turn < PI {
-        let sign = if rng.chance(0.5) { 1.0 } else { -1.0 };
+        let sign = rng.sign();
         let state = State::new(b.frame, b.x(), b.y(), a.heading + sign * turn, b.speed);
         out.push(Spoiled {
             what: "turn",

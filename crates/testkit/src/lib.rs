@@ -15,7 +15,8 @@
 //!   [`noise`] (verification under measurement noise, sound both ways) and
 //!   [`serde`](mod@crate::serde) (round trips); [`false_rejections`]: the transitions
 //!   tactics2d master wrongly rejects, for any single-track model; [`properties`]: finite
-//!   output or a typed error from any finite input.
+//!   output or a typed error from any finite input; [`limits`]: the ends of a model's ranges
+//!   as the numbers its tests draw with.
 //!
 //! A model's test files call these with its cases; a new model needs one call per harness and,
 //! for a state column none of the models has yet, one line in [`columns`].
@@ -32,6 +33,7 @@
 pub mod batch;
 pub mod columns;
 pub mod false_rejections;
+pub mod limits;
 pub mod measure;
 pub mod noise;
 pub mod parallel;

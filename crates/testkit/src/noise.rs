@@ -57,6 +57,18 @@ pub fn interval(rng: &mut Rng) -> u32 {
     }
 }
 
+/// A random true start at speed `speed` in frame `frame`: position within 1 km, heading within
+/// ±7 rad.
+pub fn start(rng: &mut Rng, frame: i64, speed: f64) -> State {
+    State::new(
+        frame,
+        rng.uniform(-1e3, 1e3),
+        rng.uniform(-1e3, 1e3),
+        rng.uniform(-7.0, 7.0),
+        speed,
+    )
+}
+
 /// The position moved by a random error inside the noise disc.
 fn shifted(rng: &mut Rng, state: &State, noise: &Noise) -> DVec2 {
     let r = noise.position * rng.unit().sqrt();
@@ -123,6 +135,29 @@ pub struct Cases<'a> {
     pub levels: &'a [Noise],
     /// How the true states are recorded: [`perturb`] or [`perturb_velocity`].
     pub perturb: Perturb,
+}
+
+impl<'a> Cases<'a> {
+    /// `count` cases seeded by `seed`, a level of `levels` each, recorded by `perturb`.
+    #[must_use]
+    pub const fn new(seed: u64, count: usize, levels: &'a [Noise], perturb: Perturb) -> Self {
+        Self {
+            seed,
+            count,
+            levels,
+            perturb,
+        }
+    }
+}
+
+impl Cases<'static> {
+    /// `count` cases seeded by `seed` without noise: the recorded states are the model's own
+    /// ([`exact`], [`Noise::NONE`]).
+    #[must_use]
+    pub const fn exact(seed: u64, count: usize) -> Self {
+        const NONE: &[Noise] = &[Noise::NONE];
+        Self::new(seed, count, NONE, exact)
+    }
 }
 
 /// The true transition of `draw` under `model`, recorded under `noise` by `perturb`.
@@ -215,6 +250,56 @@ pub struct Spoiled {
     pub by: f64,
     /// The spoiled end state.
     pub state: State,
+}
+
+/// How far a spoiled quantity is moved: beyond `reach` plus twice its `noise`, with a margin of
+/// 0.1 % and 1e-6 (`(reach + 2 noise) · 1.001 + 1e-6`).
+#[must_use]
+pub fn beyond(reach: f64, noise: f64) -> f64 {
+    (reach + 2.0 * noise) * 1.001 + 1e-6
+}
+
+impl Spoiled {
+    /// A "teleport": the end state `b` moved to [`beyond`] `travel` plus twice the position
+    /// noise from the start `a`, in a random direction.
+    pub fn teleport(rng: &mut Rng, a: &State, b: &State, travel: f64, noise: &Noise) -> Self {
+        let dir = rng.uniform(-core::f64::consts::PI, core::f64::consts::PI);
+        let far = beyond(travel, noise.position);
+        Self {
+            what: "teleport",
+            by: far,
+            state: State {
+                position: a.position + DVec2::new(far * dir.cos(), far * dir.sin()),
+                ..*b
+            },
+        }
+    }
+
+    /// A "speed jump": the end state `b` with the speed `speed`, a change of `by`.
+    #[must_use]
+    pub fn speed_jump(b: &State, speed: f64, by: f64) -> Self {
+        Self {
+            what: "speed jump",
+            by,
+            state: State { speed, ..*b },
+        }
+    }
+
+    /// A "turn": the end state `b` with the heading `heading`, a change of `by`.
+    #[must_use]
+    pub fn turn(b: &State, heading: f64, by: f64) -> Self {
+        Self {
+            what: "turn",
+            by,
+            state: State { heading, ..*b },
+        }
+    }
+}
+
+/// How many of `counts` (as [`assert_impossible_rejected`] returns them) were of kind `what`.
+#[must_use]
+pub fn count_of(counts: &[(&'static str, usize)], what: &str) -> usize {
+    counts.iter().find(|c| c.0 == what).map_or(0, |c| c.1)
 }
 
 /// What a model's test gives [`assert_impossible_rejected`] to spoil a recorded transition:

@@ -45,6 +45,37 @@ impl<const N: usize> Run<N> {
     }
 }
 
+impl<const N: usize> Run<N> {
+    /// `steps` steps of `count` agents, agent `i`'s state and action `agent(i)`, pinning the
+    /// final states of `agents`.
+    #[must_use]
+    pub fn from_fn(
+        count: u32,
+        agent: impl Fn(u32) -> ([f64; N], [f64; 2]),
+        steps: usize,
+        agents: &[usize],
+    ) -> Self {
+        let rows: Vec<_> = (0..count).map(agent).collect();
+        let states = core::array::from_fn(|k| rows.iter().map(|r| r.0[k]).collect());
+        let actions = core::array::from_fn(|k| rows.iter().map(|r| r.1[k]).collect());
+        Self::new(states, actions, steps, agents)
+    }
+}
+
+/// Agent `i` of the single-track models' pinned runs: `[x, y, heading, speed]` and `[accel,
+/// steer]` from kinetics2d-math's sin and cos (not libm's, so that the pins are portable);
+/// every sixth agent brakes to a stop inside the step.
+#[must_use]
+pub fn single_track_agent(i: u32) -> ([f64; 4], [f64; 2]) {
+    use kinetics2d_math::{cos, sin};
+    let t = f64::from(i);
+    let braking = i % 6 == 0;
+    let speed = if braking { 0.3 } else { sin(t * 0.7) * 20.0 };
+    let accel = if braking { -6.0 } else { cos(t * 1.3) * 4.0 };
+    let state = [sin(t * 0.37) * 50.0, cos(t * 0.11) * 50.0, t * 0.013, speed];
+    (state, [accel, sin(t * 0.9) * 0.6])
+}
+
 /// The thread counts of [`assert_matches_serial`].
 pub const THREADS: [usize; 4] = [1, 2, 3, 4];
 

@@ -39,6 +39,11 @@ impl Rng {
         self.unit() < p
     }
 
+    /// `1.0` or `-1.0`, each with probability one half ([`Rng::chance`]).
+    pub fn sign(&mut self) -> f64 {
+        if self.chance(0.5) { 1.0 } else { -1.0 }
+    }
+
     /// Uniform in `0..n` (`n > 0`).
     pub fn below(&mut self, n: u32) -> u32 {
         u32::try_from(self.next_u64() % u64::from(n)).unwrap_or(0)

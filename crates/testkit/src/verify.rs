@@ -45,13 +45,37 @@ pub fn random_start<M: PhysicsModel>(model: &M, rng: &mut Rng) -> State {
         .get(rng.index(8))
         .copied()
         .unwrap_or_else(|| rng.uniform(lo - 2.0, hi + 2.0));
+    start_at(rng, &[0, 1_000, -40], speed)
+}
+
+/// A start at speed `speed`: a frame of `frames`, position within 10 km, heading within ±10 rad.
+pub fn start_at(rng: &mut Rng, frames: &[i64], speed: f64) -> State {
     State::new(
-        rng.pick(&[0, 1_000, -40]),
+        rng.pick(frames),
         rng.uniform(-1e4, 1e4),
         rng.uniform(-1e4, 1e4),
         rng.uniform(-10.0, 10.0),
         speed,
     )
+}
+
+/// A random interval, ms: one time in four one of 100, 33, 9, 50, 4 and 1 ms, otherwise 1 to
+/// `max` ms.
+pub fn random_interval(rng: &mut Rng, max: u32) -> u32 {
+    match rng.below(4) {
+        0 => rng.pick(&[100, 33, 9, 50, 4, 1]),
+        _ => 1 + rng.below(max),
+    }
+}
+
+/// A random requested sub-step, ms: one time in three none (the model's default), one of 1, 3,
+/// 5 and 10 ms, or 1 to `max` ms.
+pub fn random_delta_t(rng: &mut Rng, max: u32) -> Option<i64> {
+    match rng.below(3) {
+        0 => None,
+        1 => Some(i64::from(rng.pick(&[1, 3, 5, 10]))),
+        _ => Some(i64::from(1 + rng.below(max))),
+    }
 }
 
 /// `count` trajectories of `steps` steps each, seeded by `seed`: from the model's step of a
@@ -80,10 +104,7 @@ where
         let mut actions = Vec::with_capacity(steps);
         for _ in 0..steps {
             let action = <M as PhysicsModel>::Action::random(model.limits(), &mut rng);
-            let interval = match rng.below(4) {
-                0 => rng.pick(&[100, 33, 9, 50, 4, 1]),
-                _ => 1 + rng.below(300),
-            };
+            let interval = random_interval(&mut rng, 300);
             state = model
                 .step(&state, action, Some(interval))
                 .unwrap_or_else(|e| panic!("run {run}: {e}"))
