@@ -12,8 +12,11 @@ use core::f64::consts::PI;
 use kinetics2d_point_mass::{Noise, PointMass, PointMassBackend, PointMassParams};
 use kinetics2d_state::{DVec2, PhysicsModel, RangeSpec, State, Trajectory};
 use kinetics2d_testkit::Rng;
-use kinetics2d_testkit::noise::perturb_velocity;
-use kinetics2d_verify::{Verifier, WindowVerifier, report_windows_with};
+use kinetics2d_testkit::noise::{Spoiled, beyond, perturb_velocity};
+use kinetics2d_testkit::window::{
+    assert_noisy_own_windows_accepted, for_each_window, rejected_windows,
+};
+use kinetics2d_verify::Verifier;
 
 const LEVELS: [Noise; 4] = [
     Noise::NONE,
@@ -59,76 +62,44 @@ fn own(rng: &mut Rng, m: &PointMass, n: usize, interval: u32) -> Vec<State> {
     out
 }
 
-fn window_valid(m: &PointMass, states: &[State], noise: &Noise) -> bool {
-    let mut out = Vec::new();
-    m.check_window_with(states, noise, &mut out).unwrap();
-    out.is_empty()
-}
-
 #[test]
 fn ten_thousand_noisy_own_windows_are_accepted() {
-    let mut rng = Rng(0x5EED_1341);
-    for case in 0..10_000 {
-        let m = model(&mut rng);
-        let noise = rng.pick(&LEVELS);
-        let n = 3 + rng.below(28) as usize;
-        let interval = rng.pick(&[20, 40, 100, 200]);
-        let truth = own(&mut rng, &m, n, interval);
-        let recorded: Vec<State> = truth
-            .iter()
-            .map(|s| perturb_velocity(&mut rng, s, &noise))
-            .collect();
-        let mut out = Vec::new();
-        m.check_window_with(&recorded, &noise, &mut out).unwrap();
-        assert!(
-            out.is_empty(),
-            "case {case}: {m:?} {noise:?} {interval} ms\n{out:?}\n{recorded:?}"
-        );
-    }
+    assert_noisy_own_windows_accepted((0x5EED_1341, 10_000), &LEVELS, model, own, perturb_velocity);
 }
 
 #[test]
 fn impossible_windows_are_rejected() {
-    let mut rng = Rng(0x5EED_1342);
-    for case in 0..2_000 {
-        let m = model(&mut rng);
-        let noise = rng.pick(&LEVELS);
-        let n = 3 + rng.below(28) as usize;
-        let interval = rng.pick(&[20, 40, 100, 200]);
-        let truth = own(&mut rng, &m, n, interval);
-        let recorded: Vec<State> = truth
-            .iter()
-            .map(|s| perturb_velocity(&mut rng, s, &noise))
-            .collect();
-        let a_max = m.limits().accel.unwrap().max();
-        let v_max = m.limits().speed.unwrap().max();
-        #[allow(clippy::cast_precision_loss)]
-        let span = (n - 1) as f64 * f64::from(interval) / 1000.0;
-        let first = recorded[0];
-        // The last state beyond the window's reach plus twice the noise.
-        let reach = ((first.velocity.length() + noise.speed) * span + 0.5 * a_max * span * span)
-            .min(v_max * span);
-        let dir = rng.uniform(-PI, PI);
-        let far = (reach + 2.0 * noise.position) * 1.001 + 1e-6;
-        let mut teleport = recorded.clone();
-        teleport[n - 1].position = first.position + DVec2::new(far * dir.cos(), far * dir.sin());
-        assert!(
-            !window_valid(&m, &teleport, &noise),
-            "case {case}: teleport {far}"
-        );
-        // The last velocity beyond a_max W plus twice the speed noise from the first.
-        let jump = (a_max * span + 2.0 * noise.speed) * 1.001 + 1e-6;
-        let v = first.velocity.length() + jump;
-        if v <= v_max {
-            let mut jumped = recorded.clone();
-            let u = first.velocity.normalize_or(DVec2::X);
-            jumped[n - 1] = jumped[n - 1].with_velocity(u * v);
-            assert!(
-                !window_valid(&m, &jumped, &noise),
-                "case {case}: jump {jump}"
-            );
-        }
-    }
+    for_each_window(
+        (0x5EED_1342, 2_000),
+        &LEVELS,
+        model,
+        own,
+        perturb_velocity,
+        |case, rng, w| {
+            let (m, noise, n) = (&w.model, &w.noise, w.states.len());
+            let a_max = m.limits().accel.unwrap().max();
+            let v_max = m.limits().speed.unwrap().max();
+            let span = w.span();
+            let first = w.states[0];
+            // The last state beyond the window's reach plus twice the noise.
+            let reach = ((first.velocity.length() + noise.speed) * span
+                + 0.5 * a_max * span * span)
+                .min(v_max * span);
+            let mut teleport = w.states.clone();
+            let spoiled = Spoiled::teleport(rng, &first, &teleport[n - 1], reach, noise);
+            teleport[n - 1] = spoiled.state;
+            assert!(w.rejects(&teleport), "case {case}: teleport {}", spoiled.by);
+            // The last velocity beyond a_max W plus twice the speed noise from the first.
+            let jump = beyond(a_max * span, noise.speed);
+            let v = first.velocity.length() + jump;
+            if v <= v_max {
+                let mut jumped = w.states.clone();
+                let u = first.velocity.normalize_or(DVec2::X);
+                jumped[n - 1] = jumped[n - 1].with_velocity(u * v);
+                assert!(w.rejects(&jumped), "case {case}: jump {jump}");
+            }
+        },
+    );
 }
 
 #[test]
@@ -159,24 +130,14 @@ fn a_wobble_passes_every_transition_at_50_hz_but_not_the_window() {
         let t = m.check_transition_with(state, last, None, &noise).unwrap();
         assert!(t.valid, "{t:?}");
     }
-    let windows = report_windows_with(&m, &trajectory, 26, &noise).unwrap();
-    let rejected = windows.iter().filter(|w| !w.valid).count();
-    assert!(
-        rejected * 2 > windows.len(),
-        "{rejected} of {}",
-        windows.len()
-    );
+    let (rejected, windows) = rejected_windows(&m, &trajectory, 26, &noise);
+    assert!(rejected * 2 > windows, "{rejected} of {windows}");
     // The straight walk itself passes every window.
     let straight: Vec<State> = (0..101_i32)
         .map(|k| State::new(i64::from(k) * 20, 1.4 * f64::from(k) * 0.02, 0.0, 0.0, 1.4))
         .collect();
     let straight = Trajectory::from_states(straight).unwrap();
-    assert!(
-        report_windows_with(&m, &straight, 26, &noise)
-            .unwrap()
-            .iter()
-            .all(|w| w.valid)
-    );
+    assert_eq!(rejected_windows(&m, &straight, 26, &noise).0, 0);
     // The window check contains the transitions' conditions.
     let mut out = Vec::new();
     let s = trajectory.states();

@@ -2,11 +2,12 @@
 //! outer bound (from the tire's friction limit); a pass is an outer bound.
 
 use kinetics2d_single_track_drift::Verifier as _;
-use kinetics2d_single_track_drift::{Check, Decision, SingleTrackDrift, SingleTrackDriftParams};
+use kinetics2d_single_track_drift::{Check, SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
 use kinetics2d_testkit::verify::{
-    assert_frames_must_increase, assert_report_over_gaps, rejected_by,
+    assert_frames_must_increase, assert_report_over_gaps, assert_reproduced, one_step, rejected_by,
 };
+use rstest::rstest;
 
 fn model() -> SingleTrackDrift {
     SingleTrackDrift::new(SingleTrackDriftParams {
@@ -18,58 +19,36 @@ fn model() -> SingleTrackDrift {
 
 fn legal() -> (SingleTrackDrift, State, State) {
     let m = model();
-    let last = State::new(0, 0.0, 0.0, 0.0, 10.0);
-    let next = m
-        .step(&last, VehicleAction::new(1.0, 0.05), None)
-        .unwrap()
-        .state;
+    let start = State::new(0, 0.0, 0.0, 0.0, 10.0);
+    let (last, next) = one_step(&m, start, VehicleAction::new(1.0, 0.05));
     (m, last, next)
 }
 
 #[test]
 fn legal_transition_is_reproduced() {
     let (m, last, next) = legal();
-    let t = m.check_transition(&next, &last, None).unwrap();
-    assert!(t.valid && t.violations.is_empty(), "{t:?}");
-    assert_eq!(t.decided_by, Decision::Reproduced, "{t:?}");
-    let action = t.inferred.unwrap().action;
-    assert!(
-        (action.accel - 1.0).abs() < 1e-3 && (action.steer - 0.05).abs() < 1e-3,
-        "{action:?}"
-    );
+    assert_reproduced(&m, &next, &last, VehicleAction::new(1.0, 0.05), 1e-3);
 }
 
+/// |v̇| ≤ 11.5 + μ̂ g: a 4 m/s change in 100 ms (40 m/s², the acceleration cases below) is
+/// beyond it.
 #[test]
-fn rejects_speed_outside_speed_range() {
-    let (m, last, mut next) = legal();
-    next.speed = 40.5;
-    assert!(rejected_by(&m, &next, &last).contains(&Check::Speed));
-}
-
-#[test]
-fn rejects_acceleration_beyond_command_and_friction() {
-    let (m, last, mut next) = legal();
-    // |v̇| ≤ 11.5 + μ̂ g: a 4 m/s change in 100 ms (40 m/s²) is beyond it.
-    let limit = 11.5 + m.friction_bound() * 9.81;
+fn the_acceleration_bound_is_command_and_friction_below_40() {
+    let limit = 11.5 + model().friction_bound() * 9.81;
     assert!(limit < 40.0, "{limit}");
-    next.speed = 14.0;
-    assert!(rejected_by(&m, &next, &last).contains(&Check::Accel));
-    next.speed = 6.0;
-    assert!(rejected_by(&m, &next, &last).contains(&Check::Accel));
 }
 
-#[test]
-fn rejects_heading_change_beyond_the_yaw_limit() {
+/// The legal transition with its end state changed: rejected by that quantity's check.
+#[rstest]
+#[case::speed_outside_speed_range(|s: &mut State| s.speed = 40.5, Check::Speed)]
+#[case::accelerating_beyond_command_and_friction(|s: &mut State| s.speed = 14.0, Check::Accel)]
+#[case::braking_beyond_command_and_friction(|s: &mut State| s.speed = 6.0, Check::Accel)]
+#[case::heading_change_beyond_the_yaw_limit(|s: &mut State| s.heading = 3.0, Check::Heading)]
+#[case::displacement_beyond_maximum_travel(|s: &mut State| s.position.x += 5.0, Check::Displacement)]
+fn rejects(#[case] spoil: fn(&mut State), #[case] check: Check) {
     let (m, last, mut next) = legal();
-    next.heading = 3.0;
-    assert!(rejected_by(&m, &next, &last).contains(&Check::Heading));
-}
-
-#[test]
-fn rejects_displacement_beyond_maximum_travel() {
-    let (m, last, mut next) = legal();
-    next.position.x += 5.0;
-    assert!(rejected_by(&m, &next, &last).contains(&Check::Displacement));
+    spoil(&mut next);
+    assert!(rejected_by(&m, &next, &last).contains(&check));
 }
 
 #[test]

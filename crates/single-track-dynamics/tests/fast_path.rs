@@ -18,6 +18,7 @@ use kinetics2d_single_track_dynamics::{
     SingleTrackDynamics, SingleTrackDynamicsParams, State, VehicleAction, YAW_RATE, blend_weight,
     dynamic_rhs,
 };
+use kinetics2d_testkit::properties::{backend, range};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use rstest::rstest;
@@ -106,21 +107,6 @@ proptest! {
             prop_assert!((ours - theirs).abs() <= 1e-13 * scale, "{ours:e} vs {theirs:e}");
         }
     }
-}
-
-fn backend() -> impl Strategy<Value = SingleTrackBackend> {
-    prop_oneof![
-        Just(SingleTrackBackend::Rk4),
-        Just(SingleTrackBackend::Euler)
-    ]
-}
-
-fn range(lo: f64, hi: f64) -> impl Strategy<Value = RangeSpec> {
-    prop_oneof![
-        Just(RangeSpec::Unbounded),
-        (lo..0.0, 0.0..hi).prop_map(|(a, b)| RangeSpec::Pair(a, b)),
-        (0.0..hi).prop_map(RangeSpec::Scalar),
-    ]
 }
 
 fn vehicle() -> impl Strategy<Value = SingleTrackDynamicsParams> {

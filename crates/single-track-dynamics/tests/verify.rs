@@ -1,14 +1,12 @@
 //! Verification of the dynamic model: each clearly infeasible transition is rejected by its
 //! own outer bound; a pass says which check decided (the outer bounds).
 
-use kinetics2d_single_track_dynamics::Verifier as _;
-use kinetics2d_single_track_dynamics::{
-    Check, Decision, SingleTrackDynamics, SingleTrackDynamicsParams,
-};
+use kinetics2d_single_track_dynamics::{Check, SingleTrackDynamics, SingleTrackDynamicsParams};
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
 use kinetics2d_testkit::verify::{
-    assert_frames_must_increase, assert_report_over_gaps, rejected_by,
+    assert_frames_must_increase, assert_report_over_gaps, assert_reproduced, one_step, rejected_by,
 };
+use rstest::rstest;
 
 fn model() -> SingleTrackDynamics {
     SingleTrackDynamics::new(SingleTrackDynamicsParams {
@@ -22,48 +20,29 @@ fn model() -> SingleTrackDynamics {
 
 fn legal() -> (SingleTrackDynamics, State, State) {
     let m = model();
-    let last = State::new(0, 0.0, 0.0, 0.0, 10.0);
-    let next = m
-        .step(&last, VehicleAction::new(1.0, 0.2), None)
-        .unwrap()
-        .state;
+    let start = State::new(0, 0.0, 0.0, 0.0, 10.0);
+    let (last, next) = one_step(&m, start, VehicleAction::new(1.0, 0.2));
     (m, last, next)
 }
 
 #[test]
 fn legal_transition_passes_the_outer_bounds() {
     let (m, last, next) = legal();
-    let t = m.check_transition(&next, &last, None).unwrap();
-    assert!(t.valid && t.violations.is_empty(), "{t:?}");
-    assert_eq!(t.decided_by, Decision::Reproduced);
-    let action = t.inferred.unwrap().action;
-    assert!(
-        (action.accel - 1.0).abs() < 1e-4 && (action.steer - 0.2).abs() < 1e-4,
-        "{action:?}"
-    );
+    assert_reproduced(&m, &next, &last, VehicleAction::new(1.0, 0.2), 1e-4);
 }
 
-#[test]
-fn rejects_speed_outside_speed_range() {
+/// The legal transition with its end state changed: rejected by that quantity's check.
+#[rstest]
+#[case::speed_outside_speed_range(|s: &mut State| s.speed = 46.0, Check::Speed)]
+// −1 m/s in 0.1 s is −10 m/s²; the range allows −8.
+#[case::braking_beyond_accel_range(|s: &mut State| s.speed = 9.0, Check::Accel)]
+// +5 m/s² > 3.
+#[case::accelerating_beyond_accel_range(|s: &mut State| s.speed = 10.5, Check::Accel)]
+#[case::displacement_beyond_maximum_travel(|s: &mut State| s.position.y += 0.5, Check::Displacement)]
+fn rejects(#[case] spoil: fn(&mut State), #[case] check: Check) {
     let (m, last, mut next) = legal();
-    next.speed = 46.0;
-    assert!(rejected_by(&m, &next, &last).contains(&Check::Speed));
-}
-
-#[test]
-fn rejects_acceleration_outside_accel_range() {
-    let (m, last, mut next) = legal();
-    next.speed = 9.0; // −1 m/s in 0.1 s is −10 m/s²; the range allows −8
-    assert!(rejected_by(&m, &next, &last).contains(&Check::Accel));
-    next.speed = 10.5; // +5 m/s² > 3
-    assert!(rejected_by(&m, &next, &last).contains(&Check::Accel));
-}
-
-#[test]
-fn rejects_displacement_beyond_maximum_travel() {
-    let (m, last, mut next) = legal();
-    next.position.y += 0.5;
-    assert!(rejected_by(&m, &next, &last).contains(&Check::Displacement));
+    spoil(&mut next);
+    assert!(rejected_by(&m, &next, &last).contains(&check));
 }
 
 #[test]

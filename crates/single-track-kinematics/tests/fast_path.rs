@@ -17,6 +17,7 @@ use kinetics2d_single_track_kinematics::{
     PhysicsModel, RangeSpec, SingleTrackBackend, SingleTrackKinematics,
     SingleTrackKinematicsParams, State, VehicleAction,
 };
+use kinetics2d_testkit::properties::{backend, range};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use rstest::rstest;
@@ -44,21 +45,6 @@ fn difference(
         "only the position may differ"
     );
     (p - q).abs().max_element() / q.abs().max_element().max(1.0)
-}
-
-fn backend() -> impl Strategy<Value = SingleTrackBackend> {
-    prop_oneof![
-        Just(SingleTrackBackend::Rk4),
-        Just(SingleTrackBackend::Euler)
-    ]
-}
-
-fn range(lo: f64, hi: f64) -> impl Strategy<Value = RangeSpec> {
-    prop_oneof![
-        Just(RangeSpec::Unbounded),
-        (lo..0.0, 0.0..hi).prop_map(|(a, b)| RangeSpec::Pair(a, b)),
-        (0.0..hi).prop_map(RangeSpec::Scalar),
-    ]
 }
 
 proptest! {

@@ -8,7 +8,7 @@ use kinetics2d_single_track_kinematics::{
 };
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, Trajectory, VehicleAction};
 use kinetics2d_testkit::verify::{
-    assert_frames_must_increase, assert_report_over_gaps, rejected_by,
+    assert_frames_must_increase, assert_report_over_gaps, one_step, rejected_by,
 };
 use kinetics2d_verify::{Verifier, report};
 use rstest::rstest;
@@ -27,11 +27,8 @@ fn model(backend: SingleTrackBackend) -> SingleTrackKinematics {
 /// A legal transition at 10 m/s with a = 1, δ = 0.2 over 100 ms, and the model.
 fn legal() -> (SingleTrackKinematics, State, State) {
     let m = model(SingleTrackBackend::Rk4);
-    let last = State::new(0, 0.0, 0.0, 0.0, 10.0);
-    let next = m
-        .step(&last, VehicleAction::new(1.0, 0.2), None)
-        .unwrap()
-        .state;
+    let start = State::new(0, 0.0, 0.0, 0.0, 10.0);
+    let (last, next) = one_step(&m, start, VehicleAction::new(1.0, 0.2));
     (m, last, next)
 }
 

@@ -15,10 +15,13 @@ use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_kinematics::{
     Noise, SingleTrackKinematics, SingleTrackKinematicsParams,
 };
-use kinetics2d_state::{DVec2, PhysicsModel, RangeSpec, State, Trajectory, VehicleAction};
+use kinetics2d_state::{PhysicsModel, RangeSpec, State, Trajectory, VehicleAction};
 use kinetics2d_testkit::Rng;
-use kinetics2d_testkit::noise::perturb;
-use kinetics2d_verify::{WindowVerifier, report_windows_with};
+use kinetics2d_testkit::limits::magnitude;
+use kinetics2d_testkit::noise::{Spoiled, beyond, perturb};
+use kinetics2d_testkit::window::{
+    assert_noisy_own_windows_accepted, for_each_window, rejected_windows,
+};
 
 const LEVELS: [Noise; 4] = [
     Noise::NONE,
@@ -64,102 +67,63 @@ fn own(rng: &mut Rng, m: &SingleTrackKinematics, n: usize, interval: u32) -> Vec
     out
 }
 
-fn window_valid(m: &SingleTrackKinematics, states: &[State], noise: &Noise) -> bool {
-    let mut out = Vec::new();
-    m.check_window_with(states, noise, &mut out).unwrap();
-    out.is_empty()
-}
-
 #[test]
 fn noisy_own_windows_are_accepted() {
-    let mut rng = Rng(0x5EED_1351);
-    let mut transitions = 0;
-    for case in 0..3_000 {
-        let m = model(&mut rng);
-        let noise = rng.pick(&LEVELS);
-        let n = 3 + rng.below(28) as usize;
-        let interval = rng.pick(&[20, 40, 100, 200]);
-        let truth = own(&mut rng, &m, n, interval);
-        let recorded: Vec<State> = truth.iter().map(|s| perturb(&mut rng, s, &noise)).collect();
-        let mut out = Vec::new();
-        m.check_window_with(&recorded, &noise, &mut out).unwrap();
-        assert!(
-            out.is_empty(),
-            "case {case}: {:?} {noise:?} {interval} ms\n{out:?}\n{recorded:?}",
-            m.params()
-        );
-        transitions += n - 1;
-    }
+    let transitions =
+        assert_noisy_own_windows_accepted((0x5EED_1351, 3_000), &LEVELS, model, own, perturb);
     assert!(transitions > 40_000, "{transitions}");
 }
 
 #[test]
 fn impossible_windows_are_rejected() {
-    let mut rng = Rng(0x5EED_1352);
     let mut turns = 0;
-    for case in 0..1_000 {
-        let m = model(&mut rng);
-        let noise = rng.pick(&LEVELS);
-        let n = 3 + rng.below(28) as usize;
-        let interval = rng.pick(&[20, 40, 100, 200]);
-        let truth = own(&mut rng, &m, n, interval);
-        let recorded: Vec<State> = truth.iter().map(|s| perturb(&mut rng, s, &noise)).collect();
-        let a = m
-            .limits()
-            .accel
-            .map(|r| r.min().abs().max(r.max().abs()))
-            .unwrap();
-        let v_max = m
-            .limits()
-            .speed
-            .map(|r| r.min().abs().max(r.max().abs()))
-            .unwrap();
-        #[allow(clippy::cast_precision_loss)]
-        let span = (n - 1) as f64 * f64::from(interval) / 1000.0;
-        let first = recorded[0];
-        let mut reach =
-            ((first.speed.abs() + noise.speed) * span + 0.5 * a * span * span).min(v_max * span);
-        if m.params().backend == SingleTrackBackend::Euler {
-            // Euler's left sums run up to h times the fall of |v| beyond the integral, per
-            // interval at most its speed plus the noise.
-            #[allow(clippy::cast_precision_loss)]
-            let k = (n - 1) as f64;
-            reach += k * f64::from(m.delta_t().min(interval)) / 1000.0 * (v_max + noise.speed);
-        }
-        let dir = rng.uniform(-PI, PI);
-        let far = (reach + 2.0 * noise.position) * 1.001 + 1e-6;
-        let mut teleport = recorded.clone();
-        teleport[n - 1].position = first.position + DVec2::new(far * dir.cos(), far * dir.sin());
-        assert!(
-            !window_valid(&m, &teleport, &noise),
-            "case {case}: teleport {far}"
-        );
-        let jump = (a * span + 2.0 * noise.speed) * 1.001 + 1e-6;
-        let mut jumped = recorded.clone();
-        jumped[n - 1].speed = first.speed + if rng.below(2) == 0 { jump } else { -jump };
-        assert!(
-            !window_valid(&m, &jumped, &noise),
-            "case {case}: speed jump {jump}"
-        );
-        // The heading: beyond the largest yaw per unit speed times the reach, recorded as a
-        // steady drift over the window (each step within π).
-        let turn = (m.max_yaw_per_speed() * reach + 2.0 * noise.heading) * 1.001 + 1e-6;
-        #[allow(clippy::cast_precision_loss)]
-        let per_step = turn / (n - 1) as f64;
-        if per_step + 2.0 * noise.heading < 1.0 {
-            let mut turned = recorded.clone();
-            for (k, s) in turned.iter_mut().enumerate() {
+    for_each_window(
+        (0x5EED_1352, 1_000),
+        &LEVELS,
+        model,
+        own,
+        perturb,
+        |case, rng, w| {
+            let (m, noise, n) = (&w.model, &w.noise, w.states.len());
+            let a = magnitude(m.limits().accel);
+            let v_max = magnitude(m.limits().speed);
+            let span = w.span();
+            let first = w.states[0];
+            let mut reach = ((first.speed.abs() + noise.speed) * span + 0.5 * a * span * span)
+                .min(v_max * span);
+            if m.params().backend == SingleTrackBackend::Euler {
+                // Euler's left sums run up to h times the fall of |v| beyond the integral, per
+                // interval at most its speed plus the noise.
                 #[allow(clippy::cast_precision_loss)]
-                let drift = per_step * k as f64;
-                s.heading = first.heading + drift;
+                let k = (n - 1) as f64;
+                reach +=
+                    k * f64::from(m.delta_t().min(w.interval)) / 1000.0 * (v_max + noise.speed);
             }
-            assert!(
-                !window_valid(&m, &turned, &noise),
-                "case {case}: turn {turn}"
-            );
-            turns += 1;
-        }
-    }
+            let mut teleport = w.states.clone();
+            let spoiled = Spoiled::teleport(rng, &first, &teleport[n - 1], reach, noise);
+            teleport[n - 1] = spoiled.state;
+            assert!(w.rejects(&teleport), "case {case}: teleport {}", spoiled.by);
+            let jump = beyond(a * span, noise.speed);
+            let mut jumped = w.states.clone();
+            jumped[n - 1].speed = first.speed + if rng.below(2) == 0 { jump } else { -jump };
+            assert!(w.rejects(&jumped), "case {case}: speed jump {jump}");
+            // The heading: beyond the largest yaw per unit speed times the reach, recorded as a
+            // steady drift over the window (each step within π).
+            let turn = beyond(m.max_yaw_per_speed() * reach, noise.heading);
+            #[allow(clippy::cast_precision_loss)]
+            let per_step = turn / (n - 1) as f64;
+            if per_step + 2.0 * noise.heading < 1.0 {
+                let mut turned = w.states.clone();
+                for (k, s) in turned.iter_mut().enumerate() {
+                    #[allow(clippy::cast_precision_loss)]
+                    let drift = per_step * k as f64;
+                    s.heading = first.heading + drift;
+                }
+                assert!(w.rejects(&turned), "case {case}: turn {turn}");
+                turns += 1;
+            }
+        },
+    );
     assert!(turns > 300, "{turns}");
 }
 
@@ -198,12 +162,7 @@ fn windows_are_sharp_where_transitions_are_not_at_50_hz() {
     let noise = Noise::new(0.1, 0.05, 0.5);
     let honest = Trajectory::from_states(straight(10.0)).unwrap();
     assert!(every_transition_passes(&m, &honest, &noise));
-    assert!(
-        report_windows_with(&m, &honest, 26, &noise)
-            .unwrap()
-            .iter()
-            .all(|w| w.valid)
-    );
+    assert_eq!(rejected_windows(&m, &honest, 26, &noise).0, 0);
     // Speeds recorded 30 % low: 7 m/s while the positions move at 10.
     let mut slow = straight(10.0);
     for s in &mut slow {
@@ -211,12 +170,8 @@ fn windows_are_sharp_where_transitions_are_not_at_50_hz() {
     }
     let slow = Trajectory::from_states(slow).unwrap();
     assert!(every_transition_passes(&m, &slow, &noise));
-    assert!(
-        report_windows_with(&m, &slow, 26, &noise)
-            .unwrap()
-            .iter()
-            .all(|w| !w.valid)
-    );
+    let (rejected, windows) = rejected_windows(&m, &slow, 26, &noise);
+    assert_eq!(rejected, windows);
     // A heading drifting at 2 rad/s at 2 m/s (at most 2 · 0.24 = 0.48 rad/s can steer).
     let mut drift = straight(2.0);
     for (k, s) in drift.iter_mut().enumerate() {
@@ -226,10 +181,6 @@ fn windows_are_sharp_where_transitions_are_not_at_50_hz() {
     }
     let drift = Trajectory::from_states(drift).unwrap();
     assert!(every_transition_passes(&m, &drift, &noise));
-    assert!(
-        report_windows_with(&m, &drift, 26, &noise)
-            .unwrap()
-            .iter()
-            .all(|w| !w.valid)
-    );
+    let (rejected, windows) = rejected_windows(&m, &drift, 26, &noise);
+    assert_eq!(rejected, windows);
 }

@@ -12,7 +12,8 @@
 //!   bit for bit, bad columns are refused), [`parallel`] (the parallel batch equals the serial
 //!   one on 1 to 4 threads), [`snapshot`] (pinned results as printed numbers and the hash of
 //!   all of them), [`verify`] (no false rejection: the model's own trajectories are accepted)
-//!   [`noise`] (verification under measurement noise, sound both ways) and
+//!   [`noise`] (verification under measurement noise, sound both ways), [`window`] (the window
+//!   checks under noise) and
 //!   [`serde`](mod@crate::serde) (round trips); [`false_rejections`]: the transitions
 //!   tactics2d master wrongly rejects, for any single-track model; [`properties`]: finite
 //!   output or a typed error from any finite input; [`limits`]: the ends of a model's ranges
@@ -43,5 +44,6 @@ mod rng;
 pub mod serde;
 pub mod snapshot;
 pub mod verify;
+pub mod window;
 
 pub use rng::Rng;

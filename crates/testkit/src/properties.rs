@@ -1,8 +1,30 @@
 //! Properties every single-track model has: finite output from any finite input (random
-//! inputs with proptest), and braking to rest without creeping backwards.
+//! inputs with proptest), and braking to rest without creeping backwards; the proptest
+//! strategies of their random models ([`backend`], [`range`]).
 
+use kinetics2d_integrate::SingleTrackBackend;
+use kinetics2d_state::RangeSpec;
 use kinetics2d_state::{Error, PhysicsModel, State, VehicleAction};
+use proptest::prelude::{Just, Strategy, prop_oneof};
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
+
+/// Either single-track backend.
+pub fn backend() -> impl Strategy<Value = SingleTrackBackend> {
+    prop_oneof![
+        Just(SingleTrackBackend::Rk4),
+        Just(SingleTrackBackend::Euler)
+    ]
+}
+
+/// A range given as nothing (unbounded), a pair `[a, b]` with `a` in `[lo, 0)` and `b` in
+/// `[0, hi)`, or a single number in `[0, hi)`.
+pub fn range(lo: f64, hi: f64) -> impl Strategy<Value = RangeSpec> {
+    prop_oneof![
+        Just(RangeSpec::Unbounded),
+        (lo..0.0, 0.0..hi).prop_map(|(a, b)| RangeSpec::Pair(a, b)),
+        (0.0..hi).prop_map(RangeSpec::Scalar),
+    ]
+}
 
 /// Any finite input, of any magnitude (positions, headings, speeds and accelerations up to
 /// ±1e300, steering up to ±1e3 rad, intervals 1 to 999 ms), gives a finite output or a typed

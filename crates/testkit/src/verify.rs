@@ -4,6 +4,8 @@
 //! - [`assert_own_trajectories_accepted`]: seeded random trajectories of the model (random
 //!   starts, random actions reaching beyond the ranges, random intervals) are each accepted
 //!   whole by `Verifier::verify_states`;
+//! - [`one_step`]: a legal transition; [`assert_reproduced`]: one reproduced by the action
+//!   that made it;
 //! - [`assert_accepted`]: one transition accepted by the full check and by `verify_state`;
 //!   [`rejected_by`]: the checks that reject one;
 //! - [`assert_frames_must_increase`]: a repeated frame is an error, not a verdict;
@@ -30,6 +32,35 @@ pub fn assert_accepted<M: Verifier>(
     assert!(t.valid, "rejected {last:?} -> {state:?}: {t:?}");
     assert_eq!(model.verify_state(state, last, None), Ok(true));
     t
+}
+
+/// The model's step from `start` under `action` over its default interval: `(start, next)`.
+pub fn one_step<M: PhysicsModel>(model: &M, start: State, action: M::Action) -> (State, State) {
+    let next = model
+        .step(&start, action, None)
+        .unwrap_or_else(|e| panic!("{e}"))
+        .state;
+    (start, next)
+}
+
+/// `last → state` is accepted by the full check without a violation, decided by a reproducing
+/// action within `tol` of `action` in each column.
+pub fn assert_reproduced<M>(model: &M, state: &State, last: &State, action: M::Action, tol: f64)
+where
+    M: Verifier,
+    M::Action: ActionRow,
+{
+    let t = model
+        .check_transition(state, last, None)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(t.valid && t.violations.is_empty(), "{t:?}");
+    assert_eq!(t.decided_by, Decision::Reproduced, "{t:?}");
+    let got = t.inferred.unwrap_or_else(|| panic!("{t:?}")).action;
+    let (g, w) = (got.row(), action.row());
+    assert!(
+        (g[0] - w[0]).abs() < tol && (g[1] - w[1]).abs() < tol,
+        "{got:?}"
+    );
 }
 
 /// A random start: frame 0, 1 000 or −40 ms, position within 10 km, heading within ±10 rad,
