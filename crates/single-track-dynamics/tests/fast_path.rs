@@ -18,9 +18,8 @@ use kinetics2d_single_track_dynamics::{
     SingleTrackDynamics, SingleTrackDynamicsParams, State, VehicleAction, YAW_RATE, blend_weight,
     dynamic_rhs,
 };
-use kinetics2d_testkit::properties::{backend, range};
+use kinetics2d_testkit::properties::{backend, range, worst_of};
 use proptest::prelude::*;
-use proptest::strategy::ValueTree;
 use rstest::rstest;
 use std::f64::consts::TAU;
 
@@ -192,23 +191,14 @@ fn twenty_second_steps_equal_the_reference(
         ..SingleTrackDynamicsParams::bmw_320i()
     })
     .unwrap();
-    let mut runner = proptest::test_runner::TestRunner::deterministic();
     let agent = (
         (-50.0f64..50.0, -50.0f64..50.0, 0.0f64..6.3, 2.0f64..35.0),
         (-2.0f64..2.0, -0.3f64..0.3),
     );
-    let mut worst: f64 = 0.0;
-    for _ in 0..100 {
-        let ((x, y, heading, speed), (accel, steer)) =
-            agent.new_tree(&mut runner).unwrap().current();
+    let worst = worst_of(agent, 100, |((x, y, heading, speed), (accel, steer))| {
         let state = State::new(0, x, y, heading, speed);
-        worst = worst.max(difference(
-            &model,
-            &state,
-            VehicleAction::new(accel, steer),
-            20_000,
-        ));
-    }
+        difference(&model, &state, VehicleAction::new(accel, steer), 20_000)
+    });
     eprintln!("{backend}, {speed_range:?}, 20 s: largest relative difference {worst:.2e}");
     assert!(worst <= BOUND, "{worst:e}");
 }

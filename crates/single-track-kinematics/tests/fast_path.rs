@@ -17,9 +17,8 @@ use kinetics2d_single_track_kinematics::{
     PhysicsModel, RangeSpec, SingleTrackBackend, SingleTrackKinematics,
     SingleTrackKinematicsParams, State, VehicleAction,
 };
-use kinetics2d_testkit::properties::{backend, range};
+use kinetics2d_testkit::properties::{backend, range, worst_of};
 use proptest::prelude::*;
-use proptest::strategy::ValueTree;
 use rstest::rstest;
 
 const BOUND: f64 = 1.0 / (1u64 << 40) as f64;
@@ -91,7 +90,6 @@ fn twenty_second_steps_equal_the_reference(
         ..SingleTrackKinematicsParams::bmw_320i()
     })
     .unwrap();
-    let mut runner = proptest::test_runner::TestRunner::deterministic();
     let agent = (
         -50.0f64..50.0,
         -50.0f64..50.0,
@@ -100,17 +98,10 @@ fn twenty_second_steps_equal_the_reference(
         -2.0f64..2.0,
         -0.9f64..0.9,
     );
-    let mut worst: f64 = 0.0;
-    for _ in 0..100 {
-        let (x, y, heading, speed, accel, steer) = agent.new_tree(&mut runner).unwrap().current();
+    let worst = worst_of(agent, 100, |(x, y, heading, speed, accel, steer)| {
         let state = State::new(0, x, y, heading, speed);
-        worst = worst.max(difference(
-            &model,
-            &state,
-            VehicleAction::new(accel, steer),
-            20_000,
-        ));
-    }
+        difference(&model, &state, VehicleAction::new(accel, steer), 20_000)
+    });
     eprintln!("{backend}, {speed_range:?}, 20 s: largest relative position difference {worst:.2e}");
     assert!(worst <= BOUND, "{worst:e}");
 }

@@ -1,12 +1,33 @@
 //! Properties every single-track model has: finite output from any finite input (random
 //! inputs with proptest), and braking to rest without creeping backwards; the proptest
-//! strategies of their random models ([`backend`], [`range`]).
+//! strategies of their random models ([`backend`], [`range`]) and the worst case of a measure
+//! over drawn inputs ([`worst_of`]).
 
 use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_state::RangeSpec;
 use kinetics2d_state::{Error, PhysicsModel, State, VehicleAction};
 use proptest::prelude::{Just, Strategy, prop_oneof};
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
+
+/// The largest `measure` over `count` values of `strategy`, drawn by proptest's deterministic
+/// runner (the same values on every run; no shrinking).
+pub fn worst_of<S: Strategy>(
+    strategy: S,
+    count: usize,
+    mut measure: impl FnMut(S::Value) -> f64,
+) -> f64 {
+    use proptest::strategy::ValueTree as _;
+    let mut runner = TestRunner::deterministic();
+    let mut worst: f64 = 0.0;
+    for _ in 0..count {
+        let value = strategy
+            .new_tree(&mut runner)
+            .unwrap_or_else(|e| panic!("{e}"))
+            .current();
+        worst = worst.max(measure(value));
+    }
+    worst
+}
 
 /// Either single-track backend.
 pub fn backend() -> impl Strategy<Value = SingleTrackBackend> {
