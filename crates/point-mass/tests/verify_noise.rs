@@ -12,7 +12,7 @@ use kinetics2d_point_mass::{PointMass, PointMassBackend, PointMassParams};
 use kinetics2d_state::{Bounds, DVec2, PhysicsModel, RangeSpec, State};
 use kinetics2d_testkit::Rng;
 use kinetics2d_testkit::noise::{
-    Cases, Draw, LEVELS, Spoiled, assert_impossible_rejected,
+    Cases, Draw, LEVELS, RecordedTransition, Spoiled, assert_impossible_rejected,
     assert_noisy_own_transitions_accepted, assert_tighter_never_accepts_more, beyond, interval,
     perturb_velocity,
 };
@@ -105,14 +105,8 @@ fn bounded_model(rng: &mut Rng) -> PointMass {
 /// teleport, a speed jump along the velocity (inside the speed range, so that it is the
 /// acceleration that rejects it), and a turn of the velocity beyond its largest turn
 /// (`asin(a_max T / v)` at the lowest speed within the noise).
-fn spoil(
-    m: &PointMass,
-    a: &State,
-    b: &State,
-    noise: &kinetics2d_point_mass::Noise,
-    interval: u32,
-    rng: &mut Rng,
-) -> Vec<Spoiled> {
+fn spoil(m: &PointMass, r: &RecordedTransition, rng: &mut Rng) -> Vec<Spoiled> {
+    let (a, b, noise, interval) = (&r.start, &r.end, &r.noise, r.interval);
     let a_max = m.limits().accel.map_or(f64::INFINITY, Bounds::max);
     let t = f64::from(interval) / 1000.0;
     let speed = a.velocity.length();

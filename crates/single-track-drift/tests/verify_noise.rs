@@ -16,8 +16,9 @@ use kinetics2d_state::{DVec2, G, PhysicsModel, RangeSpec, State, VehicleAction};
 use kinetics2d_testkit::Rng;
 use kinetics2d_testkit::limits::ends;
 use kinetics2d_testkit::noise::{
-    Cases, Draw, Spoiled, assert_impossible_rejected, assert_noisy_own_transitions_accepted,
-    assert_tighter_never_accepts_more, beyond, count_of, perturb, start,
+    Cases, Draw, RecordedTransition, Spoiled, assert_impossible_rejected,
+    assert_noisy_own_transitions_accepted, assert_tighter_never_accepts_more, beyond, count_of,
+    perturb, start,
 };
 
 /// Noise levels: none, and position / heading / speed (yaw rate, slip, wheel speeds) of 1 cm
@@ -117,14 +118,8 @@ fn ten_thousand_noisy_own_transitions_are_accepted() {
 /// (`|v̇| ≤ a_max + μ̂ g`) plus twice the noise: a teleport, a speed jump either way (inside the
 /// speed range), and a turn beyond the friction bound on the heading (docs/verification.md,
 /// drift model).
-fn spoil(
-    m: &SingleTrackDrift,
-    a: &State,
-    b: &State,
-    noise: &Noise,
-    interval: u32,
-    rng: &mut Rng,
-) -> Vec<Spoiled> {
+fn spoil(m: &SingleTrackDrift, r: &RecordedTransition, rng: &mut Rng) -> Vec<Spoiled> {
+    let (a, b, noise, interval) = (&r.start, &r.end, &r.noise, r.interval);
     let t = f64::from(interval) / 1000.0;
     let a_cmd = m
         .limits()

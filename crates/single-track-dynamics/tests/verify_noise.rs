@@ -20,8 +20,9 @@ use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
 use kinetics2d_testkit::Rng;
 use kinetics2d_testkit::limits::{ends, magnitude};
 use kinetics2d_testkit::noise::{
-    Cases, Draw, Spoiled, assert_impossible_rejected, assert_noisy_own_transitions_accepted,
-    assert_tighter_never_accepts_more, beyond, count_of, nudge_pose, perturb, start,
+    Cases, Draw, RecordedTransition, Spoiled, assert_impossible_rejected,
+    assert_noisy_own_transitions_accepted, assert_tighter_never_accepts_more, beyond, count_of,
+    nudge_pose, perturb, start,
 };
 use kinetics2d_verify::heading_change;
 
@@ -145,14 +146,8 @@ fn own_turn(m: &SingleTrackDynamics, a: &State, interval: u32, noise: &Noise) ->
 /// teleport and a speed jump either way, at every noise level and interval; a turn of twice
 /// the model's own largest turn plus twice the noise where the heading bound is stated (20 m/s
 /// and more over at most 100 ms in sub-steps of 5 ms).
-fn spoil(
-    m: &SingleTrackDynamics,
-    a: &State,
-    b: &State,
-    noise: &Noise,
-    interval: u32,
-    rng: &mut Rng,
-) -> Vec<Spoiled> {
+fn spoil(m: &SingleTrackDynamics, r: &RecordedTransition, rng: &mut Rng) -> Vec<Spoiled> {
+    let (a, b, noise, interval) = (&r.start, &r.end, &r.noise, r.interval);
     let t = f64::from(interval) / 1000.0;
     let (a_max, v_max) = (magnitude(m.limits().accel), magnitude(m.limits().speed));
     let h = f64::from(m.delta_t()) / 1000.0;

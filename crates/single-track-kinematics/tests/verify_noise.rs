@@ -9,14 +9,12 @@
 use core::f64::consts::PI;
 
 use kinetics2d_integrate::SingleTrackBackend;
-use kinetics2d_single_track_kinematics::{
-    Noise, SingleTrackKinematics, SingleTrackKinematicsParams,
-};
+use kinetics2d_single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
 use kinetics2d_testkit::Rng;
 use kinetics2d_testkit::limits::{ends, magnitude};
 use kinetics2d_testkit::noise::{
-    Cases, Draw, LEVELS, Spoiled, assert_impossible_rejected,
+    Cases, Draw, LEVELS, RecordedTransition, Spoiled, assert_impossible_rejected,
     assert_noisy_own_transitions_accepted, assert_tighter_never_accepts_more, beyond, interval,
     nudge_pose, perturb, start,
 };
@@ -104,14 +102,8 @@ fn reach(m: &SingleTrackKinematics, v: f64, dv: f64, t: f64) -> (f64, f64) {
 /// The end state `b` of the recorded `a → b` moved beyond the reach plus twice the noise: a
 /// teleport, a speed jump either way, a turn beyond the largest yaw rate per unit speed times
 /// the largest travel.
-fn spoil(
-    m: &SingleTrackKinematics,
-    a: &State,
-    b: &State,
-    noise: &Noise,
-    interval: u32,
-    rng: &mut Rng,
-) -> Vec<Spoiled> {
+fn spoil(m: &SingleTrackKinematics, r: &RecordedTransition, rng: &mut Rng) -> Vec<Spoiled> {
+    let (a, b, noise, interval) = (&r.start, &r.end, &r.noise, r.interval);
     let t = f64::from(interval) / 1000.0;
     let (travel, dv_max) = reach(m, a.speed, noise.speed, t);
     let mut out = Vec::new();

@@ -302,9 +302,22 @@ pub fn count_of(counts: &[(&'static str, usize)], what: &str) -> usize {
     counts.iter().find(|c| c.0 == what).map_or(0, |c| c.1)
 }
 
+/// A recorded transition as [`assert_impossible_rejected`] hands it to a [`Spoil`].
+#[derive(Clone, Copy, Debug)]
+pub struct RecordedTransition {
+    /// The recorded start state.
+    pub start: State,
+    /// The recorded end state.
+    pub end: State,
+    /// The noise both are recorded with.
+    pub noise: Noise,
+    /// The interval, ms.
+    pub interval: u32,
+}
+
 /// What a model's test gives [`assert_impossible_rejected`] to spoil a recorded transition:
-/// `(model, recorded start, recorded end, noise, interval, rng)` to the spoiled end states.
-pub type Spoil<'a, M> = dyn FnMut(&M, &State, &State, &Noise, u32, &mut Rng) -> Vec<Spoiled> + 'a;
+/// `(model, recorded transition, rng)` to the spoiled end states.
+pub type Spoil<'a, M> = dyn FnMut(&M, &RecordedTransition, &mut Rng) -> Vec<Spoiled> + 'a;
 
 /// The [`Cases`] as in [`assert_noisy_own_transitions_accepted`], the interval one of
 /// `intervals`; each recorded end state spoiled by `spoil` (the model's test puts each change
@@ -328,7 +341,13 @@ where
         let mut d = draw(&mut rng, &m);
         d.interval = rng.pick(intervals);
         let (_, a, b) = recorded(&mut rng, &m, &d, &noise, cases.perturb);
-        for s in spoil(&m, &a, &b, &noise, d.interval, &mut rng) {
+        let r = RecordedTransition {
+            start: a,
+            end: b,
+            noise,
+            interval: d.interval,
+        };
+        for s in spoil(&m, &r, &mut rng) {
             let t: Transition<_> =
                 Verifier::check_transition_with(&m, &s.state, &a, d.interval, &noise)
                     .unwrap_or_else(|e| panic!("case {case}: {e}"));
