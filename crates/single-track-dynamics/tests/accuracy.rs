@@ -3,17 +3,13 @@
 //! speeds ≥ 2 m/s) against the same right-hand side integrated with RK4 at 0.05 ms.
 //! Requirement: at most 1e-4 m. Measured: see the test output (`--nocapture`).
 
-use kinetics2d_integrate::{Integrator, Rk4};
 use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams, rhs};
 use kinetics2d_state::{PhysicsModel, State, VehicleAction};
+use kinetics2d_testkit::accuracy::{fine_rk4_100ms, position_error, smooth_manoeuvre};
 use rstest::rstest;
 
 fn action(k: usize) -> VehicleAction {
-    let t = 0.1 * k as f64;
-    VehicleAction::new(
-        0.5 * (std::f64::consts::TAU * t / 4.0).sin(),
-        0.1 * (std::f64::consts::TAU * t / 3.0).sin(),
-    )
+    smooth_manoeuvre(k, 0.1)
 }
 
 #[rstest]
@@ -34,17 +30,14 @@ fn rk4_at_5ms_is_within_1e_4_m_after_10_s(
         .with_yaw_rate(yaw0)
         .with_slip_angle(beta0);
     let mut fine = [0.0, 0.0, 0.0, v0, yaw0, beta0];
-    let h = 0.05e-3;
     for k in 0..100 {
         let a = action(k);
         state = model.step(&state, a, None).unwrap().state;
         let input = model.input(model.limits().clip(a));
-        for _ in 0..2000 {
-            fine = Rk4::step(|s: &[f64; 6]| rhs(s, &input), &fine, h);
-        }
+        fine = fine_rk4_100ms(fine, |s: &[f64; 6]| rhs(s, &input));
         assert!(state.speed >= 2.0);
     }
-    let err = ((state.x() - fine[0]).powi(2) + (state.y() - fine[1]).powi(2)).sqrt();
+    let err = position_error(&state, &fine);
     eprintln!(
         "dynamics v0 = {v0}: position error after 10 s {err:.3e} m (yaw rate {:.3e} rad/s off)",
         (state.yaw_rate.unwrap() - fine[4]).abs()

@@ -6,6 +6,7 @@
 //!   [`data!`] path of a crate's own test data;
 //! - [`measure`]: the error measures of the replays ([`measure::rel_err`],
 //!   [`measure::heading_err`]) and the FNV-1a hash of bit patterns;
+//! - [`accuracy`]: the accuracy tests' manoeuvre and their fine RK4 reference;
 //! - [`columns`]: a [`kinetics2d_state::State`] as the row of a batch, by the model's column
 //!   names, and an action as its two action columns;
 //! - generic harnesses, each taking any model: [`batch`] (the batch step equals the scalar step
@@ -31,6 +32,7 @@
     reason = "a test kit reports a failed check by panicking, like assert!"
 )]
 
+pub mod accuracy;
 pub mod batch;
 pub mod columns;
 pub mod false_rejections;
