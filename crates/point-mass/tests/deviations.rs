@@ -4,7 +4,7 @@
 use std::f64::consts::{PI, TAU};
 
 use kinetics2d_point_mass::{PointMass, PointMassBackend, PointMassParams};
-use kinetics2d_state::{DVec2, PhysicsModel, State};
+use kinetics2d_state::{DVec2, PhysicsModel, State, Step};
 use kinetics2d_testkit::{data, reference};
 use rstest::rstest;
 use serde_json::Value;
@@ -19,6 +19,12 @@ fn model(backend: PointMassBackend, speed: (f64, f64), accel: (f64, f64)) -> Poi
     .unwrap()
 }
 
+/// `m`'s step from the origin, heading 0, at speed `speed` under `accel` over its interval.
+fn step_from_origin(m: &PointMass, speed: f64, accel: DVec2) -> Step<DVec2> {
+    m.step(&State::new(0, 0.0, 0.0, 0.0, speed), accel, None)
+        .unwrap()
+}
+
 /// P1: tactics2d computes the clipped norm and discards it; kinetics2d clips the acceleration
 /// by its norm, keeping its direction. Reference: `limits_accel_and_max_speed` (a = 3 with max
 /// 2) shows tactics2d's speed growing by 0.3 m/s per step; kinetics2d's grows by 0.2.
@@ -27,13 +33,7 @@ fn model(backend: PointMassBackend, speed: (f64, f64), accel: (f64, f64)) -> Poi
 #[case::euler(PointMassBackend::Euler, "euler")]
 fn acceleration_clipped_by_norm(#[case] backend: PointMassBackend, #[case] folder: &str) {
     let m = model(backend, (0.0, 5.0), (0.0, 2.0));
-    let step = m
-        .step(
-            &State::new(0, 0.0, 0.0, 0.0, 0.0),
-            DVec2::new(3.0, 0.0),
-            None,
-        )
-        .unwrap();
+    let step = step_from_origin(&m, 0.0, DVec2::new(3.0, 0.0));
     assert_eq!(step.action, DVec2::new(2.0, 0.0));
     assert!((step.state.speed - 0.2).abs() < 1e-15);
     assert!((step.state.x() - 0.01).abs() < 1e-15);
@@ -48,24 +48,12 @@ fn acceleration_clipped_by_norm(#[case] backend: PointMassBackend, #[case] folde
     );
 
     // The direction is kept for an oblique vector, and the norm lands on the limit.
-    let step = m
-        .step(
-            &State::new(0, 0.0, 0.0, 0.0, 0.0),
-            DVec2::new(3.0, 4.0),
-            None,
-        )
-        .unwrap();
+    let step = step_from_origin(&m, 0.0, DVec2::new(3.0, 4.0));
     assert!((step.action.length() - 2.0).abs() < 1e-15);
     assert!((step.action.y / step.action.x - 4.0 / 3.0).abs() < 1e-15);
     // A minimum norm raises a small acceleration along its direction.
     let m = model(backend, (0.0, 5.0), (1.0, 2.0));
-    let step = m
-        .step(
-            &State::new(0, 0.0, 0.0, 0.0, 1.0),
-            DVec2::new(0.0, 0.5),
-            None,
-        )
-        .unwrap();
+    let step = step_from_origin(&m, 1.0, DVec2::new(0.0, 0.5));
     assert_eq!(step.action, DVec2::new(0.0, 1.0));
 }
 
@@ -77,13 +65,7 @@ fn speed_limit_hit_mid_interval() {
     let m = model(PointMassBackend::Newton, (0.5, 10.0), (0.0, 20.0));
     // v0 = 1 m/s along x, a = -20 m/s² along x: in 100 ms the velocity goes 1 → -1; the speed
     // falls to 0.5 at t = 25 ms.
-    let step = m
-        .step(
-            &State::new(0, 0.0, 0.0, 0.0, 1.0),
-            DVec2::new(-20.0, 0.0),
-            None,
-        )
-        .unwrap();
+    let step = step_from_origin(&m, 1.0, DVec2::new(-20.0, 0.0));
     let s = step.state;
     assert!((s.speed - 0.5).abs() < 1e-12, "speed {}", s.speed);
     assert!((s.velocity.x - 0.5).abs() < 1e-12);
@@ -106,9 +88,7 @@ fn speed_limit_hit_mid_interval() {
 #[case::euler(PointMassBackend::Euler, "euler")]
 fn initial_over_range_speed_clamped(#[case] backend: PointMassBackend, #[case] folder: &str) {
     let m = model(backend, (0.0, 5.0), (0.0, 2.0));
-    let step = m
-        .step(&State::new(0, 0.0, 0.0, 0.0, 8.0), DVec2::ZERO, None)
-        .unwrap();
+    let step = step_from_origin(&m, 8.0, DVec2::ZERO);
     assert!((step.state.speed - 5.0).abs() < 1e-15);
     assert!((step.state.x() - 0.5).abs() < 1e-12);
     let data: Value = reference::read_json(
