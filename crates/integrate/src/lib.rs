@@ -8,6 +8,8 @@
 //!   fixed-size state array. Models write their right-hand side once and are generic over the
 //!   integrator; [`SingleTrackBackend`] and [`PointMassBackend`] select one at run time
 //!   (`"rk4"`, `"euler"`; `"newton"`, `"euler"`), so a model cannot be given one it lacks.
+//! - [`single_track_params!`]: the fields every single-track model's parameters share, with
+//!   their docs, defaults and serde attributes.
 //! - [`newton`]: the closed-form solution of constant-acceleration motion.
 //! - [`crossing_time`]: when a linearly changing quantity (a speed under a held acceleration)
 //!   reaches a bound inside a sub-step, so models can stop exactly at a speed limit.
@@ -41,6 +43,7 @@ mod chunks;
 mod limit;
 pub mod newton;
 mod ode;
+mod params;
 mod schedule;
 
 pub use backend::{Backend, PointMassBackend, SingleTrackBackend, UnknownBackend};
@@ -53,6 +56,6 @@ pub use chunks::{Columns, PARALLEL_CHUNK};
 pub use kinetics2d_state::{
     DEFAULT_DELTA_T_MS, DEFAULT_INTERVAL_MS, MIN_DELTA_T_MS, normalize_delta_t,
 };
-pub use limit::{crosses, crossing_time, linear_hull, never_crosses, rides_limit};
+pub use limit::{crosses, crossing_time, linear_hull, never_crosses, ride_schedule, rides_limit};
 pub use ode::{Euler, Integrator, Rk4};
 pub use schedule::{Chunks, Schedule, SubSteps, begin_step};

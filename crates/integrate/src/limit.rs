@@ -1,8 +1,30 @@
 //! Where a linearly changing quantity reaches a bound inside a sub-step.
 
-use kinetics2d_state::Bounds;
+use kinetics2d_state::{Bounds, clamp_opt};
 
 use crate::Schedule;
+
+/// The textbook ride of a schedule for a state whose speed `x[speed]` follows the held
+/// acceleration `accel` inside `range`: the speed clamped onto the range, then for every
+/// sub-step `h` the model's `substep(x, h, crossing)`, with `crossing` where the speed reaches
+/// a limit inside it ([`crossing_time`]; `None` without a range), and the speed clamped onto the
+/// range after it. The single-track models' reference steps ride their schedules with it.
+#[inline]
+pub fn ride_schedule<const N: usize>(
+    x: &mut [f64; N],
+    speed: usize,
+    accel: f64,
+    range: Option<Bounds>,
+    schedule: Schedule,
+    mut substep: impl FnMut(&mut [f64; N], f64, Option<(f64, f64)>),
+) {
+    x[speed] = clamp_opt(range, x[speed]);
+    for h in schedule {
+        let crossing = range.and_then(|b| crossing_time(x[speed], accel, h, b));
+        substep(x, h, crossing);
+        x[speed] = clamp_opt(range, x[speed]);
+    }
+}
 
 /// For `value + rate·s` over `s ∈ [0, h]`, the first `s` at which it reaches an end of
 /// `bounds` on its way out, with that end; `None` if it stays inside for the whole sub-step.
@@ -13,7 +35,7 @@ use crate::Schedule;
 ///
 /// ```
 /// use kinetics2d_integrate::crossing_time;
-/// use kinetics2d_state::Bounds;
+/// use kinetics2d_state::{Bounds, clamp_opt};
 /// let speed = Bounds::new("speed_range", 0.0, 30.0).unwrap();
 /// assert_eq!(crossing_time(0.02, -8.0, 0.005, speed), Some((0.0025, 0.0)));
 /// assert_eq!(crossing_time(10.0, 1.0, 0.005, speed), None);
@@ -43,7 +65,7 @@ pub fn crossing_time(value: f64, rate: f64, h: f64, bounds: Bounds) -> Option<(f
 ///
 /// ```
 /// use kinetics2d_integrate::{crossing_time, crosses};
-/// use kinetics2d_state::Bounds;
+/// use kinetics2d_state::{Bounds, clamp_opt};
 /// let speed = Bounds::new("speed_range", 0.0, 30.0).unwrap();
 /// for (v, a) in [(0.02, -8.0), (10.0, 1.0), (29.99, 3.0), (-1.0, 0.0), (0.0, 0.0)] {
 ///     assert_eq!(crosses(v, a, 0.005, speed), crossing_time(v, a, 0.005, speed).is_some());
@@ -95,7 +117,7 @@ pub fn linear_hull(value: f64, rate: f64, schedule: Schedule) -> (f64, f64) {
 ///
 /// ```
 /// use kinetics2d_integrate::{Schedule, linear_hull, never_crosses};
-/// use kinetics2d_state::Bounds;
+/// use kinetics2d_state::{Bounds, clamp_opt};
 /// let speed = Some(Bounds::new("speed_range", 0.0, 30.0).unwrap());
 /// let schedule = Schedule::new(100, None).unwrap();
 /// let (lo, hi) = linear_hull(10.0, 1.0, schedule);
@@ -120,7 +142,7 @@ pub fn never_crosses(lo: f64, hi: f64, bounds: Option<Bounds>) -> bool {
 ///
 /// ```
 /// use kinetics2d_integrate::{Schedule, rides_limit};
-/// use kinetics2d_state::Bounds;
+/// use kinetics2d_state::{Bounds, clamp_opt};
 /// let speed = Some(Bounds::new("speed_range", 0.0, 30.0).unwrap());
 /// let schedule = Schedule::new(100, None).unwrap();
 /// assert!(rides_limit(0.0, -3.0, schedule, speed)); // stopped and braking

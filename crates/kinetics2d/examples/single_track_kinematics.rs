@@ -5,35 +5,17 @@
 
 use kinetics2d::prelude::*;
 
+mod table;
+
 fn main() -> Result<(), Error> {
     // The preset allows reversing down to -13.9 m/s; stop at 0 instead.
     let model = SingleTrackKinematics::new(SingleTrackKinematicsParams {
         speed_range: (0.0, 50.8).into(),
         ..SingleTrackKinematicsParams::bmw_320i()
     })?;
-    let mut state = State::new(0, 0.0, 0.0, 0.0, 5.0);
-    println!(
-        "{:>6} {:>8} {:>8} {:>8} {:>8} {:>8}",
-        "t [s]", "x [m]", "y [m]", "v [m/s]", "h [rad]", "β [rad]"
-    );
-    for k in 0..40 {
-        let action = if k < 25 {
-            VehicleAction::new(1.0, 0.15)
-        } else {
-            VehicleAction::new(-6.0, 0.15)
-        };
-        state = model.step(&state, action, None)?.state;
-        if k % 4 == 3 {
-            println!(
-                "{:>6.1} {:>8.3} {:>8.3} {:>8.3} {:>8.4} {:>8.4}",
-                state.frame as f64 / 1000.0,
-                state.x(),
-                state.y(),
-                state.speed,
-                state.heading,
-                state.slip_angle.unwrap_or(0.0)
-            );
-        }
-    }
+    let start = State::new(0, 0.0, 0.0, 0.0, 5.0);
+    let action = |k, _: &State| VehicleAction::new(if k < 25 { 1.0 } else { -6.0 }, 0.15);
+    let slip = |s: &State| vec![s.slip_angle.unwrap_or(0.0)];
+    table::drive(&model, start, (40, 4), &["β [rad]"], action, slip)?;
     Ok(())
 }

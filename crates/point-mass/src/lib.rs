@@ -48,14 +48,7 @@ mod verify;
 
 pub use batch::PointMassBatch;
 pub use kinetics2d_integrate::{ActionColumns, BatchStep, PointMassBackend};
-pub use kinetics2d_state::{
-    Bounds, DVec2, Error, PhysicsModel, RangeRule, RangeSpec, Result, State, Step, Trajectory,
-    VehicleLimits,
-};
-pub use kinetics2d_verify::{
-    Check, Decision, Inferred, Noise, Report, Summary, Tolerance, Transition, Verifier, Violation,
-    report_with,
-};
+pub use kinetics2d_verify::model_api::*;
 pub use model::PointMass;
 #[doc(hidden)]
 pub use motion::norm;

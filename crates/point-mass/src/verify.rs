@@ -22,7 +22,7 @@
 use kinetics2d_state::{DVec2, PhysicsModel, Result, State};
 use kinetics2d_verify::derive::MotionBounds;
 use kinetics2d_verify::infer::{Options, solve};
-use kinetics2d_verify::window::{curvature_violation, window_intervals};
+use kinetics2d_verify::window::{curvature_violation, window_transitions};
 use kinetics2d_verify::{
     Check, Inferred, Noise, Recorded, Sector, Tolerance, Verifier, Violation, WindowVerifier,
     bound_violation, position_rounding,
@@ -143,18 +143,13 @@ impl Verifier for PointMass {
     /// acceleration nor the velocity change is (only the reproduction condition with a jump of
     /// the velocity allowed, and the travel at the top speed).
     fn unchecked_notes(&self) -> Vec<String> {
-        let mut notes = Vec::new();
-        if self.limits().speed.is_none() {
-            notes.push(kinetics2d_verify::coverage::NO_SPEED_RANGE.to_owned());
+        kinetics2d_verify::coverage::RangeNotes {
+            no_accel: "no accel_range: accelerations and velocity changes are not checked (any \
+                       acceleration that reproduces the state is accepted)",
+            no_steer: None,
+            wide_steer: None,
         }
-        if self.limits().accel.is_none() {
-            notes.push(
-                "no accel_range: accelerations and velocity changes are not checked (any \
-                 acceleration that reproduces the state is accepted)"
-                    .to_owned(),
-            );
-        }
-        notes
+        .notes(self.limits())
     }
 
     /// The point mass moves on a once continuously differentiable path with `|p''|` at most the
@@ -387,18 +382,9 @@ impl WindowVerifier for PointMass {
         noise: &Noise,
         out: &mut Vec<Violation>,
     ) -> Result<()> {
-        noise.validate()?;
-        let intervals = window_intervals(states)?;
-        for pair in states.windows(2) {
-            let interval = kinetics2d_state::frame_interval(&pair[0], &pair[1])?;
-            let _ = self.bounds(Recorded::new(&pair[1], &pair[0], interval, noise), out);
-        }
-        let (Some(first), Some(last)) = (states.first(), states.last()) else {
+        let Some((intervals, first, last)) = window_transitions(self, states, noise, out)? else {
             return Ok(());
         };
-        if states.len() < 3 {
-            return Ok(());
-        }
         let tol = self.floor();
         let sector = |s: &State| {
             Sector::around(

@@ -69,17 +69,11 @@ mod verify;
 
 pub use batch::DriftBatch;
 pub use kinetics2d_integrate::{ActionColumns, BatchStep, SingleTrackBackend};
-pub use kinetics2d_state::{
-    Bounds, DVec2, Error, PhysicsModel, RangeRule, RangeSpec, Result, State, Step, Trajectory,
-    VehicleAction, VehicleLimits,
-};
+pub use kinetics2d_state::VehicleAction;
 pub use kinetics2d_tire::{
     LinearTire, MagicFormula, PacejkaParams, SlipResponse, TireForces, TireModel,
 };
-pub use kinetics2d_verify::{
-    Check, Decision, Inferred, Noise, Report, Summary, Tolerance, Transition, Verifier, Violation,
-    report_with,
-};
+pub use kinetics2d_verify::model_api::*;
 pub use model::{DriftStep, SingleTrackDrift};
 pub use params::SingleTrackDriftParams;
 pub use rhs::{V_B, V_MIN, V_S, WHEEL_RELAXATION, derivatives, rolling_wheel_speeds};

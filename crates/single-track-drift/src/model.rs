@@ -4,9 +4,8 @@
 use kinetics2d_integrate::{Schedule, SingleTrackBackend};
 use kinetics2d_math::scalar;
 use kinetics2d_state::{
-    DVec2, G, ModelCore, PhysicsModel, RangeKind, RangeRule, Result, State, Step, VehicleAction,
-    advance_frame, check_finite, check_non_negative, check_positive, clamp_opt, resolve_interval,
-    wrap_to_two_pi,
+    G, ModelCore, PhysicsModel, RangeRule, Result, State, Step, VehicleAction, advance_frame,
+    check_finite, check_non_negative, check_positive, clamp_opt, resolve_interval,
 };
 use kinetics2d_tire::{MagicFormula, TireModel};
 use kinetics2d_verify::Tolerance;
@@ -174,22 +173,10 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
             omega_r.max(0.0),
         ];
         let [px, py, psi, v, psi_dot, beta, omega_f, omega_r] = self.motion(x, &held, schedule);
-        let (sin_m, cos_m) = scalar::sin_cos(psi + beta);
-        let (sin_h, cos_h) = scalar::sin_cos(psi);
-        let out = State {
-            frame,
-            position: DVec2::new(px, py),
-            heading: wrap_to_two_pi(psi),
-            velocity: DVec2::new(v * cos_m, v * sin_m),
-            speed: v,
-            accel,
-            acceleration: DVec2::new(accel * cos_h, accel * sin_h),
-            yaw_rate: Some(psi_dot),
-            slip_angle: Some(beta),
-            omega_front: Some(omega_f),
-            omega_rear: Some(omega_r),
-        }
-        .validate_output()?;
+        let (motion, along) = (scalar::sin_cos(psi + beta), scalar::sin_cos(psi));
+        let x = [px, py, psi, v];
+        let out = State::single_track(frame, x, motion, along, accel, [psi_dot, beta])?
+            .with_wheels(omega_f, omega_r)?;
         Ok(DriftStep {
             state: out,
             omega_front: omega_f,
@@ -264,18 +251,10 @@ impl<T: TireModel + Copy> PhysicsModel for SingleTrackDrift<T> {
         check_positive("I_z", p.i_z)?;
         check_positive("I_yw", p.i_yw)?;
         p.tire.validate()?;
-        let ranges = [p.steer_range, p.speed_range, p.accel_range];
         let consts = Consts::new(p);
         let (body_stiffness, force_ratio) = tire_figures(&consts, &p.tire);
-        let (interval, delta_t) = (p.interval, p.delta_t);
         Ok(Self {
-            core: ModelCore::new(
-                params,
-                (RangeKind::Symmetric, rule),
-                ranges,
-                interval,
-                delta_t,
-            )?,
+            core: params.model_core(rule)?,
             consts,
             body_stiffness,
             force_ratio,

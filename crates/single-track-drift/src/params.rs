@@ -1,104 +1,93 @@
 //! The drift model's parameters, by the seed's names, with `CommonRoad`'s vehicles as presets.
 
-use kinetics2d_integrate::{DEFAULT_INTERVAL_MS, SingleTrackBackend};
 use kinetics2d_state::RangeSpec;
 use kinetics2d_tire::MagicFormula;
 
-/// Parameters of [`crate::SingleTrackDrift`], named after the seed constructor
-/// `SingleTrackDrift(lf, lr, mass, mass_height, radius=0.344, T_sb=0.76, T_se=1, tire=Tire(),
-/// I_z=1500, I_yw=1.7, steer_range=None, speed_range=None, accel_range=None, interval=100,
-/// delta_t=None)`.
-///
-/// The seed has no default for `lf`, `lr`, `mass` and `mass_height`; `Default` takes them from
-/// `CommonRoad`'s vehicle 2 (BMW 320i: `a`, `b`, `m`, `h_s`) and everything else from the seed.
-/// [`SingleTrackDriftParams::bmw_320i`] and its siblings are `CommonRoad`'s full vehicles.
-///
-/// With the `serde` feature, fields are (de)serialized by the seed's names (`I_z`, `I_yw`,
-/// `T_sb`, `T_se`, the others as spelled here); `lf`, `lr`, `mass` and `mass_height` are
-/// required (as in the seed) and omitted optional ones take the seed's defaults.
-///
-/// The tire is a type parameter (any [`kinetics2d_tire::TireModel`]), `MagicFormula` with
-/// `CommonRoad`'s coefficients by default.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
-#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
-#[cfg_attr(feature = "schemars", schemars(bound = "T: Default"))]
-pub struct SingleTrackDriftParams<T = MagicFormula> {
-    /// Distance from the centre of gravity to the front axle, m. Seed `lf` (required);
-    /// default 1.1561957064 (`CommonRoad` vehicle 2).
-    pub lf: f64,
-    /// Distance from the centre of gravity to the rear axle, m. Seed `lr` (required);
-    /// default 1.4227170936 (`CommonRoad` vehicle 2).
-    pub lr: f64,
-    /// Vehicle mass, kg. Seed `mass` (required); default 1093.2952334674046 (`CommonRoad`
-    /// vehicle 2).
-    pub mass: f64,
-    /// Height of the centre of gravity used for the load transfer, m (`CommonRoad`'s `h_s`).
-    /// Seed `mass_height` (required, and unused by tactics2d); default 0.61373004
-    /// (`CommonRoad` vehicle 2).
-    pub mass_height: f64,
-    /// Wheel radius, m. Seed `radius`; default 0.344.
-    #[cfg_attr(feature = "serde", serde(default = "serde_defaults::radius"))]
-    pub radius: f64,
-    /// Front share of the brake torque, 0 to 1. Seed `T_sb`; default 0.76.
-    #[cfg_attr(feature = "serde", serde(default = "serde_defaults::t_sb"))]
-    #[cfg_attr(feature = "serde", serde(rename = "T_sb"))]
-    pub t_sb: f64,
-    /// Front share of the engine torque, 0 to 1 (1 front-wheel drive, 0 rear-wheel drive).
-    /// Seed `T_se`; default 1.
-    #[cfg_attr(feature = "serde", serde(default = "serde_defaults::t_se"))]
-    #[cfg_attr(feature = "serde", serde(rename = "T_se"))]
-    pub t_se: f64,
-    /// Tire model of both axles. Seed `tire`; default `MagicFormula::default()`
-    /// (`CommonRoad`'s `parameters_tire.yaml`).
-    #[cfg_attr(feature = "serde", serde(default))]
-    #[cfg_attr(
-        feature = "schemars",
-        schemars(with = "kinetics2d_state::schema::ParameterObject")
-    )]
-    pub tire: T,
-    /// Yaw moment of inertia, kg·m². Seed `I_z`; default 1500.
-    #[cfg_attr(feature = "serde", serde(default = "serde_defaults::i_z"))]
-    #[cfg_attr(feature = "serde", serde(rename = "I_z"))]
-    pub i_z: f64,
-    /// Moment of inertia of one axle's wheels about their axis, kg·m². Seed `I_yw`;
-    /// default 1.7.
-    #[cfg_attr(feature = "serde", serde(default = "serde_defaults::i_yw"))]
-    #[cfg_attr(feature = "serde", serde(rename = "I_yw"))]
-    pub i_yw: f64,
-    /// Steering angle range, rad (a number `f` means `[-f, f]`). Seed `steer_range`; default
-    /// none.
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub steer_range: RangeSpec,
-    /// Speed range, m/s (a number `f` means `[-f, f]`). Seed `speed_range`; default none.
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub speed_range: RangeSpec,
-    /// Acceleration range, m/s² (a number `f` means `[-f, f]`). Seed `accel_range`; default
-    /// none.
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub accel_range: RangeSpec,
-    /// Default step interval, ms (whole number ≥ 1). Seed `interval`; default 100.
-    #[cfg_attr(
-        feature = "serde",
-        serde(
-            default = "kinetics2d_state::serde_fields::default_interval",
-            deserialize_with = "kinetics2d_state::serde_fields::interval"
-        )
-    )]
-    pub interval: u32,
-    /// Requested sub-step, ms: `None` is 5 ms, otherwise `max(delta_t, 1)` then
-    /// `min(·, interval)`. Seed `delta_t`; default `None`.
-    #[cfg_attr(
-        feature = "serde",
-        serde(default, deserialize_with = "kinetics2d_state::serde_fields::delta_t")
-    )]
-    pub delta_t: Option<i64>,
-    /// Integrator per sub-step, explicit in the body states and implicit in the wheel speeds:
-    /// [`SingleTrackBackend::Rk4`] (default: the `ARK4(3)6L[2]SA` pair, order 4) or
-    /// [`SingleTrackBackend::Euler`] (IMEX Euler, order 1; see the crate docs).
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub backend: SingleTrackBackend,
+kinetics2d_integrate::single_track_params! {
+    backend_doc: [
+        " Integrator per sub-step, explicit in the body states and implicit in the wheel speeds:",
+        " [`Rk4`](kinetics2d_integrate::SingleTrackBackend::Rk4) (default: the `ARK4(3)6L[2]SA`",
+        " pair, order 4) or [`Euler`](kinetics2d_integrate::SingleTrackBackend::Euler) (IMEX Euler,",
+        " order 1; see the crate docs).",
+    ];
+    /// Parameters of [`crate::SingleTrackDrift`], named after the seed constructor
+    /// `SingleTrackDrift(lf, lr, mass, mass_height, radius=0.344, T_sb=0.76, T_se=1, tire=Tire(),
+    /// I_z=1500, I_yw=1.7, steer_range=None, speed_range=None, accel_range=None, interval=100,
+    /// delta_t=None)`.
+    ///
+    /// The seed has no default for `lf`, `lr`, `mass` and `mass_height`; `Default` takes them from
+    /// `CommonRoad`'s vehicle 2 (BMW 320i: `a`, `b`, `m`, `h_s`) and everything else from the seed.
+    /// [`SingleTrackDriftParams::bmw_320i`] and its siblings are `CommonRoad`'s full vehicles.
+    ///
+    /// With the `serde` feature, fields are (de)serialized by the seed's names (`I_z`, `I_yw`,
+    /// `T_sb`, `T_se`, the others as spelled here); `lf`, `lr`, `mass` and `mass_height` are
+    /// required (as in the seed) and omitted optional ones take the seed's defaults.
+    ///
+    /// The tire is a type parameter (any [`kinetics2d_tire::TireModel`]), `MagicFormula` with
+    /// `CommonRoad`'s coefficients by default.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+    #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+    #[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
+    #[cfg_attr(feature = "schemars", schemars(bound = "T: Default"))]
+    pub struct SingleTrackDriftParams<T = MagicFormula> {
+        /// Distance from the centre of gravity to the front axle, m. Seed `lf` (required);
+        /// default 1.1561957064 (`CommonRoad` vehicle 2).
+        pub lf: f64,
+        /// Distance from the centre of gravity to the rear axle, m. Seed `lr` (required);
+        /// default 1.4227170936 (`CommonRoad` vehicle 2).
+        pub lr: f64,
+        /// Vehicle mass, kg. Seed `mass` (required); default 1093.2952334674046 (`CommonRoad`
+        /// vehicle 2).
+        pub mass: f64,
+        /// Height of the centre of gravity used for the load transfer, m (`CommonRoad`'s `h_s`).
+        /// Seed `mass_height` (required, and unused by tactics2d); default 0.61373004
+        /// (`CommonRoad` vehicle 2).
+        pub mass_height: f64,
+        /// Wheel radius, m. Seed `radius`; default 0.344.
+        #[cfg_attr(feature = "serde", serde(default = "serde_defaults::radius"))]
+        pub radius: f64,
+        /// Front share of the brake torque, 0 to 1. Seed `T_sb`; default 0.76.
+        #[cfg_attr(feature = "serde", serde(default = "serde_defaults::t_sb"))]
+        #[cfg_attr(feature = "serde", serde(rename = "T_sb"))]
+        pub t_sb: f64,
+        /// Front share of the engine torque, 0 to 1 (1 front-wheel drive, 0 rear-wheel drive).
+        /// Seed `T_se`; default 1.
+        #[cfg_attr(feature = "serde", serde(default = "serde_defaults::t_se"))]
+        #[cfg_attr(feature = "serde", serde(rename = "T_se"))]
+        pub t_se: f64,
+        /// Tire model of both axles. Seed `tire`; default `MagicFormula::default()`
+        /// (`CommonRoad`'s `parameters_tire.yaml`).
+        #[cfg_attr(feature = "serde", serde(default))]
+        #[cfg_attr(
+            feature = "schemars",
+            schemars(with = "kinetics2d_state::schema::ParameterObject")
+        )]
+        pub tire: T,
+        /// Yaw moment of inertia, kg·m². Seed `I_z`; default 1500.
+        #[cfg_attr(feature = "serde", serde(default = "serde_defaults::i_z"))]
+        #[cfg_attr(feature = "serde", serde(rename = "I_z"))]
+        pub i_z: f64,
+        /// Moment of inertia of one axle's wheels about their axis, kg·m². Seed `I_yw`;
+        /// default 1.7.
+        #[cfg_attr(feature = "serde", serde(default = "serde_defaults::i_yw"))]
+        #[cfg_attr(feature = "serde", serde(rename = "I_yw"))]
+        pub i_yw: f64,
+    }
+    /// The default parameters with another tire.
+    #[allow(clippy::unreadable_literal)]
+    pub const fn with_tire(tire: T) -> Self {
+        lf: 1.1561957064,
+        lr: 1.4227170936,
+        mass: 1093.2952334674046,
+        mass_height: 0.61373004,
+        radius: 0.344,
+        t_sb: 0.76,
+        t_se: 1.0,
+        tire,
+        i_z: 1500.0,
+        i_yw: 1.7,
+    }
 }
 
 impl Default for SingleTrackDriftParams<MagicFormula> {
@@ -108,29 +97,6 @@ impl Default for SingleTrackDriftParams<MagicFormula> {
 }
 
 impl<T> SingleTrackDriftParams<T> {
-    /// The default parameters with another tire.
-    #[allow(clippy::unreadable_literal)]
-    pub fn with_tire(tire: T) -> Self {
-        Self {
-            lf: 1.1561957064,
-            lr: 1.4227170936,
-            mass: 1093.2952334674046,
-            mass_height: 0.61373004,
-            radius: 0.344,
-            t_sb: 0.76,
-            t_se: 1.0,
-            tire,
-            i_z: 1500.0,
-            i_yw: 1.7,
-            steer_range: RangeSpec::Unbounded,
-            speed_range: RangeSpec::Unbounded,
-            accel_range: RangeSpec::Unbounded,
-            interval: DEFAULT_INTERVAL_MS,
-            delta_t: None,
-            backend: SingleTrackBackend::Rk4,
-        }
-    }
-
     /// The same parameters with the tire replaced.
     pub fn map_tire<U>(self, tire: U) -> SingleTrackDriftParams<U> {
         SingleTrackDriftParams {

@@ -26,12 +26,11 @@
 
 use core::f64::consts::FRAC_PI_2;
 
-use kinetics2d_state::{G, PhysicsModel, State, VehicleAction, clamp_opt};
+use kinetics2d_state::{G, PhysicsModel, VehicleAction, clamp_opt};
 use kinetics2d_tire::TireModel;
-use kinetics2d_verify::infer::{Options, solve_n};
 use kinetics2d_verify::{
-    Check, Inferred, Recorded, Verifier, Violation, bound_violation, displacement_violation,
-    heading_change, heading_violation,
+    Check, Inferred, Recorded, Verifier, Violation, bound_violation, consider,
+    displacement_violation, heading_change, heading_violation, optional_residual, refine, replay,
 };
 
 use crate::SingleTrackDrift;
@@ -56,25 +55,13 @@ impl<T: TireModel + Copy + core::fmt::Debug> Verifier for SingleTrackDrift<T> {
     /// bounded only by the tires' friction limit plus each state's recorded `accel`; headings
     /// are bounded only with a steering range inside ±π/2.
     fn unchecked_notes(&self) -> Vec<String> {
-        let limits = self.limits();
-        let mut notes = Vec::new();
-        if limits.speed.is_none() {
-            notes.push(kinetics2d_verify::coverage::NO_SPEED_RANGE);
+        kinetics2d_verify::coverage::RangeNotes {
+            no_accel: "no accel_range: accelerations are checked only against the tires' \
+                       friction limit plus each state's recorded accel",
+            no_steer: Some("no steer_range: headings are not checked"),
+            wide_steer: Some("steer_range reaches ±π/2: headings are not checked"),
         }
-        if limits.accel.is_none() {
-            notes.push(
-                "no accel_range: accelerations are checked only against the tires' friction \
-                 limit plus each state's recorded accel",
-            );
-        }
-        match limits.steer {
-            None => notes.push("no steer_range: headings are not checked"),
-            Some(r) if !kinetics2d_verify::coverage::inside_quarter_turn(r) => {
-                notes.push("steer_range reaches ±π/2: headings are not checked");
-            }
-            Some(_) => {}
-        }
-        notes.into_iter().map(str::to_owned).collect()
+        .notes(self.limits())
     }
 
     /// The necessary conditions under `noise`; the speed bands when they all hold.
@@ -186,6 +173,7 @@ impl<T: TireModel + Copy + core::fmt::Debug> Verifier for SingleTrackDrift<T> {
     #[allow(clippy::too_many_lines)]
     fn reproduce(&self, t: Recorded<'_>, found: &[f64; 4]) -> Option<Inferred<VehicleAction>> {
         let (state, last, interval, noise) = (t.state, t.last, t.interval, t.noise);
+        let transition = t;
         let bands = *found;
         let tol = self.tolerance();
         let t = f64::from(interval) / 1000.0;
@@ -201,12 +189,7 @@ impl<T: TireModel + Copy + core::fmt::Debug> Verifier for SingleTrackDrift<T> {
             .limits()
             .accel
             .map_or((a_rec - cap, a_rec + cap), |r| (r.min(), r.max()));
-        let (d_min, d_max) = self
-            .limits()
-            .steer
-            .map_or((-FRAC_PI_2 + 1e-9, FRAC_PI_2 - 1e-9), |r| {
-                (r.min(), r.max())
-            });
+        let (d_min, d_max) = kinetics2d_verify::steer_box(self.limits().steer);
         let scale = last.position.abs().max_element() + state.position.abs().max_element();
         let p_allow = tol.position
             + 2.0 * noise.position
@@ -220,40 +203,19 @@ impl<T: TireModel + Copy + core::fmt::Debug> Verifier for SingleTrackDrift<T> {
         let rear = recorded(state.omega_rear, noise.wheel_speed);
         let w_allow = noise.wheel_speed + tol.speed;
         let run = |x: [f64; 4]| -> Option<[f64; 8]> {
-            let start = State {
-                speed: last.speed + x[2],
-                heading: last.heading + x[3],
-                ..*last
-            };
-            let next = self
-                .step(&start, VehicleAction::new(x[0], x[1]), Some(interval))
-                .ok()?
-                .state;
-            let off = |rec: Option<f64>, got: Option<f64>, allow: f64| match (rec, got) {
-                (Some(r), Some(g)) => (g - r) / allow,
-                _ => 0.0,
-            };
+            let (next, [px, py, h, v]) = replay(self, transition, x, [p_allow, h_allow, v_allow])?;
             Some([
-                (next.position.x - state.position.x) / p_allow,
-                (next.position.y - state.position.y) / p_allow,
-                heading_change(state.heading, next.heading) / h_allow,
-                (next.speed - state.speed) / v_allow,
-                off(yaw, next.yaw_rate, noise.yaw_rate + tol.yaw_rate),
-                off(slip, next.slip_angle, noise.slip_angle + tol.yaw_rate),
-                off(front, next.omega_front, w_allow),
-                off(rear, next.omega_rear, w_allow),
+                px,
+                py,
+                h,
+                v,
+                optional_residual(yaw, next.yaw_rate, noise.yaw_rate + tol.yaw_rate),
+                optional_residual(slip, next.slip_angle, noise.slip_angle + tol.yaw_rate),
+                optional_residual(front, next.omega_front, w_allow),
+                optional_residual(rear, next.omega_rear, w_allow),
             ])
         };
-        let score = |r: &[f64; 8]| r[2..].iter().fold(r[0].hypot(r[1]), |m, v| m.max(v.abs()));
         let mut best = ([0.0; 4], f64::INFINITY);
-        let consider = |x: [f64; 4], best: &mut ([f64; 4], f64)| -> Option<[f64; 8]> {
-            let r = run(x)?;
-            let s = score(&r);
-            if s < best.1 {
-                *best = (x, s);
-            }
-            Some(r)
-        };
         let c = &self.consts;
         let turn = heading_change(last.heading, state.heading);
         let travel = 0.5 * (v0 + state.speed) * t;
@@ -271,7 +233,7 @@ impl<T: TireModel + Copy + core::fmt::Debug> Verifier for SingleTrackDrift<T> {
             .enumerate()
         {
             let var = usize::from(k != 1);
-            let Some(r1) = consider(x, &mut best) else {
+            let Some(r1) = consider(run, x, &mut best) else {
                 break;
             };
             if best.1 <= 1.0 {
@@ -284,7 +246,7 @@ impl<T: TireModel + Copy + core::fmt::Debug> Verifier for SingleTrackDrift<T> {
             } else {
                 x[var] - step
             };
-            let Some(r2) = consider(x2, &mut best) else {
+            let Some(r2) = consider(run, x2, &mut best) else {
                 break;
             };
             let slope = (r2[residual] - r1[residual]) / (x2[var] - x[var]);
@@ -293,20 +255,11 @@ impl<T: TireModel + Copy + core::fmt::Debug> Verifier for SingleTrackDrift<T> {
             }
             x[var] = (x[var] - r1[residual] / slope).clamp(lo, hi);
         }
-        consider(x, &mut best);
+        consider(run, x, &mut best);
         if best.1 > 1.0 && best.1.is_finite() {
-            let sol = solve_n(
-                run,
-                best.0,
-                [a_min, d_min, v0_lo - last.speed, -noise.heading],
-                [a_max, d_max, v0_hi - last.speed, noise.heading],
-                Options {
-                    max_iterations: 6,
-                    target: 0.5,
-                    ..Options::default()
-                },
-            );
-            consider(sol.x, &mut best);
+            let lo = [a_min, d_min, v0_lo - last.speed, -noise.heading];
+            let hi = [a_max, d_max, v0_hi - last.speed, noise.heading];
+            refine(run, &mut best, [lo, hi], 6);
         }
         Some(Inferred {
             action: VehicleAction::new(

@@ -62,14 +62,8 @@ mod verify;
 
 pub use batch::DynamicBatch;
 pub use kinetics2d_integrate::{ActionColumns, BatchStep, SingleTrackBackend};
-pub use kinetics2d_state::{
-    Bounds, DVec2, Error, PhysicsModel, RangeRule, RangeSpec, Result, State, Step, Trajectory,
-    VehicleAction, VehicleLimits,
-};
-pub use kinetics2d_verify::{
-    Check, Decision, Inferred, Noise, Report, Summary, Tolerance, Transition, Verifier, Violation,
-    report_with,
-};
+pub use kinetics2d_state::VehicleAction;
+pub use kinetics2d_verify::model_api::*;
 pub use model::SingleTrackDynamics;
 pub use params::{COMMONROAD_CORNERING_STIFFNESS, COMMONROAD_MU, SingleTrackDynamicsParams};
 pub use reference::{MAX_PIECES, MAX_RHO_H};

@@ -5,8 +5,8 @@
 use kinetics2d_integrate::{Euler, Rk4, Schedule, SingleTrackBackend, begin_step};
 use kinetics2d_math::sin_cos;
 use kinetics2d_state::{
-    ModelCore, PhysicsModel, RangeKind, RangeRule, Result, State, Step, VehicleAction,
-    check_non_negative, check_positive,
+    ModelCore, PhysicsModel, RangeRule, Result, State, Step, VehicleAction, check_non_negative,
+    check_positive,
 };
 use kinetics2d_verify::Tolerance;
 
@@ -111,15 +111,8 @@ impl PhysicsModel for SingleTrackDynamics {
         check_positive("I_z", params.i_z)?;
         check_non_negative("cf", params.cf)?;
         check_non_negative("cr", params.cr)?;
-        let ranges = [params.steer_range, params.speed_range, params.accel_range];
         Ok(Self {
-            core: ModelCore::new(
-                params,
-                (RangeKind::Symmetric, rule),
-                ranges,
-                params.interval,
-                params.delta_t,
-            )?,
+            core: params.model_core(rule)?,
             tolerance: Tolerance::default(),
         })
     }

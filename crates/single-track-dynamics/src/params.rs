@@ -1,7 +1,6 @@
 //! The parameters of the dynamic single-track model, with the seed's names and defaults and the
 //! `CommonRoad` vehicles as presets.
 
-use kinetics2d_integrate::{DEFAULT_INTERVAL_MS, SingleTrackBackend};
 use kinetics2d_state::RangeSpec;
 
 /// `CommonRoad`'s friction coefficient in ST: `p_dy1` of its tire set, 1.0489.
@@ -9,79 +8,72 @@ pub const COMMONROAD_MU: f64 = 1.0489;
 /// `CommonRoad`'s cornering stiffness per unit load in ST: `−p_ky1 / p_dy1`, 1/rad.
 pub const COMMONROAD_CORNERING_STIFFNESS: f64 = 20.898_083_706_740_398;
 
-/// Parameters of [`crate::SingleTrackDynamics`], named as the seed's constructor
-/// `SingleTrackDynamics(lf, lr, mass, mass_height, mu=0.7, friction_ellipse=False, I_z=1500,
-/// cf=20.89, cr=20.89,
-/// steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None)`.
-///
-/// Ranges follow the single-track rule of docs/semantics.md §1 ([`kinetics2d_state::RangeKind::Symmetric`]).
-/// `cf` and `cr` are `CommonRoad`'s `C_Sf`, `C_Sr`: cornering stiffness per unit vertical load
-/// and per unit friction coefficient, so that an axle's cornering stiffness is
-/// `mu · c · F_z` (N/rad) with the axle load `F_z` including the load transfer by `mass_height`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
-#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
-pub struct SingleTrackDynamicsParams {
-    /// Distance from the centre of gravity to the front axle, m, > 0. The seed has no default;
-    /// [`Default`] uses 1.4 m (the tactics2d reference scenarios).
-    pub lf: f64,
-    /// Distance from the centre of gravity to the rear axle, m, > 0. [`Default`]: 1.4 m.
-    pub lr: f64,
-    /// Vehicle mass, kg, > 0. The seed has no default; [`Default`] uses 1500 kg.
-    pub mass: f64,
-    /// Height of the centre of gravity (`CommonRoad`'s `h_s`), m, ≥ 0: the longitudinal load
-    /// transfer `m a h / L`. The seed has no default; [`Default`] uses 0.6 m.
-    pub mass_height: f64,
-    /// Friction coefficient μ, ≥ 0 (it scales the cornering stiffness; the linear tire does not
-    /// saturate). Default: 0.7 (`CommonRoad` uses 1.0489).
-    #[cfg_attr(feature = "serde", serde(default = "serde_defaults::mu"))]
-    pub mu: f64,
-    /// tactics2d 0.1.9's friction ellipse: the lateral grip shrinks with the longitudinal
-    /// acceleration, `μ_lat = μ √max(0, 1 − (a / (μ g))²)` replacing μ in the tire forces (with
-    /// μ > 0; `|a| ≥ μ g` leaves no lateral grip). Default: `false` (μ throughout).
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub friction_ellipse: bool,
-    /// Yaw moment of inertia, kg·m², > 0. The seed calls it `I_z` (and so does serde).
-    /// Default: 1500.
-    #[cfg_attr(feature = "serde", serde(default = "serde_defaults::i_z"))]
-    #[cfg_attr(feature = "serde", serde(rename = "I_z"))]
-    pub i_z: f64,
-    /// Front cornering stiffness per unit load, 1/rad, ≥ 0. Default: 20.89.
-    #[cfg_attr(feature = "serde", serde(default = "serde_defaults::cf"))]
-    pub cf: f64,
-    /// Rear cornering stiffness per unit load, 1/rad, ≥ 0. Default: 20.89.
-    #[cfg_attr(feature = "serde", serde(default = "serde_defaults::cr"))]
-    pub cr: f64,
-    /// Front-wheel steering range δ, rad. Default: none (unconstrained).
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub steer_range: RangeSpec,
-    /// Speed range, m/s (signed: a negative lower end allows reversing). Default: none.
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub speed_range: RangeSpec,
-    /// Longitudinal acceleration range, m/s². Default: none.
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub accel_range: RangeSpec,
-    /// Default step interval, ms, ≥ 1. Default: 100.
-    #[cfg_attr(
-        feature = "serde",
-        serde(
-            default = "kinetics2d_state::serde_fields::default_interval",
-            deserialize_with = "kinetics2d_state::serde_fields::interval"
-        )
-    )]
-    pub interval: u32,
-    /// Requested integration sub-step, ms: `None` is 5 ms; otherwise `max(delta_t, 1)` then
-    /// `min(·, interval)`. Default: `None`.
-    #[cfg_attr(
-        feature = "serde",
-        serde(default, deserialize_with = "kinetics2d_state::serde_fields::delta_t")
-    )]
-    pub delta_t: Option<i64>,
-    /// Integrator per sub-step: [`SingleTrackBackend::Rk4`] (default, as tactics2d 0.1.9) or
-    /// [`SingleTrackBackend::Euler`].
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub backend: SingleTrackBackend,
+kinetics2d_integrate::single_track_params! {
+    backend_doc: [
+        " Integrator per sub-step: [`Rk4`](kinetics2d_integrate::SingleTrackBackend::Rk4)",
+        " (default, as tactics2d 0.1.9) or",
+        " [`Euler`](kinetics2d_integrate::SingleTrackBackend::Euler).",
+    ];
+    /// Parameters of [`crate::SingleTrackDynamics`], named as the seed's constructor
+    /// `SingleTrackDynamics(lf, lr, mass, mass_height, mu=0.7, friction_ellipse=False, I_z=1500,
+    /// cf=20.89, cr=20.89,
+    /// steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None)`.
+    ///
+    /// Ranges follow the single-track rule of docs/semantics.md §1 ([`kinetics2d_state::RangeKind::Symmetric`]).
+    /// `cf` and `cr` are `CommonRoad`'s `C_Sf`, `C_Sr`: cornering stiffness per unit vertical load
+    /// and per unit friction coefficient, so that an axle's cornering stiffness is
+    /// `mu · c · F_z` (N/rad) with the axle load `F_z` including the load transfer by `mass_height`.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+    #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+    #[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
+    pub struct SingleTrackDynamicsParams {
+        /// Distance from the centre of gravity to the front axle, m, > 0. The seed has no default;
+        /// [`Default`] uses 1.4 m (the tactics2d reference scenarios).
+        pub lf: f64,
+        /// Distance from the centre of gravity to the rear axle, m, > 0. [`Default`]: 1.4 m.
+        pub lr: f64,
+        /// Vehicle mass, kg, > 0. The seed has no default; [`Default`] uses 1500 kg.
+        pub mass: f64,
+        /// Height of the centre of gravity (`CommonRoad`'s `h_s`), m, ≥ 0: the longitudinal load
+        /// transfer `m a h / L`. The seed has no default; [`Default`] uses 0.6 m.
+        pub mass_height: f64,
+        /// Friction coefficient μ, ≥ 0 (it scales the cornering stiffness; the linear tire does not
+        /// saturate). Default: 0.7 (`CommonRoad` uses 1.0489).
+        #[cfg_attr(feature = "serde", serde(default = "serde_defaults::mu"))]
+        pub mu: f64,
+        /// tactics2d 0.1.9's friction ellipse: the lateral grip shrinks with the longitudinal
+        /// acceleration, `μ_lat = μ √max(0, 1 − (a / (μ g))²)` replacing μ in the tire forces (with
+        /// μ > 0; `|a| ≥ μ g` leaves no lateral grip). Default: `false` (μ throughout).
+        #[cfg_attr(feature = "serde", serde(default))]
+        pub friction_ellipse: bool,
+        /// Yaw moment of inertia, kg·m², > 0. The seed calls it `I_z` (and so does serde).
+        /// Default: 1500.
+        #[cfg_attr(feature = "serde", serde(default = "serde_defaults::i_z"))]
+        #[cfg_attr(feature = "serde", serde(rename = "I_z"))]
+        pub i_z: f64,
+        /// Front cornering stiffness per unit load, 1/rad, ≥ 0. Default: 20.89.
+        #[cfg_attr(feature = "serde", serde(default = "serde_defaults::cf"))]
+        pub cf: f64,
+        /// Rear cornering stiffness per unit load, 1/rad, ≥ 0. Default: 20.89.
+        #[cfg_attr(feature = "serde", serde(default = "serde_defaults::cr"))]
+        pub cr: f64,
+    }
+    /// The seed's defaults for the required `lf`, `lr` (m), `mass` (kg) and `mass_height` (m):
+    /// μ 0.7, `I_z` 1500 kg·m², `cf = cr = 20.89` 1/rad, no ranges, interval 100 ms, `delta_t`
+    /// 5 ms, RK4.
+    #[must_use]
+    pub const fn tactics2d_defaults(lf: f64, lr: f64, mass: f64, mass_height: f64) -> Self {
+        lf,
+        lr,
+        mass,
+        mass_height,
+        mu: 0.7,
+        friction_ellipse: false,
+        i_z: 1500.0,
+        cf: 20.89,
+        cr: 20.89,
+    }
 }
 
 impl Default for SingleTrackDynamicsParams {
@@ -91,30 +83,6 @@ impl Default for SingleTrackDynamicsParams {
 }
 
 impl SingleTrackDynamicsParams {
-    /// The seed's defaults for the required `lf`, `lr` (m), `mass` (kg) and `mass_height` (m):
-    /// μ 0.7, `I_z` 1500 kg·m², `cf = cr = 20.89` 1/rad, no ranges, interval 100 ms, `delta_t`
-    /// 5 ms, RK4.
-    #[must_use]
-    pub const fn tactics2d_defaults(lf: f64, lr: f64, mass: f64, mass_height: f64) -> Self {
-        Self {
-            lf,
-            lr,
-            mass,
-            mass_height,
-            mu: 0.7,
-            friction_ellipse: false,
-            i_z: 1500.0,
-            cf: 20.89,
-            cr: 20.89,
-            steer_range: RangeSpec::Unbounded,
-            speed_range: RangeSpec::Unbounded,
-            accel_range: RangeSpec::Unbounded,
-            interval: DEFAULT_INTERVAL_MS,
-            delta_t: None,
-            backend: SingleTrackBackend::Rk4,
-        }
-    }
-
     /// `CommonRoad` vehicle 1 (Ford Escort, `commonroad-vehicle-models` 3.0.2) with the values
     /// `CommonRoad`'s ST uses: `lf = a`, `lr = b`, `m`, `I_z`, `mass_height = h_s`,
     /// μ = 1.0489, `cf = cr = 20.898…`; steering `[-0.91, 0.91]` rad, speed `[-13.9, 45.8]` m/s,
@@ -176,21 +144,14 @@ impl SingleTrackDynamicsParams {
         [steer, v_min, v_max]: [f64; 3],
     ) -> Self {
         Self {
-            lf,
-            lr,
-            mass,
-            mass_height: h_s,
             mu: COMMONROAD_MU,
-            friction_ellipse: false,
             i_z,
             cf: COMMONROAD_CORNERING_STIFFNESS,
             cr: COMMONROAD_CORNERING_STIFFNESS,
             steer_range: RangeSpec::Pair(-steer, steer),
             speed_range: RangeSpec::Pair(v_min, v_max),
             accel_range: RangeSpec::Pair(-11.5, 11.5),
-            interval: DEFAULT_INTERVAL_MS,
-            delta_t: None,
-            backend: SingleTrackBackend::Rk4,
+            ..Self::tactics2d_defaults(lf, lr, mass, h_s)
         }
     }
 

@@ -3,9 +3,11 @@
 //! ([`SingleTrackDynamics::pieces`]), each piece one step of the integrator over the blended
 //! [`rhs`]; a speed limit reached inside a sub-step is reached exactly there
 //! ([`crossing_time`]) and ridden with `a = 0`. `crate::fast` is this step optimized.
+//!
+//! [`crossing_time`]: kinetics2d_integrate::crossing_time
 
-use kinetics2d_integrate::{Euler, Integrator, Rk4, SingleTrackBackend, crossing_time};
-use kinetics2d_state::{PhysicsModel, Result, State, Step, VehicleAction, clamp_opt};
+use kinetics2d_integrate::{Euler, Integrator, Rk4, SingleTrackBackend, ride_schedule};
+use kinetics2d_state::{PhysicsModel, Result, State, Step, VehicleAction};
 
 use crate::SingleTrackDynamics;
 use crate::rhs::{DynamicInput, SPEED, rhs};
@@ -56,15 +58,17 @@ impl SingleTrackDynamics {
         let range = self.limits().speed;
         self.step_with(state, action, interval, |x, schedule, input| {
             let held = || DynamicInput::new(self.params(), 0.0, input.steer);
-            x[SPEED] = clamp_opt(range, x[SPEED]);
-            for h in schedule {
-                let crossing = range.and_then(|b| crossing_time(x[SPEED], input.accel, h, b));
-                match self.params().backend {
+            ride_schedule(
+                x,
+                SPEED,
+                input.accel,
+                range,
+                schedule,
+                |x, h, crossing| match self.params().backend {
                     SingleTrackBackend::Euler => substep::<Euler>(x, input, held, h, crossing),
                     SingleTrackBackend::Rk4 => substep::<Rk4>(x, input, held, h, crossing),
-                }
-                x[SPEED] = clamp_opt(range, x[SPEED]);
-            }
+                },
+            );
         })
     }
 }
@@ -73,6 +77,8 @@ impl SingleTrackDynamics {
 /// `Some((t, limit))`, [`crossing_time`]) or never (`None`): [`advance`] up to the crossing,
 /// the speed set to the limit, the rest ridden under the `held` input (`a = 0`). The caller
 /// clamps the speed onto the range after it. The fast sub-step falls back to it.
+///
+/// [`crossing_time`]: kinetics2d_integrate::crossing_time
 #[inline]
 pub(crate) fn substep<I: Integrator>(
     x: &mut [f64; 6],

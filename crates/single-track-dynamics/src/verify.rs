@@ -24,10 +24,10 @@ use core::f64::consts::{FRAC_PI_2, PI};
 
 use kinetics2d_integrate::{Schedule, SingleTrackBackend};
 use kinetics2d_state::{PhysicsModel, State, VehicleAction};
-use kinetics2d_verify::infer::{Options, solve_n};
 use kinetics2d_verify::{
     Check, Inferred, Noise, Recorded, SpeedEnvelope, Verifier, Violation, bound_violation,
-    displacement_violation, heading_change, heading_violation, held_accel_of, position_rounding,
+    consider, displacement_violation, heading_change, heading_violation, held_accel_of,
+    optional_residual, position_rounding, refine, replay,
 };
 
 use crate::rhs::StCoefficients;
@@ -359,21 +359,13 @@ impl Verifier for SingleTrackDynamics {
     /// and only where every speed of a transition is in `CommonRoad` ST's unsplit regime
     /// ([`SingleTrackDynamics::heading_regime_speed`]).
     fn unchecked_notes(&self) -> Vec<String> {
-        let limits = self.limits();
-        let mut notes = Vec::new();
-        if limits.speed.is_none() {
-            notes.push(kinetics2d_verify::coverage::NO_SPEED_RANGE.to_owned());
+        let mut notes = kinetics2d_verify::coverage::RangeNotes {
+            no_accel: "no accel_range: accelerations, steering angles and headings are not \
+                       checked (the heading bound needs the acceleration range)",
+            no_steer: Some("no steer_range: steering angles and headings are not checked"),
+            wide_steer: None,
         }
-        if limits.accel.is_none() {
-            notes.push(
-                "no accel_range: accelerations, steering angles and headings are not checked \
-                 (the heading bound needs the acceleration range)"
-                    .to_owned(),
-            );
-        }
-        if limits.steer.is_none() {
-            notes.push("no steer_range: steering angles and headings are not checked".to_owned());
-        }
+        .notes(self.limits());
         if let Some(v) = self.heading_regime_speed() {
             let ms = self.delta_t().min(self.interval());
             notes.push(format!(
@@ -452,10 +444,7 @@ impl Verifier for SingleTrackDynamics {
         let dt = speed.dt;
         let (v0, a_rec, (a_min, a_max)) =
             speed.accel_start(last.speed, state.speed, self.limits().accel);
-        let (d_min, d_max) = match self.limits().steer {
-            Some(r) => (r.min(), r.max()),
-            None => (-FRAC_PI_2 + 1e-9, FRAC_PI_2 - 1e-9),
-        };
+        let (d_min, d_max) = kinetics2d_verify::steer_box(self.limits().steer);
         let p = self.params();
         let turn = heading_change(last.heading, state.heading);
         let s = 0.5 * (v0 + state.speed) * dt;
@@ -481,34 +470,15 @@ impl Verifier for SingleTrackDynamics {
         let r_allow = noise.yaw_rate + tol.yaw_rate;
         let b_allow = noise.slip_angle + tol.yaw_rate;
         let run = |x: [f64; 4]| -> Option<[f64; 6]> {
-            let start = State {
-                speed: last.speed + x[2],
-                heading: last.heading + x[3],
-                ..*last
-            };
-            let next = self
-                .step(&start, VehicleAction::new(x[0], x[1]), Some(interval))
-                .ok()?
-                .state;
-            let opt = |rec: Option<f64>, got: Option<f64>, allow: f64| match (rec, got) {
-                (Some(r), Some(g)) => (g - r) / allow,
-                _ => 0.0,
-            };
+            let (next, [px, py, h, v]) = replay(self, t, x, [p_allow, h_allow, v_allow])?;
             Some([
-                (next.position.x - state.position.x) / p_allow,
-                (next.position.y - state.position.y) / p_allow,
-                heading_change(state.heading, next.heading) / h_allow,
-                (next.speed - state.speed) / v_allow,
-                opt(yaw, next.yaw_rate, r_allow),
-                opt(slip, next.slip_angle, b_allow),
+                px,
+                py,
+                h,
+                v,
+                optional_residual(yaw, next.yaw_rate, r_allow),
+                optional_residual(slip, next.slip_angle, b_allow),
             ])
-        };
-        let score = |r: &[f64; 6]| {
-            r[0].hypot(r[1])
-                .max(r[2].abs())
-                .max(r[3].abs())
-                .max(r[4].abs())
-                .max(r[5].abs())
         };
         let lo = [a_min, d_min, speed.v0_lo - last.speed, -noise.heading];
         let hi = [a_max, d_max, speed.v0_hi - last.speed, noise.heading];
@@ -519,17 +489,9 @@ impl Verifier for SingleTrackDynamics {
             0.0,
         ];
         let mut best = (x0, f64::INFINITY);
-        let consider = |x: [f64; 4], best: &mut ([f64; 4], f64)| -> Option<[f64; 6]> {
-            let r = run(x)?;
-            let s = score(&r);
-            if s < best.1 {
-                *best = (x, s);
-            }
-            Some(r)
-        };
         // In ST's regime the heading is affine in δ (for a given a): a secant through two
         // steering angles lands on the heading change.
-        if let Some(r1) = consider(x0, &mut best) {
+        if let Some(r1) = consider(run, x0, &mut best) {
             if best.1 > 1.0 {
                 let d2 = if x0[1] + 0.05 <= d_max {
                     x0[1] + 0.05
@@ -537,29 +499,17 @@ impl Verifier for SingleTrackDynamics {
                     x0[1] - 0.05
                 };
                 let x1 = [x0[0], d2, x0[2], x0[3]];
-                if let Some(r2) = consider(x1, &mut best) {
+                if let Some(r2) = consider(run, x1, &mut best) {
                     let slope = (r2[2] - r1[2]) / (d2 - x0[1]);
                     if best.1 > 1.0 && slope.is_finite() && slope != 0.0 {
                         let d = (x0[1] - r1[2] / slope).clamp(d_min, d_max);
-                        consider([x0[0], d, x0[2], x0[3]], &mut best);
+                        consider(run, [x0[0], d, x0[2], x0[3]], &mut best);
                     }
                 }
             }
         }
         if best.1 > 1.0 {
-            let x0 = best.0;
-            let sol = solve_n(
-                run,
-                x0,
-                lo,
-                hi,
-                Options {
-                    max_iterations: 8,
-                    target: 0.5,
-                    ..Options::default()
-                },
-            );
-            consider(sol.x, &mut best);
+            refine(run, &mut best, [lo, hi], 8);
         }
         Some(Inferred {
             action: self.limits().clip(VehicleAction::new(best.0[0], best.0[1])),

@@ -56,14 +56,8 @@ mod verify;
 
 pub use batch::KinematicBatch;
 pub use kinetics2d_integrate::{ActionColumns, BatchStep, SingleTrackBackend};
-pub use kinetics2d_state::{
-    Bounds, DVec2, Error, PhysicsModel, RangeRule, RangeSpec, Result, State, Step, Trajectory,
-    VehicleAction, VehicleLimits,
-};
-pub use kinetics2d_verify::{
-    Check, Decision, Inferred, Noise, Report, Summary, Tolerance, Transition, Verifier, Violation,
-    report_with,
-};
+pub use kinetics2d_state::VehicleAction;
+pub use kinetics2d_verify::model_api::*;
 pub use model::SingleTrackKinematics;
 pub use params::SingleTrackKinematicsParams;
 pub use rhs::{HEADING, KinematicInput, SPEED, X, Y, rhs, slip_angle};

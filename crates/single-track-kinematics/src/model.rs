@@ -5,8 +5,8 @@
 use kinetics2d_integrate::{Euler, Rk4, Schedule, SingleTrackBackend, begin_step};
 use kinetics2d_math::sin_cos;
 use kinetics2d_state::{
-    G, ModelCore, PhysicsModel, RangeKind, RangeRule, Result, State, Step, VehicleAction,
-    check_non_negative, check_positive,
+    G, ModelCore, PhysicsModel, RangeRule, Result, State, Step, VehicleAction, check_non_negative,
+    check_positive,
 };
 use kinetics2d_verify::Tolerance;
 
@@ -113,14 +113,7 @@ impl PhysicsModel for SingleTrackKinematics {
         if let Some(mu) = params.mu {
             check_non_negative("mu", mu)?;
         }
-        let ranges = [params.steer_range, params.speed_range, params.accel_range];
-        let core = ModelCore::new(
-            params,
-            (RangeKind::Symmetric, rule),
-            ranges,
-            params.interval,
-            params.delta_t,
-        )?;
+        let core = params.model_core(rule)?;
         Ok(Self {
             max_yaw_per_speed: crate::verify::max_yaw_per_speed(
                 params.lf,

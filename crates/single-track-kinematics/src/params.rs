@@ -1,62 +1,47 @@
 //! The parameters of the kinematic single-track model, with the seed's names and defaults and
 //! the `CommonRoad` vehicles as presets.
 
-use kinetics2d_integrate::{DEFAULT_INTERVAL_MS, SingleTrackBackend};
 use kinetics2d_state::RangeSpec;
 
-/// Parameters of [`crate::SingleTrackKinematics`], named as tactics2d 0.1.9's constructor
-/// `SingleTrackKinematics(lf, lr, mu=None, steer_range=None, speed_range=None,
-/// accel_range=None, interval=100, delta_t=None)`.
-///
-/// Ranges follow the single-track rule of docs/semantics.md §1 ([`kinetics2d_state::RangeKind::Symmetric`]):
-/// a number `f` means `[-f, f]`, a pair is kept, a negative number or an empty pair means no
-/// constraint ([`kinetics2d_state::PhysicsModel::new`]) or an error
-/// ([`kinetics2d_state::PhysicsModel::new_strict`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
-#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
-pub struct SingleTrackKinematicsParams {
-    /// Distance from the reference point (the geometry centre) to the front axle, m, > 0.
-    /// The seed has no default; [`Default`] uses 1.4 m (the tactics2d reference scenarios).
-    pub lf: f64,
-    /// Distance from the reference point to the rear axle, m, > 0. The seed has no default;
-    /// [`Default`] uses 1.4 m.
-    pub lr: f64,
-    /// Friction coefficient μ of tactics2d 0.1.9's grip limit, ≥ 0: forward, the yaw rate is
-    /// capped to `|φ̇| ≤ μ g / v` in every integration stage (a lateral acceleration of at most
-    /// μ g; reversing and standing are not capped). Default: `None` (no cap).
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub mu: Option<f64>,
-    /// Front-wheel steering range δ, rad. Default: none (unconstrained).
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub steer_range: RangeSpec,
-    /// Speed range, m/s (signed: a negative lower end allows reversing). Default: none.
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub speed_range: RangeSpec,
-    /// Longitudinal acceleration range, m/s². Default: none.
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub accel_range: RangeSpec,
-    /// Default step interval, ms, ≥ 1. Default: 100.
-    #[cfg_attr(
-        feature = "serde",
-        serde(
-            default = "kinetics2d_state::serde_fields::default_interval",
-            deserialize_with = "kinetics2d_state::serde_fields::interval"
-        )
-    )]
-    pub interval: u32,
-    /// Requested integration sub-step, ms: `None` is 5 ms; otherwise `max(delta_t, 1)` then
-    /// `min(·, interval)`. Default: `None`.
-    #[cfg_attr(
-        feature = "serde",
-        serde(default, deserialize_with = "kinetics2d_state::serde_fields::delta_t")
-    )]
-    pub delta_t: Option<i64>,
-    /// Integrator per sub-step: [`SingleTrackBackend::Rk4`] (default, as tactics2d 0.1.9) or
-    /// [`SingleTrackBackend::Euler`] (as tactics2d master).
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub backend: SingleTrackBackend,
+kinetics2d_integrate::single_track_params! {
+    backend_doc: [
+        " Integrator per sub-step: [`Rk4`](kinetics2d_integrate::SingleTrackBackend::Rk4)",
+        " (default, as tactics2d 0.1.9) or",
+        " [`Euler`](kinetics2d_integrate::SingleTrackBackend::Euler) (as tactics2d master).",
+    ];
+    /// Parameters of [`crate::SingleTrackKinematics`], named as tactics2d 0.1.9's constructor
+    /// `SingleTrackKinematics(lf, lr, mu=None, steer_range=None, speed_range=None,
+    /// accel_range=None, interval=100, delta_t=None)`.
+    ///
+    /// Ranges follow the single-track rule of docs/semantics.md §1 ([`kinetics2d_state::RangeKind::Symmetric`]):
+    /// a number `f` means `[-f, f]`, a pair is kept, a negative number or an empty pair means no
+    /// constraint ([`kinetics2d_state::PhysicsModel::new`]) or an error
+    /// ([`kinetics2d_state::PhysicsModel::new_strict`]).
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+    #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+    #[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
+    pub struct SingleTrackKinematicsParams {
+        /// Distance from the reference point (the geometry centre) to the front axle, m, > 0.
+        /// The seed has no default; [`Default`] uses 1.4 m (the tactics2d reference scenarios).
+        pub lf: f64,
+        /// Distance from the reference point to the rear axle, m, > 0. The seed has no default;
+        /// [`Default`] uses 1.4 m.
+        pub lr: f64,
+        /// Friction coefficient μ of tactics2d 0.1.9's grip limit, ≥ 0: forward, the yaw rate is
+        /// capped to `|φ̇| ≤ μ g / v` in every integration stage (a lateral acceleration of at most
+        /// μ g; reversing and standing are not capped). Default: `None` (no cap).
+        #[cfg_attr(feature = "serde", serde(default))]
+        pub mu: Option<f64>,
+    }
+    /// The seed's defaults for a vehicle with axle distances `lf` and `lr` (m): no ranges,
+    /// interval 100 ms, `delta_t` 5 ms, RK4.
+    #[must_use]
+    pub const fn tactics2d_defaults(lf: f64, lr: f64) -> Self {
+        lf,
+        lr,
+        mu: None,
+    }
 }
 
 impl Default for SingleTrackKinematicsParams {
@@ -66,23 +51,6 @@ impl Default for SingleTrackKinematicsParams {
 }
 
 impl SingleTrackKinematicsParams {
-    /// The seed's defaults for a vehicle with axle distances `lf` and `lr` (m): no ranges,
-    /// interval 100 ms, `delta_t` 5 ms, RK4.
-    #[must_use]
-    pub const fn tactics2d_defaults(lf: f64, lr: f64) -> Self {
-        Self {
-            lf,
-            lr,
-            mu: None,
-            steer_range: RangeSpec::Unbounded,
-            speed_range: RangeSpec::Unbounded,
-            accel_range: RangeSpec::Unbounded,
-            interval: DEFAULT_INTERVAL_MS,
-            delta_t: None,
-            backend: SingleTrackBackend::Rk4,
-        }
-    }
-
     /// `CommonRoad` vehicle 1 (Ford Escort, parameters of `commonroad-vehicle-models` 3.0.2):
     /// `lf = a`, `lr = b`, steering `[-0.91, 0.91]` rad, speed `[-13.9, 45.8]` m/s,
     /// acceleration `[-11.5, 11.5]` m/s² (`CommonRoad`'s power limit above `v_switch` is not
@@ -126,15 +94,10 @@ impl SingleTrackKinematicsParams {
 
     const fn commonroad(lf: f64, lr: f64, steer: f64, v_min: f64, v_max: f64, a_max: f64) -> Self {
         Self {
-            lf,
-            lr,
-            mu: None,
             steer_range: RangeSpec::Pair(-steer, steer),
             speed_range: RangeSpec::Pair(v_min, v_max),
             accel_range: RangeSpec::Pair(-a_max, a_max),
-            interval: DEFAULT_INTERVAL_MS,
-            delta_t: None,
-            backend: SingleTrackBackend::Rk4,
+            ..Self::tactics2d_defaults(lf, lr)
         }
     }
 

@@ -2,9 +2,11 @@
 //! the schedule's sub-steps, each one step of the integrator over [`rhs`] (a full `sin_cos` per
 //! stage); a speed limit reached inside a sub-step is reached exactly there ([`crossing_time`])
 //! and ridden with `a = 0`. `crate::fast` is this step optimized.
+//!
+//! [`crossing_time`]: kinetics2d_integrate::crossing_time
 
-use kinetics2d_integrate::{Euler, Integrator, Rk4, SingleTrackBackend, crossing_time};
-use kinetics2d_state::{PhysicsModel, Result, State, Step, VehicleAction, clamp_opt};
+use kinetics2d_integrate::{Euler, Integrator, Rk4, SingleTrackBackend, ride_schedule};
+use kinetics2d_state::{PhysicsModel, Result, State, Step, VehicleAction};
 
 use crate::SingleTrackKinematics;
 use crate::rhs::{KinematicInput, SPEED, rhs};
@@ -21,15 +23,17 @@ impl SingleTrackKinematics {
     ) -> Result<Step<VehicleAction>> {
         let range = self.limits().speed;
         self.step_with(state, action, interval, |x, schedule, input| {
-            x[SPEED] = clamp_opt(range, x[SPEED]);
-            for h in schedule {
-                let crossing = range.and_then(|b| crossing_time(x[SPEED], input.accel, h, b));
-                match self.params().backend {
+            ride_schedule(
+                x,
+                SPEED,
+                input.accel,
+                range,
+                schedule,
+                |x, h, crossing| match self.params().backend {
                     SingleTrackBackend::Euler => substep::<Euler>(x, input, h, crossing),
                     SingleTrackBackend::Rk4 => substep::<Rk4>(x, input, h, crossing),
-                }
-                x[SPEED] = clamp_opt(range, x[SPEED]);
-            }
+                },
+            );
         })
     }
 }
@@ -38,6 +42,8 @@ impl SingleTrackKinematics {
 /// `Some((t, limit))`, [`crossing_time`]) or never (`None`): the integrator's step of [`rhs`]
 /// up to the crossing, the speed set to the limit, the rest ridden with `a = 0`. The caller
 /// clamps the speed onto the range after it. The fast sub-step falls back to it.
+///
+/// [`crossing_time`]: kinetics2d_integrate::crossing_time
 #[inline]
 pub(crate) fn substep<I: Integrator>(
     x: &mut [f64; 4],

@@ -27,11 +27,11 @@ use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_state::{Bounds, PhysicsModel, Result, State, VehicleAction};
 use kinetics2d_verify::derive::MotionBounds;
 use kinetics2d_verify::infer::{Options, SolutionN, solve_n};
-use kinetics2d_verify::window::window_intervals;
+use kinetics2d_verify::window::window_transitions;
 use kinetics2d_verify::{
     Check, Inferred, Noise, Recorded, SpeedEnvelope, Verifier, Violation, WindowVerifier,
     bound_violation, displacement_violation, heading_change, heading_violation, held_accel,
-    held_accel_of, position_rounding,
+    held_accel_of, position_rounding, replay, residual_score,
 };
 
 use crate::SingleTrackKinematics;
@@ -330,26 +330,18 @@ impl Verifier for SingleTrackKinematics {
     /// without `steer_range` (or with one reaching ±π/2) headings are bounded only by the
     /// geometric limit `1/lr` of a ±90° steer.
     fn unchecked_notes(&self) -> Vec<String> {
-        let limits = self.limits();
-        let mut notes = Vec::new();
-        if limits.speed.is_none() {
-            notes.push(kinetics2d_verify::coverage::NO_SPEED_RANGE);
-        }
-        if limits.accel.is_none() {
-            notes.push("no accel_range: accelerations are not checked");
-        }
-        match limits.steer {
-            None => notes.push(
+        kinetics2d_verify::coverage::RangeNotes {
+            no_accel: "no accel_range: accelerations are not checked",
+            no_steer: Some(
                 "no steer_range: steering angles are not checked (headings only against the \
                  kinematic limit of a ±90° steer)",
             ),
-            Some(r) if !kinetics2d_verify::coverage::inside_quarter_turn(r) => notes.push(
+            wide_steer: Some(
                 "steer_range reaches ±π/2: headings are checked only against the kinematic \
                  limit of a ±90° steer",
             ),
-            Some(_) => {}
         }
-        notes.into_iter().map(str::to_owned).collect()
+        .notes(self.limits())
     }
 
     /// The reference point moves along `φ + β` with `sin β = lr g`, so the direction of travel
@@ -536,24 +528,8 @@ impl Verifier for SingleTrackKinematics {
         let p_allow = g.position_slack + position_rounding(scale, self.substeps(interval).1);
         let h_allow = noise.heading + tol.heading;
         let v_allow = noise.speed + tol.speed;
-        let run = |x: [f64; 4]| -> Option<[f64; 4]> {
-            let start = State {
-                speed: last.speed + x[2],
-                heading: last.heading + x[3],
-                ..*last
-            };
-            let next = self
-                .step(&start, VehicleAction::new(x[0], x[1]), Some(interval))
-                .ok()?
-                .state;
-            Some([
-                (next.position.x - state.position.x) / p_allow,
-                (next.position.y - state.position.y) / p_allow,
-                heading_change(state.heading, next.heading) / h_allow,
-                (next.speed - state.speed) / v_allow,
-            ])
-        };
-        let score = |r: &[f64; 4]| r[0].hypot(r[1]).max(r[2].abs()).max(r[3].abs());
+        let run = |x: [f64; 4]| replay(self, t, x, [p_allow, h_allow, v_allow]).map(|(_, r)| r);
+        let score = |r: &[f64; 4]| residual_score(r);
         let lo = [a_min, d_min, nu_lo, -eta];
         let hi = [a_max, d_max, nu_hi, eta];
         let options = Options {
@@ -615,15 +591,19 @@ impl Verifier for SingleTrackKinematics {
             ..Options::default()
         };
         let mut best: Option<([f64; 4], f64)> = None;
+        // The score of the model's step at `x`, kept in `best` where it is the lowest yet.
+        let mut step_score = |x: [f64; 4]| {
+            let s = score(&run(x)?);
+            if best.is_none_or(|b| s < b.1) {
+                best = Some((x, s));
+            }
+            Some(s)
+        };
         for a in accels.into_iter().filter(|a| a.is_finite()) {
             for &target in targets.iter() {
                 let mut x0 =
                     self.closed_form(state, last, interval, noise, g, v0, a, target, (lo, hi));
-                let Some(r) = run(x0) else { continue };
-                let s0 = score(&r);
-                if best.is_none_or(|b| s0 < b.1) {
-                    best = Some((x0, s0));
-                }
+                let Some(s0) = step_score(x0) else { continue };
                 if s0 <= 1.0 {
                     return Some(self.inferred(x0, s0));
                 }
@@ -633,11 +613,7 @@ impl Verifier for SingleTrackKinematics {
                 // discretisation is: refine with the model's own step.
                 let refined: SolutionN<4> = solve_n(arc, x0, lo, hi, arc_options);
                 let arc_score = arc(refined.x).map_or(f64::INFINITY, |r| score(&r));
-                if let Some(r) = run(refined.x) {
-                    let s = score(&r);
-                    if best.is_none_or(|b| s < b.1) {
-                        best = Some((refined.x, s));
-                    }
+                if let Some(s) = step_score(refined.x) {
                     if s <= 1.0 {
                         return Some(self.inferred(refined.x, s));
                     }
@@ -649,11 +625,7 @@ impl Verifier for SingleTrackKinematics {
                     continue;
                 }
                 let sol: SolutionN<4> = solve_n(run, x0, lo, hi, options);
-                if let Some(r) = run(sol.x) {
-                    let s = score(&r);
-                    if best.is_none_or(|b| s < b.1) {
-                        best = Some((sol.x, s));
-                    }
+                if let Some(s) = step_score(sol.x) {
                     if s <= 1.0 {
                         return Some(self.inferred(sol.x, s));
                     }
@@ -679,17 +651,11 @@ impl WindowVerifier for SingleTrackKinematics {
         noise: &Noise,
         out: &mut Vec<Violation>,
     ) -> Result<()> {
-        noise.validate()?;
-        let intervals = window_intervals(states)?;
         let before = out.len();
-        for pair in states.windows(2) {
-            let interval = kinetics2d_state::frame_interval(&pair[0], &pair[1])?;
-            let _ = self.bounds(Recorded::new(&pair[1], &pair[0], interval, noise), out);
-        }
-        let (Some(first), Some(last)) = (states.first(), states.last()) else {
+        let Some((intervals, first, last)) = window_transitions(self, states, noise, out)? else {
             return Ok(());
         };
-        if states.len() < 3 || out.len() > before {
+        if out.len() > before {
             return Ok(());
         }
         let tol = self.tolerance();

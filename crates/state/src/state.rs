@@ -203,6 +203,21 @@ impl State {
         }
         .validate_output()
     }
+
+    /// The same state with the wheel speeds `front` and `rear` (rad/s), checked by
+    /// [`State::validate_output`]: a drift model's output.
+    ///
+    /// # Errors
+    /// [`crate::Error::Overflow`].
+    #[inline]
+    pub fn with_wheels(self, front: f64, rear: f64) -> Result<Self> {
+        State {
+            omega_front: Some(front),
+            omega_rear: Some(rear),
+            ..self
+        }
+        .validate_output()
+    }
 }
 
 #[cfg(test)]

@@ -39,17 +39,45 @@ pub fn inside_quarter_turn(steer: Bounds) -> bool {
 /// ```
 #[must_use]
 pub fn generic_notes(limits: &VehicleLimits) -> Vec<String> {
-    let mut notes = Vec::new();
-    if limits.speed.is_none() {
-        notes.push(NO_SPEED_RANGE.to_owned());
+    RangeNotes {
+        no_accel: "no accel_range: accelerations are not checked",
+        no_steer: Some("no steer_range: steering angles are not checked"),
+        wide_steer: None,
     }
-    if limits.accel.is_none() {
-        notes.push("no accel_range: accelerations are not checked".to_owned());
+    .notes(limits)
+}
+
+/// What a model's checks lose without each of its ranges, in the words of its notes:
+/// [`NO_SPEED_RANGE`] for every model, then the model's own sentences.
+#[derive(Debug, Clone, Copy)]
+pub struct RangeNotes {
+    /// The note without `accel_range`.
+    pub no_accel: &'static str,
+    /// The note without `steer_range` (`None`: a model without steering).
+    pub no_steer: Option<&'static str>,
+    /// The note for a steering range reaching ±π/2 ([`inside_quarter_turn`] false; `None`:
+    /// such a range costs the checks nothing).
+    pub wide_steer: Option<&'static str>,
+}
+
+impl RangeNotes {
+    /// The notes for `limits`, in the order speed, acceleration, steering.
+    #[must_use]
+    pub fn notes(&self, limits: &VehicleLimits) -> Vec<String> {
+        let mut notes = Vec::new();
+        if limits.speed.is_none() {
+            notes.push(NO_SPEED_RANGE);
+        }
+        if limits.accel.is_none() {
+            notes.push(self.no_accel);
+        }
+        match limits.steer {
+            None => notes.extend(self.no_steer),
+            Some(r) if !inside_quarter_turn(r) => notes.extend(self.wide_steer),
+            Some(_) => {}
+        }
+        notes.into_iter().map(str::to_owned).collect()
     }
-    if limits.steer.is_none() {
-        notes.push("no steer_range: steering angles are not checked".to_owned());
-    }
-    notes
 }
 
 #[cfg(test)]

@@ -23,6 +23,8 @@
 //!   the command line and Python alike;
 //! - [`Track`], [`report_tracks_with`]: many tracks in one run, in parallel with the
 //!   `parallel` feature, with a [`Summary`] and the [`WorstTracks`];
+//! - [`replay()`] with [`residual_score`] and [`consider`]: a transition replayed with the model's
+//!   own step, the residuals the single-track action searches minimise;
 //! - [`derive`](mod@derive): speeds and headings derived from positions, with the noise they carry.
 //!
 //! Each model crate implements [`Verifier`] with its own physics; the seed's `verify_state`
@@ -36,7 +38,9 @@ pub mod coverage;
 pub mod derive;
 mod envelope;
 pub mod infer;
+pub mod model_api;
 mod noise;
+mod replay;
 mod report;
 mod sector;
 mod tracks;
@@ -48,6 +52,7 @@ pub use envelope::{
     heading_violation, held_accel, held_accel_of, position_rounding,
 };
 pub use noise::Noise;
+pub use replay::{consider, optional_residual, refine, replay, residual_score, steer_box};
 pub use report::{
     Decision, Inferred, Recorded, Report, Summary, Transition, Verifier, bounds_only,
     bounds_only_with, report, report_with, transition_interval, verify_all_with,

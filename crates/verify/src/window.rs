@@ -89,6 +89,35 @@ pub fn window_intervals(states: &[State]) -> Result<Vec<f64>> {
         .collect()
 }
 
+/// The start every [`WindowVerifier::check_window_with`] shares: `noise` validated, the
+/// interval of every consecutive pair of `states` ([`window_intervals`]), and every
+/// transition's [`Verifier::bounds`] into `out`. Then the intervals with the first and the last
+/// state where there are at least three states (where a window condition can add to the
+/// transitions'), `None` otherwise.
+///
+/// # Errors
+/// As [`WindowVerifier::check_window_with`].
+pub fn window_transitions<'s, V: Verifier>(
+    verifier: &V,
+    states: &'s [State],
+    noise: &Noise,
+    out: &mut Vec<Violation>,
+) -> Result<Option<(Vec<f64>, &'s State, &'s State)>> {
+    noise.validate()?;
+    let intervals = window_intervals(states)?;
+    for pair in states.windows(2) {
+        let interval = frame_interval(&pair[0], &pair[1])?;
+        let _ = verifier.bounds(
+            crate::Recorded::new(&pair[1], &pair[0], interval, noise),
+            out,
+        );
+    }
+    Ok(match (states.first(), states.last()) {
+        (Some(first), Some(last)) if states.len() >= 3 => Some((intervals, first, last)),
+        _ => None,
+    })
+}
+
 /// [`Check::Accel`] from the second divided difference of the positions of `states` at the first,
 /// a middle and the last state: for a path with `|p''| ≤ a_max` almost everywhere (once
 /// continuously differentiable: the point mass), `|p[t_a, t_b, t_c]| ≤ a_max/2` (the divided

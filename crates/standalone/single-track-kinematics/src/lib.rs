@@ -1,21 +1,8 @@
 //! A crate that depends on `kinetics2d-single-track-kinematics` alone and builds, steps, swaps
 //! the backend of, verifies and batches its model (`../alone.rs`).
 
-#[cfg(test)]
 #[macro_use]
 #[path = "../../alone.rs"]
 mod alone;
 
-#[cfg(test)]
-mod tests {
-    depend_on_one_crate!(
-        kinetics2d_single_track_kinematics,
-        SingleTrackKinematics,
-        SingleTrackKinematicsParams,
-        SingleTrackBackend { Rk4, Euler },
-        KinematicBatch,
-        kinetics2d_single_track_kinematics::VehicleAction::new(0.5, 0.0),
-        [vec![0.0], vec![0.0], vec![0.0], vec![5.0]],
-        [vec![0.5], vec![0.0]]
-    );
-}
+depend_on_one_crate!(kinetics2d_single_track_kinematics);

@@ -1,0 +1,101 @@
+//! The fields every single-track model's parameters end with (the three ranges, `interval`,
+//! `delta_t`, `backend`), their docs, defaults and serde attributes written once in
+//! [`single_track_params!`](crate::single_track_params).
+
+/// Declares a single-track model's params struct: the model's own fields as written, then the
+/// fields every single-track model shares, in this order, by the seed's names:
+/// `steer_range`, `speed_range`, `accel_range` ([`RangeSpec`](kinetics2d_state::RangeSpec),
+/// default none), `interval` (ms, default 100, via `kinetics2d_state::serde_fields`),
+/// `delta_t` (ms, default `None`) and `backend` ([`SingleTrackBackend`](crate::SingleTrackBackend),
+/// default RK4), whose doc the caller gives (`backend_doc`: what the two backends are for that
+/// model). After the struct comes its defaults constructor, a `const fn` whose body lists the
+/// model's own fields (each followed by a comma); the shared fields get their defaults there
+/// (no ranges, 100 ms, `delta_t` `None`, RK4). The `serde` and `schemars` attributes are those
+/// of the calling crate's features; it must depend on `kinetics2d-state` and
+/// `kinetics2d-integrate` directly.
+#[macro_export]
+macro_rules! single_track_params {
+    (
+        backend_doc: [$($backend_doc:literal),+ $(,)?];
+        $(#[$meta:meta])*
+        $vis:vis struct $name:ident $(<$t:ident = $default_t:ty>)? {
+            $($fields:tt)*
+        }
+        $(#[$ctor_meta:meta])*
+        $ctor_vis:vis const fn $ctor:ident($($args:tt)*) -> Self {
+            $($own:tt)*
+        }
+    ) => {
+        $(#[$meta])*
+        $vis struct $name $(<$t = $default_t>)? {
+            $($fields)*
+            /// Front-wheel steering range δ, rad (a number `f` means `[-f, f]`). Seed
+            /// `steer_range`; default none (unconstrained).
+            #[cfg_attr(feature = "serde", serde(default))]
+            pub steer_range: ::kinetics2d_state::RangeSpec,
+            /// Speed range, m/s (signed: a negative lower end allows reversing; a number `f`
+            /// means `[-f, f]`). Seed `speed_range`; default none.
+            #[cfg_attr(feature = "serde", serde(default))]
+            pub speed_range: ::kinetics2d_state::RangeSpec,
+            /// Longitudinal acceleration range, m/s² (a number `f` means `[-f, f]`). Seed
+            /// `accel_range`; default none.
+            #[cfg_attr(feature = "serde", serde(default))]
+            pub accel_range: ::kinetics2d_state::RangeSpec,
+            /// Default step interval, ms (whole number ≥ 1). Seed `interval`; default 100.
+            #[cfg_attr(
+                feature = "serde",
+                serde(
+                    default = "kinetics2d_state::serde_fields::default_interval",
+                    deserialize_with = "kinetics2d_state::serde_fields::interval"
+                )
+            )]
+            pub interval: u32,
+            /// Requested integration sub-step, ms: `None` is 5 ms; otherwise `max(delta_t, 1)`
+            /// then `min(·, interval)`. Seed `delta_t`; default `None`.
+            #[cfg_attr(
+                feature = "serde",
+                serde(default, deserialize_with = "kinetics2d_state::serde_fields::delta_t")
+            )]
+            pub delta_t: Option<i64>,
+            $(#[doc = $backend_doc])+
+            #[cfg_attr(feature = "serde", serde(default))]
+            pub backend: $crate::SingleTrackBackend,
+        }
+
+        impl $(<$t>)? $name $(<$t>)? {
+            $(#[$ctor_meta])*
+            $ctor_vis const fn $ctor($($args)*) -> Self {
+                Self {
+                    $($own)*
+                    steer_range: ::kinetics2d_state::RangeSpec::Unbounded,
+                    speed_range: ::kinetics2d_state::RangeSpec::Unbounded,
+                    accel_range: ::kinetics2d_state::RangeSpec::Unbounded,
+                    interval: $crate::DEFAULT_INTERVAL_MS,
+                    delta_t: None,
+                    backend: $crate::SingleTrackBackend::Rk4,
+                }
+            }
+
+            /// The core a model of these parameters holds: the ranges read by the single-track
+            /// rule ([`RangeKind::Symmetric`](::kinetics2d_state::RangeKind::Symmetric)) and
+            /// `rule`, the interval and the normalised `delta_t`.
+            ///
+            /// # Errors
+            /// As [`ModelCore::new`](::kinetics2d_state::ModelCore::new).
+            pub fn model_core(
+                self,
+                rule: ::kinetics2d_state::RangeRule,
+            ) -> ::kinetics2d_state::Result<::kinetics2d_state::ModelCore<Self>> {
+                let ranges = [self.steer_range, self.speed_range, self.accel_range];
+                let (interval, delta_t) = (self.interval, self.delta_t);
+                ::kinetics2d_state::ModelCore::new(
+                    self,
+                    (::kinetics2d_state::RangeKind::Symmetric, rule),
+                    ranges,
+                    interval,
+                    delta_t,
+                )
+            }
+        }
+    };
+}
