@@ -1,6 +1,7 @@
-//! The fields every single-track model's parameters end with (the three ranges, `interval`,
-//! `delta_t`, `backend`), their docs, defaults and serde attributes written once in
-//! [`single_track_params!`](crate::single_track_params).
+//! What the single-track models' params share, written once: the fields every struct ends with
+//! (the three ranges, `interval`, `delta_t`, `backend`), their docs, defaults and serde attributes
+//! ([`single_track_params!`](crate::single_track_params)), and the `CommonRoad` preset by id
+//! ([`commonroad_vehicle_by_id!`](crate::commonroad_vehicle_by_id)).
 
 /// Declares a single-track model's params struct: the model's own fields as written, then the
 /// fields every single-track model shares, in this order, by the seed's names:
@@ -95,6 +96,25 @@ macro_rules! single_track_params {
                     interval,
                     delta_t,
                 )
+            }
+        }
+    };
+}
+
+/// Declares, inside a params struct's `impl` block, `commonroad_vehicle(id)`: the `CommonRoad`
+/// preset of vehicle `id` (1, 2 or 3) from the struct's `const fn`s `ford_escort`, `bmw_320i`
+/// and `vw_vanagon`, or `None`.
+#[macro_export]
+macro_rules! commonroad_vehicle_by_id {
+    () => {
+        /// `CommonRoad` vehicle `id` (1, 2 or 3), or `None`.
+        #[must_use]
+        pub const fn commonroad_vehicle(id: u8) -> Option<Self> {
+            match id {
+                1 => Some(Self::ford_escort()),
+                2 => Some(Self::bmw_320i()),
+                3 => Some(Self::vw_vanagon()),
+                _ => None,
             }
         }
     };

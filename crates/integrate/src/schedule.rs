@@ -1,7 +1,10 @@
 //! The sub-step schedule: `interval / delta_t` sub-steps of `delta_t`, then the remainder.
 
+#[cfg(doc)]
+use kinetics2d_state::Error;
 use kinetics2d_state::{
-    Action, Error, PhysicsModel, Result, State, advance_frame, normalize_delta_t, resolve_interval,
+    Action, PhysicsModel, Result, State, advance_frame, check_milliseconds, normalize_delta_t,
+    resolve_interval,
 };
 
 /// What every model's step does before it moves anything: `state` and `action` checked (naming
@@ -39,14 +42,8 @@ impl Schedule {
     /// # Errors
     /// [`Error::InvalidMilliseconds`] for an interval of 0 ms.
     pub fn new(interval: u32, delta_t: Option<i64>) -> Result<Self> {
-        if interval == 0 {
-            return Err(Error::InvalidMilliseconds {
-                field: "interval",
-                value: 0,
-            });
-        }
         Ok(Self {
-            interval_ms: interval,
+            interval_ms: check_milliseconds("interval", interval)?,
             delta_t_ms: normalize_delta_t(delta_t, interval),
         })
     }
@@ -56,21 +53,9 @@ impl Schedule {
     /// # Errors
     /// [`Error::InvalidMilliseconds`] for an interval or a sub-step of 0 ms.
     pub fn with_delta_t(interval: u32, delta_t: u32) -> Result<Self> {
-        if interval == 0 {
-            return Err(Error::InvalidMilliseconds {
-                field: "interval",
-                value: 0,
-            });
-        }
-        if delta_t == 0 {
-            return Err(Error::InvalidMilliseconds {
-                field: "delta_t",
-                value: 0,
-            });
-        }
         Ok(Self {
-            interval_ms: interval,
-            delta_t_ms: delta_t,
+            interval_ms: check_milliseconds("interval", interval)?,
+            delta_t_ms: check_milliseconds("delta_t", delta_t)?,
         })
     }
 

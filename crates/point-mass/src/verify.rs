@@ -57,6 +57,18 @@ impl PointMass {
         self.tolerance
     }
 
+    /// The largest acceleration the checks allow (the range's top plus `tol.accel`) and the
+    /// top speed, each ∞ without its range.
+    fn tops(&self, tol: &Tolerance) -> (f64, f64) {
+        let limits = self.limits();
+        (
+            limits.accel.map_or(f64::INFINITY, |r| r.max() + tol.accel),
+            limits
+                .speed
+                .map_or(f64::INFINITY, kinetics2d_state::Bounds::max),
+        )
+    }
+
     /// [`Check::Reproduction`]: the mean velocity against the segment of the held-then-frozen
     /// motions (module documentation). Euler's radial clip at a limit moves the mean by at most
     /// `a_max h` from such a motion.
@@ -250,14 +262,7 @@ impl Verifier for PointMass {
         ));
         // The travel (after the acceleration checks, which name a jump first): |v(t)| ≤ min(v_max, |v₀'| + a_max t) (Euler's trapezoid of this concave
         // bound is below its integral).
-        let a_top = self
-            .limits()
-            .accel
-            .map_or(f64::INFINITY, |r| r.max() + tol.accel);
-        let v_top = self
-            .limits()
-            .speed
-            .map_or(f64::INFINITY, kinetics2d_state::Bounds::max);
+        let (a_top, v_top) = self.tops(&tol);
         let travel = if a_top.is_infinite() {
             v_top * dt
         } else {
@@ -396,14 +401,7 @@ impl WindowVerifier for PointMass {
             )
         };
         let span: f64 = intervals.iter().sum();
-        let a_max = self
-            .limits()
-            .accel
-            .map_or(f64::INFINITY, |r| r.max() + tol.accel);
-        let v_top = self
-            .limits()
-            .speed
-            .map_or(f64::INFINITY, kinetics2d_state::Bounds::max);
+        let (a_max, v_top) = self.tops(&tol);
         let scale = first.position.abs().max_element() + last.position.abs().max_element();
         let substeps = u32::try_from(states.len())
             .unwrap_or(u32::MAX)

@@ -125,16 +125,7 @@ impl SingleTrackDynamicsParams {
         )
     }
 
-    /// `CommonRoad` vehicle `id` (1, 2 or 3), or `None`.
-    #[must_use]
-    pub const fn commonroad_vehicle(id: u8) -> Option<Self> {
-        match id {
-            1 => Some(Self::ford_escort()),
-            2 => Some(Self::bmw_320i()),
-            3 => Some(Self::vw_vanagon()),
-            _ => None,
-        }
-    }
+    kinetics2d_integrate::commonroad_vehicle_by_id!();
 
     const fn commonroad(
         [lf, lr]: [f64; 2],

@@ -128,11 +128,21 @@ impl core::fmt::Display for Compact {
 /// [`Error::NonFinite`] for NaN and ±∞.
 #[inline]
 pub fn check_finite(field: &'static str, value: f64) -> Result<f64> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(Error::NonFinite { field, value })
-    }
+    value
+        .is_finite()
+        .then_some(value)
+        .ok_or(Error::NonFinite { field, value })
+}
+
+/// Returns `value` if it is at least 1 ms: the check of every interval and sub-step.
+///
+/// # Errors
+/// [`Error::InvalidMilliseconds`] for 0 ms.
+#[inline]
+pub fn check_milliseconds(field: &'static str, value: u32) -> Result<u32> {
+    (value > 0)
+        .then_some(value)
+        .ok_or(Error::InvalidMilliseconds { field, value: 0 })
 }
 
 /// Returns `value` if it is finite and greater than zero.
@@ -142,11 +152,9 @@ pub fn check_finite(field: &'static str, value: f64) -> Result<f64> {
 #[inline]
 pub fn check_positive(field: &'static str, value: f64) -> Result<f64> {
     check_finite(field, value)?;
-    if value > 0.0 {
-        Ok(value)
-    } else {
-        Err(Error::NotPositive { field, value })
-    }
+    (value > 0.0)
+        .then_some(value)
+        .ok_or(Error::NotPositive { field, value })
 }
 
 /// Returns `value` if it is finite and not negative.
@@ -156,11 +164,9 @@ pub fn check_positive(field: &'static str, value: f64) -> Result<f64> {
 #[inline]
 pub fn check_non_negative(field: &'static str, value: f64) -> Result<f64> {
     check_finite(field, value)?;
-    if value >= 0.0 {
-        Ok(value)
-    } else {
-        Err(Error::Negative { field, value })
-    }
+    (value >= 0.0)
+        .then_some(value)
+        .ok_or(Error::Negative { field, value })
 }
 
 #[cfg(test)]

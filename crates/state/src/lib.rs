@@ -40,7 +40,9 @@ mod trajectory;
 mod vehicle;
 
 pub use angle::wrap_to_two_pi;
-pub use error::{Compact, Error, Result, check_finite, check_non_negative, check_positive};
+pub use error::{
+    Compact, Error, Result, check_finite, check_milliseconds, check_non_negative, check_positive,
+};
 pub use glam::DVec2;
 pub use model::{
     Action, PhysicsModel, Step, VehicleAction, advance_frame, frame_interval, resolve_interval,

@@ -68,14 +68,7 @@ pub struct Step<A> {
 /// # Errors
 /// [`Error::InvalidMilliseconds`] for an interval of 0 ms.
 pub fn resolve_interval(interval: Option<u32>, default: u32) -> Result<u32> {
-    let interval = interval.unwrap_or(default);
-    if interval == 0 {
-        return Err(Error::InvalidMilliseconds {
-            field: "interval",
-            value: 0,
-        });
-    }
-    Ok(interval)
+    crate::check_milliseconds("interval", interval.unwrap_or(default))
 }
 
 /// A physics model of a traffic participant: built from its parameters, it steps a [`State`]

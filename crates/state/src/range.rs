@@ -201,41 +201,29 @@ impl RangeSpec {
     /// assert!(RangeSpec::Scalar(-1.0).strict("speed_range", RangeKind::Magnitude).is_err());
     /// ```
     pub fn strict(self, field: &'static str, kind: RangeKind) -> Result<Option<Bounds>> {
-        match self {
-            Self::Unbounded => Ok(None),
-            Self::Scalar(f) => {
-                check_finite(field, f)?;
-                if f < 0.0 {
-                    return Err(Error::InvalidRange {
-                        field,
-                        min: -f,
-                        max: f,
-                        extra: "",
-                    });
-                }
-                self.lenient(field, kind)
-            }
+        // What the strict rule refuses (`min`, `max`, the extra condition); the rest reads as
+        // the lenient rule reads it.
+        let refused = match self {
+            Self::Unbounded => None,
+            Self::Scalar(f) => (check_finite(field, f)? < 0.0).then_some((-f, f, "")),
             Self::Pair(lo, hi) => {
                 check_finite(field, lo)?;
                 check_finite(field, hi)?;
                 if kind == RangeKind::Magnitude && lo < 0.0 {
-                    return Err(Error::InvalidRange {
-                        field,
-                        min: lo,
-                        max: hi,
-                        extra: " and min >= 0",
-                    });
+                    Some((lo, hi, " and min >= 0"))
+                } else {
+                    (lo >= hi).then_some((lo, hi, ""))
                 }
-                if lo >= hi {
-                    return Err(Error::InvalidRange {
-                        field,
-                        min: lo,
-                        max: hi,
-                        extra: "",
-                    });
-                }
-                self.lenient(field, kind)
             }
+        };
+        match refused {
+            Some((min, max, extra)) => Err(Error::InvalidRange {
+                field,
+                min,
+                max,
+                extra,
+            }),
+            None => self.lenient(field, kind),
         }
     }
 

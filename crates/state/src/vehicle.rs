@@ -6,7 +6,9 @@
 //! [`ModelCore::new`], and [`crate::PhysicsModel`] answers `params`, `limits`, `interval` and
 //! `delta_t` from the core.
 
-use crate::error::{Error, Result};
+#[cfg(doc)]
+use crate::error::Error;
+use crate::error::Result;
 use crate::model::VehicleAction;
 use crate::range::{Bounds, RangeKind, RangeSpec, clamp_opt};
 
@@ -143,12 +145,7 @@ impl<P> ModelCore<P> {
         interval: u32,
         delta_t: Option<i64>,
     ) -> Result<Self> {
-        if interval == 0 {
-            return Err(Error::InvalidMilliseconds {
-                field: "interval",
-                value: 0,
-            });
-        }
+        crate::check_milliseconds("interval", interval)?;
         let limits = VehicleLimits::new(kind, rule, ranges)?;
         Ok(Self {
             params,
@@ -203,6 +200,7 @@ impl<P> ModelCore<P> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Error;
 
     #[test]
     fn limits_by_rule() {
