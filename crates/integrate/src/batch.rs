@@ -154,11 +154,7 @@ pub trait BatchStep<const N: usize>: PhysicsModel + Sync {
     ) -> Result<()> {
         let schedule = prepare(self, batch, actions, interval)?;
         step_blocks(self, batch.columns_mut(), actions.columns(), schedule);
-        check_output_columns(&named(
-            Self::STATE_COLUMNS,
-            Self::CHECK_ORDER,
-            &batch.columns(),
-        ))
+        check_output(self, batch)
     }
 
     /// [`BatchStep::step_batch`] with the agents split into chunks of
@@ -183,11 +179,7 @@ pub trait BatchStep<const N: usize>: PhysicsModel + Sync {
             Self::PARALLEL_CHUNK,
             &|work: Work<'_, N>| step_blocks(self, work.states, work.actions, schedule),
         );
-        check_output_columns(&named(
-            Self::STATE_COLUMNS,
-            Self::CHECK_ORDER,
-            &batch.columns(),
-        ))
+        check_output(self, batch)
     }
 }
 
@@ -198,6 +190,12 @@ fn named<'a, const N: usize>(
     columns: &[&'a [f64]; N],
 ) -> Vec<(&'static str, &'a [f64])> {
     order.iter().map(|&i| (names[i], columns[i])).collect()
+}
+
+/// Validation after stepping: an agent whose finite input overflowed (the state columns in
+/// the model's check order).
+fn check_output<M: BatchStep<N>, const N: usize>(_model: &M, batch: &Batch<'_, N>) -> Result<()> {
+    check_output_columns(&named(M::STATE_COLUMNS, M::CHECK_ORDER, &batch.columns()))
 }
 
 /// Validation before stepping: lengths, finiteness (state columns, then actions), the schedule.

@@ -24,6 +24,17 @@ pub fn begin_step<M: PhysicsModel>(
     Ok((frame, Schedule::with_delta_t(interval, model.delta_t())?))
 }
 
+/// `value` if it is not 0 ms.
+///
+/// # Errors
+/// [`Error::InvalidMilliseconds`] naming `field` for 0.
+fn positive_ms(field: &'static str, value: u32) -> Result<u32> {
+    if value == 0 {
+        return Err(Error::InvalidMilliseconds { field, value: 0 });
+    }
+    Ok(value)
+}
+
 /// How one step of `interval` ms is cut into sub-steps.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -39,12 +50,7 @@ impl Schedule {
     /// # Errors
     /// [`Error::InvalidMilliseconds`] for an interval of 0 ms.
     pub fn new(interval: u32, delta_t: Option<i64>) -> Result<Self> {
-        if interval == 0 {
-            return Err(Error::InvalidMilliseconds {
-                field: "interval",
-                value: 0,
-            });
-        }
+        let interval = positive_ms("interval", interval)?;
         Ok(Self {
             interval_ms: interval,
             delta_t_ms: normalize_delta_t(delta_t, interval),
@@ -56,21 +62,9 @@ impl Schedule {
     /// # Errors
     /// [`Error::InvalidMilliseconds`] for an interval or a sub-step of 0 ms.
     pub fn with_delta_t(interval: u32, delta_t: u32) -> Result<Self> {
-        if interval == 0 {
-            return Err(Error::InvalidMilliseconds {
-                field: "interval",
-                value: 0,
-            });
-        }
-        if delta_t == 0 {
-            return Err(Error::InvalidMilliseconds {
-                field: "delta_t",
-                value: 0,
-            });
-        }
         Ok(Self {
-            interval_ms: interval,
-            delta_t_ms: delta_t,
+            interval_ms: positive_ms("interval", interval)?,
+            delta_t_ms: positive_ms("delta_t", delta_t)?,
         })
     }
 

@@ -133,6 +133,40 @@ pub trait LaneAccess: Real {
     fn gather<const K: usize>(f: impl FnMut(usize) -> [f64; K]) -> [Self; K];
 }
 
+/// The element-wise methods of a [`Real`] implementation, each `#[inline(always)]`:
+/// `unary(x) { name => body }` writes `fn name(self) -> Self` with `x` the value,
+/// `binary(a, b)` `fn name(self, other: Self) -> Self` and `compare(a, b)`
+/// `fn name(self, other: Self) -> Self::Mask` with `a` and `b` the operands.
+macro_rules! lanewise {
+    (
+        unary($x:ident) { $($unary:ident => $unary_body:expr),* $(,)? }
+        binary($a:ident, $b:ident) { $($binary:ident => $binary_body:expr),* $(,)? }
+        compare($ca:ident, $cb:ident) { $($compare:ident => $compare_body:expr),* $(,)? }
+    ) => {
+        $(
+            #[inline(always)]
+            fn $unary(self) -> Self {
+                let $x = self;
+                $unary_body
+            }
+        )*
+        $(
+            #[inline(always)]
+            fn $binary(self, other: Self) -> Self {
+                let ($a, $b) = (self, other);
+                $binary_body
+            }
+        )*
+        $(
+            #[inline(always)]
+            fn $compare(self, other: Self) -> Self::Mask {
+                let ($ca, $cb) = (self, other);
+                $compare_body
+            }
+        )*
+    };
+}
+
 impl Mask for bool {
     #[inline(always)]
     fn all(self) -> bool {
@@ -163,57 +197,17 @@ impl Real for f64 {
     fn splat(x: f64) -> Self {
         x
     }
-    #[inline(always)]
-    fn atan(self) -> Self {
-        scalar::atan(self)
-    }
-    #[inline(always)]
-    fn sin(self) -> Self {
-        scalar::sin(self)
-    }
-    #[inline(always)]
-    fn cos(self) -> Self {
-        scalar::cos(self)
+    lanewise! {
+        unary(x) {
+            atan => scalar::atan(x), sin => scalar::sin(x), cos => scalar::cos(x),
+            tanh => crate::tanh(x), sqrt => f64::sqrt(x), abs => f64::abs(x)
+        }
+        binary(a, b) { max => f64::max(a, b), min => f64::min(a, b) }
+        compare(a, b) { lt => a < b, le => a <= b, gt => a > b, ge => a >= b }
     }
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
         scalar::sin_cos(self)
-    }
-    #[inline(always)]
-    fn tanh(self) -> Self {
-        crate::tanh(self)
-    }
-    #[inline(always)]
-    fn sqrt(self) -> Self {
-        f64::sqrt(self)
-    }
-    #[inline(always)]
-    fn abs(self) -> Self {
-        f64::abs(self)
-    }
-    #[inline(always)]
-    fn max(self, other: Self) -> Self {
-        f64::max(self, other)
-    }
-    #[inline(always)]
-    fn min(self, other: Self) -> Self {
-        f64::min(self, other)
-    }
-    #[inline(always)]
-    fn lt(self, other: Self) -> bool {
-        self < other
-    }
-    #[inline(always)]
-    fn le(self, other: Self) -> bool {
-        self <= other
-    }
-    #[inline(always)]
-    fn gt(self, other: Self) -> bool {
-        self > other
-    }
-    #[inline(always)]
-    fn ge(self, other: Self) -> bool {
-        self >= other
     }
     #[inline(always)]
     fn select(mask: bool, a: Self, b: Self) -> Self {
@@ -270,6 +264,16 @@ impl<const N: usize> Lanes<N> {
     #[inline(always)]
     fn test(self, o: Self, f: impl Fn(f64, f64) -> bool) -> LaneMask<N> {
         LaneMask(core::array::from_fn(|i| f(self.0[i], o.0[i])))
+    }
+    /// `small` on every lane where every lane is a small angle ([`small_angles`]), else
+    /// `general` on every lane.
+    #[inline(always)]
+    fn trig(self, small: impl Fn(f64) -> f64, general: impl Fn(f64) -> f64) -> Self {
+        if small_angles(&self.0) {
+            self.map(small)
+        } else {
+            self.map(general)
+        }
     }
 }
 
@@ -345,19 +349,11 @@ impl<const N: usize> Real for Lanes<N> {
     }
     #[inline(always)]
     fn sin(self) -> Self {
-        if small_angles(&self.0) {
-            self.map(|x| crate::sin_cos_small(x).0)
-        } else {
-            self.map(crate::sin)
-        }
+        self.trig(|x| crate::sin_cos_small(x).0, crate::sin)
     }
     #[inline(always)]
     fn cos(self) -> Self {
-        if small_angles(&self.0) {
-            self.map(|x| crate::sin_cos_small(x).1)
-        } else {
-            self.map(crate::cos)
-        }
+        self.trig(|x| crate::sin_cos_small(x).1, crate::cos)
     }
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
@@ -373,41 +369,13 @@ impl<const N: usize> Real for Lanes<N> {
         }
         (Self(s), Self(c))
     }
-    #[inline(always)]
-    fn tanh(self) -> Self {
-        self.map(crate::tanh)
-    }
-    #[inline(always)]
-    fn sqrt(self) -> Self {
-        self.map(f64::sqrt)
-    }
-    #[inline(always)]
-    fn abs(self) -> Self {
-        self.map(f64::abs)
-    }
-    #[inline(always)]
-    fn max(self, other: Self) -> Self {
-        self.zip(other, f64::max)
-    }
-    #[inline(always)]
-    fn min(self, other: Self) -> Self {
-        self.zip(other, f64::min)
-    }
-    #[inline(always)]
-    fn lt(self, other: Self) -> LaneMask<N> {
-        self.test(other, |a, b| a < b)
-    }
-    #[inline(always)]
-    fn le(self, other: Self) -> LaneMask<N> {
-        self.test(other, |a, b| a <= b)
-    }
-    #[inline(always)]
-    fn gt(self, other: Self) -> LaneMask<N> {
-        self.test(other, |a, b| a > b)
-    }
-    #[inline(always)]
-    fn ge(self, other: Self) -> LaneMask<N> {
-        self.test(other, |a, b| a >= b)
+    lanewise! {
+        unary(x) { tanh => x.map(crate::tanh), sqrt => x.map(f64::sqrt), abs => x.map(f64::abs) }
+        binary(a, b) { max => a.zip(b, f64::max), min => a.zip(b, f64::min) }
+        compare(a, b) {
+            lt => a.test(b, |a, b| a < b), le => a.test(b, |a, b| a <= b),
+            gt => a.test(b, |a, b| a > b), ge => a.test(b, |a, b| a >= b)
+        }
     }
     #[inline(always)]
     fn select(mask: LaneMask<N>, a: Self, b: Self) -> Self {
@@ -511,17 +479,17 @@ impl<R: Real> Real for Two<R> {
     fn splat(x: f64) -> Self {
         Two(R::splat(x), R::splat(x))
     }
-    #[inline(always)]
-    fn atan(self) -> Self {
-        Two(self.0.atan(), self.1.atan())
-    }
-    #[inline(always)]
-    fn sin(self) -> Self {
-        Two(self.0.sin(), self.1.sin())
-    }
-    #[inline(always)]
-    fn cos(self) -> Self {
-        Two(self.0.cos(), self.1.cos())
+    lanewise! {
+        unary(x) {
+            atan => Two(x.0.atan(), x.1.atan()), sin => Two(x.0.sin(), x.1.sin()),
+            cos => Two(x.0.cos(), x.1.cos()), tanh => Two(x.0.tanh(), x.1.tanh()),
+            sqrt => Two(x.0.sqrt(), x.1.sqrt()), abs => Two(x.0.abs(), x.1.abs())
+        }
+        binary(a, b) { max => Two(a.0.max(b.0), a.1.max(b.1)), min => Two(a.0.min(b.0), a.1.min(b.1)) }
+        compare(a, b) {
+            lt => Two(a.0.lt(b.0), a.1.lt(b.1)), le => Two(a.0.le(b.0), a.1.le(b.1)),
+            gt => Two(a.0.gt(b.0), a.1.gt(b.1)), ge => Two(a.0.ge(b.0), a.1.ge(b.1))
+        }
     }
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
@@ -530,56 +498,11 @@ impl<R: Real> Real for Two<R> {
         (Two(s0, s1), Two(c0, c1))
     }
     #[inline(always)]
-    fn tanh(self) -> Self {
-        Two(self.0.tanh(), self.1.tanh())
-    }
-    #[inline(always)]
-    fn sqrt(self) -> Self {
-        Two(self.0.sqrt(), self.1.sqrt())
-    }
-    #[inline(always)]
-    fn abs(self) -> Self {
-        Two(self.0.abs(), self.1.abs())
-    }
-    #[inline(always)]
-    fn max(self, o: Self) -> Self {
-        Two(self.0.max(o.0), self.1.max(o.1))
-    }
-    #[inline(always)]
-    fn min(self, o: Self) -> Self {
-        Two(self.0.min(o.0), self.1.min(o.1))
-    }
-    #[inline(always)]
-    fn lt(self, o: Self) -> Self::Mask {
-        Two(self.0.lt(o.0), self.1.lt(o.1))
-    }
-    #[inline(always)]
-    fn le(self, o: Self) -> Self::Mask {
-        Two(self.0.le(o.0), self.1.le(o.1))
-    }
-    #[inline(always)]
-    fn gt(self, o: Self) -> Self::Mask {
-        Two(self.0.gt(o.0), self.1.gt(o.1))
-    }
-    #[inline(always)]
-    fn ge(self, o: Self) -> Self::Mask {
-        Two(self.0.ge(o.0), self.1.ge(o.1))
-    }
-    #[inline(always)]
     fn select(mask: Self::Mask, a: Self, b: Self) -> Self {
         Two(R::select(mask.0, a.0, b.0), R::select(mask.1, a.1, b.1))
     }
-    #[inline(always)]
-    fn choose(mask: Self::Mask, a: impl FnOnce() -> Self, b: impl FnOnce() -> Self) -> Self {
-        // Both halves share the closures: evaluate them once for the pair.
-        if mask.all() {
-            a()
-        } else if !mask.any() {
-            b()
-        } else {
-            Self::select(mask, a(), b())
-        }
-    }
+    // `choose` is the provided one: both halves share the closures, which are evaluated once
+    // for the pair (each side where any lane of either half needs it).
 }
 
 impl<R: LaneAccess> LaneAccess for Two<R> {

@@ -41,16 +41,6 @@ fn sin_cos_tan_near_multiples_of_pi_2() {
 }
 
 #[test]
-fn sin_within_50() {
-    measure("sin |x|<=50", uniform(1, N, -50.0, 50.0), km::sin, f64::sin);
-}
-
-#[test]
-fn cos_within_50() {
-    measure("cos |x|<=50", uniform(2, N, -50.0, 50.0), km::cos, f64::cos);
-}
-
-#[test]
 fn sin_cos_small_and_large_magnitudes() {
     let x: Vec<f64> = log_uniform(3, N / 4, -60.0, 20.6).collect();
     measure(
@@ -75,38 +65,6 @@ fn sin_cos_agrees_with_sin_and_cos() {
 }
 
 #[test]
-fn tan_steering_range() {
-    measure("tan |x|<=1.2", uniform(5, N, -1.2, 1.2), km::tan, f64::tan);
-}
-
-#[test]
-fn tan_within_50() {
-    measure("tan |x|<=50", uniform(6, N, -50.0, 50.0), km::tan, f64::tan);
-}
-
-#[test]
-fn atan_range() {
-    measure(
-        "atan |x|<=1e6",
-        uniform(7, N / 2, -1e6, 1e6),
-        km::atan,
-        f64::atan,
-    );
-    measure(
-        "atan |x|<=4",
-        uniform(8, N / 2, -4.0, 4.0),
-        km::atan,
-        f64::atan,
-    );
-    measure(
-        "atan 2^-40<=|x|<=2^70",
-        log_uniform(9, N / 2, -40.0, 70.0),
-        km::atan,
-        f64::atan,
-    );
-}
-
-#[test]
 fn atan2_range() {
     let mut h = common::Histogram::default();
     let mut rng = XorShift::new(10);
@@ -121,46 +79,32 @@ fn atan2_range() {
     h.report("atan2 |x|,|y|<=100 and 2^-30..2^30");
 }
 
-#[test]
-fn tanh_range() {
-    measure(
-        "tanh |x|<=30",
-        uniform(11, N, -30.0, 30.0),
-        km::tanh,
-        f64::tanh,
-    );
-    measure(
-        "tanh |x|<=2",
-        uniform(12, N / 2, -2.0, 2.0),
-        km::tanh,
-        f64::tanh,
-    );
-    measure(
-        "tanh 2^-60<=|x|<=2^5",
-        log_uniform(13, N / 2, -60.0, 5.0),
-        km::tanh,
-        f64::tanh,
-    );
+/// One test per line: `name(ours, reference): [label, inputs], ...` measures `ours` against
+/// `reference` on each range's inputs.
+macro_rules! range_tests {
+    ($($name:ident($ours:expr, $reference:expr): $([$label:expr, $inputs:expr]),+;)*) => {$(
+        #[test]
+        fn $name() {
+            $(measure($label, $inputs, $ours, $reference);)+
+        }
+    )*};
 }
 
-#[test]
-fn expm1_range() {
-    measure(
-        "expm1 |x|<=50",
-        uniform(14, N / 2, -50.0, 50.0),
-        km::expm1,
-        f64::exp_m1,
-    );
-    measure(
-        "expm1 -745<=x<=709.7",
-        uniform(15, N / 4, -745.0, 709.7),
-        km::expm1,
-        f64::exp_m1,
-    );
-    measure(
-        "expm1 2^-60<=|x|<=2^3",
-        log_uniform(16, N / 2, -60.0, 3.0),
-        km::expm1,
-        f64::exp_m1,
-    );
+range_tests! {
+    sin_within_50(km::sin, f64::sin): ["sin |x|<=50", uniform(1, N, -50.0, 50.0)];
+    cos_within_50(km::cos, f64::cos): ["cos |x|<=50", uniform(2, N, -50.0, 50.0)];
+    tan_steering_range(km::tan, f64::tan): ["tan |x|<=1.2", uniform(5, N, -1.2, 1.2)];
+    tan_within_50(km::tan, f64::tan): ["tan |x|<=50", uniform(6, N, -50.0, 50.0)];
+    atan_range(km::atan, f64::atan):
+        ["atan |x|<=1e6", uniform(7, N / 2, -1e6, 1e6)],
+        ["atan |x|<=4", uniform(8, N / 2, -4.0, 4.0)],
+        ["atan 2^-40<=|x|<=2^70", log_uniform(9, N / 2, -40.0, 70.0)];
+    tanh_range(km::tanh, f64::tanh):
+        ["tanh |x|<=30", uniform(11, N, -30.0, 30.0)],
+        ["tanh |x|<=2", uniform(12, N / 2, -2.0, 2.0)],
+        ["tanh 2^-60<=|x|<=2^5", log_uniform(13, N / 2, -60.0, 5.0)];
+    expm1_range(km::expm1, f64::exp_m1):
+        ["expm1 |x|<=50", uniform(14, N / 2, -50.0, 50.0)],
+        ["expm1 -745<=x<=709.7", uniform(15, N / 4, -745.0, 709.7)],
+        ["expm1 2^-60<=|x|<=2^3", log_uniform(16, N / 2, -60.0, 3.0)];
 }

@@ -31,6 +31,9 @@ fn assert_bits(name: &str, x: &[f64], batch: &[f64], scalar: impl Fn(f64) -> f64
     }
 }
 
+/// A function's name, its slice form and its scalar form.
+type UnaryCase = (&'static str, fn(&[f64], &mut [f64]), fn(f64) -> f64);
+
 #[test]
 fn slices_match_scalar_bits() {
     let x = inputs(1);
@@ -39,18 +42,18 @@ fn slices_match_scalar_bits() {
     km::sin_cos_slice(&x, &mut out, &mut out2);
     assert_bits("sin_cos.0", &x, &out, km::sin);
     assert_bits("sin_cos.1", &x, &out2, km::cos);
-    km::sin_slice(&x, &mut out);
-    assert_bits("sin", &x, &out, km::sin);
-    km::cos_slice(&x, &mut out);
-    assert_bits("cos", &x, &out, km::cos);
-    km::tan_slice(&x, &mut out);
-    assert_bits("tan", &x, &out, km::tan);
-    km::atan_slice(&x, &mut out);
-    assert_bits("atan", &x, &out, km::atan);
-    km::tanh_slice(&x, &mut out);
-    assert_bits("tanh", &x, &out, km::tanh);
-    km::expm1_slice(&x, &mut out);
-    assert_bits("expm1", &x, &out, km::expm1);
+    let unary: [UnaryCase; 6] = [
+        ("sin", km::sin_slice, km::sin),
+        ("cos", km::cos_slice, km::cos),
+        ("tan", km::tan_slice, km::tan),
+        ("atan", km::atan_slice, km::atan),
+        ("tanh", km::tanh_slice, km::tanh),
+        ("expm1", km::expm1_slice, km::expm1),
+    ];
+    for (name, slice, scalar) in unary {
+        slice(&x, &mut out);
+        assert_bits(name, &x, &out, scalar);
+    }
     let y = inputs(2);
     km::atan2_slice(&y, &x, &mut out);
     for (i, &o) in out.iter().enumerate() {

@@ -128,10 +128,23 @@ impl core::fmt::Display for Compact {
 /// [`Error::NonFinite`] for NaN and ±∞.
 #[inline]
 pub fn check_finite(field: &'static str, value: f64) -> Result<f64> {
-    if value.is_finite() {
+    check_that(field, value, f64::is_finite, |field, value| {
+        Error::NonFinite { field, value }
+    })
+}
+
+/// `Ok(value)` where `holds(value)`, else `Err(error(field, value))`.
+#[inline]
+fn check_that(
+    field: &'static str,
+    value: f64,
+    holds: impl FnOnce(f64) -> bool,
+    error: impl FnOnce(&'static str, f64) -> Error,
+) -> Result<f64> {
+    if holds(value) {
         Ok(value)
     } else {
-        Err(Error::NonFinite { field, value })
+        Err(error(field, value))
     }
 }
 
@@ -142,11 +155,12 @@ pub fn check_finite(field: &'static str, value: f64) -> Result<f64> {
 #[inline]
 pub fn check_positive(field: &'static str, value: f64) -> Result<f64> {
     check_finite(field, value)?;
-    if value > 0.0 {
-        Ok(value)
-    } else {
-        Err(Error::NotPositive { field, value })
-    }
+    check_that(
+        field,
+        value,
+        |v| v > 0.0,
+        |field, value| Error::NotPositive { field, value },
+    )
 }
 
 /// Returns `value` if it is finite and not negative.
@@ -156,11 +170,12 @@ pub fn check_positive(field: &'static str, value: f64) -> Result<f64> {
 #[inline]
 pub fn check_non_negative(field: &'static str, value: f64) -> Result<f64> {
     check_finite(field, value)?;
-    if value >= 0.0 {
-        Ok(value)
-    } else {
-        Err(Error::Negative { field, value })
-    }
+    check_that(
+        field,
+        value,
+        |v| v >= 0.0,
+        |field, value| Error::Negative { field, value },
+    )
 }
 
 #[cfg(test)]

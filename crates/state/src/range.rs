@@ -158,23 +158,17 @@ impl RangeSpec {
     /// assert_eq!(steer, None);
     /// ```
     pub fn lenient(self, field: &'static str, kind: RangeKind) -> Result<Option<Bounds>> {
-        match self {
+        match self.finite(field)? {
             Self::Unbounded => Ok(None),
+            Self::Scalar(f) if f < 0.0 => Ok(None),
             Self::Scalar(f) => {
-                check_finite(field, f)?;
-                if f < 0.0 {
-                    Ok(None)
-                } else {
-                    let min = match kind {
-                        RangeKind::Magnitude => 0.0,
-                        RangeKind::Symmetric => -f,
-                    };
-                    Bounds::new(field, min, f).map(Some)
-                }
+                let min = match kind {
+                    RangeKind::Magnitude => 0.0,
+                    RangeKind::Symmetric => -f,
+                };
+                Bounds::new(field, min, f).map(Some)
             }
             Self::Pair(lo, hi) => {
-                check_finite(field, lo)?;
-                check_finite(field, hi)?;
                 let (lo, hi) = match kind {
                     RangeKind::Magnitude => (lo.max(0.0), hi.max(0.0)),
                     RangeKind::Symmetric => (lo, hi),
@@ -186,6 +180,24 @@ impl RangeSpec {
                 }
             }
         }
+    }
+
+    /// `self` if every number of it is finite (a pair's `min` checked first).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] naming `field`.
+    fn finite(self, field: &'static str) -> Result<Self> {
+        match self {
+            Self::Unbounded => {}
+            Self::Scalar(f) => {
+                check_finite(field, f)?;
+            }
+            Self::Pair(lo, hi) => {
+                check_finite(field, lo)?;
+                check_finite(field, hi)?;
+            }
+        }
+        Ok(self)
     }
 
     /// Like [`RangeSpec::lenient`], but an error wherever the lenient rule would drop the
@@ -201,41 +213,21 @@ impl RangeSpec {
     /// assert!(RangeSpec::Scalar(-1.0).strict("speed_range", RangeKind::Magnitude).is_err());
     /// ```
     pub fn strict(self, field: &'static str, kind: RangeKind) -> Result<Option<Bounds>> {
-        match self {
-            Self::Unbounded => Ok(None),
-            Self::Scalar(f) => {
-                check_finite(field, f)?;
-                if f < 0.0 {
-                    return Err(Error::InvalidRange {
-                        field,
-                        min: -f,
-                        max: f,
-                        extra: "",
-                    });
-                }
-                self.lenient(field, kind)
+        let invalid = |min, max, extra| {
+            Err(Error::InvalidRange {
+                field,
+                min,
+                max,
+                extra,
+            })
+        };
+        match self.finite(field)? {
+            Self::Scalar(f) if f < 0.0 => invalid(-f, f, ""),
+            Self::Pair(lo, hi) if kind == RangeKind::Magnitude && lo < 0.0 => {
+                invalid(lo, hi, " and min >= 0")
             }
-            Self::Pair(lo, hi) => {
-                check_finite(field, lo)?;
-                check_finite(field, hi)?;
-                if kind == RangeKind::Magnitude && lo < 0.0 {
-                    return Err(Error::InvalidRange {
-                        field,
-                        min: lo,
-                        max: hi,
-                        extra: " and min >= 0",
-                    });
-                }
-                if lo >= hi {
-                    return Err(Error::InvalidRange {
-                        field,
-                        min: lo,
-                        max: hi,
-                        extra: "",
-                    });
-                }
-                self.lenient(field, kind)
-            }
+            Self::Pair(lo, hi) if lo >= hi => invalid(lo, hi, ""),
+            _ => self.lenient(field, kind),
         }
     }
 

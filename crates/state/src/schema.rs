@@ -11,45 +11,40 @@ use schemars::{JsonSchema, Schema, SchemaGenerator, json_schema};
 
 use crate::range::RangeSpec;
 
-impl JsonSchema for RangeSpec {
-    fn inline_schema() -> bool {
-        true
-    }
+/// `impl JsonSchema for $ty`: an inline schema named after the type, `$schema` its JSON.
+macro_rules! inline_schema {
+    ($ty:ident, $schema:tt) => {
+        impl JsonSchema for $ty {
+            fn inline_schema() -> bool {
+                true
+            }
 
-    fn schema_name() -> Cow<'static, str> {
-        Cow::Borrowed("RangeSpec")
-    }
+            fn schema_name() -> Cow<'static, str> {
+                Cow::Borrowed(stringify!($ty))
+            }
 
-    fn json_schema(_generator: &mut SchemaGenerator) -> Schema {
-        json_schema!({
-            "description": "A range: null (no constraint), a number f, or a pair [min, max].",
-            "anyOf": [
-                {"type": "null"},
-                {"type": "number"},
-                {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2}
-            ]
-        })
-    }
+            fn json_schema(_generator: &mut SchemaGenerator) -> Schema {
+                json_schema!($schema)
+            }
+        }
+    };
 }
+
+inline_schema!(RangeSpec, {
+    "description": "A range: null (no constraint), a number f, or a pair [min, max].",
+    "anyOf": [
+        {"type": "null"},
+        {"type": "number"},
+        {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2}
+    ]
+});
 
 /// The schema of an object of named numbers (coefficients) whose fields the field's own
 /// documentation describes: for `#[schemars(with = "ParameterObject")]`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct ParameterObject;
 
-impl JsonSchema for ParameterObject {
-    fn inline_schema() -> bool {
-        true
-    }
-
-    fn schema_name() -> Cow<'static, str> {
-        Cow::Borrowed("ParameterObject")
-    }
-
-    fn json_schema(_generator: &mut SchemaGenerator) -> Schema {
-        json_schema!({
-            "type": "object",
-            "additionalProperties": {"type": "number"}
-        })
-    }
-}
+inline_schema!(ParameterObject, {
+    "type": "object",
+    "additionalProperties": {"type": "number"}
+});
