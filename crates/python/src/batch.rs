@@ -78,3 +78,49 @@ pub fn check_lengths(columns: &[(&str, usize)]) -> PyResult<usize> {
     }
     Ok(n)
 }
+
+/// Borrows the state columns `states` for writing and the action columns `actions` for
+/// reading (each named for errors, in this order), checks that they all have the length of
+/// the first, and calls `f` on their slices.
+///
+/// # Errors
+/// A `TypeError` or `ValueError` naming the first bad column ([`column_mut`], [`column`],
+/// [`check_lengths`]).
+pub fn in_place<'py, const S: usize, const A: usize, R>(
+    states: [(&Bound<'py, PyAny>, &str); S],
+    actions: [(&Bound<'py, PyAny>, &str); A],
+    f: impl FnOnce([&mut [f64]; S], [&[f64]; A]) -> R,
+) -> PyResult<R> {
+    let mut written = Vec::with_capacity(S);
+    for (obj, name) in states {
+        written.push(column_mut(obj, name)?);
+    }
+    let mut read = Vec::with_capacity(A);
+    for (obj, name) in actions {
+        read.push(column(obj, name)?);
+    }
+    let mut state_slices = Vec::with_capacity(S);
+    for rw in &mut written {
+        state_slices.push(rw.as_slice_mut()?);
+    }
+    let mut action_slices = Vec::with_capacity(A);
+    for ro in &read {
+        action_slices.push(ro.as_slice()?);
+    }
+    let lengths: Vec<(&str, usize)> = states
+        .iter()
+        .map(|&(_, name)| name)
+        .zip(state_slices.iter().map(|c| c.len()))
+        .chain(
+            actions
+                .iter()
+                .map(|&(_, name)| name)
+                .zip(action_slices.iter().map(|c| c.len())),
+        )
+        .collect();
+    check_lengths(&lengths)?;
+    let counted = || PyValueError::new_err("internal error: a column was lost");
+    let state_slices: [&mut [f64]; S] = state_slices.try_into().map_err(|_| counted())?;
+    let action_slices: [&[f64]; A] = action_slices.try_into().map_err(|_| counted())?;
+    Ok(f(state_slices, action_slices))
+}

@@ -23,7 +23,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString, PyTuple};
 
 use crate::args::{self, value_error};
-use crate::batch::{check_lengths, column, column_mut};
+use crate::batch::in_place;
 use crate::call::Signature;
 use crate::params;
 use crate::state::{self, PyState};
@@ -40,25 +40,150 @@ macro_rules! batch_step {
     }};
 }
 
-/// The `#[pymethods]` of a model class: the methods given, plus those every model has
-/// (`verify_state`, `verify_states`, `verify_batch`, pickling, `repr`, and the `speed_range`,
-/// `accel_range`, `interval`, `delta_t` and `backend` getters; with `vehicle`, the
-/// `steer_range` getter too), each a call into the Rust model `self.model`.
+/// The `#[pymethods]` of a model class, written as
+///
+/// ```text
+/// model_class!(MODIFIERS... Class {
+///     new(required...; optional...; backend = "default") -> Params, text_signature = "...";
+///     /// docs
+///     step_batch(state columns...; action columns) -> batch constructor, error mapping;
+///     get { /// docs
+///           name: type = field, ... }
+///     other methods...
+/// });
+/// ```
+///
+/// The constructor reads each keyword with [`params::arg`] (or with the function written after
+/// it, `tire: tire_arg`) into the parameter struct by [`params::build`], in the order written;
+/// `step_batch` borrows the float64 columns ([`in_place`]) and steps the Rust batch in place with
+/// the GIL released; a getter is `self.model.params().field`. Every class also gets what every
+/// model has (`verify_state`, `verify_states`, `verify_batch`, pickling, `repr`, and the
+/// `speed_range`, `accel_range`, `interval`, `delta_t` and `backend` getters), each a call into
+/// the Rust model `self.model`. The modifiers add: `vehicle`, the `steer_range` getter;
+/// `chassis` (a vehicle with a mass), the `lf`, `lr`, `mass`, `mass_height` and `I_z` getters;
+/// `/// docs step = SIGNATURE,`, the vehicle action's `step(state, accel, delta,
+/// interval=None)` ([`vehicle_step`]). One macro writes the whole `#[pymethods]` block: PyO3
+/// reads the block before any macro inside it expands.
 macro_rules! model_class {
-    (vehicle $class:ty { $($methods:tt)* }) => {
-        model_class!($class {
-            $($methods)*
-
+    (@mods [$($extra:tt)*] vehicle $($rest:tt)*) => {
+        model_class!(@mods [
+            $($extra)*
             /// The steering range `(min, max)`, rad, or None.
             #[getter]
             fn steer_range(&self) -> Option<(f64, f64)> {
                 args::bounds_tuple(self.model.limits().steer)
             }
-        });
+        ] $($rest)*);
     };
-    ($class:ty { $($methods:tt)* }) => {
+    (@mods [$($extra:tt)*] chassis $($rest:tt)*) => {
+        model_class!(@mods [
+            $($extra)*
+            /// Distance from the centre of gravity to the front axle, m.
+            #[getter]
+            fn lf(&self) -> f64 {
+                self.model.params().lf
+            }
+            /// Distance from the centre of gravity to the rear axle, m.
+            #[getter]
+            fn lr(&self) -> f64 {
+                self.model.params().lr
+            }
+            /// Mass, kg.
+            #[getter]
+            fn mass(&self) -> f64 {
+                self.model.params().mass
+            }
+            /// Height of the centre of gravity, m.
+            #[getter]
+            fn mass_height(&self) -> f64 {
+                self.model.params().mass_height
+            }
+            /// Yaw moment of inertia, kg·m².
+            #[getter]
+            #[allow(non_snake_case)]
+            fn I_z(&self) -> f64 {
+                self.model.params().i_z
+            }
+        ] vehicle $($rest)*);
+    };
+    (@mods [$($extra:tt)*] $(#[$step_attr:meta])* step = $signature:ident, $($rest:tt)*) => {
+        model_class!(@mods [
+            $($extra)*
+            $(#[$step_attr])*
+            #[pyo3(signature = (*args, **kwargs), text_signature = "($self, state, accel, delta, interval=None)")]
+            fn step(
+                &self,
+                args: &Bound<'_, PyTuple>,
+                kwargs: Option<&Bound<'_, PyDict>>,
+            ) -> PyResult<(PyState, f64, f64)> {
+                vehicle_step(&self.model, &$signature, args, kwargs)
+            }
+        ] $($rest)*);
+    };
+    (@mods [$($extra:tt)*] $class:ident { $($body:tt)* }) => {
+        model_class!(@class $class [$($extra)*] $($body)*);
+    };
+    (@class $class:ident [$($extra:tt)*]
+        new($($req:ident),* ; $($opt:ident $(: $conv:path)?),* ; backend = $backend:tt)
+            -> $params:ty, text_signature = $text:tt;
+        $(#[$batch_attr:meta])*
+        step_batch($($column:ident),* ; $first:ident, $second:ident)
+            -> $batch:expr, $batch_error:expr;
+        get { $($(#[$attr:meta])* $name:ident: $ty:ty = $field:ident),* $(,)? }
+        $($methods:tt)*
+    ) => {
         #[pymethods]
         impl $class {
+            #[new]
+            #[pyo3(signature = ($($req,)* $($opt=None,)* backend=$backend), text_signature = $text)]
+            #[allow(non_snake_case, clippy::too_many_arguments)]
+            fn py_new(
+                $($req: &Bound<'_, PyAny>,)*
+                $($opt: Option<&Bound<'_, PyAny>>,)*
+                backend: &str,
+            ) -> PyResult<Self> {
+                let params: $params = params::build(vec![
+                    $((stringify!($req), params::arg(Some($req), stringify!($req))?),)*
+                    $((stringify!($opt), constructor_arg!($opt $(, $conv)?)?),)*
+                    ("backend", Some(params::Arg::Str(backend.to_owned()))),
+                ])?;
+                new_model(params).map(|model| Self { model })
+            }
+
+            $(#[$batch_attr])*
+            #[pyo3(signature = ($($column,)* $first, $second, interval=None))]
+            #[allow(clippy::too_many_arguments)]
+            fn step_batch(
+                &self,
+                py: Python<'_>,
+                $($column: &Bound<'_, PyAny>,)*
+                $first: &Bound<'_, PyAny>,
+                $second: &Bound<'_, PyAny>,
+                interval: Option<&Bound<'_, PyAny>>,
+            ) -> PyResult<()> {
+                let interval = args::interval(interval)?;
+                let states = [$(($column, stringify!($column))),*];
+                let actions = [($first, stringify!($first)), ($second, stringify!($second))];
+                in_place(states, actions, |states, [first, second]| {
+                    // The Rust structure-of-arrays batch (bit-identical to `step`), in place.
+                    let mut batch = ($batch)(states);
+                    let actions = ActionColumns::new(first, second);
+                    py.detach(|| batch_step!(self.model, &mut batch, actions, interval))
+                })?
+                .map_err($batch_error)
+            }
+
+            $(
+                $(#[$attr])*
+                #[getter]
+                #[allow(non_snake_case)]
+                fn $name(&self) -> $ty {
+                    self.model.params().$field
+                }
+            )*
+
+            $($extra)*
+
             $($methods)*
 
             /// `verify_state(state, last_state, interval=None, noise=None) -> bool`: `noise` is
@@ -178,6 +303,19 @@ macro_rules! model_class {
                 Ok(params::repr(&class, slf.get().model.params()))
             }
         }
+    };
+    ($($input:tt)*) => {
+        model_class!(@mods [] $($input)*);
+    };
+}
+
+/// A constructor keyword as a parameter (`params::arg`, or the conversion given).
+macro_rules! constructor_arg {
+    ($name:ident) => {
+        params::arg($name, stringify!($name))
+    };
+    ($name:ident, $conv:path) => {
+        $conv($name)
     };
 }
 
@@ -325,27 +463,23 @@ pub struct PyPointMass {
 static POINT_MASS_STEP: Signature<2, 1> =
     Signature::new("PointMass.step()", ["state", "accel"], ["interval"]);
 
-model_class!(PyPointMass {
-    #[new]
-    #[pyo3(signature = (speed_range=None, accel_range=None, interval=None, delta_t=None, backend="newton"),
-           text_signature = "(speed_range=None, accel_range=None, interval=100, delta_t=None, backend=\"newton\")")]
-    fn py_new(
-        speed_range: Option<&Bound<'_, PyAny>>,
-        accel_range: Option<&Bound<'_, PyAny>>,
-        interval: Option<&Bound<'_, PyAny>>,
-        delta_t: Option<&Bound<'_, PyAny>>,
-        backend: &str,
-    ) -> PyResult<Self> {
-        let params: PointMassParams = params::build(vec![
-            ("speed_range", params::arg(speed_range, "speed_range")?),
-            ("accel_range", params::arg(accel_range, "accel_range")?),
-            ("interval", params::arg(interval, "interval")?),
-            ("delta_t", params::arg(delta_t, "delta_t")?),
-            ("backend", Some(params::Arg::Str(backend.to_owned()))),
-        ])?;
-        new_model(params).map(|model| Self { model })
-    }
+/// The point mass's batch over the Python columns (its own column order: velocity before
+/// heading).
+fn point_mass_batch([x, y, heading, vx, vy]: [&mut [f64]; 5]) -> PointMassBatch<'_> {
+    PointMassBatch::new([x, y, vx, vy, heading])
+}
 
+model_class!(PyPointMass {
+    new(; speed_range, accel_range, interval, delta_t; backend = "newton")
+        -> PointMassParams,
+        text_signature = "(speed_range=None, accel_range=None, interval=100, delta_t=None, backend=\"newton\")";
+    /// `step_batch(x, y, heading, vx, vy, ax, ay, interval=None)`: steps every agent in place
+    /// (float64 numpy arrays of one length; `ax`, `ay` are read, the others updated). Each
+    /// agent's result is the one `step` gives it.
+    step_batch(x, y, heading, vx, vy; ax, ay)
+        -> point_mass_batch,
+        |e| PyValueError::new_err(e.to_string());
+    get {}
 
     /// `step(state, accel, interval=None) -> State`: `accel` is the pair `(ax, ay)`, m/s²,
     /// clipped by its norm to `accel_range`.
@@ -363,51 +497,6 @@ model_class!(PyPointMass {
             .map(|step| PyState::new(step.state))
             .map_err(|e| value_error(&e))
     }
-
-    /// `step_batch(x, y, heading, vx, vy, ax, ay, interval=None)`: steps every agent in place
-    /// (float64 numpy arrays of one length; `ax`, `ay` are read, the others updated). Each
-    /// agent's result is the one `step` gives it.
-    #[pyo3(signature = (x, y, heading, vx, vy, ax, ay, interval=None))]
-    fn step_batch(
-        &self,
-        py: Python<'_>,
-        x: &Bound<'_, PyAny>,
-        y: &Bound<'_, PyAny>,
-        heading: &Bound<'_, PyAny>,
-        vx: &Bound<'_, PyAny>,
-        vy: &Bound<'_, PyAny>,
-        ax: &Bound<'_, PyAny>,
-        ay: &Bound<'_, PyAny>,
-        interval: Option<&Bound<'_, PyAny>>,
-    ) -> PyResult<()> {
-        let interval = args::interval(interval)?;
-        let (mut x, mut y, mut h) = (
-            column_mut(x, "x")?,
-            column_mut(y, "y")?,
-            column_mut(heading, "heading")?,
-        );
-        let (mut vx, mut vy) = (column_mut(vx, "vx")?, column_mut(vy, "vy")?);
-        let (ax, ay) = (column(ax, "ax")?, column(ay, "ay")?);
-        let (xs, ys, hs) = (x.as_slice_mut()?, y.as_slice_mut()?, h.as_slice_mut()?);
-        let (vxs, vys) = (vx.as_slice_mut()?, vy.as_slice_mut()?);
-        let (axs, ays) = (ax.as_slice()?, ay.as_slice()?);
-        check_lengths(&[
-            ("x", xs.len()),
-            ("y", ys.len()),
-            ("heading", hs.len()),
-            ("vx", vxs.len()),
-            ("vy", vys.len()),
-            ("ax", axs.len()),
-            ("ay", ays.len()),
-        ])?;
-        let model = &self.model;
-        // The Rust structure-of-arrays batch (bit-identical to `step`), in place.
-        let mut batch = PointMassBatch::new([xs, ys, vxs, vys, hs]);
-        let actions = ActionColumns::new(axs, ays);
-        py.detach(|| batch_step!(model, &mut batch, actions, interval))
-            .map_err(|e| PyValueError::new_err(e.to_string()))
-    }
-
 });
 
 /// The kinematic single-track bicycle (Kong et al.): `SingleTrackKinematics(lf, lr, mu=None,
@@ -422,109 +511,31 @@ pub struct PySingleTrackKinematics {
 static KINEMATICS_STEP: Signature<3, 1> =
     Signature::new("SingleTrackKinematics.step()", VEHICLE_STEP, ["interval"]);
 
-model_class!(vehicle PySingleTrackKinematics {
-    #[new]
-    #[pyo3(signature = (lf, lr, mu=None, steer_range=None, speed_range=None, accel_range=None,
-                        interval=None, delta_t=None, backend="rk4"),
-           text_signature = "(lf, lr, mu=None, steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None, backend=\"rk4\")")]
-    fn py_new(
-        lf: &Bound<'_, PyAny>,
-        lr: &Bound<'_, PyAny>,
-        mu: Option<&Bound<'_, PyAny>>,
-        steer_range: Option<&Bound<'_, PyAny>>,
-        speed_range: Option<&Bound<'_, PyAny>>,
-        accel_range: Option<&Bound<'_, PyAny>>,
-        interval: Option<&Bound<'_, PyAny>>,
-        delta_t: Option<&Bound<'_, PyAny>>,
-        backend: &str,
-    ) -> PyResult<Self> {
-        let params: SingleTrackKinematicsParams = params::build(vec![
-            ("lf", params::arg(Some(lf), "lf")?),
-            ("lr", params::arg(Some(lr), "lr")?),
-            ("mu", params::arg(mu, "mu")?),
-            ("steer_range", params::arg(steer_range, "steer_range")?),
-            ("speed_range", params::arg(speed_range, "speed_range")?),
-            ("accel_range", params::arg(accel_range, "accel_range")?),
-            ("interval", params::arg(interval, "interval")?),
-            ("delta_t", params::arg(delta_t, "delta_t")?),
-            ("backend", Some(params::Arg::Str(backend.to_owned()))),
-        ])?;
-        new_model(params).map(|model| Self { model })
-    }
-
-
+model_class!(vehicle
     /// `step(state, accel, delta, interval=None) -> (State, accel, delta)`: the new state and
     /// the action applied after clipping.
-    #[pyo3(signature = (*args, **kwargs), text_signature = "($self, state, accel, delta, interval=None)")]
-    fn step(
-        &self,
-        args: &Bound<'_, PyTuple>,
-        kwargs: Option<&Bound<'_, PyDict>>,
-    ) -> PyResult<(PyState, f64, f64)> {
-        vehicle_step(&self.model, &KINEMATICS_STEP, args, kwargs)
-    }
-
+    step = KINEMATICS_STEP, PySingleTrackKinematics {
+    new(lf, lr; mu, steer_range, speed_range, accel_range, interval, delta_t; backend = "rk4")
+        -> SingleTrackKinematicsParams,
+        text_signature = "(lf, lr, mu=None, steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None, backend=\"rk4\")";
     /// `step_batch(x, y, heading, speed, accel, steer, interval=None)`: steps every agent in
     /// place (float64 numpy arrays of one length; `accel`, `steer` are read). Each agent's
     /// result is the one `step` gives it.
-    #[pyo3(signature = (x, y, heading, speed, accel, steer, interval=None))]
-    fn step_batch(
-        &self,
-        py: Python<'_>,
-        x: &Bound<'_, PyAny>,
-        y: &Bound<'_, PyAny>,
-        heading: &Bound<'_, PyAny>,
-        speed: &Bound<'_, PyAny>,
-        accel: &Bound<'_, PyAny>,
-        steer: &Bound<'_, PyAny>,
-        interval: Option<&Bound<'_, PyAny>>,
-    ) -> PyResult<()> {
-        let interval = args::interval(interval)?;
-        let (mut x, mut y) = (column_mut(x, "x")?, column_mut(y, "y")?);
-        let (mut h, mut v) = (column_mut(heading, "heading")?, column_mut(speed, "speed")?);
-        let (a, d) = (column(accel, "accel")?, column(steer, "steer")?);
-        let (xs, ys, hs, vs) = (
-            x.as_slice_mut()?,
-            y.as_slice_mut()?,
-            h.as_slice_mut()?,
-            v.as_slice_mut()?,
-        );
-        let (acc, st) = (a.as_slice()?, d.as_slice()?);
-        check_lengths(&[
-            ("x", xs.len()),
-            ("y", ys.len()),
-            ("heading", hs.len()),
-            ("speed", vs.len()),
-            ("accel", acc.len()),
-            ("steer", st.len()),
-        ])?;
-        let model = &self.model;
-        // The Rust structure-of-arrays batch (vectorized, bit-identical to `step`), in place.
-        let mut batch = KinematicBatch::new([xs, ys, hs, vs]);
-        let actions = ActionColumns::new(acc, st);
-        py.detach(|| batch_step!(model, &mut batch, actions, interval))
-            .map_err(|e| PyValueError::new_err(e.to_string()))
+    step_batch(x, y, heading, speed; accel, steer) -> KinematicBatch::new,
+        |e| PyValueError::new_err(e.to_string());
+    get {
+        /// Distance from the reference point to the front axle, m.
+        lf: f64 = lf,
+        /// Distance from the reference point to the rear axle, m.
+        lr: f64 = lr,
+        /// The grip limit's friction coefficient (the yaw rate capped at `mu g / v`), or None.
+        mu: Option<f64> = mu,
     }
 
-    /// Distance from the reference point to the front axle, m.
-    #[getter]
-    fn lf(&self) -> f64 {
-        self.model.params().lf
-    }
-    /// Distance from the reference point to the rear axle, m.
-    #[getter]
-    fn lr(&self) -> f64 {
-        self.model.params().lr
-    }
     /// `lf + lr`, m.
     #[getter]
     fn wheel_base(&self) -> f64 {
         self.model.params().wheel_base()
-    }
-    /// The grip limit's friction coefficient (the yaw rate capped at `mu g / v`), or None.
-    #[getter]
-    fn mu(&self) -> Option<f64> {
-        self.model.params().mu
     }
 });
 
@@ -542,157 +553,27 @@ pub struct PySingleTrackDynamics {
 static DYNAMICS_STEP: Signature<3, 1> =
     Signature::new("SingleTrackDynamics.step()", VEHICLE_STEP, ["interval"]);
 
-model_class!(vehicle PySingleTrackDynamics {
-    #[new]
-    #[pyo3(signature = (lf, lr, mass, mass_height, mu=None, friction_ellipse=None, I_z=None,
-                        cf=None, cr=None, steer_range=None, speed_range=None, accel_range=None,
-                        interval=None, delta_t=None, backend="rk4"),
-           text_signature = "(lf, lr, mass, mass_height, mu=0.7, friction_ellipse=False, I_z=1500, cf=20.89, cr=20.89, steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None, backend=\"rk4\")")]
-    #[allow(non_snake_case, clippy::too_many_arguments)]
-    fn py_new(
-        lf: &Bound<'_, PyAny>,
-        lr: &Bound<'_, PyAny>,
-        mass: &Bound<'_, PyAny>,
-        mass_height: &Bound<'_, PyAny>,
-        mu: Option<&Bound<'_, PyAny>>,
-        friction_ellipse: Option<&Bound<'_, PyAny>>,
-        I_z: Option<&Bound<'_, PyAny>>,
-        cf: Option<&Bound<'_, PyAny>>,
-        cr: Option<&Bound<'_, PyAny>>,
-        steer_range: Option<&Bound<'_, PyAny>>,
-        speed_range: Option<&Bound<'_, PyAny>>,
-        accel_range: Option<&Bound<'_, PyAny>>,
-        interval: Option<&Bound<'_, PyAny>>,
-        delta_t: Option<&Bound<'_, PyAny>>,
-        backend: &str,
-    ) -> PyResult<Self> {
-        let params: SingleTrackDynamicsParams = params::build(vec![
-            ("lf", params::arg(Some(lf), "lf")?),
-            ("lr", params::arg(Some(lr), "lr")?),
-            ("mass", params::arg(Some(mass), "mass")?),
-            ("mass_height", params::arg(Some(mass_height), "mass_height")?),
-            ("mu", params::arg(mu, "mu")?),
-            ("friction_ellipse", params::arg(friction_ellipse, "friction_ellipse")?),
-            ("I_z", params::arg(I_z, "I_z")?),
-            ("cf", params::arg(cf, "cf")?),
-            ("cr", params::arg(cr, "cr")?),
-            ("steer_range", params::arg(steer_range, "steer_range")?),
-            ("speed_range", params::arg(speed_range, "speed_range")?),
-            ("accel_range", params::arg(accel_range, "accel_range")?),
-            ("interval", params::arg(interval, "interval")?),
-            ("delta_t", params::arg(delta_t, "delta_t")?),
-            ("backend", Some(params::Arg::Str(backend.to_owned()))),
-        ])?;
-        new_model(params).map(|model| Self { model })
-    }
-
-
+model_class!(chassis
     /// `step(state, accel, delta, interval=None) -> (State, accel, delta)`.
-    #[pyo3(signature = (*args, **kwargs), text_signature = "($self, state, accel, delta, interval=None)")]
-    fn step(
-        &self,
-        args: &Bound<'_, PyTuple>,
-        kwargs: Option<&Bound<'_, PyDict>>,
-    ) -> PyResult<(PyState, f64, f64)> {
-        vehicle_step(&self.model, &DYNAMICS_STEP, args, kwargs)
-    }
-
+    step = DYNAMICS_STEP, PySingleTrackDynamics {
+    new(lf, lr, mass, mass_height; mu, friction_ellipse, I_z, cf, cr, steer_range, speed_range,
+        accel_range, interval, delta_t; backend = "rk4")
+        -> SingleTrackDynamicsParams,
+        text_signature = "(lf, lr, mass, mass_height, mu=0.7, friction_ellipse=False, I_z=1500, cf=20.89, cr=20.89, steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None, backend=\"rk4\")";
     /// `step_batch(x, y, heading, speed, yaw_rate, slip_angle, accel, steer, interval=None)`:
     /// steps every agent in place (float64 numpy arrays; `accel`, `steer` are read). The yaw
     /// rate and slip angle are always carried (a scalar `State` may leave them None).
-    #[pyo3(signature = (x, y, heading, speed, yaw_rate, slip_angle, accel, steer, interval=None))]
-    fn step_batch(
-        &self,
-        py: Python<'_>,
-        x: &Bound<'_, PyAny>,
-        y: &Bound<'_, PyAny>,
-        heading: &Bound<'_, PyAny>,
-        speed: &Bound<'_, PyAny>,
-        yaw_rate: &Bound<'_, PyAny>,
-        slip_angle: &Bound<'_, PyAny>,
-        accel: &Bound<'_, PyAny>,
-        steer: &Bound<'_, PyAny>,
-        interval: Option<&Bound<'_, PyAny>>,
-    ) -> PyResult<()> {
-        let interval = args::interval(interval)?;
-        let (mut x, mut y) = (column_mut(x, "x")?, column_mut(y, "y")?);
-        let (mut h, mut v) = (column_mut(heading, "heading")?, column_mut(speed, "speed")?);
-        let (mut r, mut b) = (
-            column_mut(yaw_rate, "yaw_rate")?,
-            column_mut(slip_angle, "slip_angle")?,
-        );
-        let (a, d) = (column(accel, "accel")?, column(steer, "steer")?);
-        let (xs, ys, hs, vs) = (
-            x.as_slice_mut()?,
-            y.as_slice_mut()?,
-            h.as_slice_mut()?,
-            v.as_slice_mut()?,
-        );
-        let (rs, bs) = (r.as_slice_mut()?, b.as_slice_mut()?);
-        let (acc, st) = (a.as_slice()?, d.as_slice()?);
-        check_lengths(&[
-            ("x", xs.len()),
-            ("y", ys.len()),
-            ("heading", hs.len()),
-            ("speed", vs.len()),
-            ("yaw_rate", rs.len()),
-            ("slip_angle", bs.len()),
-            ("accel", acc.len()),
-            ("steer", st.len()),
-        ])?;
-        let model = &self.model;
-        // The Rust structure-of-arrays batch (vectorized, bit-identical to `step`), in place.
-        let mut batch = DynamicBatch::new([xs, ys, hs, vs, rs, bs]);
-        let actions = ActionColumns::new(acc, st);
-        py.detach(|| batch_step!(model, &mut batch, actions, interval))
-            .map_err(|e| PyValueError::new_err(e.to_string()))
-    }
-
-    /// Distance from the centre of gravity to the front axle, m.
-    #[getter]
-    fn lf(&self) -> f64 {
-        self.model.params().lf
-    }
-    /// Distance from the centre of gravity to the rear axle, m.
-    #[getter]
-    fn lr(&self) -> f64 {
-        self.model.params().lr
-    }
-    /// Mass, kg.
-    #[getter]
-    fn mass(&self) -> f64 {
-        self.model.params().mass
-    }
-    /// Height of the centre of gravity, m.
-    #[getter]
-    fn mass_height(&self) -> f64 {
-        self.model.params().mass_height
-    }
-    /// Friction coefficient.
-    #[getter]
-    fn mu(&self) -> f64 {
-        self.model.params().mu
-    }
-    /// Whether the lateral grip follows the friction ellipse (0.1.9's `friction_ellipse`).
-    #[getter]
-    fn friction_ellipse(&self) -> bool {
-        self.model.params().friction_ellipse
-    }
-    /// Yaw moment of inertia, kg·m².
-    #[getter]
-    #[allow(non_snake_case)]
-    fn I_z(&self) -> f64 {
-        self.model.params().i_z
-    }
-    /// Front cornering stiffness per unit load, 1/rad.
-    #[getter]
-    fn cf(&self) -> f64 {
-        self.model.params().cf
-    }
-    /// Rear cornering stiffness per unit load, 1/rad.
-    #[getter]
-    fn cr(&self) -> f64 {
-        self.model.params().cr
+    step_batch(x, y, heading, speed, yaw_rate, slip_angle; accel, steer) -> DynamicBatch::new,
+        |e| PyValueError::new_err(e.to_string());
+    get {
+        /// Friction coefficient.
+        mu: f64 = mu,
+        /// Whether the lateral grip follows the friction ellipse (0.1.9's `friction_ellipse`).
+        friction_ellipse: bool = friction_ellipse,
+        /// Front cornering stiffness per unit load, 1/rad.
+        cf: f64 = cf,
+        /// Rear cornering stiffness per unit load, 1/rad.
+        cr: f64 = cr,
     }
 });
 
@@ -763,52 +644,27 @@ fn drift_batch_error(error: Error) -> PyErr {
     value_error(&error)
 }
 
-model_class!(vehicle PySingleTrackDrift {
-    #[new]
-    #[pyo3(signature = (lf, lr, mass, mass_height, radius=None, T_sb=None, T_se=None, tire=None,
-                        I_z=None, I_yw=None, steer_range=None, speed_range=None,
-                        accel_range=None, interval=None, delta_t=None, backend="rk4"),
-           text_signature = "(lf, lr, mass, mass_height, radius=0.344, T_sb=0.76, T_se=1, tire=None, I_z=1500, I_yw=1.7, steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None, backend=\"rk4\")")]
-    #[allow(non_snake_case)]
-    fn py_new(
-        lf: &Bound<'_, PyAny>,
-        lr: &Bound<'_, PyAny>,
-        mass: &Bound<'_, PyAny>,
-        mass_height: &Bound<'_, PyAny>,
-        radius: Option<&Bound<'_, PyAny>>,
-        T_sb: Option<&Bound<'_, PyAny>>,
-        T_se: Option<&Bound<'_, PyAny>>,
-        tire: Option<&Bound<'_, PyAny>>,
-        I_z: Option<&Bound<'_, PyAny>>,
-        I_yw: Option<&Bound<'_, PyAny>>,
-        steer_range: Option<&Bound<'_, PyAny>>,
-        speed_range: Option<&Bound<'_, PyAny>>,
-        accel_range: Option<&Bound<'_, PyAny>>,
-        interval: Option<&Bound<'_, PyAny>>,
-        delta_t: Option<&Bound<'_, PyAny>>,
-        backend: &str,
-    ) -> PyResult<Self> {
-        let params: SingleTrackDriftParams = params::build(vec![
-            ("lf", params::arg(Some(lf), "lf")?),
-            ("lr", params::arg(Some(lr), "lr")?),
-            ("mass", params::arg(Some(mass), "mass")?),
-            ("mass_height", params::arg(Some(mass_height), "mass_height")?),
-            ("radius", params::arg(radius, "radius")?),
-            ("T_sb", params::arg(T_sb, "T_sb")?),
-            ("T_se", params::arg(T_se, "T_se")?),
-            ("tire", tire_arg(tire)?),
-            ("I_z", params::arg(I_z, "I_z")?),
-            ("I_yw", params::arg(I_yw, "I_yw")?),
-            ("steer_range", params::arg(steer_range, "steer_range")?),
-            ("speed_range", params::arg(speed_range, "speed_range")?),
-            ("accel_range", params::arg(accel_range, "accel_range")?),
-            ("interval", params::arg(interval, "interval")?),
-            ("delta_t", params::arg(delta_t, "delta_t")?),
-            ("backend", Some(params::Arg::Str(backend.to_owned()))),
-        ])?;
-        new_model(params).map(|model| Self { model })
+model_class!(chassis PySingleTrackDrift {
+    new(lf, lr, mass, mass_height; radius, T_sb, T_se, tire: tire_arg, I_z, I_yw, steer_range,
+        speed_range, accel_range, interval, delta_t; backend = "rk4")
+        -> SingleTrackDriftParams,
+        text_signature = "(lf, lr, mass, mass_height, radius=0.344, T_sb=0.76, T_se=1, tire=None, I_z=1500, I_yw=1.7, steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None, backend=\"rk4\")";
+    /// `step_batch(x, y, heading, speed, yaw_rate, slip_angle, omega_wf, omega_wr, accel,
+    /// steer, interval=None)`: steps every agent in place (float64 numpy arrays; `accel`,
+    /// `steer` are read). Each agent's result is the one `step` gives it with these wheel
+    /// speeds.
+    step_batch(x, y, heading, speed, yaw_rate, slip_angle, omega_wf, omega_wr; accel, steer)
+        -> DriftBatch::new, drift_batch_error;
+    get {
+        /// Wheel radius, m.
+        radius: f64 = radius,
+        /// Front share of the brake torque.
+        T_sb: f64 = t_sb,
+        /// Front share of the engine torque.
+        T_se: f64 = t_se,
+        /// Wheel moment of inertia, kg·m².
+        I_yw: f64 = i_yw,
     }
-
 
     /// `step(state, omega_wf, omega_wr, accel, delta, interval=None) -> (State, omega_wf,
     /// omega_wr, accel, delta)`: the wheel speeds (rad/s) are given and returned as in the
@@ -853,117 +709,5 @@ model_class!(vehicle PySingleTrackDrift {
         .map_err(|e| value_error(&e))?;
         let (state, wf, wr, a, d) = step.into_tuple();
         Ok((PyState::new(state), wf, wr, a, d))
-    }
-
-    /// `step_batch(x, y, heading, speed, yaw_rate, slip_angle, omega_wf, omega_wr, accel,
-    /// steer, interval=None)`: steps every agent in place (float64 numpy arrays; `accel`,
-    /// `steer` are read). Each agent's result is the one `step` gives it with these wheel
-    /// speeds.
-    #[pyo3(signature = (x, y, heading, speed, yaw_rate, slip_angle, omega_wf, omega_wr, accel,
-                        steer, interval=None))]
-    fn step_batch(
-        &self,
-        py: Python<'_>,
-        x: &Bound<'_, PyAny>,
-        y: &Bound<'_, PyAny>,
-        heading: &Bound<'_, PyAny>,
-        speed: &Bound<'_, PyAny>,
-        yaw_rate: &Bound<'_, PyAny>,
-        slip_angle: &Bound<'_, PyAny>,
-        omega_wf: &Bound<'_, PyAny>,
-        omega_wr: &Bound<'_, PyAny>,
-        accel: &Bound<'_, PyAny>,
-        steer: &Bound<'_, PyAny>,
-        interval: Option<&Bound<'_, PyAny>>,
-    ) -> PyResult<()> {
-        let interval = args::interval(interval)?;
-        let (mut x, mut y) = (column_mut(x, "x")?, column_mut(y, "y")?);
-        let (mut h, mut v) = (column_mut(heading, "heading")?, column_mut(speed, "speed")?);
-        let (mut r, mut b) = (
-            column_mut(yaw_rate, "yaw_rate")?,
-            column_mut(slip_angle, "slip_angle")?,
-        );
-        let (mut wf, mut wr) = (
-            column_mut(omega_wf, "omega_wf")?,
-            column_mut(omega_wr, "omega_wr")?,
-        );
-        let (a, d) = (column(accel, "accel")?, column(steer, "steer")?);
-        let (xs, ys, hs, vs) = (
-            x.as_slice_mut()?,
-            y.as_slice_mut()?,
-            h.as_slice_mut()?,
-            v.as_slice_mut()?,
-        );
-        let (rs, bs) = (r.as_slice_mut()?, b.as_slice_mut()?);
-        let (fs, qs) = (wf.as_slice_mut()?, wr.as_slice_mut()?);
-        let (acc, st) = (a.as_slice()?, d.as_slice()?);
-        check_lengths(&[
-            ("x", xs.len()),
-            ("y", ys.len()),
-            ("heading", hs.len()),
-            ("speed", vs.len()),
-            ("yaw_rate", rs.len()),
-            ("slip_angle", bs.len()),
-            ("omega_wf", fs.len()),
-            ("omega_wr", qs.len()),
-            ("accel", acc.len()),
-            ("steer", st.len()),
-        ])?;
-        let model = &self.model;
-        // The Rust structure-of-arrays batch (bit-identical to `step`), in place.
-        let mut batch = DriftBatch::new([xs, ys, hs, vs, rs, bs, fs, qs]);
-        let actions = ActionColumns::new(acc, st);
-        py.detach(|| batch_step!(model, &mut batch, actions, interval))
-            .map_err(drift_batch_error)
-    }
-
-    /// Distance from the centre of gravity to the front axle, m.
-    #[getter]
-    fn lf(&self) -> f64 {
-        self.model.params().lf
-    }
-    /// Distance from the centre of gravity to the rear axle, m.
-    #[getter]
-    fn lr(&self) -> f64 {
-        self.model.params().lr
-    }
-    /// Mass, kg.
-    #[getter]
-    fn mass(&self) -> f64 {
-        self.model.params().mass
-    }
-    /// Height of the centre of gravity, m.
-    #[getter]
-    fn mass_height(&self) -> f64 {
-        self.model.params().mass_height
-    }
-    /// Wheel radius, m.
-    #[getter]
-    fn radius(&self) -> f64 {
-        self.model.params().radius
-    }
-    /// Front share of the brake torque.
-    #[getter]
-    #[allow(non_snake_case)]
-    fn T_sb(&self) -> f64 {
-        self.model.params().t_sb
-    }
-    /// Front share of the engine torque.
-    #[getter]
-    #[allow(non_snake_case)]
-    fn T_se(&self) -> f64 {
-        self.model.params().t_se
-    }
-    /// Yaw moment of inertia, kg·m².
-    #[getter]
-    #[allow(non_snake_case)]
-    fn I_z(&self) -> f64 {
-        self.model.params().i_z
-    }
-    /// Wheel moment of inertia, kg·m².
-    #[getter]
-    #[allow(non_snake_case)]
-    fn I_yw(&self) -> f64 {
-        self.model.params().i_yw
     }
 });

@@ -155,6 +155,34 @@ class _Vehicle(_Model):
 
     @property
     def steer_range(self) -> Optional[Tuple[float, float]]: ...
+    @property
+    def lf(self) -> float: ...
+    @property
+    def lr(self) -> float: ...
+
+class _Chassis(_Vehicle):
+    """What the single-track models with a mass (dynamic, drift) have besides (not a runtime
+    class)."""
+
+    @property
+    def mass(self) -> float: ...
+    @property
+    def mass_height(self) -> float: ...
+    @property
+    def I_z(self) -> float: ...
+
+class _Bicycle(_Vehicle):
+    """The ``step`` of the single-track models whose action is ``(accel, delta)``: kinematic,
+    dynamic (not a runtime class)."""
+
+    @overload
+    def step(
+        self, state: State, accel: SupportsFloat, delta: SupportsFloat, interval: Optional[SupportsIndex] = None
+    ) -> Tuple[State, float, float]: ...
+    @overload
+    def step(
+        self, state: Any, accel: SupportsFloat, delta: SupportsFloat, interval: Optional[SupportsIndex] = None
+    ) -> Tuple[Any, float, float]: ...
 
 @final
 class PointMass(_Model):
@@ -187,7 +215,7 @@ class PointMass(_Model):
     ) -> None: ...
 
 @final
-class SingleTrackKinematics(_Vehicle):
+class SingleTrackKinematics(_Bicycle):
     """The kinematic single-track bicycle (Kong et al.), backends ``"rk4"`` and ``"euler"``."""
 
     def __new__(
@@ -202,14 +230,6 @@ class SingleTrackKinematics(_Vehicle):
         delta_t: Optional[SupportsIndex] = None,
         backend: str = "rk4",
     ) -> Self: ...
-    @overload
-    def step(
-        self, state: State, accel: SupportsFloat, delta: SupportsFloat, interval: Optional[SupportsIndex] = None
-    ) -> Tuple[State, float, float]: ...
-    @overload
-    def step(
-        self, state: Any, accel: SupportsFloat, delta: SupportsFloat, interval: Optional[SupportsIndex] = None
-    ) -> Tuple[Any, float, float]: ...
     def step_batch(
         self,
         x: _Column,
@@ -221,16 +241,12 @@ class SingleTrackKinematics(_Vehicle):
         interval: Optional[SupportsIndex] = None,
     ) -> None: ...
     @property
-    def lf(self) -> float: ...
-    @property
-    def lr(self) -> float: ...
-    @property
     def wheel_base(self) -> float: ...
     @property
     def mu(self) -> Optional[float]: ...
 
 @final
-class SingleTrackDynamics(_Vehicle):
+class SingleTrackDynamics(_Chassis, _Bicycle):
     """The dynamic single-track model (CommonRoad ST), backends ``"rk4"`` and ``"euler"``."""
 
     def __new__(
@@ -251,14 +267,6 @@ class SingleTrackDynamics(_Vehicle):
         delta_t: Optional[SupportsIndex] = None,
         backend: str = "rk4",
     ) -> Self: ...
-    @overload
-    def step(
-        self, state: State, accel: SupportsFloat, delta: SupportsFloat, interval: Optional[SupportsIndex] = None
-    ) -> Tuple[State, float, float]: ...
-    @overload
-    def step(
-        self, state: Any, accel: SupportsFloat, delta: SupportsFloat, interval: Optional[SupportsIndex] = None
-    ) -> Tuple[Any, float, float]: ...
     def step_batch(
         self,
         x: _Column,
@@ -272,26 +280,16 @@ class SingleTrackDynamics(_Vehicle):
         interval: Optional[SupportsIndex] = None,
     ) -> None: ...
     @property
-    def lf(self) -> float: ...
-    @property
-    def lr(self) -> float: ...
-    @property
-    def mass(self) -> float: ...
-    @property
-    def mass_height(self) -> float: ...
-    @property
     def mu(self) -> float: ...
     @property
     def friction_ellipse(self) -> bool: ...
-    @property
-    def I_z(self) -> float: ...
     @property
     def cf(self) -> float: ...
     @property
     def cr(self) -> float: ...
 
 @final
-class SingleTrackDrift(_Vehicle):
+class SingleTrackDrift(_Chassis):
     """The single-track drift model (CommonRoad STD, Pacejka tires, wheel dynamics)."""
 
     def __new__(
@@ -348,20 +346,10 @@ class SingleTrackDrift(_Vehicle):
         interval: Optional[SupportsIndex] = None,
     ) -> None: ...
     @property
-    def lf(self) -> float: ...
-    @property
-    def lr(self) -> float: ...
-    @property
-    def mass(self) -> float: ...
-    @property
-    def mass_height(self) -> float: ...
-    @property
     def radius(self) -> float: ...
     @property
     def T_sb(self) -> float: ...
     @property
     def T_se(self) -> float: ...
-    @property
-    def I_z(self) -> float: ...
     @property
     def I_yw(self) -> float: ...
