@@ -23,7 +23,7 @@
 use std::collections::HashSet;
 use std::io::BufRead;
 
-use kinetics2d::state::{DVec2, State};
+use kinetics2d::state::State;
 
 use crate::CliError;
 use crate::scenario::{self, RecordedState, TrackId, TrackLine};
@@ -74,16 +74,7 @@ pub fn to_state(
     derive: Derive,
     field: &dyn Fn(&str) -> String,
 ) -> Result<(State, bool), CliError> {
-    let velocity = match (r.vx, r.vy) {
-        (Some(vx), Some(vy)) => Some(DVec2::new(vx, vy)),
-        (None, None) => None,
-        (Some(_), None) => {
-            return Err(CliError::new(field("vy"), "missing: vx and vy go together"));
-        }
-        (None, Some(_)) => {
-            return Err(CliError::new(field("vx"), "missing: vx and vy go together"));
-        }
-    };
+    let velocity = r.velocity(field)?;
     let missing = |name: &str| {
         CliError::new(
             field(name),
@@ -111,15 +102,7 @@ pub fn to_state(
     if let Some(v) = velocity {
         state.velocity = v;
     }
-    state.accel = r.accel.unwrap_or(0.0);
-    state.acceleration = DVec2::new(
-        state.accel * state.heading.cos(),
-        state.accel * state.heading.sin(),
-    );
-    state.yaw_rate = r.yaw_rate;
-    state.slip_angle = r.slip_angle;
-    state.omega_front = r.omega_front;
-    state.omega_rear = r.omega_rear;
+    let state = r.complete(state);
     state.validate().map_err(|e| {
         let name = match e {
             kinetics2d::state::Error::NonFinite { field, .. } => field,

@@ -94,6 +94,19 @@ pub struct ModelRun {
     pub verified: bool,
 }
 
+impl ModelRun {
+    /// The plot traces of `runs`: each run's states, labelled with its model's name.
+    #[must_use]
+    pub fn traces(runs: &[Self]) -> Vec<Trace<'_>> {
+        runs.iter()
+            .map(|r| Trace {
+                label: r.name,
+                states: &r.states,
+            })
+            .collect()
+    }
+}
+
 /// Runs the manoeuvre through `model`.
 ///
 /// # Errors
@@ -178,13 +191,7 @@ pub fn run_demo_with<W: Write, E: Write>(
             Err(err) => missing.push(format!("{}: {err}", spec.name())),
         }
     }
-    let traces: Vec<Trace<'_>> = runs
-        .iter()
-        .map(|r| Trace {
-            label: r.name,
-            states: &r.states,
-        })
-        .collect();
+    let traces = ModelRun::traces(&runs);
     let warning = plot::write_figure(
         plot_path,
         format,

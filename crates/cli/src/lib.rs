@@ -581,44 +581,30 @@ pub fn run_verify_reader<R: Read, W: Write, E: Write>(
             let settings = settings(None)?;
             let prepared = tracks::Prepared::new(&model, &settings, &mut warnings)?;
             let mut progress = stream_progress();
-            let valid = if format == InputFormat::Jsonl {
-                let mut source =
-                    dataset::JsonlReader::new(std::io::BufReader::new(reader), name, derive);
-                tracks::run(
-                    &model,
-                    &mut source,
-                    &prepared,
-                    options.summary_only,
-                    out,
-                    &mut progress,
-                    &position,
-                )?
+            let (mut jsonl, mut csv);
+            let source: &mut dyn dataset::TrackSource = if format == InputFormat::Jsonl {
+                jsonl = dataset::JsonlReader::new(std::io::BufReader::new(reader), name, derive);
+                &mut jsonl
             } else {
-                let mut source =
-                    dataset::CsvReader::new(reader, name, &columns, options.time_unit, derive)?;
-                tracks::run(
-                    &model,
-                    &mut source,
-                    &prepared,
-                    options.summary_only,
-                    out,
-                    &mut progress,
-                    &position,
-                )?
+                csv = dataset::CsvReader::new(reader, name, &columns, options.time_unit, derive)?;
+                &mut csv
             };
+            let valid = tracks::run(
+                &model,
+                source,
+                &prepared,
+                options.summary_only,
+                out,
+                &mut progress,
+                &position,
+            )?;
             progress.finish();
             warnings.extend(model.unchecked_notes());
             valid
         }
         InputFormat::Json | InputFormat::Auto => {
-            let mut bytes = Vec::new();
-            let mut reader = reader;
-            reader
-                .read_to_end(&mut bytes)
-                .map_err(|e| CliError::new(name, format!("cannot read: {e}")))?;
-            let file: VerifyFile = scenario::parse_document(&bytes)?;
-            drop(bytes);
-            let spec = match (from_file, file.model) {
+            let mut file: VerifyFile = scenario::read_document(reader, name)?;
+            let spec = match (from_file, file.model.take()) {
                 (Some((spec, _)), _) => spec,
                 (None, Some(model)) => scenario::parse_model(model)?,
                 (None, None) => {
@@ -631,20 +617,10 @@ pub fn run_verify_reader<R: Read, W: Write, E: Write>(
             let model = Model::build(&spec, &mut warnings)?;
             let settings = settings(file.noise)?;
             let prepared = tracks::Prepared::new(&model, &settings, &mut warnings)?;
-            let valid = match (file.states, file.tracks) {
-                (Some(_), Some(_)) => {
-                    return Err(CliError::new(
-                        "tracks",
-                        "give either `states` (one trajectory) or `tracks`, not both",
-                    ));
-                }
-                (None, None) => {
-                    return Err(CliError::new(
-                        "states",
-                        "missing: the file has neither `states` nor `tracks`",
-                    ));
-                }
-                (None, Some(list)) => {
+            let recorded =
+                file.take_recorded("give either `states` (one trajectory) or `tracks`, not both")?;
+            let valid = match recorded {
+                scenario::Recorded::Tracks(list) => {
                     if file.initial_state.is_some() {
                         return Err(CliError::new(
                             "initial_state",
@@ -654,11 +630,6 @@ pub fn run_verify_reader<R: Read, W: Write, E: Write>(
                     if list.is_empty() {
                         return Err(CliError::new("tracks", "must hold at least one track"));
                     }
-                    let list = list
-                        .into_iter()
-                        .enumerate()
-                        .map(|(i, t)| (t.id, format!("tracks[{i}].states"), t.states))
-                        .collect();
                     let mut source = dataset::DocumentTracks::new(list, derive);
                     let mut progress = Progress::hidden();
                     tracks::run(
@@ -671,7 +642,7 @@ pub fn run_verify_reader<R: Read, W: Write, E: Write>(
                         &|| 0,
                     )?
                 }
-                (Some(states), None) => verify_one(
+                scenario::Recorded::States(states) => verify_one(
                     &model,
                     file.initial_state.as_ref(),
                     &states,

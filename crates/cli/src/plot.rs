@@ -515,6 +515,30 @@ impl Svg {
         polyline(&mut self.body, points, colour, dash);
     }
 
+    /// The grid line, tick mark and label of each of `ticks` whose pixel `to_px(t)` lies in
+    /// `span` (with half a pixel of slack): `at(pixel)` gives the grid line's two ends, the
+    /// tick mark's two ends and the label's point (the label anchored there by `anchor`).
+    fn axis_ticks(
+        &mut self,
+        ticks: &[f64],
+        to_px: impl Fn(f64) -> f64,
+        span: (f64, f64),
+        anchor: &str,
+        at: impl Fn(f64) -> [(f64, f64); 5],
+    ) {
+        let step = ticks.get(1).map_or(1.0, |t| t - ticks[0]);
+        for &t in ticks {
+            let p = to_px(t);
+            if !(span.0 - 0.5..=span.1 + 0.5).contains(&p) {
+                continue;
+            }
+            let [grid_from, grid_to, mark_from, mark_to, label] = at(p);
+            self.line(grid_from, grid_to, "#e4e4e4", 1.0);
+            self.line(mark_from, mark_to, "#333", 1.0);
+            self.text(label.0, label.1, &tick_label(t, step), anchor, 12.0, 0.0);
+        }
+    }
+
     /// A panel: grid, tick labels, the series (trace `i` in [`style`]`(i)`, clipped to the
     /// panel), then `extra` (markers) inside the clip, the frame, title and axis labels.
     fn panel(
@@ -549,40 +573,24 @@ impl Svg {
             rect.top + rect.height,
         );
         // Grid and tick labels.
-        let x_step = x_ticks.get(1).map_or(1.0, |t| t - x_ticks[0]);
-        for &t in &x_ticks {
-            let x = px(t);
-            if !(left - 0.5..=right + 0.5).contains(&x) {
-                continue;
-            }
-            self.line((x, top), (x, bottom), "#e4e4e4", 1.0);
-            self.line((x, bottom), (x, bottom + 5.0), "#333", 1.0);
-            self.text(
-                x,
-                bottom + 19.0,
-                &tick_label(t, x_step),
-                "middle",
-                12.0,
-                0.0,
-            );
-        }
-        let y_step = y_ticks.get(1).map_or(1.0, |t| t - y_ticks[0]);
-        for &t in &y_ticks {
-            let y = py(t);
-            if !(top - 0.5..=bottom + 0.5).contains(&y) {
-                continue;
-            }
-            self.line((left, y), (right, y), "#e4e4e4", 1.0);
-            self.line((left - 5.0, y), (left, y), "#333", 1.0);
-            self.text(
-                left - 8.0,
-                y + 4.0,
-                &tick_label(t, y_step),
-                "end",
-                12.0,
-                0.0,
-            );
-        }
+        self.axis_ticks(&x_ticks, px, (left, right), "middle", |x| {
+            [
+                (x, top),
+                (x, bottom),
+                (x, bottom),
+                (x, bottom + 5.0),
+                (x, bottom + 19.0),
+            ]
+        });
+        self.axis_ticks(&y_ticks, py, (top, bottom), "end", |y| {
+            [
+                (left, y),
+                (right, y),
+                (left - 5.0, y),
+                (left, y),
+                (left - 8.0, y + 4.0),
+            ]
+        });
         // Data, clipped to the panel.
         let _ = write!(
             self.body,

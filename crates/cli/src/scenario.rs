@@ -139,41 +139,93 @@ impl<'de> Deserialize<'de> for ActionInput {
     }
 }
 
-/// A state as written in `initial_state` and `states` (the shape `simulate` prints).
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct StateInput {
-    /// ms, a whole number.
-    pub frame: Millis,
-    /// m.
-    pub x: f64,
-    /// m.
-    pub y: f64,
-    /// rad.
-    pub heading: f64,
-    /// m/s (signed for the single-track models).
-    pub speed: f64,
-    /// m/s; with `vy`, the velocity vector (default: `speed` along `heading`).
-    #[serde(default)]
-    pub vx: Option<f64>,
-    /// m/s; see `vx`.
-    #[serde(default)]
-    pub vy: Option<f64>,
-    /// m/s² (what the step that produced the state applied; default 0).
-    #[serde(default)]
-    pub accel: Option<f64>,
-    /// rad/s.
-    #[serde(default)]
-    pub yaw_rate: Option<f64>,
-    /// rad.
-    #[serde(default)]
-    pub slip_angle: Option<f64>,
-    /// rad/s (drift model).
-    #[serde(default)]
-    pub omega_front: Option<f64>,
-    /// rad/s (drift model).
-    #[serde(default)]
-    pub omega_rear: Option<f64>,
+/// A state struct of the input files: `frame`, `x`, `y`, the fields given, then the optional
+/// velocity, acceleration, yaw rate, slip angle and wheel speeds that every state input shares
+/// (serde's `flatten` does not go with `deny_unknown_fields`), and the two conversions of those
+/// shared fields.
+macro_rules! state_input {
+    (
+        $(#[$meta:meta])*
+        pub struct $name:ident { $($(#[$fmeta:meta])* pub $field:ident: $ty:ty,)* }
+    ) => {
+        $(#[$meta])*
+        #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+        #[serde(deny_unknown_fields)]
+        pub struct $name {
+            /// ms, a whole number.
+            pub frame: Millis,
+            /// m.
+            pub x: f64,
+            /// m.
+            pub y: f64,
+            $($(#[$fmeta])* pub $field: $ty,)*
+            /// m/s; with `vy`, the velocity vector (default: `speed` along `heading`).
+            #[serde(default)]
+            pub vx: Option<f64>,
+            /// m/s; see `vx`.
+            #[serde(default)]
+            pub vy: Option<f64>,
+            /// m/s² (what the step that produced the state applied; default 0).
+            #[serde(default)]
+            pub accel: Option<f64>,
+            /// rad/s.
+            #[serde(default)]
+            pub yaw_rate: Option<f64>,
+            /// rad.
+            #[serde(default)]
+            pub slip_angle: Option<f64>,
+            /// rad/s (drift model).
+            #[serde(default)]
+            pub omega_front: Option<f64>,
+            /// rad/s (drift model).
+            #[serde(default)]
+            pub omega_rear: Option<f64>,
+        }
+
+        impl $name {
+            /// The velocity `(vx, vy)`, or None when neither is given.
+            ///
+            /// # Errors
+            /// A [`CliError`] at `field("vy")` (or `vx`) when only one of them is given.
+            pub fn velocity(
+                &self,
+                field: &dyn Fn(&str) -> String,
+            ) -> Result<Option<DVec2>, CliError> {
+                let missing = |name| CliError::new(field(name), "missing: vx and vy go together");
+                match (self.vx, self.vy) {
+                    (Some(vx), Some(vy)) => Ok(Some(DVec2::new(vx, vy))),
+                    (None, None) => Ok(None),
+                    (Some(_), None) => Err(missing("vy")),
+                    (None, Some(_)) => Err(missing("vx")),
+                }
+            }
+
+            /// `state` with this input's acceleration (along the heading, default 0), yaw rate,
+            /// slip angle and wheel speeds.
+            pub fn complete(&self, mut state: State) -> State {
+                state.accel = self.accel.unwrap_or(0.0);
+                state.acceleration = DVec2::new(
+                    state.accel * state.heading.cos(),
+                    state.accel * state.heading.sin(),
+                );
+                state.yaw_rate = self.yaw_rate;
+                state.slip_angle = self.slip_angle;
+                state.omega_front = self.omega_front;
+                state.omega_rear = self.omega_rear;
+                state
+            }
+        }
+    };
+}
+
+state_input! {
+    /// A state as written in `initial_state` and `states` (the shape `simulate` prints).
+    pub struct StateInput {
+        /// rad.
+        pub heading: f64,
+        /// m/s (signed for the single-track models).
+        pub speed: f64,
+    }
 }
 
 impl StateInput {
@@ -183,74 +235,25 @@ impl StateInput {
     /// A [`CliError`] at `{path}.vx` or `{path}.vy`.
     pub fn to_state(&self, path: &str) -> Result<State, CliError> {
         let mut state = State::new(self.frame.0, self.x, self.y, self.heading, self.speed);
-        match (self.vx, self.vy) {
-            (Some(vx), Some(vy)) => state.velocity = DVec2::new(vx, vy),
-            (None, None) => {}
-            (Some(_), None) => {
-                return Err(CliError::new(
-                    format!("{path}.vy"),
-                    "missing: vx and vy go together",
-                ));
-            }
-            (None, Some(_)) => {
-                return Err(CliError::new(
-                    format!("{path}.vx"),
-                    "missing: vx and vy go together",
-                ));
-            }
+        if let Some(v) = self.velocity(&|name| format!("{path}.{name}"))? {
+            state.velocity = v;
         }
-        state.accel = self.accel.unwrap_or(0.0);
-        state.acceleration = DVec2::new(
-            state.accel * state.heading.cos(),
-            state.accel * state.heading.sin(),
-        );
-        state.yaw_rate = self.yaw_rate;
-        state.slip_angle = self.slip_angle;
-        state.omega_front = self.omega_front;
-        state.omega_rear = self.omega_rear;
-        Ok(state)
+        Ok(self.complete(state))
     }
 }
 
-/// A recorded state of `verify`: the shape of [`StateInput`], with `heading` and `speed`
-/// optional (made from `vx`, `vy` where those are given, or from the positions with
-/// `--derive`; [`crate::dataset`]).
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RecordedState {
-    /// ms, a whole number.
-    pub frame: Millis,
-    /// m.
-    pub x: f64,
-    /// m.
-    pub y: f64,
-    /// rad (default: the direction of `vx`, `vy`).
-    #[serde(default)]
-    pub heading: Option<f64>,
-    /// m/s (default: the norm of `vx`, `vy`).
-    #[serde(default)]
-    pub speed: Option<f64>,
-    /// m/s; with `vy`, the velocity vector (default: `speed` along `heading`).
-    #[serde(default)]
-    pub vx: Option<f64>,
-    /// m/s; see `vx`.
-    #[serde(default)]
-    pub vy: Option<f64>,
-    /// m/s².
-    #[serde(default)]
-    pub accel: Option<f64>,
-    /// rad/s.
-    #[serde(default)]
-    pub yaw_rate: Option<f64>,
-    /// rad.
-    #[serde(default)]
-    pub slip_angle: Option<f64>,
-    /// rad/s (drift model).
-    #[serde(default)]
-    pub omega_front: Option<f64>,
-    /// rad/s (drift model).
-    #[serde(default)]
-    pub omega_rear: Option<f64>,
+state_input! {
+    /// A recorded state of `verify`: the shape of [`StateInput`], with `heading` and `speed`
+    /// optional (made from `vx`, `vy` where those are given, or from the positions with
+    /// `--derive`; [`crate::dataset`]).
+    pub struct RecordedState {
+        /// rad (default: the direction of `vx`, `vy`).
+        #[serde(default)]
+        pub heading: Option<f64>,
+        /// m/s (default: the norm of `vx`, `vy`).
+        #[serde(default)]
+        pub speed: Option<f64>,
+    }
 }
 
 /// A track's id as a dataset gives it: a whole number or a string, printed back as given.
@@ -369,6 +372,41 @@ pub struct VerifyFile {
     /// used: verification infers what each transition needs.
     #[serde(default)]
     pub applied_actions: Option<Vec<Pair>>,
+}
+
+/// The recorded states of a [`VerifyFile`]: one trajectory or many tracks.
+#[derive(Debug)]
+pub enum Recorded {
+    /// `states` (one trajectory).
+    States(Vec<RecordedState>),
+    /// `tracks`: each track's id, the path of its states for errors (`tracks[i].states`) and
+    /// its states.
+    Tracks(Vec<(TrackId, String, Vec<RecordedState>)>),
+}
+
+impl VerifyFile {
+    /// The file's `states` or `tracks`, taken out of it.
+    ///
+    /// # Errors
+    /// A [`CliError`] at `tracks` (with the message `both`) when the file has both, at `states`
+    /// when it has neither.
+    pub fn take_recorded(&mut self, both: &str) -> Result<Recorded, CliError> {
+        match (self.states.take(), self.tracks.take()) {
+            (Some(_), Some(_)) => Err(CliError::new("tracks", both)),
+            (None, None) => Err(CliError::new(
+                "states",
+                "missing: the file has neither `states` nor `tracks`",
+            )),
+            (Some(states), None) => Ok(Recorded::States(states)),
+            (None, Some(tracks)) => Ok(Recorded::Tracks(
+                tracks
+                    .into_iter()
+                    .enumerate()
+                    .map(|(i, t)| (t.id, format!("tracks[{i}].states"), t.states))
+                    .collect(),
+            )),
+        }
+    }
 }
 
 /// A file `plot` draws: a `simulate` output or a verify-style file of states.
@@ -505,6 +543,21 @@ pub fn parse_document<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, CliError> 
     de.end()
         .map_err(|e| CliError::new("input", e.to_string()))?;
     Ok(value)
+}
+
+/// Reads the whole of `reader` and parses it as a document ([`parse_document`]).
+///
+/// # Errors
+/// A [`CliError`] at `name` when it cannot be read, else as [`parse_document`].
+pub fn read_document<T: DeserializeOwned>(
+    mut reader: impl std::io::Read,
+    name: &str,
+) -> Result<T, CliError> {
+    let mut bytes = Vec::new();
+    reader
+        .read_to_end(&mut bytes)
+        .map_err(|e| CliError::new(name, format!("cannot read: {e}")))?;
+    parse_document(&bytes)
 }
 
 /// Parses one JSON object from `text` (a line of JSON Lines), naming the field of any error

@@ -28,7 +28,7 @@ use kinetics2d::verify::{fold_angle, heading_change};
 use crate::dataset::{
     self, ColumnMap, CsvReader, Derive, DocumentTracks, JsonlReader, TimeUnit, TrackSource,
 };
-use crate::scenario::{self, TrackId, VerifyFile};
+use crate::scenario::{self, Recorded, TrackId, VerifyFile};
 use crate::{CliError, InputFormat};
 
 /// Bins per decade of [`Quantiles`].
@@ -221,35 +221,14 @@ pub fn collect<R: std::io::Read>(input: R, options: &StatsOptions<'_>) -> Result
             )?)?;
         }
         InputFormat::Json | InputFormat::Auto => {
-            let mut bytes = Vec::new();
-            let mut input = input;
-            input
-                .read_to_end(&mut bytes)
-                .map_err(|e| CliError::new(name, format!("cannot read: {e}")))?;
-            let file: VerifyFile = scenario::parse_document(&bytes)?;
-            let list = match (file.states, file.tracks) {
-                (Some(states), None) => {
+            let mut file: VerifyFile = scenario::read_document(input, name)?;
+            let list = match file.take_recorded("give either `states` or `tracks`, not both")? {
+                Recorded::States(states) => {
                     let mut all: Vec<_> = file.initial_state.into_iter().collect();
                     all.extend(states);
                     vec![(TrackId::Text("states".into()), "states".to_owned(), all)]
                 }
-                (None, Some(tracks)) => tracks
-                    .into_iter()
-                    .enumerate()
-                    .map(|(i, t)| (t.id, format!("tracks[{i}].states"), t.states))
-                    .collect(),
-                (Some(_), Some(_)) => {
-                    return Err(CliError::new(
-                        "tracks",
-                        "give either `states` or `tracks`, not both",
-                    ));
-                }
-                (None, None) => {
-                    return Err(CliError::new(
-                        "states",
-                        "missing: the file has neither `states` nor `tracks`",
-                    ));
-                }
+                Recorded::Tracks(list) => list,
             };
             add(&mut DocumentTracks::new(list, derive))?;
         }

@@ -318,7 +318,7 @@ impl Serialize for SummaryOut<'_> {
 ///
 /// # Errors
 /// A [`CliError`] for bad input (at the line, row, column or field) or an output error.
-pub fn run<S: TrackSource, W: Write>(
+pub fn run<S: TrackSource + ?Sized, W: Write>(
     model: &Model,
     source: &mut S,
     prepared: &Prepared,

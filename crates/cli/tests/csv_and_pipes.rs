@@ -206,26 +206,15 @@ fn csv_action_errors_name_the_row_and_column(
 #[test]
 fn a_scenario_without_actions_needs_the_csv() {
     let out = common::simulate(KINEMATIC_NO_ACTIONS);
-    assert_eq!(out.code, Some(2), "{out:?}");
-    assert!(out.stderr.starts_with("error: actions: missing"), "{out:?}");
+    out.assert_usage_error("error: actions: missing");
     assert!(out.stderr.contains("--actions FILE.csv"), "{out:?}");
     let out = common::run(&["simulate", "-", "--actions", "-"], b"");
-    assert_eq!(out.code, Some(2), "{out:?}");
-    assert!(
-        out.stderr
-            .starts_with("error: --actions -: standard input is already read for FILE"),
-        "{out:?}"
-    );
+    out.assert_usage_error("error: --actions -: standard input is already read for FILE");
     let out = common::run(
         &["simulate", "-", "--actions", "/nonexistent/a.csv"],
         KINEMATIC.as_bytes(),
     );
-    assert_eq!(out.code, Some(2), "{out:?}");
-    assert!(
-        out.stderr
-            .starts_with("error: --actions /nonexistent/a.csv: cannot read"),
-        "{out:?}"
-    );
+    out.assert_usage_error("error: --actions /nonexistent/a.csv: cannot read");
 }
 
 #[test]
@@ -285,17 +274,11 @@ fn simulate_pipes_into_verify_with_its_own_model_and_ranges() {
     assert_eq!(out.code, Some(0), "{out:?}");
     assert!(out.stderr.contains("no speed_range"), "{out:?}");
     let out = common::shell("kinetics2d verify recorded.json", &dir);
-    assert_eq!(out.code, Some(2), "{out:?}");
-    assert!(out.stderr.starts_with("error: model: missing"), "{out:?}");
+    out.assert_usage_error("error: model: missing");
     assert!(out.stderr.contains("--model FILE"), "{out:?}");
     write(&dir, "nothing.json", r#"{"states": []}"#);
     let out = common::shell("kinetics2d verify --model nothing.json recorded.json", &dir);
-    assert_eq!(out.code, Some(2), "{out:?}");
-    assert!(
-        out.stderr
-            .starts_with("error: --model nothing.json: neither"),
-        "{out:?}"
-    );
+    out.assert_usage_error("error: --model nothing.json: neither");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -333,11 +316,7 @@ fn verify_checks_the_applied_actions_shape() {
             "states": [{"frame": 0, "x": 0, "y": 0, "heading": 0, "speed": 1}],
             "applied_actions": [[1, 2, 3]]}"#,
     );
-    assert_eq!(out.code, Some(2), "{out:?}");
-    assert!(
-        out.stderr.starts_with("error: applied_actions[0]: "),
-        "{out:?}"
-    );
+    out.assert_usage_error("error: applied_actions[0]: ");
 }
 
 #[test]

@@ -123,18 +123,21 @@ fn csv_seconds(tracks: &[(String, Vec<State>)]) -> String {
 
 const CSV_COLUMNS: &str = "id=track_id,time=t_s,x=px,y=py,vx=vx,vy=vy";
 
+/// The noise flags of the walkers' tracks: 0.05 for position, heading and speed.
+const NOISE_005: [&str; 6] = [
+    "--noise-position",
+    "0.05",
+    "--noise-heading",
+    "0.05",
+    "--noise-speed",
+    "0.05",
+];
+
 #[test]
 fn tracks_in_every_format_give_the_same_report() {
     let tracks = walks(40, 12, 0.05, 1);
     let model = write("walker-model.json", &format!(r#"{{"model": {WALKER}}}"#));
-    let noise = [
-        "--noise-position",
-        "0.05",
-        "--noise-heading",
-        "0.05",
-        "--noise-speed",
-        "0.05",
-    ];
+    let noise = NOISE_005;
     let doc = common::run(
         &["verify", "-"],
         tracks_doc(WALKER, &tracks, Some(0.05)).as_bytes(),
@@ -277,7 +280,7 @@ fn one_thread_and_two_give_the_same_bytes() {
     let text = jsonl(&tracks);
     let model = write("walker-model-threads.json", WALKER);
     let args = |threads: &'static str| {
-        vec![
+        let head = [
             "verify",
             "--model",
             model.as_str(),
@@ -285,14 +288,8 @@ fn one_thread_and_two_give_the_same_bytes() {
             "jsonl",
             "--threads",
             threads,
-            "--noise-position",
-            "0.05",
-            "--noise-heading",
-            "0.05",
-            "--noise-speed",
-            "0.05",
-            "-",
-        ]
+        ];
+        [&head[..], &NOISE_005, &["-"]].concat()
     };
     let one = common::run(&args("1"), text.as_bytes());
     let two = common::run(&args("2"), text.as_bytes());

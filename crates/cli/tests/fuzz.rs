@@ -379,6 +379,14 @@ fn states_are_finite(doc: &Value) -> bool {
     })
 }
 
+/// A refusal as the contract says: nothing on stdout, the error names a field, its message is
+/// one line.
+fn assert_clean_refusal(case: u64, text: &str, out: &[u8], e: &kinetics2d_cli::CliError) {
+    assert!(out.is_empty(), "case {case}: partial stdout for {text}");
+    assert!(!e.field.is_empty(), "case {case}: no field in {e:?}");
+    assert!(!e.message.contains('\n'), "case {case}: {e:?}");
+}
+
 /// `FUZZ_CASES` and `FUZZ_SEED` (environment) widen a local run, e.g.
 /// `FUZZ_CASES=50000 FUZZ_SEED=7 cargo test --release -p kinetics2d-cli --test fuzz`.
 fn setting(name: &str, default: u64) -> u64 {
@@ -466,9 +474,7 @@ fn random_scenarios_never_panic_and_answer_in_the_contract() {
                 }
             }
             Err(e) => {
-                assert!(out.is_empty(), "case {case}: partial stdout for {text}");
-                assert!(!e.field.is_empty(), "case {case}: no field in {e:?}");
-                assert!(!e.message.contains('\n'), "case {case}: {e:?}");
+                assert_clean_refusal(case, &text, &out, &e);
                 rejected += 1;
             }
         }
@@ -746,9 +752,7 @@ fn random_datasets_never_panic_and_answer_in_the_contract() {
                     !own || text.is_empty(),
                     "case {case} ({form:?}): own tracks refused: {e} for {text}"
                 );
-                assert!(out.is_empty(), "case {case}: partial stdout for {text}");
-                assert!(!e.field.is_empty(), "case {case}: no field in {e:?}");
-                assert!(!e.message.contains('\n'), "case {case}: {e:?}");
+                assert_clean_refusal(case, &text, &out, &e);
                 refused += 1;
             }
         }

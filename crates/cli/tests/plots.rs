@@ -360,13 +360,7 @@ fn demo_writes_a_png_into_a_png() {
     let runs =
         kinetics2d_cli::demo::run_demo(Vec::new(), &common::temp_path("demo-ref.svg")).unwrap();
     std::fs::remove_file(common::temp_path("demo-ref.svg")).unwrap();
-    let traces: Vec<Trace<'_>> = runs
-        .iter()
-        .map(|r| Trace {
-            label: r.name,
-            states: &r.states,
-        })
-        .collect();
+    let traces = kinetics2d_cli::demo::ModelRun::traces(&runs);
     let layout = Layout::new(&traces);
     assert_eq!(png.height(), layout.height.ceil() as u32);
     let map = PathMap::new(layout.path, &traces);
@@ -387,33 +381,19 @@ fn plot_refuses_a_scenario_and_names_the_file() {
         &["plot", "-", "-o", "/tmp/never-written.svg"],
         ARC.as_bytes(),
     );
-    assert_eq!(out.code, Some(2), "{out:?}");
-    assert!(
-        out.stderr.starts_with("error: FILE -: a scenario"),
-        "{out:?}"
-    );
+    out.assert_usage_error("error: FILE -: a scenario");
     assert!(out.stderr.contains("simulate FILE --plot PATH"), "{out:?}");
     let bad = r#"{"states": [{"frame": 0, "x": "a", "y": 0, "heading": 0, "speed": 1}]}"#;
     let out = common::run(
         &["plot", "-", "-o", "/tmp/never-written.svg"],
         bad.as_bytes(),
     );
-    assert_eq!(out.code, Some(2), "{out:?}");
-    assert!(
-        out.stderr
-            .starts_with("error: standard input states[0].x: "),
-        "{out:?}"
-    );
+    out.assert_usage_error("error: standard input states[0].x: ");
     let csv = "frame_ms,x_m,y_m,heading_rad,speed_m_s\n0,0,0,0,1\n100,x,0,0,1\n";
     let out = common::run(
         &["plot", "-", "-o", "/tmp/never-written.svg"],
         csv.as_bytes(),
     );
-    assert_eq!(out.code, Some(2), "{out:?}");
-    assert!(
-        out.stderr
-            .starts_with("error: standard input row 3, column x_m: "),
-        "{out:?}"
-    );
+    out.assert_usage_error("error: standard input row 3, column x_m: ");
     assert!(!std::path::Path::new("/tmp/never-written.svg").exists());
 }

@@ -22,13 +22,9 @@ fn write_scenario(dir: &std::path::Path, n: usize) {
     std::fs::write(dir.join("a.csv"), csv).unwrap();
 }
 
-/// Runs `command` (a shell command line) under a pseudo-terminal with `script`, returning
-/// everything the terminal received and the exit code.
-fn under_terminal(
-    command: &str,
-    dir: &std::path::Path,
-    delay_ms: Option<u32>,
-) -> (Option<i32>, String) {
+/// Runs `command` (a shell command line) under a pseudo-terminal with `script`, asserts that
+/// it exits with 0, and returns everything the terminal received.
+fn under_terminal(command: &str, dir: &std::path::Path, delay_ms: Option<u32>) -> String {
     let bin = env!("CARGO_BIN_EXE_kinetics2d");
     let mut cmd = Command::new("script");
     cmd.args(["-qec", &command.replace("kinetics2d", bin), "/dev/null"])
@@ -40,22 +36,20 @@ fn under_terminal(
     let out = cmd
         .output()
         .expect("`script` (util-linux) runs the command under a pseudo-terminal");
-    (
-        out.status.code(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-    )
+    let screen = String::from_utf8_lossy(&out.stdout).into_owned();
+    assert_eq!(out.status.code(), Some(0), "{screen}");
+    screen
 }
 
 #[test]
 fn a_terminal_gets_a_bar_for_long_work() {
     let dir = common::temp_dir("progress-tty");
     write_scenario(&dir, 3000);
-    let (code, screen) = under_terminal(
+    let screen = under_terminal(
         "kinetics2d simulate s.json --actions a.csv > out.json",
         &dir,
         Some(0),
     );
-    assert_eq!(code, Some(0), "{screen}");
     assert!(
         screen.contains("/3,000 steps"),
         "no bar on the terminal: {screen:?}"
@@ -66,8 +60,7 @@ fn a_terminal_gets_a_bar_for_long_work() {
     let doc = common::json(&std::fs::read_to_string(dir.join("out.json")).unwrap());
     assert_eq!(doc["states"].as_array().unwrap().len(), 3001);
     // verify draws one over its transitions.
-    let (code, screen) = under_terminal("kinetics2d verify out.json > report.json", &dir, Some(0));
-    assert_eq!(code, Some(0), "{screen}");
+    let screen = under_terminal("kinetics2d verify out.json > report.json", &dir, Some(0));
     assert!(screen.contains("/3,000 transitions"), "{screen:?}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
@@ -77,24 +70,21 @@ fn quiet_pipes_and_short_runs_get_none() {
     let dir = common::temp_dir("progress-none");
     write_scenario(&dir, 3000);
     // --quiet on a terminal.
-    let (code, screen) = under_terminal(
+    let screen = under_terminal(
         "kinetics2d simulate --quiet s.json --actions a.csv > out.json",
         &dir,
         Some(0),
     );
-    assert_eq!(code, Some(0), "{screen}");
     assert!(!screen.contains("steps"), "{screen:?}");
-    let (code, screen) = under_terminal("kinetics2d -q verify out.json > /dev/null", &dir, Some(0));
-    assert_eq!(code, Some(0), "{screen}");
+    let screen = under_terminal("kinetics2d -q verify out.json > /dev/null", &dir, Some(0));
     assert!(!screen.contains("transitions"), "{screen:?}");
     // A short run on a terminal, with the real delay of about a second.
     write_scenario(&dir, 20);
-    let (code, screen) = under_terminal(
+    let screen = under_terminal(
         "kinetics2d simulate s.json --actions a.csv > /dev/null",
         &dir,
         None,
     );
-    assert_eq!(code, Some(0), "{screen}");
     assert!(screen.is_empty(), "{screen:?}");
     // A pipe: stderr is not a terminal, so no bar even when the work is long.
     write_scenario(&dir, 3000);

@@ -3,19 +3,25 @@
 
 mod common;
 
+/// The text of `readme` between the first `start` and the next `end`.
+fn between<'a>(readme: &'a str, start: &str, end: &str) -> &'a str {
+    readme
+        .split(start)
+        .nth(1)
+        .and_then(|rest| rest.split(end).next())
+        .unwrap_or_else(|| panic!("the README has {start:?} ... {end:?}"))
+}
+
+/// The README's JSON block after the paragraph ending in `intro`.
+fn shown_json<'a>(readme: &'a str, intro: &str) -> &'a str {
+    between(readme, &format!("{intro}\n\n```json\n"), "\n```")
+}
+
 #[test]
 fn readme_simulate_example_is_current() {
     let readme = include_str!("../../../README.md");
-    let scenario = readme
-        .split("cat > scenario.json <<'EOF'\n")
-        .nth(1)
-        .and_then(|rest| rest.split("\nEOF\n").next())
-        .expect("the README has the scenario");
-    let shown = readme
-        .split("prints one line (wrapped here at each state):\n\n```json\n")
-        .nth(1)
-        .and_then(|rest| rest.split("\n```").next())
-        .expect("the README shows the output");
+    let scenario = between(readme, "cat > scenario.json <<'EOF'\n", "\nEOF\n");
+    let shown = shown_json(readme, "prints one line (wrapped here at each state):");
     let out = common::simulate(scenario);
     assert_eq!(out.code, Some(0), "{out:?}");
     assert_eq!(out.stdout.trim_end(), shown.replace("\n ", ""));
@@ -43,11 +49,8 @@ fn readme_demo_table_is_current() {
 /// The shell block of the README that starts with `first_line`, up to its closing fence.
 fn readme_block(first_line: &str) -> String {
     let readme = include_str!("../../../README.md");
-    let rest = readme
-        .split(&format!("```sh\n{first_line}\n"))
-        .nth(1)
-        .unwrap_or_else(|| panic!("the README has a block starting `{first_line}`"));
-    format!("{first_line}\n{}\n", rest.split("\n```").next().unwrap())
+    let block = between(readme, &format!("```sh\n{first_line}\n"), "\n```");
+    format!("{first_line}\n{block}\n")
 }
 
 #[test]
@@ -103,11 +106,10 @@ fn readme_dataset_example_is_current() {
     let dir = common::temp_dir("readme-dataset");
     let out = common::shell(&readme_block("cat > car.json <<'EOF'"), &dir);
     let readme = include_str!("../../../README.md");
-    let shown = readme
-        .split("prints one line (wrapped here at each track and at the summary) and exits 1:\n\n```json\n")
-        .nth(1)
-        .and_then(|rest| rest.split("\n```").next())
-        .expect("the README shows the dataset output");
+    let shown = shown_json(
+        readme,
+        "prints one line (wrapped here at each track and at the summary) and exits 1:",
+    );
     assert_eq!(out.code, Some(1), "{out:?}");
     assert_eq!(out.stdout.trim_end(), shown.replace("\n ", ""));
     // The figures of the sentence after it.

@@ -32,32 +32,36 @@ fn model_json(kind: &str, backend: &str) -> String {
 /// One library step: state, action, interval.
 type Stepper = Box<dyn Fn(&State, VehicleAction, Option<u32>) -> Step<VehicleAction>>;
 
+/// The library model `$model` of the car with the fields given, the ranges, interval and
+/// sub-step of [`model_json`] and `backend`, as a [`Stepper`].
+macro_rules! library_stepper {
+    ($model:ident, $params:ident { $($field:ident: $value:expr),* $(,)? }, $backend:expr) => {{
+        let m = $model::new($params {
+            lf: LF,
+            lr: LR,
+            $($field: $value,)*
+            steer_range: RangeSpec::Scalar(0.5),
+            speed_range: RangeSpec::Pair(-5.0, 30.0),
+            accel_range: RangeSpec::Pair(-8.0, 4.0),
+            interval: 100,
+            delta_t: Some(4),
+            backend: $backend,
+        })
+        .unwrap();
+        Box::new(move |s: &State, a, i| m.step(s, a, i).unwrap()) as Stepper
+    }};
+}
+
 fn library_model(kind: &str, backend: SingleTrackBackend) -> Stepper {
-    let ranges = (
-        RangeSpec::Scalar(0.5),
-        RangeSpec::Pair(-5.0, 30.0),
-        RangeSpec::Pair(-8.0, 4.0),
-    );
     match kind {
-        "single_track_kinematics" => {
-            let m = SingleTrackKinematics::new(SingleTrackKinematicsParams {
-                lf: LF,
-                lr: LR,
-                mu: None,
-                steer_range: ranges.0,
-                speed_range: ranges.1,
-                accel_range: ranges.2,
-                interval: 100,
-                delta_t: Some(4),
-                backend,
-            })
-            .unwrap();
-            Box::new(move |s, a, i| m.step(s, a, i).unwrap())
-        }
-        "single_track_dynamics" => {
-            let m = SingleTrackDynamics::new(SingleTrackDynamicsParams {
-                lf: LF,
-                lr: LR,
+        "single_track_kinematics" => library_stepper!(
+            SingleTrackKinematics,
+            SingleTrackKinematicsParams { mu: None },
+            backend
+        ),
+        "single_track_dynamics" => library_stepper!(
+            SingleTrackDynamics,
+            SingleTrackDynamicsParams {
                 mass: 1093.3,
                 mass_height: 0.614,
                 mu: 0.7,
@@ -65,20 +69,12 @@ fn library_model(kind: &str, backend: SingleTrackBackend) -> Stepper {
                 i_z: 1791.6,
                 cf: 20.89,
                 cr: 20.89,
-                steer_range: ranges.0,
-                speed_range: ranges.1,
-                accel_range: ranges.2,
-                interval: 100,
-                delta_t: Some(4),
-                backend,
-            })
-            .unwrap();
-            Box::new(move |s, a, i| m.step(s, a, i).unwrap())
-        }
-        _ => {
-            let m = SingleTrackDrift::new(SingleTrackDriftParams {
-                lf: LF,
-                lr: LR,
+            },
+            backend
+        ),
+        _ => library_stepper!(
+            SingleTrackDrift,
+            SingleTrackDriftParams {
                 mass: 1093.3,
                 mass_height: 0.614,
                 radius: 0.344,
@@ -87,16 +83,9 @@ fn library_model(kind: &str, backend: SingleTrackBackend) -> Stepper {
                 tire: MagicFormula::default(),
                 i_z: 1791.6,
                 i_yw: 1.7,
-                steer_range: ranges.0,
-                speed_range: ranges.1,
-                accel_range: ranges.2,
-                interval: 100,
-                delta_t: Some(4),
-                backend,
-            })
-            .unwrap();
-            Box::new(move |s, a, i| m.step(s, a, i).unwrap())
-        }
+            },
+            backend
+        ),
     }
 }
 
@@ -179,26 +168,19 @@ fn round_trips_bit_for_bit(
                 "{key} at step {i}"
             );
         }
-        for (key, value) in [
-            ("yaw_rate", state.yaw_rate),
-            ("slip_angle", state.slip_angle),
-        ] {
+        let carried = [
+            ("yaw_rate", state.yaw_rate, false),
+            ("slip_angle", state.slip_angle, false),
+            ("omega_front", state.omega_front, true),
+            ("omega_rear", state.omega_rear, true),
+        ];
+        // The wheel speeds only for the drift model, which always carries them.
+        for (key, value, wheel) in carried.into_iter().filter(|c| wheels || !c.2) {
             assert_eq!(
                 optional(printed, key).map(f64::to_bits),
                 value.map(f64::to_bits)
             );
-        }
-        if wheels {
-            for (key, value) in [
-                ("omega_front", state.omega_front),
-                ("omega_rear", state.omega_rear),
-            ] {
-                assert_eq!(
-                    optional(printed, key).map(f64::to_bits),
-                    value.map(f64::to_bits)
-                );
-                assert!(value.is_some());
-            }
+            assert!(!wheel || value.is_some());
         }
         let pair = applied[i].as_array().unwrap();
         assert_eq!(

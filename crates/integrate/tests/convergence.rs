@@ -37,24 +37,33 @@ fn observed_orders(error: impl Fn(f64) -> f64) -> Vec<f64> {
         .collect()
 }
 
-#[test]
-fn euler_is_first_order() {
-    for order in observed_orders(|h| oscillator_error::<Euler>(h, 2.0)) {
-        assert!((order - 1.0).abs() < 0.1, "Euler oscillator order {order}");
+/// The observed orders of `I` on the oscillator and the logistic equation are within
+/// `tolerance` of `expected`.
+fn assert_order<I: Integrator>(expected: f64, tolerance: f64) {
+    for order in observed_orders(|h| oscillator_error::<I>(h, 2.0)) {
+        assert!(
+            (order - expected).abs() < tolerance,
+            "{} oscillator order {order}",
+            I::NAME
+        );
     }
-    for order in observed_orders(|h| logistic_error::<Euler>(h, 3.0)) {
-        assert!((order - 1.0).abs() < 0.1, "Euler logistic order {order}");
+    for order in observed_orders(|h| logistic_error::<I>(h, 3.0)) {
+        assert!(
+            (order - expected).abs() < tolerance,
+            "{} logistic order {order}",
+            I::NAME
+        );
     }
 }
 
 #[test]
+fn euler_is_first_order() {
+    assert_order::<Euler>(1.0, 0.1);
+}
+
+#[test]
 fn rk4_is_fourth_order() {
-    for order in observed_orders(|h| oscillator_error::<Rk4>(h, 2.0)) {
-        assert!((order - 4.0).abs() < 0.15, "RK4 oscillator order {order}");
-    }
-    for order in observed_orders(|h| logistic_error::<Rk4>(h, 3.0)) {
-        assert!((order - 4.0).abs() < 0.15, "RK4 logistic order {order}");
-    }
+    assert_order::<Rk4>(4.0, 0.15);
     // Halving h divides the error by about 16.
     let ratio = oscillator_error::<Rk4>(0.05, 2.0) / oscillator_error::<Rk4>(0.025, 2.0);
     assert!((14.0..18.0).contains(&ratio), "ratio {ratio}");

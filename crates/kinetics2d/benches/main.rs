@@ -19,6 +19,7 @@
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use kinetics2d::integrate::Batch;
 use kinetics2d::prelude::*;
 
 /// One 100 ms point-mass step (newton: closed form; euler: 20 sub-steps of 5 ms).
@@ -177,55 +178,51 @@ fn bench_sizes<const K: usize>(
 
 fn batch_kinematics(c: &mut Criterion) {
     for backend in [SingleTrackBackend::Rk4, SingleTrackBackend::Euler] {
-        let model = kinematics(backend);
-        let step = |parallel: bool, w: &mut [Vec<f64>; 4], init: &[Vec<f64>; 8]| {
-            let [x, y, heading, speed] = w;
-            let mut batch = KinematicBatch::new([x, y, heading, speed]);
-            let actions = ActionColumns::new(&init[6], &init[7]);
-            if parallel {
-                #[cfg(feature = "parallel")]
-                model
-                    .step_batch_par(&mut batch, actions, None)
-                    .expect("valid batch");
-            } else {
-                model
-                    .step_batch(&mut batch, actions, None)
-                    .expect("valid batch");
-            }
-        };
-        bench_sizes(
-            c,
-            &format!("batch_kinematics_{}", backend.name()),
-            (&SIZES, SUB_STEPS),
-            &step,
-        );
+        let name = format!("batch_kinematics_{}", backend.name());
+        bench_batch(c, &name, &kinematics(backend), (&SIZES, SUB_STEPS));
     }
 }
 
 fn batch_dynamics(c: &mut Criterion) {
     for backend in [SingleTrackBackend::Rk4, SingleTrackBackend::Euler] {
-        let model = dynamics(backend);
-        let step = |parallel: bool, w: &mut [Vec<f64>; 6], init: &[Vec<f64>; 8]| {
-            let [x, y, heading, speed, yaw_rate, slip] = w;
-            let mut batch = DynamicBatch::new([x, y, heading, speed, yaw_rate, slip]);
-            let actions = ActionColumns::new(&init[6], &init[7]);
-            if parallel {
-                #[cfg(feature = "parallel")]
-                model
-                    .step_batch_par(&mut batch, actions, None)
-                    .expect("valid batch");
-            } else {
-                model
-                    .step_batch(&mut batch, actions, None)
-                    .expect("valid batch");
-            }
-        };
-        bench_sizes(
-            c,
-            &format!("batch_dynamics_{}", backend.name()),
-            (&SIZES, SUB_STEPS),
-            &step,
-        );
+        let name = format!("batch_dynamics_{}", backend.name());
+        bench_batch(c, &name, &dynamics(backend), (&SIZES, SUB_STEPS));
+    }
+}
+
+/// `step_batch` (or `step_batch_par`) of `model` on its first `K` traffic columns, the traffic's
+/// accel and steer columns (6, 7) as the actions, through [`bench_sizes`].
+fn bench_batch<M: BatchStep<K>, const K: usize>(
+    c: &mut Criterion,
+    name: &str,
+    model: &M,
+    sizes: (&[usize], u64),
+) {
+    let step = |parallel: bool, w: &mut [Vec<f64>; K], init: &[Vec<f64>; 8]| {
+        step_columns(model, parallel, w, init);
+    };
+    bench_sizes(c, name, sizes, &step);
+}
+
+/// One batch step of `model` on the columns `w` under the actions `init[6]`, `init[7]`, in
+/// parallel or serially.
+fn step_columns<M: BatchStep<K>, const K: usize>(
+    model: &M,
+    parallel: bool,
+    w: &mut [Vec<f64>; K],
+    init: &[Vec<f64>; 8],
+) {
+    let mut batch = Batch::new(w.each_mut().map(|c| &mut c[..]));
+    let actions = ActionColumns::new(&init[6], &init[7]);
+    if parallel {
+        #[cfg(feature = "parallel")]
+        model
+            .step_batch_par(&mut batch, actions, None)
+            .expect("valid batch");
+    } else {
+        model
+            .step_batch(&mut batch, actions, None)
+            .expect("valid batch");
     }
 }
 
@@ -239,33 +236,14 @@ fn batch_point_mass(c: &mut Criterion) {
         })
         .expect("valid parameters");
         // Columns x, y, vx (the heading column, up to 2π m/s), vy (the speed column, 5 to
-        // 25 m/s), heading (the yaw-rate column).
-        let step = |parallel: bool, w: &mut [Vec<f64>; 5], init: &[Vec<f64>; 8]| {
-            let [x, y, vx, vy, heading] = w;
-            let mut batch = PointMassBatch::new([x, y, vx, vy, heading]);
-            let (ax, ay) = (&init[6], &init[7]);
-            if parallel {
-                #[cfg(feature = "parallel")]
-                model
-                    .step_batch_par(&mut batch, ActionColumns::new(ax, ay), None)
-                    .expect("valid batch");
-            } else {
-                model
-                    .step_batch(&mut batch, ActionColumns::new(ax, ay), None)
-                    .expect("valid batch");
-            }
-        };
+        // 25 m/s), heading (the yaw-rate column); actions ax, ay.
         let sub_steps = if backend == PointMassBackend::Newton {
             1
         } else {
             SUB_STEPS
         };
-        bench_sizes(
-            c,
-            &format!("batch_point_mass_{}", backend.name()),
-            (&SIZES, sub_steps),
-            &step,
-        );
+        let name = format!("batch_point_mass_{}", backend.name());
+        bench_batch::<_, 5>(c, &name, &model, (&SIZES, sub_steps));
     }
 }
 
@@ -543,18 +521,7 @@ fn batch_drift(c: &mut Criterion) {
         for ((f, r), v) in front.iter_mut().zip(rear.iter_mut()).zip(speed.iter()) {
             (*f, *r) = (v / 0.344, v / 0.344);
         }
-        let mut batch = DriftBatch::new(w.each_mut().map(|c| &mut c[..]));
-        let actions = ActionColumns::new(&init[6], &init[7]);
-        if parallel {
-            #[cfg(feature = "parallel")]
-            model
-                .step_batch_par(&mut batch, actions, None)
-                .expect("valid batch");
-        } else {
-            model
-                .step_batch(&mut batch, actions, None)
-                .expect("valid batch");
-        }
+        step_columns(&model, parallel, w, init);
     };
     // 65536 drift agents take seconds per iteration: up to 4096 here.
     bench_sizes(c, "batch_drift_rk4", (&SIZES[..3], SUB_STEPS), &step);

@@ -18,26 +18,17 @@ pub struct Output {
     pub stderr: String,
 }
 
+impl Output {
+    /// Asserts a usage error: exit code 2 and a standard error that starts with `prefix`.
+    pub fn assert_usage_error(&self, prefix: &str) {
+        assert_eq!(self.code, Some(2), "{self:?}");
+        assert!(self.stderr.starts_with(prefix), "{prefix:?}: {self:?}");
+    }
+}
+
 /// Runs `kinetics2d args...` with `stdin` as standard input.
 pub fn run(args: &[&str], stdin: &[u8]) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_kinetics2d"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the binary starts");
-    {
-        let mut input = child.stdin.take().expect("stdin is piped");
-        // The binary may exit before reading everything (a usage error): ignore EPIPE.
-        let _ = input.write_all(stdin);
-    }
-    let out = child.wait_with_output().expect("the binary finishes");
-    Output {
-        code: out.status.code(),
-        stdout: String::from_utf8(out.stdout).expect("stdout is UTF-8"),
-        stderr: String::from_utf8(out.stderr).expect("stderr is UTF-8"),
-    }
+    run_env(args, stdin, &[])
 }
 
 /// Runs `kinetics2d simulate -` on `scenario`.
@@ -72,6 +63,7 @@ pub fn run_env(args: &[&str], stdin: &[u8], env: &[(&str, &str)]) -> Output {
         .expect("the binary starts");
     {
         let mut input = child.stdin.take().expect("stdin is piped");
+        // The binary may exit before reading everything (a usage error): ignore EPIPE.
         let _ = input.write_all(stdin);
     }
     let out = child.wait_with_output().expect("the binary finishes");
