@@ -379,6 +379,17 @@ fn states_are_finite(doc: &Value) -> bool {
     })
 }
 
+/// `run()`'s result, or None where it panicked.
+fn without_panic<T>(run: impl FnOnce() -> T) -> Option<T> {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)).ok()
+}
+
+/// A run's standard output as the one JSON document it must be.
+fn stdout_json(case: u64, out: &[u8], text: &str) -> Value {
+    serde_json::from_slice(out)
+        .unwrap_or_else(|e| panic!("case {case}: stdout is not JSON ({e}): {text}"))
+}
+
 /// A refusal as the contract says: nothing on stdout, the error names a field, its message is
 /// one line.
 fn assert_clean_refusal(case: u64, text: &str, out: &[u8], e: &kinetics2d_cli::CliError) {
@@ -410,7 +421,7 @@ fn random_scenarios_never_panic_and_answer_in_the_contract() {
             Input::Json(text) => text.clone(),
             Input::Csv { scenario, csv, .. } => format!("{scenario} with actions.csv:\n{csv}"),
         };
-        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match &input {
+        let result = without_panic(|| match &input {
             Input::Json(text) if simulate => {
                 kinetics2d_cli::run_simulate(text.as_bytes(), &mut out, &mut diag, false)
                     .map(|_| true)
@@ -432,14 +443,11 @@ fn random_scenarios_never_panic_and_answer_in_the_contract() {
                 )
                 .map(|_| true)
             }
-        }));
-        let Ok(result) = result else {
-            panic!("case {case} panicked on {text}");
-        };
+        })
+        .unwrap_or_else(|| panic!("case {case} panicked on {text}"));
         match result {
             Ok(_) => {
-                let doc: Value = serde_json::from_slice(&out)
-                    .unwrap_or_else(|e| panic!("case {case}: stdout is not JSON ({e}): {text}"));
+                let doc = stdout_json(case, &out, &text);
                 if simulate {
                     assert!(states_are_finite(&doc), "case {case}: {doc} from {text}");
                     simulated += 1;
@@ -702,16 +710,13 @@ fn random_datasets_never_panic_and_answer_in_the_contract() {
         }
         options.name = "data";
         let (mut out, mut diag) = (Vec::new(), Vec::new());
-        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        let result = without_panic(|| {
             kinetics2d_cli::run_verify_reader(text.as_bytes(), None, &options, &mut out, &mut diag)
-        }));
-        let Ok(result) = result else {
-            panic!("case {case} ({form:?}) panicked on {text}");
-        };
+        })
+        .unwrap_or_else(|| panic!("case {case} ({form:?}) panicked on {text}"));
         match result {
             Ok(valid) => {
-                let doc: Value = serde_json::from_slice(&out)
-                    .unwrap_or_else(|e| panic!("case {case}: not JSON ({e}): {text}"));
+                let doc = stdout_json(case, &out, &text);
                 let s = &doc["summary"];
                 let count = |k: &str| s[k].as_u64().unwrap_or(u64::MAX);
                 assert_eq!(
@@ -719,20 +724,20 @@ fn random_datasets_never_panic_and_answer_in_the_contract() {
                     count("transitions"),
                     "case {case}: {s}"
                 );
-                let decided: u64 = s["by_decision"]
-                    .as_object()
-                    .unwrap()
-                    .values()
-                    .filter_map(Value::as_u64)
-                    .sum();
-                assert_eq!(decided, count("transitions"), "case {case}: {s}");
-                let checks: u64 = s["by_check"]
-                    .as_object()
-                    .unwrap()
-                    .values()
-                    .filter_map(Value::as_u64)
-                    .sum();
-                assert_eq!(checks, count("rejected"), "case {case}: {s}");
+                // Every transition has one decision, every rejection one deciding check.
+                let total = |k: &str| -> u64 {
+                    s[k].as_object()
+                        .unwrap()
+                        .values()
+                        .filter_map(Value::as_u64)
+                        .sum()
+                };
+                assert_eq!(
+                    total("by_decision"),
+                    count("transitions"),
+                    "case {case}: {s}"
+                );
+                assert_eq!(total("by_check"), count("rejected"), "case {case}: {s}");
                 assert_eq!(doc["valid"], json!(valid), "case {case}");
                 assert_eq!(
                     doc["tracks"].as_array().map(Vec::len),

@@ -41,14 +41,24 @@ fn under_terminal(command: &str, dir: &std::path::Path, delay_ms: Option<u32>) -
     screen
 }
 
+/// A fresh temporary folder `name` holding the scenario of `n` steps ([`write_scenario`]).
+fn scenario_dir(name: &str, n: usize) -> std::path::PathBuf {
+    let dir = common::temp_dir(name);
+    write_scenario(&dir, n);
+    dir
+}
+
+/// [`under_terminal`] with a progress delay of 0 ms: every run counts as long work.
+fn long_run(command: &str, dir: &std::path::Path) -> String {
+    under_terminal(command, dir, Some(0))
+}
+
 #[test]
 fn a_terminal_gets_a_bar_for_long_work() {
-    let dir = common::temp_dir("progress-tty");
-    write_scenario(&dir, 3000);
-    let screen = under_terminal(
+    let dir = scenario_dir("progress-tty", 3000);
+    let screen = long_run(
         "kinetics2d simulate s.json --actions a.csv > out.json",
         &dir,
-        Some(0),
     );
     assert!(
         screen.contains("/3,000 steps"),
@@ -60,23 +70,21 @@ fn a_terminal_gets_a_bar_for_long_work() {
     let doc = common::json(&std::fs::read_to_string(dir.join("out.json")).unwrap());
     assert_eq!(doc["states"].as_array().unwrap().len(), 3001);
     // verify draws one over its transitions.
-    let screen = under_terminal("kinetics2d verify out.json > report.json", &dir, Some(0));
+    let screen = long_run("kinetics2d verify out.json > report.json", &dir);
     assert!(screen.contains("/3,000 transitions"), "{screen:?}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn quiet_pipes_and_short_runs_get_none() {
-    let dir = common::temp_dir("progress-none");
-    write_scenario(&dir, 3000);
+    let dir = scenario_dir("progress-none", 3000);
     // --quiet on a terminal.
-    let screen = under_terminal(
+    let screen = long_run(
         "kinetics2d simulate --quiet s.json --actions a.csv > out.json",
         &dir,
-        Some(0),
     );
     assert!(!screen.contains("steps"), "{screen:?}");
-    let screen = under_terminal("kinetics2d -q verify out.json > /dev/null", &dir, Some(0));
+    let screen = long_run("kinetics2d -q verify out.json > /dev/null", &dir);
     assert!(!screen.contains("transitions"), "{screen:?}");
     // A short run on a terminal, with the real delay of about a second.
     write_scenario(&dir, 20);
