@@ -61,11 +61,11 @@ macro_rules! batch_step {
 /// `speed_range`, `accel_range`, `interval`, `delta_t` and `backend` getters), each a call into
 /// the Rust model `self.model`. The modifiers add: `vehicle`, the `steer_range` getter;
 /// `chassis` (a vehicle with a mass), the `lf`, `lr`, `mass`, `mass_height` and `I_z` getters;
-/// `/// docs step = SIGNATURE,`, the vehicle action's `step(state, accel, delta,
-/// interval=None)` ([`vehicle_step`]). One macro writes the whole `#[pymethods]` block: PyO3
+/// `/// docs step = "Class.step()",`, the vehicle action's `step(state, accel, delta,
+/// interval=None)` ([`vehicle_step`], its errors naming `Class.step()`). One macro writes the whole `#[pymethods]` block: PyO3
 /// reads the block before any macro inside it expands.
 macro_rules! model_class {
-    (@mods [$($extra:tt)*] vehicle $($rest:tt)*) => {
+    (@mods [$($extra:tt)*] [$($getters:tt)*] vehicle $($rest:tt)*) => {
         model_class!(@mods [
             $($extra)*
             /// The steering range `(min, max)`, rad, or None.
@@ -73,40 +73,24 @@ macro_rules! model_class {
             fn steer_range(&self) -> Option<(f64, f64)> {
                 args::bounds_tuple(self.model.limits().steer)
             }
-        ] $($rest)*);
+        ] [$($getters)*] $($rest)*);
     };
-    (@mods [$($extra:tt)*] chassis $($rest:tt)*) => {
-        model_class!(@mods [
-            $($extra)*
+    (@mods [$($extra:tt)*] [$($getters:tt)*] chassis $($rest:tt)*) => {
+        model_class!(@mods [$($extra)*] [
+            $($getters)*
             /// Distance from the centre of gravity to the front axle, m.
-            #[getter]
-            fn lf(&self) -> f64 {
-                self.model.params().lf
-            }
+            lf: f64 = lf,
             /// Distance from the centre of gravity to the rear axle, m.
-            #[getter]
-            fn lr(&self) -> f64 {
-                self.model.params().lr
-            }
+            lr: f64 = lr,
             /// Mass, kg.
-            #[getter]
-            fn mass(&self) -> f64 {
-                self.model.params().mass
-            }
+            mass: f64 = mass,
             /// Height of the centre of gravity, m.
-            #[getter]
-            fn mass_height(&self) -> f64 {
-                self.model.params().mass_height
-            }
+            mass_height: f64 = mass_height,
             /// Yaw moment of inertia, kg·m².
-            #[getter]
-            #[allow(non_snake_case)]
-            fn I_z(&self) -> f64 {
-                self.model.params().i_z
-            }
+            I_z: f64 = i_z,
         ] vehicle $($rest)*);
     };
-    (@mods [$($extra:tt)*] $(#[$step_attr:meta])* step = $signature:ident, $($rest:tt)*) => {
+    (@mods [$($extra:tt)*] [$($getters:tt)*] $(#[$step_attr:meta])* step = $name:literal, $($rest:tt)*) => {
         model_class!(@mods [
             $($extra)*
             $(#[$step_attr])*
@@ -116,20 +100,37 @@ macro_rules! model_class {
                 args: &Bound<'_, PyTuple>,
                 kwargs: Option<&Bound<'_, PyDict>>,
             ) -> PyResult<(PyState, f64, f64)> {
-                vehicle_step(&self.model, &$signature, args, kwargs)
+                static SIGNATURE: Signature<3, 1> =
+                    Signature::new($name, VEHICLE_STEP, ["interval"]);
+                vehicle_step(&self.model, &SIGNATURE, args, kwargs)
             }
-        ] $($rest)*);
+        ] [$($getters)*] $($rest)*);
     };
-    (@mods [$($extra:tt)*] $class:ident { $($body:tt)* }) => {
-        model_class!(@class $class [$($extra)*] $($body)*);
+    (@mods [$($extra:tt)*] [$($getters:tt)*] $class:ident { $($body:tt)* }) => {
+        model_class!(@class $class [$($extra)*] [$($getters)*] $($body)*);
     };
-    (@class $class:ident [$($extra:tt)*]
+    (@class $class:ident [$($extra:tt)*] [$($getters:tt)*]
+        new $new:tt -> $params:ty, text_signature = $text:tt;
+        $(#[$batch_attr:meta])*
+        step_batch $columns:tt -> $batch:expr, $batch_error:expr;
+        get { $($get:tt)* }
+        $($methods:tt)*
+    ) => {
+        model_class!(@build $class [$($extra)*]
+            get { $($getters)* $($get)* }
+            new $new -> $params, text_signature = $text;
+            $(#[$batch_attr])*
+            step_batch $columns -> $batch, $batch_error;
+            $($methods)*
+        );
+    };
+    (@build $class:ident [$($extra:tt)*]
+        get { $($(#[$attr:meta])* $name:ident: $ty:ty = $field:ident),* $(,)? }
         new($($req:ident),* ; $($opt:ident $(: $conv:path)?),* ; backend = $backend:tt)
             -> $params:ty, text_signature = $text:tt;
         $(#[$batch_attr:meta])*
         step_batch($($column:ident),* ; $first:ident, $second:ident)
             -> $batch:expr, $batch_error:expr;
-        get { $($(#[$attr:meta])* $name:ident: $ty:ty = $field:ident),* $(,)? }
         $($methods:tt)*
     ) => {
         #[pymethods]
@@ -252,9 +253,8 @@ macro_rules! model_class {
                         ("omega_rear", omega_rear),
                     ],
                 };
-                crate::verify::verify_batch(
-                    py, &self.model, track_id, frame, x, y, heading, speed, &optional, noise,
-                )
+                let required = crate::verify::Required { track_id, frame, x, y, heading, speed };
+                crate::verify::verify_batch(py, &self.model, required, &optional, noise)
             }
 
             /// Pickling: the class and its parameters (as JSON), for worker processes.
@@ -305,7 +305,7 @@ macro_rules! model_class {
         }
     };
     ($($input:tt)*) => {
-        model_class!(@mods [] $($input)*);
+        model_class!(@mods [] [] $($input)*);
     };
 }
 
@@ -508,13 +508,10 @@ pub struct PySingleTrackKinematics {
     model: SingleTrackKinematics,
 }
 
-static KINEMATICS_STEP: Signature<3, 1> =
-    Signature::new("SingleTrackKinematics.step()", VEHICLE_STEP, ["interval"]);
-
 model_class!(vehicle
     /// `step(state, accel, delta, interval=None) -> (State, accel, delta)`: the new state and
     /// the action applied after clipping.
-    step = KINEMATICS_STEP, PySingleTrackKinematics {
+    step = "SingleTrackKinematics.step()", PySingleTrackKinematics {
     new(lf, lr; mu, steer_range, speed_range, accel_range, interval, delta_t; backend = "rk4")
         -> SingleTrackKinematicsParams,
         text_signature = "(lf, lr, mu=None, steer_range=None, speed_range=None, accel_range=None, interval=100, delta_t=None, backend=\"rk4\")";
@@ -550,12 +547,9 @@ pub struct PySingleTrackDynamics {
     model: SingleTrackDynamics,
 }
 
-static DYNAMICS_STEP: Signature<3, 1> =
-    Signature::new("SingleTrackDynamics.step()", VEHICLE_STEP, ["interval"]);
-
 model_class!(chassis
     /// `step(state, accel, delta, interval=None) -> (State, accel, delta)`.
-    step = DYNAMICS_STEP, PySingleTrackDynamics {
+    step = "SingleTrackDynamics.step()", PySingleTrackDynamics {
     new(lf, lr, mass, mass_height; mu, friction_ellipse, I_z, cf, cr, steer_range, speed_range,
         accel_range, interval, delta_t; backend = "rk4")
         -> SingleTrackDynamicsParams,

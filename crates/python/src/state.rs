@@ -485,8 +485,64 @@ fn build_tactics2d<'py>(py: Python<'py>, t: &Tactics2d, s: &State) -> PyResult<B
     Ok(obj)
 }
 
-#[pymethods]
-impl StateClass {
+/// `#[pymethods] impl StateClass`: the methods given, and per field `name / set_name: type =
+/// path` of `fields` a getter (with the docs given) and a setter of `self.inner.path`.
+macro_rules! state_methods {
+    (
+        fields { $($(#[$doc:meta])* $name:ident / $setter:ident: $ty:ty = $($path:ident).+,)* }
+        $($methods:tt)*
+    ) => {
+        #[pymethods]
+        impl StateClass {
+            $($methods)*
+
+            $(
+                $(#[$doc])*
+                #[getter]
+                fn $name(&self) -> $ty {
+                    self.inner.$($path).+
+                }
+                #[setter]
+                fn $setter(&mut self, value: $ty) {
+                    self.inner.$($path).+ = value;
+                }
+            )*
+        }
+    };
+}
+
+state_methods! {
+    fields {
+        /// Time stamp, ms.
+        frame / set_frame: i64 = frame,
+        /// x, m.
+        x / set_x: f64 = position.x,
+        /// y, m.
+        y / set_y: f64 = position.y,
+        /// Heading, rad (models report `[0, 2π)`).
+        heading / set_heading: f64 = heading,
+        /// Velocity x component, m/s.
+        vx / set_vx: f64 = velocity.x,
+        /// Velocity y component, m/s.
+        vy / set_vy: f64 = velocity.y,
+        /// Speed, m/s (signed for the single-track models).
+        speed / set_speed: f64 = speed,
+        /// Acceleration x component, m/s².
+        ax / set_ax: f64 = acceleration.x,
+        /// Acceleration y component, m/s².
+        ay / set_ay: f64 = acceleration.y,
+        /// Longitudinal acceleration of the last step, m/s² (signed; tactics2d reports its norm).
+        accel / set_accel: f64 = accel,
+        /// Yaw rate, rad/s, or None.
+        yaw_rate / set_yaw_rate: Option<f64> = yaw_rate,
+        /// Slip angle, rad, or None.
+        slip_angle / set_slip_angle: Option<f64> = slip_angle,
+        /// Front wheel speed, rad/s, or None (drift model).
+        omega_front / set_omega_front: Option<f64> = omega_front,
+        /// Rear wheel speed, rad/s, or None (drift model).
+        omega_rear / set_omega_rear: Option<f64> = omega_rear,
+    }
+
     /// `State(frame=0, x=0, y=0, heading=0, vx=None, vy=None, speed=None, ax=None, ay=None,
     /// accel=None, yaw_rate=None, slip_angle=None, omega_front=None, omega_rear=None)`, as
     /// tactics2d's `State` (plus the drift model's wheel speeds). Without `vx`/`vy` the velocity
@@ -554,132 +610,6 @@ impl StateClass {
         to_tactics2d_state(py, &self.inner)
     }
 
-    /// Time stamp, ms.
-    #[getter]
-    fn frame(&self) -> i64 {
-        self.inner.frame
-    }
-    #[setter]
-    fn set_frame(&mut self, value: i64) {
-        self.inner.frame = value;
-    }
-    /// x, m.
-    #[getter]
-    fn x(&self) -> f64 {
-        self.inner.position.x
-    }
-    #[setter]
-    fn set_x(&mut self, value: f64) {
-        self.inner.position.x = value;
-    }
-    /// y, m.
-    #[getter]
-    fn y(&self) -> f64 {
-        self.inner.position.y
-    }
-    #[setter]
-    fn set_y(&mut self, value: f64) {
-        self.inner.position.y = value;
-    }
-    /// Heading, rad (models report `[0, 2π)`).
-    #[getter]
-    fn heading(&self) -> f64 {
-        self.inner.heading
-    }
-    #[setter]
-    fn set_heading(&mut self, value: f64) {
-        self.inner.heading = value;
-    }
-    /// Velocity x component, m/s.
-    #[getter]
-    fn vx(&self) -> f64 {
-        self.inner.velocity.x
-    }
-    #[setter]
-    fn set_vx(&mut self, value: f64) {
-        self.inner.velocity.x = value;
-    }
-    /// Velocity y component, m/s.
-    #[getter]
-    fn vy(&self) -> f64 {
-        self.inner.velocity.y
-    }
-    #[setter]
-    fn set_vy(&mut self, value: f64) {
-        self.inner.velocity.y = value;
-    }
-    /// Speed, m/s (signed for the single-track models).
-    #[getter]
-    fn speed(&self) -> f64 {
-        self.inner.speed
-    }
-    #[setter]
-    fn set_speed(&mut self, value: f64) {
-        self.inner.speed = value;
-    }
-    /// Acceleration x component, m/s².
-    #[getter]
-    fn ax(&self) -> f64 {
-        self.inner.acceleration.x
-    }
-    #[setter]
-    fn set_ax(&mut self, value: f64) {
-        self.inner.acceleration.x = value;
-    }
-    /// Acceleration y component, m/s².
-    #[getter]
-    fn ay(&self) -> f64 {
-        self.inner.acceleration.y
-    }
-    #[setter]
-    fn set_ay(&mut self, value: f64) {
-        self.inner.acceleration.y = value;
-    }
-    /// Longitudinal acceleration of the last step, m/s² (signed; tactics2d reports its norm).
-    #[getter]
-    fn accel(&self) -> f64 {
-        self.inner.accel
-    }
-    #[setter]
-    fn set_accel(&mut self, value: f64) {
-        self.inner.accel = value;
-    }
-    /// Yaw rate, rad/s, or None.
-    #[getter]
-    fn yaw_rate(&self) -> Option<f64> {
-        self.inner.yaw_rate
-    }
-    #[setter]
-    fn set_yaw_rate(&mut self, value: Option<f64>) {
-        self.inner.yaw_rate = value;
-    }
-    /// Slip angle, rad, or None.
-    #[getter]
-    fn slip_angle(&self) -> Option<f64> {
-        self.inner.slip_angle
-    }
-    #[setter]
-    fn set_slip_angle(&mut self, value: Option<f64>) {
-        self.inner.slip_angle = value;
-    }
-    /// Front wheel speed, rad/s, or None (drift model).
-    #[getter]
-    fn omega_front(&self) -> Option<f64> {
-        self.inner.omega_front
-    }
-    #[setter]
-    fn set_omega_front(&mut self, value: Option<f64>) {
-        self.inner.omega_front = value;
-    }
-    /// Rear wheel speed, rad/s, or None (drift model).
-    #[getter]
-    fn omega_rear(&self) -> Option<f64> {
-        self.inner.omega_rear
-    }
-    #[setter]
-    fn set_omega_rear(&mut self, value: Option<f64>) {
-        self.inner.omega_rear = value;
-    }
     /// `(x, y)`, m.
     #[getter]
     fn location(&self) -> (f64, f64) {

@@ -81,6 +81,23 @@ impl InferredColumns for VehicleAction {
     }
 }
 
+/// The required columns of `verify_batch`.
+#[derive(Clone, Copy)]
+pub struct Required<'a, 'py> {
+    /// The track of each row (any dtype).
+    pub track_id: &'a Bound<'py, PyAny>,
+    /// The frame of each row, ms (integers or whole floats).
+    pub frame: &'a Bound<'py, PyAny>,
+    /// Position x, m.
+    pub x: &'a Bound<'py, PyAny>,
+    /// Position y, m.
+    pub y: &'a Bound<'py, PyAny>,
+    /// Heading, rad.
+    pub heading: &'a Bound<'py, PyAny>,
+    /// Speed, m/s.
+    pub speed: &'a Bound<'py, PyAny>,
+}
+
 /// The optional columns of `verify_batch`.
 pub struct Optional<'a, 'py> {
     /// `(name, column)` of `vx, vy, accel, yaw_rate, slip_angle, omega_front, omega_rear`.
@@ -218,16 +235,11 @@ fn track_starts(py: Python<'_>, track_id: &Bound<'_, PyAny>, n: usize) -> PyResu
 }
 
 /// `verify_batch` of a model: the verdict of every row's transition, as numpy arrays.
-#[allow(clippy::too_many_arguments, clippy::too_many_lines)]
+#[allow(clippy::too_many_lines)]
 pub fn verify_batch<'py, M>(
     py: Python<'py>,
     model: &M,
-    track_id: &Bound<'py, PyAny>,
-    frame: &Bound<'py, PyAny>,
-    x: &Bound<'py, PyAny>,
-    y: &Bound<'py, PyAny>,
-    heading: &Bound<'py, PyAny>,
-    speed: &Bound<'py, PyAny>,
+    required: Required<'_, 'py>,
     optional: &Optional<'_, 'py>,
     noise: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>>
@@ -235,6 +247,14 @@ where
     M: Verifier + Sync,
     M::Action: InferredColumns + Send,
 {
+    let Required {
+        track_id,
+        frame,
+        x,
+        y,
+        heading,
+        speed,
+    } = required;
     let noise = noise_arg(noise)?;
     let (x, y) = (column(x, "x")?, column(y, "y")?);
     let (h, v) = (column(heading, "heading")?, column(speed, "speed")?);

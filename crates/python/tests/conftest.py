@@ -21,6 +21,19 @@ def files(folder):
     return sorted(p.name for p in (CRATES / folder).glob("*.json") if p.name != "manifest.json")
 
 
+def four_models():
+    """One model of each class with non-default parameters and backends (for the tests of
+    ``repr`` and pickling)."""
+    import kinetics2d as k
+
+    return [
+        k.PointMass(speed_range=2.5, accel_range=(0, 1.5), backend="euler"),
+        k.SingleTrackKinematics(1.2, 1.6, steer_range=0.5, speed_range=(-3, 30), accel_range=(-8, 3), delta_t=2),
+        k.SingleTrackDynamics(1.4, 1.4, 1500, 0.6, mu=0.9, I_z=1538.85, steer_range=(-0.4, 0.5)),
+        k.SingleTrackDrift(1.2, 1.4, 1100, 0.6, radius=0.3, I_yw=1.5, accel_range=4.0, backend="euler"),
+    ]
+
+
 def rel_err(a, b):
     """``|a - b| / max(1, |b|)``, the Rust tests' error."""
     return abs(a - b) / max(1.0, abs(b))

@@ -265,18 +265,24 @@ def build_env(env_class, module):
     return env, recorded
 
 
+def drive_200_and_replay(env_class, module, seed):
+    """200 steps of the environment built by ``build_env`` (closed after), then every physics
+    call replayed: ``(kwargs, replay(...))``."""
+    env, kwargs = build_env(env_class, module)
+    try:
+        recorder = drive(env, 200, seed=seed)
+    finally:
+        env.close()
+    assert len(recorder.calls) == 200
+    return kwargs, replay(recorder, kwargs)
+
+
 @pytest.mark.filterwarnings("ignore")
 def test_parking_env_200_steps_and_every_physics_call_replayed(installed):
     from tactics2d.envs import ParkingEnv, parking
 
-    env, kwargs = build_env(ParkingEnv, parking)
+    kwargs, (worst, n, clipped, float32) = drive_200_and_replay(ParkingEnv, parking, seed=7)
     assert kwargs["speed_range"] == (-0.5, 0.5)
-    try:
-        recorder = drive(env, 200, seed=7)
-    finally:
-        env.close()
-    assert len(recorder.calls) == 200
-    worst, n, clipped, float32 = replay(recorder, kwargs)
     assert n >= 50 and worst <= 1e-9
     assert clipped, "the full-throttle blocks ride the ±0.5 m/s limit"
     assert 1e-9 < float32 < 1e-4  # Y5: tactics2d computes in float32 given a float32 (4.9e-6 measured)
@@ -286,13 +292,7 @@ def test_parking_env_200_steps_and_every_physics_call_replayed(installed):
 def test_racing_env_200_steps_and_every_physics_call_replayed(installed):
     from tactics2d.envs import RacingEnv, racing
 
-    env, kwargs = build_env(RacingEnv, racing)
-    try:
-        recorder = drive(env, 200, seed=11)
-    finally:
-        env.close()
-    assert len(recorder.calls) == 200
-    worst, n, clipped, float32 = replay(recorder, kwargs)
+    _, (worst, n, clipped, float32) = drive_200_and_replay(RacingEnv, racing, seed=11)
     assert n == 200 - len(clipped) and n >= 150 and worst <= 1e-9
     assert 1e-9 < float32 < 1e-4  # Y5 (1.9e-6 measured)
 

@@ -8,7 +8,7 @@ import re
 import pytest
 
 import kinetics2d as k
-from conftest import ROOT
+from conftest import ROOT, four_models
 
 
 @pytest.fixture(scope="module")
@@ -53,12 +53,7 @@ def test_readme_python_example_passes_mypy_strict(mypy_strict, tmp_path):
     assert status == 1 and out.count("error:") == 2, out
 
 
-@pytest.mark.parametrize("model", [
-    k.PointMass(speed_range=2.5, accel_range=(0, 1.5), backend="euler"),
-    k.SingleTrackKinematics(1.2, 1.6, steer_range=0.5, speed_range=(-3, 30), accel_range=(-8, 3), delta_t=2),
-    k.SingleTrackDynamics(1.4, 1.4, 1500, 0.6, mu=0.9, I_z=1538.85, steer_range=(-0.4, 0.5)),
-    k.SingleTrackDrift(1.2, 1.4, 1100, 0.6, radius=0.3, I_yw=1.5, accel_range=4.0, backend="euler"),
-])
+@pytest.mark.parametrize("model", four_models())
 def test_model_repr_names_every_constructor_parameter(model):
     import inspect
 

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import kinetics2d as k
-from conftest import CRATES
+from conftest import CRATES, four_models
 
 CAR = dict(steer_range=0.6, speed_range=(0, 50), accel_range=(-9, 4))
 RECOMMENDED = {"position": 0.1, "heading": 0.05, "speed": 0.5}
@@ -177,12 +177,7 @@ def test_the_gil_is_released():
     assert elapsed > 0.05 and during > 1000, (elapsed, during)
 
 
-@pytest.mark.parametrize("model", [
-    k.PointMass(speed_range=2.5, accel_range=(0, 1.5), backend="euler"),
-    k.SingleTrackKinematics(1.2, 1.6, steer_range=0.5, speed_range=(-3, 30), accel_range=(-8, 3), delta_t=2),
-    k.SingleTrackDynamics(1.4, 1.4, 1500, 0.6, mu=0.9, I_z=1538.85, steer_range=(-0.4, 0.5)),
-    k.SingleTrackDrift(1.2, 1.4, 1100, 0.6, radius=0.3, I_yw=1.5, accel_range=4.0, backend="euler"),
-])
+@pytest.mark.parametrize("model", four_models())
 def test_models_pickle(model):
     again = pickle.loads(pickle.dumps(model))
     assert type(again) is type(model) and repr(again) == repr(model)
