@@ -22,7 +22,7 @@
 use kinetics2d_state::{DVec2, PhysicsModel, Result, State};
 use kinetics2d_verify::derive::MotionBounds;
 use kinetics2d_verify::infer::{Options, solve};
-use kinetics2d_verify::window::{curvature_violation, window_intervals};
+use kinetics2d_verify::window::{curvature_violation, window_transitions};
 use kinetics2d_verify::{
     Check, Inferred, Noise, Recorded, Sector, Tolerance, Verifier, Violation, WindowVerifier,
     bound_violation, position_rounding,
@@ -55,6 +55,18 @@ impl PointMass {
     /// The tolerance the checks use as their floor.
     fn floor(&self) -> Tolerance {
         self.tolerance
+    }
+
+    /// The largest acceleration the checks allow (the range's top plus `tol.accel`) and the
+    /// top speed, each ∞ without its range.
+    fn tops(&self, tol: &Tolerance) -> (f64, f64) {
+        let limits = self.limits();
+        (
+            limits.accel.map_or(f64::INFINITY, |r| r.max() + tol.accel),
+            limits
+                .speed
+                .map_or(f64::INFINITY, kinetics2d_state::Bounds::max),
+        )
     }
 
     /// [`Check::Reproduction`]: the mean velocity against the segment of the held-then-frozen
@@ -143,18 +155,13 @@ impl Verifier for PointMass {
     /// acceleration nor the velocity change is (only the reproduction condition with a jump of
     /// the velocity allowed, and the travel at the top speed).
     fn unchecked_notes(&self) -> Vec<String> {
-        let mut notes = Vec::new();
-        if self.limits().speed.is_none() {
-            notes.push(kinetics2d_verify::coverage::NO_SPEED_RANGE.to_owned());
+        kinetics2d_verify::coverage::RangeNotes {
+            no_accel: "no accel_range: accelerations and velocity changes are not checked (any \
+                       acceleration that reproduces the state is accepted)",
+            no_steer: None,
+            wide_steer: None,
         }
-        if self.limits().accel.is_none() {
-            notes.push(
-                "no accel_range: accelerations and velocity changes are not checked (any \
-                 acceleration that reproduces the state is accepted)"
-                    .to_owned(),
-            );
-        }
-        notes
+        .notes(self.limits())
     }
 
     /// The point mass moves on a once continuously differentiable path with `|p''|` at most the
@@ -255,14 +262,7 @@ impl Verifier for PointMass {
         ));
         // The travel (after the acceleration checks, which name a jump first): |v(t)| ≤ min(v_max, |v₀'| + a_max t) (Euler's trapezoid of this concave
         // bound is below its integral).
-        let a_top = self
-            .limits()
-            .accel
-            .map_or(f64::INFINITY, |r| r.max() + tol.accel);
-        let v_top = self
-            .limits()
-            .speed
-            .map_or(f64::INFINITY, kinetics2d_state::Bounds::max);
+        let (a_top, v_top) = self.tops(&tol);
         let travel = if a_top.is_infinite() {
             v_top * dt
         } else {
@@ -387,18 +387,9 @@ impl WindowVerifier for PointMass {
         noise: &Noise,
         out: &mut Vec<Violation>,
     ) -> Result<()> {
-        noise.validate()?;
-        let intervals = window_intervals(states)?;
-        for pair in states.windows(2) {
-            let interval = kinetics2d_state::frame_interval(&pair[0], &pair[1])?;
-            let _ = self.bounds(Recorded::new(&pair[1], &pair[0], interval, noise), out);
-        }
-        let (Some(first), Some(last)) = (states.first(), states.last()) else {
+        let Some((intervals, first, last)) = window_transitions(self, states, noise, out)? else {
             return Ok(());
         };
-        if states.len() < 3 {
-            return Ok(());
-        }
         let tol = self.floor();
         let sector = |s: &State| {
             Sector::around(
@@ -410,14 +401,7 @@ impl WindowVerifier for PointMass {
             )
         };
         let span: f64 = intervals.iter().sum();
-        let a_max = self
-            .limits()
-            .accel
-            .map_or(f64::INFINITY, |r| r.max() + tol.accel);
-        let v_top = self
-            .limits()
-            .speed
-            .map_or(f64::INFINITY, kinetics2d_state::Bounds::max);
+        let (a_max, v_top) = self.tops(&tol);
         let scale = first.position.abs().max_element() + last.position.abs().max_element();
         let substeps = u32::try_from(states.len())
             .unwrap_or(u32::MAX)
