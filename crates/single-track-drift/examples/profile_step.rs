@@ -1,6 +1,8 @@
 //! A driver for instruction-count profiles (`valgrind --tool=callgrind`): steps the BMW 320i
 //! drift model N times from the benchmark's state (12 m/s, rk4 unless `euler` is given, or
-//! `rest` for the launch from rest, or `batch` for a batch of 4096 agents).
+//! `rest` for the launch from rest, or `batch` for a batch of 4096 agents); `traffic` steps the
+//! batch benchmark's traffic mix (4096 agents, 5–25 m/s, steering up to ±0.3 rad, from rolling
+//! wheels) as a batch, `traffic-scalar` the same agents one by one with the scalar step.
 //!
 //! `cargo run --release -p kinetics2d-single-track-drift --example profile_step -- rk4 1000`
 //! (a third argument `time` prints the best time per step of five rounds).
@@ -43,6 +45,10 @@ fn main() {
     } else {
         action
     };
+    if mode == "traffic" || mode == "traffic-scalar" {
+        run_traffic(&model, mode == "traffic", n);
+        return;
+    }
     if mode == "batch" {
         let m: u32 = 4096;
         let mut cols: [Vec<f64>; 8] = Default::default();
@@ -93,4 +99,73 @@ fn main() {
         );
     }
     println!("{acc}");
+}
+
+/// The benchmark's traffic mix (`crates/kinetics2d/benches/main.rs`): columns x, y, heading,
+/// speed, yaw rate, slip, accel, steer.
+fn traffic(n: usize) -> [Vec<f64>; 8] {
+    let mut cols: [Vec<f64>; 8] = Default::default();
+    let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+    let mut uniform = move || {
+        seed ^= seed >> 12;
+        seed ^= seed << 25;
+        seed ^= seed >> 27;
+        (seed.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for _ in 0..n {
+        let row = [
+            uniform() * 1000.0,
+            uniform() * 1000.0,
+            uniform() * core::f64::consts::TAU,
+            5.0 + 20.0 * uniform(),
+            0.2 * (uniform() - 0.5),
+            0.02 * (uniform() - 0.5),
+            2.0 * uniform() - 1.0,
+            0.6 * (uniform() - 0.5),
+        ];
+        for (c, v) in cols.iter_mut().zip(row) {
+            c.push(v);
+        }
+    }
+    cols
+}
+
+/// `n` steps of the traffic mix: as a batch, or agent by agent.
+fn run_traffic(model: &SingleTrackDrift, batch: bool, n: usize) {
+    let n_agents = 4096;
+    let cols = traffic(n_agents);
+    for _ in 0..n {
+        let mut work = cols.clone();
+        let [.., speed, _, _, front, rear] = &mut work;
+        for ((f, r), v) in front.iter_mut().zip(rear.iter_mut()).zip(speed.iter()) {
+            (*f, *r) = (v / 0.344, v / 0.344);
+        }
+        if batch {
+            let mut cols_batch = DriftBatch::new(work.each_mut().map(|c| &mut c[..]));
+            if model
+                .step_batch(
+                    &mut cols_batch,
+                    ActionColumns::new(&cols[6], &cols[7]),
+                    None,
+                )
+                .is_err()
+            {
+                return;
+            }
+        } else {
+            for i in 0..n_agents {
+                let s = State {
+                    yaw_rate: Some(work[4][i]),
+                    slip_angle: Some(work[5][i]),
+                    ..State::new(0, work[0][i], work[1][i], work[2][i], work[3][i])
+                }
+                .with_wheel_speeds(work[6][i], work[7][i]);
+                let a = VehicleAction::new(cols[6][i], cols[7][i]);
+                if let Ok(out) = model.step(&s, a, None) {
+                    work[0][i] = out.state.position.x;
+                }
+            }
+        }
+        println!("{}", work[0].iter().sum::<f64>());
+    }
 }
