@@ -12,9 +12,12 @@
 //! A stage forms the body state `b_i = b_n + h Σ_{j<i} a^E_ij f_b(Y_j)` and, where it is implicit,
 //! solves each wheel's equation `ω = c_i + h a^I_ii ω̇(b_i, ω)`, `c_i = ω_n + h Σ_{j<i} a^I_ij ω̇_j`,
 //! by Newton steps from a predictor that holds the previous stage's slip, with the tire's
-//! [`SlipResponse`] (forces and `∂F/∂s` in one evaluation) at the iterate and the forces at the
-//! new wheel speed continued to first order in the slip, until the step is below the pair's
-//! [`Tableau::newton_tol`] of the wheel-speed scale (one step in steady driving). Where a step is not
+//! [`SlipResponse`] (forces and `∂F/∂s` in one evaluation) at the iterate (in a stage after the
+//! first implicit one, the first step evaluates the forces alone and takes the slopes of the
+//! previous stage's last step: a step of the simplified Newton method, one dual-number pass
+//! fewer) and the forces at the new wheel speed continued to first order in the slip, until the
+//! step is below the pair's [`Tableau::newton_tol`] of the wheel-speed scale (one step in steady
+//! driving). Where a step is not
 //! safe (the tire past its peak, a wheel that would stop, a step that changes the slip by more
 //! than [`SAFE_SLIP`]) or the iteration does not settle in [`NEWTON_STEPS`], the stage falls back to the
 //! bracketed Newton solve of [`solve_wheels`] and fresh forces. The body and the rotor of
@@ -282,6 +285,9 @@ pub(crate) fn ark_step<R: Lane, T: TireModel, const S: usize>(
     let mut accepted = R::ge(zero, zero);
     let mut s_prev = R::Axles::splat(0.0);
     let mut omega = m.omega;
+    // The tire's slip slopes of the last Newton iteration each lane took in this sub-step (none
+    // before the first implicit stage).
+    let mut slopes: Option<TireForces<R::Axles>> = None;
     for i in 0..S {
         // The explicit body stage.
         let (mut dv, mut dr, mut db, mut dth) = (zero, zero, zero, zero);
@@ -331,11 +337,22 @@ pub(crate) fn ark_step<R: Lane, T: TireModel, const S: usize>(
             };
             let mut done = R::lt(zero, zero);
             let mut safe = R::ge(zero, zero);
-            for _ in 0..NEWTON_STEPS {
+            for it in 0..NEWTON_STEPS {
+                let s_pred = slip(c, pred, k.u);
+                // A later stage's first iteration evaluates the forces alone and takes the
+                // slopes of the previous stage's last iteration (a step of the simplified Newton
+                // method: the slopes change little between stages, and the forces are what the
+                // residual needs); every other iteration takes the slopes at the iterate.
                 let SlipResponse {
                     forces,
                     slip_slopes,
-                } = tire.slip_response_lanes(slip(c, pred, k.u), k.alpha, camber, held.load);
+                } = match slopes {
+                    Some(frozen) if it == 0 => SlipResponse {
+                        forces: tire.forces_lanes(s_pred, k.alpha, camber, held.load),
+                        slip_slopes: frozen,
+                    },
+                    _ => tire.slip_response_lanes(s_pred, k.alpha, camber, held.load),
+                };
                 let (rate, jac) =
                     wheel_rates(c, w, pred, k.u, held.torque, forces.fx, slip_slopes.fx);
                 let gp = one - jac * hg;
@@ -352,6 +369,13 @@ pub(crate) fn ark_step<R: Lane, T: TireModel, const S: usize>(
                 let take = R::on_axles(done.not());
                 let pick = |a: R::Axles, b: R::Axles| R::Axles::select(take, a, b);
                 next = pick(new, next);
+                slopes = Some(match slopes {
+                    Some(old) => TireForces {
+                        fx: pick(slip_slopes.fx, old.fx),
+                        fy: pick(slip_slopes.fy, old.fy),
+                    },
+                    None => slip_slopes,
+                });
                 f = TireForces {
                     fx: pick(forces.fx + slip_slopes.fx * ds, f.fx),
                     fy: pick(forces.fy + slip_slopes.fy * ds, f.fy),
