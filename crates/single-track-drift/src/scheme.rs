@@ -13,13 +13,13 @@
 //! solves each wheel's equation `ω = c_i + h a^I_ii ω̇(b_i, ω)`, `c_i = ω_n + h Σ_{j<i} a^I_ij ω̇_j`,
 //! by Newton steps from a predictor that holds the previous stage's slip, with the tire's
 //! [`SlipResponse`] (forces and `∂F/∂s` in one evaluation) at the iterate (in a stage after the
-//! first implicit one, the first step evaluates the forces alone and takes the slopes of the
-//! previous stage's last step: a step of the simplified Newton method, one dual-number pass
-//! fewer) and the forces at the new wheel speed continued to first order in the slip, until the
-//! step is below the pair's [`Tableau::newton_tol`] of the wheel-speed scale (one step in steady
-//! driving). Where a step is not
-//! safe (the tire past its peak, a wheel that would stop, a step that changes the slip by more
-//! than [`SAFE_SLIP`]) or the iteration does not settle in [`NEWTON_STEPS`], the stage falls back to the
+//! first implicit one, the first [`FROZEN_STEPS`] evaluate the forces alone and take the slopes
+//! of the previous stage's last step: steps of the simplified Newton method, without the
+//! dual-number pass) and the forces at the new wheel speed continued to first order in the
+//! slip, until the step is below the pair's [`Tableau::newton_tol`] of the wheel-speed scale
+//! (one step in steady driving). Where a step is not safe (the tire past its peak, a wheel that
+//! would stop, a step that changes the slip by more than [`SAFE_SLIP`]) or the iteration does
+//! not settle in [`NEWTON_STEPS`], the stage falls back to the
 //! bracketed Newton solve of [`solve_wheels`] and fresh forces. The body and the rotor of
 //! `φ + β` advance with the explicit weights; the wheels end at the last stage (stiffly
 //! accurate).
@@ -46,6 +46,13 @@ use crate::rhs::{
 pub(crate) const SAFE_SLIP: f64 = 0.05;
 /// Newton steps per stage before the stage falls back to [`solve_wheels`].
 pub(crate) const NEWTON_STEPS: usize = 4;
+/// Newton steps of a stage (after the sub-step's first implicit one) that evaluate the forces
+/// alone and take the slip slopes of the previous stage's last step (simplified Newton); the
+/// later ones take the slopes at the iterate. Measured (callgrind, instructions per 100 ms
+/// step): none 261,751 at 12 m/s, 552,767 from rest, 363,000 per agent in the batch
+/// benchmark's traffic mix; one 232,540, 534,086, 336,000; two 229,760, 513,860, 325,000; all
+/// four (the first implicit stage's later steps frozen too) more than two.
+const FROZEN_STEPS: usize = 2;
 
 /// Largest number of pieces a sub-step is cut into where the body states are stiff.
 const MAX_SPLIT: u32 = 64;
@@ -337,17 +344,19 @@ pub(crate) fn ark_step<R: Lane, T: TireModel, const S: usize>(
             };
             let mut done = R::lt(zero, zero);
             let mut safe = R::ge(zero, zero);
+            // The slopes of the previous implicit stage, if any.
+            let frozen = slopes;
             for it in 0..NEWTON_STEPS {
                 let s_pred = slip(c, pred, k.u);
-                // A later stage's first iteration evaluates the forces alone and takes the
-                // slopes of the previous stage's last iteration (a step of the simplified Newton
+                // A later stage's first iterations evaluate the forces alone and take the
+                // slopes of the previous stage's last iteration (steps of the simplified Newton
                 // method: the slopes change little between stages, and the forces are what the
-                // residual needs); every other iteration takes the slopes at the iterate.
+                // residual needs); the later iterations take the slopes at the iterate.
                 let SlipResponse {
                     forces,
                     slip_slopes,
-                } = match slopes {
-                    Some(frozen) if it == 0 => SlipResponse {
+                } = match frozen {
+                    Some(frozen) if it < FROZEN_STEPS => SlipResponse {
                         forces: tire.forces_lanes(s_pred, k.alpha, camber, held.load),
                         slip_slopes: frozen,
                     },
