@@ -50,8 +50,9 @@ pub(crate) const NEWTON_STEPS: usize = 4;
 /// alone and take the slip slopes of the previous stage's last step (simplified Newton); the
 /// later ones take the slopes at the iterate. Measured (callgrind, instructions per 100 ms
 /// step): none 261,751 at 12 m/s, 552,767 from rest, 363,000 per agent in the batch
-/// benchmark's traffic mix; one 232,540, 534,086, 336,000; two 229,760, 513,860, 325,000; all
-/// four (the first implicit stage's later steps frozen too) more than two.
+/// benchmark's traffic mix; one 232,540, 534,086, 336,000; two 229,760, 502,976 (513,860 while the
+/// stage after a bracketed solve kept its unsafe slopes), 325,000; all four (the first
+/// implicit stage's later steps frozen too) more than two.
 const FROZEN_STEPS: usize = 2;
 
 /// Largest number of pieces a sub-step is cut into where the body states are stiff.
@@ -407,7 +408,14 @@ pub(crate) fn ark_step<R: Lane, T: TireModel, const S: usize>(
                     u: k.u,
                 };
                 match fallback(&solve) {
-                    Some((wheels, forces)) => (next, f) = (wheels, forces),
+                    Some((wheels, forces)) => {
+                        (next, f) = (wheels, forces);
+                        // The last iteration's slopes were not safe (past the tire's peak, say):
+                        // the next stage starts from the slopes at its own iterate.
+                        slopes = None;
+                    }
+                    // (The lane is stepped again by the scalar sub-step, which resets them
+                    // there: the other lanes keep theirs, as each would alone.)
                     None => accepted = accepted.and(ok),
                 }
             }
