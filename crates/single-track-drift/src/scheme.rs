@@ -12,11 +12,14 @@
 //! A stage forms the body state `b_i = b_n + h Σ_{j<i} a^E_ij f_b(Y_j)` and, where it is implicit,
 //! solves each wheel's equation `ω = c_i + h a^I_ii ω̇(b_i, ω)`, `c_i = ω_n + h Σ_{j<i} a^I_ij ω̇_j`,
 //! by Newton steps from a predictor that holds the previous stage's slip, with the tire's
-//! [`SlipResponse`] (forces and `∂F/∂s` in one evaluation) at the iterate and the forces at the
-//! new wheel speed continued to first order in the slip, until the step is below the pair's
-//! [`Tableau::newton_tol`] of the wheel-speed scale (one step in steady driving). Where a step is not
-//! safe (the tire past its peak, a wheel that would stop, a step that changes the slip by more
-//! than [`SAFE_SLIP`]) or the iteration does not settle in [`NEWTON_STEPS`], the stage falls back to the
+//! [`SlipResponse`] (forces and `∂F/∂s` in one evaluation) at the iterate (in a stage after the
+//! first implicit one, the first [`FROZEN_STEPS`] evaluate the forces alone and take the slopes
+//! of the previous stage's last step: steps of the simplified Newton method, without the
+//! dual-number pass) and the forces at the new wheel speed continued to first order in the
+//! slip, until the step is below the pair's [`Tableau::newton_tol`] of the wheel-speed scale
+//! (one step in steady driving). Where a step is not safe (the tire past its peak, a wheel that
+//! would stop, a step that changes the slip by more than [`SAFE_SLIP`]) or the iteration does
+//! not settle in [`NEWTON_STEPS`], the stage falls back to the
 //! bracketed Newton solve of [`solve_wheels`] and fresh forces. The body and the rotor of
 //! `φ + β` advance with the explicit weights; the wheels end at the last stage (stiffly
 //! accurate).
@@ -43,6 +46,14 @@ use crate::rhs::{
 pub(crate) const SAFE_SLIP: f64 = 0.05;
 /// Newton steps per stage before the stage falls back to [`solve_wheels`].
 pub(crate) const NEWTON_STEPS: usize = 4;
+/// Newton steps of a stage (after the sub-step's first implicit one) that evaluate the forces
+/// alone and take the slip slopes of the previous stage's last step (simplified Newton); the
+/// later ones take the slopes at the iterate. Measured (callgrind, instructions per 100 ms
+/// step): none 261,751 at 12 m/s, 552,767 from rest, 363,000 per agent in the batch
+/// benchmark's traffic mix; one 232,540, 534,086, 336,000; two 229,760, 502,976 (513,860 while the
+/// stage after a bracketed solve kept its unsafe slopes), 325,000; all four (the first
+/// implicit stage's later steps frozen too) more than two.
+const FROZEN_STEPS: usize = 2;
 
 /// Largest number of pieces a sub-step is cut into where the body states are stiff.
 const MAX_SPLIT: u32 = 64;
@@ -282,6 +293,9 @@ pub(crate) fn ark_step<R: Lane, T: TireModel, const S: usize>(
     let mut accepted = R::ge(zero, zero);
     let mut s_prev = R::Axles::splat(0.0);
     let mut omega = m.omega;
+    // The tire's slip slopes of the last Newton iteration each lane took in this sub-step (none
+    // before the first implicit stage).
+    let mut slopes: Option<TireForces<R::Axles>> = None;
     for i in 0..S {
         // The explicit body stage.
         let (mut dv, mut dr, mut db, mut dth) = (zero, zero, zero, zero);
@@ -331,11 +345,24 @@ pub(crate) fn ark_step<R: Lane, T: TireModel, const S: usize>(
             };
             let mut done = R::lt(zero, zero);
             let mut safe = R::ge(zero, zero);
-            for _ in 0..NEWTON_STEPS {
+            // The slopes of the previous implicit stage, if any.
+            let frozen = slopes;
+            for it in 0..NEWTON_STEPS {
+                let s_pred = slip(c, pred, k.u);
+                // A later stage's first iterations evaluate the forces alone and take the
+                // slopes of the previous stage's last iteration (steps of the simplified Newton
+                // method: the slopes change little between stages, and the forces are what the
+                // residual needs); the later iterations take the slopes at the iterate.
                 let SlipResponse {
                     forces,
                     slip_slopes,
-                } = tire.slip_response_lanes(slip(c, pred, k.u), k.alpha, camber, held.load);
+                } = match frozen {
+                    Some(frozen) if it < FROZEN_STEPS => SlipResponse {
+                        forces: tire.forces_lanes(s_pred, k.alpha, camber, held.load),
+                        slip_slopes: frozen,
+                    },
+                    _ => tire.slip_response_lanes(s_pred, k.alpha, camber, held.load),
+                };
                 let (rate, jac) =
                     wheel_rates(c, w, pred, k.u, held.torque, forces.fx, slip_slopes.fx);
                 let gp = one - jac * hg;
@@ -352,6 +379,13 @@ pub(crate) fn ark_step<R: Lane, T: TireModel, const S: usize>(
                 let take = R::on_axles(done.not());
                 let pick = |a: R::Axles, b: R::Axles| R::Axles::select(take, a, b);
                 next = pick(new, next);
+                slopes = Some(match slopes {
+                    Some(old) => TireForces {
+                        fx: pick(slip_slopes.fx, old.fx),
+                        fy: pick(slip_slopes.fy, old.fy),
+                    },
+                    None => slip_slopes,
+                });
                 f = TireForces {
                     fx: pick(forces.fx + slip_slopes.fx * ds, f.fx),
                     fy: pick(forces.fy + slip_slopes.fy * ds, f.fy),
@@ -374,7 +408,14 @@ pub(crate) fn ark_step<R: Lane, T: TireModel, const S: usize>(
                     u: k.u,
                 };
                 match fallback(&solve) {
-                    Some((wheels, forces)) => (next, f) = (wheels, forces),
+                    Some((wheels, forces)) => {
+                        (next, f) = (wheels, forces);
+                        // The last iteration's slopes were not safe (past the tire's peak, say):
+                        // the next stage starts from the slopes at its own iterate.
+                        slopes = None;
+                    }
+                    // (The lane is stepped again by the scalar sub-step, which resets them
+                    // there: the other lanes keep theirs, as each would alone.)
                     None => accepted = accepted.and(ok),
                 }
             }
