@@ -58,4 +58,5 @@ pub use kinetics2d_state::{
 };
 pub use limit::{crosses, crossing_time, linear_hull, never_crosses, ride_schedule, rides_limit};
 pub use ode::{Euler, Integrator, Rk4};
+pub use params::SingleTrackParams;
 pub use schedule::{Chunks, Schedule, SubSteps, begin_step};

@@ -98,7 +98,39 @@ macro_rules! single_track_params {
                 )
             }
         }
+
+        impl $(<$t>)? $crate::SingleTrackParams for $name $(<$t>)? {
+            fn with_ranges(
+                mut self,
+                [steer, speed, accel]: [::kinetics2d_state::RangeSpec; 3],
+            ) -> Self {
+                (self.steer_range, self.speed_range, self.accel_range) = (steer, speed, accel);
+                self
+            }
+
+            fn with_integration(
+                mut self,
+                backend: $crate::SingleTrackBackend,
+                delta_t: Option<i64>,
+            ) -> Self {
+                (self.backend, self.delta_t) = (backend, delta_t);
+                self
+            }
+        }
     };
+}
+
+/// The fields every single-track model's params share ([`single_track_params!`](crate::single_track_params)
+/// implements it), for code that sets them on any of the models' params (a test building
+/// every model with given ranges, say).
+pub trait SingleTrackParams: Sized {
+    /// These params with the ranges `[steer_range, speed_range, accel_range]` (rad, m/s, m/s²).
+    #[must_use]
+    fn with_ranges(self, ranges: [kinetics2d_state::RangeSpec; 3]) -> Self;
+
+    /// These params with `backend` and the requested sub-step `delta_t` (ms; `None` is 5 ms).
+    #[must_use]
+    fn with_integration(self, backend: crate::SingleTrackBackend, delta_t: Option<i64>) -> Self;
 }
 
 /// Declares, inside a params struct's `impl` block, `commonroad_vehicle(id)`: the `CommonRoad`

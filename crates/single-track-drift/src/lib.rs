@@ -68,7 +68,7 @@ mod scheme;
 mod verify;
 
 pub use batch::DriftBatch;
-pub use kinetics2d_integrate::{ActionColumns, BatchStep, SingleTrackBackend};
+pub use kinetics2d_integrate::{ActionColumns, BatchStep, SingleTrackBackend, SingleTrackParams};
 pub use kinetics2d_state::VehicleAction;
 pub use kinetics2d_tire::{
     LinearTire, MagicFormula, PacejkaParams, SlipResponse, TireForces, TireModel,

@@ -5,8 +5,8 @@
 //! are accepted by `verify_states`.
 
 use kinetics2d_single_track_drift::{
-    PhysicsModel, RangeSpec, SingleTrackBackend, SingleTrackDrift, SingleTrackDriftParams, State,
-    VehicleAction,
+    PhysicsModel, RangeSpec, SingleTrackBackend, SingleTrackDrift, SingleTrackDriftParams,
+    SingleTrackParams as _, State, VehicleAction,
 };
 use kinetics2d_testkit::{Rng, batch, verify};
 use rstest::rstest;
@@ -32,14 +32,12 @@ fn agent(i: usize, rng: &mut Rng) -> (State, VehicleAction) {
 
 /// The BMW 320i with the ranges `[steer, speed, accel]`, `backend` and `delta_t`.
 fn model(
-    [steer, speed, accel]: [RangeSpec; 3],
+    ranges: [RangeSpec; 3],
     backend: SingleTrackBackend,
     delta_t: Option<i64>,
 ) -> SingleTrackDrift {
-    let mut p = SingleTrackDriftParams::bmw_320i();
-    (p.steer_range, p.speed_range, p.accel_range) = (steer, speed, accel);
-    (p.backend, p.delta_t) = (backend, delta_t);
-    SingleTrackDrift::new(p).unwrap()
+    let p = SingleTrackDriftParams::bmw_320i().with_ranges(ranges);
+    SingleTrackDrift::new(p.with_integration(backend, delta_t)).unwrap()
 }
 
 /// The BMW 320i with its own ranges (steer ±1.066 rad, speed [−13.9, 50.8] m/s, accel ±11.5

@@ -61,7 +61,7 @@ mod rhs;
 mod verify;
 
 pub use batch::DynamicBatch;
-pub use kinetics2d_integrate::{ActionColumns, BatchStep, SingleTrackBackend};
+pub use kinetics2d_integrate::{ActionColumns, BatchStep, SingleTrackBackend, SingleTrackParams};
 pub use kinetics2d_state::VehicleAction;
 pub use kinetics2d_verify::model_api::*;
 pub use model::SingleTrackDynamics;

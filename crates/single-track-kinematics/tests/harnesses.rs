@@ -6,7 +6,7 @@
 
 use kinetics2d_single_track_kinematics::{
     PhysicsModel, RangeSpec, SingleTrackBackend, SingleTrackKinematics,
-    SingleTrackKinematicsParams, State, VehicleAction,
+    SingleTrackKinematicsParams, SingleTrackParams as _, State, VehicleAction,
 };
 use kinetics2d_testkit::{Rng, batch, verify};
 use rstest::rstest;
@@ -29,14 +29,12 @@ fn agent(i: usize, rng: &mut Rng) -> (State, VehicleAction) {
 
 /// `base` with the ranges `[steer, speed, accel]`, `backend` and `delta_t`.
 fn model(
-    mut p: SingleTrackKinematicsParams,
-    [steer, speed, accel]: [RangeSpec; 3],
+    p: SingleTrackKinematicsParams,
+    ranges: [RangeSpec; 3],
     backend: SingleTrackBackend,
     delta_t: Option<i64>,
 ) -> SingleTrackKinematics {
-    (p.steer_range, p.speed_range, p.accel_range) = (steer, speed, accel);
-    (p.backend, p.delta_t) = (backend, delta_t);
-    SingleTrackKinematics::new(p).unwrap()
+    SingleTrackKinematics::new(p.with_ranges(ranges).with_integration(backend, delta_t)).unwrap()
 }
 
 /// The batch cases' model: the BMW 320i, steer ±0.9 rad, accel [−10, 8] m/s².

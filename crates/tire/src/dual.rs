@@ -226,17 +226,6 @@ impl<R: Real> Real for Dual<R> {
             d: R::select(mask, a.d, b.d),
         }
     }
-    #[inline(always)]
-    fn choose(mask: R::Mask, a: impl FnOnce() -> Self, b: impl FnOnce() -> Self) -> Self {
-        use kinetics2d_math::Mask as _;
-        if mask.all() {
-            a()
-        } else if !mask.any() {
-            b()
-        } else {
-            Self::select(mask, a(), b())
-        }
-    }
 }
 
 #[cfg(test)]
