@@ -660,20 +660,15 @@ impl WindowVerifier for SingleTrackKinematics {
         }
         let tol = self.tolerance();
         let span: f64 = intervals.iter().sum();
+        // The speed under the held acceleration from `v0` to `v1` over `dt` s, within the
+        // model's ranges and the speed noise.
+        let held = |v0: f64, v1: f64, dt: f64, scratch: &mut Vec<Violation>| {
+            let (range, accel) = (self.limits().speed, self.limits().accel);
+            held_accel(v0, v1, dt, range, accel, noise.speed, &tol, scratch)
+        };
         // The speed change over the window, as held_accel over one interval of the span.
         let mut scratch = Vec::new();
-        if held_accel(
-            first.speed,
-            last.speed,
-            span,
-            self.limits().speed,
-            self.limits().accel,
-            noise.speed,
-            &tol,
-            &mut scratch,
-        )
-        .is_none()
-        {
+        if held(first.speed, last.speed, span, &mut scratch).is_none() {
             out.append(&mut scratch);
         }
         let euler = self.euler();
@@ -683,16 +678,7 @@ impl WindowVerifier for SingleTrackKinematics {
         for pair in states.windows(2) {
             let interval = kinetics2d_state::frame_interval(&pair[0], &pair[1])?;
             let dt = f64::from(interval) / 1000.0;
-            let Some(env) = held_accel(
-                pair[0].speed,
-                pair[1].speed,
-                dt,
-                self.limits().speed,
-                self.limits().accel,
-                noise.speed,
-                &tol,
-                &mut scratch,
-            ) else {
+            let Some(env) = held(pair[0].speed, pair[1].speed, dt, &mut scratch) else {
                 return Ok(());
             };
             let (h, n) = self.substeps(interval);
