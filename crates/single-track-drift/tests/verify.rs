@@ -5,7 +5,8 @@ use kinetics2d_single_track_drift::Verifier as _;
 use kinetics2d_single_track_drift::{Check, SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
 use kinetics2d_testkit::verify::{
-    assert_frames_must_increase, assert_report_over_gaps, assert_reproduced, one_step, rejected_by,
+    assert_frames_must_increase, assert_report_over_gaps, assert_reproduced,
+    assert_spoiled_rejected, legal_at_10_m_s,
 };
 use rstest::rstest;
 
@@ -18,10 +19,7 @@ fn model() -> SingleTrackDrift {
 }
 
 fn legal() -> (SingleTrackDrift, State, State) {
-    let m = model();
-    let start = State::new(0, 0.0, 0.0, 0.0, 10.0);
-    let (last, next) = one_step(&m, start, VehicleAction::new(1.0, 0.05));
-    (m, last, next)
+    legal_at_10_m_s(model(), VehicleAction::new(1.0, 0.05))
 }
 
 #[test]
@@ -46,9 +44,8 @@ fn the_acceleration_bound_is_command_and_friction_below_40() {
 #[case::heading_change_beyond_the_yaw_limit(|s: &mut State| s.heading = 3.0, Check::Heading)]
 #[case::displacement_beyond_maximum_travel(|s: &mut State| s.position.x += 5.0, Check::Displacement)]
 fn rejects(#[case] spoil: fn(&mut State), #[case] check: Check) {
-    let (m, last, mut next) = legal();
-    spoil(&mut next);
-    assert!(rejected_by(&m, &next, &last).contains(&check));
+    let (m, last, next) = legal();
+    assert_spoiled_rejected(&m, &last, &next, spoil, check);
 }
 
 #[test]

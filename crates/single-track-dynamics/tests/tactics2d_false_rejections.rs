@@ -5,8 +5,6 @@
 
 mod common;
 
-use std::f64::consts::PI;
-
 use common::reference_model as model;
 use kinetics2d_single_track_dynamics::SingleTrackBackend;
 use kinetics2d_testkit::false_rejections;
@@ -30,19 +28,5 @@ fn straight_at_constant_speed(
     assert!((first.position.x - 1.0).abs() < 1e-12);
 }
 
-#[rstest]
-fn heading_near_pi(
-    #[values(PI - 0.01, PI, PI + 0.01)] heading: f64,
-    #[values(-0.2, 0.0, 0.2)] steer: f64,
-) {
-    false_rejections::heading_near_pi(&model(SingleTrackBackend::Rk4), heading, steer);
-}
-
-/// Ten steps, so that the carried yaw rate builds up.
-#[rstest]
-fn turn_above_half_steer(
-    #[values(0.6, 0.75, 0.9, 1.0, 1.4)] fraction: f64,
-    #[values(2.0, 8.0, 25.0)] speed: f64,
-) {
-    false_rejections::turn_above_half_steer(&model(SingleTrackBackend::Rk4), fraction, speed, 10);
-}
+// The heading-near-π and turn grids (the testkit's macro; the cases as listed there).
+kinetics2d_testkit::heading_and_turn_false_rejection_tests!(model(SingleTrackBackend::Rk4));

@@ -4,7 +4,8 @@
 use kinetics2d_single_track_dynamics::{Check, SingleTrackDynamics, SingleTrackDynamicsParams};
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
 use kinetics2d_testkit::verify::{
-    assert_frames_must_increase, assert_report_over_gaps, assert_reproduced, one_step, rejected_by,
+    assert_frames_must_increase, assert_report_over_gaps, assert_reproduced,
+    assert_spoiled_rejected, legal_at_10_m_s,
 };
 use rstest::rstest;
 
@@ -19,10 +20,7 @@ fn model() -> SingleTrackDynamics {
 }
 
 fn legal() -> (SingleTrackDynamics, State, State) {
-    let m = model();
-    let start = State::new(0, 0.0, 0.0, 0.0, 10.0);
-    let (last, next) = one_step(&m, start, VehicleAction::new(1.0, 0.2));
-    (m, last, next)
+    legal_at_10_m_s(model(), VehicleAction::new(1.0, 0.2))
 }
 
 #[test]
@@ -40,9 +38,8 @@ fn legal_transition_passes_the_outer_bounds() {
 #[case::accelerating_beyond_accel_range(|s: &mut State| s.speed = 10.5, Check::Accel)]
 #[case::displacement_beyond_maximum_travel(|s: &mut State| s.position.y += 0.5, Check::Displacement)]
 fn rejects(#[case] spoil: fn(&mut State), #[case] check: Check) {
-    let (m, last, mut next) = legal();
-    spoil(&mut next);
-    assert!(rejected_by(&m, &next, &last).contains(&check));
+    let (m, last, next) = legal();
+    assert_spoiled_rejected(&m, &last, &next, spoil, check);
 }
 
 #[test]

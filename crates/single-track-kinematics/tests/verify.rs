@@ -8,7 +8,8 @@ use kinetics2d_single_track_kinematics::{
 };
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, Trajectory, VehicleAction};
 use kinetics2d_testkit::verify::{
-    assert_frames_must_increase, assert_report_over_gaps, one_step, rejected_by,
+    assert_frames_must_increase, assert_report_over_gaps, assert_spoiled_rejected, legal_at_10_m_s,
+    rejected_by,
 };
 use kinetics2d_verify::{Verifier, report};
 use rstest::rstest;
@@ -26,10 +27,7 @@ fn model(backend: SingleTrackBackend) -> SingleTrackKinematics {
 
 /// A legal transition at 10 m/s with a = 1, δ = 0.2 over 100 ms, and the model.
 fn legal() -> (SingleTrackKinematics, State, State) {
-    let m = model(SingleTrackBackend::Rk4);
-    let start = State::new(0, 0.0, 0.0, 0.0, 10.0);
-    let (last, next) = one_step(&m, start, VehicleAction::new(1.0, 0.2));
-    (m, last, next)
+    legal_at_10_m_s(model(SingleTrackBackend::Rk4), VehicleAction::new(1.0, 0.2))
 }
 
 #[test]
@@ -43,9 +41,8 @@ fn legal_transition_is_accepted_by_inference() {
 
 #[test]
 fn rejects_speed_outside_speed_range() {
-    let (m, last, mut next) = legal();
-    next.speed = 30.5;
-    assert!(rejected_by(&m, &next, &last).contains(&Check::Speed));
+    let (m, last, next) = legal();
+    assert_spoiled_rejected(&m, &last, &next, |s| s.speed = 30.5, Check::Speed);
 }
 
 #[test]

@@ -102,3 +102,36 @@ where
         }
     }
 }
+
+/// The case grids of [`heading_near_pi`] and [`turn_above_half_steer`] as `rstest` tests, each
+/// case reported on its own, for the model `$model` (an expression, evaluated once per case):
+/// `heading_near_pi` for headings π − 0.01, π and π + 0.01 (π plus an offset of −0.01, 0 or
+/// 0.01: the same numbers, as `a − b` is `a + (−b)` in f64) times steers −0.2, 0 and 0.2;
+/// `turn_above_half_steer` for fractions 0.6, 0.75, 0.9, 1.0 and 1.4 of the steering range
+/// times speeds 2, 8 and 25 m/s, ten steps each (so that the carried yaw rate builds up).
+///
+/// A macro because the grid is the test functions' own `#[values]` attributes: a function
+/// cannot hand them to `rstest`. The calling crate has `rstest` as a dev-dependency.
+#[macro_export]
+macro_rules! heading_and_turn_false_rejection_tests {
+    ($model:expr) => {
+        /// One step from a heading near π is accepted (the heading π plus `offset`).
+        #[::rstest::rstest]
+        fn heading_near_pi(
+            #[values(-0.01, 0.0, 0.01)] offset: f64,
+            #[values(-0.2, 0.0, 0.2)] steer: f64,
+        ) {
+            let heading = ::core::f64::consts::PI + offset;
+            $crate::false_rejections::heading_near_pi(&$model, heading, steer);
+        }
+
+        /// Ten steps, so that the carried yaw rate builds up.
+        #[::rstest::rstest]
+        fn turn_above_half_steer(
+            #[values(0.6, 0.75, 0.9, 1.0, 1.4)] fraction: f64,
+            #[values(2.0, 8.0, 25.0)] speed: f64,
+        ) {
+            $crate::false_rejections::turn_above_half_steer(&$model, fraction, speed, 10);
+        }
+    };
+}

@@ -4,10 +4,11 @@
 //! - [`assert_own_trajectories_accepted`]: seeded random trajectories of the model (random
 //!   starts, random actions reaching beyond the ranges, random intervals) are each accepted
 //!   whole by `Verifier::verify_states`;
-//! - [`one_step`]: a legal transition; [`assert_reproduced`]: one reproduced by the action
-//!   that made it;
+//! - [`one_step`]: a legal transition; [`legal_at_10_m_s`]: the verification tests' legal
+//!   transition; [`assert_reproduced`]: one reproduced by the action that made it;
 //! - [`assert_accepted`]: one transition accepted by the full check and by `verify_state`;
-//!   [`rejected_by`]: the checks that reject one;
+//!   [`rejected_by`]: the checks that reject one; [`assert_spoiled_rejected`]: a legal
+//!   transition with its end state changed is rejected by the check of the changed quantity;
 //! - [`assert_frames_must_increase`]: a repeated frame is an error, not a verdict;
 //! - [`assert_report_over_gaps`]: the report of a trajectory with uneven intervals, and of the
 //!   same with one state spoiled.
@@ -41,6 +42,14 @@ pub fn one_step<M: PhysicsModel>(model: &M, start: State, action: M::Action) -> 
         .unwrap_or_else(|e| panic!("{e}"))
         .state;
     (start, next)
+}
+
+/// The legal transition of a model's verification tests: the model's step from the origin,
+/// heading 0, at 10 m/s under `action` over its default interval, with the model:
+/// `(model, start, next)`.
+pub fn legal_at_10_m_s<M: PhysicsModel>(model: M, action: M::Action) -> (M, State, State) {
+    let (last, next) = one_step(&model, State::new(0, 0.0, 0.0, 0.0, 10.0), action);
+    (model, last, next)
 }
 
 /// `last → state` is accepted by the full check without a violation, decided by a reproducing
@@ -165,6 +174,22 @@ pub fn rejected_by<M: Verifier>(model: &M, state: &State, last: &State) -> Vec<C
     assert!(!t.valid && t.decided_by == Decision::Rejected, "{t:?}");
     assert_eq!(model.verify_state(state, last, None), Ok(false));
     t.violations.iter().map(|v| v.check).collect()
+}
+
+/// The legal `last → next` with its end state changed by `spoil` is rejected
+/// ([`rejected_by`]: by the full check and by `verify_state`), `check` among the checks that
+/// reject it.
+pub fn assert_spoiled_rejected<M: Verifier>(
+    model: &M,
+    last: &State,
+    next: &State,
+    spoil: impl FnOnce(&mut State),
+    check: Check,
+) {
+    let mut next = *next;
+    spoil(&mut next);
+    let checks = rejected_by(model, &next, last);
+    assert!(checks.contains(&check), "{check:?} not in {checks:?}");
 }
 
 /// A transition whose frame does not increase is an error (not a verdict), for the full check,
