@@ -18,13 +18,6 @@ use kinetics2d_testkit::window::{
 };
 use kinetics2d_verify::Verifier;
 
-const LEVELS: [Noise; 4] = [
-    Noise::NONE,
-    Noise::new(0.01, 0.01, 0.05),
-    Noise::new(0.1, 0.05, 0.5),
-    Noise::new(0.3, 0.2, 0.3),
-];
-
 fn model(rng: &mut Rng) -> PointMass {
     PointMass::new(PointMassParams {
         speed_range: rng.pick(&[RangeSpec::Pair(0.0, 3.0), RangeSpec::Pair(0.0, 7.0)]),
@@ -64,14 +57,13 @@ fn own(rng: &mut Rng, m: &PointMass, n: usize, interval: u32) -> Vec<State> {
 
 #[test]
 fn ten_thousand_noisy_own_windows_are_accepted() {
-    assert_noisy_own_windows_accepted((0x5EED_1341, 10_000), &LEVELS, model, own, perturb_velocity);
+    assert_noisy_own_windows_accepted((0x5EED_1341, 10_000), model, own, perturb_velocity);
 }
 
 #[test]
 fn impossible_windows_are_rejected() {
     for_each_window(
         (0x5EED_1342, 2_000),
-        &LEVELS,
         model,
         own,
         perturb_velocity,

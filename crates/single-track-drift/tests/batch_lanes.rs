@@ -11,6 +11,7 @@ use kinetics2d_single_track_drift::{
     TireModel,
 };
 use kinetics2d_state::{PhysicsModel, State, VehicleAction};
+use kinetics2d_testkit::columns::row;
 
 /// Steps `rows` (`[x, y, heading, speed, yaw, slip, omega_f, omega_r, accel, steer]`) twice as a
 /// batch and every agent twice alone, and compares the bits.
@@ -35,17 +36,8 @@ fn check<T: TireModel + Copy + Sync>(model: &SingleTrackDrift<T>, rows: &[[f64; 
                 .expect("step")
                 .state;
         }
-        let want = [
-            s.position.x,
-            s.position.y,
-            s.heading,
-            s.speed,
-            s.yaw_rate.expect("yaw"),
-            s.slip_angle.expect("beta"),
-            s.omega_front.expect("wf"),
-            s.omega_rear.expect("wr"),
-        ]
-        .map(f64::to_bits);
+        // The batch's columns of the scalar step's state (each optional field must be set).
+        let want = row(SingleTrackDrift::<T>::STATE_COLUMNS, &s).map(f64::to_bits);
         let got: [u64; 8] = core::array::from_fn(|k| cols[k][i].to_bits());
         assert_eq!(got, want, "{tag}: agent {i} of {}", rows.len());
     }

@@ -168,34 +168,47 @@ fn constraint_copies_match_commonroad() {
     assert!(n > 300, "only {n} constraint evaluations checked");
 }
 
-#[test]
-fn inactive_constraints() {
+/// One of the data's right-hand-side cases: `CommonRoad`'s state `x`, input `u` and derivative
+/// `want`, and the input after `CommonRoad`'s constraints (`u0`: steering rate, `u1`:
+/// acceleration).
+struct Case {
+    x: Vec<f64>,
+    u: Vec<f64>,
+    want: Vec<f64>,
+    u0: f64,
+    u1: f64,
+}
+
+/// Calls `each` with every case of vehicles 1, 2 and 3, in order: the vehicle's index (0 to 2),
+/// the vehicle, the case and its tag (`veh {id} case {i}`).
+fn for_each_case(mut each: impl FnMut(usize, &Vehicle, &Case, &str)) {
     let data: Value = serde_json::from_str(DATA).expect("JSON");
-    let mut checked = [0usize; 3];
-    let mut skipped = [0usize; 3];
-    let mut worst = 0.0f64;
-    for (k, id) in ["1", "2", "3"].iter().enumerate() {
+    for (k, id) in ["1", "2", "3"].into_iter().enumerate() {
         let v = &data["vehicles"][id];
         let veh = vehicle(v);
         for (i, case) in v["cases"].as_array().expect("cases").iter().enumerate() {
             let (x, u, want) = (vec_of(&case["x"]), vec_of(&case["u"]), vec_of(&case["f"]));
             let u0 = steering_constraints(x[2], u[0], veh.steering);
             let u1 = acceleration_constraints(x[3], u[1], veh.longitudinal);
-            if u0 != u[0] || u1 != u[1] {
-                skipped[k] += 1;
-                continue;
-            }
-            worst = worst.max(check_case(
-                &veh.params,
-                &x,
-                u[0],
-                u[1],
-                &want,
-                &format!("veh {id} case {i}"),
-            ));
-            checked[k] += 1;
+            let case = Case { x, u, want, u0, u1 };
+            each(k, &veh, &case, &format!("veh {id} case {i}"));
         }
     }
+}
+
+#[test]
+fn inactive_constraints() {
+    let mut checked = [0usize; 3];
+    let mut skipped = [0usize; 3];
+    let mut worst = 0.0f64;
+    for_each_case(|k, veh, c, tag| {
+        if c.u0 != c.u[0] || c.u1 != c.u[1] {
+            skipped[k] += 1;
+            return;
+        }
+        worst = worst.max(check_case(&veh.params, &c.x, c.u[0], c.u[1], &c.want, tag));
+        checked[k] += 1;
+    });
     println!(
         "checked {checked:?}, skipped (active constraint) {skipped:?}, worst relative {worst:e}"
     );
@@ -206,32 +219,17 @@ fn inactive_constraints() {
 
 #[test]
 fn all_cases_with_commonroad_constraints() {
-    let data: Value = serde_json::from_str(DATA).expect("JSON");
     let mut checked = 0;
     let mut negative_omega = 0;
     let mut low_speed = 0;
-    for id in ["1", "2", "3"] {
-        let v = &data["vehicles"][id];
-        let veh = vehicle(v);
-        for (i, case) in v["cases"].as_array().expect("cases").iter().enumerate() {
-            let (x, u, want) = (vec_of(&case["x"]), vec_of(&case["u"]), vec_of(&case["f"]));
-            let u0 = steering_constraints(x[2], u[0], veh.steering);
-            let u1 = acceleration_constraints(x[3], u[1], veh.longitudinal);
-            // CommonRoad's f[2] and f[3] (kinematic part) are the constrained inputs.
-            assert_eq!(want[2], u0);
-            check_case(
-                &veh.params,
-                &x,
-                u0,
-                u1,
-                &want,
-                &format!("veh {id} case {i}"),
-            );
-            checked += 1;
-            negative_omega += usize::from(x[7] < 0.0 || x[8] < 0.0);
-            low_speed += usize::from(x[3] < 0.3);
-        }
-    }
+    for_each_case(|_, veh, c, tag| {
+        // CommonRoad's f[2] and f[3] (kinematic part) are the constrained inputs.
+        assert_eq!(c.want[2], c.u0);
+        check_case(&veh.params, &c.x, c.u0, c.u1, &c.want, tag);
+        checked += 1;
+        negative_omega += usize::from(c.x[7] < 0.0 || c.x[8] < 0.0);
+        low_speed += usize::from(c.x[3] < 0.3);
+    });
     assert_eq!(checked, 3 * 335);
     // The edge cases are in the set: negative wheel speeds and the blend zone.
     assert!(

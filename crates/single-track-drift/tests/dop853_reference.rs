@@ -18,8 +18,9 @@ mod dop853;
 
 use dop853::{Errors, Scenario, TARGET_CRUISE, TARGET_LAUNCH_BRAKING, preset, run, scenarios};
 use kinetics2d_integrate::SingleTrackBackend as Backend;
-use kinetics2d_single_track_drift::{SingleTrackDrift, SingleTrackDriftParams};
+use kinetics2d_single_track_drift::{BatchStep as _, SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d_state::{DVec2, PhysicsModel, State, VehicleAction};
+use kinetics2d_testkit::columns::row;
 
 fn model(vehicle: u64, delta_t: i64, backend: Backend) -> SingleTrackDrift {
     SingleTrackDrift::new(SingleTrackDriftParams {
@@ -43,16 +44,8 @@ fn step(m: &SingleTrackDrift, x: &[f64; 8], accel: f64, steer: f64) -> [f64; 8] 
         .expect("step")
         .state;
     assert_eq!(out.frame, 100);
-    [
-        out.position.x,
-        out.position.y,
-        out.heading,
-        out.speed,
-        out.yaw_rate.expect("yaw rate"),
-        out.slip_angle.expect("slip angle"),
-        out.omega_front.expect("omega_f"),
-        out.omega_rear.expect("omega_r"),
-    ]
+    // The drift batch's columns, in its order (each optional field must be set).
+    row(<SingleTrackDrift>::STATE_COLUMNS, &out)
 }
 
 fn errors(s: &Scenario, delta_t: i64, backend: Backend) -> Errors {

@@ -14,6 +14,7 @@
 use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_drift::{SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d_state::{PhysicsModel, State, VehicleAction};
+use kinetics2d_testkit::columns::row;
 
 fn model(backend: SingleTrackBackend) -> SingleTrackDrift {
     SingleTrackDrift::new(SingleTrackDriftParams {
@@ -51,17 +52,8 @@ fn stopped_and_still_braking_with_steered_wheels_does_not_spin_up_the_yaw_rate()
             // 20 s more of braking at rest (before the fix the yaw rate grew by about 1 rad/s
             // per second): nothing of the body moves, not by a bit.
             s = run(&m, s, -6.0, steer, 200);
-            let bits = |s: &State| {
-                [
-                    s.position.x,
-                    s.position.y,
-                    s.heading,
-                    s.speed,
-                    s.yaw_rate.expect("yaw"),
-                    s.slip_angle.expect("beta"),
-                ]
-                .map(f64::to_bits)
-            };
+            let body = ["x", "y", "heading", "speed", "yaw_rate", "slip_angle"];
+            let bits = |s: &State| row(body, s).map(f64::to_bits);
             assert_eq!(bits(&s), bits(&stop), "{tag}");
             assert_eq!(s.speed, 0.0);
             // The yaw rate it stopped with is what the kinematic blend left: small.

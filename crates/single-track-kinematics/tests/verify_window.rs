@@ -23,13 +23,6 @@ use kinetics2d_testkit::window::{
     assert_noisy_own_windows_accepted, for_each_window, rejected_windows,
 };
 
-const LEVELS: [Noise; 4] = [
-    Noise::NONE,
-    Noise::new(0.01, 0.01, 0.05),
-    Noise::new(0.1, 0.05, 0.5),
-    Noise::new(0.3, 0.2, 0.3),
-];
-
 fn model(rng: &mut Rng) -> SingleTrackKinematics {
     SingleTrackKinematics::new(SingleTrackKinematicsParams {
         steer_range: rng.pick(&[RangeSpec::Pair(-0.6, 0.6), RangeSpec::Pair(-0.2, 0.5)]),
@@ -69,61 +62,52 @@ fn own(rng: &mut Rng, m: &SingleTrackKinematics, n: usize, interval: u32) -> Vec
 
 #[test]
 fn noisy_own_windows_are_accepted() {
-    let transitions =
-        assert_noisy_own_windows_accepted((0x5EED_1351, 3_000), &LEVELS, model, own, perturb);
+    let transitions = assert_noisy_own_windows_accepted((0x5EED_1351, 3_000), model, own, perturb);
     assert!(transitions > 40_000, "{transitions}");
 }
 
 #[test]
 fn impossible_windows_are_rejected() {
     let mut turns = 0;
-    for_each_window(
-        (0x5EED_1352, 1_000),
-        &LEVELS,
-        model,
-        own,
-        perturb,
-        |case, rng, w| {
-            let (m, noise, n) = (&w.model, &w.noise, w.states.len());
-            let a = magnitude(m.limits().accel);
-            let v_max = magnitude(m.limits().speed);
-            let span = w.span();
-            let first = w.states[0];
-            let mut reach = ((first.speed.abs() + noise.speed) * span + 0.5 * a * span * span)
-                .min(v_max * span);
-            if m.params().backend == SingleTrackBackend::Euler {
-                // Euler's left sums run up to h times the fall of |v| beyond the integral, per
-                // interval at most its speed plus the noise.
-                #[allow(clippy::cast_precision_loss)]
-                let k = (n - 1) as f64;
-                reach +=
-                    k * f64::from(m.delta_t().min(w.interval)) / 1000.0 * (v_max + noise.speed);
-            }
-            let mut teleport = w.states.clone();
-            let spoiled = Spoiled::teleport(rng, &first, &teleport[n - 1], reach, noise);
-            teleport[n - 1] = spoiled.state;
-            assert!(w.rejects(&teleport), "case {case}: teleport {}", spoiled.by);
-            let jump = beyond(a * span, noise.speed);
-            let mut jumped = w.states.clone();
-            jumped[n - 1].speed = first.speed + if rng.below(2) == 0 { jump } else { -jump };
-            assert!(w.rejects(&jumped), "case {case}: speed jump {jump}");
-            // The heading: beyond the largest yaw per unit speed times the reach, recorded as a
-            // steady drift over the window (each step within π).
-            let turn = beyond(m.max_yaw_per_speed() * reach, noise.heading);
+    for_each_window((0x5EED_1352, 1_000), model, own, perturb, |case, rng, w| {
+        let (m, noise, n) = (&w.model, &w.noise, w.states.len());
+        let a = magnitude(m.limits().accel);
+        let v_max = magnitude(m.limits().speed);
+        let span = w.span();
+        let first = w.states[0];
+        let mut reach =
+            ((first.speed.abs() + noise.speed) * span + 0.5 * a * span * span).min(v_max * span);
+        if m.params().backend == SingleTrackBackend::Euler {
+            // Euler's left sums run up to h times the fall of |v| beyond the integral, per
+            // interval at most its speed plus the noise.
             #[allow(clippy::cast_precision_loss)]
-            let per_step = turn / (n - 1) as f64;
-            if per_step + 2.0 * noise.heading < 1.0 {
-                let mut turned = w.states.clone();
-                for (k, s) in turned.iter_mut().enumerate() {
-                    #[allow(clippy::cast_precision_loss)]
-                    let drift = per_step * k as f64;
-                    s.heading = first.heading + drift;
-                }
-                assert!(w.rejects(&turned), "case {case}: turn {turn}");
-                turns += 1;
+            let k = (n - 1) as f64;
+            reach += k * f64::from(m.delta_t().min(w.interval)) / 1000.0 * (v_max + noise.speed);
+        }
+        let mut teleport = w.states.clone();
+        let spoiled = Spoiled::teleport(rng, &first, &teleport[n - 1], reach, noise);
+        teleport[n - 1] = spoiled.state;
+        assert!(w.rejects(&teleport), "case {case}: teleport {}", spoiled.by);
+        let jump = beyond(a * span, noise.speed);
+        let mut jumped = w.states.clone();
+        jumped[n - 1].speed = first.speed + if rng.below(2) == 0 { jump } else { -jump };
+        assert!(w.rejects(&jumped), "case {case}: speed jump {jump}");
+        // The heading: beyond the largest yaw per unit speed times the reach, recorded as a
+        // steady drift over the window (each step within π).
+        let turn = beyond(m.max_yaw_per_speed() * reach, noise.heading);
+        #[allow(clippy::cast_precision_loss)]
+        let per_step = turn / (n - 1) as f64;
+        if per_step + 2.0 * noise.heading < 1.0 {
+            let mut turned = w.states.clone();
+            for (k, s) in turned.iter_mut().enumerate() {
+                #[allow(clippy::cast_precision_loss)]
+                let drift = per_step * k as f64;
+                s.heading = first.heading + drift;
             }
-        },
-    );
+            assert!(w.rejects(&turned), "case {case}: turn {turn}");
+            turns += 1;
+        }
+    });
     assert!(turns > 300, "{turns}");
 }
 

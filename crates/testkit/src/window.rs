@@ -1,13 +1,22 @@
 //! Window checks under measurement noise, for any model with a window verifier: random windows
 //! of the model's own trajectories, recorded with noise ([`for_each_window`]), every one of them
 //! accepted ([`assert_noisy_own_windows_accepted`]); a model's test spoils them beyond its
-//! reach and asserts [`Recorded::rejects`].
+//! reach and asserts [`Recorded::rejects`]. [`LEVELS`]: the noise levels of these tests.
 
 use kinetics2d_state::{State, Trajectory};
 use kinetics2d_verify::{Noise, Violation, WindowVerifier, report_windows_with};
 
 use crate::Rng;
 use crate::noise::Perturb;
+
+/// The noise levels of the window tests: none, and position / heading / speed of
+/// 1 cm / 0.01 rad / 0.05 m/s, 10 cm / 0.05 rad / 0.5 m/s and 30 cm / 0.2 rad / 0.3 m/s.
+pub const LEVELS: [Noise; 4] = [
+    Noise::NONE,
+    Noise::new(0.01, 0.01, 0.05),
+    Noise::new(0.1, 0.05, 0.5),
+    Noise::new(0.3, 0.2, 0.3),
+];
 
 /// One drawn window: the model, the noise level, the interval and the recorded states.
 #[derive(Clone, Debug)]
@@ -46,12 +55,11 @@ impl<M: WindowVerifier> Recorded<M> {
 }
 
 /// `count` windows seeded by `seed`, each handed to `check` with its case number: a model from
-/// `model`, a noise level of `levels`, 3 to 30 states one of 20, 40, 100 and 200 ms apart, the
+/// `model`, a noise level of [`LEVELS`], 3 to 30 states one of 20, 40, 100 and 200 ms apart, the
 /// model's own trajectory from `own(rng, model, states, interval)`, each state recorded by
 /// `perturb`.
 pub fn for_each_window<M>(
     (seed, count): (u64, usize),
-    levels: &[Noise],
     mut model: impl FnMut(&mut Rng) -> M,
     mut own: impl FnMut(&mut Rng, &M, usize, u32) -> Vec<State>,
     perturb: Perturb,
@@ -60,7 +68,7 @@ pub fn for_each_window<M>(
     let mut rng = Rng::new(seed);
     for case in 0..count {
         let m = model(&mut rng);
-        let noise = rng.pick(levels);
+        let noise = rng.pick(&LEVELS);
         let n = 3 + rng.index(28);
         let interval = rng.pick(&[20, 40, 100, 200]);
         let truth = own(&mut rng, &m, n, interval);
@@ -80,13 +88,12 @@ pub fn for_each_window<M>(
 /// held.
 pub fn assert_noisy_own_windows_accepted<M: WindowVerifier + core::fmt::Debug>(
     cases: (u64, usize),
-    levels: &[Noise],
     model: impl FnMut(&mut Rng) -> M,
     own: impl FnMut(&mut Rng, &M, usize, u32) -> Vec<State>,
     perturb: Perturb,
 ) -> usize {
     let mut transitions = 0;
-    for_each_window(cases, levels, model, own, perturb, |case, _, w| {
+    for_each_window(cases, model, own, perturb, |case, _, w| {
         let out = w.violations(&w.states);
         assert!(
             out.is_empty(),

@@ -13,6 +13,11 @@ fn num(v: &Value, key: &str) -> f64 {
         .unwrap_or_else(|| panic!("missing number {key}"))
 }
 
+/// The arguments `names` of a case's `args`, in that order.
+fn args<const N: usize>(a: &Value, names: [&str; N]) -> [f64; N] {
+    names.map(|name| num(a, name))
+}
+
 /// Relative agreement; an exact zero must be reproduced exactly.
 fn close(got: f64, want: f64) -> bool {
     got == want || (got - want).abs() <= REL * want.abs()
@@ -72,17 +77,17 @@ fn all_tire_evaluations_match_commonroad() {
     let mut worst = 0.0f64;
     for (i, case) in cases.iter().enumerate() {
         let a = &case["args"];
+        let scalar = || vec![case["result"].as_f64().expect("result")];
         let (got, want): (Vec<f64>, Vec<f64>) = match case["fn"].as_str().expect("fn") {
             "formula_longitudinal" => {
                 counts[0] += 1;
-                let got =
-                    tire.formula_longitudinal(num(a, "kappa"), num(a, "gamma"), num(a, "F_z"));
-                (vec![got], vec![case["result"].as_f64().expect("result")])
+                let [kappa, gamma, f_z] = args(a, ["kappa", "gamma", "F_z"]);
+                (vec![tire.formula_longitudinal(kappa, gamma, f_z)], scalar())
             }
             "formula_lateral" => {
                 counts[1] += 1;
-                let (fy, mu) =
-                    tire.formula_lateral(num(a, "alpha"), num(a, "gamma"), num(a, "F_z"));
+                let [alpha, gamma, f_z] = args(a, ["alpha", "gamma", "F_z"]);
+                let (fy, mu) = tire.formula_lateral(alpha, gamma, f_z);
                 let r = case["result"].as_array().expect("pair");
                 (
                     vec![fy, mu],
@@ -91,24 +96,16 @@ fn all_tire_evaluations_match_commonroad() {
             }
             "formula_longitudinal_comb" => {
                 counts[2] += 1;
-                let got = tire.formula_longitudinal_comb(
-                    num(a, "kappa"),
-                    num(a, "alpha"),
-                    num(a, "F0_x"),
-                );
-                (vec![got], vec![case["result"].as_f64().expect("result")])
+                let [kappa, alpha, f0_x] = args(a, ["kappa", "alpha", "F0_x"]);
+                let got = tire.formula_longitudinal_comb(kappa, alpha, f0_x);
+                (vec![got], scalar())
             }
             "formula_lateral_comb" => {
                 counts[3] += 1;
-                let got = tire.formula_lateral_comb(
-                    num(a, "kappa"),
-                    num(a, "alpha"),
-                    num(a, "gamma"),
-                    num(a, "mu_y"),
-                    num(a, "F_z"),
-                    num(a, "F0_y"),
-                );
-                (vec![got], vec![case["result"].as_f64().expect("result")])
+                let names = ["kappa", "alpha", "gamma", "mu_y", "F_z", "F0_y"];
+                let [kappa, alpha, gamma, mu_y, f_z, f0_y] = args(a, names);
+                let got = tire.formula_lateral_comb(kappa, alpha, gamma, mu_y, f_z, f0_y);
+                (vec![got], scalar())
             }
             other => panic!("unknown function {other}"),
         };
