@@ -59,12 +59,7 @@ fn draw(rng: &mut Rng, m: &PointMass) -> Draw<DVec2> {
     let a_hi = m.limits().accel.map_or(8.0, Bounds::max) * 1.5;
     let a = rng.uniform(0.0, a_hi);
     let ad = rng.uniform(-PI, PI);
-    Draw {
-        start,
-        action: DVec2::new(a * ad.cos(), a * ad.sin()),
-        interval: interval(rng),
-        rates_recorded: true,
-    }
+    Draw::new(start, DVec2::new(a * ad.cos(), a * ad.sin()), interval(rng))
 }
 
 /// `count` cases seeded by `seed` at the noise levels of this file.

@@ -49,12 +49,7 @@ fn draw(rng: &mut Rng, m: &SingleTrackDrift) -> Draw<VehicleAction> {
             .with_slip_angle(rng.uniform(-0.2, 0.2))
             .with_wheel_speeds(roll * rng.uniform(0.8, 1.2), roll * rng.uniform(0.8, 1.2));
     }
-    Draw {
-        start,
-        action: VehicleAction::new(a, d),
-        interval,
-        rates_recorded: true,
-    }
+    Draw::new(start, VehicleAction::new(a, d), interval)
 }
 
 #[test]

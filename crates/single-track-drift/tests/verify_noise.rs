@@ -83,12 +83,12 @@ fn draw_over(rng: &mut Rng, m: &SingleTrackDrift, intervals: &[u32]) -> Draw<Veh
             );
     }
     let (a_lo, a_hi) = ends(m.limits().accel, (-11.5, 11.5));
-    Draw {
+    Draw::new(
         start,
-        action: VehicleAction::new(rng.uniform(a_lo * 1.2, a_hi * 1.2), rng.uniform(-1.2, 1.2)),
-        interval: rng.pick(intervals),
-        rates_recorded: carried,
-    }
+        VehicleAction::new(rng.uniform(a_lo * 1.2, a_hi * 1.2), rng.uniform(-1.2, 1.2)),
+        rng.pick(intervals),
+    )
+    .with_rates_recorded(carried)
 }
 
 /// [`draw_over`] 20, 40, 100 and 200 ms.

@@ -54,12 +54,11 @@ fn draw(rng: &mut Rng, m: &SingleTrackDynamics) -> Draw<VehicleAction> {
             .with_yaw_rate(rng.uniform(-1.5, 1.5))
             .with_slip_angle(rng.uniform(-0.2, 0.2));
     }
-    Draw {
+    Draw::new(
         start,
-        action: VehicleAction::new(a, rng.uniform(-0.9, 0.9)),
+        VehicleAction::new(a, rng.uniform(-0.9, 0.9)),
         interval,
-        rates_recorded: true,
-    }
+    )
 }
 
 #[test]

@@ -93,12 +93,12 @@ fn draw(rng: &mut Rng, m: &SingleTrackDynamics) -> Draw<VehicleAction> {
     let accel = rng.uniform(a_lo * 1.2, a_hi * 1.2);
     let steer = rng.uniform(-1.0, 1.0);
     let any = 1 + rng.below(400);
-    Draw {
+    Draw::new(
         start,
-        action: VehicleAction::new(accel, steer),
-        interval: rng.pick(&[20, 40, 100, 200, 400, any]),
-        rates_recorded: carried,
-    }
+        VehicleAction::new(accel, steer),
+        rng.pick(&[20, 40, 100, 200, 400, any]),
+    )
+    .with_rates_recorded(carried)
 }
 
 /// `count` cases seeded by `seed` at the noise levels of this file.

@@ -61,12 +61,7 @@ fn draw(rng: &mut Rng, m: &SingleTrackKinematics) -> Draw<VehicleAction> {
         _ => rng.uniform(-1.6, 1.6),
     };
     let start = start_at(rng, &[0, 1_000, -40, 1_700_000_000_000], v0);
-    Draw {
-        start,
-        action: VehicleAction::new(a, d),
-        interval,
-        rates_recorded: true,
-    }
+    Draw::new(start, VehicleAction::new(a, d), interval)
 }
 
 #[test]

@@ -68,12 +68,7 @@ fn draw(rng: &mut Rng, m: &SingleTrackKinematics) -> Draw<VehicleAction> {
         0 => 0.0,
         _ => rng.uniform(-1.2, 1.2),
     };
-    Draw {
-        start,
-        action: VehicleAction::new(accel, steer),
-        interval: interval(rng),
-        rates_recorded: true,
-    }
+    Draw::new(start, VehicleAction::new(accel, steer), interval(rng))
 }
 
 /// `count` cases seeded by `seed` at the noise levels of this file.

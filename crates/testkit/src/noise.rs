@@ -47,6 +47,26 @@ pub struct Draw<A> {
     pub rates_recorded: bool,
 }
 
+impl<A> Draw<A> {
+    /// A draw from `start` under `action` over `interval` ms, the rates recorded
+    /// (`rates_recorded` true).
+    pub const fn new(start: State, action: A, interval: u32) -> Self {
+        Self {
+            start,
+            action,
+            interval,
+            rates_recorded: true,
+        }
+    }
+
+    /// The same draw, the end state's rates recorded when `recorded` is true.
+    #[must_use]
+    pub fn with_rates_recorded(mut self, recorded: bool) -> Self {
+        self.rates_recorded = recorded;
+        self
+    }
+}
+
 /// A random recorded interval: one of 20, 40, 100, 200 and 400 ms, or 1 to 20 ms, or 20 to
 /// 400 ms.
 pub fn interval(rng: &mut Rng) -> u32 {
