@@ -12,6 +12,13 @@ use std::time::Duration;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
+/// The kinematic car of the noisy tracks (shared with `crates/kinetics2d/benches/main.rs`).
+#[path = "../../kinetics2d/benches/cars/mod.rs"]
+mod cars;
+/// The benchmarks' random source (shared with `crates/kinetics2d/benches/main.rs`).
+#[path = "../../kinetics2d/benches/traffic/mod.rs"]
+mod traffic;
+
 /// A scenario of `n` actions: a smooth accelerate, steer, brake cycle.
 fn scenario(n: usize) -> Vec<u8> {
     let mut s = String::with_capacity(n * 24 + 400);
@@ -55,21 +62,9 @@ fn simulate(c: &mut Criterion) {
 /// noise) as JSON Lines.
 fn tracks_jsonl(n: usize, steps: usize) -> Vec<u8> {
     use kinetics2d::prelude::*;
-    let car = SingleTrackKinematics::new(SingleTrackKinematicsParams {
-        steer_range: (-0.6, 0.6).into(),
-        speed_range: (0.0, 50.0).into(),
-        accel_range: (-9.0, 4.0).into(),
-        ..SingleTrackKinematicsParams::tactics2d_defaults(1.3, 1.5)
-    })
-    .expect("valid parameters");
-    let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
-    let mut uniform = move |lo: f64, hi: f64| {
-        seed ^= seed >> 12;
-        seed ^= seed << 25;
-        seed ^= seed >> 27;
-        lo + (hi - lo)
-            * ((seed.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64)
-    };
+    let car = cars::noisy_track_car();
+    let mut unit = traffic::unit_uniform();
+    let mut uniform = move |lo: f64, hi: f64| lo + (hi - lo) * unit();
     let mut out = String::new();
     for id in 0..n {
         let mut s = State::new(

@@ -22,6 +22,10 @@ use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_m
 use kinetics2d::integrate::Batch;
 use kinetics2d::prelude::*;
 
+mod cars;
+mod traffic;
+use traffic::traffic;
+
 /// One 100 ms point-mass step (newton: closed form; euler: 20 sub-steps of 5 ms).
 fn point_mass(c: &mut Criterion) {
     let mut group = c.benchmark_group("point_mass_step");
@@ -105,34 +109,6 @@ fn single_track(c: &mut Criterion) {
 const SIZES: [usize; 4] = [1, 64, 4096, 65536];
 /// Sub-steps per 100 ms step.
 const SUB_STEPS: u64 = 20;
-
-/// A deterministic traffic-like mix: columns x, y, heading, speed, yaw rate, slip, accel, steer.
-fn traffic(n: usize) -> [Vec<f64>; 8] {
-    let mut cols: [Vec<f64>; 8] = Default::default();
-    let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
-    let mut uniform = move || {
-        seed ^= seed >> 12;
-        seed ^= seed << 25;
-        seed ^= seed >> 27;
-        (seed.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    };
-    for _ in 0..n {
-        let row = [
-            uniform() * 1000.0,
-            uniform() * 1000.0,
-            uniform() * core::f64::consts::TAU,
-            5.0 + 20.0 * uniform(),
-            0.2 * (uniform() - 0.5),
-            0.02 * (uniform() - 0.5),
-            2.0 * uniform() - 1.0,
-            0.6 * (uniform() - 0.5),
-        ];
-        for (c, v) in cols.iter_mut().zip(row) {
-            c.push(v);
-        }
-    }
-    cols
-}
 
 /// A batch step: `(parallel, the state columns, the traffic columns)`.
 type StepFn<'a, const K: usize> = dyn Fn(bool, &mut [Vec<f64>; K], &[Vec<f64>; 8]) + 'a;
@@ -434,13 +410,7 @@ fn verify_noisy(c: &mut Criterion) {
         &walks,
         &Noise::new(0.05, 0.05, 0.05),
     );
-    let car = SingleTrackKinematics::new(SingleTrackKinematicsParams {
-        steer_range: (-0.6, 0.6).into(),
-        speed_range: (0.0, 50.0).into(),
-        accel_range: (-9.0, 4.0).into(),
-        ..SingleTrackKinematicsParams::tactics2d_defaults(1.3, 1.5)
-    })
-    .expect("valid parameters");
+    let car = cars::noisy_track_car();
     let cars = noisy_tracks(
         &car,
         1_000,

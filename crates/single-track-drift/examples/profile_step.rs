@@ -15,6 +15,12 @@ use kinetics2d_single_track_drift::BatchStep as _;
 use kinetics2d_single_track_drift::{DriftBatch, SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d_state::{PhysicsModel, State, VehicleAction};
 
+/// The benchmark's traffic mix (`crates/kinetics2d/benches/traffic/mod.rs`, shared with
+/// `crates/kinetics2d/benches/main.rs`).
+#[path = "../../kinetics2d/benches/traffic/mod.rs"]
+mod traffic;
+use traffic::traffic;
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let mode = args.get(1).map_or("rk4", String::as_str);
@@ -99,35 +105,6 @@ fn main() {
         );
     }
     println!("{acc}");
-}
-
-/// The benchmark's traffic mix (`crates/kinetics2d/benches/main.rs`): columns x, y, heading,
-/// speed, yaw rate, slip, accel, steer.
-fn traffic(n: usize) -> [Vec<f64>; 8] {
-    let mut cols: [Vec<f64>; 8] = Default::default();
-    let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
-    let mut uniform = move || {
-        seed ^= seed >> 12;
-        seed ^= seed << 25;
-        seed ^= seed >> 27;
-        (seed.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    };
-    for _ in 0..n {
-        let row = [
-            uniform() * 1000.0,
-            uniform() * 1000.0,
-            uniform() * core::f64::consts::TAU,
-            5.0 + 20.0 * uniform(),
-            0.2 * (uniform() - 0.5),
-            0.02 * (uniform() - 0.5),
-            2.0 * uniform() - 1.0,
-            0.6 * (uniform() - 0.5),
-        ];
-        for (c, v) in cols.iter_mut().zip(row) {
-            c.push(v);
-        }
-    }
-    cols
 }
 
 /// `n` steps of the traffic mix: as a batch, or agent by agent.
