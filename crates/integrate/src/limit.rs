@@ -35,7 +35,7 @@ pub fn ride_schedule<const N: usize>(
 ///
 /// ```
 /// use kinetics2d_integrate::crossing_time;
-/// use kinetics2d_state::{Bounds, clamp_opt};
+/// use kinetics2d_state::Bounds;
 /// let speed = Bounds::new("speed_range", 0.0, 30.0).unwrap();
 /// assert_eq!(crossing_time(0.02, -8.0, 0.005, speed), Some((0.0025, 0.0)));
 /// assert_eq!(crossing_time(10.0, 1.0, 0.005, speed), None);
@@ -65,7 +65,7 @@ pub fn crossing_time(value: f64, rate: f64, h: f64, bounds: Bounds) -> Option<(f
 ///
 /// ```
 /// use kinetics2d_integrate::{crossing_time, crosses};
-/// use kinetics2d_state::{Bounds, clamp_opt};
+/// use kinetics2d_state::Bounds;
 /// let speed = Bounds::new("speed_range", 0.0, 30.0).unwrap();
 /// for (v, a) in [(0.02, -8.0), (10.0, 1.0), (29.99, 3.0), (-1.0, 0.0), (0.0, 0.0)] {
 ///     assert_eq!(crosses(v, a, 0.005, speed), crossing_time(v, a, 0.005, speed).is_some());
@@ -117,7 +117,7 @@ pub fn linear_hull(value: f64, rate: f64, schedule: Schedule) -> (f64, f64) {
 ///
 /// ```
 /// use kinetics2d_integrate::{Schedule, linear_hull, never_crosses};
-/// use kinetics2d_state::{Bounds, clamp_opt};
+/// use kinetics2d_state::Bounds;
 /// let speed = Some(Bounds::new("speed_range", 0.0, 30.0).unwrap());
 /// let schedule = Schedule::new(100, None).unwrap();
 /// let (lo, hi) = linear_hull(10.0, 1.0, schedule);
@@ -142,7 +142,7 @@ pub fn never_crosses(lo: f64, hi: f64, bounds: Option<Bounds>) -> bool {
 ///
 /// ```
 /// use kinetics2d_integrate::{Schedule, rides_limit};
-/// use kinetics2d_state::{Bounds, clamp_opt};
+/// use kinetics2d_state::Bounds;
 /// let speed = Some(Bounds::new("speed_range", 0.0, 30.0).unwrap());
 /// let schedule = Schedule::new(100, None).unwrap();
 /// assert!(rides_limit(0.0, -3.0, schedule, speed)); // stopped and braking

@@ -204,19 +204,24 @@ impl State {
         .validate_output()
     }
 
-    /// The same state with the wheel speeds `front` and `rear` (rad/s), checked by
-    /// [`State::validate_output`]: a drift model's output.
+    /// The same (already checked) state with the wheel speeds `front` and `rear` (rad/s): a
+    /// drift model's output. Only the two new values are checked, as
+    /// [`State::validate_output`] would check them (the rest was checked when `self` was built).
     ///
     /// # Errors
-    /// [`crate::Error::Overflow`].
+    /// [`crate::Error::Overflow`] naming `omega_front` or `omega_rear`.
     #[inline]
     pub fn with_wheels(self, front: f64, rear: f64) -> Result<Self> {
-        State {
+        for (field, value) in [("omega_front", front), ("omega_rear", rear)] {
+            if !value.is_finite() {
+                return Err(crate::Error::Overflow { field });
+            }
+        }
+        Ok(State {
             omega_front: Some(front),
             omega_rear: Some(rear),
             ..self
-        }
-        .validate_output()
+        })
     }
 }
 
