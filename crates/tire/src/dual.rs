@@ -36,27 +36,28 @@ impl<R: Real> Dual<R> {
     }
 }
 
-impl<R: Real> Add for Dual<R> {
-    type Output = Self;
-    #[inline(always)]
-    fn add(self, o: Self) -> Self {
-        Self {
-            v: self.v + o.v,
-            d: self.d + o.d,
+/// The operators whose value and derivative are one operation each, given as
+/// `|x, o| (value, derivative)` of the left operand `x` and the right one `o`.
+macro_rules! linear_op {
+    ($Op:ident<$Rhs:ty>, $op:ident, |$x:ident, $o:ident| ($v:expr, $d:expr)) => {
+        impl<R: Real> $Op<$Rhs> for Dual<R> {
+            type Output = Self;
+            #[inline(always)]
+            fn $op(self, $o: $Rhs) -> Self {
+                let $x = self;
+                Self { v: $v, d: $d }
+            }
         }
-    }
+    };
 }
 
-impl<R: Real> Sub for Dual<R> {
-    type Output = Self;
-    #[inline(always)]
-    fn sub(self, o: Self) -> Self {
-        Self {
-            v: self.v - o.v,
-            d: self.d - o.d,
-        }
-    }
-}
+linear_op!(Add<Dual<R>>, add, |x, o| (x.v + o.v, x.d + o.d));
+linear_op!(Sub<Dual<R>>, sub, |x, o| (x.v - o.v, x.d - o.d));
+// A constant shifts the value alone and scales both.
+linear_op!(Add<f64>, add, |x, o| (x.v + o, x.d));
+linear_op!(Sub<f64>, sub, |x, o| (x.v - o, x.d));
+linear_op!(Mul<f64>, mul, |x, o| (x.v * o, x.d * o));
+linear_op!(Div<f64>, div, |x, o| (x.v / o, x.d / o));
 
 impl<R: Real> Mul for Dual<R> {
     type Output = Self;
@@ -92,48 +93,16 @@ impl<R: Real> Neg for Dual<R> {
     }
 }
 
-impl<R: Real> Add<f64> for Dual<R> {
-    type Output = Self;
-    #[inline(always)]
-    fn add(self, o: f64) -> Self {
-        Self {
-            v: self.v + o,
-            d: self.d,
-        }
-    }
-}
-
-impl<R: Real> Sub<f64> for Dual<R> {
-    type Output = Self;
-    #[inline(always)]
-    fn sub(self, o: f64) -> Self {
-        Self {
-            v: self.v - o,
-            d: self.d,
-        }
-    }
-}
-
-impl<R: Real> Mul<f64> for Dual<R> {
-    type Output = Self;
-    #[inline(always)]
-    fn mul(self, o: f64) -> Self {
-        Self {
-            v: self.v * o,
-            d: self.d * o,
-        }
-    }
-}
-
-impl<R: Real> Div<f64> for Dual<R> {
-    type Output = Self;
-    #[inline(always)]
-    fn div(self, o: f64) -> Self {
-        Self {
-            v: self.v / o,
-            d: self.d / o,
-        }
-    }
+/// The comparisons of [`Real`], by value (the derivatives do not take part).
+macro_rules! by_value {
+    ($($cmp:ident),+) => {
+        $(
+            #[inline(always)]
+            fn $cmp(self, o: Self) -> R::Mask {
+                self.v.$cmp(o.v)
+            }
+        )+
+    };
 }
 
 impl<R: Real> Real for Dual<R> {
@@ -203,22 +172,7 @@ impl<R: Real> Real for Dual<R> {
     fn min(self, o: Self) -> Self {
         Self::select(o.v.lt(self.v), o, self)
     }
-    #[inline(always)]
-    fn lt(self, o: Self) -> R::Mask {
-        self.v.lt(o.v)
-    }
-    #[inline(always)]
-    fn le(self, o: Self) -> R::Mask {
-        self.v.le(o.v)
-    }
-    #[inline(always)]
-    fn gt(self, o: Self) -> R::Mask {
-        self.v.gt(o.v)
-    }
-    #[inline(always)]
-    fn ge(self, o: Self) -> R::Mask {
-        self.v.ge(o.v)
-    }
+    by_value!(lt, le, gt, ge);
     #[inline(always)]
     fn select(mask: R::Mask, a: Self, b: Self) -> Self {
         Self {
