@@ -2,7 +2,7 @@
 //! the sub-step loop outside and the lanes inside. A lane's sub-step is fast when it stays at or
 //! above the lane's [`DynamicInput::fast_speed`] and reaches no speed limit (or rides one with a
 //! fast held input): there the lanes run the scalar step's fast kernel ([`Kernel`]), RK4 one loop
-//! across the lanes per stage ([`rk4_lanes`]); a lane that is not fast is recomputed by the
+//! across the lanes per stage ([`Block::rk4`]); a lane that is not fast is recomputed by the
 //! scalar [`substep`].
 
 use kinetics2d_integrate::{LANES, Schedule, crosses};
@@ -132,7 +132,14 @@ impl SingleTrackDynamics {
                     }
                 }
             }
-            fast_lanes::<I>(n, &mut s, &mut rs, &mut rc, &fast, h, &mut scratch);
+            let mut block = Block {
+                n,
+                s: &mut s,
+                rs: &mut rs,
+                rc: &mut rc,
+                scratch: &mut scratch,
+            };
+            block.fast::<I>(&fast, h);
             if !plain {
                 for v in &mut s[3][..n] {
                     *v = clamp_opt(range, *v);
@@ -154,197 +161,177 @@ impl SingleTrackDynamics {
     }
 }
 
-/// The fast kernel on the first `n` lanes of a block (states `s`, rotors `rs`, `rc`, step
-/// constants `inputs`, one column per field), one lane after the other: the cores and paths,
-/// then [`positions`].
+/// The first `n` lanes of a block while the fast kernel advances them by a sub-step: their
+/// states `s` (one column per state field), the rotors `rs`, `rc` of `heading + slip`, and the
+/// kernel's work arrays.
+struct Block<'a> {
+    n: usize,
+    s: &'a mut [[f64; LANES]; 6],
+    rs: &'a mut [f64; LANES],
+    rc: &'a mut [f64; LANES],
+    scratch: &'a mut Scratch,
+}
+
 // The lane loops index several lane arrays by the lane on purpose (that is what LLVM
 // vectorizes).
 #[allow(clippy::needless_range_loop)]
-#[inline(always)]
-fn per_lane<I: Kernel>(
-    n: usize,
-    s: &mut [[f64; LANES]; 6],
-    rs: &mut [f64; LANES],
-    rc: &mut [f64; LANES],
-    inputs: &[[f64; LANES]; FAST_FIELDS],
-    h: f64,
-    scratch: &mut Scratch,
-) {
-    for i in 0..n {
-        let input = FastInput::from_array(core::array::from_fn(|k| inputs[k][i]));
-        let mut core = [s[2][i], s[3][i], s[4][i], s[5][i]];
-        let path = I::core(&mut core, &input, h);
-        [s[2][i], s[3][i], s[4][i], s[5][i]] = core;
-        scratch.theta[i] = path.theta;
-        for k in 0..3 {
-            scratch.speeds[k][i] = path.speeds[k];
-        }
-        for k in 0..4 {
-            scratch.d[k][i] = path.d[k];
+impl Block<'_> {
+    /// The fast sub-step of `h` seconds under the step constants `inputs` (one column per field),
+    /// bit for bit `Kernel::substep` on each lane: RK4 stage by stage across the lanes
+    /// ([`Block::rk4`]), other integrators one lane after the other ([`Block::per_lane`]).
+    #[inline(always)]
+    fn fast<I: Kernel>(&mut self, inputs: &[[f64; LANES]; FAST_FIELDS], h: f64) {
+        if I::STAGE_LANES {
+            self.rk4::<I>(inputs, h);
+        } else {
+            self.per_lane::<I>(inputs, h);
         }
     }
-    positions::<I>(n, s, rs, rc, h, scratch);
-}
 
-/// The positions and rotors of the first `n` lanes after their cores advanced, from the paths
-/// in `scratch`: `positions_small` on every lane (a loop without selects, which vectorizes
-/// well also on SSE2, where a select costs three instructions), then, on the rare lanes whose
-/// increments do not fit, `positions_full` from the start kept before; bit for bit the branch
-/// of `Kernel::substep`.
-#[allow(clippy::needless_range_loop)]
-#[inline(always)]
-fn positions<I: Kernel>(
-    n: usize,
-    s: &mut [[f64; LANES]; 6],
-    rs: &mut [f64; LANES],
-    rc: &mut [f64; LANES],
-    h: f64,
-    scratch: &mut Scratch,
-) {
-    let Scratch {
-        theta,
-        speeds,
-        d,
-        fits,
-        keep,
-        ..
-    } = scratch;
-    let path = |i: usize| Path {
-        theta: theta[i],
-        speeds: [speeds[0][i], speeds[1][i], speeds[2][i]],
-        d: [d[0][i], d[1][i], d[2][i], d[3][i]],
-        h,
-    };
-    for i in 0..n {
-        fits[i] = I::fits(&path(i));
-    }
-    let all_fit = fits[..n].iter().all(|&ok| ok);
-    if !all_fit {
-        // Rare (a vehicle spinning at hundreds of rad/s): keep the start of every lane, for
-        // the lanes that take the full path after the small kernel overwrote it.
+    /// The fast kernel one lane after the other: the cores and paths, then [`Block::positions`].
+    #[inline(always)]
+    fn per_lane<I: Kernel>(&mut self, inputs: &[[f64; LANES]; FAST_FIELDS], h: f64) {
+        let (n, s, scratch) = (self.n, &mut *self.s, &mut *self.scratch);
         for i in 0..n {
-            keep[0][i] = s[0][i];
-            keep[1][i] = s[1][i];
-            keep[2][i] = rs[i];
-            keep[3][i] = rc[i];
+            let input = FastInput::from_array(core::array::from_fn(|k| inputs[k][i]));
+            let mut core = [s[2][i], s[3][i], s[4][i], s[5][i]];
+            let path = I::core(&mut core, &input, h);
+            [s[2][i], s[3][i], s[4][i], s[5][i]] = core;
+            scratch.theta[i] = path.theta;
+            for k in 0..3 {
+                scratch.speeds[k][i] = path.speeds[k];
+            }
+            for k in 0..4 {
+                scratch.d[k][i] = path.d[k];
+            }
         }
+        self.positions::<I>(h);
     }
-    for i in 0..n {
-        let mut xy = [s[0][i], s[1][i]];
-        let mut r = Rotor {
-            sin: rs[i],
-            cos: rc[i],
+
+    /// The positions and rotors after the cores advanced, from the paths in the work arrays:
+    /// `positions_small` on every lane (a loop without selects, which vectorizes well also on
+    /// SSE2, where a select costs three instructions), then, on the rare lanes whose increments
+    /// do not fit, `positions_full` from the start kept before; bit for bit the branch of
+    /// `Kernel::substep`.
+    #[inline(always)]
+    fn positions<I: Kernel>(&mut self, h: f64) {
+        let (n, s, rs, rc) = (self.n, &mut *self.s, &mut *self.rs, &mut *self.rc);
+        let Scratch {
+            theta,
+            speeds,
+            d,
+            fits,
+            keep,
+            ..
+        } = &mut *self.scratch;
+        let path = |i: usize| Path {
+            theta: theta[i],
+            speeds: [speeds[0][i], speeds[1][i], speeds[2][i]],
+            d: [d[0][i], d[1][i], d[2][i], d[3][i]],
+            h,
         };
-        I::positions_small(&mut xy, &mut r, &path(i));
-        [s[0][i], s[1][i]] = xy;
-        (rs[i], rc[i]) = (r.sin, r.cos);
-    }
-    if !all_fit {
         for i in 0..n {
-            if !fits[i] {
-                let mut xy = [keep[0][i], keep[1][i]];
-                let mut r = Rotor {
-                    sin: keep[2][i],
-                    cos: keep[3][i],
-                };
-                I::positions_full(&mut xy, &mut r, &path(i), s[2][i] + s[5][i]);
-                [s[0][i], s[1][i]] = xy;
-                (rs[i], rc[i]) = (r.sin, r.cos);
+            fits[i] = I::fits(&path(i));
+        }
+        let all_fit = fits[..n].iter().all(|&ok| ok);
+        if !all_fit {
+            // Rare (a vehicle spinning at hundreds of rad/s): keep the start of every lane, for
+            // the lanes that take the full path after the small kernel overwrote it.
+            for i in 0..n {
+                keep[0][i] = s[0][i];
+                keep[1][i] = s[1][i];
+                keep[2][i] = rs[i];
+                keep[3][i] = rc[i];
+            }
+        }
+        for i in 0..n {
+            let mut xy = [s[0][i], s[1][i]];
+            let mut r = Rotor {
+                sin: rs[i],
+                cos: rc[i],
+            };
+            I::positions_small(&mut xy, &mut r, &path(i));
+            [s[0][i], s[1][i]] = xy;
+            (rs[i], rc[i]) = (r.sin, r.cos);
+        }
+        if !all_fit {
+            for i in 0..n {
+                if !fits[i] {
+                    let mut xy = [keep[0][i], keep[1][i]];
+                    let mut r = Rotor {
+                        sin: keep[2][i],
+                        cos: keep[3][i],
+                    };
+                    I::positions_full(&mut xy, &mut r, &path(i), s[2][i] + s[5][i]);
+                    [s[0][i], s[1][i]] = xy;
+                    (rs[i], rc[i]) = (r.sin, r.cos);
+                }
             }
         }
     }
-}
 
-/// The fast sub-step of `h` seconds on the first `n` lanes, bit for bit `Kernel::substep` on
-/// each: RK4 stage by stage across the lanes ([`rk4_lanes`]), other integrators one lane after
-/// the other ([`per_lane`]).
-#[inline(always)]
-fn fast_lanes<I: Kernel>(
-    n: usize,
-    s: &mut [[f64; LANES]; 6],
-    rs: &mut [f64; LANES],
-    rc: &mut [f64; LANES],
-    inputs: &[[f64; LANES]; FAST_FIELDS],
-    h: f64,
-    scratch: &mut Scratch,
-) {
-    if I::STAGE_LANES {
-        rk4_lanes::<I>(n, s, rs, rc, inputs, h, scratch);
-    } else {
-        per_lane::<I>(n, s, rs, rc, inputs, h, scratch);
-    }
-}
-
-/// RK4 (only: `I` is `Rk4`) stage by stage across the lanes: each RK4 stage of the core is one
-/// loop over the lanes (short dependency chains, independent iterations, so the vector loop
-/// pipelines), with the very helpers `Rk4::core` is written with ([`rk4_speeds`], [`rates`],
-/// [`stage_point`], [`rk4_finish`]), then [`positions`].
-// The lane loops index several lane arrays by the lane on purpose.
-#[allow(clippy::needless_range_loop)]
-#[inline(always)]
-fn rk4_lanes<I: Kernel>(
-    n: usize,
-    s: &mut [[f64; LANES]; 6],
-    rs: &mut [f64; LANES],
-    rc: &mut [f64; LANES],
-    inputs: &[[f64; LANES]; FAST_FIELDS],
-    h: f64,
-    scratch: &mut Scratch,
-) {
-    let input = |i: usize| FastInput::from_array(core::array::from_fn(|k| inputs[k][i]));
-    let half = 0.5 * h;
-    let Scratch {
-        theta,
-        speeds,
-        d,
-        i2,
-        i4,
-        yaw,
-        slip,
-        acc,
-        rate,
-        ..
-    } = scratch;
-    let [v1, v2, v4] = speeds;
-    for i in 0..n {
-        let inp = input(i);
-        let (a2, a4, j1, j2, j4) = rk4_speeds(s[3][i], inp.accel, h);
-        (v2[i], v4[i], i2[i], i4[i]) = (a2, a4, j2, j4);
-        let (ra, sr) = rates(&inp, j1, s[4][i], s[5][i]);
-        (acc[0][i], rate[0][i]) = (ra, sr);
-        (yaw[0][i], slip[0][i]) = stage_point(s[4][i], s[5][i], half, ra, sr);
-    }
-    for i in 0..n {
-        let (ra, sr) = rates(&input(i), i2[i], yaw[0][i], slip[0][i]);
-        (acc[1][i], rate[1][i]) = (ra, sr);
-        (yaw[1][i], slip[1][i]) = stage_point(s[4][i], s[5][i], half, ra, sr);
-    }
-    for i in 0..n {
-        let (ra, sr) = rates(&input(i), i2[i], yaw[1][i], slip[1][i]);
-        (acc[2][i], rate[2][i]) = (ra, sr);
-        (yaw[2][i], slip[2][i]) = stage_point(s[4][i], s[5][i], h, ra, sr);
-    }
-    for i in 0..n {
-        let inp = input(i);
-        let (ra, sr) = rates(&inp, i4[i], yaw[2][i], slip[2][i]);
-        let mut c = [s[2][i], s[3][i], s[4][i], s[5][i]];
-        v1[i] = s[3][i];
-        let path = rk4_finish(
-            &mut c,
-            inp.accel,
-            h,
-            [s[3][i], v2[i], v4[i]],
-            [s[4][i], yaw[0][i], yaw[1][i], yaw[2][i]],
-            [acc[0][i], acc[1][i], acc[2][i], ra],
-            [rate[0][i], rate[1][i], rate[2][i], sr],
-        );
-        [s[2][i], s[3][i], s[4][i], s[5][i]] = c;
-        theta[i] = path.theta;
-        for k in 0..4 {
-            d[k][i] = path.d[k];
+    /// RK4 (only: `I` is `Rk4`) stage by stage across the lanes: each RK4 stage of the core is one
+    /// loop over the lanes (short dependency chains, independent iterations, so the vector loop
+    /// pipelines), with the very helpers `Rk4::core` is written with ([`rk4_speeds`], [`rates`],
+    /// [`stage_point`], [`rk4_finish`]), then [`Block::positions`].
+    #[inline(always)]
+    fn rk4<I: Kernel>(&mut self, inputs: &[[f64; LANES]; FAST_FIELDS], h: f64) {
+        let (n, s) = (self.n, &mut *self.s);
+        let input = |i: usize| FastInput::from_array(core::array::from_fn(|k| inputs[k][i]));
+        let half = 0.5 * h;
+        let Scratch {
+            theta,
+            speeds,
+            d,
+            i2,
+            i4,
+            yaw,
+            slip,
+            acc,
+            rate,
+            ..
+        } = &mut *self.scratch;
+        let [v1, v2, v4] = speeds;
+        for i in 0..n {
+            let inp = input(i);
+            let (a2, a4, j1, j2, j4) = rk4_speeds(s[3][i], inp.accel, h);
+            (v2[i], v4[i], i2[i], i4[i]) = (a2, a4, j2, j4);
+            let (ra, sr) = rates(&inp, j1, s[4][i], s[5][i]);
+            (acc[0][i], rate[0][i]) = (ra, sr);
+            (yaw[0][i], slip[0][i]) = stage_point(s[4][i], s[5][i], half, ra, sr);
         }
+        for i in 0..n {
+            let (ra, sr) = rates(&input(i), i2[i], yaw[0][i], slip[0][i]);
+            (acc[1][i], rate[1][i]) = (ra, sr);
+            (yaw[1][i], slip[1][i]) = stage_point(s[4][i], s[5][i], half, ra, sr);
+        }
+        for i in 0..n {
+            let (ra, sr) = rates(&input(i), i2[i], yaw[1][i], slip[1][i]);
+            (acc[2][i], rate[2][i]) = (ra, sr);
+            (yaw[2][i], slip[2][i]) = stage_point(s[4][i], s[5][i], h, ra, sr);
+        }
+        for i in 0..n {
+            let inp = input(i);
+            let (ra, sr) = rates(&inp, i4[i], yaw[2][i], slip[2][i]);
+            let mut c = [s[2][i], s[3][i], s[4][i], s[5][i]];
+            v1[i] = s[3][i];
+            let path = rk4_finish(
+                &mut c,
+                inp.accel,
+                h,
+                [s[3][i], v2[i], v4[i]],
+                [s[4][i], yaw[0][i], yaw[1][i], yaw[2][i]],
+                [acc[0][i], acc[1][i], acc[2][i], ra],
+                [rate[0][i], rate[1][i], rate[2][i], sr],
+            );
+            [s[2][i], s[3][i], s[4][i], s[5][i]] = c;
+            theta[i] = path.theta;
+            for k in 0..4 {
+                d[k][i] = path.d[k];
+            }
+        }
+        self.positions::<I>(h);
     }
-    positions::<I>(n, s, rs, rc, h, scratch);
 }
 
 /// The work arrays of the fast kernel in a block, one per field and lane, made once per block
