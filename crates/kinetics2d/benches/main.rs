@@ -19,7 +19,7 @@
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use kinetics2d::integrate::Batch;
+use kinetics2d::integrate::{Batch, SingleTrackParams};
 use kinetics2d::prelude::*;
 
 mod cars;
@@ -37,13 +37,7 @@ fn point_mass(c: &mut Criterion) {
                 SUB_STEPS
             },
         ));
-        let model = PointMass::new(PointMassParams {
-            speed_range: (0.0, 10.0).into(),
-            accel_range: (0.0, 2.0).into(),
-            backend,
-            ..PointMassParams::default()
-        })
-        .expect("valid parameters");
+        let model = point_mass_model(backend, 10.0);
         let state = State::new(0, 0.0, 0.0, 0.3, 1.5);
         let action = DVec2::new(0.8, -0.4);
         group.bench_function(backend.name(), |b| {
@@ -53,26 +47,37 @@ fn point_mass(c: &mut Criterion) {
     group.finish();
 }
 
-fn kinematics(backend: SingleTrackBackend) -> SingleTrackKinematics {
-    SingleTrackKinematics::new(SingleTrackKinematicsParams {
-        steer_range: (-0.5, 0.5).into(),
-        speed_range: (0.0, 30.0).into(),
-        accel_range: (-8.0, 3.0).into(),
+/// A point mass of the benchmarks: speeds within 0 to `max_speed` m/s, accelerations within 0
+/// to 2 m/s², `backend`, the rest the defaults.
+fn point_mass_model(backend: PointMassBackend, max_speed: f64) -> PointMass {
+    PointMass::new(PointMassParams {
+        speed_range: (0.0, max_speed).into(),
+        accel_range: (0.0, 2.0).into(),
         backend,
-        ..SingleTrackKinematicsParams::default()
+        ..PointMassParams::default()
     })
     .expect("valid parameters")
 }
 
+/// A single-track model of the benchmarks (kinematic or dynamic): steering within ±0.5 rad,
+/// speeds within 0 to 30 m/s, accelerations within −8 to 3 m/s², `backend`, the rest its
+/// parameters' defaults.
+fn single_track_model<M>(backend: SingleTrackBackend) -> M
+where
+    M: PhysicsModel,
+    M::Params: SingleTrackParams + Default,
+{
+    let ranges = [(-0.5, 0.5).into(), (0.0, 30.0).into(), (-8.0, 3.0).into()];
+    let params = M::Params::default().with_ranges(ranges);
+    M::new(params.with_integration(backend, None)).expect("valid parameters")
+}
+
+fn kinematics(backend: SingleTrackBackend) -> SingleTrackKinematics {
+    single_track_model(backend)
+}
+
 fn dynamics(backend: SingleTrackBackend) -> SingleTrackDynamics {
-    SingleTrackDynamics::new(SingleTrackDynamicsParams {
-        steer_range: (-0.5, 0.5).into(),
-        speed_range: (0.0, 30.0).into(),
-        accel_range: (-8.0, 3.0).into(),
-        backend,
-        ..SingleTrackDynamicsParams::default()
-    })
-    .expect("valid parameters")
+    single_track_model(backend)
 }
 
 /// One 100 ms single-track step (20 sub-steps of 5 ms), kinematic and dynamic, per backend;
@@ -204,13 +209,7 @@ fn step_columns<M: BatchStep<K>, const K: usize>(
 
 fn batch_point_mass(c: &mut Criterion) {
     for backend in [PointMassBackend::Newton, PointMassBackend::Euler] {
-        let model = PointMass::new(PointMassParams {
-            speed_range: (0.0, 30.0).into(),
-            accel_range: (0.0, 2.0).into(),
-            backend,
-            ..PointMassParams::default()
-        })
-        .expect("valid parameters");
+        let model = point_mass_model(backend, 30.0);
         // Columns x, y, vx (the heading column, up to 2π m/s), vy (the speed column, 5 to
         // 25 m/s), heading (the yaw-rate column); actions ax, ay.
         let sub_steps = if backend == PointMassBackend::Newton {
@@ -229,13 +228,7 @@ fn batch_point_mass(c: &mut Criterion) {
 /// actions, for the ratio.
 fn verify(c: &mut Criterion) {
     const STATES: usize = 1_000_000;
-    let model = SingleTrackKinematics::new(SingleTrackKinematicsParams {
-        steer_range: (-0.5, 0.5).into(),
-        speed_range: (0.0, 30.0).into(),
-        accel_range: (-8.0, 3.0).into(),
-        ..SingleTrackKinematicsParams::default()
-    })
-    .expect("valid parameters");
+    let model = kinematics(SingleTrackBackend::Rk4);
     let mut actions = Vec::with_capacity(STATES - 1);
     let mut states = Vec::with_capacity(STATES);
     let mut state = State::new(0, 0.0, 0.0, 0.3, 10.0);
