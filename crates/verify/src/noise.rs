@@ -76,14 +76,7 @@ impl Noise {
     /// Every bound multiplied by `factor` (≥ 0).
     #[must_use]
     pub fn scaled(self, factor: f64) -> Self {
-        Self {
-            position: self.position * factor,
-            heading: self.heading * factor,
-            speed: self.speed * factor,
-            yaw_rate: self.yaw_rate * factor,
-            slip_angle: self.slip_angle * factor,
-            wheel_speed: self.wheel_speed * factor,
-        }
+        self.zip_with(&self, |bound, _| bound * factor)
     }
 
     /// The sum of two noises, field by field: `self` widened by `other` (for example the noise
@@ -96,14 +89,7 @@ impl Noise {
     /// ```
     #[must_use]
     pub fn plus(&self, other: &Self) -> Self {
-        Self {
-            position: self.position + other.position,
-            heading: self.heading + other.heading,
-            speed: self.speed + other.speed,
-            yaw_rate: self.yaw_rate + other.yaw_rate,
-            slip_angle: self.slip_angle + other.slip_angle,
-            wheel_speed: self.wheel_speed + other.wheel_speed,
-        }
+        self.zip_with(other, |a, b| a + b)
     }
 
     /// The larger of two noises, field by field (the noise of a transition whose two states
@@ -111,13 +97,20 @@ impl Noise {
     /// monotone in the noise).
     #[must_use]
     pub fn max(&self, other: &Self) -> Self {
+        self.zip_with(other, f64::max)
+    }
+
+    /// `f` of the two bounds of each quantity, field by field (what [`Noise::scaled`],
+    /// [`Noise::plus`] and [`Noise::max`] are made of).
+    #[inline]
+    fn zip_with(&self, other: &Self, f: impl Fn(f64, f64) -> f64) -> Self {
         Self {
-            position: self.position.max(other.position),
-            heading: self.heading.max(other.heading),
-            speed: self.speed.max(other.speed),
-            yaw_rate: self.yaw_rate.max(other.yaw_rate),
-            slip_angle: self.slip_angle.max(other.slip_angle),
-            wheel_speed: self.wheel_speed.max(other.wheel_speed),
+            position: f(self.position, other.position),
+            heading: f(self.heading, other.heading),
+            speed: f(self.speed, other.speed),
+            yaw_rate: f(self.yaw_rate, other.yaw_rate),
+            slip_angle: f(self.slip_angle, other.slip_angle),
+            wheel_speed: f(self.wheel_speed, other.wheel_speed),
         }
     }
 
