@@ -96,9 +96,6 @@ pub(crate) struct Held<R: Lane = f64> {
     pub d_beta_ks: R,
 }
 
-/// The number of fields of [`Held`] (its lane form is gathered field by field).
-const HELD_FIELDS: usize = 14;
-
 impl Held {
     pub(crate) fn new(c: &Consts, delta: f64, accel: f64, steer_rate: f64) -> Self {
         let (sin_d, cos_d) = scalar::sin_cos(delta);
@@ -132,59 +129,28 @@ impl Held {
             d_beta_ks: (c.lr * steer_rate) / (c.l * cos2_d * (1.0 + t * t)),
         }
     }
-
-    fn to_array(self) -> [f64; HELD_FIELDS] {
-        [
-            self.delta,
-            self.sin_d,
-            self.cos_d,
-            self.tan_d,
-            self.steer_rate,
-            self.accel,
-            f64::front(self.load),
-            f64::rear(self.load),
-            f64::front(self.torque),
-            f64::rear(self.torque),
-            self.beta_k,
-            self.cos_bk,
-            self.cos2_d,
-            self.d_beta_ks,
-        ]
-    }
 }
 
 impl<L: Lane> Held<L> {
     /// The lanes `lane(0), lane(1), ...` side by side.
     pub(crate) fn gather(lane: impl Fn(usize) -> Held) -> Self {
-        let [
-            delta,
-            sin_d,
-            cos_d,
-            tan_d,
-            steer_rate,
-            accel,
-            lf,
-            lr,
-            tf,
-            tr,
-            beta_k,
-            cos_bk,
-            cos2_d,
-            d_beta_ks,
-        ] = L::gather(|i| lane(i).to_array());
+        let pick = |g: &dyn Fn(&Held) -> f64| L::from_fn(|i| g(&lane(i)));
         Self {
-            delta,
-            sin_d,
-            cos_d,
-            tan_d,
-            steer_rate,
-            accel,
-            load: L::axles(lf, lr),
-            torque: L::axles(tf, tr),
-            beta_k,
-            cos_bk,
-            cos2_d,
-            d_beta_ks,
+            delta: pick(&|h| h.delta),
+            sin_d: pick(&|h| h.sin_d),
+            cos_d: pick(&|h| h.cos_d),
+            tan_d: pick(&|h| h.tan_d),
+            steer_rate: pick(&|h| h.steer_rate),
+            accel: pick(&|h| h.accel),
+            load: L::axles(pick(&|h| f64::front(h.load)), pick(&|h| f64::rear(h.load))),
+            torque: L::axles(
+                pick(&|h| f64::front(h.torque)),
+                pick(&|h| f64::rear(h.torque)),
+            ),
+            beta_k: pick(&|h| h.beta_k),
+            cos_bk: pick(&|h| h.cos_bk),
+            cos2_d: pick(&|h| h.cos2_d),
+            d_beta_ks: pick(&|h| h.d_beta_ks),
         }
     }
 }
