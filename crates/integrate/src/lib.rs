@@ -9,7 +9,8 @@
 //!   integrator; [`SingleTrackBackend`] and [`PointMassBackend`] select one at run time
 //!   (`"rk4"`, `"euler"`; `"newton"`, `"euler"`), so a model cannot be given one it lacks.
 //! - [`single_track_params!`]: the fields every single-track model's parameters share, with
-//!   their docs, defaults and serde attributes.
+//!   their docs, defaults and serde attributes; [`check_axles`] and [`check_mass`], the
+//!   parameter checks the models' `build` shares.
 //! - [`newton`]: the closed-form solution of constant-acceleration motion.
 //! - [`crossing_time`]: when a linearly changing quantity (a speed under a held acceleration)
 //!   reaches a bound inside a sub-step, so models can stop exactly at a speed limit.
@@ -58,5 +59,5 @@ pub use kinetics2d_state::{
 };
 pub use limit::{crosses, crossing_time, linear_hull, never_crosses, ride_schedule, rides_limit};
 pub use ode::{Euler, Integrator, Rk4};
-pub use params::SingleTrackParams;
+pub use params::{SingleTrackParams, check_axles, check_mass};
 pub use schedule::{Chunks, Schedule, SubSteps, begin_step};

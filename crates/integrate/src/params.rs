@@ -1,7 +1,37 @@
 //! What the single-track models' params share, written once: the fields every struct ends with
 //! (the three ranges, `interval`, `delta_t`, `backend`), their docs, defaults and serde attributes
-//! ([`single_track_params!`](crate::single_track_params)), and the `CommonRoad` preset by id
-//! ([`commonroad_vehicle_by_id!`](crate::commonroad_vehicle_by_id)).
+//! ([`single_track_params!`](crate::single_track_params)), the checks of the geometry and the
+//! body the models' own fields share ([`check_axles`], [`check_mass`]), and the `CommonRoad`
+//! preset by id ([`commonroad_vehicle_by_id!`](crate::commonroad_vehicle_by_id)).
+
+use kinetics2d_state::{Result, check_non_negative, check_positive};
+
+/// The check every single-track model's `build` starts with, in this order: `lf` and `lr`
+/// (the distances from the centre of gravity to the front and the rear axle, m) finite and
+/// positive.
+///
+/// # Errors
+/// [`Error::NonFinite`](kinetics2d_state::Error::NonFinite) or
+/// [`Error::NotPositive`](kinetics2d_state::Error::NotPositive) naming the first field that fails.
+pub fn check_axles(lf: f64, lr: f64) -> Result<()> {
+    check_positive("lf", lf)?;
+    check_positive("lr", lr)?;
+    Ok(())
+}
+
+/// The check of the body the dynamic single-track models share (after [`check_axles`]), in
+/// this order: `mass` (kg) finite and positive, `mass_height` (the centre of gravity's height
+/// above the ground, m) finite and not negative.
+///
+/// # Errors
+/// [`Error::NonFinite`](kinetics2d_state::Error::NonFinite),
+/// [`Error::NotPositive`](kinetics2d_state::Error::NotPositive) or
+/// [`Error::Negative`](kinetics2d_state::Error::Negative) naming the first field that fails.
+pub fn check_mass(mass: f64, mass_height: f64) -> Result<()> {
+    check_positive("mass", mass)?;
+    check_non_negative("mass_height", mass_height)?;
+    Ok(())
+}
 
 /// Declares a single-track model's params struct: the model's own fields as written, then the
 /// fields every single-track model shares, in this order, by the seed's names:
@@ -150,4 +180,40 @@ macro_rules! commonroad_vehicle_by_id {
             }
         }
     };
+}
+
+#[cfg(test)]
+mod tests {
+    use kinetics2d_state::Error;
+
+    use super::*;
+
+    #[test]
+    fn checks_name_the_first_field_that_fails_in_order() {
+        assert_eq!(check_axles(1.2, 1.6), Ok(()));
+        let lf = check_axles(f64::NAN, -1.0).unwrap_err();
+        assert!(matches!(lf, Error::NonFinite { field: "lf", .. }), "{lf:?}");
+        let lr = check_axles(1.2, 0.0).unwrap_err();
+        assert!(
+            matches!(lr, Error::NotPositive { field: "lr", .. }),
+            "{lr:?}"
+        );
+        assert_eq!(check_mass(1200.0, 0.0), Ok(()));
+        let mass = check_mass(0.0, -1.0).unwrap_err();
+        assert!(
+            matches!(mass, Error::NotPositive { field: "mass", .. }),
+            "{mass:?}"
+        );
+        let height = check_mass(1200.0, -0.5).unwrap_err();
+        assert!(
+            matches!(
+                height,
+                Error::Negative {
+                    field: "mass_height",
+                    ..
+                }
+            ),
+            "{height:?}"
+        );
+    }
 }

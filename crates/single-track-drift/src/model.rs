@@ -1,11 +1,11 @@
 //! The drift model: construction, the State and seed step forms (the integrator: `scheme.rs`;
 //! verification: `verify.rs`).
 
-use kinetics2d_integrate::{Schedule, SingleTrackBackend};
+use kinetics2d_integrate::{Schedule, SingleTrackBackend, begin_step, check_axles, check_mass};
 use kinetics2d_math::scalar;
 use kinetics2d_state::{
-    G, ModelCore, PhysicsModel, RangeRule, Result, State, Step, VehicleAction, advance_frame,
-    check_finite, check_non_negative, check_positive, clamp_opt, resolve_interval,
+    G, ModelCore, PhysicsModel, RangeRule, Result, State, Step, VehicleAction, check_finite,
+    check_non_negative, check_positive, clamp_opt,
 };
 use kinetics2d_tire::{MagicFormula, TireModel};
 use kinetics2d_verify::Tolerance;
@@ -136,16 +136,12 @@ impl<T: TireModel + Copy> SingleTrackDrift<T> {
         delta: f64,
         interval: Option<u32>,
     ) -> Result<DriftStep> {
-        state.validate()?;
-        check_finite("accel", accel)?;
-        check_finite("steer", delta)?;
-        let interval = resolve_interval(interval, self.interval())?;
-        let frame = advance_frame(state.frame, interval)?;
-        let schedule = Schedule::with_delta_t(interval, self.delta_t())?;
+        let action = VehicleAction::new(accel, delta);
+        let (frame, schedule) = begin_step(self, state, &action, interval)?;
         let VehicleAction {
             accel,
             steer: delta,
-        } = self.limits().clip(VehicleAction::new(accel, delta));
+        } = self.limits().clip(action);
         let c = &self.consts;
         let held = self.held(accel, delta);
 
@@ -241,10 +237,8 @@ impl<T: TireModel + Copy> PhysicsModel for SingleTrackDrift<T> {
     /// [`Error::InvalidRange`]: kinetics2d_state::Error::InvalidRange
     fn build(params: SingleTrackDriftParams<T>, rule: RangeRule) -> Result<Self> {
         let p = &params;
-        check_positive("lf", p.lf)?;
-        check_positive("lr", p.lr)?;
-        check_positive("mass", p.mass)?;
-        check_non_negative("mass_height", p.mass_height)?;
+        check_axles(p.lf, p.lr)?;
+        check_mass(p.mass, p.mass_height)?;
         check_positive("radius", p.radius)?;
         check_non_negative("T_sb", p.t_sb)?;
         check_non_negative("T_se", p.t_se)?;

@@ -2,7 +2,9 @@
 //! textbook step with stiffness-aware sub-stepping: `reference.rs`; its optimized form, which
 //! `step` runs: `fast/`; verification: `verify.rs`).
 
-use kinetics2d_integrate::{Euler, Rk4, Schedule, SingleTrackBackend, begin_step};
+use kinetics2d_integrate::{
+    Euler, Rk4, Schedule, SingleTrackBackend, begin_step, check_axles, check_mass,
+};
 use kinetics2d_math::sin_cos;
 use kinetics2d_state::{
     ModelCore, PhysicsModel, RangeRule, Result, State, Step, VehicleAction, check_non_negative,
@@ -103,10 +105,8 @@ impl PhysicsModel for SingleTrackDynamics {
     /// [`Error::InvalidMilliseconds`]: kinetics2d_state::Error::InvalidMilliseconds
     /// [`Error::InvalidRange`]: kinetics2d_state::Error::InvalidRange
     fn build(params: SingleTrackDynamicsParams, rule: RangeRule) -> Result<Self> {
-        check_positive("lf", params.lf)?;
-        check_positive("lr", params.lr)?;
-        check_positive("mass", params.mass)?;
-        check_non_negative("mass_height", params.mass_height)?;
+        check_axles(params.lf, params.lr)?;
+        check_mass(params.mass, params.mass_height)?;
         check_non_negative("mu", params.mu)?;
         check_positive("I_z", params.i_z)?;
         check_non_negative("cf", params.cf)?;

@@ -2,11 +2,10 @@
 //! textbook step: `reference.rs`; its optimized form, which `step` runs: `fast/`;
 //! verification: `verify.rs`).
 
-use kinetics2d_integrate::{Euler, Rk4, Schedule, SingleTrackBackend, begin_step};
+use kinetics2d_integrate::{Euler, Rk4, Schedule, SingleTrackBackend, begin_step, check_axles};
 use kinetics2d_math::sin_cos;
 use kinetics2d_state::{
     G, ModelCore, PhysicsModel, RangeRule, Result, State, Step, VehicleAction, check_non_negative,
-    check_positive,
 };
 use kinetics2d_verify::Tolerance;
 
@@ -108,8 +107,7 @@ impl PhysicsModel for SingleTrackKinematics {
     /// [`Error::InvalidMilliseconds`]: kinetics2d_state::Error::InvalidMilliseconds
     /// [`Error::InvalidRange`]: kinetics2d_state::Error::InvalidRange
     fn build(params: SingleTrackKinematicsParams, rule: RangeRule) -> Result<Self> {
-        check_positive("lf", params.lf)?;
-        check_positive("lr", params.lr)?;
+        check_axles(params.lf, params.lr)?;
         if let Some(mu) = params.mu {
             check_non_negative("mu", mu)?;
         }
