@@ -22,9 +22,9 @@
 use kinetics2d_state::{DVec2, PhysicsModel, Result, State};
 use kinetics2d_verify::derive::MotionBounds;
 use kinetics2d_verify::infer::{Options, solve};
-use kinetics2d_verify::window::{curvature_violation, window_transitions};
+use kinetics2d_verify::window::curvature_violation;
 use kinetics2d_verify::{
-    Check, Inferred, Noise, Recorded, Sector, Tolerance, Verifier, Violation, WindowVerifier,
+    Check, Inferred, Recorded, Sector, Tolerance, Verifier, Violation, WindowSpan, WindowVerifier,
     bound_violation, position_rounding,
 };
 
@@ -381,15 +381,9 @@ impl WindowVerifier for PointMass {
     /// intervals' travel bounds `+ 2δp`), and the curvature of the path (the point mass moves on
     /// a once continuously differentiable path with `|p''| ≤ a_max`:
     /// [`kinetics2d_verify::window::curvature_violation`]).
-    fn check_window_with(
-        &self,
-        states: &[State],
-        noise: &Noise,
-        out: &mut Vec<Violation>,
-    ) -> Result<()> {
-        let Some((intervals, first, last)) = window_transitions(self, states, noise, out)? else {
-            return Ok(());
-        };
+    fn check_span(&self, window: WindowSpan<'_>, out: &mut Vec<Violation>) -> Result<()> {
+        let (states, intervals) = (window.states, window.intervals);
+        let (first, last, noise) = (window.first, window.last, window.noise);
         let tol = self.floor();
         let sector = |s: &State| {
             Sector::around(
@@ -432,7 +426,7 @@ impl WindowVerifier for PointMass {
         let fastest = |s: &State| norm(s.velocity) + noise.speed + tol.speed;
         let per_interval: f64 = states
             .iter()
-            .zip(&intervals)
+            .zip(intervals)
             .map(|(s, &dt)| ramp(fastest(s), dt))
             .sum();
         let travel = per_interval

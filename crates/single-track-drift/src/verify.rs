@@ -30,7 +30,8 @@ use kinetics2d_state::{G, PhysicsModel, VehicleAction, clamp_opt};
 use kinetics2d_tire::TireModel;
 use kinetics2d_verify::{
     Check, Inferred, Recorded, Verifier, Violation, bound_violation, consider,
-    displacement_violation, heading_change, heading_violation, optional_residual, refine, replay,
+    displacement_violation, heading_change, heading_violation, optional_residual, refine,
+    replay_allowances, replay_rates,
 };
 
 use crate::SingleTrackDrift;
@@ -190,27 +191,21 @@ impl<T: TireModel + Copy + core::fmt::Debug> Verifier for SingleTrackDrift<T> {
             .accel
             .map_or((a_rec - cap, a_rec + cap), |r| (r.min(), r.max()));
         let (d_min, d_max) = kinetics2d_verify::steer_box(self.limits().steer);
-        let scale = last.position.abs().max_element() + state.position.abs().max_element();
-        let p_allow = tol.position
-            + 2.0 * noise.position
-            + kinetics2d_verify::position_rounding(scale, interval.saturating_mul(64));
-        let h_allow = noise.heading + tol.heading;
-        let v_allow = noise.speed + tol.speed;
-        let recorded = |rec: Option<f64>, allow: f64| rec.filter(|_| allow.is_finite());
-        let yaw = recorded(state.yaw_rate, noise.yaw_rate);
-        let slip = recorded(state.slip_angle, noise.slip_angle);
-        let front = recorded(state.omega_front, noise.wheel_speed);
-        let rear = recorded(state.omega_rear, noise.wheel_speed);
+        let position_slack = tol.position + 2.0 * noise.position;
+        let substeps = interval.saturating_mul(64);
+        let allow = replay_allowances(transition, position_slack, substeps, &tol);
+        let recorded = |rec: Option<f64>| rec.filter(|_| noise.wheel_speed.is_finite());
+        let (front, rear) = (recorded(state.omega_front), recorded(state.omega_rear));
         let w_allow = noise.wheel_speed + tol.speed;
         let run = |x: [f64; 4]| -> Option<[f64; 8]> {
-            let (next, [px, py, h, v]) = replay(self, transition, x, [p_allow, h_allow, v_allow])?;
+            let (next, [px, py, h, v, yaw, slip]) = replay_rates(self, transition, x, allow, &tol)?;
             Some([
                 px,
                 py,
                 h,
                 v,
-                optional_residual(yaw, next.yaw_rate, noise.yaw_rate + tol.yaw_rate),
-                optional_residual(slip, next.slip_angle, noise.slip_angle + tol.yaw_rate),
+                yaw,
+                slip,
                 optional_residual(front, next.omega_front, w_allow),
                 optional_residual(rear, next.omega_rear, w_allow),
             ])

@@ -27,7 +27,7 @@ use kinetics2d_state::{PhysicsModel, State, VehicleAction};
 use kinetics2d_verify::{
     Check, Inferred, Noise, Recorded, SpeedEnvelope, Verifier, Violation, bound_violation,
     consider, displacement_violation, heading_change, heading_violation, held_accel_of,
-    optional_residual, position_rounding, refine, replay,
+    position_rounding, refine, replay_allowances, replay_rates,
 };
 
 use crate::rhs::StCoefficients;
@@ -461,25 +461,8 @@ impl Verifier for SingleTrackDynamics {
         } else {
             0.0
         };
-        let scale_p = last.position.abs().max_element() + state.position.abs().max_element();
-        let p_allow = g.position_slack + position_rounding(scale_p, interval.saturating_mul(64));
-        let h_allow = noise.heading + tol.heading;
-        let v_allow = noise.speed + tol.speed;
-        let yaw = state.yaw_rate.filter(|_| noise.yaw_rate.is_finite());
-        let slip = state.slip_angle.filter(|_| noise.slip_angle.is_finite());
-        let r_allow = noise.yaw_rate + tol.yaw_rate;
-        let b_allow = noise.slip_angle + tol.yaw_rate;
-        let run = |x: [f64; 4]| -> Option<[f64; 6]> {
-            let (next, [px, py, h, v]) = replay(self, t, x, [p_allow, h_allow, v_allow])?;
-            Some([
-                px,
-                py,
-                h,
-                v,
-                optional_residual(yaw, next.yaw_rate, r_allow),
-                optional_residual(slip, next.slip_angle, b_allow),
-            ])
-        };
+        let allow = replay_allowances(t, g.position_slack, interval.saturating_mul(64), &tol);
+        let run = |x: [f64; 4]| replay_rates(self, t, x, allow, &tol).map(|(_, r)| r);
         let lo = [a_min, d_min, speed.v0_lo - last.speed, -noise.heading];
         let hi = [a_max, d_max, speed.v0_hi - last.speed, noise.heading];
         let x0 = [

@@ -27,11 +27,10 @@ use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_state::{Bounds, PhysicsModel, Result, State, VehicleAction};
 use kinetics2d_verify::derive::MotionBounds;
 use kinetics2d_verify::infer::{Options, SolutionN, solve_n};
-use kinetics2d_verify::window::window_transitions;
 use kinetics2d_verify::{
-    Check, Inferred, Noise, Recorded, SpeedEnvelope, Verifier, Violation, WindowVerifier,
-    bound_violation, displacement_violation, heading_change, heading_violation, held_accel,
-    held_accel_of, position_rounding, replay, residual_score,
+    Check, Inferred, Noise, Recorded, SpeedEnvelope, Verifier, Violation, WindowSpan,
+    WindowVerifier, bound_violation, displacement_violation, heading_change, heading_violation,
+    held_accel, held_accel_of, position_rounding, replay, replay_allowances, residual_score,
 };
 
 use crate::SingleTrackKinematics;
@@ -524,11 +523,9 @@ impl Verifier for SingleTrackKinematics {
         let (d_min, d_max) = self.steer_box();
         let (nu_lo, nu_hi) = (speed.v0_lo - last.speed, speed.v0_hi - last.speed);
         let eta = noise.heading;
-        let scale = last.position.abs().max_element() + state.position.abs().max_element();
-        let p_allow = g.position_slack + position_rounding(scale, self.substeps(interval).1);
-        let h_allow = noise.heading + tol.heading;
-        let v_allow = noise.speed + tol.speed;
-        let run = |x: [f64; 4]| replay(self, t, x, [p_allow, h_allow, v_allow]).map(|(_, r)| r);
+        let allow = replay_allowances(t, g.position_slack, self.substeps(interval).1, &tol);
+        let [p_allow, h_allow, v_allow] = allow;
+        let run = |x: [f64; 4]| replay(self, t, x, allow).map(|(_, r)| r);
         let score = |r: &[f64; 4]| residual_score(r);
         let lo = [a_min, d_min, nu_lo, -eta];
         let hi = [a_max, d_max, nu_hi, eta];
@@ -645,21 +642,13 @@ impl WindowVerifier for SingleTrackKinematics {
     /// every interval's bound plus the noise stays below π, so that each folded change is the
     /// true one within the noise). The path's direction jumps with the steering (β), so there is
     /// no curvature condition on the positions.
-    fn check_window_with(
-        &self,
-        states: &[State],
-        noise: &Noise,
-        out: &mut Vec<Violation>,
-    ) -> Result<()> {
-        let before = out.len();
-        let Some((intervals, first, last)) = window_transitions(self, states, noise, out)? else {
-            return Ok(());
-        };
-        if out.len() > before {
+    fn check_span(&self, window: WindowSpan<'_>, out: &mut Vec<Violation>) -> Result<()> {
+        if !window.transitions_hold {
             return Ok(());
         }
+        let (first, last, noise) = (window.first, window.last, window.noise);
         let tol = self.tolerance();
-        let span: f64 = intervals.iter().sum();
+        let span: f64 = window.intervals.iter().sum();
         // The speed under the held acceleration from `v0` to `v1` over `dt` s, within the
         // model's ranges and the speed noise.
         let held = |v0: f64, v1: f64, dt: f64, scratch: &mut Vec<Violation>| {
@@ -675,7 +664,7 @@ impl WindowVerifier for SingleTrackKinematics {
         let g_max = self.max_yaw_per_speed();
         let (mut travel, mut heading, mut turn, mut folded_ok) = (0.0, 0.0, 0.0, true);
         let mut substeps = 0u32;
-        for pair in states.windows(2) {
+        for pair in window.states.windows(2) {
             let interval = kinetics2d_state::frame_interval(&pair[0], &pair[1])?;
             let dt = f64::from(interval) / 1000.0;
             let Some(env) = held(pair[0].speed, pair[1].speed, dt, &mut scratch) else {

@@ -52,7 +52,10 @@ pub use envelope::{
     heading_violation, held_accel, held_accel_of, position_rounding,
 };
 pub use noise::Noise;
-pub use replay::{consider, optional_residual, refine, replay, residual_score, steer_box};
+pub use replay::{
+    consider, optional_residual, refine, replay, replay_allowances, replay_rates, residual_score,
+    steer_box,
+};
 pub use report::{
     Decision, Inferred, Recorded, Report, Summary, Transition, Verifier, bounds_only,
     bounds_only_with, report, report_with, transition_interval, verify_all_with,
@@ -61,4 +64,4 @@ pub use sector::{Sector, fold_angle};
 pub use tracks::{
     Track, TracksReport, WORST_TRACKS, WorstTracks, report_track_with, report_tracks_with,
 };
-pub use window::{Window, WindowVerifier, report_windows_with};
+pub use window::{Window, WindowSpan, WindowVerifier, report_windows_with};

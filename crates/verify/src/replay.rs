@@ -5,7 +5,8 @@ use core::f64::consts::FRAC_PI_2;
 
 use kinetics2d_state::{Bounds, PhysicsModel, State, VehicleAction};
 
-use crate::envelope::heading_change;
+use crate::check::Tolerance;
+use crate::envelope::{heading_change, position_rounding};
 use crate::infer::{Options, solve_n};
 use crate::report::Recorded;
 
@@ -45,6 +46,47 @@ pub fn replay<M: PhysicsModel<Action = VehicleAction>>(
         (next.speed - state.speed) / v_allow,
     ];
     Some((next, residuals))
+}
+
+/// The allowances `[position, heading, speed]` of [`replay`]'s residuals for the transition
+/// `t`: `position_slack` (the caller's: the floor, the position noise, any discretisation
+/// bound) plus the rounding of `substeps` position updates at the transition's positions
+/// ([`position_rounding`]); for the heading and the speed the noise plus the tolerance.
+#[must_use]
+pub fn replay_allowances(
+    t: Recorded<'_>,
+    position_slack: f64,
+    substeps: u32,
+    tol: &Tolerance,
+) -> [f64; 3] {
+    let (state, last, noise) = (t.state, t.last, t.noise);
+    let scale = last.position.abs().max_element() + state.position.abs().max_element();
+    [
+        position_slack + position_rounding(scale, substeps),
+        noise.heading + tol.heading,
+        noise.speed + tol.speed,
+    ]
+}
+
+/// [`replay`] with the residuals of the yaw rate and the slip angle after its four,
+/// `[Δx, Δy, Δφ, Δv, Δφ̇, Δβ]`: each [`optional_residual`] over its noise plus
+/// `tol.yaw_rate`, counted where `t.state` records it and its noise is finite.
+pub fn replay_rates<M: PhysicsModel<Action = VehicleAction>>(
+    model: &M,
+    t: Recorded<'_>,
+    x: [f64; 4],
+    allow: [f64; 3],
+    tol: &Tolerance,
+) -> Option<(State, [f64; 6])> {
+    let (state, noise) = (t.state, t.noise);
+    let (next, [px, py, h, v]) = replay(model, t, x, allow)?;
+    let yaw = state.yaw_rate.filter(|_| noise.yaw_rate.is_finite());
+    let slip = state.slip_angle.filter(|_| noise.slip_angle.is_finite());
+    let rates = [
+        optional_residual(yaw, next.yaw_rate, noise.yaw_rate + tol.yaw_rate),
+        optional_residual(slip, next.slip_angle, noise.slip_angle + tol.yaw_rate),
+    ];
+    Some((next, [px, py, h, v, rates[0], rates[1]]))
 }
 
 /// The residual of a quantity a state may lack: `(got − recorded) / allow` where both are

@@ -28,11 +28,41 @@ pub struct Window {
     pub violations: Vec<Violation>,
 }
 
-/// A model's window checks.
+/// A window of at least three consecutive recorded states after its transitions' conditions:
+/// what a [`WindowVerifier`]'s own window conditions read.
+#[derive(Debug, Clone, Copy)]
+pub struct WindowSpan<'s> {
+    /// The states, frames increasing (at least three).
+    pub states: &'s [State],
+    /// The measurement noise of every state.
+    pub noise: &'s Noise,
+    /// The interval of every consecutive pair of `states`, s ([`window_intervals`]).
+    pub intervals: &'s [f64],
+    /// The first state.
+    pub first: &'s State,
+    /// The last state.
+    pub last: &'s State,
+    /// Whether the transitions' conditions ([`Verifier::bounds`]) appended no violation.
+    pub transitions_hold: bool,
+}
+
+/// A model's window checks: the model writes its window conditions
+/// ([`WindowVerifier::check_span`]); the transitions' conditions before them
+/// ([`window_transitions`]) are written once, in [`WindowVerifier::check_window_with`].
 pub trait WindowVerifier: Verifier {
-    /// Appends to `out` every window condition that `states` (consecutive recorded states, frames
-    /// increasing, at least two) breaks under `noise`. Sound: never appends for states some
+    /// Appends to `out` every condition over the whole of `window` that it breaks (beyond its
+    /// transitions', which are in `out` already). Sound: never appends for states some
     /// admissible motion stays within the noise of.
+    ///
+    /// # Errors
+    /// As [`WindowVerifier::check_window_with`].
+    fn check_span(&self, window: WindowSpan<'_>, out: &mut Vec<Violation>) -> Result<()>;
+
+    /// Appends to `out` every window condition that `states` (consecutive recorded states, frames
+    /// increasing, at least two) breaks under `noise`: every transition's
+    /// ([`window_transitions`]), then, for three states or more, the model's
+    /// [`WindowVerifier::check_span`]. Sound: never appends for states some admissible motion
+    /// stays within the noise of.
     ///
     /// # Errors
     /// [`kinetics2d_state::Error::NonFinite`] for a non-finite state,
@@ -43,7 +73,21 @@ pub trait WindowVerifier: Verifier {
         states: &[State],
         noise: &Noise,
         out: &mut Vec<Violation>,
-    ) -> Result<()>;
+    ) -> Result<()> {
+        let before = out.len();
+        let Some((intervals, first, last)) = window_transitions(self, states, noise, out)? else {
+            return Ok(());
+        };
+        let window = WindowSpan {
+            states,
+            noise,
+            intervals: &intervals,
+            first,
+            last,
+            transitions_hold: out.len() == before,
+        };
+        self.check_span(window, out)
+    }
 }
 
 /// The verdicts of the windows of `window` consecutive states (at least 2) of `trajectory`,
@@ -89,7 +133,7 @@ pub fn window_intervals(states: &[State]) -> Result<Vec<f64>> {
         .collect()
 }
 
-/// The start every [`WindowVerifier::check_window_with`] shares: `noise` validated, the
+/// The start of [`WindowVerifier::check_window_with`]: `noise` validated, the
 /// interval of every consecutive pair of `states` ([`window_intervals`]), and every
 /// transition's [`Verifier::bounds`] into `out`. Then the intervals with the first and the last
 /// state where there are at least three states (where a window condition can add to the
@@ -97,7 +141,7 @@ pub fn window_intervals(states: &[State]) -> Result<Vec<f64>> {
 ///
 /// # Errors
 /// As [`WindowVerifier::check_window_with`].
-pub fn window_transitions<'s, V: Verifier>(
+pub fn window_transitions<'s, V: Verifier + ?Sized>(
     verifier: &V,
     states: &'s [State],
     noise: &Noise,
