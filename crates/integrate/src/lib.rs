@@ -57,7 +57,10 @@ pub use chunks::{Columns, PARALLEL_CHUNK};
 pub use kinetics2d_state::{
     DEFAULT_DELTA_T_MS, DEFAULT_INTERVAL_MS, MIN_DELTA_T_MS, normalize_delta_t,
 };
-pub use limit::{crosses, crossing_time, linear_hull, never_crosses, ride_schedule, rides_limit};
+pub use limit::{
+    ReferenceSubstep, crosses, crossing_time, linear_hull, never_crosses, ride_backend,
+    ride_schedule, rides_limit,
+};
 pub use ode::{Euler, Integrator, Rk4};
 pub use params::{SingleTrackParams, check_axles, check_mass};
 pub use schedule::{Chunks, Schedule, SubSteps, begin_step};

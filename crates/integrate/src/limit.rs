@@ -2,7 +2,7 @@
 
 use kinetics2d_state::{Bounds, clamp_opt};
 
-use crate::Schedule;
+use crate::{Euler, Integrator, Rk4, Schedule, SingleTrackBackend};
 
 /// The textbook ride of a schedule for a state whose speed `x[speed]` follows the held
 /// acceleration `accel` inside `range`: the speed clamped onto the range, then for every
@@ -23,6 +23,37 @@ pub fn ride_schedule<const N: usize>(
         let crossing = range.and_then(|b| crossing_time(x[speed], accel, h, b));
         substep(x, h, crossing);
         x[speed] = clamp_opt(range, x[speed]);
+    }
+}
+
+/// A single-track model's textbook sub-step, generic over the integrator: what
+/// [`ride_backend`] runs once per sub-step.
+pub trait ReferenceSubstep<const N: usize> {
+    /// One sub-step of `h` seconds of the integrator `I` from `x`, whose speed reaches a limit
+    /// after `t` seconds (`crossing` `Some((t, limit))`, [`crossing_time`]) or never (`None`).
+    fn substep<I: Integrator>(&self, x: &mut [f64; N], h: f64, crossing: Option<(f64, f64)>);
+}
+
+/// [`ride_schedule`] (`x[speed]` under `accel` inside `range`) with the sub-steps of the
+/// integrator `backend` names, the backend matched once per step: the reference step of the
+/// single-track models.
+#[inline]
+pub fn ride_backend<const N: usize>(
+    backend: SingleTrackBackend,
+    x: &mut [f64; N],
+    speed: usize,
+    accel: f64,
+    range: Option<Bounds>,
+    schedule: Schedule,
+    substep: &impl ReferenceSubstep<N>,
+) {
+    match backend {
+        SingleTrackBackend::Euler => ride_schedule(x, speed, accel, range, schedule, |x, h, c| {
+            substep.substep::<Euler>(x, h, c);
+        }),
+        SingleTrackBackend::Rk4 => ride_schedule(x, speed, accel, range, schedule, |x, h, c| {
+            substep.substep::<Rk4>(x, h, c);
+        }),
     }
 }
 

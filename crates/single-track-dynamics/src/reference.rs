@@ -6,11 +6,11 @@
 //!
 //! [`crossing_time`]: kinetics2d_integrate::crossing_time
 
-use kinetics2d_integrate::{Euler, Integrator, Rk4, SingleTrackBackend, ride_schedule};
+use kinetics2d_integrate::{Integrator, ReferenceSubstep, ride_backend};
 use kinetics2d_state::{PhysicsModel, Result, State, Step, VehicleAction};
 
-use crate::SingleTrackDynamics;
 use crate::rhs::{DynamicInput, SPEED, rhs};
+use crate::{SingleTrackDynamics, SingleTrackDynamicsParams};
 
 /// A sub-step is split into `k` equal pieces when the spectral radius ρ of the Jacobian times
 /// the sub-step exceeds this (`k = ⌈ρ h / MAX_RHO_H⌉`). RK4 is stable up to ρ h ≈ 2.8 on the
@@ -55,21 +55,34 @@ impl SingleTrackDynamics {
         action: VehicleAction,
         interval: Option<u32>,
     ) -> Result<Step<VehicleAction>> {
-        let range = self.limits().speed;
+        let (params, range) = (self.params(), self.limits().speed);
         self.step_with(state, action, interval, |x, schedule, input| {
-            let held = || DynamicInput::new(self.params(), 0.0, input.steer);
-            ride_schedule(
+            let reference = Reference { params, input };
+            ride_backend(
+                params.backend,
                 x,
                 SPEED,
                 input.accel,
                 range,
                 schedule,
-                |x, h, crossing| match self.params().backend {
-                    SingleTrackBackend::Euler => substep::<Euler>(x, input, held, h, crossing),
-                    SingleTrackBackend::Rk4 => substep::<Rk4>(x, input, held, h, crossing),
-                },
+                &reference,
             );
         })
+    }
+}
+
+/// The reference sub-step under a step's input, a speed limit ridden under the held input
+/// (`a = 0`) of the model's parameters.
+struct Reference<'a> {
+    params: &'a SingleTrackDynamicsParams,
+    input: &'a DynamicInput,
+}
+
+impl ReferenceSubstep<6> for Reference<'_> {
+    #[inline]
+    fn substep<I: Integrator>(&self, x: &mut [f64; 6], h: f64, crossing: Option<(f64, f64)>) {
+        let held = || DynamicInput::new(self.params, 0.0, self.input.steer);
+        substep::<I>(x, self.input, held, h, crossing);
     }
 }
 

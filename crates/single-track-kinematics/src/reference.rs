@@ -5,7 +5,7 @@
 //!
 //! [`crossing_time`]: kinetics2d_integrate::crossing_time
 
-use kinetics2d_integrate::{Euler, Integrator, Rk4, SingleTrackBackend, ride_schedule};
+use kinetics2d_integrate::{Integrator, ReferenceSubstep, ride_backend};
 use kinetics2d_state::{PhysicsModel, Result, State, Step, VehicleAction};
 
 use crate::SingleTrackKinematics;
@@ -21,20 +21,18 @@ impl SingleTrackKinematics {
         action: VehicleAction,
         interval: Option<u32>,
     ) -> Result<Step<VehicleAction>> {
-        let range = self.limits().speed;
+        let (backend, range) = (self.params().backend, self.limits().speed);
         self.step_with(state, action, interval, |x, schedule, input| {
-            ride_schedule(
-                x,
-                SPEED,
-                input.accel,
-                range,
-                schedule,
-                |x, h, crossing| match self.params().backend {
-                    SingleTrackBackend::Euler => substep::<Euler>(x, input, h, crossing),
-                    SingleTrackBackend::Rk4 => substep::<Rk4>(x, input, h, crossing),
-                },
-            );
+            ride_backend(backend, x, SPEED, input.accel, range, schedule, input);
         })
+    }
+}
+
+/// The reference sub-step (`substep` above) under the step's input.
+impl ReferenceSubstep<4> for KinematicInput {
+    #[inline]
+    fn substep<I: Integrator>(&self, x: &mut [f64; 4], h: f64, crossing: Option<(f64, f64)>) {
+        substep::<I>(x, self, h, crossing);
     }
 }
 
