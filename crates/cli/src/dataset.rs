@@ -25,9 +25,9 @@ use std::io::BufRead;
 
 use kinetics2d::state::State;
 
-use crate::CliError;
 use crate::scenario::{self, RecordedState, TrackId, TrackLine};
 use crate::table::{Column, Others, Table};
+use crate::{CliError, InputFormat};
 
 /// Below this speed, m/s, a heading made from a velocity is held at the previous one (at a
 /// track's start: the first one above it); the `--derive` default too.
@@ -312,13 +312,57 @@ impl<R: BufRead> TrackSource for JsonlReader<R> {
     }
 }
 
-/// The time column's unit.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+/// The input of `verify` and `stats`: its name (`input` when empty), its format (resolved by
+/// the name's extension) and its CSV columns.
+///
+/// # Errors
+/// A [`CliError`] at `--columns` when they are given for input that is not CSV, or are
+/// malformed ([`ColumnMap::parse`]).
+pub fn input<'a>(
+    name: &'a str,
+    format: InputFormat,
+    columns: Option<&str>,
+) -> Result<(&'a str, InputFormat, ColumnMap), CliError> {
+    let name = if name.is_empty() { "input" } else { name };
+    let format = format.resolve(name);
+    if format != InputFormat::Csv && columns.is_some() {
+        return Err(CliError::new("--columns", "applies to CSV input only"));
+    }
+    Ok((name, format, ColumnMap::parse(columns.unwrap_or(""))?))
+}
+
+/// The tracks of a JSON Lines (`csv` false) or CSV stream `input`, named `name` in errors.
+///
+/// # Errors
+/// A [`CliError`] for a CSV header that lacks a column ([`CsvReader::new`]).
+pub fn stream<'a, R: std::io::Read + 'a>(
+    input: R,
+    name: &str,
+    csv: bool,
+    columns: &ColumnMap,
+    unit: TimeUnit,
+    derive: Derive,
+) -> Result<Box<dyn TrackSource + 'a>, CliError> {
+    Ok(if csv {
+        Box::new(CsvReader::new(input, name, columns, unit, derive)?)
+    } else {
+        Box::new(JsonlReader::new(
+            std::io::BufReader::new(input),
+            name,
+            derive,
+        ))
+    })
+}
+
+/// The time column's unit (`--time-unit`; each `help` is its `--help` text).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum TimeUnit {
     /// Whole milliseconds (default).
     #[default]
+    #[value(name = "ms", help = "Whole milliseconds")]
     Millis,
     /// Seconds, rounded to the nearest millisecond.
+    #[value(name = "s", help = "Seconds (rounded to the nearest millisecond)")]
     Seconds,
 }
 

@@ -193,13 +193,15 @@ fn write_warnings<E: Write>(diag: &mut E, warnings: &[String]) {
     }
 }
 
-/// The format of `simulate`'s standard output.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+/// The format of `simulate`'s standard output (`--format`; each `help` is its `--help` text).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum Format {
     /// One JSON document (`{"model", "states", "applied_actions"}`).
     #[default]
+    #[value(help = "One JSON document")]
     Json,
     /// CSV, one row per state, a header with units ([`output::write_simulate_csv`]).
+    #[value(help = "CSV, one row per state, a header with units")]
     Csv,
 }
 
@@ -354,18 +356,25 @@ pub(crate) fn display_name(name: &str) -> &str {
     }
 }
 
-/// The format of `verify`'s (and `stats`') input.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+/// The format of `verify`'s (and `stats`') input (`--format`; each `help` is its `--help`
+/// text).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum InputFormat {
     /// By the file's extension: `.jsonl` or `.ndjson` JSON Lines, `.csv` CSV, otherwise (and
     /// standard input) JSON.
     #[default]
+    #[value(
+        help = "By the file's extension: .jsonl or .ndjson JSON Lines, .csv CSV, otherwise JSON"
+    )]
     Auto,
     /// One JSON document: `{"model", "states"}` or `{"model", "tracks"}`.
+    #[value(help = "One JSON document (states or tracks)")]
     Json,
     /// JSON Lines: one track `{"id", "states"}` a line; the model from `--model FILE`.
+    #[value(help = "JSON Lines: one track {\"id\", \"states\"} a line")]
     Jsonl,
     /// CSV: one state a row, columns by `--columns`; the model from `--model FILE`.
+    #[value(help = "CSV: one state a row")]
     Csv,
 }
 
@@ -534,15 +543,7 @@ pub fn run_verify_reader<R: Read, W: Write, E: Write>(
     mut diag: E,
 ) -> Result<bool, CliError> {
     let start = Instant::now();
-    let name = match options.name {
-        "" => "input",
-        other => other,
-    };
-    let format = options.format.resolve(name);
-    if format != InputFormat::Csv && options.columns.is_some() {
-        return Err(CliError::new("--columns", "applies to CSV input only"));
-    }
-    let columns = dataset::ColumnMap::parse(options.columns.unwrap_or(""))?;
+    let (name, format, columns) = dataset::input(options.name, options.format, options.columns)?;
     let from_file = options.model.map(model_from_file).transpose()?;
     let mut warnings = Vec::new();
     let derive = dataset::Derive(options.derive);
@@ -581,17 +582,12 @@ pub fn run_verify_reader<R: Read, W: Write, E: Write>(
             let settings = settings(None)?;
             let prepared = tracks::Prepared::new(&model, &settings, &mut warnings)?;
             let mut progress = stream_progress();
-            let (mut jsonl, mut csv);
-            let source: &mut dyn dataset::TrackSource = if format == InputFormat::Jsonl {
-                jsonl = dataset::JsonlReader::new(std::io::BufReader::new(reader), name, derive);
-                &mut jsonl
-            } else {
-                csv = dataset::CsvReader::new(reader, name, &columns, options.time_unit, derive)?;
-                &mut csv
-            };
+            let csv = format == InputFormat::Csv;
+            let mut source =
+                dataset::stream(reader, name, csv, &columns, options.time_unit, derive)?;
             let valid = tracks::run(
                 &model,
-                source,
+                source.as_mut(),
                 &prepared,
                 options.summary_only,
                 out,
@@ -735,8 +731,8 @@ fn verify_one<W: Write>(
 /// `model`: a scenario, a `simulate` output), and the document's `noise` if it has one.
 fn model_from_file(source: Source<'_>) -> Result<(ModelSpec, Option<Noise>), CliError> {
     let field = format!("--model {}", source.name);
-    let value: serde_json::Value = scenario::parse_document(source.bytes)
-        .map_err(|e| CliError::new(format!("{field}: {}", e.field), e.message))?;
+    let within = |e: CliError| CliError::new(format!("{field}: {}", e.field), e.message);
+    let value: serde_json::Value = scenario::parse_document(source.bytes).map_err(within)?;
     let (model, noise) = match value {
         serde_json::Value::Object(mut map) if !map.contains_key("type") => {
             let model = map.remove("model").ok_or_else(|| {
@@ -749,16 +745,14 @@ fn model_from_file(source: Source<'_>) -> Result<(ModelSpec, Option<Noise>), Cli
                 None => None,
                 Some(v) => Some(
                     serde_path_to_error::deserialize::<_, Noise>(v)
-                        .map_err(|e| scenario::path_error("noise", &e))
-                        .map_err(|e| CliError::new(format!("{field}: {}", e.field), e.message))?,
+                        .map_err(|e| within(scenario::path_error("noise", &e)))?,
                 ),
             };
             (model, noise)
         }
         other => (other, None),
     };
-    let spec = scenario::parse_model(model)
-        .map_err(|e| CliError::new(format!("{field}: {}", e.field), e.message))?;
+    let spec = scenario::parse_model(model).map_err(within)?;
     Ok((spec, noise))
 }
 

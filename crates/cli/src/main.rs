@@ -114,6 +114,11 @@ recording). The figure shows the paths (equal scales on both axes, a circle at e
 a square at each end), speed and heading over time, and yaw rate and slip angle over time when
 a file has them. SVG or PNG by the extension of --output.";
 
+const PLOT_EXAMPLES: &str = "\
+Example:
+  kinetics2d simulate a.json > a.out.json && kinetics2d simulate b.json > b.out.json
+  kinetics2d plot a.out.json b.out.json --output compare.png";
+
 const DEMO_ABOUT: &str = "\
 Run an embedded city manoeuvre through all four models, print a table and write a plot.
 
@@ -122,6 +127,11 @@ The table gives each model's final position, heading and speed, its largest late
 and whether its own verify accepts the trajectory; the figure (SVG or PNG by the extension)
 shows the paths (m), the speed (m/s), heading (rad), yaw rate (rad/s) and slip angle (rad) over
 time (s), with a legend.";
+
+const DEMO_EXAMPLES: &str = "\
+Example:
+  kinetics2d demo --output /tmp/demo.svg
+  kinetics2d demo --output demo.png";
 
 #[derive(Debug, Parser)]
 #[command(name = "kinetics2d", version, about = ABOUT, long_about = LONG_ABOUT, after_help = EXAMPLES)]
@@ -134,71 +144,15 @@ struct Cli {
     command: Command,
 }
 
-/// The format of `verify`'s and `stats`' input.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-enum InFormat {
-    /// By the file's extension: .jsonl or .ndjson JSON Lines, .csv CSV, otherwise JSON.
-    Auto,
-    /// One JSON document (states or tracks).
-    Json,
-    /// JSON Lines: one track {"id", "states"} a line.
-    Jsonl,
-    /// CSV: one state a row.
-    Csv,
-}
-
-impl InFormat {
-    fn format(self) -> InputFormat {
-        match self {
-            Self::Auto => InputFormat::Auto,
-            Self::Json => InputFormat::Json,
-            Self::Jsonl => InputFormat::Jsonl,
-            Self::Csv => InputFormat::Csv,
-        }
-    }
-}
-
-/// The unit of a CSV time column.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-enum TimeUnitArg {
-    /// Whole milliseconds.
-    Ms,
-    /// Seconds (rounded to the nearest millisecond).
-    S,
-}
-
-impl TimeUnitArg {
-    fn unit(self) -> TimeUnit {
-        match self {
-            Self::Ms => TimeUnit::Millis,
-            Self::S => TimeUnit::Seconds,
-        }
-    }
-}
-
-/// The format of `simulate`'s output.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-enum OutputFormat {
-    /// One JSON document.
-    Json,
-    /// CSV, one row per state, a header with units.
-    Csv,
-}
-
 #[derive(Debug, Subcommand)]
 enum Command {
-    #[command(
-        about = SIMULATE_ABOUT.lines().next(),
-        long_about = SIMULATE_ABOUT,
-        after_help = SIMULATE_EXAMPLES,
-    )]
     Simulate {
         /// The scenario file (JSON); `-` reads standard input.
         #[arg(value_name = "FILE")]
         file: String,
         /// The output: `json` (one document) or `csv` (one row per state).
         #[arg(long, value_enum, default_value = "json", value_name = "FORMAT")]
-        format: OutputFormat,
+        format: Format,
         /// Read the actions from a CSV file instead of the scenario's `actions`: a header
         /// `accel,steer` (single-track models) or `ax,ay` (point mass), optionally `interval`
         /// (ms), and one row per step; `-` reads standard input.
@@ -212,11 +166,6 @@ enum Command {
         #[arg(long)]
         timings: bool,
     },
-    #[command(
-        about = VERIFY_ABOUT.lines().next(),
-        long_about = VERIFY_ABOUT,
-        after_help = VERIFY_EXAMPLES,
-    )]
     Verify {
         /// The file: a `simulate` output or a model with states or tracks (JSON), JSON Lines
         /// (one track a line) or CSV (one state a row); `-` reads standard input.
@@ -229,7 +178,7 @@ enum Command {
         model: Option<String>,
         /// The input's format; `auto`: by the extension (.jsonl/.ndjson, .csv, else JSON).
         #[arg(long, value_enum, default_value = "auto", value_name = "FORMAT")]
-        format: InFormat,
+        format: InputFormat,
         /// Position noise of the recordings, m (Euclidean): replaces the file's `noise.position`.
         #[arg(long, value_name = "M")]
         noise_position: Option<f64>,
@@ -257,7 +206,7 @@ enum Command {
         columns: Option<String>,
         /// The unit of the CSV time column.
         #[arg(long, value_enum, default_value = "ms", value_name = "UNIT")]
-        time_unit: TimeUnitArg,
+        time_unit: TimeUnit,
         /// Make headings and speeds from the positions (central differences, the heading held
         /// below 0.2 m/s), their noise propagated from the position noise.
         #[arg(long)]
@@ -273,33 +222,23 @@ enum Command {
         #[arg(long, value_name = "N")]
         threads: Option<usize>,
     },
-    #[command(
-        about = STATS_ABOUT.lines().next(),
-        long_about = STATS_ABOUT,
-        after_help = STATS_EXAMPLES,
-    )]
     Stats {
         /// The recording: JSON (states or tracks), JSON Lines or CSV; `-` reads standard input.
         #[arg(value_name = "FILE")]
         file: String,
         /// The input's format; `auto`: by the extension.
         #[arg(long, value_enum, default_value = "auto", value_name = "FORMAT")]
-        format: InFormat,
+        format: InputFormat,
         /// CSV columns as key=header pairs (as `verify --columns`).
         #[arg(long, value_name = "KEY=COLUMN,...")]
         columns: Option<String>,
         /// The unit of the CSV time column.
         #[arg(long, value_enum, default_value = "ms", value_name = "UNIT")]
-        time_unit: TimeUnitArg,
+        time_unit: TimeUnit,
         /// Make headings and speeds from the positions first (as `verify --derive`).
         #[arg(long)]
         derive: bool,
     },
-    #[command(
-        about = PLOT_ABOUT.lines().next(),
-        long_about = PLOT_ABOUT,
-        after_help = "Example:\n  kinetics2d simulate a.json > a.out.json && kinetics2d simulate b.json > b.out.json\n  kinetics2d plot a.out.json b.out.json --output compare.png"
-    )]
     Plot {
         /// The files to draw: `simulate` outputs (JSON or CSV) or verify-style files of states;
         /// `-` reads standard input (once).
@@ -314,11 +253,6 @@ enum Command {
         )]
         output: PathBuf,
     },
-    #[command(
-        about = DEMO_ABOUT.lines().next(),
-        long_about = DEMO_ABOUT,
-        after_help = "Example:\n  kinetics2d demo --output /tmp/demo.svg\n  kinetics2d demo --output demo.png"
-    )]
     Demo {
         /// Where to write the figure, SVG or PNG by its extension.
         #[arg(
@@ -373,10 +307,7 @@ fn run(cli: Cli) -> Result<ExitCode, CliError> {
                 .transpose()?;
             let options = SimulateOptions {
                 timings,
-                format: match format {
-                    OutputFormat::Json => Format::Json,
-                    OutputFormat::Csv => Format::Csv,
-                },
+                format,
                 actions: actions
                     .as_deref()
                     .zip(actions_bytes.as_deref())
@@ -430,7 +361,7 @@ fn run(cli: Cli) -> Result<ExitCode, CliError> {
                     .map(|(name, bytes)| Source { name, bytes }),
                 progress,
                 name: &file,
-                format: format.format(),
+                format,
                 noise: NoiseFlags {
                     position: noise_position,
                     heading: noise_heading,
@@ -440,7 +371,7 @@ fn run(cli: Cli) -> Result<ExitCode, CliError> {
                     wheel_speed: noise_wheel_speed,
                 },
                 columns: columns.as_deref(),
-                time_unit: time_unit.unit(),
+                time_unit,
                 derive,
                 derive_accel,
                 summary_only,
@@ -468,9 +399,9 @@ fn run(cli: Cli) -> Result<ExitCode, CliError> {
         } => {
             let options = StatsOptions {
                 name: &file,
-                format: format.format(),
+                format,
                 columns: columns.as_deref(),
-                time_unit: time_unit.unit(),
+                time_unit,
                 derive,
             };
             let (reader, _) = kinetics2d_cli::open_input(&file)?;
@@ -516,15 +447,28 @@ fn main() -> ExitCode {
     }
 }
 
-/// The command with the model parameters (generated from the params structs) after the
-/// long help of `simulate` and `verify`.
+/// The command with each subcommand's help: its about (the first line for `-h`), its
+/// examples, and after the long help of `simulate` and `verify`, which read a model, the model
+/// parameters (generated from the params structs).
 fn command() -> clap::Command {
     let parameters = kinetics2d_cli::params_help::text();
-    Cli::command()
-        .mut_subcommand("simulate", |c| {
-            c.after_long_help(format!("{SIMULATE_EXAMPLES}\n\n{parameters}"))
-        })
-        .mut_subcommand("verify", |c| {
-            c.after_long_help(format!("{VERIFY_EXAMPLES}\n\n{parameters}"))
-        })
+    let mut command = Cli::command();
+    for (name, about, examples, models) in [
+        ("simulate", SIMULATE_ABOUT, SIMULATE_EXAMPLES, true),
+        ("verify", VERIFY_ABOUT, VERIFY_EXAMPLES, true),
+        ("stats", STATS_ABOUT, STATS_EXAMPLES, false),
+        ("plot", PLOT_ABOUT, PLOT_EXAMPLES, false),
+        ("demo", DEMO_ABOUT, DEMO_EXAMPLES, false),
+    ] {
+        command = command.mut_subcommand(name, |c| {
+            let c = c.about(about.lines().next()).long_about(about);
+            let c = c.after_help(examples);
+            if models {
+                c.after_long_help(format!("{examples}\n\n{parameters}"))
+            } else {
+                c
+            }
+        });
+    }
+    command
 }

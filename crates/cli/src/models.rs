@@ -140,6 +140,22 @@ pub fn model_error(prefix: &str, err: &Error) -> CliError {
     CliError::new(field, err.to_string())
 }
 
+/// `$body` with `$m` bound to the model inside `$model` (a `&Model`), whichever it is: the one
+/// dispatch over the four models, each arm calling the same generic code.
+macro_rules! with_model {
+    ($model:expr, $m:ident => $body:expr) => {
+        match $model {
+            Model::PointMass($m) => $body,
+            Model::Kinematics($m) => $body,
+            Model::Dynamics($m) => $body,
+            Model::Drift(boxed) => {
+                let $m = boxed.as_ref();
+                $body
+            }
+        }
+    };
+}
+
 impl Model {
     /// Builds the model of a parsed `model` object with the lenient range rule, pushing one
     /// warning line per range that the rule drops ([`PhysicsModel::range_notes`]).
@@ -171,12 +187,10 @@ impl Model {
     /// The model's name, as `type` spells it.
     #[must_use]
     pub fn name(&self) -> &'static str {
-        match self {
-            Model::PointMass(_) => <PointMass as PhysicsModel>::NAME,
-            Model::Kinematics(_) => <SingleTrackKinematics as PhysicsModel>::NAME,
-            Model::Dynamics(_) => <SingleTrackDynamics as PhysicsModel>::NAME,
-            Model::Drift(_) => <SingleTrackDrift as PhysicsModel>::NAME,
+        fn name_of<M: PhysicsModel>(_: &M) -> &'static str {
+            M::NAME
         }
+        with_model!(self, m => name_of(m))
     }
 
     /// The optional fields the model's states carry.
@@ -221,12 +235,7 @@ impl Model {
     /// verify crate's words ([`Verifier::unchecked_notes`]), each as a `warning:` line.
     #[must_use]
     pub fn unchecked_notes(&self) -> Vec<String> {
-        let notes = match self {
-            Model::PointMass(m) => m.unchecked_notes(),
-            Model::Kinematics(m) => m.unchecked_notes(),
-            Model::Dynamics(m) => m.unchecked_notes(),
-            Model::Drift(m) => m.as_ref().unchecked_notes(),
-        };
+        let notes = with_model!(self, m => m.unchecked_notes());
         notes.into_iter().map(|n| format!("warning: {n}")).collect()
     }
 
@@ -240,12 +249,7 @@ impl Model {
         actions: &[ActionInput],
         progress: &mut Progress,
     ) -> Result<Run, CliError> {
-        match self {
-            Model::PointMass(m) => simulate(m, initial, actions, progress),
-            Model::Kinematics(m) => simulate(m, initial, actions, progress),
-            Model::Dynamics(m) => simulate(m, initial, actions, progress),
-            Model::Drift(m) => simulate(m.as_ref(), initial, actions, progress),
-        }
+        with_model!(self, m => simulate(m, initial, actions, progress))
     }
 
     /// One step of `state` under `action` (`[a, b]`), for callers that decide each action from
@@ -260,24 +264,14 @@ impl Model {
         interval: Option<u32>,
         field: &str,
     ) -> Result<(State, [f64; 2]), CliError> {
-        match self {
-            Model::PointMass(m) => step(m, state, action, interval, field),
-            Model::Kinematics(m) => step(m, state, action, interval, field),
-            Model::Dynamics(m) => step(m, state, action, interval, field),
-            Model::Drift(m) => step(m.as_ref(), state, action, interval, field),
-        }
+        with_model!(self, m => step(m, state, action, interval, field))
     }
 
     /// What every motion of the model allows of its path, for derived headings and speeds
     /// ([`Verifier::motion_bounds`]).
     #[must_use]
     pub fn motion_bounds(&self) -> MotionBounds {
-        match self {
-            Model::PointMass(m) => m.motion_bounds(),
-            Model::Kinematics(m) => m.motion_bounds(),
-            Model::Dynamics(m) => m.motion_bounds(),
-            Model::Drift(m) => m.as_ref().motion_bounds(),
-        }
+        with_model!(self, m => m.motion_bounds())
     }
 
     /// Verifies every track under `noise` (plus each track's per-state noise), in parallel
@@ -290,20 +284,7 @@ impl Model {
         tracks: &[Track<TrackId>],
         noise: &Noise,
     ) -> Result<Vec<TrackVerdict>, (usize, Error)> {
-        match self {
-            Model::PointMass(m) => verify_tracks(m, tracks, noise),
-            Model::Kinematics(m) => verify_tracks(m, tracks, noise),
-            Model::Dynamics(m) => verify_tracks(m, tracks, noise),
-            Model::Drift(m) => verify_tracks(m.as_ref(), tracks, noise),
-        }
-    }
-
-    /// Checks one transition `last → state` over its frame difference, without noise.
-    ///
-    /// # Errors
-    /// A [`CliError`] at `field` when the model refuses the states.
-    pub fn check(&self, last: &State, state: &State, field: &str) -> Result<Transition, CliError> {
-        self.check_with(last, state, &Noise::NONE, field)
+        with_model!(self, m => verify_tracks(m, tracks, noise))
     }
 
     /// Checks one transition `last → state` over its frame difference under `noise`.
@@ -329,39 +310,23 @@ impl Model {
             ));
         }
         let interval = frame_interval(last, state).map_err(|e| model_error(field, &e))?;
-        match self {
-            Model::PointMass(m) => check_with(m, last, state, interval, noise, field),
-            Model::Kinematics(m) => check_with(m, last, state, interval, noise, field),
-            Model::Dynamics(m) => check_with(m, last, state, interval, noise, field),
-            Model::Drift(m) => check_with(m.as_ref(), last, state, interval, noise, field),
-        }
+        with_model!(self, m => check_with(m, last, state, interval, noise, field))
     }
 
     /// Whether the model accepts every transition of `states` (as [`Verifier::verify_states`]
     /// over consecutive pairs).
     ///
     /// # Errors
-    /// As [`Model::check`].
+    /// As [`Model::check_with`].
     pub fn verify_all(&self, states: &[State]) -> Result<Vec<Transition>, CliError> {
-        self.verify_all_with(states, &mut Progress::hidden())
+        self.verify_all_noisy(states, &|_| Noise::NONE, &mut Progress::hidden())
     }
 
-    /// [`Model::verify_all`], reporting each transition to `progress`.
+    /// [`Model::verify_all`] under `noise(i)` for the transition into state `i`, reporting each
+    /// transition to `progress`.
     ///
     /// # Errors
-    /// As [`Model::check`].
-    pub fn verify_all_with(
-        &self,
-        states: &[State],
-        progress: &mut Progress,
-    ) -> Result<Vec<Transition>, CliError> {
-        self.verify_all_noisy(states, &|_| Noise::NONE, progress)
-    }
-
-    /// [`Model::verify_all_with`] under `noise(i)` for the transition into state `i`.
-    ///
-    /// # Errors
-    /// As [`Model::check`].
+    /// As [`Model::check_with`].
     pub fn verify_all_noisy(
         &self,
         states: &[State],

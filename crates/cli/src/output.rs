@@ -34,6 +34,32 @@ use crate::models::{Extras, InferredAction, Run, Transition, Violation};
 use crate::progress::Progress;
 use crate::scenario::ModelSpec;
 
+/// The numbers every state prints after its `frame`, in order: the JSON key and the value.
+fn numbers(s: &State) -> [(&'static str, f64); 7] {
+    [
+        ("x", s.position.x),
+        ("y", s.position.y),
+        ("heading", s.heading),
+        ("speed", s.speed),
+        ("vx", s.velocity.x),
+        ("vy", s.velocity.y),
+        ("accel", s.accel),
+    ]
+}
+
+/// The optional numbers the model's states print after [`numbers`] (yaw rate and slip angle,
+/// wheel speeds, as `extras` says): the JSON key and the value (`None` where the state lacks it).
+fn optional_numbers(
+    s: &State,
+    extras: Extras,
+) -> impl Iterator<Item = (&'static str, Option<f64>)> {
+    let yaw_and_slip = [("yaw_rate", s.yaw_rate), ("slip_angle", s.slip_angle)];
+    let wheels = [("omega_front", s.omega_front), ("omega_rear", s.omega_rear)];
+    let take = |n: bool| if n { 2 } else { 0 };
+    (yaw_and_slip.into_iter().take(take(extras.yaw_and_slip)))
+        .chain(wheels.into_iter().take(take(extras.wheels)))
+}
+
 /// One state with the model's field set.
 struct StateRow<'a> {
     state: &'a State,
@@ -47,20 +73,11 @@ impl Serialize for StateRow<'_> {
             8 + 2 * usize::from(self.extras.yaw_and_slip) + 2 * usize::from(self.extras.wheels);
         let mut row = serializer.serialize_struct("State", len)?;
         row.serialize_field("frame", &s.frame)?;
-        row.serialize_field("x", &s.position.x)?;
-        row.serialize_field("y", &s.position.y)?;
-        row.serialize_field("heading", &s.heading)?;
-        row.serialize_field("speed", &s.speed)?;
-        row.serialize_field("vx", &s.velocity.x)?;
-        row.serialize_field("vy", &s.velocity.y)?;
-        row.serialize_field("accel", &s.accel)?;
-        if self.extras.yaw_and_slip {
-            row.serialize_field("yaw_rate", &s.yaw_rate)?;
-            row.serialize_field("slip_angle", &s.slip_angle)?;
+        for (key, value) in numbers(s) {
+            row.serialize_field(key, &value)?;
         }
-        if self.extras.wheels {
-            row.serialize_field("omega_front", &s.omega_front)?;
-            row.serialize_field("omega_rear", &s.omega_rear)?;
+        for (key, value) in optional_numbers(s, self.extras) {
+            row.serialize_field(key, &value)?;
         }
         row.end()
     }
@@ -310,24 +327,11 @@ pub fn write_simulate_csv<W: Write>(
     for (i, s) in run.states.iter().enumerate() {
         progress.set(i);
         csv.write_field(s.frame.to_string()).map_err(io)?;
-        for v in [
-            s.position.x,
-            s.position.y,
-            s.heading,
-            s.speed,
-            s.velocity.x,
-            s.velocity.y,
-            s.accel,
-        ] {
+        for (_, v) in numbers(s) {
             number(&mut csv, Some(v))?;
         }
-        if extras.yaw_and_slip {
-            number(&mut csv, s.yaw_rate)?;
-            number(&mut csv, s.slip_angle)?;
-        }
-        if extras.wheels {
-            number(&mut csv, s.omega_front)?;
-            number(&mut csv, s.omega_rear)?;
+        for (_, v) in optional_numbers(s, extras) {
+            number(&mut csv, v)?;
         }
         let applied = i.checked_sub(1).and_then(|k| run.applied_actions.get(k));
         number(&mut csv, applied.map(|a| a[0]))?;

@@ -43,28 +43,17 @@ pub struct Parameter {
 /// The parameters of every model, by `type`, in the params structs' field order.
 #[must_use]
 pub fn models() -> Vec<(&'static str, Vec<Parameter>)> {
-    vec![
-        (
-            MODEL_TYPES[0],
-            parameters::<PointMassParams>(&PointMassParams::default()),
-        ),
-        (
-            MODEL_TYPES[1],
-            parameters::<SingleTrackKinematicsParams>(&SingleTrackKinematicsParams::default()),
-        ),
-        (
-            MODEL_TYPES[2],
-            parameters::<SingleTrackDynamicsParams>(&SingleTrackDynamicsParams::default()),
-        ),
-        (
-            MODEL_TYPES[3],
-            parameters::<SingleTrackDriftParams>(&SingleTrackDriftParams::default()),
-        ),
-    ]
+    let lists = [
+        parameters::<PointMassParams>(),
+        parameters::<SingleTrackKinematicsParams>(),
+        parameters::<SingleTrackDynamicsParams>(),
+        parameters::<SingleTrackDriftParams>(),
+    ];
+    MODEL_TYPES.into_iter().zip(lists).collect()
 }
 
-/// The parameters of `T` from its schema, ordered as serde writes `example`.
-fn parameters<T: JsonSchema + Serialize>(example: &T) -> Vec<Parameter> {
+/// The parameters of `T` from its schema, ordered as serde writes its default.
+fn parameters<T: JsonSchema + Serialize + Default>() -> Vec<Parameter> {
     let schema = schemars::schema_for!(T).to_value();
     let required: Vec<&str> = schema["required"]
         .as_array()
@@ -72,7 +61,7 @@ fn parameters<T: JsonSchema + Serialize>(example: &T) -> Vec<Parameter> {
         .unwrap_or_default();
     let empty = serde_json::Map::new();
     let properties = schema["properties"].as_object().unwrap_or(&empty);
-    field_order(example)
+    field_order(&T::default())
         .into_iter()
         .filter_map(|name| {
             let property = properties.get(&name)?;

@@ -348,29 +348,23 @@ pub struct SimulateFile {
 
 /// The file of `verify`: `states`, optionally preceded by `initial_state`, or `tracks`; a
 /// `simulate` output as it is (`model`, `states`, `applied_actions`) is one.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct VerifyFile {
     /// The model object, parsed by [`parse_model`] (required unless `--model FILE` gives it).
-    #[serde(default)]
     pub model: Option<Value>,
     /// The measurement noise of the recorded states (default: none; `--noise-*` flags
     /// override each field).
-    #[serde(default)]
     pub noise: Option<Noise>,
     /// A first state placed before `states` (optional, so that a simulate file with its
     /// `actions` replaced by `states` verifies).
-    #[serde(default)]
     pub initial_state: Option<RecordedState>,
     /// The states, in frame order (one trajectory).
-    #[serde(default)]
     pub states: Option<Vec<RecordedState>>,
     /// Many tracks instead of `states`: `[{"id", "states"}]`.
-    #[serde(default)]
     pub tracks: Option<Vec<TrackInput>>,
     /// The actions a `simulate` output lists; read (each must be a pair of numbers) and not
     /// used: verification infers what each transition needs.
-    #[serde(default)]
     pub applied_actions: Option<Vec<Pair>>,
 }
 
@@ -410,23 +404,18 @@ impl VerifyFile {
 }
 
 /// A file `plot` draws: a `simulate` output or a verify-style file of states.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct PlotFile {
     /// The model object; only its `type` is used (for the legend).
-    #[serde(default)]
     pub model: Option<Value>,
     /// A first state placed before `states`.
-    #[serde(default)]
     pub initial_state: Option<StateInput>,
     /// The states, in frame order (a scenario's `actions` are refused with a hint).
-    #[serde(default)]
     pub states: Option<Vec<StateInput>>,
     /// The actions of a `simulate` output (not drawn).
-    #[serde(default)]
     pub applied_actions: Option<de::IgnoredAny>,
     /// A scenario's actions: refused, with the command that plots a scenario.
-    #[serde(default)]
     pub actions: Option<de::IgnoredAny>,
 }
 
@@ -566,11 +555,7 @@ pub fn read_document<T: DeserializeOwned>(
 /// # Errors
 /// A [`CliError`] naming the JSON path of the first problem.
 pub fn parse_object<T: DeserializeOwned>(text: &str) -> Result<T, CliError> {
-    let mut de = serde_json::Deserializer::from_str(text);
-    let Root(value) = serde_path_to_error::deserialize(&mut de).map_err(|e| path_error("", &e))?;
-    de.end()
-        .map_err(|e| CliError::new("input", e.to_string()))?;
-    Ok(value)
+    parse_document(text.as_bytes())
 }
 
 fn from_model_value<T: DeserializeOwned>(value: Value) -> Result<T, CliError> {

@@ -25,9 +25,7 @@ use std::io::Write;
 use kinetics2d::state::State;
 use kinetics2d::verify::{fold_angle, heading_change};
 
-use crate::dataset::{
-    self, ColumnMap, CsvReader, Derive, DocumentTracks, JsonlReader, TimeUnit, TrackSource,
-};
+use crate::dataset::{self, Derive, DocumentTracks, TimeUnit, TrackSource};
 use crate::scenario::{self, Recorded, TrackId, VerifyFile};
 use crate::{CliError, InputFormat};
 
@@ -179,16 +177,8 @@ impl Stats {
 /// # Errors
 /// A [`CliError`] for bad input, as `verify` names it.
 pub fn collect<R: std::io::Read>(input: R, options: &StatsOptions<'_>) -> Result<Stats, CliError> {
-    let name = if options.name.is_empty() {
-        "input"
-    } else {
-        options.name
-    };
+    let (name, format, columns) = dataset::input(options.name, options.format, options.columns)?;
     let derive = Derive(options.derive);
-    let format = options.format.resolve(name);
-    if format != InputFormat::Csv && options.columns.is_some() {
-        return Err(CliError::new("--columns", "applies to CSV input only"));
-    }
     let mut stats = Stats::default();
     let mut add = |source: &mut dyn TrackSource| -> Result<(), CliError> {
         while let Some(mut t) = source.next_track()? {
@@ -205,21 +195,15 @@ pub fn collect<R: std::io::Read>(input: R, options: &StatsOptions<'_>) -> Result
         Ok(())
     };
     match format {
-        InputFormat::Jsonl => add(&mut JsonlReader::new(
-            std::io::BufReader::new(input),
+        InputFormat::Jsonl | InputFormat::Csv => add(dataset::stream(
+            input,
             name,
+            format == InputFormat::Csv,
+            &columns,
+            options.time_unit,
             derive,
-        ))?,
-        InputFormat::Csv => {
-            let map = ColumnMap::parse(options.columns.unwrap_or(""))?;
-            add(&mut CsvReader::new(
-                input,
-                name,
-                &map,
-                options.time_unit,
-                derive,
-            )?)?;
-        }
+        )?
+        .as_mut())?,
         InputFormat::Json | InputFormat::Auto => {
             let mut file: VerifyFile = scenario::read_document(input, name)?;
             let list = match file.take_recorded("give either `states` or `tracks`, not both")? {
