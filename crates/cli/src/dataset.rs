@@ -571,10 +571,7 @@ impl<R: std::io::Read> CsvReader<R> {
             omega_front: number("omega_front")?,
             omega_rear: number("omega_rear")?,
         };
-        let (state, made) = to_state(&recorded, derive, &|f| {
-            let k = COLUMN_KEYS.iter().position(|c| *c == f).unwrap_or(0);
-            row.field(k)
-        })?;
+        let (state, made) = to_state(&recorded, derive, &|f| row.field(i(f)))?;
         let id = if has_id {
             Some(
                 row.text(i("id"))

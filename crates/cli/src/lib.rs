@@ -109,30 +109,20 @@ pub fn read_input(file: &str) -> Result<Vec<u8>, CliError> {
 /// # Errors
 /// A [`CliError`] at `{flag} {file}` when it cannot be read.
 pub fn read_file(flag: &str, file: &str) -> Result<Vec<u8>, CliError> {
-    let mut bytes = Vec::new();
-    if file == "-" {
-        std::io::stdin()
-            .lock()
-            .read_to_end(&mut bytes)
-            .map_err(|e| {
-                CliError::new(
-                    format!("{flag} -"),
-                    format!("cannot read standard input: {e}"),
-                )
-            })?;
+    let what = if flag == "FILE" {
+        "a scenario file"
     } else {
-        let path = Path::new(file);
-        if path.is_dir() {
-            let what = if flag == "FILE" {
-                "is a directory, not a scenario file"
-            } else {
-                "is a directory, not a file"
-            };
-            return Err(CliError::new(format!("{flag} {file}"), what));
-        }
-        bytes = std::fs::read(path)
-            .map_err(|e| CliError::new(format!("{flag} {file}"), format!("cannot read: {e}")))?;
-    }
+        "a file"
+    };
+    let (mut reader, size) = open(flag, file, what)?;
+    let mut bytes = Vec::with_capacity(size.and_then(|s| usize::try_from(s).ok()).unwrap_or(0));
+    reader.read_to_end(&mut bytes).map_err(|e| match file {
+        "-" => CliError::new(
+            format!("{flag} -"),
+            format!("cannot read standard input: {e}"),
+        ),
+        _ => CliError::new(format!("{flag} {file}"), format!("cannot read: {e}")),
+    })?;
     Ok(bytes)
 }
 
@@ -143,18 +133,22 @@ pub fn read_file(flag: &str, file: &str) -> Result<Vec<u8>, CliError> {
 /// A [`CliError`] at `FILE {file}` when it cannot be opened (missing, a directory, no
 /// permission).
 pub fn open_input(file: &str) -> Result<(Box<dyn Read>, Option<u64>), CliError> {
+    open("FILE", file, "a file")
+}
+
+/// Opens the file of `flag` (`-`: standard input), with its size when known; a directory is
+/// an error saying it is not `what`.
+fn open(flag: &str, file: &str, what: &str) -> Result<(Box<dyn Read>, Option<u64>), CliError> {
     if file == "-" {
         return Ok((Box::new(std::io::stdin()), None));
     }
     let path = Path::new(file);
     if path.is_dir() {
-        return Err(CliError::new(
-            format!("FILE {file}"),
-            "is a directory, not a file",
-        ));
+        let message = format!("is a directory, not {what}");
+        return Err(CliError::new(format!("{flag} {file}"), message));
     }
     let f = std::fs::File::open(path)
-        .map_err(|e| CliError::new(format!("FILE {file}"), format!("cannot read: {e}")))?;
+        .map_err(|e| CliError::new(format!("{flag} {file}"), format!("cannot read: {e}")))?;
     let size = f.metadata().ok().map(|m| m.len());
     Ok((Box::new(f), size))
 }
@@ -400,20 +394,27 @@ impl InputFormat {
     }
 }
 
-/// The `--noise-*` flags: each replaces the file's field.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+/// The `--noise-*` flags of `verify`: each replaces the file's field (the doc comments are the
+/// flags' `--help` texts).
+#[derive(Debug, Clone, Copy, PartialEq, Default, clap::Args)]
 pub struct NoiseFlags {
-    /// `--noise-position`, m.
+    /// Position noise of the recordings, m (Euclidean): replaces the file's `noise.position`.
+    #[arg(long = "noise-position", value_name = "M")]
     pub position: Option<f64>,
-    /// `--noise-heading`, rad.
+    /// Heading noise, rad (point mass: the velocity's direction).
+    #[arg(long = "noise-heading", value_name = "RAD")]
     pub heading: Option<f64>,
-    /// `--noise-speed`, m/s.
+    /// Speed noise, m/s (point mass: the velocity's norm).
+    #[arg(long = "noise-speed", value_name = "M/S")]
     pub speed: Option<f64>,
-    /// `--noise-yaw-rate`, rad/s.
+    /// Yaw-rate noise, rad/s, where states carry a yaw rate (`inf`: not measured).
+    #[arg(long = "noise-yaw-rate", value_name = "RAD/S")]
     pub yaw_rate: Option<f64>,
-    /// `--noise-slip-angle`, rad.
+    /// Slip-angle noise, rad, where states carry a slip angle.
+    #[arg(long = "noise-slip-angle", value_name = "RAD")]
     pub slip_angle: Option<f64>,
-    /// `--noise-wheel-speed`, rad/s.
+    /// Wheel-speed noise, rad/s, where states carry wheel speeds.
+    #[arg(long = "noise-wheel-speed", value_name = "RAD/S")]
     pub wheel_speed: Option<f64>,
 }
 

@@ -179,24 +179,8 @@ enum Command {
         /// The input's format; `auto`: by the extension (.jsonl/.ndjson, .csv, else JSON).
         #[arg(long, value_enum, default_value = "auto", value_name = "FORMAT")]
         format: InputFormat,
-        /// Position noise of the recordings, m (Euclidean): replaces the file's `noise.position`.
-        #[arg(long, value_name = "M")]
-        noise_position: Option<f64>,
-        /// Heading noise, rad (point mass: the velocity's direction).
-        #[arg(long, value_name = "RAD")]
-        noise_heading: Option<f64>,
-        /// Speed noise, m/s (point mass: the velocity's norm).
-        #[arg(long, value_name = "M/S")]
-        noise_speed: Option<f64>,
-        /// Yaw-rate noise, rad/s, where states carry a yaw rate (`inf`: not measured).
-        #[arg(long, value_name = "RAD/S")]
-        noise_yaw_rate: Option<f64>,
-        /// Slip-angle noise, rad, where states carry a slip angle.
-        #[arg(long, value_name = "RAD")]
-        noise_slip_angle: Option<f64>,
-        /// Wheel-speed noise, rad/s, where states carry wheel speeds.
-        #[arg(long, value_name = "RAD/S")]
-        noise_wheel_speed: Option<f64>,
+        #[command(flatten)]
+        noise: NoiseFlags,
         /// CSV columns as key=header pairs (keys: id, time, x, y, heading, speed, vx, vy,
         /// accel, yaw_rate, slip_angle, omega_front, omega_rear; default: each key's own name,
         /// time in `frame`), e.g. id=track_id,time=timestamp_ms,heading=psi_rad.
@@ -323,12 +307,7 @@ fn run(cli: Cli) -> Result<ExitCode, CliError> {
             file,
             model,
             format,
-            noise_position,
-            noise_heading,
-            noise_speed,
-            noise_yaw_rate,
-            noise_slip_angle,
-            noise_wheel_speed,
+            noise,
             columns,
             time_unit,
             derive,
@@ -362,14 +341,7 @@ fn run(cli: Cli) -> Result<ExitCode, CliError> {
                 progress,
                 name: &file,
                 format,
-                noise: NoiseFlags {
-                    position: noise_position,
-                    heading: noise_heading,
-                    speed: noise_speed,
-                    yaw_rate: noise_yaw_rate,
-                    slip_angle: noise_slip_angle,
-                    wheel_speed: noise_wheel_speed,
-                },
+                noise,
                 columns: columns.as_deref(),
                 time_unit,
                 derive,

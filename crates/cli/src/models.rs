@@ -14,6 +14,8 @@ use kinetics2d::tire::MagicFormula;
 use kinetics2d_verify::derive::MotionBounds;
 use kinetics2d_verify::{Check, Decision, Noise, Summary, Track, Verifier, report_track_with};
 
+use serde::Serialize;
+
 use crate::CliError;
 use crate::progress::Progress;
 use crate::scenario::{ActionInput, ModelSpec, TrackId};
@@ -41,8 +43,8 @@ pub enum Model {
     Drift(Box<SingleTrackDrift<MagicFormula>>),
 }
 
-/// One failed check of a transition.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// One failed check of a transition, as `verify` prints it: `{"check", "value", "limit"}`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Violation {
     /// The check (its name, as the verify crate spells it: `speed`, `accel`,
     /// `velocity_change`, `heading`, `displacement`, `reproduction`, ...).
@@ -53,8 +55,10 @@ pub struct Violation {
     pub limit: Option<f64>,
 }
 
-/// The action a transition was reproduced with (or the best one found).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// The action a transition was reproduced with (or the best one found), as `verify` prints
+/// it: `{"action": [a, b], "residual"}` (a number that is not finite prints as `null`, as
+/// `serde_json` writes every one).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct InferredAction {
     /// `[ax, ay]` (m/s², point mass) or `[accel, steer]` (m/s², rad).
     pub action: [f64; 2],
@@ -62,8 +66,9 @@ pub struct InferredAction {
     pub residual: f64,
 }
 
-/// The verdict on one transition.
-#[derive(Debug, Clone, PartialEq)]
+/// The verdict on one transition, as `verify` prints it: `{"frame", "valid", "decided_by",
+/// "inferred", "violations"}`, the check and the decision by their names.
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Transition {
     /// The frame of the later state, ms.
     pub frame: i64,

@@ -30,7 +30,7 @@ use serde::Serialize;
 use serde::ser::{SerializeSeq, SerializeStruct, Serializer};
 use serde_json::ser::{CompactFormatter, Formatter};
 
-use crate::models::{Extras, InferredAction, Run, Transition, Violation};
+use crate::models::{Extras, Run, Transition};
 use crate::progress::Progress;
 use crate::scenario::ModelSpec;
 
@@ -127,53 +127,13 @@ impl Serialize for SimulateDoc<'_> {
     }
 }
 
-impl Serialize for Violation {
-    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut v = serializer.serialize_struct("Violation", 3)?;
-        v.serialize_field("check", self.check.name())?;
-        v.serialize_field("value", &self.value)?;
-        v.serialize_field("limit", &self.limit)?;
-        v.end()
-    }
-}
-
-impl Serialize for InferredAction {
-    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let finite = |v: f64| Some(v).filter(|x| x.is_finite());
-        let mut v = serializer.serialize_struct("Inferred", 2)?;
-        v.serialize_field("action", &self.action.map(finite))?;
-        v.serialize_field("residual", &finite(self.residual))?;
-        v.end()
-    }
-}
-
-impl Serialize for Transition {
-    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut t = serializer.serialize_struct("Transition", 5)?;
-        t.serialize_field("frame", &self.frame)?;
-        t.serialize_field("valid", &self.valid)?;
-        t.serialize_field("decided_by", self.decided_by.name())?;
-        t.serialize_field("inferred", &self.inferred)?;
-        t.serialize_field("violations", &self.violations)?;
-        t.end()
-    }
-}
-
 /// The `verify` document.
+#[derive(Serialize)]
 pub struct VerifyDoc<'a> {
     /// Whether every transition is valid.
     pub valid: bool,
     /// Each transition's verdict.
     pub transitions: &'a [Transition],
-}
-
-impl Serialize for VerifyDoc<'_> {
-    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut doc = serializer.serialize_struct("Verification", 2)?;
-        doc.serialize_field("valid", &self.valid)?;
-        doc.serialize_field("transitions", self.transitions)?;
-        doc.end()
-    }
 }
 
 /// Writes the `simulate` document for `run` as one line, then a newline, and flushes.

@@ -92,21 +92,13 @@ pub enum Quantity {
 }
 
 impl Quantity {
-    fn title(self) -> &'static str {
+    /// The panel's title and its axis label.
+    fn title_and_label(self) -> (&'static str, &'static str) {
         match self {
-            Self::Speed => "speed over time",
-            Self::Heading => "heading over time",
-            Self::YawRate => "yaw rate over time",
-            Self::SlipAngle => "slip angle over time",
-        }
-    }
-
-    fn label(self) -> &'static str {
-        match self {
-            Self::Speed => "speed [m/s]",
-            Self::Heading => "heading [rad]",
-            Self::YawRate => "yaw rate [rad/s]",
-            Self::SlipAngle => "slip angle [rad]",
+            Self::Speed => ("speed over time", "speed [m/s]"),
+            Self::Heading => ("heading over time", "heading [rad]"),
+            Self::YawRate => ("yaw rate over time", "yaw rate [rad/s]"),
+            Self::SlipAngle => ("slip angle over time", "slip angle [rad]"),
         }
     }
 
@@ -358,11 +350,12 @@ pub fn figure(title: &str, traces: &[Trace<'_>]) -> String {
     for (k, &(quantity, rect)) in layout.panels.iter().enumerate() {
         let series: Vec<Vec<(f64, f64)>> =
             traces.iter().map(|t| quantity.series(t.states)).collect();
+        let (title, y_label) = quantity.title_and_label();
         let panel = Panel {
             rect,
-            title: quantity.title(),
+            title,
             x_label: (k == last).then_some("time t [s]"),
-            y_label: quantity.label(),
+            y_label,
             range: None,
         };
         svg.panel(&panel, &series, |_| {});
@@ -511,8 +504,22 @@ impl Svg {
         );
     }
 
+    /// A line through `points` in `colour`, dashed by `dash` (solid when empty).
     fn polyline(&mut self, points: &[(f64, f64)], colour: &str, dash: &str) {
-        polyline(&mut self.body, points, colour, dash);
+        let mut coords = String::with_capacity(points.len() * 16);
+        for (x, y) in points {
+            let _ = write!(coords, "{x:.2},{y:.2} ");
+        }
+        let dash = if dash.is_empty() {
+            String::new()
+        } else {
+            format!(r#" stroke-dasharray="{dash}""#)
+        };
+        let _ = write!(
+            self.body,
+            r#"<polyline points="{}" fill="none" stroke="{colour}" stroke-width="2"{dash} stroke-linejoin="round"/>"#,
+            coords.trim_end()
+        );
     }
 
     /// The grid line, tick mark and label of each of `ticks` whose pixel `to_px(t)` lies in
@@ -660,23 +667,6 @@ impl Svg {
             body = self.body
         )
     }
-}
-
-fn polyline(body: &mut String, points: &[(f64, f64)], colour: &str, dash: &str) {
-    let mut coords = String::with_capacity(points.len() * 16);
-    for (x, y) in points {
-        let _ = write!(coords, "{x:.2},{y:.2} ");
-    }
-    let dash = if dash.is_empty() {
-        String::new()
-    } else {
-        format!(r#" stroke-dasharray="{dash}""#)
-    };
-    let _ = write!(
-        body,
-        r#"<polyline points="{}" fill="none" stroke="{colour}" stroke-width="2"{dash} stroke-linejoin="round"/>"#,
-        coords.trim_end()
-    );
 }
 
 /// The file format of a plot, by its extension.

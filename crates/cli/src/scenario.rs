@@ -1,6 +1,7 @@
 //! The scenario files of `simulate` and `verify` (docs/semantics.md §7), parsed with serde.
 //!
-//! Every object refuses unknown fields. The `model` object is first read as a small JSON value
+//! Every object refuses unknown fields; a field of type `Option` may be left out (serde's rule
+//! for a missing `Option`: `None`). The `model` object is first read as a small JSON value
 //! and then parsed by its `type`, so that each model refuses the fields it does not have.
 //! Errors are [`CliError`]s naming the field by its JSON path (`model.lf`, `actions[3][1]`,
 //! `states[2].frame`), tracked by `serde_path_to_error` through `serde_json`'s own parser, so
@@ -51,23 +52,14 @@ impl<'de> Deserialize<'de> for Interval {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Pair(pub [f64; 2]);
 
-struct PairVisitor;
-
-impl<'de> Visitor<'de> for PairVisitor {
-    type Value = Pair;
-
-    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str("an action of two numbers [a, b]")
-    }
-
-    fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<Pair, A::Error> {
-        read_pair(seq, "an action of two numbers [a, b]").map(Pair)
-    }
-}
-
 impl<'de> Deserialize<'de> for Pair {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        deserializer.deserialize_seq(PairVisitor)
+        let visitor = ActionVisitor {
+            with_interval: false,
+        };
+        deserializer
+            .deserialize_seq(visitor)
+            .map(|a| Pair(a.action))
     }
 }
 
@@ -80,23 +72,37 @@ pub struct ActionInput {
     pub interval: Option<u32>,
 }
 
-struct ActionVisitor;
+/// What a [`Pair`] must be.
+const PAIR: &str = "an action of two numbers [a, b]";
+
+/// The visitor of an [`ActionInput`] (`with_interval`: either form) and of a [`Pair`] (the
+/// `[a, b]` form alone).
+struct ActionVisitor {
+    with_interval: bool,
+}
 
 impl<'de> Visitor<'de> for ActionVisitor {
     type Value = ActionInput;
 
     fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str("an action [a, b] or {\"action\": [a, b], \"interval\": ms}")
+        f.write_str(if self.with_interval {
+            "an action [a, b] or {\"action\": [a, b], \"interval\": ms}"
+        } else {
+            PAIR
+        })
     }
 
     fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<ActionInput, A::Error> {
         Ok(ActionInput {
-            action: read_pair(seq, "an action of two numbers [a, b]")?,
+            action: read_pair(seq, PAIR)?,
             interval: None,
         })
     }
 
     fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<ActionInput, A::Error> {
+        if !self.with_interval {
+            return Err(de::Error::invalid_type(de::Unexpected::Map, &self));
+        }
         let mut action = None;
         let mut interval = None;
         while let Some(key) = map.next_key::<String>()? {
@@ -135,7 +141,9 @@ enum Never {}
 
 impl<'de> Deserialize<'de> for ActionInput {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        deserializer.deserialize_any(ActionVisitor)
+        deserializer.deserialize_any(ActionVisitor {
+            with_interval: true,
+        })
     }
 }
 
@@ -160,25 +168,18 @@ macro_rules! state_input {
             pub y: f64,
             $($(#[$fmeta])* pub $field: $ty,)*
             /// m/s; with `vy`, the velocity vector (default: `speed` along `heading`).
-            #[serde(default)]
             pub vx: Option<f64>,
             /// m/s; see `vx`.
-            #[serde(default)]
             pub vy: Option<f64>,
             /// m/s² (what the step that produced the state applied; default 0).
-            #[serde(default)]
             pub accel: Option<f64>,
             /// rad/s.
-            #[serde(default)]
             pub yaw_rate: Option<f64>,
             /// rad.
-            #[serde(default)]
             pub slip_angle: Option<f64>,
             /// rad/s (drift model).
-            #[serde(default)]
             pub omega_front: Option<f64>,
             /// rad/s (drift model).
-            #[serde(default)]
             pub omega_rear: Option<f64>,
         }
 
@@ -248,10 +249,8 @@ state_input! {
     /// `--derive`; [`crate::dataset`]).
     pub struct RecordedState {
         /// rad (default: the direction of `vx`, `vy`).
-        #[serde(default)]
         pub heading: Option<f64>,
         /// m/s (default: the norm of `vx`, `vy`).
-        #[serde(default)]
         pub speed: Option<f64>,
     }
 }
@@ -290,7 +289,6 @@ pub struct TrackInput {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 pub struct TrackLine {
     /// The track's id (default: the line number).
-    #[serde(default)]
     pub id: Option<TrackId>,
     /// Its states, in frame order.
     pub states: Vec<RecordedState>,
@@ -342,14 +340,13 @@ pub struct SimulateFile {
     /// The first state.
     pub initial_state: StateInput,
     /// One action per step (required unless the actions come from `--actions FILE.csv`).
-    #[serde(default)]
     pub actions: Option<Vec<ActionInput>>,
 }
 
 /// The file of `verify`: `states`, optionally preceded by `initial_state`, or `tracks`; a
 /// `simulate` output as it is (`model`, `states`, `applied_actions`) is one.
-#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct VerifyFile {
     /// The model object, parsed by [`parse_model`] (required unless `--model FILE` gives it).
     pub model: Option<Value>,
@@ -404,8 +401,8 @@ impl VerifyFile {
 }
 
 /// A file `plot` draws: a `simulate` output or a verify-style file of states.
-#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PlotFile {
     /// The model object; only its `type` is used (for the legend).
     pub model: Option<Value>,

@@ -220,12 +220,6 @@ impl Row<'_> {
         format!("{} row {}, column {name}", self.source, self.row)
     }
 
-    /// The field of the row alone: `{source} row R`.
-    #[must_use]
-    pub fn row_field(&self) -> String {
-        format!("{} row {}", self.source, self.row)
-    }
-
     /// The cell of `column`, trimmed; `None` when the column is not in the file or the cell is
     /// empty.
     #[must_use]

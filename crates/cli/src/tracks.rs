@@ -21,7 +21,7 @@ use kinetics2d::state::{State, Trajectory};
 use kinetics2d_verify::derive::{DeriveOptions, derive_states};
 use kinetics2d_verify::{Check, Decision, Noise, Summary, Track, WORST_TRACKS, WorstTracks};
 use serde::Serialize;
-use serde::ser::{SerializeMap, SerializeStruct, Serializer};
+use serde::ser::{SerializeStruct, Serializer};
 
 use crate::CliError;
 use crate::dataset::{HOLD_SPEED, RawTrack, TrackSource, hold_velocity_headings};
@@ -219,20 +219,11 @@ impl<W: Write> Write for Held<W> {
 }
 
 /// One track of the output.
+#[derive(Serialize)]
 struct TrackOut<'a> {
     id: &'a TrackId,
     valid: bool,
     transitions: &'a [Transition],
-}
-
-impl Serialize for TrackOut<'_> {
-    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut t = serializer.serialize_struct("Track", 3)?;
-        t.serialize_field("id", self.id)?;
-        t.serialize_field("valid", &self.valid)?;
-        t.serialize_field("transitions", self.transitions)?;
-        t.end()
-    }
 }
 
 /// One of the worst tracks.
@@ -243,16 +234,12 @@ struct WorstOut<'a> {
     transitions: u64,
 }
 
-/// Counts per name.
-struct Counts<'a>(Vec<(&'static str, u64)>, core::marker::PhantomData<&'a ()>);
+/// Counts per name, an object in the list's order.
+struct Counts(Vec<(&'static str, u64)>);
 
-impl Serialize for Counts<'_> {
+impl Serialize for Counts {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut m = serializer.serialize_map(Some(self.0.len()))?;
-        for (k, v) in &self.0 {
-            m.serialize_entry(k, v)?;
-        }
-        m.end()
+        serializer.collect_map(self.0.iter().copied())
     }
 }
 
@@ -285,7 +272,6 @@ impl Serialize for SummaryOut<'_> {
                     .iter()
                     .map(|d| (d.name(), s.decided(*d)))
                     .collect(),
-                core::marker::PhantomData,
             ),
         )?;
         out.serialize_field(
@@ -295,7 +281,6 @@ impl Serialize for SummaryOut<'_> {
                     .iter()
                     .map(|c| (c.name(), s.rejected_by(*c)))
                     .collect(),
-                core::marker::PhantomData,
             ),
         )?;
         let worst: Vec<WorstOut<'_>> = self
