@@ -457,6 +457,7 @@ impl ColumnMap {
 type CsvRow = (Option<String>, u64, State, bool);
 
 /// CSV, one row per state, consecutive rows of one id a track.
+#[derive(Debug)]
 pub struct CsvReader<R: std::io::Read> {
     table: Table<R>,
     source: String,
@@ -467,15 +468,6 @@ pub struct CsvReader<R: std::io::Read> {
     pending: Option<CsvRow>,
     seen: HashSet<String>,
     done: bool,
-}
-
-impl<R: std::io::Read> core::fmt::Debug for CsvReader<R> {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.debug_struct("CsvReader")
-            .field("source", &self.source)
-            .field("unit", &self.unit)
-            .finish_non_exhaustive()
-    }
 }
 
 impl<R: std::io::Read> CsvReader<R> {

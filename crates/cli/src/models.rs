@@ -201,19 +201,9 @@ impl Model {
     /// The optional fields the model's states carry.
     #[must_use]
     pub fn extras(&self) -> Extras {
-        match self {
-            Model::PointMass(_) => Extras {
-                yaw_and_slip: false,
-                wheels: false,
-            },
-            Model::Kinematics(_) | Model::Dynamics(_) => Extras {
-                yaw_and_slip: true,
-                wheels: false,
-            },
-            Model::Drift(_) => Extras {
-                yaw_and_slip: true,
-                wheels: true,
-            },
+        Extras {
+            yaw_and_slip: !matches!(self, Model::PointMass(_)),
+            wheels: matches!(self, Model::Drift(_)),
         }
     }
 

@@ -58,6 +58,7 @@ pub enum Others {
 }
 
 /// A CSV source with its header read.
+#[derive(Debug)]
 pub struct Table<R: Read> {
     reader: csv::Reader<R>,
     source: String,
@@ -65,16 +66,6 @@ pub struct Table<R: Read> {
     /// Per wanted column, its position in the record.
     positions: Vec<Option<usize>>,
     record: csv::StringRecord,
-}
-
-impl<R: Read> core::fmt::Debug for Table<R> {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.debug_struct("Table")
-            .field("source", &self.source)
-            .field("columns", &self.columns)
-            .field("positions", &self.positions)
-            .finish_non_exhaustive()
-    }
 }
 
 impl<R: Read> Table<R> {
