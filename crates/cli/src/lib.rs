@@ -109,30 +109,20 @@ pub fn read_input(file: &str) -> Result<Vec<u8>, CliError> {
 /// # Errors
 /// A [`CliError`] at `{flag} {file}` when it cannot be read.
 pub fn read_file(flag: &str, file: &str) -> Result<Vec<u8>, CliError> {
-    let mut bytes = Vec::new();
-    if file == "-" {
-        std::io::stdin()
-            .lock()
-            .read_to_end(&mut bytes)
-            .map_err(|e| {
-                CliError::new(
-                    format!("{flag} -"),
-                    format!("cannot read standard input: {e}"),
-                )
-            })?;
+    let what = if flag == "FILE" {
+        "a scenario file"
     } else {
-        let path = Path::new(file);
-        if path.is_dir() {
-            let what = if flag == "FILE" {
-                "is a directory, not a scenario file"
-            } else {
-                "is a directory, not a file"
-            };
-            return Err(CliError::new(format!("{flag} {file}"), what));
-        }
-        bytes = std::fs::read(path)
-            .map_err(|e| CliError::new(format!("{flag} {file}"), format!("cannot read: {e}")))?;
-    }
+        "a file"
+    };
+    let (mut reader, size) = open(flag, file, what)?;
+    let mut bytes = Vec::with_capacity(size.and_then(|s| usize::try_from(s).ok()).unwrap_or(0));
+    reader.read_to_end(&mut bytes).map_err(|e| match file {
+        "-" => CliError::new(
+            format!("{flag} -"),
+            format!("cannot read standard input: {e}"),
+        ),
+        _ => CliError::new(format!("{flag} {file}"), format!("cannot read: {e}")),
+    })?;
     Ok(bytes)
 }
 
@@ -143,18 +133,22 @@ pub fn read_file(flag: &str, file: &str) -> Result<Vec<u8>, CliError> {
 /// A [`CliError`] at `FILE {file}` when it cannot be opened (missing, a directory, no
 /// permission).
 pub fn open_input(file: &str) -> Result<(Box<dyn Read>, Option<u64>), CliError> {
+    open("FILE", file, "a file")
+}
+
+/// Opens the file of `flag` (`-`: standard input), with its size when known; a directory is
+/// an error saying it is not `what`.
+fn open(flag: &str, file: &str, what: &str) -> Result<(Box<dyn Read>, Option<u64>), CliError> {
     if file == "-" {
         return Ok((Box::new(std::io::stdin()), None));
     }
     let path = Path::new(file);
     if path.is_dir() {
-        return Err(CliError::new(
-            format!("FILE {file}"),
-            "is a directory, not a file",
-        ));
+        let message = format!("is a directory, not {what}");
+        return Err(CliError::new(format!("{flag} {file}"), message));
     }
     let f = std::fs::File::open(path)
-        .map_err(|e| CliError::new(format!("FILE {file}"), format!("cannot read: {e}")))?;
+        .map_err(|e| CliError::new(format!("{flag} {file}"), format!("cannot read: {e}")))?;
     let size = f.metadata().ok().map(|m| m.len());
     Ok((Box::new(f), size))
 }
@@ -193,13 +187,15 @@ fn write_warnings<E: Write>(diag: &mut E, warnings: &[String]) {
     }
 }
 
-/// The format of `simulate`'s standard output.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+/// The format of `simulate`'s standard output (`--format`; each `help` is its `--help` text).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum Format {
     /// One JSON document (`{"model", "states", "applied_actions"}`).
     #[default]
+    #[value(help = "One JSON document")]
     Json,
     /// CSV, one row per state, a header with units ([`output::write_simulate_csv`]).
+    #[value(help = "CSV, one row per state, a header with units")]
     Csv,
 }
 
@@ -354,18 +350,25 @@ pub(crate) fn display_name(name: &str) -> &str {
     }
 }
 
-/// The format of `verify`'s (and `stats`') input.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+/// The format of `verify`'s (and `stats`') input (`--format`; each `help` is its `--help`
+/// text).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum InputFormat {
     /// By the file's extension: `.jsonl` or `.ndjson` JSON Lines, `.csv` CSV, otherwise (and
     /// standard input) JSON.
     #[default]
+    #[value(
+        help = "By the file's extension: .jsonl or .ndjson JSON Lines, .csv CSV, otherwise JSON"
+    )]
     Auto,
     /// One JSON document: `{"model", "states"}` or `{"model", "tracks"}`.
+    #[value(help = "One JSON document (states or tracks)")]
     Json,
     /// JSON Lines: one track `{"id", "states"}` a line; the model from `--model FILE`.
+    #[value(help = "JSON Lines: one track {\"id\", \"states\"} a line")]
     Jsonl,
     /// CSV: one state a row, columns by `--columns`; the model from `--model FILE`.
+    #[value(help = "CSV: one state a row")]
     Csv,
 }
 
@@ -391,20 +394,27 @@ impl InputFormat {
     }
 }
 
-/// The `--noise-*` flags: each replaces the file's field.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+/// The `--noise-*` flags of `verify`: each replaces the file's field (the doc comments are the
+/// flags' `--help` texts).
+#[derive(Debug, Clone, Copy, PartialEq, Default, clap::Args)]
 pub struct NoiseFlags {
-    /// `--noise-position`, m.
+    /// Position noise of the recordings, m (Euclidean): replaces the file's `noise.position`.
+    #[arg(long = "noise-position", value_name = "M")]
     pub position: Option<f64>,
-    /// `--noise-heading`, rad.
+    /// Heading noise, rad (point mass: the velocity's direction).
+    #[arg(long = "noise-heading", value_name = "RAD")]
     pub heading: Option<f64>,
-    /// `--noise-speed`, m/s.
+    /// Speed noise, m/s (point mass: the velocity's norm).
+    #[arg(long = "noise-speed", value_name = "M/S")]
     pub speed: Option<f64>,
-    /// `--noise-yaw-rate`, rad/s.
+    /// Yaw-rate noise, rad/s, where states carry a yaw rate (`inf`: not measured).
+    #[arg(long = "noise-yaw-rate", value_name = "RAD/S")]
     pub yaw_rate: Option<f64>,
-    /// `--noise-slip-angle`, rad.
+    /// Slip-angle noise, rad, where states carry a slip angle.
+    #[arg(long = "noise-slip-angle", value_name = "RAD")]
     pub slip_angle: Option<f64>,
-    /// `--noise-wheel-speed`, rad/s.
+    /// Wheel-speed noise, rad/s, where states carry wheel speeds.
+    #[arg(long = "noise-wheel-speed", value_name = "RAD/S")]
     pub wheel_speed: Option<f64>,
 }
 
@@ -534,15 +544,7 @@ pub fn run_verify_reader<R: Read, W: Write, E: Write>(
     mut diag: E,
 ) -> Result<bool, CliError> {
     let start = Instant::now();
-    let name = match options.name {
-        "" => "input",
-        other => other,
-    };
-    let format = options.format.resolve(name);
-    if format != InputFormat::Csv && options.columns.is_some() {
-        return Err(CliError::new("--columns", "applies to CSV input only"));
-    }
-    let columns = dataset::ColumnMap::parse(options.columns.unwrap_or(""))?;
+    let (name, format, columns) = dataset::input(options.name, options.format, options.columns)?;
     let from_file = options.model.map(model_from_file).transpose()?;
     let mut warnings = Vec::new();
     let derive = dataset::Derive(options.derive);
@@ -581,17 +583,12 @@ pub fn run_verify_reader<R: Read, W: Write, E: Write>(
             let settings = settings(None)?;
             let prepared = tracks::Prepared::new(&model, &settings, &mut warnings)?;
             let mut progress = stream_progress();
-            let (mut jsonl, mut csv);
-            let source: &mut dyn dataset::TrackSource = if format == InputFormat::Jsonl {
-                jsonl = dataset::JsonlReader::new(std::io::BufReader::new(reader), name, derive);
-                &mut jsonl
-            } else {
-                csv = dataset::CsvReader::new(reader, name, &columns, options.time_unit, derive)?;
-                &mut csv
-            };
+            let csv = format == InputFormat::Csv;
+            let mut source =
+                dataset::stream(reader, name, csv, &columns, options.time_unit, derive)?;
             let valid = tracks::run(
                 &model,
-                source,
+                source.as_mut(),
                 &prepared,
                 options.summary_only,
                 out,
@@ -735,8 +732,8 @@ fn verify_one<W: Write>(
 /// `model`: a scenario, a `simulate` output), and the document's `noise` if it has one.
 fn model_from_file(source: Source<'_>) -> Result<(ModelSpec, Option<Noise>), CliError> {
     let field = format!("--model {}", source.name);
-    let value: serde_json::Value = scenario::parse_document(source.bytes)
-        .map_err(|e| CliError::new(format!("{field}: {}", e.field), e.message))?;
+    let within = |e: CliError| CliError::new(format!("{field}: {}", e.field), e.message);
+    let value: serde_json::Value = scenario::parse_document(source.bytes).map_err(within)?;
     let (model, noise) = match value {
         serde_json::Value::Object(mut map) if !map.contains_key("type") => {
             let model = map.remove("model").ok_or_else(|| {
@@ -749,16 +746,14 @@ fn model_from_file(source: Source<'_>) -> Result<(ModelSpec, Option<Noise>), Cli
                 None => None,
                 Some(v) => Some(
                     serde_path_to_error::deserialize::<_, Noise>(v)
-                        .map_err(|e| scenario::path_error("noise", &e))
-                        .map_err(|e| CliError::new(format!("{field}: {}", e.field), e.message))?,
+                        .map_err(|e| within(scenario::path_error("noise", &e)))?,
                 ),
             };
             (model, noise)
         }
         other => (other, None),
     };
-    let spec = scenario::parse_model(model)
-        .map_err(|e| CliError::new(format!("{field}: {}", e.field), e.message))?;
+    let spec = scenario::parse_model(model).map_err(within)?;
     Ok((spec, noise))
 }
 

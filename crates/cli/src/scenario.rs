@@ -1,6 +1,7 @@
 //! The scenario files of `simulate` and `verify` (docs/semantics.md §7), parsed with serde.
 //!
-//! Every object refuses unknown fields. The `model` object is first read as a small JSON value
+//! Every object refuses unknown fields; a field of type `Option` may be left out (serde's rule
+//! for a missing `Option`: `None`). The `model` object is first read as a small JSON value
 //! and then parsed by its `type`, so that each model refuses the fields it does not have.
 //! Errors are [`CliError`]s naming the field by its JSON path (`model.lf`, `actions[3][1]`,
 //! `states[2].frame`), tracked by `serde_path_to_error` through `serde_json`'s own parser, so
@@ -51,23 +52,14 @@ impl<'de> Deserialize<'de> for Interval {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Pair(pub [f64; 2]);
 
-struct PairVisitor;
-
-impl<'de> Visitor<'de> for PairVisitor {
-    type Value = Pair;
-
-    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str("an action of two numbers [a, b]")
-    }
-
-    fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<Pair, A::Error> {
-        read_pair(seq, "an action of two numbers [a, b]").map(Pair)
-    }
-}
-
 impl<'de> Deserialize<'de> for Pair {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        deserializer.deserialize_seq(PairVisitor)
+        let visitor = ActionVisitor {
+            with_interval: false,
+        };
+        deserializer
+            .deserialize_seq(visitor)
+            .map(|a| Pair(a.action))
     }
 }
 
@@ -80,23 +72,37 @@ pub struct ActionInput {
     pub interval: Option<u32>,
 }
 
-struct ActionVisitor;
+/// What a [`Pair`] must be.
+const PAIR: &str = "an action of two numbers [a, b]";
+
+/// The visitor of an [`ActionInput`] (`with_interval`: either form) and of a [`Pair`] (the
+/// `[a, b]` form alone).
+struct ActionVisitor {
+    with_interval: bool,
+}
 
 impl<'de> Visitor<'de> for ActionVisitor {
     type Value = ActionInput;
 
     fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str("an action [a, b] or {\"action\": [a, b], \"interval\": ms}")
+        f.write_str(if self.with_interval {
+            "an action [a, b] or {\"action\": [a, b], \"interval\": ms}"
+        } else {
+            PAIR
+        })
     }
 
     fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<ActionInput, A::Error> {
         Ok(ActionInput {
-            action: read_pair(seq, "an action of two numbers [a, b]")?,
+            action: read_pair(seq, PAIR)?,
             interval: None,
         })
     }
 
     fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<ActionInput, A::Error> {
+        if !self.with_interval {
+            return Err(de::Error::invalid_type(de::Unexpected::Map, &self));
+        }
         let mut action = None;
         let mut interval = None;
         while let Some(key) = map.next_key::<String>()? {
@@ -135,7 +141,9 @@ enum Never {}
 
 impl<'de> Deserialize<'de> for ActionInput {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        deserializer.deserialize_any(ActionVisitor)
+        deserializer.deserialize_any(ActionVisitor {
+            with_interval: true,
+        })
     }
 }
 
@@ -160,25 +168,18 @@ macro_rules! state_input {
             pub y: f64,
             $($(#[$fmeta])* pub $field: $ty,)*
             /// m/s; with `vy`, the velocity vector (default: `speed` along `heading`).
-            #[serde(default)]
             pub vx: Option<f64>,
             /// m/s; see `vx`.
-            #[serde(default)]
             pub vy: Option<f64>,
             /// m/s² (what the step that produced the state applied; default 0).
-            #[serde(default)]
             pub accel: Option<f64>,
             /// rad/s.
-            #[serde(default)]
             pub yaw_rate: Option<f64>,
             /// rad.
-            #[serde(default)]
             pub slip_angle: Option<f64>,
             /// rad/s (drift model).
-            #[serde(default)]
             pub omega_front: Option<f64>,
             /// rad/s (drift model).
-            #[serde(default)]
             pub omega_rear: Option<f64>,
         }
 
@@ -248,10 +249,8 @@ state_input! {
     /// `--derive`; [`crate::dataset`]).
     pub struct RecordedState {
         /// rad (default: the direction of `vx`, `vy`).
-        #[serde(default)]
         pub heading: Option<f64>,
         /// m/s (default: the norm of `vx`, `vy`).
-        #[serde(default)]
         pub speed: Option<f64>,
     }
 }
@@ -290,7 +289,6 @@ pub struct TrackInput {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 pub struct TrackLine {
     /// The track's id (default: the line number).
-    #[serde(default)]
     pub id: Option<TrackId>,
     /// Its states, in frame order.
     pub states: Vec<RecordedState>,
@@ -342,7 +340,6 @@ pub struct SimulateFile {
     /// The first state.
     pub initial_state: StateInput,
     /// One action per step (required unless the actions come from `--actions FILE.csv`).
-    #[serde(default)]
     pub actions: Option<Vec<ActionInput>>,
 }
 
@@ -352,25 +349,19 @@ pub struct SimulateFile {
 #[serde(deny_unknown_fields)]
 pub struct VerifyFile {
     /// The model object, parsed by [`parse_model`] (required unless `--model FILE` gives it).
-    #[serde(default)]
     pub model: Option<Value>,
     /// The measurement noise of the recorded states (default: none; `--noise-*` flags
     /// override each field).
-    #[serde(default)]
     pub noise: Option<Noise>,
     /// A first state placed before `states` (optional, so that a simulate file with its
     /// `actions` replaced by `states` verifies).
-    #[serde(default)]
     pub initial_state: Option<RecordedState>,
     /// The states, in frame order (one trajectory).
-    #[serde(default)]
     pub states: Option<Vec<RecordedState>>,
     /// Many tracks instead of `states`: `[{"id", "states"}]`.
-    #[serde(default)]
     pub tracks: Option<Vec<TrackInput>>,
     /// The actions a `simulate` output lists; read (each must be a pair of numbers) and not
     /// used: verification infers what each transition needs.
-    #[serde(default)]
     pub applied_actions: Option<Vec<Pair>>,
 }
 
@@ -414,19 +405,14 @@ impl VerifyFile {
 #[serde(deny_unknown_fields)]
 pub struct PlotFile {
     /// The model object; only its `type` is used (for the legend).
-    #[serde(default)]
     pub model: Option<Value>,
     /// A first state placed before `states`.
-    #[serde(default)]
     pub initial_state: Option<StateInput>,
     /// The states, in frame order (a scenario's `actions` are refused with a hint).
-    #[serde(default)]
     pub states: Option<Vec<StateInput>>,
     /// The actions of a `simulate` output (not drawn).
-    #[serde(default)]
     pub applied_actions: Option<de::IgnoredAny>,
     /// A scenario's actions: refused, with the command that plots a scenario.
-    #[serde(default)]
     pub actions: Option<de::IgnoredAny>,
 }
 
@@ -566,11 +552,7 @@ pub fn read_document<T: DeserializeOwned>(
 /// # Errors
 /// A [`CliError`] naming the JSON path of the first problem.
 pub fn parse_object<T: DeserializeOwned>(text: &str) -> Result<T, CliError> {
-    let mut de = serde_json::Deserializer::from_str(text);
-    let Root(value) = serde_path_to_error::deserialize(&mut de).map_err(|e| path_error("", &e))?;
-    de.end()
-        .map_err(|e| CliError::new("input", e.to_string()))?;
-    Ok(value)
+    parse_document(text.as_bytes())
 }
 
 fn from_model_value<T: DeserializeOwned>(value: Value) -> Result<T, CliError> {
