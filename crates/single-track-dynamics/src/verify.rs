@@ -25,9 +25,9 @@ use core::f64::consts::{FRAC_PI_2, PI};
 use kinetics2d_integrate::{Schedule, SingleTrackBackend};
 use kinetics2d_state::{PhysicsModel, State, VehicleAction};
 use kinetics2d_verify::{
-    Check, Inferred, Noise, Recorded, SpeedEnvelope, Verifier, Violation, bound_violation,
-    consider, displacement_violation, heading_change, heading_violation, held_accel_of,
-    position_rounding, refine, replay_allowances, replay_rates,
+    Check, Inferred, Noise, Recorded, SearchBox, SpeedEnvelope, Verifier, Violation,
+    bound_violation, consider, displacement_violation, heading_change, heading_violation,
+    held_accel_of, position_rounding, refine, replay_allowances, replay_rates,
 };
 
 use crate::rhs::StCoefficients;
@@ -438,13 +438,13 @@ impl Verifier for SingleTrackDynamics {
     /// travel).
     #[allow(clippy::too_many_lines)]
     fn reproduce(&self, t: Recorded<'_>, g: &Geometry) -> Option<Inferred<VehicleAction>> {
-        let (state, last, interval, noise) = (t.state, t.last, t.interval, t.noise);
+        let (state, last, interval) = (t.state, t.last, t.interval);
         let tol = self.tolerance();
-        let speed = &g.speed;
-        let dt = speed.dt;
-        let (v0, a_rec, (a_min, a_max)) =
-            speed.accel_start(last.speed, state.speed, self.limits().accel);
-        let (d_min, d_max) = kinetics2d_verify::steer_box(self.limits().steer);
+        let dt = g.speed.dt;
+        let steer = kinetics2d_verify::steer_box(self.limits().steer);
+        let SearchBox { v0, accel, lo, hi } =
+            SearchBox::new(t, &g.speed, self.limits().accel, steer);
+        let ([a_min, d_min, ..], [a_max, d_max, ..]) = (lo, hi);
         let p = self.params();
         let turn = heading_change(last.heading, state.heading);
         let s = 0.5 * (v0 + state.speed) * dt;
@@ -463,10 +463,8 @@ impl Verifier for SingleTrackDynamics {
         };
         let allow = replay_allowances(t, g.position_slack, interval.saturating_mul(64), &tol);
         let run = |x: [f64; 4]| replay_rates(self, t, x, allow, &tol).map(|(_, r)| r);
-        let lo = [a_min, d_min, speed.v0_lo - last.speed, -noise.heading];
-        let hi = [a_max, d_max, speed.v0_hi - last.speed, noise.heading];
         let x0 = [
-            a_rec.clamp(a_min, a_max),
+            accel.clamp(a_min, a_max),
             steer0.clamp(d_min, d_max),
             v0 - last.speed,
             0.0,

@@ -28,7 +28,7 @@ use kinetics2d_state::{Bounds, PhysicsModel, Result, State, VehicleAction};
 use kinetics2d_verify::derive::MotionBounds;
 use kinetics2d_verify::infer::{Options, SolutionN, solve_n};
 use kinetics2d_verify::{
-    Check, Inferred, Noise, Recorded, SpeedEnvelope, Verifier, Violation, WindowSpan,
+    Check, Inferred, Noise, Recorded, SearchBox, SpeedEnvelope, Verifier, Violation, WindowSpan,
     WindowVerifier, bound_violation, displacement_violation, heading_change, heading_violation,
     held_accel, held_accel_of, position_rounding, replay, replay_allowances, residual_score,
 };
@@ -518,17 +518,17 @@ impl Verifier for SingleTrackKinematics {
         let tol = self.tolerance();
         let speed = &g.speed;
         let dt = speed.dt;
-        let (v0, a_rec, (a_min, a_max)) =
-            speed.accel_start(last.speed, state.speed, self.limits().accel);
-        let (d_min, d_max) = self.steer_box();
-        let (nu_lo, nu_hi) = (speed.v0_lo - last.speed, speed.v0_hi - last.speed);
-        let eta = noise.heading;
+        let SearchBox {
+            v0,
+            accel: a_rec,
+            lo,
+            hi,
+        } = SearchBox::new(t, speed, self.limits().accel, self.steer_box());
+        let ([a_min, ..], [a_max, ..]) = (lo, hi);
         let allow = replay_allowances(t, g.position_slack, self.substeps(interval).1, &tol);
         let [p_allow, h_allow, v_allow] = allow;
         let run = |x: [f64; 4]| replay(self, t, x, allow).map(|(_, r)| r);
         let score = |r: &[f64; 4]| residual_score(r);
-        let lo = [a_min, d_min, nu_lo, -eta];
-        let hi = [a_max, d_max, nu_hi, eta];
         let options = Options {
             max_iterations: 12,
             target: 0.5,

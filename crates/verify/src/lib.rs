@@ -53,8 +53,8 @@ pub use envelope::{
 };
 pub use noise::Noise;
 pub use replay::{
-    consider, optional_residual, refine, replay, replay_allowances, replay_rates, residual_score,
-    steer_box,
+    SearchBox, consider, optional_residual, refine, replay, replay_allowances, replay_rates,
+    residual_score, steer_box,
 };
 pub use report::{
     Decision, Inferred, Recorded, Report, Summary, Transition, Verifier, bounds_only,

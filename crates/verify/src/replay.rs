@@ -6,7 +6,7 @@ use core::f64::consts::FRAC_PI_2;
 use kinetics2d_state::{Bounds, PhysicsModel, State, VehicleAction};
 
 use crate::check::Tolerance;
-use crate::envelope::{heading_change, position_rounding};
+use crate::envelope::{SpeedEnvelope, heading_change, position_rounding};
 use crate::infer::{Options, solve_n};
 use crate::report::Recorded;
 
@@ -17,6 +17,46 @@ pub fn steer_box(steer: Option<Bounds>) -> (f64, f64) {
     steer.map_or((-FRAC_PI_2 + 1e-9, FRAC_PI_2 - 1e-9), |r| {
         (r.min(), r.max())
     })
+}
+
+/// The box a single-track verifier searches for the action that reproduces the transition `t`,
+/// over `[accel, steer, start speed offset, start heading offset]`: the acceleration bounds of
+/// [`SpeedEnvelope::accel_start`] (the range `accel`, or a wide box around the recorded
+/// acceleration), the steering box `steer`, the start speed within `speed`'s band and the start
+/// heading within the heading noise.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SearchBox {
+    /// The recorded start speed clamped onto the speed band, m/s.
+    pub v0: f64,
+    /// The acceleration from `v0` to the recorded end speed over the interval, m/s².
+    pub accel: f64,
+    /// The lower corner `[a_min, δ_min, ν_min, −η]` (m/s², rad, m/s, rad).
+    pub lo: [f64; 4],
+    /// The upper corner `[a_max, δ_max, ν_max, η]`.
+    pub hi: [f64; 4],
+}
+
+impl SearchBox {
+    /// The search box of `t` with the speed band `speed`, the acceleration range `accel` and
+    /// the steering box `steer` (`(min, max)`, rad).
+    #[must_use]
+    pub fn new(
+        t: Recorded<'_>,
+        speed: &SpeedEnvelope,
+        accel: Option<Bounds>,
+        steer: (f64, f64),
+    ) -> Self {
+        let (last, eta) = (t.last, t.noise.heading);
+        let (v0, a, (a_min, a_max)) = speed.accel_start(last.speed, t.state.speed, accel);
+        let (d_min, d_max) = steer;
+        let (nu_lo, nu_hi) = (speed.v0_lo - last.speed, speed.v0_hi - last.speed);
+        Self {
+            v0,
+            accel: a,
+            lo: [a_min, d_min, nu_lo, -eta],
+            hi: [a_max, d_max, nu_hi, eta],
+        }
+    }
 }
 
 /// The model's own step over `t.interval` from `t.last` with its speed and heading offset by
