@@ -6,7 +6,7 @@
 use kinetics2d_point_mass::{
     DVec2, PhysicsModel, PointMass, PointMassBackend, PointMassParams, RangeSpec, State,
 };
-use kinetics2d_testkit::{Rng, batch, verify};
+use kinetics2d_testkit::{Rng, batch};
 use rstest::rstest;
 
 /// The point-mass agents: walking, slow and accelerating hard, standing, and fast (beyond
@@ -53,9 +53,8 @@ fn batch_equals_scalar_bit_for_bit(
 #[test]
 fn bad_batch_input_is_refused() {
     let model = PointMass::new(PointMassParams::default()).unwrap();
-    batch::assert_refuses_bad_input(&model, agent);
     let bad = [("ax", 12, f64::INFINITY)];
-    batch::assert_refused(&model, &batch::agents(20, agent), &bad, (12, "ax"));
+    batch::assert_refuses_bad_columns(&model, agent, 20, &bad, (12, "ax"));
 }
 
 /// The pinned parallel runs: five steps of 5 000 agents, `[x, y, vx, vy, heading]` and
@@ -75,32 +74,21 @@ fn pinned_run() -> kinetics2d_testkit::parallel::Run<5> {
     kinetics2d_testkit::parallel::Run::from_fn(5000, agent, 5, &[1, 6, 2500, 4999])
 }
 
-/// Speed [0.3, 2.5] m/s, acceleration norm up to 2 m/s².
-#[cfg(feature = "parallel")]
-#[rstest]
-fn parallel_equals_serial_on_any_thread_count_and_is_pinned(
-    #[values(PointMassBackend::Newton, PointMassBackend::Euler)] backend: PointMassBackend,
-) {
-    use kinetics2d_point_mass::BatchStep as _;
-    let m = model(
-        [RangeSpec::Pair(0.3, 2.5), RangeSpec::Scalar(2.0)],
-        backend,
-        None,
-    );
-    let file = kinetics2d_testkit::data!("pinned").join(format!("parallel_{backend}.txt"));
-    kinetics2d_testkit::parallel::assert_pinned(&m, &pinned_run(), file, |m, b, a| {
-        m.step_batch_par(b, a, None)
-    });
+kinetics2d_testkit::parallel_pinned_test! {
+    /// Speed [0.3, 2.5] m/s, acceleration norm up to 2 m/s².
+    backends: PointMassBackend = [PointMassBackend::Newton, PointMassBackend::Euler];
+    model: |backend| model([RangeSpec::Pair(0.3, 2.5), RangeSpec::Scalar(2.0)], backend, None);
+    run: pinned_run();
 }
 
-/// The model's own trajectories (40 of 25 steps per case) are accepted whole.
-#[rstest]
-#[case::pedestrian([RangeSpec::Pair(0.0, 5.0), RangeSpec::Pair(0.0, 2.0)])]
-#[case::minimum_speed([RangeSpec::Pair(0.5, 3.0), RangeSpec::Scalar(4.0)])]
-#[case::unbounded([RangeSpec::Unbounded, RangeSpec::Unbounded])]
-fn own_trajectories_are_accepted(
-    #[case] ranges: [RangeSpec; 2],
-    #[values(PointMassBackend::Newton, PointMassBackend::Euler)] backend: PointMassBackend,
-) {
-    verify::assert_own_trajectories_accepted(&model(ranges, backend, None), 40, 25, 0x5EED_0014);
+kinetics2d_testkit::own_trajectories_test! {
+    /// The model's own trajectories (40 of 25 steps per case) are accepted whole.
+    cases: [RangeSpec; 2] {
+        #[case::pedestrian([RangeSpec::Pair(0.0, 5.0), RangeSpec::Pair(0.0, 2.0)])]
+        #[case::minimum_speed([RangeSpec::Pair(0.5, 3.0), RangeSpec::Scalar(4.0)])]
+        #[case::unbounded([RangeSpec::Unbounded, RangeSpec::Unbounded])]
+    }
+    backends: PointMassBackend = [PointMassBackend::Newton, PointMassBackend::Euler];
+    model: |ranges, backend| model(ranges, backend, None);
+    count: 40, steps: 25, seed: 0x5EED_0014;
 }

@@ -3,6 +3,7 @@
 use kinetics2d_point_mass::Verifier as _;
 use kinetics2d_point_mass::{Check, PointMass, PointMassBackend, PointMassParams};
 use kinetics2d_state::{DVec2, PhysicsModel, State, Trajectory};
+use kinetics2d_testkit::verify::rejected_by;
 use proptest::prelude::*;
 
 fn model(backend: PointMassBackend) -> PointMass {
@@ -70,9 +71,9 @@ fn rejects_speed_outside_range() {
     let m = model(PointMassBackend::Newton);
     let last = State::new(0, 0.0, 0.0, 0.0, 4.9);
     let fast = State::new(100, 0.5, 0.0, 0.0, 5.1);
-    let v = m.check_transition(&fast, &last, None).unwrap().violations;
-    assert!(v.iter().any(|v| v.check == Check::Speed), "{v:?}");
-    assert!(!m.verify_state(&fast, &last, None).unwrap());
+    // Rejected by the full check and by `verify_state`, the speed check among the rejecting.
+    let checks = rejected_by(&m, &fast, &last);
+    assert!(checks.contains(&Check::Speed), "{checks:?}");
 }
 
 #[test]

@@ -12,8 +12,8 @@ use kinetics2d_point_mass::{PointMass, PointMassBackend, PointMassParams};
 use kinetics2d_state::{Bounds, DVec2, PhysicsModel, RangeSpec, State};
 use kinetics2d_testkit::Rng;
 use kinetics2d_testkit::noise::{
-    Cases, Draw, LEVELS, RecordedTransition, Spoiled, assert_impossible_rejected,
-    assert_noisy_own_transitions_accepted, assert_tighter_never_accepts_more, beyond, interval,
+    Cases, Draw, LEVELS, RecordedTransition, Spoiled, assert_noisy_own_transitions_accepted,
+    assert_three_kinds_rejected, assert_tighter_never_accepts_more, beyond, interval,
     perturb_velocity,
 };
 
@@ -118,11 +118,7 @@ fn spoil(m: &PointMass, r: &RecordedTransition, rng: &mut Rng) -> Vec<Spoiled> {
             ..*b
         }
         .with_velocity(dir * target);
-        out.push(Spoiled {
-            what: "speed jump",
-            by: jump,
-            state,
-        });
+        out.push(Spoiled::new("speed jump", jump, state));
     }
     let low = speed - noise.speed;
     if low > 2.0 * a_max * t {
@@ -134,11 +130,7 @@ fn spoil(m: &PointMass, r: &RecordedTransition, rng: &mut Rng) -> Vec<Spoiled> {
                 ..*b
             }
             .with_velocity(v1);
-            out.push(Spoiled {
-                what: "turn",
-                by: turn,
-                state,
-            });
+            out.push(Spoiled::new("turn", turn, state));
         }
     }
     out
@@ -146,15 +138,8 @@ fn spoil(m: &PointMass, r: &RecordedTransition, rng: &mut Rng) -> Vec<Spoiled> {
 
 #[test]
 fn impossible_transitions_beyond_reach_plus_twice_the_noise_are_rejected() {
-    let counts = assert_impossible_rejected(
-        cases(0x5EED_1302, 3_000),
-        &[20, 40, 100, 200, 400],
-        bounded_model,
-        draw,
-        &mut spoil,
-    );
-    assert_eq!(counts.len(), 3, "{counts:?}");
-    assert!(counts.iter().all(|&(_, n)| n > 300), "{counts:?}");
+    let cases = cases(0x5EED_1302, 3_000);
+    assert_three_kinds_rejected(cases, bounded_model, draw, &mut spoil, 300);
 }
 
 #[test]

@@ -11,8 +11,10 @@
 //!   uses lr/L (tactics2d master re-initialises every step, with lr/lf).
 
 use kinetics2d_single_track_drift::{SingleTrackDrift, SingleTrackDriftParams, V_MIN, derivatives};
-use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
+use kinetics2d_state::{PhysicsModel, State, VehicleAction};
 use kinetics2d_tire::{MagicFormula, PacejkaParams, TireModel};
+
+mod common;
 
 #[test]
 fn r1_load_transfer_uses_mass_height() {
@@ -113,11 +115,7 @@ fn r3_blend_instead_of_hard_switch() {
 
 #[test]
 fn r4_no_negative_wheel_spin_when_braking_at_standstill() {
-    let m = SingleTrackDrift::new(SingleTrackDriftParams {
-        speed_range: RangeSpec::Pair(0.0, 50.0),
-        ..SingleTrackDriftParams::bmw_320i()
-    })
-    .expect("model");
+    let m = common::bmw_320i_up_to(50.0);
     let mut s = State::new(0, 0.0, 0.0, 0.0, 0.0).with_wheel_speeds(0.0, 0.0);
     for _ in 0..30 {
         s = m

@@ -5,10 +5,10 @@
 //! are accepted by `verify_states`.
 
 use kinetics2d_single_track_drift::{
-    PhysicsModel, RangeSpec, SingleTrackBackend, SingleTrackDrift, SingleTrackDriftParams,
-    SingleTrackParams as _, State, VehicleAction,
+    RangeSpec, SingleTrackBackend, SingleTrackDrift, SingleTrackDriftParams, State, VehicleAction,
 };
-use kinetics2d_testkit::{Rng, batch, verify};
+use kinetics2d_testkit::models::single_track;
+use kinetics2d_testkit::{Rng, batch};
 use rstest::rstest;
 
 /// The drift agents: cruising, launching from rest, braking to a stop, fast, and out-of-range
@@ -30,25 +30,12 @@ fn agent(i: usize, rng: &mut Rng) -> (State, VehicleAction) {
     (start, VehicleAction::new(accel, rng.uniform(-0.4, 0.4)))
 }
 
-/// The BMW 320i with the ranges `[steer, speed, accel]`, `backend` and `delta_t`.
-fn model(
-    ranges: [RangeSpec; 3],
-    backend: SingleTrackBackend,
-    delta_t: Option<i64>,
-) -> SingleTrackDrift {
-    let p = SingleTrackDriftParams::bmw_320i().with_ranges(ranges);
-    SingleTrackDrift::new(p.with_integration(backend, delta_t)).unwrap()
-}
-
 /// The BMW 320i with its own ranges (steer ±1.066 rad, speed [−13.9, 50.8] m/s, accel ±11.5
 /// m/s²).
 fn bmw_320i(backend: SingleTrackBackend, delta_t: Option<i64>) -> SingleTrackDrift {
     let p = SingleTrackDriftParams::bmw_320i();
-    model(
-        [p.steer_range, p.speed_range, p.accel_range],
-        backend,
-        delta_t,
-    )
+    let ranges = [p.steer_range, p.speed_range, p.accel_range];
+    single_track(p, ranges, backend, delta_t)
 }
 
 #[rstest]
@@ -66,9 +53,8 @@ fn batch_equals_scalar_bit_for_bit(
 #[test]
 fn bad_batch_input_is_refused() {
     let m = bmw_320i(SingleTrackBackend::Rk4, None);
-    batch::assert_refuses_bad_input(&m, agent);
     let bad = [("omega_rear", 6, f64::NAN)];
-    batch::assert_refused(&m, &batch::agents(10, agent), &bad, (6, "omega_rear"));
+    batch::assert_refuses_bad_columns(&m, agent, 10, &bad, (6, "omega_rear"));
 }
 
 /// The pinned parallel runs: three steps of 160 agents (ten chunks of a parallel drift batch),
@@ -86,30 +72,24 @@ fn pinned_run() -> kinetics2d_testkit::parallel::Run<8> {
     kinetics2d_testkit::parallel::Run::from_fn(160, agent, 3, &[1, 80, 159])
 }
 
-/// The BMW 320i.
-#[cfg(feature = "parallel")]
-#[rstest]
-fn parallel_equals_serial_on_any_thread_count_and_is_pinned(
-    #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
-) {
-    use kinetics2d_single_track_drift::BatchStep as _;
-    let file = kinetics2d_testkit::data!("pinned").join(format!("parallel_{backend}.txt"));
-    kinetics2d_testkit::parallel::assert_pinned(
-        &bmw_320i(backend, None),
-        &pinned_run(),
-        file,
-        |m, b, a| m.step_batch_par(b, a, None),
-    );
+kinetics2d_testkit::parallel_pinned_test! {
+    /// The BMW 320i.
+    backends: SingleTrackBackend = [SingleTrackBackend::Rk4, SingleTrackBackend::Euler];
+    model: |backend| bmw_320i(backend, None);
+    run: pinned_run();
 }
 
-/// The model's own trajectories (20 of 20 steps per case, from rolling wheels, then carrying
-/// yaw rate, slip angle and wheel speeds) are accepted whole.
-#[rstest]
-#[case::fast([RangeSpec::Scalar(1.066), RangeSpec::Pair(0.0, 45.0), RangeSpec::Scalar(11.5)])]
-#[case::slow_and_soft([RangeSpec::Pair(-0.5, 0.5), RangeSpec::Pair(0.0, 20.0), RangeSpec::Pair(-8.0, 3.0)])]
-fn own_trajectories_are_accepted(
-    #[case] ranges: [RangeSpec; 3],
-    #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
-) {
-    verify::assert_own_trajectories_accepted(&model(ranges, backend, None), 20, 20, 0x5EED_0017);
+kinetics2d_testkit::own_trajectories_test! {
+    /// The model's own trajectories (20 of 20 steps per case, from rolling wheels, then carrying
+    /// yaw rate, slip angle and wheel speeds) are accepted whole.
+    cases: [RangeSpec; 3] {
+        #[case::fast([RangeSpec::Scalar(1.066), RangeSpec::Pair(0.0, 45.0), RangeSpec::Scalar(11.5)])]
+        #[case::slow_and_soft([RangeSpec::Pair(-0.5, 0.5), RangeSpec::Pair(0.0, 20.0), RangeSpec::Pair(-8.0, 3.0)])]
+    }
+    backends: SingleTrackBackend = [SingleTrackBackend::Rk4, SingleTrackBackend::Euler];
+    model: |ranges, backend| {
+        let p = SingleTrackDriftParams::bmw_320i();
+        single_track::<SingleTrackDrift>(p, ranges, backend, None)
+    };
+    count: 20, steps: 20, seed: 0x5EED_0017;
 }

@@ -10,6 +10,8 @@ use kinetics2d_single_track_drift::{
 use kinetics2d_state::{Error, PhysicsModel, RangeSpec, State, Trajectory, VehicleAction};
 use kinetics2d_tire::LinearTire;
 
+mod common;
+
 fn bmw() -> SingleTrackDrift {
     SingleTrackDrift::new(SingleTrackDriftParams::bmw_320i()).expect("valid")
 }
@@ -273,11 +275,7 @@ fn another_tire_plugs_in() {
 
 #[test]
 fn verify_accepts_own_output_and_rejects_the_infeasible() {
-    let m = SingleTrackDrift::new(SingleTrackDriftParams {
-        speed_range: RangeSpec::Pair(0.0, 40.0),
-        ..SingleTrackDriftParams::bmw_320i()
-    })
-    .expect("model");
+    let m = common::bmw_320i_up_to(40.0);
     let actions = [
         (0.0, 0.0),
         (2.5, 0.1),

@@ -4,62 +4,36 @@
 use kinetics2d_single_track_drift::Verifier as _;
 use kinetics2d_single_track_drift::{Check, SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
-use kinetics2d_testkit::verify::{
-    assert_frames_must_increase, assert_report_over_gaps, assert_reproduced,
-    assert_spoiled_rejected, legal_at_10_m_s,
-};
-use rstest::rstest;
 
+mod common;
+
+/// The BMW 320i, speed [0, 40] m/s.
 fn model() -> SingleTrackDrift {
-    SingleTrackDrift::new(SingleTrackDriftParams {
-        speed_range: RangeSpec::Pair(0.0, 40.0),
-        ..SingleTrackDriftParams::bmw_320i()
-    })
-    .unwrap()
+    common::bmw_320i_up_to(40.0)
 }
 
-fn legal() -> (SingleTrackDrift, State, State) {
-    legal_at_10_m_s(model(), VehicleAction::new(1.0, 0.05))
+// The legal transition at 10 m/s under a = 1 m/s², δ = 0.05 rad; the gaps' trajectory
+// spoiled by 10 m sideways after its fourth step.
+kinetics2d_testkit::legal_transition_tests! {
+    model: model(),
+    action: VehicleAction::new(1.0, 0.05);
+    legal_transition_is_reproduced within 1e-3;
+    rejects: Check {
+        #[case::speed_outside_speed_range(|s: &mut State| s.speed = 40.5, Check::Speed)]
+        #[case::accelerating_beyond_command_and_friction(|s: &mut State| s.speed = 14.0, Check::Accel)]
+        #[case::braking_beyond_command_and_friction(|s: &mut State| s.speed = 6.0, Check::Accel)]
+        #[case::heading_change_beyond_the_yaw_limit(|s: &mut State| s.heading = 3.0, Check::Heading)]
+        #[case::displacement_beyond_maximum_travel(|s: &mut State| s.position.x += 5.0, Check::Displacement)]
+    }
+    gaps: 4, |s: &mut State| s.position.y += 10.0, Check::Displacement;
 }
 
-#[test]
-fn legal_transition_is_reproduced() {
-    let (m, last, next) = legal();
-    assert_reproduced(&m, &next, &last, VehicleAction::new(1.0, 0.05), 1e-3);
-}
-
-/// |v̇| ≤ 11.5 + μ̂ g: a 4 m/s change in 100 ms (40 m/s², the acceleration cases below) is
+/// |v̇| ≤ 11.5 + μ̂ g: a 4 m/s change in 100 ms (40 m/s², the acceleration cases above) is
 /// beyond it.
 #[test]
 fn the_acceleration_bound_is_command_and_friction_below_40() {
     let limit = 11.5 + model().friction_bound() * 9.81;
     assert!(limit < 40.0, "{limit}");
-}
-
-/// The legal transition with its end state changed: rejected by that quantity's check.
-#[rstest]
-#[case::speed_outside_speed_range(|s: &mut State| s.speed = 40.5, Check::Speed)]
-#[case::accelerating_beyond_command_and_friction(|s: &mut State| s.speed = 14.0, Check::Accel)]
-#[case::braking_beyond_command_and_friction(|s: &mut State| s.speed = 6.0, Check::Accel)]
-#[case::heading_change_beyond_the_yaw_limit(|s: &mut State| s.heading = 3.0, Check::Heading)]
-#[case::displacement_beyond_maximum_travel(|s: &mut State| s.position.x += 5.0, Check::Displacement)]
-fn rejects(#[case] spoil: fn(&mut State), #[case] check: Check) {
-    let (m, last, next) = legal();
-    assert_spoiled_rejected(&m, &last, &next, spoil, check);
-}
-
-#[test]
-fn rejects_frame_that_does_not_increase() {
-    let (m, last, next) = legal();
-    assert_frames_must_increase(&m, &last, &next);
-}
-
-#[test]
-fn report_over_a_trajectory_with_gaps() {
-    let steps = [100, 250, 40, 100, 33].map(|i| (VehicleAction::new(-2.0, 0.1), i));
-    let start = State::new(0, 0.0, 0.0, 0.0, 12.0);
-    let spoil = |s: &mut State| s.position.y += 10.0;
-    assert_report_over_gaps(&model(), start, &steps, 4, spoil, Check::Displacement);
 }
 
 /// A steering range reaching beyond ±π/2 (found by the CLI fuzz test): `tan` of its largest

@@ -5,28 +5,28 @@
 //! conditions (which are the verdict); the full verdict with the search for a reproducing
 //! action (costly with this model) runs on every 25th and reproduces most of them.
 
-use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_drift::{SingleTrackDrift, SingleTrackDriftParams};
-use kinetics2d_state::{PhysicsModel, RangeSpec, VehicleAction};
+use kinetics2d_state::RangeSpec::{Pair, Unbounded};
+use kinetics2d_state::{PhysicsModel, VehicleAction};
 use kinetics2d_testkit::Rng;
 use kinetics2d_testkit::limits::ends;
+use kinetics2d_testkit::models::{BACKENDS, single_track};
 use kinetics2d_testkit::noise::{Cases, Draw, assert_noisy_own_transitions_accepted};
 use kinetics2d_testkit::verify::{random_delta_t, random_interval, start_at};
 
+/// The BMW 320i with its own steering range, a random sub-step of up to 20 ms, a speed range of
+/// three and an accel range of two, RK4 or Euler.
 fn model(rng: &mut Rng) -> SingleTrackDrift {
     let delta_t = random_delta_t(rng, 20);
-    SingleTrackDrift::new(SingleTrackDriftParams {
-        speed_range: rng.pick(&[
-            RangeSpec::Pair(0.0, 45.0),
-            RangeSpec::Pair(0.0, 20.0),
-            RangeSpec::Unbounded,
-        ]),
-        accel_range: rng.pick(&[RangeSpec::Pair(-11.5, 11.5), RangeSpec::Pair(-8.0, 3.0)]),
+    let speed = rng.pick(&[Pair(0.0, 45.0), Pair(0.0, 20.0), Unbounded]);
+    let accel = rng.pick(&[Pair(-11.5, 11.5), Pair(-8.0, 3.0)]);
+    let p = SingleTrackDriftParams::bmw_320i();
+    single_track(
+        p,
+        [p.steer_range, speed, accel],
+        rng.pick(&BACKENDS),
         delta_t,
-        backend: rng.pick(&[SingleTrackBackend::Rk4, SingleTrackBackend::Euler]),
-        ..SingleTrackDriftParams::bmw_320i()
-    })
-    .unwrap()
+    )
 }
 
 fn draw(rng: &mut Rng, m: &SingleTrackDrift) -> Draw<VehicleAction> {

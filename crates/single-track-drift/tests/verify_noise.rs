@@ -10,55 +10,42 @@
 
 use core::f64::consts::{FRAC_PI_2, PI};
 
-use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_drift::{Noise, SingleTrackDrift, SingleTrackDriftParams};
 use kinetics2d_state::{DVec2, G, PhysicsModel, RangeSpec, State, VehicleAction};
 use kinetics2d_testkit::Rng;
 use kinetics2d_testkit::limits::ends;
+use kinetics2d_testkit::models::{BACKENDS, bounded, random_single_track};
 use kinetics2d_testkit::noise::{
-    Cases, Draw, RecordedTransition, Spoiled, assert_impossible_rejected,
+    Cases, Draw, INTERVALS, RecordedTransition, Spoiled, assert_impossible_rejected,
     assert_noisy_own_transitions_accepted, assert_tighter_never_accepts_more, beyond, count_of,
-    perturb, start,
+    level, perturb, start,
 };
 
 /// Noise levels: none, and position / heading / speed (yaw rate, slip, wheel speeds) of 1 cm
 /// to 50 cm.
 const LEVELS: [Noise; 4] = [
     Noise::NONE,
-    Noise {
-        yaw_rate: 0.02,
-        slip_angle: 0.005,
-        wheel_speed: 0.5,
-        ..Noise::new(0.01, 0.01, 0.05)
-    },
-    Noise {
-        yaw_rate: 0.1,
-        slip_angle: 0.02,
-        wheel_speed: 2.0,
-        ..Noise::new(0.1, 0.05, 0.5)
-    },
-    Noise {
-        yaw_rate: 0.3,
-        slip_angle: 0.05,
-        wheel_speed: 5.0,
-        ..Noise::new(0.5, 0.1, 1.0)
-    },
+    level([0.01, 0.01, 0.05], [0.02, 0.005], 0.5),
+    level([0.1, 0.05, 0.5], [0.1, 0.02], 2.0),
+    level([0.5, 0.1, 1.0], [0.3, 0.05], 5.0),
 ];
 
 fn model(rng: &mut Rng) -> SingleTrackDrift {
     model_with(rng, &[None, Some(10), Some(20)])
 }
 
+/// The steer, speed and accel ranges the random models draw from.
+const RANGES: [&[RangeSpec]; 3] = [
+    &[RangeSpec::Pair(-0.5, 0.5), RangeSpec::Pair(-1.066, 1.066)],
+    &[RangeSpec::Pair(0.0, 45.0), RangeSpec::Pair(0.0, 20.0)],
+    &[RangeSpec::Pair(-11.5, 11.5), RangeSpec::Pair(-8.0, 3.0)],
+];
+
+/// The BMW 320i with ranges of [`RANGES`], a sub-step of `delta_t`, RK4 or Euler.
 fn model_with(rng: &mut Rng, delta_t: &[Option<i64>]) -> SingleTrackDrift {
-    SingleTrackDrift::new(SingleTrackDriftParams {
-        steer_range: rng.pick(&[RangeSpec::Pair(-0.5, 0.5), RangeSpec::Pair(-1.066, 1.066)]),
-        speed_range: rng.pick(&[RangeSpec::Pair(0.0, 45.0), RangeSpec::Pair(0.0, 20.0)]),
-        accel_range: rng.pick(&[RangeSpec::Pair(-11.5, 11.5), RangeSpec::Pair(-8.0, 3.0)]),
-        delta_t: rng.pick(delta_t),
-        backend: rng.pick(&[SingleTrackBackend::Rk4, SingleTrackBackend::Euler]),
-        ..SingleTrackDriftParams::bmw_320i()
+    random_single_track(rng, RANGES, delta_t, &BACKENDS, |_| {
+        SingleTrackDriftParams::bmw_320i()
     })
-    .unwrap()
 }
 
 /// A random state of `m` (yaw rate, slip angle and wheel speeds near rolling carried one time in
@@ -159,29 +146,16 @@ fn spoil(m: &SingleTrackDrift, r: &RecordedTransition, rng: &mut Rng) -> Vec<Spo
 
 #[test]
 fn impossible_transitions_beyond_the_friction_reach_are_rejected() {
-    let counts = assert_impossible_rejected(
-        cases(0x5EED_1332, 600),
-        &[20, 40, 100, 200],
-        model,
-        draw,
-        &mut spoil,
-    );
+    let cases = cases(0x5EED_1332, 600);
+    let counts = assert_impossible_rejected(cases, &INTERVALS[..4], model, draw, &mut spoil);
     assert!(count_of(&counts, "turn") > 100, "{counts:?}");
 }
 
 #[test]
 fn tighter_limits_never_accept_more() {
-    let build = |steer: f64, speed: f64, accel: (f64, f64)| {
-        SingleTrackDrift::new(SingleTrackDriftParams {
-            steer_range: RangeSpec::Pair(-steer, steer),
-            speed_range: RangeSpec::Pair(0.0, speed),
-            accel_range: RangeSpec::Pair(accel.0, accel.1),
-            ..SingleTrackDriftParams::bmw_320i()
-        })
-        .unwrap()
-    };
-    let loose = build(0.6, 40.0, (-9.0, 4.0));
-    let tight = build(0.3, 20.0, (-5.0, 2.0));
+    let p = SingleTrackDriftParams::bmw_320i();
+    let loose: SingleTrackDrift = bounded(p, 0.6, 40.0, (-9.0, 4.0));
+    let tight: SingleTrackDrift = bounded(p, 0.3, 20.0, (-5.0, 2.0));
     // Nudged far: the drift model's bounds are loose (docs/verification.md).
     let nudge = |rng: &mut Rng, b: &mut State| match rng.below(4) {
         0 => b.position += DVec2::new(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)),

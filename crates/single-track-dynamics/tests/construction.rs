@@ -77,22 +77,23 @@ fn tactics2d_defaults() {
 #[case::bmw_320i(2)]
 #[case::vw_vanagon(3)]
 fn commonroad_presets_match_params_vehicles(#[case] id: u8) {
-    let v = reference::commonroad_vehicle(data!("commonroad_params_vehicles.json"), id);
-    let p = SingleTrackDynamicsParams::commonroad_vehicle(id).unwrap();
+    // The ranges, the strict constructor and no preset 0 or 4 in the kit's check.
+    let (v, p) = reference::assert_commonroad_preset::<SingleTrackDynamics>(
+        data!("commonroad_params_vehicles.json"),
+        id,
+        SingleTrackDynamicsParams::commonroad_vehicle,
+        |p| [p.steer_range, p.speed_range, p.accel_range],
+    );
     let cr = v.params;
     assert_eq!((p.lf, p.lr, p.mass, p.i_z), (cr.a, cr.b, cr.m, cr.i_z));
     assert_eq!(p.mass_height, cr.h_s);
     assert_eq!(p.mu, v.derived.mu);
     assert_eq!((p.cf, p.cr), (v.derived.c_s, v.derived.c_s));
-    assert_eq!([p.steer_range, p.speed_range, p.accel_range], v.ranges());
-    assert!(SingleTrackDynamics::new_strict(p).is_ok());
-    assert!(SingleTrackDynamicsParams::commonroad_vehicle(0).is_none());
 }
 
 /// Any finite input gives a finite output or a typed error (`Error::Overflow` when the
 /// magnitudes are too large for f64), never NaN and never a panic.
 #[test]
 fn never_panics_never_nan() {
-    let m = SingleTrackDynamics::new(SingleTrackDynamicsParams::default()).unwrap();
-    kinetics2d_testkit::properties::assert_finite_or_overflow(&m, 64);
+    kinetics2d_testkit::properties::assert_default_finite_or_overflow::<SingleTrackDynamics>(64);
 }

@@ -18,6 +18,7 @@ use kinetics2d_single_track_dynamics::{
     SingleTrackDynamics, SingleTrackDynamicsParams, State, VehicleAction, YAW_RATE, blend_weight,
     dynamic_rhs,
 };
+use kinetics2d_testkit::measure::{against_reference, position_err};
 use kinetics2d_testkit::properties::{backend, range, worst_of};
 use proptest::prelude::*;
 use rstest::rstest;
@@ -126,10 +127,10 @@ fn difference(
     action: VehicleAction,
     interval: u32,
 ) -> f64 {
-    let ours = model.step(state, action, Some(interval)).unwrap();
-    let reference = model.step_reference(state, action, Some(interval)).unwrap();
-    let (p, q) = (ours.state, reference.state);
-    assert_eq!(ours.action, reference.action);
+    let (p, q) = against_reference(
+        model.step(state, action, Some(interval)),
+        model.step_reference(state, action, Some(interval)),
+    );
     assert_eq!(
         p.speed.to_bits(),
         q.speed.to_bits(),
@@ -139,7 +140,7 @@ fn difference(
     // The heading is wrapped to [0, 2π): a difference across the wrap counts as its rest.
     let heading = (p.heading - q.heading).abs();
     [
-        (p.position - q.position).abs().max_element() / q.position.abs().max_element().max(1.0),
+        position_err(&p, &q),
         heading.min(TAU - heading) / q.heading.max(1.0),
         rel(p.yaw_rate.unwrap(), q.yaw_rate.unwrap()),
         rel(p.slip_angle.unwrap(), q.slip_angle.unwrap()),

@@ -5,10 +5,11 @@
 //! pinned; the model's own random trajectories are accepted by `verify_states`.
 
 use kinetics2d_single_track_dynamics::{
-    PhysicsModel, RangeSpec, SingleTrackBackend, SingleTrackDynamics, SingleTrackDynamicsParams,
-    SingleTrackParams as _, State, VehicleAction,
+    RangeSpec, SingleTrackBackend, SingleTrackDynamics, SingleTrackDynamicsParams, State,
+    VehicleAction,
 };
-use kinetics2d_testkit::{Rng, batch, verify};
+use kinetics2d_testkit::models::{batch_case, single_track};
+use kinetics2d_testkit::{Rng, batch};
 use rstest::rstest;
 
 /// The dynamic agents: cruising, braking to a stop, riding the top speed, reversing, walking
@@ -36,33 +37,14 @@ fn agent(i: usize, rng: &mut Rng) -> (State, VehicleAction) {
     (start, VehicleAction::new(accel, rng.uniform(-1.2, 1.2)))
 }
 
-/// `base` with the ranges `[steer, speed, accel]`, `backend` and `delta_t`.
-fn model(
-    p: SingleTrackDynamicsParams,
-    ranges: [RangeSpec; 3],
-    backend: SingleTrackBackend,
-    delta_t: Option<i64>,
-) -> SingleTrackDynamics {
-    SingleTrackDynamics::new(p.with_ranges(ranges).with_integration(backend, delta_t)).unwrap()
-}
-
-/// The batch cases' model: the BMW 320i, steer ±0.5 rad, accel [−10, 8] m/s².
+/// The batch cases' model ([`batch_case`]): the BMW 320i, steer ±0.5 rad, accel [−10, 8] m/s².
 fn batch_model(
     speed: RangeSpec,
     backend: SingleTrackBackend,
-    delta_t: Option<i64>,
+    dt: Option<i64>,
 ) -> SingleTrackDynamics {
-    let ranges = [
-        RangeSpec::Pair(-0.5, 0.5),
-        speed,
-        RangeSpec::Pair(-10.0, 8.0),
-    ];
-    model(
-        SingleTrackDynamicsParams::bmw_320i(),
-        ranges,
-        backend,
-        delta_t,
-    )
+    let p = SingleTrackDynamicsParams::bmw_320i();
+    batch_case(p, 0.5, speed, backend, dt)
 }
 
 #[rstest]
@@ -89,13 +71,12 @@ fn batch_equals_scalar_bit_for_bit(
 #[test]
 fn bad_batch_input_is_refused() {
     let m = batch_model(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, None);
-    batch::assert_refuses_bad_input(&m, agent);
     // The yaw rate is checked before the slip angle, as `State::validate` checks them.
     let bad = [
         ("slip_angle", 40, f64::NEG_INFINITY),
         ("yaw_rate", 40, f64::NAN),
     ];
-    batch::assert_refused(&m, &batch::agents(100, agent), &bad, (40, "yaw_rate"));
+    batch::assert_refuses_bad_columns(&m, agent, 100, &bad, (40, "yaw_rate"));
 }
 
 /// The pinned parallel runs: five steps of 5 000 agents, the single-track agents
@@ -114,35 +95,25 @@ fn pinned_run() -> kinetics2d_testkit::parallel::Run<6> {
     Run::from_fn(5000, agent, 5, &[1, 6, 2500, 4999])
 }
 
-/// Steer ±0.5 rad, speed [−5, 30] m/s, the default parameters otherwise.
-#[cfg(feature = "parallel")]
-#[rstest]
-fn parallel_equals_serial_on_any_thread_count_and_is_pinned(
-    #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
-) {
-    use kinetics2d_single_track_dynamics::BatchStep as _;
-    let ranges = [
-        RangeSpec::Pair(-0.5, 0.5),
-        RangeSpec::Pair(-5.0, 30.0),
-        RangeSpec::Unbounded,
-    ];
-    let m = model(SingleTrackDynamicsParams::default(), ranges, backend, None);
-    let file = kinetics2d_testkit::data!("pinned").join(format!("parallel_{backend}.txt"));
-    kinetics2d_testkit::parallel::assert_pinned(&m, &pinned_run(), file, |m, b, a| {
-        m.step_batch_par(b, a, None)
-    });
+kinetics2d_testkit::parallel_pinned_test! {
+    /// Steer ±0.5 rad, speed [−5, 30] m/s, the default parameters otherwise.
+    backends: SingleTrackBackend = [SingleTrackBackend::Rk4, SingleTrackBackend::Euler];
+    model: kinetics2d_testkit::models::parallel_case::<SingleTrackDynamics>;
+    run: pinned_run();
 }
 
-/// The model's own trajectories (40 of 25 steps per case, starting without and carrying a yaw
-/// rate and slip angle) are accepted whole.
-#[rstest]
-#[case::forward([RangeSpec::Pair(-0.6, 0.6), RangeSpec::Pair(0.0, 45.0), RangeSpec::Pair(-8.0, 3.0)])]
-#[case::reversing_min_accel([RangeSpec::Pair(-0.6, 0.6), RangeSpec::Pair(-5.0, 30.0), RangeSpec::Pair(1.0, 3.0)])]
-#[case::unbounded([RangeSpec::Pair(-0.6, 0.6), RangeSpec::Unbounded, RangeSpec::Unbounded])]
-fn own_trajectories_are_accepted(
-    #[case] ranges: [RangeSpec; 3],
-    #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
-) {
-    let m = model(SingleTrackDynamicsParams::bmw_320i(), ranges, backend, None);
-    verify::assert_own_trajectories_accepted(&m, 40, 25, 0x5EED_0016);
+kinetics2d_testkit::own_trajectories_test! {
+    /// The model's own trajectories (40 of 25 steps per case, starting without and carrying a yaw
+    /// rate and slip angle) are accepted whole.
+    cases: [RangeSpec; 3] {
+        #[case::forward([RangeSpec::Pair(-0.6, 0.6), RangeSpec::Pair(0.0, 45.0), RangeSpec::Pair(-8.0, 3.0)])]
+        #[case::reversing_min_accel([RangeSpec::Pair(-0.6, 0.6), RangeSpec::Pair(-5.0, 30.0), RangeSpec::Pair(1.0, 3.0)])]
+        #[case::unbounded([RangeSpec::Pair(-0.6, 0.6), RangeSpec::Unbounded, RangeSpec::Unbounded])]
+    }
+    backends: SingleTrackBackend = [SingleTrackBackend::Rk4, SingleTrackBackend::Euler];
+    model: |ranges, backend| {
+        let p = SingleTrackDynamicsParams::bmw_320i();
+        single_track::<SingleTrackDynamics>(p, ranges, backend, None)
+    };
+    count: 40, steps: 25, seed: 0x5EED_0016;
 }

@@ -1,10 +1,11 @@
 //! The serde feature: the parameters round-trip through JSON and read the seed's names, with
 //! omitted fields taking the defaults and unknown fields refused.
 
-use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_dynamics::SingleTrackDynamicsParams;
-use kinetics2d_state::RangeSpec;
+use kinetics2d_testkit::serde::{assert_reads_single_track_seed, assert_round_trip};
 
+/// Each preset survives the round trip through JSON exactly
+/// ([`kinetics2d_testkit::serde::assert_round_trip`]).
 #[test]
 fn params_round_trip_exactly() {
     for p in [
@@ -12,28 +13,20 @@ fn params_round_trip_exactly() {
         SingleTrackDynamicsParams::bmw_320i(),
         SingleTrackDynamicsParams::vw_vanagon(),
     ] {
-        let json = serde_json::to_string(&p).unwrap();
-        let back: SingleTrackDynamicsParams = serde_json::from_str(&json).unwrap();
-        assert_eq!(back, p);
+        assert_round_trip(&p);
     }
 }
 
+/// The seed's names, the shared fields' defaults and the refusal of an unknown field
+/// ([`kinetics2d_testkit::serde::assert_reads_single_track_seed`]), then the model's own.
 #[test]
 fn seed_names_and_defaults() {
-    let p: SingleTrackDynamicsParams = serde_json::from_str(r#"{"lf": 1.2, "lr": 1.6, "mass": 1200.0, "mass_height": 0.5, "I_z": 1800.0, "steer_range": 0.5, "speed_range": [0.0, 30.0], "backend": "euler"}"#).unwrap();
-    assert_eq!(
-        (p.lf, p.lr, p.backend),
-        (1.2, 1.6, SingleTrackBackend::Euler)
-    );
-    assert_eq!(p.steer_range, RangeSpec::Scalar(0.5));
-    assert_eq!(p.speed_range, RangeSpec::Pair(0.0, 30.0));
-    assert_eq!(
-        (p.accel_range, p.interval, p.delta_t),
-        (RangeSpec::Unbounded, 100, None)
-    );
+    let own = r#""lf": 1.2, "lr": 1.6, "mass": 1200.0, "mass_height": 0.5, "I_z": 1800.0"#;
+    let p: SingleTrackDynamicsParams =
+        assert_reads_single_track_seed(own, |p: &SingleTrackDynamicsParams| {
+            let ranges = [p.steer_range, p.speed_range, p.accel_range];
+            (ranges, p.interval, p.delta_t, p.backend)
+        });
+    assert_eq!((p.lf, p.lr), (1.2, 1.6));
     assert_eq!((p.mass, p.i_z, p.mu), (1200.0, 1800.0, 0.7));
-    assert!(
-        serde_json::from_str::<SingleTrackDynamicsParams>(r#"{"lf": 1.0, "wheelbase": 2.0}"#)
-            .is_err()
-    );
 }

@@ -3,35 +3,28 @@
 //! and reversing included) with random actions (clipped, so every limit is touched), over random
 //! intervals, sub-steps and backends, are all accepted, nearly all reproduced by the search.
 
-use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
-use kinetics2d_state::{PhysicsModel, RangeSpec, VehicleAction};
+use kinetics2d_state::RangeSpec::{Pair, Unbounded};
+use kinetics2d_state::{PhysicsModel, VehicleAction};
 use kinetics2d_testkit::Rng;
 use kinetics2d_testkit::limits::ends;
+use kinetics2d_testkit::models::{BACKENDS, single_track};
 use kinetics2d_testkit::noise::{Cases, Draw, assert_noisy_own_transitions_accepted};
-use kinetics2d_testkit::verify::{random_delta_t, random_interval, start_at};
+use kinetics2d_testkit::verify::{random_accel, random_delta_t, random_interval, start_at};
 
+/// The BMW 320i, steer ±0.6 rad, a speed range of three and an accel range of three, a
+/// random sub-step of up to 40 ms, RK4 or Euler.
 fn model(rng: &mut Rng) -> SingleTrackDynamics {
-    let speed_range = rng.pick(&[
-        RangeSpec::Pair(0.0, 45.0),
-        RangeSpec::Pair(-5.0, 30.0),
-        RangeSpec::Unbounded,
-    ]);
-    let accel_range = rng.pick(&[
-        RangeSpec::Pair(-8.0, 3.0),
-        RangeSpec::Pair(1.0, 3.0),
-        RangeSpec::Unbounded,
-    ]);
+    let speed = rng.pick(&[Pair(0.0, 45.0), Pair(-5.0, 30.0), Unbounded]);
+    let accel = rng.pick(&[Pair(-8.0, 3.0), Pair(1.0, 3.0), Unbounded]);
     let delta_t = random_delta_t(rng, 40);
-    SingleTrackDynamics::new(SingleTrackDynamicsParams {
-        steer_range: RangeSpec::Pair(-0.6, 0.6),
-        speed_range,
-        accel_range,
+    let p = SingleTrackDynamicsParams::bmw_320i();
+    single_track(
+        p,
+        [Pair(-0.6, 0.6), speed, accel],
+        rng.pick(&BACKENDS),
         delta_t,
-        backend: rng.pick(&[SingleTrackBackend::Rk4, SingleTrackBackend::Euler]),
-        ..SingleTrackDynamicsParams::bmw_320i()
-    })
-    .unwrap()
+    )
 }
 
 fn draw(rng: &mut Rng, m: &SingleTrackDynamics) -> Draw<VehicleAction> {
@@ -43,11 +36,7 @@ fn draw(rng: &mut Rng, m: &SingleTrackDynamics) -> Draw<VehicleAction> {
         2 => rng.uniform(0.0, 1.5).clamp(v_lo, v_hi),
         _ => rng.uniform(v_lo, v_hi),
     };
-    let (a_lo, a_hi) = ends(m.limits().accel, (-15.0, 15.0));
-    let a = match rng.below(8) {
-        0 => 0.0,
-        _ => rng.uniform(a_lo * 1.5 - 1.0, a_hi * 1.5 + 1.0),
-    };
+    let a = random_accel(rng, ends(m.limits().accel, (-15.0, 15.0)));
     let mut start = start_at(rng, &[0, 1_000, -40], v0);
     if rng.chance(0.5) {
         start = start

@@ -19,56 +19,46 @@ use kinetics2d_single_track_dynamics::{
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
 use kinetics2d_testkit::Rng;
 use kinetics2d_testkit::limits::{ends, magnitude};
+use kinetics2d_testkit::models::{MOSTLY_RK4, bounded, random_single_track};
 use kinetics2d_testkit::noise::{
-    Cases, Draw, RecordedTransition, Spoiled, assert_impossible_rejected,
+    Cases, Draw, INTERVALS, RecordedTransition, Spoiled, assert_impossible_rejected,
     assert_noisy_own_transitions_accepted, assert_tighter_never_accepts_more, beyond, count_of,
-    nudge_pose, perturb, start,
+    level, nudge_pose, perturb, start,
 };
 use kinetics2d_verify::heading_change;
 
 /// Noise levels: none, and position / heading / speed (yaw rate, slip) of 1 cm to 50 cm.
 const LEVELS: [Noise; 5] = [
     Noise::NONE,
-    Noise {
-        yaw_rate: 0.02,
-        slip_angle: 0.005,
-        ..Noise::new(0.01, 0.01, 0.05)
-    },
-    Noise {
-        yaw_rate: 0.05,
-        slip_angle: 0.01,
-        ..Noise::new(0.05, 0.02, 0.2)
-    },
-    Noise {
-        yaw_rate: 0.1,
-        slip_angle: 0.02,
-        ..Noise::new(0.1, 0.05, 0.5)
-    },
-    Noise {
-        yaw_rate: 0.3,
-        slip_angle: 0.05,
-        ..Noise::new(0.5, 0.1, 1.0)
-    },
+    level([0.01, 0.01, 0.05], [0.02, 0.005], 0.0),
+    level([0.05, 0.02, 0.2], [0.05, 0.01], 0.0),
+    level([0.1, 0.05, 0.5], [0.1, 0.02], 0.0),
+    level([0.5, 0.1, 1.0], [0.3, 0.05], 0.0),
 ];
 
+/// The steer, speed and accel ranges the random models draw from.
+const RANGES: [&[RangeSpec]; 3] = [
+    &[RangeSpec::Pair(-0.5, 0.5), RangeSpec::Pair(-0.9, 0.9)],
+    &[RangeSpec::Pair(0.0, 50.0), RangeSpec::Pair(-5.0, 30.0)],
+    &[RangeSpec::Pair(-8.0, 3.0), RangeSpec::Pair(-11.5, 11.5)],
+];
+
+/// The default parameters, the BMW 320i or the VW Vanagon with ranges of [`RANGES`], the
+/// default sub-step, 2 or 10 ms, RK4 or (one time in three) Euler.
 fn model(rng: &mut Rng) -> SingleTrackDynamics {
-    SingleTrackDynamics::new(SingleTrackDynamicsParams {
-        steer_range: rng.pick(&[RangeSpec::Pair(-0.5, 0.5), RangeSpec::Pair(-0.9, 0.9)]),
-        speed_range: rng.pick(&[RangeSpec::Pair(0.0, 50.0), RangeSpec::Pair(-5.0, 30.0)]),
-        accel_range: rng.pick(&[RangeSpec::Pair(-8.0, 3.0), RangeSpec::Pair(-11.5, 11.5)]),
-        delta_t: rng.pick(&[None, Some(2), Some(10)]),
-        backend: rng.pick(&[
-            SingleTrackBackend::Rk4,
-            SingleTrackBackend::Rk4,
-            SingleTrackBackend::Euler,
-        ]),
-        ..rng.pick(&[
-            SingleTrackDynamicsParams::default(),
-            SingleTrackDynamicsParams::bmw_320i(),
-            SingleTrackDynamicsParams::vw_vanagon(),
-        ])
-    })
-    .unwrap()
+    random_single_track(
+        rng,
+        RANGES,
+        &[None, Some(2), Some(10)],
+        &MOSTLY_RK4,
+        |rng| {
+            rng.pick(&[
+                SingleTrackDynamicsParams::default(),
+                SingleTrackDynamicsParams::bmw_320i(),
+                SingleTrackDynamicsParams::vw_vanagon(),
+            ])
+        },
+    )
 }
 
 /// A random state of `m` (speed inside the range, its limits included; yaw rate and slip angle
@@ -173,13 +163,8 @@ fn spoil(m: &SingleTrackDynamics, r: &RecordedTransition, rng: &mut Rng) -> Vec<
 
 #[test]
 fn impossible_transitions_are_rejected() {
-    let counts = assert_impossible_rejected(
-        cases(0x5EED_1322, 2_000),
-        &[20, 40, 100, 200, 400],
-        model,
-        draw,
-        &mut spoil,
-    );
+    let cases = cases(0x5EED_1322, 2_000);
+    let counts = assert_impossible_rejected(cases, &INTERVALS, model, draw, &mut spoil);
     assert!(count_of(&counts, "turn") > 100, "{counts:?}");
 }
 
@@ -263,17 +248,9 @@ fn out_of_range_steering_at_speed_is_rejected() {
 
 #[test]
 fn tighter_limits_never_accept_more() {
-    let build = |steer: f64, speed: f64, accel: (f64, f64)| {
-        SingleTrackDynamics::new(SingleTrackDynamicsParams {
-            steer_range: RangeSpec::Pair(-steer, steer),
-            speed_range: RangeSpec::Pair(0.0, speed),
-            accel_range: RangeSpec::Pair(accel.0, accel.1),
-            ..SingleTrackDynamicsParams::bmw_320i()
-        })
-        .unwrap()
-    };
-    let loose = build(0.6, 40.0, (-9.0, 4.0));
-    let tight = build(0.3, 20.0, (-5.0, 2.0));
+    let p = SingleTrackDynamicsParams::bmw_320i();
+    let loose: SingleTrackDynamics = bounded(p, 0.6, 40.0, (-9.0, 4.0));
+    let tight: SingleTrackDynamics = bounded(p, 0.3, 20.0, (-5.0, 2.0));
     assert_tighter_never_accepts_more(
         cases(0x5EED_1323, 3_000),
         [&tight, &loose],

@@ -120,18 +120,19 @@ fn tactics2d_defaults() {
 #[case::bmw_320i(2)]
 #[case::vw_vanagon(3)]
 fn commonroad_presets_match_params_vehicles(#[case] id: u8) {
-    let v = reference::commonroad_vehicle(data!("commonroad_params_vehicles.json"), id);
-    let p = SingleTrackKinematicsParams::commonroad_vehicle(id).unwrap();
+    // The ranges, the strict constructor and no preset 0 or 4 in the kit's check.
+    let (v, p) = reference::assert_commonroad_preset::<SingleTrackKinematics>(
+        data!("commonroad_params_vehicles.json"),
+        id,
+        SingleTrackKinematicsParams::commonroad_vehicle,
+        |p| [p.steer_range, p.speed_range, p.accel_range],
+    );
     assert_eq!((p.lf, p.lr), (v.params.a, v.params.b));
-    assert_eq!([p.steer_range, p.speed_range, p.accel_range], v.ranges());
-    assert!(SingleTrackKinematics::new_strict(p).is_ok());
-    assert!(SingleTrackKinematicsParams::commonroad_vehicle(4).is_none());
 }
 
 /// Any finite input gives a finite output or a typed error (`Error::Overflow` when the
 /// magnitudes are too large for f64), never NaN and never a panic.
 #[test]
 fn never_panics_never_nan() {
-    let m = SingleTrackKinematics::new(SingleTrackKinematicsParams::default()).unwrap();
-    kinetics2d_testkit::properties::assert_finite_or_overflow(&m, 64);
+    kinetics2d_testkit::properties::assert_default_finite_or_overflow::<SingleTrackKinematics>(64);
 }

@@ -17,6 +17,7 @@ use kinetics2d_single_track_kinematics::{
     PhysicsModel, RangeSpec, SingleTrackBackend, SingleTrackKinematics,
     SingleTrackKinematicsParams, State, VehicleAction,
 };
+use kinetics2d_testkit::measure::{against_reference, position_err};
 use kinetics2d_testkit::properties::{backend, range, worst_of};
 use proptest::prelude::*;
 use rstest::rstest;
@@ -31,19 +32,16 @@ fn difference(
     action: VehicleAction,
     interval: u32,
 ) -> f64 {
-    let ours = model.step(state, action, Some(interval)).unwrap();
-    let reference = model.step_reference(state, action, Some(interval)).unwrap();
-    let (p, q) = (ours.state.position, reference.state.position);
-    assert_eq!(ours.action, reference.action);
-    assert_eq!(
-        State {
-            position: q,
-            ..ours.state
-        },
-        reference.state,
-        "only the position may differ"
+    let (p, q) = against_reference(
+        model.step(state, action, Some(interval)),
+        model.step_reference(state, action, Some(interval)),
     );
-    (p - q).abs().max_element() / q.abs().max_element().max(1.0)
+    let only_position = State {
+        position: q.position,
+        ..p
+    };
+    assert_eq!(only_position, q, "only the position may differ");
+    position_err(&p, &q)
 }
 
 proptest! {

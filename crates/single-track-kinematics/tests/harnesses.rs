@@ -5,10 +5,11 @@
 //! accepted by `verify_states`.
 
 use kinetics2d_single_track_kinematics::{
-    PhysicsModel, RangeSpec, SingleTrackBackend, SingleTrackKinematics,
-    SingleTrackKinematicsParams, SingleTrackParams as _, State, VehicleAction,
+    RangeSpec, SingleTrackBackend, SingleTrackKinematics, SingleTrackKinematicsParams, State,
+    VehicleAction,
 };
-use kinetics2d_testkit::{Rng, batch, verify};
+use kinetics2d_testkit::models::{batch_case, single_track};
+use kinetics2d_testkit::{Rng, batch};
 use rstest::rstest;
 
 /// The kinematic agents: cruising, braking to a stop, riding the top speed, reversing,
@@ -27,33 +28,14 @@ fn agent(i: usize, rng: &mut Rng) -> (State, VehicleAction) {
     (start, VehicleAction::new(accel, rng.uniform(-1.2, 1.2)))
 }
 
-/// `base` with the ranges `[steer, speed, accel]`, `backend` and `delta_t`.
-fn model(
-    p: SingleTrackKinematicsParams,
-    ranges: [RangeSpec; 3],
-    backend: SingleTrackBackend,
-    delta_t: Option<i64>,
-) -> SingleTrackKinematics {
-    SingleTrackKinematics::new(p.with_ranges(ranges).with_integration(backend, delta_t)).unwrap()
-}
-
-/// The batch cases' model: the BMW 320i, steer ±0.9 rad, accel [−10, 8] m/s².
+/// The batch cases' model ([`batch_case`]): the BMW 320i, steer ±0.9 rad, accel [−10, 8] m/s².
 fn batch_model(
     speed: RangeSpec,
     backend: SingleTrackBackend,
-    delta_t: Option<i64>,
+    dt: Option<i64>,
 ) -> SingleTrackKinematics {
-    let ranges = [
-        RangeSpec::Pair(-0.9, 0.9),
-        speed,
-        RangeSpec::Pair(-10.0, 8.0),
-    ];
-    model(
-        SingleTrackKinematicsParams::bmw_320i(),
-        ranges,
-        backend,
-        delta_t,
-    )
+    let p = SingleTrackKinematicsParams::bmw_320i();
+    batch_case(p, 0.9, speed, backend, dt)
 }
 
 #[rstest]
@@ -85,24 +67,24 @@ fn batch_equals_scalar_bit_for_bit(
 fn batch_with_a_grip_limit_equals_scalar_bit_for_bit(
     #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
 ) {
+    let p = SingleTrackKinematicsParams {
+        mu: Some(0.85),
+        ..SingleTrackKinematicsParams::bmw_320i()
+    };
     let ranges = [
         RangeSpec::Pair(-0.9, 0.9),
         RangeSpec::Pair(-13.9, 30.0),
         RangeSpec::Pair(-10.0, 8.0),
     ];
-    let p = SingleTrackKinematicsParams {
-        mu: Some(0.85),
-        ..SingleTrackKinematicsParams::bmw_320i()
-    };
-    batch::assert_matches_scalar(&model(p, ranges, backend, None), Some(100), agent);
+    let m: SingleTrackKinematics = single_track(p, ranges, backend, None);
+    batch::assert_matches_scalar(&m, Some(100), agent);
 }
 
 #[test]
 fn bad_batch_input_is_refused() {
     let m = batch_model(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, None);
-    batch::assert_refuses_bad_input(&m, agent);
     let bad = [("steer", 71, f64::NAN), ("speed", 80, f64::INFINITY)];
-    batch::assert_refused(&m, &batch::agents(100, agent), &bad, (71, "steer"));
+    batch::assert_refuses_bad_columns(&m, agent, 100, &bad, (71, "steer"));
 }
 
 #[test]
@@ -129,44 +111,24 @@ fn pinned_run() -> kinetics2d_testkit::parallel::Run<4> {
     Run::from_fn(5000, single_track_agent, 5, &[1, 6, 2500, 4999])
 }
 
-/// Steer ±0.5 rad, speed [−5, 30] m/s, the default lf = lr = 1.4 m.
-#[cfg(feature = "parallel")]
-#[rstest]
-fn parallel_equals_serial_on_any_thread_count_and_is_pinned(
-    #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
-) {
-    use kinetics2d_single_track_kinematics::BatchStep as _;
-    let ranges = [
-        RangeSpec::Pair(-0.5, 0.5),
-        RangeSpec::Pair(-5.0, 30.0),
-        RangeSpec::Unbounded,
-    ];
-    let m = model(
-        SingleTrackKinematicsParams::default(),
-        ranges,
-        backend,
-        None,
-    );
-    let file = kinetics2d_testkit::data!("pinned").join(format!("parallel_{backend}.txt"));
-    kinetics2d_testkit::parallel::assert_pinned(&m, &pinned_run(), file, |m, b, a| {
-        m.step_batch_par(b, a, None)
-    });
+kinetics2d_testkit::parallel_pinned_test! {
+    /// Steer ±0.5 rad, speed [−5, 30] m/s, the default lf = lr = 1.4 m.
+    backends: SingleTrackBackend = [SingleTrackBackend::Rk4, SingleTrackBackend::Euler];
+    model: kinetics2d_testkit::models::parallel_case::<SingleTrackKinematics>;
+    run: pinned_run();
 }
 
-/// The model's own trajectories (40 of 25 steps per case) are accepted whole.
-#[rstest]
-#[case::reference([RangeSpec::Pair(-0.5, 0.5), RangeSpec::Pair(0.0, 30.0), RangeSpec::Pair(-8.0, 3.0)])]
-#[case::reversing_min_accel([RangeSpec::Pair(-1.066, 1.066), RangeSpec::Pair(-13.9, 50.8), RangeSpec::Pair(1.0, 3.0)])]
-#[case::unbounded([RangeSpec::Unbounded; 3])]
-fn own_trajectories_are_accepted(
-    #[case] ranges: [RangeSpec; 3],
-    #[values(SingleTrackBackend::Rk4, SingleTrackBackend::Euler)] backend: SingleTrackBackend,
-) {
-    let m = model(
-        SingleTrackKinematicsParams::bmw_320i(),
-        ranges,
-        backend,
-        None,
-    );
-    verify::assert_own_trajectories_accepted(&m, 40, 25, 0x5EED_0015);
+kinetics2d_testkit::own_trajectories_test! {
+    /// The model's own trajectories (40 of 25 steps per case) are accepted whole.
+    cases: [RangeSpec; 3] {
+        #[case::reference([RangeSpec::Pair(-0.5, 0.5), RangeSpec::Pair(0.0, 30.0), RangeSpec::Pair(-8.0, 3.0)])]
+        #[case::reversing_min_accel([RangeSpec::Pair(-1.066, 1.066), RangeSpec::Pair(-13.9, 50.8), RangeSpec::Pair(1.0, 3.0)])]
+        #[case::unbounded([RangeSpec::Unbounded; 3])]
+    }
+    backends: SingleTrackBackend = [SingleTrackBackend::Rk4, SingleTrackBackend::Euler];
+    model: |ranges, backend| {
+        let p = SingleTrackKinematicsParams::bmw_320i();
+        single_track::<SingleTrackKinematics>(p, ranges, backend, None)
+    };
+    count: 40, steps: 25, seed: 0x5EED_0015;
 }

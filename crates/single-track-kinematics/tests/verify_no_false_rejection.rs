@@ -4,42 +4,37 @@
 //! most of them by a reproducing inferred action (the rest passed the bounds with a speed limit
 //! touched inside the interval, where a failed solve proves nothing).
 
-use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
-use kinetics2d_state::{PhysicsModel, RangeSpec, VehicleAction};
+use kinetics2d_state::RangeSpec::{self, Pair, Unbounded};
+use kinetics2d_state::{PhysicsModel, VehicleAction};
 use kinetics2d_testkit::Rng;
 use kinetics2d_testkit::limits::ends;
+use kinetics2d_testkit::models::{BACKENDS, pick_ranges, single_track};
 use kinetics2d_testkit::noise::{Cases, Draw, assert_noisy_own_transitions_accepted};
-use kinetics2d_testkit::verify::{random_delta_t, random_interval, start_at};
+use kinetics2d_testkit::verify::{random_accel, random_delta_t, random_interval, start_at};
 
+/// The steer, speed and accel ranges the random models draw from.
+const RANGES: [&[RangeSpec]; 3] = [
+    &[Pair(-0.5, 0.5), Pair(-1.066, 1.066), Unbounded],
+    &[
+        Pair(0.0, 30.0),
+        Pair(-5.0, 30.0),
+        Pair(-13.9, 50.8),
+        Unbounded,
+    ],
+    &[Pair(-8.0, 3.0), Pair(1.0, 3.0), Unbounded],
+];
+
+/// The BMW 320i (interval 100 ms) with ranges of [`RANGES`], a random sub-step of up to 80 ms,
+/// RK4 or Euler.
 fn model(rng: &mut Rng) -> SingleTrackKinematics {
-    let steer_range = rng.pick(&[
-        RangeSpec::Pair(-0.5, 0.5),
-        RangeSpec::Pair(-1.066, 1.066),
-        RangeSpec::Unbounded,
-    ]);
-    let speed_range = rng.pick(&[
-        RangeSpec::Pair(0.0, 30.0),
-        RangeSpec::Pair(-5.0, 30.0),
-        RangeSpec::Pair(-13.9, 50.8),
-        RangeSpec::Unbounded,
-    ]);
-    let accel_range = rng.pick(&[
-        RangeSpec::Pair(-8.0, 3.0),
-        RangeSpec::Pair(1.0, 3.0),
-        RangeSpec::Unbounded,
-    ]);
+    let ranges = pick_ranges(rng, RANGES);
     let delta_t = random_delta_t(rng, 80);
-    SingleTrackKinematics::new(SingleTrackKinematicsParams {
-        steer_range,
-        speed_range,
-        accel_range,
+    let p = SingleTrackKinematicsParams {
         interval: 100,
-        delta_t,
-        backend: rng.pick(&[SingleTrackBackend::Rk4, SingleTrackBackend::Euler]),
         ..SingleTrackKinematicsParams::bmw_320i()
-    })
-    .unwrap()
+    };
+    single_track(p, ranges, rng.pick(&BACKENDS), delta_t)
 }
 
 fn draw(rng: &mut Rng, m: &SingleTrackKinematics) -> Draw<VehicleAction> {
@@ -51,11 +46,7 @@ fn draw(rng: &mut Rng, m: &SingleTrackKinematics) -> Draw<VehicleAction> {
         2 => v_lo,
         _ => rng.uniform(v_lo, v_hi),
     };
-    let (a_lo, a_hi) = ends(m.limits().accel, (-15.0, 15.0));
-    let a = match rng.below(8) {
-        0 => 0.0,
-        _ => rng.uniform(a_lo * 1.5 - 1.0, a_hi * 1.5 + 1.0),
-    };
+    let a = random_accel(rng, ends(m.limits().accel, (-15.0, 15.0)));
     let d = match rng.below(8) {
         0 => 0.0,
         _ => rng.uniform(-1.6, 1.6),

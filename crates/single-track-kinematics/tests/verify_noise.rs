@@ -10,44 +10,41 @@ use core::f64::consts::PI;
 
 use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
-use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
+use kinetics2d_state::RangeSpec::{self, Pair, Unbounded};
+use kinetics2d_state::{PhysicsModel, State, VehicleAction};
 use kinetics2d_testkit::Rng;
 use kinetics2d_testkit::limits::{ends, magnitude};
+use kinetics2d_testkit::models::{MOSTLY_RK4, bounded, random_single_track};
 use kinetics2d_testkit::noise::{
-    Cases, Draw, LEVELS, RecordedTransition, Spoiled, assert_impossible_rejected,
-    assert_noisy_own_transitions_accepted, assert_tighter_never_accepts_more, beyond, interval,
-    nudge_pose, perturb, start,
+    Cases, Draw, LEVELS, RecordedTransition, Spoiled, assert_noisy_own_transitions_accepted,
+    assert_three_kinds_rejected, assert_tighter_never_accepts_more, beyond, interval, nudge_pose,
+    perturb, start,
 };
 
+/// The steer, speed and accel ranges the random models draw from.
+const RANGES: [&[RangeSpec]; 3] = [
+    &[
+        Pair(-0.6, 0.6),
+        Pair(-1.066, 1.066),
+        Pair(-0.2, 0.5),
+        Unbounded,
+    ],
+    &[
+        Pair(0.0, 50.0),
+        Pair(-5.0, 30.0),
+        Pair(0.0, 15.0),
+        Unbounded,
+    ],
+    &[Pair(-9.0, 4.0), Pair(-5.0, 3.0), Pair(1.0, 3.0), Unbounded],
+];
+
+/// tactics2d's defaults (lf 1.3 m, lr 1.5 m) with ranges of [`RANGES`], a sub-step of none, 1,
+/// 10 or 33 ms, RK4 or (one time in three) Euler.
 fn model(rng: &mut Rng) -> SingleTrackKinematics {
-    SingleTrackKinematics::new(SingleTrackKinematicsParams {
-        steer_range: rng.pick(&[
-            RangeSpec::Pair(-0.6, 0.6),
-            RangeSpec::Pair(-1.066, 1.066),
-            RangeSpec::Pair(-0.2, 0.5),
-            RangeSpec::Unbounded,
-        ]),
-        speed_range: rng.pick(&[
-            RangeSpec::Pair(0.0, 50.0),
-            RangeSpec::Pair(-5.0, 30.0),
-            RangeSpec::Pair(0.0, 15.0),
-            RangeSpec::Unbounded,
-        ]),
-        accel_range: rng.pick(&[
-            RangeSpec::Pair(-9.0, 4.0),
-            RangeSpec::Pair(-5.0, 3.0),
-            RangeSpec::Pair(1.0, 3.0),
-            RangeSpec::Unbounded,
-        ]),
-        delta_t: rng.pick(&[None, Some(1), Some(10), Some(33)]),
-        backend: rng.pick(&[
-            SingleTrackBackend::Rk4,
-            SingleTrackBackend::Rk4,
-            SingleTrackBackend::Euler,
-        ]),
-        ..SingleTrackKinematicsParams::tactics2d_defaults(1.3, 1.5)
+    let delta_t = [None, Some(1), Some(10), Some(33)];
+    random_single_track(rng, RANGES, &delta_t, &MOSTLY_RK4, |_| {
+        SingleTrackKinematicsParams::tactics2d_defaults(1.3, 1.5)
     })
-    .unwrap()
 }
 
 /// A random state of `m` (speed inside the range, its limits included) and an action that often
@@ -109,51 +106,28 @@ fn spoil(m: &SingleTrackKinematics, r: &RecordedTransition, rng: &mut Rng) -> Ve
         let sign = rng.sign();
         let jump = beyond(dv_max, noise.speed);
         let state = State::new(b.frame, b.x(), b.y(), b.heading, a.speed + sign * jump);
-        out.push(Spoiled {
-            what: "speed jump",
-            by: jump,
-            state,
-        });
+        out.push(Spoiled::new("speed jump", jump, state));
     }
     let turn = beyond(m.max_yaw_per_speed() * travel, noise.heading);
     if turn < PI {
         let sign = rng.sign();
         let state = State::new(b.frame, b.x(), b.y(), a.heading + sign * turn, b.speed);
-        out.push(Spoiled {
-            what: "turn",
-            by: turn,
-            state,
-        });
+        out.push(Spoiled::new("turn", turn, state));
     }
     out
 }
 
 #[test]
 fn impossible_transitions_beyond_reach_plus_twice_the_noise_are_rejected() {
-    let counts = assert_impossible_rejected(
-        cases(0x5EED_1312, 3_000),
-        &[20, 40, 100, 200, 400],
-        model,
-        draw,
-        &mut spoil,
-    );
-    assert_eq!(counts.len(), 3, "{counts:?}");
-    assert!(counts.iter().all(|&(_, n)| n > 1_000), "{counts:?}");
+    let cases = cases(0x5EED_1312, 3_000);
+    assert_three_kinds_rejected(cases, model, draw, &mut spoil, 1_000);
 }
 
 #[test]
 fn tighter_limits_never_accept_more() {
-    let build = |steer: f64, speed: f64, accel: (f64, f64)| {
-        SingleTrackKinematics::new(SingleTrackKinematicsParams {
-            steer_range: RangeSpec::Pair(-steer, steer),
-            speed_range: RangeSpec::Pair(0.0, speed),
-            accel_range: RangeSpec::Pair(accel.0, accel.1),
-            ..SingleTrackKinematicsParams::tactics2d_defaults(1.3, 1.5)
-        })
-        .unwrap()
-    };
-    let loose = build(0.6, 40.0, (-9.0, 4.0));
-    let tight = build(0.3, 15.0, (-5.0, 2.0));
+    let p = SingleTrackKinematicsParams::tactics2d_defaults(1.3, 1.5);
+    let loose: SingleTrackKinematics = bounded(p, 0.6, 40.0, (-9.0, 4.0));
+    let tight: SingleTrackKinematics = bounded(p, 0.3, 15.0, (-5.0, 2.0));
     assert_tighter_never_accepts_more(
         cases(0x5EED_1313, 10_000),
         [&tight, &loose],

@@ -18,25 +18,25 @@ use kinetics2d_single_track_kinematics::{
 use kinetics2d_state::{PhysicsModel, RangeSpec, State, Trajectory, VehicleAction};
 use kinetics2d_testkit::Rng;
 use kinetics2d_testkit::limits::magnitude;
+use kinetics2d_testkit::models::{MOSTLY_RK4, random_single_track};
 use kinetics2d_testkit::noise::{Spoiled, beyond, perturb};
 use kinetics2d_testkit::window::{
     assert_noisy_own_windows_accepted, for_each_window, rejected_windows,
 };
 
+/// The steer, speed and accel ranges the random models draw from.
+const RANGES: [&[RangeSpec]; 3] = [
+    &[RangeSpec::Pair(-0.6, 0.6), RangeSpec::Pair(-0.2, 0.5)],
+    &[RangeSpec::Pair(0.0, 50.0), RangeSpec::Pair(-5.0, 30.0)],
+    &[RangeSpec::Pair(-9.0, 4.0), RangeSpec::Pair(-5.0, 3.0)],
+];
+
+/// tactics2d's defaults (lf 1.3 m, lr 1.5 m) with ranges of [`RANGES`], the default sub-step or
+/// 10 ms, RK4 or (one time in three) Euler.
 fn model(rng: &mut Rng) -> SingleTrackKinematics {
-    SingleTrackKinematics::new(SingleTrackKinematicsParams {
-        steer_range: rng.pick(&[RangeSpec::Pair(-0.6, 0.6), RangeSpec::Pair(-0.2, 0.5)]),
-        speed_range: rng.pick(&[RangeSpec::Pair(0.0, 50.0), RangeSpec::Pair(-5.0, 30.0)]),
-        accel_range: rng.pick(&[RangeSpec::Pair(-9.0, 4.0), RangeSpec::Pair(-5.0, 3.0)]),
-        delta_t: rng.pick(&[None, Some(10)]),
-        backend: rng.pick(&[
-            SingleTrackBackend::Rk4,
-            SingleTrackBackend::Rk4,
-            SingleTrackBackend::Euler,
-        ]),
-        ..SingleTrackKinematicsParams::tactics2d_defaults(1.3, 1.5)
+    random_single_track(rng, RANGES, &[None, Some(10)], &MOSTLY_RK4, |_| {
+        SingleTrackKinematicsParams::tactics2d_defaults(1.3, 1.5)
     })
-    .unwrap()
 }
 
 /// A trajectory of `m` of `n` states, every `interval` ms, with a new random action each step.

@@ -159,6 +159,23 @@ pub fn assert_refused<M, const N: usize>(
     );
 }
 
+/// Every way a batch can be refused ([`assert_refuses_bad_input`]), then the batch of `n`
+/// agents drawn by `agent` with `bad` written into it refused naming `first`
+/// ([`assert_refused`]).
+pub fn assert_refuses_bad_columns<M, const N: usize>(
+    model: &M,
+    agent: impl Fn(usize, &mut Rng) -> (State, M::Action),
+    n: usize,
+    bad: &[(&str, usize, f64)],
+    first: (usize, &str),
+) where
+    M: BatchStep<N>,
+    M::Action: ActionRow,
+{
+    assert_refuses_bad_input(model, &agent);
+    assert_refused(model, &agents(n, &agent), bad, first);
+}
+
 fn column_mut<'a, const N: usize>(
     states: &'a mut [Vec<f64>; N],
     actions: &'a mut [Vec<f64>; 2],

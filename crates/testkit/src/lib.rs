@@ -7,6 +7,8 @@
 //! - [`measure`]: the error measures of the replays ([`measure::rel_err`],
 //!   [`measure::heading_err`]) and the FNV-1a hash of bit patterns;
 //! - [`accuracy`]: the accuracy tests' manoeuvre and their fine RK4 reference;
+//! - [`models`]: any single-track model built with given or randomly drawn ranges, backend and
+//!   sub-step;
 //! - [`columns`]: a [`kinetics2d_state::State`] as the row of a batch, by the model's column
 //!   names, and an action as its two action columns;
 //! - generic harnesses, each taking any model: [`batch`] (the batch step equals the scalar step
@@ -38,6 +40,7 @@ pub mod columns;
 pub mod false_rejections;
 pub mod limits;
 pub mod measure;
+pub mod models;
 pub mod noise;
 pub mod parallel;
 pub mod properties;

@@ -1,6 +1,9 @@
-//! Error measures of the replays and the hash of pinned results.
+//! Error measures of the replays and of a model's step against its reference step, and the
+//! hash of pinned results.
 
 use std::f64::consts::TAU;
+
+use kinetics2d_state::{Result, State, Step};
 
 /// `|a − b| / max(1, |b|)`: relative to the reference `b`, absolute below 1.
 #[must_use]
@@ -13,6 +16,26 @@ pub fn rel_err(a: f64, b: f64) -> f64 {
 pub fn heading_err(a: f64, b: f64) -> f64 {
     let d = (a - b).rem_euclid(TAU);
     d.min(TAU - d)
+}
+
+/// A model's step `ours` and its reference step `reference` (`step_reference`, the oracle of
+/// its fast path) from the same input: both succeed with the same clipped action. Returns their
+/// end states.
+pub fn against_reference<A>(ours: Result<Step<A>>, reference: Result<Step<A>>) -> (State, State)
+where
+    A: PartialEq + core::fmt::Debug,
+{
+    let ours = ours.unwrap_or_else(|e| panic!("step: {e}"));
+    let reference = reference.unwrap_or_else(|e| panic!("reference step: {e}"));
+    assert_eq!(ours.action, reference.action);
+    (ours.state, reference.state)
+}
+
+/// The largest difference of the positions of `p` and the reference `q`, relative to
+/// `max(|x|, |y|, 1)` of `q`.
+#[must_use]
+pub fn position_err(p: &State, q: &State) -> f64 {
+    (p.position - q.position).abs().max_element() / q.position.abs().max_element().max(1.0)
 }
 
 /// FNV-1a (64 bit) over the little-endian bytes of the bit patterns of `columns`, column after

@@ -6,7 +6,8 @@
 //!   reproduced by an admissible action;
 //! - [`assert_impossible_rejected`]: recorded transitions spoiled beyond what any admissible motion
 //!   within the noise explains (a teleport, a speed jump, a heading jump: the model's test says
-//!   how far) are all rejected (no false acceptance);
+//!   how far) are all rejected (no false acceptance); [`assert_three_kinds_rejected`]: these
+//!   over the usual [`INTERVALS`], each kind checked often enough;
 //! - [`assert_tighter_never_accepts_more`]: a model with tighter limits never accepts a transition
 //!   the looser one rejects.
 //!
@@ -31,6 +32,23 @@ pub const LEVELS: [Noise; 6] = [
     Noise::new(0.2, 0.1, 1.0),
     Noise::new(0.5, 0.3, 0.3),
 ];
+
+/// Noise on the position (m), heading (rad) and speed (m/s) `[position, heading, speed]`,
+/// the yaw rate (rad/s) and slip angle (rad) `[yaw_rate, slip_angle]` and the wheel speeds
+/// (rad/s) `wheel_speed`: a level of the models whose states carry these.
+#[must_use]
+pub const fn level(
+    [position, heading, speed]: [f64; 3],
+    [yaw_rate, slip_angle]: [f64; 2],
+    wheel_speed: f64,
+) -> Noise {
+    Noise {
+        yaw_rate,
+        slip_angle,
+        wheel_speed,
+        ..Noise::new(position, heading, speed)
+    }
+}
 
 /// One drawn case: the true start, the action held from it and the interval, ms; with
 /// `rates_recorded` false the recorded end state has no yaw rate, slip angle and wheel speeds
@@ -280,6 +298,12 @@ pub fn beyond(reach: f64, noise: f64) -> f64 {
 }
 
 impl Spoiled {
+    /// A spoiled end state `state` of the kind `what`, a change of `by`.
+    #[must_use]
+    pub const fn new(what: &'static str, by: f64, state: State) -> Self {
+        Self { what, by, state }
+    }
+
     /// A "teleport": the end state `b` moved to [`beyond`] `travel` plus twice the position
     /// noise from the start `a`, in a random direction.
     pub fn teleport(rng: &mut Rng, a: &State, b: &State, travel: f64, noise: &Noise) -> Self {
@@ -314,6 +338,27 @@ impl Spoiled {
             state: State { heading, ..*b },
         }
     }
+}
+
+/// The recorded intervals of most models' [`assert_impossible_rejected`], ms.
+pub const INTERVALS: [u32; 5] = [20, 40, 100, 200, 400];
+
+/// [`assert_impossible_rejected`] over [`INTERVALS`]; the kinds checked are exactly three (a
+/// teleport, a speed jump and a turn), each more than `more_than` times. Returns the counts.
+pub fn assert_three_kinds_rejected<M>(
+    cases: Cases<'_>,
+    model: impl FnMut(&mut Rng) -> M,
+    draw: impl FnMut(&mut Rng, &M) -> Draw<<M as PhysicsModel>::Action>,
+    spoil: &mut Spoil<'_, M>,
+    more_than: usize,
+) -> Vec<(&'static str, usize)>
+where
+    M: PhysicsModel + Verifier<Action = <M as PhysicsModel>::Action> + core::fmt::Debug,
+{
+    let counts = assert_impossible_rejected(cases, &INTERVALS, model, draw, spoil);
+    assert_eq!(counts.len(), 3, "{counts:?}");
+    assert!(counts.iter().all(|&(_, n)| n > more_than), "{counts:?}");
+    counts
 }
 
 /// How many of `counts` (as [`assert_impossible_rejected`] returns them) were of kind `what`.

@@ -6,7 +6,11 @@
 
 use std::path::Path;
 
-use kinetics2d_integrate::{ActionColumns, Batch, BatchStep};
+/// `BatchStep`, the trait of `step_batch_par` (with the `parallel` feature of a model crate),
+/// for [`parallel_pinned_test!`](crate::parallel_pinned_test).
+#[doc(hidden)]
+pub use kinetics2d_integrate::BatchStep;
+use kinetics2d_integrate::{ActionColumns, Batch};
 use kinetics2d_state::Result;
 
 use crate::batch::bits;
@@ -138,4 +142,43 @@ pub fn assert_pinned<M, const N: usize>(
 {
     let out = assert_matches_serial(model, &run.states, &run.actions, run.steps, parallel);
     assert_pinned_file(M::STATE_COLUMNS, &out, &run.agents, pinned);
+}
+
+/// [`assert_pinned`] of `model` (a reference) on `run` (a reference), the parallel step the
+/// model's `step_batch_par` at its own interval, the pin the calling crate's
+/// `tests/data/pinned/parallel_{backend}.txt`. A macro, as the path is the calling crate's and
+/// `step_batch_par` exists only with the calling crate's `parallel` feature (which the kit does
+/// not enable); the caller has the model's `BatchStep` trait in scope.
+#[macro_export]
+macro_rules! assert_parallel_pinned {
+    ($model:expr, $run:expr, $backend:expr) => {{
+        let file = $crate::data!("pinned").join(format!("parallel_{}.txt", $backend));
+        $crate::parallel::assert_pinned($model, $run, file, |m, b, a| m.step_batch_par(b, a, None));
+    }};
+}
+
+/// Declares the test `parallel_equals_serial_on_any_thread_count_and_is_pinned` (with the
+/// calling crate's `parallel` feature), one case per backend of `backends` (of the type
+/// `$backend`): [`assert_parallel_pinned!`](crate::assert_parallel_pinned) of the model
+/// `model(backend)` on `run` against `tests/data/pinned/parallel_{backend}.txt`. The docs
+/// given go to the test. A macro, as rstest's values are an attribute of the test function.
+#[macro_export]
+macro_rules! parallel_pinned_test {
+    (
+        $(#[$doc:meta])*
+        backends: $backend:ty = [$($value:expr),+ $(,)?];
+        model: $model:expr;
+        run: $run:expr;
+    ) => {
+        $(#[$doc])*
+        #[cfg(feature = "parallel")]
+        #[::rstest::rstest]
+        fn parallel_equals_serial_on_any_thread_count_and_is_pinned(
+            #[values($($value),+)] backend: $backend,
+        ) {
+            use $crate::parallel::BatchStep as _;
+            let model = ($model)(backend);
+            $crate::assert_parallel_pinned!(&model, &$run, backend);
+        }
+    };
 }

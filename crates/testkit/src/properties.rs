@@ -47,6 +47,16 @@ pub fn range(lo: f64, hi: f64) -> impl Strategy<Value = RangeSpec> {
     ]
 }
 
+/// [`assert_finite_or_overflow`] on the model of the default parameters.
+pub fn assert_default_finite_or_overflow<M>(cases: u32)
+where
+    M: PhysicsModel<Action = VehicleAction>,
+    M::Params: Default,
+{
+    let model = M::new(M::Params::default()).unwrap_or_else(|e| panic!("{e}"));
+    assert_finite_or_overflow(&model, cases);
+}
+
 /// Any finite input, of any magnitude (positions, headings, speeds and accelerations up to
 /// ±1e300, steering up to ±1e3 rad, intervals 1 to 999 ms), gives a finite output or a typed
 /// error (`Error::Overflow` when the magnitudes are too large for f64): never NaN, never a

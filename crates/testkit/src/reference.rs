@@ -3,7 +3,8 @@
 //! - tactics2d scenarios (`tactics2d-0.1.9/*.json`, `tactics2d-master/*.json`: constructor
 //!   arguments, class attributes, an initial state and the recorded steps), their
 //!   `manifest.json` (stability flags) and the one-sub-step grids (`single_substep_grid.json`);
-//! - `CommonRoad` 3.0.2 vehicle parameters (`commonroad_params_vehicles.json`).
+//! - `CommonRoad` 3.0.2 vehicle parameters (`commonroad_params_vehicles.json`), and a
+//!   model's presets checked against them ([`assert_commonroad_preset`]).
 //!
 //! The numbers are the reference files' own (written with Python's round-trip repr). Every
 //! loader panics naming the file when it is missing or malformed. Fields a model's files do
@@ -12,7 +13,7 @@
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-use kinetics2d_state::{RangeSpec, State, VehicleAction};
+use kinetics2d_state::{PhysicsModel, RangeSpec, State, VehicleAction};
 use serde::Deserialize;
 use serde::de::DeserializeOwned;
 
@@ -405,4 +406,27 @@ pub fn commonroad_vehicle(path: impl AsRef<Path>, id: u8) -> Vehicle {
     let mut all: HashMap<String, Vehicle> = read_json(path);
     all.remove(&id.to_string())
         .unwrap_or_else(|| panic!("{}: no vehicle {id}", path.display()))
+}
+
+/// Vehicle `id` (1 to 3) of the `CommonRoad` parameter file at `path` and the model's preset
+/// `preset(id)`: the preset's ranges (as `ranges` reads them) are the vehicle's, it builds with
+/// the strict rule, and there is no preset 0 or 4. Returns both for the model's own checks.
+pub fn assert_commonroad_preset<M>(
+    path: impl AsRef<Path>,
+    id: u8,
+    preset: impl Fn(u8) -> Option<M::Params>,
+    ranges: impl Fn(&M::Params) -> [RangeSpec; 3],
+) -> (Vehicle, M::Params)
+where
+    M: PhysicsModel,
+    M::Params: Clone,
+{
+    let v = commonroad_vehicle(path, id);
+    let p = preset(id).unwrap_or_else(|| panic!("no preset {id}"));
+    assert_eq!(ranges(&p), v.ranges(), "vehicle {id}");
+    if let Err(e) = M::new_strict(p.clone()) {
+        panic!("vehicle {id}: {e}");
+    }
+    assert!(preset(0).is_none() && preset(4).is_none());
+    (v, p)
 }

@@ -1,5 +1,8 @@
-//! Serde round trips through JSON, for any serializable value (parameters, states, ranges).
+//! Serde round trips through JSON, for any serializable value (parameters, states, ranges),
+//! and the seed's names of the fields every single-track model's params share.
 
+use kinetics2d_integrate::SingleTrackBackend;
+use kinetics2d_state::RangeSpec;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
@@ -38,6 +41,34 @@ where
         Ok(back) => panic!("{text}: read as {back:?}"),
         Err(e) => assert!(e.to_string().contains(field), "{text}: {e}"),
     }
+}
+
+/// The fields every single-track model's params share, as [`assert_reads_single_track_seed`]
+/// reads them: `[steer_range, speed_range, accel_range]`, `interval`, `delta_t`, `backend`.
+pub type SingleTrackFields = ([RangeSpec; 3], u32, Option<i64>, SingleTrackBackend);
+
+/// Single-track params `T` read from the JSON object of the model's own fields `own` (its
+/// members, without braces) followed by `"steer_range": 0.5, "speed_range": [0.0, 30.0],
+/// "backend": "euler"`: the shared fields (as `shared` returns them) are those given, and the
+/// omitted ones their defaults (no accel range, 100 ms, no sub-step); an unknown field
+/// (`{"lf": 1.0, "wheelbase": 2.0}`) is refused. Returns the params for the model's own checks.
+pub fn assert_reads_single_track_seed<T>(own: &str, shared: impl Fn(&T) -> SingleTrackFields) -> T
+where
+    T: DeserializeOwned,
+{
+    let json =
+        format!(r#"{{{own}, "steer_range": 0.5, "speed_range": [0.0, 30.0], "backend": "euler"}}"#);
+    let p: T = serde_json::from_str(&json).unwrap_or_else(|e| panic!("{json}: {e}"));
+    let ([steer, speed, accel], interval, delta_t, backend) = shared(&p);
+    assert_eq!(backend, SingleTrackBackend::Euler);
+    assert_eq!(steer, RangeSpec::Scalar(0.5));
+    assert_eq!(speed, RangeSpec::Pair(0.0, 30.0));
+    assert_eq!(
+        (accel, interval, delta_t),
+        (RangeSpec::Unbounded, 100, None)
+    );
+    assert!(serde_json::from_str::<T>(r#"{"lf": 1.0, "wheelbase": 2.0}"#).is_err());
+    p
 }
 
 #[cfg(test)]

@@ -11,9 +11,14 @@
 //!   transition with its end state changed is rejected by the check of the changed quantity;
 //! - [`assert_frames_must_increase`]: a repeated frame is an error, not a verdict;
 //! - [`assert_report_over_gaps`]: the report of a trajectory with uneven intervals, and of the
-//!   same with one state spoiled.
+//!   same with one state spoiled;
+//! - [`legal_transition_tests!`](crate::legal_transition_tests): these as a model's tests of
+//!   its legal transition, with its cases.
 
-use kinetics2d_state::{PhysicsModel, State, Trajectory};
+use kinetics2d_state::{PhysicsModel, Trajectory};
+/// The types [`legal_transition_tests!`](crate::legal_transition_tests) names.
+#[doc(hidden)]
+pub use kinetics2d_state::{State, VehicleAction};
 use kinetics2d_verify::{Check, Decision, Verifier, bounds_only, report, transition_interval};
 
 use crate::Rng;
@@ -105,6 +110,16 @@ pub fn random_interval(rng: &mut Rng, max: u32) -> u32 {
     match rng.below(4) {
         0 => rng.pick(&[100, 33, 9, 50, 4, 1]),
         _ => 1 + rng.below(max),
+    }
+}
+
+/// A random acceleration command for a model whose accel range has the ends `(lo, hi)` (m/s²):
+/// one time in eight 0, otherwise uniform in `[1.5 lo − 1, 1.5 hi + 1]` (often beyond the range,
+/// so that the clip is exercised).
+pub fn random_accel(rng: &mut Rng, (lo, hi): (f64, f64)) -> f64 {
+    match rng.below(8) {
+        0 => 0.0,
+        _ => rng.uniform(lo * 1.5 - 1.0, hi * 1.5 + 1.0),
     }
 }
 
@@ -248,4 +263,90 @@ where
         "{first:?}"
     );
     states
+}
+
+/// Declares the test `own_trajectories_are_accepted`: for each case given (`#[case::name(ranges)]`,
+/// of the type `$ranges`) and each backend of `backends` (of the type `$backend`), the model
+/// `model(ranges, backend)` passes [`assert_own_trajectories_accepted`] with `count`
+/// trajectories of `steps` steps seeded by `seed`. The docs given go to the test. A macro, as
+/// rstest's cases and values are attributes of the test function; the caller depends on rstest.
+#[macro_export]
+macro_rules! own_trajectories_test {
+    (
+        $(#[$doc:meta])*
+        cases: $ranges:ty { $(#[case $($case:tt)*])+ }
+        backends: $backend:ty = [$($value:expr),+ $(,)?];
+        model: $model:expr;
+        count: $count:expr, steps: $steps:expr, seed: $seed:expr;
+    ) => {
+        $(#[$doc])*
+        #[::rstest::rstest]
+        $(#[case $($case)*])+
+        fn own_trajectories_are_accepted(
+            #[case] ranges: $ranges,
+            #[values($($value),+)] backend: $backend,
+        ) {
+            let model = ($model)(ranges, backend);
+            $crate::verify::assert_own_trajectories_accepted(&model, $count, $steps, $seed);
+        }
+    };
+}
+
+/// Declares a model's tests of its legal transition (the model's step from the origin at
+/// 10 m/s under `action`, [`legal_at_10_m_s`]):
+/// - `$reproduced` (the name given): [`assert_reproduced`] by `action` within `tol`;
+/// - `rejects`: one rstest case per `#[case::name(spoil, check)]` given,
+///   [`assert_spoiled_rejected`] (the end state changed by `spoil: fn(&mut State)` is rejected
+///   by `check`, of the type `$check`);
+/// - `rejects_frame_that_does_not_increase`: [`assert_frames_must_increase`];
+/// - `report_over_a_trajectory_with_gaps`: [`assert_report_over_gaps`] from 12 m/s (frame 0,
+///   the origin, heading 0) under a = −2 m/s², δ = 0.1 rad over 100, 250, 40, 100 and 33 ms,
+///   the state after step `spoiled` changed by `spoil`, rejected by `rejected_by`.
+///
+/// `model` is an expression evaluated afresh in each test. A macro, as rstest's cases are
+/// attributes of the test function; the caller depends on rstest.
+#[macro_export]
+macro_rules! legal_transition_tests {
+    (
+        model: $model:expr,
+        action: $action:expr;
+        $reproduced:ident within $tol:expr;
+        rejects: $check:ty { $(#[case $($case:tt)*])+ }
+        gaps: $spoiled:expr, $spoil:expr, $rejected_by:expr;
+    ) => {
+        #[test]
+        fn $reproduced() {
+            let (m, last, next) = $crate::verify::legal_at_10_m_s($model, $action);
+            $crate::verify::assert_reproduced(&m, &next, &last, $action, $tol);
+        }
+
+        /// The legal transition with its end state changed: rejected by that quantity's check.
+        #[::rstest::rstest]
+        $(#[case $($case)*])+
+        fn rejects(#[case] spoil: fn(&mut $crate::verify::State), #[case] check: $check) {
+            let (m, last, next) = $crate::verify::legal_at_10_m_s($model, $action);
+            $crate::verify::assert_spoiled_rejected(&m, &last, &next, spoil, check);
+        }
+
+        #[test]
+        fn rejects_frame_that_does_not_increase() {
+            let (m, last, next) = $crate::verify::legal_at_10_m_s($model, $action);
+            $crate::verify::assert_frames_must_increase(&m, &last, &next);
+        }
+
+        #[test]
+        fn report_over_a_trajectory_with_gaps() {
+            let action = $crate::verify::VehicleAction::new(-2.0, 0.1);
+            let steps = [100, 250, 40, 100, 33].map(|i| (action, i));
+            let start = $crate::verify::State::new(0, 0.0, 0.0, 0.0, 12.0);
+            $crate::verify::assert_report_over_gaps(
+                &$model,
+                start,
+                &steps,
+                $spoiled,
+                $spoil,
+                $rejected_by,
+            );
+        }
+    };
 }
