@@ -82,14 +82,10 @@ kinetics2d_testkit::parallel_pinned_test! {
 kinetics2d_testkit::own_trajectories_test! {
     /// The model's own trajectories (20 of 20 steps per case, from rolling wheels, then carrying
     /// yaw rate, slip angle and wheel speeds) are accepted whole.
-    cases: [RangeSpec; 3] {
+    cases: {
         #[case::fast([RangeSpec::Scalar(1.066), RangeSpec::Pair(0.0, 45.0), RangeSpec::Scalar(11.5)])]
         #[case::slow_and_soft([RangeSpec::Pair(-0.5, 0.5), RangeSpec::Pair(0.0, 20.0), RangeSpec::Pair(-8.0, 3.0)])]
     }
-    backends: SingleTrackBackend = [SingleTrackBackend::Rk4, SingleTrackBackend::Euler];
-    model: |ranges, backend| {
-        let p = SingleTrackDriftParams::bmw_320i();
-        single_track::<SingleTrackDrift>(p, ranges, backend, None)
-    };
+    single_track: SingleTrackDrift = SingleTrackDriftParams::bmw_320i();
     count: 20, steps: 20, seed: 0x5EED_0017;
 }

@@ -4,7 +4,7 @@
 use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_dynamics::{SingleTrackDynamics, SingleTrackDynamicsParams};
 use kinetics2d_state::{Error, PhysicsModel, RangeSpec, State, VehicleAction};
-use kinetics2d_testkit::{data, reference};
+use kinetics2d_testkit::properties::assert_strict_refuses_what_lenient_drops;
 use rstest::rstest;
 
 #[rstest]
@@ -28,17 +28,7 @@ fn strict_constructor_and_inputs() {
         speed_range: RangeSpec::Scalar(-1.0),
         ..Default::default()
     };
-    assert_eq!(
-        SingleTrackDynamics::new(params).unwrap().limits().speed,
-        None
-    );
-    assert!(matches!(
-        SingleTrackDynamics::new_strict(params),
-        Err(Error::InvalidRange {
-            field: "speed_range",
-            ..
-        })
-    ));
+    assert_strict_refuses_what_lenient_drops::<SingleTrackDynamics>(params, "speed_range");
     let m = SingleTrackDynamics::new(SingleTrackDynamicsParams::default()).unwrap();
     let bad = State::new(0, 0.0, 0.0, 0.0, 1.0).with_slip_angle(f64::NAN);
     assert!(matches!(
@@ -72,24 +62,19 @@ fn tactics2d_defaults() {
     assert_eq!(p.steer_range, RangeSpec::Unbounded);
 }
 
-#[rstest]
-#[case::ford_escort(1)]
-#[case::bmw_320i(2)]
-#[case::vw_vanagon(3)]
-fn commonroad_presets_match_params_vehicles(#[case] id: u8) {
-    // The ranges, the strict constructor and no preset 0 or 4 in the kit's check.
-    let (v, p) = reference::assert_commonroad_preset::<SingleTrackDynamics>(
-        data!("commonroad_params_vehicles.json"),
-        id,
-        SingleTrackDynamicsParams::commonroad_vehicle,
-        |p| [p.steer_range, p.speed_range, p.accel_range],
-    );
-    let cr = v.params;
-    assert_eq!((p.lf, p.lr, p.mass, p.i_z), (cr.a, cr.b, cr.m, cr.i_z));
-    assert_eq!(p.mass_height, cr.h_s);
-    assert_eq!(p.mu, v.derived.mu);
-    assert_eq!((p.cf, p.cr), (v.derived.c_s, v.derived.c_s));
-}
+// The ranges, the strict constructor and no preset 0 or 4 in the kit's check; the masses,
+// inertia and tire values here.
+kinetics2d_testkit::commonroad_presets_test!(
+    SingleTrackDynamics,
+    SingleTrackDynamicsParams,
+    |v, p| {
+        let cr = v.params;
+        assert_eq!((p.lf, p.lr, p.mass, p.i_z), (cr.a, cr.b, cr.m, cr.i_z));
+        assert_eq!(p.mass_height, cr.h_s);
+        assert_eq!(p.mu, v.derived.mu);
+        assert_eq!((p.cf, p.cr), (v.derived.c_s, v.derived.c_s));
+    }
+);
 
 /// Any finite input gives a finite output or a typed error (`Error::Overflow` when the
 /// magnitudes are too large for f64), never NaN and never a panic.

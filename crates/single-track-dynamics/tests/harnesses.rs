@@ -8,7 +8,8 @@ use kinetics2d_single_track_dynamics::{
     RangeSpec, SingleTrackBackend, SingleTrackDynamics, SingleTrackDynamicsParams, State,
     VehicleAction,
 };
-use kinetics2d_testkit::models::{batch_case, single_track};
+use kinetics2d_testkit::batch::{single_track_speed_accel, start_within_100_m};
+use kinetics2d_testkit::models::batch_case;
 use kinetics2d_testkit::{Rng, batch};
 use rstest::rstest;
 
@@ -16,22 +17,13 @@ use rstest::rstest;
 /// pace, standing and out-of-range starts; every ninth spins (a yaw rate of hundreds of rad/s,
 /// angle increments too large for the rotor: the fast kernel takes the full sines and cosines).
 fn agent(i: usize, rng: &mut Rng) -> (State, VehicleAction) {
-    let (speed, accel) = match i % 7 {
-        0 => (rng.uniform(3.0, 30.0), rng.uniform(-3.0, 3.0)),
-        1 => (rng.uniform(0.0, 0.5), rng.uniform(-12.0, -1.0)),
-        2 => (rng.uniform(29.0, 30.0), rng.uniform(1.0, 12.0)),
-        3 => (rng.uniform(-14.0, 0.0), rng.uniform(-5.0, 5.0)),
-        4 => (rng.uniform(0.05, 2.5), rng.uniform(-1.0, 1.0)),
-        5 => (0.0, if rng.chance(0.5) { 0.0 } else { -4.0 }),
-        _ => (rng.uniform(-40.0, 60.0), rng.uniform(-20.0, 20.0)),
-    };
+    let (speed, accel) = single_track_speed_accel(i, rng, 3.0, true);
     let yaw = if i % 9 == 8 {
         rng.uniform(150.0, 400.0).copysign(rng.uniform(-1.0, 1.0))
     } else {
         rng.uniform(-1.0, 1.0)
     };
-    let (x, y) = (rng.uniform(-100.0, 100.0), rng.uniform(-100.0, 100.0));
-    let start = State::new(0, x, y, rng.uniform(-20.0, 20.0), speed)
+    let start = start_within_100_m(rng, speed)
         .with_yaw_rate(yaw)
         .with_slip_angle(rng.uniform(-0.2, 0.2));
     (start, VehicleAction::new(accel, rng.uniform(-1.2, 1.2)))
@@ -97,23 +89,18 @@ fn pinned_run() -> kinetics2d_testkit::parallel::Run<6> {
 
 kinetics2d_testkit::parallel_pinned_test! {
     /// Steer ±0.5 rad, speed [−5, 30] m/s, the default parameters otherwise.
-    backends: SingleTrackBackend = [SingleTrackBackend::Rk4, SingleTrackBackend::Euler];
-    model: kinetics2d_testkit::models::parallel_case::<SingleTrackDynamics>;
+    single_track: SingleTrackDynamics;
     run: pinned_run();
 }
 
 kinetics2d_testkit::own_trajectories_test! {
     /// The model's own trajectories (40 of 25 steps per case, starting without and carrying a yaw
     /// rate and slip angle) are accepted whole.
-    cases: [RangeSpec; 3] {
+    cases: {
         #[case::forward([RangeSpec::Pair(-0.6, 0.6), RangeSpec::Pair(0.0, 45.0), RangeSpec::Pair(-8.0, 3.0)])]
         #[case::reversing_min_accel([RangeSpec::Pair(-0.6, 0.6), RangeSpec::Pair(-5.0, 30.0), RangeSpec::Pair(1.0, 3.0)])]
         #[case::unbounded([RangeSpec::Pair(-0.6, 0.6), RangeSpec::Unbounded, RangeSpec::Unbounded])]
     }
-    backends: SingleTrackBackend = [SingleTrackBackend::Rk4, SingleTrackBackend::Euler];
-    model: |ranges, backend| {
-        let p = SingleTrackDynamicsParams::bmw_320i();
-        single_track::<SingleTrackDynamics>(p, ranges, backend, None)
-    };
+    single_track: SingleTrackDynamics = SingleTrackDynamicsParams::bmw_320i();
     count: 40, steps: 25, seed: 0x5EED_0016;
 }

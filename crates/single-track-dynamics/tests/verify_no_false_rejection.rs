@@ -10,7 +10,9 @@ use kinetics2d_testkit::Rng;
 use kinetics2d_testkit::limits::ends;
 use kinetics2d_testkit::models::{BACKENDS, single_track};
 use kinetics2d_testkit::noise::{Cases, Draw, assert_noisy_own_transitions_accepted};
-use kinetics2d_testkit::verify::{random_accel, random_delta_t, random_interval, start_at};
+use kinetics2d_testkit::verify::{
+    random_accel, random_delta_t, random_interval, random_speed, start_at,
+};
 
 /// The BMW 320i, steer ±0.6 rad, a speed range of three and an accel range of three, a
 /// random sub-step of up to 40 ms, RK4 or Euler.
@@ -29,13 +31,16 @@ fn model(rng: &mut Rng) -> SingleTrackDynamics {
 
 fn draw(rng: &mut Rng, m: &SingleTrackDynamics) -> Draw<VehicleAction> {
     let interval = random_interval(rng, 300);
-    let (v_lo, v_hi) = ends(m.limits().speed, (-5.0, 45.0));
-    let v0 = match rng.below(8) {
-        0 => 0.0,
-        1 => v_hi,
-        2 => rng.uniform(0.0, 1.5).clamp(v_lo, v_hi),
-        _ => rng.uniform(v_lo, v_hi),
-    };
+    // At rest, the top speed or below 1.5 m/s (three times in eight), or any.
+    let v0 = random_speed(
+        rng,
+        ends(m.limits().speed, (-5.0, 45.0)),
+        [
+            |_, _, _| 0.0,
+            |_, _, hi| hi,
+            |rng, lo, hi| rng.uniform(0.0, 1.5).clamp(lo, hi),
+        ],
+    );
     let a = random_accel(rng, ends(m.limits().accel, (-15.0, 15.0)));
     let mut start = start_at(rng, &[0, 1_000, -40], v0);
     if rng.chance(0.5) {

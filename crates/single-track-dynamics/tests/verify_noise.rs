@@ -25,6 +25,7 @@ use kinetics2d_testkit::noise::{
     assert_noisy_own_transitions_accepted, assert_tighter_never_accepts_more, beyond, count_of,
     level, nudge_pose, perturb, start,
 };
+use kinetics2d_testkit::verify::random_speed;
 use kinetics2d_verify::heading_change;
 
 /// Noise levels: none, and position / heading / speed (yaw rate, slip) of 1 cm to 50 cm.
@@ -66,13 +67,16 @@ fn model(rng: &mut Rng) -> SingleTrackDynamics {
 /// and 400 ms or 1 to 400 ms.
 fn draw(rng: &mut Rng, m: &SingleTrackDynamics) -> Draw<VehicleAction> {
     let carried = rng.chance(0.5);
-    let (v_lo, v_hi) = ends(m.limits().speed, (-5.0, 40.0));
-    let speed = match rng.below(8) {
-        0 => v_lo,
-        1 => v_hi,
-        2 => rng.uniform(0.0, 2.0).clamp(v_lo, v_hi),
-        _ => rng.uniform(v_lo, v_hi),
-    };
+    // On either end or below 2 m/s (three times in eight), or any.
+    let speed = random_speed(
+        rng,
+        ends(m.limits().speed, (-5.0, 40.0)),
+        [
+            |_, lo, _| lo,
+            |_, _, hi| hi,
+            |rng, lo, hi| rng.uniform(0.0, 2.0).clamp(lo, hi),
+        ],
+    );
     let mut start = start(rng, 0, speed);
     if carried {
         start = start

@@ -4,7 +4,7 @@
 use kinetics2d_integrate::SingleTrackBackend;
 use kinetics2d_single_track_kinematics::{SingleTrackKinematics, SingleTrackKinematicsParams};
 use kinetics2d_state::{Error, PhysicsModel, RangeSpec, State, VehicleAction};
-use kinetics2d_testkit::{data, reference};
+use kinetics2d_testkit::properties::assert_strict_refuses_what_lenient_drops;
 use rstest::rstest;
 
 #[rstest]
@@ -30,17 +30,7 @@ fn strict_constructor_refuses_what_lenient_drops() {
         steer_range: RangeSpec::Pair(0.5, -0.5),
         ..Default::default()
     };
-    assert_eq!(
-        SingleTrackKinematics::new(params).unwrap().limits().steer,
-        None
-    );
-    assert!(matches!(
-        SingleTrackKinematics::new_strict(params),
-        Err(Error::InvalidRange {
-            field: "steer_range",
-            ..
-        })
-    ));
+    assert_strict_refuses_what_lenient_drops::<SingleTrackKinematics>(params, "steer_range");
     let scalar = SingleTrackKinematicsParams {
         accel_range: RangeSpec::Scalar(3.0),
         ..Default::default()
@@ -115,20 +105,15 @@ fn tactics2d_defaults() {
     assert!((p.wheel_base() - 2.8).abs() < 1e-15);
 }
 
-#[rstest]
-#[case::ford_escort(1)]
-#[case::bmw_320i(2)]
-#[case::vw_vanagon(3)]
-fn commonroad_presets_match_params_vehicles(#[case] id: u8) {
-    // The ranges, the strict constructor and no preset 0 or 4 in the kit's check.
-    let (v, p) = reference::assert_commonroad_preset::<SingleTrackKinematics>(
-        data!("commonroad_params_vehicles.json"),
-        id,
-        SingleTrackKinematicsParams::commonroad_vehicle,
-        |p| [p.steer_range, p.speed_range, p.accel_range],
-    );
-    assert_eq!((p.lf, p.lr), (v.params.a, v.params.b));
-}
+// The ranges, the strict constructor and no preset 0 or 4 in the kit's check; the axle
+// distances here.
+kinetics2d_testkit::commonroad_presets_test!(
+    SingleTrackKinematics,
+    SingleTrackKinematicsParams,
+    |v, p| {
+        assert_eq!((p.lf, p.lr), (v.params.a, v.params.b));
+    }
+);
 
 /// Any finite input gives a finite output or a typed error (`Error::Overflow` when the
 /// magnitudes are too large for f64), never NaN and never a panic.

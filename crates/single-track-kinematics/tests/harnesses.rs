@@ -8,6 +8,7 @@ use kinetics2d_single_track_kinematics::{
     RangeSpec, SingleTrackBackend, SingleTrackKinematics, SingleTrackKinematicsParams, State,
     VehicleAction,
 };
+use kinetics2d_testkit::batch::{single_track_speed_accel, start_within_100_m};
 use kinetics2d_testkit::models::{batch_case, single_track};
 use kinetics2d_testkit::{Rng, batch};
 use rstest::rstest;
@@ -15,16 +16,8 @@ use rstest::rstest;
 /// The kinematic agents: cruising, braking to a stop, riding the top speed, reversing,
 /// standing, low-speed and out-of-range starts.
 fn agent(i: usize, rng: &mut Rng) -> (State, VehicleAction) {
-    let (speed, accel) = match i % 6 {
-        0 => (rng.uniform(0.0, 30.0), rng.uniform(-3.0, 3.0)),
-        1 => (rng.uniform(0.0, 0.5), rng.uniform(-12.0, -1.0)),
-        2 => (rng.uniform(29.0, 30.0), rng.uniform(1.0, 12.0)),
-        3 => (rng.uniform(-14.0, 0.0), rng.uniform(-5.0, 5.0)),
-        4 => (0.0, if rng.chance(0.5) { 0.0 } else { -4.0 }),
-        _ => (rng.uniform(-40.0, 60.0), rng.uniform(-20.0, 20.0)),
-    };
-    let (x, y) = (rng.uniform(-100.0, 100.0), rng.uniform(-100.0, 100.0));
-    let start = State::new(0, x, y, rng.uniform(-20.0, 20.0), speed);
+    let (speed, accel) = single_track_speed_accel(i, rng, 0.0, false);
+    let start = start_within_100_m(rng, speed);
     (start, VehicleAction::new(accel, rng.uniform(-1.2, 1.2)))
 }
 
@@ -113,22 +106,17 @@ fn pinned_run() -> kinetics2d_testkit::parallel::Run<4> {
 
 kinetics2d_testkit::parallel_pinned_test! {
     /// Steer ±0.5 rad, speed [−5, 30] m/s, the default lf = lr = 1.4 m.
-    backends: SingleTrackBackend = [SingleTrackBackend::Rk4, SingleTrackBackend::Euler];
-    model: kinetics2d_testkit::models::parallel_case::<SingleTrackKinematics>;
+    single_track: SingleTrackKinematics;
     run: pinned_run();
 }
 
 kinetics2d_testkit::own_trajectories_test! {
     /// The model's own trajectories (40 of 25 steps per case) are accepted whole.
-    cases: [RangeSpec; 3] {
+    cases: {
         #[case::reference([RangeSpec::Pair(-0.5, 0.5), RangeSpec::Pair(0.0, 30.0), RangeSpec::Pair(-8.0, 3.0)])]
         #[case::reversing_min_accel([RangeSpec::Pair(-1.066, 1.066), RangeSpec::Pair(-13.9, 50.8), RangeSpec::Pair(1.0, 3.0)])]
         #[case::unbounded([RangeSpec::Unbounded; 3])]
     }
-    backends: SingleTrackBackend = [SingleTrackBackend::Rk4, SingleTrackBackend::Euler];
-    model: |ranges, backend| {
-        let p = SingleTrackKinematicsParams::bmw_320i();
-        single_track::<SingleTrackKinematics>(p, ranges, backend, None)
-    };
+    single_track: SingleTrackKinematics = SingleTrackKinematicsParams::bmw_320i();
     count: 40, steps: 25, seed: 0x5EED_0015;
 }

@@ -11,7 +11,9 @@ use kinetics2d_testkit::Rng;
 use kinetics2d_testkit::limits::ends;
 use kinetics2d_testkit::models::{BACKENDS, pick_ranges, single_track};
 use kinetics2d_testkit::noise::{Cases, Draw, assert_noisy_own_transitions_accepted};
-use kinetics2d_testkit::verify::{random_accel, random_delta_t, random_interval, start_at};
+use kinetics2d_testkit::verify::{
+    random_accel, random_delta_t, random_interval, random_speed, start_at,
+};
 
 /// The steer, speed and accel ranges the random models draw from.
 const RANGES: [&[RangeSpec]; 3] = [
@@ -39,13 +41,12 @@ fn model(rng: &mut Rng) -> SingleTrackKinematics {
 
 fn draw(rng: &mut Rng, m: &SingleTrackKinematics) -> Draw<VehicleAction> {
     let interval = random_interval(rng, 400);
-    let (v_lo, v_hi) = ends(m.limits().speed, (-20.0, 50.0));
-    let v0 = match rng.below(8) {
-        0 => 0.0,
-        1 => v_hi,
-        2 => v_lo,
-        _ => rng.uniform(v_lo, v_hi),
-    };
+    // At rest or on either end (three times in eight), or any.
+    let v0 = random_speed(
+        rng,
+        ends(m.limits().speed, (-20.0, 50.0)),
+        [|_, _, _| 0.0, |_, _, hi| hi, |_, lo, _| lo],
+    );
     let a = random_accel(rng, ends(m.limits().accel, (-15.0, 15.0)));
     let d = match rng.below(8) {
         0 => 0.0,

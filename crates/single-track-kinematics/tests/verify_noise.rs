@@ -20,6 +20,7 @@ use kinetics2d_testkit::noise::{
     assert_three_kinds_rejected, assert_tighter_never_accepts_more, beyond, interval, nudge_pose,
     perturb, start,
 };
+use kinetics2d_testkit::verify::random_speed;
 
 /// The steer, speed and accel ranges the random models draw from.
 const RANGES: [&[RangeSpec]; 3] = [
@@ -50,13 +51,16 @@ fn model(rng: &mut Rng) -> SingleTrackKinematics {
 /// A random state of `m` (speed inside the range, its limits included) and an action that often
 /// goes beyond the ranges, over a random interval.
 fn draw(rng: &mut Rng, m: &SingleTrackKinematics) -> Draw<VehicleAction> {
-    let (v_lo, v_hi) = ends(m.limits().speed, (-10.0, 40.0));
-    let speed = match rng.below(8) {
-        0 => v_lo,
-        1 => v_hi,
-        2 => 0.0_f64.clamp(v_lo, v_hi),
-        _ => rng.uniform(v_lo, v_hi),
-    };
+    // On either end or at rest where the range allows (three times in eight), or any.
+    let speed = random_speed(
+        rng,
+        ends(m.limits().speed, (-10.0, 40.0)),
+        [
+            |_, lo, _| lo,
+            |_, _, hi| hi,
+            |_, lo, hi| 0.0_f64.clamp(lo, hi),
+        ],
+    );
     let frame = rng.pick(&[0, 40_000, -1_000]);
     let start = start(rng, frame, speed);
     let (a_lo, a_hi) = ends(m.limits().accel, (-12.0, 12.0));

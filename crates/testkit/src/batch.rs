@@ -9,6 +9,8 @@
 //!   refused with the typed error naming agent and column, every column left unchanged; an
 //!   empty batch is a no-op.
 //! - [`assert_refused`], [`assert_error_is_scalars`]: one named case of the two above.
+//! - [`single_track_speed_accel`], [`start_within_100_m`]: the single-track agents the batch
+//!   cases draw.
 
 use kinetics2d_integrate::{ActionColumns, Batch, BatchStep, LANES};
 use kinetics2d_state::{Compact, Error, State};
@@ -21,6 +23,40 @@ pub const STEPS: usize = 3;
 
 /// The batch sizes of [`assert_matches_scalar`].
 pub const SIZES: [usize; 4] = [1, LANES - 1, LANES, 3 * LANES + 8];
+
+/// The speed (m/s) and acceleration command (m/s²) of single-track batch agent `i`, which
+/// cycles through: cruising (speed uniform in `[cruise_from, 30)`, accel in `[−3, 3)`), braking
+/// to a stop (`[0, 0.5)`, `[−12, −1)`), riding the top speed (`[29, 30)`, `[1, 12)`), reversing
+/// (`[−14, 0)`, `[−5, 5)`), with `walking` walking pace (`[0.05, 2.5)`, `[−1, 1)`), standing
+/// (0, accel 0 or −4 one time in two each) and out of range (`[−40, 60)`, `[−20, 20)`); the
+/// speed drawn first.
+pub fn single_track_speed_accel(
+    i: usize,
+    rng: &mut Rng,
+    cruise_from: f64,
+    walking: bool,
+) -> (f64, f64) {
+    let kind = if walking {
+        i % 7
+    } else {
+        [0, 1, 2, 3, 5, 6][i % 6]
+    };
+    match kind {
+        0 => (rng.uniform(cruise_from, 30.0), rng.uniform(-3.0, 3.0)),
+        1 => (rng.uniform(0.0, 0.5), rng.uniform(-12.0, -1.0)),
+        2 => (rng.uniform(29.0, 30.0), rng.uniform(1.0, 12.0)),
+        3 => (rng.uniform(-14.0, 0.0), rng.uniform(-5.0, 5.0)),
+        4 => (rng.uniform(0.05, 2.5), rng.uniform(-1.0, 1.0)),
+        5 => (0.0, if rng.chance(0.5) { 0.0 } else { -4.0 }),
+        _ => (rng.uniform(-40.0, 60.0), rng.uniform(-20.0, 20.0)),
+    }
+}
+
+/// A start at `speed`: frame 0, `x` then `y` uniform within 100 m, heading within ±20 rad.
+pub fn start_within_100_m(rng: &mut Rng, speed: f64) -> State {
+    let (x, y) = (rng.uniform(-100.0, 100.0), rng.uniform(-100.0, 100.0));
+    State::new(0, x, y, rng.uniform(-20.0, 20.0), speed)
+}
 
 /// `n` agents drawn by `agent(i, rng)` from a fixed seed.
 pub fn agents<A>(n: usize, agent: impl Fn(usize, &mut Rng) -> A) -> Vec<A> {

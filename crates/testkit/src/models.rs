@@ -4,8 +4,13 @@
 //! drawn from lists ([`random_single_track`], [`pick_ranges`]), and the bounded ranges of the
 //! tighter-never-accepts-more cases ([`bounded`]).
 
-use kinetics2d_integrate::{SingleTrackBackend, SingleTrackParams};
-use kinetics2d_state::{PhysicsModel, RangeSpec};
+/// The types the kit's macros name for a single-track model.
+#[doc(hidden)]
+pub use kinetics2d_integrate::SingleTrackBackend;
+use kinetics2d_integrate::SingleTrackParams;
+use kinetics2d_state::PhysicsModel;
+#[doc(hidden)]
+pub use kinetics2d_state::RangeSpec;
 
 use crate::Rng;
 

@@ -160,10 +160,27 @@ macro_rules! assert_parallel_pinned {
 /// Declares the test `parallel_equals_serial_on_any_thread_count_and_is_pinned` (with the
 /// calling crate's `parallel` feature), one case per backend of `backends` (of the type
 /// `$backend`): [`assert_parallel_pinned!`](crate::assert_parallel_pinned) of the model
-/// `model(backend)` on `run` against `tests/data/pinned/parallel_{backend}.txt`. The docs
-/// given go to the test. A macro, as rstest's values are an attribute of the test function.
+/// `model(backend)` on `run` against `tests/data/pinned/parallel_{backend}.txt`; for a
+/// single-track model (`single_track: Model;`) both backends and
+/// [`parallel_case`](crate::models::parallel_case). The docs given go to the test. A macro, as rstest's values are an attribute of the test function.
 #[macro_export]
 macro_rules! parallel_pinned_test {
+    // A single-track model: both backends, the model `parallel_case::<$model>`.
+    (
+        $(#[$doc:meta])*
+        single_track: $model:ty;
+        run: $run:expr;
+    ) => {
+        $crate::parallel_pinned_test! {
+            $(#[$doc])*
+            backends: $crate::models::SingleTrackBackend = [
+                $crate::models::SingleTrackBackend::Rk4,
+                $crate::models::SingleTrackBackend::Euler,
+            ];
+            model: $crate::models::parallel_case::<$model>;
+            run: $run;
+        }
+    };
     (
         $(#[$doc:meta])*
         backends: $backend:ty = [$($value:expr),+ $(,)?];

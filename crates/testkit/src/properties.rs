@@ -47,6 +47,29 @@ pub fn range(lo: f64, hi: f64) -> impl Strategy<Value = RangeSpec> {
     ]
 }
 
+/// `params`, whose range `field` (`"steer_range"`, `"speed_range"` or `"accel_range"`) the
+/// lenient rule drops: the lenient constructor builds the model without that limit, the strict
+/// one refuses with [`Error::InvalidRange`] naming `field`.
+pub fn assert_strict_refuses_what_lenient_drops<M>(params: M::Params, field: &str)
+where
+    M: PhysicsModel,
+    M::Params: Clone,
+{
+    let lenient = M::new(params.clone()).unwrap_or_else(|e| panic!("{field}: {e}"));
+    let limits = lenient.limits();
+    let dropped = match field {
+        "steer_range" => limits.steer,
+        "speed_range" => limits.speed,
+        "accel_range" => limits.accel,
+        _ => panic!("no range {field}"),
+    };
+    assert_eq!(dropped, None, "{field}");
+    match M::new_strict(params) {
+        Err(Error::InvalidRange { field: f, .. }) if f == field => {}
+        other => panic!("{field}: the strict constructor gave {:?}", other.err()),
+    }
+}
+
 /// [`assert_finite_or_overflow`] on the model of the default parameters.
 pub fn assert_default_finite_or_overflow<M>(cases: u32)
 where

@@ -430,3 +430,28 @@ where
     assert!(preset(0).is_none() && preset(4).is_none());
     (v, p)
 }
+
+/// Declares the test `commonroad_presets_match_params_vehicles` of a single-track model: for
+/// the Ford Escort (1), the BMW 320i (2) and the VW Vanagon (3) of the calling crate's
+/// `tests/data/commonroad_params_vehicles.json`, [`assert_commonroad_preset`] of the model
+/// `$model` and its params' `commonroad_vehicle` (the ranges, the strict constructor, no preset
+/// 0 or 4), then `check` with the vehicle and the preset bound to the names given. A macro, as
+/// the cases are rstest attributes and the path is the caller's.
+#[macro_export]
+macro_rules! commonroad_presets_test {
+    ($model:ty, $params:ty, |$vehicle:ident, $preset:ident| $check:block) => {
+        #[::rstest::rstest]
+        #[case::ford_escort(1)]
+        #[case::bmw_320i(2)]
+        #[case::vw_vanagon(3)]
+        fn commonroad_presets_match_params_vehicles(#[case] id: u8) {
+            let ($vehicle, $preset) = $crate::reference::assert_commonroad_preset::<$model>(
+                $crate::data!("commonroad_params_vehicles.json"),
+                id,
+                <$params>::commonroad_vehicle,
+                |p| [p.steer_range, p.speed_range, p.accel_range],
+            );
+            $check
+        }
+    };
+}

@@ -113,6 +113,20 @@ pub fn random_interval(rng: &mut Rng, max: u32) -> u32 {
     }
 }
 
+/// A speed of a range with the ends `(lo, hi)`, m/s: one time in eight each the speed
+/// `special[k](rng, lo, hi)` (drawn only when picked: rest, an end, a low speed), otherwise
+/// uniform in the range.
+pub fn random_speed(
+    rng: &mut Rng,
+    (lo, hi): (f64, f64),
+    special: [fn(&mut Rng, f64, f64) -> f64; 3],
+) -> f64 {
+    match rng.below(8) {
+        k @ 0..=2 => special[k as usize](rng, lo, hi),
+        _ => rng.uniform(lo, hi),
+    }
+}
+
 /// A random acceleration command for a model whose accel range has the ends `(lo, hi)` (m/s²):
 /// one time in eight 0, otherwise uniform in `[1.5 lo − 1, 1.5 hi + 1]` (often beyond the range,
 /// so that the clip is exercised).
@@ -268,10 +282,33 @@ where
 /// Declares the test `own_trajectories_are_accepted`: for each case given (`#[case::name(ranges)]`,
 /// of the type `$ranges`) and each backend of `backends` (of the type `$backend`), the model
 /// `model(ranges, backend)` passes [`assert_own_trajectories_accepted`] with `count`
-/// trajectories of `steps` steps seeded by `seed`. The docs given go to the test. A macro, as
+/// trajectories of `steps` steps seeded by `seed`; for a single-track model
+/// (`cases: { .. } single_track: Model = params;`) both backends and
+/// [`single_track`](crate::models::single_track) of `params` with the case's ranges. The docs
+/// given go to the test. A macro, as
 /// rstest's cases and values are attributes of the test function; the caller depends on rstest.
 #[macro_export]
 macro_rules! own_trajectories_test {
+    // A single-track model: both backends, the model of `params` with the case's ranges.
+    (
+        $(#[$doc:meta])*
+        cases: { $(#[case $($case:tt)*])+ }
+        single_track: $model:ty = $params:expr;
+        count: $count:expr, steps: $steps:expr, seed: $seed:expr;
+    ) => {
+        $crate::own_trajectories_test! {
+            $(#[$doc])*
+            cases: [$crate::models::RangeSpec; 3] { $(#[case $($case)*])+ }
+            backends: $crate::models::SingleTrackBackend = [
+                $crate::models::SingleTrackBackend::Rk4,
+                $crate::models::SingleTrackBackend::Euler,
+            ];
+            model: |ranges, backend| {
+                $crate::models::single_track::<$model>($params, ranges, backend, None)
+            };
+            count: $count, steps: $steps, seed: $seed;
+        }
+    };
     (
         $(#[$doc:meta])*
         cases: $ranges:ty { $(#[case $($case:tt)*])+ }
