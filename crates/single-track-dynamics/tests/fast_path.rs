@@ -118,19 +118,13 @@ fn vehicle() -> impl Strategy<Value = SingleTrackDynamicsParams> {
     ]
 }
 
-/// The step and the reference step from `state`: the largest difference of the position
-/// (relative to `max(|x|, |y|, 1)`), the heading, the yaw rate and the slip angle (relative to
-/// `max(|·|, 1)`), after checking that the action and the speed are equal bit for bit.
-fn difference(
-    model: &SingleTrackDynamics,
-    state: &State,
-    action: VehicleAction,
-    interval: u32,
-) -> f64 {
-    let (p, q) = against_reference(
-        model.step(state, action, Some(interval)),
-        model.step_reference(state, action, Some(interval)),
-    );
+/// The step and the reference step from `state` ([`against_reference`]: equal actions): the
+/// largest difference of the position (relative to `max(|x|, |y|, 1)`), the heading, the yaw
+/// rate and the slip angle (relative to `max(|·|, 1)`), after checking that the speed is equal
+/// bit for bit.
+fn difference(model: &SingleTrackDynamics, state: &State, action: VehicleAction, ms: u32) -> f64 {
+    let reference = SingleTrackDynamics::step_reference;
+    let (p, q) = against_reference(model, reference, state, action, ms);
     assert_eq!(
         p.speed.to_bits(),
         q.speed.to_bits(),

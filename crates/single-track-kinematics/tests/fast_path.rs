@@ -24,18 +24,12 @@ use rstest::rstest;
 
 const BOUND: f64 = 1.0 / (1u64 << 40) as f64;
 
-/// The step and the reference step from `state`: the position difference relative to
-/// `max(|x|, |y|, 1)`, after checking that everything else is equal bit for bit.
-fn difference(
-    model: &SingleTrackKinematics,
-    state: &State,
-    action: VehicleAction,
-    interval: u32,
-) -> f64 {
-    let (p, q) = against_reference(
-        model.step(state, action, Some(interval)),
-        model.step_reference(state, action, Some(interval)),
-    );
+/// The step and the reference step from `state` ([`against_reference`]: equal actions): the
+/// position difference relative to `max(|x|, |y|, 1)`, after checking that everything else is
+/// equal bit for bit.
+fn difference(model: &SingleTrackKinematics, state: &State, action: VehicleAction, ms: u32) -> f64 {
+    let reference = SingleTrackKinematics::step_reference;
+    let (p, q) = against_reference(model, reference, state, action, ms);
     let only_position = State {
         position: q.position,
         ..p

@@ -3,7 +3,7 @@
 
 use std::f64::consts::TAU;
 
-use kinetics2d_state::{Result, State, Step};
+use kinetics2d_state::{PhysicsModel, Result, State, Step};
 
 /// `|a − b| / max(1, |b|)`: relative to the reference `b`, absolute below 1.
 #[must_use]
@@ -18,15 +18,34 @@ pub fn heading_err(a: f64, b: f64) -> f64 {
     d.min(TAU - d)
 }
 
-/// A model's step `ours` and its reference step `reference` (`step_reference`, the oracle of
-/// its fast path) from the same input: both succeed with the same clipped action. Returns their
-/// end states.
-pub fn against_reference<A>(ours: Result<Step<A>>, reference: Result<Step<A>>) -> (State, State)
+/// A model's plain reference step (its `step_reference`, the oracle of its fast path), taking
+/// what [`PhysicsModel::step`] takes.
+pub type ReferenceStep<M> = fn(
+    &M,
+    &State,
+    <M as PhysicsModel>::Action,
+    Option<u32>,
+) -> Result<Step<<M as PhysicsModel>::Action>>;
+
+/// `model`'s step and its reference step `reference` from `state` under `action` over
+/// `interval` ms: both succeed with the same clipped action. Returns their end states, for the
+/// model's own comparison.
+pub fn against_reference<M>(
+    model: &M,
+    reference: ReferenceStep<M>,
+    state: &State,
+    action: M::Action,
+    interval: u32,
+) -> (State, State)
 where
-    A: PartialEq + core::fmt::Debug,
+    M: PhysicsModel,
+    M::Action: PartialEq,
 {
-    let ours = ours.unwrap_or_else(|e| panic!("step: {e}"));
-    let reference = reference.unwrap_or_else(|e| panic!("reference step: {e}"));
+    let ours = model
+        .step(state, action, Some(interval))
+        .unwrap_or_else(|e| panic!("step: {e}"));
+    let reference = reference(model, state, action, Some(interval))
+        .unwrap_or_else(|e| panic!("reference step: {e}"));
     assert_eq!(ours.action, reference.action);
     (ours.state, reference.state)
 }
