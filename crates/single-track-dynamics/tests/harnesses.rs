@@ -9,9 +9,7 @@ use kinetics2d_single_track_dynamics::{
     VehicleAction,
 };
 use kinetics2d_testkit::batch::{single_track_speed_accel, start_within_100_m};
-use kinetics2d_testkit::models::batch_case;
 use kinetics2d_testkit::{Rng, batch};
-use rstest::rstest;
 
 /// The dynamic agents: cruising, braking to a stop, riding the top speed, reversing, walking
 /// pace, standing and out-of-range starts; every ninth spins (a yaw rate of hundreds of rad/s,
@@ -29,35 +27,15 @@ fn agent(i: usize, rng: &mut Rng) -> (State, VehicleAction) {
     (start, VehicleAction::new(accel, rng.uniform(-1.2, 1.2)))
 }
 
-/// The batch cases' model ([`batch_case`]): the BMW 320i, steer ±0.5 rad, accel [−10, 8] m/s².
-fn batch_model(
-    speed: RangeSpec,
-    backend: SingleTrackBackend,
-    dt: Option<i64>,
-) -> SingleTrackDynamics {
-    let p = SingleTrackDynamicsParams::bmw_320i();
-    batch_case(p, 0.5, speed, backend, dt)
-}
-
-#[rstest]
-#[case::rk4_bounded(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, None, 100)]
-#[case::rk4_reversing(RangeSpec::Pair(-13.9, 30.0), SingleTrackBackend::Rk4, None, 100)]
-#[case::rk4_unbounded(RangeSpec::Unbounded, SingleTrackBackend::Rk4, None, 100)]
-#[case::rk4_remainder(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, Some(7), 33)]
-#[case::rk4_coarse(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, Some(20), 100)]
-#[case::euler_bounded(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Euler, Some(1), 100)]
-#[case::euler_reversing(RangeSpec::Pair(-13.9, 30.0), SingleTrackBackend::Euler, Some(3), 50)]
-fn batch_equals_scalar_bit_for_bit(
-    #[case] speed_range: RangeSpec,
-    #[case] backend: SingleTrackBackend,
-    #[case] delta_t: Option<i64>,
-    #[case] interval: u32,
-) {
-    batch::assert_matches_scalar(
-        &batch_model(speed_range, backend, delta_t),
-        Some(interval),
-        agent,
-    );
+// `batch_model` (the BMW 320i, steer ±0.5 rad, accel [−10, 8] m/s²) and
+// the shared batch cases, then this model's own.
+kinetics2d_testkit::single_track_batch_tests! {
+    model: SingleTrackDynamics = SingleTrackDynamicsParams::bmw_320i(), steer 0.5;
+    agent: agent;
+    cases: {
+        #[case::rk4_coarse(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, Some(20), 100)]
+        #[case::euler_bounded(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Euler, Some(1), 100)]
+    }
 }
 
 #[test]

@@ -9,7 +9,7 @@ use kinetics2d_single_track_kinematics::{
     VehicleAction,
 };
 use kinetics2d_testkit::batch::{single_track_speed_accel, start_within_100_m};
-use kinetics2d_testkit::models::{batch_case, single_track};
+use kinetics2d_testkit::models::single_track;
 use kinetics2d_testkit::{Rng, batch};
 use rstest::rstest;
 
@@ -21,37 +21,17 @@ fn agent(i: usize, rng: &mut Rng) -> (State, VehicleAction) {
     (start, VehicleAction::new(accel, rng.uniform(-1.2, 1.2)))
 }
 
-/// The batch cases' model ([`batch_case`]): the BMW 320i, steer ±0.9 rad, accel [−10, 8] m/s².
-fn batch_model(
-    speed: RangeSpec,
-    backend: SingleTrackBackend,
-    dt: Option<i64>,
-) -> SingleTrackKinematics {
-    let p = SingleTrackKinematicsParams::bmw_320i();
-    batch_case(p, 0.9, speed, backend, dt)
-}
-
-#[rstest]
-#[case::rk4_bounded(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, None, 100)]
-#[case::rk4_reversing(RangeSpec::Pair(-13.9, 30.0), SingleTrackBackend::Rk4, None, 100)]
-#[case::rk4_unbounded(RangeSpec::Unbounded, SingleTrackBackend::Rk4, None, 100)]
-#[case::rk4_remainder(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, Some(7), 33)]
-#[case::rk4_large_substeps(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, Some(50), 100)]
-#[case::rk4_long_interval(RangeSpec::Pair(-13.9, 30.0), SingleTrackBackend::Rk4, None, 1000)]
-#[case::euler_bounded(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Euler, None, 100)]
-#[case::euler_large_substep(RangeSpec::Unbounded, SingleTrackBackend::Euler, Some(100), 100)]
-#[case::euler_reversing(RangeSpec::Pair(-13.9, 30.0), SingleTrackBackend::Euler, Some(3), 50)]
-fn batch_equals_scalar_bit_for_bit(
-    #[case] speed_range: RangeSpec,
-    #[case] backend: SingleTrackBackend,
-    #[case] delta_t: Option<i64>,
-    #[case] interval: u32,
-) {
-    batch::assert_matches_scalar(
-        &batch_model(speed_range, backend, delta_t),
-        Some(interval),
-        agent,
-    );
+// `batch_model` (the BMW 320i, steer ±0.9 rad, accel [−10, 8] m/s²) and
+// the shared batch cases, then this model's own.
+kinetics2d_testkit::single_track_batch_tests! {
+    model: SingleTrackKinematics = SingleTrackKinematicsParams::bmw_320i(), steer 0.9;
+    agent: agent;
+    cases: {
+        #[case::rk4_large_substeps(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Rk4, Some(50), 100)]
+        #[case::rk4_long_interval(RangeSpec::Pair(-13.9, 30.0), SingleTrackBackend::Rk4, None, 1000)]
+        #[case::euler_bounded(RangeSpec::Pair(0.0, 30.0), SingleTrackBackend::Euler, None, 100)]
+        #[case::euler_large_substep(RangeSpec::Unbounded, SingleTrackBackend::Euler, Some(100), 100)]
+    }
 }
 
 /// tactics2d 0.1.9's grip limit (μ = 0.85: the yaw rate of the faster, harder-steered agents is

@@ -341,3 +341,73 @@ pub fn assert_error_is_scalars<M, const N: usize>(
         }
     );
 }
+
+/// Declares a single-track model's batch tests: `fn batch_model(speed, backend, delta_t)`, the
+/// model `$model` of `params` with steer `[-steer, steer]` rad, the speed range `speed` and
+/// accel [−10, 8] m/s² ([`batch_case`](crate::models::batch_case)), for the file's other
+/// tests; and `batch_equals_scalar_bit_for_bit`, [`assert_matches_scalar`] of
+/// `batch_model(speed, backend, delta_t)` over `interval` with `agent`, for the cases
+/// `(speed, backend, delta_t, interval)` every single-track model runs (`rk4_bounded`: [0, 30]
+/// m/s, RK4, the default sub-step, 100 ms; `rk4_reversing`: [−13.9, 30] m/s; `rk4_unbounded`;
+/// `rk4_remainder`: 7 ms sub-steps over 33 ms), then the model's own `cases`, then
+/// `euler_reversing` ([−13.9, 30] m/s, Euler, 3 ms over 50 ms). A macro, as the cases are
+/// rstest attributes; the caller depends on rstest and names the kit `kinetics2d_testkit`.
+#[macro_export]
+macro_rules! single_track_batch_tests {
+    (
+        model: $model:ty = $params:expr, steer $steer:expr;
+        agent: $agent:expr;
+        cases: { $(#[case $($case:tt)*])* }
+    ) => {
+        /// The batch cases' model ([`batch_case`](kinetics2d_testkit::models::batch_case)).
+        fn batch_model(
+            speed: $crate::models::RangeSpec,
+            backend: $crate::models::SingleTrackBackend,
+            delta_t: Option<i64>,
+        ) -> $model {
+            $crate::models::batch_case($params, $steer, speed, backend, delta_t)
+        }
+
+        #[::rstest::rstest]
+        #[case::rk4_bounded(
+            ::kinetics2d_testkit::models::RangeSpec::Pair(0.0, 30.0),
+            ::kinetics2d_testkit::models::SingleTrackBackend::Rk4,
+            None,
+            100
+        )]
+        #[case::rk4_reversing(
+            ::kinetics2d_testkit::models::RangeSpec::Pair(-13.9, 30.0),
+            ::kinetics2d_testkit::models::SingleTrackBackend::Rk4,
+            None,
+            100
+        )]
+        #[case::rk4_unbounded(
+            ::kinetics2d_testkit::models::RangeSpec::Unbounded,
+            ::kinetics2d_testkit::models::SingleTrackBackend::Rk4,
+            None,
+            100
+        )]
+        #[case::rk4_remainder(
+            ::kinetics2d_testkit::models::RangeSpec::Pair(0.0, 30.0),
+            ::kinetics2d_testkit::models::SingleTrackBackend::Rk4,
+            Some(7),
+            33
+        )]
+        $(#[case $($case)*])*
+        #[case::euler_reversing(
+            ::kinetics2d_testkit::models::RangeSpec::Pair(-13.9, 30.0),
+            ::kinetics2d_testkit::models::SingleTrackBackend::Euler,
+            Some(3),
+            50
+        )]
+        fn batch_equals_scalar_bit_for_bit(
+            #[case] speed_range: $crate::models::RangeSpec,
+            #[case] backend: $crate::models::SingleTrackBackend,
+            #[case] delta_t: Option<i64>,
+            #[case] interval: u32,
+        ) {
+            let model = batch_model(speed_range, backend, delta_t);
+            $crate::batch::assert_matches_scalar(&model, Some(interval), $agent);
+        }
+    };
+}
