@@ -17,33 +17,25 @@ use kinetics2d_single_track_kinematics::{
     PhysicsModel, RangeSpec, SingleTrackBackend, SingleTrackKinematics,
     SingleTrackKinematicsParams, State, VehicleAction,
 };
+use kinetics2d_testkit::measure::{against_reference, position_err};
 use kinetics2d_testkit::properties::{backend, range, worst_of};
 use proptest::prelude::*;
 use rstest::rstest;
 
 const BOUND: f64 = 1.0 / (1u64 << 40) as f64;
 
-/// The step and the reference step from `state`: the position difference relative to
-/// `max(|x|, |y|, 1)`, after checking that everything else is equal bit for bit.
-fn difference(
-    model: &SingleTrackKinematics,
-    state: &State,
-    action: VehicleAction,
-    interval: u32,
-) -> f64 {
-    let ours = model.step(state, action, Some(interval)).unwrap();
-    let reference = model.step_reference(state, action, Some(interval)).unwrap();
-    let (p, q) = (ours.state.position, reference.state.position);
-    assert_eq!(ours.action, reference.action);
-    assert_eq!(
-        State {
-            position: q,
-            ..ours.state
-        },
-        reference.state,
-        "only the position may differ"
-    );
-    (p - q).abs().max_element() / q.abs().max_element().max(1.0)
+/// The step and the reference step from `state` ([`against_reference`]: equal actions): the
+/// position difference relative to `max(|x|, |y|, 1)`, after checking that everything else is
+/// equal bit for bit.
+fn difference(model: &SingleTrackKinematics, state: &State, action: VehicleAction, ms: u32) -> f64 {
+    let reference = SingleTrackKinematics::step_reference;
+    let (p, q) = against_reference(model, reference, state, action, ms);
+    let only_position = State {
+        position: q.position,
+        ..p
+    };
+    assert_eq!(only_position, q, "only the position may differ");
+    position_err(&p, &q)
 }
 
 proptest! {

@@ -9,6 +9,8 @@
 //!   refused with the typed error naming agent and column, every column left unchanged; an
 //!   empty batch is a no-op.
 //! - [`assert_refused`], [`assert_error_is_scalars`]: one named case of the two above.
+//! - [`single_track_speed_accel`], [`start_within_100_m`]: the single-track agents the batch
+//!   cases draw.
 
 use kinetics2d_integrate::{ActionColumns, Batch, BatchStep, LANES};
 use kinetics2d_state::{Compact, Error, State};
@@ -21,6 +23,40 @@ pub const STEPS: usize = 3;
 
 /// The batch sizes of [`assert_matches_scalar`].
 pub const SIZES: [usize; 4] = [1, LANES - 1, LANES, 3 * LANES + 8];
+
+/// The speed (m/s) and acceleration command (m/s²) of single-track batch agent `i`, which
+/// cycles through: cruising (speed uniform in `[cruise_from, 30)`, accel in `[−3, 3)`), braking
+/// to a stop (`[0, 0.5)`, `[−12, −1)`), riding the top speed (`[29, 30)`, `[1, 12)`), reversing
+/// (`[−14, 0)`, `[−5, 5)`), with `walking` walking pace (`[0.05, 2.5)`, `[−1, 1)`), standing
+/// (0, accel 0 or −4 one time in two each) and out of range (`[−40, 60)`, `[−20, 20)`); the
+/// speed drawn first.
+pub fn single_track_speed_accel(
+    i: usize,
+    rng: &mut Rng,
+    cruise_from: f64,
+    walking: bool,
+) -> (f64, f64) {
+    let kind = if walking {
+        i % 7
+    } else {
+        [0, 1, 2, 3, 5, 6][i % 6]
+    };
+    match kind {
+        0 => (rng.uniform(cruise_from, 30.0), rng.uniform(-3.0, 3.0)),
+        1 => (rng.uniform(0.0, 0.5), rng.uniform(-12.0, -1.0)),
+        2 => (rng.uniform(29.0, 30.0), rng.uniform(1.0, 12.0)),
+        3 => (rng.uniform(-14.0, 0.0), rng.uniform(-5.0, 5.0)),
+        4 => (rng.uniform(0.05, 2.5), rng.uniform(-1.0, 1.0)),
+        5 => (0.0, if rng.chance(0.5) { 0.0 } else { -4.0 }),
+        _ => (rng.uniform(-40.0, 60.0), rng.uniform(-20.0, 20.0)),
+    }
+}
+
+/// A start at `speed`: frame 0, `x` then `y` uniform within 100 m, heading within ±20 rad.
+pub fn start_within_100_m(rng: &mut Rng, speed: f64) -> State {
+    let (x, y) = (rng.uniform(-100.0, 100.0), rng.uniform(-100.0, 100.0));
+    State::new(0, x, y, rng.uniform(-20.0, 20.0), speed)
+}
 
 /// `n` agents drawn by `agent(i, rng)` from a fixed seed.
 pub fn agents<A>(n: usize, agent: impl Fn(usize, &mut Rng) -> A) -> Vec<A> {
@@ -159,6 +195,23 @@ pub fn assert_refused<M, const N: usize>(
     );
 }
 
+/// Every way a batch can be refused ([`assert_refuses_bad_input`]), then the batch of `n`
+/// agents drawn by `agent` with `bad` written into it refused naming `first`
+/// ([`assert_refused`]).
+pub fn assert_refuses_bad_columns<M, const N: usize>(
+    model: &M,
+    agent: impl Fn(usize, &mut Rng) -> (State, M::Action),
+    n: usize,
+    bad: &[(&str, usize, f64)],
+    first: (usize, &str),
+) where
+    M: BatchStep<N>,
+    M::Action: ActionRow,
+{
+    assert_refuses_bad_input(model, &agent);
+    assert_refused(model, &agents(n, &agent), bad, first);
+}
+
 fn column_mut<'a, const N: usize>(
     states: &'a mut [Vec<f64>; N],
     actions: &'a mut [Vec<f64>; 2],
@@ -287,4 +340,74 @@ pub fn assert_error_is_scalars<M, const N: usize>(
             source: Box::new(scalar)
         }
     );
+}
+
+/// Declares a single-track model's batch tests: `fn batch_model(speed, backend, delta_t)`, the
+/// model `$model` of `params` with steer `[-steer, steer]` rad, the speed range `speed` and
+/// accel [−10, 8] m/s² ([`batch_case`](crate::models::batch_case)), for the file's other
+/// tests; and `batch_equals_scalar_bit_for_bit`, [`assert_matches_scalar`] of
+/// `batch_model(speed, backend, delta_t)` over `interval` with `agent`, for the cases
+/// `(speed, backend, delta_t, interval)` every single-track model runs (`rk4_bounded`: [0, 30]
+/// m/s, RK4, the default sub-step, 100 ms; `rk4_reversing`: [−13.9, 30] m/s; `rk4_unbounded`;
+/// `rk4_remainder`: 7 ms sub-steps over 33 ms), then the model's own `cases`, then
+/// `euler_reversing` ([−13.9, 30] m/s, Euler, 3 ms over 50 ms). A macro, as the cases are
+/// rstest attributes; the caller depends on rstest and names the kit `kinetics2d_testkit`.
+#[macro_export]
+macro_rules! single_track_batch_tests {
+    (
+        model: $model:ty = $params:expr, steer $steer:expr;
+        agent: $agent:expr;
+        cases: { $(#[case $($case:tt)*])* }
+    ) => {
+        /// The batch cases' model ([`batch_case`](kinetics2d_testkit::models::batch_case)).
+        fn batch_model(
+            speed: $crate::models::RangeSpec,
+            backend: $crate::models::SingleTrackBackend,
+            delta_t: Option<i64>,
+        ) -> $model {
+            $crate::models::batch_case($params, $steer, speed, backend, delta_t)
+        }
+
+        #[::rstest::rstest]
+        #[case::rk4_bounded(
+            ::kinetics2d_testkit::models::RangeSpec::Pair(0.0, 30.0),
+            ::kinetics2d_testkit::models::SingleTrackBackend::Rk4,
+            None,
+            100
+        )]
+        #[case::rk4_reversing(
+            ::kinetics2d_testkit::models::RangeSpec::Pair(-13.9, 30.0),
+            ::kinetics2d_testkit::models::SingleTrackBackend::Rk4,
+            None,
+            100
+        )]
+        #[case::rk4_unbounded(
+            ::kinetics2d_testkit::models::RangeSpec::Unbounded,
+            ::kinetics2d_testkit::models::SingleTrackBackend::Rk4,
+            None,
+            100
+        )]
+        #[case::rk4_remainder(
+            ::kinetics2d_testkit::models::RangeSpec::Pair(0.0, 30.0),
+            ::kinetics2d_testkit::models::SingleTrackBackend::Rk4,
+            Some(7),
+            33
+        )]
+        $(#[case $($case)*])*
+        #[case::euler_reversing(
+            ::kinetics2d_testkit::models::RangeSpec::Pair(-13.9, 30.0),
+            ::kinetics2d_testkit::models::SingleTrackBackend::Euler,
+            Some(3),
+            50
+        )]
+        fn batch_equals_scalar_bit_for_bit(
+            #[case] speed_range: $crate::models::RangeSpec,
+            #[case] backend: $crate::models::SingleTrackBackend,
+            #[case] delta_t: Option<i64>,
+            #[case] interval: u32,
+        ) {
+            let model = batch_model(speed_range, backend, delta_t);
+            $crate::batch::assert_matches_scalar(&model, Some(interval), $agent);
+        }
+    };
 }
