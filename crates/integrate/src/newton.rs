@@ -31,8 +31,13 @@ pub fn constant_acceleration(
 /// `limit` and the root where it rises through it is returned; with `rising = false` the speed
 /// starts above `limit` and the root where it falls through it is returned. A speed that is
 /// already past the limit gives `Some(0.0)`.
+///
+/// Speeds and accelerations of any finite magnitude: where their squares would overflow or
+/// underflow, all three are first divided by one power of two ([`scaled_for_squares`]), which
+/// leaves the crossing time as it is.
 #[must_use]
 pub fn time_to_speed(velocity: DVec2, accel: DVec2, limit: f64, rising: bool) -> Option<f64> {
+    let (velocity, accel, limit) = scaled_for_squares(velocity, accel, limit);
     let a2 = accel.length_squared();
     let b = 2.0 * accel.dot(velocity);
     let c = velocity.length_squared() - limit * limit;
@@ -65,6 +70,43 @@ pub fn time_to_speed(velocity: DVec2, accel: DVec2, limit: f64, rising: bool) ->
     }
 }
 
+/// `velocity` (m/s), `accel` (m/s²) and `limit` (m/s) divided by one power of two, so that the
+/// squares and products of a crossing time ([`time_to_speed`]) neither overflow nor underflow:
+/// unchanged where they cannot (the largest magnitude in `[2^-500, 2^500]`, or all zero), else
+/// scaled to bring the largest near 1. A common scale of the speeds and the accelerations keeps
+/// every time at which `|v + a t|` equals the limit, and a power of two scales exactly (but for
+/// components that become subnormal, negligible beside the largest).
+///
+/// ```
+/// use kinetics2d_integrate::newton::scaled_for_squares;
+/// use kinetics2d_state::DVec2;
+/// let (v, a, limit) = scaled_for_squares(DVec2::new(-1e300, 0.0), DVec2::new(2e303, 0.0), 1e300);
+/// assert!(v.length_squared().is_finite() && a.length_squared().is_finite());
+/// assert_eq!(limit / v.x, -1.0); // the ratios are exact
+/// let small = (DVec2::new(3.0, 4.0), DVec2::new(0.0, 1.0), 5.0);
+/// assert_eq!(scaled_for_squares(small.0, small.1, small.2), small);
+/// ```
+#[must_use]
+#[inline]
+pub fn scaled_for_squares(velocity: DVec2, accel: DVec2, limit: f64) -> (DVec2, DVec2, f64) {
+    const HI: f64 = 3.273_390_607_896_142e150; // 2^500
+    const LO: f64 = 3.054_936_363_499_605e-151; // 2^-500
+    let m = velocity
+        .abs()
+        .max_element()
+        .max(accel.abs().max_element())
+        .max(limit.abs());
+    if !(m > HI || (m > 0.0 && m < LO)) {
+        return (velocity, accel, limit);
+    }
+    // m = f·2^e with f in [1, 2) (subnormals are below 2^-1022): divide by 2^e, e kept where
+    // 2^-e is a normal number.
+    let biased = i64::try_from((m.to_bits() >> 52) & 0x7ff).unwrap_or(0);
+    let e = (biased - 1023).clamp(-1022, 1022);
+    let factor = f64::from_bits(u64::try_from(1023 - e).unwrap_or(1023) << 52);
+    (velocity * factor, accel * factor, limit * factor)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -84,6 +126,36 @@ mod tests {
             time_to_speed(DVec2::new(1.0, 0.0), DVec2::ZERO, 5.0, true),
             None
         );
+    }
+
+    #[test]
+    fn crossings_of_huge_and_tiny_speeds() {
+        // Speeds whose squares overflow (1e300) or underflow (1e-200): the same crossing time
+        // as the unit problem, 3 m/s braking at 1 m/s² to 1 m/s after 2 s.
+        for scale in [1e300, 1e-200, 1e154] {
+            let v = DVec2::new(3.0 * scale, 0.0);
+            let a = DVec2::new(-scale, 0.0);
+            let t = time_to_speed(v, a, scale, false).unwrap();
+            assert!((t - 2.0).abs() < 1e-12, "{scale}: {t}");
+            let t = time_to_speed(DVec2::ZERO, 2.0 * a, 5.0 * scale, true).unwrap();
+            assert!((t - 2.5).abs() < 1e-12, "{scale}: {t}");
+        }
+        // Already on the limit and turning below it: now.
+        let t = time_to_speed(
+            DVec2::new(-1e300, 0.0),
+            DVec2::new(2e303, 0.0),
+            1e300,
+            false,
+        );
+        assert_eq!(t, Some(0.0));
+        // The largest finite acceleration from a huge speed: a finite time, never NaN.
+        let t = time_to_speed(
+            DVec2::new(1e300, 0.0),
+            DVec2::new(f64::MAX, 0.0),
+            f64::MAX,
+            true,
+        );
+        assert!(t.is_some_and(|t| t.is_finite() && t >= 0.0), "{t:?}");
     }
 
     #[test]

@@ -151,9 +151,11 @@ fn limit_time(v: DVec2, a: DVec2, t: f64, range: Bounds) -> f64 {
     }
     // Below a positive minimum: check the speed at its minimum over [0, t].
     if range.min() > 0.0 {
-        let a2 = a.length_squared();
+        // The time of the lowest speed, on speeds scaled so that the squares stay finite.
+        let (vs, as_, _) = newton::scaled_for_squares(v, a, range.min());
+        let a2 = as_.length_squared();
         let s_min = if a2 > 0.0 {
-            (-a.dot(v) / a2).clamp(0.0, t)
+            (-as_.dot(vs) / a2).clamp(0.0, t)
         } else {
             0.0
         };

@@ -94,6 +94,32 @@ fn non_finite_state_and_action_name_the_field() {
     ));
 }
 
+/// Speeds whose squares overflow f64: the newton backend's crossing times are taken on scaled
+/// speeds, so the speed stays inside its range (a start on the range's minimum accelerated
+/// against its motion stays there; before the fix, 0 and 9.99e299 below a minimum of 1e300).
+#[test]
+fn huge_speeds_stay_inside_the_range() {
+    for backend in [PointMassBackend::Newton, PointMassBackend::Euler] {
+        let params = PointMassParams {
+            speed_range: RangeSpec::Pair(1e300, f64::MAX),
+            delta_t: Some(0),
+            backend,
+            ..PointMassParams::default()
+        };
+        let m = PointMass::new(params).unwrap();
+        let s = State::new(0, 0.0, 0.0, 0.0, 0.0).with_velocity(DVec2::new(-797_135.15, 0.0));
+        for ax in [1e303, 1.999e303, 5e303, 1e305, f64::MAX] {
+            let o = m.step(&s, DVec2::new(ax, 0.0), Some(1)).unwrap().state;
+            assert!(o.validate().is_ok(), "{backend:?} {ax}: {o:?}");
+            assert!(
+                (1e300..=f64::MAX).contains(&o.speed),
+                "{backend:?} {ax}: speed {}",
+                o.speed
+            );
+        }
+    }
+}
+
 fn wild() -> impl Strategy<Value = f64> {
     prop_oneof![
         -1e6f64..1e6,
