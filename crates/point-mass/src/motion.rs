@@ -151,11 +151,15 @@ fn limit_time(v: DVec2, a: DVec2, t: f64, range: Bounds) -> f64 {
     }
     // Below a positive minimum: check the speed at its minimum over [0, t].
     if range.min() > 0.0 {
-        // The time of the lowest speed, on speeds scaled so that the squares stay finite.
-        let (vs, as_, _) = newton::scaled_for_squares(v, a, range.min());
-        let a2 = as_.length_squared();
+        // The time of the lowest speed, `−a·v / |a|²`, on speeds scaled where the products
+        // overflow (the time is the same).
+        let (mut a2, mut dot) = (a.length_squared(), a.dot(v));
+        if !(a2.is_finite() && dot.is_finite()) {
+            let (vs, as_, _) = newton::scaled_for_squares(v, a, range.min());
+            (a2, dot) = (as_.length_squared(), as_.dot(vs));
+        }
         let s_min = if a2 > 0.0 {
-            (-as_.dot(vs) / a2).clamp(0.0, t)
+            (-dot / a2).clamp(0.0, t)
         } else {
             0.0
         };
