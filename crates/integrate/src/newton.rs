@@ -32,15 +32,32 @@ pub fn constant_acceleration(
 /// starts above `limit` and the root where it falls through it is returned. A speed that is
 /// already past the limit gives `Some(0.0)`.
 ///
-/// Speeds and accelerations of any finite magnitude: where their squares would overflow or
-/// underflow, all three are first divided by one power of two ([`scaled_for_squares`]), which
-/// leaves the crossing time as it is.
+/// Speeds and accelerations of any finite magnitude: where the quadratic's terms (fourth
+/// powers of the magnitudes) would overflow or underflow, all three are first divided by one
+/// power of two ([`scaled_for_squares`]), which leaves the crossing time as it is.
 #[must_use]
 pub fn time_to_speed(velocity: DVec2, accel: DVec2, limit: f64, rising: bool) -> Option<f64> {
-    let (velocity, accel, limit) = scaled_for_squares(velocity, accel, limit);
-    let a2 = accel.length_squared();
-    let b = 2.0 * accel.dot(velocity);
-    let c = velocity.length_squared() - limit * limit;
+    const SUM_HI: f64 = 3.273_390_607_896_142e150; // 2^500
+    const SUM_LO: f64 = 3.054_936_363_499_605e-151; // 2^-500
+    let (a2, v2, l2) = (
+        accel.length_squared(),
+        velocity.length_squared(),
+        limit * limit,
+    );
+    // (A sum of 0 may be squares that underflowed: scaled too, where all zero is the identity.)
+    if (SUM_LO..=SUM_HI).contains(&(a2 + v2 + l2)) {
+        crossing(a2, 2.0 * accel.dot(velocity), v2 - l2, rising)
+    } else {
+        let (v, a, limit) = scaled_for_squares(velocity, accel, limit);
+        let c = v.length_squared() - limit * limit;
+        crossing(a.length_squared(), 2.0 * a.dot(v), c, rising)
+    }
+}
+
+/// The crossing time of [`time_to_speed`] from the quadratic's coefficients `a2 = |a|²`,
+/// `b = 2 a·v`, `c = |v|² − limit²` (finite, their products too).
+#[inline]
+fn crossing(a2: f64, b: f64, c: f64, rising: bool) -> Option<f64> {
     if (rising && c >= 0.0) || (!rising && c <= 0.0) {
         return Some(0.0);
     }
@@ -71,9 +88,9 @@ pub fn time_to_speed(velocity: DVec2, accel: DVec2, limit: f64, rising: bool) ->
 }
 
 /// `velocity` (m/s), `accel` (m/s²) and `limit` (m/s) divided by one power of two, so that the
-/// squares and products of a crossing time ([`time_to_speed`]) neither overflow nor underflow:
-/// unchanged where they cannot (the largest magnitude in `[2^-500, 2^500]`, or all zero), else
-/// scaled to bring the largest near 1. A common scale of the speeds and the accelerations keeps
+/// squares and products of a crossing time ([`time_to_speed`]: fourth powers of the magnitudes)
+/// neither overflow nor underflow: unchanged where they cannot (the largest magnitude in
+/// `[2^-250, 2^250]`, or all zero), else scaled to bring the largest near 1. A common scale of the speeds and the accelerations keeps
 /// every time at which `|v + a t|` equals the limit, and a power of two scales exactly (but for
 /// components that become subnormal, negligible beside the largest).
 ///
@@ -89,8 +106,8 @@ pub fn time_to_speed(velocity: DVec2, accel: DVec2, limit: f64, rising: bool) ->
 #[must_use]
 #[inline]
 pub fn scaled_for_squares(velocity: DVec2, accel: DVec2, limit: f64) -> (DVec2, DVec2, f64) {
-    const HI: f64 = 3.273_390_607_896_142e150; // 2^500
-    const LO: f64 = 3.054_936_363_499_605e-151; // 2^-500
+    const HI: f64 = 1.809_251_394_333_065_6e75; // 2^250
+    const LO: f64 = 5.527_147_875_260_445e-76; // 2^-250
     let m = velocity
         .abs()
         .max_element()
@@ -130,9 +147,9 @@ mod tests {
 
     #[test]
     fn crossings_of_huge_and_tiny_speeds() {
-        // Speeds whose squares overflow (1e300) or underflow (1e-200): the same crossing time
+        // Speeds whose squares or fourth powers overflow or underflow: the same crossing time
         // as the unit problem, 3 m/s braking at 1 m/s² to 1 m/s after 2 s.
-        for scale in [1e300, 1e-200, 1e154] {
+        for scale in [1e300, 1e-200, 1e154, 1e100, 1e-60] {
             let v = DVec2::new(3.0 * scale, 0.0);
             let a = DVec2::new(-scale, 0.0);
             let t = time_to_speed(v, a, scale, false).unwrap();

@@ -151,18 +151,18 @@ fn limit_time(v: DVec2, a: DVec2, t: f64, range: Bounds) -> f64 {
     }
     // Below a positive minimum: check the speed at its minimum over [0, t].
     if range.min() > 0.0 {
-        // The time of the lowest speed, `−a·v / |a|²`, on speeds scaled where the products
-        // overflow (the time is the same).
-        let (mut a2, mut dot) = (a.length_squared(), a.dot(v));
-        if !(a2.is_finite() && dot.is_finite()) {
+        // The time of the lowest speed, `−a·v / |a|²` in `[0, t]` (0 without an acceleration);
+        // NaN where both overflow (or both are 0): then on speeds scaled so that they do not,
+        // which keeps the time.
+        let s_min = -a.dot(v) / a.length_squared();
+        let s_min = if s_min.is_nan() {
             let (vs, as_, _) = newton::scaled_for_squares(v, a, range.min());
-            (a2, dot) = (as_.length_squared(), as_.dot(vs));
-        }
-        let s_min = if a2 > 0.0 {
-            (-dot / a2).clamp(0.0, t)
+            let a2 = as_.length_squared();
+            if a2 > 0.0 { -as_.dot(vs) / a2 } else { 0.0 }
         } else {
-            0.0
+            s_min
         };
+        let s_min = s_min.clamp(0.0, t);
         let lowest = v + a * s_min;
         if norm(lowest) < range.min() {
             if let Some(s) = newton::time_to_speed(v, a, range.min(), false) {
